@@ -1,0 +1,49 @@
+cmake_minimum_required(VERSION 3.25)
+project(FoldVR VERSION 0.1.0 LANGUAGES C CXX)
+
+# FoldVR: feature-guided path redirection authoring tool. See docs/architecture.md.
+set(CMAKE_CXX_STANDARD 20)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
+if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
+  set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
+endif()
+
+option(FOLDVR_BUILD_TESTS "Build the GoogleTest suite" ON)
+option(FOLDVR_BUILD_EDITOR "Build the foldvr executable (editor + subcommands)" ON)
+option(FOLDVR_WERROR "Treat warnings in FoldVR's own code as errors" OFF)
+
+find_program(CCACHE_PROGRAM ccache)
+if(CCACHE_PROGRAM)
+  set(CMAKE_CXX_COMPILER_LAUNCHER "${CCACHE_PROGRAM}")
+  set(CMAKE_C_COMPILER_LAUNCHER "${CCACHE_PROGRAM}")
+endif()
+
+# Warnings apply to our targets only (not to third-party headers, which are SYSTEM includes).
+add_library(foldvr_warnings INTERFACE)
+target_compile_options(foldvr_warnings INTERFACE -Wall -Wextra -Wno-unused-parameter
+  $<$<BOOL:${FOLDVR_WERROR}>:-Werror>)
+
+find_package(Threads REQUIRED)
+find_package(PkgConfig REQUIRED)
+find_package(Eigen3 3.3 REQUIRED NO_MODULE)
+find_package(nlohmann_json 3 REQUIRED)
+find_package(glm REQUIRED)
+find_package(OpenCV REQUIRED COMPONENTS core imgproc imgcodecs)
+find_package(CGAL REQUIRED)
+# CONFIG: CGAL ships a FindOpenMesh module that would shadow OpenMesh's own package file.
+find_package(OpenMesh CONFIG REQUIRED)
+find_package(TinyGLTF REQUIRED)
+pkg_check_modules(EPOXY REQUIRED IMPORTED_TARGET epoxy)
+
+add_subdirectory(shaders)
+add_subdirectory(core)
+add_subdirectory(renderer)
+if(FOLDVR_BUILD_EDITOR)
+  add_subdirectory(editor)
+endif()
+if(FOLDVR_BUILD_TESTS)
+  enable_testing()
+  add_subdirectory(tests)
+endif()

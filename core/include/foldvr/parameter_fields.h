@@ -1,0 +1,74 @@
+#pragma once
+// One list of every parameter with its file key, limits, unit and a one-line help text. The project file reader
+// and writer, the range validation and the editor's parameter panel all walk these lists, so a new parameter is
+// added in exactly two places: its struct (parameters.h) and here.
+#include "foldvr/parameters.h"
+
+namespace foldvr {
+
+struct FieldInfo {
+    const char* key;   // JSON key in the project file
+    double min, max;   // inclusive limits (for lists: of each element)
+    const char* unit;  // "" when unitless
+    const char* help;
+};
+
+// visitor(const FieldInfo&, T& value) with T one of double, int, bool, std::vector<double>.
+template <class Visitor> void visitFields(BakeParameters& p, Visitor&& v) {
+    v(FieldInfo{"atlas_texels_per_metre", 1, 200, "texels/m", "atlas density on the scene's surfaces"}, p.atlasTexelsPerMetre);
+    v(FieldInfo{"viewpoint_spacing", 0.1, 20, "m", "grid spacing of the viewpoints over the navigation mesh"}, p.viewpointSpacing);
+    v(FieldInfo{"eye_height", 0.1, 3, "m", "viewpoint height above the floor"}, p.eyeHeight);
+    v(FieldInfo{"view_resolution", 32, 2048, "px", "side of each cube face rendered per viewpoint"}, p.viewResolution);
+    v(FieldInfo{"w1", 0, 10, "", "weight of salience S"}, p.w1);
+    v(FieldInfo{"w2", 0, 10, "", "salience offset"}, p.w2);
+    v(FieldInfo{"w3", 0, 10, "", "weight of edges E"}, p.w3);
+    v(FieldInfo{"w4", 0, 10, "", "weight of lines L"}, p.w4);
+    v(FieldInfo{"w5", 0, 10, "", "weight of corners C"}, p.w5);
+    v(FieldInfo{"w6", 0, 10, "", "weight of geometric detail g"}, p.w6);
+    v(FieldInfo{"detail_percentile", 50, 100, "%", "g is divided by this percentile and clamped to [0, 1]"}, p.detailPercentile);
+    v(FieldInfo{"occlusion_epsilon", 0.001, 0.5, "", "relative depth tolerance of the visibility test"}, p.occlusionEpsilon);
+    v(FieldInfo{"canny_low", 0, 1000, "", "Canny low threshold on the grey colour image"}, p.cannyLow);
+    v(FieldInfo{"canny_high", 0, 1000, "", "Canny high threshold on the grey colour image"}, p.cannyHigh);
+    v(FieldInfo{"depth_canny_low", 0, 1000, "", "Canny low threshold on the depth image"}, p.depthCannyLow);
+    v(FieldInfo{"depth_canny_high", 0, 1000, "", "Canny high threshold on the depth image"}, p.depthCannyHigh);
+    v(FieldInfo{"hough_threshold", 1, 1000, "votes", "probabilistic Hough accumulator threshold"}, p.houghThreshold);
+    v(FieldInfo{"hough_min_line_length", 1, 2048, "px", "shortest line kept"}, p.houghMinLineLength);
+    v(FieldInfo{"hough_max_line_gap", 0, 2048, "px", "largest gap bridged within a line"}, p.houghMaxLineGap);
+    v(FieldInfo{"corner_tolerance_degrees", 0, 45, "deg", "tolerance around 90 degrees for corners, in 3D"}, p.cornerToleranceDegrees);
+    v(FieldInfo{"blur_sigma", 0.1, 5, "texels", "sigma of the chart-respecting 5x5 Gaussian"}, p.blurSigma);
+}
+
+template <class Visitor> void visitFields(FoldParameters& p, Visitor&& v) {
+    v(FieldInfo{"a", 0, 4, "", "sensitivity exponent in F = dtheta k 2^(L a)"}, p.a);
+    v(FieldInfo{"stiffness_set", 1e-4, 1e4, "", "spring coefficients tried; the least angle change is kept"}, p.stiffnessSet);
+    v(FieldInfo{"boundary_gain", 0.01, 1000, "1/m", "boundary force per metre outside P, relative to k"}, p.boundaryGain);
+    v(FieldInfo{"damping", 0, 100, "1/s", "velocity damping"}, p.damping);
+    v(FieldInfo{"tolerance", 1e-9, 1, "", "equilibrium threshold on forces and velocities"}, p.tolerance);
+    v(FieldInfo{"max_iterations", 1, 1e7, "", "iteration limit per stiffness value"}, p.maxIterations);
+    v(FieldInfo{"sensitivity_resolution", 8, 1024, "px", "cube-map face size for the sensitivity S_i"}, p.sensitivityResolution);
+}
+
+template <class Visitor> void visitFields(RenderParameters& p, Visitor&& v) {
+    v(FieldInfo{"r_min", 0, 10, "", "feature intensity mapped to 0"}, p.rMin);
+    v(FieldInfo{"r_max", 0, 10, "", "feature intensity mapped to 1"}, p.rMax);
+    v(FieldInfo{"s_max", 1, 10, "", "maximum scaling factor (Eq. 6)"}, p.sMax);
+    v(FieldInfo{"epsilon", 0.001, 1, "m", "distance of q from p_max"}, p.epsilon);
+    v(FieldInfo{"local_max_window", 0.05, 10, "m", "side of the local-maximum window in TB"}, p.localMaxWindow);
+    v(FieldInfo{"feature_buffer_texels_per_metre", 1, 200, "texels/m", "resolution of the top-view buffer TB"}, p.featureBufferTexelsPerMetre);
+    v(FieldInfo{"geodesic_radius", 0.5, 1000, "m", "faces within this distance along M are drawn"}, p.geodesicRadius);
+    v(FieldInfo{"refinement", 0, 1, "", "apply the local detail-preserving step"}, p.refinement);
+    v(FieldInfo{"field_of_view", 10, 170, "deg", "vertical field of view of rendered frames"}, p.fieldOfViewDegrees);
+}
+
+template <class Visitor> void visitFields(WalkParameters& p, Visitor&& v) {
+    v(FieldInfo{"speed", 0.1, 10, "m/s", "walking speed of walkthroughs"}, p.speed);
+    v(FieldInfo{"frame_rate", 1, 240, "fps", "frames per second of walkthroughs"}, p.frameRate);
+}
+
+template <class Visitor> void visitFields(EvaluationParameters& p, Visitor&& v) {
+    v(FieldInfo{"gain_low", 0.01, 1, "", "lower translation-gain detection threshold"}, p.gainLow);
+    v(FieldInfo{"gain_high", 1, 10, "", "upper translation-gain detection threshold"}, p.gainHigh);
+    v(FieldInfo{"crumple_angle_degrees", 1, 180, "deg", "spring pairs turned by more than this are crumpled"}, p.crumpleAngleDegrees);
+}
+
+}  // namespace foldvr

@@ -1,0 +1,66 @@
+#pragma once
+// Every tunable of the pipeline, grouped by stage (METHOD.md). Each field states its default, unit and limits;
+// parameter_fields.h lists them once for the project file, the editor's parameter panel and the validation.
+#include <vector>
+
+namespace foldvr {
+
+// Step 1: the visual feature map (Alg. 1).
+struct BakeParameters {
+    double atlasTexelsPerMetre = 10.0;  // texels per metre of surface [1, 200]; at least one texel per triangle
+    double viewpointSpacing = 1.0;      // metres between viewpoints on the navigation mesh grid [0.1, 20]
+    double eyeHeight = 1.6;             // metres above the floor [0.1, 3]
+    int viewResolution = 256;           // pixels per cube face side [32, 2048]
+    // f_v = (w1 S + w2)(w3 E + w4 L + w5 C) + w6 g  (METHOD.md defaults)
+    double w1 = 0.6, w2 = 0.4, w3 = 0.7, w4 = 0.4, w5 = 0.4, w6 = 0.4;  // each [0, 10]
+    double detailPercentile = 95.0;     // g is divided by this percentile, then clamped to [0, 1] [50, 100]
+    double occlusionEpsilon = 0.02;     // relative depth difference still counted as visible [0.001, 0.5]
+    double cannyLow = 50.0;             // Canny hysteresis thresholds on the 8-bit grey image [0, 1000]
+    double cannyHigh = 150.0;
+    double depthCannyLow = 20.0;        // ... on the depth image scaled to 8 bit by its 1/depth [0, 1000]
+    double depthCannyHigh = 60.0;
+    double houghThreshold = 40.0;       // accumulator votes for a line [1, 1000]
+    double houghMinLineLength = 20.0;   // pixels [1, 2048]
+    double houghMaxLineGap = 4.0;       // pixels [0, 2048]
+    double cornerToleranceDegrees = 15.0;  // |angle in 3D - 90| below this marks a corner [0, 45]
+    double blurSigma = 1.0;             // texels, for the chart-respecting 5x5 Gaussian [0.1, 5]
+};
+
+// Step 2: the mass-spring folding (Alg. 2).
+struct FoldParameters {
+    double a = 1.0;                                        // sensitivity exponent: F = dtheta k 2^(L a) [0, 4]
+    std::vector<double> stiffnessSet{0.5, 1.0, 2.0, 4.0};  // spring coefficients k tried; least angle change kept
+    double boundaryGain = 4.0;        // boundary force per metre outside P, relative to k [0.01, 1000]
+    double damping = 0.5;             // velocity damping per unit time [0, 100]
+    double tolerance = 1e-4;          // equilibrium when every force and velocity is below this [1e-9, 1]
+    int maxIterations = 20000;        // per stiffness value [1, 10^7]
+    int sensitivityResolution = 64;   // cube-map face size for S_i [8, 1024]
+};
+
+// Step 3: detail-preserving redirected rendering (Alg. 3).
+struct RenderParameters {
+    double rMin = 0.1;                // feature intensity mapped to 0 [0, 10]
+    double rMax = 0.6;                // feature intensity mapped to 1 (> rMin) [0, 10]
+    double sMax = 1.5;                // maximum scaling factor of Eq. 6 [1, 10]
+    double epsilon = 0.05;            // metres from p_max to q [0.001, 1]
+    double localMaxWindow = 1.0;      // metres, side of the square window for the local maximum of f [0.05, 10]
+    double featureBufferTexelsPerMetre = 20.0;  // TB resolution [1, 200]
+    double geodesicRadius = 8.0;      // metres along M within which faces are drawn [0.5, 1000]
+    bool refinement = true;           // the local detail-preserving step on top of the global Bezier map
+    double fieldOfViewDegrees = 90.0; // vertical field of view of rendered frames [10, 170]
+};
+
+// Walkthroughs.
+struct WalkParameters {
+    double speed = 1.2;          // metres per second [0.1, 10]
+    double frameRate = 30.0;     // frames per second of a walkthrough [1, 240]
+};
+
+// Evaluation thresholds (METHOD.md "Metrics").
+struct EvaluationParameters {
+    double gainLow = 0.86;             // translation-gain detection thresholds, Steinicke et al. 2010
+    double gainHigh = 1.26;
+    double crumpleAngleDegrees = 90.0; // a spring pair turned by more than this is crumpled [1, 180]
+};
+
+}  // namespace foldvr

@@ -1,0 +1,29 @@
+#include "foldvr/context.h"
+
+#include <cstdio>
+
+#include "foldvr/errors.h"
+
+namespace foldvr {
+
+void Context::throwIfCancelled() const {
+    if (cancelRequested()) throw Cancelled();
+}
+
+void ConsoleContext::log(LogLevel level, const std::string& message) {
+    switch (level) {
+        case LogLevel::Info:
+            if (verbose_) std::fprintf(stderr, "%s\n", message.c_str());
+            break;
+        case LogLevel::Warning: std::fprintf(stderr, "warning: %s\n", message.c_str()); break;
+        case LogLevel::Error: std::fprintf(stderr, "error: %s\n", message.c_str()); break;
+    }
+}
+
+void RecordingContext::log(LogLevel level, const std::string& message) {
+    std::string& sink = level == LogLevel::Info ? infos : level == LogLevel::Warning ? warnings : errors;
+    sink += message;
+    sink += '\n';
+}
+
+}  // namespace foldvr

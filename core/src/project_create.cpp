@@ -1,0 +1,29 @@
+#include <filesystem>
+
+#include "foldvr/context.h"
+#include "foldvr/errors.h"
+#include "foldvr/gltf_loader.h"
+#include "foldvr/navmesh.h"
+#include "foldvr/project.h"
+
+namespace foldvr {
+
+Project createProject(const std::string& projectPath, const std::string& scenePath, const std::string& navmeshPath,
+                      PhysicalSpace space, bool overwrite, Context& context) {
+    std::error_code ec;
+    if (!overwrite && std::filesystem::exists(projectPath, ec))
+        throw InputError(projectPath, "already exists (pass --force to overwrite it)");
+    GltfLoadOptions quick;
+    quick.loadImages = false;  // validating geometry is enough here; images are checked when the scene is opened
+    const Scene scene = loadGltf(scenePath, context, quick);
+    if (scene.triangleCount() == 0) throw InputError(scenePath, "the scene has no triangles");
+    const NavMesh navmesh = NavMesh::load(navmeshPath);
+    glm::dvec2 lo, hi;
+    navmesh.bounds(lo, hi);
+    space.centre = (lo + hi) * 0.5;
+    Project project = makeProject(projectPath, scenePath, navmeshPath, space);
+    saveProject(project, projectPath);
+    return project;
+}
+
+}  // namespace foldvr

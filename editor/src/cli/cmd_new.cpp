@@ -1,0 +1,38 @@
+// foldvr new PROJECT --scene S --navmesh N [--space WxD] [--force]
+#include <cstdio>
+
+#include "cli/arguments.h"
+#include "cli/commands.h"
+#include "foldvr/context.h"
+#include "foldvr/errors.h"
+#include "foldvr/project.h"
+
+namespace foldvr::cli {
+
+int runNew(int argc, char** argv) {
+    Arguments args(argc, argv, 1, {{"help", false}, {"scene", true}, {"navmesh", true}, {"space", true}, {"force", false}});
+    if (args.flag("help")) {
+        std::fputs("usage: foldvr new PROJECT --scene SCENE.gltf --navmesh NAVMESH.obj [--space WxD] [--force]\n"
+                   "  Creates a project with default parameters; the physical space (default 4x4 m) is centred on the\n"
+                   "  navigation mesh. Paths are stored relative to the project file. --force overwrites PROJECT.\n",
+                   stdout);
+        return 0;
+    }
+    if (args.positional().size() != 1) throw UsageError("new needs exactly one PROJECT path");
+    PhysicalSpace space;
+    if (auto s = args.value("space")) {
+        try {
+            space = parseSpaceSize(*s);
+        } catch (const InputError& e) {
+            throw UsageError("--space: " + e.problem());
+        }
+    }
+    ConsoleContext context;
+    const Project project = createProject(args.positional()[0], args.required("scene"), args.required("navmesh"), space,
+                                          args.flag("force"), context);
+    std::printf("created %s (scene %s, navigation mesh %s, physical space %.2f x %.2f m)\n", project.file.c_str(),
+                project.scene.c_str(), project.navmesh.c_str(), project.space.width, project.space.depth);
+    return 0;
+}
+
+}  // namespace foldvr::cli

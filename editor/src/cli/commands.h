@@ -1,0 +1,11 @@
+#pragma once
+// The subcommands of `foldvr`. Each parses its own options and returns the process exit code:
+// 0 success, 1 runtime or input error (one line on stderr naming the file and the problem), 2 usage error.
+namespace foldvr::cli {
+
+int runInfo(int argc, char** argv);
+int runNew(int argc, char** argv);
+int runRender(int argc, char** argv);
+int runEditor(int argc, char** argv);
+
+}  // namespace foldvr::cli

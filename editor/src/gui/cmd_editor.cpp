@@ -1,0 +1,30 @@
+// foldvr [PROJECT] / foldvr editor [PROJECT] [--screenshot F.png] [--frames N] [--size WxH]
+#include <cstdio>
+
+#include "cli/arguments.h"
+#include "cli/commands.h"
+#include "gui/editor_app.h"
+
+namespace foldvr::cli {
+
+int runEditor(int argc, char** argv) {
+    Arguments args(argc, argv, 1, {{"help", false}, {"screenshot", true}, {"frames", true}, {"size", true}});
+    if (args.flag("help")) {
+        std::fputs("usage: foldvr [editor] [PROJECT] [--size WxH] [--screenshot F.png [--frames N]]\n"
+                   "  Opens the editor window. --screenshot draws N frames (default 3), saves the window and quits.\n",
+                   stdout);
+        return 0;
+    }
+    if (args.positional().size() > 1) throw UsageError("the editor opens at most one PROJECT");
+    gui::EditorOptions options;
+    if (!args.positional().empty()) options.projectPath = args.positional()[0];
+    options.screenshotPath = args.value("screenshot").value_or("");
+    if (auto n = args.number("frames")) {
+        if (*n < 1 || *n > 10000) throw UsageError("--frames must be from 1 to 10000");
+        options.frames = int(*n);
+    }
+    if (auto s = args.size("size")) std::tie(options.width, options.height) = *s;
+    return gui::runEditorApp(options);
+}
+
+}  // namespace foldvr::cli

@@ -1,0 +1,18 @@
+#pragma once
+// The editor window (GLFW + Dear ImGui): a 3D viewport of the project's scene with an orbit camera and a side panel.
+// The full editor (authoring, layers, folding, preview) grows in its own issue; this is its shell.
+#include <memory>
+#include <string>
+
+namespace foldvr::gui {
+
+struct EditorOptions {
+    std::string projectPath;     // empty: start without a project
+    std::string screenshotPath;  // non-empty: render `frames` frames, save the window as PNG and quit
+    int frames = 3;
+    int width = 1280, height = 800;
+};
+
+int runEditorApp(const EditorOptions& options);
+
+}  // namespace foldvr::gui

@@ -1,0 +1,60 @@
+// foldvr: the editor by default, headless subcommands for batch work (docs/cli.md).
+#include <cstdio>
+#include <cstring>
+#include <string>
+
+#include "cli/arguments.h"
+#include "cli/commands.h"
+#include "foldvr/errors.h"
+
+namespace {
+
+const char* kUsage =
+    "usage: foldvr [PROJECT]                 open the editor\n"
+    "       foldvr info FILE                  statistics and validation of a scene, navigation mesh or project\n"
+    "       foldvr new PROJECT --scene S --navmesh N [--space WxD] [--force]\n"
+    "       foldvr render PROJECT [--eye x,y,z --yaw D --pitch D | --top] --size WxH --out F.png [--depth F.png]\n"
+    "Run 'foldvr COMMAND --help' for the options of a command.\n";
+
+struct Command {
+    const char* name;
+    int (*run)(int, char**);
+};
+const Command kCommands[] = {
+    {"info", foldvr::cli::runInfo},
+    {"new", foldvr::cli::runNew},
+    {"render", foldvr::cli::runRender},
+    {"editor", foldvr::cli::runEditor},
+};
+
+}  // namespace
+
+int main(int argc, char** argv) {
+    if (argc >= 2 && (std::strcmp(argv[1], "--help") == 0 || std::strcmp(argv[1], "-h") == 0)) {
+        std::fputs(kUsage, stdout);
+        return 0;
+    }
+    int (*run)(int, char**) = foldvr::cli::runEditor;
+    int shift = 1;
+    if (argc >= 2 && argv[1][0] != '-') {
+        for (const Command& c : kCommands)
+            if (std::strcmp(argv[1], c.name) == 0) {
+                run = c.run;
+                shift = 2;
+            }
+        // Anything else is a project to open in the editor.
+    }
+    try {
+        // Subcommands see argv[0] = "foldvr COMMAND" and their own arguments from index 1.
+        return run(argc - shift + 1, argv + shift - 1);
+    } catch (const foldvr::cli::UsageError& e) {
+        std::fprintf(stderr, "foldvr: %s\n%s", e.what(), kUsage);
+        return 2;
+    } catch (const foldvr::Cancelled&) {
+        std::fprintf(stderr, "foldvr: cancelled\n");
+        return 130;
+    } catch (const std::exception& e) {
+        std::fprintf(stderr, "foldvr: error: %s\n", e.what());
+        return 1;
+    }
+}

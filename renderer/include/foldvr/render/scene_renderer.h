@@ -1,0 +1,57 @@
+#pragma once
+// Draws a SceneGpu unlit (base colour x texture) with linear depth, into an offscreen target that is read back, or
+// into whatever framebuffer is bound (the editor's window). Every call sets the GL state it needs and restores it.
+#include <array>
+#include <memory>
+
+#include "foldvr/camera.h"
+#include "foldvr/image.h"
+#include "foldvr/render/gl_handles.h"
+#include "foldvr/render/scene_gpu.h"
+#include "foldvr/render/shader_program.h"
+
+namespace foldvr {
+
+// A rendered view: colour (RGBA8; alpha 0 where nothing was drawn) and linear depth in metres along the view axis
+// (0 where nothing was drawn). Row 0 is the top of the image.
+struct RenderedFrame {
+    ImageRGBA8 colour;
+    ImageFloat depth;
+};
+
+// An offscreen colour + linear-depth + depth-buffer framebuffer of a fixed size.
+class RenderTarget {
+public:
+    RenderTarget(int width, int height);
+    int width() const { return width_; }
+    int height() const { return height_; }
+    unsigned framebuffer() const { return fbo_.get(); }
+    unsigned colourTexture() const { return colour_.get(); }
+    void clear() const;
+    RenderedFrame read() const;
+
+private:
+    int width_, height_;
+    gl::Framebuffer fbo_;
+    gl::Texture colour_, depth_;
+    gl::Renderbuffer depthStencil_;
+};
+
+class SceneRenderer {
+public:
+    SceneRenderer();  // requires a current GL 4.5 context; compiles shaders/scene.{vert,frag}
+
+    // Draws into the currently bound framebuffer with the current viewport.
+    void draw(const SceneGpu& scene, const ViewTransform& view) const;
+    // Clears `target`, draws into it and reads it back.
+    RenderedFrame render(const SceneGpu& scene, const ViewTransform& view, RenderTarget& target) const;
+    RenderedFrame render(const SceneGpu& scene, const ViewTransform& view, int width, int height) const;
+    // The six faces of a cube map around `eye` (order +X, -X, +Y, -Y, +Z, -Z; see camera.h).
+    std::array<RenderedFrame, 6> renderCube(const SceneGpu& scene, glm::dvec3 eye, int size, double nearPlane = 0.05,
+                                            double farPlane = 1000.0) const;
+
+private:
+    ShaderProgram program_;
+};
+
+}  // namespace foldvr

@@ -1,0 +1,94 @@
+#include "foldvr/render/scene_renderer.h"
+
+#include <epoxy/gl.h>
+
+namespace foldvr {
+namespace {
+
+// Saves the state a pass changes and puts it back when the pass ends (GL hygiene: no state leaks between passes).
+class StateGuard {
+public:
+    StateGuard() {
+        glGetIntegerv(GL_DRAW_FRAMEBUFFER_BINDING, &framebuffer_);
+        glGetIntegerv(GL_VIEWPORT, viewport_);
+        glGetIntegerv(GL_CURRENT_PROGRAM, &program_);
+        glGetIntegerv(GL_VERTEX_ARRAY_BINDING, &vao_);
+        depthTest_ = glIsEnabled(GL_DEPTH_TEST);
+        cullFace_ = glIsEnabled(GL_CULL_FACE);
+        blend_ = glIsEnabled(GL_BLEND);
+        glGetBooleanv(GL_DEPTH_WRITEMASK, &depthMask_);
+        glGetIntegerv(GL_DEPTH_FUNC, &depthFunc_);
+    }
+    ~StateGuard() {
+        glBindFramebuffer(GL_DRAW_FRAMEBUFFER, GLuint(framebuffer_));
+        glViewport(viewport_[0], viewport_[1], viewport_[2], viewport_[3]);
+        glUseProgram(GLuint(program_));
+        glBindVertexArray(GLuint(vao_));
+        depthTest_ ? glEnable(GL_DEPTH_TEST) : glDisable(GL_DEPTH_TEST);
+        cullFace_ ? glEnable(GL_CULL_FACE) : glDisable(GL_CULL_FACE);
+        blend_ ? glEnable(GL_BLEND) : glDisable(GL_BLEND);
+        glDepthMask(depthMask_);
+        glDepthFunc(GLenum(depthFunc_));
+    }
+
+private:
+    GLint framebuffer_ = 0, viewport_[4] = {}, program_ = 0, vao_ = 0, depthFunc_ = GL_LESS;
+    GLboolean depthTest_ = GL_FALSE, cullFace_ = GL_FALSE, blend_ = GL_FALSE, depthMask_ = GL_TRUE;
+};
+
+}  // namespace
+
+SceneRenderer::SceneRenderer() : program_("scene.vert", "scene.frag") {}
+
+void SceneRenderer::draw(const SceneGpu& gpu, const ViewTransform& view) const {
+    StateGuard guard;
+    glEnable(GL_DEPTH_TEST);
+    glDepthFunc(GL_LESS);
+    glDepthMask(GL_TRUE);
+    // Scenes from game maps mix windings and single-sided walls seen from either side: draw both faces.
+    glDisable(GL_CULL_FACE);
+    glDisable(GL_BLEND);
+    glUseProgram(program_.id());
+    program_.set("uView", glm::mat4(view.view));
+    program_.set("uProjection", glm::mat4(view.projection));
+    glBindVertexArray(gpu.vertexArray());
+    const Scene& scene = gpu.scene();
+    for (const DrawRange& range : scene.ranges) {
+        const SceneMaterial fallback;
+        const SceneMaterial& m = range.material >= 0 ? scene.materials[range.material] : fallback;
+        const unsigned texture = range.hasUv ? gpu.texture(m.baseColorTexture) : 0;
+        program_.set("uBaseColorFactor", m.baseColorFactor);
+        program_.set("uHasTexture", texture ? 1 : 0);
+        program_.set("uAlphaMask", m.alphaMode == AlphaMode::Mask ? 1 : 0);
+        program_.set("uAlphaCutoff", m.alphaCutoff);
+        glBindTextureUnit(0, texture);
+        glDrawElements(GL_TRIANGLES, GLsizei(range.indexCount), GL_UNSIGNED_INT,
+                       reinterpret_cast<const void*>(size_t(range.firstIndex) * sizeof(std::uint32_t)));
+    }
+    glBindTextureUnit(0, 0);
+}
+
+RenderedFrame SceneRenderer::render(const SceneGpu& gpu, const ViewTransform& view, RenderTarget& target) const {
+    StateGuard guard;
+    glBindFramebuffer(GL_DRAW_FRAMEBUFFER, target.framebuffer());
+    glViewport(0, 0, target.width(), target.height());
+    target.clear();
+    draw(gpu, view);
+    return target.read();
+}
+
+RenderedFrame SceneRenderer::render(const SceneGpu& gpu, const ViewTransform& view, int width, int height) const {
+    RenderTarget target(width, height);
+    return render(gpu, view, target);
+}
+
+std::array<RenderedFrame, 6> SceneRenderer::renderCube(const SceneGpu& gpu, glm::dvec3 eye, int size, double nearPlane,
+                                                       double farPlane) const {
+    RenderTarget target(size, size);
+    std::array<RenderedFrame, 6> faces;
+    const auto views = cubeMapFaces(eye, nearPlane, farPlane);
+    for (int f = 0; f < 6; ++f) faces[f] = render(gpu, views[f], target);
+    return faces;
+}
+
+}  // namespace foldvr

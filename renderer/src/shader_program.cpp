@@ -1,0 +1,62 @@
+#include "foldvr/render/shader_program.h"
+
+#include <epoxy/gl.h>
+
+#include <glm/gtc/type_ptr.hpp>
+
+#include "embedded_shaders.h"
+#include "foldvr/errors.h"
+
+namespace foldvr {
+namespace {
+
+unsigned compile(GLenum type, const std::string& file) {
+    const char* source = embeddedShader(file.c_str());
+    if (!source) throw Error("shader " + file + " is not embedded in this build (is it in shaders/?)");
+    const unsigned shader = glCreateShader(type);
+    glShaderSource(shader, 1, &source, nullptr);
+    glCompileShader(shader);
+    GLint ok = 0;
+    glGetShaderiv(shader, GL_COMPILE_STATUS, &ok);
+    if (!ok) {
+        char log[4096] = {};
+        glGetShaderInfoLog(shader, sizeof log, nullptr, log);
+        glDeleteShader(shader);
+        throw Error("shaders/" + file + ": compile failed: " + log);
+    }
+    return shader;
+}
+
+}  // namespace
+
+ShaderProgram::ShaderProgram(const std::string& vertexFile, const std::string& fragmentFile) {
+    const unsigned vs = compile(GL_VERTEX_SHADER, vertexFile);
+    unsigned fs = 0;
+    try {
+        fs = compile(GL_FRAGMENT_SHADER, fragmentFile);
+    } catch (...) {
+        glDeleteShader(vs);
+        throw;
+    }
+    program_ = gl::Program(glCreateProgram());
+    glAttachShader(program_.get(), vs);
+    glAttachShader(program_.get(), fs);
+    glLinkProgram(program_.get());
+    glDeleteShader(vs);
+    glDeleteShader(fs);
+    GLint ok = 0;
+    glGetProgramiv(program_.get(), GL_LINK_STATUS, &ok);
+    if (!ok) {
+        char log[4096] = {};
+        glGetProgramInfoLog(program_.get(), sizeof log, nullptr, log);
+        throw Error("shaders/" + vertexFile + " + " + fragmentFile + ": link failed: " + log);
+    }
+}
+
+int ShaderProgram::uniform(const char* name) const { return glGetUniformLocation(program_.get(), name); }
+void ShaderProgram::set(const char* name, const glm::mat4& v) const { glProgramUniformMatrix4fv(id(), uniform(name), 1, GL_FALSE, glm::value_ptr(v)); }
+void ShaderProgram::set(const char* name, const glm::vec4& v) const { glProgramUniform4fv(id(), uniform(name), 1, glm::value_ptr(v)); }
+void ShaderProgram::set(const char* name, float v) const { glProgramUniform1f(id(), uniform(name), v); }
+void ShaderProgram::set(const char* name, int v) const { glProgramUniform1i(id(), uniform(name), v); }
+
+}  // namespace foldvr

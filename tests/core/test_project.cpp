@@ -1,0 +1,180 @@
+#include <gtest/gtest.h>
+
+#include <filesystem>
+
+#include <nlohmann/json.hpp>
+
+#include "foldvr/atomic_file.h"
+#include "foldvr/context.h"
+#include "foldvr/derived_results.h"
+#include "foldvr/errors.h"
+#include "foldvr/project.h"
+#include "test_support.h"
+
+using namespace foldvr;
+namespace fs = std::filesystem;
+
+namespace {
+
+Project changedProject() {
+    Project p;
+    p.scene = "scene/scene.gltf";
+    p.navmesh = "navmesh.obj";
+    p.space.width = 5.5;
+    p.space.depth = 3.25;
+    p.space.centre = {1.5, -2.0};
+    p.space.rotationDegrees = 30.0;
+    p.bake.w3 = 0.9;
+    p.bake.viewResolution = 128;
+    p.fold.stiffnessSet = {1.0, 3.0};
+    p.render.refinement = false;
+    p.walk.speed = 1.4;
+    p.evaluation.gainHigh = 1.3;
+    return p;
+}
+
+// A copy of the sample project's inputs in a scratch folder, with a saved project beside them.
+Project sampleProjectIn(const fs::path& dir) {
+    const fs::path sample = test::sourcePath("projects/underworks_warehouse");
+    fs::copy(sample / "scene.gltf", dir / "scene.gltf");
+    fs::copy(sample / "scene.bin", dir / "scene.bin");
+    fs::copy(sample / "textures", dir / "textures", fs::copy_options::recursive);
+    fs::copy(sample / "navmesh.obj", dir / "navmesh.obj");
+    RecordingContext context;
+    return createProject((dir / "p.foldvr").string(), (dir / "scene.gltf").string(), (dir / "navmesh.obj").string(),
+                         PhysicalSpace{}, false, context);
+}
+
+}  // namespace
+
+TEST(Project, SaveAndLoadRoundTripEveryField) {
+    const auto path = (test::scratchDir() / "p.foldvr").string();
+    Project p = changedProject();
+    saveProject(p, path);
+    const Project q = loadProject(path);
+    EXPECT_EQ(projectToJson(q), projectToJson(p));
+    EXPECT_EQ(q.scene, "scene/scene.gltf");
+    EXPECT_DOUBLE_EQ(q.space.rotationDegrees, 30.0);
+    EXPECT_EQ(q.fold.stiffnessSet, (std::vector<double>{1.0, 3.0}));
+    EXPECT_FALSE(q.render.refinement);
+    EXPECT_EQ(q.file, fs::absolute(path).lexically_normal().string());
+}
+
+TEST(Project, PathsResolveRelativeToTheProjectFile) {
+    const auto dir = test::scratchDir();
+    Project p = changedProject();
+    saveProject(p, (dir / "p.foldvr").string());
+    EXPECT_EQ(p.scenePath(), (dir / "scene/scene.gltf").lexically_normal().string());
+    EXPECT_EQ(p.derivedFolder(), (dir / "p.foldvr.d").string());
+}
+
+TEST(Project, EveryMissingFieldIsNamed) {
+    // Remove each leaf field in turn: the error must name it.
+    const nlohmann::json full = nlohmann::json::parse(projectToJson(changedProject()));
+    int checked = 0;
+    for (auto& [group, value] : full.items()) {
+        if (!value.is_object()) continue;
+        for (auto& [key, ignored] : value.items()) {
+            nlohmann::json broken = full;
+            broken[group].erase(key);
+            try {
+                parseProject(broken.dump(), "broken.foldvr");
+                ADD_FAILURE() << group << "." << key << " not required";
+            } catch (const InputError& e) {
+                EXPECT_NE(std::string(e.what()).find(group + "." + key), std::string::npos) << e.what();
+                EXPECT_NE(std::string(e.what()).find("broken.foldvr"), std::string::npos);
+                EXPECT_NE(std::string(e.what()).find("missing"), std::string::npos);
+            }
+            ++checked;
+        }
+    }
+    EXPECT_GT(checked, 40);
+}
+
+TEST(Project, OutOfRangeAndWrongTypesAreRefused) {
+    nlohmann::json j = nlohmann::json::parse(projectToJson(changedProject()));
+    j["bake"]["view_resolution"] = 5;
+    EXPECT_THROW(parseProject(j.dump(), "p"), InputError);
+    j = nlohmann::json::parse(projectToJson(changedProject()));
+    j["fold"]["a"] = "one";
+    EXPECT_THROW(parseProject(j.dump(), "p"), InputError);
+    j = nlohmann::json::parse(projectToJson(changedProject()));
+    j["version"] = 99;
+    EXPECT_THROW(parseProject(j.dump(), "p"), InputError);
+    EXPECT_THROW(parseProject("{ not json", "p"), InputError);
+    EXPECT_THROW(parseProject("[1, 2]", "p"), InputError);
+}
+
+TEST(Project, AFailedSaveLeavesTheOldProject) {
+    const auto path = (test::scratchDir() / "p.foldvr").string();
+    Project p = changedProject();
+    saveProject(p, path);
+    const std::string before = readWholeFile(path);
+    Project bad = p;
+    bad.render.rMin = bad.render.rMax + 1.0;  // invalid: refused before anything is written
+    EXPECT_THROW(saveProject(bad, path), InputError);
+    EXPECT_EQ(readWholeFile(path), before);
+}
+
+TEST(Project, CreateCentresTheSpaceOnTheNavigationMesh) {
+    const Project p = sampleProjectIn(test::scratchDir());
+    // projects/underworks_warehouse/SOURCE.md: bounding box x [24, 47], z [0.5, 26].
+    EXPECT_NEAR(p.space.centre.x, 35.5, 1e-9);
+    EXPECT_NEAR(p.space.centre.y, 13.25, 1e-9);
+    EXPECT_EQ(p.scene, "scene.gltf");
+}
+
+TEST(Project, CreateRefusesToOverwrite) {
+    const auto dir = test::scratchDir();
+    sampleProjectIn(dir);
+    RecordingContext context;
+    EXPECT_THROW(createProject((dir / "p.foldvr").string(), (dir / "scene.gltf").string(), (dir / "navmesh.obj").string(),
+                               PhysicalSpace{}, false, context),
+                 InputError);
+}
+
+TEST(DerivedResults, StaleWhenAnInputChanges) {
+    const auto dir = test::scratchDir();
+    Project p = sampleProjectIn(dir);
+    const DerivedResults results(p);
+    EXPECT_EQ(results.status(Stage::Bake), ResultStatus::Missing);
+    results.markFresh(Stage::Bake);
+    results.markFresh(Stage::Fold);
+    EXPECT_EQ(results.status(Stage::Bake), ResultStatus::Fresh);
+    EXPECT_EQ(results.status(Stage::Fold), ResultStatus::Fresh);
+
+    // A fold parameter makes the fold stale but not the bake.
+    p.fold.a = 2.0;
+    EXPECT_EQ(results.status(Stage::Bake), ResultStatus::Fresh);
+    EXPECT_EQ(results.status(Stage::Fold), ResultStatus::Stale);
+    p.fold.a = 1.0;
+    EXPECT_EQ(results.status(Stage::Fold), ResultStatus::Fresh);
+
+    // A changed texture makes the bake and everything after it stale.
+    test::writeFile(dir / "textures" / "acc_dm3_concrt.jpg", "changed");
+    EXPECT_EQ(results.status(Stage::Bake), ResultStatus::Stale);
+    EXPECT_EQ(results.status(Stage::Fold), ResultStatus::Stale);
+}
+
+TEST(PhysicalSpace, ContainsAndClosestPointFollowTheRotation) {
+    PhysicalSpace s;
+    s.width = 4;
+    s.depth = 2;
+    s.centre = {10, 0};
+    s.rotationDegrees = 90;  // width now runs along z
+    EXPECT_TRUE(s.contains({10, 1.9}));
+    EXPECT_FALSE(s.contains({11.5, 0}));
+    EXPECT_NEAR(s.distanceOutside({13, 0}), 2.0, 1e-12);
+    const glm::dvec2 c = s.closestPoint({13, 0});
+    EXPECT_NEAR(c.x, 11.0, 1e-12);
+    EXPECT_NEAR(c.y, 0.0, 1e-12);
+    EXPECT_DOUBLE_EQ(s.distanceOutside({10, 0}), 0.0);
+}
+
+TEST(PhysicalSpace, ParsesSizes) {
+    EXPECT_DOUBLE_EQ(parseSpaceSize("4x4").width, 4.0);
+    EXPECT_DOUBLE_EQ(parseSpaceSize("3.5x6").depth, 6.0);
+    EXPECT_THROW(parseSpaceSize("4"), InputError);
+    EXPECT_THROW(parseSpaceSize("0x4"), InputError);
+    EXPECT_THROW(parseSpaceSize("ax4"), InputError);
+}

@@ -1,0 +1,157 @@
+// Headless rendering on whatever EGL offers (Mesa llvmpipe here): known scenes, pixels and depths at known places.
+#include <gtest/gtest.h>
+
+#include <epoxy/gl.h>
+
+#include "foldvr/render/gl_context.h"
+#include "foldvr/render/scene_renderer.h"
+
+using namespace foldvr;
+
+namespace {
+
+// Adds an axis-aligned rectangle given by its centre and two half-axes, with its own material.
+void addQuad(Scene& scene, glm::vec3 centre, glm::vec3 halfU, glm::vec3 halfV, glm::vec4 colour, int texture = -1) {
+    const std::uint32_t base = std::uint32_t(scene.vertices.size());
+    const glm::vec2 uv[4] = {{0, 1}, {1, 1}, {1, 0}, {0, 0}};
+    const glm::vec3 corner[4] = {centre - halfU - halfV, centre + halfU - halfV, centre + halfU + halfV, centre - halfU + halfV};
+    for (int i = 0; i < 4; ++i) scene.vertices.push_back({corner[i], glm::normalize(glm::cross(halfU, halfV)), uv[i]});
+    DrawRange range;
+    range.firstIndex = std::uint32_t(scene.indices.size());
+    range.indexCount = 6;
+    range.material = int(scene.materials.size());
+    range.hasUv = true;
+    for (std::uint32_t i : {0u, 1u, 2u, 0u, 2u, 3u}) scene.indices.push_back(base + i);
+    scene.ranges.push_back(range);
+    SceneMaterial m;
+    m.baseColorFactor = colour;
+    m.baseColorTexture = texture;
+    scene.materials.push_back(m);
+}
+
+class SceneRendererTest : public ::testing::Test {
+protected:
+    static void SetUpTestSuite() { context_ = createHeadlessContext(); }
+    static void TearDownTestSuite() { context_.reset(); }
+    static std::unique_ptr<GlContext> context_;
+};
+std::unique_ptr<GlContext> SceneRendererTest::context_;
+
+void expectColour(const ImageRGBA8& image, int x, int y, int r, int g, int b, int tolerance = 2) {
+    const std::uint8_t* p = image.at(x, y);
+    EXPECT_NEAR(p[0], r, tolerance) << "at " << x << "," << y;
+    EXPECT_NEAR(p[1], g, tolerance) << "at " << x << "," << y;
+    EXPECT_NEAR(p[2], b, tolerance) << "at " << x << "," << y;
+}
+
+}  // namespace
+
+TEST_F(SceneRendererTest, ContextIsOpenGL45Core) {
+    EXPECT_GE(epoxy_gl_version(), 45) << GlContext::describeCurrent();
+}
+
+TEST_F(SceneRendererTest, PerspectiveColourAndLinearDepthAtKnownPixels) {
+    Scene scene;
+    addQuad(scene, {0, 0, -5}, {1, 0, 0}, {0, 1, 0}, {1, 0, 0, 1});      // red, 2 m wide, 5 m ahead
+    addQuad(scene, {0, 0, -10}, {20, 0, 0}, {0, 20, 0}, {0, 1, 0, 1});   // green wall behind it
+    addQuad(scene, {-3, 0, -10.001f}, {0.1f, 0, 0}, {0, 0.1f, 0}, {0, 0, 1, 1});  // hidden behind the wall
+    const SceneGpu gpu(scene);
+    const SceneRenderer renderer;
+    PerspectiveCamera camera;  // at the origin, yaw 0: looking along -Z
+    camera.fovYDegrees = 90;
+    const RenderedFrame frame = renderer.render(gpu, camera.transform(1.0), 64, 64);
+
+    expectColour(frame.colour, 32, 32, 255, 0, 0);
+    EXPECT_NEAR(frame.depth.at(32, 32), 5.0f, 1e-3);
+    expectColour(frame.colour, 3, 3, 0, 255, 0);
+    EXPECT_NEAR(frame.depth.at(3, 3), 10.0f, 1e-3);
+    // The red quad spans +-1 m at 5 m: +-0.2 of the half-width, i.e. pixels 32 +- 6.4.
+    expectColour(frame.colour, 32 + 8, 32, 0, 255, 0);
+    expectColour(frame.colour, 32 + 5, 32, 255, 0, 0);
+    // The blue quad behind the wall does not show: at x = -3 m, 10 m: pixel 32 - 9.6.
+    expectColour(frame.colour, 22, 32, 0, 255, 0);
+}
+
+TEST_F(SceneRendererTest, RowZeroIsTheTopOfTheImage) {
+    Scene scene;
+    addQuad(scene, {0, 2, -5}, {5, 0, 0}, {0, 1, 0}, {1, 1, 1, 1});  // above the view axis
+    const SceneGpu gpu(scene);
+    const SceneRenderer renderer;
+    PerspectiveCamera camera;
+    const RenderedFrame frame = renderer.render(gpu, camera.transform(1.0), 32, 32);
+    EXPECT_GT(frame.colour.at(16, 8)[0], 200);  // upper half: white
+    EXPECT_EQ(frame.colour.at(16, 24)[3], 0);   // lower half: nothing drawn
+    EXPECT_EQ(frame.depth.at(16, 24), 0.0f);
+}
+
+TEST_F(SceneRendererTest, SamplesTheBaseColourTextureWithGltfUvOrientation) {
+    Scene scene;
+    SceneImage image;  // 2x2: top row red | blue, bottom row green | white
+    image.width = image.height = 2;
+    image.rgba = {255, 0, 0, 255, 0, 0, 255, 255, 0, 255, 0, 255, 255, 255, 255, 255};
+    scene.images.push_back(image);
+    addQuad(scene, {0, 0, -2}, {2, 0, 0}, {0, 2, 0}, {1, 1, 1, 1}, 0);
+    const SceneGpu gpu(scene);
+    const SceneRenderer renderer;
+    PerspectiveCamera camera;
+    const RenderedFrame frame = renderer.render(gpu, camera.transform(1.0), 64, 64);
+    // uv (0,0) is the image's first (top) row, at the quad's top-left corner.
+    // Pixels 15 and 47 sample within 0.008 of the texel centres (uv 0.25, 0.75): bilinear mixing stays under 6/255.
+    expectColour(frame.colour, 15, 15, 255, 0, 0, 6);
+    expectColour(frame.colour, 47, 15, 0, 0, 255, 6);
+    expectColour(frame.colour, 15, 47, 0, 255, 0, 6);
+    expectColour(frame.colour, 47, 47, 255, 255, 255, 6);
+}
+
+TEST_F(SceneRendererTest, TopViewSeesTheFloorPlanWithPlusZDown) {
+    Scene scene;
+    addQuad(scene, {2, 0, 2}, {1, 0, 0}, {0, 0, 1}, {1, 0, 0, 1});  // on the floor at x, z = 2, 2
+    const SceneGpu gpu(scene);
+    const SceneRenderer renderer;
+    TopViewCamera top;
+    top.centre = {0, 0};
+    top.size = {8, 8};
+    top.lowY = -1;
+    top.highY = 3;
+    const RenderedFrame frame = renderer.render(gpu, top.transform(), 64, 64);
+    // x = 2 -> column 48, z = 2 -> row 48 (+z toward the bottom); depth = 3 m below the camera.
+    expectColour(frame.colour, 48, 48, 255, 0, 0);
+    EXPECT_NEAR(frame.depth.at(48, 48), 3.0f, 1e-3);
+    EXPECT_EQ(frame.colour.at(16, 16)[3], 0);
+}
+
+TEST_F(SceneRendererTest, CubeMapFacesSeeTheirSide) {
+    Scene scene;
+    const glm::vec4 colours[6] = {{1, 0, 0, 1}, {0, 1, 0, 1}, {0, 0, 1, 1}, {1, 1, 0, 1}, {0, 1, 1, 1}, {1, 0, 1, 1}};
+    const glm::vec3 axes[6] = {{1, 0, 0}, {-1, 0, 0}, {0, 1, 0}, {0, -1, 0}, {0, 0, 1}, {0, 0, -1}};
+    for (int f = 0; f < 6; ++f) {
+        const glm::vec3 a = axes[f];
+        const glm::vec3 u = std::abs(a.y) > 0.5f ? glm::vec3(1, 0, 0) : glm::vec3(0, 1, 0);
+        addQuad(scene, a * 3.0f, u, glm::cross(a, u), colours[f]);
+    }
+    const SceneGpu gpu(scene);
+    const SceneRenderer renderer;
+    const auto faces = renderer.renderCube(gpu, {0, 0, 0}, 32);
+    for (int f = 0; f < 6; ++f) {
+        expectColour(faces[f].colour, 16, 16, int(colours[f].r * 255), int(colours[f].g * 255), int(colours[f].b * 255));
+        EXPECT_NEAR(faces[f].depth.at(16, 16), 3.0f, 1e-3) << "face " << f;
+    }
+}
+
+TEST_F(SceneRendererTest, RestoresTheViewportAndFramebuffer) {
+    Scene scene;
+    addQuad(scene, {0, 0, -5}, {1, 0, 0}, {0, 1, 0}, {1, 0, 0, 1});
+    const SceneGpu gpu(scene);
+    const SceneRenderer renderer;
+    glViewport(1, 2, 3, 4);
+    PerspectiveCamera camera;
+    renderer.render(gpu, camera.transform(1.0), 16, 16);
+    GLint viewport[4];
+    glGetIntegerv(GL_VIEWPORT, viewport);
+    EXPECT_EQ(viewport[0], 1);
+    EXPECT_EQ(viewport[3], 4);
+    GLint framebuffer = -1;
+    glGetIntegerv(GL_DRAW_FRAMEBUFFER_BINDING, &framebuffer);
+    EXPECT_EQ(framebuffer, 0);
+    EXPECT_FALSE(glIsEnabled(GL_DEPTH_TEST));
+}

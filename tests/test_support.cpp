@@ -1,0 +1,42 @@
+#include "test_support.h"
+
+#include <gtest/gtest.h>
+
+#include <fstream>
+#include <sstream>
+
+namespace foldvr::test {
+
+std::filesystem::path dataPath(const std::string& relative) { return std::filesystem::path(FOLDVR_TEST_DATA_DIR) / relative; }
+
+std::filesystem::path sourcePath(const std::string& relative) { return std::filesystem::path(FOLDVR_SOURCE_DIR) / relative; }
+
+std::filesystem::path sharedScenePath(const std::string& name) {
+    auto p = std::filesystem::path(FOLDVR_SOURCE_DIR) / ".." / "shared" / "scenes" / name;
+    return std::filesystem::exists(p) ? p : std::filesystem::path();
+}
+
+std::filesystem::path scratchDir() {
+    const auto* info = ::testing::UnitTest::GetInstance()->current_test_info();
+    std::string name = info ? std::string(info->test_suite_name()) + "." + info->name() : "unnamed";
+    for (char& c : name)
+        if (c == '/') c = '_';
+    auto dir = std::filesystem::temp_directory_path() / "foldvr-tests" / name;
+    std::filesystem::remove_all(dir);
+    std::filesystem::create_directories(dir);
+    return dir;
+}
+
+std::string readFile(const std::filesystem::path& path) {
+    std::ifstream in(path, std::ios::binary);
+    std::ostringstream s;
+    s << in.rdbuf();
+    return s.str();
+}
+
+void writeFile(const std::filesystem::path& path, const std::string& bytes) {
+    std::ofstream out(path, std::ios::binary);
+    out << bytes;
+}
+
+}  // namespace foldvr::test
