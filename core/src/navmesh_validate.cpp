@@ -26,6 +26,12 @@ using navmesh_detail::topViewPoint;
 // issue counts the rest.
 constexpr int maxIssuesPerProblem = 100;
 
+// A million kilometres: beyond any scene, and far enough below the double range that areas, centroids and
+// distances computed downstream cannot overflow.
+constexpr double maxCoordinate = 1e9;
+
+bool usable(double x) { return std::abs(x) <= maxCoordinate; }  // false for NaN and infinities too
+
 std::string number(double value) {
     std::ostringstream s;
     s << value;
@@ -114,11 +120,11 @@ private:
         finite_.resize(mesh_.vertices.size());
         for (size_t v = 0; v < mesh_.vertices.size(); ++v) {
             const glm::dvec3& p = mesh_.vertices[v];
-            finite_[v] = std::isfinite(p.x) && std::isfinite(p.y) && std::isfinite(p.z);
+            finite_[v] = usable(p.x) && usable(p.y) && usable(p.z);
             if (!finite_[v])
                 issues_.add(NavMeshProblem::NonFinite,
-                            "vertex " + oneBased(int(v)) + " has a non-finite coordinate (" + number(p.x) + ", " +
-                                number(p.y) + ", " + number(p.z) + ")",
+                            "vertex " + oneBased(int(v)) + " has a non-finite or absurdly large coordinate (" +
+                                number(p.x) + ", " + number(p.y) + ", " + number(p.z) + ")",
                             -1, -1, int(v));
         }
     }
@@ -273,7 +279,10 @@ private:
         checkConnectivity(pieces);
     }
 
+    // In a flat mesh without overlaps, several fans at a vertex can only be a pinch (cells touching diagonally),
+    // which OpenMesh represents fine: the rule is then a matter of policy (NavMeshLimits::allowPinchVertices).
     void checkFans(const std::vector<size_t>& firstCorner, UnionFind& fans) {
+        if (limits_.allowPinchVertices) return;
         std::vector<int> fanCount(mesh_.vertices.size(), 0);
         for (size_t f = 0; f < mesh_.faces.size(); ++f) {
             if (!indicesOk_[f]) continue;

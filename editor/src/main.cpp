@@ -48,12 +48,15 @@ int main(int argc, char** argv) {
         // Subcommands see argv[0] = "foldvr COMMAND" and their own arguments from index 1.
         return run(argc - shift + 1, argv + shift - 1);
     } catch (const foldvr::cli::UsageError& e) {
+        std::fflush(stdout);  // what was printed before the error comes first, also through a pipe
         std::fprintf(stderr, "foldvr: %s\n%s", e.what(), kUsage);
         return 2;
     } catch (const foldvr::Cancelled&) {
+        std::fflush(stdout);
         std::fprintf(stderr, "foldvr: cancelled\n");
         return 130;
     } catch (const std::exception& e) {
+        std::fflush(stdout);
         std::fprintf(stderr, "foldvr: error: %s\n", e.what());
         return 1;
     }

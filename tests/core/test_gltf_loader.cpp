@@ -2,6 +2,8 @@
 
 #include <filesystem>
 
+#include <glm/geometric.hpp>
+
 #include "foldvr/context.h"
 #include "foldvr/errors.h"
 #include "foldvr/gltf_loader.h"
@@ -48,7 +50,7 @@ TEST(GltfLoader, SkippedPrimitiveModesAndMissingTexturesWarn) {
     EXPECT_NE(context.warnings.find("missing.png"), std::string::npos) << context.warnings;
     ASSERT_EQ(scene.materials.size(), 1u);
     EXPECT_EQ(scene.materials[0].baseColorTexture, -1);  // falls back to the base colour
-    EXPECT_NEAR(scene.materials[0].baseColorFactor.r, 0.8f, 1e-6);
+    EXPECT_NEAR(scene.materials[0].baseColorFactor.x, 0.8f, 1e-6);
 }
 
 TEST(GltfLoader, ComputesNormalsWhenAbsent) {

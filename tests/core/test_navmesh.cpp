@@ -252,6 +252,27 @@ TEST(NavMesh, CentroidOfATrapezoid) {
     EXPECT_NEAR(c.y, 5.0 / 12.0, 1e-12);
 }
 
+TEST(NavMesh, PinchVertexIsAllowedAndLocatedToTheLowerFace) {
+    // bowtie_vertex.obj: faces 1 and 7 meet only at vertex 3, (1, 1).
+    const NavMesh mesh = loadData("invalid/bowtie_vertex.obj");
+    EXPECT_EQ(mesh.locate({1.0, 1.0}), 0);
+    EXPECT_EQ(mesh.locate({1.5, 1.5}), 6);
+    EXPECT_EQ(mesh.locate({0.5, 1.5}), -1);
+    const std::vector<int> boundary = mesh.boundaryVertices();
+    EXPECT_EQ(std::count(boundary.begin(), boundary.end(), 2), 1);
+    EXPECT_EQ(mesh.faceNeighbours(0), (std::vector<int>{1}));
+    EXPECT_EQ(mesh.faceNeighbours(6), (std::vector<int>{5}));
+}
+
+TEST(NavMesh, BuildsFromFacesInAnyOrder) {
+    // OpenMesh must accept a valid mesh whatever order the file lists its faces in (its handles follow file order).
+    RawPolygonMesh raw = readObj(dataFile("valid/wide_room.obj"));
+    for (size_t i = 0; i < raw.faces.size(); ++i) std::swap(raw.faces[i], raw.faces[(i * 29 + 7) % raw.faces.size()]);
+    const NavMesh mesh = NavMesh::fromRaw(raw, "shuffled");
+    EXPECT_EQ(mesh.interiorEdges().size(), size_t(7 * 6 + 8 * 5));
+    for (int f = 0; f < int(mesh.faceCount()); ++f) EXPECT_EQ(mesh.locate(mesh.faceCentroid(f)), f);
+}
+
 TEST(NavMesh, CopiesAndMoves) {
     NavMesh original = loadData("valid/corridor_1wide.obj");
     NavMesh copy = original;

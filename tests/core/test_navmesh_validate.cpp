@@ -4,9 +4,11 @@
 
 #include <filesystem>
 #include <limits>
+#include <random>
 #include <set>
 #include <string>
 
+#include "foldvr/errors.h"
 #include "foldvr/navmesh.h"
 #include "test_support.h"
 
@@ -27,12 +29,12 @@ std::string describe(const NavMeshReport& report) {
     return text;
 }
 
-NavMeshReport validateFile(const std::string& relative) {
-    return validateNavMesh(readObj(test::dataPath("navmesh/" + relative).string()));
+NavMeshReport validateFile(const std::string& relative, const NavMeshLimits& limits = {}) {
+    return validateNavMesh(readObj(test::dataPath("navmesh/" + relative).string()), limits);
 }
 
-void expectProblems(const std::string& relative, const std::set<P>& expected) {
-    const NavMeshReport report = validateFile(relative);
+void expectProblems(const std::string& relative, const std::set<P>& expected, const NavMeshLimits& limits = {}) {
+    const NavMeshReport report = validateFile(relative, limits);
     EXPECT_EQ(problemsOf(report), expected) << relative << ":\n" << describe(report);
     for (const NavMeshIssue& issue : report.issues) EXPECT_EQ(issue.message.find('\n'), std::string::npos);
 }
@@ -65,6 +67,7 @@ TEST(NavMeshValidate, SharedScenesAreValidAndCounterClockwise) {
         if (folder.empty()) GTEST_SKIP() << "shared scenes absent";
         const NavMeshReport report = validateNavMesh(readObj((folder / "navmesh.obj").string()));
         EXPECT_TRUE(report.ok()) << scene << ":\n" << describe(report);
+        EXPECT_NO_THROW(NavMesh::load((folder / "navmesh.obj").string())) << scene;
     }
 }
 
@@ -77,7 +80,13 @@ TEST(NavMeshValidate, WrongOrientation) { expectProblems("invalid/clockwise.obj"
 TEST(NavMeshValidate, NonConvex) { expectProblems("invalid/nonconvex.obj", {P::NonConvex}); }
 TEST(NavMeshValidate, Degenerate) { expectProblems("invalid/degenerate.obj", {P::Degenerate}); }
 TEST(NavMeshValidate, Overlap) { expectProblems("invalid/overlap.obj", {P::Overlap}); }
-TEST(NavMeshValidate, NonManifoldVertex) { expectProblems("invalid/bowtie_vertex.obj", {P::NonManifoldVertex}); }
+// Pinch vertices occur in real rasterised floor plans, so they are only a problem when asked for.
+TEST(NavMeshValidate, NonManifoldVertex) {
+    NavMeshLimits strict;
+    strict.allowPinchVertices = false;
+    expectProblems("invalid/bowtie_vertex.obj", {P::NonManifoldVertex}, strict);
+    EXPECT_TRUE(validateFile("invalid/bowtie_vertex.obj").ok());
+}
 TEST(NavMeshValidate, Disconnected) { expectProblems("invalid/disconnected.obj", {P::Disconnected}); }
 TEST(NavMeshValidate, NotFlat) { expectProblems("invalid/not_flat.obj", {P::NotFlat}); }
 TEST(NavMeshValidate, NonFinite) { expectProblems("invalid/nan.obj", {P::NonFinite}); }
@@ -105,7 +114,9 @@ TEST(NavMeshValidate, MessagesUseOneBasedNumbers) {
     EXPECT_EQ(overlap.issues[0].face, 0);
     EXPECT_EQ(overlap.issues[0].otherFace, 3);
 
-    const NavMeshReport bowtie = validateFile("invalid/bowtie_vertex.obj");
+    NavMeshLimits strict;
+    strict.allowPinchVertices = false;
+    const NavMeshReport bowtie = validateFile("invalid/bowtie_vertex.obj", strict);
     ASSERT_EQ(bowtie.issues.size(), 1u);
     EXPECT_EQ(bowtie.issues[0].vertex, 2);  // (1, 1) is the third vertex of the file
     EXPECT_NE(bowtie.issues[0].message.find("vertex 3"), std::string::npos) << bowtie.issues[0].message;
@@ -144,6 +155,13 @@ TEST(NavMeshValidate, CollinearCornerIsNotStrictlyConvex) {
 TEST(NavMeshValidate, InfiniteCoordinateIsNonFinite) {
     RawPolygonMesh mesh = unitCells(1, 1);
     mesh.vertices[3].x = std::numeric_limits<double>::infinity();
+    EXPECT_EQ(problemsOf(validateNavMesh(mesh)), std::set<P>{P::NonFinite});
+}
+
+TEST(NavMeshValidate, AbsurdlyLargeCoordinateCountsAsNonFinite) {
+    // Areas and centroids of such quads overflow to infinity, so they are refused with the non-finite ones.
+    RawPolygonMesh mesh = unitCells(1, 1);
+    mesh.vertices[3].z = -1e300;
     EXPECT_EQ(problemsOf(validateNavMesh(mesh)), std::set<P>{P::NonFinite});
 }
 
@@ -198,6 +216,63 @@ TEST(NavMeshValidate, ManyIdenticalFacesStopTheOverlapSearch) {
     const NavMeshReport report = validateNavMesh(mesh);
     EXPECT_TRUE(report.has(P::Overlap));
     EXPECT_LE(report.issues.size(), 1000u);
+}
+
+TEST(NavMeshValidate, RandomGarbageNeverCrashes) {
+    // Random indices (some out of range), random face sizes, NaN and huge coordinates: validation must answer,
+    // and whatever it accepts must build and answer queries.
+    std::mt19937 random(12345);
+    const auto uniform = [&](int lo, int hi) { return std::uniform_int_distribution<int>(lo, hi)(random); };
+    const double specials[] = {NAN, INFINITY, -INFINITY, 1e308, -1e308, 5e8, 1e-300};
+    int accepted = 0;
+    for (int round = 0; round < 3000; ++round) {
+        // A 2 x 2 grid of cells, some of its cells as faces, and random extras.
+        RawPolygonMesh mesh = unitCells(2, 2);
+        std::vector<std::vector<int>> cells = mesh.faces;
+        mesh.faces.clear();
+        for (int v = 0; v < uniform(0, 4); ++v) mesh.vertices.emplace_back(uniform(0, 2), 0, uniform(0, 2));
+        for (glm::dvec3& p : mesh.vertices) {
+            if (uniform(0, 60) == 0) p.y = 1.0;
+            if (uniform(0, 60) == 0) p[uniform(0, 2)] = specials[uniform(0, 6)];
+        }
+        const int vertices = int(mesh.vertices.size());
+        for (int f = uniform(0, 4); f > 0; --f) {
+            if (uniform(0, 2) > 0) {
+                mesh.faces.push_back(cells[size_t(uniform(0, 3))]);
+                continue;
+            }
+            std::vector<int> face(size_t(uniform(0, 5) == 0 ? uniform(0, 6) : 4));
+            for (int& v : face) v = uniform(0, 20) == 0 ? uniform(-3, vertices + 3) : uniform(0, vertices - 1);
+            mesh.faces.push_back(face);
+        }
+        NavMeshReport report;
+        ASSERT_NO_THROW(report = validateNavMesh(mesh));
+        if (!report.ok()) {
+            EXPECT_THROW(NavMesh::fromRaw(mesh, "random.obj"), InputError);
+            continue;
+        }
+        ++accepted;
+        const NavMesh navMesh = NavMesh::fromRaw(mesh, "random.obj");
+        for (int f = 0; f < int(navMesh.faceCount()); ++f) EXPECT_EQ(navMesh.locate(navMesh.faceCentroid(f)), f);
+        navMesh.interiorEdges();
+        navMesh.boundaryVertices();
+    }
+    EXPECT_GT(accepted, 100);
+}
+
+TEST(NavMeshObj, RandomTextNeverCrashes) {
+    std::mt19937 random(777);
+    const std::string alphabet = "vf 0123456789-+./#\nnaie\t";
+    for (int round = 0; round < 500; ++round) {
+        std::string text;
+        const int length = std::uniform_int_distribution<int>(0, 200)(random);
+        for (int i = 0; i < length; ++i) text += alphabet[std::uniform_int_distribution<size_t>(0, alphabet.size() - 1)(random)];
+        try {
+            validateNavMesh(parseObj(text, "random.obj"));
+        } catch (const InputError& error) {
+            EXPECT_NE(std::string(error.what()).find("random.obj: line "), std::string::npos) << error.what();
+        }
+    }
 }
 
 TEST(NavMeshReport, SummaryCountsTheRest) {

@@ -96,11 +96,12 @@ TEST_F(SceneRendererTest, SamplesTheBaseColourTextureWithGltfUvOrientation) {
     PerspectiveCamera camera;
     const RenderedFrame frame = renderer.render(gpu, camera.transform(1.0), 64, 64);
     // uv (0,0) is the image's first (top) row, at the quad's top-left corner.
-    // Pixels 15 and 47 sample within 0.008 of the texel centres (uv 0.25, 0.75): bilinear mixing stays under 6/255.
-    expectColour(frame.colour, 15, 15, 255, 0, 0, 6);
-    expectColour(frame.colour, 47, 15, 0, 0, 255, 6);
-    expectColour(frame.colour, 15, 47, 0, 255, 0, 6);
-    expectColour(frame.colour, 47, 47, 255, 255, 255, 6);
+    // Pixels 15 and 47 sample within 0.008 of the texel centres (uv 0.25, 0.75): exact bilinear mixing is 4/255;
+    // llvmpipe rounds filter weights coarsely (8/255 seen), so allow 12.
+    expectColour(frame.colour, 15, 15, 255, 0, 0, 12);
+    expectColour(frame.colour, 47, 15, 0, 0, 255, 12);
+    expectColour(frame.colour, 15, 47, 0, 255, 0, 12);
+    expectColour(frame.colour, 47, 47, 255, 255, 255, 12);
 }
 
 TEST_F(SceneRendererTest, TopViewSeesTheFloorPlanWithPlusZDown) {
@@ -133,7 +134,7 @@ TEST_F(SceneRendererTest, CubeMapFacesSeeTheirSide) {
     const SceneRenderer renderer;
     const auto faces = renderer.renderCube(gpu, {0, 0, 0}, 32);
     for (int f = 0; f < 6; ++f) {
-        expectColour(faces[f].colour, 16, 16, int(colours[f].r * 255), int(colours[f].g * 255), int(colours[f].b * 255));
+        expectColour(faces[f].colour, 16, 16, int(colours[f].x * 255), int(colours[f].y * 255), int(colours[f].z * 255));
         EXPECT_NEAR(faces[f].depth.at(16, 16), 3.0f, 1e-3) << "face " << f;
     }
 }

@@ -21,7 +21,7 @@ struct RawPolygonMesh {
 // Why a mesh is not a valid navigation mesh. One value per validation rule, so tests can target each.
 enum class NavMeshProblem {
     Empty,                    // no faces
-    NonFinite,                // a vertex coordinate is NaN or infinite
+    NonFinite,                // a vertex coordinate is NaN, infinite or beyond 1e9 m (areas would overflow)
     BadIndex,                 // a face refers to a vertex that does not exist, or repeats one
     NotQuad,                  // a face with other than four vertices
     NotFlat,                  // vertex heights differ by more than NavMeshLimits::flatnessTolerance
