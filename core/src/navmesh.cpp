@@ -35,7 +35,11 @@ bool NavMeshReport::has(NavMeshProblem problem) const {
 
 std::string NavMeshReport::summary() const {
     if (issues.empty()) return "ok";
-    std::string text = issues.front().message;
+    // Lead with a problem of the faces themselves: a disconnected piece is often only a consequence (two
+    // overlapping quads that share no edge are also two pieces), so it is named first only when it is alone.
+    const auto lead = std::find_if(issues.begin(), issues.end(),
+                                   [](const NavMeshIssue& i) { return i.problem != NavMeshProblem::Disconnected; });
+    std::string text = (lead != issues.end() ? *lead : issues.front()).message;
     if (issues.size() > 1) {
         const size_t more = issues.size() - 1;
         text += " (and " + std::to_string(more) + (more == 1 ? " more problem)" : " more problems)");

@@ -4,6 +4,7 @@
 #include <sys/wait.h>
 
 #include <cstdio>
+#include <cstdlib>
 #include <filesystem>
 
 #include "foldvr/image.h"
@@ -135,4 +136,22 @@ TEST(Cli, NewThenRenderWritesARecognisableFrame) {
     EXPECT_GT(drawn, size_t(image.width * image.height * 9 / 10));
     EXPECT_GT(hi - lo, 40);
     EXPECT_TRUE(fs::exists(depth));
+}
+
+TEST(Cli, EditorOpensTheSampleProjectInAWindow) {
+    if (!std::getenv("DISPLAY")) GTEST_SKIP() << "no DISPLAY (the test command runs ctest under Xvfb)";
+    const std::string shot = (foldvr::test::scratchDir() / "editor.png").string();
+    const Result r = runFoldvr("editor " + sample("warehouse.foldvr") + " --size 640x400 --frames 3 --screenshot " + shot);
+    ASSERT_EQ(r.exitCode, 0) << r.output;
+    const foldvr::ImageRGBA8 image = foldvr::readPng(shot);
+    ASSERT_EQ(image.width, 640);
+    ASSERT_EQ(image.height, 400);
+    // Right of the side panel the viewport shows the scene: textured pixels, not just the clear colour (41, 43, 48).
+    size_t scenePixels = 0;
+    for (int y = 0; y < image.height; ++y)
+        for (int x = 400; x < image.width; ++x) {
+            const std::uint8_t* p = image.at(x, y);
+            scenePixels += std::abs(p[0] - 41) + std::abs(p[1] - 43) + std::abs(p[2] - 48) > 30;
+        }
+    EXPECT_GT(scenePixels, size_t(240 * 400 / 4));
 }
