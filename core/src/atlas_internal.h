@@ -39,13 +39,15 @@ struct ChartRaster {
     std::vector<std::int32_t> triangles;       // the triangles kept in the chart, ascending
     std::vector<glm::vec2> cornerTexel;        // 3 per kept triangle: corner position in this frame, texel units
     size_t covered = 0;                        // texels whose centre lies inside their triangle
-    size_t overlapTexels = 0;                  // texel centres inside two triangles that lie apart in 3D
 };
 
-// Rasterises `triangles` projected along `normal` at `texelsPerMetre`. Triangles that end up owning no texel
-// centre inside them are left out of the raster and appended to `orphans` (they get single-texel charts).
+// Rasterises `triangles` projected along `normal` at `texelsPerMetre`. Left out of the raster: triangles that
+// cover a texel centre already inside an earlier triangle lying elsewhere in 3D (the chart overlaps itself in
+// its plane), appended to `overlapping` to form another chart; and triangles that end up owning no texel centre
+// inside them, appended to `orphans` (they get single-texel charts).
 ChartRaster rasteriseChart(const Scene& scene, const std::vector<std::int32_t>& triangles, const glm::dvec3& normal,
-                           double texelsPerMetre, std::vector<std::int32_t>& orphans);
+                           double texelsPerMetre, std::vector<std::int32_t>& orphans,
+                           std::vector<std::int32_t>& overlapping);
 
 // Extent in metres of `triangles` projected onto the plane of `normal` (to fit huge charts into a page).
 glm::dvec2 projectedExtent(const Scene& scene, const std::vector<std::int32_t>& triangles, const glm::dvec3& normal);

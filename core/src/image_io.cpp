@@ -3,6 +3,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdint>
 
 #include "foldvr/atomic_file.h"
 #include "foldvr/errors.h"
@@ -49,5 +50,37 @@ ImageRGBA8 readPng(const std::string& path) {
     std::copy(rgba.datastart, rgba.dataend, out.pixels.begin());
     return out;
 }
+
+}  // namespace foldvr
+
+namespace foldvr {
+namespace {
+
+cv::Mat toByteImage(const ImageFloat& layer, float lo, float hi) {
+    cv::Mat bytes(layer.height, layer.width, CV_8UC1);
+    const float scale = hi > lo ? 255.0f / (hi - lo) : 0.0f;
+    for (int y = 0; y < layer.height; ++y)
+        for (int x = 0; x < layer.width; ++x)
+            bytes.at<std::uint8_t>(y, x) = std::uint8_t(std::clamp((layer.at(x, y) - lo) * scale, 0.0f, 255.0f));
+    return bytes;
+}
+
+ImageRGBA8 fromBgr(const cv::Mat& bgr) {
+    cv::Mat rgba;
+    cv::cvtColor(bgr, rgba, bgr.channels() == 1 ? cv::COLOR_GRAY2RGBA : cv::COLOR_BGR2RGBA);
+    ImageRGBA8 out(rgba.cols, rgba.rows);
+    std::copy(rgba.datastart, rgba.dataend, out.pixels.begin());
+    return out;
+}
+
+}  // namespace
+
+ImageRGBA8 colourise(const ImageFloat& layer, float lo, float hi) {
+    cv::Mat bgr;
+    cv::applyColorMap(toByteImage(layer, lo, hi), bgr, cv::COLORMAP_VIRIDIS);
+    return fromBgr(bgr);
+}
+
+ImageRGBA8 greyscale(const ImageFloat& layer, float lo, float hi) { return fromBgr(toByteImage(layer, lo, hi)); }
 
 }  // namespace foldvr

@@ -7,7 +7,11 @@
 //  1. Charts (atlas_charts.cpp): vertices welded by position; triangles flood-filled across shared edges while
 //     their normal stays within `chartNormalConeDegrees` of the chart's seed triangle; each chart projected
 //     orthographically onto the plane of its seed normal, in metres. The cone bounds the projection's stretch:
-//     a surface length l maps to between l cos(cone) and l texel units / texelsPerMetre, and no triangle flips.
+//     l metres of surface map to between l cos(cone) texelsPerMetre and l texelsPerMetre texels, and no
+//     triangle flips.
+//     A chart can still overlap itself in its plane (a spiral ramp, a panel in front of a wall facing the same
+//     way): a triangle covering a texel centre already inside an earlier triangle more than a texel away in 3D
+//     is moved to a further chart of the same plane, repeatedly, until no chart overlaps itself.
 //  2. Rasterisation (atlas_raster.cpp) at `texelsPerMetre`: a texel whose centre lies inside a chart triangle is
 //     "covered" by it. Texels whose centre lies within sqrt(2) texels of a chart triangle ("dilation") snap to
 //     the nearest triangle of that chart, with clamped barycentrics (the nearest point on it), so bilinear
@@ -17,8 +21,10 @@
 //     corners all map to that texel's centre (value constant over the triangle). Raising the density of a
 //     whole chart instead would multiply the texels of dense props (statues of 100k triangles) for little gain,
 //     and slivers would still miss texel centres.
+//     A chart too large for a page at that density is rasterised at the highest density that fits (a warning).
 //  3. Packing (atlas_pack.cpp) of each chart's bounding rectangle into square pages with `gutter` empty texels
-//     between the rectangles: a deterministic shelf packer.
+//     between the rectangles: a deterministic shelf packer. The page side, a multiple of 64, grows from
+//     sqrt(1.25 x total rectangle area) until every chart fits on one page; past maxPageSize, several pages.
 //  4. Blur (atlas_blur.cpp): a chart-respecting Gaussian over a float layer.
 //
 // Texel addressing: texel (x, y) of page p has index p * pageSize^2 + y * pageSize + x; its centre is at

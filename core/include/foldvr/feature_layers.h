@@ -36,7 +36,8 @@ ImageFloat ittiKochSalience(const ImageRGBA8& colour);
 // depth must have the colour's size. Values 0 or 1.
 ImageFloat detectEdges(const ImageRGBA8& colour, const ImageFloat& depth, const BakeParameters& parameters);
 
-// Probabilistic Hough transform on an edge layer (pixels > 0.5 are edges).
+// Probabilistic Hough transform on an edge layer (pixels > 0.5 are edges); each segment's ends are then extended
+// along edge pixels within 1 px of it, which HoughLinesP's exact-pixel walker misses (feature_edges_lines.cpp).
 std::vector<ImageSegment> detectLineSegments(const ImageFloat& edges, const BakeParameters& parameters);
 
 // The segments drawn 1 px wide with value 1 into a width x height layer.

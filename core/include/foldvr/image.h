@@ -30,3 +30,13 @@ void writeDepthPng(const std::string& path, const ImageFloat& depthMetres);
 ImageRGBA8 readPng(const std::string& path);  // any image OpenCV reads; throws InputError
 
 }  // namespace foldvr
+
+namespace foldvr {
+
+// A float layer as a colour image through the viridis colour map, lo -> dark blue, hi -> yellow (values outside
+// are clamped).
+ImageRGBA8 colourise(const ImageFloat& layer, float lo, float hi);
+// Grey image of a layer in [lo, hi].
+ImageRGBA8 greyscale(const ImageFloat& layer, float lo, float hi);
+
+}  // namespace foldvr

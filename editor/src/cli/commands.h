@@ -6,6 +6,7 @@ namespace foldvr::cli {
 int runInfo(int argc, char** argv);
 int runNew(int argc, char** argv);
 int runRender(int argc, char** argv);
+int runBake(int argc, char** argv);
 int runEditor(int argc, char** argv);
 
 }  // namespace foldvr::cli

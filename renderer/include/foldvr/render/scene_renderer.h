@@ -9,15 +9,13 @@
 #include "foldvr/render/gl_handles.h"
 #include "foldvr/render/scene_gpu.h"
 #include "foldvr/render/shader_program.h"
+#include "foldvr/view_source.h"
 
 namespace foldvr {
 
-// A rendered view: colour (RGBA8; alpha 0 where nothing was drawn) and linear depth in metres along the view axis
-// (0 where nothing was drawn). Row 0 is the top of the image.
-struct RenderedFrame {
-    ImageRGBA8 colour;
-    ImageFloat depth;
-};
+// A rendered view (core's RenderedView: colour RGBA8 with alpha 0 where nothing was drawn, linear depth in metres,
+// 0 where nothing was drawn, row 0 at the top).
+using RenderedFrame = RenderedView;
 
 // An offscreen colour + linear-depth + depth-buffer framebuffer of a fixed size.
 class RenderTarget {

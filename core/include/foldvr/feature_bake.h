@@ -1,0 +1,82 @@
+#pragma once
+// Step 1, the bake (Alg. 1): every atlas texel is projected into the cube faces of every viewpoint; where it is
+// visible (its depth matches the view's depth buffer within a relative epsilon) the view's layers give
+// f_v = (w1 S + w2)(w3 E + w4 L + w5 C) + w6 g, and f = max(f, f_v). Then the chart-respecting blur.
+// FeatureBaker is the stateful form (one viewpoint a step, for progress and cancellation); bakeFeatureMap the
+// one-shot form.
+#include <array>
+#include <memory>
+#include <vector>
+
+#include "foldvr/atlas.h"
+#include "foldvr/feature_layers.h"
+#include "foldvr/parameters.h"
+#include "foldvr/view_source.h"
+
+namespace foldvr {
+
+class Context;
+class NavMesh;
+struct Scene;
+
+// The baked atlas: one f and one g per atlas texel (0 on empty texels).
+struct FeatureMap {
+    std::vector<float> f;  // feature intensity, >= 0 (not clamped: weights may sum above 1)
+    std::vector<float> g;  // geometric detail, [0, 1]
+};
+
+// Seconds spent in each stage, summed over views.
+struct BakeTimings {
+    double atlas = 0, detail = 0, render = 0, salience = 0, edgesLinesCorners = 0, projection = 0, blur = 0;
+};
+
+// One cube face of one viewpoint, with its layers, for inspection (editor, --dump-views).
+struct FaceInspection {
+    RenderedView view;
+    ViewLayers layers;
+    ImageFloat detail;    // g of the texels visible in this face, splatted at their pixels (0 elsewhere)
+    ImageFloat combined;  // f_v of those texels
+};
+
+class FeatureBaker {
+public:
+    // Builds the atlas, geometric detail and viewpoints. The scene must outlive the baker.
+    FeatureBaker(const Scene& scene, const NavMesh& navmesh, const BakeParameters& parameters, Context& context);
+    ~FeatureBaker();
+
+    const Atlas& atlas() const { return atlas_; }
+    const std::vector<glm::dvec3>& viewpoints() const { return viewpoints_; }
+    size_t viewpointsDone() const { return done_; }
+    bool finished() const { return done_ == viewpoints_.size(); }
+
+    // Renders the next viewpoint's six faces through `source` and accumulates them into f.
+    void step(ViewSource& source);
+    // The six faces of viewpoint `index` with all layers (does not change the bake).
+    std::array<FaceInspection, 6> inspect(size_t index, ViewSource& source);
+    // Blurs f within charts and returns the map; call once, after the last step.
+    FeatureMap finish();
+    const BakeTimings& timings() const { return timings_; }
+
+private:
+    struct FaceResult;
+    FaceResult processFace(const RenderedView& view, const ViewTransform& transform, ViewLayers* keepLayers);
+    void accumulate(size_t viewpoint, const std::array<FaceResult, 6>& faces, std::array<FaceInspection, 6>* inspection);
+
+    const Scene& scene_;
+    BakeParameters parameters_;
+    Context& context_;
+    Atlas atlas_;
+    std::vector<glm::dvec3> viewpoints_;
+    std::vector<size_t> texels_;            // indices of non-empty atlas texels
+    std::vector<glm::vec3> texelPosition_;  // world position of each texel in texels_
+    std::vector<float> texelDetail_;        // g of each texel in texels_
+    std::vector<float> f_;                  // per atlas texel
+    size_t done_ = 0;
+    BakeTimings timings_;
+};
+
+// The whole bake in one call, with progress ("bake", viewpoints done) and cancellation through `context`.
+FeatureMap bakeFeatureMap(const Scene& scene, const NavMesh& navmesh, const BakeParameters& parameters,
+                          ViewSource& source, Context& context, BakeTimings* timings = nullptr);
+
+}  // namespace foldvr

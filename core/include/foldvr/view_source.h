@@ -1,0 +1,22 @@
+#pragma once
+// What the core stages need from a renderer, without depending on GL: "render this view of the scene".
+// renderer/scene_view_source.h implements it with OpenGL; tests may implement it on the CPU.
+#include "foldvr/camera.h"
+#include "foldvr/image.h"
+
+namespace foldvr {
+
+// Colour (RGBA8, alpha 0 where nothing was drawn) and linear depth in metres along the view axis (0 where nothing
+// was drawn). Row 0 is the top of the image.
+struct RenderedView {
+    ImageRGBA8 colour;
+    ImageFloat depth;
+};
+
+class ViewSource {
+public:
+    virtual ~ViewSource() = default;
+    virtual RenderedView render(const ViewTransform& view, int width, int height) = 0;
+};
+
+}  // namespace foldvr

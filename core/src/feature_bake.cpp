@@ -1,0 +1,215 @@
+#include "foldvr/feature_bake.h"
+
+#include <opencv2/imgproc.hpp>
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <thread>
+
+#include <glm/mat4x4.hpp>
+
+#include "foldvr/context.h"
+#include "foldvr/errors.h"
+#include "foldvr/geometric_detail.h"
+#include "foldvr/navmesh.h"
+#include "foldvr/scene.h"
+#include "foldvr/viewpoints.h"
+
+namespace foldvr {
+namespace {
+
+using Clock = std::chrono::steady_clock;
+double secondsSince(Clock::time_point start) { return std::chrono::duration<double>(Clock::now() - start).count(); }
+
+constexpr double kNearPlane = 0.05;   // metres: closer surfaces than this are inside the visitor's head
+constexpr double kFarPlane = 1000.0;  // metres: beyond any indoor scene
+
+// 3x3 maximum: edges, lines and corners are one pixel wide while a texel covers one to a few pixels at typical
+// distances, so a texel samples the strongest value around its centre pixel rather than missing a thin line.
+ImageFloat dilate3x3(const ImageFloat& in) {
+    ImageFloat out(in.width, in.height);
+    const cv::Mat src(in.height, in.width, CV_32F, const_cast<float*>(in.pixels.data()));
+    cv::Mat dst(out.height, out.width, CV_32F, out.pixels.data());
+    cv::dilate(src, dst, cv::Mat::ones(3, 3, CV_8U));
+    return out;
+}
+
+// Splits [0, count) over the machine's cores.
+template <class Body> void parallelFor(size_t count, Body&& body) {
+    const size_t workers = std::max<size_t>(1, std::min<size_t>(std::thread::hardware_concurrency(), count / 4096 + 1));
+    std::vector<std::thread> threads;
+    for (size_t w = 0; w < workers; ++w)
+        threads.emplace_back([&, w] {
+            for (size_t i = count * w / workers, end = count * (w + 1) / workers; i < end; ++i) body(i);
+        });
+    for (std::thread& t : threads) t.join();
+}
+
+// The cube face a direction falls into, in cubeMapFaces' order (+X, -X, +Y, -Y, +Z, -Z).
+int cubeFaceOf(const glm::vec3& d) {
+    const glm::vec3 a = glm::abs(d);
+    if (a.x >= a.y && a.x >= a.z) return d.x >= 0 ? 0 : 1;
+    if (a.y >= a.z) return d.y >= 0 ? 2 : 3;
+    return d.z >= 0 ? 4 : 5;
+}
+
+}  // namespace
+
+// Per-pixel terms of one face: salience term (w1 S + w2), structure term (w3 E + w4 L + w5 C) and depth.
+struct FeatureBaker::FaceResult {
+    int size = 0;
+    glm::mat4 viewProjection{1.0f};
+    std::vector<float> salienceTerm, structureTerm, depth;
+};
+
+FeatureBaker::FeatureBaker(const Scene& scene, const NavMesh& navmesh, const BakeParameters& parameters, Context& context)
+    : scene_(scene), parameters_(parameters), context_(context) {
+    auto start = Clock::now();
+    AtlasOptions atlasOptions;
+    atlasOptions.texelsPerMetre = parameters.atlasTexelsPerMetre;
+    atlas_ = buildAtlas(scene, atlasOptions, context);
+    timings_.atlas = secondsSince(start);
+
+    start = Clock::now();
+    GeometricDetailOptions detailOptions;
+    detailOptions.percentile = parameters.detailPercentile;
+    const GeometricDetail detail = computeGeometricDetail(scene, detailOptions);
+    for (size_t t = 0; t < atlas_.texelTriangle.size(); ++t) {
+        const int triangle = atlas_.texelTriangle[t];
+        if (triangle < 0) continue;
+        const glm::vec2 b = atlas_.texelBarycentric[t];
+        const std::uint32_t* corner = &scene.indices[size_t(triangle) * 3];
+        texels_.push_back(t);
+        texelPosition_.push_back(atlas_.texelPosition(scene, t));
+        texelDetail_.push_back((1.0f - b.x - b.y) * detail.perVertex[corner[0]] + b.x * detail.perVertex[corner[1]] +
+                               b.y * detail.perVertex[corner[2]]);
+    }
+    timings_.detail = secondsSince(start);
+    f_.assign(atlas_.texelTriangle.size(), 0.0f);
+    viewpoints_ = sampleViewpoints(navmesh, parameters.viewpointSpacing, parameters.eyeHeight);
+    context.info("bake: " + std::to_string(viewpoints_.size()) + " viewpoints, " + std::to_string(texels_.size()) +
+                 " texels, " + std::to_string(scene.triangleCount()) + " triangles");
+}
+
+FeatureBaker::~FeatureBaker() = default;
+
+FeatureBaker::FaceResult FeatureBaker::processFace(const RenderedView& view, const ViewTransform& transform, ViewLayers* keepLayers) {
+    auto start = Clock::now();
+    ViewLayers layers;
+    layers.salience = ittiKochSalience(view.colour);
+    timings_.salience += secondsSince(start);
+    start = Clock::now();
+    layers.edges = detectEdges(view.colour, view.depth, parameters_);
+    layers.segments = detectLineSegments(layers.edges, parameters_);
+    layers.lines = drawSegments(layers.segments, view.colour.width, view.colour.height);
+    layers.corners = detectRightAngleCorners(layers.segments, view.depth, transform.projection, parameters_);
+    const ImageFloat e = dilate3x3(layers.edges), l = dilate3x3(layers.lines), c = dilate3x3(layers.corners);
+    FaceResult r;
+    r.size = view.colour.width;
+    r.viewProjection = glm::mat4(transform.projection * transform.view);
+    const size_t n = view.depth.pixels.size();
+    r.salienceTerm.resize(n);
+    r.structureTerm.resize(n);
+    for (size_t i = 0; i < n; ++i) {
+        r.salienceTerm[i] = float(parameters_.w1 * layers.salience.pixels[i] + parameters_.w2);
+        r.structureTerm[i] = float(parameters_.w3 * e.pixels[i] + parameters_.w4 * l.pixels[i] + parameters_.w5 * c.pixels[i]);
+    }
+    r.depth = view.depth.pixels;
+    timings_.edgesLinesCorners += secondsSince(start);
+    if (keepLayers) *keepLayers = std::move(layers);
+    return r;
+}
+
+void FeatureBaker::accumulate(size_t viewpoint, const std::array<FaceResult, 6>& faces, std::array<FaceInspection, 6>* inspection) {
+    const auto start = Clock::now();
+    const glm::vec3 eye(viewpoints_[viewpoint]);
+    const float epsilon = float(parameters_.occlusionEpsilon), w6 = float(parameters_.w6);
+    auto visit = [&](size_t i, auto&& onVisible) {
+        const glm::vec3 p = texelPosition_[i];
+        const int face = cubeFaceOf(p - eye);
+        const FaceResult& r = faces[face];
+        const glm::vec4 clip = r.viewProjection * glm::vec4(p, 1.0f);
+        if (clip.w <= float(kNearPlane)) return;
+        const float nx = clip.x / clip.w, ny = clip.y / clip.w;
+        const int px = int((nx * 0.5f + 0.5f) * float(r.size)), py = int((0.5f - ny * 0.5f) * float(r.size));
+        if (px < 0 || py < 0 || px >= r.size || py >= r.size) return;
+        const size_t pixel = size_t(py) * size_t(r.size) + size_t(px);
+        const float zb = r.depth[pixel];
+        // For a perspective projection clip.w is the linear depth -z_view.
+        if (zb <= 0.0f || std::abs(clip.w - zb) > epsilon * zb) return;  // occluded (or nothing drawn there)
+        const float fv = r.salienceTerm[pixel] * r.structureTerm[pixel] + w6 * texelDetail_[i];
+        onVisible(face, pixel, fv);
+    };
+    if (inspection) {
+        for (size_t i = 0; i < texels_.size(); ++i)
+            visit(i, [&](int face, size_t pixel, float fv) {
+                (*inspection)[face].detail.pixels[pixel] = std::max((*inspection)[face].detail.pixels[pixel], texelDetail_[i]);
+                (*inspection)[face].combined.pixels[pixel] = std::max((*inspection)[face].combined.pixels[pixel], fv);
+            });
+        return;
+    }
+    // Each texel is written by one thread only: no synchronisation needed.
+    parallelFor(texels_.size(), [&](size_t i) {
+        visit(i, [&](int, size_t, float fv) { f_[texels_[i]] = std::max(f_[texels_[i]], fv); });
+    });
+    timings_.projection += secondsSince(start);
+}
+
+void FeatureBaker::step(ViewSource& source) {
+    FOLDVR_CHECK(!finished(), "every viewpoint is baked already");
+    const auto transforms = cubeMapFaces(viewpoints_[done_], kNearPlane, kFarPlane);
+    std::array<FaceResult, 6> faces;
+    for (int f = 0; f < 6; ++f) {
+        auto start = Clock::now();
+        const RenderedView view = source.render(transforms[f], parameters_.viewResolution, parameters_.viewResolution);
+        timings_.render += secondsSince(start);
+        faces[f] = processFace(view, transforms[f], nullptr);
+    }
+    accumulate(done_, faces, nullptr);
+    ++done_;
+}
+
+std::array<FaceInspection, 6> FeatureBaker::inspect(size_t index, ViewSource& source) {
+    FOLDVR_CHECK(index < viewpoints_.size(), "viewpoint index out of range");
+    const auto transforms = cubeMapFaces(viewpoints_[index], kNearPlane, kFarPlane);
+    std::array<FaceResult, 6> faces;
+    std::array<FaceInspection, 6> out;
+    const BakeTimings saved = timings_;
+    for (int f = 0; f < 6; ++f) {
+        out[f].view = source.render(transforms[f], parameters_.viewResolution, parameters_.viewResolution);
+        faces[f] = processFace(out[f].view, transforms[f], &out[f].layers);
+        out[f].detail = ImageFloat(parameters_.viewResolution, parameters_.viewResolution);
+        out[f].combined = ImageFloat(parameters_.viewResolution, parameters_.viewResolution);
+    }
+    accumulate(index, faces, &out);
+    timings_ = saved;  // inspection is not part of the bake's cost
+    return out;
+}
+
+FeatureMap FeatureBaker::finish() {
+    FOLDVR_CHECK(finished(), "finish() before every viewpoint was baked");
+    const auto start = Clock::now();
+    FeatureMap map;
+    map.f = f_;
+    blurWithinCharts(atlas_, map.f, parameters_.blurSigma);
+    map.g.assign(f_.size(), 0.0f);
+    for (size_t i = 0; i < texels_.size(); ++i) map.g[texels_[i]] = texelDetail_[i];
+    timings_.blur = secondsSince(start);
+    return map;
+}
+
+FeatureMap bakeFeatureMap(const Scene& scene, const NavMesh& navmesh, const BakeParameters& parameters,
+                          ViewSource& source, Context& context, BakeTimings* timings) {
+    FeatureBaker baker(scene, navmesh, parameters, context);
+    while (!baker.finished()) {
+        context.throwIfCancelled();
+        baker.step(source);
+        context.progress("bake", baker.viewpointsDone(), baker.viewpoints().size());
+    }
+    FeatureMap map = baker.finish();
+    if (timings) *timings = baker.timings();
+    return map;
+}
+
+}  // namespace foldvr

@@ -1,0 +1,129 @@
+// foldvr bake PROJECT: Step 1, the visual feature map, with progress, Ctrl-C and per-view dumps.
+#include <cstdio>
+#include <filesystem>
+#include <sstream>
+
+#include "cli/arguments.h"
+#include "cli/commands.h"
+#include "cli/progress_bar.h"
+#include "foldvr/context.h"
+#include "foldvr/derived_results.h"
+#include "foldvr/errors.h"
+#include "foldvr/feature_bake.h"
+#include "foldvr/feature_map_io.h"
+#include "foldvr/gltf_loader.h"
+#include "foldvr/navmesh.h"
+#include "foldvr/project.h"
+#include "foldvr/render/gl_context.h"
+#include "foldvr/render/scene_view_source.h"
+
+namespace foldvr::cli {
+namespace {
+
+const char* kHelp =
+    "usage: foldvr bake PROJECT [--force] [--dump-views DIR [--views I,J,...]] [--verbose]\n"
+    "  Bakes the visual feature map (f and g on the scene's atlas) into PROJECT.d/feature_map.bin. Skips the work\n"
+    "  when the stored map is up to date, unless --force. Ctrl-C stops it and leaves the previous map as it was.\n"
+    "  --dump-views writes the per-view layers (colour, depth, detail, salience, edges, lines, corners, combined)\n"
+    "  of the viewpoints given by --views (indices; default: the first and the middle one) as PNGs into DIR.\n";
+
+std::vector<size_t> parseIndices(const std::string& text, size_t count) {
+    std::vector<size_t> out;
+    std::stringstream in(text);
+    std::string part;
+    while (std::getline(in, part, ',')) {
+        char* end = nullptr;
+        const long v = std::strtol(part.c_str(), &end, 10);
+        if (part.empty() || *end != '\0' || v < 0 || size_t(v) >= count)
+            throw UsageError("--views: '" + part + "' is not a viewpoint index (0 to " + std::to_string(count - 1) + ")");
+        out.push_back(size_t(v));
+    }
+    return out;
+}
+
+void dumpViews(FeatureBaker& baker, ViewSource& source, const std::vector<size_t>& indices, const std::string& dir) {
+    static const char* kFace[6] = {"px", "nx", "py", "ny", "pz", "nz"};
+    std::filesystem::create_directories(dir);
+    for (size_t index : indices) {
+        const auto faces = baker.inspect(index, source);
+        for (int f = 0; f < 6; ++f) {
+            const FaceInspection& i = faces[f];
+            const std::string stem = dir + "/view" + std::to_string(index) + "_" + kFace[f] + "_";
+            float maxDepth = 0.0f, maxCombined = 0.0f;
+            for (float d : i.view.depth.pixels) maxDepth = std::max(maxDepth, d);
+            for (float c : i.combined.pixels) maxCombined = std::max(maxCombined, c);
+            writePng(stem + "colour.png", i.view.colour);
+            writePng(stem + "depth.png", greyscale(i.view.depth, 0.0f, maxDepth));
+            writePng(stem + "detail.png", colourise(i.detail, 0.0f, 1.0f));
+            writePng(stem + "salience.png", colourise(i.layers.salience, 0.0f, 1.0f));
+            writePng(stem + "edges.png", greyscale(i.layers.edges, 0.0f, 1.0f));
+            ImageFloat linesAndCorners = i.layers.lines;
+            for (size_t p = 0; p < linesAndCorners.pixels.size(); ++p)
+                linesAndCorners.pixels[p] = std::max(0.5f * linesAndCorners.pixels[p], i.layers.corners.pixels[p]);
+            writePng(stem + "lines_corners.png", colourise(linesAndCorners, 0.0f, 1.0f));
+            writePng(stem + "combined.png", colourise(i.combined, 0.0f, std::max(maxCombined, 1e-6f)));
+        }
+        std::printf("wrote the layers of viewpoint %zu to %s/\n", index, dir.c_str());
+    }
+}
+
+}  // namespace
+
+int runBake(int argc, char** argv) {
+    Arguments args(argc, argv, 1, {{"help", false}, {"force", false}, {"dump-views", true}, {"views", true}, {"verbose", false}});
+    if (args.flag("help")) {
+        std::fputs(kHelp, stdout);
+        return 0;
+    }
+    if (args.positional().size() != 1) throw UsageError("bake needs exactly one PROJECT");
+    const Project project = loadProject(args.positional()[0]);
+    const DerivedResults results(project);
+    const std::string mapPath = results.pathOf("feature_map.bin");
+    const bool dumping = args.value("dump-views").has_value();
+    if (!dumping && !args.flag("force") && results.status(Stage::Bake) == ResultStatus::Fresh) {
+        std::printf("feature map %s is up to date (use --force to bake again)\n", mapPath.c_str());
+        return 0;
+    }
+
+    ConsoleContext context(args.flag("verbose"));
+    const Scene scene = loadGltf(project.scenePath(), context);
+    const NavMesh navmesh = NavMesh::load(project.navmeshPath());
+    auto gl = createHeadlessContext();
+    const SceneGpu gpu(scene);
+    const SceneRenderer renderer;
+    SceneViewSource source(gpu, renderer);
+    FeatureBaker baker(scene, navmesh, project.bake, context);
+    std::printf("baking %zu viewpoints x 6 faces at %d px, %zu atlas texels (%d page(s) of %d^2), %zu triangles\n",
+                baker.viewpoints().size(), project.bake.viewResolution, size_t(baker.atlas().usedTexels), baker.atlas().pageCount,
+                baker.atlas().pageSize, scene.triangleCount());
+    if (dumping) {
+        const size_t n = baker.viewpoints().size();
+        const std::vector<size_t> indices = args.value("views") ? parseIndices(*args.value("views"), n) : std::vector<size_t>{0, n / 2};
+        dumpViews(baker, source, indices, *args.value("dump-views"));
+        return 0;
+    }
+
+    InterruptGuard interrupt;
+    ProgressBar progress("viewpoints");
+    while (!baker.finished()) {
+        if (InterruptGuard::interrupted()) {
+            progress.finish();
+            throw Cancelled();  // nothing written: the previous feature map stays as it was
+        }
+        baker.step(source);
+        progress.update(baker.viewpointsDone(), baker.viewpoints().size());
+    }
+    progress.finish();
+    const FeatureMap map = baker.finish();
+    results.ensureFolder();
+    saveFeatureMap(mapPath, baker.atlas(), map);
+    results.markFresh(Stage::Bake);
+    const BakeTimings& t = baker.timings();
+    std::printf("wrote %s in %.1f s (atlas %.2f s, detail %.2f s, render %.2f s, salience %.2f s, edges/lines/corners %.2f s, "
+                "projection %.2f s, blur %.2f s)\n",
+                mapPath.c_str(), progress.elapsedSeconds(), t.atlas, t.detail, t.render, t.salience, t.edgesLinesCorners,
+                t.projection, t.blur);
+    return 0;
+}
+
+}  // namespace foldvr::cli

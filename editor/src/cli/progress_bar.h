@@ -1,0 +1,28 @@
+#pragma once
+// A one-line terminal progress bar: "[####......] 12/420 viewpoints  0:05 elapsed  ~1:10 left".
+#include <chrono>
+#include <string>
+
+namespace foldvr::cli {
+
+class ProgressBar {
+public:
+    explicit ProgressBar(std::string unit) : unit_(std::move(unit)), start_(std::chrono::steady_clock::now()) {}
+    void update(size_t done, size_t total);  // redraws on stderr at most ten times a second, and at the end
+    void finish();                           // ends the line
+    double elapsedSeconds() const;
+
+private:
+    std::string unit_;
+    std::chrono::steady_clock::time_point start_, lastDraw_{};
+};
+
+// Installs a SIGINT (Ctrl-C) handler for the lifetime of the object; interrupted() tells whether it fired.
+class InterruptGuard {
+public:
+    InterruptGuard();
+    ~InterruptGuard();
+    static bool interrupted();
+};
+
+}  // namespace foldvr::cli
