@@ -36,8 +36,9 @@ ImageFloat dilate3x3(const ImageFloat& in) {
 }
 
 // Splits [0, count) over the machine's cores.
-template <class Body> void parallelFor(size_t count, Body&& body) {
-    const size_t workers = std::max<size_t>(1, std::min<size_t>(std::thread::hardware_concurrency(), count / 4096 + 1));
+// `grain`: the fewest items worth a thread of their own.
+template <class Body> void parallelFor(size_t count, size_t grain, Body&& body) {
+    const size_t workers = std::max<size_t>(1, std::min<size_t>(std::thread::hardware_concurrency(), count / grain));
     std::vector<std::thread> threads;
     for (size_t w = 0; w < workers; ++w)
         threads.emplace_back([&, w] {
@@ -94,11 +95,12 @@ FeatureBaker::FeatureBaker(const Scene& scene, const NavMesh& navmesh, const Bak
 
 FeatureBaker::~FeatureBaker() = default;
 
-FeatureBaker::FaceResult FeatureBaker::processFace(const RenderedView& view, const ViewTransform& transform, ViewLayers* keepLayers) {
+FeatureBaker::FaceResult FeatureBaker::processFace(const RenderedView& view, const ViewTransform& transform, ViewLayers* keepLayers,
+                                                   BakeTimings& timings) const {
     auto start = Clock::now();
     ViewLayers layers;
     layers.salience = ittiKochSalience(view.colour);
-    timings_.salience += secondsSince(start);
+    timings.salience += secondsSince(start);
     start = Clock::now();
     layers.edges = detectEdges(view.colour, view.depth, parameters_);
     layers.segments = detectLineSegments(layers.edges, parameters_);
@@ -116,7 +118,7 @@ FeatureBaker::FaceResult FeatureBaker::processFace(const RenderedView& view, con
         r.structureTerm[i] = float(parameters_.w3 * e.pixels[i] + parameters_.w4 * l.pixels[i] + parameters_.w5 * c.pixels[i]);
     }
     r.depth = view.depth.pixels;
-    timings_.edgesLinesCorners += secondsSince(start);
+    timings.edgesLinesCorners += secondsSince(start);
     if (keepLayers) *keepLayers = std::move(layers);
     return r;
 }
@@ -150,7 +152,7 @@ void FeatureBaker::accumulate(size_t viewpoint, const std::array<FaceResult, 6>&
         return;
     }
     // Each texel is written by one thread only: no synchronisation needed.
-    parallelFor(texels_.size(), [&](size_t i) {
+    parallelFor(texels_.size(), /*grain=*/4096, [&](size_t i) {
         visit(i, [&](int, size_t, float fv) { f_[texels_[i]] = std::max(f_[texels_[i]], fv); });
     });
     timings_.projection += secondsSince(start);
@@ -159,12 +161,19 @@ void FeatureBaker::accumulate(size_t viewpoint, const std::array<FaceResult, 6>&
 void FeatureBaker::step(ViewSource& source) {
     FOLDVR_CHECK(!finished(), "every viewpoint is baked already");
     const auto transforms = cubeMapFaces(viewpoints_[done_], kNearPlane, kFarPlane);
-    std::array<FaceResult, 6> faces;
+    // Rendering stays on the calling (GL) thread; the image stages of the six faces then run on all cores.
+    std::array<RenderedView, 6> views;
     for (int f = 0; f < 6; ++f) {
         auto start = Clock::now();
-        const RenderedView view = source.render(transforms[f], parameters_.viewResolution, parameters_.viewResolution);
+        views[f] = source.render(transforms[f], parameters_.viewResolution, parameters_.viewResolution);
         timings_.render += secondsSince(start);
-        faces[f] = processFace(view, transforms[f], nullptr);
+    }
+    std::array<FaceResult, 6> faces;
+    std::array<BakeTimings, 6> faceTimings{};
+    parallelFor(6, /*grain=*/1, [&](size_t f) { faces[f] = processFace(views[f], transforms[f], nullptr, faceTimings[f]); });
+    for (const BakeTimings& t : faceTimings) {
+        timings_.salience += t.salience;
+        timings_.edgesLinesCorners += t.edgesLinesCorners;
     }
     accumulate(done_, faces, nullptr);
     ++done_;
@@ -175,15 +184,14 @@ std::array<FaceInspection, 6> FeatureBaker::inspect(size_t index, ViewSource& so
     const auto transforms = cubeMapFaces(viewpoints_[index], kNearPlane, kFarPlane);
     std::array<FaceResult, 6> faces;
     std::array<FaceInspection, 6> out;
-    const BakeTimings saved = timings_;
     for (int f = 0; f < 6; ++f) {
         out[f].view = source.render(transforms[f], parameters_.viewResolution, parameters_.viewResolution);
-        faces[f] = processFace(out[f].view, transforms[f], &out[f].layers);
+        BakeTimings ignored;
+        faces[f] = processFace(out[f].view, transforms[f], &out[f].layers, ignored);
         out[f].detail = ImageFloat(parameters_.viewResolution, parameters_.viewResolution);
         out[f].combined = ImageFloat(parameters_.viewResolution, parameters_.viewResolution);
     }
     accumulate(index, faces, &out);
-    timings_ = saved;  // inspection is not part of the bake's cost
     return out;
 }
 

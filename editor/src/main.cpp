@@ -15,6 +15,7 @@ const char* kUsage =
     "       foldvr new PROJECT --scene S --navmesh N [--space WxD] [--force]\n"
     "       foldvr render PROJECT [--eye x,y,z --yaw D --pitch D | --top] --size WxH --out F.png [--depth F.png]\n"
     "       foldvr bake PROJECT [--force] [--dump-views DIR [--views I,J]]\n"
+    "       foldvr bench bake PROJECT [--viewpoints N]\n"
     "Run 'foldvr COMMAND --help' for the options of a command.\n";
 
 struct Command {
@@ -26,6 +27,7 @@ const Command kCommands[] = {
     {"new", foldvr::cli::runNew},
     {"render", foldvr::cli::runRender},
     {"bake", foldvr::cli::runBake},
+    {"bench", foldvr::cli::runBench},
     {"editor", foldvr::cli::runEditor},
 };
 

@@ -25,7 +25,7 @@ struct FeatureMap {
     std::vector<float> g;  // geometric detail, [0, 1]
 };
 
-// Seconds spent in each stage, summed over views.
+// Seconds spent in each stage, summed over views (and over threads for the per-face image stages).
 struct BakeTimings {
     double atlas = 0, detail = 0, render = 0, salience = 0, edgesLinesCorners = 0, projection = 0, blur = 0;
 };
@@ -59,7 +59,8 @@ public:
 
 private:
     struct FaceResult;
-    FaceResult processFace(const RenderedView& view, const ViewTransform& transform, ViewLayers* keepLayers);
+    FaceResult processFace(const RenderedView& view, const ViewTransform& transform, ViewLayers* keepLayers,
+                           BakeTimings& timings) const;
     void accumulate(size_t viewpoint, const std::array<FaceResult, 6>& faces, std::array<FaceInspection, 6>* inspection);
 
     const Scene& scene_;

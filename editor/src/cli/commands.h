@@ -7,6 +7,7 @@ int runInfo(int argc, char** argv);
 int runNew(int argc, char** argv);
 int runRender(int argc, char** argv);
 int runBake(int argc, char** argv);
+int runBench(int argc, char** argv);
 int runEditor(int argc, char** argv);
 
 }  // namespace foldvr::cli

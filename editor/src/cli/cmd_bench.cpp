@@ -1,0 +1,90 @@
+// foldvr bench bake PROJECT: Step 1's cost, stage by stage, without writing anything.
+#include <sys/resource.h>
+
+#include <chrono>
+#include <cstdio>
+#include <string>
+
+#include "cli/arguments.h"
+#include "cli/commands.h"
+#include "foldvr/context.h"
+#include "foldvr/feature_bake.h"
+#include "foldvr/gltf_loader.h"
+#include "foldvr/navmesh.h"
+#include "foldvr/project.h"
+#include "foldvr/render/gl_context.h"
+#include "foldvr/render/scene_view_source.h"
+
+namespace foldvr::cli {
+namespace {
+
+const char* kHelp =
+    "usage: foldvr bench bake PROJECT [--viewpoints N]\n"
+    "  Runs Step 1 at the project's settings without writing results and prints the time of each stage (atlas,\n"
+    "  detail, render, salience, edges/lines/corners, projection, blur), the counts (viewpoints, views, texels,\n"
+    "  triangles) and the peak resident memory. --viewpoints N bakes only the first N viewpoints and also prints\n"
+    "  the extrapolated total for all of them.\n";
+
+double peakResidentMegabytes() {
+    rusage usage{};
+    getrusage(RUSAGE_SELF, &usage);
+    return double(usage.ru_maxrss) / 1024.0;  // Linux reports kilobytes
+}
+
+}  // namespace
+
+int runBench(int argc, char** argv) {
+    Arguments args(argc, argv, 1, {{"help", false}, {"viewpoints", true}});
+    if (args.flag("help")) {
+        std::fputs(kHelp, stdout);
+        return 0;
+    }
+    if (args.positional().size() != 2 || args.positional()[0] != "bake") throw UsageError("usage: foldvr bench bake PROJECT");
+    const auto start = std::chrono::steady_clock::now();
+    const Project project = loadProject(args.positional()[1]);
+    ConsoleContext context;
+    const Scene scene = loadGltf(project.scenePath(), context);
+    const NavMesh navmesh = NavMesh::load(project.navmeshPath());
+    const double loadSeconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+    auto gl = createHeadlessContext();
+    const SceneGpu gpu(scene);
+    const SceneRenderer renderer;
+    SceneViewSource source(gpu, renderer);
+    FeatureBaker baker(scene, navmesh, project.bake, context);
+    const size_t all = baker.viewpoints().size();
+    size_t limit = all;
+    if (auto n = args.number("viewpoints")) {
+        if (*n < 1) throw UsageError("--viewpoints must be at least 1");
+        limit = std::min(all, size_t(*n));
+    }
+    const auto bakeStart = std::chrono::steady_clock::now();
+    for (size_t i = 0; i < limit; ++i) baker.step(source);
+    const double stepSeconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - bakeStart).count();
+    if (baker.finished()) baker.finish();
+    const BakeTimings& t = baker.timings();
+
+    std::printf("bench bake: %s\n", project.file.c_str());
+    std::printf("  OpenGL: %s\n", GlContext::describeCurrent().c_str());
+    std::printf("  triangles %zu, atlas texels %zu (%d page(s) of %d^2, %zu charts), viewpoints %zu (baked %zu), views %zu at %d px\n",
+                scene.triangleCount(), size_t(baker.atlas().usedTexels), baker.atlas().pageCount, baker.atlas().pageSize,
+                size_t(baker.atlas().chartCount), all, limit, limit * 6, project.bake.viewResolution);
+    const double perViewpoint = stepSeconds / double(limit);
+    const struct { const char* name; double seconds; } stages[] = {
+        {"load scene + navmesh", loadSeconds}, {"atlas", t.atlas}, {"geometric detail", t.detail},
+        {"render", t.render}, {"salience", t.salience}, {"edges/lines/corners", t.edgesLinesCorners},
+        {"projection", t.projection}, {"blur", t.blur}};
+    double total = 0;
+    for (const auto& s : stages) total += s.seconds;
+    for (const auto& s : stages) std::printf("  %-22s %8.2f s  %5.1f %%\n", s.name, s.seconds, total > 0 ? 100.0 * s.seconds / total : 0.0);
+    // Salience and edges/lines/corners run on several threads: their seconds are summed over threads.
+    const double wall = loadSeconds + t.atlas + t.detail + stepSeconds + t.blur;
+    std::printf("  %-22s %8.2f s  (salience and edges/lines/corners summed over threads)\n", "stages summed", total);
+    std::printf("  %-22s %8.2f s\n", "wall time", wall);
+    std::printf("  per viewpoint          %8.1f ms (%.1f ms per view)\n", perViewpoint * 1000.0, perViewpoint * 1000.0 / 6.0);
+    if (limit < all)
+        std::printf("  extrapolated wall time for all %zu viewpoints: %.1f s\n", all, wall - stepSeconds + perViewpoint * double(all));
+    std::printf("  peak resident memory   %8.1f MB\n", peakResidentMegabytes());
+    return 0;
+}
+
+}  // namespace foldvr::cli
