@@ -3,9 +3,50 @@
 #include <epoxy/gl.h>
 
 #include <algorithm>
+#include <cmath>
 #include <cstddef>
+#include <map>
+#include <tuple>
+
+#include <glm/common.hpp>
 
 namespace foldvr {
+namespace {
+
+// Reorders each draw range's triangles by the grid cell of their centroid, so that each (range, cell) is one
+// contiguous cluster with its bounds. The CPU scene keeps its own order (the atlas refers to it).
+std::vector<std::uint32_t> clusterTriangles(const Scene& scene, std::vector<DrawCluster>& clusters) {
+    std::vector<std::uint32_t> out;
+    out.reserve(scene.indices.size());
+    for (size_t r = 0; r < scene.ranges.size(); ++r) {
+        const DrawRange& range = scene.ranges[r];
+        std::map<std::tuple<int, int, int>, std::vector<std::uint32_t>> cells;  // ordered: deterministic draws
+        for (std::uint32_t i = range.firstIndex; i + 2 < range.firstIndex + range.indexCount; i += 3) {
+            const glm::vec3 c = (scene.vertices[scene.indices[i]].position + scene.vertices[scene.indices[i + 1]].position +
+                                 scene.vertices[scene.indices[i + 2]].position) / 3.0f;
+            const auto key = std::make_tuple(int(std::floor(c.x / SceneGpu::kClusterCell)), int(std::floor(c.y / SceneGpu::kClusterCell)),
+                                             int(std::floor(c.z / SceneGpu::kClusterCell)));
+            auto& list = cells[key];
+            list.insert(list.end(), {scene.indices[i], scene.indices[i + 1], scene.indices[i + 2]});
+        }
+        for (const auto& [key, list] : cells) {
+            DrawCluster cluster;
+            cluster.firstIndex = std::uint32_t(out.size());
+            cluster.indexCount = std::uint32_t(list.size());
+            cluster.range = int(r);
+            cluster.lo = cluster.hi = scene.vertices[list[0]].position;
+            for (std::uint32_t v : list) {
+                cluster.lo = glm::min(cluster.lo, scene.vertices[v].position);
+                cluster.hi = glm::max(cluster.hi, scene.vertices[v].position);
+            }
+            out.insert(out.end(), list.begin(), list.end());
+            clusters.push_back(cluster);
+        }
+    }
+    return out;
+}
+
+}  // namespace
 
 SceneGpu::SceneGpu(const Scene& scene) : scene_(scene) {
     unsigned name = 0;
@@ -13,10 +54,11 @@ SceneGpu::SceneGpu(const Scene& scene) : scene_(scene) {
     vertices_ = gl::Buffer(name);
     glNamedBufferStorage(name, GLsizeiptr(std::max<size_t>(1, scene.vertices.size() * sizeof(SceneVertex))),
                          scene.vertices.empty() ? nullptr : scene.vertices.data(), 0);
+    const std::vector<std::uint32_t> clustered = clusterTriangles(scene, clusters_);
     glCreateBuffers(1, &name);
     indices_ = gl::Buffer(name);
-    glNamedBufferStorage(name, GLsizeiptr(std::max<size_t>(1, scene.indices.size() * sizeof(std::uint32_t))),
-                         scene.indices.empty() ? nullptr : scene.indices.data(), 0);
+    glNamedBufferStorage(name, GLsizeiptr(std::max<size_t>(1, clustered.size() * sizeof(std::uint32_t))),
+                         clustered.empty() ? nullptr : clustered.data(), 0);
 
     glCreateVertexArrays(1, &name);
     vao_ = gl::VertexArray(name);

@@ -36,6 +36,20 @@ private:
     GLboolean depthTest_ = GL_FALSE, cullFace_ = GL_FALSE, blend_ = GL_FALSE, depthMask_ = GL_TRUE;
 };
 
+// Conservative frustum test: false only when all eight corners of the box lie outside one clip plane.
+bool boxMayBeVisible(const glm::mat4& viewProjection, const glm::vec3& lo, const glm::vec3& hi) {
+    glm::vec4 corner[8];
+    for (int i = 0; i < 8; ++i)
+        corner[i] = viewProjection * glm::vec4(i & 1 ? hi.x : lo.x, i & 2 ? hi.y : lo.y, i & 4 ? hi.z : lo.z, 1.0f);
+    for (int axis = 0; axis < 3; ++axis)
+        for (float sign : {-1.0f, 1.0f}) {
+            bool allOutside = true;
+            for (const glm::vec4& c : corner) allOutside = allOutside && sign * c[axis] > c.w;
+            if (allOutside) return false;
+        }
+    return true;
+}
+
 }  // namespace
 
 SceneRenderer::SceneRenderer() : program_("scene.vert", "scene.frag") {}
@@ -53,17 +67,24 @@ void SceneRenderer::draw(const SceneGpu& gpu, const ViewTransform& view) const {
     program_.set("uProjection", glm::mat4(view.projection));
     glBindVertexArray(gpu.vertexArray());
     const Scene& scene = gpu.scene();
-    for (const DrawRange& range : scene.ranges) {
-        const SceneMaterial fallback;
-        const SceneMaterial& m = range.material >= 0 ? scene.materials[range.material] : fallback;
-        const unsigned texture = range.hasUv ? gpu.texture(m.baseColorTexture) : 0;
-        program_.set("uBaseColorFactor", m.baseColorFactor);
-        program_.set("uHasTexture", texture ? 1 : 0);
-        program_.set("uAlphaMask", m.alphaMode == AlphaMode::Mask ? 1 : 0);
-        program_.set("uAlphaCutoff", m.alphaCutoff);
-        glBindTextureUnit(0, texture);
-        glDrawElements(GL_TRIANGLES, GLsizei(range.indexCount), GL_UNSIGNED_INT,
-                       reinterpret_cast<const void*>(size_t(range.firstIndex) * sizeof(std::uint32_t)));
+    const glm::mat4 viewProjection(view.projection * view.view);
+    int boundRange = -1;
+    for (const DrawCluster& cluster : gpu.clusters()) {
+        if (!boxMayBeVisible(viewProjection, cluster.lo, cluster.hi)) continue;
+        if (cluster.range != boundRange) {
+            const DrawRange& range = scene.ranges[cluster.range];
+            const SceneMaterial fallback;
+            const SceneMaterial& m = range.material >= 0 ? scene.materials[range.material] : fallback;
+            const unsigned texture = range.hasUv ? gpu.texture(m.baseColorTexture) : 0;
+            program_.set("uBaseColorFactor", m.baseColorFactor);
+            program_.set("uHasTexture", texture ? 1 : 0);
+            program_.set("uAlphaMask", m.alphaMode == AlphaMode::Mask ? 1 : 0);
+            program_.set("uAlphaCutoff", m.alphaCutoff);
+            glBindTextureUnit(0, texture);
+            boundRange = cluster.range;
+        }
+        glDrawElements(GL_TRIANGLES, GLsizei(cluster.indexCount), GL_UNSIGNED_INT,
+                       reinterpret_cast<const void*>(size_t(cluster.firstIndex) * sizeof(std::uint32_t)));
     }
     glBindTextureUnit(0, 0);
 }

@@ -7,11 +7,23 @@
 
 namespace foldvr {
 
+// A spatial cluster of one draw range's triangles: drawn only when its box meets the view frustum.
+struct DrawCluster {
+    std::uint32_t firstIndex = 0, indexCount = 0;  // into the GPU index buffer (clustered order)
+    int range = 0;                                 // Scene::ranges entry it came from (material, UVs)
+    glm::vec3 lo{0.0f}, hi{0.0f};                  // world-space bounds
+};
+
 class SceneGpu {
 public:
+    // Side of the cubic cells triangles are clustered by (by centroid), metres: small enough that a cube face of a
+    // viewpoint skips most of a scene, large enough that an indoor scene has a few hundred draws, not thousands.
+    static constexpr float kClusterCell = 4.0f;
+
     explicit SceneGpu(const Scene& scene);  // requires a current GL 4.5 context
     const Scene& scene() const { return scene_; }
     unsigned vertexArray() const { return vao_.get(); }
+    const std::vector<DrawCluster>& clusters() const { return clusters_; }
     unsigned texture(int image) const { return image >= 0 && image < int(textures_.size()) ? textures_[image].get() : 0; }
 
 private:
@@ -19,6 +31,7 @@ private:
     gl::Buffer vertices_, indices_;
     gl::VertexArray vao_;
     std::vector<gl::Texture> textures_;
+    std::vector<DrawCluster> clusters_;
 };
 
 }  // namespace foldvr
