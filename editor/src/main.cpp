@@ -14,6 +14,7 @@ const char* kUsage =
     "       foldvr info FILE                  statistics and validation of a scene, navigation mesh or project\n"
     "       foldvr new PROJECT --scene S --navmesh N [--space WxD] [--force]\n"
     "       foldvr render PROJECT [--eye x,y,z --yaw D --pitch D | --top] --size WxH --out F.png [--depth F.png]\n"
+    "                             [--layer f|g [--range LO,HI]]\n"
     "       foldvr bake PROJECT [--force] [--dump-views DIR [--views I,J]]\n"
     "       foldvr bench bake PROJECT [--viewpoints N]\n"
     "Run 'foldvr COMMAND --help' for the options of a command.\n";

@@ -1,40 +1,12 @@
 #include "foldvr/render/scene_renderer.h"
 
+#include "gl_state_guard.h"
+
 #include <epoxy/gl.h>
 
 namespace foldvr {
 namespace {
 
-// Saves the state a pass changes and puts it back when the pass ends (GL hygiene: no state leaks between passes).
-class StateGuard {
-public:
-    StateGuard() {
-        glGetIntegerv(GL_DRAW_FRAMEBUFFER_BINDING, &framebuffer_);
-        glGetIntegerv(GL_VIEWPORT, viewport_);
-        glGetIntegerv(GL_CURRENT_PROGRAM, &program_);
-        glGetIntegerv(GL_VERTEX_ARRAY_BINDING, &vao_);
-        depthTest_ = glIsEnabled(GL_DEPTH_TEST);
-        cullFace_ = glIsEnabled(GL_CULL_FACE);
-        blend_ = glIsEnabled(GL_BLEND);
-        glGetBooleanv(GL_DEPTH_WRITEMASK, &depthMask_);
-        glGetIntegerv(GL_DEPTH_FUNC, &depthFunc_);
-    }
-    ~StateGuard() {
-        glBindFramebuffer(GL_DRAW_FRAMEBUFFER, GLuint(framebuffer_));
-        glViewport(viewport_[0], viewport_[1], viewport_[2], viewport_[3]);
-        glUseProgram(GLuint(program_));
-        glBindVertexArray(GLuint(vao_));
-        depthTest_ ? glEnable(GL_DEPTH_TEST) : glDisable(GL_DEPTH_TEST);
-        cullFace_ ? glEnable(GL_CULL_FACE) : glDisable(GL_CULL_FACE);
-        blend_ ? glEnable(GL_BLEND) : glDisable(GL_BLEND);
-        glDepthMask(depthMask_);
-        glDepthFunc(GLenum(depthFunc_));
-    }
-
-private:
-    GLint framebuffer_ = 0, viewport_[4] = {}, program_ = 0, vao_ = 0, depthFunc_ = GL_LESS;
-    GLboolean depthTest_ = GL_FALSE, cullFace_ = GL_FALSE, blend_ = GL_FALSE, depthMask_ = GL_TRUE;
-};
 
 // Conservative frustum test: false only when all eight corners of the box lie outside one clip plane.
 bool boxMayBeVisible(const glm::mat4& viewProjection, const glm::vec3& lo, const glm::vec3& hi) {
@@ -55,7 +27,7 @@ bool boxMayBeVisible(const glm::mat4& viewProjection, const glm::vec3& lo, const
 SceneRenderer::SceneRenderer() : program_("scene.vert", "scene.frag") {}
 
 void SceneRenderer::draw(const SceneGpu& gpu, const ViewTransform& view) const {
-    StateGuard guard;
+    GlStateGuard guard;
     glEnable(GL_DEPTH_TEST);
     glDepthFunc(GL_LESS);
     glDepthMask(GL_TRUE);
@@ -90,7 +62,7 @@ void SceneRenderer::draw(const SceneGpu& gpu, const ViewTransform& view) const {
 }
 
 RenderedFrame SceneRenderer::render(const SceneGpu& gpu, const ViewTransform& view, RenderTarget& target) const {
-    StateGuard guard;
+    GlStateGuard guard;
     glBindFramebuffer(GL_DRAW_FRAMEBUFFER, target.framebuffer());
     glViewport(0, 0, target.width(), target.height());
     target.clear();

@@ -8,30 +8,15 @@
 #include <filesystem>
 
 #include "foldvr/image.h"
-#include "test_support.h"
+#include "cli/cli_support.h"
 
 namespace fs = std::filesystem;
 
 namespace {
 
-struct Result {
-    int exitCode = -1;
-    std::string output;  // stdout and stderr together
-};
-
-Result runFoldvr(const std::string& arguments) {
-    const std::string command = std::string(FOLDVR_EXECUTABLE) + " " + arguments + " 2>&1";
-    Result r;
-    FILE* pipe = popen(command.c_str(), "r");
-    char buffer[4096];
-    size_t n;
-    while ((n = fread(buffer, 1, sizeof buffer, pipe)) > 0) r.output.append(buffer, n);
-    const int status = pclose(pipe);
-    r.exitCode = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
-    return r;
-}
-
-std::string sample(const std::string& file) { return foldvr::test::sourcePath("projects/underworks_warehouse/" + file).string(); }
+using foldvr::test::runFoldvr;
+using foldvr::test::sample;
+using Result = foldvr::test::CommandResult;
 
 // The last line printed, which is where the one-line error goes.
 std::string lastLine(const std::string& output) {

@@ -1,14 +1,27 @@
-// foldvr render PROJECT: one conventional frame (perspective or top view) with optional linear depth.
+// foldvr render PROJECT: one conventional frame (perspective or top view) with optional linear depth, or the scene
+// coloured by a baked feature-map layer (--layer f|g) with a colour bar legend.
+#include <algorithm>
 #include <cstdio>
+#include <cstdint>
+#include <filesystem>
+#include <optional>
+#include <stdexcept>
+#include <string>
+#include <tuple>
+#include <vector>
 
 #include "cli/arguments.h"
 #include "cli/commands.h"
+#include "foldvr/atlas.h"
 #include "foldvr/context.h"
+#include "foldvr/derived_results.h"
 #include "foldvr/errors.h"
+#include "foldvr/feature_map_io.h"
 #include "foldvr/gltf_loader.h"
 #include "foldvr/navmesh.h"
 #include "foldvr/project.h"
 #include "foldvr/render/gl_context.h"
+#include "foldvr/render/layer_renderer.h"
 #include "foldvr/render/scene_renderer.h"
 #include "foldvr/view_defaults.h"
 
@@ -16,19 +29,119 @@ namespace foldvr::cli {
 namespace {
 
 const char* kHelp =
-    "usage: foldvr render PROJECT --out F.png [--size WxH] [--depth D.png]\n"
+    "usage: foldvr render PROJECT --out F.png [--size WxH] [--depth D.png] [--layer f|g [--range LO,HI]]\n"
     "                     [--eye x,y,z] [--yaw DEG] [--pitch DEG] [--fov DEG] | [--top]\n"
     "  Renders the scene from a virtual camera (default: the first quad's centre at eye height, yaw 0 = looking\n"
     "  along -Z) or, with --top, an orthographic top view of the navigation mesh's area (+x right, +z down).\n"
     "  --depth writes linear depth as a 16-bit PNG in millimetres (0 = nothing drawn).\n"
-    "  --size defaults to 640x480.\n";
+    "  --size defaults to 640x480.\n"
+    "  --layer f|g colours the scene by the baked feature map (run foldvr bake PROJECT first): f = feature\n"
+    "  intensity, g = geometric detail, through the viridis colour map (dark blue = LO, yellow = HI), with a\n"
+    "  colour bar along the right edge (5 ticks: LO at the bottom, HI at the top) and dark grey where nothing\n"
+    "  is drawn. --range LO,HI sets the colour range (default: 0,1 for g; 0 to the 99th percentile of the\n"
+    "  non-zero f texels for f). --depth still writes the scene's depth.\n";
+
+std::pair<float, float> parseRange(const std::string& text) {
+    const size_t comma = text.find(',');
+    try {
+        if (comma == std::string::npos) throw std::invalid_argument("no comma");
+        size_t used = 0;
+        const std::string a = text.substr(0, comma), b = text.substr(comma + 1);
+        const float lo = std::stof(a, &used);
+        if (used != a.size()) throw std::invalid_argument("trailing");
+        const float hi = std::stof(b, &used);
+        if (used != b.size()) throw std::invalid_argument("trailing");
+        if (!(lo < hi)) throw UsageError("--range needs LO < HI, got " + text);
+        return {lo, hi};
+    } catch (const UsageError&) {
+        throw;
+    } catch (const std::exception&) {
+        throw UsageError("--range needs two numbers LO,HI, got " + text);
+    }
+}
+
+// The 99th percentile of the non-zero values (1 when there are none).
+float percentile99OfNonZero(const std::vector<float>& values) {
+    std::vector<float> nonZero;
+    for (float v : values)
+        if (v != 0.0f) nonZero.push_back(v);
+    if (nonZero.empty()) return 1.0f;
+    const size_t k = std::min(nonZero.size() - 1, size_t(0.99 * double(nonZero.size() - 1) + 0.5));
+    std::nth_element(nonZero.begin(), nonZero.begin() + std::ptrdiff_t(k), nonZero.end());
+    return nonZero[k];
+}
+
+void setPixel(ImageRGBA8& image, int x, int y, std::uint8_t r, std::uint8_t g, std::uint8_t b) {
+    if (x < 0 || y < 0 || x >= image.width || y >= image.height) return;
+    std::uint8_t* p = image.at(x, y);
+    p[0] = r, p[1] = g, p[2] = b, p[3] = 255;
+}
+
+// A vertical viridis bar along the right edge, LO at the bottom, HI at the top, with a 1 px white border and
+// 5 tick marks (LO, 25 %, 50 %, 75 %, HI) on its left. Skipped on images too small to hold it.
+void drawLegend(ImageRGBA8& image, float lo, float hi) {
+    constexpr int kBarWidth = 16, kMargin = 10, kTick = 5;
+    const int x0 = image.width - kMargin - kBarWidth, x1 = image.width - kMargin - 1;  // bar interior, inclusive
+    const int y0 = std::max(kMargin, image.height / 10), y1 = image.height - 1 - y0;
+    if (x0 - kTick - 4 < 0 || y0 - 4 < 0 || y1 - y0 < 8) return;
+    // A dark backing panel, so the white border and ticks read over any scene colour.
+    for (int y = y0 - 4; y <= y1 + 4; ++y)
+        for (int x = x0 - kTick - 4; x <= x1 + 4; ++x) setPixel(image, x, y, 32, 32, 32);
+    ImageFloat ramp(1, y1 - y0 + 1);
+    for (int y = y0; y <= y1; ++y) ramp.at(0, y - y0) = hi - (hi - lo) * float(y - y0) / float(y1 - y0);
+    const ImageRGBA8 colours = colourise(ramp, lo, hi);
+    for (int y = y0; y <= y1; ++y) {
+        const std::uint8_t* c = colours.at(0, y - y0);
+        for (int x = x0; x <= x1; ++x) setPixel(image, x, y, c[0], c[1], c[2]);
+    }
+    for (int x = x0 - 1; x <= x1 + 1; ++x) setPixel(image, x, y0 - 1, 255, 255, 255), setPixel(image, x, y1 + 1, 255, 255, 255);
+    for (int y = y0 - 1; y <= y1 + 1; ++y) setPixel(image, x0 - 1, y, 255, 255, 255), setPixel(image, x1 + 1, y, 255, 255, 255);
+    for (int i = 0; i < 5; ++i) {
+        const int y = y0 + (y1 - y0) * i / 4;
+        for (int x = x0 - 1 - kTick; x < x0 - 1; ++x) setPixel(image, x, y, 255, 255, 255);
+    }
+}
+
+ImageRGBA8 renderLayer(const Project& project, const Scene& scene, const std::string& layerName,
+                       const std::optional<std::string>& rangeText, const ViewTransform& view, int width, int height,
+                       Context& context) {
+    const DerivedResults results(project);
+    const std::string path = results.pathOf("feature_map.bin");
+    if (!std::filesystem::exists(path)) throw InputError(path, "no feature map: run foldvr bake PROJECT first");
+    if (results.status(Stage::Bake) == ResultStatus::Stale)
+        std::fprintf(stderr, "warning: the feature map is stale (its inputs changed since the bake); run foldvr bake "
+                             "again to update it. Rendering it anyway.\n");
+    const FeatureMapFile file = loadFeatureMap(path);
+    AtlasOptions options;
+    options.texelsPerMetre = project.bake.atlasTexelsPerMetre;
+    const Atlas atlas = buildAtlas(scene, options, context);
+    if (!matchesAtlas(file, atlas))
+        throw InputError(path, "feature map does not match the scene's atlas: run foldvr bake PROJECT again");
+    const std::vector<float>& layer = layerName == "f" ? file.map.f : file.map.g;
+    if (layer.size() != atlas.texelTriangle.size())
+        throw InputError(path, "feature map layer " + layerName + " has the wrong size: run foldvr bake PROJECT again");
+
+    float lo = 0.0f, hi = 1.0f;
+    if (rangeText) std::tie(lo, hi) = parseRange(*rangeText);
+    else if (layerName == "f") hi = std::max(percentile99OfNonZero(layer), 1e-6f);
+
+    const LayerRenderer renderer(scene, atlas, layer, LayerFilter::Linear);
+    const LayerFrame frame = renderer.render(view, width, height);
+    ImageRGBA8 image = colourise(frame.value, lo, hi);
+    for (int y = 0; y < height; ++y)
+        for (int x = 0; x < width; ++x)
+            if (frame.coverage.at(x, y) < 0.5f) setPixel(image, x, y, 48, 48, 48);
+    drawLegend(image, lo, hi);
+    std::printf("legend: %g (bottom) .. %g (top)\n", double(lo), double(hi));
+    return image;
+}
 
 }  // namespace
 
 int runRender(int argc, char** argv) {
     Arguments args(argc, argv, 1,
                    {{"help", false}, {"out", true}, {"depth", true}, {"size", true}, {"eye", true}, {"yaw", true},
-                    {"pitch", true}, {"fov", true}, {"top", false}, {"verbose", false}});
+                    {"pitch", true}, {"fov", true}, {"top", false}, {"verbose", false}, {"layer", true}, {"range", true}});
     if (args.flag("help")) {
         std::fputs(kHelp, stdout);
         return 0;
@@ -38,6 +151,10 @@ int runRender(int argc, char** argv) {
     const auto [width, height] = args.size("size").value_or(std::make_pair(640, 480));
     if (args.flag("top") && (args.value("eye") || args.value("yaw") || args.value("pitch")))
         throw UsageError("--top cannot be combined with --eye, --yaw or --pitch");
+    const std::optional<std::string> layer = args.value("layer");
+    if (layer && *layer != "f" && *layer != "g") throw UsageError("--layer must be f or g, got " + *layer);
+    if (args.value("range") && !layer) throw UsageError("--range needs --layer");
+    if (auto range = args.value("range")) parseRange(*range);
 
     const Project project = loadProject(args.positional()[0]);
     ConsoleContext context(args.flag("verbose"));
@@ -59,11 +176,16 @@ int runRender(int argc, char** argv) {
 
     auto gl = createHeadlessContext();
     context.info("OpenGL: " + GlContext::describeCurrent());
-    const SceneGpu gpu(scene);
-    const SceneRenderer renderer;
-    const RenderedFrame frame = renderer.render(gpu, view, width, height);
-    writePng(out, frame.colour);
-    if (auto depth = args.value("depth")) writeDepthPng(*depth, frame.depth);
+    if (layer) {
+        writePng(out, renderLayer(project, scene, *layer, args.value("range"), view, width, height, context));
+    }
+    if (!layer || args.value("depth")) {
+        const SceneGpu gpu(scene);
+        const SceneRenderer renderer;
+        const RenderedFrame frame = renderer.render(gpu, view, width, height);
+        if (!layer) writePng(out, frame.colour);
+        if (auto depth = args.value("depth")) writeDepthPng(*depth, frame.depth);
+    }
     std::printf("wrote %s (%dx%d)\n", out.c_str(), width, height);
     return 0;
 }
