@@ -35,6 +35,7 @@ find_package(CGAL REQUIRED)
 # CONFIG: CGAL ships a FindOpenMesh module that would shadow OpenMesh's own package file.
 find_package(OpenMesh CONFIG REQUIRED)
 find_package(TinyGLTF REQUIRED)
+find_package(embree 3 REQUIRED)
 pkg_check_modules(EPOXY REQUIRED IMPORTED_TARGET epoxy)
 
 add_subdirectory(shaders)

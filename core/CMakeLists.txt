@@ -8,7 +8,7 @@ target_include_directories(foldvr_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/includ
 # .cpp files that need them, never by public headers, so they do not slow every translation unit down.
 target_link_libraries(foldvr_core
   PUBLIC glm::glm Threads::Threads
-  PRIVATE foldvr_warnings Eigen3::Eigen nlohmann_json::nlohmann_json CGAL::CGAL OpenMeshCore TinyGLTF::TinyGLTF
+  PRIVATE foldvr_warnings Eigen3::Eigen nlohmann_json::nlohmann_json CGAL::CGAL OpenMeshCore TinyGLTF::TinyGLTF embree
           ${OpenCV_LIBS})
 target_include_directories(foldvr_core SYSTEM PRIVATE ${OpenCV_INCLUDE_DIRS})
 target_compile_definitions(foldvr_core PUBLIC GLM_FORCE_XYZW_ONLY _USE_MATH_DEFINES)
