@@ -5,6 +5,7 @@
 #include <algorithm>
 #include <chrono>
 #include <cmath>
+#include <memory>
 #include <thread>
 
 #include <glm/mat4x4.hpp>
@@ -93,7 +94,13 @@ FeatureBaker::FeatureBaker(const Scene& scene, const NavMesh& navmesh, const Bak
                  " texels, " + std::to_string(scene.triangleCount()) + " triangles");
 }
 
-FeatureBaker::~FeatureBaker() = default;
+FeatureBaker::~FeatureBaker() {
+    try {
+        waitForPending();
+    } catch (...) {
+        // Destroyed while unwinding (cancelled or failed): the background job's error is not the one to report.
+    }
+}
 
 FeatureBaker::FaceResult FeatureBaker::processFace(const RenderedView& view, const ViewTransform& transform, ViewLayers* keepLayers,
                                                    BakeTimings& timings) const {
@@ -160,27 +167,38 @@ void FeatureBaker::accumulate(size_t viewpoint, const std::array<FaceResult, 6>&
 
 void FeatureBaker::step(ViewSource& source) {
     FOLDVR_CHECK(!finished(), "every viewpoint is baked already");
-    const auto transforms = cubeMapFaces(viewpoints_[done_], kNearPlane, kFarPlane);
-    // Rendering stays on the calling (GL) thread; the image stages of the six faces then run on all cores.
-    std::array<RenderedView, 6> views;
+    const size_t viewpoint = done_;
+    const auto transforms = cubeMapFaces(viewpoints_[viewpoint], kNearPlane, kFarPlane);
+    // Rendering stays on the calling (GL) thread. llvmpipe shades vertices on that thread, so a vertex-bound scene
+    // leaves the other cores idle: the image stages of this viewpoint run in the background while the caller
+    // renders the next one. One viewpoint is in flight at a time, so f is only ever written by one job.
+    auto views = std::make_shared<std::array<RenderedView, 6>>();
     for (int f = 0; f < 6; ++f) {
         auto start = Clock::now();
-        views[f] = source.render(transforms[f], parameters_.viewResolution, parameters_.viewResolution);
+        (*views)[f] = source.render(transforms[f], parameters_.viewResolution, parameters_.viewResolution);
         timings_.render += secondsSince(start);
     }
-    std::array<FaceResult, 6> faces;
-    std::array<BakeTimings, 6> faceTimings{};
-    parallelFor(6, /*grain=*/1, [&](size_t f) { faces[f] = processFace(views[f], transforms[f], nullptr, faceTimings[f]); });
-    for (const BakeTimings& t : faceTimings) {
-        timings_.salience += t.salience;
-        timings_.edgesLinesCorners += t.edgesLinesCorners;
-    }
-    accumulate(done_, faces, nullptr);
+    waitForPending();
+    pending_ = std::async(std::launch::async, [this, views, transforms, viewpoint] {
+        std::array<FaceResult, 6> faces;
+        std::array<BakeTimings, 6> faceTimings{};
+        parallelFor(6, /*grain=*/1, [&](size_t f) { faces[f] = processFace((*views)[f], transforms[f], nullptr, faceTimings[f]); });
+        for (const BakeTimings& t : faceTimings) {
+            timings_.salience += t.salience;
+            timings_.edgesLinesCorners += t.edgesLinesCorners;
+        }
+        accumulate(viewpoint, faces, nullptr);
+    });
     ++done_;
+}
+
+void FeatureBaker::waitForPending() {
+    if (pending_.valid()) pending_.get();  // rethrows what the background job threw
 }
 
 std::array<FaceInspection, 6> FeatureBaker::inspect(size_t index, ViewSource& source) {
     FOLDVR_CHECK(index < viewpoints_.size(), "viewpoint index out of range");
+    waitForPending();
     const auto transforms = cubeMapFaces(viewpoints_[index], kNearPlane, kFarPlane);
     std::array<FaceResult, 6> faces;
     std::array<FaceInspection, 6> out;
@@ -197,6 +215,7 @@ std::array<FaceInspection, 6> FeatureBaker::inspect(size_t index, ViewSource& so
 
 FeatureMap FeatureBaker::finish() {
     FOLDVR_CHECK(finished(), "finish() before every viewpoint was baked");
+    waitForPending();
     const auto start = Clock::now();
     FeatureMap map;
     map.f = f_;

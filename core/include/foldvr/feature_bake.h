@@ -5,6 +5,7 @@
 // FeatureBaker is the stateful form (one viewpoint a step, for progress and cancellation); bakeFeatureMap the
 // one-shot form.
 #include <array>
+#include <future>
 #include <memory>
 #include <vector>
 
@@ -49,13 +50,16 @@ public:
     size_t viewpointsDone() const { return done_; }
     bool finished() const { return done_ == viewpoints_.size(); }
 
-    // Renders the next viewpoint's six faces through `source` and accumulates them into f.
+    // Renders the next viewpoint's six faces through `source` (on the calling thread) and accumulates them into f
+    // in the background; the next step, inspect() and finish() wait for it.
     void step(ViewSource& source);
     // The six faces of viewpoint `index` with all layers (does not change the bake).
     std::array<FaceInspection, 6> inspect(size_t index, ViewSource& source);
     // Blurs f within charts and returns the map; call once, after the last step.
     FeatureMap finish();
     const BakeTimings& timings() const { return timings_; }
+    // Waits until the last step's background work is accumulated (rethrows its error).
+    void waitForPending();
 
 private:
     struct FaceResult;
@@ -72,7 +76,8 @@ private:
     std::vector<glm::vec3> texelPosition_;  // world position of each texel in texels_
     std::vector<float> texelDetail_;        // g of each texel in texels_
     std::vector<float> f_;                  // per atlas texel
-    size_t done_ = 0;
+    size_t done_ = 0;             // viewpoints rendered (the last one may still be accumulating)
+    std::future<void> pending_;   // the image stages and accumulation of the last rendered viewpoint
     BakeTimings timings_;
 };
 

@@ -59,6 +59,7 @@ int runBench(int argc, char** argv) {
     }
     const auto bakeStart = std::chrono::steady_clock::now();
     for (size_t i = 0; i < limit; ++i) baker.step(source);
+    baker.waitForPending();
     const double stepSeconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - bakeStart).count();
     if (baker.finished()) baker.finish();
     const BakeTimings& t = baker.timings();
