@@ -203,6 +203,7 @@ std::array<FaceInspection, 6> FeatureBaker::inspect(size_t index, ViewSource& so
     std::array<FaceResult, 6> faces;
     std::array<FaceInspection, 6> out;
     for (int f = 0; f < 6; ++f) {
+        out[f].transform = transforms[f];
         out[f].view = source.render(transforms[f], parameters_.viewResolution, parameters_.viewResolution);
         BakeTimings ignored;
         faces[f] = processFace(out[f].view, transforms[f], &out[f].layers, ignored);
@@ -220,10 +221,24 @@ FeatureMap FeatureBaker::finish() {
     FeatureMap map;
     map.f = f_;
     blurWithinCharts(atlas_, map.f, parameters_.blurSigma);
-    map.g.assign(f_.size(), 0.0f);
-    for (size_t i = 0; i < texels_.size(); ++i) map.g[texels_[i]] = texelDetail_[i];
+    map.g = detailLayer();
     timings_.blur = secondsSince(start);
     return map;
+}
+
+std::vector<float> FeatureBaker::detailLayer() const {
+    std::vector<float> g(atlas_.texelTriangle.size(), 0.0f);
+    for (size_t i = 0; i < texels_.size(); ++i) g[texels_[i]] = texelDetail_[i];
+    return g;
+}
+
+ImageFloat combineViewLayers(const ViewLayers& layers, const ImageFloat& detail, const BakeParameters& p) {
+    ImageFloat out(layers.salience.width, layers.salience.height);
+    for (size_t i = 0; i < out.pixels.size(); ++i)
+        out.pixels[i] = float((p.w1 * layers.salience.pixels[i] + p.w2) *
+                                  (p.w3 * layers.edges.pixels[i] + p.w4 * layers.lines.pixels[i] + p.w5 * layers.corners.pixels[i]) +
+                              p.w6 * detail.pixels[i]);
+    return out;
 }
 
 FeatureMap bakeFeatureMap(const Scene& scene, const NavMesh& navmesh, const BakeParameters& parameters,

@@ -34,10 +34,15 @@ struct BakeTimings {
 // One cube face of one viewpoint, with its layers, for inspection (editor, --dump-views).
 struct FaceInspection {
     RenderedView view;
+    ViewTransform transform;
     ViewLayers layers;
     ImageFloat detail;    // g of the texels visible in this face, splatted at their pixels (0 elsewhere)
     ImageFloat combined;  // f_v of those texels
 };
+
+// f_v = (w1 S + w2)(w3 E + w4 L + w5 C) + w6 g per pixel of a view, from its layers and a per-pixel g image (e.g.
+// the atlas's g rendered in the same view): the combined layer as the paper's Fig. 2 shows it.
+ImageFloat combineViewLayers(const ViewLayers& layers, const ImageFloat& detail, const BakeParameters& parameters);
 
 class FeatureBaker {
 public:
@@ -46,6 +51,8 @@ public:
     ~FeatureBaker();
 
     const Atlas& atlas() const { return atlas_; }
+    // g for every atlas texel (0 on empty texels), available from construction on.
+    std::vector<float> detailLayer() const;
     const std::vector<glm::dvec3>& viewpoints() const { return viewpoints_; }
     size_t viewpointsDone() const { return done_; }
     bool finished() const { return done_ == viewpoints_.size(); }

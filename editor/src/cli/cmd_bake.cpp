@@ -15,6 +15,7 @@
 #include "foldvr/navmesh.h"
 #include "foldvr/project.h"
 #include "foldvr/render/gl_context.h"
+#include "foldvr/render/layer_renderer.h"
 #include "foldvr/render/scene_view_source.h"
 
 namespace foldvr::cli {
@@ -41,13 +42,19 @@ std::vector<size_t> parseIndices(const std::string& text, size_t count) {
     return out;
 }
 
-void dumpViews(FeatureBaker& baker, ViewSource& source, const std::vector<size_t>& indices, const std::string& dir) {
+// Per-view layers as the paper's Fig. 2: g is the atlas's g rendered in the view (not the sparse texel splat the
+// bake sees), and the combined layer is f_v per pixel.
+void dumpViews(FeatureBaker& baker, ViewSource& source, const Scene& scene, const BakeParameters& parameters,
+               const std::vector<size_t>& indices, const std::string& dir) {
     static const char* kFace[6] = {"px", "nx", "py", "ny", "pz", "nz"};
     std::filesystem::create_directories(dir);
+    const LayerRenderer detailRenderer(scene, baker.atlas(), baker.detailLayer(), LayerFilter::Linear);
     for (size_t index : indices) {
-        const auto faces = baker.inspect(index, source);
+        auto faces = baker.inspect(index, source);
         for (int f = 0; f < 6; ++f) {
-            const FaceInspection& i = faces[f];
+            FaceInspection& i = faces[f];
+            i.detail = detailRenderer.render(i.transform, i.view.colour.width, i.view.colour.height).value;
+            i.combined = combineViewLayers(i.layers, i.detail, parameters);
             const std::string stem = dir + "/view" + std::to_string(index) + "_" + kFace[f] + "_";
             float maxDepth = 0.0f, maxCombined = 0.0f;
             for (float d : i.view.depth.pixels) maxDepth = std::max(maxDepth, d);
@@ -99,7 +106,7 @@ int runBake(int argc, char** argv) {
     if (dumping) {
         const size_t n = baker.viewpoints().size();
         const std::vector<size_t> indices = args.value("views") ? parseIndices(*args.value("views"), n) : std::vector<size_t>{0, n / 2};
-        dumpViews(baker, source, indices, *args.value("dump-views"));
+        dumpViews(baker, source, scene, project.bake, indices, *args.value("dump-views"));
         return 0;
     }
 
