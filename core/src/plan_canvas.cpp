@@ -28,6 +28,14 @@ PlanCanvas::PlanCanvas(glm::dvec2 lo, glm::dvec2 hi, int widthPx, Rgba backgroun
     impl_->bgra = cv::Mat(std::clamp(heightPx, 16, 16384), std::max(16, widthPx), CV_8UC4, toScalar(background));
 }
 
+PlanCanvas::PlanCanvas(const ImageRGBA8& background, glm::dvec2 lo, glm::dvec2 hi) : impl_(std::make_unique<Impl>()) {
+    cv::Mat rgba(background.height, background.width, CV_8UC4, const_cast<std::uint8_t*>(background.pixels.data()));
+    cv::cvtColor(rgba, impl_->bgra, cv::COLOR_RGBA2BGRA);
+    impl_->lo = lo;
+    impl_->margin = 0;
+    impl_->scale = double(background.width) / std::max(hi.x - lo.x, 1e-6);
+}
+
 PlanCanvas::~PlanCanvas() = default;
 PlanCanvas::PlanCanvas(PlanCanvas&&) noexcept = default;
 

@@ -19,6 +19,8 @@ class PlanCanvas {
 public:
     // World rectangle [lo, hi] (x, z) mapped into `widthPx` pixels (height follows the aspect), with a margin.
     PlanCanvas(glm::dvec2 lo, glm::dvec2 hi, int widthPx, Rgba background = {24, 24, 28, 255}, int marginPx = 12);
+    // Draws over `background`, whose pixels cover exactly the world rectangle [lo, hi] (a top-view render).
+    PlanCanvas(const ImageRGBA8& background, glm::dvec2 lo, glm::dvec2 hi);
     ~PlanCanvas();
     PlanCanvas(PlanCanvas&&) noexcept;
 
