@@ -1,0 +1,166 @@
+#pragma once
+// Step 2 of the method (Alg. 2, METHOD.md "Step 2"): the mass-spring system built from the navigation mesh M, the
+// solver that folds it into the physical space P, the driver that tries every stiffness value, and the recovery of
+// the folded mesh M' from the masses.
+//
+// Forces and energy. Every force of the paper is written as the negative gradient of one energy, so that the
+// solver can take implicit (backward-Euler) steps that converge in tens to hundreds of iterations instead of the
+// 10^4 - 3x10^5 explicit steps METHOD.md reports:
+//   spring (Eq. 3)        E = k/2 (l - l0)^2                       -> tension k (l - l0) along the spring
+//                         (plus a barrier that keeps l above 5 % of l0, from 10 % down; see fold_solver.cpp)
+//   spring pair (Eq. 4-5) E = k 2^(L a)/2 * lj0 * lk0 * dtheta^2   -> forces perpendicular to the two springs,
+//                                                                     F_centre = -(F_j + F_k)
+//   boundary              E = g k/2 d^2, d = distance outside P   -> force g k d toward P, only while outside
+// The bending length scale lj0 * lk0 (product of the pair's two rest lengths) gives the energy units of k * m^2 and
+// keeps the ratio of bending to stretching independent of the mesh's quad size. At rest lengths the force on m_j
+// is k 2^(L a) dtheta * lk0 (the paper's Eq. 4 with its implicit 1 m replaced by the other spring's length); unlike
+// Eq. 4's equal magnitudes F_j = F_k, the gradient form has zero net torque, so it cannot spin the mesh.
+#include <array>
+#include <cstddef>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include <glm/vec2.hpp>
+
+#include "foldvr/navmesh.h"
+#include "foldvr/parameters.h"
+#include "foldvr/physical_space.h"
+
+namespace foldvr {
+
+class Context;
+
+// The system of Alg. 2 line 1, built once from M. Rest lengths and angles are the initial layout (undeformed).
+struct MassSpringSystem {
+    std::vector<glm::dvec2> rest;    // mass i at the midpoint of interior edge i (NavMesh::interiorEdges order)
+    std::vector<InteriorEdge> edges; // the interior edge of each mass
+    std::vector<std::array<int, 2>> springs;  // every pair of masses of one quad, (lower, higher), ascending
+    std::vector<double> restLength;           // metres, per spring
+    // A pair of springs (centre, a) and (centre, b) meeting at a mass; restAngle is the signed angle from
+    // (a - centre) to (b - centre) at rest, radians in (-pi, pi]. Ordered by centre, then by spring index.
+    struct SpringPair {
+        int centre = -1, a = -1, b = -1;
+        double restAngle = 0.0;
+    };
+    std::vector<SpringPair> pairs;
+    std::vector<int> levels;          // sensitivity level L_i in {0..3} per mass; all 0 (no feature guidance) until set
+    glm::dvec2 meshBoundsCentre{0.0}; // centre of M's bounding box; the solver puts it on P's centre
+
+    size_t massCount() const { return rest.size(); }
+};
+
+MassSpringSystem buildMassSpringSystem(const NavMesh& mesh);
+
+// Eq. 2: level 0 below mu - sigma, 1 in [mu - sigma, mu), 2 in [mu, mu + sigma], 3 above mu + sigma, with mu and
+// sigma the mean and population standard deviation of S. Values exactly on a threshold go to the level above it
+// (mu + sigma itself stays 2, so a symmetric two-valued S gives levels 1 and 2). When every S_i is equal there is
+// nothing to guide by and every level is 0 ("without feature guidance"). Throws InternalError for non-finite S.
+std::vector<int> sensitivityLevels(const std::vector<double>& S);
+
+// Signed angle from u to v in the top view, radians in (-pi, pi].
+double signedAngle(glm::dvec2 u, glm::dvec2 v);
+
+// The deformation-resistance forces of one spring pair (Eq. 4-5) as the negative gradient of the pair energy above,
+// with dtheta = angle(a - centre, b - centre) - restAngle wrapped into (-pi, pi]. `weight` is k 2^(L a) and
+// `lengthScale2` the product of the two rest lengths (m^2). Forces on a and b are perpendicular to their springs and
+// the three sum to zero. A spring shorter than 1e-9 m has no direction: all forces are then zero.
+struct PairForces {
+    glm::dvec2 onCentre{0.0}, onA{0.0}, onB{0.0};
+    double dtheta = 0.0;  // radians
+    double energy = 0.0;  // joules (k in N/m)
+};
+PairForces deformationResistance(glm::dvec2 centre, glm::dvec2 a, glm::dvec2 b, double restAngle, double weight,
+                                 double lengthScale2);
+
+// The steppable solver of Alg. 2 lines 2-11 for one stiffness k (the editor animates it; results are bit-identical
+// for equal inputs). Unit masses (1 kg). Each step() is one linearised backward-Euler step with the damping of
+// FoldParameters, followed by a line search on the step's incremental potential; the time step grows while full
+// steps succeed (pseudo-transient continuation), so late steps are Newton steps toward the equilibrium.
+// If an (intermediate) equilibrium leaves masses outside P, the boundary gain grows (to at most 1024x the parameter,
+// kMaxGainFactor in fold_solver.cpp) and the solver goes on. It stops, not fitted, with problem() saying why and how many masses are
+// outside by how much, when the gain may grow no more, when no step lowers the energy any more, or at maxIterations.
+class FoldSolver {
+public:
+    FoldSolver(const MassSpringSystem& system, const PhysicalSpace& space, const FoldParameters& params,
+               double stiffness);
+    ~FoldSolver();
+    FoldSolver(FoldSolver&&) noexcept;
+    FoldSolver& operator=(FoldSolver&&) = delete;  // holds a reference to its system
+
+    void step();  // one integration step; does nothing once finished()
+
+    const std::vector<glm::dvec2>& positions() const { return x_; }
+    double energy() const { return energy_; }  // total energy at positions(), joules
+    bool equilibrium() const;                  // every force and velocity under FoldParameters::tolerance
+    bool converged() const;  // equilibrium() and every mass inside P (within kInsideMargin)
+    bool finished() const { return converged() || !problem_.empty(); }
+    const std::string& problem() const { return problem_; }  // why it stopped without converging, or empty
+    size_t iterations() const { return iterations_; }
+    double maxOutside() const;   // metres the worst mass is outside P (0 when all inside)
+    size_t massesOutside() const;  // masses outside P by more than kInsideMargin
+    double maxForce() const { return maxForce_; }  // newtons, largest net force on a mass
+    double maxSpeed() const { return maxSpeed_; }  // metres per second
+    double boundaryGain() const { return gain_; }  // current gain relative to k (after any doublings)
+    double stiffness() const { return k_; }
+
+    static constexpr double kInsideMargin = 0.01;  // metres: a mass this close outside P counts as inside
+
+private:
+    void updateForces();  // forces_, maxForce_, energy_ at x_
+    void checkStop();
+    std::string outsideText() const;  // "N of M masses outside P (by up to D m)"
+
+    const MassSpringSystem& system_;
+    PhysicalSpace space_;
+    FoldParameters params_;
+    double k_;
+    double gain_;
+    double timeStep_;
+    bool exactWorked_ = false;  // the last step's exact Hessian was positive definite
+    struct LdltSolver;          // Eigen's sparse LDLT, kept between steps (fold_solver.cpp)
+    std::unique_ptr<LdltSolver> solver_;
+    bool analysed_ = false;
+    std::vector<double> pairWeight_;  // k 2^(L a) per pair
+    std::vector<double> pairScale2_;  // product of the pair's rest lengths, m^2
+    std::vector<glm::dvec2> x_, v_, forces_;
+    double energy_ = 0.0, maxForce_ = 0.0, maxSpeed_ = 0.0;
+    size_t iterations_ = 0;
+    std::string problem_;
+};
+
+// Angle change of every spring pair at the given positions, degrees (absolute value), in system.pairs order.
+std::vector<double> pairAngleChanges(const MassSpringSystem& system, const std::vector<glm::dvec2>& positions);
+// Current length / rest length of every spring, in system.springs order.
+std::vector<double> springLengthRatios(const MassSpringSystem& system, const std::vector<glm::dvec2>& positions);
+
+struct FoldReport {
+    bool fitted = false;        // an equilibrium with every mass inside P was found
+    double stiffness = 0.0;     // the k of the kept run
+    size_t iterations = 0;      // of the kept run
+    double totalAngleChange = 0.0;  // degrees, sum over pairs of |dtheta|
+    double boundaryGain = 0.0;  // the gain (relative to k) the kept run ended with
+    std::string problem;        // what did not fit, by how much (empty when fitted)
+    std::vector<glm::dvec2> positions;     // masses, physical top-view coordinates
+    std::vector<double> pairAngleChange;   // degrees, per SpringPair
+    std::vector<double> springLengthRatio; // per spring
+};
+
+// Runs FoldSolver for every k in params.stiffnessSet (in order) and keeps the fitted run with the least total angle
+// change (the first on ties). When none fits, the run whose worst mass is least outside is returned with
+// fitted = false. Reports progress "fold" per stiffness value and polls cancellation between steps.
+FoldReport foldNavMesh(const MassSpringSystem& system, const PhysicalSpace& space, const FoldParameters& params,
+                       Context& context);
+
+// M' (METHOD.md "Recovering M'"): every vertex of M placed so that interior-edge midpoints follow their masses and
+// each quad stays as rigid as possible (an as-rigid-as-possible fit: per-quad rotations, sparse least squares).
+// A rigid motion of all masses gives the same rigid motion of M up to round-off. Flipped quads have reversed
+// orientation; degenerate quads keep under kDegenerateAreaRatio of their area (see fold_recover.cpp).
+struct FoldedMesh {
+    std::vector<glm::dvec2> vertices;  // top view, indexed like M's vertices
+    std::vector<int> flippedQuads, degenerateQuads;  // ascending face indices
+};
+FoldedMesh recoverFoldedMesh(const NavMesh& mesh, const MassSpringSystem& system,
+                             const std::vector<glm::dvec2>& massPositions);
+
+}  // namespace foldvr
