@@ -1,6 +1,7 @@
 #include "foldvr/context.h"
 
 #include <cstdio>
+#include <mutex>
 
 #include "foldvr/errors.h"
 
@@ -18,6 +19,12 @@ void ConsoleContext::log(LogLevel level, const std::string& message) {
         case LogLevel::Warning: std::fprintf(stderr, "warning: %s\n", message.c_str()); break;
         case LogLevel::Error: std::fprintf(stderr, "error: %s\n", message.c_str()); break;
     }
+}
+
+void ChildContext::log(LogLevel level, const std::string& message) {
+    static std::mutex mutex;  // one parent may have several children logging at once
+    std::lock_guard<std::mutex> lock(mutex);
+    parent_.log(level, message);
 }
 
 void RecordingContext::log(LogLevel level, const std::string& message) {

@@ -16,7 +16,8 @@ const char* kUsage =
     "       foldvr render PROJECT [--eye x,y,z --yaw D --pitch D | --top] --size WxH --out F.png [--depth F.png]\n"
     "                             [--layer f|g [--range LO,HI]]\n"
     "       foldvr bake PROJECT [--force] [--dump-views DIR [--views I,J]]\n"
-    "       foldvr bench bake PROJECT [--viewpoints N]\n"
+    "       foldvr fold PROJECT [--no-feature-guidance] [--animate DIR]\n"
+    "       foldvr bench bake|fold PROJECT [--viewpoints N]\n"
     "Run 'foldvr COMMAND --help' for the options of a command.\n";
 
 struct Command {
@@ -29,6 +30,7 @@ const Command kCommands[] = {
     {"render", foldvr::cli::runRender},
     {"bake", foldvr::cli::runBake},
     {"bench", foldvr::cli::runBench},
+    {"fold", foldvr::cli::runFold},
     {"editor", foldvr::cli::runEditor},
 };
 

@@ -15,7 +15,7 @@ public:
     // `done` of `total` units of `stage` finished; total may be 0 when unknown.
     virtual void progress(const std::string& stage, size_t done, size_t total) { (void)stage; (void)done; (void)total; }
     // Stages poll this between units of work and throw foldvr::Cancelled when it is true.
-    bool cancelRequested() const { return cancel_.load(std::memory_order_relaxed); }
+    virtual bool cancelRequested() const { return cancel_.load(std::memory_order_relaxed); }
     void requestCancel() { cancel_.store(true, std::memory_order_relaxed); }
     // Throws Cancelled if a cancel was requested.
     void throwIfCancelled() const;
@@ -35,6 +35,18 @@ public:
 
 private:
     bool verbose_;
+};
+
+// For work a stage runs on another thread: messages go to the parent (serialised), progress is dropped (the
+// parent reports its own), and a cancel of the parent cancels the child too.
+class ChildContext : public Context {
+public:
+    explicit ChildContext(Context& parent) : parent_(parent) {}
+    void log(LogLevel level, const std::string& message) override;
+    bool cancelRequested() const override { return parent_.cancelRequested() || Context::cancelRequested(); }
+
+private:
+    Context& parent_;
 };
 
 // Keeps every message; for tests and for callers that show messages later.

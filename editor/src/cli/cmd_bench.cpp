@@ -8,6 +8,11 @@
 #include "cli/arguments.h"
 #include "cli/commands.h"
 #include "foldvr/context.h"
+#include "foldvr/derived_results.h"
+#include "foldvr/errors.h"
+#include "foldvr/feature_map_io.h"
+#include "foldvr/mass_spring.h"
+#include "foldvr/sensitivity.h"
 #include "foldvr/feature_bake.h"
 #include "foldvr/gltf_loader.h"
 #include "foldvr/navmesh.h"
@@ -20,10 +25,13 @@ namespace {
 
 const char* kHelp =
     "usage: foldvr bench bake PROJECT [--viewpoints N]\n"
+    "       foldvr bench fold PROJECT\n"
     "  Runs Step 1 at the project's settings without writing results and prints the time of each stage (atlas,\n"
     "  detail, render, salience, edges/lines/corners, projection, blur), the counts (viewpoints, views, texels,\n"
     "  triangles) and the peak resident memory. --viewpoints N bakes only the first N viewpoints and also prints\n"
-    "  the extrapolated total for all of them.\n";
+    "  the extrapolated total for all of them.\n"
+    "  bench fold: the sensitivity of all masses (Embree cube maps) and, for each stiffness value, the solver's\n"
+    "  time, iterations and time per iteration, with the mass count; needs a fresh bake.\n";
 
 double peakResidentMegabytes() {
     rusage usage{};
@@ -33,13 +41,61 @@ double peakResidentMegabytes() {
 
 }  // namespace
 
+int runBenchFold(const std::string& projectPath) {
+    const Project project = loadProject(projectPath);
+    const DerivedResults results(project);
+    if (results.status(Stage::Bake) != ResultStatus::Fresh)
+        throw InputError(results.pathOf("feature_map.bin"), "no fresh feature map: run foldvr bake " + projectPath + " first");
+    ConsoleContext context;
+    GltfLoadOptions geometryOnly;
+    geometryOnly.loadImages = false;
+    const Scene scene = loadGltf(project.scenePath(), context, geometryOnly);
+    const NavMesh navmesh = NavMesh::load(project.navmeshPath());
+    AtlasOptions atlasOptions;
+    atlasOptions.texelsPerMetre = project.bake.atlasTexelsPerMetre;
+    const Atlas atlas = buildAtlas(scene, atlasOptions, context);
+    const FeatureMapFile map = loadFeatureMap(results.pathOf("feature_map.bin"));
+    MassSpringSystem system = buildMassSpringSystem(navmesh);
+    std::vector<glm::dvec3> eyes;
+    for (const glm::dvec2& m : system.rest) eyes.emplace_back(m.x, navmesh.floorHeight() + project.bake.eyeHeight, m.y);
+    SensitivityOptions options;
+    options.resolution = project.fold.sensitivityResolution;
+    auto start = std::chrono::steady_clock::now();
+    const std::vector<double> sensitivity = computeSensitivity(scene, atlas, map.map.f, eyes, options, context);
+    const double sensitivitySeconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+    system.levels = sensitivityLevels(sensitivity);
+    std::printf("bench fold: %s\n  %zu triangles, %zu quads, %zu masses, %zu springs, %zu spring pairs\n", project.file.c_str(),
+                scene.triangleCount(), navmesh.faceCount(), system.massCount(), system.springs.size(), system.pairs.size());
+    std::printf("  sensitivity: %.2f s for %zu masses at %d^2 x 6 (%.2f ms per mass)\n", sensitivitySeconds, eyes.size(),
+                options.resolution, 1000.0 * sensitivitySeconds / double(std::max<size_t>(1, eyes.size())));
+    double solverTotal = 0.0;
+    for (bool guided : {true, false}) {
+        MassSpringSystem s = system;
+        if (!guided) std::fill(s.levels.begin(), s.levels.end(), 0);
+        for (double k : project.fold.stiffnessSet) {
+            FoldSolver solver(s, project.space, project.fold, k);
+            start = std::chrono::steady_clock::now();
+            while (!solver.finished()) solver.step();
+            const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+            solverTotal += seconds;
+            std::printf("  %-10s k %-6.3g %s  %6zu iterations  %8.3f s  %8.3f ms/iteration\n", guided ? "with FG" : "without FG", k,
+                        solver.converged() ? "fitted    " : "not fitted", solver.iterations(), seconds,
+                        1000.0 * seconds / double(std::max<size_t>(1, solver.iterations())));
+        }
+    }
+    std::printf("  solver, all stiffness values, with and without FG: %.3f s\n", solverTotal);
+    std::printf("  peak resident memory %.1f MB\n", peakResidentMegabytes());
+    return 0;
+}
+
 int runBench(int argc, char** argv) {
     Arguments args(argc, argv, 1, {{"help", false}, {"viewpoints", true}});
     if (args.flag("help")) {
         std::fputs(kHelp, stdout);
         return 0;
     }
-    if (args.positional().size() != 2 || args.positional()[0] != "bake") throw UsageError("usage: foldvr bench bake PROJECT");
+    if (args.positional().size() == 2 && args.positional()[0] == "fold") return runBenchFold(args.positional()[1]);
+    if (args.positional().size() != 2 || args.positional()[0] != "bake") throw UsageError("usage: foldvr bench bake|fold PROJECT");
     const auto start = std::chrono::steady_clock::now();
     const Project project = loadProject(args.positional()[1]);
     ConsoleContext context;

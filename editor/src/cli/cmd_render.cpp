@@ -19,6 +19,7 @@
 #include "foldvr/feature_map_io.h"
 #include "foldvr/gltf_loader.h"
 #include "foldvr/navmesh.h"
+#include "foldvr/plan_canvas.h"
 #include "foldvr/project.h"
 #include "foldvr/render/gl_context.h"
 #include "foldvr/render/layer_renderer.h"
@@ -30,7 +31,7 @@ namespace {
 
 const char* kHelp =
     "usage: foldvr render PROJECT --out F.png [--size WxH] [--depth D.png] [--layer f|g [--range LO,HI]]\n"
-    "                     [--eye x,y,z] [--yaw DEG] [--pitch DEG] [--fov DEG] | [--top]\n"
+    "                     [--eye x,y,z] [--yaw DEG] [--pitch DEG] [--fov DEG] | [--top [--folded]]\n"
     "  Renders the scene from a virtual camera (default: the first quad's centre at eye height, yaw 0 = looking\n"
     "  along -Z) or, with --top, an orthographic top view of the navigation mesh's area (+x right, +z down).\n"
     "  --depth writes linear depth as a 16-bit PNG in millimetres (0 = nothing drawn).\n"
@@ -39,7 +40,9 @@ const char* kHelp =
     "  intensity, g = geometric detail, through the viridis colour map (dark blue = LO, yellow = HI), with a\n"
     "  colour bar along the right edge (5 ticks: LO at the bottom, HI at the top) and dark grey where nothing\n"
     "  is drawn. --range LO,HI sets the colour range (default: 0,1 for g; 0 to the 99th percentile of the\n"
-    "  non-zero f texels for f). --depth still writes the scene's depth.\n";
+    "  non-zero f texels for f). --depth still writes the scene's depth.\n"
+    "  --top --folded draws M over the floor plan and, beside it at the same scale, M' inside the physical\n"
+    "  space (run foldvr fold PROJECT first).\n";
 
 std::pair<float, float> parseRange(const std::string& text) {
     const size_t comma = text.find(',');
@@ -138,10 +141,48 @@ ImageRGBA8 renderLayer(const Project& project, const Scene& scene, const std::st
 
 }  // namespace
 
+// --top --folded: M drawn over the floor plan (left) beside M' inside P (right), both at the same scale.
+ImageRGBA8 foldedPlan(const ImageRGBA8& floorPlan, const TopViewCamera& top, const NavMesh& navmesh, const Project& project) {
+    const DerivedResults results(project);
+    const std::string foldedPath = results.pathOf("folded_navmesh.obj");
+    if (results.status(Stage::Fold) == ResultStatus::Missing)
+        throw InputError(foldedPath, "no folding: run foldvr fold " + project.file + " first");
+    if (results.status(Stage::Fold) == ResultStatus::Stale) std::fprintf(stderr, "warning: %s is stale (an input changed)\n", foldedPath.c_str());
+    const RawPolygonMesh folded = readObj(foldedPath);
+    if (folded.vertices.size() != navmesh.vertexCount()) throw InputError(foldedPath, "does not match the project's navigation mesh");
+    const glm::dvec2 lo = top.centre - top.size * 0.5, hi = top.centre + top.size * 0.5;
+    PlanCanvas left(floorPlan, lo, hi);
+    for (size_t f = 0; f < navmesh.faceCount(); ++f) {
+        const auto q = navmesh.faceVertices(int(f));
+        left.polygon({navmesh.vertex(q[0]), navmesh.vertex(q[1]), navmesh.vertex(q[2]), navmesh.vertex(q[3])}, {80, 200, 255, 255});
+    }
+    // The right panel: P and M' at the floor plan's scale, centred on P.
+    const glm::dvec2 c = project.space.centre;
+    glm::dvec2 flo = c - top.size * 0.5, fhi = c + top.size * 0.5;
+    ImageRGBA8 dark(floorPlan.width, floorPlan.height);
+    for (size_t i = 0; i < dark.pixels.size(); i += 4) dark.pixels[i] = dark.pixels[i + 1] = dark.pixels[i + 2] = 28, dark.pixels[i + 3] = 255;
+    PlanCanvas right(dark, flo, fhi);
+    for (size_t f = 0; f < navmesh.faceCount(); ++f) {
+        std::vector<glm::dvec2> quad;
+        for (int v : folded.faces[f]) quad.emplace_back(folded.vertices[size_t(v)].x, folded.vertices[size_t(v)].z);
+        right.polygon(quad, {80, 200, 255, 140});
+    }
+    const auto corners = project.space.corners();
+    right.polygon({corners.begin(), corners.end()}, {255, 255, 255, 255}, 2);
+    const ImageRGBA8 a = left.image(), b = right.image();
+    ImageRGBA8 both(a.width + b.width, a.height);
+    for (int y = 0; y < a.height; ++y) {
+        std::copy(a.at(0, y), a.at(0, y) + 4 * a.width, both.at(0, y));
+        std::copy(b.at(0, y), b.at(0, y) + 4 * b.width, both.at(a.width, y));
+    }
+    return both;
+}
+
 int runRender(int argc, char** argv) {
     Arguments args(argc, argv, 1,
                    {{"help", false}, {"out", true}, {"depth", true}, {"size", true}, {"eye", true}, {"yaw", true},
-                    {"pitch", true}, {"fov", true}, {"top", false}, {"verbose", false}, {"layer", true}, {"range", true}});
+                    {"pitch", true}, {"fov", true}, {"top", false}, {"verbose", false}, {"layer", true}, {"range", true},
+                    {"folded", false}});
     if (args.flag("help")) {
         std::fputs(kHelp, stdout);
         return 0;
@@ -154,6 +195,7 @@ int runRender(int argc, char** argv) {
     const std::optional<std::string> layer = args.value("layer");
     if (layer && *layer != "f" && *layer != "g") throw UsageError("--layer must be f or g, got " + *layer);
     if (args.value("range") && !layer) throw UsageError("--range needs --layer");
+    if (args.flag("folded") && !args.flag("top")) throw UsageError("--folded needs --top");
     if (auto range = args.value("range")) parseRange(*range);
 
     const Project project = loadProject(args.positional()[0]);
@@ -162,8 +204,9 @@ int runRender(int argc, char** argv) {
     const NavMesh navmesh = NavMesh::load(project.navmeshPath());
 
     ViewTransform view;
+    const TopViewCamera top = defaultTopView(navmesh, scene.statistics().bounds, double(width) / height);
     if (args.flag("top")) {
-        view = defaultTopView(navmesh, scene.statistics().bounds, double(width) / height).transform();
+        view = top.transform();
     } else {
         PerspectiveCamera camera = defaultCamera(navmesh, project);
         if (auto eye = args.vector3("eye")) camera.eye = *eye;
@@ -176,16 +219,17 @@ int runRender(int argc, char** argv) {
 
     auto gl = createHeadlessContext();
     context.info("OpenGL: " + GlContext::describeCurrent());
-    if (layer) {
-        writePng(out, renderLayer(project, scene, *layer, args.value("range"), view, width, height, context));
-    }
+    ImageRGBA8 image;
+    if (layer) image = renderLayer(project, scene, *layer, args.value("range"), view, width, height, context);
     if (!layer || args.value("depth")) {
         const SceneGpu gpu(scene);
         const SceneRenderer renderer;
         const RenderedFrame frame = renderer.render(gpu, view, width, height);
-        if (!layer) writePng(out, frame.colour);
+        if (!layer) image = frame.colour;
         if (auto depth = args.value("depth")) writeDepthPng(*depth, frame.depth);
     }
+    if (args.flag("folded")) image = foldedPlan(image, top, navmesh, project);
+    writePng(out, image);
     std::printf("wrote %s (%dx%d)\n", out.c_str(), width, height);
     return 0;
 }

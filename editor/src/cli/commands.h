@@ -8,6 +8,7 @@ int runNew(int argc, char** argv);
 int runRender(int argc, char** argv);
 int runBake(int argc, char** argv);
 int runBench(int argc, char** argv);
+int runFold(int argc, char** argv);
 int runEditor(int argc, char** argv);
 
 }  // namespace foldvr::cli

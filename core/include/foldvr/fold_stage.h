@@ -1,0 +1,49 @@
+#pragma once
+// Step 2 as one stage over a project: sensitivity of every mass from the baked feature map (Embree cube maps),
+// levels (Eq. 2), the folding with and without feature guidance, M' for both, and the path-distortion summary.
+// Used by `foldvr fold` and the editor alike.
+#include <string>
+#include <vector>
+
+#include "foldvr/atlas.h"
+#include "foldvr/feature_bake.h"
+#include "foldvr/mass_spring.h"
+#include "foldvr/path_metrics.h"
+
+namespace foldvr {
+
+class Context;
+class NavMesh;
+struct Project;
+struct Scene;
+
+struct FoldRun {
+    FoldReport report;
+    FoldedMesh folded;
+    PathDistortion distortion;
+    double solverSeconds = 0.0;  // all stiffness values
+};
+
+struct FoldStageResult {
+    MassSpringSystem system;          // levels as used by the feature-guided run
+    std::vector<double> sensitivity;  // S_i per mass
+    FoldRun withGuidance, withoutGuidance;
+    bool featureGuidance = true;      // which run is the project's folding
+    double sensitivitySeconds = 0.0;
+    const FoldRun& chosen() const { return featureGuidance ? withGuidance : withoutGuidance; }
+};
+
+// `featureMap` and `atlas` are the project's bake (loaded and checked by the caller). Progress and cancellation go
+// through `context` ("sensitivity", then "fold").
+FoldStageResult runFoldStage(const Project& project, const Scene& scene, const NavMesh& navmesh, const Atlas& atlas,
+                             const FeatureMap& featureMap, bool featureGuidance, Context& context);
+
+// Writes `folded_navmesh.obj` (M' of the chosen run at the floor height, faces as in M) and `fold.json` (masses with
+// rest and folded positions, S_i and level; springs with length ratios; spring pairs with angle changes; flipped and
+// degenerate quads; the summary of both runs) into `folder`, atomically. docs/formats.md describes both.
+void saveFoldResult(const std::string& folder, const NavMesh& navmesh, const FoldStageResult& result);
+
+// The Table 1 summary as text lines (with / without feature guidance, reduction).
+std::string formatFoldSummary(const FoldStageResult& result);
+
+}  // namespace foldvr

@@ -1,0 +1,323 @@
+// BezierMap: per-quad lookup of the Bezier map inside M, and its extension outside M by blended per-quad frames over
+// home regions (METHOD.md "Outside M").
+//
+// Outside M, for q with nearest quad n at distance d > 0, margin m = max(1.5 x median quad size, d):
+//   path_f  = min over edge paths n -> f of the largest quad distance on the path (minimax; path_n = d)
+//   region  = quads with path_f < d + 2 m                                  (homeRegion)
+//   E_f(q)  = patch'_f(c_f) + Rot_f (q - c_f)          c_f: the point of quad f closest to q
+//   w_f     = fall((d_f - d) / b) * fall((path_f - d - m) / m),  b = min(d, m),  fall(x) = 1 - 3x^2 + 2x^3 on [0, 1]
+//   p'      = sum w_f E_f / sum w_f
+// Continuity for a fixed n: d_f, c_f, d and path_f are continuous in q and fall is C1 with zero slope where a quad
+// leaves, so quads enter or leave the blend (also by joining through far quads) with zero weight. Where the nearest
+// quad changes from n1 to n2, the result is unchanged if path(n1 -> n2) <= d + m (then every path_f is the same from
+// either); otherwise n1 and n2 are different regions (a thin wall) and the map may jump there, by design.
+// At M's boundary d -> 0: only the quads touching the closest point x keep weight, and there c_f = x so E_f =
+// patch'(x), the inside map. Distortion stays bounded: blended closest points lie within 2 d of each other while the
+// weights vary over a distance ~ d.
+// Exactness: for a rigid M' every E_f is that motion (patch' is the motion, Rot_f its rotation), so the blend is too.
+#include <algorithm>
+#include <cmath>
+#include <limits>
+#include <unordered_map>
+
+#include <glm/geometric.hpp>
+#include <glm/matrix.hpp>
+
+#include "foldvr/bezier_map.h"
+#include "foldvr/errors.h"
+#include "foldvr/navmesh.h"
+
+namespace foldvr {
+namespace {
+
+double cross(glm::dvec2 a, glm::dvec2 b) { return a.x * b.y - a.y * b.x; }
+
+// Region margin in quad sizes: wide enough that the quads around an inner corner (one quad away) blend, narrow
+// enough that a corridor a few quads away along M is not pulled in.
+constexpr double kMarginInQuadSizes = 1.5;
+// Margin growth with the distance from M. A point on the bisector of an inner corner of M, at distance a from both
+// arms, is a / sin(theta / 2) from the corner's quads, theta the angle of the gap outside M (90 degrees for an
+// L-shaped floor). 0.5 > 1 / sin(45 deg) - 1 = 0.414 keeps both arms of right-angle (and wider, down to 84 degrees)
+// corners one region at any distance; narrower gaps (slits, thin walls) part at their bisector.
+constexpr double kMarginPerDistance = 0.5;
+// Central-difference step of the outside Jacobian, in quad sizes: truncation ~ step^2, rounding ~ 1e-16 / step.
+constexpr double kJacobianStepInQuadSizes = 1e-6;
+
+glm::dvec2 closestOnSegment(glm::dvec2 a, glm::dvec2 b, glm::dvec2 p) {
+    const glm::dvec2 ab = b - a;
+    const double t = std::clamp(glm::dot(p - a, ab) / glm::dot(ab, ab), 0.0, 1.0);
+    return a + t * ab;
+}
+
+// Best rotation + translation taking `from` to `to` (2D Procrustes without reflection).
+RigidFrame fitRigid(const std::array<glm::dvec2, 4>& from, const std::array<glm::dvec2, 4>& to) {
+    glm::dvec2 cf(0.0), ct(0.0);
+    for (int k = 0; k < 4; ++k) {
+        cf += from[size_t(k)] * 0.25;
+        ct += to[size_t(k)] * 0.25;
+    }
+    double sumCross = 0.0, sumDot = 0.0;
+    for (int k = 0; k < 4; ++k) {
+        const glm::dvec2 a = from[size_t(k)] - cf, b = to[size_t(k)] - ct;
+        sumCross += cross(a, b);
+        sumDot += glm::dot(a, b);
+    }
+    RigidFrame frame;
+    const double norm = std::hypot(sumCross, sumDot);
+    if (norm > 0.0) {  // exact 1 and 0 for the identity (sumCross = 0), so M' = M maps to itself bit for bit
+        frame.cosAngle = sumDot / norm;
+        frame.sinAngle = sumCross / norm;
+    }
+    frame.translation = ct - frame.rotate(cf);
+    return frame;
+}
+
+}  // namespace
+
+BezierMap::BezierMap(const NavMesh& mesh, std::vector<glm::dvec2> foldedVertices, std::vector<glm::dvec2> foldedMidpoints) {
+    const std::vector<InteriorEdge> edges = mesh.interiorEdges();
+    FOLDVR_CHECK(foldedVertices.size() == mesh.vertexCount(), "one folded position per navigation-mesh vertex");
+    FOLDVR_CHECK(foldedMidpoints.size() == edges.size(), "one folded midpoint (mass) per interior edge");
+    const size_t faceCount = mesh.faceCount();
+    quads_.resize(faceCount);
+    // Folded midpoints per (quad, local edge k = corner k -> k+1); boundary edges stay NaN until averaged below.
+    std::vector<std::array<glm::dvec2, 4>> midpoints(faceCount);
+    for (auto& m : midpoints) m.fill(glm::dvec2(std::numeric_limits<double>::quiet_NaN()));
+    for (size_t e = 0; e < edges.size(); ++e)
+        for (int face : {edges[e].face0, edges[e].face1}) {
+            const std::array<int, 4> vs = mesh.faceVertices(face);
+            for (int k = 0; k < 4; ++k) {
+                const int a = vs[size_t(k)], b = vs[size_t((k + 1) % 4)];
+                if ((a == edges[e].v0 && b == edges[e].v1) || (a == edges[e].v1 && b == edges[e].v0))
+                    midpoints[size_t(face)][size_t(k)] = foldedMidpoints[e];
+            }
+        }
+    std::vector<double> sizes(faceCount);
+    for (size_t f = 0; f < faceCount; ++f) {
+        Quad& quad = quads_[f];
+        const std::array<int, 4> vs = mesh.faceVertices(int(f));
+        std::array<glm::dvec2, 4> folded;
+        double area2 = 0.0;
+        quad.lo = glm::dvec2(std::numeric_limits<double>::infinity());
+        quad.hi = -quad.lo;
+        for (int k = 0; k < 4; ++k) {
+            quad.corners[size_t(k)] = mesh.vertex(vs[size_t(k)]);
+            folded[size_t(k)] = foldedVertices[size_t(vs[size_t(k)])];
+            quad.lo = glm::min(quad.lo, quad.corners[size_t(k)]);
+            quad.hi = glm::max(quad.hi, quad.corners[size_t(k)]);
+        }
+        for (int k = 0; k < 4; ++k) area2 += cross(quad.corners[size_t(k)], quad.corners[size_t((k + 1) % 4)]);
+        quad.orientation = area2 > 0 ? 1.0 : -1.0;
+        sizes[f] = std::sqrt(0.5 * std::abs(area2));
+        std::array<glm::dvec2, 4>& m = midpoints[f];
+        for (int k = 0; k < 4; ++k)
+            if (std::isnan(m[size_t(k)].x)) m[size_t(k)] = (folded[size_t(k)] + folded[size_t((k + 1) % 4)]) * 0.5;
+        quad.netM = bezier::bilinearNet(quad.corners);
+        quad.netFolded = bezier::foldedNet(folded, m);
+        quad.frame = fitRigid(quad.corners, folded);
+        quad.neighbours = mesh.faceNeighbours(int(f));
+    }
+    // The median quad size (sqrt of area) is the length unit: a single per-mesh value keeps the region rule the
+    // same on both sides of any line (a per-quad size would jump where the nearest quad changes).
+    std::vector<double> sorted = sizes;
+    std::nth_element(sorted.begin(), sorted.begin() + long(sorted.size() / 2), sorted.end());
+    const double quadSize = sorted[sorted.size() / 2];
+    margin_ = kMarginInQuadSizes * quadSize;
+
+    glm::dvec2 lo, hi;
+    mesh.bounds(lo, hi);
+    gridOrigin_ = lo;
+    cellSize_ = quadSize;
+    // At most ~4 cells per quad (elongated meshes): beyond that, larger cells.
+    const double maxCells = 4.0 * double(faceCount) + 16.0;
+    while (std::ceil((hi.x - lo.x) / cellSize_ + 1) * std::ceil((hi.y - lo.y) / cellSize_ + 1) > maxCells) cellSize_ *= 2;
+    columns_ = int(std::floor((hi.x - lo.x) / cellSize_)) + 1;
+    rows_ = int(std::floor((hi.y - lo.y) / cellSize_)) + 1;
+    cells_.assign(size_t(columns_) * size_t(rows_), {});
+    for (size_t f = 0; f < faceCount; ++f) {
+        const int c0 = std::clamp(int(std::floor((quads_[f].lo.x - lo.x) / cellSize_)), 0, columns_ - 1);
+        const int c1 = std::clamp(int(std::floor((quads_[f].hi.x - lo.x) / cellSize_)), 0, columns_ - 1);
+        const int r0 = std::clamp(int(std::floor((quads_[f].lo.y - lo.y) / cellSize_)), 0, rows_ - 1);
+        const int r1 = std::clamp(int(std::floor((quads_[f].hi.y - lo.y) / cellSize_)), 0, rows_ - 1);
+        for (int r = r0; r <= r1; ++r)
+            for (int c = c0; c <= c1; ++c) cells_[size_t(r) * size_t(columns_) + size_t(c)].push_back(int(f));
+    }
+}
+
+bool BezierMap::contains(int f, glm::dvec2 p) const {
+    const Quad& q = quads_[size_t(f)];
+    for (int k = 0; k < 4; ++k)
+        if (q.orientation * cross(q.corners[size_t((k + 1) % 4)] - q.corners[size_t(k)], p - q.corners[size_t(k)]) < 0) return false;
+    return true;
+}
+
+double BezierMap::distance(int f, glm::dvec2 p, glm::dvec2* closest) const {
+    if (contains(f, p)) {
+        if (closest) *closest = p;
+        return 0.0;
+    }
+    const Quad& q = quads_[size_t(f)];
+    double best = std::numeric_limits<double>::infinity();
+    for (int k = 0; k < 4; ++k) {
+        const glm::dvec2 c = closestOnSegment(q.corners[size_t(k)], q.corners[size_t((k + 1) % 4)], p);
+        const double d = glm::length(p - c);
+        if (d < best) {
+            best = d;
+            if (closest) *closest = c;
+        }
+    }
+    return best;
+}
+
+std::vector<int> BezierMap::quadsNear(glm::dvec2 p, double radius) const {
+    const auto cell = [&](double x, double origin, int count) {
+        const double c = std::floor((x - origin) / cellSize_);
+        return c < 0 ? 0 : c > double(count - 1) ? count - 1 : int(c);
+    };
+    const int c0 = cell(p.x - radius, gridOrigin_.x, columns_), c1 = cell(p.x + radius, gridOrigin_.x, columns_);
+    const int r0 = cell(p.y - radius, gridOrigin_.y, rows_), r1 = cell(p.y + radius, gridOrigin_.y, rows_);
+    std::vector<int> out;
+    if (double(c1 - c0 + 1) * double(r1 - r0 + 1) > double(quads_.size())) {
+        out.resize(quads_.size());
+        for (size_t f = 0; f < quads_.size(); ++f) out[f] = int(f);
+        return out;
+    }
+    for (int r = r0; r <= r1; ++r)
+        for (int c = c0; c <= c1; ++c) {
+            const auto& list = cells_[size_t(r) * size_t(columns_) + size_t(c)];
+            out.insert(out.end(), list.begin(), list.end());
+        }
+    std::sort(out.begin(), out.end());
+    out.erase(std::unique(out.begin(), out.end()), out.end());
+    return out;
+}
+
+int BezierMap::containingQuad(glm::dvec2 p) const {
+    for (int f : quadsNear(p, 0.0))  // ascending: the lowest index on shared edges, like NavMesh::locate
+        if (contains(f, p)) return f;
+    return -1;
+}
+
+int BezierMap::nearestQuad(glm::dvec2 p) const {
+    // Grow a search box until it holds a quad no farther than the box's half width (then no quad outside it is
+    // nearer); start at the distance to the mesh's bounding box so far points need few rounds.
+    const glm::dvec2 hi = gridOrigin_ + cellSize_ * glm::dvec2(columns_, rows_);
+    const double toBox = glm::length(glm::max(glm::dvec2(0.0), glm::max(gridOrigin_ - p, p - hi)));
+    for (double radius = toBox + cellSize_;; radius *= 2) {
+        const std::vector<int> candidates = quadsNear(p, radius);
+        int best = -1;
+        double bestDistance = std::numeric_limits<double>::infinity();
+        for (int f : candidates) {
+            const double d = distance(f, p);
+            if (d < bestDistance) best = f, bestDistance = d;
+        }
+        if (best >= 0 && (bestDistance <= radius || candidates.size() == quads_.size())) return best;
+    }
+}
+
+double BezierMap::marginAt(double nearestDistance) const {
+    return std::max(margin_, kMarginPerDistance * nearestDistance);
+}
+
+std::vector<BezierMap::Member> BezierMap::reach(int from, glm::dvec2 p, double limit) const {
+    // Minimax Dijkstra: a quad's path value is the largest distance met on the best path to it. It is continuous in
+    // p (a min of maxes of continuous distances), which is what lets weights fade where regions join or part.
+    std::unordered_map<int, Member> seen;  // best entry so far per quad
+    const auto later = [](const Member& a, const Member& b) { return a.path > b.path || (a.path == b.path && a.quad > b.quad); };
+    const double d0 = distance(from, p);
+    std::vector<Member> open{{from, d0, d0}}, done;
+    seen[from] = open[0];
+    while (!open.empty()) {
+        std::pop_heap(open.begin(), open.end(), later);
+        const Member m = open.back();
+        open.pop_back();
+        if (m.path > seen[m.quad].path) continue;  // stale: a better path was queued later
+        done.push_back(m);
+        for (int n : quads_[size_t(m.quad)].neighbours) {
+            auto it = seen.find(n);
+            if (it == seen.end()) {
+                const double d = distance(n, p);
+                it = seen.emplace(n, Member{n, d, std::numeric_limits<double>::infinity()}).first;
+            }
+            const double path = std::max(m.path, it->second.distance);
+            if (!(path < limit) || path >= it->second.path) continue;
+            it->second.path = path;
+            open.push_back(it->second);
+            std::push_heap(open.begin(), open.end(), later);
+        }
+    }
+    return done;
+}
+
+std::vector<BezierMap::Member> BezierMap::region(int nearest, glm::dvec2 p) const {
+    const double d = distance(nearest, p);
+    return reach(nearest, p, d + 2.0 * marginAt(d));
+}
+
+glm::dvec2 BezierMap::bezierIn(int f, glm::dvec2 p) const {
+    const Quad& q = quads_[size_t(f)];
+    return bezier::evaluate(q.netFolded, bezier::invertBilinear(q.corners, p));
+}
+
+glm::dvec2 BezierMap::extend(int nearest, const std::vector<Member>& region, glm::dvec2 p) const {
+    const double d = distance(nearest, p), margin = marginAt(d), band = std::min(d, margin);
+    const auto fall = [](double x) {  // 1 at x <= 0, 0 at x >= 1, C1 (zero slope at both ends)
+        x = std::clamp(x, 0.0, 1.0);
+        return 1.0 - x * x * (3.0 - 2.0 * x);
+    };
+    glm::dvec2 sum(0.0);
+    double weightSum = 0.0;
+    for (const Member& m : region) {
+        // Distance weight over [d, d + band]: collapses onto the quads touching the closest point at M's boundary.
+        // Path gate over [d + margin, d + 2 margin]: quads joined only through far quads fade out continuously.
+        const double weight = fall((m.distance - d) / band) * fall((m.path - d - margin) / margin);
+        if (weight <= 0.0) continue;
+        glm::dvec2 c;
+        distance(m.quad, p, &c);
+        sum += weight * (bezierIn(m.quad, c) + quads_[size_t(m.quad)].frame.rotate(p - c));
+        weightSum += weight;
+    }
+    return sum / weightSum;  // the nearest quad has weight 1
+}
+
+glm::dvec2 BezierMap::map(glm::dvec2 p) const {
+    const int inside = containingQuad(p);
+    if (inside >= 0) return bezierIn(inside, p);
+    const int nearest = nearestQuad(p);
+    return extend(nearest, region(nearest, p), p);
+}
+
+glm::dvec2 BezierMap::mapFrom(int homeQuad, glm::dvec2 p) const {
+    FOLDVR_CHECK(homeQuad >= 0 && size_t(homeQuad) < quads_.size(), "home quad out of range");
+    // The home's region is that of the nearest quad joined to it through quads closer than its own margin.
+    const double dHome = distance(homeQuad, p);
+    int nearest = homeQuad;
+    double dNearest = dHome;
+    for (const Member& m : reach(homeQuad, p, dHome + marginAt(dHome)))
+        if (m.distance < dNearest || (m.distance == dNearest && m.quad < nearest)) nearest = m.quad, dNearest = m.distance;
+    if (dNearest == 0.0) return bezierIn(nearest, p);  // on M within the region
+    return extend(nearest, region(nearest, p), p);
+}
+
+std::vector<int> BezierMap::homeRegion(glm::dvec2 p) const {
+    std::vector<int> out;
+    for (const Member& m : region(nearestQuad(p), p)) out.push_back(m.quad);
+    std::sort(out.begin(), out.end());
+    return out;
+}
+
+glm::dmat2 BezierMap::jacobian(glm::dvec2 p) const {
+    const int inside = containingQuad(p);
+    if (inside >= 0) {
+        const Quad& q = quads_[size_t(inside)];
+        const glm::dvec2 st = bezier::invertBilinear(q.corners, p);
+        // dp'/dp = dp'/d(s,t) * (dp/d(s,t))^-1; the M net's patch is the bilinear map.
+        return bezier::derivatives(q.netFolded, st) * glm::inverse(bezier::derivatives(q.netM, st));
+    }
+    const double h = kJacobianStepInQuadSizes * margin_ / kMarginInQuadSizes;
+    const glm::dvec2 dx = (map(p + glm::dvec2(h, 0)) - map(p - glm::dvec2(h, 0))) / (2 * h);
+    const glm::dvec2 dz = (map(p + glm::dvec2(0, h)) - map(p - glm::dvec2(0, h))) / (2 * h);
+    return glm::dmat2(dx, dz);
+}
+
+}  // namespace foldvr

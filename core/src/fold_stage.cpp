@@ -1,0 +1,158 @@
+#include "foldvr/fold_stage.h"
+
+#include <chrono>
+#include <cstdio>
+#include <exception>
+#include <filesystem>
+#include <thread>
+
+#include <nlohmann/json.hpp>
+
+#include "foldvr/atomic_file.h"
+#include "foldvr/context.h"
+#include "foldvr/navmesh.h"
+#include "foldvr/project.h"
+#include "foldvr/scene.h"
+#include "foldvr/sensitivity.h"
+
+namespace foldvr {
+namespace {
+
+using Clock = std::chrono::steady_clock;
+double secondsSince(Clock::time_point t) { return std::chrono::duration<double>(Clock::now() - t).count(); }
+
+FoldRun foldWithLevels(MassSpringSystem system, const std::vector<int>& levels, const NavMesh& navmesh,
+                       const std::vector<double>& sensitivity, const Project& project, Context& context) {
+    system.levels = levels;
+    FoldRun run;
+    const auto start = Clock::now();
+    run.report = foldNavMesh(system, project.space, project.fold, context);
+    run.solverSeconds = secondsSince(start);
+    run.folded = recoverFoldedMesh(navmesh, system, run.report.positions);
+    run.distortion = measurePathDistortion(system, run.report.pairAngleChange, run.report.springLengthRatio, sensitivity,
+                                           project.evaluation, run.folded.flippedQuads.size(), run.folded.degenerateQuads.size());
+    return run;
+}
+
+nlohmann::json point(glm::dvec2 p) { return nlohmann::json::array({p.x, p.y}); }
+
+nlohmann::json summaryJson(const FoldRun& run) {
+    const PathDistortion& d = run.distortion;
+    return {{"fitted", run.report.fitted},
+            {"problem", run.report.problem},
+            {"stiffness", run.report.stiffness},
+            {"iterations", run.report.iterations},
+            {"solver_seconds", run.solverSeconds},
+            {"angle_change_avg_deg", d.all.average},
+            {"angle_change_max_deg", d.all.maximum},
+            {"high_sensitivity_angle_change_avg_deg", d.highSensitivity.average},
+            {"high_sensitivity_angle_change_max_deg", d.highSensitivity.maximum},
+            {"translation_gain_mean", d.gainMean},
+            {"translation_gain_min", d.gainMin},
+            {"translation_gain_max", d.gainMax},
+            {"translation_gain_inside_thresholds", d.gainInsideThresholds},
+            {"crumpled_fraction", d.crumpledFraction},
+            {"flipped_quads", run.folded.flippedQuads},
+            {"degenerate_quads", run.folded.degenerateQuads}};
+}
+
+}  // namespace
+
+FoldStageResult runFoldStage(const Project& project, const Scene& scene, const NavMesh& navmesh, const Atlas& atlas,
+                             const FeatureMap& featureMap, bool featureGuidance, Context& context) {
+    FoldStageResult result;
+    result.featureGuidance = featureGuidance;
+    result.system = buildMassSpringSystem(navmesh);
+    std::vector<glm::dvec3> eyes;
+    const double eyeY = navmesh.floorHeight() + project.bake.eyeHeight;
+    for (const glm::dvec2& m : result.system.rest) eyes.emplace_back(m.x, eyeY, m.y);
+    SensitivityOptions options;
+    options.resolution = project.fold.sensitivityResolution;
+    const auto start = Clock::now();
+    result.sensitivity = computeSensitivity(scene, atlas, featureMap.f, eyes, options, context);
+    result.sensitivitySeconds = secondsSince(start);
+    const std::vector<int> levels = sensitivityLevels(result.sensitivity);
+    result.system.levels = levels;
+    // The two runs are independent: the unguided one runs on a second thread (deterministic either way).
+    std::exception_ptr otherError;
+    std::thread other([&] {
+        try {
+            ChildContext child(context);
+            result.withoutGuidance = foldWithLevels(result.system, std::vector<int>(levels.size(), 0), navmesh,
+                                                    result.sensitivity, project, child);
+        } catch (...) {
+            otherError = std::current_exception();
+        }
+    });
+    try {
+        result.withGuidance = foldWithLevels(result.system, levels, navmesh, result.sensitivity, project, context);
+    } catch (...) {
+        context.requestCancel();  // stop the other run early, then report this error
+        other.join();
+        throw;
+    }
+    other.join();
+    if (otherError) std::rethrow_exception(otherError);
+    return result;
+}
+
+void saveFoldResult(const std::string& folder, const NavMesh& navmesh, const FoldStageResult& result) {
+    const FoldRun& run = result.chosen();
+    RawPolygonMesh folded;
+    for (const glm::dvec2& v : run.folded.vertices) folded.vertices.emplace_back(v.x, navmesh.floorHeight(), v.y);
+    for (size_t f = 0; f < navmesh.faceCount(); ++f) {
+        const auto q = navmesh.faceVertices(int(f));
+        folded.faces.push_back({q[0], q[1], q[2], q[3]});
+    }
+    writeObj((std::filesystem::path(folder) / "folded_navmesh.obj").string(), folded);
+
+    using nlohmann::json;
+    json masses = json::array(), springs = json::array(), pairs = json::array();
+    const MassSpringSystem& s = result.system;
+    for (size_t i = 0; i < s.massCount(); ++i)
+        masses.push_back({{"rest", point(s.rest[i])}, {"position", point(run.report.positions[i])}, {"sensitivity", result.sensitivity[i]},
+                          {"level", result.featureGuidance ? s.levels[i] : 0}, {"edge", {s.edges[i].v0, s.edges[i].v1}}});
+    for (size_t i = 0; i < s.springs.size(); ++i)
+        springs.push_back({{"masses", {s.springs[i][0], s.springs[i][1]}}, {"rest_length", s.restLength[i]},
+                           {"length_ratio", run.report.springLengthRatio[i]}});
+    for (size_t i = 0; i < s.pairs.size(); ++i)
+        pairs.push_back({{"centre", s.pairs[i].centre}, {"a", s.pairs[i].a}, {"b", s.pairs[i].b},
+                         {"angle_change_deg", run.report.pairAngleChange[i]}});
+    const json doc = {{"format", "foldvr-fold"},
+                      {"version", 1},
+                      {"feature_guidance", result.featureGuidance},
+                      {"sensitivity_seconds", result.sensitivitySeconds},
+                      {"with_feature_guidance", summaryJson(result.withGuidance)},
+                      {"without_feature_guidance", summaryJson(result.withoutGuidance)},
+                      {"masses", masses},
+                      {"springs", springs},
+                      {"spring_pairs", pairs}};
+    writeFileAtomically((std::filesystem::path(folder) / "fold.json").string(), doc.dump(1) + "\n");
+}
+
+std::string formatFoldSummary(const FoldStageResult& r) {
+    const PathDistortion& w = r.withGuidance.distortion;
+    const PathDistortion& o = r.withoutGuidance.distortion;
+    char buffer[2048];
+    std::snprintf(buffer, sizeof buffer,
+                  "path distortion (angle change of spring pairs, degrees)   %10s %10s %8s\n"
+                  "  whole path, average                                    %10.2f %10.2f %7.1f%%\n"
+                  "  whole path, maximum                                    %10.2f %10.2f %7.1f%%\n"
+                  "  top-50%% sensitivity, average                           %10.2f %10.2f %7.1f%%\n"
+                  "  top-50%% sensitivity, maximum                           %10.2f %10.2f %7.1f%%\n"
+                  "walking distortion\n"
+                  "  translation gain mean [min, max]          %6.3f [%5.3f, %5.3f]   %6.3f [%5.3f, %5.3f]\n"
+                  "  springs with gain in detection thresholds  %10.1f%%   %10.1f%%\n"
+                  "  crumpled spring pairs                      %10.1f%%   %10.1f%%\n"
+                  "  flipped / degenerate quads of M'           %6zu / %-6zu  %6zu / %-6zu\n",
+                  "with FG", "without FG", "red.", w.all.average, o.all.average, reductionPercent(o.all.average, w.all.average),
+                  w.all.maximum, o.all.maximum, reductionPercent(o.all.maximum, w.all.maximum), w.highSensitivity.average,
+                  o.highSensitivity.average, reductionPercent(o.highSensitivity.average, w.highSensitivity.average),
+                  w.highSensitivity.maximum, o.highSensitivity.maximum, reductionPercent(o.highSensitivity.maximum, w.highSensitivity.maximum),
+                  w.gainMean, w.gainMin, w.gainMax, o.gainMean, o.gainMin, o.gainMax, 100.0 * w.gainInsideThresholds,
+                  100.0 * o.gainInsideThresholds, 100.0 * w.crumpledFraction, 100.0 * o.crumpledFraction, w.flippedQuads,
+                  w.degenerateQuads, o.flippedQuads, o.degenerateQuads);
+    return buffer;
+}
+
+}  // namespace foldvr

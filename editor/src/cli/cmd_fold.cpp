@@ -1,0 +1,135 @@
+// foldvr fold PROJECT: Step 2, the mass-spring folding of the navigation mesh into the physical space.
+#include <cmath>
+#include <cstdio>
+#include <filesystem>
+
+#include "cli/arguments.h"
+#include "cli/commands.h"
+#include "cli/progress_bar.h"
+#include "foldvr/context.h"
+#include "foldvr/derived_results.h"
+#include "foldvr/errors.h"
+#include "foldvr/feature_map_io.h"
+#include "foldvr/fold_stage.h"
+#include "foldvr/gltf_loader.h"
+#include "foldvr/navmesh.h"
+#include "foldvr/plan_canvas.h"
+#include "foldvr/project.h"
+
+namespace foldvr::cli {
+namespace {
+
+const char* kHelp =
+    "usage: foldvr fold PROJECT [--no-feature-guidance] [--animate DIR]\n"
+    "  Computes the sensitivity of every mass from the baked feature map, folds the navigation mesh into the\n"
+    "  physical space with and without feature guidance, and writes PROJECT.d/folded_navmesh.obj (M' of the\n"
+    "  feature-guided run, or of the unguided one with --no-feature-guidance) and PROJECT.d/fold.json.\n"
+    "  Prints the path-distortion summary (the paper's Table 1) for both runs.\n"
+    "  --animate DIR writes top-view PNG frames of the chosen run as it folds (masses coloured by level, P drawn).\n";
+
+// Terminal progress for the long parts (sensitivity: thousands of cube maps), through the stage Context.
+class FoldConsole : public ConsoleContext {
+public:
+    void progress(const std::string& stage, size_t done, size_t total) override {
+        if (stage != current_) {
+            if (bar_) bar_->finish();
+            bar_ = std::make_unique<ProgressBar>(stage == "sensitivity" ? "masses (sensitivity)" : stage);
+            current_ = stage;
+        }
+        bar_->update(done, total);
+        if (InterruptGuard::interrupted()) requestCancel();
+    }
+    void done() {
+        if (bar_) bar_->finish();
+        bar_.reset();
+    }
+
+private:
+    std::string current_;
+    std::unique_ptr<ProgressBar> bar_;
+};
+
+void writeAnimation(const std::string& dir, const FoldStageResult& result, const Project& project) {
+    std::filesystem::create_directories(dir);
+    const FoldRun& run = result.chosen();
+    MassSpringSystem system = result.system;
+    if (!result.featureGuidance) std::fill(system.levels.begin(), system.levels.end(), 0);
+    FoldSolver solver(system, project.space, project.fold, run.report.stiffness);
+    glm::dvec2 lo(INFINITY), hi(-INFINITY);
+    for (const glm::dvec2& p : solver.positions()) lo = glm::min(lo, p), hi = glm::max(hi, p);
+    for (const glm::dvec2& c : project.space.corners()) lo = glm::min(lo, c), hi = glm::max(hi, c);
+    constexpr size_t kMaxFrames = 200;  // enough to watch the folding, few enough to browse
+    const size_t every = std::max<size_t>(1, (run.report.iterations + kMaxFrames - 1) / kMaxFrames);
+    size_t frame = 0;
+    for (size_t step = 0;; ++step) {
+        if (step % every == 0 || solver.finished()) {
+            PlanCanvas canvas(lo - 0.5, hi + 0.5, 720);
+            const auto corners = project.space.corners();
+            canvas.polygon({corners.begin(), corners.end()}, {255, 255, 255, 255}, 2);
+            for (const auto& s : system.springs) canvas.line(solver.positions()[s[0]], solver.positions()[s[1]], {110, 110, 120, 255});
+            for (size_t m = 0; m < system.massCount(); ++m) canvas.disc(solver.positions()[m], 2, levelColour(system.levels[m]));
+            char label[128];
+            std::snprintf(label, sizeof label, "k %.3g  step %zu  energy %.4g", solver.stiffness(), solver.iterations(), solver.energy());
+            canvas.text({12, 24}, label, {230, 230, 230, 255});
+            char name[64];
+            std::snprintf(name, sizeof name, "/frame_%04zu.png", frame++);
+            writePng(dir + name, canvas.image());
+        }
+        if (solver.finished()) break;
+        solver.step();
+    }
+    std::printf("wrote %zu animation frames to %s/\n", frame, dir.c_str());
+}
+
+}  // namespace
+
+int runFold(int argc, char** argv) {
+    Arguments args(argc, argv, 1, {{"help", false}, {"no-feature-guidance", false}, {"animate", true}, {"verbose", false}});
+    if (args.flag("help")) {
+        std::fputs(kHelp, stdout);
+        return 0;
+    }
+    if (args.positional().size() != 1) throw UsageError("fold needs exactly one PROJECT");
+    const Project project = loadProject(args.positional()[0]);
+    const DerivedResults results(project);
+    const std::string mapPath = results.pathOf("feature_map.bin");
+    switch (results.status(Stage::Bake)) {
+        case ResultStatus::Missing: throw InputError(mapPath, "no feature map: run foldvr bake " + args.positional()[0] + " first");
+        case ResultStatus::Stale: throw InputError(mapPath, "the feature map is stale (an input changed): run foldvr bake " + args.positional()[0]);
+        case ResultStatus::Fresh: break;
+    }
+    FoldConsole context;
+    GltfLoadOptions geometryOnly;
+    geometryOnly.loadImages = false;  // the sensitivity reads f from the atlas, not the textures
+    const Scene scene = loadGltf(project.scenePath(), context, geometryOnly);
+    const NavMesh navmesh = NavMesh::load(project.navmeshPath());
+    AtlasOptions atlasOptions;
+    atlasOptions.texelsPerMetre = project.bake.atlasTexelsPerMetre;
+    const Atlas atlas = buildAtlas(scene, atlasOptions, context);
+    const FeatureMapFile map = loadFeatureMap(mapPath);
+    if (!matchesAtlas(map, atlas)) throw InputError(mapPath, "the feature map does not match the scene's atlas: run foldvr bake --force");
+
+    InterruptGuard interrupt;
+    const FoldStageResult result = runFoldStage(project, scene, navmesh, atlas, map.map, !args.flag("no-feature-guidance"), context);
+    context.done();
+    const FoldRun& run = result.chosen();
+    std::printf("%zu masses, %zu springs, %zu spring pairs; sensitivity %.2f s; solver %.2f s with FG (k %.3g, %zu iterations), "
+                "%.2f s without (k %.3g, %zu iterations)\n",
+                result.system.massCount(), result.system.springs.size(), result.system.pairs.size(), result.sensitivitySeconds,
+                result.withGuidance.solverSeconds, result.withGuidance.report.stiffness, result.withGuidance.report.iterations,
+                result.withoutGuidance.solverSeconds, result.withoutGuidance.report.stiffness, result.withoutGuidance.report.iterations);
+    std::printf("%s", formatFoldSummary(result).c_str());
+    if (!run.report.fitted)
+        throw InputError(project.file, "the navigation mesh does not fit the " + std::to_string(project.space.width) + " x " +
+                                           std::to_string(project.space.depth) + " m physical space: " + run.report.problem);
+    results.ensureFolder();
+    saveFoldResult(results.folder(), navmesh, result);
+    results.markFresh(Stage::Fold);
+    std::printf("wrote %s and %s\n", results.pathOf("folded_navmesh.obj").c_str(), results.pathOf("fold.json").c_str());
+    if (!run.folded.flippedQuads.empty())
+        std::printf("warning: %zu quad(s) of M' are flipped (first: face %d)\n", run.folded.flippedQuads.size(), run.folded.flippedQuads[0] + 1);
+    if (auto dir = args.value("animate")) writeAnimation(*dir, result, project);
+    return 0;
+}
+
+}  // namespace foldvr::cli

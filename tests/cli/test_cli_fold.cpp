@@ -1,0 +1,101 @@
+// foldvr fold end to end: a small corridor navigation mesh inside the sample scene, baked coarsely, folded into P.
+#include <gtest/gtest.h>
+
+#include <filesystem>
+
+#include <nlohmann/json.hpp>
+
+#include "cli/cli_support.h"
+#include "foldvr/image.h"
+
+namespace fs = std::filesystem;
+using foldvr::test::runFoldvr;
+using foldvr::test::sample;
+
+namespace {
+
+// An L-shaped corridor one 1 m quad wide: 10 m along +z, then 6 m along +x, on the warehouse floor (y = -7.5).
+void writeCorridor(const fs::path& path) {
+    std::string obj;
+    auto v = [&](double x, double z) { obj += "v " + std::to_string(x) + " -7.5 " + std::to_string(z) + "\n"; };
+    // Leg 1: x in [30, 31], z from 4 to 14; vertices (30, z) and (31, z).
+    for (int i = 0; i <= 10; ++i) { v(30, 4 + i); v(31, 4 + i); }
+    // Leg 2: z in [13, 14], x from 31 to 37 (shares the corner quad's edge x = 31).
+    for (int i = 1; i <= 6; ++i) { v(31 + i, 13); v(31 + i, 14); }
+    // Quads counter-clockwise seen from +Y: (x0,z0) -> (x0,z1) -> (x1,z1) -> (x1,z0).
+    auto f = [&](int a, int b, int c, int d) { obj += "f " + std::to_string(a) + " " + std::to_string(b) + " " + std::to_string(c) + " " + std::to_string(d) + "\n"; };
+    for (int i = 0; i < 10; ++i) f(2 * i + 1, 2 * i + 3, 2 * i + 4, 2 * i + 2);
+    // Leg 2 quads: the first shares the corner quad's east edge (31,13)-(31,14) = vertices 20 and 22.
+    int west13 = 20, west14 = 22;
+    for (int i = 0; i < 6; ++i) {
+        const int east13 = 23 + 2 * i, east14 = 24 + 2 * i;
+        f(west13, west14, east14, east13);
+        west13 = east13;
+        west14 = east14;
+    }
+    foldvr::test::writeFile(path, obj);
+}
+
+std::string corridorProject(const fs::path& dir, const std::string& space) {
+    writeCorridor(dir / "corridor.obj");
+    const std::string project = (dir / "corridor.foldvr").string();
+    const auto r = runFoldvr("new " + project + " --scene " + sample("scene.gltf") + " --navmesh " + (dir / "corridor.obj").string() +
+                             " --space " + space);
+    EXPECT_EQ(r.exitCode, 0) << r.output;
+    nlohmann::json j = nlohmann::json::parse(foldvr::test::readFile(project));
+    j["bake"]["viewpoint_spacing"] = 2.0;
+    j["bake"]["view_resolution"] = 64;
+    j["fold"]["sensitivity_resolution"] = 16;
+    foldvr::test::writeFile(project, j.dump(2));
+    return project;
+}
+
+}  // namespace
+
+TEST(CliFold, RefusesWithoutABake) {
+    const fs::path dir = foldvr::test::scratchDir();
+    const std::string project = corridorProject(dir, "4x4");
+    const auto r = runFoldvr("fold " + project);
+    EXPECT_EQ(r.exitCode, 1);
+    EXPECT_NE(r.output.find("foldvr bake"), std::string::npos) << r.output;
+}
+
+TEST(CliFold, FoldsTheCorridorIntoPAndWritesItsResults) {
+    const fs::path dir = foldvr::test::scratchDir();
+    const std::string project = corridorProject(dir, "4x4");
+    ASSERT_EQ(runFoldvr("bake " + project).exitCode, 0);
+    auto r = runFoldvr("fold " + project + " --animate " + (dir / "anim").string());
+    ASSERT_EQ(r.exitCode, 0) << r.output;
+    EXPECT_NE(r.output.find("top-50% sensitivity, average"), std::string::npos) << r.output;
+    const fs::path results = dir / "corridor.foldvr.d";
+    ASSERT_TRUE(fs::exists(results / "folded_navmesh.obj"));
+    const nlohmann::json fold = nlohmann::json::parse(foldvr::test::readFile(results / "fold.json"));
+    EXPECT_TRUE(fold["with_feature_guidance"]["fitted"].get<bool>());
+    EXPECT_TRUE(fold["feature_guidance"].get<bool>());
+    // Every mass ends inside the 4 x 4 m space (centred on the corridor's bounds) within the solver's 1 cm margin.
+    const nlohmann::json p = nlohmann::json::parse(foldvr::test::readFile(project))["physical_space"];
+    const double cx = p["centre"][0], cz = p["centre"][1];
+    ASSERT_GT(fold["masses"].size(), 10u);
+    for (const auto& m : fold["masses"]) {
+        EXPECT_LE(std::abs(m["position"][0].get<double>() - cx), 2.0 + 0.011);
+        EXPECT_LE(std::abs(m["position"][1].get<double>() - cz), 2.0 + 0.011);
+    }
+    EXPECT_TRUE(fs::exists(dir / "anim" / "frame_0000.png"));
+    r = runFoldvr("info " + project);
+    EXPECT_NE(r.output.find("fold      fresh"), std::string::npos) << r.output;
+    r = runFoldvr("render " + project + " --top --folded --size 300x300 --out " + (dir / "plan.png").string());
+    ASSERT_EQ(r.exitCode, 0) << r.output;
+    EXPECT_EQ(foldvr::readPng((dir / "plan.png").string()).width, 600);  // M beside M'
+}
+
+// Springs stop at 5 % of their rest length (1 m quads: 5 cm), more than the diagonal of a 1 cm space plus the
+// solver's 1 cm margin: no equilibrium can hold the corridor.
+TEST(CliFold, ASpaceTooSmallIsReportedNotHung) {
+    const fs::path dir = foldvr::test::scratchDir();
+    const std::string project = corridorProject(dir, "0.01x0.01");
+    ASSERT_EQ(runFoldvr("bake " + project).exitCode, 0);
+    const auto r = runFoldvr("fold " + project);
+    EXPECT_EQ(r.exitCode, 1) << r.output;
+    EXPECT_NE(r.output.find("does not fit"), std::string::npos) << r.output;
+    EXPECT_NE(r.output.find("outside"), std::string::npos) << r.output;
+}

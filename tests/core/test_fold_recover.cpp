@@ -1,0 +1,99 @@
+// Recovery of the folded mesh M' from the masses: rest and rigid motions are reproduced exactly, folds are reported.
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <cmath>
+#include <utility>
+
+#include "foldvr/context.h"
+#include "foldvr/mass_spring.h"
+
+namespace foldvr {
+namespace {
+
+// Unit-grid cells (column, row) of `size` metres, x = column, z = row, counter-clockwise seen from +Y.
+NavMesh cellMesh(const std::vector<std::pair<int, int>>& cells, double size = 1.0) {
+    RawPolygonMesh raw;
+    std::vector<std::pair<int, int>> nodes;
+    const auto node = [&](int c, int r) {
+        const auto it = std::find(nodes.begin(), nodes.end(), std::pair{c, r});
+        if (it != nodes.end()) return int(it - nodes.begin());
+        nodes.push_back({c, r});
+        raw.vertices.push_back({c * size, 0.0, r * size});
+        return int(nodes.size() - 1);
+    };
+    for (const auto& [c, r] : cells) raw.faces.push_back({node(c, r), node(c, r + 1), node(c + 1, r + 1), node(c + 1, r)});
+    return NavMesh::fromRaw(raw, "test mesh");
+}
+
+NavMesh grid(int columns, int rows, double size = 1.0) {
+    std::vector<std::pair<int, int>> cells;
+    for (int r = 0; r < rows; ++r)
+        for (int c = 0; c < columns; ++c) cells.push_back({c, r});
+    return cellMesh(cells, size);
+}
+
+NavMesh lCorridor() {
+    std::vector<std::pair<int, int>> cells;
+    for (int c = 0; c < 7; ++c) cells.push_back({c, 0});
+    for (int r = 1; r <= 5; ++r) cells.push_back({6, r});
+    return cellMesh(cells);
+}
+
+glm::dvec2 rigid(glm::dvec2 p, double radians, glm::dvec2 t) {
+    const double c = std::cos(radians), s = std::sin(radians);
+    return glm::dvec2(c * p.x - s * p.y, s * p.x + c * p.y) + t;
+}
+
+void expectRigidMotionReproduced(const NavMesh& mesh, double radians, glm::dvec2 t) {
+    const MassSpringSystem s = buildMassSpringSystem(mesh);
+    std::vector<glm::dvec2> masses;
+    for (const glm::dvec2& r : s.rest) masses.push_back(rigid(r, radians, t));
+    const FoldedMesh folded = recoverFoldedMesh(mesh, s, masses);
+    ASSERT_EQ(folded.vertices.size(), mesh.vertexCount());
+    for (size_t v = 0; v < mesh.vertexCount(); ++v) {
+        const glm::dvec2 expected = rigid(mesh.vertex(int(v)), radians, t);
+        EXPECT_NEAR(folded.vertices[v].x, expected.x, 1e-9) << "vertex " << v;
+        EXPECT_NEAR(folded.vertices[v].y, expected.y, 1e-9) << "vertex " << v;
+    }
+    EXPECT_TRUE(folded.flippedQuads.empty());
+    EXPECT_TRUE(folded.degenerateQuads.empty());
+}
+
+TEST(FoldRecover, MassesAtRestGiveMItself) { expectRigidMotionReproduced(grid(3, 2), 0.0, {0.0, 0.0}); }
+
+TEST(FoldRecover, RigidMotionOfMassesMovesMRigidly) {
+    expectRigidMotionReproduced(grid(3, 2), 0.7, {12.5, -3.25});
+    expectRigidMotionReproduced(lCorridor(), -2.9, {-40.0, 7.0});
+    expectRigidMotionReproduced(grid(6, 6, 0.5), M_PI, {1e3, 1e3});
+    expectRigidMotionReproduced(grid(8, 1), 1.0, {0.1, 0.2});  // dead-end quads take their neighbour's rotation
+}
+
+TEST(FoldRecover, FoldedLCorridorFollowsItsMasses) {
+    const NavMesh mesh = lCorridor();
+    const MassSpringSystem s = buildMassSpringSystem(mesh);
+    RecordingContext context;
+    const FoldReport r = foldNavMesh(s, PhysicalSpace{}, FoldParameters{}, context);
+    ASSERT_TRUE(r.fitted) << r.problem;
+    const FoldedMesh folded = recoverFoldedMesh(mesh, s, r.positions);
+    double worst = 0.0;
+    for (size_t i = 0; i < s.massCount(); ++i) {
+        const glm::dvec2 mid = 0.5 * (folded.vertices[size_t(s.edges[i].v0)] + folded.vertices[size_t(s.edges[i].v1)]);
+        worst = std::max(worst, std::hypot(mid.x - r.positions[i].x, mid.y - r.positions[i].y));
+    }
+    EXPECT_LT(worst, 0.05);  // metres; the midpoint weight dominates the rigidity of the quads
+    EXPECT_TRUE(folded.flippedQuads.empty());
+}
+
+TEST(FoldRecover, MirroredMassesFlipQuads) {
+    // A mirror image cannot be reached by rotations: the quads that follow their mirrored midpoints turn over.
+    const NavMesh mesh = grid(4, 4);
+    const MassSpringSystem s = buildMassSpringSystem(mesh);
+    std::vector<glm::dvec2> masses;
+    for (const glm::dvec2& p : s.rest) masses.push_back({-p.x, p.y});
+    const FoldedMesh folded = recoverFoldedMesh(mesh, s, masses);
+    EXPECT_FALSE(folded.flippedQuads.empty() && folded.degenerateQuads.empty());
+}
+
+}  // namespace
+}  // namespace foldvr
