@@ -101,7 +101,7 @@ public:
     size_t massesOutside() const;  // masses outside P by more than kInsideMargin
     double maxForce() const { return maxForce_; }  // newtons, largest net force on a mass
     double maxSpeed() const { return maxSpeed_; }  // metres per second
-    double boundaryGain() const { return gain_; }  // current gain relative to k (after any doublings)
+    double boundaryGain() const { return gain_; }  // current gain relative to k (after any growth)
     double stiffness() const { return k_; }
 
     static constexpr double kInsideMargin = 0.01;  // metres: a mass this close outside P counts as inside
