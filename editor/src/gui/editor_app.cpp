@@ -18,9 +18,14 @@
 #include "foldvr/gltf_loader.h"
 #include "foldvr/image.h"
 #include "foldvr/navmesh.h"
+#include "foldvr/navmesh_edit.h"
 #include "foldvr/project.h"
 #include "foldvr/render/gl_context.h"
 #include "foldvr/render/scene_renderer.h"
+#include "foldvr/view_defaults.h"
+#include "gui/parameters_panel.h"
+#include "gui/status_bar.h"
+#include "gui/top_view_panel.h"
 
 namespace foldvr::gui {
 namespace {
@@ -48,25 +53,79 @@ struct OrbitCamera {
     }
 };
 
-// The loaded project and what the viewport draws of it.
+// The loaded project and what the viewports draw of it.
 struct Document {
     Project project;
     Scene scene;
-    std::optional<NavMesh> navmesh;
+    NavMeshDocument navmesh;  // the mesh being edited, with its undo history and live validation
     std::unique_ptr<SceneGpu> gpu;
     SceneStatistics statistics;
+    // The scene seen from above, rendered once for the top view's background, and the rectangle it covers.
+    std::unique_ptr<RenderTarget> topView;
+    glm::dvec2 topLo{0.0}, topHi{0.0};
+    std::string savedProjectJson;  // the project as last loaded or saved: dirty when it differs
+    bool projectDirty = false;
+
+    bool dirty() const { return projectDirty || navmesh.dirty(); }
+    std::string name() const { return std::filesystem::path(project.file).filename().string(); }
 };
 
-std::unique_ptr<Document> openProject(const std::string& path, LogContext& log) {
+std::unique_ptr<Document> openProject(const std::string& path, LogContext& log, const SceneRenderer& renderer) {
     auto doc = std::make_unique<Document>();
     doc->project = loadProject(path);
+    doc->savedProjectJson = projectToJson(doc->project);
     doc->scene = loadGltf(doc->project.scenePath(), log);
-    doc->navmesh = NavMesh::load(doc->project.navmeshPath());
+    doc->navmesh = NavMeshDocument::load(doc->project.navmeshPath());
     doc->statistics = doc->scene.statistics();
     doc->gpu = std::make_unique<SceneGpu>(doc->scene);
+    if (!doc->navmesh.report().ok()) log.log(LogLevel::Warning, "navigation mesh: " + doc->navmesh.report().summary());
+    else {
+        // The floor plan under the top view, framed as the CLI's top views are (ceilings cut away).
+        const TopViewCamera top = defaultTopView(NavMesh::fromRaw(doc->navmesh.mesh(), doc->project.navmesh),
+                                                 doc->statistics.bounds, 1.0);
+        doc->topView = std::make_unique<RenderTarget>(1024, 1024);
+        renderer.render(*doc->gpu, top.transform(), *doc->topView);
+        doc->topLo = top.centre - top.size * 0.5;
+        doc->topHi = top.centre + top.size * 0.5;
+    }
     log.log(LogLevel::Info, "opened " + doc->project.file);
     return doc;
 }
+
+// Saves the project (atomically) and the navigation mesh when it changed. Errors go to the log; nothing closes.
+void saveDocument(Document& doc, LogContext& log) {
+    try {
+        saveProject(doc.project, doc.project.file);
+        doc.savedProjectJson = projectToJson(doc.project);
+        doc.projectDirty = false;
+        if (doc.navmesh.dirty()) doc.navmesh.save(doc.project.navmeshPath());
+        log.log(LogLevel::Info, "saved " + doc.project.file);
+    } catch (const Error& e) {
+        log.log(LogLevel::Error, std::string("save failed: ") + e.what());
+    }
+}
+
+bool ctrlKey(int glfwKey) {
+    const ImGuiIO& io = ImGui::GetIO();
+    return io.KeyCtrl && !io.WantTextInput && ImGui::IsKeyPressed(glfwKey, false);
+}
+
+// Undo, redo and save: window-wide shortcuts.
+void handleShortcuts(Document& doc, TopViewPanel& topView, LogContext& log) {
+    const bool shift = ImGui::GetIO().KeyShift;
+    if (ctrlKey(GLFW_KEY_Z) && !shift) {
+        if (doc.navmesh.undo()) topView.clearSelection();
+    } else if (ctrlKey(GLFW_KEY_Y) || (ctrlKey(GLFW_KEY_Z) && shift)) {
+        if (doc.navmesh.redo()) topView.clearSelection();
+    }
+    if (ctrlKey(GLFW_KEY_S)) saveDocument(doc, log);
+}
+
+// Fixed first layout; the panels can be moved and resized afterwards (no docking branch in Debian's ImGui).
+struct Layout {
+    float sideWidth, topViewWidth, height;
+    static Layout of(float width, float height) { return {330.0f, std::round(width * 0.45f), height - StatusBar::height}; }
+};
 
 void handleCameraInput(OrbitCamera& orbit) {
     ImGuiIO& io = ImGui::GetIO();
@@ -86,31 +145,50 @@ void handleCameraInput(OrbitCamera& orbit) {
     if (io.MouseWheel != 0.0f) orbit.distance = std::clamp(orbit.distance * std::pow(0.9, io.MouseWheel), 0.5, 5000.0);
 }
 
-void drawSidePanel(const Document* doc, const LogContext& log) {
-    ImGui::SetNextWindowPos(ImVec2(10, 10), ImGuiCond_FirstUseEver);
-    ImGui::SetNextWindowSize(ImVec2(360, 420), ImGuiCond_FirstUseEver);
+void drawSidePanel(Document* doc, LogContext& log, TopViewPanel& topView, const Layout& layout) {
+    ImGui::SetNextWindowPos(ImVec2(0, 0), ImGuiCond_FirstUseEver);
+    ImGui::SetNextWindowSize(ImVec2(layout.sideWidth, std::round(layout.height * 0.45f)), ImGuiCond_FirstUseEver);
     ImGui::Begin("Project");
     if (!doc) {
         ImGui::TextWrapped("No project. Open one with: foldvr PROJECT");
     } else {
         const SceneStatistics& s = doc->statistics;
-        ImGui::Text("%s", std::filesystem::path(doc->project.file).filename().c_str());
+        ImGui::Text("%s%s", doc->name().c_str(), doc->dirty() ? " *" : "");
+        ImGui::SameLine();
+        if (ImGui::SmallButton("Save")) saveDocument(*doc, log);
         ImGui::Separator();
         ImGui::Text("Scene: %s", doc->project.scene.c_str());
         ImGui::Text("  %zu triangles, %zu materials", s.triangles, s.materials);
         ImGui::Text("  textured %.0f %%, area %.0f m^2", s.texturedFraction * 100.0, s.surfaceArea);
-        if (doc->navmesh) {
-            ImGui::Text("Navigation mesh: %s", doc->project.navmesh.c_str());
-            ImGui::Text("  %zu quads, %.1f m^2 walkable", doc->navmesh->faceCount(), doc->navmesh->walkableArea());
-        }
+        const RawPolygonMesh& mesh = doc->navmesh.mesh();
+        ImGui::Text("Navigation mesh: %s", doc->project.navmesh.c_str());
+        ImGui::Text("  %zu quads, %zu vertices", mesh.faces.size(), mesh.vertices.size());
+        ImGui::TextWrapped("  %s", doc->navmesh.report().summary().c_str());
+        const EditHistory& history = doc->navmesh.history();
+        ImGui::BeginDisabled(!history.canUndo());
+        if (ImGui::Button("Undo")) doc->navmesh.undo(), topView.clearSelection();
+        ImGui::EndDisabled();
+        if (history.canUndo() && ImGui::IsItemHovered(ImGuiHoveredFlags_AllowWhenDisabled))
+            ImGui::SetTooltip("%s (Ctrl+Z)", history.undoName().c_str());
+        ImGui::SameLine();
+        ImGui::BeginDisabled(!history.canRedo());
+        if (ImGui::Button("Redo")) doc->navmesh.redo(), topView.clearSelection();
+        ImGui::EndDisabled();
+        if (history.canRedo() && ImGui::IsItemHovered(ImGuiHoveredFlags_AllowWhenDisabled))
+            ImGui::SetTooltip("%s (Ctrl+Y, Ctrl+Shift+Z)", history.redoName().c_str());
         ImGui::Text("Physical space: %.1f x %.1f m", doc->project.space.width, doc->project.space.depth);
     }
     ImGui::Separator();
     ImGui::TextUnformatted("Log");
     ImGui::BeginChild("log", ImVec2(0, 0), true);
     for (const std::string& line : log.lines) ImGui::TextWrapped("%s", line.c_str());
+    if (ImGui::GetScrollY() >= ImGui::GetScrollMaxY()) ImGui::SetScrollHereY(1.0f);  // follow new lines
     ImGui::EndChild();
     ImGui::End();
+}
+
+std::string windowTitle(const Document* doc) {
+    return doc ? "FoldVR - " + doc->name() + (doc->dirty() ? " *" : "") : "FoldVR";
 }
 
 void saveWindow(const std::string& path, int width, int height) {
@@ -149,40 +227,75 @@ int runEditorApp(const EditorOptions& options) {
 
         LogContext log;
         log.log(LogLevel::Info, "OpenGL: " + GlContext::describeCurrent());
+        const SceneRenderer renderer;
         std::unique_ptr<Document> doc;
         OrbitCamera orbit;
+        TopViewPanel topView([&log](const std::string& message) { log.log(LogLevel::Warning, message); });
+        ParametersPanel parameters;
+        StatusBar statusBar;
         if (!options.projectPath.empty()) {
             try {
-                doc = openProject(options.projectPath, log);
-                glm::dvec2 lo, hi;
-                doc->navmesh->bounds(lo, hi);
-                const glm::dvec2 c = (lo + hi) * 0.5;
-                orbit.target = glm::dvec3(c.x, doc->navmesh->floorHeight(), c.y);
-                orbit.distance = std::max(hi.x - lo.x, hi.y - lo.y) * 1.2;
+                doc = openProject(options.projectPath, log, renderer);
+                glm::dvec2 lo(1e300), hi(-1e300);
+                for (const glm::dvec3& v : doc->navmesh.mesh().vertices)
+                    lo = glm::min(lo, glm::dvec2(v.x, v.z)), hi = glm::max(hi, glm::dvec2(v.x, v.z));
+                if (lo.x <= hi.x) {
+                    const glm::dvec2 c = (lo + hi) * 0.5;
+                    orbit.target = glm::dvec3(c.x, doc->navmesh.floorHeight(), c.y);
+                    orbit.distance = std::max(hi.x - lo.x, hi.y - lo.y) * 1.2;
+                }
+                if (doc->topView) topView.setBackground(doc->topView->colourTexture(), doc->topLo, doc->topHi);
             } catch (const Error& e) {
                 // The editor stays open and shows why the project did not open.
                 log.log(LogLevel::Error, e.what());
+                doc.reset();
             }
         }
-        const std::string title = "FoldVR" + (doc ? " - " + std::filesystem::path(doc->project.file).filename().string() : std::string());
-        glfwSetWindowTitle(window, title.c_str());
-        const SceneRenderer renderer;
+        std::string title;
 
         for (int frame = 0; !glfwWindowShouldClose(window); ++frame) {
             glfwPollEvents();
             ImGui_ImplOpenGL3_NewFrame();
             ImGui_ImplGlfw_NewFrame();
             ImGui::NewFrame();
+            const ImVec2 display = ImGui::GetIO().DisplaySize;
+            const Layout layout = Layout::of(display.x, display.y);
             handleCameraInput(orbit);
-            drawSidePanel(doc.get(), log);
+            drawSidePanel(doc.get(), log, topView, layout);
+            if (doc) {
+                handleShortcuts(*doc, topView, log);
+                ImGui::SetNextWindowPos(ImVec2(0, std::round(layout.height * 0.45f)), ImGuiCond_FirstUseEver);
+                ImGui::SetNextWindowSize(ImVec2(layout.sideWidth, layout.height - std::round(layout.height * 0.45f)),
+                                         ImGuiCond_FirstUseEver);
+                bool saveRequested = false;
+                if (parameters.draw(doc->project, saveRequested))
+                    doc->projectDirty = projectToJson(doc->project) != doc->savedProjectJson;
+                if (saveRequested) saveDocument(*doc, log);
+                ImGui::SetNextWindowPos(ImVec2(display.x - layout.topViewWidth, 0), ImGuiCond_FirstUseEver);
+                ImGui::SetNextWindowSize(ImVec2(layout.topViewWidth, layout.height), ImGuiCond_FirstUseEver);
+                topView.draw(doc->navmesh, doc->project.space);
+            }
+            statusBar.draw({doc ? doc->name() : "", doc && doc->dirty(), "", 0.0f, log.lines.empty() ? "" : log.lines.back()});
             ImGui::Render();
+            if (windowTitle(doc.get()) != title) {
+                title = windowTitle(doc.get());
+                glfwSetWindowTitle(window, title.c_str());
+            }
 
             int width = 0, height = 0;
             glfwGetFramebufferSize(window, &width, &height);
             glViewport(0, 0, width, height);
             glClearColor(0.16f, 0.17f, 0.19f, 1.0f);
             glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
-            if (doc && width > 0 && height > 0) renderer.draw(*doc->gpu, orbit.camera().transform(double(width) / height));
+            // The 3D viewport fills the space between the side panels and the top view.
+            const float scale = display.x > 0 ? float(width) / display.x : 1.0f;
+            const int x0 = int(layout.sideWidth * scale), x1 = int((display.x - layout.topViewWidth) * scale);
+            const int y0 = int(StatusBar::height * scale);
+            if (doc && x1 - x0 > 16 && height - y0 > 16) {
+                glViewport(x0, y0, x1 - x0, height - y0);
+                renderer.draw(*doc->gpu, orbit.camera().transform(double(x1 - x0) / (height - y0)));
+                glViewport(0, 0, width, height);
+            }
             ImGui_ImplOpenGL3_RenderDrawData(ImGui::GetDrawData());
             if (!options.screenshotPath.empty() && frame + 1 >= options.frames) {
                 saveWindow(options.screenshotPath, width, height);

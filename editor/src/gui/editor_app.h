@@ -1,6 +1,7 @@
 #pragma once
 // The editor window (GLFW + Dear ImGui): a 3D viewport of the project's scene with an orbit camera and a side panel.
-// The full editor (authoring, layers, folding, preview) grows in its own issue; this is its shell.
+// Panels: Project (with the log), Parameters, Top view (navigation-mesh authoring) and a status bar; layers,
+// folding and preview grow in issue 7.
 #include <memory>
 #include <string>
 

@@ -1,0 +1,444 @@
+#include "gui/top_view_panel.h"
+
+#include <algorithm>
+#include <cmath>
+#include <cstdint>
+#include <unordered_map>
+
+#include <glm/geometric.hpp>
+
+namespace foldvr::gui {
+namespace {
+
+constexpr float vertexPickPixels = 7.0f;
+constexpr float edgePickPixels = 6.0f;
+
+const ImU32 faceFill = IM_COL32(70, 130, 220, 70);
+const ImU32 faceEdge = IM_COL32(120, 170, 255, 200);
+const ImU32 badFill = IM_COL32(230, 40, 40, 120);
+const ImU32 badEdge = IM_COL32(255, 80, 80, 255);
+const ImU32 selectedFill = IM_COL32(255, 160, 40, 110);
+const ImU32 selectedVertex = IM_COL32(255, 220, 60, 255);
+const ImU32 previewColour = IM_COL32(120, 255, 140, 255);
+const ImU32 spaceColour = IM_COL32(60, 230, 120, 255);
+
+// Distance from p to the segment a-b.
+float segmentDistance(ImVec2 p, ImVec2 a, ImVec2 b) {
+    const glm::vec2 ab(b.x - a.x, b.y - a.y), ap(p.x - a.x, p.y - a.y);
+    const float len2 = glm::dot(ab, ab);
+    const float t = len2 > 0 ? std::clamp(glm::dot(ap, ab) / len2, 0.0f, 1.0f) : 0.0f;
+    return glm::length(ap - ab * t);
+}
+
+std::int64_t edgeKey(int a, int b) { return (std::int64_t(std::min(a, b)) << 32) | std::uint32_t(std::max(a, b)); }
+
+// How many faces use each undirected edge: 1 means a boundary edge.
+std::unordered_map<std::int64_t, int> edgeUse(const RawPolygonMesh& mesh) {
+    std::unordered_map<std::int64_t, int> use;
+    for (const std::vector<int>& f : mesh.faces)
+        for (size_t i = 0; i < f.size(); ++i) ++use[edgeKey(f[i], f[(i + 1) % f.size()])];
+    return use;
+}
+
+bool contains(const std::vector<int>& list, int value) { return std::find(list.begin(), list.end(), value) != list.end(); }
+
+void toggle(std::vector<int>& list, int value) {
+    auto it = std::find(list.begin(), list.end(), value);
+    if (it == list.end()) list.push_back(value); else list.erase(it);
+}
+
+bool keyPressed(ImGuiKey key) { return ImGui::IsKeyPressed(ImGui::GetKeyIndex(key), false); }
+
+}  // namespace
+
+void TopViewPanel::setBackground(unsigned texture, glm::dvec2 lo, glm::dvec2 hi) {
+    background_ = texture;
+    backgroundLo_ = lo;
+    backgroundHi_ = hi;
+}
+
+void TopViewPanel::frame(glm::dvec2 lo, glm::dvec2 hi) {
+    centre_ = (lo + hi) * 0.5;
+    const glm::dvec2 size = glm::max(hi - lo, glm::dvec2(1.0)) * 1.1;
+    pixelsPerMetre_ = std::min(canvasSize_.x / size.x, canvasSize_.y / size.y);
+    framed_ = canvasSize_.x > 1;  // the canvas size is known only after the first draw: frame again then
+}
+
+void TopViewPanel::clearSelection() {
+    selectedVertices_.clear();
+    selectedFaces_.clear();
+    dragging_ = false;
+    extruding_.reset();
+    weldFirst_ = -1;
+}
+
+ImVec2 TopViewPanel::toScreen(glm::dvec2 p) const {
+    return ImVec2(float(canvasMin_.x + canvasSize_.x * 0.5 + (p.x - centre_.x) * pixelsPerMetre_),
+                  float(canvasMin_.y + canvasSize_.y * 0.5 + (p.y - centre_.y) * pixelsPerMetre_));
+}
+
+glm::dvec2 TopViewPanel::toWorld(ImVec2 s) const {
+    return centre_ + glm::dvec2(s.x - canvasMin_.x - canvasSize_.x * 0.5, s.y - canvasMin_.y - canvasSize_.y * 0.5) /
+                         pixelsPerMetre_;
+}
+
+glm::dvec2 TopViewPanel::snapped(const NavMeshDocument& doc, glm::dvec2 p, const std::vector<int>& ignore) const {
+    SnapSettings s = snap_;
+    s.vertexRadius = vertexPickPixels * 1.5 / pixelsPerMetre_;  // "near" is a screen distance
+    if (ImGui::GetIO().KeyAlt) s.toGrid = s.toVertices = false;  // Alt: no snapping, as in most editors
+    return snapPoint(doc.mesh(), p, s, ignore).point;
+}
+
+int TopViewPanel::pickVertex(const NavMeshDocument& doc, ImVec2 mouse) const {
+    int best = -1;
+    float bestDistance = vertexPickPixels;
+    for (size_t v = 0; v < doc.mesh().vertices.size(); ++v) {
+        const ImVec2 s = toScreen(doc.vertex(int(v)));
+        const float d = std::hypot(s.x - mouse.x, s.y - mouse.y);
+        if (d <= bestDistance) best = int(v), bestDistance = d;
+    }
+    return best;
+}
+
+int TopViewPanel::pickFace(const NavMeshDocument& doc, glm::dvec2 p) const {
+    const RawPolygonMesh& mesh = doc.mesh();
+    for (size_t f = 0; f < mesh.faces.size(); ++f) {
+        const std::vector<int>& face = mesh.faces[f];
+        if (face.size() < 3) continue;
+        // Inside a convex counter-clockwise polygon (seen from +Y): on the same side of every edge. Bad faces are
+        // picked too, on a best-effort basis: the sign of the first edge decides.
+        int positive = 0, negative = 0;
+        for (size_t i = 0; i < face.size(); ++i) {
+            if (face[i] < 0 || size_t(face[i]) >= mesh.vertices.size()) { positive = negative = 1; break; }
+            const glm::dvec2 a = doc.vertex(face[i]), b = doc.vertex(face[(i + 1) % face.size()]);
+            const double cross = (a.y - p.y) * (b.x - p.x) - (a.x - p.x) * (b.y - p.y);
+            (cross >= 0 ? positive : negative)++;
+        }
+        if (positive == 0 || negative == 0) return int(f);
+    }
+    return -1;
+}
+
+TopViewPanel::EdgePick TopViewPanel::pickEdge(const NavMeshDocument& doc, ImVec2 mouse, bool boundaryOnly) const {
+    const RawPolygonMesh& mesh = doc.mesh();
+    const auto use = boundaryOnly ? edgeUse(mesh) : std::unordered_map<std::int64_t, int>{};
+    EdgePick best;
+    float bestDistance = edgePickPixels;
+    for (size_t f = 0; f < mesh.faces.size(); ++f) {
+        const std::vector<int>& face = mesh.faces[f];
+        for (size_t i = 0; i < face.size(); ++i) {
+            const int a = face[i], b = face[(i + 1) % face.size()];
+            if (a < 0 || b < 0 || size_t(a) >= mesh.vertices.size() || size_t(b) >= mesh.vertices.size()) continue;
+            if (boundaryOnly && use.at(edgeKey(a, b)) != 1) continue;
+            const float d = segmentDistance(mouse, toScreen(doc.vertex(a)), toScreen(doc.vertex(b)));
+            if (d < bestDistance) best = {int(f), int(i), a, b}, bestDistance = d;
+        }
+    }
+    return best;
+}
+
+glm::dvec2 TopViewPanel::drawnVertex(const NavMeshDocument& doc, int v) const {
+    const glm::dvec2 p = doc.vertex(v);
+    return dragging_ && contains(selectedVertices_, v) ? p + dragDelta_ : p;
+}
+
+// The Extrude tool sweeps along the edge's outward normal (a corridor of straight quads), by whole grid steps when
+// snapping; Shift sweeps freely.
+glm::dvec2 TopViewPanel::extrudeOffset(const NavMeshDocument& doc) const {
+    const glm::dvec2 mouse = toWorld(ImGui::GetIO().MousePos);
+    const glm::dvec2 a = doc.vertex(extruding_->v0), b = doc.vertex(extruding_->v1);
+    const glm::dvec2 free = mouse - dragStart_;
+    if (ImGui::GetIO().KeyShift) return snapped(doc, dragStart_ + free) - dragStart_;
+    const glm::dvec2 along = glm::normalize(b - a);
+    const glm::dvec2 normal(along.y, -along.x);  // face runs a -> b counter-clockwise: its outside in this frame
+    double distance = glm::dot(free, normal);
+    if (snap_.toGrid && snap_.gridSize > 0 && !ImGui::GetIO().KeyAlt)
+        distance = std::round(distance / snap_.gridSize) * snap_.gridSize;
+    return normal * distance;
+}
+
+void TopViewPanel::run(NavMeshDocument& doc, std::unique_ptr<EditCommand> command) {
+    try {
+        doc.execute(std::move(command));
+    } catch (const EditError& e) {
+        log_(std::string("edit refused: ") + e.what());
+    }
+    sanitiseSelection(doc);
+}
+
+void TopViewPanel::sanitiseSelection(const NavMeshDocument& doc) {
+    const int nv = int(doc.mesh().vertices.size()), nf = int(doc.mesh().faces.size());
+    std::erase_if(selectedVertices_, [&](int v) { return v >= nv; });
+    std::erase_if(selectedFaces_, [&](int f) { return f >= nf; });
+    if (weldFirst_ >= nv) weldFirst_ = -1;
+}
+
+void TopViewPanel::drawToolbar(NavMeshDocument& doc) {
+    static const char* names[] = {"Select", "Quad", "Rectangle", "Extrude", "Split", "Weld"};
+    for (int t = 0; t < 6; ++t) {
+        if (t) ImGui::SameLine();
+        if (ImGui::RadioButton(names[t], tool_ == Tool(t))) {
+            tool_ = Tool(t);
+            quadCorners_.clear();
+            rectangleStart_.reset();
+            extruding_.reset();
+            weldFirst_ = -1;
+        }
+    }
+    ImGui::SameLine();
+    ImGui::Checkbox("Snap", &snap_.toGrid);
+    snap_.toVertices = snap_.toGrid;
+    ImGui::SameLine();
+    ImGui::SetNextItemWidth(70);
+    if (ImGui::InputDouble("grid m", &snap_.gridSize, 0, 0, "%.2f")) snap_.gridSize = std::clamp(snap_.gridSize, 0.01, 100.0);
+    const NavMeshReport& report = doc.report();
+    if (report.ok())
+        ImGui::TextColored(ImVec4(0.5f, 0.9f, 0.5f, 1), "Valid: %zu quads", doc.mesh().faces.size());
+    else
+        ImGui::TextColored(ImVec4(1, 0.4f, 0.4f, 1), "%zu problems: %s", report.issues.size(), report.issues[0].message.c_str());
+}
+
+void TopViewPanel::handleView() {
+    ImGuiIO& io = ImGui::GetIO();
+    if (ImGui::IsItemActive() &&
+        (ImGui::IsMouseDragging(ImGuiMouseButton_Middle, 0) || ImGui::IsMouseDragging(ImGuiMouseButton_Right, 0)))
+        centre_ -= glm::dvec2(io.MouseDelta.x, io.MouseDelta.y) / pixelsPerMetre_;
+    if (ImGui::IsItemHovered() && io.MouseWheel != 0.0f) {
+        // Zoom about the cursor: the point under it stays put.
+        const glm::dvec2 before = toWorld(io.MousePos);
+        pixelsPerMetre_ = std::clamp(pixelsPerMetre_ * std::pow(1.15, double(io.MouseWheel)), 0.5, 2000.0);
+        centre_ += before - toWorld(io.MousePos);
+    }
+}
+
+void TopViewPanel::handleTool(NavMeshDocument& doc) {
+    ImGuiIO& io = ImGui::GetIO();
+    const bool hovered = ImGui::IsItemHovered();
+    const bool pressed = hovered && ImGui::IsMouseClicked(ImGuiMouseButton_Left);
+    const bool released = ImGui::IsMouseReleased(ImGuiMouseButton_Left);
+    const glm::dvec2 mouse = toWorld(io.MousePos);
+
+    if (ImGui::IsWindowFocused() && keyPressed(ImGuiKey_Escape)) {
+        quadCorners_.clear();
+        rectangleStart_.reset();
+        extruding_.reset();
+        dragging_ = false;
+        weldFirst_ = -1;
+    }
+    if (ImGui::IsWindowFocused() && !io.WantTextInput && keyPressed(ImGuiKey_Delete) && !selectedFaces_.empty()) {
+        run(doc, deleteFaces(selectedFaces_));
+        clearSelection();
+    }
+
+    switch (tool_) {
+    case Tool::Select: {
+        if (pressed) {
+            const int v = pickVertex(doc, io.MousePos);
+            const int f = v < 0 ? pickFace(doc, mouse) : -1;
+            const bool onSelection = (v >= 0 && contains(selectedVertices_, v)) || (f >= 0 && contains(selectedFaces_, f));
+            if (io.KeyShift) {
+                if (v >= 0) toggle(selectedVertices_, v);
+                if (f >= 0) toggle(selectedFaces_, f);
+            } else if (!onSelection) {
+                clearSelection();
+                if (v >= 0) selectedVertices_.push_back(v);
+                if (f >= 0) selectedFaces_.push_back(f);
+            }
+            // A selected face drags its corners.
+            for (int face : selectedFaces_)
+                for (int c : doc.mesh().faces[size_t(face)])
+                    if (!contains(selectedVertices_, c)) selectedVertices_.push_back(c);
+            if (!selectedVertices_.empty() && (v >= 0 || f >= 0)) {
+                dragging_ = true;
+                dragStart_ = v >= 0 ? doc.vertex(v) : snapped(doc, mouse);
+                dragDelta_ = glm::dvec2(0.0);
+            }
+        }
+        if (dragging_) {
+            dragDelta_ = snapped(doc, mouse, selectedVertices_) - dragStart_;
+            if (released) {
+                dragging_ = false;
+                if (dragDelta_ != glm::dvec2(0.0)) run(doc, moveVertices(selectedVertices_, dragDelta_));
+                dragDelta_ = glm::dvec2(0.0);
+            }
+        }
+        break;
+    }
+    case Tool::Quad:
+        if (pressed) {
+            quadCorners_.push_back(snapped(doc, mouse));
+            if (quadCorners_.size() == 4) {
+                run(doc, addQuad({quadCorners_[0], quadCorners_[1], quadCorners_[2], quadCorners_[3]}));
+                quadCorners_.clear();
+            }
+        }
+        break;
+    case Tool::Rectangle:
+        if (pressed) rectangleStart_ = snapped(doc, mouse);
+        if (rectangleStart_ && released) {
+            const glm::dvec2 end = snapped(doc, mouse);
+            if (end.x != rectangleStart_->x && end.y != rectangleStart_->y) run(doc, addRectangle(*rectangleStart_, end));
+            rectangleStart_.reset();
+        }
+        break;
+    case Tool::Extrude:
+        if (pressed) {
+            const EdgePick e = pickEdge(doc, io.MousePos, true);
+            if (e.face >= 0) {
+                extruding_ = e;
+                dragStart_ = mouse;
+            }
+        }
+        if (extruding_ && released) {
+            const glm::dvec2 offset = extrudeOffset(doc);
+            if (glm::length(offset) > 1e-9) run(doc, extrudeEdge(extruding_->v0, extruding_->v1, offset));
+            extruding_.reset();
+        }
+        break;
+    case Tool::Split:
+        if (pressed) {
+            const EdgePick e = pickEdge(doc, io.MousePos, false);
+            if (e.face >= 0) run(doc, splitQuad(e.face, e.edge));
+        }
+        break;
+    case Tool::Weld:
+        if (pressed) {
+            const int v = pickVertex(doc, io.MousePos);
+            if (v >= 0 && weldFirst_ < 0) {
+                weldFirst_ = v;
+            } else if (v >= 0 && v != weldFirst_) {
+                run(doc, weldVertices(v, weldFirst_));  // the first vertex clicked goes onto the second
+                weldFirst_ = -1;
+                clearSelection();
+            }
+        }
+        break;
+    }
+}
+
+void TopViewPanel::drawGrid(ImDrawList* list) const {
+    // The snapping grid, coarsened by tens until its lines are at least 8 pixels apart.
+    double step = snap_.gridSize > 0 ? snap_.gridSize : 1.0;
+    while (step * pixelsPerMetre_ < 8.0) step *= 10.0;
+    const glm::dvec2 lo = toWorld(canvasMin_);
+    const glm::dvec2 hi = toWorld(ImVec2(canvasMin_.x + canvasSize_.x, canvasMin_.y + canvasSize_.y));
+    const ImVec2 max(canvasMin_.x + canvasSize_.x, canvasMin_.y + canvasSize_.y);
+    for (double x = std::floor(lo.x / step) * step; x <= hi.x; x += step) {
+        const bool major = std::abs(std::remainder(x, step * 10.0)) < step * 0.5;
+        const float sx = toScreen({x, 0}).x;
+        list->AddLine(ImVec2(sx, canvasMin_.y), ImVec2(sx, max.y), major ? IM_COL32(90, 90, 100, 160) : IM_COL32(60, 60, 70, 110));
+    }
+    for (double z = std::floor(lo.y / step) * step; z <= hi.y; z += step) {
+        const bool major = std::abs(std::remainder(z, step * 10.0)) < step * 0.5;
+        const float sy = toScreen({0, z}).y;
+        list->AddLine(ImVec2(canvasMin_.x, sy), ImVec2(max.x, sy), major ? IM_COL32(90, 90, 100, 160) : IM_COL32(60, 60, 70, 110));
+    }
+}
+
+void TopViewPanel::drawScene(const NavMeshDocument& doc, const PhysicalSpace& space) {
+    ImDrawList* list = ImGui::GetWindowDrawList();
+    const ImVec2 max(canvasMin_.x + canvasSize_.x, canvasMin_.y + canvasSize_.y);
+    list->PushClipRect(canvasMin_, max, true);
+    list->AddRectFilled(canvasMin_, max, IM_COL32(24, 25, 30, 255));
+    if (background_) {
+        // GL textures have row 0 at the bottom; the top view's -Z (image top) is at v = 1.
+        list->AddImage(ImTextureID(std::uintptr_t(background_)), toScreen(backgroundLo_), toScreen(backgroundHi_),
+                       ImVec2(0, 1), ImVec2(1, 0), IM_COL32(255, 255, 255, 150));
+    }
+    drawGrid(list);
+
+    const RawPolygonMesh& mesh = doc.mesh();
+    // Faces named by the validation, with their messages for the hover tooltip.
+    std::vector<std::vector<const NavMeshIssue*>> faceIssues(mesh.faces.size());
+    for (const NavMeshIssue& issue : doc.report().issues)
+        // A disconnected piece names a face of the main piece as its other face: only the piece is red.
+        for (int f : {issue.face, issue.problem == NavMeshProblem::Disconnected ? -1 : issue.otherFace})
+            if (f >= 0 && size_t(f) < mesh.faces.size()) faceIssues[size_t(f)].push_back(&issue);
+
+    const auto valid = [&](int v) { return v >= 0 && size_t(v) < mesh.vertices.size(); };
+    for (size_t f = 0; f < mesh.faces.size(); ++f) {
+        std::vector<ImVec2> points;
+        for (int v : mesh.faces[f])
+            if (valid(v)) points.push_back(toScreen(drawnVertex(doc, v)));
+        if (points.size() < 3) continue;
+        const bool bad = !faceIssues[f].empty();
+        const bool selected = contains(selectedFaces_, int(f));
+        // Concave faces are still filled (as a fan) so the user sees them; they are red anyway.
+        list->AddConvexPolyFilled(points.data(), int(points.size()), selected ? selectedFill : bad ? badFill : faceFill);
+        list->AddPolyline(points.data(), int(points.size()), bad ? badEdge : faceEdge, ImDrawFlags_Closed, bad ? 2.0f : 1.0f);
+    }
+    // Vertices only when they are far enough apart to be told apart.
+    if (pixelsPerMetre_ >= 25.0)
+        for (size_t v = 0; v < mesh.vertices.size(); ++v)
+            list->AddCircleFilled(toScreen(drawnVertex(doc, int(v))), 2.0f, IM_COL32(200, 210, 230, 200));
+    for (int v : selectedVertices_) list->AddCircleFilled(toScreen(drawnVertex(doc, v)), 4.0f, selectedVertex);
+    if (weldFirst_ >= 0) list->AddCircle(toScreen(doc.vertex(weldFirst_)), 7.0f, selectedVertex, 0, 2.0f);
+
+    // The physical space P.
+    const auto corners = space.corners();
+    ImVec2 spacePoints[4];
+    for (int i = 0; i < 4; ++i) spacePoints[i] = toScreen(corners[size_t(i)]);
+    list->AddPolyline(spacePoints, 4, spaceColour, ImDrawFlags_Closed, 2.0f);
+    list->AddText(ImVec2(spacePoints[0].x + 4, spacePoints[0].y + 2), spaceColour, "P");
+
+    // Tool previews.
+    const ImGuiIO& io = ImGui::GetIO();
+    const glm::dvec2 mouse = toWorld(io.MousePos);
+    const bool hovered = ImGui::IsItemHovered();
+    if (tool_ == Tool::Quad && (!quadCorners_.empty() || hovered)) {
+        std::vector<ImVec2> points;
+        for (const glm::dvec2& c : quadCorners_) points.push_back(toScreen(c));
+        points.push_back(toScreen(snapped(doc, mouse)));
+        list->AddPolyline(points.data(), int(points.size()), previewColour, ImDrawFlags_None, 2.0f);
+        for (const ImVec2& p : points) list->AddCircleFilled(p, 3.0f, previewColour);
+    }
+    if (tool_ == Tool::Rectangle && rectangleStart_)
+        list->AddRect(toScreen(*rectangleStart_), toScreen(snapped(doc, mouse)), previewColour, 0, 0, 2.0f);
+    if ((tool_ == Tool::Extrude || tool_ == Tool::Split) && hovered && !extruding_) {
+        const EdgePick e = pickEdge(doc, io.MousePos, tool_ == Tool::Extrude);
+        if (e.face >= 0) list->AddLine(toScreen(doc.vertex(e.v0)), toScreen(doc.vertex(e.v1)), previewColour, 3.0f);
+    }
+    if (extruding_) {
+        const glm::dvec2 a = doc.vertex(extruding_->v0), b = doc.vertex(extruding_->v1), d = extrudeOffset(doc);
+        const ImVec2 q[4] = {toScreen(b), toScreen(a), toScreen(a + d), toScreen(b + d)};
+        list->AddPolyline(q, 4, previewColour, ImDrawFlags_Closed, 2.0f);
+    }
+    list->PopClipRect();
+
+    // Hover: where the cursor is, and why the face under it is invalid.
+    if (hovered && !ImGui::IsMouseDragging(ImGuiMouseButton_Left)) {
+        const int f = pickFace(doc, mouse);
+        ImGui::BeginTooltip();
+        ImGui::Text("x %.2f  z %.2f m", mouse.x, mouse.y);
+        if (f >= 0) {
+            ImGui::Text("face %d", f + 1);
+            for (const NavMeshIssue* issue : faceIssues[size_t(f)])
+                ImGui::TextColored(ImVec4(1, 0.45f, 0.45f, 1), "%s", issue->message.c_str());
+        }
+        ImGui::EndTooltip();
+    }
+}
+
+void TopViewPanel::draw(NavMeshDocument& doc, const PhysicalSpace& space) {
+    ImGui::Begin("Top view");
+    sanitiseSelection(doc);
+    drawToolbar(doc);
+    canvasMin_ = ImGui::GetCursorScreenPos();
+    canvasSize_ = ImGui::GetContentRegionAvail();
+    canvasSize_.x = std::max(canvasSize_.x, 50.0f);
+    canvasSize_.y = std::max(canvasSize_.y, 50.0f);
+    if (!framed_) {
+        glm::dvec2 lo(1e300), hi(-1e300);
+        for (const glm::dvec3& v : doc.mesh().vertices) lo = glm::min(lo, glm::dvec2(v.x, v.z)), hi = glm::max(hi, glm::dvec2(v.x, v.z));
+        for (const glm::dvec2& c : space.corners()) lo = glm::min(lo, c), hi = glm::max(hi, c);
+        frame(lo, hi);
+    }
+    ImGui::InvisibleButton("canvas", canvasSize_,
+                           ImGuiButtonFlags_MouseButtonLeft | ImGuiButtonFlags_MouseButtonRight | ImGuiButtonFlags_MouseButtonMiddle);
+    handleView();
+    handleTool(doc);
+    drawScene(doc, space);
+    ImGui::End();
+}
+
+}  // namespace foldvr::gui

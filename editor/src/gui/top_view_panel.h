@@ -1,0 +1,81 @@
+#pragma once
+// The top-view 2D viewport: the floor plan (+X right, +Z down, as the top view of camera.h), a grid, the navigation
+// mesh with live validation, the physical space, and the mesh authoring tools. Every edit goes through the
+// undoable commands of navmesh_edit.h.
+#include <functional>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include <glm/vec2.hpp>
+#include <imgui.h>
+
+#include "foldvr/navmesh_edit.h"
+#include "foldvr/physical_space.h"
+
+namespace foldvr::gui {
+
+class TopViewPanel {
+public:
+    enum class Tool { Select, Quad, Rectangle, Extrude, Split, Weld };
+
+    // Errors of refused edits go here (the log panel).
+    explicit TopViewPanel(std::function<void(const std::string&)> log) : log_(std::move(log)) {}
+
+    // A picture of the scene seen from above (a GL texture) covering the top-view rectangle lo..hi.
+    void setBackground(unsigned texture, glm::dvec2 lo, glm::dvec2 hi);
+    // Centres the view on lo..hi.
+    void frame(glm::dvec2 lo, glm::dvec2 hi);
+    void clearSelection();
+
+    // Draws the window and applies the user's edits to `doc`.
+    void draw(NavMeshDocument& doc, const PhysicalSpace& space);
+
+private:
+    struct EdgePick {
+        int face = -1, edge = -1;  // the face and its local edge index (from corner `edge` to edge + 1)
+        int v0 = -1, v1 = -1;
+    };
+
+    ImVec2 toScreen(glm::dvec2 p) const;
+    glm::dvec2 toWorld(ImVec2 s) const;
+    glm::dvec2 snapped(const NavMeshDocument& doc, glm::dvec2 p, const std::vector<int>& ignore = {}) const;
+    int pickVertex(const NavMeshDocument& doc, ImVec2 mouse) const;
+    int pickFace(const NavMeshDocument& doc, glm::dvec2 p) const;
+    EdgePick pickEdge(const NavMeshDocument& doc, ImVec2 mouse, bool boundaryOnly) const;
+    glm::dvec2 drawnVertex(const NavMeshDocument& doc, int v) const;  // with the move preview applied
+    glm::dvec2 extrudeOffset(const NavMeshDocument& doc) const;
+
+    void drawToolbar(NavMeshDocument& doc);
+    void handleView();
+    void handleTool(NavMeshDocument& doc);
+    void drawScene(const NavMeshDocument& doc, const PhysicalSpace& space);
+    void drawGrid(ImDrawList* list) const;
+    void run(NavMeshDocument& doc, std::unique_ptr<EditCommand> command);
+    void sanitiseSelection(const NavMeshDocument& doc);
+
+    std::function<void(const std::string&)> log_;
+    Tool tool_ = Tool::Select;
+    SnapSettings snap_;
+
+    // View: the top-view point at the canvas centre and the zoom.
+    glm::dvec2 centre_{0.0};
+    double pixelsPerMetre_ = 20.0;
+    ImVec2 canvasMin_{0, 0}, canvasSize_{1, 1};
+    bool framed_ = false;
+
+    unsigned background_ = 0;
+    glm::dvec2 backgroundLo_{0.0}, backgroundHi_{0.0};
+
+    std::vector<int> selectedVertices_, selectedFaces_;
+    // Interaction in progress.
+    bool dragging_ = false;        // moving the selection
+    glm::dvec2 dragStart_{0.0};    // snapped top-view point where it started
+    glm::dvec2 dragDelta_{0.0};
+    std::vector<glm::dvec2> quadCorners_;      // Quad tool: corners clicked so far
+    std::optional<glm::dvec2> rectangleStart_; // Rectangle tool
+    std::optional<EdgePick> extruding_;        // Extrude tool
+    int weldFirst_ = -1;                       // Weld tool: the vertex that goes
+};
+
+}  // namespace foldvr::gui

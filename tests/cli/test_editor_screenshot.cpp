@@ -1,0 +1,72 @@
+// The editor under Xvfb (ctest runs the suite through xvfb-run): it opens the sample project, draws the top-view
+// panel over the floor plan, saves a screenshot and quits without touching the project's files.
+#include <gtest/gtest.h>
+
+#include <cstdlib>
+#include <filesystem>
+
+#include "cli/cli_support.h"
+#include "foldvr/image.h"
+
+namespace {
+
+using foldvr::test::runFoldvr;
+using foldvr::test::sample;
+
+#define REQUIRE_DISPLAY() \
+    if (!std::getenv("DISPLAY")) GTEST_SKIP() << "no DISPLAY: run under xvfb-run"
+
+// Pixels in the rectangle that look like the top view's navigation-mesh quads (translucent blue over the plan) and
+// whether the rectangle holds more than one colour at all.
+struct RegionStats {
+    int meshBlue = 0;
+    bool uniform = true;
+};
+
+RegionStats regionStats(const foldvr::ImageRGBA8& image, int x0, int y0, int x1, int y1) {
+    RegionStats stats;
+    const std::uint8_t* first = image.at(x0, y0);
+    for (int y = y0; y < y1; ++y)
+        for (int x = x0; x < x1; ++x) {
+            const std::uint8_t* p = image.at(x, y);
+            if (p[0] != first[0] || p[1] != first[1] || p[2] != first[2]) stats.uniform = false;
+            if (p[2] > p[0] + 40 && p[2] > p[1] + 10) ++stats.meshBlue;
+        }
+    return stats;
+}
+
+}  // namespace
+
+TEST(EditorScreenshot, SampleProjectShowsTheTopViewWithItsNavigationMesh) {
+    REQUIRE_DISPLAY();
+    const std::string project = sample("warehouse.foldvr");
+    const std::string projectBytes = foldvr::test::readFile(project);
+    const std::string meshBytes = foldvr::test::readFile(sample("navmesh.obj"));
+    const std::string png = (foldvr::test::scratchDir() / "editor.png").string();
+    const auto r = runFoldvr("editor " + project + " --size 1280x800 --frames 5 --screenshot " + png);
+    ASSERT_EQ(r.exitCode, 0) << r.output;
+    const foldvr::ImageRGBA8 image = foldvr::readPng(png);
+    ASSERT_EQ(image.width, 1280);
+    ASSERT_EQ(image.height, 800);
+    // The top view takes the right 45 % of the window below its toolbar: the floor plan with the 1690 quads over
+    // it cover a good part of it (about 22 % of these pixels read as mesh blue).
+    const RegionStats top = regionStats(image, 720, 90, 1270, 760);
+    EXPECT_FALSE(top.uniform);
+    EXPECT_GT(top.meshBlue, (550 * 670) / 8) << "the navigation mesh is not drawn in the top view";
+    // The left column (project and parameters panels) drew too, and the 3D viewport between them.
+    EXPECT_FALSE(regionStats(image, 0, 0, 320, 760).uniform);
+    EXPECT_FALSE(regionStats(image, 340, 0, 690, 760).uniform);
+    // Opening and closing is not an edit.
+    EXPECT_EQ(foldvr::test::readFile(project), projectBytes);
+    EXPECT_EQ(foldvr::test::readFile(sample("navmesh.obj")), meshBytes);
+}
+
+TEST(EditorScreenshot, AProjectThatDoesNotOpenLeavesTheEditorRunning) {
+    REQUIRE_DISPLAY();
+    const std::string png = (foldvr::test::scratchDir() / "editor.png").string();
+    const auto r = runFoldvr("editor /nonexistent/missing.foldvr --size 800x600 --frames 3 --screenshot " + png);
+    ASSERT_EQ(r.exitCode, 0) << r.output;
+    const foldvr::ImageRGBA8 image = foldvr::readPng(png);
+    EXPECT_EQ(image.width, 800);
+    EXPECT_FALSE(regionStats(image, 0, 0, 330, 300).uniform);  // the project panel with the error in its log
+}
