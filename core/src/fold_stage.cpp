@@ -10,6 +10,7 @@
 
 #include "foldvr/atomic_file.h"
 #include "foldvr/context.h"
+#include "foldvr/errors.h"
 #include "foldvr/navmesh.h"
 #include "foldvr/project.h"
 #include "foldvr/scene.h"
@@ -128,6 +129,32 @@ void saveFoldResult(const std::string& folder, const NavMesh& navmesh, const Fol
                       {"springs", springs},
                       {"spring_pairs", pairs}};
     writeFileAtomically((std::filesystem::path(folder) / "fold.json").string(), doc.dump(1) + "\n");
+}
+
+StoredFolding loadFolding(const std::string& folder, const NavMesh& navmesh) {
+    namespace fs = std::filesystem;
+    const std::string objPath = (fs::path(folder) / "folded_navmesh.obj").string();
+    const std::string jsonPath = (fs::path(folder) / "fold.json").string();
+    StoredFolding stored;
+    const RawPolygonMesh folded = readObj(objPath);
+    if (folded.vertices.size() != navmesh.vertexCount() || folded.faces.size() != navmesh.faceCount())
+        throw InputError(objPath, "does not match the project's navigation mesh (fold again)");
+    for (const glm::dvec3& v : folded.vertices) stored.vertices.emplace_back(v.x, v.z);
+    const nlohmann::json doc = nlohmann::json::parse(readWholeFile(jsonPath), nullptr, false);
+    if (doc.is_discarded() || !doc.is_object() || doc.value("format", "") != "foldvr-fold" || !doc.contains("masses") || !doc["masses"].is_array())
+        throw InputError(jsonPath, "not a FoldVR fold result");
+    const size_t expected = navmesh.interiorEdges().size();
+    if (doc["masses"].size() != expected)
+        throw InputError(jsonPath, "holds " + std::to_string(doc["masses"].size()) + " masses, the navigation mesh has " +
+                                       std::to_string(expected) + " interior edges (fold again)");
+    for (const auto& m : doc["masses"]) {
+        const auto& p = m.value("position", nlohmann::json());
+        if (!p.is_array() || p.size() != 2 || !p[0].is_number() || !p[1].is_number())
+            throw InputError(jsonPath, "a mass has no [x, z] position");
+        stored.masses.emplace_back(p[0].get<double>(), p[1].get<double>());
+    }
+    stored.featureGuidance = doc.value("feature_guidance", true);
+    return stored;
 }
 
 std::string formatFoldSummary(const FoldStageResult& r) {

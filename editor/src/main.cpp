@@ -17,6 +17,8 @@ const char* kUsage =
     "                             [--layer f|g [--range LO,HI]]\n"
     "       foldvr bake PROJECT [--force] [--dump-views DIR [--views I,J]]\n"
     "       foldvr fold PROJECT [--no-feature-guidance] [--animate DIR]\n"
+    "       foldvr walk PROJECT --out DIR [--frames N] [--size WxH]\n"
+    "       foldvr render PROJECT --redirected --physical x,z,yaw --out F.png [--no-refinement]\n"
     "       foldvr bench bake|fold PROJECT [--viewpoints N]\n"
     "Run 'foldvr COMMAND --help' for the options of a command.\n";
 
@@ -31,6 +33,7 @@ const Command kCommands[] = {
     {"bake", foldvr::cli::runBake},
     {"bench", foldvr::cli::runBench},
     {"fold", foldvr::cli::runFold},
+    {"walk", foldvr::cli::runWalk},
     {"editor", foldvr::cli::runEditor},
 };
 

@@ -1,6 +1,7 @@
 // foldvr fold end to end: a small corridor navigation mesh inside the sample scene, baked coarsely, folded into P.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <filesystem>
 
 #include <nlohmann/json.hpp>
@@ -98,4 +99,27 @@ TEST(CliFold, ASpaceTooSmallIsReportedNotHung) {
     EXPECT_EQ(r.exitCode, 1) << r.output;
     EXPECT_NE(r.output.find("does not fit"), std::string::npos) << r.output;
     EXPECT_NE(r.output.find("outside"), std::string::npos) << r.output;
+}
+
+TEST(CliWalk, WalksTheFoldedCorridorAndRendersRedirectedFrames) {
+    const fs::path dir = foldvr::test::scratchDir();
+    const std::string project = corridorProject(dir, "4x4");
+    ASSERT_EQ(runFoldvr("bake " + project).exitCode, 0);
+    ASSERT_EQ(runFoldvr("fold " + project).exitCode, 0);
+    auto r = runFoldvr("walk " + project + " --out " + (dir / "walk").string() + " --frames 3 --size 64x48");
+    ASSERT_EQ(r.exitCode, 0) << r.output;
+    const foldvr::ImageRGBA8 frame = foldvr::readPng((dir / "walk" / "frame_0001.png").string());
+    EXPECT_EQ(frame.height, 48);
+    EXPECT_GT(frame.width, 3 * 64);  // conventional, refined, global, then the top views
+    const std::string csv = foldvr::test::readFile(dir / "walk" / "walk.csv");
+    EXPECT_NE(csv.find("physical_yaw_deg"), std::string::npos);
+    // 1.2 m/s at 30 fps along a path of about 2 x 16 m: hundreds of frames.
+    EXPECT_GT(std::count(csv.begin(), csv.end(), '\n'), 500);
+
+    const nlohmann::json p = nlohmann::json::parse(foldvr::test::readFile(project))["physical_space"];
+    const std::string pose = std::to_string(p["centre"][0].get<double>()) + "," + std::to_string(p["centre"][1].get<double>()) + ",0";
+    r = runFoldvr("render " + project + " --redirected --physical " + pose + " --size 64x48 --out " + (dir / "r.png").string());
+    ASSERT_EQ(r.exitCode, 0) << r.output;
+    EXPECT_NE(r.output.find("-> virtual"), std::string::npos) << r.output;
+    EXPECT_EQ(runFoldvr("render " + project + " --redirected --size 64x48 --out x.png").exitCode, 2);  // no --physical
 }

@@ -43,6 +43,16 @@ FoldStageResult runFoldStage(const Project& project, const Scene& scene, const N
 // degenerate quads; the summary of both runs) into `folder`, atomically. docs/formats.md describes both.
 void saveFoldResult(const std::string& folder, const NavMesh& navmesh, const FoldStageResult& result);
 
+// A stored folding read back: M' (top view, indexed like M's vertices) and the masses (physical top view, in
+// NavMesh::interiorEdges order), enough to build the BezierMap. Throws InputError naming the file when missing,
+// corrupt or made for another navigation mesh.
+struct StoredFolding {
+    std::vector<glm::dvec2> vertices;
+    std::vector<glm::dvec2> masses;
+    bool featureGuidance = true;
+};
+StoredFolding loadFolding(const std::string& folder, const NavMesh& navmesh);
+
 // The Table 1 summary as text lines (with / without feature guidance, reduction).
 std::string formatFoldSummary(const FoldStageResult& result);
 

@@ -42,7 +42,10 @@ const char* kHelp =
     "  is drawn. --range LO,HI sets the colour range (default: 0,1 for g; 0 to the 99th percentile of the\n"
     "  non-zero f texels for f). --depth still writes the scene's depth.\n"
     "  --top --folded draws M over the floor plan and, beside it at the same scale, M' inside the physical\n"
-    "  space (run foldvr fold PROJECT first).\n";
+    "  space (run foldvr fold PROJECT first).\n"
+    "  --redirected --physical x,z,yaw [--quad N] [--no-refinement] renders the redirected frame of a physical head\n"
+    "  pose (metres, metres, degrees in P's coordinates): the mapped scene within the geodesic radius of the tracked\n"
+    "  virtual position (tracking starts in quad N, default 0); --no-refinement draws the global step only.\n";
 
 std::pair<float, float> parseRange(const std::string& text) {
     const size_t comma = text.find(',');
@@ -178,16 +181,21 @@ ImageRGBA8 foldedPlan(const ImageRGBA8& floorPlan, const TopViewCamera& top, con
     return both;
 }
 
+int renderRedirected(const Arguments& args);  // cmd_render_redirected.cpp
+
 int runRender(int argc, char** argv) {
     Arguments args(argc, argv, 1,
                    {{"help", false}, {"out", true}, {"depth", true}, {"size", true}, {"eye", true}, {"yaw", true},
                     {"pitch", true}, {"fov", true}, {"top", false}, {"verbose", false}, {"layer", true}, {"range", true},
-                    {"folded", false}});
+                    {"folded", false}, {"redirected", false}, {"physical", true}, {"quad", true}, {"no-refinement", false}});
     if (args.flag("help")) {
         std::fputs(kHelp, stdout);
         return 0;
     }
     if (args.positional().size() != 1) throw UsageError("render needs exactly one PROJECT");
+    if (args.flag("redirected")) return renderRedirected(args);
+    if (args.value("physical") || args.value("quad") || args.flag("no-refinement"))
+        throw UsageError("--physical, --quad and --no-refinement need --redirected");
     const std::string out = args.required("out");
     const auto [width, height] = args.size("size").value_or(std::make_pair(640, 480));
     if (args.flag("top") && (args.value("eye") || args.value("yaw") || args.value("pitch")))

@@ -9,6 +9,7 @@ int runRender(int argc, char** argv);
 int runBake(int argc, char** argv);
 int runBench(int argc, char** argv);
 int runFold(int argc, char** argv);
+int runWalk(int argc, char** argv);
 int runEditor(int argc, char** argv);
 
 }  // namespace foldvr::cli

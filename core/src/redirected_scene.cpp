@@ -1,0 +1,256 @@
+// Builds the Step 3 data once per folding (redirection.h): the face copies with their home quads and mapped
+// positions (the global step), and the feature buffer TB (the top view of f, its local maxima and the map there).
+#include <algorithm>
+#include <atomic>
+#include <cmath>
+#include <deque>
+#include <functional>
+#include <limits>
+#include <sstream>
+#include <thread>
+#include <tuple>
+
+#include "foldvr/atlas.h"
+#include "foldvr/bezier_map.h"
+#include "foldvr/context.h"
+#include "foldvr/errors.h"
+#include "foldvr/feature_bake.h"
+#include "foldvr/navmesh.h"
+#include "foldvr/redirection.h"
+#include "foldvr/scene.h"
+
+namespace foldvr {
+
+namespace {
+
+// Metres beyond M's bounds that TB covers on top of the local-maximum window: walls and props stand beside the
+// walkable floor, and their texels must see the whole window around them.
+constexpr double kBufferWallMargin = 2.0;
+// Items per block of parallel work: large enough that starting threads costs little, small enough for progress
+// and cancellation to stay responsive (a block of map calls takes milliseconds).
+constexpr size_t kBlock = 1 << 14;
+
+// Runs fn(i) for i in [0, n) on all cores, in rounds of blocks; between rounds it reports progress and polls for
+// cancellation on the calling thread. fn writes only to slot i of its outputs, so the result is deterministic.
+void parallelFor(size_t n, Context& context, const std::string& stage, const std::function<void(size_t)>& fn) {
+    const size_t threads = std::max<size_t>(1, std::thread::hardware_concurrency());
+    const size_t round = threads * kBlock;
+    for (size_t begin = 0; begin < n; begin += round) {
+        context.throwIfCancelled();
+        const size_t end = std::min(n, begin + round);
+        std::vector<std::thread> pool;
+        for (size_t b = begin; b < end; b += kBlock)
+            pool.emplace_back([&, b] {
+                for (size_t i = b, e = std::min(end, b + kBlock); i < e; ++i) fn(i);
+            });
+        for (auto& t : pool) t.join();
+        context.progress(stage, end, n);
+    }
+}
+
+glm::dvec2 topView(const glm::vec3& p) { return {p.x, p.z}; }
+
+// One drawn copy of a scene triangle.
+struct Copy {
+    int home;
+    int range;
+    std::uint32_t triangle;
+};
+
+// The homes of one triangle. Rule: the quad nearest to its centroid c (the home map() would use for c); then, for
+// each vertex in order, the quad nearest to it, unless that quad already lies in the region of an earlier home
+// (the centroid's region for the first, the vertex's own region for the others). So a triangle spanning a thin
+// wall between two corridors, whose vertices have nearest quads on both sides in regions not joined near it, is
+// drawn once per side; a triangle whose vertices all fall into one region (the usual case) is drawn once.
+std::vector<int> triangleHomes(const BezierMap& map, const glm::dvec2 corners[3]) {
+    const glm::dvec2 c = (corners[0] + corners[1] + corners[2]) / 3.0;
+    std::vector<int> homes{map.nearestQuad(c)};
+    std::vector<std::vector<int>> regions{map.homeRegion(c)};
+    for (int k = 0; k < 3; ++k) {
+        const int n = map.nearestQuad(corners[k]);
+        const bool known = std::any_of(regions.begin(), regions.end(), [&](const std::vector<int>& r) {
+            return std::binary_search(r.begin(), r.end(), n);  // homeRegion is ascending
+        });
+        if (known) continue;
+        homes.push_back(n);
+        regions.push_back(map.homeRegion(corners[k]));
+    }
+    return homes;
+}
+
+void buildCopies(const Scene& scene, const BezierMap& map, RedirectedScene& out, Context& context) {
+    // Triangles in range order, with their range.
+    std::vector<std::pair<std::uint32_t, int>> triangles;
+    for (size_t r = 0; r < scene.ranges.size(); ++r) {
+        const DrawRange& range = scene.ranges[r];
+        for (std::uint32_t i = 0; i + 3 <= range.indexCount; i += 3)
+            triangles.push_back({(range.firstIndex + i) / 3, int(r)});
+    }
+    std::vector<std::vector<int>> homes(triangles.size());
+    parallelFor(triangles.size(), context, "redirect: homes", [&](size_t i) {
+        const std::uint32_t t = triangles[i].first;
+        glm::dvec2 corners[3];
+        for (int k = 0; k < 3; ++k) corners[k] = topView(scene.vertices[scene.indices[3 * t + k]].position);
+        homes[i] = triangleHomes(map, corners);
+    });
+    std::vector<Copy> copies;
+    for (size_t i = 0; i < triangles.size(); ++i) {
+        if (homes[i].size() > 1) ++out.copiedFaces;
+        for (const int h : homes[i]) copies.push_back({h, triangles[i].second, triangles[i].first});
+    }
+    std::sort(copies.begin(), copies.end(), [](const Copy& a, const Copy& b) {
+        return std::tie(a.home, a.range, a.triangle) < std::tie(b.home, b.range, b.triangle);
+    });
+    out.vertices.resize(copies.size() * 3);
+    parallelFor(copies.size(), context, "redirect: global map", [&](size_t i) {
+        const Copy& c = copies[i];
+        for (int k = 0; k < 3; ++k) {
+            const SceneVertex& v = scene.vertices[scene.indices[3 * c.triangle + k]];
+            RedirectedVertex& rv = out.vertices[3 * i + size_t(k)];
+            rv.position = v.position;
+            rv.uv = v.uv;
+            rv.mapped = glm::vec2(map.mapFrom(c.home, topView(v.position)));
+        }
+    });
+    for (size_t i = 0; i < copies.size(); ++i) {
+        if (out.batches.empty() || out.batches.back().homeQuad != copies[i].home ||
+            out.batches.back().range != copies[i].range)
+            out.batches.push_back({std::uint32_t(3 * i), 0, copies[i].range, copies[i].home});
+        out.batches.back().vertexCount += 3;
+    }
+}
+
+// Sliding maximum with argmax over windows [i - half, i + half] (clipped) of a line of `count` values read through
+// value(j); ties go to the lowest j (a monotonic deque that keeps equal earlier entries in front).
+template <class Value>
+void slidingArgmax(int count, int half, const Value& value, std::vector<int>& argmax) {
+    argmax.assign(size_t(count), 0);
+    std::deque<int> window;
+    int next = 0;
+    for (int i = 0; i < count; ++i) {
+        for (; next <= std::min(count - 1, i + half); ++next) {
+            while (!window.empty() && value(window.back()) < value(next)) window.pop_back();
+            window.push_back(next);
+        }
+        while (window.front() < i - half) window.pop_front();
+        argmax[size_t(i)] = window.front();
+    }
+}
+
+void buildFeatureBuffer(const Scene& scene, const NavMesh& navmesh, const BezierMap& map, const Atlas& atlas,
+                        const FeatureMap& featureMap, const RenderParameters& parameters, FeatureBuffer& tb,
+                        Context& context) {
+    if (parameters.featureBufferTexelsPerMetre <= 0.0 || parameters.rMax <= parameters.rMin)
+        throw InputError("", "feature buffer: needs featureBufferTexelsPerMetre > 0 and rMax > rMin");
+    glm::dvec2 lo, hi;
+    navmesh.bounds(lo, hi);
+    const double margin = parameters.localMaxWindow + kBufferWallMargin;
+    tb.texelSize = 1.0 / parameters.featureBufferTexelsPerMetre;
+    tb.origin = lo - margin;
+    tb.width = std::max(1, int(std::ceil((hi.x - lo.x + 2 * margin) / tb.texelSize)));
+    tb.height = std::max(1, int(std::ceil((hi.y - lo.y + 2 * margin) / tb.texelSize)));
+    const size_t n = size_t(tb.width) * size_t(tb.height);
+
+    // Top view of f: the maximum over the atlas texels whose sample point falls in the TB texel ("the VE rendered
+    // from above textured with A"). An atlas texel stands for a square of surface 1 / texelsPerMetre wide, turned
+    // in the top view by its chart's projection, so it is splatted onto every TB texel whose centre lies in the
+    // axis-aligned square of half-side sqrt(1/2) / texelsPerMetre around its point (bounding any turn); without
+    // this, a floor sampled at 10 texels/m would leave holes (density 0) in a 20 texels/m buffer. Empty TB texels stay below
+    // any f (which is >= 0), so a window's maximum prefers real surface.
+    constexpr float kEmpty = -1.0f;
+    std::vector<float> top(n, kEmpty);
+    const double splatHalf = atlas.texelsPerMetre > 0.0 ? std::sqrt(0.5) / atlas.texelsPerMetre : 0.0;
+    for (size_t t = 0; t < atlas.texelTriangle.size(); ++t) {
+        if (atlas.texelTriangle[t] < 0) continue;
+        if ((t & 0xFFFFF) == 0) context.throwIfCancelled();
+        const float f = featureMap.f[t];
+        const glm::dvec2 p = topView(atlas.texelPosition(scene, t));
+        auto column = [&](double x) { return (x - tb.origin.x) / tb.texelSize - 0.5; };  // texel whose centre is x
+        auto row = [&](double z) { return (z - tb.origin.y) / tb.texelSize - 0.5; };
+        int x0 = int(std::ceil(column(p.x - splatHalf))), x1 = int(std::floor(column(p.x + splatHalf)));
+        int y0 = int(std::ceil(row(p.y - splatHalf))), y1 = int(std::floor(row(p.y + splatHalf)));
+        if (x0 > x1 || y0 > y1) {  // the square holds no texel centre: the texel containing p
+            const size_t own = tb.texelAt(p);
+            x0 = x1 = int(own % size_t(tb.width));
+            y0 = y1 = int(own / size_t(tb.width));
+        }
+        x0 = std::max(x0, 0), y0 = std::max(y0, 0);
+        x1 = std::min(x1, tb.width - 1), y1 = std::min(y1, tb.height - 1);
+        for (int y = y0; y <= y1; ++y)
+            for (int x = x0; x <= x1; ++x) {
+                float& cell = top[size_t(y) * size_t(tb.width) + size_t(x)];
+                cell = std::max(cell, f);
+            }
+    }
+    context.progress("redirect: feature buffer", 1, 3);
+
+    tb.density.resize(n);
+    for (size_t i = 0; i < n; ++i)
+        tb.density[i] = top[i] == kEmpty ? 0.0f
+                                         : float(std::clamp((top[i] - parameters.rMin) / (parameters.rMax - parameters.rMin), 0.0, 1.0));
+
+    // Local maximum in a square window of localMaxWindow metres (2 half + 1 texels) centred on each texel, by a
+    // separable sliding max with argmax: rows, then columns over the row results. Lowest y among tied rows, and
+    // within that row the lowest x, is the lowest texel index: ties go to the lowest index. (OpenCV's dilate gives
+    // the maximum but not where it is, and the deque is O(1) per texel whatever the window.)
+    const int half = int(std::floor(0.5 * parameters.localMaxWindow / tb.texelSize));
+    std::vector<int> rowArg(n), line;
+    for (int y = 0; y < tb.height; ++y) {
+        const size_t base = size_t(y) * size_t(tb.width);
+        slidingArgmax(tb.width, half, [&](int x) { return top[base + size_t(x)]; }, line);
+        for (int x = 0; x < tb.width; ++x) rowArg[base + size_t(x)] = int(base) + line[size_t(x)];
+    }
+    std::vector<int> arg(n);
+    for (int x = 0; x < tb.width; ++x) {
+        auto at = [&](int y) { return size_t(y) * size_t(tb.width) + size_t(x); };
+        slidingArgmax(tb.height, half, [&](int y) { return top[size_t(rowArg[at(y)])]; }, line);
+        for (int y = 0; y < tb.height; ++y) arg[at(y)] = rowArg[at(line[size_t(y)])];
+    }
+    context.progress("redirect: feature buffer", 2, 3);
+
+    // The map at each distinct p_max only: neighbouring texels mostly share their local maximum.
+    std::vector<int> unique(arg);
+    std::sort(unique.begin(), unique.end());
+    unique.erase(std::unique(unique.begin(), unique.end()), unique.end());
+    auto centre = [&](int t) {
+        return tb.origin + tb.texelSize * glm::dvec2((t % tb.width) + 0.5, (t / tb.width) + 0.5);
+    };
+    std::vector<glm::vec2> mappedU(unique.size());
+    std::vector<glm::vec4> jacobianU(unique.size());
+    parallelFor(unique.size(), context, "redirect: local maxima", [&](size_t i) {
+        const glm::dvec2 p = centre(unique[i]);
+        mappedU[i] = glm::vec2(map.map(p));
+        const glm::dmat2 j = map.jacobian(p);
+        jacobianU[i] = glm::vec4(j[0][0], j[0][1], j[1][0], j[1][1]);
+    });
+    tb.localMax.resize(n);
+    tb.localMaxMapped.resize(n);
+    tb.jacobian.resize(n);
+    for (size_t i = 0; i < n; ++i) {
+        const size_t u = size_t(std::lower_bound(unique.begin(), unique.end(), arg[i]) - unique.begin());
+        tb.localMax[i] = glm::vec2(centre(arg[i]));
+        tb.localMaxMapped[i] = mappedU[u];
+        tb.jacobian[i] = jacobianU[u];
+    }
+    context.progress("redirect: feature buffer", 3, 3);
+}
+
+}  // namespace
+
+RedirectedScene buildRedirectedScene(const Scene& scene, const NavMesh& navmesh, const BezierMap& map, const Atlas& atlas,
+                                     const FeatureMap& featureMap, const RenderParameters& parameters, Context& context) {
+    if (featureMap.f.size() != atlas.texelTriangle.size())
+        throw InputError("", "redirection: the feature map does not match the atlas (" + std::to_string(featureMap.f.size()) +
+                                 " vs " + std::to_string(atlas.texelTriangle.size()) + " texels)");
+    RedirectedScene out;
+    buildCopies(scene, map, out, context);
+    buildFeatureBuffer(scene, navmesh, map, atlas, featureMap, parameters, out.featureBuffer, context);
+    std::ostringstream s;
+    s << "redirection: " << scene.triangleCount() << " triangles, " << out.vertices.size() / 3 << " drawn ("
+      << out.copiedFaces << " copied), " << out.batches.size() << " batches; feature buffer "
+      << out.featureBuffer.width << " x " << out.featureBuffer.height;
+    context.info(s.str());
+    return out;
+}
+
+}  // namespace foldvr

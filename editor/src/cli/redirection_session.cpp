@@ -1,0 +1,99 @@
+#include "cli/redirection_session.h"
+
+#include <algorithm>
+
+#include "foldvr/derived_results.h"
+#include "foldvr/errors.h"
+#include "foldvr/feature_map_io.h"
+#include "foldvr/gltf_loader.h"
+#include "foldvr/plan_canvas.h"
+
+namespace foldvr::cli {
+
+RedirectionSession::RedirectionSession(const std::string& projectPath, Context& context) : project_(loadProject(projectPath)) {
+    const DerivedResults results(project_);
+    if (results.status(Stage::Bake) != ResultStatus::Fresh)
+        throw InputError(results.pathOf("feature_map.bin"), "no up-to-date feature map: run foldvr bake " + projectPath);
+    if (results.status(Stage::Fold) != ResultStatus::Fresh)
+        throw InputError(results.pathOf("fold.json"), "no up-to-date folding: run foldvr fold " + projectPath);
+    scene_ = loadGltf(project_.scenePath(), context);
+    navmesh_ = std::make_unique<NavMesh>(NavMesh::load(project_.navmeshPath()));
+    folding_ = loadFolding(results.folder(), *navmesh_);
+    map_ = std::make_unique<BezierMap>(*navmesh_, folding_.vertices, folding_.masses);
+    AtlasOptions atlasOptions;
+    atlasOptions.texelsPerMetre = project_.bake.atlasTexelsPerMetre;
+    const Atlas atlas = buildAtlas(scene_, atlasOptions, context);
+    const FeatureMapFile map = loadFeatureMap(results.pathOf("feature_map.bin"));
+    if (!matchesAtlas(map, atlas)) throw InputError(results.pathOf("feature_map.bin"), "does not match the scene's atlas: run foldvr bake --force");
+    redirected_ = buildRedirectedScene(scene_, *navmesh_, *map_, atlas, map.map, project_.render, context);
+    gl_ = createHeadlessContext();
+    gpu_ = std::make_unique<SceneGpu>(scene_);
+    sceneRenderer_ = std::make_unique<SceneRenderer>();
+    redirectedRenderer_ = std::make_unique<RedirectedRenderer>(*gpu_, redirected_);
+}
+
+RenderedFrame RedirectionSession::conventional(glm::dvec2 v, double yaw, int width, int height) const {
+    PerspectiveCamera camera;
+    camera.eye = glm::dvec3(v.x, eyeY(), v.y);
+    camera.yawDegrees = yaw;
+    camera.fovYDegrees = project_.render.fieldOfViewDegrees;
+    return sceneRenderer_->render(*gpu_, camera.transform(double(width) / height), width, height);
+}
+
+RenderedFrame RedirectionSession::redirected(glm::dvec2 physical, double yaw, int quad, glm::dvec2 virtualPosition, bool refinement,
+                                             int width, int height) const {
+    PerspectiveCamera camera;
+    camera.eye = glm::dvec3(physical.x, eyeY(), physical.y);
+    camera.yawDegrees = yaw;
+    camera.fovYDegrees = project_.render.fieldOfViewDegrees;
+    RenderParameters parameters = project_.render;
+    parameters.refinement = refinement;
+    const std::vector<int> visible = quadsWithinGeodesicRadius(*navmesh_, std::max(quad, 0), virtualPosition, parameters.geodesicRadius);
+    return redirectedRenderer_->render(camera.transform(double(width) / height), visible, parameters, width, height);
+}
+
+ImageRGBA8 RedirectionSession::topViews(glm::dvec2 virtualPosition, glm::dvec2 physicalPosition, int height) const {
+    glm::dvec2 lo, hi;
+    navmesh_->bounds(lo, hi);
+    PlanCanvas plan(lo - 1.0, hi + 1.0, height);
+    for (size_t f = 0; f < navmesh_->faceCount(); ++f) {
+        const auto q = navmesh_->faceVertices(int(f));
+        plan.polygon({navmesh_->vertex(q[0]), navmesh_->vertex(q[1]), navmesh_->vertex(q[2]), navmesh_->vertex(q[3])}, {70, 110, 160, 255});
+    }
+    plan.disc(virtualPosition, 5, {255, 80, 60, 255});
+    plan.text({10, 20}, "virtual (M)", {230, 230, 230, 255});
+    const auto corners = project_.space.corners();
+    glm::dvec2 plo(INFINITY), phi(-INFINITY);
+    for (const glm::dvec2& c : corners) plo = glm::min(plo, c), phi = glm::max(phi, c);
+    PlanCanvas room(plo - 0.5, phi + 0.5, height);
+    for (size_t f = 0; f < navmesh_->faceCount(); ++f) {
+        const auto q = navmesh_->faceVertices(int(f));
+        room.polygon({folding_.vertices[q[0]], folding_.vertices[q[1]], folding_.vertices[q[2]], folding_.vertices[q[3]]}, {70, 110, 160, 120});
+    }
+    room.polygon({corners.begin(), corners.end()}, {255, 255, 255, 255}, 2);
+    room.disc(physicalPosition, 5, {255, 80, 60, 255});
+    room.text({10, 20}, "physical (P)", {230, 230, 230, 255});
+    ImageRGBA8 a = plan.image(), b = room.image();
+    // Equal heights for side by side: crop or pad the shorter one.
+    auto fit = [&](const ImageRGBA8& in) {
+        ImageRGBA8 out(in.width, height);
+        for (int y = 0; y < std::min(height, in.height); ++y) std::copy(in.at(0, y), in.at(0, y) + 4 * in.width, out.at(0, y));
+        return out;
+    };
+    const ImageRGBA8 fa = fit(a), fb = fit(b);
+    return sideBySide({&fa, &fb});
+}
+
+ImageRGBA8 sideBySide(const std::vector<const ImageRGBA8*>& images) {
+    int width = 0, height = 0;
+    for (const ImageRGBA8* i : images) width += i->width, height = std::max(height, i->height);
+    ImageRGBA8 out(width, height);
+    int x0 = 0;
+    for (const ImageRGBA8* i : images) {
+        for (int y = 0; y < i->height; ++y) std::copy(i->at(0, y), i->at(0, y) + 4 * i->width, out.at(x0, y));
+        x0 += i->width;
+    }
+    return out;
+}
+
+}  // namespace foldvr::cli

@@ -1,0 +1,57 @@
+#pragma once
+// Everything `foldvr walk` and `foldvr render --redirected` need, loaded once: the project, its scene, M and M',
+// the Bezier map, the redirected scene with its feature buffer, and the GL objects to draw the conventional and the
+// redirected frames.
+#include <memory>
+#include <string>
+
+#include "foldvr/atlas.h"
+#include "foldvr/bezier_map.h"
+#include "foldvr/context.h"
+#include "foldvr/fold_stage.h"
+#include "foldvr/navmesh.h"
+#include "foldvr/project.h"
+#include "foldvr/redirection.h"
+#include "foldvr/render/gl_context.h"
+#include "foldvr/render/redirected_renderer.h"
+#include "foldvr/render/scene_renderer.h"
+#include "foldvr/scene.h"
+
+namespace foldvr::cli {
+
+class RedirectionSession {
+public:
+    // Throws InputError when the bake or the folding is missing or stale (naming the command to run).
+    RedirectionSession(const std::string& projectPath, Context& context);
+
+    const Project& project() const { return project_; }
+    const NavMesh& navmesh() const { return *navmesh_; }
+    const BezierMap& map() const { return *map_; }
+    double eyeY() const { return navmesh_->floorHeight() + project_.bake.eyeHeight; }
+
+    // The original scene from a virtual camera.
+    RenderedFrame conventional(glm::dvec2 virtualPosition, double yawDegrees, int width, int height) const;
+    // The mapped scene from the physical head pose; the faces drawn are those within the geodesic radius of the
+    // user's virtual position along M. refinement on or off.
+    RenderedFrame redirected(glm::dvec2 physicalPosition, double yawDegrees, int quad, glm::dvec2 virtualPosition,
+                             bool refinement, int width, int height) const;
+    // Top views: M with the user's virtual position, and P with M' and the physical position, side by side.
+    ImageRGBA8 topViews(glm::dvec2 virtualPosition, glm::dvec2 physicalPosition, int height) const;
+
+private:
+    Project project_;
+    Scene scene_;
+    std::unique_ptr<NavMesh> navmesh_;
+    StoredFolding folding_;
+    std::unique_ptr<BezierMap> map_;
+    RedirectedScene redirected_;
+    std::unique_ptr<GlContext> gl_;
+    std::unique_ptr<SceneGpu> gpu_;
+    std::unique_ptr<SceneRenderer> sceneRenderer_;
+    std::unique_ptr<RedirectedRenderer> redirectedRenderer_;
+};
+
+// Two or more images of equal height side by side.
+ImageRGBA8 sideBySide(const std::vector<const ImageRGBA8*>& images);
+
+}  // namespace foldvr::cli

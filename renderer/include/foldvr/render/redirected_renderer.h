@@ -1,0 +1,58 @@
+#pragma once
+// Draws a RedirectedScene (Step 3, paper Alg. 3) from the user's physical camera: shaders/redirect.vert moves every
+// vertex to its physical position (global Bezier step baked per vertex + the per-frame detail-preserving step
+// guided by the feature buffer TB), shaders/scene.frag colours it like SceneRenderer. Every call sets the GL state
+// it needs and restores it.
+#include <vector>
+
+#include <glm/vec3.hpp>
+
+#include "foldvr/camera.h"
+#include "foldvr/parameters.h"
+#include "foldvr/redirection.h"
+#include "foldvr/render/gl_handles.h"
+#include "foldvr/render/scene_gpu.h"
+#include "foldvr/render/scene_renderer.h"
+#include "foldvr/render/shader_program.h"
+
+namespace foldvr {
+
+class RedirectedRenderer {
+public:
+    // Uploads the vertices and TB (requires a current GL 4.5 context). `sceneGpu` supplies the materials and
+    // textures of the ranges the batches name; it must outlive the renderer. `redirected` is copied.
+    RedirectedRenderer(const SceneGpu& sceneGpu, const RedirectedScene& redirected);
+
+    // Draws into the currently bound framebuffer with the current viewport the batches whose home quad is in
+    // `visibleQuads` (ascending; empty = every batch).
+    void draw(const ViewTransform& physicalCamera, const std::vector<int>& visibleQuads,
+              const RenderParameters& parameters) const;
+    // Clears `target`, draws into it and reads it back.
+    RenderedFrame render(const ViewTransform& physicalCamera, const std::vector<int>& visibleQuads,
+                         const RenderParameters& parameters, RenderTarget& target) const;
+    RenderedFrame render(const ViewTransform& physicalCamera, const std::vector<int>& visibleQuads,
+                         const RenderParameters& parameters, int width, int height) const;
+
+    // The physical world position the vertex program gives every vertex, in RedirectedScene::vertices order
+    // (transform feedback of redirect.vert's vPhysical): compares the shader with the CPU reference.
+    std::vector<glm::vec3> capturePositions(const RenderParameters& parameters) const;
+
+    size_t vertexCount() const { return vertexCount_; }
+
+private:
+    void setUniforms(const ViewTransform& camera, const RenderParameters& parameters) const;
+    void bindRange(int range) const;
+
+    const SceneGpu& sceneGpu_;
+    std::vector<RedirectedBatch> batches_;
+    size_t vertexCount_ = 0;
+    glm::dvec2 origin_{0.0};
+    double texelSize_ = 1.0;
+    int width_ = 1, height_ = 1;
+    ShaderProgram program_;
+    gl::Buffer vertices_;
+    gl::VertexArray vao_;
+    gl::Texture featureBuffer_;  // GL_TEXTURE_2D_ARRAY, RGBA32F, 3 layers (see redirect.vert)
+};
+
+}  // namespace foldvr

@@ -1,0 +1,219 @@
+#include "foldvr/render/redirected_renderer.h"
+
+#include <algorithm>
+#include <cstddef>
+
+#include <epoxy/gl.h>
+
+#include "foldvr/errors.h"
+#include "gl_state_guard.h"
+
+namespace foldvr {
+namespace {
+
+constexpr GLuint kFeatureUnit = 1;  // unit 0 is scene.frag's base colour texture
+constexpr int kFeatureLayers = 3;
+
+// TB as three RGBA32F layers (layout in redirect.vert). An empty buffer becomes one texel of density 0, so the
+// shader's fetch stays defined and refinement leaves p' unchanged.
+gl::Texture uploadFeatureBuffer(const FeatureBuffer& tb, int& width, int& height) {
+    const bool empty = tb.width <= 0 || tb.height <= 0;
+    width = empty ? 1 : tb.width;
+    height = empty ? 1 : tb.height;
+    const size_t texels = size_t(width) * size_t(height);
+    if (!empty) {
+        FOLDVR_CHECK(tb.density.size() == texels && tb.localMax.size() == texels &&
+                         tb.localMaxMapped.size() == texels && tb.jacobian.size() == texels,
+                     "feature buffer arrays do not match its size");
+    }
+    std::vector<float> data(texels * 4 * kFeatureLayers, 0.0f);
+    for (size_t i = 0; i < texels && !empty; ++i) {
+        float* layer0 = &data[(0 * texels + i) * 4];
+        float* layer1 = &data[(1 * texels + i) * 4];
+        float* layer2 = &data[(2 * texels + i) * 4];
+        layer0[0] = tb.density[i];
+        layer0[1] = tb.localMax[i].x;
+        layer0[2] = tb.localMax[i].y;
+        layer1[0] = tb.localMaxMapped[i].x;
+        layer1[1] = tb.localMaxMapped[i].y;
+        for (int k = 0; k < 4; ++k) layer2[k] = tb.jacobian[i][k];
+    }
+    unsigned name = 0;
+    glCreateTextures(GL_TEXTURE_2D_ARRAY, 1, &name);
+    gl::Texture texture(name);
+    glTextureStorage3D(name, 1, GL_RGBA32F, width, height, kFeatureLayers);
+    // texelFetch ignores filtering, but an incomplete (mipmapped-filter) texture would read as zero.
+    glTextureParameteri(name, GL_TEXTURE_MIN_FILTER, GL_NEAREST);
+    glTextureParameteri(name, GL_TEXTURE_MAG_FILTER, GL_NEAREST);
+    GLint unpackAlignment = 4;
+    glGetIntegerv(GL_UNPACK_ALIGNMENT, &unpackAlignment);
+    glPixelStorei(GL_UNPACK_ALIGNMENT, 4);
+    glTextureSubImage3D(name, 0, 0, 0, 0, width, height, kFeatureLayers, GL_RGBA, GL_FLOAT, data.data());
+    glPixelStorei(GL_UNPACK_ALIGNMENT, unpackAlignment);
+    return texture;
+}
+
+// The texture-array binding of kFeatureUnit, put back at scope exit (GlStateGuard covers unit 0 only).
+class FeatureUnitGuard {
+public:
+    FeatureUnitGuard() {
+        glGetIntegeri_v(GL_TEXTURE_BINDING_2D_ARRAY, kFeatureUnit, &previous_);
+    }
+    ~FeatureUnitGuard() { glBindTextureUnit(kFeatureUnit, GLuint(previous_)); }
+
+private:
+    GLint previous_ = 0;
+};
+
+bool batchVisible(const RedirectedBatch& batch, const std::vector<int>& visibleQuads) {
+    return visibleQuads.empty() || std::binary_search(visibleQuads.begin(), visibleQuads.end(), batch.homeQuad);
+}
+
+}  // namespace
+
+RedirectedRenderer::RedirectedRenderer(const SceneGpu& sceneGpu, const RedirectedScene& redirected)
+    : sceneGpu_(sceneGpu), batches_(redirected.batches), vertexCount_(redirected.vertices.size()),
+      origin_(redirected.featureBuffer.origin), texelSize_(redirected.featureBuffer.texelSize),
+      program_("redirect.vert", "scene.frag") {
+    FOLDVR_CHECK(texelSize_ > 0.0, "feature buffer texel size must be positive");
+    const int rangeCount = int(sceneGpu.scene().ranges.size());
+    for (const RedirectedBatch& b : batches_) {
+        FOLDVR_CHECK(size_t(b.firstVertex) + b.vertexCount <= vertexCount_, "redirected batch past the vertices");
+        FOLDVR_CHECK(b.range >= 0 && b.range < rangeCount, "redirected batch names no scene range");
+    }
+    featureBuffer_ = uploadFeatureBuffer(redirected.featureBuffer, width_, height_);
+
+    unsigned name = 0;
+    glCreateBuffers(1, &name);
+    vertices_ = gl::Buffer(name);
+    // A zero-size store is invalid for some drivers' mapping paths; one vertex's worth keeps it well-formed.
+    const size_t bytes = std::max<size_t>(1, redirected.vertices.size()) * sizeof(RedirectedVertex);
+    glNamedBufferStorage(name, GLsizeiptr(bytes), redirected.vertices.empty() ? nullptr : redirected.vertices.data(), 0);
+
+    glCreateVertexArrays(1, &name);
+    vao_ = gl::VertexArray(name);
+    glVertexArrayVertexBuffer(name, 0, vertices_.get(), 0, sizeof(RedirectedVertex));
+    const struct { GLuint location; GLint size; size_t offset; } attributes[] = {
+        {0, 3, offsetof(RedirectedVertex, position)},
+        {1, 2, offsetof(RedirectedVertex, mapped)},
+        {2, 2, offsetof(RedirectedVertex, uv)},
+    };
+    for (const auto& a : attributes) {
+        glEnableVertexArrayAttrib(name, a.location);
+        glVertexArrayAttribFormat(name, a.location, a.size, GL_FLOAT, GL_FALSE, GLuint(a.offset));
+        glVertexArrayAttribBinding(name, a.location, 0);
+    }
+}
+
+void RedirectedRenderer::setUniforms(const ViewTransform& camera, const RenderParameters& parameters) const {
+    const unsigned id = program_.id();
+    program_.set("uView", glm::mat4(camera.view));
+    program_.set("uProjection", glm::mat4(camera.projection));
+    glProgramUniform2f(id, program_.uniform("uOrigin"), float(origin_.x), float(origin_.y));
+    program_.set("uTexelSize", float(texelSize_));
+    glProgramUniform2i(id, program_.uniform("uSize"), width_, height_);
+    program_.set("uEpsilon", float(parameters.epsilon));
+    program_.set("uSMax", float(parameters.sMax));
+    program_.set("uRefinement", parameters.refinement ? 1 : 0);
+    glBindTextureUnit(kFeatureUnit, featureBuffer_.get());
+}
+
+// The range's material, exactly as SceneRenderer::draw binds it (same fragment shader, same uniforms).
+void RedirectedRenderer::bindRange(int rangeIndex) const {
+    const Scene& scene = sceneGpu_.scene();
+    const DrawRange& range = scene.ranges[rangeIndex];
+    const SceneMaterial fallback;
+    const SceneMaterial& m = range.material >= 0 ? scene.materials[range.material] : fallback;
+    const unsigned texture = range.hasUv ? sceneGpu_.texture(m.baseColorTexture) : 0;
+    program_.set("uBaseColorFactor", m.baseColorFactor);
+    program_.set("uHasTexture", texture ? 1 : 0);
+    program_.set("uAlphaMask", m.alphaMode == AlphaMode::Mask ? 1 : 0);
+    program_.set("uAlphaCutoff", m.alphaCutoff);
+    glBindTextureUnit(0, texture);
+}
+
+void RedirectedRenderer::draw(const ViewTransform& physicalCamera, const std::vector<int>& visibleQuads,
+                              const RenderParameters& parameters) const {
+    GlStateGuard guard;
+    FeatureUnitGuard featureUnit;
+    glEnable(GL_DEPTH_TEST);
+    glDepthFunc(GL_LESS);
+    glDepthMask(GL_TRUE);
+    glDisable(GL_CULL_FACE);  // as SceneRenderer: mixed windings, single-sided walls seen from both sides
+    glDisable(GL_BLEND);
+    glUseProgram(program_.id());
+    setUniforms(physicalCamera, parameters);
+    glBindVertexArray(vao_.get());
+    int boundRange = -1;
+    for (const RedirectedBatch& batch : batches_) {
+        if (batch.vertexCount == 0 || !batchVisible(batch, visibleQuads)) continue;
+        if (batch.range != boundRange) {
+            bindRange(batch.range);
+            boundRange = batch.range;
+        }
+        glDrawArrays(GL_TRIANGLES, GLint(batch.firstVertex), GLsizei(batch.vertexCount));
+    }
+    glBindTextureUnit(0, 0);
+}
+
+RenderedFrame RedirectedRenderer::render(const ViewTransform& physicalCamera, const std::vector<int>& visibleQuads,
+                                         const RenderParameters& parameters, RenderTarget& target) const {
+    GlStateGuard guard;
+    glBindFramebuffer(GL_DRAW_FRAMEBUFFER, target.framebuffer());
+    glViewport(0, 0, target.width(), target.height());
+    target.clear();
+    draw(physicalCamera, visibleQuads, parameters);
+    return target.read();
+}
+
+RenderedFrame RedirectedRenderer::render(const ViewTransform& physicalCamera, const std::vector<int>& visibleQuads,
+                                         const RenderParameters& parameters, int width, int height) const {
+    RenderTarget target(width, height);
+    return render(physicalCamera, visibleQuads, parameters, target);
+}
+
+std::vector<glm::vec3> RedirectedRenderer::capturePositions(const RenderParameters& parameters) const {
+    std::vector<glm::vec3> positions(vertexCount_);
+    // Whole triangles only: transform feedback in GL_TRIANGLES mode drops a trailing partial one.
+    const size_t count = vertexCount_ - vertexCount_ % 3;
+    if (count == 0) return positions;
+    GlStateGuard guard;
+    FeatureUnitGuard featureUnit;
+    GLint previousFeedback = 0;
+    glGetIntegerv(GL_TRANSFORM_FEEDBACK_BINDING, &previousFeedback);
+    const GLboolean discardWas = glIsEnabled(GL_RASTERIZER_DISCARD);
+
+    unsigned name = 0;
+    glCreateBuffers(1, &name);
+    const gl::Buffer capture(name);
+    glNamedBufferStorage(name, GLsizeiptr(count * sizeof(glm::vec3)), nullptr, 0);
+    const GLuint captureBuffer = name;
+    GLuint feedback = 0;  // gl_handles.h has no transform-feedback owner; deleted below
+    glCreateTransformFeedbacks(1, &feedback);
+    glTransformFeedbackBufferBase(feedback, 0, captureBuffer);
+
+    // Draws need a complete framebuffer even with rasterizer discard, and a headless context's default one is
+    // not: an attachment-less 1 x 1 framebuffer is complete and costs nothing.
+    glCreateFramebuffers(1, &name);
+    const gl::Framebuffer empty(name);
+    glNamedFramebufferParameteri(name, GL_FRAMEBUFFER_DEFAULT_WIDTH, 1);
+    glNamedFramebufferParameteri(name, GL_FRAMEBUFFER_DEFAULT_HEIGHT, 1);
+    glBindFramebuffer(GL_DRAW_FRAMEBUFFER, name);
+
+    glUseProgram(program_.id());
+    setUniforms(ViewTransform{}, parameters);
+    glBindVertexArray(vao_.get());
+    glEnable(GL_RASTERIZER_DISCARD);  // positions only: no fragments
+    glBindTransformFeedback(GL_TRANSFORM_FEEDBACK, feedback);
+    glBeginTransformFeedback(GL_TRIANGLES);
+    glDrawArrays(GL_TRIANGLES, 0, GLsizei(count));
+    glEndTransformFeedback();
+    glBindTransformFeedback(GL_TRANSFORM_FEEDBACK, GLuint(previousFeedback));
+    discardWas ? glEnable(GL_RASTERIZER_DISCARD) : glDisable(GL_RASTERIZER_DISCARD);
+    glDeleteTransformFeedbacks(1, &feedback);
+
+    glGetNamedBufferSubData(captureBuffer, 0, GLsizeiptr(count * sizeof(glm::vec3)), positions.data());
+    return positions;
+}
+
+}  // namespace foldvr

@@ -1,0 +1,423 @@
+// Step 3 (redirection.h): the global step's face copies and batches, the feature buffer TB, the CPU vertex program
+// (identity and rigid foldings are reproduced exactly, density 0 keeps the global map, the Eq. 6 clamp) and the
+// geodesic radius of the quads drawn around the user.
+#include <gtest/gtest.h>
+
+#include <chrono>
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+
+#include <nlohmann/json.hpp>
+
+#include <algorithm>
+#include <cmath>
+#include <functional>
+#include <map>
+#include <utility>
+
+#include <glm/geometric.hpp>
+
+#include "foldvr/atlas.h"
+#include "foldvr/bezier_map.h"
+#include "foldvr/context.h"
+#include "foldvr/feature_bake.h"
+#include "foldvr/feature_map_io.h"
+#include "foldvr/gltf_loader.h"
+#include "foldvr/navmesh.h"
+#include "foldvr/redirection.h"
+#include "foldvr/scene.h"
+#include "test_support.h"
+
+namespace foldvr {
+namespace {
+
+using Warp = std::function<glm::dvec2(glm::dvec2)>;
+
+// Navigation mesh from axis-aligned boxes [x0,x1] x [z0,z1], sharing vertices with equal coordinates.
+struct MeshBuilder {
+    RawPolygonMesh raw;
+    std::map<std::pair<double, double>, int> index;
+    int vertex(double x, double z) {
+        const auto [it, added] = index.try_emplace({x, z}, int(raw.vertices.size()));
+        if (added) raw.vertices.push_back({x, 0.0, z});
+        return it->second;
+    }
+    void box(double x0, double z0, double x1, double z1) {  // counter-clockwise seen from +Y
+        raw.faces.push_back({vertex(x0, z0), vertex(x0, z1), vertex(x1, z1), vertex(x1, z0)});
+    }
+    NavMesh build(const std::string& name) const { return NavMesh::fromRaw(raw, name); }
+};
+
+NavMesh strip() {  // three unit cells along x: [0, 3] x [0, 1]
+    MeshBuilder b;
+    for (int i = 0; i < 3; ++i) b.box(i, 0, i + 1, 1);
+    return b.build("strip");
+}
+
+// Arms along +x and +z from the unit cell at the origin. Faces: 0, 1, 2 along x; 3, 4 along z.
+NavMesh lShape() {
+    MeshBuilder b;
+    for (int i = 0; i < 3; ++i) b.box(i, 0, i + 1, 1);
+    for (int j = 1; j < 3; ++j) b.box(0, j, 1, j + 1);
+    return b.build("L");
+}
+
+// Two 1 m corridors along z, 0.3 m apart (a thin wall at x in [1, 1.3]), joined by a row at z in [10, 11].
+NavMesh corridors() {
+    MeshBuilder b;
+    for (int j = 0; j < 10; ++j) {
+        b.box(0, j, 1, j + 1);
+        b.box(1.3, j, 2.3, j + 1);
+    }
+    b.box(0, 10, 1, 11);
+    b.box(1, 10, 1.3, 11);
+    b.box(1.3, 10, 2.3, 11);
+    return b.build("corridors");
+}
+
+BezierMap warpedMap(const NavMesh& m, const Warp& warp) {
+    std::vector<glm::dvec2> vertices(m.vertexCount()), midpoints;
+    for (size_t v = 0; v < vertices.size(); ++v) vertices[v] = warp(m.vertex(int(v)));
+    for (const InteriorEdge& e : m.interiorEdges()) midpoints.push_back(warp(0.5 * (m.vertex(e.v0) + m.vertex(e.v1))));
+    return BezierMap(m, vertices, midpoints);
+}
+
+// Rotation by 30 degrees and a translation: a rigid folding.
+glm::dvec2 rigid(glm::dvec2 p) {
+    const double c = std::cos(0.5235987755982988), s = std::sin(0.5235987755982988);
+    return glm::dvec2(c * p.x - s * p.y, s * p.x + c * p.y) + glm::dvec2(2.0, -1.0);
+}
+
+// Loose triangles (three vertices each), one range.
+struct SceneBuilder {
+    Scene scene;
+    void triangle(glm::vec3 a, glm::vec3 b, glm::vec3 c) {
+        for (const glm::vec3& p : {a, b, c}) {
+            scene.indices.push_back(std::uint32_t(scene.vertices.size()));
+            scene.vertices.push_back({p, glm::vec3(0, 1, 0), glm::vec2(p.x, p.z)});
+        }
+    }
+    void quad(glm::vec3 a, glm::vec3 b, glm::vec3 c, glm::vec3 d) {
+        triangle(a, b, c);
+        triangle(a, c, d);
+    }
+    // A floor [x0,x1] x [z0,z1] at y = 0 cut into cells of `step` metres.
+    void floor(float x0, float z0, float x1, float z1, float step) {
+        for (float x = x0; x < x1 - 1e-4f; x += step)
+            for (float z = z0; z < z1 - 1e-4f; z += step)
+                quad({x, 0, z}, {x, 0, z + step}, {x + step, 0, z + step}, {x + step, 0, z});
+    }
+    Scene done() {
+        scene.ranges = {{0, std::uint32_t(scene.indices.size()), -1, true}};
+        return scene;
+    }
+};
+
+// The floor of the strip plus a wall outside M at z = -0.5 (2 m high) and one at x = 3.5.
+Scene stripScene() {
+    SceneBuilder b;
+    b.floor(0, 0, 3, 1, 0.5f);
+    b.quad({0, 0, -0.5f}, {0, 2, -0.5f}, {3, 2, -0.5f}, {3, 0, -0.5f});
+    b.quad({3.5f, 0, 0}, {3.5f, 2, 0}, {3.5f, 2, 1}, {3.5f, 0, 1});
+    return b.done();
+}
+
+Atlas atlasOf(const Scene& scene) {
+    RecordingContext context;
+    return buildAtlas(scene, AtlasOptions{}, context);
+}
+
+// f per atlas texel from its world position (0 on empty texels).
+FeatureMap featuresOf(const Scene& scene, const Atlas& atlas, const std::function<float(glm::vec3)>& f) {
+    FeatureMap map;
+    map.f.assign(atlas.texelTriangle.size(), 0.0f);
+    map.g.assign(atlas.texelTriangle.size(), 0.0f);
+    for (size_t t = 0; t < map.f.size(); ++t)
+        if (atlas.texelTriangle[t] >= 0) map.f[t] = f(atlas.texelPosition(scene, t));
+    return map;
+}
+
+float varyingFeatures(glm::vec3 p) { return 0.35f + 0.3f * std::sin(3.0f * p.x) * std::cos(2.0f * p.z + p.y); }
+
+RedirectedScene build(const Scene& scene, const NavMesh& m, const BezierMap& map, const FeatureMap& features,
+                      const Atlas& atlas, const RenderParameters& parameters = {}) {
+    RecordingContext context;
+    return buildRedirectedScene(scene, m, map, atlas, features, parameters, context);
+}
+
+TEST(Redirect, IdentityFoldingKeepsEveryVertex) {
+    const NavMesh m = strip();
+    const BezierMap map = warpedMap(m, [](glm::dvec2 p) { return p; });
+    const Scene scene = stripScene();
+    const Atlas atlas = atlasOf(scene);
+    const RedirectedScene rs = build(scene, m, map, featuresOf(scene, atlas, varyingFeatures), atlas);
+    ASSERT_EQ(rs.vertices.size(), scene.indices.size());  // nothing copied on a strip
+    EXPECT_EQ(rs.copiedFaces, 0u);
+    size_t withDensity = 0;
+    for (const bool refinement : {true, false}) {
+        RenderParameters parameters;
+        parameters.refinement = refinement;
+        for (const RedirectedVertex& v : rs.vertices) {
+            EXPECT_NEAR(v.mapped.x, v.position.x, 1e-5);
+            EXPECT_NEAR(v.mapped.y, v.position.z, 1e-5);
+            const glm::vec3 r = redirectVertex(v, rs.featureBuffer, parameters);
+            EXPECT_NEAR(r.x, v.position.x, 1e-5);
+            EXPECT_NEAR(r.y, v.position.y, 0.0);
+            EXPECT_NEAR(r.z, v.position.z, 1e-5);
+            if (refinement && rs.featureBuffer.density[rs.featureBuffer.texelAt({v.position.x, v.position.z})] > 0)
+                ++withDensity;
+        }
+    }
+    EXPECT_GT(withDensity, rs.vertices.size() / 2);  // the refinement really ran
+}
+
+TEST(Redirect, RigidFoldingGivesTheRigidMotion) {
+    const NavMesh m = strip();
+    const BezierMap map = warpedMap(m, rigid);
+    const Scene scene = stripScene();
+    const Atlas atlas = atlasOf(scene);
+    const RedirectedScene rs = build(scene, m, map, featuresOf(scene, atlas, varyingFeatures), atlas);
+    for (const bool refinement : {true, false}) {
+        RenderParameters parameters;
+        parameters.refinement = refinement;
+        for (const RedirectedVertex& v : rs.vertices) {
+            const glm::dvec2 expected = rigid({v.position.x, v.position.z});
+            EXPECT_NEAR(v.mapped.x, expected.x, 1e-4);
+            EXPECT_NEAR(v.mapped.y, expected.y, 1e-4);
+            const glm::vec3 r = redirectVertex(v, rs.featureBuffer, parameters);
+            EXPECT_NEAR(r.x, expected.x, 1e-4);
+            EXPECT_NEAR(r.z, expected.y, 1e-4);
+            EXPECT_EQ(r.y, v.position.y);
+        }
+    }
+}
+
+TEST(Redirect, ZeroDensityKeepsTheGlobalMap) {
+    const NavMesh m = strip();
+    // A bend: not rigid, so the refinement would move vertices if the density allowed it.
+    const BezierMap map = warpedMap(m, [](glm::dvec2 p) { return glm::dvec2(p.x, p.y + 0.2 * p.x * p.x); });
+    const Scene scene = stripScene();
+    const Atlas atlas = atlasOf(scene);
+    RenderParameters parameters;  // rMin = 0.1
+    const RedirectedScene rs = build(scene, m, map, featuresOf(scene, atlas, [](glm::vec3) { return 0.05f; }), atlas);
+    for (const float d : rs.featureBuffer.density) ASSERT_EQ(d, 0.0f);
+    for (const RedirectedVertex& v : rs.vertices) {
+        const glm::vec3 r = redirectVertex(v, rs.featureBuffer, parameters);
+        EXPECT_EQ(r.x, v.mapped.x);
+        EXPECT_EQ(r.z, v.mapped.y);
+    }
+}
+
+// One texel covering everything: p_max = p'_max = origin, J a rotation by 90 degrees, density 0.5.
+FeatureBuffer oneTexel() {
+    FeatureBuffer tb;
+    tb.origin = {-50, -50};
+    tb.texelSize = 100;
+    tb.width = tb.height = 1;
+    tb.density = {0.5f};
+    tb.localMax = {glm::vec2(0)};
+    tb.localMaxMapped = {glm::vec2(0)};
+    tb.jacobian = {glm::vec4(0, 1, -1, 0)};  // columns (0, 1) and (-1, 0)
+    return tb;
+}
+
+TEST(Redirect, Eq6ClampsTheScaling) {
+    const FeatureBuffer tb = oneTexel();
+    RenderParameters parameters;  // sMax = 1.5
+    RedirectedVertex v;
+    v.position = {4, 0.7f, 0};
+    // W(p) = (0, 4); |p'_max - p_r| = 4 > 1.5 |p'_max - p'| = 1.5: p_r = 1.5 p' = (0, 1.5); final = p' + 0.5 (p_r - p').
+    v.mapped = {0, 1};
+    glm::vec3 r = redirectVertex(v, tb, parameters);
+    EXPECT_NEAR(r.x, 0.0, 1e-6);
+    EXPECT_NEAR(r.z, 1.25, 1e-6);
+    EXPECT_EQ(r.y, 0.7f);
+    // Within the limit (4 / 3 < 1.5): p_r = W(p) = (0, 4); final = (0, 3.5).
+    v.mapped = {0, 3};
+    r = redirectVertex(v, tb, parameters);
+    EXPECT_NEAR(r.x, 0.0, 1e-6);
+    EXPECT_NEAR(r.z, 3.5, 1e-6);
+    // p' == p'_max: any p_r away from p'_max is clamped onto p'_max.
+    v.mapped = {0, 0};
+    r = redirectVertex(v, tb, parameters);
+    EXPECT_NEAR(r.x, 0.0, 1e-6);
+    EXPECT_NEAR(r.z, 0.0, 1e-6);
+    // At p_max itself the direction is undefined: the global p'.
+    v.position = {0, 0, 0};
+    v.mapped = {0.25f, 0.5f};
+    r = redirectVertex(v, tb, parameters);
+    EXPECT_EQ(r.x, 0.25f);
+    EXPECT_EQ(r.z, 0.5f);
+}
+
+TEST(FeatureBuffer, TexelAtIsNearestAndClamped) {
+    FeatureBuffer tb;
+    tb.origin = {1, 2};
+    tb.texelSize = 0.5;
+    tb.width = 4;
+    tb.height = 3;
+    EXPECT_EQ(tb.texelAt({1.1, 2.1}), 0u);
+    EXPECT_EQ(tb.texelAt({2.6, 3.4}), 2u * 4u + 3u);
+    EXPECT_EQ(tb.texelAt({-100, -100}), 0u);
+    EXPECT_EQ(tb.texelAt({100, 100}), 11u);
+    EXPECT_EQ(tb.texelAt({1.75, 1e30}), 2u * 4u + 1u);
+}
+
+TEST(FeatureBuffer, LocalMaximumFindsTheHighPatch) {
+    const NavMesh m = strip();
+    const BezierMap map = warpedMap(m, [](glm::dvec2 p) { return p; });
+    SceneBuilder b;
+    b.floor(0, 0, 3, 1, 0.25f);
+    const Scene scene = b.done();
+    const Atlas atlas = atlasOf(scene);
+    // One high patch [1.4, 1.6] x [0.4, 0.6]; f = 0.2 elsewhere.
+    auto onPatch = [](glm::dvec2 p, double grow) {
+        return p.x >= 1.4 - grow && p.x <= 1.6 + grow && p.y >= 0.4 - grow && p.y <= 0.6 + grow;
+    };
+    const FeatureMap features =
+        featuresOf(scene, atlas, [&](glm::vec3 p) { return onPatch({p.x, p.z}, 0.0) ? 1.0f : 0.2f; });
+    RenderParameters parameters;  // window 1 m, 20 texels / m
+    const RedirectedScene rs = build(scene, m, map, features, atlas, parameters);
+    const FeatureBuffer& tb = rs.featureBuffer;
+    ASSERT_GT(tb.width, 0);
+    // The buffer covers M plus the window and 2 m.
+    EXPECT_LE(tb.origin.x, -3.0 + 1e-9);
+    EXPECT_GE(tb.origin.x + tb.width * tb.texelSize, 6.0 - 1e-9);
+    // Slack for the splat (half an atlas texel, 5 cm) and the texel centre (2.5 cm).
+    const double slack = 0.1;
+    size_t checked = 0;
+    for (int y = 0; y < tb.height; ++y)
+        for (int x = 0; x < tb.width; ++x) {
+            const size_t t = size_t(y) * size_t(tb.width) + size_t(x);
+            const glm::dvec2 c = tb.origin + tb.texelSize * glm::dvec2(x + 0.5, y + 0.5);
+            const glm::dvec2 pMax(tb.localMax[t]);
+            if (std::max(std::abs(c.x - 1.5), std::abs(c.y - 0.5)) <= 0.5 - slack) {
+                ++checked;
+                EXPECT_TRUE(onPatch(pMax, slack)) << "texel at " << c.x << ", " << c.y;
+                EXPECT_NEAR(tb.localMaxMapped[t].x, pMax.x, 1e-5);  // identity map at p_max
+                EXPECT_NEAR(tb.jacobian[t].x, 1.0, 1e-5);
+                EXPECT_NEAR(tb.jacobian[t].y, 0.0, 1e-5);
+            }
+            if (std::max(std::abs(c.x - 1.5), std::abs(c.y - 0.5)) > 0.5 + 2 * slack && c.x > 0.1 && c.x < 2.9 &&
+                c.y > 0.1 && c.y < 0.9) {
+                EXPECT_FALSE(onPatch(pMax, slack));
+                EXPECT_NEAR(tb.density[t], 0.2f, 1e-5);  // (0.2 - 0.1) / (0.6 - 0.1)
+            }
+        }
+    EXPECT_GT(checked, 100u);
+    EXPECT_FLOAT_EQ(tb.density[tb.texelAt({1.5, 0.5})], 1.0f);
+}
+
+TEST(Redirect, ThinWallFaceIsDrawnOncePerCorridor) {
+    const NavMesh m = corridors();
+    const BezierMap map = warpedMap(m, [](glm::dvec2 p) { return p; });
+    SceneBuilder b;
+    b.triangle({0.2f, 0, 5.2f}, {0.8f, 0, 5.8f}, {0.8f, 0, 5.2f});   // floor of the left corridor
+    b.triangle({1.05f, 2, 5}, {1.25f, 2, 5}, {1.15f, 2, 5.2f});       // top of the wall between the corridors
+    const Scene scene = b.done();
+    const Atlas atlas = atlasOf(scene);
+    const RedirectedScene rs = build(scene, m, map, featuresOf(scene, atlas, varyingFeatures), atlas);
+    EXPECT_EQ(rs.copiedFaces, 1u);
+    ASSERT_EQ(rs.vertices.size(), 9u);
+    // Batches: ordered by home quad, contiguous, covering every vertex; the two wall copies have different homes
+    // in different corridors (left quads have x < 1, right ones x > 1.3).
+    std::uint32_t next = 0;
+    int lastHome = -1;
+    int left = 0, right = 0;
+    for (const RedirectedBatch& batch : rs.batches) {
+        EXPECT_EQ(batch.firstVertex, next);
+        EXPECT_GE(batch.homeQuad, lastHome);
+        lastHome = batch.homeQuad;
+        next += batch.vertexCount;
+        (m.faceCentroid(batch.homeQuad).x < 1.0 ? left : right) += int(batch.vertexCount / 3);
+    }
+    EXPECT_EQ(next, 9u);
+    EXPECT_EQ(left, 2);
+    EXPECT_EQ(right, 1);
+}
+
+TEST(Geodesic, RadiusIsMeasuredAlongTheMesh) {
+    const NavMesh m = lShape();
+    // From quad 2's centroid (2.5, 0.5): quad 4 at (0.5, 2.5) is 2.83 m away in a straight line but 4 m along M.
+    EXPECT_EQ(quadsWithinGeodesicRadius(m, 2, {2.5, 0.5}, 3.5), (std::vector<int>{0, 1, 2, 3}));
+    EXPECT_EQ(quadsWithinGeodesicRadius(m, 2, {2.5, 0.5}, 4.0), (std::vector<int>{0, 1, 2, 3, 4}));
+    // The start offset counts: 0.4 m from the centroid, quad 1 is 1.4 m away.
+    EXPECT_EQ(quadsWithinGeodesicRadius(m, 2, {2.9, 0.5}, 1.3), (std::vector<int>{2}));
+    EXPECT_EQ(quadsWithinGeodesicRadius(m, 2, {2.9, 0.5}, 1.45), (std::vector<int>{1, 2}));
+    // The start quad is always included, even beyond the radius.
+    EXPECT_EQ(quadsWithinGeodesicRadius(m, 0, {0.9, 0.9}, 0.01), (std::vector<int>{0}));
+    EXPECT_TRUE(quadsWithinGeodesicRadius(m, 7, {0, 0}, 1.0).empty());  // no such quad
+}
+
+// Timing of the whole build on the sample project (its baked feature map and folding); disabled because it takes
+// seconds. Run with --gtest_also_run_disabled_tests --gtest_filter='*SampleProject*'.
+TEST(Redirect, DISABLED_SampleProjectBuildTime) {
+    const auto dir = test::sourcePath("projects/underworks_warehouse");
+    const auto data = dir / "warehouse.foldvr.d";
+    if (!std::filesystem::exists(data / "fold.json") || !std::filesystem::exists(data / "feature_map.bin"))
+        GTEST_SKIP() << "sample project not baked and folded";
+    RecordingContext context;
+    const Scene scene = loadGltf((dir / "scene.gltf").string(), context);
+    const NavMesh m = NavMesh::load((dir / "navmesh.obj").string());
+    const RawPolygonMesh folded = readObj((data / "folded_navmesh.obj").string());
+    std::vector<glm::dvec2> vertices, midpoints;
+    for (const glm::dvec3& v : folded.vertices) vertices.push_back({v.x, v.z});
+    const nlohmann::json fold = nlohmann::json::parse(test::readFile(data / "fold.json"));
+    // Masses by their edge's endpoints, then in interiorEdges() order.
+    std::map<std::pair<int, int>, glm::dvec2> byEdge;
+    for (const auto& mass : fold["masses"]) {
+        const int a = mass["edge"][0], b = mass["edge"][1];
+        byEdge[{std::min(a, b), std::max(a, b)}] = {mass["position"][0], mass["position"][1]};
+    }
+    for (const InteriorEdge& e : m.interiorEdges()) {
+        const auto it = byEdge.find({std::min(e.v0, e.v1), std::max(e.v0, e.v1)});
+        ASSERT_NE(it, byEdge.end()) << "no mass on edge " << e.v0 << "-" << e.v1;
+        midpoints.push_back(it->second);
+    }
+    const BezierMap map(m, vertices, midpoints);
+    AtlasOptions options;
+    options.texelsPerMetre = 10.0;
+    const Atlas atlas = buildAtlas(scene, options, context);
+    const FeatureMapFile file = loadFeatureMap((data / "feature_map.bin").string());
+    ASSERT_TRUE(matchesAtlas(file, atlas));
+    const auto start = std::chrono::steady_clock::now();
+    const RedirectedScene rs = buildRedirectedScene(scene, m, map, atlas, file.map, RenderParameters{}, context);
+    const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+    std::printf("buildRedirectedScene: %.3f s, %zu triangles, %zu drawn, %zu copied, %zu batches, TB %d x %d\n",
+                seconds, scene.triangleCount(), rs.vertices.size() / 3, rs.copiedFaces, rs.batches.size(),
+                rs.featureBuffer.width, rs.featureBuffer.height);
+    // Displacement of the refinement over the global map, for a sanity look.
+    double largest = 0;
+    for (const RedirectedVertex& v : rs.vertices) {
+        const glm::vec3 r = redirectVertex(v, rs.featureBuffer, RenderParameters{});
+        largest = std::max(largest, double(glm::length(glm::vec2(r.x, r.z) - v.mapped)));
+    }
+    // Vertices whose p' and the buffer's p'_max disagree: p'_max = map(p_max) is taken in p_max's own region,
+    // which differs from the copy's home region for copies across thin walls.
+    size_t far = 0, mismatched = 0;
+    for (const RedirectedVertex& v : rs.vertices) {
+        const glm::vec3 r = redirectVertex(v, rs.featureBuffer, RenderParameters{});
+        if (glm::length(glm::vec2(r.x, r.z) - v.mapped) > 0.5f) ++far;
+        const size_t t = rs.featureBuffer.texelAt({v.position.x, v.position.z});
+        if (glm::length(rs.featureBuffer.localMaxMapped[t] - v.mapped) > 2.0f) ++mismatched;
+    }
+    size_t regionMismatch = 0, regionMismatchFar = 0;
+    for (const RedirectedBatch& batch : rs.batches)
+        for (std::uint32_t i = batch.firstVertex; i < batch.firstVertex + batch.vertexCount; ++i) {
+            const RedirectedVertex& v = rs.vertices[i];
+            const size_t t = rs.featureBuffer.texelAt({v.position.x, v.position.z});
+            const glm::dvec2 pMax(rs.featureBuffer.localMax[t]);
+            const bool differs = glm::length(map.mapFrom(batch.homeQuad, pMax) - glm::dvec2(rs.featureBuffer.localMaxMapped[t])) > 0.5;
+            regionMismatch += differs;
+            const glm::vec3 r = redirectVertex(v, rs.featureBuffer, RenderParameters{});
+            regionMismatchFar += differs && glm::length(glm::vec2(r.x, r.z) - v.mapped) > 0.5f;
+        }
+    std::printf("vertices whose home region maps p_max > 0.5 m from TB's p'_max: %zu (%zu of them moved > 0.5 m)\n",
+                regionMismatch, regionMismatchFar);
+    std::printf("largest refinement displacement: %.3f m; %zu vertices moved > 0.5 m; %zu with |p'_max - p'| > 2 m\n",
+                largest, far, mismatched);
+}
+
+}  // namespace
+}  // namespace foldvr

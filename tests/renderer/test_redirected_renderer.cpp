@@ -1,0 +1,323 @@
+// RedirectedRenderer + shaders/redirect.vert against hand-built data (no dependency on buildRedirectedScene or
+// the CPU redirectVertex): identity and rigid foldings must reproduce SceneRenderer's frames, the captured vertex
+// positions must match a local evaluation of redirection.h's formula, and visibleQuads must filter batches.
+#include <gtest/gtest.h>
+
+#include <epoxy/gl.h>
+
+#include <cmath>
+#include <functional>
+#include <random>
+
+#include <glm/glm.hpp>
+
+#include "foldvr/render/gl_context.h"
+#include "foldvr/render/redirected_renderer.h"
+#include "foldvr/render/scene_renderer.h"
+
+using namespace foldvr;
+
+namespace {
+
+using TopViewMap = std::function<glm::dvec2(glm::dvec2)>;
+
+// Adds an axis-aligned rectangle given by its centre and two half-axes, with its own material.
+void addQuad(Scene& scene, glm::vec3 centre, glm::vec3 halfU, glm::vec3 halfV, glm::vec4 colour, int texture = -1) {
+    const std::uint32_t base = std::uint32_t(scene.vertices.size());
+    const glm::vec2 uv[4] = {{0, 1}, {1, 1}, {1, 0}, {0, 0}};
+    const glm::vec3 corner[4] = {centre - halfU - halfV, centre + halfU - halfV, centre + halfU + halfV, centre - halfU + halfV};
+    for (int i = 0; i < 4; ++i) scene.vertices.push_back({corner[i], glm::normalize(glm::cross(halfU, halfV)), uv[i]});
+    DrawRange range;
+    range.firstIndex = std::uint32_t(scene.indices.size());
+    range.indexCount = 6;
+    range.material = int(scene.materials.size());
+    range.hasUv = true;
+    for (std::uint32_t i : {0u, 1u, 2u, 0u, 2u, 3u}) scene.indices.push_back(base + i);
+    scene.ranges.push_back(range);
+    SceneMaterial m;
+    m.baseColorFactor = colour;
+    m.baseColorTexture = texture;
+    scene.materials.push_back(m);
+}
+
+// A 4 x 4 m room: grey floor, red back wall (textured), green and blue side walls. Range 1 is the red wall.
+Scene makeRoom() {
+    Scene scene;
+    SceneImage image;  // 2x2 checker, so texture binding per range is exercised
+    image.width = image.height = 2;
+    image.rgba = {255, 255, 255, 255, 128, 128, 128, 255, 128, 128, 128, 255, 255, 255, 255, 255};
+    scene.images.push_back(image);
+    addQuad(scene, {0, 0, 0}, {2, 0, 0}, {0, 0, 2}, {0.5f, 0.5f, 0.5f, 1});
+    addQuad(scene, {0, 1.5f, -2}, {2, 0, 0}, {0, 1.5f, 0}, {1, 0, 0, 1}, 0);
+    addQuad(scene, {-2, 1.5f, 0}, {0, 0, 2}, {0, 1.5f, 0}, {0, 1, 0, 1});
+    addQuad(scene, {2, 1.5f, 0}, {0, 0, 2}, {0, 1.5f, 0}, {0, 0, 1, 1});
+    return scene;
+}
+
+// The scene's triangles, unindexed, with p' = map(x, z); one batch per range, home quad from `homeQuadOf`.
+RedirectedScene redirectScene(const Scene& scene, const TopViewMap& map,
+                              const std::function<int(int)>& homeQuadOf = [](int) { return 0; }) {
+    RedirectedScene r;
+    for (int ri = 0; ri < int(scene.ranges.size()); ++ri) {
+        const DrawRange& range = scene.ranges[ri];
+        RedirectedBatch batch;
+        batch.firstVertex = std::uint32_t(r.vertices.size());
+        batch.vertexCount = range.indexCount;
+        batch.range = ri;
+        batch.homeQuad = homeQuadOf(ri);
+        for (std::uint32_t k = 0; k < range.indexCount; ++k) {
+            const SceneVertex& v = scene.vertices[scene.indices[range.firstIndex + k]];
+            r.vertices.push_back({v.position, glm::vec2(map({v.position.x, v.position.z})), v.uv});
+        }
+        r.batches.push_back(batch);
+    }
+    return r;
+}
+
+// A TB of w x h texels whose local maxima sit at `offset` from the texel centres, mapped by `map` with Jacobian
+// `jacobian` (column-major, constant: the maps used here are affine).
+FeatureBuffer makeFeatureBuffer(glm::dvec2 origin, double texelSize, int w, int h, float density, const TopViewMap& map,
+                                glm::vec4 jacobian,
+                                const std::function<glm::dvec2(int, int)>& offset = [](int, int) { return glm::dvec2(0); }) {
+    FeatureBuffer tb;
+    tb.origin = origin;
+    tb.texelSize = texelSize;
+    tb.width = w;
+    tb.height = h;
+    for (int y = 0; y < h; ++y)
+        for (int x = 0; x < w; ++x) {
+            const glm::dvec2 pMax = origin + (glm::dvec2(x, y) + 0.5) * texelSize + offset(x, y);
+            tb.density.push_back(density);
+            tb.localMax.push_back(glm::vec2(pMax));
+            tb.localMaxMapped.push_back(glm::vec2(map(pMax)));
+            tb.jacobian.push_back(jacobian);
+        }
+    return tb;
+}
+
+// redirection.h's vertex program, written out independently in double precision.
+glm::dvec3 referenceRedirect(const RedirectedVertex& v, const FeatureBuffer& tb, const RenderParameters& parameters) {
+    const glm::dvec2 p(v.position.x, v.position.z), mapped(v.mapped);
+    glm::dvec2 result = mapped;
+    if (parameters.refinement) {
+        const glm::dvec2 cell = glm::floor((p - tb.origin) / tb.texelSize);
+        const int tx = std::clamp(int(cell.x), 0, tb.width - 1), ty = std::clamp(int(cell.y), 0, tb.height - 1);
+        const size_t i = size_t(ty) * tb.width + tx;
+        const double density = tb.density[i];
+        const glm::dvec2 pMax(tb.localMax[i]), pMaxMapped(tb.localMaxMapped[i]);
+        const glm::vec4 j = tb.jacobian[i];
+        const glm::dmat2 J(j.x, j.y, j.z, j.w);
+        const double len = glm::length(p - pMax);
+        if (density > 0.0 && len > 1e-6) {
+            const glm::dvec2 q = pMax + parameters.epsilon * (p - pMax) / len;
+            const glm::dvec2 qMapped = pMaxMapped + J * (q - pMax);
+            const glm::dvec2 a = q - pMax, b = qMapped - pMaxMapped;
+            if (glm::length(b) < 1e-12) return {mapped.x, v.position.y, mapped.y};  // singular J: no direction
+            const double angle = std::atan2(b.y, b.x) - std::atan2(a.y, a.x);
+            const glm::dmat2 R(std::cos(angle), std::sin(angle), -std::sin(angle), std::cos(angle));
+            glm::dvec2 pr = pMaxMapped + R * (p - pMax);
+            if (glm::length(pMaxMapped - pr) / glm::length(pMaxMapped - mapped) > parameters.sMax)
+                pr = (mapped - pMaxMapped) * parameters.sMax + pMaxMapped;
+            result = mapped + density * (pr - mapped);
+        }
+    }
+    return {result.x, v.position.y, result.y};
+}
+
+// Pixels differing by more than 1 unit in a colour channel or 1e-4 relative in linear depth.
+int countDifferentPixels(const RenderedFrame& a, const RenderedFrame& b) {
+    int different = 0;
+    for (int y = 0; y < a.colour.height; ++y)
+        for (int x = 0; x < a.colour.width; ++x) {
+            bool same = true;
+            for (int c = 0; c < 4; ++c) same = same && std::abs(int(a.colour.at(x, y)[c]) - int(b.colour.at(x, y)[c])) <= 1;
+            const float da = a.depth.at(x, y), db = b.depth.at(x, y);
+            same = same && std::abs(da - db) <= 1e-4f * std::max(std::abs(da), std::abs(db));
+            different += same ? 0 : 1;
+        }
+    return different;
+}
+
+int drawnPixels(const RenderedFrame& frame) {
+    int drawn = 0;
+    for (int y = 0; y < frame.colour.height; ++y)
+        for (int x = 0; x < frame.colour.width; ++x) drawn += frame.colour.at(x, y)[3] ? 1 : 0;
+    return drawn;
+}
+
+PerspectiveCamera roomCamera() {
+    PerspectiveCamera camera;
+    camera.eye = {0.3, 1.5, 1.2};
+    camera.yawDegrees = 20;
+    camera.pitchDegrees = -15;
+    camera.fovYDegrees = 90;
+    return camera;
+}
+
+class RedirectedRendererTest : public ::testing::Test {
+protected:
+    static void SetUpTestSuite() { context_ = createHeadlessContext(); }
+    static void TearDownTestSuite() { context_.reset(); }
+    static std::unique_ptr<GlContext> context_;
+};
+std::unique_ptr<GlContext> RedirectedRendererTest::context_;
+
+}  // namespace
+
+TEST_F(RedirectedRendererTest, IdentityFoldingReproducesTheSceneRenderer) {
+    const Scene scene = makeRoom();
+    const SceneGpu gpu(scene);
+    const TopViewMap identity = [](glm::dvec2 p) { return p; };
+    RedirectedScene redirected = redirectScene(scene, identity);
+    redirected.featureBuffer = makeFeatureBuffer({-2, -2}, 0.5, 8, 8, 0.5f, identity, {1, 0, 0, 1});
+    const RedirectedRenderer renderer(gpu, redirected);
+    EXPECT_EQ(renderer.vertexCount(), 24u);
+
+    const ViewTransform view = roomCamera().transform(1.0);
+    const RenderedFrame expected = SceneRenderer().render(gpu, view, 96, 96);
+    ASSERT_GT(drawnPixels(expected), 96 * 96 / 2);
+    for (bool refinement : {false, true}) {
+        RenderParameters parameters;
+        parameters.refinement = refinement;
+        const RenderedFrame frame = renderer.render(view, {}, parameters, 96, 96);
+        EXPECT_EQ(countDifferentPixels(frame, expected), 0) << "refinement " << refinement;
+    }
+}
+
+TEST_F(RedirectedRendererTest, RigidFoldingIsTheSceneSeenFromTheMovedCamera) {
+    const Scene scene = makeRoom();
+    const SceneGpu gpu(scene);
+    const double angle = 0.6, c = std::cos(angle), s = std::sin(angle);
+    const glm::dvec2 shift(1.5, -0.75);
+    const TopViewMap rigid = [=](glm::dvec2 p) { return glm::dvec2(c * p.x - s * p.y, s * p.x + c * p.y) + shift; };
+    RedirectedScene redirected = redirectScene(scene, rigid);
+    redirected.featureBuffer = makeFeatureBuffer({-2, -2}, 0.5, 8, 8, 0.8f, rigid,
+                                                 glm::vec4(float(c), float(s), float(-s), float(c)),
+                                                 [](int x, int y) { return glm::dvec2(0.1 * std::sin(x + 3.0 * y), 0.1 * std::cos(x)); });
+    const RedirectedRenderer renderer(gpu, redirected);
+
+    // The world moves by the rigid map M (top view (x, z), y kept); a camera moved with it sees the same frame.
+    glm::dmat4 M(1.0);
+    M[0] = {c, 0, s, 0};
+    M[2] = {-s, 0, c, 0};
+    M[3] = {shift.x, 0, shift.y, 1};
+    const ViewTransform virtualView = roomCamera().transform(1.0);
+    const ViewTransform physicalView{virtualView.view * glm::inverse(M), virtualView.projection};
+    const RenderedFrame expected = SceneRenderer().render(gpu, virtualView, 96, 96);
+    for (bool refinement : {false, true}) {
+        RenderParameters parameters;
+        parameters.refinement = refinement;
+        const RenderedFrame frame = renderer.render(physicalView, {}, parameters, 96, 96);
+        // Float rounding of the rotated positions may move a triangle edge across a pixel centre: a few pixels.
+        EXPECT_LE(countDifferentPixels(frame, expected), 96 * 96 / 500) << "refinement " << refinement;
+    }
+}
+
+TEST_F(RedirectedRendererTest, CapturedPositionsMatchTheFormulaForANonRigidWarp) {
+    const Scene scene = makeRoom();
+    const SceneGpu gpu(scene);
+    const TopViewMap warp = [](glm::dvec2 p) { return glm::dvec2(p.x + 0.1 * p.y, p.y); };
+    RedirectedScene redirected;
+    std::mt19937 random(7);
+    std::uniform_real_distribution<float> coordinate(-2.6f, 2.6f), height(0.0f, 3.0f);
+    for (int i = 0; i < 300; ++i) {
+        const glm::vec3 position(coordinate(random), height(random), coordinate(random));
+        redirected.vertices.push_back({position, glm::vec2(warp({position.x, position.z})), {0, 0}});
+    }
+    // The origin is off the vertices' round numbers so that no vertex sits on a texel boundary by construction.
+    redirected.featureBuffer = makeFeatureBuffer({-2.03, -1.97}, 0.5, 9, 9, 0.7f, warp, {1, 0, 0.1f, 1},
+                                                 [](int x, int y) { return glm::dvec2(0.12 * std::sin(x + 2.0 * y), 0.09 * std::cos(3.0 * x - y)); });
+    FeatureBuffer& tb = redirected.featureBuffer;
+    for (size_t i = 0; i < tb.density.size(); i += 5) tb.density[i] = 0.0f;  // the "no feature" branch
+    for (size_t i = 3; i < tb.jacobian.size(); i += 11) tb.jacobian[i] = glm::vec4(0.0f);  // singular J
+    // One vertex exactly at its texel's local maximum: no direction, p' is kept.
+    redirected.vertices[0].position = {tb.localMax[40].x, 1.0f, tb.localMax[40].y};
+    redirected.vertices[0].mapped = tb.localMaxMapped[40];
+    redirected.batches.push_back({0, std::uint32_t(redirected.vertices.size()), 0, 0});
+    const RedirectedRenderer renderer(gpu, redirected);
+
+    for (double sMax : {1.5, 1.0}) {
+        for (bool refinement : {true, false}) {
+            RenderParameters parameters;
+            parameters.sMax = sMax;
+            parameters.refinement = refinement;
+            const std::vector<glm::vec3> captured = renderer.capturePositions(parameters);
+            ASSERT_EQ(captured.size(), redirected.vertices.size());
+            double moved = 0.0;
+            int clamped = 0;  // vertices where Eq. 6 limits p_r (sMax = 1 must hit some, or that branch is untested)
+            for (size_t i = 0; i < captured.size(); ++i) {
+                const RedirectedVertex& v = redirected.vertices[i];
+                const glm::dvec3 expected = referenceRedirect(v, tb, parameters);
+                EXPECT_NEAR(captured[i].x, expected.x, 1e-4) << "vertex " << i << " sMax " << sMax;
+                EXPECT_NEAR(captured[i].y, expected.y, 1e-4) << "vertex " << i;
+                EXPECT_NEAR(captured[i].z, expected.z, 1e-4) << "vertex " << i << " sMax " << sMax;
+                // ... and core's CPU twin of the shader (redirection.h), which the editor's tracking relies on.
+                const glm::vec3 cpu = redirectVertex(v, tb, parameters);
+                EXPECT_NEAR(glm::length(captured[i] - cpu), 0.0f, 1e-4f) << "vertex " << i << " sMax " << sMax;
+                moved = std::max(moved, glm::length(glm::dvec2(expected.x, expected.z) - glm::dvec2(v.mapped)));
+                RenderParameters unlimited = parameters;
+                unlimited.sMax = 1e9;
+                clamped += glm::length(referenceRedirect(v, tb, unlimited) - expected) > 1e-6 ? 1 : 0;
+            }
+            if (refinement && sMax == 1.0) {
+                EXPECT_GT(clamped, 10);
+            }
+            // The refinement must actually move vertices here, or the comparison above proves little.
+            if (refinement) {
+                EXPECT_GT(moved, 0.01);
+            } else {
+                EXPECT_EQ(moved, 0.0);
+            }
+        }
+    }
+}
+
+TEST_F(RedirectedRendererTest, VisibleQuadsFilterTheBatches) {
+    const Scene scene = makeRoom();
+    const SceneGpu gpu(scene);
+    const TopViewMap identity = [](glm::dvec2 p) { return p; };
+    // The red back wall (range 1) belongs to quad 1, everything else to quad 0.
+    RedirectedScene redirected = redirectScene(scene, identity, [](int range) { return range == 1 ? 1 : 0; });
+    redirected.featureBuffer = makeFeatureBuffer({-2, -2}, 0.5, 8, 8, 0.5f, identity, {1, 0, 0, 1});
+    const RedirectedRenderer renderer(gpu, redirected);
+    PerspectiveCamera camera;  // looking along -Z at the back wall's centre
+    camera.eye = {0, 1.5, 1.0};
+    const RenderParameters parameters;
+    const auto centre = [&](const std::vector<int>& quads) {
+        const RenderedFrame frame = renderer.render(camera.transform(1.0), quads, parameters, 32, 32);
+        const std::uint8_t* p = frame.colour.at(16, 16);
+        return glm::ivec4(p[0], p[1], p[2], p[3]);
+    };
+    EXPECT_GT(centre({}).x, 100);  // empty: every batch
+    EXPECT_EQ(centre({}).y, 0);
+    EXPECT_GT(centre({0, 1}).x, 100);
+    EXPECT_GT(centre({1}).x, 100);
+    EXPECT_EQ(centre({0}).w, 0);  // the wall is gone and nothing lies behind it
+    EXPECT_EQ(centre({2}).w, 0);
+}
+
+TEST_F(RedirectedRendererTest, RestoresTheGlState) {
+    const Scene scene = makeRoom();
+    const SceneGpu gpu(scene);
+    const TopViewMap identity = [](glm::dvec2 p) { return p; };
+    RedirectedScene redirected = redirectScene(scene, identity);  // empty TB: refinement is a no-op
+    const RedirectedRenderer renderer(gpu, redirected);
+    glViewport(1, 2, 3, 4);
+    renderer.render(roomCamera().transform(1.0), {}, RenderParameters{}, 16, 16);
+    renderer.capturePositions(RenderParameters{});
+    GLint viewport[4], framebuffer = -1, program = -1, feedback = -1, unit1 = -1;
+    glGetIntegerv(GL_VIEWPORT, viewport);
+    glGetIntegerv(GL_DRAW_FRAMEBUFFER_BINDING, &framebuffer);
+    glGetIntegerv(GL_CURRENT_PROGRAM, &program);
+    glGetIntegerv(GL_TRANSFORM_FEEDBACK_BINDING, &feedback);
+    glGetIntegeri_v(GL_TEXTURE_BINDING_2D_ARRAY, 1, &unit1);
+    EXPECT_EQ(viewport[0], 1);
+    EXPECT_EQ(viewport[3], 4);
+    EXPECT_EQ(framebuffer, 0);
+    EXPECT_EQ(program, 0);
+    EXPECT_EQ(feedback, 0);
+    EXPECT_EQ(unit1, 0);
+    EXPECT_FALSE(glIsEnabled(GL_DEPTH_TEST));
+    EXPECT_FALSE(glIsEnabled(GL_RASTERIZER_DISCARD));
+    EXPECT_EQ(glGetError(), GLenum(GL_NO_ERROR));
+}
