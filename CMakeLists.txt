@@ -13,6 +13,12 @@ endif()
 option(FOLDVR_BUILD_TESTS "Build the GoogleTest suite" ON)
 option(FOLDVR_BUILD_EDITOR "Build the foldvr executable (editor + subcommands)" ON)
 option(FOLDVR_WERROR "Treat warnings in FoldVR's own code as errors" OFF)
+option(FOLDVR_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
+if(FOLDVR_SANITIZE)
+  # Whole program, so that containers crossing library boundaries are instrumented alike.
+  add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer -g)
+  add_link_options(-fsanitize=address,undefined)
+endif()
 
 find_program(CCACHE_PROGRAM ccache)
 if(CCACHE_PROGRAM)

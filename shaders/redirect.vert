@@ -5,10 +5,13 @@
 layout(location = 0) in vec3 inPosition;  // virtual, world space
 layout(location = 1) in vec2 inMapped;    // p': the global (Bezier) step, baked per face copy
 layout(location = 2) in vec2 inUv;
+// p'_max and J of this face copy, baked in its home region (RedirectedVertex::localMaxMapped / jacobian): the
+// region of p_max's own texel may map it elsewhere (thin walls, folds), so TB does not carry them.
+layout(location = 3) in vec2 inLocalMaxMapped;
+layout(location = 4) in vec4 inJacobian;  // column-major
 
-// The feature buffer TB, one RGBA32F texel per layer, fetched at the nearest texel (no filtering: p_max and J
-// belong to one texel and must not be blended with a neighbour's):
-//   layer 0: (density, p_max.x, p_max.y, -), layer 1: (p'_max.x, p'_max.y, -, -), layer 2: J column-major.
+// The feature buffer TB, one RGBA32F layer, fetched at the nearest texel (no filtering: p_max belongs to one texel
+// and must not be blended with a neighbour's): (density, p_max.x, p_max.y, -).
 layout(binding = 1) uniform sampler2DArray uFeatureBuffer;
 uniform vec2 uOrigin;      // top-view (x, z) of texel (0, 0)'s corner
 uniform float uTexelSize;  // metres
@@ -37,9 +40,8 @@ vec2 refine(vec2 p, vec2 mapped) {
     const vec4 a = texelFetch(uFeatureBuffer, ivec3(t, 0), 0);
     const float density = a.x;
     const vec2 pMax = a.yz;
-    const vec2 pMaxMapped = texelFetch(uFeatureBuffer, ivec3(t, 1), 0).xy;
-    const vec4 j = texelFetch(uFeatureBuffer, ivec3(t, 2), 0);
-    const mat2 J = mat2(j.xy, j.zw);  // GLSL mat2 takes columns, matching the column-major storage
+    const vec2 pMaxMapped = inLocalMaxMapped;
+    const mat2 J = mat2(inJacobian.xy, inJacobian.zw);  // GLSL mat2 takes columns, matching the column-major storage
 
     const vec2 fromMax = p - pMax;
     const float len = length(fromMax);

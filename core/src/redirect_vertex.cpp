@@ -31,8 +31,10 @@ glm::vec3 redirectVertex(const RedirectedVertex& vertex, const FeatureBuffer& tb
     if (parameters.refinement && tb.width > 0 && tb.height > 0) {
         const size_t t = tb.texelAt(p);
         const double density = tb.density[t];
-        const glm::dvec2 pMax(tb.localMax[t]), pMaxMapped(tb.localMaxMapped[t]);
-        const glm::vec4 jv = tb.jacobian[t];
+        const glm::dvec2 pMax(tb.localMax[t]);
+        // p'_max and J of this copy, in its home region (not TB's, taken in p_max's own region).
+        const glm::dvec2 pMaxMapped(vertex.localMaxMapped);
+        const glm::vec4 jv = vertex.jacobian;
         const glm::dmat2 J(jv.x, jv.y, jv.z, jv.w);  // column-major, as stored
         const glm::dvec2 offset = p - pMax;
         const double distance = glm::length(offset);

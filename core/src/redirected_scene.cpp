@@ -1,5 +1,6 @@
 // Builds the Step 3 data once per folding (redirection.h): the face copies with their home quads and mapped
-// positions (the global step), and the feature buffer TB (the top view of f, its local maxima and the map there).
+// positions (the global step), the feature buffer TB (the top view of f and its local maxima), and per copy the
+// map and its Jacobian at the local maximum, in the copy's home region.
 #include <algorithm>
 #include <atomic>
 #include <cmath>
@@ -9,6 +10,9 @@
 #include <sstream>
 #include <thread>
 #include <tuple>
+#include <utility>
+
+#include <glm/geometric.hpp>
 
 #include "foldvr/atlas.h"
 #include "foldvr/bezier_map.h"
@@ -208,7 +212,8 @@ void buildFeatureBuffer(const Scene& scene, const NavMesh& navmesh, const Bezier
     }
     context.progress("redirect: feature buffer", 2, 3);
 
-    // The map at each distinct p_max only: neighbouring texels mostly share their local maximum.
+    // The map at each distinct p_max only (neighbouring texels mostly share their local maximum), in p_max's own
+    // region: FeatureBuffer::localMaxMapped / jacobian, diagnostics; the vertices get their own (attachLocalMaxima).
     std::vector<int> unique(arg);
     std::sort(unique.begin(), unique.end());
     unique.erase(std::unique(unique.begin(), unique.end()), unique.end());
@@ -235,6 +240,58 @@ void buildFeatureBuffer(const Scene& scene, const NavMesh& navmesh, const Bezier
     context.progress("redirect: feature buffer", 3, 3);
 }
 
+// Metres: mapFrom(home, p_max) within this of map(p_max) is the same region's map there, whose Jacobian
+// BezierMap::jacobian gives (analytically inside M).
+constexpr double kSameRegion = 1e-9;
+// Metres: the central-difference step of mapFrom(home, .) where the home's region differs from p_max's own.
+constexpr double kJacobianStep = 1e-4;
+
+// Per vertex copy, p'_max and J in the copy's home region (redirection.h). Computed once per distinct
+// (home quad, p_max texel): the copies of one batch mostly share their local maxima.
+void attachLocalMaxima(const BezierMap& map, RedirectedScene& out, Context& context) {
+    const FeatureBuffer& tb = out.featureBuffer;
+    if (tb.width <= 0 || tb.height <= 0) return;
+    // (home quad, texel of p_max); p_max as the vertex program reads it: TB's localMax at the vertex's texel.
+    std::vector<std::pair<int, size_t>> keys(out.vertices.size());
+    std::vector<glm::vec2> pMaxOf(out.vertices.size());
+    for (const RedirectedBatch& batch : out.batches)
+        for (std::uint32_t i = batch.firstVertex; i < batch.firstVertex + batch.vertexCount; ++i) {
+            const RedirectedVertex& v = out.vertices[i];
+            pMaxOf[i] = tb.localMax[tb.texelAt({v.position.x, v.position.z})];
+            keys[i] = {batch.homeQuad, tb.texelAt(glm::dvec2(pMaxOf[i]))};
+        }
+    std::vector<std::pair<int, size_t>> unique(keys);
+    std::sort(unique.begin(), unique.end());
+    unique.erase(std::unique(unique.begin(), unique.end()), unique.end());
+    auto slot = [&](size_t i) {
+        return size_t(std::lower_bound(unique.begin(), unique.end(), keys[i]) - unique.begin());
+    };
+    std::vector<glm::vec2> pMaxU(unique.size());  // equal texels of p_max hold one p_max
+    for (size_t i = 0; i < keys.size(); ++i) pMaxU[slot(i)] = pMaxOf[i];
+    std::vector<glm::vec2> mappedU(unique.size());
+    std::vector<glm::vec4> jacobianU(unique.size());
+    parallelFor(unique.size(), context, "redirect: local maxima per copy", [&](size_t i) {
+        const int home = unique[i].first;
+        const glm::dvec2 pMax(pMaxU[i]);
+        const glm::dvec2 mapped = map.mapFrom(home, pMax);
+        glm::dmat2 j;
+        if (glm::length(mapped - map.map(pMax)) <= kSameRegion) {
+            j = map.jacobian(pMax);
+        } else {
+            const glm::dvec2 hx(kJacobianStep, 0), hz(0, kJacobianStep);
+            j = glm::dmat2((map.mapFrom(home, pMax + hx) - map.mapFrom(home, pMax - hx)) / (2 * kJacobianStep),
+                           (map.mapFrom(home, pMax + hz) - map.mapFrom(home, pMax - hz)) / (2 * kJacobianStep));
+        }
+        mappedU[i] = glm::vec2(mapped);
+        jacobianU[i] = glm::vec4(j[0][0], j[0][1], j[1][0], j[1][1]);
+    });
+    for (size_t i = 0; i < out.vertices.size(); ++i) {
+        const size_t u = slot(i);
+        out.vertices[i].localMaxMapped = mappedU[u];
+        out.vertices[i].jacobian = jacobianU[u];
+    }
+}
+
 }  // namespace
 
 RedirectedScene buildRedirectedScene(const Scene& scene, const NavMesh& navmesh, const BezierMap& map, const Atlas& atlas,
@@ -245,6 +302,7 @@ RedirectedScene buildRedirectedScene(const Scene& scene, const NavMesh& navmesh,
     RedirectedScene out;
     buildCopies(scene, map, out, context);
     buildFeatureBuffer(scene, navmesh, map, atlas, featureMap, parameters, out.featureBuffer, context);
+    attachLocalMaxima(map, out, context);
     std::ostringstream s;
     s << "redirection: " << scene.triangleCount() << " triangles, " << out.vertices.size() / 3 << " drawn ("
       << out.copiedFaces << " copied), " << out.batches.size() << " batches; feature buffer "

@@ -12,31 +12,26 @@ namespace foldvr {
 namespace {
 
 constexpr GLuint kFeatureUnit = 1;  // unit 0 is scene.frag's base colour texture
-constexpr int kFeatureLayers = 3;
+constexpr int kFeatureLayers = 1;
 
-// TB as three RGBA32F layers (layout in redirect.vert). An empty buffer becomes one texel of density 0, so the
-// shader's fetch stays defined and refinement leaves p' unchanged.
+// TB as one RGBA32F layer (layout in redirect.vert): density and p_max. p'_max and J travel per vertex copy
+// (RedirectedVertex), so FeatureBuffer::localMaxMapped / jacobian are not uploaded. An empty buffer becomes one
+// texel of density 0, so the shader's fetch stays defined and refinement leaves p' unchanged.
 gl::Texture uploadFeatureBuffer(const FeatureBuffer& tb, int& width, int& height) {
     const bool empty = tb.width <= 0 || tb.height <= 0;
     width = empty ? 1 : tb.width;
     height = empty ? 1 : tb.height;
     const size_t texels = size_t(width) * size_t(height);
     if (!empty) {
-        FOLDVR_CHECK(tb.density.size() == texels && tb.localMax.size() == texels &&
-                         tb.localMaxMapped.size() == texels && tb.jacobian.size() == texels,
+        FOLDVR_CHECK(tb.density.size() == texels && tb.localMax.size() == texels,
                      "feature buffer arrays do not match its size");
     }
     std::vector<float> data(texels * 4 * kFeatureLayers, 0.0f);
     for (size_t i = 0; i < texels && !empty; ++i) {
-        float* layer0 = &data[(0 * texels + i) * 4];
-        float* layer1 = &data[(1 * texels + i) * 4];
-        float* layer2 = &data[(2 * texels + i) * 4];
+        float* layer0 = &data[i * 4];
         layer0[0] = tb.density[i];
         layer0[1] = tb.localMax[i].x;
         layer0[2] = tb.localMax[i].y;
-        layer1[0] = tb.localMaxMapped[i].x;
-        layer1[1] = tb.localMaxMapped[i].y;
-        for (int k = 0; k < 4; ++k) layer2[k] = tb.jacobian[i][k];
     }
     unsigned name = 0;
     glCreateTextures(GL_TEXTURE_2D_ARRAY, 1, &name);
@@ -97,6 +92,8 @@ RedirectedRenderer::RedirectedRenderer(const SceneGpu& sceneGpu, const Redirecte
         {0, 3, offsetof(RedirectedVertex, position)},
         {1, 2, offsetof(RedirectedVertex, mapped)},
         {2, 2, offsetof(RedirectedVertex, uv)},
+        {3, 2, offsetof(RedirectedVertex, localMaxMapped)},
+        {4, 4, offsetof(RedirectedVertex, jacobian)},
     };
     for (const auto& a : attributes) {
         glEnableVertexArrayAttrib(name, a.location);

@@ -209,7 +209,8 @@ TEST(Redirect, ZeroDensityKeepsTheGlobalMap) {
     }
 }
 
-// One texel covering everything: p_max = p'_max = origin, J a rotation by 90 degrees, density 0.5.
+// One texel covering everything: p_max = p'_max = origin, J a rotation by 90 degrees, density 0.5. The vertices
+// carry p'_max and J (oneTexelVertex); TB's copies of them are filled alike.
 FeatureBuffer oneTexel() {
     FeatureBuffer tb;
     tb.origin = {-50, -50};
@@ -222,10 +223,17 @@ FeatureBuffer oneTexel() {
     return tb;
 }
 
+RedirectedVertex oneTexelVertex() {
+    RedirectedVertex v;
+    v.localMaxMapped = glm::vec2(0);
+    v.jacobian = glm::vec4(0, 1, -1, 0);  // columns (0, 1) and (-1, 0)
+    return v;
+}
+
 TEST(Redirect, Eq6ClampsTheScaling) {
     const FeatureBuffer tb = oneTexel();
     RenderParameters parameters;  // sMax = 1.5
-    RedirectedVertex v;
+    RedirectedVertex v = oneTexelVertex();
     v.position = {4, 0.7f, 0};
     // W(p) = (0, 4); |p'_max - p_r| = 4 > 1.5 |p'_max - p'| = 1.5: p_r = 1.5 p' = (0, 1.5); final = p' + 0.5 (p_r - p').
     v.mapped = {0, 1};
@@ -337,6 +345,50 @@ TEST(Redirect, ThinWallFaceIsDrawnOncePerCorridor) {
     EXPECT_EQ(right, 1);
 }
 
+TEST(Redirect, EachCopyTakesTheLocalMaximumInItsOwnHomeRegion) {
+    const NavMesh m = corridors();
+    // The right corridor moved 0.5 m away (the joining row's middle cell stretched): the two corridors' regions map
+    // the thin wall between them differently, so the wall's copies must not share one p'_max.
+    const BezierMap map = warpedMap(m, [](glm::dvec2 p) { return p.x > 1.15 ? p + glm::dvec2(0.5, 0) : p; });
+    SceneBuilder b;
+    b.triangle({0.2f, 0, 5.2f}, {0.8f, 0, 5.8f}, {0.8f, 0, 5.2f});   // floor of the left corridor
+    b.triangle({1.05f, 2, 5}, {1.25f, 2, 5}, {1.15f, 2, 5.2f});       // top of the wall between the corridors
+    const Scene scene = b.done();
+    const Atlas atlas = atlasOf(scene);
+    const RedirectedScene rs = build(scene, m, map, featuresOf(scene, atlas, varyingFeatures), atlas);
+    ASSERT_EQ(rs.copiedFaces, 1u);
+    ASSERT_EQ(rs.vertices.size(), 9u);
+    const FeatureBuffer& tb = rs.featureBuffer;
+    // Per wall vertex (by its virtual position), p'_max of each copy.
+    std::map<std::pair<float, float>, std::vector<glm::dvec2>> wallCopies;
+    for (const RedirectedBatch& batch : rs.batches)
+        for (std::uint32_t i = batch.firstVertex; i < batch.firstVertex + batch.vertexCount; ++i) {
+            const RedirectedVertex& v = rs.vertices[i];
+            const glm::dvec2 pMax(tb.localMax[tb.texelAt({v.position.x, v.position.z})]);
+            const glm::dvec2 expected(glm::vec2(map.mapFrom(batch.homeQuad, pMax)));  // as stored, in float
+            EXPECT_NEAR(v.localMaxMapped.x, expected.x, 1e-9) << "vertex " << i;
+            EXPECT_NEAR(v.localMaxMapped.y, expected.y, 1e-9) << "vertex " << i;
+            // J: the derivative of the same home's map at p_max.
+            const double h = 1e-4;
+            const glm::dvec2 dx = (map.mapFrom(batch.homeQuad, pMax + glm::dvec2(h, 0)) -
+                                   map.mapFrom(batch.homeQuad, pMax - glm::dvec2(h, 0))) / (2 * h);
+            const glm::dvec2 dz = (map.mapFrom(batch.homeQuad, pMax + glm::dvec2(0, h)) -
+                                   map.mapFrom(batch.homeQuad, pMax - glm::dvec2(0, h))) / (2 * h);
+            EXPECT_NEAR(v.jacobian.x, dx.x, 1e-3) << "vertex " << i;
+            EXPECT_NEAR(v.jacobian.y, dx.y, 1e-3) << "vertex " << i;
+            EXPECT_NEAR(v.jacobian.z, dz.x, 1e-3) << "vertex " << i;
+            EXPECT_NEAR(v.jacobian.w, dz.y, 1e-3) << "vertex " << i;
+            if (v.position.y > 1.0f) wallCopies[{v.position.x, v.position.z}].push_back(glm::dvec2(v.localMaxMapped));
+        }
+    ASSERT_EQ(wallCopies.size(), 3u);
+    double spread = 0.0;  // how far the two copies' p'_max lie apart: the split the old shared TB value ignored
+    for (const auto& [position, copies] : wallCopies) {
+        ASSERT_EQ(copies.size(), 2u);
+        spread = std::max(spread, glm::length(copies[0] - copies[1]));
+    }
+    EXPECT_GT(spread, 0.1);
+}
+
 TEST(Geodesic, RadiusIsMeasuredAlongTheMesh) {
     const NavMesh m = lShape();
     // From quad 2's centroid (2.5, 0.5): quad 4 at (0.5, 2.5) is 2.83 m away in a straight line but 4 m along M.
@@ -393,30 +445,28 @@ TEST(Redirect, DISABLED_SampleProjectBuildTime) {
         const glm::vec3 r = redirectVertex(v, rs.featureBuffer, RenderParameters{});
         largest = std::max(largest, double(glm::length(glm::vec2(r.x, r.z) - v.mapped)));
     }
-    // Vertices whose p' and the buffer's p'_max disagree: p'_max = map(p_max) is taken in p_max's own region,
-    // which differs from the copy's home region for copies across thin walls.
-    size_t far = 0, mismatched = 0;
+    // Vertices the refinement moves > 0.5 m, with the per-copy p'_max and J (now) and with TB's p'_max and J, the
+    // values in p_max's own region (before the fix), which differ from the copy's home region across thin walls.
+    size_t far = 0, farWithTb = 0, mismatched = 0, regionMismatch = 0, regionMismatchFar = 0;
     for (const RedirectedVertex& v : rs.vertices) {
+        const size_t t = rs.featureBuffer.texelAt({v.position.x, v.position.z});
         const glm::vec3 r = redirectVertex(v, rs.featureBuffer, RenderParameters{});
         if (glm::length(glm::vec2(r.x, r.z) - v.mapped) > 0.5f) ++far;
-        const size_t t = rs.featureBuffer.texelAt({v.position.x, v.position.z});
-        if (glm::length(rs.featureBuffer.localMaxMapped[t] - v.mapped) > 2.0f) ++mismatched;
+        RedirectedVertex withTb = v;
+        withTb.localMaxMapped = rs.featureBuffer.localMaxMapped[t];
+        withTb.jacobian = rs.featureBuffer.jacobian[t];
+        const glm::vec3 rTb = redirectVertex(withTb, rs.featureBuffer, RenderParameters{});
+        const bool farTb = glm::length(glm::vec2(rTb.x, rTb.z) - v.mapped) > 0.5f;
+        farWithTb += farTb;
+        if (glm::length(v.localMaxMapped - v.mapped) > 2.0f) ++mismatched;
+        const bool differs = glm::length(v.localMaxMapped - rs.featureBuffer.localMaxMapped[t]) > 0.5f;
+        regionMismatch += differs;
+        regionMismatchFar += differs && farTb;
     }
-    size_t regionMismatch = 0, regionMismatchFar = 0;
-    for (const RedirectedBatch& batch : rs.batches)
-        for (std::uint32_t i = batch.firstVertex; i < batch.firstVertex + batch.vertexCount; ++i) {
-            const RedirectedVertex& v = rs.vertices[i];
-            const size_t t = rs.featureBuffer.texelAt({v.position.x, v.position.z});
-            const glm::dvec2 pMax(rs.featureBuffer.localMax[t]);
-            const bool differs = glm::length(map.mapFrom(batch.homeQuad, pMax) - glm::dvec2(rs.featureBuffer.localMaxMapped[t])) > 0.5;
-            regionMismatch += differs;
-            const glm::vec3 r = redirectVertex(v, rs.featureBuffer, RenderParameters{});
-            regionMismatchFar += differs && glm::length(glm::vec2(r.x, r.z) - v.mapped) > 0.5f;
-        }
-    std::printf("vertices whose home region maps p_max > 0.5 m from TB's p'_max: %zu (%zu of them moved > 0.5 m)\n",
-                regionMismatch, regionMismatchFar);
-    std::printf("largest refinement displacement: %.3f m; %zu vertices moved > 0.5 m; %zu with |p'_max - p'| > 2 m\n",
-                largest, far, mismatched);
+    std::printf("vertices whose home region maps p_max > 0.5 m from TB's p'_max: %zu (%zu of them moved > 0.5 m "
+                "with TB's p'_max)\n", regionMismatch, regionMismatchFar);
+    std::printf("largest refinement displacement: %.3f m; %zu vertices moved > 0.5 m (%zu with TB's p'_max and J); "
+                "%zu with |p'_max - p'| > 2 m\n", largest, far, farWithTb, mismatched);
 }
 
 }  // namespace

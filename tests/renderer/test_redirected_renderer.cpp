@@ -95,6 +95,19 @@ FeatureBuffer makeFeatureBuffer(glm::dvec2 origin, double texelSize, int w, int 
     return tb;
 }
 
+// Every vertex's p'_max and J, from TB's texel at the vertex: TB's are taken with the one global `map` the scene
+// was built with (identity: p_max and the identity; rigid: its image and the rotation; the warp and its
+// Jacobian), which is every copy's home-region map here.
+void attachLocalMaxima(RedirectedScene& r) {
+    const FeatureBuffer& tb = r.featureBuffer;
+    if (tb.width <= 0 || tb.height <= 0) return;
+    for (RedirectedVertex& v : r.vertices) {
+        const size_t t = tb.texelAt({v.position.x, v.position.z});
+        v.localMaxMapped = tb.localMaxMapped[t];
+        v.jacobian = tb.jacobian[t];
+    }
+}
+
 // redirection.h's vertex program, written out independently in double precision.
 glm::dvec3 referenceRedirect(const RedirectedVertex& v, const FeatureBuffer& tb, const RenderParameters& parameters) {
     const glm::dvec2 p(v.position.x, v.position.z), mapped(v.mapped);
@@ -104,8 +117,8 @@ glm::dvec3 referenceRedirect(const RedirectedVertex& v, const FeatureBuffer& tb,
         const int tx = std::clamp(int(cell.x), 0, tb.width - 1), ty = std::clamp(int(cell.y), 0, tb.height - 1);
         const size_t i = size_t(ty) * tb.width + tx;
         const double density = tb.density[i];
-        const glm::dvec2 pMax(tb.localMax[i]), pMaxMapped(tb.localMaxMapped[i]);
-        const glm::vec4 j = tb.jacobian[i];
+        const glm::dvec2 pMax(tb.localMax[i]), pMaxMapped(v.localMaxMapped);  // p'_max and J: the copy's own
+        const glm::vec4 j = v.jacobian;
         const glm::dmat2 J(j.x, j.y, j.z, j.w);
         const double len = glm::length(p - pMax);
         if (density > 0.0 && len > 1e-6) {
@@ -170,6 +183,7 @@ TEST_F(RedirectedRendererTest, IdentityFoldingReproducesTheSceneRenderer) {
     const TopViewMap identity = [](glm::dvec2 p) { return p; };
     RedirectedScene redirected = redirectScene(scene, identity);
     redirected.featureBuffer = makeFeatureBuffer({-2, -2}, 0.5, 8, 8, 0.5f, identity, {1, 0, 0, 1});
+    attachLocalMaxima(redirected);
     const RedirectedRenderer renderer(gpu, redirected);
     EXPECT_EQ(renderer.vertexCount(), 24u);
 
@@ -194,6 +208,7 @@ TEST_F(RedirectedRendererTest, RigidFoldingIsTheSceneSeenFromTheMovedCamera) {
     redirected.featureBuffer = makeFeatureBuffer({-2, -2}, 0.5, 8, 8, 0.8f, rigid,
                                                  glm::vec4(float(c), float(s), float(-s), float(c)),
                                                  [](int x, int y) { return glm::dvec2(0.1 * std::sin(x + 3.0 * y), 0.1 * std::cos(x)); });
+    attachLocalMaxima(redirected);
     const RedirectedRenderer renderer(gpu, redirected);
 
     // The world moves by the rigid map M (top view (x, z), y kept); a camera moved with it sees the same frame.
@@ -233,6 +248,7 @@ TEST_F(RedirectedRendererTest, CapturedPositionsMatchTheFormulaForANonRigidWarp)
     // One vertex exactly at its texel's local maximum: no direction, p' is kept.
     redirected.vertices[0].position = {tb.localMax[40].x, 1.0f, tb.localMax[40].y};
     redirected.vertices[0].mapped = tb.localMaxMapped[40];
+    attachLocalMaxima(redirected);  // after TB's edits: the singular J reach the vertices over those texels
     redirected.batches.push_back({0, std::uint32_t(redirected.vertices.size()), 0, 0});
     const RedirectedRenderer renderer(gpu, redirected);
 
@@ -279,6 +295,7 @@ TEST_F(RedirectedRendererTest, VisibleQuadsFilterTheBatches) {
     // The red back wall (range 1) belongs to quad 1, everything else to quad 0.
     RedirectedScene redirected = redirectScene(scene, identity, [](int range) { return range == 1 ? 1 : 0; });
     redirected.featureBuffer = makeFeatureBuffer({-2, -2}, 0.5, 8, 8, 0.5f, identity, {1, 0, 0, 1});
+    attachLocalMaxima(redirected);
     const RedirectedRenderer renderer(gpu, redirected);
     PerspectiveCamera camera;  // looking along -Z at the back wall's centre
     camera.eye = {0, 1.5, 1.0};

@@ -7,13 +7,17 @@
 //    carry their Bezier-mapped top-view position p' (BezierMap::mapFrom(home, p)): view-independent, so computed
 //    once, offline.
 //  * Feature buffer TB over the scene's top view: per texel, the feature density (f clamped to [R_min, R_max] and
-//    normalised to [0, 1]), the position p_max of the local maximum of f in a square window (local_max_window),
-//    its mapped position p'_max, and the Jacobian J of the map at p_max. The paper renders TB per frame around the
-//    viewpoint; f is baked and static, so the buffer around any viewpoint is a window of this one, built once.
+//    normalised to [0, 1]) and the position p_max of the local maximum of f in a square window (local_max_window).
+//    The paper renders TB per frame around the viewpoint; f is baked and static, so the buffer around any viewpoint
+//    is a window of this one, built once.
+//  * Per vertex copy, also offline: p'_max(vertex) = BezierMap::mapFrom(home, p_max) and J(vertex), the Jacobian
+//    of mapFrom(home, .) at p_max, with p_max TB's local maximum at the vertex's texel. They are taken in the copy's
+//    home region, like p': a copy drawn across a region split (a thin wall, a fold) must not be pulled toward where
+//    another region maps p_max.
 //  * Vertex program (per vertex, per frame): with p the vertex's virtual top-view position and TB sampled at p
 //    (nearest texel): if density > 0 and |p - p_max| > 1e-6 m:
 //        q  = p_max + epsilon * (p - p_max) / |p - p_max|            (epsilon from p_max toward p)
-//        q' = p'_max + J (q - p_max)                                 (the map of q, to first order in epsilon)
+//        q' = p'_max(vertex) + J(vertex) (q - p_max)                 (the map of q, to first order in epsilon)
 //        W  = the rigid 2D map taking p_max -> p'_max and the direction (q - p_max) -> (q' - p'_max)
 //        p_r = W(p)
 //        if |p'_max - p_r| / |p'_max - p'| > S_max:  p_r = (p' - p'_max) * S_max + p'_max       (Eq. 6)
@@ -43,8 +47,11 @@ struct FeatureBuffer {
     int width = 0, height = 0;
     std::vector<float> density;          // [0, 1]
     std::vector<glm::vec2> localMax;     // p_max, virtual top view
-    std::vector<glm::vec2> localMaxMapped;  // p'_max
-    std::vector<glm::vec4> jacobian;     // J at p_max, column-major (J[0][0], J[0][1], J[1][0], J[1][1])
+    // map(p_max) and BezierMap::jacobian(p_max): the values in p_max's OWN home region, which is not the region of
+    // every face copy drawn over this texel. Diagnostics only; the vertex program uses the per-copy
+    // RedirectedVertex::localMaxMapped / jacobian instead (buildRedirectedScene reuses these where they agree).
+    std::vector<glm::vec2> localMaxMapped;  // map(p_max)
+    std::vector<glm::vec4> jacobian;        // J of map(.) at p_max, column-major (J[0][0], J[0][1], J[1][0], J[1][1])
     // Nearest texel of top-view point p, clamped to the buffer.
     size_t texelAt(glm::dvec2 p) const;
 };
@@ -53,6 +60,13 @@ struct RedirectedVertex {
     glm::vec3 position{0.0f};  // virtual, world space
     glm::vec2 mapped{0.0f};    // p' of this face copy (global step)
     glm::vec2 uv{0.0f};        // the scene's TEXCOORD_0
+    // p'_max of this copy: BezierMap::mapFrom(home, p_max), p_max = TB's localMax at the vertex's texel.
+    glm::vec2 localMaxMapped{0.0f};
+    // J of mapFrom(home, .) at p_max, column-major (J[0][0], J[0][1], J[1][0], J[1][1]): BezierMap::jacobian(p_max)
+    // where mapFrom(home, p_max) equals map(p_max) (within 1e-9 m, the same region there), otherwise a central
+    // difference of mapFrom(home, .) with a 1e-4 m step. Zero (the default) is singular: the refinement then leaves
+    // the vertex at p'.
+    glm::vec4 jacobian{0.0f};
 };
 
 // A run of triangles (3 vertices each, not indexed) of one material and one home quad.

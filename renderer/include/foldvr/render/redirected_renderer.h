@@ -19,7 +19,8 @@ namespace foldvr {
 
 class RedirectedRenderer {
 public:
-    // Uploads the vertices and TB (requires a current GL 4.5 context). `sceneGpu` supplies the materials and
+    // Uploads the vertices (with their per-copy p'_max and J as attributes 3 and 4) and TB's density and p_max
+    // (requires a current GL 4.5 context). `sceneGpu` supplies the materials and
     // textures of the ranges the batches name; it must outlive the renderer. `redirected` is copied.
     RedirectedRenderer(const SceneGpu& sceneGpu, const RedirectedScene& redirected);
 
@@ -52,7 +53,7 @@ private:
     ShaderProgram program_;
     gl::Buffer vertices_;
     gl::VertexArray vao_;
-    gl::Texture featureBuffer_;  // GL_TEXTURE_2D_ARRAY, RGBA32F, 3 layers (see redirect.vert)
+    gl::Texture featureBuffer_;  // GL_TEXTURE_2D_ARRAY, RGBA32F, 1 layer (see redirect.vert)
 };
 
 }  // namespace foldvr
