@@ -55,17 +55,18 @@ bool Tracker::invertInQuad(int quad, glm::dvec2 physical, glm::dvec2& st) const 
 Tracker::Result Tracker::update(glm::dvec2 physical) {
     Result result;
     glm::dvec2 st;
+    auto found = [&](int f) {
+        quad_ = f;
+        result.quad = f;
+        result.virtualPosition = bezier::bilinear(quadCorners(navmesh_, f), glm::clamp(st, 0.0, 1.0));
+        result.onMesh = true;
+        return result;
+    };
     // Breadth-first rings around the current quad: the previous quad wins where M' overlaps itself.
     std::vector<int> ring{quad_}, seen{quad_};
     for (int depth = 0; depth <= kSearchRings && !ring.empty(); ++depth) {
         for (int f : ring)
-            if (invertInQuad(f, physical, st)) {
-                quad_ = f;
-                result.quad = f;
-                result.virtualPosition = bezier::bilinear(quadCorners(navmesh_, f), glm::clamp(st, 0.0, 1.0));
-                result.onMesh = true;
-                return result;
-            }
+            if (invertInQuad(f, physical, st)) return found(f);
         std::vector<int> next;
         for (int f : ring)
             for (int n : navmesh_.faceNeighbours(f))
@@ -76,13 +77,7 @@ Tracker::Result Tracker::update(glm::dvec2 physical) {
         ring = std::move(next);
     }
     for (int f = 0; f < int(navmesh_.faceCount()); ++f)
-        if (invertInQuad(f, physical, st)) {
-            quad_ = f;
-            result.quad = f;
-            result.virtualPosition = bezier::bilinear(quadCorners(navmesh_, f), glm::clamp(st, 0.0, 1.0));
-            result.onMesh = true;
-            return result;
-        }
+        if (invertInQuad(f, physical, st)) return found(f);
     // Off M': stay in the current quad, clamped to its border.
     invertInQuad(quad_, physical, st);
     result.quad = quad_;

@@ -7,6 +7,7 @@
 
 #include "foldvr/errors.h"
 #include "gl_state_guard.h"
+#include "material_binding.h"
 
 namespace foldvr {
 namespace {
@@ -116,18 +117,7 @@ void RedirectedRenderer::setUniforms(const ViewTransform& camera, const RenderPa
 }
 
 // The range's material, exactly as SceneRenderer::draw binds it (same fragment shader, same uniforms).
-void RedirectedRenderer::bindRange(int rangeIndex) const {
-    const Scene& scene = sceneGpu_.scene();
-    const DrawRange& range = scene.ranges[rangeIndex];
-    const SceneMaterial fallback;
-    const SceneMaterial& m = range.material >= 0 ? scene.materials[range.material] : fallback;
-    const unsigned texture = range.hasUv ? sceneGpu_.texture(m.baseColorTexture) : 0;
-    program_.set("uBaseColorFactor", m.baseColorFactor);
-    program_.set("uHasTexture", texture ? 1 : 0);
-    program_.set("uAlphaMask", m.alphaMode == AlphaMode::Mask ? 1 : 0);
-    program_.set("uAlphaCutoff", m.alphaCutoff);
-    glBindTextureUnit(0, texture);
-}
+void RedirectedRenderer::bindRange(int rangeIndex) const { bindSceneMaterial(program_, sceneGpu_, rangeIndex); }
 
 void RedirectedRenderer::draw(const ViewTransform& physicalCamera, const std::vector<int>& visibleQuads,
                               const RenderParameters& parameters) const {

@@ -1,6 +1,7 @@
 #include "foldvr/render/scene_renderer.h"
 
 #include "gl_state_guard.h"
+#include "material_binding.h"
 
 #include <epoxy/gl.h>
 
@@ -38,21 +39,12 @@ void SceneRenderer::draw(const SceneGpu& gpu, const ViewTransform& view) const {
     program_.set("uView", glm::mat4(view.view));
     program_.set("uProjection", glm::mat4(view.projection));
     glBindVertexArray(gpu.vertexArray());
-    const Scene& scene = gpu.scene();
     const glm::mat4 viewProjection(view.projection * view.view);
     int boundRange = -1;
     for (const DrawCluster& cluster : gpu.clusters()) {
         if (!boxMayBeVisible(viewProjection, cluster.lo, cluster.hi)) continue;
         if (cluster.range != boundRange) {
-            const DrawRange& range = scene.ranges[cluster.range];
-            const SceneMaterial fallback;
-            const SceneMaterial& m = range.material >= 0 ? scene.materials[range.material] : fallback;
-            const unsigned texture = range.hasUv ? gpu.texture(m.baseColorTexture) : 0;
-            program_.set("uBaseColorFactor", m.baseColorFactor);
-            program_.set("uHasTexture", texture ? 1 : 0);
-            program_.set("uAlphaMask", m.alphaMode == AlphaMode::Mask ? 1 : 0);
-            program_.set("uAlphaCutoff", m.alphaCutoff);
-            glBindTextureUnit(0, texture);
+            bindSceneMaterial(program_, gpu, cluster.range);
             boundRange = cluster.range;
         }
         glDrawElements(GL_TRIANGLES, GLsizei(cluster.indexCount), GL_UNSIGNED_INT,

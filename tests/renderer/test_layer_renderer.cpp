@@ -7,25 +7,14 @@
 #include "foldvr/context.h"
 #include "foldvr/render/gl_context.h"
 #include "foldvr/render/layer_renderer.h"
+#include "scene_builders.h"
 
 using namespace foldvr;
 
 namespace {
 
-void addQuad(Scene& scene, glm::vec3 centre, glm::vec3 halfU, glm::vec3 halfV) {
-    const std::uint32_t base = std::uint32_t(scene.vertices.size());
-    const glm::vec2 uv[4] = {{0, 1}, {1, 1}, {1, 0}, {0, 0}};
-    const glm::vec3 corner[4] = {centre - halfU - halfV, centre + halfU - halfV, centre + halfU + halfV, centre - halfU + halfV};
-    for (int i = 0; i < 4; ++i) scene.vertices.push_back({corner[i], glm::normalize(glm::cross(halfU, halfV)), uv[i]});
-    DrawRange range;
-    range.firstIndex = std::uint32_t(scene.indices.size());
-    range.indexCount = 6;
-    range.material = int(scene.materials.size());
-    range.hasUv = true;
-    for (std::uint32_t i : {0u, 1u, 2u, 0u, 2u, 3u}) scene.indices.push_back(base + i);
-    scene.ranges.push_back(range);
-    scene.materials.push_back(SceneMaterial{});
-}
+using foldvr::test::addQuad;
+
 
 class LayerRendererTest : public ::testing::Test {
 protected:

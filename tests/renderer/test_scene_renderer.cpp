@@ -5,29 +5,14 @@
 
 #include "foldvr/render/gl_context.h"
 #include "foldvr/render/scene_renderer.h"
+#include "scene_builders.h"
 
 using namespace foldvr;
 
 namespace {
 
-// Adds an axis-aligned rectangle given by its centre and two half-axes, with its own material.
-void addQuad(Scene& scene, glm::vec3 centre, glm::vec3 halfU, glm::vec3 halfV, glm::vec4 colour, int texture = -1) {
-    const std::uint32_t base = std::uint32_t(scene.vertices.size());
-    const glm::vec2 uv[4] = {{0, 1}, {1, 1}, {1, 0}, {0, 0}};
-    const glm::vec3 corner[4] = {centre - halfU - halfV, centre + halfU - halfV, centre + halfU + halfV, centre - halfU + halfV};
-    for (int i = 0; i < 4; ++i) scene.vertices.push_back({corner[i], glm::normalize(glm::cross(halfU, halfV)), uv[i]});
-    DrawRange range;
-    range.firstIndex = std::uint32_t(scene.indices.size());
-    range.indexCount = 6;
-    range.material = int(scene.materials.size());
-    range.hasUv = true;
-    for (std::uint32_t i : {0u, 1u, 2u, 0u, 2u, 3u}) scene.indices.push_back(base + i);
-    scene.ranges.push_back(range);
-    SceneMaterial m;
-    m.baseColorFactor = colour;
-    m.baseColorTexture = texture;
-    scene.materials.push_back(m);
-}
+using foldvr::test::addQuad;
+
 
 class SceneRendererTest : public ::testing::Test {
 protected:
