@@ -7,38 +7,14 @@
 
 #include "foldvr/context.h"
 #include "foldvr/mass_spring.h"
+#include "mesh_builders.h"
 
 namespace foldvr {
 namespace {
 
-// Unit-grid cells (column, row) of `size` metres, x = column, z = row, counter-clockwise seen from +Y.
-NavMesh cellMesh(const std::vector<std::pair<int, int>>& cells, double size = 1.0) {
-    RawPolygonMesh raw;
-    std::vector<std::pair<int, int>> nodes;
-    const auto node = [&](int c, int r) {
-        const auto it = std::find(nodes.begin(), nodes.end(), std::pair{c, r});
-        if (it != nodes.end()) return int(it - nodes.begin());
-        nodes.push_back({c, r});
-        raw.vertices.push_back({c * size, 0.0, r * size});
-        return int(nodes.size() - 1);
-    };
-    for (const auto& [c, r] : cells) raw.faces.push_back({node(c, r), node(c, r + 1), node(c + 1, r + 1), node(c + 1, r)});
-    return NavMesh::fromRaw(raw, "test mesh");
-}
-
-NavMesh grid(int columns, int rows, double size = 1.0) {
-    std::vector<std::pair<int, int>> cells;
-    for (int r = 0; r < rows; ++r)
-        for (int c = 0; c < columns; ++c) cells.push_back({c, r});
-    return cellMesh(cells, size);
-}
-
-NavMesh lCorridor() {
-    std::vector<std::pair<int, int>> cells;
-    for (int c = 0; c < 7; ++c) cells.push_back({c, 0});
-    for (int r = 1; r <= 5; ++r) cells.push_back({6, r});
-    return cellMesh(cells);
-}
+using test::cellMesh;
+using test::grid;
+using test::lCorridor;
 
 glm::dvec2 rigid(glm::dvec2 p, double radians, glm::dvec2 t) {
     const double c = std::cos(radians), s = std::sin(radians);
