@@ -19,7 +19,7 @@ const char* kUsage =
     "       foldvr fold PROJECT [--no-feature-guidance] [--animate DIR]\n"
     "       foldvr walk PROJECT --out DIR [--frames N] [--size WxH]\n"
     "       foldvr render PROJECT --redirected --physical x,z,yaw --out F.png [--no-refinement]\n"
-    "       foldvr bench bake|fold PROJECT [--viewpoints N]\n"
+    "       foldvr bench bake|fold|render PROJECT [--viewpoints N | --frames N]\n"
     "Run 'foldvr COMMAND --help' for the options of a command.\n";
 
 struct Command {

@@ -7,7 +7,9 @@
 
 #include "cli/arguments.h"
 #include "cli/commands.h"
+#include "cli/redirection_session.h"
 #include "foldvr/context.h"
+#include "foldvr/walkthrough.h"
 #include "foldvr/derived_results.h"
 #include "foldvr/errors.h"
 #include "foldvr/feature_map_io.h"
@@ -26,12 +28,15 @@ namespace {
 const char* kHelp =
     "usage: foldvr bench bake PROJECT [--viewpoints N]\n"
     "       foldvr bench fold PROJECT\n"
+    "       foldvr bench render PROJECT [--frames N] [--size WxH]\n"
     "  Runs Step 1 at the project's settings without writing results and prints the time of each stage (atlas,\n"
     "  detail, render, salience, edges/lines/corners, projection, blur), the counts (viewpoints, views, texels,\n"
     "  triangles) and the peak resident memory. --viewpoints N bakes only the first N viewpoints and also prints\n"
     "  the extrapolated total for all of them.\n"
     "  bench fold: the sensitivity of all masses (Embree cube maps) and, for each stiffness value, the solver's\n"
-    "  time, iterations and time per iteration, with the mass count; needs a fresh bake.\n";
+    "  time, iterations and time per iteration, with the mass count; needs a fresh bake.\n"
+    "  bench render: conventional against redirected frame time (with and without refinement) on the same N frames\n"
+    "  of the walkthrough (default 30 at 1280x720), interleaved; needs a fresh bake and fold.\n";
 
 double peakResidentMegabytes() {
     rusage usage{};
@@ -88,14 +93,55 @@ int runBenchFold(const std::string& projectPath) {
     return 0;
 }
 
+// Conventional against redirected frames along the project's walkthrough, on the same frames, in one run.
+int runBenchRender(const std::string& projectPath, size_t frameCount, int width, int height) {
+    ConsoleContext context;
+    auto start = std::chrono::steady_clock::now();
+    RedirectionSession session(projectPath, context);
+    const double setupSeconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+    const auto frames = walkPath(session.navmesh(), session.map(), coveringPath(session.navmesh()), session.project().walk.speed,
+                                 session.project().walk.frameRate);
+    if (frames.empty()) throw InputError(projectPath, "the walkthrough path is empty");
+    const size_t count = std::min(frames.size(), frameCount);
+    double conventional = 0.0, refined = 0.0, global = 0.0;
+    for (size_t k = 0; k < count; ++k) {
+        const WalkFrame& f = frames[count == 1 ? 0 : k * (frames.size() - 1) / (count - 1)];
+        // Interleaved, so that load changes on this shared machine hit all three alike.
+        auto t = std::chrono::steady_clock::now();
+        session.conventional(f.virtualPosition, f.virtualYawDegrees, width, height);
+        conventional += std::chrono::duration<double>(std::chrono::steady_clock::now() - t).count();
+        t = std::chrono::steady_clock::now();
+        session.redirected(f.physicalPosition, f.physicalYawDegrees, f.quad, f.virtualPosition, true, width, height);
+        refined += std::chrono::duration<double>(std::chrono::steady_clock::now() - t).count();
+        t = std::chrono::steady_clock::now();
+        session.redirected(f.physicalPosition, f.physicalYawDegrees, f.quad, f.virtualPosition, false, width, height);
+        global += std::chrono::duration<double>(std::chrono::steady_clock::now() - t).count();
+    }
+    const double n = double(count);
+    std::printf("bench render: %s\n  OpenGL: %s\n", session.project().file.c_str(), GlContext::describeCurrent().c_str());
+    std::printf("  %zu frames at %dx%d along the walkthrough (setup %.2f s: scene, map, redirected scene, GL)\n", count, width,
+                height, setupSeconds);
+    std::printf("  conventional             %8.2f ms/frame\n", 1000.0 * conventional / n);
+    std::printf("  redirected, refinement   %8.2f ms/frame  (%.2fx conventional)\n", 1000.0 * refined / n, refined / conventional);
+    std::printf("  redirected, global only  %8.2f ms/frame  (%.2fx conventional)\n", 1000.0 * global / n, global / conventional);
+    std::printf("  (the feature buffer TB is built once per folding, offline: no per-frame top-view pass)\n");
+    return 0;
+}
+
 int runBench(int argc, char** argv) {
-    Arguments args(argc, argv, 1, {{"help", false}, {"viewpoints", true}});
+    Arguments args(argc, argv, 1, {{"help", false}, {"viewpoints", true}, {"frames", true}, {"size", true}});
     if (args.flag("help")) {
         std::fputs(kHelp, stdout);
         return 0;
     }
     if (args.positional().size() == 2 && args.positional()[0] == "fold") return runBenchFold(args.positional()[1]);
-    if (args.positional().size() != 2 || args.positional()[0] != "bake") throw UsageError("usage: foldvr bench bake|fold PROJECT");
+    if (args.positional().size() == 2 && args.positional()[0] == "render") {
+        const auto [w, h] = args.size("size").value_or(std::make_pair(1280, 720));
+        const double frames = args.number("frames").value_or(30);
+        if (frames < 1) throw UsageError("--frames must be at least 1");
+        return runBenchRender(args.positional()[1], size_t(frames), w, h);
+    }
+    if (args.positional().size() != 2 || args.positional()[0] != "bake") throw UsageError("usage: foldvr bench bake|fold|render PROJECT");
     const auto start = std::chrono::steady_clock::now();
     const Project project = loadProject(args.positional()[1]);
     ConsoleContext context;
