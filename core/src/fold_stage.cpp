@@ -30,6 +30,7 @@ FoldRun foldWithLevels(MassSpringSystem system, const std::vector<int>& levels, 
     run.report = foldNavMesh(system, project.space, project.fold, context);
     run.solverSeconds = secondsSince(start);
     run.folded = recoverFoldedMesh(navmesh, system, run.report.positions);
+    run.navmeshDistortion = navMeshDistortion(navmesh, run.folded.vertices);
     run.distortion = measurePathDistortion(system, run.report.pairAngleChange, run.report.springLengthRatio, sensitivity,
                                            project.evaluation, run.folded.flippedQuads.size(), run.folded.degenerateQuads.size());
     return run;
@@ -53,6 +54,9 @@ nlohmann::json summaryJson(const FoldRun& run) {
             {"translation_gain_max", d.gainMax},
             {"translation_gain_inside_thresholds", d.gainInsideThresholds},
             {"crumpled_fraction", d.crumpledFraction},
+            {"delta_n_avg", run.navmeshDistortion.average},
+            {"delta_n_max", run.navmeshDistortion.maximum},
+            {"delta_n_degenerate_triangles", run.navmeshDistortion.degenerate},
             {"flipped_quads", run.folded.flippedQuads},
             {"degenerate_quads", run.folded.degenerateQuads}};
 }
@@ -171,14 +175,18 @@ std::string formatFoldSummary(const FoldStageResult& r) {
                   "  translation gain mean [min, max]          %6.3f [%5.3f, %5.3f]   %6.3f [%5.3f, %5.3f]\n"
                   "  springs with gain in detection thresholds  %10.1f%%   %10.1f%%\n"
                   "  crumpled spring pairs                      %10.1f%%   %10.1f%%\n"
-                  "  flipped / degenerate quads of M'           %6zu / %-6zu  %6zu / %-6zu\n",
+                  "  flipped / degenerate quads of M'           %6zu / %-6zu  %6zu / %-6zu\n"
+                  "navigation-mesh distortion delta_n (Sorkine), average / maximum\n"
+                  "                                             %7.2f / %-9.2f %7.2f / %-9.2f\n",
                   "with FG", "without FG", "red.", w.all.average, o.all.average, reductionPercent(o.all.average, w.all.average),
                   w.all.maximum, o.all.maximum, reductionPercent(o.all.maximum, w.all.maximum), w.highSensitivity.average,
                   o.highSensitivity.average, reductionPercent(o.highSensitivity.average, w.highSensitivity.average),
                   w.highSensitivity.maximum, o.highSensitivity.maximum, reductionPercent(o.highSensitivity.maximum, w.highSensitivity.maximum),
                   w.gainMean, w.gainMin, w.gainMax, o.gainMean, o.gainMin, o.gainMax, 100.0 * w.gainInsideThresholds,
                   100.0 * o.gainInsideThresholds, 100.0 * w.crumpledFraction, 100.0 * o.crumpledFraction, w.flippedQuads,
-                  w.degenerateQuads, o.flippedQuads, o.degenerateQuads);
+                  w.degenerateQuads, o.flippedQuads, o.degenerateQuads, r.withGuidance.navmeshDistortion.average,
+                  r.withGuidance.navmeshDistortion.maximum, r.withoutGuidance.navmeshDistortion.average,
+                  r.withoutGuidance.navmeshDistortion.maximum);
     return buffer;
 }
 

@@ -6,6 +6,7 @@
 #include <vector>
 
 #include "foldvr/atlas.h"
+#include "foldvr/distortion_metrics.h"
 #include "foldvr/feature_bake.h"
 #include "foldvr/mass_spring.h"
 #include "foldvr/path_metrics.h"
@@ -21,6 +22,7 @@ struct FoldRun {
     FoldReport report;
     FoldedMesh folded;
     PathDistortion distortion;
+    DistortionStatistics navmeshDistortion;  // delta_n: Sorkine distortion of M -> M' (quads split in two)
     double solverSeconds = 0.0;  // all stiffness values
 };
 

@@ -1,0 +1,28 @@
+#pragma once
+// Sorkine's distortion of a triangle under a map (METHOD.md "Metrics", the paper's Eq. 7): with sigma_max and
+// sigma_min the singular values of the triangle's affine map (from its own plane to the image triangle's plane),
+// delta = max(sigma_max, 1 / sigma_min). 1 for a rigid motion; > 1 for any stretch or compression.
+#include <vector>
+
+#include <glm/vec2.hpp>
+#include <glm/vec3.hpp>
+
+namespace foldvr {
+
+class NavMesh;
+
+// Distortion of the triangle (a, b, c) mapped to (a2, b2, c2); infinity for a degenerate triangle or image.
+double sorkineDistortion(const glm::dvec3& a, const glm::dvec3& b, const glm::dvec3& c, const glm::dvec3& a2,
+                         const glm::dvec3& b2, const glm::dvec3& c2);
+
+struct DistortionStatistics {
+    double average = 0.0, maximum = 0.0;
+    size_t triangles = 0;
+    size_t degenerate = 0;  // triangles whose image (or source) has no area: left out of average and maximum
+};
+
+// delta_n (Table 4): every quad of M split along its diagonal 0-2 into two triangles, mapped to M' (`folded`: top
+// view positions indexed like M's vertices).
+DistortionStatistics navMeshDistortion(const NavMesh& navmesh, const std::vector<glm::dvec2>& folded);
+
+}  // namespace foldvr

@@ -1,0 +1,68 @@
+#include "foldvr/distortion_metrics.h"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+
+#include <glm/geometric.hpp>
+#include <glm/mat2x2.hpp>
+
+#include "foldvr/errors.h"
+#include "foldvr/navmesh.h"
+
+namespace foldvr {
+namespace {
+
+// The triangle's edge vectors in an orthonormal frame of its own plane, as the columns of a 2x2 matrix.
+bool planarEdges(const glm::dvec3& a, const glm::dvec3& b, const glm::dvec3& c, glm::dmat2& edges) {
+    const glm::dvec3 e1 = b - a, e2 = c - a;
+    const double l1 = glm::length(e1);
+    const glm::dvec3 n = glm::cross(e1, e2);
+    if (l1 <= 0.0 || glm::length(n) <= 1e-14 * l1 * l1) return false;
+    const glm::dvec3 u = e1 / l1, v = glm::normalize(glm::cross(n, e1));
+    edges = glm::dmat2(glm::dvec2(l1, 0.0), glm::dvec2(glm::dot(e2, u), glm::dot(e2, v)));
+    return true;
+}
+
+}  // namespace
+
+double sorkineDistortion(const glm::dvec3& a, const glm::dvec3& b, const glm::dvec3& c, const glm::dvec3& a2,
+                         const glm::dvec3& b2, const glm::dvec3& c2) {
+    glm::dmat2 before, after;
+    if (!planarEdges(a, b, c, before) || !planarEdges(a2, b2, c2, after)) return std::numeric_limits<double>::infinity();
+    // J maps the source's local edges onto the image's; only its singular values matter (frames are arbitrary).
+    const glm::dmat2 j = after * glm::inverse(before);
+    // Singular values of a 2x2 matrix in closed form: from the eigenvalues of J^T J.
+    const double p = j[0][0] * j[0][0] + j[0][1] * j[0][1] + j[1][0] * j[1][0] + j[1][1] * j[1][1];
+    const double det = std::abs(glm::determinant(j));
+    const double root = std::sqrt(std::max(0.0, p * p / 4.0 - det * det));
+    const double sMax = std::sqrt(p / 2.0 + root), sMin = std::sqrt(std::max(0.0, p / 2.0 - root));
+    if (sMin <= 0.0) return std::numeric_limits<double>::infinity();
+    return std::max(sMax, 1.0 / sMin);
+}
+
+DistortionStatistics navMeshDistortion(const NavMesh& navmesh, const std::vector<glm::dvec2>& folded) {
+    FOLDVR_CHECK(folded.size() == navmesh.vertexCount(), "one folded position per vertex of M");
+    DistortionStatistics s;
+    const double y = navmesh.floorHeight();
+    auto at = [&](glm::dvec2 p) { return glm::dvec3(p.x, y, p.y); };
+    for (size_t f = 0; f < navmesh.faceCount(); ++f) {
+        const auto q = navmesh.faceVertices(int(f));
+        for (const auto& t : {std::array<int, 3>{q[0], q[1], q[2]}, std::array<int, 3>{q[0], q[2], q[3]}}) {
+            const double d = sorkineDistortion(at(navmesh.vertex(t[0])), at(navmesh.vertex(t[1])), at(navmesh.vertex(t[2])),
+                                               at(folded[size_t(t[0])]), at(folded[size_t(t[1])]), at(folded[size_t(t[2])]));
+            ++s.triangles;
+            if (!std::isfinite(d)) {
+                ++s.degenerate;
+                continue;
+            }
+            s.average += d;
+            s.maximum = std::max(s.maximum, d);
+        }
+    }
+    const size_t counted = s.triangles - s.degenerate;
+    if (counted) s.average /= double(counted);
+    return s;
+}
+
+}  // namespace foldvr

@@ -1,0 +1,47 @@
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+#include "foldvr/distortion_metrics.h"
+#include "mesh_builders.h"
+
+using namespace foldvr;
+
+namespace {
+const glm::dvec3 A(0, 0, 0), B(2, 0, 0), C(0.5, 1.5, 0.3);
+}
+
+TEST(DistortionMetrics, RigidMotionIsOne) {
+    const double c = std::cos(0.8), s = std::sin(0.8);
+    auto rigid = [&](glm::dvec3 p) { return glm::dvec3(c * p.x - s * p.z + 3.0, p.y - 1.0, s * p.x + c * p.z + 2.0); };
+    EXPECT_NEAR(sorkineDistortion(A, B, C, rigid(A), rigid(B), rigid(C)), 1.0, 1e-12);
+}
+
+TEST(DistortionMetrics, UniformScalingAndCompressionScoreAlike) {
+    EXPECT_NEAR(sorkineDistortion(A, B, C, 2.0 * A, 2.0 * B, 2.0 * C), 2.0, 1e-12);
+    EXPECT_NEAR(sorkineDistortion(A, B, C, 0.5 * A, 0.5 * B, 0.5 * C), 2.0, 1e-12);  // 1 / sigma_min
+}
+
+TEST(DistortionMetrics, StretchAlongOneAxis) {
+    // A triangle in the XZ plane stretched by 3 along x: singular values 3 and 1.
+    const glm::dvec3 a(0, 0, 0), b(1, 0, 0), c(0, 0, 1);
+    EXPECT_NEAR(sorkineDistortion(a, b, c, a, glm::dvec3(3, 0, 0), c), 3.0, 1e-12);
+    // ... and squeezed to a third: 1 / sigma_min = 3.
+    EXPECT_NEAR(sorkineDistortion(a, b, c, a, glm::dvec3(1.0 / 3.0, 0, 0), c), 3.0, 1e-12);
+}
+
+TEST(DistortionMetrics, DegenerateImagesAreInfinite) {
+    EXPECT_TRUE(std::isinf(sorkineDistortion(A, B, C, A, A, A)));
+}
+
+TEST(DistortionMetrics, NavMeshUnderIdentityAndHalving) {
+    const NavMesh m = test::grid(3, 2);
+    std::vector<glm::dvec2> same, half;
+    for (size_t v = 0; v < m.vertexCount(); ++v) same.push_back(m.vertex(int(v))), half.push_back(0.5 * m.vertex(int(v)));
+    const DistortionStatistics identity = navMeshDistortion(m, same);
+    EXPECT_EQ(identity.triangles, 12u);
+    EXPECT_NEAR(identity.average, 1.0, 1e-12);
+    EXPECT_NEAR(identity.maximum, 1.0, 1e-12);
+    const DistortionStatistics halved = navMeshDistortion(m, half);
+    EXPECT_NEAR(halved.average, 2.0, 1e-12);
+}
