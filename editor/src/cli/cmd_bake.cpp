@@ -50,6 +50,7 @@ void dumpViews(FeatureBaker& baker, ViewSource& source, const Scene& scene, cons
     std::filesystem::create_directories(dir);
     const LayerRenderer detailRenderer(scene, baker.atlas(), baker.detailLayer(), LayerFilter::Linear);
     for (size_t index : indices) {
+        if (InterruptGuard::interrupted()) throw Cancelled();
         auto faces = baker.inspect(index, source);
         for (int f = 0; f < 6; ++f) {
             FaceInspection& i = faces[f];
@@ -83,6 +84,8 @@ int runBake(int argc, char** argv) {
         return 0;
     }
     if (args.positional().size() != 1) throw UsageError("bake needs exactly one PROJECT");
+    // From here on Ctrl-C only sets a flag that the viewpoint loop checks: nothing half-written, whenever it comes.
+    InterruptGuard interrupt;
     const Project project = loadProject(args.positional()[0]);
     const DerivedResults results(project);
     const std::string mapPath = results.pathOf("feature_map.bin");
@@ -110,7 +113,6 @@ int runBake(int argc, char** argv) {
         return 0;
     }
 
-    InterruptGuard interrupt;
     ProgressBar progress("viewpoints");
     while (!baker.finished()) {
         if (InterruptGuard::interrupted()) {
