@@ -1,6 +1,8 @@
 #pragma once
 // Navigation meshes built in code for the tests, grouped by shape (grid rooms, corridors, L shapes).
 #include <algorithm>
+#include <map>
+#include <string>
 #include <utility>
 #include <vector>
 
@@ -38,6 +40,44 @@ inline NavMesh lCorridor() {
     for (int c = 0; c < 7; ++c) cells.push_back({c, 0});
     for (int r = 1; r <= 5; ++r) cells.push_back({6, r});
     return cellMesh(cells);
+}
+
+// Axis-aligned boxes (x0, z0)-(x1, z1) of any size, vertices shared by position.
+struct MeshBuilder {
+    RawPolygonMesh raw;
+    std::map<std::pair<double, double>, int> index;
+    int vertex(double x, double z) {
+        const auto [it, added] = index.try_emplace({x, z}, int(raw.vertices.size()));
+        if (added) raw.vertices.push_back({x, 0.0, z});
+        return it->second;
+    }
+    // Counter-clockwise seen from +Y: (x0,z0), (x0,z1), (x1,z1), (x1,z0).
+    void box(double x0, double z0, double x1, double z1) {
+        raw.faces.push_back({vertex(x0, z0), vertex(x0, z1), vertex(x1, z1), vertex(x1, z0)});
+    }
+    NavMesh build(const std::string& name) const { return NavMesh::fromRaw(raw, name); }
+};
+
+// Arms along +x and +z from the unit cell at the origin; the inner corner is (1, 1).
+// Faces: 0, 1, 2 along x; 3, 4 along z.
+inline NavMesh lShape() {
+    MeshBuilder b;
+    for (int i = 0; i < 3; ++i) b.box(i, 0, i + 1, 1);
+    for (int j = 1; j < 3; ++j) b.box(0, j, 1, j + 1);
+    return b.build("L");
+}
+
+// Two 1 m corridors along z, 0.3 m apart (a thin wall at x in [1, 1.3]), joined by a row at z in [10, 11].
+inline NavMesh thinWallCorridors() {
+    MeshBuilder b;
+    for (int j = 0; j < 10; ++j) {
+        b.box(0, j, 1, j + 1);
+        b.box(1.3, j, 2.3, j + 1);
+    }
+    b.box(0, 10, 1, 11);
+    b.box(1, 10, 1.3, 11);
+    b.box(1.3, 10, 2.3, 11);
+    return b.build("corridors");
 }
 
 }  // namespace foldvr::test

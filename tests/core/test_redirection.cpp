@@ -28,53 +28,24 @@
 #include "foldvr/redirection.h"
 #include "foldvr/scene.h"
 #include "test_support.h"
+#include "mesh_builders.h"
 
 namespace foldvr {
 namespace {
 
+using test::MeshBuilder;
+using test::lShape;
+
 using Warp = std::function<glm::dvec2(glm::dvec2)>;
 
 // Navigation mesh from axis-aligned boxes [x0,x1] x [z0,z1], sharing vertices with equal coordinates.
-struct MeshBuilder {
-    RawPolygonMesh raw;
-    std::map<std::pair<double, double>, int> index;
-    int vertex(double x, double z) {
-        const auto [it, added] = index.try_emplace({x, z}, int(raw.vertices.size()));
-        if (added) raw.vertices.push_back({x, 0.0, z});
-        return it->second;
-    }
-    void box(double x0, double z0, double x1, double z1) {  // counter-clockwise seen from +Y
-        raw.faces.push_back({vertex(x0, z0), vertex(x0, z1), vertex(x1, z1), vertex(x1, z0)});
-    }
-    NavMesh build(const std::string& name) const { return NavMesh::fromRaw(raw, name); }
-};
-
 NavMesh strip() {  // three unit cells along x: [0, 3] x [0, 1]
     MeshBuilder b;
     for (int i = 0; i < 3; ++i) b.box(i, 0, i + 1, 1);
     return b.build("strip");
 }
 
-// Arms along +x and +z from the unit cell at the origin. Faces: 0, 1, 2 along x; 3, 4 along z.
-NavMesh lShape() {
-    MeshBuilder b;
-    for (int i = 0; i < 3; ++i) b.box(i, 0, i + 1, 1);
-    for (int j = 1; j < 3; ++j) b.box(0, j, 1, j + 1);
-    return b.build("L");
-}
-
-// Two 1 m corridors along z, 0.3 m apart (a thin wall at x in [1, 1.3]), joined by a row at z in [10, 11].
-NavMesh corridors() {
-    MeshBuilder b;
-    for (int j = 0; j < 10; ++j) {
-        b.box(0, j, 1, j + 1);
-        b.box(1.3, j, 2.3, j + 1);
-    }
-    b.box(0, 10, 1, 11);
-    b.box(1, 10, 1.3, 11);
-    b.box(1.3, 10, 2.3, 11);
-    return b.build("corridors");
-}
+NavMesh corridors() { return test::thinWallCorridors(); }
 
 BezierMap warpedMap(const NavMesh& m, const Warp& warp) {
     std::vector<glm::dvec2> vertices(m.vertexCount()), midpoints;
