@@ -22,8 +22,10 @@ void ConsoleContext::log(LogLevel level, const std::string& message) {
 }
 
 void ChildContext::log(LogLevel level, const std::string& message) {
-    static std::mutex mutex;  // one parent may have several children logging at once
-    std::lock_guard<std::mutex> lock(mutex);
+    // One parent may have several children logging at once; recursive because a child's parent may itself be a
+    // child (the fold stage's second run folds its stiffness values on threads of its own).
+    static std::recursive_mutex mutex;
+    std::lock_guard<std::recursive_mutex> lock(mutex);
     parent_.log(level, message);
 }
 

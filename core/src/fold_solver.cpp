@@ -5,9 +5,8 @@
 #include <memory>
 #include <sstream>
 
-#include <Eigen/Sparse>
-#include <Eigen/SparseCholesky>
-
+#include "fold_energy.h"
+#include "fold_linear_solver.h"
 #include "foldvr/errors.h"
 #include "foldvr/mass_spring.h"
 
@@ -30,186 +29,17 @@ constexpr double kMaxGainFactor = 1024.0;
 // masses stay outside, without converging each intermediate gain fully (dimensionless).
 constexpr double kIntermediateTolerance = 100.0;
 constexpr size_t kExactRetry = 8;         // steps between tries of the exact Hessian while it is indefinite
-constexpr double kShortSpring = 1e-9;     // metres: a spring this short has no direction
-// Springs are Hookean down to 10 % of their rest length; below, a barrier (IPC's -(d - D)^2 ln(d / D), C2 at 10 %)
-// stops them at 5 %. A spring of zero length has no direction, so the angles at its ends, and the bending forces
-// (~1/length), would be undefined; without the barrier the warehouse fold stalls on such springs. Fractions of
-// the rest length.
-constexpr double kBarrierStartRatio = 0.10;
-constexpr double kMinSpringRatio = 0.05;
 
 double length(glm::dvec2 v) { return std::sqrt(v.x * v.x + v.y * v.y); }
 double dot(glm::dvec2 a, glm::dvec2 b) { return a.x * b.x + a.y * b.y; }
 
-double wrapAngle(double a) {
-    while (a > M_PI) a -= 2 * M_PI;
-    while (a <= -M_PI) a += 2 * M_PI;
-    return a;
-}
-
-// d(theta)/d(a), d(theta)/d(b) for theta = angle(b - c) - angle(a - c); d/dc = -(both).
-struct AngleGradient {
-    glm::dvec2 da{0.0}, db{0.0};
-    bool valid = false;
-};
-AngleGradient angleGradient(glm::dvec2 u, glm::dvec2 v) {
-    AngleGradient g;
-    const double uu = dot(u, u), vv = dot(v, v);
-    if (uu < kShortSpring * kShortSpring || vv < kShortSpring * kShortSpring) return g;
-    g.da = glm::dvec2(u.y, -u.x) / uu;
-    g.db = glm::dvec2(-v.y, v.x) / vv;
-    g.valid = true;
-    return g;
-}
-
-using Triplets = std::vector<Eigen::Triplet<double>>;
 }  // namespace
 
-// The factorisation kept between steps (its symbolic analysis is reused).
-struct FoldSolver::LdltSolver : Eigen::SimplicialLDLT<Eigen::SparseMatrix<double>> {
-    Triplets triplets;  // the Hessian's entries, kept to reuse their memory
+struct FoldSolver::Linear {
+    explicit Linear(const MassSpringSystem& system) : hessian(fold_detail::buildHessianPattern(system)) {}
+    fold_detail::HessianPattern hessian;
+    fold_detail::SteppingLinearSolver solver;
 };
-
-namespace {
-
-// Adds the 2x2 block `h` between masses p and q (and its transpose when p != q) to the Hessian triplets.
-void addBlock(Triplets& t, int p, int q, double h00, double h01, double h10, double h11) {
-    t.emplace_back(2 * p, 2 * q, h00);
-    t.emplace_back(2 * p, 2 * q + 1, h01);
-    t.emplace_back(2 * p + 1, 2 * q, h10);
-    t.emplace_back(2 * p + 1, 2 * q + 1, h11);
-}
-
-
-// The energy of the system at given positions, with forces (-gradient) and a positive semi-definite Hessian.
-struct EnergyModel {
-    const MassSpringSystem& system;
-    const PhysicalSpace& space;
-    double k, gain;
-    const std::vector<double>& pairWeight;
-    const std::vector<double>& pairScale2;
-
-    // exact = false projects every term's Hessian to positive semi-definite (always a descent direction); exact =
-    // true keeps the full Hessian, which converges quadratically near a stable equilibrium but may be indefinite.
-    double evaluate(const std::vector<glm::dvec2>& x, std::vector<glm::dvec2>* forces, Triplets* hessian,
-                    bool exact = false) const {
-        double e = 0.0;
-        if (forces) forces->assign(x.size(), glm::dvec2(0.0));
-        for (size_t s = 0; s < system.springs.size(); ++s) {
-            const int p = system.springs[s][0], q = system.springs[s][1];
-            const glm::dvec2 d = x[size_t(q)] - x[size_t(p)];
-            const double l = length(d), l0 = system.restLength[s];
-            // Tension (Eq. 3) and the barrier below kBarrierStartRatio: energy, dE/dl, d2E/dl2.
-            double energy = 0.5 * k * (l - l0) * (l - l0), dE = k * (l - l0), d2E = k;
-            const double lMin = kMinSpringRatio * l0, D = (kBarrierStartRatio - kMinSpringRatio) * l0;
-            if (l <= lMin) return std::numeric_limits<double>::infinity();  // only reached by trial steps
-            if (l < lMin + D) {
-                const double t = l - lMin, u = t - D, ln = std::log(t / D), kb = k;  // same stiffness as the spring
-                energy -= kb * u * u * ln;
-                dE -= kb * (2 * u * ln + u * u / t);
-                d2E -= kb * (2 * ln + 4 * u / t - u * u / (t * t));
-            }
-            e += energy;
-            const glm::dvec2 n = d / l;
-            if (forces) {
-                const glm::dvec2 t = dE * n;  // pulls p toward q when stretched
-                (*forces)[size_t(p)] += t;
-                (*forces)[size_t(q)] -= t;
-            }
-            if (hessian) {
-                // d2E n n^T + (dE / l)(I - n n^T); the transverse term is dropped while negative (compressed), the
-                // projection that keeps the matrix positive semi-definite and so Newton steps descending.
-                const double tr = exact ? dE / l : std::max(0.0, dE / l);
-                const double h00 = d2E * n.x * n.x + tr * (1 - n.x * n.x), h01 = (d2E - tr) * n.x * n.y;
-                const double h11 = d2E * n.y * n.y + tr * (1 - n.y * n.y);
-                addBlock(*hessian, p, p, h00, h01, h01, h11);
-                addBlock(*hessian, q, q, h00, h01, h01, h11);
-                addBlock(*hessian, p, q, -h00, -h01, -h01, -h11);
-                addBlock(*hessian, q, p, -h00, -h01, -h01, -h11);
-            }
-        }
-        // Spring pairs (Eq. 4-5). Gauss-Newton Hessian c g g^T (g = d theta / dx): always positive semi-definite.
-        for (size_t i = 0; i < system.pairs.size(); ++i) {
-            const auto& sp = system.pairs[i];
-            const glm::dvec2 xc = x[size_t(sp.centre)], xa = x[size_t(sp.a)], xb = x[size_t(sp.b)];
-            const PairForces f = deformationResistance(xc, xa, xb, sp.restAngle, pairWeight[i], pairScale2[i]);
-            e += f.energy;
-            if (forces) {
-                (*forces)[size_t(sp.centre)] += f.onCentre;
-                (*forces)[size_t(sp.a)] += f.onA;
-                (*forces)[size_t(sp.b)] += f.onB;
-            }
-            if (hessian) {
-                const AngleGradient g = angleGradient(xa - xc, xb - xc);  // zero (same pattern) when invalid
-                const double c = pairWeight[i] * pairScale2[i];
-                const std::array<int, 3> m{sp.centre, sp.a, sp.b};
-                const std::array<glm::dvec2, 3> gv{-(g.da + g.db), g.da, g.db};
-                for (int r = 0; r < 3; ++r)
-                    for (int col = 0; col < 3; ++col)
-                        addBlock(*hessian, m[size_t(r)], m[size_t(col)], c * gv[size_t(r)].x * gv[size_t(col)].x,
-                                 c * gv[size_t(r)].x * gv[size_t(col)].y, c * gv[size_t(r)].y * gv[size_t(col)].x,
-                                 c * gv[size_t(r)].y * gv[size_t(col)].y);
-                if (exact) {
-                    // c dtheta d2theta: theta = phi(v) - phi(u), u = a - c, v = b - c, phi the polar angle.
-                    const auto hphi = [](glm::dvec2 w) {
-                        const double r4 = dot(w, w) * dot(w, w);
-                        return std::array<double, 3>{2 * w.x * w.y / r4, (w.y * w.y - w.x * w.x) / r4, -2 * w.x * w.y / r4};
-                    };
-                    const double cd = c * f.dtheta;
-                    const auto hu = hphi(xa - xc), hv = hphi(xb - xc);
-                    const auto add = [&](int p, int q, const std::array<double, 3>& h, double sign) {
-                        addBlock(*hessian, p, q, sign * cd * h[0], sign * cd * h[1], sign * cd * h[1], sign * cd * h[2]);
-                    };
-                    add(sp.a, sp.a, hu, -1), add(sp.centre, sp.centre, hv, 1), add(sp.centre, sp.centre, hu, -1);
-                    add(sp.a, sp.centre, hu, 1), add(sp.centre, sp.a, hu, 1);
-                    add(sp.b, sp.b, hv, 1), add(sp.b, sp.centre, hv, -1), add(sp.centre, sp.b, hv, -1);
-                }
-            }
-        }
-        // Boundary: g k/2 d^2 outside P. Per violated local axis the Hessian is g k axis axis^T (exact).
-        const double gk = gain * k;
-        const glm::dvec2 ax = space.fromLocal({1.0, 0.0}) - space.centre, az = space.fromLocal({0.0, 1.0}) - space.centre;
-        for (size_t i = 0; i < x.size(); ++i) {
-            const glm::dvec2 l = space.toLocal(x[i]);
-            const double ex = std::max(0.0, std::abs(l.x) - space.width / 2);
-            const double ez = std::max(0.0, std::abs(l.y) - space.depth / 2);
-            if (ex == 0.0 && ez == 0.0) {
-                if (hessian) addBlock(*hessian, int(i), int(i), 0, 0, 0, 0);  // keeps the sparsity pattern fixed
-                continue;
-            }
-            e += 0.5 * gk * (ex * ex + ez * ez);
-            if (forces) (*forces)[i] += gk * (space.closestPoint(x[i]) - x[i]);
-            if (hessian) {
-                double h00 = 0, h01 = 0, h11 = 0;
-                for (const auto& [active, a] : {std::pair{ex > 0, ax}, std::pair{ez > 0, az}})
-                    if (active) {
-                        h00 += gk * a.x * a.x;
-                        h01 += gk * a.x * a.y;
-                        h11 += gk * a.y * a.y;
-                    }
-                addBlock(*hessian, int(i), int(i), h00, h01, h01, h11);
-            }
-        }
-        return e;
-    }
-};
-
-}  // namespace
-
-PairForces deformationResistance(glm::dvec2 centre, glm::dvec2 a, glm::dvec2 b, double restAngle, double weight,
-                                 double lengthScale2) {
-    PairForces f;
-    const glm::dvec2 u = a - centre, v = b - centre;
-    const AngleGradient g = angleGradient(u, v);
-    if (!g.valid) return f;
-    f.dtheta = wrapAngle(signedAngle(u, v) - restAngle);
-    const double c = weight * lengthScale2;
-    f.energy = 0.5 * c * f.dtheta * f.dtheta;
-    f.onA = -c * f.dtheta * g.da;
-    f.onB = -c * f.dtheta * g.db;
-    f.onCentre = -(f.onA + f.onB);
-    return f;
-}
 
 FoldSolver::FoldSolver(const MassSpringSystem& system, const PhysicalSpace& space, const FoldParameters& params,
                        double stiffness)
@@ -238,7 +68,7 @@ FoldSolver::~FoldSolver() = default;
 FoldSolver::FoldSolver(FoldSolver&&) noexcept = default;
 
 void FoldSolver::updateForces() {
-    const EnergyModel model{system_, space_, k_, gain_, pairWeight_, pairScale2_};
+    const fold_detail::EnergyModel model{system_, space_, k_, gain_, pairWeight_, pairScale2_};
     energy_ = model.evaluate(x_, &forces_, nullptr);
     maxForce_ = 0.0;
     for (const glm::dvec2& f : forces_) maxForce_ = std::max(maxForce_, length(f));
@@ -266,42 +96,37 @@ size_t FoldSolver::massesOutside() const {
 void FoldSolver::step() {
     if (finished()) return;
     const size_t n = x_.size();
-    const EnergyModel model{system_, space_, k_, gain_, pairWeight_, pairScale2_};
+    const fold_detail::EnergyModel model{system_, space_, k_, gain_, pairWeight_, pairScale2_};
     ++iterations_;
     for (;;) {
         const double h = timeStep_, inertia = kUnitMass * (1.0 / (h * h) + params_.damping / h);
-        // The exact Hessian when it is positive definite (quadratic convergence), else the projected one.
-        if (!solver_) solver_ = std::make_unique<LdltSolver>();
-        LdltSolver& solver = *solver_;
-        // Trying the exact one costs a factorisation, so it is tried after it last worked, or every kExactRetry steps.
-        const bool tryExact = exactWorked_ || iterations_ % kExactRetry == 0;
-        for (const bool exact : {true, false}) {
-            if (exact && !tryExact) continue;
-            Triplets& triplets = solver_->triplets;  // reused: no 10^6-entry allocation per step
-            triplets.clear();
-            triplets.reserve(16 * system_.springs.size() + 72 * system_.pairs.size() + 6 * n);
-            model.evaluate(x_, nullptr, &triplets, exact);
-            for (size_t i = 0; i < 2 * n; ++i) triplets.emplace_back(int(i), int(i), inertia);
-            Eigen::SparseMatrix<double> A(int(2 * n), int(2 * n));
-            A.setFromTriplets(triplets.begin(), triplets.end());
-            // The pattern never changes (every term always adds its blocks), so it is analysed once.
-            if (!analysed_) {
-                solver_->analyzePattern(A);
-                analysed_ = true;
-            }
-            solver_->factorize(A);
-            exactWorked_ = exact && solver.info() == Eigen::Success && solver.vectorD().minCoeff() > 0.0;
-            if (exactWorked_) break;
-        }
         Eigen::VectorXd rhs(int(2 * n));
         for (size_t i = 0; i < n; ++i) {
             const glm::dvec2 r = forces_[i] + (kUnitMass / h) * v_[i];
             rhs[int(2 * i)] = r.x;
             rhs[int(2 * i + 1)] = r.y;
         }
+        // The exact Hessian when it is positive definite (quadratic convergence), else the projected one.
+        if (!linear_) linear_ = std::make_unique<Linear>(system_);
+        fold_detail::HessianPattern& hessian = linear_->hessian;
+        // Trying the exact one may cost a factorisation, so it is tried after it last worked, or every kExactRetry
+        // steps.
+        const bool tryExact = exactWorked_ || iterations_ % kExactRetry == 0;
         Eigen::VectorXd dx;
-        if (solver.info() == Eigen::Success) dx = solver.solve(rhs);
-        const double slope = solver.info() == Eigen::Success ? -rhs.dot(dx) : 0.0;
+        bool solved = false;
+        for (const bool exact : {true, false}) {
+            if (exact && !tryExact) continue;
+            model.evaluate(x_, nullptr, &hessian, exact);
+            double* values = hessian.matrix.valuePtr();
+            for (const fold_detail::BlockSlot& d : hessian.diagonal) {
+                values[d.column0] += inertia;
+                values[d.column1 + 1] += inertia;
+            }
+            solved = linear_->solver.solve(hessian.matrix, rhs, dx);
+            exactWorked_ = exact && solved;
+            if (solved) break;
+        }
+        const double slope = solved ? -rhs.dot(dx) : 0.0;
         bool accepted = false;
         double alpha = 1.0;
         std::vector<glm::dvec2> y(n);

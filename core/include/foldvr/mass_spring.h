@@ -118,9 +118,8 @@ private:
     double gain_;
     double timeStep_;
     bool exactWorked_ = false;  // the last step's exact Hessian was positive definite
-    struct LdltSolver;          // Eigen's sparse LDLT, kept between steps (fold_solver.cpp)
-    std::unique_ptr<LdltSolver> solver_;
-    bool analysed_ = false;
+    struct Linear;              // the Hessian's pattern and the linear solver, kept between steps (fold_solver.cpp)
+    std::unique_ptr<Linear> linear_;
     std::vector<double> pairWeight_;  // k 2^(L a) per pair
     std::vector<double> pairScale2_;  // product of the pair's rest lengths, m^2
     std::vector<glm::dvec2> x_, v_, forces_;
@@ -140,6 +139,7 @@ struct FoldReport {
     size_t iterations = 0;      // of the kept run
     double totalAngleChange = 0.0;  // degrees, sum over pairs of |dtheta|
     double boundaryGain = 0.0;  // the gain (relative to k) the kept run ended with
+    double maxOutside = 0.0;    // metres the worst mass of the kept run is outside P
     std::string problem;        // what did not fit, by how much (empty when fitted)
     std::vector<glm::dvec2> positions;     // masses, physical top-view coordinates
     std::vector<double> pairAngleChange;   // degrees, per SpringPair
@@ -148,7 +148,8 @@ struct FoldReport {
 
 // Runs FoldSolver for every k in params.stiffnessSet (in order) and keeps the fitted run with the least total angle
 // change (the first on ties). When none fits, the run whose worst mass is least outside is returned with
-// fitted = false. Reports progress "fold" per stiffness value and polls cancellation between steps.
+// fitted = false. The runs share the machine's cores (one thread each, up to the core count); the result does not
+// depend on how many. Reports progress "fold" per stiffness value and polls cancellation between steps.
 FoldReport foldNavMesh(const MassSpringSystem& system, const PhysicalSpace& space, const FoldParameters& params,
                        Context& context);
 
