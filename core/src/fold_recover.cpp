@@ -150,14 +150,22 @@ FoldedMesh recoverFoldedMesh(const NavMesh& mesh, const MassSpringSystem& system
         }
     }
 
-    for (size_t f = 0; f < F; ++f) {
-        std::array<glm::dvec2, 4> q;
-        for (int c = 0; c < 4; ++c) q[size_t(c)] = out.vertices[size_t(faces[f][size_t(c)])];
-        const double area = signedArea(q), restArea = mesh.faceArea(int(f));
-        if (std::abs(area) < kDegenerateAreaRatio * restArea) out.degenerateQuads.push_back(int(f));
-        else if (area < 0) out.flippedQuads.push_back(int(f));
-    }
+    classifyFoldedQuads(mesh, out);
     return out;
+}
+
+void classifyFoldedQuads(const NavMesh& mesh, FoldedMesh& folded) {
+    FOLDVR_CHECK(folded.vertices.size() == mesh.vertexCount(), "one folded position per vertex");
+    folded.flippedQuads.clear();
+    folded.degenerateQuads.clear();
+    for (size_t f = 0; f < mesh.faceCount(); ++f) {
+        const auto corners = mesh.faceVertices(int(f));
+        std::array<glm::dvec2, 4> q;
+        for (int c = 0; c < 4; ++c) q[size_t(c)] = folded.vertices[size_t(corners[size_t(c)])];
+        const double area = signedArea(q), restArea = mesh.faceArea(int(f));
+        if (std::abs(area) < kDegenerateAreaRatio * restArea) folded.degenerateQuads.push_back(int(f));
+        else if (area < 0) folded.flippedQuads.push_back(int(f));
+    }
 }
 
 }  // namespace foldvr

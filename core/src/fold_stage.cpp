@@ -1,5 +1,6 @@
 #include "foldvr/fold_stage.h"
 
+#include <algorithm>
 #include <chrono>
 #include <cstdio>
 #include <exception>
@@ -11,6 +12,7 @@
 #include "foldvr/atomic_file.h"
 #include "foldvr/context.h"
 #include "foldvr/errors.h"
+#include "foldvr/isometric_fold.h"
 #include "foldvr/navmesh.h"
 #include "foldvr/project.h"
 #include "foldvr/scene.h"
@@ -22,14 +24,40 @@ namespace {
 using Clock = std::chrono::steady_clock;
 double secondsSince(Clock::time_point t) { return std::chrono::duration<double>(Clock::now() - t).count(); }
 
+// The isometric M' seen through the mass-spring system: masses at its interior-edge midpoints.
+FoldReport isometricReport(const MassSpringSystem& system, const PhysicalSpace& space, const IsometricFoldResult& iso) {
+    FoldReport r;
+    r.fitted = iso.converged;
+    r.iterations = iso.iterations;
+    r.problem = iso.problem;
+    for (const InteriorEdge& e : system.edges)
+        r.positions.push_back(0.5 * (iso.vertices[size_t(e.v0)] + iso.vertices[size_t(e.v1)]));
+    for (const glm::dvec2& p : r.positions) r.maxOutside = std::max(r.maxOutside, space.distanceOutside(p));
+    r.pairAngleChange = pairAngleChanges(system, r.positions);
+    for (double d : r.pairAngleChange) r.totalAngleChange += d;
+    r.springLengthRatio = springLengthRatios(system, r.positions);
+    return r;
+}
+
 FoldRun foldWithLevels(MassSpringSystem system, const std::vector<int>& levels, const NavMesh& navmesh,
-                       const std::vector<double>& sensitivity, const Project& project, Context& context) {
+                       const std::vector<double>& sensitivity, const Project& project, FoldMethod method,
+                       Context& context) {
     system.levels = levels;
     FoldRun run;
     const auto start = Clock::now();
-    run.report = foldNavMesh(system, project.space, project.fold, context);
-    run.solverSeconds = secondsSince(start);
-    run.folded = recoverFoldedMesh(navmesh, system, run.report.positions);
+    if (method == FoldMethod::MassSpring) {
+        run.report = foldNavMesh(system, project.space, project.fold, context);
+        run.solverSeconds = secondsSince(start);
+        run.folded = recoverFoldedMesh(navmesh, system, run.report.positions);
+    } else {
+        const bool guided = std::any_of(levels.begin(), levels.end(), [](int l) { return l != 0; });
+        const std::vector<double> weights = guided ? featureTriangleWeights(navmesh, levels, project.fold.a) : std::vector<double>{};
+        const IsometricFoldResult iso = foldIsometric(navmesh, project.space, weights, IsometricFoldOptions{}, context);
+        run.solverSeconds = secondsSince(start);
+        run.report = isometricReport(system, project.space, iso);
+        run.folded.vertices = iso.vertices;
+        classifyFoldedQuads(navmesh, run.folded);
+    }
     run.navmeshDistortion = navMeshDistortion(navmesh, run.folded.vertices);
     run.distortion = measurePathDistortion(system, run.report.pairAngleChange, run.report.springLengthRatio, sensitivity,
                                            project.evaluation, run.folded.flippedQuads.size(), run.folded.degenerateQuads.size());
@@ -63,10 +91,19 @@ nlohmann::json summaryJson(const FoldRun& run) {
 
 }  // namespace
 
+const char* toString(FoldMethod method) { return method == FoldMethod::MassSpring ? "mass-spring" : "isometric"; }
+
+FoldMethod parseFoldMethod(const std::string& name) {
+    for (const FoldMethod m : {FoldMethod::MassSpring, FoldMethod::Isometric})
+        if (name == toString(m)) return m;
+    throw InputError("", "unknown folding method '" + name + "' (use mass-spring or isometric)");
+}
+
 FoldStageResult runFoldStage(const Project& project, const Scene& scene, const NavMesh& navmesh, const Atlas& atlas,
-                             const FeatureMap& featureMap, bool featureGuidance, Context& context) {
+                             const FeatureMap& featureMap, bool featureGuidance, Context& context, FoldMethod method) {
     FoldStageResult result;
     result.featureGuidance = featureGuidance;
+    result.method = method;
     result.system = buildMassSpringSystem(navmesh);
     std::vector<glm::dvec3> eyes;
     const double eyeY = navmesh.floorHeight() + project.bake.eyeHeight;
@@ -84,13 +121,13 @@ FoldStageResult runFoldStage(const Project& project, const Scene& scene, const N
         try {
             ChildContext child(context);
             result.withoutGuidance = foldWithLevels(result.system, std::vector<int>(levels.size(), 0), navmesh,
-                                                    result.sensitivity, project, child);
+                                                    result.sensitivity, project, method, child);
         } catch (...) {
             otherError = std::current_exception();
         }
     });
     try {
-        result.withGuidance = foldWithLevels(result.system, levels, navmesh, result.sensitivity, project, context);
+        result.withGuidance = foldWithLevels(result.system, levels, navmesh, result.sensitivity, project, method, context);
     } catch (...) {
         context.requestCancel();  // stop the other run early, then report this error
         other.join();
@@ -125,6 +162,7 @@ void saveFoldResult(const std::string& folder, const NavMesh& navmesh, const Fol
                          {"angle_change_deg", run.report.pairAngleChange[i]}});
     const json doc = {{"format", "foldvr-fold"},
                       {"version", 1},
+                      {"method", toString(result.method)},
                       {"feature_guidance", result.featureGuidance},
                       {"sensitivity_seconds", result.sensitivitySeconds},
                       {"with_feature_guidance", summaryJson(result.withGuidance)},
@@ -166,6 +204,7 @@ std::string formatFoldSummary(const FoldStageResult& r) {
     const PathDistortion& o = r.withoutGuidance.distortion;
     char buffer[2048];
     std::snprintf(buffer, sizeof buffer,
+                  "folding method: %s\n"
                   "path distortion (angle change of spring pairs, degrees)   %10s %10s %8s\n"
                   "  whole path, average                                    %10.2f %10.2f %7.1f%%\n"
                   "  whole path, maximum                                    %10.2f %10.2f %7.1f%%\n"
@@ -178,6 +217,7 @@ std::string formatFoldSummary(const FoldStageResult& r) {
                   "  flipped / degenerate quads of M'           %6zu / %-6zu  %6zu / %-6zu\n"
                   "navigation-mesh distortion delta_n (Sorkine), average / maximum\n"
                   "                                             %7.2f / %-9.2f %7.2f / %-9.2f\n",
+                  r.method == FoldMethod::MassSpring ? "mass-spring (Alg. 2)" : "isometric (SAM-style re-implementation)",
                   "with FG", "without FG", "red.", w.all.average, o.all.average, reductionPercent(o.all.average, w.all.average),
                   w.all.maximum, o.all.maximum, reductionPercent(o.all.maximum, w.all.maximum), w.highSensitivity.average,
                   o.highSensitivity.average, reductionPercent(o.highSensitivity.average, w.highSensitivity.average),

@@ -18,6 +18,13 @@ class NavMesh;
 struct Project;
 struct Scene;
 
+// How M is folded into P: the paper's mass-spring system (Alg. 2), or the isometric baseline (isometric_fold.h,
+// a SAM-style re-implementation), whose M' then goes through the same mapping, rendering and metrics.
+enum class FoldMethod { MassSpring, Isometric };
+const char* toString(FoldMethod method);  // "mass-spring", "isometric"
+// Parses the names above; throws InputError("", ...) for anything else.
+FoldMethod parseFoldMethod(const std::string& name);
+
 struct FoldRun {
     FoldReport report;
     FoldedMesh folded;
@@ -31,14 +38,18 @@ struct FoldStageResult {
     std::vector<double> sensitivity;  // S_i per mass
     FoldRun withGuidance, withoutGuidance;
     bool featureGuidance = true;      // which run is the project's folding
+    FoldMethod method = FoldMethod::MassSpring;
     double sensitivitySeconds = 0.0;
     const FoldRun& chosen() const { return featureGuidance ? withGuidance : withoutGuidance; }
 };
 
 // `featureMap` and `atlas` are the project's bake (loaded and checked by the caller). Progress and cancellation go
-// through `context` ("sensitivity", then "fold").
+// through `context` ("sensitivity", then "fold" or "isometric"). With FoldMethod::Isometric the masses of the
+// result are the midpoints of M''s interior edges (so the Bezier map and the path metrics apply unchanged), and
+// "with feature guidance" weights each quad's triangles by its sensitivity level (featureTriangleWeights).
 FoldStageResult runFoldStage(const Project& project, const Scene& scene, const NavMesh& navmesh, const Atlas& atlas,
-                             const FeatureMap& featureMap, bool featureGuidance, Context& context);
+                             const FeatureMap& featureMap, bool featureGuidance, Context& context,
+                             FoldMethod method = FoldMethod::MassSpring);
 
 // Writes `folded_navmesh.obj` (M' of the chosen run at the floor height, faces as in M) and `fold.json` (masses with
 // rest and folded positions, S_i and level; springs with length ratios; spring pairs with angle changes; flipped and

@@ -163,5 +163,7 @@ struct FoldedMesh {
 };
 FoldedMesh recoverFoldedMesh(const NavMesh& mesh, const MassSpringSystem& system,
                              const std::vector<glm::dvec2>& massPositions);
+// Fills folded.flippedQuads and degenerateQuads from folded.vertices (any folding method's M').
+void classifyFoldedQuads(const NavMesh& mesh, FoldedMesh& folded);
 
 }  // namespace foldvr

@@ -20,12 +20,15 @@ namespace foldvr::cli {
 namespace {
 
 const char* kHelp =
-    "usage: foldvr fold PROJECT [--no-feature-guidance] [--animate DIR]\n"
+    "usage: foldvr fold PROJECT [--method mass-spring|isometric] [--no-feature-guidance] [--animate DIR]\n"
     "  Computes the sensitivity of every mass from the baked feature map, folds the navigation mesh into the\n"
     "  physical space with and without feature guidance, and writes PROJECT.d/folded_navmesh.obj (M' of the\n"
     "  feature-guided run, or of the unguided one with --no-feature-guidance) and PROJECT.d/fold.json.\n"
     "  Prints the path-distortion summary (the paper's Table 1) for both runs.\n"
-    "  --animate DIR writes top-view PNG frames of the chosen run as it folds (masses coloured by level, P drawn).\n";
+    "  --method isometric folds with the SAM-style isometric baseline instead of the mass-spring system (a\n"
+    "  re-implementation; feature guidance then weights each quad's distortion by its sensitivity level).\n"
+    "  --animate DIR writes top-view PNG frames of the chosen run as it folds (masses coloured by level, P drawn;\n"
+    "  mass-spring only).\n";
 
 // Terminal progress for the long parts (sensitivity: thousands of cube maps), through the stage Context.
 class FoldConsole : public ConsoleContext {
@@ -84,12 +87,19 @@ void writeAnimation(const std::string& dir, const FoldStageResult& result, const
 }  // namespace
 
 int runFold(int argc, char** argv) {
-    Arguments args(argc, argv, 1, {{"help", false}, {"no-feature-guidance", false}, {"animate", true}, {"verbose", false}});
+    Arguments args(argc, argv, 1, {{"help", false}, {"no-feature-guidance", false}, {"animate", true}, {"method", true}, {"verbose", false}});
     if (args.flag("help")) {
         std::fputs(kHelp, stdout);
         return 0;
     }
     if (args.positional().size() != 1) throw UsageError("fold needs exactly one PROJECT");
+    FoldMethod method = FoldMethod::MassSpring;
+    if (auto name = args.value("method")) {
+        if (*name != toString(FoldMethod::MassSpring) && *name != toString(FoldMethod::Isometric))
+            throw UsageError("--method must be mass-spring or isometric, not '" + *name + "'");
+        method = parseFoldMethod(*name);
+    }
+    if (method != FoldMethod::MassSpring && args.value("animate")) throw UsageError("--animate is for the mass-spring method");
     const Project project = loadProject(args.positional()[0]);
     const DerivedResults results(project);
     const std::string mapPath = results.pathOf("feature_map.bin");
@@ -110,7 +120,7 @@ int runFold(int argc, char** argv) {
     if (!matchesAtlas(map, atlas)) throw InputError(mapPath, "the feature map does not match the scene's atlas: run foldvr bake --force");
 
     InterruptGuard interrupt;
-    const FoldStageResult result = runFoldStage(project, scene, navmesh, atlas, map.map, !args.flag("no-feature-guidance"), context);
+    const FoldStageResult result = runFoldStage(project, scene, navmesh, atlas, map.map, !args.flag("no-feature-guidance"), context, method);
     context.done();
     const FoldRun& run = result.chosen();
     std::printf("%zu masses, %zu springs, %zu spring pairs; sensitivity %.2f s; solver %.2f s with FG (k %.3g, %zu iterations), "

@@ -1,0 +1,55 @@
+#pragma once
+// The isometric baseline (issue 9): a re-implementation in the spirit of Smooth Assembled Mappings (Dong et al.
+// 2017), not the authors' code. M's quads, split along their 0-2 diagonal, are mapped into P by minimising the
+// symmetric Dirichlet energy of every triangle's Jacobian J (SAM's low isometric distortion energy):
+//   E_t = w_t A_t (sigma_1^2 + sigma_1^-2 + sigma_2^2 + sigma_2^-2) = w_t A_t (|J|_F^2 + |J^-1|_F^2),
+// 4 w_t A_t at an isometry and infinite for a degenerate triangle, plus a barrier that keeps every vertex inside P.
+// A projected Newton method (per-triangle Hessians made positive semi-definite, Eigen's sparse LDLT) with a line
+// search that never lets a triangle flip or a vertex cross a wall, from M scaled uniformly into P (injective), so
+// the result is locally injective. SAM's patch decomposition and assembly is not implemented: the shared
+// navigation meshes have under 4,000 triangles, which one global Newton solve handles in seconds.
+#include <string>
+#include <vector>
+
+#include <glm/vec2.hpp>
+
+namespace foldvr {
+
+class Context;
+class NavMesh;
+struct PhysicalSpace;
+
+struct IsometricFoldOptions {
+    // Stop when the decrease the next Newton step predicts (half the Newton decrement) falls below this fraction of
+    // the energy. The projected Hessian converges only linearly where the energy is not convex (walls, buckling),
+    // so a tighter value costs many steps for little: on the shared meshes 1e-6 stops within 0.5 % of the energy
+    // that 1e-9 reaches after up to three times as many steps.
+    double tolerance = 1e-6;
+    int maxIterations = 1000;
+    // The wall barrier acts within this fraction of P's shorter side from a wall (2 %: 8 cm in a 4 m room), so a
+    // mesh that fits with that clearance is not touched by it.
+    double wallClearanceRatio = 0.02;
+};
+
+struct IsometricFoldResult {
+    std::vector<glm::dvec2> vertices;  // M' top view, indexed like M's vertices
+    bool converged = false;            // the decrement fell under the tolerance
+    size_t iterations = 0;
+    std::vector<double> energyHistory; // total energy at the start and after every step (never increasing)
+    double predictedDecrease = 0.0;    // of the last Newton step computed (under tolerance x energy when converged)
+    double distortionPerArea = 0.0;    // symmetric Dirichlet energy / sum of w_t A_t: 4 for an isometry
+    std::string problem;               // why it stopped early, or empty
+};
+
+// `triangleWeight`: w_t per triangle (two per quad, quad f giving triangles 2f and 2f + 1), empty for all 1.
+// Polls context for cancellation between steps and reports progress "isometric".
+IsometricFoldResult foldIsometric(const NavMesh& mesh, const PhysicalSpace& space,
+                                  const std::vector<double>& triangleWeight, const IsometricFoldOptions& options,
+                                  Context& context);
+
+// The feature-guided weights: every triangle of quad f gets 2^(a L_f), L_f the highest sensitivity level of the
+// masses on f's edges (Eq. 5's factor), so the quads a visitor looks at resist distortion as the mass-spring's
+// bending does. `massLevels` in NavMesh::interiorEdges order.
+std::vector<double> featureTriangleWeights(const NavMesh& mesh, const std::vector<int>& massLevels, double a);
+
+}  // namespace foldvr

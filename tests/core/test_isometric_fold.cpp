@@ -1,0 +1,147 @@
+// The isometric baseline (issue 9): untouched when M fits, locally injective, monotone energy, a documented stop.
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+#include "foldvr/context.h"
+#include "foldvr/distortion_metrics.h"
+#include "foldvr/isometric_fold.h"
+#include "foldvr/navmesh.h"
+#include "foldvr/physical_space.h"
+#include "mesh_builders.h"
+#include "test_support.h"
+
+namespace foldvr {
+namespace {
+
+// Signed area of each triangle of the 0-2 split, image over rest: positive means not flipped.
+double smallestAreaRatio(const NavMesh& mesh, const std::vector<glm::dvec2>& x) {
+    const auto cross = [](glm::dvec2 a, glm::dvec2 b) { return a.x * b.y - a.y * b.x; };
+    double smallest = INFINITY;
+    for (size_t f = 0; f < mesh.faceCount(); ++f) {
+        const auto q = mesh.faceVertices(int(f));
+        for (const auto& t : {std::array<int, 3>{q[0], q[1], q[2]}, std::array<int, 3>{q[0], q[2], q[3]}}) {
+            const auto area = [&](const auto& p) { return cross(p(t[1]) - p(t[0]), p(t[2]) - p(t[0])); };
+            const double rest = area([&](int v) { return mesh.vertex(v); });
+            const double image = area([&](int v) { return x[size_t(v)]; });
+            smallest = std::min(smallest, image / rest);
+        }
+    }
+    return smallest;
+}
+
+PhysicalSpace spaceAround(const NavMesh& mesh, double width, double depth) {
+    glm::dvec2 lo, hi;
+    mesh.bounds(lo, hi);
+    PhysicalSpace p;
+    p.width = width;
+    p.depth = depth;
+    p.centre = 0.5 * (lo + hi);
+    return p;
+}
+
+TEST(IsometricFold, MeshThatFitsIsUntouchedAtTheMinimumOfFourPerTriangle) {
+    const NavMesh mesh = test::grid(3, 2);  // 3 m x 2 m inside an 8 m x 8 m room, far from its walls
+    RecordingContext context;
+    const IsometricFoldResult r = foldIsometric(mesh, spaceAround(mesh, 8, 8), {}, {}, context);
+    EXPECT_TRUE(r.converged) << r.problem;
+    EXPECT_EQ(r.iterations, 0u);
+    EXPECT_DOUBLE_EQ(r.distortionPerArea, 4.0);
+    for (size_t v = 0; v < mesh.vertexCount(); ++v) EXPECT_EQ(r.vertices[v], mesh.vertex(int(v))) << "vertex " << v;
+}
+
+TEST(IsometricFold, CorridorLongerThanTheRoomEndsInsideWithMonotoneEnergyAndNoFlip) {
+    const NavMesh mesh = test::lCorridor();  // 7 m x 6 m, into 3 m x 3 m
+    const PhysicalSpace space = spaceAround(mesh, 3, 3);
+    RecordingContext context;
+    IsometricFoldOptions options;
+    const IsometricFoldResult r = foldIsometric(mesh, space, {}, options, context);
+    ASSERT_TRUE(r.converged) << r.problem;
+    EXPECT_GT(r.iterations, 0u);
+    for (const glm::dvec2& p : r.vertices) EXPECT_TRUE(space.contains(p)) << p.x << ", " << p.y;
+    for (size_t i = 1; i < r.energyHistory.size(); ++i) EXPECT_LE(r.energyHistory[i], r.energyHistory[i - 1]) << "step " << i;
+    // The documented stop: the next Newton step would lower the energy by under tolerance x energy; a 1000x looser
+    // tolerance stops no later and no lower.
+    EXPECT_LE(r.predictedDecrease, options.tolerance * r.energyHistory.back());
+    IsometricFoldOptions loose = options;
+    loose.tolerance = options.tolerance * 1000;
+    const IsometricFoldResult early = foldIsometric(mesh, space, {}, loose, context);
+    ASSERT_TRUE(early.converged);
+    EXPECT_LE(early.iterations, r.iterations);
+    EXPECT_GE(early.energyHistory.back(), r.energyHistory.back());
+    EXPECT_LE(early.predictedDecrease, loose.tolerance * early.energyHistory.back());
+    EXPECT_GT(smallestAreaRatio(mesh, r.vertices), 0.0);
+    EXPECT_GT(r.distortionPerArea, 4.0);  // it had to shrink
+}
+
+TEST(IsometricFold, RotatedRoomHoldsTheMeshToo) {
+    const NavMesh mesh = test::grid(6, 2);
+    PhysicalSpace space = spaceAround(mesh, 3, 2.5);
+    space.rotationDegrees = 30.0;
+    RecordingContext context;
+    const IsometricFoldResult r = foldIsometric(mesh, space, {}, {}, context);
+    ASSERT_TRUE(r.converged) << r.problem;
+    for (const glm::dvec2& p : r.vertices) EXPECT_TRUE(space.contains(p));
+    EXPECT_GT(smallestAreaRatio(mesh, r.vertices), 0.0);
+}
+
+TEST(IsometricFold, HeavierWeightKeepsThoseQuadsCloserToIsometric) {
+    // A 1 x 8 corridor into a 3 m room: with the first half weighted 8x, its quads keep more of their size.
+    const NavMesh mesh = test::grid(8, 1);
+    const PhysicalSpace space = spaceAround(mesh, 3, 3);
+    RecordingContext context;
+    const IsometricFoldResult plain = foldIsometric(mesh, space, {}, {}, context);
+    std::vector<double> weight(2 * mesh.faceCount(), 1.0);
+    std::vector<int> heavy;
+    for (size_t f = 0; f < mesh.faceCount(); ++f)
+        if (mesh.faceCentroid(int(f)).x < 4.0) weight[2 * f] = weight[2 * f + 1] = 8.0, heavy.push_back(int(f));
+    const IsometricFoldResult weighted = foldIsometric(mesh, space, weight, {}, context);
+    ASSERT_TRUE(plain.converged && weighted.converged);
+    const auto heavyDistortion = [&](const std::vector<glm::dvec2>& x) {
+        double sum = 0.0;
+        for (int f : heavy) {
+            const auto q = mesh.faceVertices(f);
+            const auto p3 = [&](int v, bool folded) {
+                const glm::dvec2 p = folded ? x[size_t(v)] : mesh.vertex(v);
+                return glm::dvec3(p.x, 0.0, p.y);
+            };
+            sum += sorkineDistortion(p3(q[0], false), p3(q[1], false), p3(q[2], false), p3(q[0], true), p3(q[1], true), p3(q[2], true));
+        }
+        return sum / double(heavy.size());
+    };
+    EXPECT_LT(heavyDistortion(weighted.vertices), heavyDistortion(plain.vertices));
+}
+
+TEST(IsometricFold, FeatureWeightsFollowTheHighestLevelOnEachQuad) {
+    const NavMesh mesh = test::grid(3, 1);  // quads 0, 1, 2 in a row; two interior edges
+    const std::vector<InteriorEdge> edges = mesh.interiorEdges();
+    ASSERT_EQ(edges.size(), 2u);
+    std::vector<int> levels(2, 0);
+    levels[0] = 3;  // the edge between two of the quads
+    const std::vector<double> w = featureTriangleWeights(mesh, levels, 1.0);
+    ASSERT_EQ(w.size(), 6u);
+    for (size_t f = 0; f < 3; ++f) {
+        const bool touches = edges[0].face0 == int(f) || edges[0].face1 == int(f);
+        EXPECT_DOUBLE_EQ(w[2 * f], touches ? 8.0 : 1.0) << "quad " << f;
+        EXPECT_DOUBLE_EQ(w[2 * f + 1], w[2 * f]);
+    }
+}
+
+// Every shared navigation mesh (1,300-1,700 quads) into 4 m x 4 m: no triangle flips or degenerates.
+TEST(IsometricFold, SharedScenesFoldWithoutAFlippedTriangle) {
+    for (const char* name : {"underworks_warehouse", "underworks_gallery", "spirit3_gallery", "spirit3_corridors"}) {
+        const auto path = test::sharedScenePath(name) / "navmesh.obj";
+        if (!std::filesystem::exists(path)) GTEST_SKIP() << "shared scenes not present: " << path;
+        const NavMesh mesh = NavMesh::load(path.string());
+        const PhysicalSpace space = spaceAround(mesh, 4, 4);
+        RecordingContext context;
+        const IsometricFoldResult r = foldIsometric(mesh, space, {}, {}, context);
+        EXPECT_TRUE(r.converged) << name << ": " << r.problem;
+        EXPECT_GT(smallestAreaRatio(mesh, r.vertices), 0.0) << name;
+        for (const glm::dvec2& p : r.vertices) ASSERT_TRUE(space.contains(p)) << name;
+        std::printf("  %s: %zu iterations, energy per area %.3f (4 = isometric)\n", name, r.iterations, r.distortionPerArea);
+    }
+}
+
+}  // namespace
+}  // namespace foldvr
