@@ -16,8 +16,9 @@ const char* kUsage =
     "       foldvr render PROJECT [--eye x,y,z --yaw D --pitch D | --top] --size WxH --out F.png [--depth F.png]\n"
     "                             [--layer f|g [--range LO,HI]]\n"
     "       foldvr bake PROJECT [--force] [--dump-views DIR [--views I,J]]\n"
-    "       foldvr fold PROJECT [--no-feature-guidance] [--animate DIR]\n"
+    "       foldvr fold PROJECT [--method mass-spring|isometric] [--no-feature-guidance] [--animate DIR]\n"
     "       foldvr walk PROJECT --out DIR [--frames N] [--size WxH]\n"
+    "       foldvr simulate PROJECT --method s2c [--out DIR]\n"
     "       foldvr render PROJECT --redirected --physical x,z,yaw --out F.png [--no-refinement]\n"
     "       foldvr bench bake|fold|render PROJECT [--viewpoints N | --frames N]\n"
     "Run 'foldvr COMMAND --help' for the options of a command.\n";
@@ -34,6 +35,7 @@ const Command kCommands[] = {
     {"bench", foldvr::cli::runBench},
     {"fold", foldvr::cli::runFold},
     {"walk", foldvr::cli::runWalk},
+    {"simulate", foldvr::cli::runSimulate},
     {"editor", foldvr::cli::runEditor},
 };
 

@@ -123,3 +123,41 @@ TEST(CliWalk, WalksTheFoldedCorridorAndRendersRedirectedFrames) {
     EXPECT_NE(r.output.find("-> virtual"), std::string::npos) << r.output;
     EXPECT_EQ(runFoldvr("render " + project + " --redirected --size 64x48 --out x.png").exitCode, 2);  // no --physical
 }
+
+TEST(CliFold, IsometricMethodWritesAFoldingOfTheSameFormatInsideP) {
+    const fs::path dir = foldvr::test::scratchDir();
+    const std::string project = corridorProject(dir, "3x3");
+    ASSERT_EQ(runFoldvr("bake " + project).exitCode, 0);
+    EXPECT_EQ(runFoldvr("fold " + project + " --method sam").exitCode, 2);
+    EXPECT_EQ(runFoldvr("fold " + project + " --method isometric --animate " + (dir / "a").string()).exitCode, 2);
+    const auto r = runFoldvr("fold " + project + " --method isometric");
+    ASSERT_EQ(r.exitCode, 0) << r.output;
+    EXPECT_NE(r.output.find("isometric (SAM-style re-implementation)"), std::string::npos) << r.output;
+    const fs::path results = dir / "corridor.foldvr.d";
+    const nlohmann::json fold = nlohmann::json::parse(foldvr::test::readFile(results / "fold.json"));
+    EXPECT_EQ(fold["method"], "isometric");
+    EXPECT_TRUE(fold["with_feature_guidance"]["fitted"].get<bool>());
+    EXPECT_EQ(fold["with_feature_guidance"]["flipped_quads"].size(), 0u);
+    const nlohmann::json p = nlohmann::json::parse(foldvr::test::readFile(project))["physical_space"];
+    const double cx = p["centre"][0], cz = p["centre"][1];
+    for (const auto& m : fold["masses"]) {
+        EXPECT_LE(std::abs(m["position"][0].get<double>() - cx), 1.5);
+        EXPECT_LE(std::abs(m["position"][1].get<double>() - cz), 1.5);
+    }
+    // The rest of the pipeline reads it like a mass-spring folding.
+    const auto render = runFoldvr("render " + project + " --top --folded --size 200x200 --out " + (dir / "plan.png").string());
+    EXPECT_EQ(render.exitCode, 0) << render.output;
+}
+
+TEST(CliSimulate, SteerToCenterReportsResetsAndDrawsTheTrajectory) {
+    const fs::path dir = foldvr::test::scratchDir();
+    const std::string project = corridorProject(dir, "3x3");
+    EXPECT_EQ(runFoldvr("simulate " + project + " --method rdw").exitCode, 2);
+    const auto r = runFoldvr("simulate " + project + " --method s2c --out " + (dir / "s2c").string());
+    ASSERT_EQ(r.exitCode, 0) << r.output;
+    EXPECT_NE(r.output.find("resets per 100 m"), std::string::npos) << r.output;
+    const nlohmann::json j = nlohmann::json::parse(foldvr::test::readFile(dir / "s2c" / "s2c.json"));
+    EXPECT_GT(j["resets"].get<int>(), 0);  // a 16 m corridor, out and back, in a 3 m room
+    EXPECT_LE(j["max_outside_m"].get<double>(), 0.5);
+    EXPECT_EQ(foldvr::readPng((dir / "s2c" / "s2c_trajectory.png").string()).width, 720);
+}

@@ -10,6 +10,7 @@ int runBake(int argc, char** argv);
 int runBench(int argc, char** argv);
 int runFold(int argc, char** argv);
 int runWalk(int argc, char** argv);
+int runSimulate(int argc, char** argv);
 int runEditor(int argc, char** argv);
 
 }  // namespace foldvr::cli

@@ -1,0 +1,94 @@
+// foldvr simulate PROJECT --method s2c: the Steer-to-Center baseline walking the project's walkthrough path.
+#include <cmath>
+#include <cstdio>
+#include <filesystem>
+
+#include <glm/common.hpp>
+#include <nlohmann/json.hpp>
+
+#include "cli/arguments.h"
+#include "cli/commands.h"
+#include "foldvr/atomic_file.h"
+#include "foldvr/errors.h"
+#include "foldvr/image.h"
+#include "foldvr/navmesh.h"
+#include "foldvr/plan_canvas.h"
+#include "foldvr/project.h"
+#include "foldvr/steer_to_center.h"
+#include "foldvr/walkthrough.h"
+
+namespace foldvr::cli {
+namespace {
+
+const char* kHelp =
+    "usage: foldvr simulate PROJECT --method s2c [--out DIR]\n"
+    "  Simulates Steer-to-Center redirected walking (a re-implementation with OpenRDW's defaults: rotation gains\n"
+    "  0.49 / -0.2, curvature radius 7.5 m, 2:1-turn resets 0.5 m from the walls, translation not scaled) along the\n"
+    "  walkthrough path of `foldvr walk` (every quad of the navigation mesh) in the project's physical space.\n"
+    "  Prints resets per 100 m walked and the gains applied; --out DIR writes DIR/s2c.json and\n"
+    "  DIR/s2c_trajectory.png (the physical trajectory in P, resets marked).\n";
+
+void drawTrajectory(const std::string& path, const PhysicalSpace& space, const SteerToCenterResult& r) {
+    glm::dvec2 lo(INFINITY), hi(-INFINITY);
+    for (const glm::dvec2& c : space.corners()) lo = glm::min(lo, c), hi = glm::max(hi, c);
+    PlanCanvas canvas(lo - 0.25, hi + 0.25, 720);
+    const auto corners = space.corners();
+    canvas.polygon({corners.begin(), corners.end()}, {255, 255, 255, 255}, 2);
+    // Older steps fade so the latest laps stay readable.
+    for (size_t i = 1; i < r.physical.size(); ++i) {
+        const double age = double(i) / double(r.physical.size());
+        const auto shade = std::uint8_t(60 + 160 * age);
+        canvas.line(r.physical[i - 1], r.physical[i], {shade, std::uint8_t(shade / 2 + 60), 255, 255});
+    }
+    for (const glm::dvec2& p : r.resetsAt) canvas.disc(p, 2, {255, 80, 60, 255});
+    char label[160];
+    std::snprintf(label, sizeof label, "S2C: %.0f m walked, %zu resets (%.1f per 100 m)", r.virtualDistance,
+                  r.resetsAt.size(), r.resetsPer100m);
+    canvas.text({12, 24}, label, {230, 230, 230, 255});
+    writePng(path, canvas.image());
+}
+
+}  // namespace
+
+int runSimulate(int argc, char** argv) {
+    Arguments args(argc, argv, 1, {{"help", false}, {"method", true}, {"out", true}});
+    if (args.flag("help")) {
+        std::fputs(kHelp, stdout);
+        return 0;
+    }
+    if (args.positional().size() != 1) throw UsageError("simulate needs exactly one PROJECT");
+    const std::string method = args.value("method").value_or("s2c");
+    if (method != "s2c") throw UsageError("--method must be s2c (Steer-to-Center), not '" + method + "'");
+    const Project project = loadProject(args.positional()[0]);
+    const NavMesh navmesh = NavMesh::load(project.navmeshPath());
+    const SteerToCenterParameters parameters;
+    SteerToCenterParameters stepped = parameters;
+    stepped.stepLength = project.walk.speed / project.walk.frameRate;  // one simulated step per walkthrough frame
+    const SteerToCenterResult r = simulateSteerToCenter(coveringPath(navmesh), project.space, stepped);
+    std::printf("Steer-to-Center (re-implementation, OpenRDW defaults) in %.2f x %.2f m:\n", project.space.width,
+                project.space.depth);
+    std::printf("  walked %.1f m, %zu resets, %.2f resets per 100 m\n", r.virtualDistance, r.resetsAt.size(), r.resetsPer100m);
+    std::printf("  rotation gain |g| mean %.3f, max %.3f; curvature mean %.4f 1/m, max %.4f 1/m; translation gain %.2f\n",
+                r.rotationGainMean, r.rotationGainMax, r.curvatureMean, r.curvatureMax, r.translationGain);
+    std::printf("  furthest outside P: %.3f m (reset buffer %.2f m)\n", r.maxOutside, parameters.resetBuffer);
+    if (auto out = args.value("out")) {
+        std::filesystem::create_directories(*out);
+        const nlohmann::json doc = {{"format", "foldvr-s2c"},
+                                    {"version", 1},
+                                    {"walked_m", r.virtualDistance},
+                                    {"resets", r.resetsAt.size()},
+                                    {"resets_per_100m", r.resetsPer100m},
+                                    {"rotation_gain_mean", r.rotationGainMean},
+                                    {"rotation_gain_max", r.rotationGainMax},
+                                    {"curvature_mean_per_m", r.curvatureMean},
+                                    {"curvature_max_per_m", r.curvatureMax},
+                                    {"translation_gain", r.translationGain},
+                                    {"max_outside_m", r.maxOutside}};
+        writeFileAtomically(*out + "/s2c.json", doc.dump(1) + "\n");
+        drawTrajectory(*out + "/s2c_trajectory.png", project.space, r);
+        std::printf("wrote %s/s2c.json and %s/s2c_trajectory.png\n", out->c_str(), out->c_str());
+    }
+    return 0;
+}
+
+}  // namespace foldvr::cli
