@@ -12,6 +12,7 @@ namespace {
 const char* kUsage =
     "usage: foldvr [PROJECT]                 open the editor\n"
     "       foldvr info FILE                  statistics and validation of a scene, navigation mesh or project\n"
+    "       foldvr navmesh SCENE --out F.obj [--cell M] [--clearance M] [--max-slope DEG] [--floor Y]\n"
     "       foldvr new PROJECT --scene S --navmesh N [--space WxD] [--force]\n"
     "       foldvr render PROJECT [--eye x,y,z --yaw D --pitch D | --top] --size WxH --out F.png [--depth F.png]\n"
     "                             [--layer f|g [--range LO,HI]]\n"
@@ -36,6 +37,7 @@ const Command kCommands[] = {
     {"fold", foldvr::cli::runFold},
     {"walk", foldvr::cli::runWalk},
     {"simulate", foldvr::cli::runSimulate},
+    {"navmesh", foldvr::cli::runNavMesh},
     {"editor", foldvr::cli::runEditor},
 };
 

@@ -11,6 +11,7 @@ int runBench(int argc, char** argv);
 int runFold(int argc, char** argv);
 int runWalk(int argc, char** argv);
 int runSimulate(int argc, char** argv);
+int runNavMesh(int argc, char** argv);
 int runEditor(int argc, char** argv);
 
 }  // namespace foldvr::cli

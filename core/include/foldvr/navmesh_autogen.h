@@ -1,0 +1,43 @@
+#pragma once
+// A navigation mesh generated from the scene's walkable floor (issue 7, "auto-generate"): a grid of square quads
+// over the floor plan, each kept where the floor under it is walkable, level with the floor, and has head room.
+// Vertical lines through sample points are intersected with the scene's triangles (a CGAL AABB tree); a sample is
+// walkable when it meets an upward-facing surface no steeper than maxSlopeDegrees within stepTolerance of the
+// floor height, with no other surface within headClearance above it. The result is the largest edge-connected piece of walkable
+// cells, a valid NavMesh the designer then edits.
+#include <limits>
+
+#include "foldvr/navmesh.h"
+
+namespace foldvr {
+
+class Context;
+struct Scene;
+
+struct NavMeshGenerationParameters {
+    double cellSize = 1.0;          // metres, side of each quad: designers draw 1-2 m quads (METHOD.md) [0.05, 10]
+    double eyeHeight = 1.6;         // metres; the head room must hold the eyes plus headroom above them [0.1, 3]
+    double headClearance = 2.0;     // metres of free space above the floor (at least eyeHeight) [0.1, 10]
+    double maxSlopeDegrees = 30.0;  // steepest walkable surface [0, 89]
+    double stepTolerance = 0.25;    // metres a walkable surface may sit above or below the floor height [0, 2]
+    // Height of the floor; NaN picks the height where most cells can stand under a ceiling (the main indoor level;
+    // roofs open to the sky are left out unless nothing is covered).
+    double floorHeight = std::numeric_limits<double>::quiet_NaN();
+    // Each cell is tested at its centre and at four points this fraction of a half cell towards its corners, so a
+    // cell half over a wall or a stair well is left out [0, 0.95].
+    double cornerInset = 0.7;
+};
+
+struct GeneratedNavMesh {
+    RawPolygonMesh mesh;           // quads at the floor height, counter-clockwise seen from +Y
+    double floorHeight = 0.0;      // metres (found or given)
+    size_t walkableCells = 0;      // before keeping the largest connected piece
+    size_t keptCells = 0;
+};
+
+// Throws InputError(sourceName, ...) when the parameters are out of range or no walkable floor is found.
+// Progress "navmesh" per grid row; cancellation is polled per row.
+GeneratedNavMesh generateNavMesh(const Scene& scene, const NavMeshGenerationParameters& parameters,
+                                 const std::string& sourceName, Context& context);
+
+}  // namespace foldvr

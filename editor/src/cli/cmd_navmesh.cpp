@@ -1,0 +1,70 @@
+// foldvr navmesh SCENE --out F.obj: a navigation mesh generated from the scene's walkable floor.
+#include <cstdio>
+
+#include "cli/arguments.h"
+#include "cli/commands.h"
+#include "cli/progress_bar.h"
+#include "foldvr/context.h"
+#include "foldvr/errors.h"
+#include "foldvr/gltf_loader.h"
+#include "foldvr/navmesh.h"
+#include "foldvr/navmesh_autogen.h"
+
+namespace foldvr::cli {
+namespace {
+
+const char* kHelp =
+    "usage: foldvr navmesh SCENE --out F.obj [--cell M] [--eye-height M] [--clearance M] [--max-slope DEG]\n"
+    "                      [--step M] [--floor Y]\n"
+    "  Generates a quad navigation mesh over the scene's walkable floor: a grid of --cell metre quads (default 1)\n"
+    "  kept where an upward-facing surface no steeper than --max-slope (default 30) lies within --step (default\n"
+    "  0.25 m) of the floor height with --clearance (default 2 m, at least --eye-height, default 1.6) of head room,\n"
+    "  the largest connected piece. The floor height is --floor, or the level where most cells stand under a\n"
+    "  ceiling. The result is validated like any navigation mesh and written atomically.\n";
+
+class NavMeshConsole : public ConsoleContext {
+public:
+    void progress(const std::string&, size_t done, size_t total) override {
+        bar_.update(done, total);
+        if (InterruptGuard::interrupted()) requestCancel();
+    }
+    void done() { bar_.finish(); }
+
+private:
+    ProgressBar bar_{"rows"};
+};
+
+}  // namespace
+
+int runNavMesh(int argc, char** argv) {
+    Arguments args(argc, argv, 1, {{"help", false}, {"out", true}, {"cell", true}, {"eye-height", true},
+                                   {"clearance", true}, {"max-slope", true}, {"step", true}, {"floor", true}});
+    if (args.flag("help")) {
+        std::fputs(kHelp, stdout);
+        return 0;
+    }
+    if (args.positional().size() != 1) throw UsageError("navmesh needs exactly one SCENE");
+    const std::string scenePath = args.positional()[0], out = args.required("out");
+    NavMeshGenerationParameters p;
+    p.cellSize = args.number("cell").value_or(p.cellSize);
+    p.eyeHeight = args.number("eye-height").value_or(p.eyeHeight);
+    p.headClearance = args.number("clearance").value_or(p.headClearance);
+    p.maxSlopeDegrees = args.number("max-slope").value_or(p.maxSlopeDegrees);
+    p.stepTolerance = args.number("step").value_or(p.stepTolerance);
+    p.floorHeight = args.number("floor").value_or(p.floorHeight);
+    NavMeshConsole context;
+    GltfLoadOptions geometryOnly;
+    geometryOnly.loadImages = false;
+    const Scene scene = loadGltf(scenePath, context, geometryOnly);
+    InterruptGuard interrupt;
+    const GeneratedNavMesh generated = generateNavMesh(scene, p, scenePath, context);
+    context.done();
+    const NavMesh mesh = NavMesh::fromRaw(generated.mesh, out);
+    mesh.save(out);
+    std::printf("floor at y = %.3f m; %zu walkable cells, kept the largest piece: %zu quads of %.2f m, %.1f m^2; wrote %s\n",
+                generated.floorHeight, generated.walkableCells, generated.keptCells, p.cellSize, mesh.walkableArea(),
+                out.c_str());
+    return 0;
+}
+
+}  // namespace foldvr::cli
