@@ -194,6 +194,9 @@ StoredFolding loadFolding(const std::string& folder, const NavMesh& navmesh) {
         if (!p.is_array() || p.size() != 2 || !p[0].is_number() || !p[1].is_number())
             throw InputError(jsonPath, "a mass has no [x, z] position");
         stored.masses.emplace_back(p[0].get<double>(), p[1].get<double>());
+        const auto& sensitivity = m.value("sensitivity", nlohmann::json());
+        if (!sensitivity.is_number()) throw InputError(jsonPath, "a mass has no sensitivity");
+        stored.sensitivity.push_back(sensitivity.get<double>());
     }
     stored.featureGuidance = doc.value("feature_guidance", true);
     return stored;

@@ -255,6 +255,18 @@ private:
     int keep_, remove_;
 };
 
+// The whole mesh replaced (auto-generation): undoable like any edit, the previous mesh being the snapshot.
+class ReplaceMesh : public EditCommand {
+public:
+    ReplaceMesh(RawPolygonMesh mesh, std::string name) : mesh_(std::move(mesh)), name_(std::move(name)) {}
+    std::string name() const override { return name_; }
+    void apply(RawPolygonMesh& mesh, double) const override { mesh = mesh_; }
+
+private:
+    RawPolygonMesh mesh_;
+    std::string name_;
+};
+
 }  // namespace
 
 std::unique_ptr<EditCommand> addQuad(const std::array<glm::dvec2, 4>& corners) { return std::make_unique<AddQuad>(corners); }
@@ -268,6 +280,9 @@ std::unique_ptr<EditCommand> moveVertices(std::vector<int> vertices, glm::dvec2 
 std::unique_ptr<EditCommand> deleteFaces(std::vector<int> faces) { return std::make_unique<DeleteFaces>(std::move(faces)); }
 std::unique_ptr<EditCommand> splitQuad(int face, int edge) { return std::make_unique<SplitQuad>(face, edge); }
 std::unique_ptr<EditCommand> weldVertices(int keep, int remove) { return std::make_unique<WeldVertices>(keep, remove); }
+std::unique_ptr<EditCommand> replaceMesh(RawPolygonMesh mesh, std::string name) {
+    return std::make_unique<ReplaceMesh>(std::move(mesh), std::move(name));
+}
 
 SnapResult snapPoint(const RawPolygonMesh& mesh, glm::dvec2 p, const SnapSettings& settings, const std::vector<int>& ignore) {
     if (settings.toVertices && settings.vertexRadius > 0) {

@@ -285,3 +285,25 @@ TEST(NavMeshEdit, HundredRandomEditsUndoneGiveTheOriginalFileBack) {
 
 }  // namespace
 }  // namespace foldvr
+
+namespace foldvr {
+namespace {
+
+TEST(NavMeshEdit, ReplacingTheWholeMeshIsOneUndoableStep) {
+    NavMeshDocument doc = stripDocument();
+    const RawPolygonMesh before = doc.mesh();
+    RawPolygonMesh generated;
+    generated.vertices = {{0, 0, 0}, {0, 0, 2}, {2, 0, 2}, {2, 0, 0}};
+    generated.faces = {{0, 1, 2, 3}};
+    doc.execute(replaceMesh(generated, "Generate from floor"));
+    EXPECT_EQ(doc.mesh().faces, generated.faces);
+    EXPECT_TRUE(doc.report().ok()) << doc.report().summary();
+    EXPECT_EQ(doc.history().undoName(), "Generate from floor");
+    ASSERT_TRUE(doc.undo());
+    EXPECT_EQ(doc.mesh().vertices, before.vertices);
+    EXPECT_EQ(doc.mesh().faces, before.faces);
+    EXPECT_FALSE(doc.dirty());
+}
+
+}  // namespace
+}  // namespace foldvr

@@ -62,6 +62,7 @@ void saveFoldResult(const std::string& folder, const NavMesh& navmesh, const Fol
 struct StoredFolding {
     std::vector<glm::dvec2> vertices;
     std::vector<glm::dvec2> masses;
+    std::vector<double> sensitivity;  // S_i per mass (the levels follow from it: sensitivityLevels)
     bool featureGuidance = true;
 };
 StoredFolding loadFolding(const std::string& folder, const NavMesh& navmesh);

@@ -53,6 +53,8 @@ std::unique_ptr<EditCommand> deleteFaces(std::vector<int> faces);
 std::unique_ptr<EditCommand> splitQuad(int face, int edge);
 // Replaces vertex `remove` by `keep` in every face and deletes it. Refused when both are corners of one face.
 std::unique_ptr<EditCommand> weldVertices(int keep, int remove);
+// Replaces the whole mesh by `mesh` (the auto-generated one); `name` for the history.
+std::unique_ptr<EditCommand> replaceMesh(RawPolygonMesh mesh, std::string name);
 
 // Snapping of a top-view point: to the nearest existing vertex within vertexRadius first, else to the grid.
 struct SnapSettings {
