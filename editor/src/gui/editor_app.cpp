@@ -23,6 +23,8 @@
 #include "foldvr/render/gl_context.h"
 #include "foldvr/render/scene_renderer.h"
 #include "foldvr/view_defaults.h"
+#include "gui/folding_panel.h"
+#include "gui/generate_popup.h"
 #include "gui/parameters_panel.h"
 #include "gui/status_bar.h"
 #include "gui/top_view_panel.h"
@@ -145,7 +147,7 @@ void handleCameraInput(OrbitCamera& orbit) {
     if (io.MouseWheel != 0.0f) orbit.distance = std::clamp(orbit.distance * std::pow(0.9, io.MouseWheel), 0.5, 5000.0);
 }
 
-void drawSidePanel(Document* doc, LogContext& log, TopViewPanel& topView, const Layout& layout) {
+void drawSidePanel(Document* doc, LogContext& log, TopViewPanel& topView, GeneratePopup& generate, const Layout& layout) {
     ImGui::SetNextWindowPos(ImVec2(0, 0), ImGuiCond_FirstUseEver);
     ImGui::SetNextWindowSize(ImVec2(layout.sideWidth, std::round(layout.height * 0.45f)), ImGuiCond_FirstUseEver);
     ImGui::Begin("Project");
@@ -176,6 +178,7 @@ void drawSidePanel(Document* doc, LogContext& log, TopViewPanel& topView, const 
         ImGui::EndDisabled();
         if (history.canRedo() && ImGui::IsItemHovered(ImGuiHoveredFlags_AllowWhenDisabled))
             ImGui::SetTooltip("%s (Ctrl+Y, Ctrl+Shift+Z)", history.redoName().c_str());
+        generate.draw(doc->scene, doc->project.scene, doc->navmesh);
         ImGui::Text("Physical space: %.1f x %.1f m", doc->project.space.width, doc->project.space.depth);
     }
     ImGui::Separator();
@@ -232,6 +235,9 @@ int runEditorApp(const EditorOptions& options) {
         OrbitCamera orbit;
         TopViewPanel topView([&log](const std::string& message) { log.log(LogLevel::Warning, message); });
         ParametersPanel parameters;
+        const auto warn = [&log](const std::string& message) { log.log(LogLevel::Warning, message); };
+        GeneratePopup generate(warn);
+        FoldingPanel folding(warn);
         StatusBar statusBar;
         if (!options.projectPath.empty()) {
             try {
@@ -261,7 +267,7 @@ int runEditorApp(const EditorOptions& options) {
             const ImVec2 display = ImGui::GetIO().DisplaySize;
             const Layout layout = Layout::of(display.x, display.y);
             handleCameraInput(orbit);
-            drawSidePanel(doc.get(), log, topView, layout);
+            drawSidePanel(doc.get(), log, topView, generate, layout);
             if (doc) {
                 handleShortcuts(*doc, topView, log);
                 ImGui::SetNextWindowPos(ImVec2(0, std::round(layout.height * 0.45f)), ImGuiCond_FirstUseEver);
@@ -274,6 +280,12 @@ int runEditorApp(const EditorOptions& options) {
                 ImGui::SetNextWindowPos(ImVec2(display.x - layout.topViewWidth, 0), ImGuiCond_FirstUseEver);
                 ImGui::SetNextWindowSize(ImVec2(layout.topViewWidth, layout.height), ImGuiCond_FirstUseEver);
                 topView.draw(doc->navmesh, doc->project.space);
+                // Over the lower part of the 3D viewport at first.
+                const float middle = display.x - layout.sideWidth - layout.topViewWidth;
+                ImGui::SetNextWindowPos(ImVec2(layout.sideWidth + 8, std::round(layout.height * 0.5f)), ImGuiCond_FirstUseEver);
+                ImGui::SetNextWindowSize(ImVec2(std::max(200.0f, middle - 16), std::round(layout.height * 0.5f) - 8),
+                                         ImGuiCond_FirstUseEver);
+                folding.draw(doc->navmesh.mesh(), doc->navmesh.report().ok(), doc->project);
             }
             statusBar.draw({doc ? doc->name() : "", doc && doc->dirty(), "", 0.0f, log.lines.empty() ? "" : log.lines.back()});
             ImGui::Render();

@@ -1,0 +1,24 @@
+#pragma once
+// "Generate from floor": the navigation mesh generated from the scene's walkable floor (navmesh_autogen.h) with the
+// designer's cell size, head room and slope, replacing the mesh as one undoable edit.
+#include <functional>
+#include <string>
+
+#include "foldvr/navmesh_autogen.h"
+#include "foldvr/navmesh_edit.h"
+#include "foldvr/scene.h"
+
+namespace foldvr::gui {
+
+class GeneratePopup {
+public:
+    explicit GeneratePopup(std::function<void(const std::string&)> log) : log_(std::move(log)) {}
+    // A button that opens the popup; Generate runs generateNavMesh and executes replaceMesh on `doc`.
+    void draw(const Scene& scene, const std::string& sceneName, NavMeshDocument& doc);
+
+private:
+    std::function<void(const std::string&)> log_;
+    NavMeshGenerationParameters parameters_;
+};
+
+}  // namespace foldvr::gui
