@@ -13,7 +13,8 @@ layout(location = 4) in vec4 inJacobian;  // column-major
 // The feature buffer TB, one RGBA32F layer, fetched at the nearest texel (no filtering: p_max belongs to one texel
 // and must not be blended with a neighbour's): (density, p_max.x, p_max.y, -).
 layout(binding = 1) uniform sampler2DArray uFeatureBuffer;
-uniform vec2 uOrigin;      // top-view (x, z) of texel (0, 0)'s corner
+uniform vec2 uOrigin;      // top-view (x, z) of grid cell (0, 0)'s corner
+uniform ivec2 uOffset;     // this buffer's texel (0, 0) is grid cell uOffset (FeatureBuffer::offset)
 uniform float uTexelSize;  // metres
 uniform ivec2 uSize;       // texels
 uniform float uEpsilon;    // metres from p_max to q
@@ -32,10 +33,14 @@ layout(xfb_buffer = 0, xfb_offset = 0, xfb_stride = 12) out vec3 vPhysical;
 
 // FeatureBuffer::texelAt: clamp in float before converting, so points far outside the buffer stay defined.
 ivec2 texelAt(vec2 p) {
-    return ivec2(clamp(floor((p - uOrigin) / uTexelSize), vec2(0.0), vec2(uSize - 1)));
+    return ivec2(clamp(floor((p - uOrigin) / uTexelSize) - vec2(uOffset), vec2(0.0), vec2(uSize - 1)));
 }
 
 vec2 refine(vec2 p, vec2 mapped) {
+    // FeatureBuffer::covers: outside TB there is no feature information (a clamped fetch would give a local
+    // maximum metres away), so the vertex keeps p'.
+    const vec2 f = floor((p - uOrigin) / uTexelSize) - vec2(uOffset);
+    if (any(lessThan(f, vec2(0.0))) || any(greaterThanEqual(f, vec2(uSize)))) return mapped;
     const ivec2 t = texelAt(p);
     const vec4 a = texelFetch(uFeatureBuffer, ivec3(t, 0), 0);
     const float density = a.x;

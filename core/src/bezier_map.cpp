@@ -287,7 +287,7 @@ glm::dvec2 BezierMap::map(glm::dvec2 p) const {
     return extend(nearest, region(nearest, p), p);
 }
 
-glm::dvec2 BezierMap::mapFrom(int homeQuad, glm::dvec2 p) const {
+int BezierMap::mapFromQuad(int homeQuad, glm::dvec2 p) const {
     FOLDVR_CHECK(homeQuad >= 0 && size_t(homeQuad) < quads_.size(), "home quad out of range");
     // The home's region is that of the nearest quad joined to it through quads closer than its own margin.
     const double dHome = distance(homeQuad, p);
@@ -295,7 +295,12 @@ glm::dvec2 BezierMap::mapFrom(int homeQuad, glm::dvec2 p) const {
     double dNearest = dHome;
     for (const Member& m : reach(homeQuad, p, dHome + marginAt(dHome)))
         if (m.distance < dNearest || (m.distance == dNearest && m.quad < nearest)) nearest = m.quad, dNearest = m.distance;
-    if (dNearest == 0.0) return bezierIn(nearest, p);  // on M within the region
+    return nearest;
+}
+
+glm::dvec2 BezierMap::mapFrom(int homeQuad, glm::dvec2 p) const {
+    const int nearest = mapFromQuad(homeQuad, p);
+    if (distance(nearest, p) == 0.0) return bezierIn(nearest, p);  // on M within the region
     return extend(nearest, region(nearest, p), p);
 }
 

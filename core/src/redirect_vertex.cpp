@@ -18,17 +18,22 @@ constexpr double kMinMappedOffset = 1e-12;
 
 size_t FeatureBuffer::texelAt(glm::dvec2 p) const {
     if (width <= 0 || height <= 0) return 0;  // callers check for an empty buffer; 0 keeps the index harmless
-    const double fx = std::floor((p.x - origin.x) / texelSize), fy = std::floor((p.y - origin.y) / texelSize);
+    const double fx = std::floor((p.x - origin.x) / texelSize) - offset.x, fy = std::floor((p.y - origin.y) / texelSize) - offset.y;
     // Clamp in double first: a point far outside would overflow int.
     const int x = int(std::clamp(fx, 0.0, double(width - 1))), y = int(std::clamp(fy, 0.0, double(height - 1)));
     return size_t(y) * size_t(width) + size_t(x);
+}
+
+bool FeatureBuffer::covers(glm::dvec2 p) const {
+    const double fx = std::floor((p.x - origin.x) / texelSize) - offset.x, fy = std::floor((p.y - origin.y) / texelSize) - offset.y;
+    return fx >= 0.0 && fy >= 0.0 && fx < double(width) && fy < double(height);
 }
 
 glm::vec3 redirectVertex(const RedirectedVertex& vertex, const FeatureBuffer& tb, const RenderParameters& parameters) {
     const glm::dvec2 p(vertex.position.x, vertex.position.z);
     const glm::dvec2 mapped(vertex.mapped);  // p', the global step
     glm::dvec2 final = mapped;
-    if (parameters.refinement && tb.width > 0 && tb.height > 0) {
+    if (parameters.refinement && tb.width > 0 && tb.height > 0 && tb.covers(p)) {
         const size_t t = tb.texelAt(p);
         const double density = tb.density[t];
         const glm::dvec2 pMax(tb.localMax[t]);

@@ -4,7 +4,6 @@
 #include <algorithm>
 #include <atomic>
 #include <cmath>
-#include <deque>
 #include <functional>
 #include <limits>
 #include <sstream>
@@ -22,6 +21,7 @@
 #include "foldvr/navmesh.h"
 #include "foldvr/redirection.h"
 #include "foldvr/scene.h"
+#include "redirect_local_max.h"
 
 namespace foldvr {
 
@@ -82,19 +82,18 @@ std::vector<int> triangleHomes(const BezierMap& map, const glm::dvec2 corners[3]
     return homes;
 }
 
-void buildCopies(const Scene& scene, const BezierMap& map, RedirectedScene& out, Context& context) {
-    // Triangles in range order, with their range.
-    std::vector<std::pair<std::uint32_t, int>> triangles;
-    for (size_t r = 0; r < scene.ranges.size(); ++r) {
-        const DrawRange& range = scene.ranges[r];
-        for (std::uint32_t i = 0; i + 3 <= range.indexCount; i += 3)
-            triangles.push_back({(range.firstIndex + i) / 3, int(r)});
-    }
+// Fills out.vertices and out.batches; anchors[i] = BezierMap::mapFromQuad(home, p) of vertex i, the quad whose
+// piece of the map vertex i follows (attachLocalMaxima maps p_max with it).
+void buildCopies(const TessellatedTriangles& mesh, const BezierMap& map, RedirectedScene& out, std::vector<int>& anchors,
+                 Context& context) {
+    // Triangles in range order (tessellateForRedirection keeps it), with their range.
+    std::vector<std::pair<std::uint32_t, int>> triangles(mesh.rangeOfTriangle.size());
+    for (size_t t = 0; t < triangles.size(); ++t) triangles[t] = {std::uint32_t(t), mesh.rangeOfTriangle[t]};
     std::vector<std::vector<int>> homes(triangles.size());
     parallelFor(triangles.size(), context, "redirect: homes", [&](size_t i) {
         const std::uint32_t t = triangles[i].first;
         glm::dvec2 corners[3];
-        for (int k = 0; k < 3; ++k) corners[k] = topView(scene.vertices[scene.indices[3 * t + k]].position);
+        for (int k = 0; k < 3; ++k) corners[k] = topView(mesh.vertices[mesh.indices[3 * t + k]].position);
         homes[i] = triangleHomes(map, corners);
     });
     std::vector<Copy> copies;
@@ -106,14 +105,18 @@ void buildCopies(const Scene& scene, const BezierMap& map, RedirectedScene& out,
         return std::tie(a.home, a.range, a.triangle) < std::tie(b.home, b.range, b.triangle);
     });
     out.vertices.resize(copies.size() * 3);
+    anchors.assign(out.vertices.size(), 0);
     parallelFor(copies.size(), context, "redirect: global map", [&](size_t i) {
         const Copy& c = copies[i];
         for (int k = 0; k < 3; ++k) {
-            const SceneVertex& v = scene.vertices[scene.indices[3 * c.triangle + k]];
+            const SceneVertex& v = mesh.vertices[mesh.indices[3 * c.triangle + k]];
             RedirectedVertex& rv = out.vertices[3 * i + size_t(k)];
             rv.position = v.position;
             rv.uv = v.uv;
-            rv.mapped = glm::vec2(map.mapFrom(c.home, topView(v.position)));
+            const glm::dvec2 p = topView(v.position);
+            const int anchor = map.mapFromQuad(c.home, p);
+            anchors[3 * i + size_t(k)] = anchor;
+            rv.mapped = glm::vec2(map.mapFrom(anchor, p));  // == mapFrom(c.home, p)
         }
     });
     for (size_t i = 0; i < copies.size(); ++i) {
@@ -121,23 +124,6 @@ void buildCopies(const Scene& scene, const BezierMap& map, RedirectedScene& out,
             out.batches.back().range != copies[i].range)
             out.batches.push_back({std::uint32_t(3 * i), 0, copies[i].range, copies[i].home});
         out.batches.back().vertexCount += 3;
-    }
-}
-
-// Sliding maximum with argmax over windows [i - half, i + half] (clipped) of a line of `count` values read through
-// value(j); ties go to the lowest j (a monotonic deque that keeps equal earlier entries in front).
-template <class Value>
-void slidingArgmax(int count, int half, const Value& value, std::vector<int>& argmax) {
-    argmax.assign(size_t(count), 0);
-    std::deque<int> window;
-    int next = 0;
-    for (int i = 0; i < count; ++i) {
-        for (; next <= std::min(count - 1, i + half); ++next) {
-            while (!window.empty() && value(window.back()) < value(next)) window.pop_back();
-            window.push_back(next);
-        }
-        while (window.front() < i - half) window.pop_front();
-        argmax[size_t(i)] = window.front();
     }
 }
 
@@ -189,27 +175,12 @@ void buildFeatureBuffer(const Scene& scene, const NavMesh& navmesh, const Bezier
     context.progress("redirect: feature buffer", 1, 3);
 
     tb.density.resize(n);
-    for (size_t i = 0; i < n; ++i)
-        tb.density[i] = top[i] == kEmpty ? 0.0f
-                                         : float(std::clamp((top[i] - parameters.rMin) / (parameters.rMax - parameters.rMin), 0.0, 1.0));
+    for (size_t i = 0; i < n; ++i) tb.density[i] = redirect_detail::normalisedDensity(top[i], parameters.rMin, parameters.rMax);
 
-    // Local maximum in a square window of localMaxWindow metres (2 half + 1 texels) centred on each texel, by a
-    // separable sliding max with argmax: rows, then columns over the row results. Lowest y among tied rows, and
-    // within that row the lowest x, is the lowest texel index: ties go to the lowest index. (OpenCV's dilate gives
-    // the maximum but not where it is, and the deque is O(1) per texel whatever the window.)
-    const int half = int(std::floor(0.5 * parameters.localMaxWindow / tb.texelSize));
-    std::vector<int> rowArg(n), line;
-    for (int y = 0; y < tb.height; ++y) {
-        const size_t base = size_t(y) * size_t(tb.width);
-        slidingArgmax(tb.width, half, [&](int x) { return top[base + size_t(x)]; }, line);
-        for (int x = 0; x < tb.width; ++x) rowArg[base + size_t(x)] = int(base) + line[size_t(x)];
-    }
-    std::vector<int> arg(n);
-    for (int x = 0; x < tb.width; ++x) {
-        auto at = [&](int y) { return size_t(y) * size_t(tb.width) + size_t(x); };
-        slidingArgmax(tb.height, half, [&](int y) { return top[size_t(rowArg[at(y)])]; }, line);
-        for (int y = 0; y < tb.height; ++y) arg[at(y)] = rowArg[at(line[size_t(y)])];
-    }
+    // Local maximum in a square window of localMaxWindow metres (2 half + 1 texels) centred on each texel.
+    const int half = redirect_detail::localMaxHalfWindow(parameters.localMaxWindow, tb.texelSize);
+    std::vector<int> arg;
+    redirect_detail::localMaxima(top, tb.width, tb.height, half, arg);
     context.progress("redirect: feature buffer", 2, 3);
 
     // The map at each distinct p_max only (neighbouring texels mostly share their local maximum), in p_max's own
@@ -237,6 +208,7 @@ void buildFeatureBuffer(const Scene& scene, const NavMesh& navmesh, const Bezier
         tb.localMaxMapped[i] = mappedU[u];
         tb.jacobian[i] = jacobianU[u];
     }
+    tb.topView = std::move(top);
     context.progress("redirect: feature buffer", 3, 3);
 }
 
@@ -245,21 +217,27 @@ void buildFeatureBuffer(const Scene& scene, const NavMesh& navmesh, const Bezier
 constexpr double kSameRegion = 1e-9;
 // Metres: the central-difference step of mapFrom(home, .) where the home's region differs from p_max's own.
 constexpr double kJacobianStep = 1e-4;
+// Relative to |p_max - p|: how far p'_max may lie from its first-order prediction p' + J (p_max - p) before p and
+// p_max count as lying on two sides of a seam of the copy's map. Within a piece the error is second order, about
+// |d^2 map| |p_max - p|^2 / 2 with |p_max - p| under 0.75 m: under half of |p_max - p| wherever the map is smooth
+// at the window's scale, while a seam is a jump of metres.
+constexpr double kSeamTolerance = 0.5;
 
-// Per vertex copy, p'_max and J in the copy's home region (redirection.h). Computed once per distinct
-// (home quad, p_max texel): the copies of one batch mostly share their local maxima.
-void attachLocalMaxima(const BezierMap& map, RedirectedScene& out, Context& context) {
+// Per vertex copy, p'_max and J in the piece of the map the vertex follows: mapFrom(anchor, .) with anchor =
+// mapFromQuad(home, p), not mapFrom(home, .), which can switch to another region between p and p_max where the
+// home quad is far from p (a face copied across a thin wall), and put p'_max metres away from p' (the refinement
+// then moved vertices by up to 7 m on the sample project). Computed once per distinct (anchor quad, p_max texel).
+void attachLocalMaxima(const BezierMap& map, const std::vector<int>& anchors, RedirectedScene& out, Context& context) {
     const FeatureBuffer& tb = out.featureBuffer;
     if (tb.width <= 0 || tb.height <= 0) return;
-    // (home quad, texel of p_max); p_max as the vertex program reads it: TB's localMax at the vertex's texel.
+    // (anchor quad, texel of p_max); p_max as the vertex program reads it: TB's localMax at the vertex's texel.
     std::vector<std::pair<int, size_t>> keys(out.vertices.size());
     std::vector<glm::vec2> pMaxOf(out.vertices.size());
-    for (const RedirectedBatch& batch : out.batches)
-        for (std::uint32_t i = batch.firstVertex; i < batch.firstVertex + batch.vertexCount; ++i) {
-            const RedirectedVertex& v = out.vertices[i];
-            pMaxOf[i] = tb.localMax[tb.texelAt({v.position.x, v.position.z})];
-            keys[i] = {batch.homeQuad, tb.texelAt(glm::dvec2(pMaxOf[i]))};
-        }
+    for (size_t i = 0; i < out.vertices.size(); ++i) {
+        const RedirectedVertex& v = out.vertices[i];
+        pMaxOf[i] = tb.localMax[tb.texelAt({v.position.x, v.position.z})];
+        keys[i] = {anchors[i], tb.texelAt(glm::dvec2(pMaxOf[i]))};
+    }
     std::vector<std::pair<int, size_t>> unique(keys);
     std::sort(unique.begin(), unique.end());
     unique.erase(std::unique(unique.begin(), unique.end()), unique.end());
@@ -286,9 +264,22 @@ void attachLocalMaxima(const BezierMap& map, RedirectedScene& out, Context& cont
         jacobianU[i] = glm::vec4(j[0][0], j[0][1], j[1][0], j[1][1]);
     });
     for (size_t i = 0; i < out.vertices.size(); ++i) {
+        RedirectedVertex& v = out.vertices[i];
         const size_t u = slot(i);
-        out.vertices[i].localMaxMapped = mappedU[u];
-        out.vertices[i].jacobian = jacobianU[u];
+        v.localMaxMapped = mappedU[u];
+        v.jacobian = jacobianU[u];
+        // A seam of the copy's map between p and p_max (its region changes there, or J at p_max straddles one):
+        // p'_max is then not where p's piece of the map puts p_max, and W anchored there would carry the vertex
+        // metres away. Within one piece the map is smooth at the scale of the
+        // window, so p'_max stays within kSeamTolerance |p_max - p| of its first-order prediction p' + J (p_max - p).
+        // Beyond that the vertex has no local rigid frame: J = 0, and the vertex program keeps it at p'.
+        const glm::dvec2 p(v.position.x, v.position.z), pMax(pMaxOf[i]);
+        const glm::dmat2 j(v.jacobian.x, v.jacobian.y, v.jacobian.z, v.jacobian.w);
+        const glm::dvec2 predicted = glm::dvec2(v.mapped) + j * (pMax - p);
+        if (glm::length(glm::dvec2(v.localMaxMapped) - predicted) > kSeamTolerance * glm::length(pMax - p)) {
+            v.jacobian = glm::vec4(0.0f);
+            ++out.seamVertices;
+        }
     }
 }
 
@@ -300,12 +291,23 @@ RedirectedScene buildRedirectedScene(const Scene& scene, const NavMesh& navmesh,
         throw InputError("", "redirection: the feature map does not match the atlas (" + std::to_string(featureMap.f.size()) +
                                  " vs " + std::to_string(atlas.texelTriangle.size()) + " texels)");
     RedirectedScene out;
-    buildCopies(scene, map, out, context);
+    std::vector<int> anchors;
+    out.sceneTriangles = scene.triangleCount();
+    out.maxEdgeLength = maxTessellationEdge(navmesh);
+    {
+        const TessellatedTriangles mesh = tessellateForRedirection(scene, out.maxEdgeLength);
+        out.tessellatedTriangles = mesh.rangeOfTriangle.size();
+        if (mesh.capped > 0)
+            context.warn("redirection: " + std::to_string(mesh.capped) + " triangles need more than " +
+                            std::to_string(kMaxTessellationPieces) + " pieces and keep longer edges");
+        buildCopies(mesh, map, out, anchors, context);
+    }
     buildFeatureBuffer(scene, navmesh, map, atlas, featureMap, parameters, out.featureBuffer, context);
-    attachLocalMaxima(map, out, context);
+    attachLocalMaxima(map, anchors, out, context);
     std::ostringstream s;
-    s << "redirection: " << scene.triangleCount() << " triangles, " << out.vertices.size() / 3 << " drawn ("
-      << out.copiedFaces << " copied), " << out.batches.size() << " batches; feature buffer "
+    s << "redirection: " << scene.triangleCount() << " triangles, " << out.tessellatedTriangles << " after cutting edges over "
+      << out.maxEdgeLength << " m, " << out.vertices.size() / 3 << " drawn ("
+      << out.copiedFaces << " copied), " << out.seamVertices << " vertices with p_max across a seam, " << out.batches.size() << " batches; feature buffer "
       << out.featureBuffer.width << " x " << out.featureBuffer.height;
     context.info(s.str());
     return out;

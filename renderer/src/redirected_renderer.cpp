@@ -18,7 +18,7 @@ constexpr int kFeatureLayers = 1;
 // TB as one RGBA32F layer (layout in redirect.vert): density and p_max. p'_max and J travel per vertex copy
 // (RedirectedVertex), so FeatureBuffer::localMaxMapped / jacobian are not uploaded. An empty buffer becomes one
 // texel of density 0, so the shader's fetch stays defined and refinement leaves p' unchanged.
-gl::Texture uploadFeatureBuffer(const FeatureBuffer& tb, int& width, int& height) {
+std::vector<float> packFeatureBuffer(const FeatureBuffer& tb, int& width, int& height) {
     const bool empty = tb.width <= 0 || tb.height <= 0;
     width = empty ? 1 : tb.width;
     height = empty ? 1 : tb.height;
@@ -34,6 +34,10 @@ gl::Texture uploadFeatureBuffer(const FeatureBuffer& tb, int& width, int& height
         layer0[1] = tb.localMax[i].x;
         layer0[2] = tb.localMax[i].y;
     }
+    return data;
+}
+
+gl::Texture createFeatureTexture(int width, int height) {
     unsigned name = 0;
     glCreateTextures(GL_TEXTURE_2D_ARRAY, 1, &name);
     gl::Texture texture(name);
@@ -41,12 +45,15 @@ gl::Texture uploadFeatureBuffer(const FeatureBuffer& tb, int& width, int& height
     // texelFetch ignores filtering, but an incomplete (mipmapped-filter) texture would read as zero.
     glTextureParameteri(name, GL_TEXTURE_MIN_FILTER, GL_NEAREST);
     glTextureParameteri(name, GL_TEXTURE_MAG_FILTER, GL_NEAREST);
+    return texture;
+}
+
+void writeFeatureTexture(unsigned name, int width, int height, const std::vector<float>& data) {
     GLint unpackAlignment = 4;
     glGetIntegerv(GL_UNPACK_ALIGNMENT, &unpackAlignment);
     glPixelStorei(GL_UNPACK_ALIGNMENT, 4);
     glTextureSubImage3D(name, 0, 0, 0, 0, width, height, kFeatureLayers, GL_RGBA, GL_FLOAT, data.data());
     glPixelStorei(GL_UNPACK_ALIGNMENT, unpackAlignment);
-    return texture;
 }
 
 // The texture-array binding of kFeatureUnit, put back at scope exit (GlStateGuard covers unit 0 only).
@@ -69,15 +76,13 @@ bool batchVisible(const RedirectedBatch& batch, const std::vector<int>& visibleQ
 
 RedirectedRenderer::RedirectedRenderer(const SceneGpu& sceneGpu, const RedirectedScene& redirected)
     : sceneGpu_(sceneGpu), batches_(redirected.batches), vertexCount_(redirected.vertices.size()),
-      origin_(redirected.featureBuffer.origin), texelSize_(redirected.featureBuffer.texelSize),
       program_("redirect.vert", "scene.frag") {
-    FOLDVR_CHECK(texelSize_ > 0.0, "feature buffer texel size must be positive");
     const int rangeCount = int(sceneGpu.scene().ranges.size());
     for (const RedirectedBatch& b : batches_) {
         FOLDVR_CHECK(size_t(b.firstVertex) + b.vertexCount <= vertexCount_, "redirected batch past the vertices");
         FOLDVR_CHECK(b.range >= 0 && b.range < rangeCount, "redirected batch names no scene range");
     }
-    featureBuffer_ = uploadFeatureBuffer(redirected.featureBuffer, width_, height_);
+    setFeatureBuffer(redirected.featureBuffer);
 
     unsigned name = 0;
     glCreateBuffers(1, &name);
@@ -103,6 +108,19 @@ RedirectedRenderer::RedirectedRenderer(const SceneGpu& sceneGpu, const Redirecte
     }
 }
 
+void RedirectedRenderer::setFeatureBuffer(const FeatureBuffer& tb) {
+    FOLDVR_CHECK(tb.texelSize > 0.0, "feature buffer texel size must be positive");
+    int width = 1, height = 1;
+    const std::vector<float> data = packFeatureBuffer(tb, width, height);
+    // Same size as the last one (a per-frame window away from the buffer's border): rewrite the texels in place.
+    if (!featureBuffer_.get() || width != width_ || height != height_) featureBuffer_ = createFeatureTexture(width, height);
+    writeFeatureTexture(featureBuffer_.get(), width, height, data);
+    width_ = width, height_ = height;
+    origin_ = tb.origin;
+    offset_ = tb.offset;
+    texelSize_ = tb.texelSize;
+}
+
 void RedirectedRenderer::setUniforms(const ViewTransform& camera, const RenderParameters& parameters) const {
     const unsigned id = program_.id();
     program_.set("uView", glm::mat4(camera.view));
@@ -110,6 +128,7 @@ void RedirectedRenderer::setUniforms(const ViewTransform& camera, const RenderPa
     glProgramUniform2f(id, program_.uniform("uOrigin"), float(origin_.x), float(origin_.y));
     program_.set("uTexelSize", float(texelSize_));
     glProgramUniform2i(id, program_.uniform("uSize"), width_, height_);
+    glProgramUniform2i(id, program_.uniform("uOffset"), offset_.x, offset_.y);
     program_.set("uEpsilon", float(parameters.epsilon));
     program_.set("uSMax", float(parameters.sMax));
     program_.set("uRefinement", parameters.refinement ? 1 : 0);
@@ -132,8 +151,10 @@ void RedirectedRenderer::draw(const ViewTransform& physicalCamera, const std::ve
     setUniforms(physicalCamera, parameters);
     glBindVertexArray(vao_.get());
     int boundRange = -1;
+    drawnTriangles_ = 0;
     for (const RedirectedBatch& batch : batches_) {
         if (batch.vertexCount == 0 || !batchVisible(batch, visibleQuads)) continue;
+        drawnTriangles_ += batch.vertexCount / 3;
         if (batch.range != boundRange) {
             bindRange(batch.range);
             boundRange = batch.range;

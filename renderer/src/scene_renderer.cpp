@@ -41,8 +41,10 @@ void SceneRenderer::draw(const SceneGpu& gpu, const ViewTransform& view) const {
     glBindVertexArray(gpu.vertexArray());
     const glm::mat4 viewProjection(view.projection * view.view);
     int boundRange = -1;
+    drawnTriangles_ = 0;
     for (const DrawCluster& cluster : gpu.clusters()) {
         if (!boxMayBeVisible(viewProjection, cluster.lo, cluster.hi)) continue;
+        drawnTriangles_ += cluster.indexCount / 3;
         if (cluster.range != boundRange) {
             bindSceneMaterial(program_, gpu, cluster.range);
             boundRange = cluster.range;

@@ -14,6 +14,8 @@
 #include <cmath>
 #include <functional>
 #include <map>
+#include <set>
+#include <tuple>
 #include <utility>
 
 #include <glm/geometric.hpp>
@@ -21,6 +23,7 @@
 #include "foldvr/atlas.h"
 #include "foldvr/bezier_map.h"
 #include "foldvr/context.h"
+#include "foldvr/distortion_metrics.h"
 #include "foldvr/feature_bake.h"
 #include "foldvr/feature_map_io.h"
 #include "foldvr/gltf_loader.h"
@@ -123,7 +126,7 @@ TEST(Redirect, IdentityFoldingKeepsEveryVertex) {
     const Scene scene = stripScene();
     const Atlas atlas = atlasOf(scene);
     const RedirectedScene rs = build(scene, m, map, featuresOf(scene, atlas, varyingFeatures), atlas);
-    ASSERT_EQ(rs.vertices.size(), scene.indices.size());  // nothing copied on a strip
+    ASSERT_EQ(rs.vertices.size(), 3 * rs.tessellatedTriangles);  // nothing copied on a strip
     EXPECT_EQ(rs.copiedFaces, 0u);
     size_t withDensity = 0;
     for (const bool refinement : {true, false}) {
@@ -360,6 +363,304 @@ TEST(Redirect, EachCopyTakesTheLocalMaximumInItsOwnHomeRegion) {
     EXPECT_GT(spread, 0.1);
 }
 
+
+// --- Tessellation of scene triangles (tessellateForRedirection) ---------------------------------------------------
+
+// Undirected edges (by vertex index) of the triangles in `indices`, with how many triangles use each.
+std::map<std::pair<std::uint32_t, std::uint32_t>, int> edgeUses(const std::vector<std::uint32_t>& indices) {
+    std::map<std::pair<std::uint32_t, std::uint32_t>, int> uses;
+    for (size_t t = 0; t + 3 <= indices.size(); t += 3)
+        for (int k = 0; k < 3; ++k) {
+            const std::uint32_t a = indices[t + size_t(k)], b = indices[t + size_t((k + 1) % 3)];
+            ++uses[{std::min(a, b), std::max(a, b)}];
+        }
+    return uses;
+}
+
+double area3(const glm::vec3& a, const glm::vec3& b, const glm::vec3& c) {
+    return 0.5 * glm::length(glm::cross(glm::dvec3(b - a), glm::dvec3(c - a)));
+}
+
+TEST(Tessellation, CutsLongTopViewEdgesWithoutTJunctions) {
+    // A 4 x 4 m floor of two triangles sharing the diagonal (indexed), and a 4 m long, 3 m high wall quad.
+    Scene scene;
+    for (const glm::vec3 p : {glm::vec3(0, 0, 0), glm::vec3(0, 0, 4), glm::vec3(4, 0, 4), glm::vec3(4, 0, 0),
+                              glm::vec3(0, 0, -1), glm::vec3(0, 3, -1), glm::vec3(4, 3, -1), glm::vec3(4, 0, -1)})
+        scene.vertices.push_back({p, glm::vec3(0, 1, 0), glm::vec2(p.x, p.z)});
+    scene.indices = {0, 1, 2, 0, 2, 3, 4, 5, 6, 4, 6, 7};
+    scene.ranges = {{0, 6, -1, true}, {6, 6, -1, true}};
+    const double maxEdge = 0.5;
+    const TessellatedTriangles t = tessellateForRedirection(scene, maxEdge);
+    EXPECT_EQ(t.capped, 0u);
+    ASSERT_EQ(t.indices.size(), 3 * t.rangeOfTriangle.size());
+    double floorArea = 0, wallArea = 0;
+    std::vector<std::uint32_t> floorIndices;
+    for (size_t i = 0; i < t.rangeOfTriangle.size(); ++i) {
+        const SceneVertex* v[3] = {&t.vertices[t.indices[3 * i]], &t.vertices[t.indices[3 * i + 1]], &t.vertices[t.indices[3 * i + 2]]};
+        for (int k = 0; k < 3; ++k) {
+            const glm::vec3 d = v[(k + 1) % 3]->position - v[k]->position;
+            EXPECT_LE(std::hypot(d.x, d.z), maxEdge + 1e-6) << "triangle " << i;
+        }
+        // The UV is the (x, z) the builder gave: interpolated, not lost.
+        for (int k = 0; k < 3; ++k) EXPECT_NEAR(glm::length(v[k]->uv - glm::vec2(v[k]->position.x, v[k]->position.z)), 0.0, 1e-5);
+        const double a = area3(v[0]->position, v[1]->position, v[2]->position);
+        (t.rangeOfTriangle[i] == 0 ? floorArea : wallArea) += a;
+        if (t.rangeOfTriangle[i] == 0) floorIndices.insert(floorIndices.end(), &t.indices[3 * i], &t.indices[3 * i] + 3);
+        // Same winding as the source triangle: the floor's normal (counter-clockwise seen from +Y) stays.
+        if (t.rangeOfTriangle[i] == 0)
+            EXPECT_GT(glm::cross(v[1]->position - v[0]->position, v[2]->position - v[0]->position).y, 0.0f);
+    }
+    EXPECT_NEAR(floorArea, 16.0, 1e-4);
+    EXPECT_NEAR(wallArea, 12.0, 1e-4);
+    // The wall's edges are cut along x only: its pieces span its whole height (vertical extent is never cut).
+    EXPECT_GE(wallArea / 12.0, 1.0 - 1e-9);
+    // Conforming: inside the floor every edge is used by exactly two triangles (a T-junction would leave an edge
+    // used once inside), on its border by one; the border of 16 m is cut into pieces of at most 0.5 m.
+    size_t border = 0;
+    for (const auto& [edge, uses] : edgeUses(floorIndices)) {
+        const glm::vec3 a = t.vertices[edge.first].position, b = t.vertices[edge.second].position;
+        const bool onBorder = (a.x == 0 && b.x == 0) || (a.x == 4 && b.x == 4) || (a.z == 0 && b.z == 0) || (a.z == 4 && b.z == 4);
+        EXPECT_EQ(uses, onBorder ? 1 : 2) << "edge " << a.x << "," << a.z << " - " << b.x << "," << b.z;
+        border += onBorder;
+    }
+    EXPECT_GE(border, 32u);
+    // Small triangles are left alone.
+    const TessellatedTriangles same = tessellateForRedirection(scene, 10.0);
+    EXPECT_EQ(same.indices, scene.indices);
+    EXPECT_EQ(same.vertices.size(), scene.vertices.size());
+}
+
+TEST(Tessellation, APieceLimitBoundsHugeTriangles) {
+    Scene scene;
+    for (const glm::vec3 p : {glm::vec3(0, 0, 0), glm::vec3(0, 0, 1000), glm::vec3(1000, 0, 0)})
+        scene.vertices.push_back({p, glm::vec3(0, 1, 0), glm::vec2(0)});
+    scene.indices = {0, 1, 2};
+    scene.ranges = {{0, 3, -1, false}};
+    const TessellatedTriangles t = tessellateForRedirection(scene, 0.5, 64);
+    EXPECT_EQ(t.rangeOfTriangle.size(), 64u);
+    EXPECT_EQ(t.capped, 1u);
+}
+
+// --- Tests issue 5 asks for -----------------------------------------------------------------------------------------
+
+// A smooth, non-affine folding of a 4 x 3 grid of unit quads: a bend plus a shear that varies along the grid.
+glm::dvec2 bend(glm::dvec2 p) { return {p.x + 0.25 * std::sin(1.3 * p.y), p.y + 0.08 * p.x * p.x}; }
+
+TEST(Redirect, MappedFloorIsContinuousAcrossEveryInteriorEdgeOfM) {
+    const NavMesh m = test::grid(4, 3);
+    const BezierMap map = warpedMap(m, bend);
+    // (1) The map itself: samples along every interior edge map alike from both of its quads.
+    for (const InteriorEdge& e : m.interiorEdges())
+        for (int k = 0; k <= 10; ++k) {
+            const glm::dvec2 x = glm::mix(m.vertex(e.v0), m.vertex(e.v1), k / 10.0);
+            EXPECT_LT(glm::length(map.mapFrom(e.face0, x) - map.mapFrom(e.face1, x)), 1e-9);
+        }
+    // (2) The redirected scene: a floor of two 4 x 3 m triangles, cut by the tessellation, mapped per face copy
+    // with its own home quad. Every copy of a vertex position must land on the same physical point, with and
+    // without refinement, so no crack opens along a quad border or a cut.
+    SceneBuilder b;
+    b.quad({0, 0, 0}, {0, 0, 3}, {4, 0, 3}, {4, 0, 0});
+    const Scene scene = b.done();
+    const Atlas atlas = atlasOf(scene);
+    const RedirectedScene rs = build(scene, m, map, featuresOf(scene, atlas, varyingFeatures), atlas);
+    ASSERT_GT(rs.tessellatedTriangles, 2u * 12u);  // cut to about the quad size
+    std::set<int> homes;
+    for (const RedirectedBatch& batch : rs.batches) homes.insert(batch.homeQuad);
+    EXPECT_EQ(homes.size(), m.faceCount());  // every quad draws part of the floor
+    for (const bool refinement : {false, true}) {
+        RenderParameters parameters;
+        parameters.refinement = refinement;
+        std::map<std::tuple<float, float, float>, glm::vec3> seen;
+        size_t shared = 0;
+        for (const RedirectedVertex& v : rs.vertices) {
+            const glm::vec3 r = redirectVertex(v, rs.featureBuffer, parameters);
+            const auto [it, added] = seen.try_emplace({v.position.x, v.position.y, v.position.z}, r);
+            if (added) continue;
+            ++shared;
+            EXPECT_LT(glm::length(it->second - r), 1e-5f) << "at " << v.position.x << ", " << v.position.z;
+        }
+        EXPECT_GT(shared, rs.vertices.size() / 2);
+        // Without refinement every vertex is the Bezier map of its position.
+        if (!refinement)
+            for (const auto& [key, r] : seen) {
+                const glm::dvec2 expected = map.map({std::get<0>(key), std::get<2>(key)});
+                EXPECT_LT(glm::length(glm::dvec2(r.x, r.z) - expected), 1e-5);
+            }
+    }
+}
+
+TEST(Redirect, ALargeFloorTriangleIsDrawnAroundEveryQuad) {
+    // Six unit quads in a row under one 6 x 1 m floor quad (two triangles): without cutting, the floor had two home
+    // quads and vanished from any view whose geodesic radius missed them.
+    const NavMesh m = test::grid(6, 1);
+    const BezierMap map = warpedMap(m, rigid);
+    SceneBuilder b;
+    b.quad({0, 0, 0}, {0, 0, 1}, {6, 0, 1}, {6, 0, 0});
+    const Scene scene = b.done();
+    const Atlas atlas = atlasOf(scene);
+    const RedirectedScene rs = build(scene, m, map, featuresOf(scene, atlas, varyingFeatures), atlas);
+    EXPECT_DOUBLE_EQ(rs.maxEdgeLength, 1.0);
+    std::vector<double> areaAt(m.faceCount(), 0.0);
+    for (const RedirectedBatch& batch : rs.batches)
+        for (std::uint32_t i = batch.firstVertex; i < batch.firstVertex + batch.vertexCount; i += 3)
+            areaAt[size_t(batch.homeQuad)] += area3(rs.vertices[i].position, rs.vertices[i + 1].position, rs.vertices[i + 2].position);
+    double total = 0;
+    for (size_t q = 0; q < areaAt.size(); ++q) {
+        EXPECT_GT(areaAt[q], 0.5) << "quad " << q;  // about its own square metre
+        EXPECT_LT(areaAt[q], 1.5) << "quad " << q;
+        total += areaAt[q];
+    }
+    EXPECT_NEAR(total, 6.0, 1e-4);  // nothing lost, nothing drawn twice
+    // Drawing only the user's quad (radius ~0) still shows the floor under the user.
+    const std::vector<int> near = quadsWithinGeodesicRadius(m, 3, {3.5, 0.5}, 0.01);
+    ASSERT_EQ(near, (std::vector<int>{3}));
+    EXPECT_GT(areaAt[3], 0.5);
+}
+
+TEST(Redirect, HighFeatureDensityMovesTowardTheRigidImageAndZeroChangesNothing) {
+    // The strip stretched by 1.4 along x (affine, so the global step stretches every triangle by exactly 1.4). A
+    // fine "statue" footprint around (1.5, 0.5) carries high f with one peak at its centre; the floor far from it
+    // (x > 2.5) carries f = 0.
+    const NavMesh m = strip();
+    const BezierMap map = warpedMap(m, [](glm::dvec2 p) { return glm::dvec2(1.4 * p.x, p.y); });
+    SceneBuilder b;
+    b.floor(1.2f, 0.2f, 1.8f, 0.8f, 0.1f);  // the statue's triangles, 0.1 m
+    b.floor(2.6f, 0.2f, 2.9f, 0.8f, 0.1f);  // plain floor
+    const Scene scene = b.done();
+    const Atlas atlas = atlasOf(scene);
+    const auto f = [](glm::vec3 p) {
+        if (p.x > 2.5f) return 0.0f;
+        return 0.7f + 0.3f * std::exp(-20.0f * ((p.x - 1.5f) * (p.x - 1.5f) + (p.z - 0.5f) * (p.z - 0.5f)));
+    };
+    const RedirectedScene rs = build(scene, m, map, featuresOf(scene, atlas, f), atlas);
+    ASSERT_EQ(rs.copiedFaces, 0u);
+    RenderParameters on, off;
+    off.refinement = false;
+    double statueGlobal = 0, statueRefined = 0;
+    size_t statueTriangles = 0;
+    for (size_t i = 0; i + 3 <= rs.vertices.size(); i += 3) {
+        const RedirectedVertex* v = &rs.vertices[i];
+        glm::dvec3 a[3], global[3], refined[3];
+        for (int k = 0; k < 3; ++k) {
+            a[k] = glm::dvec3(v[k].position);
+            global[k] = glm::dvec3(redirectVertex(v[k], rs.featureBuffer, off));
+            refined[k] = glm::dvec3(redirectVertex(v[k], rs.featureBuffer, on));
+        }
+        if (v[0].position.x > 2.5f) {
+            // f = 0: the refinement changes nothing, bit for bit.
+            for (int k = 0; k < 3; ++k) EXPECT_EQ(refined[k], global[k]);
+            continue;
+        }
+        const double dg = sorkineDistortion(a[0], a[1], a[2], global[0], global[1], global[2]);
+        const double dr = sorkineDistortion(a[0], a[1], a[2], refined[0], refined[1], refined[2]);
+        EXPECT_NEAR(dg, 1.4, 1e-4);
+        EXPECT_LE(dr, dg + 1e-6);
+        statueGlobal += dg, statueRefined += dr, ++statueTriangles;
+        // Every vertex moves toward p_r = W(p), the rigid image about the shared local maximum.
+        for (int k = 0; k < 3; ++k) {
+            const size_t t = rs.featureBuffer.texelAt({a[k].x, a[k].z});
+            const glm::dvec2 pMax(rs.featureBuffer.localMax[t]);
+            EXPECT_LT(glm::length(pMax - glm::dvec2(1.5, 0.5)), 0.1);  // the peak, within an atlas texel
+            const glm::dvec2 p(a[k].x, a[k].z), pMaxMapped(1.4 * pMax.x, pMax.y);
+            const glm::dvec2 g(global[k].x, global[k].z), r(refined[k].x, refined[k].z);
+            // W keeps distances to p_max: the refined vertex is closer to that distance than the global one.
+            const double rigidDistance = glm::length(p - pMax);
+            EXPECT_LE(std::abs(glm::length(r - pMaxMapped) - rigidDistance), std::abs(glm::length(g - pMaxMapped) - rigidDistance) + 1e-5);
+        }
+    }
+    ASSERT_GT(statueTriangles, 50u);
+    statueGlobal /= double(statueTriangles), statueRefined /= double(statueTriangles);
+    std::printf("statue under a 1.4 stretch: mean Sorkine distortion %.3f global, %.3f refined\n", statueGlobal, statueRefined);
+    EXPECT_LT(statueRefined, statueGlobal - 0.1);
+}
+
+TEST(Redirect, RefinementStepIsBoundedByTheLocalMap) {
+    // Two corridors beside a thin wall, folded apart (the left one bent and stretched, the right one compressed,
+    // moved 2 m to the right and turned), with walls
+    // along both sides of the thin wall drawn once per corridor, and features everywhere. Each vertex's step is
+    // density (p_r - p'), with |p_r - p'_max| <= |p - p_max| (W is rigid) and Eq. 6; so the step is at most
+    // density (|p - p_max| + |p'_max - p'|), and |p'_max - p'| stays within (|J| + 1/2) |p - p_max| of the local
+    // map (or the vertex keeps p'). p_max lies within the window: |p - p_max| <= (half + 1) texels * sqrt(2).
+    const NavMesh m = corridors();
+    const auto fold = [](glm::dvec2 p) {
+        if (p.x < 1.15) return glm::dvec2(p.x + 0.1 * std::sin(p.y), 1.2 * p.y);  // bent and stretched
+        const double c = std::cos(0.4), s = std::sin(0.4);
+        const glm::dvec2 d = (p - glm::dvec2(1.3, 10.5)) * glm::dvec2(1.0, 0.8);  // compressed
+        return glm::dvec2(3.3, 10.5) + glm::dvec2(c * d.x - s * d.y, s * d.x + c * d.y);
+    };
+    const BezierMap map = warpedMap(m, fold);
+    SceneBuilder b;
+    b.floor(0, 0, 1, 10, 0.5f);
+    b.floor(1.3f, 0, 2.3f, 10, 0.5f);
+    for (const float x : {1.0f, 1.3f}) b.quad({x, 0, 0}, {x, 2.5f, 0}, {x, 2.5f, 10}, {x, 0, 10});
+    b.quad({-0.2f, 0, -0.2f}, {-0.2f, 2.5f, -0.2f}, {2.5f, 2.5f, -0.2f}, {2.5f, 0, -0.2f});  // across both
+    const Scene scene = b.done();
+    const Atlas atlas = atlasOf(scene);
+    const RedirectedScene rs = build(scene, m, map, featuresOf(scene, atlas, varyingFeatures), atlas);
+    ASSERT_GT(rs.copiedFaces, 0u);
+    const RenderParameters parameters;
+    const FeatureBuffer& tb = rs.featureBuffer;
+    const int half = int(std::floor(0.5 * parameters.localMaxWindow / tb.texelSize));
+    const double window = (half + 1) * tb.texelSize * std::sqrt(2.0);
+    double largest = 0;
+    for (const RedirectedVertex& v : rs.vertices) {
+        const glm::dvec2 p(v.position.x, v.position.z);
+        const size_t t = tb.texelAt(p);
+        const glm::dvec2 pMax(tb.localMax[t]);
+        ASSERT_LE(glm::length(p - pMax), window);
+        const glm::vec3 r = redirectVertex(v, tb, parameters);
+        const double step = glm::length(glm::dvec2(r.x, r.z) - glm::dvec2(v.mapped));
+        largest = std::max(largest, step);
+        const glm::dmat2 j(v.jacobian.x, v.jacobian.y, v.jacobian.z, v.jacobian.w);
+        if (j == glm::dmat2(0.0)) {
+            EXPECT_EQ(step, 0.0);
+            continue;
+        }
+        const double jNorm = std::sqrt(glm::dot(j[0], j[0]) + glm::dot(j[1], j[1]));  // Frobenius >= spectral
+        EXPECT_LE(glm::length(glm::dvec2(v.localMaxMapped) - glm::dvec2(v.mapped)), (jNorm + 0.5) * glm::length(p - pMax) + 1e-5);
+        EXPECT_LE(step, tb.density[t] * (1.5 + jNorm) * glm::length(p - pMax) + 1e-5);
+    }
+    std::printf("largest refinement step %.3f m (window bound %.3f m), %zu seam vertices\n", largest, window, rs.seamVertices);
+}
+
+
+TEST(FeatureBuffer, PerFrameWindowEqualsTheWholeSceneBuffer) {
+    // The per-frame TB around any point is the whole-scene TB's window: same density and p_max on every texel, also
+    // where the window is clipped by the buffer's border or lies partly outside it.
+    const NavMesh m = test::grid(6, 4);
+    const BezierMap map = warpedMap(m, bend);
+    SceneBuilder b;
+    b.floor(0, 0, 6, 4, 0.5f);
+    b.quad({0, 0, -0.5f}, {0, 2, -0.5f}, {6, 2, -0.5f}, {6, 0, -0.5f});
+    const Scene scene = b.done();
+    const Atlas atlas = atlasOf(scene);
+    // Plateaus of equal f too, so ties must break alike.
+    const auto f = [](glm::vec3 p) { return std::floor(3.0f * varyingFeatures(p)) / 3.0f; };
+    const RedirectedScene rs = build(scene, m, map, featuresOf(scene, atlas, f), atlas);
+    const FeatureBuffer& global = rs.featureBuffer;
+    ASSERT_EQ(global.topView.size(), size_t(global.width) * size_t(global.height));
+    FeatureBuffer window;
+    for (const glm::dvec2 centre : {glm::dvec2(3, 2), glm::dvec2(0.3, 3.9), glm::dvec2(-4, 2), glm::dvec2(5.5, 0.2)}) {
+        featureBufferAround(global, centre, 1.7, RenderParameters{}, window);
+        ASSERT_GT(window.width, 0);
+        EXPECT_LE(window.width, int(2 * 1.7 / global.texelSize) + 2);
+        size_t checked = 0;
+        for (int y = 0; y < window.height; ++y)
+            for (int x = 0; x < window.width; ++x) {
+                const glm::dvec2 c = window.origin + window.texelSize * (glm::dvec2(window.offset) + glm::dvec2(x + 0.5, y + 0.5));
+                const size_t g = global.texelAt(c), w = size_t(y) * size_t(window.width) + size_t(x);
+                ASSERT_EQ(window.density[w], global.density[g]);
+                ASSERT_EQ(window.localMax[w], global.localMax[g]) << "texel " << x << ", " << y;
+                ++checked;
+            }
+        EXPECT_GT(checked, 100u);
+        // Inside the window the vertex program sees the same TB as with the whole buffer.
+        for (const RedirectedVertex& v : rs.vertices)
+            if (window.covers({v.position.x, v.position.z}))
+                ASSERT_EQ(redirectVertex(v, window, RenderParameters{}), redirectVertex(v, global, RenderParameters{}));
+    }
+}
+
 TEST(Geodesic, RadiusIsMeasuredAlongTheMesh) {
     const NavMesh m = lShape();
     // From quad 2's centroid (2.5, 0.5): quad 4 at (0.5, 2.5) is 2.83 m away in a straight line but 4 m along M.
@@ -407,9 +708,10 @@ TEST(Redirect, DISABLED_SampleProjectBuildTime) {
     const auto start = std::chrono::steady_clock::now();
     const RedirectedScene rs = buildRedirectedScene(scene, m, map, atlas, file.map, RenderParameters{}, context);
     const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-    std::printf("buildRedirectedScene: %.3f s, %zu triangles, %zu drawn, %zu copied, %zu batches, TB %d x %d\n",
-                seconds, scene.triangleCount(), rs.vertices.size() / 3, rs.copiedFaces, rs.batches.size(),
-                rs.featureBuffer.width, rs.featureBuffer.height);
+    std::printf("buildRedirectedScene: %.3f s, %zu triangles, %zu after tessellation (edges <= %.2f m), %zu drawn, "
+                "%zu copied, %zu batches, %zu seam vertices, TB %d x %d\n",
+                seconds, scene.triangleCount(), rs.tessellatedTriangles, rs.maxEdgeLength, rs.vertices.size() / 3,
+                rs.copiedFaces, rs.batches.size(), rs.seamVertices, rs.featureBuffer.width, rs.featureBuffer.height);
     // Displacement of the refinement over the global map, for a sanity look.
     double largest = 0;
     for (const RedirectedVertex& v : rs.vertices) {

@@ -1,13 +1,17 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <set>
 
 #include <glm/geometric.hpp>
 #include <glm/trigonometric.hpp>
 
 #include "foldvr/bezier_map.h"
+#include "foldvr/context.h"
+#include "foldvr/mass_spring.h"
 #include "foldvr/navmesh.h"
 #include "foldvr/walkthrough.h"
+#include "mesh_builders.h"
 
 using namespace foldvr;
 
@@ -106,4 +110,102 @@ TEST(Walkthrough, TrackingFollowsThePreviousQuadWhereFoldsOverlap) {
     EXPECT_EQ(r.quad, 4);  // the previous quad wins
     tracker.reset(3);
     EXPECT_EQ(tracker.update({0.5, 3.5}).quad, 3);
+}
+
+// Walks `path` and checks every frame's physical position lies in `space` (within `margin` metres outside) and
+// moves continuously; returns how far the physical heading turned overall (degrees).
+double walkInside(const NavMesh& mesh, const BezierMap& map, const std::vector<glm::dvec2>& path, const PhysicalSpace& space,
+                  double margin) {
+    const auto frames = walkPath(mesh, map, path, 1.2, 30.0);
+    EXPECT_GT(frames.size(), 100u);
+    double turned = 0.0;
+    for (size_t i = 0; i < frames.size(); ++i) {
+        const WalkFrame& f = frames[i];
+        EXPECT_TRUE(space.contains(f.physicalPosition, -margin))
+            << "t " << f.time << " at " << f.physicalPosition.x << ", " << f.physicalPosition.y;
+        if (i == 0) continue;
+        // 4 cm of virtual walking a frame; the translation gain stays well under 3.
+        EXPECT_LT(glm::length(f.physicalPosition - frames[i - 1].physicalPosition), 0.12);
+        double turn = f.physicalYawDegrees - frames[i - 1].physicalYawDegrees;
+        while (turn > 180) turn -= 360;
+        while (turn < -180) turn += 360;
+        turned += turn;
+    }
+    return std::abs(turned);
+}
+
+TEST(Walkthrough, AStraightCorridorFoldedIntoPStaysInsidePAtEveryFrame) {
+    const NavMesh mesh = test::grid(12, 1);  // 12 unit quads in a row: 11 masses on an 11 m line
+    {
+        // Step 2 for real into a 3 x 3 m space turned by 30 degrees, M' recovered, the corridor walked along its
+        // centre line from its first mass to its last. (Step 2 puts the masses inside P, not the outer halves of
+        // the two end quads beyond them, and it squeezes this corridor rather than bending it.)
+        const MassSpringSystem system = buildMassSpringSystem(mesh);
+        PhysicalSpace space;
+        space.width = space.depth = 3.0;
+        space.centre = {6.0, 0.5};
+        space.rotationDegrees = 30.0;
+        RecordingContext context;
+        const FoldReport report = foldNavMesh(system, space, FoldParameters{}, context);
+        ASSERT_TRUE(report.fitted) << report.problem;
+        const FoldedMesh folded = recoverFoldedMesh(mesh, system, report.positions);
+        const BezierMap map(mesh, folded.vertices, report.positions);  // masses are in interiorEdges() order
+        walkInside(mesh, map, {{1.0, 0.5}, {11.0, 0.5}}, space, FoldSolver::kInsideMargin);
+    }
+    {
+        // Bent: the corridor wound along an arc of mid radius 1.2 m (10 rad, so it also overlaps itself) inside a
+        // 4 x 4 m space, walked end to end (quad centre to quad centre). The patches stay within their control
+        // nets, all inside P, so every frame must be inside P, and the heading turns by the arc's 12 m / 1.2 m
+        // less the two half quads (9.2 rad).
+        const auto wind = [](glm::dvec2 p) {
+            const double angle = -p.x / 1.2, radius = 0.7 + p.y;  // clockwise, so M' keeps M's orientation
+            return glm::dvec2(radius * std::cos(angle), radius * std::sin(angle));
+        };
+        std::vector<glm::dvec2> vertices, masses;
+        for (size_t v = 0; v < mesh.vertexCount(); ++v) vertices.push_back(wind(mesh.vertex(int(v))));
+        for (const InteriorEdge& e : mesh.interiorEdges()) masses.push_back(wind(0.5 * (mesh.vertex(e.v0) + mesh.vertex(e.v1))));
+        const BezierMap map(mesh, vertices, masses);
+        PhysicalSpace space;  // 4 x 4 m at the origin
+        const double turned = walkInside(mesh, map, {{0.5, 0.5}, {11.5, 0.5}}, space, 0.0);
+        EXPECT_NEAR(turned, glm::degrees(11.0 / 1.2), 2.0);
+    }
+}
+
+TEST(Walkthrough, TrackingNeverJumpsBetweenOverlappingFoldsAlongAWalk) {
+    // A 12 m corridor wound around a circle of mid radius 1.5 m (8 rad > 2 pi): its last 2.3 m lie over its first,
+    // so a physical point there belongs to two quads of M, far apart along M. Walking the corridor, the tracker
+    // must follow the walked quad: same virtual position as the walk, quads only ever stepping to a neighbour.
+    const NavMesh mesh = test::grid(12, 1);
+    const auto wind = [](glm::dvec2 p) {
+        const double angle = -p.x / 1.5, radius = 1.0 + p.y;  // clockwise, so M' keeps M's orientation
+        return glm::dvec2(radius * std::cos(angle), radius * std::sin(angle));
+    };
+    std::vector<glm::dvec2> vertices, masses;
+    for (size_t v = 0; v < mesh.vertexCount(); ++v) vertices.push_back(wind(mesh.vertex(int(v))));
+    for (const InteriorEdge& e : mesh.interiorEdges()) masses.push_back(wind(0.5 * (mesh.vertex(e.v0) + mesh.vertex(e.v1))));
+    const BezierMap map(mesh, vertices, masses);
+    for (const bool forward : {true, false}) {
+        const std::vector<glm::dvec2> path = forward ? std::vector<glm::dvec2>{{0.5, 0.5}, {11.5, 0.5}}
+                                                     : std::vector<glm::dvec2>{{11.5, 0.3}, {0.5, 0.7}};
+        const auto frames = walkPath(mesh, map, path, 1.2, 30.0);
+        Tracker tracker(mesh, map, frames.front().quad);
+        int previous = frames.front().quad;
+        size_t overlapping = 0;
+        for (const WalkFrame& f : frames) {
+            const Tracker::Result r = tracker.update(f.physicalPosition);
+            ASSERT_TRUE(r.onMesh);
+            EXPECT_LT(glm::length(r.virtualPosition - f.virtualPosition), 1e-6) << "t " << f.time;
+            EXPECT_LE(std::abs(r.quad - previous), 1) << "jumped from quad " << previous << " to " << r.quad;
+            previous = r.quad;
+            // Count frames where another quad, far along M, also covers the physical point.
+            for (int q = 0; q < int(mesh.faceCount()); ++q) {
+                glm::dvec2 st;
+                if (std::abs(q - r.quad) > 2 && tracker.invertInQuad(q, f.physicalPosition, st)) {
+                    ++overlapping;
+                    break;
+                }
+            }
+        }
+        EXPECT_GT(overlapping, 30u);  // the walk really crosses the overlap (>= 1.2 m of it)
+    }
 }

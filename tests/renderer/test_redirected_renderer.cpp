@@ -11,9 +11,15 @@
 
 #include <glm/glm.hpp>
 
+#include "foldvr/atlas.h"
+#include "foldvr/bezier_map.h"
+#include "foldvr/context.h"
+#include "foldvr/feature_bake.h"
+#include "foldvr/navmesh.h"
 #include "foldvr/render/gl_context.h"
 #include "foldvr/render/redirected_renderer.h"
 #include "foldvr/render/scene_renderer.h"
+#include "mesh_builders.h"
 #include "scene_builders.h"
 
 using namespace foldvr;
@@ -99,6 +105,8 @@ glm::dvec3 referenceRedirect(const RedirectedVertex& v, const FeatureBuffer& tb,
     glm::dvec2 result = mapped;
     if (parameters.refinement) {
         const glm::dvec2 cell = glm::floor((p - tb.origin) / tb.texelSize);
+        // Outside TB there is no feature information: the global p' (FeatureBuffer::covers).
+        if (cell.x < 0 || cell.y < 0 || cell.x >= tb.width || cell.y >= tb.height) return {mapped.x, v.position.y, mapped.y};
         const int tx = std::clamp(int(cell.x), 0, tb.width - 1), ty = std::clamp(int(cell.y), 0, tb.height - 1);
         const size_t i = size_t(ty) * tb.width + tx;
         const double density = tb.density[i];
@@ -269,6 +277,125 @@ TEST_F(RedirectedRendererTest, CapturedPositionsMatchTheFormulaForANonRigidWarp)
             } else {
                 EXPECT_EQ(moved, 0.0);
             }
+        }
+    }
+}
+
+TEST_F(RedirectedRendererTest, APerFrameWindowOfTheFeatureBufferRefinesTheVerticesInsideIt) {
+    // The per-frame TB is a window of the whole-scene one on the same grid (featureBufferAround): uploaded with
+    // setFeatureBuffer, the vertices over it move exactly as with the whole buffer, and the others keep p'.
+    const Scene scene = makeRoom();
+    const SceneGpu gpu(scene);
+    const TopViewMap warp = [](glm::dvec2 p) { return glm::dvec2(p.x + 0.1 * p.y, p.y - 0.05 * p.x); };
+    RedirectedScene redirected;
+    std::mt19937 random(11);
+    std::uniform_real_distribution<float> coordinate(-2.6f, 2.6f), height(0.0f, 3.0f);
+    for (int i = 0; i < 300; ++i) {
+        const glm::vec3 position(coordinate(random), height(random), coordinate(random));
+        redirected.vertices.push_back({position, glm::vec2(warp({position.x, position.z})), {0, 0}});
+    }
+    redirected.featureBuffer = makeFeatureBuffer({-2.03, -1.97}, 0.5, 9, 9, 0.8f, warp, {1, -0.05f, 0.1f, 1},
+                                                 [](int x, int y) { return glm::dvec2(0.1 * std::sin(x + y), 0.1 * std::cos(x - 2.0 * y)); });
+    attachLocalMaxima(redirected);
+    redirected.batches.push_back({0, std::uint32_t(redirected.vertices.size()), 0, 0});
+    RedirectedRenderer renderer(gpu, redirected);
+    const FeatureBuffer& whole = redirected.featureBuffer;
+    // Texels [2, 6] x [3, 7] of the whole buffer.
+    FeatureBuffer window;
+    window.origin = whole.origin;
+    window.texelSize = whole.texelSize;
+    window.offset = {2, 3};
+    window.width = 5;
+    window.height = 5;
+    for (int y = 3; y <= 7; ++y)
+        for (int x = 2; x <= 6; ++x) {
+            window.density.push_back(whole.density[size_t(y * whole.width + x)]);
+            window.localMax.push_back(whole.localMax[size_t(y * whole.width + x)]);
+        }
+    renderer.setFeatureBuffer(window);
+    const RenderParameters parameters;
+    const std::vector<glm::vec3> captured = renderer.capturePositions(parameters);
+    size_t inside = 0, outside = 0;
+    for (size_t i = 0; i < captured.size(); ++i) {
+        const RedirectedVertex& v = redirected.vertices[i];
+        const bool covered = window.covers({v.position.x, v.position.z});
+        const glm::dvec3 expected = covered ? referenceRedirect(v, whole, parameters)
+                                            : glm::dvec3(v.mapped.x, v.position.y, v.mapped.y);
+        EXPECT_NEAR(glm::length(glm::dvec3(captured[i]) - expected), 0.0, 1e-4) << "vertex " << i << (covered ? " inside" : " outside");
+        EXPECT_NEAR(glm::length(captured[i] - redirectVertex(v, window, parameters)), 0.0f, 1e-4f) << "vertex " << i;
+        (covered ? inside : outside) += 1;
+    }
+    EXPECT_GT(inside, 50u);
+    EXPECT_GT(outside, 50u);
+    // Back to the whole buffer (another size: the texture is replaced).
+    renderer.setFeatureBuffer(whole);
+    const std::vector<glm::vec3> again = renderer.capturePositions(parameters);
+    for (size_t i = 0; i < again.size(); ++i)
+        EXPECT_NEAR(glm::length(glm::dvec3(again[i]) - referenceRedirect(redirected.vertices[i], whole, parameters)), 0.0, 1e-4);
+}
+
+TEST_F(RedirectedRendererTest, ABentFloorIsDrawnWithoutCracksAlongTheQuadBorders) {
+    // buildRedirectedScene end to end: a 4 x 3 m floor of two triangles over a grid of unit quads, bent by a smooth
+    // non-affine folding, drawn from above in physical space. Along every interior edge of M (where quads and the
+    // tessellation's cuts meet) the image of the floor must be drawn: a crack would show the background there.
+    const NavMesh m = foldvr::test::grid(4, 3);
+    const auto bend = [](glm::dvec2 p) { return glm::dvec2(p.x + 0.25 * std::sin(1.3 * p.y), p.y + 0.08 * p.x * p.x); };
+    std::vector<glm::dvec2> vertices, masses;
+    for (size_t v = 0; v < m.vertexCount(); ++v) vertices.push_back(bend(m.vertex(int(v))));
+    for (const InteriorEdge& e : m.interiorEdges()) masses.push_back(bend(0.5 * (m.vertex(e.v0) + m.vertex(e.v1))));
+    const BezierMap map(m, vertices, masses);
+    Scene scene;
+    addQuad(scene, {2, 0, 1.5f}, {2, 0, 0}, {0, 0, 1.5f}, {0.5f, 0.5f, 0.5f, 1.0f});
+    RecordingContext context;
+    const Atlas atlas = buildAtlas(scene, AtlasOptions{}, context);
+    FeatureMap features;
+    features.f.assign(atlas.texelTriangle.size(), 0.0f);
+    features.g = features.f;
+    for (size_t t = 0; t < features.f.size(); ++t)
+        if (atlas.texelTriangle[t] >= 0) {
+            const glm::vec3 p = atlas.texelPosition(scene, t);
+            features.f[t] = 0.35f + 0.3f * std::sin(3.0f * p.x) * std::cos(2.0f * p.z);
+        }
+    const RedirectedScene redirected = buildRedirectedScene(scene, m, map, atlas, features, RenderParameters{}, context);
+    const SceneGpu gpu(scene);
+    RedirectedRenderer renderer(gpu, redirected);
+    // The shader and the CPU reference agree on every vertex of this whole (built, tessellated) scene, with the
+    // whole-scene TB and with a per-frame window of it.
+    FeatureBuffer window;
+    featureBufferAround(redirected.featureBuffer, {1.0, 1.0}, 1.5, RenderParameters{}, window);
+    for (const FeatureBuffer* tb : {static_cast<const FeatureBuffer*>(&window), &redirected.featureBuffer}) {
+        renderer.setFeatureBuffer(*tb);
+        const std::vector<glm::vec3> captured = renderer.capturePositions(RenderParameters{});
+        ASSERT_EQ(captured.size(), redirected.vertices.size());
+        for (size_t i = 0; i < captured.size(); ++i)
+            ASSERT_LT(glm::length(captured[i] - redirectVertex(redirected.vertices[i], *tb, RenderParameters{})), 1e-4f) << i;
+    }
+    TopViewCamera camera;
+    camera.centre = {2.3, 2.0};
+    camera.size = {6.0, 6.0};
+    const int size = 384;  // 1.6 cm pixels
+    for (const bool refinement : {false, true}) {
+        RenderParameters parameters;
+        parameters.refinement = refinement;
+        const RenderedFrame frame = renderer.render(camera.transform(), {}, parameters, size, size);
+        size_t samples = 0, holes = 0;
+        for (const InteriorEdge& e : m.interiorEdges())
+            for (int k = 2; k <= 18; ++k) {  // 0.1 m and more from M's border
+                const glm::dvec2 physical = map.map(glm::mix(m.vertex(e.v0), m.vertex(e.v1), k / 20.0));
+                const glm::dvec2 pixel = (physical - (camera.centre - 0.5 * camera.size)) / camera.size * double(size);
+                for (int dy = -1; dy <= 1; ++dy)
+                    for (int dx = -1; dx <= 1; ++dx) {
+                        const int x = int(pixel.x) + dx, y = int(pixel.y) + dy;  // +z toward the bottom: row = z
+                        ASSERT_TRUE(x >= 0 && y >= 0 && x < size && y < size);
+                        ++samples;
+                        holes += frame.colour.at(x, y)[3] == 0;
+                    }
+            }
+        EXPECT_EQ(holes, 0u) << "of " << samples << " pixels along quad borders, refinement " << refinement;
+        // The pixel lookup is the right one: 0.3 m beyond M's border (no floor there) the background shows.
+        for (const glm::dvec2 outside : {glm::dvec2(-0.3, 1.5), glm::dvec2(4.3, 1.5), glm::dvec2(2.0, -0.3), glm::dvec2(2.0, 3.3)}) {
+            const glm::dvec2 pixel = (map.map(outside) - (camera.centre - 0.5 * camera.size)) / camera.size * double(size);
+            EXPECT_EQ(frame.colour.at(int(pixel.x), int(pixel.y))[3], 0) << outside.x << ", " << outside.y;
         }
     }
 }

@@ -66,6 +66,11 @@ public:
     // whenever homeQuad is so joined to the nearest quad (any quad of p's home region near p), and on M within the
     // region it is the Bezier map.
     glm::dvec2 mapFrom(int homeQuad, glm::dvec2 p) const;
+    // The quad whose region mapFrom(homeQuad, p) maps p with: the nearest to p among the quads joined to homeQuad
+    // as above. mapFrom(mapFromQuad(h, p), p) == mapFrom(h, p); for points x near p, mapFrom(mapFromQuad(h, p), x)
+    // follows p's own piece of the map more closely than mapFrom(h, x), which may switch to another region where h
+    // is far from p (a face copied across a thin wall). The refinement's p'_max uses it.
+    int mapFromQuad(int homeQuad, glm::dvec2 p) const;
     // d p' / d p (columns: d/dx, d/dz). Inside M analytic (chain rule through the inverse bilinear map); outside by
     // central differences of map() (step in metres, see bezier_map.cpp).
     glm::dmat2 jacobian(glm::dvec2 p) const;

@@ -35,8 +35,9 @@ const char* kHelp =
     "  the extrapolated total for all of them.\n"
     "  bench fold: the sensitivity of all masses (Embree cube maps) and, for each stiffness value, the solver's\n"
     "  time, iterations and time per iteration, with the mass count; needs a fresh bake.\n"
-    "  bench render: conventional against redirected frame time (with and without refinement) on the same N frames\n"
-    "  of the walkthrough (default 30 at 1280x720), interleaved; needs a fresh bake and fold.\n";
+    "  bench render: conventional against redirected frame time (with refinement, its per-frame top-view feature pass\n"
+    "  TB included, and without) on the same N frames of the walkthrough (default 30 at 1280x720), interleaved, as\n"
+    "  ratios, with the triangles drawn per frame; needs a fresh bake and fold.\n";
 
 double peakResidentMegabytes() {
     rusage usage{};
@@ -103,28 +104,46 @@ int runBenchRender(const std::string& projectPath, size_t frameCount, int width,
                                  session.project().walk.frameRate);
     if (frames.empty()) throw InputError(projectPath, "the walkthrough path is empty");
     const size_t count = std::min(frames.size(), frameCount);
-    double conventional = 0.0, refined = 0.0, global = 0.0;
+    struct Column {
+        double seconds = 0.0, triangles = 0.0, featurePass = 0.0, texels = 0.0;
+        void add(double s, const RedirectionSession::FrameStatistics& f) {
+            seconds += s, triangles += double(f.triangles), featurePass += f.featurePassSeconds, texels += f.featureTexels;
+        }
+    } conventional, refined, global;
+    const auto timed = [&](Column& column, const auto& draw) {
+        const auto t = std::chrono::steady_clock::now();
+        draw();  // renders and reads the frame back: the whole frame's cost, TB pass included where there is one
+        column.add(std::chrono::duration<double>(std::chrono::steady_clock::now() - t).count(), session.lastFrame());
+    };
     for (size_t k = 0; k < count; ++k) {
         const WalkFrame& f = frames[count == 1 ? 0 : k * (frames.size() - 1) / (count - 1)];
         // Interleaved, so that load changes on this shared machine hit all three alike.
-        auto t = std::chrono::steady_clock::now();
-        session.conventional(f.virtualPosition, f.virtualYawDegrees, width, height);
-        conventional += std::chrono::duration<double>(std::chrono::steady_clock::now() - t).count();
-        t = std::chrono::steady_clock::now();
-        session.redirected(f.physicalPosition, f.physicalYawDegrees, f.quad, f.virtualPosition, true, width, height);
-        refined += std::chrono::duration<double>(std::chrono::steady_clock::now() - t).count();
-        t = std::chrono::steady_clock::now();
-        session.redirected(f.physicalPosition, f.physicalYawDegrees, f.quad, f.virtualPosition, false, width, height);
-        global += std::chrono::duration<double>(std::chrono::steady_clock::now() - t).count();
+        timed(conventional, [&] { session.conventional(f.virtualPosition, f.virtualYawDegrees, width, height); });
+        timed(refined, [&] {
+            session.redirected(f.physicalPosition, f.physicalYawDegrees, f.quad, f.virtualPosition, true, width, height);
+        });
+        timed(global, [&] {
+            session.redirected(f.physicalPosition, f.physicalYawDegrees, f.quad, f.virtualPosition, false, width, height);
+        });
     }
     const double n = double(count);
+    const RedirectedScene& rs = session.redirectedScene();
     std::printf("bench render: %s\n  OpenGL: %s\n", session.project().file.c_str(), GlContext::describeCurrent().c_str());
     std::printf("  %zu frames at %dx%d along the walkthrough (setup %.2f s: scene, map, redirected scene, GL)\n", count, width,
                 height, setupSeconds);
-    std::printf("  conventional             %8.2f ms/frame\n", 1000.0 * conventional / n);
-    std::printf("  redirected, refinement   %8.2f ms/frame  (%.2fx conventional)\n", 1000.0 * refined / n, refined / conventional);
-    std::printf("  redirected, global only  %8.2f ms/frame  (%.2fx conventional)\n", 1000.0 * global / n, global / conventional);
-    std::printf("  (the feature buffer TB is built once per folding, offline: no per-frame top-view pass)\n");
+    std::printf("  scene %zu triangles; redirected scene %zu after cutting top-view edges over %.2f m, %zu vertex copies drawn "
+                "(%zu faces copied), geodesic radius %.1f m\n",
+                rs.sceneTriangles, rs.tessellatedTriangles, rs.maxEdgeLength, rs.vertices.size() / 3, rs.copiedFaces,
+                session.project().render.geodesicRadius);
+    const auto row = [&](const char* name, const Column& c) {
+        std::printf("  %-34s %8.2f ms/frame  %5.2fx conventional  %9.0f triangles/frame\n", name, 1000.0 * c.seconds / n,
+                    c.seconds / conventional.seconds, c.triangles / n);
+    };
+    row("conventional", conventional);
+    row("redirected, refinement (with TB)", refined);
+    row("redirected, global only", global);
+    std::printf("  per-frame top-view feature pass (TB around the user, CPU + upload, inside the refined time): %.2f ms/frame, "
+                "%.0f texels\n", 1000.0 * refined.featurePass / n, refined.texels / n);
     return 0;
 }
 

@@ -1,6 +1,7 @@
 #include "cli/redirection_session.h"
 
 #include <algorithm>
+#include <chrono>
 
 #include "foldvr/derived_results.h"
 #include "foldvr/errors.h"
@@ -37,7 +38,9 @@ RenderedFrame RedirectionSession::conventional(glm::dvec2 v, double yaw, int wid
     camera.eye = glm::dvec3(v.x, eyeY(), v.y);
     camera.yawDegrees = yaw;
     camera.fovYDegrees = project_.render.fieldOfViewDegrees;
-    return sceneRenderer_->render(*gpu_, camera.transform(double(width) / height), width, height);
+    RenderedFrame frame = sceneRenderer_->render(*gpu_, camera.transform(double(width) / height), width, height);
+    lastFrame_ = {sceneRenderer_->lastDrawnTriangles(), 0.0, 0};
+    return frame;
 }
 
 RenderedFrame RedirectionSession::redirected(glm::dvec2 physical, double yaw, int quad, glm::dvec2 virtualPosition, bool refinement,
@@ -49,7 +52,19 @@ RenderedFrame RedirectionSession::redirected(glm::dvec2 physical, double yaw, in
     RenderParameters parameters = project_.render;
     parameters.refinement = refinement;
     const std::vector<int> visible = quadsWithinGeodesicRadius(*navmesh_, std::max(quad, 0), virtualPosition, parameters.geodesicRadius);
-    return redirectedRenderer_->render(camera.transform(double(width) / height), visible, parameters, width, height);
+    lastFrame_ = {};
+    if (refinement) {
+        // Alg. 3 lines 1-4 for this frame, around the user (the global step needs no TB).
+        const auto start = std::chrono::steady_clock::now();
+        featureBufferAround(redirected_.featureBuffer, virtualPosition, parameters.geodesicRadius + kFeatureWindowMargin,
+                            parameters, frameFeatureBuffer_);
+        redirectedRenderer_->setFeatureBuffer(frameFeatureBuffer_);
+        lastFrame_.featurePassSeconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+        lastFrame_.featureTexels = frameFeatureBuffer_.width * frameFeatureBuffer_.height;
+    }
+    RenderedFrame frame = redirectedRenderer_->render(camera.transform(double(width) / height), visible, parameters, width, height);
+    lastFrame_.triangles = redirectedRenderer_->lastDrawnTriangles();
+    return frame;
 }
 
 ImageRGBA8 RedirectionSession::topViews(glm::dvec2 virtualPosition, glm::dvec2 physicalPosition, int height) const {

@@ -32,9 +32,23 @@ public:
     // The original scene from a virtual camera.
     RenderedFrame conventional(glm::dvec2 virtualPosition, double yawDegrees, int width, int height) const;
     // The mapped scene from the physical head pose; the faces drawn are those within the geodesic radius of the
-    // user's virtual position along M. refinement on or off.
+    // user's virtual position along M. refinement on or off. With refinement, the frame starts with its top-view
+    // feature pass: TB around the virtual position (featureBufferAround, within the geodesic radius plus
+    // kFeatureWindowMargin), uploaded for the vertex program.
     RenderedFrame redirected(glm::dvec2 physicalPosition, double yawDegrees, int quad, glm::dvec2 virtualPosition,
                              bool refinement, int width, int height) const;
+
+    // What the last frame cost and drew (for `foldvr bench render`).
+    struct FrameStatistics {
+        size_t triangles = 0;              // submitted to GL
+        double featurePassSeconds = 0.0;   // redirected with refinement: the per-frame TB (CPU) and its upload
+        int featureTexels = 0;             // TB texels of that frame
+    };
+    const FrameStatistics& lastFrame() const { return lastFrame_; }
+    const RedirectedScene& redirectedScene() const { return redirected_; }
+    // Metres beyond the geodesic radius that the per-frame TB covers: the walls and props standing beside the
+    // quads drawn (their vertices outside TB keep the global step).
+    static constexpr double kFeatureWindowMargin = 2.0;
     // Top views: M with the user's virtual position, and P with M' and the physical position, side by side.
     ImageRGBA8 topViews(glm::dvec2 virtualPosition, glm::dvec2 physicalPosition, int height) const;
 
@@ -49,6 +63,8 @@ private:
     std::unique_ptr<SceneGpu> gpu_;
     std::unique_ptr<SceneRenderer> sceneRenderer_;
     std::unique_ptr<RedirectedRenderer> redirectedRenderer_;
+    mutable FeatureBuffer frameFeatureBuffer_;  // the per-frame TB, storage reused
+    mutable FrameStatistics lastFrame_;
 };
 
 // Two or more images of equal height side by side.

@@ -40,6 +40,12 @@ public:
 
     size_t vertexCount() const { return vertexCount_; }
 
+    // Replaces TB (the per-frame window around the user, featureBufferAround, or any other buffer on the same
+    // grid): re-uploads density and p_max, in place when the size is unchanged. The vertices' p'_max and J stay.
+    void setFeatureBuffer(const FeatureBuffer& tb);
+    // Triangles the last draw() (or render()) submitted.
+    size_t lastDrawnTriangles() const { return drawnTriangles_; }
+
 private:
     void setUniforms(const ViewTransform& camera, const RenderParameters& parameters) const;
     void bindRange(int range) const;
@@ -48,6 +54,8 @@ private:
     std::vector<RedirectedBatch> batches_;
     size_t vertexCount_ = 0;
     glm::dvec2 origin_{0.0};
+    glm::ivec2 offset_{0};
+    mutable size_t drawnTriangles_ = 0;  // statistics of the last draw
     double texelSize_ = 1.0;
     int width_ = 1, height_ = 1;
     ShaderProgram program_;

@@ -48,8 +48,12 @@ public:
     std::array<RenderedFrame, 6> renderCube(const SceneGpu& scene, glm::dvec3 eye, int size, double nearPlane = 0.05,
                                             double farPlane = 1000.0) const;
 
+    // Triangles the last draw() (or render()) submitted (clusters that passed frustum culling).
+    size_t lastDrawnTriangles() const { return drawnTriangles_; }
+
 private:
     ShaderProgram program_;
+    mutable size_t drawnTriangles_ = 0;  // statistics of the last draw
 };
 
 }  // namespace foldvr
