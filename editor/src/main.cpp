@@ -20,6 +20,7 @@ const char* kUsage =
     "       foldvr fold PROJECT [--method mass-spring|isometric] [--no-feature-guidance] [--animate DIR]\n"
     "       foldvr walk PROJECT --out DIR [--frames N] [--size WxH]\n"
     "       foldvr simulate PROJECT --method s2c [--out DIR]\n"
+    "       foldvr evaluate PROJECT... --out DIR [--frames N] [--size WxH] [--no-report]\n"
     "       foldvr render PROJECT --redirected --physical x,z,yaw --out F.png [--no-refinement]\n"
     "       foldvr bench bake|fold|render PROJECT [--viewpoints N | --frames N]\n"
     "Run 'foldvr COMMAND --help' for the options of a command.\n";
@@ -38,6 +39,7 @@ const Command kCommands[] = {
     {"walk", foldvr::cli::runWalk},
     {"simulate", foldvr::cli::runSimulate},
     {"navmesh", foldvr::cli::runNavMesh},
+    {"evaluate", foldvr::cli::runEvaluate},
     {"editor", foldvr::cli::runEditor},
 };
 

@@ -45,3 +45,14 @@ TEST(DistortionMetrics, NavMeshUnderIdentityAndHalving) {
     const DistortionStatistics halved = navMeshDistortion(m, half);
     EXPECT_NEAR(halved.average, 2.0, 1e-12);
 }
+
+TEST(DistortionMetrics, ShearGivesItsLargestSingularValue) {
+    // [[1, 1], [0, 1]] on a triangle of the XZ plane: x' = x + z; sigma = (1 +- sqrt 5) / 2 in absolute value.
+    const glm::dvec3 a(0, 0, 0), b(1, 0, 0), c(0, 0, 1);
+    const double phi = (1.0 + std::sqrt(5.0)) / 2.0;
+    EXPECT_NEAR(sorkineDistortion(a, b, c, a, b, glm::dvec3(1, 0, 1)), phi, 1e-12);
+}
+
+TEST(DistortionMetrics, IdentityIsOne) {
+    EXPECT_NEAR(sorkineDistortion(A, B, C, A, B, C), 1.0, 1e-12);
+}

@@ -12,6 +12,7 @@ int runFold(int argc, char** argv);
 int runWalk(int argc, char** argv);
 int runSimulate(int argc, char** argv);
 int runNavMesh(int argc, char** argv);
+int runEvaluate(int argc, char** argv);
 int runEditor(int argc, char** argv);
 
 }  // namespace foldvr::cli

@@ -1,0 +1,101 @@
+// report.html (evaluation_report.h): plain HTML with a small inline style sheet.
+#include <cmath>
+#include <cstdio>
+#include <regex>
+
+#include "foldvr/errors.h"
+#include "foldvr/evaluation_report.h"
+
+namespace foldvr {
+namespace {
+
+std::string escape(const std::string& text) {
+    std::string out;
+    for (const char c : text) {
+        switch (c) {
+            case '&': out += "&amp;"; break;
+            case '<': out += "&lt;"; break;
+            case '>': out += "&gt;"; break;
+            case '"': out += "&quot;"; break;
+            default: out += c;
+        }
+    }
+    return out;
+}
+
+std::string cell(double v, int decimals) {
+    if (!std::isfinite(v)) return "<td>-</td>";
+    char b[64];
+    std::snprintf(b, sizeof b, "<td>%.*f</td>", decimals, v);
+    return b;
+}
+
+// One row: the metric, with FG, without FG, reduction in percent (left empty where lower is not better: gains).
+std::string row(const std::string& name, double with, double without, int decimals, bool lowerIsBetter = true) {
+    return "<tr><th>" + escape(name) + "</th>" + cell(with, decimals) + cell(without, decimals) +
+           (lowerIsBetter ? cell(reductionPercent(without, with), 1) : std::string("<td></td>")) + "</tr>\n";
+}
+
+std::string table(const std::string& title, const std::string& rows) {
+    return "<h2>" + escape(title) + "</h2>\n<table>\n<tr><th></th><th>with FG</th><th>without FG</th><th>red. %</th></tr>\n" + rows +
+           "</table>\n";
+}
+
+}  // namespace
+
+std::string evaluationReportHtml(const EvaluationResult& r, const std::vector<ReportFigure>& figures) {
+    const RunMetrics &w = r.withGuidance, &o = r.withoutGuidance;
+    std::string html =
+        "<!DOCTYPE html>\n<html lang=\"en\">\n<head>\n<meta charset=\"utf-8\">\n<title>FoldVR evaluation: " + escape(r.name) +
+        "</title>\n<style>body{font-family:sans-serif;margin:2em;max-width:1400px}table{border-collapse:collapse;margin-bottom:1em}"
+        "td,th{border:1px solid #bbb;padding:3px 8px;text-align:right}th:first-child{text-align:left}"
+        "figure{display:inline-block;margin:0 1em 1em 0;vertical-align:top}img{max-width:100%}"
+        "figcaption{font-size:90%;max-width:900px}</style>\n</head>\n<body>\n<h1>FoldVR evaluation: " + escape(r.name) + "</h1>\n";
+    char summary[512];
+    std::snprintf(summary, sizeof summary,
+                  "<p>%zu scene triangles, %zu quads of M, %zu masses, %zu spring pairs; delta_v over %zu walkthrough frames "
+                  "measured at %dx%d px. Reduction = (without - with) / without.</p>\n",
+                  r.triangles, r.quads, r.masses, r.springPairs, r.options.viewFrames, r.options.view.width, r.options.view.height);
+    html += summary;
+    html += table("Table 1: path distortion (angle change of spring pairs, degrees)",
+                  row("whole path, average", w.path.all.average, o.path.all.average, 2) +
+                      row("whole path, maximum", w.path.all.maximum, o.path.all.maximum, 2) +
+                      row("top-50 % sensitivity, average", w.path.highSensitivity.average, o.path.highSensitivity.average, 2) +
+                      row("top-50 % sensitivity, maximum", w.path.highSensitivity.maximum, o.path.highSensitivity.maximum, 2));
+    html += table("Table 2: view-independent distortion delta_g of scene triangles",
+                  row("all triangles, average", w.deltaG.all.average, o.deltaG.all.average, 3) +
+                      row("all triangles, maximum", w.deltaG.all.maximum, o.deltaG.all.maximum, 3) +
+                      row("top-50 % feature density, average", w.deltaG.highDetail.average, o.deltaG.highDetail.average, 3) +
+                      row("top-50 % feature density, maximum", w.deltaG.highDetail.maximum, o.deltaG.highDetail.maximum, 3));
+    html += table("Table 4: navigation-mesh distortion delta_n",
+                  row("average", w.deltaN.average, o.deltaN.average, 3) + row("maximum", w.deltaN.maximum, o.deltaN.maximum, 3));
+    html += table("Table 5: view-dependent distortion delta_v (mean over frames)",
+                  row("with refinement, average", w.deltaV.refinedAverage, o.deltaV.refinedAverage, 3) +
+                      row("with refinement, worst frame", w.deltaV.refinedMaximum, o.deltaV.refinedMaximum, 3) +
+                      row("global map only, average", w.deltaV.globalAverage, o.deltaV.globalAverage, 3) +
+                      row("global map only, worst frame", w.deltaV.globalMaximum, o.deltaV.globalMaximum, 3));
+    html += table("Walking distortion",
+                  row("translation gain, mean", w.path.gainMean, o.path.gainMean, 3, false) +
+                      row("translation gain, minimum", w.path.gainMin, o.path.gainMin, 3, false) +
+                      row("translation gain, maximum", w.path.gainMax, o.path.gainMax, 3, false) +
+                      row("springs with gain in [0.86, 1.26], %", 100.0 * w.path.gainInsideThresholds, 100.0 * o.path.gainInsideThresholds, 1, false) +
+                      row("crumpled spring pairs, %", 100.0 * w.path.crumpledFraction, 100.0 * o.path.crumpledFraction, 1) +
+                      row("flipped quads of M'", double(w.path.flippedQuads), double(o.path.flippedQuads), 0));
+    if (!figures.empty()) html += "<h2>Figures</h2>\n";
+    for (const ReportFigure& f : figures) {
+        FOLDVR_CHECK(!f.file.empty() && f.file[0] != '/' && f.file.find("..") == std::string::npos, "figure files lie beside the report");
+        html += "<figure><h3>" + escape(f.title) + "</h3><img src=\"" + escape(f.file) + "\" alt=\"" + escape(f.title) +
+                "\"><figcaption>" + escape(f.caption) + "</figcaption></figure>\n";
+    }
+    html += "</body>\n</html>\n";
+    return html;
+}
+
+std::vector<std::string> reportImageSources(const std::string& html) {
+    std::vector<std::string> out;
+    const std::regex img("<img\\s[^>]*src=\"([^\"]*)\"", std::regex::icase);
+    for (auto it = std::sregex_iterator(html.begin(), html.end(), img); it != std::sregex_iterator(); ++it) out.push_back((*it)[1]);
+    return out;
+}
+
+}  // namespace foldvr

@@ -1,0 +1,215 @@
+// foldvr evaluate PROJECT... --out DIR: the paper's distortion tables with and without feature guidance
+// (docs/evaluation.md), running the stale stages first, and a report with figures.
+#include <cmath>
+#include <cstdio>
+#include <filesystem>
+#include <map>
+#include <optional>
+
+#include "cli/arguments.h"
+#include "cli/cmd_evaluate_figures.h"
+#include "cli/commands.h"
+#include "cli/progress_bar.h"
+#include "foldvr/atomic_file.h"
+#include "foldvr/context.h"
+#include "foldvr/derived_results.h"
+#include "foldvr/errors.h"
+#include "foldvr/evaluation.h"
+#include "foldvr/evaluation_report.h"
+#include "foldvr/feature_map_io.h"
+#include "foldvr/fold_stage.h"
+#include "foldvr/gltf_loader.h"
+#include "foldvr/render/gl_context.h"
+
+namespace foldvr::cli {
+namespace {
+
+const char* kHelp =
+    "usage: foldvr evaluate PROJECT... --out DIR [--frames N] [--size WxH] [--no-report]\n"
+    "  Measures the folding of each project with and without feature guidance: path distortion (Table 1),\n"
+    "  delta_g of the scene triangles (Table 2), delta_n of the navigation mesh (Table 4), delta_v along a\n"
+    "  walkthrough with and without refinement (Table 5) and the walking distortion. Runs the bake and the fold\n"
+    "  first when they are missing or stale. Writes DIR/metrics.json and DIR/report.html (with its PNG figures).\n"
+    "  With several projects: DIR/NAME/ per project, and DIR/comparison.md and DIR/comparison.json with one row\n"
+    "  per project; a project that fails is reported and left out (exit code 1).\n"
+    "  --frames N   walkthrough frames for delta_v (default 16)\n"
+    "  --size WxH   the frame size delta_v is measured in (default 320x240)\n"
+    "  --no-report  metrics only\n";
+
+// Terminal progress of the long stages, one bar per stage name.
+class EvaluateConsole : public ConsoleContext {
+public:
+    void progress(const std::string& stage, size_t done, size_t total) override {
+        if (stage != current_) {
+            if (bar_) bar_->finish();
+            bar_ = std::make_unique<ProgressBar>(stage);
+            current_ = stage;
+        }
+        bar_->update(done, total);
+        if (InterruptGuard::interrupted()) requestCancel();
+    }
+    void done() {
+        if (bar_) bar_->finish();
+        bar_.reset();
+        current_.clear();
+    }
+
+private:
+    std::string current_;
+    std::unique_ptr<ProgressBar> bar_;
+};
+
+// The bake through `foldvr bake`'s own code path (same options, same output, same stamp).
+void bakeIfStale(const std::string& projectPath, const DerivedResults& results) {
+    if (results.status(Stage::Bake) == ResultStatus::Fresh) return;
+    std::printf("the feature map is %s: baking\n", toString(results.status(Stage::Bake)));
+    std::fflush(stdout);  // in order with the progress bars on stderr, also in a log file
+    std::string name = "foldvr bake", path = projectPath;
+    char* argv[] = {name.data(), path.data(), nullptr};
+    if (runBake(2, argv) != 0) throw InputError(projectPath, "the bake failed");
+}
+
+// Both foldings: the stored ones when the fold is fresh and they were made from the same inputs, otherwise the fold
+// stage again (as `foldvr fold`, whose results it also writes).
+EvaluationFoldings foldingsFor(const Project& project, const DerivedResults& results, const Scene& scene, const NavMesh& navmesh,
+                               const Atlas& atlas, const FeatureMap& map, const MassSpringSystem& system, EvaluateConsole& context) {
+    const std::string fingerprint = inputFingerprint(project, Stage::Fold);
+    const std::string cachePath = results.pathOf("evaluation_foldings.json");
+    if (results.status(Stage::Fold) == ResultStatus::Fresh) {
+        std::optional<EvaluationFoldings> stored;
+        try {
+            stored = loadEvaluationFoldings(cachePath, navmesh, system);
+        } catch (const InputError& e) {
+            context.warn(std::string(e.what()) + ": folding again");
+        }
+        if (stored && stored->foldFingerprint == fingerprint) return *stored;
+    }
+    bool featureGuidance = true;  // keep the project's choice of run when a folding exists
+    try {
+        featureGuidance = loadFolding(results.folder(), navmesh).featureGuidance;
+    } catch (const InputError&) {
+    }
+    std::printf("folding with and without feature guidance\n");
+    std::fflush(stdout);
+    const FoldStageResult fold = runFoldStage(project, scene, navmesh, atlas, map, featureGuidance, context);
+    context.done();
+    if (!fold.chosen().report.fitted)
+        throw InputError(project.file, "the navigation mesh does not fit the physical space: " + fold.chosen().report.problem);
+    results.ensureFolder();
+    saveFoldResult(results.folder(), navmesh, fold);
+    results.markFresh(Stage::Fold);
+    EvaluationFoldings foldings = foldingsOf(fold, fingerprint);
+    saveEvaluationFoldings(cachePath, foldings);
+    return foldings;
+}
+
+struct Settings {
+    EvaluationOptions options;
+    bool report = true;
+};
+
+EvaluationResult evaluateProject(const std::string& projectPath, const std::string& out, const Settings& settings) {
+    std::filesystem::create_directories(out);
+    const Project project = loadProject(projectPath);
+    const DerivedResults results(project);
+    bakeIfStale(projectPath, results);
+    EvaluateConsole context;
+    GltfLoadOptions load;
+    load.loadImages = settings.report;  // the figures render textured frames; the metrics need geometry only
+    const Scene scene = loadGltf(project.scenePath(), context, load);
+    const NavMesh navmesh = NavMesh::load(project.navmeshPath());
+    AtlasOptions atlasOptions;
+    atlasOptions.texelsPerMetre = project.bake.atlasTexelsPerMetre;
+    const Atlas atlas = buildAtlas(scene, atlasOptions, context);
+    const std::string mapPath = results.pathOf("feature_map.bin");
+    const FeatureMapFile map = loadFeatureMap(mapPath);
+    if (!matchesAtlas(map, atlas)) throw InputError(mapPath, "the feature map does not match the scene's atlas: run foldvr bake --force");
+    const MassSpringSystem system = buildMassSpringSystem(navmesh);
+    const EvaluationFoldings foldings = foldingsFor(project, results, scene, navmesh, atlas, map.map, system, context);
+    const EvaluationResult result = evaluateFoldings(project, scene, navmesh, atlas, map.map, foldings, settings.options, context);
+    context.done();
+    writeFileAtomically(out + "/metrics.json", metricsJson(result));
+    std::printf("wrote %s/metrics.json\n", out.c_str());
+    std::fflush(stdout);
+    if (settings.report) {
+        auto gl = createHeadlessContext();
+        const EvaluationInputs inputs{project, scene, navmesh, atlas, map.map, system, foldings, result};
+        const std::vector<ReportFigure> figures = writeEvaluationFigures(inputs, out, context);
+        context.done();
+        writeFileAtomically(out + "/report.html", evaluationReportHtml(result, figures));
+        std::printf("wrote %s/report.html and %zu figures\n", out.c_str(), figures.size());
+    }
+    return result;
+}
+
+void printSummary(const EvaluationResult& r) {
+    const RunMetrics &w = r.withGuidance, &o = r.withoutGuidance;
+    std::printf("%s                               with FG   without FG   red.\n", r.name.c_str());
+    auto line = [](const char* name, double a, double b) { std::printf("  %-36s %9.3f %11.3f %6.1f%%\n", name, a, b, reductionPercent(b, a)); };
+    line("angle change avg (deg)", w.path.all.average, o.path.all.average);
+    line("high-sensitivity angle change avg", w.path.highSensitivity.average, o.path.highSensitivity.average);
+    line("delta_g avg", w.deltaG.all.average, o.deltaG.all.average);
+    line("high-detail delta_g avg", w.deltaG.highDetail.average, o.deltaG.highDetail.average);
+    line("delta_n avg", w.deltaN.average, o.deltaN.average);
+    line("delta_v avg (refinement)", w.deltaV.refinedAverage, o.deltaV.refinedAverage);
+    line("delta_v avg (global map only)", w.deltaV.globalAverage, o.deltaV.globalAverage);
+    std::fflush(stdout);
+}
+
+}  // namespace
+
+int runEvaluate(int argc, char** argv) {
+    Arguments args(argc, argv, 1, {{"help", false}, {"out", true}, {"frames", true}, {"size", true}, {"no-report", false}});
+    if (args.flag("help")) {
+        std::fputs(kHelp, stdout);
+        return 0;
+    }
+    if (args.positional().empty()) throw UsageError("evaluate needs at least one PROJECT");
+    const std::string out = args.required("out");
+    Settings settings;
+    settings.report = !args.flag("no-report");
+    const double frames = args.number("frames").value_or(16);
+    if (frames < 1 || frames > 100000 || frames != std::floor(frames)) throw UsageError("--frames must be a whole number from 1 to 100000");
+    settings.options.viewFrames = size_t(frames);
+    const auto [width, height] = args.size("size").value_or(std::make_pair(320, 240));
+    settings.options.view.width = width;
+    settings.options.view.height = height;
+    InterruptGuard interrupt;
+    const auto& projects = args.positional();
+    std::vector<EvaluationResult> results;
+    std::map<std::string, int> used;  // folder names taken, for projects of the same name
+    int failed = 0;
+    for (const std::string& path : projects) {
+        std::string folder = out;
+        if (projects.size() > 1) {
+            std::string name = std::filesystem::path(path).stem().string();
+            const int seen = used[name]++;
+            if (seen) name.append("_").append(std::to_string(seen + 1));
+            folder = (std::filesystem::path(out) / name).string();
+        }
+        if (projects.size() == 1) {
+            results.push_back(evaluateProject(path, folder, settings));
+        } else {
+            // One failing project (it does not fit P, its files are broken) must not lose the others' rows.
+            try {
+                results.push_back(evaluateProject(path, folder, settings));
+            } catch (const Cancelled&) {
+                throw;
+            } catch (const std::exception& e) {
+                std::fflush(stdout);
+                std::fprintf(stderr, "foldvr: error: %s (left out of the comparison)\n", e.what());
+                ++failed;
+                continue;
+            }
+        }
+        printSummary(results.back());
+    }
+    if (projects.size() > 1) {
+        writeFileAtomically(out + "/comparison.md", comparisonMarkdown(results));
+        writeFileAtomically(out + "/comparison.json", comparisonJson(results));
+        std::printf("wrote %s/comparison.md and %s/comparison.json\n", out.c_str(), out.c_str());
+    }
+    return failed ? 1 : 0;
+}
+
+}  // namespace foldvr::cli

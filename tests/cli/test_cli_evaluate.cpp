@@ -1,0 +1,153 @@
+// foldvr evaluate end to end on a small corridor navigation mesh inside the sample scene (baked coarsely, so the
+// test takes seconds; the sample project itself needs minutes to fold both runs): runs the stale stages, writes
+// metrics.json with every documented key (the same bytes on a second run), a report whose every <img> is a
+// readable PNG (and that headless Chromium opens with no missing image, when installed), and the batch comparison.
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <cstdio>
+#include <cstdlib>
+#include <filesystem>
+
+#include <nlohmann/json.hpp>
+
+#include "cli/cli_support.h"
+#include "foldvr/evaluation_report.h"
+#include "foldvr/image.h"
+
+namespace fs = std::filesystem;
+using foldvr::test::runFoldvr;
+using foldvr::test::sample;
+
+namespace {
+
+// An L-shaped corridor one 1 m quad wide on the warehouse floor (y = -7.5): 10 m along +z, then 6 m along +x.
+void writeCorridor(const fs::path& path) {
+    std::string obj;
+    auto v = [&](double x, double z) { obj += "v " + std::to_string(x) + " -7.5 " + std::to_string(z) + "\n"; };
+    for (int i = 0; i <= 10; ++i) v(30, 4 + i), v(31, 4 + i);
+    for (int i = 1; i <= 6; ++i) v(31 + i, 13), v(31 + i, 14);
+    auto f = [&](int a, int b, int c, int d) {
+        obj += "f " + std::to_string(a) + " " + std::to_string(b) + " " + std::to_string(c) + " " + std::to_string(d) + "\n";
+    };
+    for (int i = 0; i < 10; ++i) f(2 * i + 1, 2 * i + 3, 2 * i + 4, 2 * i + 2);
+    int west13 = 20, west14 = 22;
+    for (int i = 0; i < 6; ++i) {
+        f(west13, west14, 24 + 2 * i, 23 + 2 * i);
+        west13 = 23 + 2 * i, west14 = 24 + 2 * i;
+    }
+    foldvr::test::writeFile(path, obj);
+}
+
+std::string corridorProject(const fs::path& dir) {
+    fs::create_directories(dir);
+    writeCorridor(dir / "corridor.obj");
+    const std::string project = (dir / "corridor.foldvr").string();
+    const auto r = runFoldvr("new " + project + " --scene " + sample("scene.gltf") + " --navmesh " + (dir / "corridor.obj").string() +
+                             " --space 4x4");
+    EXPECT_EQ(r.exitCode, 0) << r.output;
+    nlohmann::json j = nlohmann::json::parse(foldvr::test::readFile(project));
+    j["bake"]["viewpoint_spacing"] = 2.0;
+    j["bake"]["view_resolution"] = 64;
+    j["fold"]["sensitivity_resolution"] = 16;
+    foldvr::test::writeFile(project, j.dump(2));
+    return project;
+}
+
+// The keys docs/formats.md "metrics.json" documents for each run.
+const std::map<std::string, std::vector<std::string>> kRunKeys = {
+    {"table1", {"angle_change_avg_deg", "angle_change_max_deg", "high_sensitivity_angle_change_avg_deg", "high_sensitivity_angle_change_max_deg"}},
+    {"table2", {"delta_g_avg", "delta_g_max", "high_detail_delta_g_avg", "high_detail_delta_g_max"}},
+    {"table4", {"delta_n_avg", "delta_n_max"}},
+    {"table5", {"delta_v_avg", "delta_v_max", "delta_v_no_refinement_avg", "delta_v_no_refinement_max"}},
+    {"walking", {"translation_gain_mean", "translation_gain_min", "translation_gain_max", "translation_gain_inside_thresholds",
+                 "crumpled_fraction", "flipped_quads", "degenerate_quads"}},
+    {"counts", {"spring_pairs", "high_sensitivity_spring_pairs", "triangles", "degenerate_triangles", "high_detail_triangles",
+                "navmesh_triangles", "delta_v_frames"}},
+};
+
+// Counts the images a browser could not load once the page has loaded, into an attribute of <body>.
+const char* kBrokenImageProbe =
+    "<script>window.addEventListener('load', () => { const broken = [...document.images].filter("
+    "i => !i.complete || i.naturalWidth === 0); document.body.setAttribute('data-broken-images', String(broken.length)); });"
+    "</script>";
+
+}  // namespace
+
+TEST(CliEvaluate, RunsTheStaleStagesAndWritesEveryDocumentedKeyAndAReport) {
+    const fs::path dir = foldvr::test::scratchDir();
+    const std::string project = corridorProject(dir / "p");
+    auto r = runFoldvr("evaluate " + project + " --out " + (dir / "out").string() + " --frames 4");
+    ASSERT_EQ(r.exitCode, 0) << r.output;
+    EXPECT_NE(r.output.find("baking"), std::string::npos) << r.output;
+    EXPECT_NE(r.output.find("folding with and without"), std::string::npos) << r.output;
+    EXPECT_TRUE(fs::exists(dir / "p" / "corridor.foldvr.d" / "fold.json"));  // the fold stage's own results too
+    EXPECT_EQ(runFoldvr("info " + project).exitCode, 0);
+
+    const std::string text = foldvr::test::readFile(dir / "out" / "metrics.json");
+    const nlohmann::json j = nlohmann::json::parse(text);
+    EXPECT_EQ(j["format"], "foldvr-metrics");
+    EXPECT_EQ(j["project"], "corridor");
+    for (const char* key : {"triangles", "quads", "masses", "spring_pairs"}) EXPECT_TRUE(j["scene"][key].is_number()) << key;
+    for (const char* run : {"with_feature_guidance", "without_feature_guidance"})
+        for (const auto& [table, keys] : kRunKeys)
+            for (const std::string& key : keys) EXPECT_TRUE(j[run][table][key].is_number()) << run << "." << table << "." << key;
+    for (const auto& [table, keys] : kRunKeys) {
+        if (table.rfind("table", 0) != 0) continue;  // reductions are of the paper's tables
+        for (const std::string& key : keys) EXPECT_TRUE(j["reduction_percent"][table].contains(key)) << table << "." << key;
+    }
+    EXPECT_EQ(j["with_feature_guidance"]["counts"]["delta_v_frames"].get<int>() > 0, true);
+
+    // Every image of the report is a PNG beside it.
+    const std::string html = foldvr::test::readFile(dir / "out" / "report.html");
+    const std::vector<std::string> images = foldvr::reportImageSources(html);
+    EXPECT_GE(images.size(), 5u);
+    for (const std::string& src : images) {
+        const foldvr::ImageRGBA8 png = foldvr::readPng((dir / "out" / src).string());
+        EXPECT_GT(png.width, 16) << src;
+        EXPECT_EQ(foldvr::test::readFile(dir / "out" / src).substr(1, 3), "PNG") << src;
+    }
+
+    // And it opens in a browser with no missing image: headless Chromium (Debian's package) when installed.
+    if (std::system("command -v chromium > /dev/null 2>&1") == 0) {
+        std::string page = html;
+        page.insert(page.rfind("</body>"), kBrokenImageProbe);
+        foldvr::test::writeFile(dir / "out" / "report_check.html", page);
+        const std::string command = "timeout 120 chromium --headless=new --no-sandbox --disable-gpu --virtual-time-budget=10000 "
+                                    "--dump-dom file://" + (dir / "out" / "report_check.html").string() + " 2>/dev/null";
+        std::string dom;
+        FILE* pipe = popen(command.c_str(), "r");
+        char buffer[4096];
+        for (size_t n; (n = fread(buffer, 1, sizeof buffer, pipe)) > 0;) dom.append(buffer, n);
+        pclose(pipe);
+        EXPECT_NE(dom.find("data-broken-images=\"0\""), std::string::npos) << "chromium found missing images or did not load:\n"
+                                                                             << dom.substr(0, 2000);
+    } else {
+        std::printf("chromium is not installed: the headless browser check is skipped (docs/evaluation.md)\n");
+    }
+
+    // Reproducible: the second run reuses the stored foldings (no fold) and writes the same bytes.
+    r = runFoldvr("evaluate " + project + " --out " + (dir / "again").string() + " --frames 4 --no-report");
+    ASSERT_EQ(r.exitCode, 0) << r.output;
+    EXPECT_EQ(r.output.find("folding with and without"), std::string::npos) << r.output;
+    EXPECT_EQ(foldvr::test::readFile(dir / "again" / "metrics.json"), text);
+    EXPECT_FALSE(fs::exists(dir / "again" / "report.html"));
+
+    // Batch: the same project twice gives two folders of one name and one comparison row each, equal to the above.
+    r = runFoldvr("evaluate " + project + " " + project + " --out " + (dir / "batch").string() + " --frames 4 --no-report");
+    ASSERT_EQ(r.exitCode, 0) << r.output;
+    EXPECT_EQ(foldvr::test::readFile(dir / "batch" / "corridor" / "metrics.json"), text);
+    EXPECT_EQ(foldvr::test::readFile(dir / "batch" / "corridor_2" / "metrics.json"), text);
+    const std::string md = foldvr::test::readFile(dir / "batch" / "comparison.md");
+    EXPECT_EQ(std::count(md.begin(), md.end(), '\n'), 4) << md;  // header, rule, two rows
+    const nlohmann::json rows = nlohmann::json::parse(foldvr::test::readFile(dir / "batch" / "comparison.json"));
+    ASSERT_EQ(rows["scenes"].size(), 2u);
+    EXPECT_EQ(rows["scenes"][0], j);
+}
+
+TEST(CliEvaluate, UsageErrors) {
+    EXPECT_EQ(runFoldvr("evaluate --out x").exitCode, 2);
+    EXPECT_EQ(runFoldvr("evaluate " + sample("warehouse.foldvr")).exitCode, 2);  // no --out
+    EXPECT_EQ(runFoldvr("evaluate " + sample("warehouse.foldvr") + " --out x --frames 0").exitCode, 2);
+    EXPECT_EQ(runFoldvr("evaluate /nonexistent.foldvr --out " + (foldvr::test::scratchDir() / "o").string()).exitCode, 1);
+}

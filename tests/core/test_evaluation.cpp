@@ -1,0 +1,172 @@
+// The evaluate stage (evaluation.h): the identity folding scores no distortion anywhere, metrics.json is
+// deterministic and carries every documented key, and the stored foldings read back as written.
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <cmath>
+
+#include <nlohmann/json.hpp>
+
+#include "foldvr/atlas.h"
+#include "foldvr/context.h"
+#include "foldvr/errors.h"
+#include "foldvr/evaluation.h"
+#include "foldvr/evaluation_report.h"
+#include "foldvr/feature_bake.h"
+#include "foldvr/mass_spring.h"
+#include "foldvr/navmesh.h"
+#include "foldvr/project.h"
+#include "foldvr/scene.h"
+#include "mesh_builders.h"
+#include "test_support.h"
+
+namespace foldvr {
+namespace {
+
+void quad(Scene& s, glm::vec3 a, glm::vec3 b, glm::vec3 c, glm::vec3 d) {
+    for (const glm::vec3& p : {a, b, c, a, c, d}) {
+        s.indices.push_back(std::uint32_t(s.vertices.size()));
+        s.vertices.push_back({p, glm::vec3(0, 1, 0), glm::vec2(p.x, p.z)});
+    }
+}
+
+// A 4 x 3 m room: floor cells of 0.5 m and four 2 m walls.
+Scene roomScene() {
+    Scene s;
+    for (float x = 0; x < 4.0f - 1e-4f; x += 0.5f)
+        for (float z = 0; z < 3.0f - 1e-4f; z += 0.5f) quad(s, {x, 0, z}, {x, 0, z + 0.5f}, {x + 0.5f, 0, z + 0.5f}, {x + 0.5f, 0, z});
+    quad(s, {0, 0, 0}, {0, 2, 0}, {4, 2, 0}, {4, 0, 0});
+    quad(s, {0, 0, 3}, {4, 0, 3}, {4, 2, 3}, {0, 2, 3});
+    quad(s, {0, 0, 0}, {0, 0, 3}, {0, 2, 3}, {0, 2, 0});
+    quad(s, {4, 0, 0}, {4, 2, 0}, {4, 2, 3}, {4, 0, 3});
+    s.ranges = {{0, std::uint32_t(s.indices.size()), -1, true}};
+    return s;
+}
+
+FoldRunData identityRun(const NavMesh& m, const MassSpringSystem& system) {
+    FoldRunData d;
+    d.fitted = true;
+    for (size_t v = 0; v < m.vertexCount(); ++v) d.vertices.push_back(m.vertex(int(v)));
+    d.masses = system.rest;
+    d.pairAngleChange.assign(system.pairs.size(), 0.0);
+    d.springLengthRatio.assign(system.springs.size(), 1.0);
+    return d;
+}
+
+struct Fixture {
+    Scene scene = roomScene();
+    NavMesh navmesh = test::grid(4, 3);
+    MassSpringSystem system = buildMassSpringSystem(navmesh);
+    RecordingContext context;
+    Atlas atlas = buildAtlas(scene, AtlasOptions{}, context);
+    FeatureMap features;
+    Project project;
+    EvaluationFoldings foldings;
+    EvaluationOptions options;
+    Fixture() {
+        features.f.assign(atlas.texelTriangle.size(), 0.0f);
+        features.g = features.f;
+        for (size_t t = 0; t < features.f.size(); ++t)
+            if (atlas.texelTriangle[t] >= 0) features.f[t] = 0.3f + 0.3f * std::sin(3.0f * atlas.texelPosition(scene, t).x);
+        project.file = "/nowhere/room.foldvr";
+        foldings.foldFingerprint = "0123456789abcdef";
+        foldings.sensitivity.resize(system.massCount());
+        for (size_t i = 0; i < system.massCount(); ++i) foldings.sensitivity[i] = double(i % 7);
+        foldings.withGuidance = foldings.withoutGuidance = identityRun(navmesh, system);
+        // The unguided run: everything halved about the origin (delta_n and delta_g 2, gain 0.5).
+        for (glm::dvec2& v : foldings.withoutGuidance.vertices) v *= 0.5;
+        for (glm::dvec2& v : foldings.withoutGuidance.masses) v *= 0.5;
+        foldings.withoutGuidance.springLengthRatio.assign(system.springs.size(), 0.5);
+        options.viewFrames = 4;
+    }
+};
+
+TEST(Evaluation, IdentityFoldingHasNoDistortionAndHalvingScoresTwo) {
+    Fixture fx;
+    const EvaluationResult r = evaluateFoldings(fx.project, fx.scene, fx.navmesh, fx.atlas, fx.features, fx.foldings, fx.options, fx.context);
+    EXPECT_EQ(r.name, "room");
+    const RunMetrics& w = r.withGuidance;
+    EXPECT_NEAR(w.path.all.average, 0.0, 1e-12);
+    EXPECT_NEAR(w.deltaN.average, 1.0, 1e-9);
+    EXPECT_NEAR(w.deltaG.all.average, 1.0, 1e-6);
+    EXPECT_NEAR(w.deltaG.highDetail.maximum, 1.0, 1e-6);
+    EXPECT_GT(w.deltaG.highDetail.triangles, 0u);
+    EXPECT_LT(w.deltaG.highDetail.triangles, w.deltaG.all.triangles);
+    EXPECT_EQ(w.deltaV.frames, 4u);
+    EXPECT_NEAR(w.deltaV.refinedAverage, 1.0, 1e-4);
+    EXPECT_NEAR(w.deltaV.globalAverage, 1.0, 1e-4);
+    const RunMetrics& o = r.withoutGuidance;
+    EXPECT_NEAR(o.deltaN.average, 2.0, 1e-9);
+    EXPECT_NEAR(o.deltaG.all.average, 2.0, 1e-5);  // floor and walls alike: the top view halved, heights kept
+    EXPECT_NEAR(o.path.gainMean, 0.5, 1e-12);
+    EXPECT_EQ(o.path.gainInsideThresholds, 0.0);
+}
+
+TEST(Evaluation, MetricsJsonHasEveryDocumentedKeyAndIsDeterministic) {
+    Fixture fx;
+    const EvaluationResult a = evaluateFoldings(fx.project, fx.scene, fx.navmesh, fx.atlas, fx.features, fx.foldings, fx.options, fx.context);
+    const EvaluationResult b = evaluateFoldings(fx.project, fx.scene, fx.navmesh, fx.atlas, fx.features, fx.foldings, fx.options, fx.context);
+    const std::string text = metricsJson(a);
+    EXPECT_EQ(text, metricsJson(b));
+    const nlohmann::json j = nlohmann::json::parse(text);
+    EXPECT_EQ(j["format"], "foldvr-metrics");
+    for (const char* run : {"with_feature_guidance", "without_feature_guidance"}) {
+        for (const char* key : {"angle_change_avg_deg", "angle_change_max_deg", "high_sensitivity_angle_change_avg_deg",
+                                "high_sensitivity_angle_change_max_deg"})
+            EXPECT_TRUE(j[run]["table1"][key].is_number()) << run << " " << key;
+        for (const char* key : {"delta_g_avg", "delta_g_max", "high_detail_delta_g_avg", "high_detail_delta_g_max"})
+            EXPECT_TRUE(j[run]["table2"][key].is_number()) << run << " " << key;
+        for (const char* key : {"delta_n_avg", "delta_n_max"}) EXPECT_TRUE(j[run]["table4"][key].is_number()) << key;
+        for (const char* key : {"delta_v_avg", "delta_v_max", "delta_v_no_refinement_avg", "delta_v_no_refinement_max"})
+            EXPECT_TRUE(j[run]["table5"][key].is_number()) << key;
+        for (const char* key : {"translation_gain_mean", "translation_gain_min", "translation_gain_max",
+                                "translation_gain_inside_thresholds", "crumpled_fraction", "flipped_quads", "degenerate_quads"})
+            EXPECT_TRUE(j[run]["walking"][key].is_number()) << key;
+    }
+    // (without - with) / without: delta_g 2 -> 1 is a 50 % reduction.
+    EXPECT_NEAR(j["reduction_percent"]["table2"]["delta_g_avg"].get<double>(), 50.0, 1e-3);
+    EXPECT_NEAR(j["reduction_percent"]["table4"]["delta_n_avg"].get<double>(), 50.0, 1e-6);
+    const nlohmann::json rows = nlohmann::json::parse(comparisonJson({a, b}));
+    EXPECT_EQ(rows["scenes"].size(), 2u);
+    const std::string md = comparisonMarkdown({a, b});
+    EXPECT_EQ(std::count(md.begin(), md.end(), '\n'), 4);  // header, rule, two rows
+}
+
+TEST(Evaluation, StoredFoldingsReadBackAndMismatchesAreRejected) {
+    Fixture fx;
+    const std::string path = (test::scratchDir() / "evaluation_foldings.json").string();
+    EXPECT_FALSE(loadEvaluationFoldings(path, fx.navmesh, fx.system).has_value());
+    saveEvaluationFoldings(path, fx.foldings);
+    const auto back = loadEvaluationFoldings(path, fx.navmesh, fx.system);
+    ASSERT_TRUE(back.has_value());
+    EXPECT_EQ(back->foldFingerprint, fx.foldings.foldFingerprint);
+    EXPECT_EQ(back->sensitivity, fx.foldings.sensitivity);
+    EXPECT_EQ(back->withoutGuidance.vertices, fx.foldings.withoutGuidance.vertices);
+    EXPECT_EQ(back->withoutGuidance.springLengthRatio, fx.foldings.withoutGuidance.springLengthRatio);
+    const NavMesh other = test::grid(3, 3);
+    EXPECT_THROW(loadEvaluationFoldings(path, other, buildMassSpringSystem(other)), InputError);
+    test::writeFile(path, "{\"format\": \"something else\"}");
+    EXPECT_THROW(loadEvaluationFoldings(path, fx.navmesh, fx.system), InputError);
+}
+
+}  // namespace
+}  // namespace foldvr
+
+namespace foldvr {
+namespace {
+
+TEST(EvaluationReport, ListsTheTablesAndEveryFigureAsARelativeImage) {
+    EvaluationResult r;
+    r.name = "a <scene> & more";
+    r.withGuidance.path.all.average = 1.0;
+    r.withoutGuidance.path.all.average = 4.0;
+    const std::string html = evaluationReportHtml(r, {{"one.png", "Fig. 1", "first"}, {"two.png", "Fig. 2", "second"}});
+    EXPECT_EQ(reportImageSources(html), (std::vector<std::string>{"one.png", "two.png"}));
+    EXPECT_NE(html.find("a &lt;scene&gt; &amp; more"), std::string::npos);  // escaped
+    EXPECT_NE(html.find("<td>75.0</td>"), std::string::npos);              // (4 - 1) / 4
+    for (const char* table : {"Table 1", "Table 2", "Table 4", "Table 5", "Walking distortion"})
+        EXPECT_NE(html.find(table), std::string::npos) << table;
+}
+
+}  // namespace
+}  // namespace foldvr
