@@ -1,4 +1,5 @@
 // foldvr [PROJECT] / foldvr editor [PROJECT] [--screenshot F.png] [--frames N] [--size WxH]
+#include <cmath>
 #include <cstdio>
 
 #include "cli/arguments.h"
@@ -11,7 +12,8 @@ int runEditor(int argc, char** argv) {
     Arguments args(argc, argv, 1, {{"help", false}, {"screenshot", true}, {"frames", true}, {"size", true}});
     if (args.flag("help")) {
         std::fputs("usage: foldvr [editor] [PROJECT] [--size WxH] [--screenshot F.png [--frames N]]\n"
-                   "  Opens the editor window. --screenshot draws N frames (default 3), saves the window and quits.\n",
+                   "  Opens the editor window. --screenshot draws N frames (default 3), saves the window and quits;\n"
+                   "  with --frames 0 it waits for F12 instead (for scripted sessions under Xvfb, e.g. with xdotool).\n",
                    stdout);
         return 0;
     }
@@ -20,7 +22,7 @@ int runEditor(int argc, char** argv) {
     if (!args.positional().empty()) options.projectPath = args.positional()[0];
     options.screenshotPath = args.value("screenshot").value_or("");
     if (auto n = args.number("frames")) {
-        if (*n < 1 || *n > 10000) throw UsageError("--frames must be from 1 to 10000");
+        if (*n < 0 || *n > 10000 || *n != std::floor(*n)) throw UsageError("--frames must be a whole number from 0 to 10000");
         options.frames = int(*n);
     }
     if (auto s = args.size("size")) std::tie(options.width, options.height) = *s;

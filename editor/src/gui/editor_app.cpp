@@ -309,7 +309,8 @@ int runEditorApp(const EditorOptions& options) {
                 glViewport(0, 0, width, height);
             }
             ImGui_ImplOpenGL3_RenderDrawData(ImGui::GetDrawData());
-            if (!options.screenshotPath.empty() && frame + 1 >= options.frames) {
+            const bool shotNow = options.frames > 0 ? frame + 1 >= options.frames : ImGui::IsKeyPressed(GLFW_KEY_F12, false);
+            if (!options.screenshotPath.empty() && shotNow) {
                 saveWindow(options.screenshotPath, width, height);
                 break;
             }

@@ -10,7 +10,7 @@ namespace foldvr::gui {
 struct EditorOptions {
     std::string projectPath;     // empty: start without a project
     std::string screenshotPath;  // non-empty: render `frames` frames, save the window as PNG and quit
-    int frames = 3;
+    int frames = 3;              // 0: save and quit when F12 is pressed (scripted sessions)
     int width = 1280, height = 800;
 };
 
