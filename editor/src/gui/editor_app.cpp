@@ -204,6 +204,13 @@ void saveWindow(const std::string& path, int width, int height) {
     writePng(path, image);
 }
 
+// F12 (save the screenshot and quit with --frames 0), latched by a GLFW key callback that ImGui chains to: ImGui
+// 1.86 keeps key state only, so a tap that begins and ends between two frames (xdotool key F12) would be lost.
+bool f12Pressed = false;
+void latchF12(GLFWwindow*, int key, int, int action, int) {
+    if (key == GLFW_KEY_F12 && action == GLFW_PRESS) f12Pressed = true;
+}
+
 }  // namespace
 
 int runEditorApp(const EditorOptions& options) {
@@ -225,6 +232,8 @@ int runEditorApp(const EditorOptions& options) {
         IMGUI_CHECKVERSION();
         ImGui::CreateContext();
         ImGui::GetIO().IniFilename = nullptr;  // no imgui.ini litter in the user's folder
+        f12Pressed = false;
+        glfwSetKeyCallback(window, latchF12);  // before ImGui installs its callbacks, which call this one first
         ImGui_ImplGlfw_InitForOpenGL(window, true);
         ImGui_ImplOpenGL3_Init("#version 450");
 
@@ -309,7 +318,7 @@ int runEditorApp(const EditorOptions& options) {
                 glViewport(0, 0, width, height);
             }
             ImGui_ImplOpenGL3_RenderDrawData(ImGui::GetDrawData());
-            const bool shotNow = options.frames > 0 ? frame + 1 >= options.frames : ImGui::IsKeyPressed(GLFW_KEY_F12, false);
+            const bool shotNow = options.frames > 0 ? frame + 1 >= options.frames : f12Pressed;
             if (!options.screenshotPath.empty() && shotNow) {
                 saveWindow(options.screenshotPath, width, height);
                 break;

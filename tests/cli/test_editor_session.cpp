@@ -1,0 +1,386 @@
+// GUI smoke test (issue 7): scripted editor sessions driven by real X input events. Each test starts its own Xvfb
+// server (ctest runs tests in parallel under one shared Xvfb, and a developer's DISPLAY must not get its pointer
+// moved), opens the editor on a copy of the sample project with --frames 0, moves the pointer and presses keys with
+// xdotool (XTEST events, as a user's), and quits with F12, which saves the screenshot. Every wait is bounded: each
+// xdotool call runs under `timeout`, and the editor and Xvfb are killed when a test ends early.
+//
+// ImGui 1.86 polls the mouse position once per frame and keeps key state only, so the script moves first and presses
+// later, and holds each pointer position, button and key for 0.3 s (several frames), longer when a try failed.
+// There is no layers panel yet, so the issue's "switch layers" step is not part of the sessions.
+#include <fcntl.h>
+#include <poll.h>
+#include <signal.h>
+#include <sys/prctl.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <gtest/gtest.h>
+
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <cstdlib>
+#include <filesystem>
+#include <functional>
+#include <optional>
+#include <string>
+#include <thread>
+#include <vector>
+
+#include "cli/cli_support.h"
+#include "foldvr/image.h"
+#include "foldvr/navmesh.h"
+#include "foldvr/project.h"
+
+namespace {
+
+namespace fs = std::filesystem;
+using Clock = std::chrono::steady_clock;
+
+bool onPath(const std::string& program) {
+    return std::system(("command -v " + program + " >/dev/null 2>&1").c_str()) == 0;
+}
+
+void pause(double seconds) { std::this_thread::sleep_for(std::chrono::duration<double>(seconds)); }
+
+// A child process, stopped (SIGTERM, then SIGKILL after 2 s) and reaped when the object goes unless it exited.
+class Child {
+public:
+    Child() = default;
+    Child(const Child&) = delete;
+    Child& operator=(const Child&) = delete;
+    ~Child() { kill(); }
+
+    // argv[0] is looked up on PATH. display: DISPLAY for the child (empty: unchanged). keepFd stays open in it.
+    void start(const std::vector<std::string>& argv, const std::string& logPath, const std::string& display = "",
+               int keepFd = -1) {
+        std::vector<char*> args;
+        for (const std::string& a : argv) args.push_back(const_cast<char*>(a.c_str()));
+        args.push_back(nullptr);
+        pid_ = fork();
+        if (pid_ == 0) {
+            prctl(PR_SET_PDEATHSIG, SIGKILL);  // gone with the test process, even if it crashes
+            if (!display.empty()) setenv("DISPLAY", display.c_str(), 1);
+            const int log = open(logPath.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
+            if (log >= 0) dup2(log, 1), dup2(log, 2);
+            const int null = open("/dev/null", O_RDONLY);
+            if (null >= 0) dup2(null, 0);
+            for (int fd = 3; fd < 256; ++fd)
+                if (fd != keepFd) close(fd);
+            execvp(args[0], args.data());
+            _exit(127);
+        }
+    }
+    pid_t pid() const { return pid_; }
+    bool running() const { return pid_ > 0; }
+
+    // The exit status once the child exits within `seconds`; nothing (and the child still running) otherwise.
+    std::optional<int> wait(double seconds) {
+        const auto deadline = Clock::now() + std::chrono::duration<double>(seconds);
+        while (pid_ > 0) {
+            int status = 0;
+            const pid_t r = waitpid(pid_, &status, WNOHANG);
+            if (r == pid_) {
+                pid_ = -1;
+                return WIFEXITED(status) ? WEXITSTATUS(status) : 128 + WTERMSIG(status);
+            }
+            if (r < 0 || Clock::now() > deadline) break;
+            pause(0.05);
+        }
+        return std::nullopt;
+    }
+
+    void kill() {
+        if (pid_ <= 0) return;
+        ::kill(pid_, SIGTERM);  // lets Xvfb remove its lock file and socket
+        if (wait(2.0)) return;
+        ::kill(pid_, SIGKILL);
+        waitpid(pid_, nullptr, 0);
+        pid_ = -1;
+    }
+
+private:
+    pid_t pid_ = -1;
+};
+
+// A private Xvfb server; display() is empty when it did not start within 10 s.
+class PrivateXvfb {
+public:
+    explicit PrivateXvfb(const fs::path& folder) {
+        int fds[2];
+        if (pipe(fds) != 0) return;
+        server_.start({"Xvfb", "-displayfd", std::to_string(fds[1]), "-screen", "0", "1280x1024x24", "-nolisten", "tcp"},
+                      (folder / "xvfb.log").string(), "", fds[1]);
+        close(fds[1]);
+        std::string number;
+        const auto deadline = Clock::now() + std::chrono::seconds(10);
+        while (Clock::now() < deadline && number.find('\n') == std::string::npos) {
+            pollfd p{fds[0], POLLIN, 0};
+            if (poll(&p, 1, 100) <= 0) continue;
+            char c[16];
+            const ssize_t n = read(fds[0], c, sizeof c);
+            if (n <= 0) break;
+            number.append(c, size_t(n));
+        }
+        close(fds[0]);
+        if (number.find('\n') != std::string::npos) display_ = ":" + number.substr(0, number.find('\n'));
+        else server_.kill();
+    }
+    const std::string& display() const { return display_; }
+
+private:
+    Child server_;
+    std::string display_;
+};
+
+// Output of a shell command (stderr dropped), bounded by `timeout`.
+std::string capture(const std::string& command) {
+    std::string out;
+    FILE* pipe = popen((command + " 2>/dev/null").c_str(), "r");
+    if (!pipe) return out;
+    char buffer[512];
+    size_t n;
+    while ((n = fread(buffer, 1, sizeof buffer, pipe)) > 0) out.append(buffer, n);
+    pclose(pipe);
+    while (!out.empty() && (out.back() == '\n' || out.back() == '\r')) out.pop_back();
+    return out;
+}
+
+// One editor session on a private display.
+class Session {
+public:
+    Session(const std::string& display, const fs::path& folder) : display_(display), folder_(folder) {}
+
+    // How long each pointer position, button and key state is held: longer than a frame (see retry()).
+    double settle = 0.3;
+
+    // xdotool ARGS (at most 5 s), then a pause of `seconds` (default: settle) so that the editor draws its frames.
+    bool xdo(const std::string& args, std::optional<double> seconds = {}) {
+        const int rc = std::system(("DISPLAY=" + display_ + " timeout 5 xdotool " + args + " >/dev/null 2>&1").c_str());
+        pause(seconds.value_or(settle));
+        return rc == 0;
+    }
+    // The press and the release must each be seen by a frame with the pointer still in place: the pointer stays
+    // put for two settles after each.
+    bool click(int x, int y) { return xdo("mousemove " + xy(x, y)) && xdo("mousedown 1") && xdo("mouseup 1", 2 * settle); }
+    bool drag(int x0, int y0, int x1, int y1) {
+        return xdo("mousemove " + xy(x0, y0)) && xdo("mousedown 1", 2 * settle) &&
+               xdo("mousemove " + xy((x0 + x1) / 2, (y0 + y1) / 2)) && xdo("mousemove " + xy(x1, y1)) &&
+               xdo("mouseup 1", 2 * settle);
+    }
+    // Held for two settles: ImGui 1.86 misses a key that goes down and up between two frames (X autorepeat starts
+    // after 0.66 s, and the editor's shortcuts ignore repeats).
+    bool keys(const std::string& chord) { return xdo("keydown " + chord, 2 * settle) && xdo("keyup " + chord); }
+
+    // Does `act` until the title shows its effect (`done`), holding every input longer on each try: a loaded machine
+    // (ctest runs tests in parallel) can make frames slower than the first 0.3 s. False when three tries failed.
+    bool retry(const std::function<bool()>& act, const std::function<bool(const std::string&)>& done) {
+        for (double s : {0.3, 0.6, 1.2}) {
+            settle = s;
+            if (act() && waitForTitle(done, 3)) return true;
+            std::printf("inputs held %.2f s were missed (title: %s)\n", s, title().c_str());
+        }
+        return false;
+    }
+
+    // The title of the editor's window ("" while it has none).
+    std::string title() {
+        if (window_.empty()) {
+            const std::string found = capture("DISPLAY=" + display_ + " timeout 3 xdotool search --pid " +
+                                              std::to_string(editor_.pid()));
+            window_ = found.substr(0, found.find('\n'));
+        }
+        return window_.empty() ? "" : capture("DISPLAY=" + display_ + " timeout 3 xdotool getwindowname " + window_);
+    }
+    // Polls the title until `accept` takes it (true) or `seconds` pass (false).
+    bool waitForTitle(const std::function<bool(const std::string&)>& accept, double seconds) {
+        const auto deadline = Clock::now() + std::chrono::duration<double>(seconds);
+        do {
+            if (accept(title())) return true;
+            pause(0.1);
+        } while (Clock::now() < deadline);
+        return false;
+    }
+
+    // Starts the editor with --frames 0 and waits until it drew its first frames (the title names the project).
+    bool open(const std::string& project, const std::string& png) {
+        editor_.start({FOLDVR_EXECUTABLE, "editor", project, "--size", "1280x800", "--frames", "0", "--screenshot", png},
+                      log(), display_);
+        const std::string name = fs::path(project).filename().string();
+        const auto deadline = Clock::now() + std::chrono::seconds(30);
+        while (Clock::now() < deadline) {
+            if (title().find(name) != std::string::npos) {
+                pause(1.0);  // the top view frames the mesh once its canvas size is known, a frame later
+                return true;
+            }
+            if (editor_.wait(0.0)) return false;  // it exited (or crashed) before drawing
+            pause(0.1);
+        }
+        return false;
+    }
+    // F12: the editor saves the screenshot and quits; its exit status, or nothing when it did not quit in 15 s.
+    std::optional<int> finish() {
+        xdo("key F12", 0.0);
+        return editor_.wait(15);
+    }
+    std::string log() const { return (folder_ / "editor.log").string(); }
+    std::string output() const { return foldvr::test::readFile(log()); }
+
+private:
+    static std::string xy(int x, int y) { return std::to_string(x) + " " + std::to_string(y); }
+    std::string display_;
+    fs::path folder_;
+    Child editor_;
+    std::string window_;
+};
+
+bool dirtyTitle(const std::string& t) { return !t.empty() && t.back() == '*'; }
+bool cleanTitle(const std::string& t) { return t.find("warehouse.foldvr") != std::string::npos && !dirtyTitle(t); }
+
+// A copy of the sample project in the test's scratch folder; returns the project file.
+fs::path copySample(const fs::path& folder) {
+    const fs::path from = foldvr::test::sourcePath("projects/underworks_warehouse"), to = folder / "project";
+    fs::create_directories(to);
+    for (const char* file : {"warehouse.foldvr", "navmesh.obj", "scene.gltf", "scene.bin", "SOURCE.md"})
+        fs::copy_file(from / file, to / file);
+    fs::copy(from / "textures", to / "textures", fs::copy_options::recursive);
+    return to / "warehouse.foldvr";
+}
+
+// Standard deviation of the luminance: a blank (single-colour) window gives 0.
+double luminanceDeviation(const foldvr::ImageRGBA8& image) {
+    double sum = 0, sum2 = 0;
+    for (int y = 0; y < image.height; ++y)
+        for (int x = 0; x < image.width; ++x) {
+            const std::uint8_t* p = image.at(x, y);
+            const double l = 0.299 * p[0] + 0.587 * p[1] + 0.114 * p[2];
+            sum += l, sum2 += l * l;
+        }
+    const double n = double(image.width) * image.height, mean = sum / n;
+    return std::sqrt(std::max(0.0, sum2 / n - mean * mean));
+}
+
+// Pixels of the rectangle [x0, x1) x [y0, y1) that differ between the two images.
+int differingPixels(const foldvr::ImageRGBA8& a, const foldvr::ImageRGBA8& b, int x0, int y0, int x1, int y1) {
+    int n = 0;
+    for (int y = y0; y < y1; ++y)
+        for (int x = x0; x < x1; ++x) {
+            const std::uint8_t *p = a.at(x, y), *q = b.at(x, y);
+            if (std::abs(p[0] - q[0]) + std::abs(p[1] - q[1]) + std::abs(p[2] - q[2]) > 24) ++n;
+        }
+    return n;
+}
+
+// Skips the test unless xdotool and Xvfb are installed; otherwise starts the private server.
+#define START_PRIVATE_XVFB(folder, xvfb)                                                              \
+    if (!onPath("xdotool") || !onPath("Xvfb") || !onPath("timeout"))                                   \
+        GTEST_SKIP() << "needs xdotool, Xvfb and timeout (Debian: xdotool xvfb coreutils)";           \
+    PrivateXvfb xvfb(folder);                                                                          \
+    ASSERT_FALSE(xvfb.display().empty()) << "Xvfb did not start: " << foldvr::test::readFile(folder / "xvfb.log")
+
+// Where the sessions click, in the fixed first layout of a 1280x800 window (docs/editor.md, "Layout").
+constexpr int rectangleToolX = 853, toolbarY = 37;   // Top view toolbar: the Rectangle radio button
+constexpr int extrudeToolX = 945;                    // ... and Extrude
+constexpr int runButtonX = 360, runButtonY = 447;    // Folding window: Run
+
+}  // namespace
+
+// Draw a rectangle outside the mesh, undo it, run the folding: nothing is saved, and the window shows the run.
+TEST(EditorSession, DrawUndoAndFoldLeaveTheProjectUntouched) {
+    const fs::path folder = foldvr::test::scratchDir();
+    START_PRIVATE_XVFB(folder, xvfb);
+    const fs::path project = copySample(folder);
+    const fs::path navmesh = project.parent_path() / "navmesh.obj";
+    const std::string projectBytes = foldvr::test::readFile(project), meshBytes = foldvr::test::readFile(navmesh);
+
+    // The untouched start, for comparison.
+    const std::string startPng = (folder / "start.png").string();
+    {
+        Child editor;
+        editor.start({FOLDVR_EXECUTABLE, "editor", project.string(), "--size", "1280x800", "--frames", "5",
+                      "--screenshot", startPng},
+                     (folder / "start.log").string(), xvfb.display());
+        ASSERT_EQ(editor.wait(30), std::optional<int>(0)) << foldvr::test::readFile(folder / "start.log");
+    }
+    const std::string png = (folder / "session.png").string();
+    Session session(xvfb.display(), folder);
+    ASSERT_TRUE(session.open(project.string(), png)) << "no editor window: " << session.output();
+    ASSERT_TRUE(cleanTitle(session.title())) << session.title();
+
+    // A rectangle outside the mesh, above the sloped wall on the left.
+    EXPECT_TRUE(session.retry([&] { return session.click(rectangleToolX, toolbarY) && session.drag(730, 100, 770, 140); },
+                              dirtyTitle))
+        << "the rectangle was not drawn: " << session.title();
+    EXPECT_TRUE(session.retry([&] { return session.keys("ctrl+z"); }, cleanTitle))
+        << "Ctrl+Z did not undo: " << session.title();
+    session.settle = 0.5;
+    ASSERT_TRUE(session.click(runButtonX, runButtonY));
+    pause(2.0);  // the solver steps on its worker thread; the window draws its state every frame
+    ASSERT_EQ(session.finish(), std::optional<int>(0)) << "the editor did not quit on F12: " << session.output();
+
+    const foldvr::ImageRGBA8 start = foldvr::readPng(startPng), shot = foldvr::readPng(png);
+    ASSERT_EQ(shot.width, 1280);
+    ASSERT_EQ(shot.height, 800);
+    EXPECT_GT(luminanceDeviation(start), 20.0);
+    EXPECT_GT(luminanceDeviation(shot), 20.0) << "the window looks blank";
+    EXPECT_GT(differingPixels(start, shot, 0, 0, 1280, 800), 1000) << "the session left no trace on the window";
+    // Undone: the top view where the rectangle was looks as at the start ...
+    EXPECT_LT(differingPixels(start, shot, 716, 80, 800, 160), 84 * 80 / 50);
+    // ... and Redo is enabled (it is greyed out at the start).
+    EXPECT_GT(differingPixels(start, shot, 52, 150, 92, 168), 20);
+    // The folding ran: its masses moved in the Folding window's canvas.
+    EXPECT_GT(differingPixels(start, shot, 345, 545, 690, 760), 200) << "the folding did not run";
+
+    // Nothing was saved.
+    EXPECT_TRUE(foldvr::test::readFile(project) == projectBytes) << "the project file changed";
+    EXPECT_TRUE(foldvr::test::readFile(navmesh) == meshBytes) << "navmesh.obj changed";
+}
+
+// One try of the second session on a fresh copy of the sample project in `folder`: "" when it worked, else what
+// went wrong.
+static std::string extrudeAndSave(const std::string& display, const fs::path& folder, double settle) {
+    const fs::path project = copySample(folder);
+    const fs::path navmesh = project.parent_path() / "navmesh.obj";
+    const std::string meshBytes = foldvr::test::readFile(navmesh);
+    const size_t quadsBefore = foldvr::NavMesh::load(navmesh.string()).faceCount();
+    const std::string png = (folder / "session.png").string();
+    Session session(display, folder);
+    session.settle = settle;
+    if (!session.open(project.string(), png)) return "no editor window: " + session.output();
+    // The straight left boundary of the mesh runs down x ~ 738 in the lower half of the top view: drag one of its
+    // edges 20 pixels (about 1.5 m) to the left, onto the bare floor beside the wall.
+    if (!session.click(extrudeToolX, toolbarY) || !session.drag(738, 600, 718, 600) || !session.waitForTitle(dirtyTitle, 3))
+        return "no quad was extruded: " + session.title();
+    if (!session.keys("ctrl+s") || !session.waitForTitle(cleanTitle, 3)) return "Ctrl+S did not save: " + session.title();
+    if (session.finish() != std::optional<int>(0)) return "the editor did not quit on F12: " + session.output();
+
+    if (!(luminanceDeviation(foldvr::readPng(png)) > 20.0)) return "the window looks blank";
+    if (foldvr::test::readFile(navmesh) == meshBytes) return "navmesh.obj was not saved";
+    try {
+        const size_t quads = foldvr::NavMesh::load(navmesh.string()).faceCount();
+        // A missed click on the Extrude tool leaves the Select tool, whose drag moves vertices instead.
+        if (quads != quadsBefore + 1)
+            return "the saved mesh has " + std::to_string(quads) + " quads, not " + std::to_string(quadsBefore + 1);
+        foldvr::loadProject(project.string());
+    } catch (const std::exception& e) {
+        return std::string("the saved project does not load: ") + e.what();
+    }
+    return "";
+}
+
+// Extrude a boundary edge into a new quad and save with Ctrl+S: the saved mesh has one more quad and still loads.
+// (An extruded quad rather than a drawn rectangle: it is connected to the mesh, so the saved mesh stays valid.)
+// A try whose inputs were missed on a loaded machine cannot be told from a wrong edit until the end, so the whole
+// session is tried again, on a fresh copy and with inputs held longer, up to three times.
+TEST(EditorSession, AQuadSavedWithCtrlSReachesTheNavigationMesh) {
+    const fs::path folder = foldvr::test::scratchDir();
+    START_PRIVATE_XVFB(folder, xvfb);
+    std::string failure;
+    int n = 0;
+    for (double settle : {0.3, 0.6, 1.2}) {
+        failure = extrudeAndSave(xvfb.display(), folder / ("try" + std::to_string(++n)), settle);
+        if (failure.empty()) break;
+        std::printf("try %d (inputs held %.2f s): %s\n", n, settle, failure.c_str());
+    }
+    EXPECT_EQ(failure, "");
+}
