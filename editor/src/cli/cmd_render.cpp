@@ -12,6 +12,7 @@
 
 #include "cli/arguments.h"
 #include "cli/commands.h"
+#include "cli/layer_image.h"
 #include "foldvr/atlas.h"
 #include "foldvr/context.h"
 #include "foldvr/derived_results.h"
@@ -66,17 +67,6 @@ std::pair<float, float> parseRange(const std::string& text) {
     }
 }
 
-// The 99th percentile of the non-zero values (1 when there are none).
-float percentile99OfNonZero(const std::vector<float>& values) {
-    std::vector<float> nonZero;
-    for (float v : values)
-        if (v != 0.0f) nonZero.push_back(v);
-    if (nonZero.empty()) return 1.0f;
-    const size_t k = std::min(nonZero.size() - 1, size_t(0.99 * double(nonZero.size() - 1) + 0.5));
-    std::nth_element(nonZero.begin(), nonZero.begin() + std::ptrdiff_t(k), nonZero.end());
-    return nonZero[k];
-}
-
 void setPixel(ImageRGBA8& image, int x, int y, std::uint8_t r, std::uint8_t g, std::uint8_t b) {
     if (x < 0 || y < 0 || x >= image.width || y >= image.height) return;
     std::uint8_t* p = image.at(x, y);
@@ -111,35 +101,15 @@ void drawLegend(ImageRGBA8& image, float lo, float hi) {
 ImageRGBA8 renderLayer(const Project& project, const Scene& scene, const std::string& layerName,
                        const std::optional<std::string>& rangeText, const ViewTransform& view, int width, int height,
                        Context& context) {
-    const DerivedResults results(project);
-    const std::string path = results.pathOf("feature_map.bin");
-    if (!std::filesystem::exists(path)) throw InputError(path, "no feature map: run foldvr bake PROJECT first");
-    if (results.status(Stage::Bake) == ResultStatus::Stale)
+    std::optional<std::pair<float, float>> range;
+    if (rangeText) range = parseRange(*rangeText);
+    LayerImage layer = renderLayerImage(project, scene, layerName, range, view, width, height, context);
+    if (layer.stale)
         std::fprintf(stderr, "warning: the feature map is stale (its inputs changed since the bake); run foldvr bake "
                              "again to update it. Rendering it anyway.\n");
-    const FeatureMapFile file = loadFeatureMap(path);
-    AtlasOptions options;
-    options.texelsPerMetre = project.bake.atlasTexelsPerMetre;
-    const Atlas atlas = buildAtlas(scene, options, context);
-    if (!matchesAtlas(file, atlas))
-        throw InputError(path, "feature map does not match the scene's atlas: run foldvr bake PROJECT again");
-    const std::vector<float>& layer = layerName == "f" ? file.map.f : file.map.g;
-    if (layer.size() != atlas.texelTriangle.size())
-        throw InputError(path, "feature map layer " + layerName + " has the wrong size: run foldvr bake PROJECT again");
-
-    float lo = 0.0f, hi = 1.0f;
-    if (rangeText) std::tie(lo, hi) = parseRange(*rangeText);
-    else if (layerName == "f") hi = std::max(percentile99OfNonZero(layer), 1e-6f);
-
-    const LayerRenderer renderer(scene, atlas, layer, LayerFilter::Linear);
-    const LayerFrame frame = renderer.render(view, width, height);
-    ImageRGBA8 image = colourise(frame.value, lo, hi);
-    for (int y = 0; y < height; ++y)
-        for (int x = 0; x < width; ++x)
-            if (frame.coverage.at(x, y) < 0.5f) setPixel(image, x, y, 48, 48, 48);
-    drawLegend(image, lo, hi);
-    std::printf("legend: %g (bottom) .. %g (top)\n", double(lo), double(hi));
-    return image;
+    drawLegend(layer.image, layer.lo, layer.hi);
+    std::printf("legend: %g (bottom) .. %g (top)\n", double(layer.lo), double(layer.hi));
+    return std::move(layer.image);
 }
 
 }  // namespace

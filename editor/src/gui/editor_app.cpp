@@ -25,6 +25,7 @@
 #include "foldvr/view_defaults.h"
 #include "gui/folding_panel.h"
 #include "gui/generate_popup.h"
+#include "gui/layers_panel.h"
 #include "gui/parameters_panel.h"
 #include "gui/status_bar.h"
 #include "gui/top_view_panel.h"
@@ -65,6 +66,7 @@ struct Document {
     // The scene seen from above, rendered once for the top view's background, and the rectangle it covers.
     std::unique_ptr<RenderTarget> topView;
     glm::dvec2 topLo{0.0}, topHi{0.0};
+    TopViewCamera topCamera;
     std::string savedProjectJson;  // the project as last loaded or saved: dirty when it differs
     bool projectDirty = false;
 
@@ -87,6 +89,7 @@ std::unique_ptr<Document> openProject(const std::string& path, LogContext& log, 
                                                  doc->statistics.bounds, 1.0);
         doc->topView = std::make_unique<RenderTarget>(1024, 1024);
         renderer.render(*doc->gpu, top.transform(), *doc->topView);
+        doc->topCamera = top;
         doc->topLo = top.centre - top.size * 0.5;
         doc->topHi = top.centre + top.size * 0.5;
     }
@@ -247,6 +250,7 @@ int runEditorApp(const EditorOptions& options) {
         const auto warn = [&log](const std::string& message) { log.log(LogLevel::Warning, message); };
         GeneratePopup generate(warn);
         FoldingPanel folding(warn);
+        LayersPanel layers(warn);
         StatusBar statusBar;
         if (!options.projectPath.empty()) {
             try {
@@ -295,6 +299,11 @@ int runEditorApp(const EditorOptions& options) {
                 ImGui::SetNextWindowSize(ImVec2(std::max(200.0f, middle - 16), std::round(layout.height * 0.5f) - 8),
                                          ImGuiCond_FirstUseEver);
                 folding.draw(doc->navmesh.mesh(), doc->navmesh.report().ok(), doc->project);
+                if (doc->topView) {
+                    ImGui::SetNextWindowPos(ImVec2(display.x - layout.topViewWidth - 318, 8), ImGuiCond_FirstUseEver);
+                    ImGui::SetNextWindowSize(ImVec2(310, 110), ImGuiCond_FirstUseEver);
+                    layers.draw(doc->project, doc->scene, doc->topCamera, topView);
+                }
             }
             statusBar.draw({doc ? doc->name() : "", doc && doc->dirty(), "", 0.0f, log.lines.empty() ? "" : log.lines.back()});
             ImGui::Render();

@@ -335,6 +335,13 @@ void TopViewPanel::drawGrid(ImDrawList* list) const {
     }
 }
 
+void TopViewPanel::setOverlay(unsigned texture, glm::dvec2 lo, glm::dvec2 hi, float opacity) {
+    overlay_ = texture;
+    overlayLo_ = lo;
+    overlayHi_ = hi;
+    overlayOpacity_ = opacity;
+}
+
 void TopViewPanel::drawScene(const NavMeshDocument& doc, const PhysicalSpace& space) {
     ImDrawList* list = ImGui::GetWindowDrawList();
     const ImVec2 max(canvasMin_.x + canvasSize_.x, canvasMin_.y + canvasSize_.y);
@@ -344,6 +351,10 @@ void TopViewPanel::drawScene(const NavMeshDocument& doc, const PhysicalSpace& sp
         // GL textures have row 0 at the bottom; the top view's -Z (image top) is at v = 1.
         list->AddImage(ImTextureID(std::uintptr_t(background_)), toScreen(backgroundLo_), toScreen(backgroundHi_),
                        ImVec2(0, 1), ImVec2(1, 0), IM_COL32(255, 255, 255, 150));
+    }
+    if (overlay_) {
+        list->AddImage(ImTextureID(std::uintptr_t(overlay_)), toScreen(overlayLo_), toScreen(overlayHi_), ImVec2(0, 0),
+                       ImVec2(1, 1), IM_COL32(255, 255, 255, int(255 * overlayOpacity_)));
     }
     drawGrid(list);
 

@@ -24,6 +24,8 @@ public:
 
     // A picture of the scene seen from above (a GL texture) covering the top-view rectangle lo..hi.
     void setBackground(unsigned texture, glm::dvec2 lo, glm::dvec2 hi);
+    // An image (row 0 at the top, e.g. a feature layer) drawn over the background with `opacity`; 0 for none.
+    void setOverlay(unsigned texture, glm::dvec2 lo, glm::dvec2 hi, float opacity);
     // Centres the view on lo..hi.
     void frame(glm::dvec2 lo, glm::dvec2 hi);
     void clearSelection();
@@ -66,6 +68,9 @@ private:
 
     unsigned background_ = 0;
     glm::dvec2 backgroundLo_{0.0}, backgroundHi_{0.0};
+    unsigned overlay_ = 0;
+    glm::dvec2 overlayLo_{0.0}, overlayHi_{0.0};
+    float overlayOpacity_ = 1.0f;
 
     std::vector<int> selectedVertices_, selectedFaces_;
     // Interaction in progress.

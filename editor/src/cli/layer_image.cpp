@@ -1,0 +1,63 @@
+// A baked layer drawn and colourised from a view (layer_image.h).
+#include "cli/layer_image.h"
+
+#include <algorithm>
+#include <filesystem>
+#include <vector>
+
+#include "foldvr/atlas.h"
+#include "foldvr/derived_results.h"
+#include "foldvr/errors.h"
+#include "foldvr/feature_map_io.h"
+#include "foldvr/project.h"
+#include "foldvr/render/layer_renderer.h"
+#include "foldvr/scene.h"
+
+namespace foldvr::cli {
+namespace {
+
+// The 99th percentile of the non-zero values (1 when there are none).
+float percentile99OfNonZero(const std::vector<float>& values) {
+    std::vector<float> nonZero;
+    for (float v : values)
+        if (v != 0.0f) nonZero.push_back(v);
+    if (nonZero.empty()) return 1.0f;
+    const size_t k = std::min(nonZero.size() - 1, size_t(0.99 * double(nonZero.size() - 1) + 0.5));
+    std::nth_element(nonZero.begin(), nonZero.begin() + std::ptrdiff_t(k), nonZero.end());
+    return nonZero[k];
+}
+
+}  // namespace
+
+LayerImage renderLayerImage(const Project& project, const Scene& scene, const std::string& layerName,
+                            std::optional<std::pair<float, float>> range, const ViewTransform& view, int width,
+                            int height, Context& context) {
+    const DerivedResults results(project);
+    const std::string path = results.pathOf("feature_map.bin");
+    if (!std::filesystem::exists(path)) throw InputError(path, "no feature map: run foldvr bake PROJECT first");
+    LayerImage out;
+    out.stale = results.status(Stage::Bake) == ResultStatus::Stale;
+    const FeatureMapFile file = loadFeatureMap(path);
+    AtlasOptions options;
+    options.texelsPerMetre = project.bake.atlasTexelsPerMetre;
+    const Atlas atlas = buildAtlas(scene, options, context);
+    if (!matchesAtlas(file, atlas))
+        throw InputError(path, "feature map does not match the scene's atlas: run foldvr bake PROJECT again");
+    const std::vector<float>& layer = layerName == "f" ? file.map.f : file.map.g;
+    if (layer.size() != atlas.texelTriangle.size())
+        throw InputError(path, "feature map layer " + layerName + " has the wrong size: run foldvr bake PROJECT again");
+    if (range) std::tie(out.lo, out.hi) = *range;
+    else if (layerName == "f") out.hi = std::max(percentile99OfNonZero(layer), 1e-6f);
+    const LayerRenderer renderer(scene, atlas, layer, LayerFilter::Linear);
+    const LayerFrame frame = renderer.render(view, width, height);
+    out.image = colourise(frame.value, out.lo, out.hi);
+    for (int y = 0; y < height; ++y)
+        for (int x = 0; x < width; ++x)
+            if (frame.coverage.at(x, y) < 0.5f) {
+                std::uint8_t* p = out.image.at(x, y);
+                p[0] = p[1] = p[2] = 48;
+            }
+    return out;
+}
+
+}  // namespace foldvr::cli
