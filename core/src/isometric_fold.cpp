@@ -110,7 +110,8 @@ Eigen::Vector4d jacobianOf(const Triangle& t, const std::vector<glm::dvec2>& x) 
     return f;
 }
 
-double energy(const Problem& p, const std::vector<glm::dvec2>& x) {
+// The symmetric Dirichlet part: infinity once a triangle is degenerate or flipped.
+double distortionEnergy(const Problem& p, const std::vector<glm::dvec2>& x) {
     double e = 0.0;
     for (const Triangle& t : p.triangles) {
         const Eigen::Vector4d f = jacobianOf(t, x);
@@ -118,22 +119,18 @@ double energy(const Problem& p, const std::vector<glm::dvec2>& x) {
         if (!(det > 0.0)) return kInfinity;
         e += t.weightedArea * f.squaredNorm() * (1.0 + 1.0 / (det * det));
     }
+    return e;
+}
+
+// Distortion plus the wall barrier: infinity outside P.
+double energy(const Problem& p, const std::vector<glm::dvec2>& x) {
+    double e = distortionEnergy(p, x);
     for (const glm::dvec2& v : x)
         for (const Wall& w : p.walls) {
             const double d = wallDistance(w, v);
             if (!(d > 0.0)) return kInfinity;
             e += p.barrierWeight * barrier(d, p.clearance)[0];
         }
-    return e;
-}
-
-double distortionEnergy(const Problem& p, const std::vector<glm::dvec2>& x) {
-    double e = 0.0;
-    for (const Triangle& t : p.triangles) {
-        const Eigen::Vector4d f = jacobianOf(t, x);
-        const double det = f[0] * f[3] - f[2] * f[1];
-        e += t.weightedArea * f.squaredNorm() * (1.0 + 1.0 / (det * det));
-    }
     return e;
 }
 
