@@ -19,10 +19,13 @@
 #include "foldvr/image.h"
 #include "foldvr/navmesh.h"
 #include "foldvr/navmesh_edit.h"
+#include "foldvr/derived_results.h"
 #include "foldvr/project.h"
+#include "foldvr/project_history.h"
 #include "foldvr/render/gl_context.h"
 #include "foldvr/render/scene_renderer.h"
 #include "foldvr/view_defaults.h"
+#include "gui/edit_journal.h"
 #include "gui/folding_panel.h"
 #include "gui/generate_popup.h"
 #include "gui/layers_panel.h"
@@ -69,6 +72,16 @@ struct Document {
     TopViewCamera topCamera;
     std::string savedProjectJson;  // the project as last loaded or saved: dirty when it differs
     bool projectDirty = false;
+    // Undo of project edits: `committed` is the project after the last recorded edit; a finished widget edit that
+    // differs from it becomes one step. The journal orders mesh and project steps.
+    ProjectHistory projectHistory;
+    Project committed;
+    EditJournal journal;
+    size_t meshSteps = 0;  // the mesh history's length the journal knows of
+    // The status of each derived result for the project as edited (unsaved parameter changes included), worked out
+    // again only when the project changes: it reads the stamp files.
+    std::string statusOfJson;
+    std::string resultStatus;
 
     bool dirty() const { return projectDirty || navmesh.dirty(); }
     std::string name() const { return std::filesystem::path(project.file).filename().string(); }
@@ -78,6 +91,7 @@ std::unique_ptr<Document> openProject(const std::string& path, LogContext& log, 
     auto doc = std::make_unique<Document>();
     doc->project = loadProject(path);
     doc->savedProjectJson = projectToJson(doc->project);
+    doc->committed = doc->project;
     doc->scene = loadGltf(doc->project.scenePath(), log);
     doc->navmesh = NavMeshDocument::load(doc->project.navmeshPath());
     doc->statistics = doc->scene.statistics();
@@ -115,14 +129,38 @@ bool ctrlKey(int glfwKey) {
     return io.KeyCtrl && !io.WantTextInput && ImGui::IsKeyPressed(glfwKey, false);
 }
 
+// Undo or redo the latest edit, of the mesh or of the project, in the order they were made.
+void undoLast(Document& doc, TopViewPanel& topView, bool redo) {
+    const auto kind = redo ? doc.journal.redo() : doc.journal.undo();
+    if (!kind) return;
+    if (*kind == EditJournal::Kind::Mesh) {
+        redo ? doc.navmesh.redo() : doc.navmesh.undo();
+        topView.clearSelection();
+    } else {
+        redo ? doc.projectHistory.redo(doc.project) : doc.projectHistory.undo(doc.project);
+        doc.committed = doc.project;
+        doc.projectDirty = projectToJson(doc.project) != doc.savedProjectJson;
+    }
+    doc.meshSteps = doc.navmesh.history().undoCount();
+}
+
+// Edits made this frame enter the journal: a new mesh step, or a finished parameter edit.
+void recordEdits(Document& doc) {
+    const size_t steps = doc.navmesh.history().undoCount();
+    if (steps > doc.meshSteps) doc.journal.edited(EditJournal::Kind::Mesh);
+    doc.meshSteps = steps;
+    if (!ImGui::IsAnyItemActive() && projectToJson(doc.project) != projectToJson(doc.committed)) {
+        doc.projectHistory.record(doc.committed, "Edit parameters");
+        doc.committed = doc.project;
+        doc.journal.edited(EditJournal::Kind::Project);
+    }
+}
+
 // Undo, redo and save: window-wide shortcuts.
 void handleShortcuts(Document& doc, TopViewPanel& topView, LogContext& log) {
     const bool shift = ImGui::GetIO().KeyShift;
-    if (ctrlKey(GLFW_KEY_Z) && !shift) {
-        if (doc.navmesh.undo()) topView.clearSelection();
-    } else if (ctrlKey(GLFW_KEY_Y) || (ctrlKey(GLFW_KEY_Z) && shift)) {
-        if (doc.navmesh.redo()) topView.clearSelection();
-    }
+    if (ctrlKey(GLFW_KEY_Z) && !shift) undoLast(doc, topView, false);
+    else if (ctrlKey(GLFW_KEY_Y) || (ctrlKey(GLFW_KEY_Z) && shift)) undoLast(doc, topView, true);
     if (ctrlKey(GLFW_KEY_S)) saveDocument(doc, log);
 }
 
@@ -169,20 +207,38 @@ void drawSidePanel(Document* doc, LogContext& log, TopViewPanel& topView, Genera
         ImGui::Text("Navigation mesh: %s", doc->project.navmesh.c_str());
         ImGui::Text("  %zu quads, %zu vertices", mesh.faces.size(), mesh.vertices.size());
         ImGui::TextWrapped("  %s", doc->navmesh.report().summary().c_str());
-        const EditHistory& history = doc->navmesh.history();
-        ImGui::BeginDisabled(!history.canUndo());
-        if (ImGui::Button("Undo")) doc->navmesh.undo(), topView.clearSelection();
+        const auto stepName = [&](std::optional<EditJournal::Kind> kind, bool redo) {
+            if (!kind) return std::string();
+            if (*kind == EditJournal::Kind::Mesh) return redo ? doc->navmesh.history().redoName() : doc->navmesh.history().undoName();
+            return redo ? doc->projectHistory.redoName() : doc->projectHistory.undoName();
+        };
+        const auto nextUndo = doc->journal.nextUndo(), nextRedo = doc->journal.nextRedo();
+        ImGui::BeginDisabled(!nextUndo);
+        if (ImGui::Button("Undo")) undoLast(*doc, topView, false);
         ImGui::EndDisabled();
-        if (history.canUndo() && ImGui::IsItemHovered(ImGuiHoveredFlags_AllowWhenDisabled))
-            ImGui::SetTooltip("%s (Ctrl+Z)", history.undoName().c_str());
+        if (nextUndo && ImGui::IsItemHovered(ImGuiHoveredFlags_AllowWhenDisabled))
+            ImGui::SetTooltip("%s (Ctrl+Z)", stepName(nextUndo, false).c_str());
         ImGui::SameLine();
-        ImGui::BeginDisabled(!history.canRedo());
-        if (ImGui::Button("Redo")) doc->navmesh.redo(), topView.clearSelection();
+        ImGui::BeginDisabled(!nextRedo);
+        if (ImGui::Button("Redo")) undoLast(*doc, topView, true);
         ImGui::EndDisabled();
-        if (history.canRedo() && ImGui::IsItemHovered(ImGuiHoveredFlags_AllowWhenDisabled))
-            ImGui::SetTooltip("%s (Ctrl+Y, Ctrl+Shift+Z)", history.redoName().c_str());
+        if (nextRedo && ImGui::IsItemHovered(ImGuiHoveredFlags_AllowWhenDisabled))
+            ImGui::SetTooltip("%s (Ctrl+Y, Ctrl+Shift+Z)", stepName(nextRedo, true).c_str());
         generate.draw(doc->scene, doc->project.scene, doc->navmesh);
         ImGui::Text("Physical space: %.1f x %.1f m", doc->project.space.width, doc->project.space.depth);
+        if (const std::string json = projectToJson(doc->project); json != doc->statusOfJson) {
+            doc->statusOfJson = json;
+            doc->resultStatus.clear();
+            const DerivedResults results(doc->project);
+            for (const Stage stage : {Stage::Bake, Stage::Fold}) {
+                const ResultStatus status = results.status(stage);
+                doc->resultStatus += std::string(doc->resultStatus.empty() ? "" : ", ") + stageName(stage) + " " +
+                                     (status == ResultStatus::Fresh ? "fresh" : status == ResultStatus::Stale ? "stale" : "missing");
+            }
+        }
+        ImGui::TextWrapped("Results: %s", doc->resultStatus.c_str());
+        if (ImGui::IsItemHovered())
+            ImGui::SetTooltip("stale: an input or parameter changed since the result was made (the navigation mesh as saved)");
     }
     ImGui::Separator();
     ImGui::TextUnformatted("Log");
@@ -304,6 +360,7 @@ int runEditorApp(const EditorOptions& options) {
                     ImGui::SetNextWindowSize(ImVec2(310, 110), ImGuiCond_FirstUseEver);
                     layers.draw(doc->project, doc->scene, doc->topCamera, topView);
                 }
+                recordEdits(*doc);
             }
             statusBar.draw({doc ? doc->name() : "", doc && doc->dirty(), "", 0.0f, log.lines.empty() ? "" : log.lines.back()});
             ImGui::Render();
