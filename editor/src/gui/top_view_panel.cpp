@@ -174,8 +174,8 @@ void TopViewPanel::sanitiseSelection(const NavMeshDocument& doc) {
 }
 
 void TopViewPanel::drawToolbar(NavMeshDocument& doc) {
-    static const char* names[] = {"Select", "Quad", "Rectangle", "Extrude", "Split", "Weld"};
-    for (int t = 0; t < 6; ++t) {
+    static const char* names[] = {"Select", "Quad", "Rectangle", "Extrude", "Split", "Weld", "Space"};
+    for (int t = 0; t < 7; ++t) {
         if (t) ImGui::SameLine();
         if (ImGui::RadioButton(names[t], tool_ == Tool(t))) {
             tool_ = Tool(t);
@@ -183,7 +183,9 @@ void TopViewPanel::drawToolbar(NavMeshDocument& doc) {
             rectangleStart_.reset();
             extruding_.reset();
             weldFirst_ = -1;
+            spaceDrag_.reset();
         }
+        if (t == 6 && ImGui::IsItemHovered()) ImGui::SetTooltip("drag inside P to move it, a corner to resize it");
     }
     ImGui::SameLine();
     ImGui::Checkbox("Snap", &snap_.toGrid);
@@ -313,6 +315,8 @@ void TopViewPanel::handleTool(NavMeshDocument& doc) {
             }
         }
         break;
+    case Tool::Space:
+        break;  // handleSpaceTool: it edits the project, not the mesh
     }
 }
 
@@ -430,7 +434,39 @@ void TopViewPanel::drawScene(const NavMeshDocument& doc, const PhysicalSpace& sp
     }
 }
 
-void TopViewPanel::draw(NavMeshDocument& doc, const PhysicalSpace& space) {
+void TopViewPanel::handleSpaceTool(const NavMeshDocument& doc, PhysicalSpace& space) {
+    if (tool_ != Tool::Space) return;
+    const ImGuiIO& io = ImGui::GetIO();
+    const glm::dvec2 mouse = toWorld(io.MousePos);
+    constexpr float kCornerRadius = 8.0f;  // pixels
+    if (ImGui::IsItemHovered() && ImGui::IsMouseClicked(ImGuiMouseButton_Left)) {
+        const auto corners = space.corners();
+        for (int c = 0; c < 4 && !spaceDrag_; ++c) {
+            const ImVec2 s = toScreen(corners[size_t(c)]);
+            if (std::hypot(s.x - io.MousePos.x, s.y - io.MousePos.y) <= kCornerRadius) spaceDrag_ = c;
+        }
+        if (!spaceDrag_ && space.contains(mouse)) spaceDrag_ = -1;
+        spaceStart_ = space;
+        spacePress_ = mouse;
+    }
+    if (!spaceDrag_) return;
+    const glm::dvec2 target = snapped(doc, mouse);
+    if (*spaceDrag_ < 0) {
+        space.centre = spaceStart_.centre + (snapped(doc, spaceStart_.centre + (mouse - spacePress_)) - spaceStart_.centre);
+    } else {
+        // The opposite corner stays; width and depth along P's own axes, at least half a metre.
+        constexpr double kMinSide = 0.5;
+        const glm::dvec2 opposite = spaceStart_.toLocal(spaceStart_.corners()[size_t((*spaceDrag_ + 2) % 4)]);
+        const glm::dvec2 dragged = spaceStart_.toLocal(target);
+        space.width = std::max(kMinSide, std::abs(dragged.x - opposite.x));
+        space.depth = std::max(kMinSide, std::abs(dragged.y - opposite.y));
+        const glm::dvec2 sign(dragged.x >= opposite.x ? 1.0 : -1.0, dragged.y >= opposite.y ? 1.0 : -1.0);
+        space.centre = spaceStart_.fromLocal(opposite + 0.5 * sign * glm::dvec2(space.width, space.depth));
+    }
+    if (ImGui::IsMouseReleased(ImGuiMouseButton_Left)) spaceDrag_.reset();
+}
+
+void TopViewPanel::draw(NavMeshDocument& doc, PhysicalSpace& space) {
     ImGui::Begin("Top view");
     sanitiseSelection(doc);
     drawToolbar(doc);
@@ -448,6 +484,7 @@ void TopViewPanel::draw(NavMeshDocument& doc, const PhysicalSpace& space) {
                            ImGuiButtonFlags_MouseButtonLeft | ImGuiButtonFlags_MouseButtonRight | ImGuiButtonFlags_MouseButtonMiddle);
     handleView();
     handleTool(doc);
+    handleSpaceTool(doc, space);
     drawScene(doc, space);
     ImGui::End();
 }

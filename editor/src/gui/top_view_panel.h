@@ -17,7 +17,7 @@ namespace foldvr::gui {
 
 class TopViewPanel {
 public:
-    enum class Tool { Select, Quad, Rectangle, Extrude, Split, Weld };
+    enum class Tool { Select, Quad, Rectangle, Extrude, Split, Weld, Space };
 
     // Errors of refused edits go here (the log panel).
     explicit TopViewPanel(std::function<void(const std::string&)> log) : log_(std::move(log)) {}
@@ -30,8 +30,9 @@ public:
     void frame(glm::dvec2 lo, glm::dvec2 hi);
     void clearSelection();
 
-    // Draws the window and applies the user's edits to `doc`.
-    void draw(NavMeshDocument& doc, const PhysicalSpace& space);
+    // Draws the window and applies the user's edits to `doc`; the Space tool moves and resizes `space` (the
+    // caller records the change as an undoable project edit).
+    void draw(NavMeshDocument& doc, PhysicalSpace& space);
 
 private:
     struct EdgePick {
@@ -51,12 +52,17 @@ private:
     void drawToolbar(NavMeshDocument& doc);
     void handleView();
     void handleTool(NavMeshDocument& doc);
+    void handleSpaceTool(const NavMeshDocument& doc, PhysicalSpace& space);
     void drawScene(const NavMeshDocument& doc, const PhysicalSpace& space);
     void drawGrid(ImDrawList* list) const;
     void run(NavMeshDocument& doc, std::unique_ptr<EditCommand> command);
     void sanitiseSelection(const NavMeshDocument& doc);
 
     std::function<void(const std::string&)> log_;
+    // The Space tool's drag: -1 moves P, 0..3 drags that corner (the opposite one stays), from P as it was.
+    std::optional<int> spaceDrag_;
+    PhysicalSpace spaceStart_;
+    glm::dvec2 spacePress_{0.0};
     Tool tool_ = Tool::Select;
     SnapSettings snap_;
 
