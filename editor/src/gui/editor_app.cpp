@@ -188,6 +188,45 @@ void handleCameraInput(OrbitCamera& orbit) {
     if (io.MouseWheel != 0.0f) orbit.distance = std::clamp(orbit.distance * std::pow(0.9, io.MouseWheel), 0.5, 5000.0);
 }
 
+// Fly with WASD (Q and E down and up, Shift 4x faster) while the pointer is over the 3D viewport: the orbit's
+// target moves along the view's ground directions at 4 m/s, so orbiting afterwards turns about where one flew to.
+void handleFlyKeys(OrbitCamera& orbit) {
+    const ImGuiIO& io = ImGui::GetIO();
+    if (io.WantCaptureMouse || io.WantCaptureKeyboard) return;
+    const PerspectiveCamera c = orbit.camera();
+    glm::dvec3 forward = c.forward();
+    forward.y = 0.0;
+    if (glm::length(forward) < 1e-9) return;
+    forward = glm::normalize(forward);
+    const glm::dvec3 right = glm::normalize(glm::cross(forward, glm::dvec3(0, 1, 0)));
+    glm::dvec3 move(0.0);
+    if (ImGui::IsKeyDown(GLFW_KEY_W)) move += forward;
+    if (ImGui::IsKeyDown(GLFW_KEY_S)) move -= forward;
+    if (ImGui::IsKeyDown(GLFW_KEY_D)) move += right;
+    if (ImGui::IsKeyDown(GLFW_KEY_A)) move -= right;
+    if (ImGui::IsKeyDown(GLFW_KEY_E)) move.y += 1.0;
+    if (ImGui::IsKeyDown(GLFW_KEY_Q)) move.y -= 1.0;
+    if (move == glm::dvec3(0.0)) return;
+    const double speed = 4.0 * (io.KeyShift ? 4.0 : 1.0);  // metres per second
+    orbit.target += glm::normalize(move) * speed * double(io.DeltaTime);
+}
+
+// F frames the top view's selection (or the whole navigation mesh) in the 3D viewport.
+void frameSelection(OrbitCamera& orbit, const Document& doc, const TopViewPanel& topView) {
+    const ImGuiIO& io = ImGui::GetIO();
+    if (io.WantCaptureKeyboard || !ImGui::IsKeyPressed(GLFW_KEY_F, false)) return;
+    const RawPolygonMesh& mesh = doc.navmesh.mesh();
+    std::vector<int> vertices = topView.selectedVertices();
+    for (int f : topView.selectedFaces()) vertices.insert(vertices.end(), mesh.faces[size_t(f)].begin(), mesh.faces[size_t(f)].end());
+    if (vertices.empty())
+        for (size_t v = 0; v < mesh.vertices.size(); ++v) vertices.push_back(int(v));
+    if (vertices.empty()) return;
+    glm::dvec3 lo(1e300), hi(-1e300);
+    for (int v : vertices) lo = glm::min(lo, mesh.vertices[size_t(v)]), hi = glm::max(hi, mesh.vertices[size_t(v)]);
+    orbit.target = 0.5 * (lo + hi);
+    orbit.distance = std::max(2.0, 1.2 * glm::length(hi - lo));
+}
+
 void drawSidePanel(Document* doc, LogContext& log, TopViewPanel& topView, GeneratePopup& generate, const Layout& layout) {
     ImGui::SetNextWindowPos(ImVec2(0, 0), ImGuiCond_FirstUseEver);
     ImGui::SetNextWindowSize(ImVec2(layout.sideWidth, std::round(layout.height * 0.45f)), ImGuiCond_FirstUseEver);
@@ -336,6 +375,8 @@ int runEditorApp(const EditorOptions& options) {
             const ImVec2 display = ImGui::GetIO().DisplaySize;
             const Layout layout = Layout::of(display.x, display.y);
             handleCameraInput(orbit);
+            handleFlyKeys(orbit);
+            if (doc) frameSelection(orbit, *doc, topView);
             drawSidePanel(doc.get(), log, topView, generate, layout);
             if (doc) {
                 handleShortcuts(*doc, topView, log);

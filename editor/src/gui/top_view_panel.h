@@ -29,6 +29,8 @@ public:
     // Centres the view on lo..hi.
     void frame(glm::dvec2 lo, glm::dvec2 hi);
     void clearSelection();
+    const std::vector<int>& selectedVertices() const { return selectedVertices_; }
+    const std::vector<int>& selectedFaces() const { return selectedFaces_; }
 
     // Draws the window and applies the user's edits to `doc`; the Space tool moves and resizes `space` (the
     // caller records the change as an undoable project edit).
