@@ -51,6 +51,13 @@ FoldStageResult runFoldStage(const Project& project, const Scene& scene, const N
                              const FeatureMap& featureMap, bool featureGuidance, Context& context,
                              FoldMethod method = FoldMethod::MassSpring);
 
+// The whole of `foldvr fold` for a project (the subcommand and the editor's fold job): checks that the bake is
+// fresh (InputError naming feature_map.bin otherwise), loads the scene's geometry, the navigation mesh as saved, the
+// atlas and the feature map, runs the stage and, when the chosen run fitted, saves its results into the project's
+// derived folder and marks the fold fresh. When it did not fit nothing is written: the caller reports
+// chosen().report.problem.
+FoldStageResult foldProject(const Project& project, bool featureGuidance, FoldMethod method, Context& context);
+
 // Writes `folded_navmesh.obj` (M' of the chosen run at the floor height, faces as in M) and `fold.json` (masses with
 // rest and folded positions, S_i and level; springs with length ratios; spring pairs with angle changes; flipped and
 // degenerate quads; the summary of both runs) into `folder`, atomically. docs/formats.md describes both.

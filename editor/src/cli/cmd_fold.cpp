@@ -101,26 +101,9 @@ int runFold(int argc, char** argv) {
     }
     if (method != FoldMethod::MassSpring && args.value("animate")) throw UsageError("--animate is for the mass-spring method");
     const Project project = loadProject(args.positional()[0]);
-    const DerivedResults results(project);
-    const std::string mapPath = results.pathOf("feature_map.bin");
-    switch (results.status(Stage::Bake)) {
-        case ResultStatus::Missing: throw InputError(mapPath, "no feature map: run foldvr bake " + args.positional()[0] + " first");
-        case ResultStatus::Stale: throw InputError(mapPath, "the feature map is stale (an input changed): run foldvr bake " + args.positional()[0]);
-        case ResultStatus::Fresh: break;
-    }
     FoldConsole context;
-    GltfLoadOptions geometryOnly;
-    geometryOnly.loadImages = false;  // the sensitivity reads f from the atlas, not the textures
-    const Scene scene = loadGltf(project.scenePath(), context, geometryOnly);
-    const NavMesh navmesh = NavMesh::load(project.navmeshPath());
-    AtlasOptions atlasOptions;
-    atlasOptions.texelsPerMetre = project.bake.atlasTexelsPerMetre;
-    const Atlas atlas = buildAtlas(scene, atlasOptions, context);
-    const FeatureMapFile map = loadFeatureMap(mapPath);
-    if (!matchesAtlas(map, atlas)) throw InputError(mapPath, "the feature map does not match the scene's atlas: run foldvr bake --force");
-
     InterruptGuard interrupt;
-    const FoldStageResult result = runFoldStage(project, scene, navmesh, atlas, map.map, !args.flag("no-feature-guidance"), context, method);
+    const FoldStageResult result = foldProject(project, !args.flag("no-feature-guidance"), method, context);
     context.done();
     const FoldRun& run = result.chosen();
     std::printf("%zu masses, %zu springs, %zu spring pairs; sensitivity %.2f s; solver %.2f s with FG (k %.3g, %zu iterations), "
@@ -132,9 +115,7 @@ int runFold(int argc, char** argv) {
     if (!run.report.fitted)
         throw InputError(project.file, "the navigation mesh does not fit the " + std::to_string(project.space.width) + " x " +
                                            std::to_string(project.space.depth) + " m physical space: " + run.report.problem);
-    results.ensureFolder();
-    saveFoldResult(results.folder(), navmesh, result);
-    results.markFresh(Stage::Fold);
+    const DerivedResults results(project);
     std::printf("wrote %s and %s\n", results.pathOf("folded_navmesh.obj").c_str(), results.pathOf("fold.json").c_str());
     if (!run.folded.flippedQuads.empty())
         std::printf("warning: %zu quad(s) of M' are flipped (first: face %d)\n", run.folded.flippedQuads.size(), run.folded.flippedQuads[0] + 1);

@@ -26,6 +26,7 @@
 #include "foldvr/render/scene_renderer.h"
 #include "foldvr/view_defaults.h"
 #include "gui/edit_journal.h"
+#include "gui/fold_job.h"
 #include "gui/folding_panel.h"
 #include "gui/generate_popup.h"
 #include "gui/layers_panel.h"
@@ -227,7 +228,8 @@ void frameSelection(OrbitCamera& orbit, const Document& doc, const TopViewPanel&
     orbit.distance = std::max(2.0, 1.2 * glm::length(hi - lo));
 }
 
-void drawSidePanel(Document* doc, LogContext& log, TopViewPanel& topView, GeneratePopup& generate, const Layout& layout) {
+void drawSidePanel(Document* doc, LogContext& log, TopViewPanel& topView, GeneratePopup& generate, FoldJob& foldJob,
+                   const Layout& layout) {
     ImGui::SetNextWindowPos(ImVec2(0, 0), ImGuiCond_FirstUseEver);
     ImGui::SetNextWindowSize(ImVec2(layout.sideWidth, std::round(layout.height * 0.45f)), ImGuiCond_FirstUseEver);
     ImGui::Begin("Project");
@@ -276,6 +278,8 @@ void drawSidePanel(Document* doc, LogContext& log, TopViewPanel& topView, Genera
             }
         }
         ImGui::TextWrapped("Results: %s", doc->resultStatus.c_str());
+        ImGui::SameLine();
+        foldJob.drawControls(doc->project, doc->dirty());
         if (ImGui::IsItemHovered())
             ImGui::SetTooltip("stale: an input or parameter changed since the result was made (the navigation mesh as saved)");
     }
@@ -346,6 +350,7 @@ int runEditorApp(const EditorOptions& options) {
         GeneratePopup generate(warn);
         FoldingPanel folding(warn);
         LayersPanel layers(warn);
+        FoldJob foldJob([&log](const std::string& message) { log.log(LogLevel::Info, message); });
         StatusBar statusBar;
         if (!options.projectPath.empty()) {
             try {
@@ -377,7 +382,8 @@ int runEditorApp(const EditorOptions& options) {
             handleCameraInput(orbit);
             handleFlyKeys(orbit);
             if (doc) frameSelection(orbit, *doc, topView);
-            drawSidePanel(doc.get(), log, topView, generate, layout);
+            drawSidePanel(doc.get(), log, topView, generate, foldJob, layout);
+            if (foldJob.poll() && doc) doc->statusOfJson.clear();  // the results on disk changed
             if (doc) {
                 handleShortcuts(*doc, topView, log);
                 ImGui::SetNextWindowPos(ImVec2(0, std::round(layout.height * 0.45f)), ImGuiCond_FirstUseEver);
@@ -403,7 +409,8 @@ int runEditorApp(const EditorOptions& options) {
                 }
                 recordEdits(*doc);
             }
-            statusBar.draw({doc ? doc->name() : "", doc && doc->dirty(), "", 0.0f, log.lines.empty() ? "" : log.lines.back()});
+            statusBar.draw({doc ? doc->name() : "", doc && doc->dirty(), foldJob.label(), foldJob.progress(),
+                            log.lines.empty() ? "" : log.lines.back()});
             ImGui::Render();
             if (windowTitle(doc.get()) != title) {
                 title = windowTitle(doc.get());

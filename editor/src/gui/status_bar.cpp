@@ -1,5 +1,7 @@
 #include "gui/status_bar.h"
 
+#include <algorithm>
+
 #include <imgui.h>
 
 namespace foldvr::gui {
@@ -22,7 +24,7 @@ void StatusBar::draw(const StatusInfo& info) {
         ImGui::SameLine();
         ImGui::ProgressBar(info.progress, ImVec2(160, 0));
     }
-    ImGui::SameLine(520);
+    ImGui::SameLine(std::max(560.0f, ImGui::GetCursorPosX() + 16.0f));  // after the job, however long its label
     ImGui::TextUnformatted(info.message.c_str());
     ImGui::End();
     ImGui::PopStyleVar();

@@ -8,7 +8,7 @@ namespace foldvr::gui {
 struct StatusInfo {
     std::string project;   // file name, or empty
     bool dirty = false;    // unsaved changes (project or navigation mesh)
-    std::string job;       // the running job, or empty (jobs land with the bake/fold integration)
+    std::string job;       // the running job, or empty
     float progress = 0.0f; // of the job, 0..1
     std::string message;   // the last log line
 };
