@@ -11,6 +11,7 @@
 
 #include "foldvr/errors.h"
 #include "foldvr/mass_spring.h"
+#include "foldvr/physical_space.h"
 
 namespace foldvr {
 namespace {
@@ -18,8 +19,14 @@ namespace {
 // Weight of a midpoint constraint relative to one quad-edge rigidity term (both squared metres): midpoints follow
 // their masses to ~1 % of the quad deformation the fold forces on them.
 constexpr double kMidpointWeight = 100.0;
-constexpr int kMaxArapIterations = 50;       // local/global rounds; each lowers the energy
+constexpr int kMaxArapIterations = 100;      // local/global rounds; each lowers the energy
 constexpr double kArapConvergence = 1e-12;   // metres: stop when no vertex moves more than this in a round
+// Vertices of M' outside P by more than this (metres) are pulled to P's boundary with this weight (10^4 times an
+// edge's: the residual outside falls as 1/weight, under a millimetre where a quad's edges pull a metre outward):
+// the masses are inside P, but a quad at the end of a corridor reaches half a quad beyond its last mass, where the
+// visitor would walk out of the room.
+constexpr double kContainMargin = 0.005;
+constexpr double kContainWeight = 1e4;
 constexpr double kDegenerateAreaRatio = 0.01;  // a quad keeping under 1 % of its area (either sign) is degenerate
 
 double cross(glm::dvec2 a, glm::dvec2 b) { return a.x * b.y - a.y * b.x; }
@@ -36,7 +43,7 @@ double signedArea(const std::array<glm::dvec2, 4>& q) {
 }  // namespace
 
 FoldedMesh recoverFoldedMesh(const NavMesh& mesh, const MassSpringSystem& system,
-                             const std::vector<glm::dvec2>& massPositions) {
+                             const std::vector<glm::dvec2>& massPositions, const PhysicalSpace* containIn) {
     FOLDVR_CHECK(massPositions.size() == system.rest.size(), "one position per mass");
     FOLDVR_CHECK(system.edges.size() == system.rest.size(), "the system does not belong to a navigation mesh");
     const size_t V = mesh.vertexCount(), F = mesh.faceCount();
@@ -88,7 +95,8 @@ FoldedMesh recoverFoldedMesh(const NavMesh& mesh, const MassSpringSystem& system
         }
     }
 
-    // Normal equations of the position step: the same matrix for x and z and for every round.
+    // Normal equations of the position step: the same matrix for x and z, and for every round until a vertex is
+    // first held inside P (then its pull toward P joins the diagonal).
     std::vector<Eigen::Triplet<double>> t;
     std::vector<bool> used(V, false);
     for (const auto& q : faces)
@@ -105,10 +113,18 @@ FoldedMesh recoverFoldedMesh(const NavMesh& mesh, const MassSpringSystem& system
     const bool anchored = !system.edges.empty();
     for (size_t v = 0; v < V; ++v)
         if (!used[v] || !anchored) t.emplace_back(int(v), int(v), 1.0);  // tie to rest + shift (no other term)
-    Eigen::SparseMatrix<double> A(static_cast<Eigen::Index>(V), static_cast<Eigen::Index>(V));
-    A.setFromTriplets(t.begin(), t.end());
-    Eigen::SimplicialLDLT<Eigen::SparseMatrix<double>> solver(A);
-    FOLDVR_CHECK(solver.info() == Eigen::Success, "the M' fit is singular");
+    std::vector<bool> held(V, false);  // vertices pulled into P (sticky, so the set only grows and the fit settles)
+    Eigen::SimplicialLDLT<Eigen::SparseMatrix<double>> solver;
+    const auto factorise = [&] {
+        std::vector<Eigen::Triplet<double>> all = t;
+        for (size_t v = 0; v < V; ++v)
+            if (held[v]) all.emplace_back(int(v), int(v), kContainWeight);
+        Eigen::SparseMatrix<double> A(static_cast<Eigen::Index>(V), static_cast<Eigen::Index>(V));
+        A.setFromTriplets(all.begin(), all.end());
+        solver.compute(A);
+        FOLDVR_CHECK(solver.info() == Eigen::Success, "the M' fit is singular");
+    };
+    factorise();
 
     FoldedMesh out;
     out.vertices.assign(V, glm::dvec2(0.0));
@@ -129,6 +145,11 @@ FoldedMesh recoverFoldedMesh(const NavMesh& mesh, const MassSpringSystem& system
         }
         for (size_t v = 0; v < V; ++v)
             if (!used[v] || !anchored) bx[int(v)] += rest[v].x + shift.x, bz[int(v)] += rest[v].y + shift.y;
+        for (size_t v = 0; v < V; ++v)
+            if (held[v]) {
+                const glm::dvec2 target = kContainWeight * containIn->closestPoint(out.vertices[v]);
+                bx[int(v)] += target.x, bz[int(v)] += target.y;
+            }
         const Eigen::VectorXd px = solver.solve(bx), pz = solver.solve(bz);
         double moved = 0.0;
         for (size_t v = 0; v < V; ++v) {
@@ -136,7 +157,12 @@ FoldedMesh recoverFoldedMesh(const NavMesh& mesh, const MassSpringSystem& system
             moved = std::max(moved, std::abs(p.x - out.vertices[v].x) + std::abs(p.y - out.vertices[v].y));
             out.vertices[v] = p;
         }
-        if (round > 0 && moved < kArapConvergence) break;
+        bool newlyHeld = false;
+        if (containIn)
+            for (size_t v = 0; v < V; ++v)
+                if (!held[v] && containIn->distanceOutside(out.vertices[v]) > kContainMargin) held[v] = newlyHeld = true;
+        if (newlyHeld) factorise();
+        else if (round > 0 && moved < kArapConvergence) break;
         // Rotation step: 2D Procrustes of each quad's rest edges onto its current edges.
         for (size_t f = 0; f < F; ++f) {
             double sc = 0.0, ss = 0.0;

@@ -48,7 +48,7 @@ FoldRun foldWithLevels(MassSpringSystem system, const std::vector<int>& levels, 
     if (method == FoldMethod::MassSpring) {
         run.report = foldNavMesh(system, project.space, project.fold, context);
         run.solverSeconds = secondsSince(start);
-        run.folded = recoverFoldedMesh(navmesh, system, run.report.positions);
+        run.folded = recoverFoldedMesh(navmesh, system, run.report.positions, &project.space);
     } else {
         const bool guided = std::any_of(levels.begin(), levels.end(), [](int l) { return l != 0; });
         const std::vector<double> weights = guided ? featureTriangleWeights(navmesh, levels, project.fold.a) : std::vector<double>{};

@@ -61,6 +61,38 @@ TEST(FoldRecover, FoldedLCorridorFollowsItsMasses) {
     EXPECT_TRUE(folded.flippedQuads.empty());
 }
 
+TEST(FoldRecover, ContainedFitPullsTheEndQuadsIntoP) {
+    // A 12 m corridor folded into 3 x 3 m: the masses end inside P, the free halves of the end quads beyond them do
+    // not, unless the fit holds them in; the rigid motion of a mesh that fits stays exact either way.
+    const NavMesh mesh = grid(12, 1);
+    const MassSpringSystem s = buildMassSpringSystem(mesh);
+    PhysicalSpace space;
+    space.width = space.depth = 3.0;
+    space.centre = {6.0, 0.5};
+    RecordingContext context;
+    const FoldReport r = foldNavMesh(s, space, FoldParameters{}, context);
+    ASSERT_TRUE(r.fitted) << r.problem;
+    const auto worstOutside = [&](const FoldedMesh& f) {
+        double worst = 0.0;
+        for (const glm::dvec2& v : f.vertices) worst = std::max(worst, space.distanceOutside(v));
+        return worst;
+    };
+    const FoldedMesh plain = recoverFoldedMesh(mesh, s, r.positions);
+    const FoldedMesh held = recoverFoldedMesh(mesh, s, r.positions, &space);
+    EXPECT_GT(worstOutside(plain), 0.05);
+    EXPECT_LT(worstOutside(held), 0.006);  // the hold margin plus its sub-millimetre residual
+    EXPECT_TRUE(held.flippedQuads.empty());
+    // Masses at rest inside a large P: nothing is held, M' is M.
+    PhysicalSpace large;
+    large.width = large.depth = 100.0;
+    large.centre = {6.0, 0.5};
+    const FoldedMesh rest = recoverFoldedMesh(mesh, s, s.rest, &large);
+    for (size_t v = 0; v < mesh.vertexCount(); ++v) {
+        EXPECT_NEAR(rest.vertices[v].x, mesh.vertex(int(v)).x, 1e-9);
+        EXPECT_NEAR(rest.vertices[v].y, mesh.vertex(int(v)).y, 1e-9);
+    }
+}
+
 TEST(FoldRecover, MirroredMassesFlipQuads) {
     // A mirror image cannot be reached by rotations: the quads that follow their mirrored midpoints turn over.
     const NavMesh mesh = grid(4, 4);

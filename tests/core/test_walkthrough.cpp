@@ -137,9 +137,10 @@ double walkInside(const NavMesh& mesh, const BezierMap& map, const std::vector<g
 TEST(Walkthrough, AStraightCorridorFoldedIntoPStaysInsidePAtEveryFrame) {
     const NavMesh mesh = test::grid(12, 1);  // 12 unit quads in a row: 11 masses on an 11 m line
     {
-        // Step 2 for real into a 3 x 3 m space turned by 30 degrees, M' recovered, the corridor walked along its
-        // centre line from its first mass to its last. (Step 2 puts the masses inside P, not the outer halves of
-        // the two end quads beyond them, and it squeezes this corridor rather than bending it.)
+        // Step 2 for real into a 3 x 3 m space turned by 30 degrees, M' recovered inside P, the corridor walked
+        // along its centre line from end to end (quad centre to quad centre: Step 2 puts the masses inside P, and the
+        // recovery of M' pulls the outer halves of the two end quads in after them; it squeezes this corridor
+        // rather than bending it).
         const MassSpringSystem system = buildMassSpringSystem(mesh);
         PhysicalSpace space;
         space.width = space.depth = 3.0;
@@ -148,9 +149,9 @@ TEST(Walkthrough, AStraightCorridorFoldedIntoPStaysInsidePAtEveryFrame) {
         RecordingContext context;
         const FoldReport report = foldNavMesh(system, space, FoldParameters{}, context);
         ASSERT_TRUE(report.fitted) << report.problem;
-        const FoldedMesh folded = recoverFoldedMesh(mesh, system, report.positions);
+        const FoldedMesh folded = recoverFoldedMesh(mesh, system, report.positions, &space);
         const BezierMap map(mesh, folded.vertices, report.positions);  // masses are in interiorEdges() order
-        walkInside(mesh, map, {{1.0, 0.5}, {11.0, 0.5}}, space, FoldSolver::kInsideMargin);
+        walkInside(mesh, map, {{0.5, 0.5}, {11.5, 0.5}}, space, FoldSolver::kInsideMargin);
     }
     {
         // Bent: the corridor wound along an arc of mid radius 1.2 m (10 rad, so it also overlaps itself) inside a

@@ -161,8 +161,10 @@ struct FoldedMesh {
     std::vector<glm::dvec2> vertices;  // top view, indexed like M's vertices
     std::vector<int> flippedQuads, degenerateQuads;  // ascending face indices
 };
+// With `containIn`, vertices that would end outside P are pulled onto its boundary (a soft constraint of the same
+// weight as the midpoints'), so walking to the end of a dead-end quad stays in the room; without it, the plain fit.
 FoldedMesh recoverFoldedMesh(const NavMesh& mesh, const MassSpringSystem& system,
-                             const std::vector<glm::dvec2>& massPositions);
+                             const std::vector<glm::dvec2>& massPositions, const PhysicalSpace* containIn = nullptr);
 // Fills folded.flippedQuads and degenerateQuads from folded.vertices (any folding method's M').
 void classifyFoldedQuads(const NavMesh& mesh, FoldedMesh& folded);
 
