@@ -25,6 +25,7 @@ FoldRunData runOf(const FoldRun& run) {
     d.springLengthRatio = run.report.springLengthRatio;
     d.flippedQuads = run.folded.flippedQuads.size();
     d.degenerateQuads = run.folded.degenerateQuads.size();
+    d.solverSeconds = run.solverSeconds;
     return d;
 }
 
@@ -42,7 +43,8 @@ json runJson(const FoldRunData& d) {
             {"pair_angle_change_deg", d.pairAngleChange},
             {"spring_length_ratio", d.springLengthRatio},
             {"flipped_quads", d.flippedQuads},
-            {"degenerate_quads", d.degenerateQuads}};
+            {"degenerate_quads", d.degenerateQuads},
+            {"solver_seconds", d.solverSeconds}};
 }
 
 std::vector<glm::dvec2> readPoints(const json& a, size_t expected, const std::string& path, const char* what) {
@@ -79,6 +81,7 @@ FoldRunData readRun(const json& j, const NavMesh& navmesh, const MassSpringSyste
     d.springLengthRatio = readNumbers(j.value("spring_length_ratio", json()), system.springs.size(), path, "spring_length_ratio");
     d.flippedQuads = j.value("flipped_quads", size_t(0));
     d.degenerateQuads = j.value("degenerate_quads", size_t(0));
+    d.solverSeconds = j.value("solver_seconds", -1.0);
     return d;
 }
 

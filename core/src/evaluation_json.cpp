@@ -6,6 +6,7 @@
 #include <nlohmann/json.hpp>
 
 #include "foldvr/evaluation.h"
+#include "foldvr/evaluation_methods.h"
 
 namespace foldvr {
 namespace {
@@ -75,9 +76,31 @@ ordered_json reductions(const ordered_json& with, const ordered_json& without) {
     return out;
 }
 
+// One row of "methods": the numbers a method without M' (S2C) does not have are null. No time: timings.json.
+ordered_json methodJson(const MethodRow& row) {
+    const RunMetrics* m = row.metrics ? &*row.metrics : nullptr;
+    const auto of = [&](auto value) { return m ? number(value(*m)) : ordered_json(nullptr); };
+    return {{"key", row.key},
+            {"label", row.label},
+            {"delta_g_avg", of([](const RunMetrics& x) { return x.deltaG.all.average; })},
+            {"delta_g_max", of([](const RunMetrics& x) { return x.deltaG.all.maximum; })},
+            {"high_detail_delta_g_avg", of([](const RunMetrics& x) { return x.deltaG.highDetail.average; })},
+            {"high_detail_delta_g_max", of([](const RunMetrics& x) { return x.deltaG.highDetail.maximum; })},
+            {"delta_n_avg", of([](const RunMetrics& x) { return x.deltaN.average; })},
+            {"delta_n_max", of([](const RunMetrics& x) { return x.deltaN.maximum; })},
+            {"delta_v_avg", of([](const RunMetrics& x) { return x.deltaV.refinedAverage; })},
+            {"angle_change_avg_deg", of([](const RunMetrics& x) { return x.path.all.average; })},
+            {"angle_change_max_deg", of([](const RunMetrics& x) { return x.path.all.maximum; })},
+            {"translation_gain_mean", number(row.translationGainMean)},
+            {"translation_gain_inside_thresholds", number(row.translationGainInside)},
+            {"crumpled_pairs", m ? ordered_json(crumpledPairs(*m)) : ordered_json(nullptr)},
+            {"flipped_quads", m ? ordered_json(m->path.flippedQuads) : ordered_json(nullptr)},
+            {"resets_per_100m", number(row.resetsPer100m)}};
+}
+
 ordered_json metricsDocument(const EvaluationResult& r) {
     const ordered_json with = runJson(r.withGuidance), without = runJson(r.withoutGuidance);
-    return {{"format", "foldvr-metrics"},
+    ordered_json doc = {{"format", "foldvr-metrics"},
             {"version", 1},
             {"project", r.name},
             {"scene", {{"triangles", r.triangles}, {"quads", r.quads}, {"masses", r.masses}, {"spring_pairs", r.springPairs}}},
@@ -89,6 +112,12 @@ ordered_json metricsDocument(const EvaluationResult& r) {
             {"with_feature_guidance", with},
             {"without_feature_guidance", without},
             {"reduction_percent", reductions(with, without)}};
+    if (!r.methods.empty()) {
+        ordered_json rows = ordered_json::array();
+        for (const MethodRow& row : r.methods) rows.push_back(methodJson(row));
+        doc["methods"] = rows;
+    }
+    return doc;
 }
 
 std::string fixed(double v, int decimals) {

@@ -4,6 +4,7 @@
 #include <regex>
 
 #include "foldvr/errors.h"
+#include "foldvr/evaluation_methods.h"
 #include "foldvr/evaluation_report.h"
 
 namespace foldvr {
@@ -39,6 +40,40 @@ std::string row(const std::string& name, double with, double without, int decima
 std::string table(const std::string& title, const std::string& rows) {
     return "<h2>" + escape(title) + "</h2>\n<table>\n<tr><th></th><th>with FG</th><th>without FG</th><th>red. %</th></tr>\n" + rows +
            "</table>\n";
+}
+
+// The comparison of methods (issue 9): one row per method, "n/a" where a method has no M' (S2C).
+std::string methodsTable(const std::vector<MethodRow>& rows) {
+    if (rows.empty()) return "";
+    std::string html =
+        "<h2>Comparison of methods on the same scene and walk</h2>\n<p>The isometric mapping and S2C are FoldVR's own "
+        "re-implementations of SAM (Dong et al. 2017) and Steer-to-Center (Razzaque; OpenRDW's defaults). S2C has no "
+        "folded mesh M', so it has no delta_g, delta_n, delta_v or angle change; it does not scale translation (gain 1) "
+        "but resets the walker at the walls. Time: the fold solve (all stiffness values for the mass-spring; the "
+        "sensitivity, shared, not included) or the S2C simulation, measured when it ran (not in metrics.json).</p>\n"
+        "<table>\n<tr><th>method</th><th>delta_g avg</th><th>delta_g max</th><th>high-detail delta_g avg</th>"
+        "<th>high-detail delta_g max</th><th>delta_n avg</th><th>delta_n max</th><th>delta_v avg</th>"
+        "<th>angle change avg (deg)</th><th>angle change max (deg)</th><th>translation gain mean</th>"
+        "<th>gain in [0.86, 1.26], %</th><th>crumpled pairs</th><th>flipped quads</th><th>resets per 100 m</th>"
+        "<th>time (s)</th></tr>\n";
+    const std::string na = "<td>n/a</td>";
+    for (const MethodRow& row : rows) {
+        html += "<tr><th>" + escape(row.label) + "</th>";
+        if (row.metrics) {
+            const RunMetrics& m = *row.metrics;
+            html += cell(m.deltaG.all.average, 3) + cell(m.deltaG.all.maximum, 3) + cell(m.deltaG.highDetail.average, 3) +
+                    cell(m.deltaG.highDetail.maximum, 3) + cell(m.deltaN.average, 3) + cell(m.deltaN.maximum, 3) +
+                    cell(m.deltaV.refinedAverage, 3) + cell(m.path.all.average, 2) + cell(m.path.all.maximum, 2);
+        } else {
+            for (int k = 0; k < 9; ++k) html += na;
+        }
+        html += cell(row.translationGainMean, 3) + cell(100.0 * row.translationGainInside, 1);
+        html += row.metrics ? "<td>" + std::to_string(crumpledPairs(*row.metrics)) + "</td><td>" +
+                                  std::to_string(row.metrics->path.flippedQuads) + "</td>"
+                            : na + na;
+        html += cell(row.resetsPer100m, 2) + (row.seconds >= 0.0 ? cell(row.seconds, 2) : na) + "</tr>\n";
+    }
+    return html + "</table>\n";
 }
 
 }  // namespace
@@ -81,6 +116,7 @@ std::string evaluationReportHtml(const EvaluationResult& r, const std::vector<Re
                       row("springs with gain in [0.86, 1.26], %", 100.0 * w.path.gainInsideThresholds, 100.0 * o.path.gainInsideThresholds, 1, false) +
                       row("crumpled spring pairs, %", 100.0 * w.path.crumpledFraction, 100.0 * o.path.crumpledFraction, 1) +
                       row("flipped quads of M'", double(w.path.flippedQuads), double(o.path.flippedQuads), 0));
+    html += methodsTable(r.methods);
     if (!figures.empty()) html += "<h2>Figures</h2>\n";
     for (const ReportFigure& f : figures) {
         FOLDVR_CHECK(!f.file.empty() && f.file[0] != '/' && f.file.find("..") == std::string::npos, "figure files lie beside the report");

@@ -1,7 +1,9 @@
 // foldvr evaluate end to end on a small corridor navigation mesh inside the sample scene (baked coarsely, so the
 // test takes seconds; the sample project itself needs minutes to fold both runs): runs the stale stages, writes
 // metrics.json with every documented key (the same bytes on a second run), a report whose every <img> is a
-// readable PNG (and that headless Chromium opens with no missing image, when installed), and the batch comparison.
+// readable PNG (and that headless Chromium opens with no missing image, when installed), and the batch comparison;
+// with the baselines, the method comparison rows (mass-spring, isometric, S2C) in metrics.json "methods",
+// report.html and timings.json.
 #include <gtest/gtest.h>
 
 #include <algorithm>
@@ -66,6 +68,14 @@ const std::map<std::string, std::vector<std::string>> kRunKeys = {
                 "navmesh_triangles", "delta_v_frames"}},
 };
 
+// The keys of every row of metrics.json "methods" (docs/formats.md), and the rows in order.
+const std::vector<std::string> kMethodRowKeys = {
+    "key", "label", "delta_g_avg", "delta_g_max", "high_detail_delta_g_avg", "high_detail_delta_g_max", "delta_n_avg",
+    "delta_n_max", "delta_v_avg", "angle_change_avg_deg", "angle_change_max_deg", "translation_gain_mean",
+    "translation_gain_inside_thresholds", "crumpled_pairs", "flipped_quads", "resets_per_100m"};
+const std::vector<std::string> kMethodLabels = {"mass-spring with FG", "mass-spring without FG", "isometric (SAM-style)",
+                                                "isometric with FG", "S2C"};
+
 // Counts the images a browser could not load once the page has loaded, into an attribute of <body>.
 const char* kBrokenImageProbe =
     "<script>window.addEventListener('load', () => { const broken = [...document.images].filter("
@@ -98,10 +108,44 @@ TEST(CliEvaluate, RunsTheStaleStagesAndWritesEveryDocumentedKeyAndAReport) {
     }
     EXPECT_EQ(j["with_feature_guidance"]["counts"]["delta_v_frames"].get<int>() > 0, true);
 
+    // The method comparison: five rows on the same walk; the mass-spring rows repeat the tables above; S2C has no M'.
+    const nlohmann::json& methods = j["methods"];
+    ASSERT_EQ(methods.size(), kMethodLabels.size()) << methods.dump(1);
+    for (size_t i = 0; i < methods.size(); ++i) {
+        EXPECT_EQ(methods[i]["label"], kMethodLabels[i]);
+        EXPECT_EQ(methods[i].size(), kMethodRowKeys.size()) << methods[i].dump();
+        for (const std::string& key : kMethodRowKeys) EXPECT_TRUE(methods[i].contains(key)) << i << "." << key;
+        EXPECT_FALSE(methods[i].contains("seconds"));  // times stay out of metrics.json
+    }
+    EXPECT_EQ(methods[0]["delta_g_avg"], j["with_feature_guidance"]["table2"]["delta_g_avg"]);
+    EXPECT_EQ(methods[1]["delta_n_max"], j["without_feature_guidance"]["table4"]["delta_n_max"]);
+    EXPECT_EQ(methods[1]["translation_gain_mean"], j["without_feature_guidance"]["walking"]["translation_gain_mean"]);
+    for (size_t i = 0; i < 4; ++i) {
+        EXPECT_EQ(methods[i]["resets_per_100m"], 0.0) << i;  // a folding needs no reset
+        EXPECT_TRUE(methods[i]["delta_v_avg"].is_number()) << i;
+        EXPECT_GE(methods[i]["delta_g_avg"].get<double>(), 1.0) << i;  // delta_g is at least 1 (1: undistorted)
+    }
+    // The corridor (16 m of quads) folds into 4 x 4 m without a flipped triangle (the isometric barrier prevents them).
+    EXPECT_EQ(methods[2]["flipped_quads"], 0);
+    EXPECT_EQ(methods[3]["flipped_quads"], 0);
+    for (const char* key : {"delta_g_avg", "delta_n_avg", "delta_v_avg", "angle_change_avg_deg", "crumpled_pairs", "flipped_quads"})
+        EXPECT_TRUE(methods[4][key].is_null()) << key;
+    EXPECT_EQ(methods[4]["translation_gain_mean"], 1.0);
+    EXPECT_EQ(methods[4]["translation_gain_inside_thresholds"], 1.0);
+    EXPECT_GT(methods[4]["resets_per_100m"].get<double>(), 0.0);  // a 10 m leg cannot be walked straight in 4 x 4 m
+    const nlohmann::json timings = nlohmann::json::parse(foldvr::test::readFile(dir / "out" / "timings.json"));
+    ASSERT_EQ(timings["methods"].size(), kMethodLabels.size());
+    for (const nlohmann::json& t : timings["methods"]) EXPECT_GE(t["seconds"].get<double>(), 0.0) << t.dump();
+    EXPECT_TRUE(fs::exists(dir / "p" / "corridor.foldvr.d" / "evaluation_foldings_isometric.json"));
+
     // Every image of the report is a PNG beside it.
     const std::string html = foldvr::test::readFile(dir / "out" / "report.html");
     const std::vector<std::string> images = foldvr::reportImageSources(html);
-    EXPECT_GE(images.size(), 5u);
+    EXPECT_GE(images.size(), 7u);
+    for (const char* figure : {"methods_frames.png", "s2c_trajectory.png"})
+        EXPECT_NE(std::find(images.begin(), images.end(), figure), images.end()) << figure;
+    for (const std::string& label : kMethodLabels) EXPECT_NE(html.find("<tr><th>" + label + "</th>"), std::string::npos) << label;
+    EXPECT_NE(html.find("<td>n/a</td>"), std::string::npos);  // S2C's missing M' columns
     for (const std::string& src : images) {
         const foldvr::ImageRGBA8 png = foldvr::readPng((dir / "out" / src).string());
         EXPECT_GT(png.width, 16) << src;
@@ -130,19 +174,30 @@ TEST(CliEvaluate, RunsTheStaleStagesAndWritesEveryDocumentedKeyAndAReport) {
     r = runFoldvr("evaluate " + project + " --out " + (dir / "again").string() + " --frames 4 --no-report");
     ASSERT_EQ(r.exitCode, 0) << r.output;
     EXPECT_EQ(r.output.find("folding with and without"), std::string::npos) << r.output;
+    EXPECT_EQ(r.output.find("isometric (SAM-style) baseline"), std::string::npos) << r.output;  // stored too
     EXPECT_EQ(foldvr::test::readFile(dir / "again" / "metrics.json"), text);
     EXPECT_FALSE(fs::exists(dir / "again" / "report.html"));
 
-    // Batch: the same project twice gives two folders of one name and one comparison row each, equal to the above.
-    r = runFoldvr("evaluate " + project + " " + project + " --out " + (dir / "batch").string() + " --frames 4 --no-report");
+    // bench fold times both folding methods in one run (the project is baked now).
+    r = runFoldvr("bench fold " + project);
     ASSERT_EQ(r.exitCode, 0) << r.output;
-    EXPECT_EQ(foldvr::test::readFile(dir / "batch" / "corridor" / "metrics.json"), text);
-    EXPECT_EQ(foldvr::test::readFile(dir / "batch" / "corridor_2" / "metrics.json"), text);
+    for (const char* line : {"with FG    k", "without FG k", "isometric with FG", "isometric without FG", "isometric solver"})
+        EXPECT_NE(r.output.find(line), std::string::npos) << line << "\n" << r.output;
+
+    // Batch: the same project twice gives two folders of one name and one comparison row each, equal to the above
+    // (without the baselines, which --no-baselines leaves out, with their timings.json).
+    r = runFoldvr("evaluate " + project + " " + project + " --out " + (dir / "batch").string() + " --frames 4 --no-report --no-baselines");
+    ASSERT_EQ(r.exitCode, 0) << r.output;
+    nlohmann::json withoutMethods = j;
+    withoutMethods.erase("methods");
+    EXPECT_EQ(nlohmann::json::parse(foldvr::test::readFile(dir / "batch" / "corridor" / "metrics.json")), withoutMethods);
+    EXPECT_EQ(nlohmann::json::parse(foldvr::test::readFile(dir / "batch" / "corridor_2" / "metrics.json")), withoutMethods);
+    EXPECT_FALSE(fs::exists(dir / "batch" / "corridor" / "timings.json"));
     const std::string md = foldvr::test::readFile(dir / "batch" / "comparison.md");
     EXPECT_EQ(std::count(md.begin(), md.end(), '\n'), 4) << md;  // header, rule, two rows
     const nlohmann::json rows = nlohmann::json::parse(foldvr::test::readFile(dir / "batch" / "comparison.json"));
     ASSERT_EQ(rows["scenes"].size(), 2u);
-    EXPECT_EQ(rows["scenes"][0], j);
+    EXPECT_EQ(rows["scenes"][0], withoutMethods);
 }
 
 TEST(CliEvaluate, UsageErrors) {

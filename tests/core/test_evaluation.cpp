@@ -11,6 +11,7 @@
 #include "foldvr/context.h"
 #include "foldvr/errors.h"
 #include "foldvr/evaluation.h"
+#include "foldvr/evaluation_methods.h"
 #include "foldvr/evaluation_report.h"
 #include "foldvr/feature_bake.h"
 #include "foldvr/mass_spring.h"
@@ -166,6 +167,51 @@ TEST(EvaluationReport, ListsTheTablesAndEveryFigureAsARelativeImage) {
     EXPECT_NE(html.find("<td>75.0</td>"), std::string::npos);              // (4 - 1) / 4
     for (const char* table : {"Table 1", "Table 2", "Table 4", "Table 5", "Walking distortion"})
         EXPECT_NE(html.find(table), std::string::npos) << table;
+}
+
+// The method comparison rows: a folding's numbers, S2C's nulls, times only in timings.json and the report.
+TEST(EvaluationMethods, RowsGoToMetricsJsonWithoutTimesAndS2CHasNoMPrime) {
+    EvaluationResult r;
+    r.name = "rows";
+    RunMetrics m;
+    m.deltaG.all.average = 1.5;
+    m.deltaN.maximum = 2.25;
+    m.path.all.pairs = 40;
+    m.path.crumpledFraction = 0.1;  // 4 of 40 pairs
+    m.path.flippedQuads = 3;
+    m.path.gainMean = 0.9;
+    m.path.gainInsideThresholds = 0.75;
+    const std::string without = metricsJson(r);
+    EXPECT_FALSE(nlohmann::json::parse(without).contains("methods"));  // unchanged when the comparison did not run
+    SteerToCenterResult walk;
+    walk.resetsPer100m = 12.5;
+    for (size_t i = 0; i < 4; ++i) r.methods.push_back(foldingRow(i, m, 1.25 + double(i)));
+    r.methods.push_back(steerToCenterRow(walk, -1.0));
+    const std::string text = metricsJson(r);
+    EXPECT_EQ(text.find("1.25"), std::string::npos);  // no time in metrics.json
+    const nlohmann::json rows = nlohmann::json::parse(text)["methods"];
+    ASSERT_EQ(rows.size(), 5u);
+    EXPECT_EQ(rows[0]["key"], "mass_spring_fg");
+    EXPECT_EQ(rows[2]["label"], "isometric (SAM-style)");
+    EXPECT_EQ(rows[1]["delta_g_avg"], 1.5);
+    EXPECT_EQ(rows[1]["delta_n_max"], 2.25);
+    EXPECT_EQ(rows[1]["crumpled_pairs"], 4);
+    EXPECT_EQ(rows[1]["flipped_quads"], 3);
+    EXPECT_EQ(rows[1]["translation_gain_mean"], 0.9);
+    EXPECT_EQ(rows[1]["translation_gain_inside_thresholds"], 0.75);
+    EXPECT_EQ(rows[1]["resets_per_100m"], 0.0);
+    EXPECT_EQ(rows[4]["key"], "s2c");
+    EXPECT_TRUE(rows[4]["delta_g_avg"].is_null());
+    EXPECT_TRUE(rows[4]["flipped_quads"].is_null());
+    EXPECT_EQ(rows[4]["translation_gain_mean"], 1.0);
+    EXPECT_EQ(rows[4]["resets_per_100m"], 12.5);
+    const nlohmann::json timings = nlohmann::json::parse(methodTimingsJson(r));
+    EXPECT_EQ(timings["methods"][3]["seconds"], 4.25);
+    EXPECT_TRUE(timings["methods"][4]["seconds"].is_null());  // unknown
+    const std::string html = evaluationReportHtml(r, {});
+    EXPECT_NE(html.find("<tr><th>S2C</th><td>n/a</td>"), std::string::npos);
+    EXPECT_NE(html.find("<td>4.25</td>"), std::string::npos);
+    EXPECT_NE(html.find("<td>12.50</td>"), std::string::npos);
 }
 
 }  // namespace

@@ -35,6 +35,7 @@ struct FoldRunData {
     std::vector<double> pairAngleChange;    // degrees per spring pair
     std::vector<double> springLengthRatio;  // per spring
     size_t flippedQuads = 0, degenerateQuads = 0;
+    double solverSeconds = -1.0;            // the fold solve's time when it was folded (-1: unknown); never in metrics.json
 };
 
 struct EvaluationFoldings {
@@ -64,11 +65,22 @@ struct RunMetrics {
     std::vector<WalkFrame> frames;      // the frames delta_v was measured on
 };
 
+// One row of the method comparison (issue 9; evaluation_methods.h): a folding method, or Steer-to-Center.
+struct MethodRow {
+    std::string key;                 // "mass_spring_fg", "mass_spring", "isometric", "isometric_fg", "s2c"
+    std::string label;               // "mass-spring with FG", ..., "S2C"
+    std::optional<RunMetrics> metrics;  // none for S2C: it has no M' (no delta_g, delta_n, delta_v, angle change)
+    double resetsPer100m = 0.0;      // the foldings need no reset
+    double translationGainMean = 1.0, translationGainInside = 1.0;  // S2C does not scale translation: 1 and all
+    double seconds = -1.0;           // time to compute (fold solve or simulation); -1 unknown; never in metrics.json
+};
+
 struct EvaluationResult {
     std::string name;   // the project file's stem
     size_t triangles = 0, quads = 0, masses = 0, springPairs = 0;
     EvaluationOptions options;
     RunMetrics withGuidance, withoutGuidance;
+    std::vector<MethodRow> methods;  // the comparison of methods, empty when not run (metrics.json "methods")
 };
 
 // The metrics of one folding. Reports progress ("evaluate") through `context`.

@@ -17,6 +17,7 @@
 #include "foldvr/sensitivity.h"
 #include "foldvr/feature_bake.h"
 #include "foldvr/gltf_loader.h"
+#include "foldvr/isometric_fold.h"
 #include "foldvr/navmesh.h"
 #include "foldvr/project.h"
 #include "foldvr/render/gl_context.h"
@@ -34,7 +35,9 @@ const char* kHelp =
     "  triangles) and the peak resident memory. --viewpoints N bakes only the first N viewpoints and also prints\n"
     "  the extrapolated total for all of them.\n"
     "  bench fold: the sensitivity of all masses (Embree cube maps) and, for each stiffness value, the solver's\n"
-    "  time, iterations and time per iteration, with the mass count; needs a fresh bake.\n"
+    "  time, iterations and time per iteration, with the mass count, then the isometric (SAM-style) baseline's\n"
+    "  solve with and without feature weights in the same run (Newton steps, time, energy per area); needs a fresh\n"
+    "  bake.\n"
     "  bench render: conventional against redirected frame time (with refinement, its per-frame top-view feature pass\n"
     "  TB included, and without) on the same N frames of the walkthrough (default 30 at 1280x720), interleaved, as\n"
     "  ratios, with the triangles drawn per frame; needs a fresh bake and fold.\n";
@@ -90,6 +93,19 @@ int runBenchFold(const std::string& projectPath) {
         }
     }
     std::printf("  solver, all stiffness values, with and without FG: %.3f s\n", solverTotal);
+    // The isometric baseline on the same mesh and P, with the weights the fold stage gives it.
+    double isometricTotal = 0.0;
+    for (bool guided : {true, false}) {
+        const std::vector<double> weights = guided ? featureTriangleWeights(navmesh, system.levels, project.fold.a) : std::vector<double>{};
+        start = std::chrono::steady_clock::now();
+        const IsometricFoldResult iso = foldIsometric(navmesh, project.space, weights, IsometricFoldOptions{}, context);
+        const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+        isometricTotal += seconds;
+        std::printf("  isometric %-10s %s  %6zu Newton steps  %8.3f s  %8.3f ms/step  energy/area %.4f\n",
+                    guided ? "with FG" : "without FG", iso.converged ? "converged " : "stopped   ", iso.iterations, seconds,
+                    1000.0 * seconds / double(std::max<size_t>(1, iso.iterations)), iso.distortionPerArea);
+    }
+    std::printf("  isometric solver, with and without FG: %.3f s\n", isometricTotal);
     std::printf("  peak resident memory %.1f MB\n", peakResidentMegabytes());
     return 0;
 }

@@ -15,6 +15,7 @@
 #include "foldvr/derived_results.h"
 #include "foldvr/errors.h"
 #include "foldvr/evaluation.h"
+#include "foldvr/evaluation_methods.h"
 #include "foldvr/evaluation_report.h"
 #include "foldvr/feature_map_io.h"
 #include "foldvr/fold_stage.h"
@@ -25,16 +26,20 @@ namespace foldvr::cli {
 namespace {
 
 const char* kHelp =
-    "usage: foldvr evaluate PROJECT... --out DIR [--frames N] [--size WxH] [--no-report]\n"
+    "usage: foldvr evaluate PROJECT... --out DIR [--frames N] [--size WxH] [--no-report] [--no-baselines]\n"
     "  Measures the folding of each project with and without feature guidance: path distortion (Table 1),\n"
     "  delta_g of the scene triangles (Table 2), delta_n of the navigation mesh (Table 4), delta_v along a\n"
     "  walkthrough with and without refinement (Table 5) and the walking distortion. Runs the bake and the fold\n"
     "  first when they are missing or stale. Writes DIR/metrics.json and DIR/report.html (with its PNG figures).\n"
     "  With several projects: DIR/NAME/ per project, and DIR/comparison.md and DIR/comparison.json with one row\n"
     "  per project; a project that fails is reported and left out (exit code 1).\n"
+    "  Also compares the methods on the same scene and walk: mass-spring with and without FG, the isometric\n"
+    "  (SAM-style) baseline with and without feature weights (kept in PROJECT.d/evaluation_foldings_isometric.json)\n"
+    "  and Steer-to-Center (metrics.json \"methods\", report.html; times in DIR/timings.json).\n"
     "  --frames N   walkthrough frames for delta_v (default 16)\n"
     "  --size WxH   the frame size delta_v is measured in (default 320x240)\n"
-    "  --no-report  metrics only\n";
+    "  --no-report  metrics only\n"
+    "  --no-baselines  the mass-spring tables only (no isometric folding, no S2C, no timings.json)\n";
 
 // Terminal progress of the long stages, one bar per stage name.
 class EvaluateConsole : public ConsoleContext {
@@ -103,9 +108,41 @@ EvaluationFoldings foldingsFor(const Project& project, const DerivedResults& res
     return foldings;
 }
 
+// The isometric baseline's two runs (with and without feature weights): stored ones made from the same inputs, or
+// the fold stage again with FoldMethod::Isometric. The project's own folding (fold.json) is left as it is.
+EvaluationFoldings isometricFoldingsFor(const Project& project, const DerivedResults& results, const Scene& scene,
+                                        const NavMesh& navmesh, const Atlas& atlas, const FeatureMap& map,
+                                        const MassSpringSystem& system, EvaluateConsole& context) {
+    const std::string fingerprint = inputFingerprint(project, Stage::Fold);
+    const std::string cachePath = results.pathOf("evaluation_foldings_isometric.json");
+    std::optional<EvaluationFoldings> stored;
+    try {
+        stored = loadEvaluationFoldings(cachePath, navmesh, system);
+    } catch (const InputError& e) {
+        context.warn(std::string(e.what()) + ": folding the isometric baseline again");
+    }
+    if (stored && stored->foldFingerprint == fingerprint) return *stored;
+    std::printf("isometric (SAM-style) baseline: with and without feature weights\n");
+    std::fflush(stdout);
+    const FoldStageResult fold = runFoldStage(project, scene, navmesh, atlas, map, true, context, FoldMethod::Isometric);
+    context.done();
+    for (const FoldRun* run : {&fold.withGuidance, &fold.withoutGuidance})
+        if (!run->report.fitted) context.warn("the isometric baseline did not converge: " + run->report.problem);
+    results.ensureFolder();
+    EvaluationFoldings foldings = foldingsOf(fold, fingerprint);
+    saveEvaluationFoldings(cachePath, foldings);
+    return foldings;
+}
+
 struct Settings {
     EvaluationOptions options;
     bool report = true;
+    bool baselines = true;
+};
+
+struct Baselines {
+    EvaluationFoldings isometric;
+    SteerToCenterResult walk;
 };
 
 EvaluationResult evaluateProject(const std::string& projectPath, const std::string& out, const Settings& settings) {
@@ -126,14 +163,34 @@ EvaluationResult evaluateProject(const std::string& projectPath, const std::stri
     if (!matchesAtlas(map, atlas)) throw InputError(mapPath, "the feature map does not match the scene's atlas: run foldvr bake --force");
     const MassSpringSystem system = buildMassSpringSystem(navmesh);
     const EvaluationFoldings foldings = foldingsFor(project, results, scene, navmesh, atlas, map.map, system, context);
-    const EvaluationResult result = evaluateFoldings(project, scene, navmesh, atlas, map.map, foldings, settings.options, context);
+    EvaluationResult result = evaluateFoldings(project, scene, navmesh, atlas, map.map, foldings, settings.options, context);
     context.done();
+    std::optional<Baselines> baselines;
+    if (settings.baselines) {
+        baselines = Baselines{isometricFoldingsFor(project, results, scene, navmesh, atlas, map.map, system, context), {}};
+        const EvaluationFoldings& iso = baselines->isometric;
+        const RunMetrics plain = evaluateRun(project, scene, navmesh, atlas, map.map, system, iso.sensitivity, iso.withoutGuidance,
+                                             settings.options, context);
+        const RunMetrics weighted = evaluateRun(project, scene, navmesh, atlas, map.map, system, iso.sensitivity, iso.withGuidance,
+                                                settings.options, context);
+        context.done();
+        double walkSeconds = 0.0;
+        baselines->walk = simulateEvaluationWalk(project, navmesh, walkSeconds);
+        result.methods = {foldingRow(0, result.withGuidance, foldings.withGuidance.solverSeconds),
+                          foldingRow(1, result.withoutGuidance, foldings.withoutGuidance.solverSeconds),
+                          foldingRow(2, plain, iso.withoutGuidance.solverSeconds),
+                          foldingRow(3, weighted, iso.withGuidance.solverSeconds), steerToCenterRow(baselines->walk, walkSeconds)};
+        writeFileAtomically(out + "/timings.json", methodTimingsJson(result));
+    } else {
+        std::filesystem::remove(out + "/timings.json");  // not one of an earlier run's
+    }
     writeFileAtomically(out + "/metrics.json", metricsJson(result));
-    std::printf("wrote %s/metrics.json\n", out.c_str());
+    std::printf("wrote %s/metrics.json%s\n", out.c_str(), settings.baselines ? " and timings.json" : "");
     std::fflush(stdout);
     if (settings.report) {
         auto gl = createHeadlessContext();
-        const EvaluationInputs inputs{project, scene, navmesh, atlas, map.map, system, foldings, result};
+        const EvaluationInputs inputs{project, scene, navmesh, atlas, map.map, system, foldings, result,
+                                      baselines ? &baselines->isometric : nullptr, baselines ? &baselines->walk : nullptr};
         const std::vector<ReportFigure> figures = writeEvaluationFigures(inputs, out, context);
         context.done();
         writeFileAtomically(out + "/report.html", evaluationReportHtml(result, figures));
@@ -153,13 +210,24 @@ void printSummary(const EvaluationResult& r) {
     line("delta_n avg", w.deltaN.average, o.deltaN.average);
     line("delta_v avg (refinement)", w.deltaV.refinedAverage, o.deltaV.refinedAverage);
     line("delta_v avg (global map only)", w.deltaV.globalAverage, o.deltaV.globalAverage);
+    if (!r.methods.empty())
+        std::printf("  %-24s %9s %9s %9s %9s %9s %8s %9s %8s\n", "method", "delta_g", "hd dg", "delta_n", "delta_v", "angle", "gain",
+                    "resets", "time s");
+    for (const MethodRow& row : r.methods) {
+        std::printf("  %-24s", row.label.c_str());
+        const RunMetrics& m = row.metrics ? *row.metrics : r.withGuidance;  // only read when there is a folding
+        for (const double v : {m.deltaG.all.average, m.deltaG.highDetail.average, m.deltaN.average, m.deltaV.refinedAverage, m.path.all.average})
+            row.metrics ? std::printf(" %9.3f", v) : std::printf(" %9s", "n/a");
+        std::printf(" %8.3f %9.2f", row.translationGainMean, row.resetsPer100m);
+        row.seconds >= 0.0 ? std::printf(" %8.2f\n", row.seconds) : std::printf(" %8s\n", "n/a");
+    }
     std::fflush(stdout);
 }
 
 }  // namespace
 
 int runEvaluate(int argc, char** argv) {
-    Arguments args(argc, argv, 1, {{"help", false}, {"out", true}, {"frames", true}, {"size", true}, {"no-report", false}});
+    Arguments args(argc, argv, 1, {{"help", false}, {"out", true}, {"frames", true}, {"size", true}, {"no-report", false}, {"no-baselines", false}});
     if (args.flag("help")) {
         std::fputs(kHelp, stdout);
         return 0;
@@ -168,6 +236,7 @@ int runEvaluate(int argc, char** argv) {
     const std::string out = args.required("out");
     Settings settings;
     settings.report = !args.flag("no-report");
+    settings.baselines = !args.flag("no-baselines");
     const double frames = args.number("frames").value_or(16);
     if (frames < 1 || frames > 100000 || frames != std::floor(frames)) throw UsageError("--frames must be a whole number from 1 to 100000");
     settings.options.viewFrames = size_t(frames);

@@ -9,6 +9,7 @@
 #include "foldvr/bezier_map.h"
 #include "foldvr/camera.h"
 #include "foldvr/context.h"
+#include "foldvr/errors.h"
 #include "foldvr/plan_canvas.h"
 #include "foldvr/redirection.h"
 #include "foldvr/render/layer_renderer.h"
@@ -259,6 +260,43 @@ ImageRGBA8 titled(ImageRGBA8 image, const std::string& title) {
     return canvas.image();
 }
 
+ImageRGBA8 stacked(const std::vector<ImageRGBA8>& rows) {
+    int height = 0;
+    for (const ImageRGBA8& r : rows) height += r.height;
+    ImageRGBA8 out(rows.front().width, height);
+    size_t at = 0;
+    for (const ImageRGBA8& r : rows) {
+        FOLDVR_CHECK(r.width == out.width, "stacked rows have one width");
+        std::copy(r.pixels.begin(), r.pixels.end(), out.pixels.begin() + std::ptrdiff_t(at));
+        at += r.pixels.size();
+    }
+    return out;
+}
+
+// The frame of `v`'s walk at index i of another folding's walk: walkPath samples the same virtual path at the same
+// virtual speed, so equal indices are equal virtual poses (clamped in case a walk is a frame shorter).
+const WalkFrame& frameAt(const FoldingView& v, size_t i) { return v.walk[std::min(i, v.walk.size() - 1)]; }
+
+// The S2C walker's physical path in P, older steps darker, resets in red.
+ReportFigure trajectoryFigure(const EvaluationInputs& in, const SteerToCenterResult& r, const std::string& dir) {
+    glm::dvec2 lo(INFINITY), hi(-INFINITY);
+    const auto corners = in.project.space.corners();
+    for (const glm::dvec2& c : corners) lo = glm::min(lo, c), hi = glm::max(hi, c);
+    PlanCanvas canvas(lo - 0.25, hi + 0.25, kPlanHeight);
+    canvas.polygon({corners.begin(), corners.end()}, {255, 255, 255, 255}, 2);
+    for (size_t i = 1; i < r.physical.size(); ++i) {
+        const auto shade = std::uint8_t(60 + 160 * double(i) / double(r.physical.size()));
+        canvas.line(r.physical[i - 1], r.physical[i], {shade, std::uint8_t(shade / 2 + 60), 255, 255});
+    }
+    for (const glm::dvec2& p : r.resetsAt) canvas.disc(p, 2, {255, 80, 60, 255});
+    char text[160];
+    std::snprintf(text, sizeof text, "S2C: %.0f m, %zu resets (%.1f per 100 m)", r.virtualDistance, r.resetsAt.size(), r.resetsPer100m);
+    label(canvas, text);
+    writePng(dir + "/s2c_trajectory.png", canvas.image());
+    return {"s2c_trajectory.png", "Steer-to-Center: the physical trajectory",
+            "The simulated S2C walker's path in P (white) along the same walk, older steps darker, 2:1-turn resets in red."};
+}
+
 }  // namespace
 
 std::vector<ReportFigure> writeEvaluationFigures(const EvaluationInputs& in, const std::string& dir, Context& context) {
@@ -301,10 +339,7 @@ std::vector<ReportFigure> writeEvaluationFigures(const EvaluationInputs& in, con
         rows.push_back(row({titled(conventional, std::string("conventional, ") + name), titled(redirectedFrame(in, *with, f, true), "with FG"),
                             titled(redirectedFrame(in, *without, without->walk[i], true), "without FG")}));
     }
-    ImageRGBA8 fig7(rows[0].width, rows[0].height + rows[1].height);
-    std::copy(rows[0].pixels.begin(), rows[0].pixels.end(), fig7.pixels.begin());
-    std::copy(rows[1].pixels.begin(), rows[1].pixels.end(), fig7.pixels.begin() + std::ptrdiff_t(rows[0].pixels.size()));
-    writePng(dir + "/frames.png", fig7);
+    writePng(dir + "/frames.png", stacked(rows));
     figures.push_back({"frames.png", "Fig. 7: conventional, with FG and without FG",
                        "Walkthrough frames at the most (top) and least (bottom) feature-dense places along the walk (the "
                        "nearest mass's sensitivity S_i): the virtual view, and the redirected views of the two foldings "
@@ -315,6 +350,23 @@ std::vector<ReportFigure> writeEvaluationFigures(const EvaluationInputs& in, con
     figures.push_back({"refinement.png", "Fig. 8: refinement on and off",
                        "The feature-guided folding at the most feature-dense place, with the local detail-preserving "
                        "refinement (Eq. 6) and with the global Bezier map only."});
+    if (in.isometric) {
+        const auto isometric = viewOf(in, in.isometric->withoutGuidance, gpu, context);
+        const auto weighted = viewOf(in, in.isometric->withGuidance, gpu, context);
+        std::vector<ImageRGBA8> methods;
+        for (const auto& [i, name] : {std::pair{most, "most feature-dense"}, std::pair{least, "least feature-dense"}})
+            if (!isometric->walk.empty() && !weighted->walk.empty())
+                methods.push_back(row({titled(redirectedFrame(in, *with, with->walk[i], true), std::string("mass-spring FG, ") + name),
+                                       titled(redirectedFrame(in, *isometric, frameAt(*isometric, i), true), "isometric (SAM-style)"),
+                                       titled(redirectedFrame(in, *weighted, frameAt(*weighted, i), true), "isometric with FG")}));
+        if (!methods.empty()) {
+            writePng(dir + "/methods_frames.png", stacked(methods));
+            figures.push_back({"methods_frames.png", "Fig. 9: mass-spring with FG, isometric, isometric with FG",
+                               "The same places as Fig. 7 (most feature-dense on top, least below), seen through each "
+                               "folding method's map from its matching physical pose, with refinement."});
+        }
+    }
+    if (in.walk) figures.push_back(trajectoryFigure(in, *in.walk, dir));
     return figures;
 }
 

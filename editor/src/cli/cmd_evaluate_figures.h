@@ -1,7 +1,9 @@
 #pragma once
 // The PNG figures of report.html (cmd_evaluate_figures.cpp): feature layers on the floor plan, M and M' with the
 // angle change per spring (Fig. 6), delta_g heat maps, conventional / with FG / without FG frames at the most and
-// least feature-dense places (Fig. 7), refinement on / off (Fig. 8). Needs a current headless GL context.
+// least feature-dense places (Fig. 7), refinement on / off (Fig. 8),
+// and with the baselines: mass-spring FG / isometric / isometric FG frames at the same places (Fig. 9) and the S2C
+// physical trajectory. Needs a current headless GL context.
 #include <string>
 #include <vector>
 
@@ -13,6 +15,7 @@
 #include "foldvr/navmesh.h"
 #include "foldvr/project.h"
 #include "foldvr/scene.h"
+#include "foldvr/steer_to_center.h"
 
 namespace foldvr::cli {
 
@@ -25,6 +28,8 @@ struct EvaluationInputs {
     const MassSpringSystem& system;
     const EvaluationFoldings& foldings;
     const EvaluationResult& result;
+    const EvaluationFoldings* isometric = nullptr;  // the isometric baseline's runs, when compared (Fig. 9)
+    const SteerToCenterResult* walk = nullptr;      // the S2C walk, when compared (its trajectory)
 };
 
 // Writes the figures into `dir` and returns them in report order.
