@@ -41,28 +41,33 @@ double sorkineDistortion(const glm::dvec3& a, const glm::dvec3& b, const glm::dv
     return std::max(sMax, 1.0 / sMin);
 }
 
+DistortionStatistics distortionStatistics(const std::vector<double>& values) {
+    DistortionStatistics s;
+    for (const double d : values) {
+        ++s.triangles;
+        if (!std::isfinite(d)) {
+            ++s.degenerate;
+            continue;
+        }
+        s.average += d;
+        s.maximum = std::max(s.maximum, d);
+    }
+    if (s.triangles > s.degenerate) s.average /= double(s.triangles - s.degenerate);
+    return s;
+}
+
 DistortionStatistics navMeshDistortion(const NavMesh& navmesh, const std::vector<glm::dvec2>& folded) {
     FOLDVR_CHECK(folded.size() == navmesh.vertexCount(), "one folded position per vertex of M");
-    DistortionStatistics s;
     const double y = navmesh.floorHeight();
     auto at = [&](glm::dvec2 p) { return glm::dvec3(p.x, y, p.y); };
+    std::vector<double> perTriangle;
     for (size_t f = 0; f < navmesh.faceCount(); ++f) {
         const auto q = navmesh.faceVertices(int(f));
-        for (const auto& t : {std::array<int, 3>{q[0], q[1], q[2]}, std::array<int, 3>{q[0], q[2], q[3]}}) {
-            const double d = sorkineDistortion(at(navmesh.vertex(t[0])), at(navmesh.vertex(t[1])), at(navmesh.vertex(t[2])),
-                                               at(folded[size_t(t[0])]), at(folded[size_t(t[1])]), at(folded[size_t(t[2])]));
-            ++s.triangles;
-            if (!std::isfinite(d)) {
-                ++s.degenerate;
-                continue;
-            }
-            s.average += d;
-            s.maximum = std::max(s.maximum, d);
-        }
+        for (const auto& t : {std::array<int, 3>{q[0], q[1], q[2]}, std::array<int, 3>{q[0], q[2], q[3]}})
+            perTriangle.push_back(sorkineDistortion(at(navmesh.vertex(t[0])), at(navmesh.vertex(t[1])), at(navmesh.vertex(t[2])),
+                                                    at(folded[size_t(t[0])]), at(folded[size_t(t[1])]), at(folded[size_t(t[2])])));
     }
-    const size_t counted = s.triangles - s.degenerate;
-    if (counted) s.average /= double(counted);
-    return s;
+    return distortionStatistics(perTriangle);
 }
 
 }  // namespace foldvr

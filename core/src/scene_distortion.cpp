@@ -95,28 +95,13 @@ std::vector<double> triangleFeatureDensity(const Atlas& atlas, const std::vector
     return sum;
 }
 
-DistortionStatistics statisticsOf(const std::vector<double>& values) {
-    DistortionStatistics s;
-    for (const double d : values) {
-        ++s.triangles;
-        if (!std::isfinite(d)) {
-            ++s.degenerate;
-            continue;
-        }
-        s.average += d;
-        s.maximum = std::max(s.maximum, d);
-    }
-    if (s.triangles > s.degenerate) s.average /= double(s.triangles - s.degenerate);
-    return s;
-}
-
 DistortionStatistics statisticsOfTopHalf(const std::vector<double>& values, const std::vector<double>& key) {
     FOLDVR_CHECK(values.size() == key.size(), "one key per value");
     const double median = medianOf(key);
     std::vector<double> top;
     for (size_t i = 0; i < values.size(); ++i)
         if (key[i] >= median) top.push_back(values[i]);
-    return statisticsOf(top);
+    return distortionStatistics(top);
 }
 
 SceneDistortion measureSceneDistortion(const Scene& scene, const TriangleMapFunction& map, const Atlas& atlas,
@@ -124,7 +109,7 @@ SceneDistortion measureSceneDistortion(const Scene& scene, const TriangleMapFunc
     SceneDistortion d;
     d.perTriangle = triangleDistortions(scene, map, maxEdge);
     d.density = triangleFeatureDensity(atlas, f, scene.triangleCount());
-    d.all = statisticsOf(d.perTriangle);
+    d.all = distortionStatistics(d.perTriangle);
     d.highDetail = statisticsOfTopHalf(d.perTriangle, d.density);
     return d;
 }

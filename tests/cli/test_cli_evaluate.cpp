@@ -14,47 +14,16 @@
 #include <nlohmann/json.hpp>
 
 #include "cli/cli_support.h"
+#include "cli/corridor_project.h"
 #include "foldvr/evaluation_report.h"
 #include "foldvr/image.h"
 
 namespace fs = std::filesystem;
+using foldvr::test::corridorProject;
 using foldvr::test::runFoldvr;
 using foldvr::test::sample;
 
 namespace {
-
-// An L-shaped corridor one 1 m quad wide on the warehouse floor (y = -7.5): 10 m along +z, then 6 m along +x.
-void writeCorridor(const fs::path& path) {
-    std::string obj;
-    auto v = [&](double x, double z) { obj += "v " + std::to_string(x) + " -7.5 " + std::to_string(z) + "\n"; };
-    for (int i = 0; i <= 10; ++i) v(30, 4 + i), v(31, 4 + i);
-    for (int i = 1; i <= 6; ++i) v(31 + i, 13), v(31 + i, 14);
-    auto f = [&](int a, int b, int c, int d) {
-        obj += "f " + std::to_string(a) + " " + std::to_string(b) + " " + std::to_string(c) + " " + std::to_string(d) + "\n";
-    };
-    for (int i = 0; i < 10; ++i) f(2 * i + 1, 2 * i + 3, 2 * i + 4, 2 * i + 2);
-    int west13 = 20, west14 = 22;
-    for (int i = 0; i < 6; ++i) {
-        f(west13, west14, 24 + 2 * i, 23 + 2 * i);
-        west13 = 23 + 2 * i, west14 = 24 + 2 * i;
-    }
-    foldvr::test::writeFile(path, obj);
-}
-
-std::string corridorProject(const fs::path& dir) {
-    fs::create_directories(dir);
-    writeCorridor(dir / "corridor.obj");
-    const std::string project = (dir / "corridor.foldvr").string();
-    const auto r = runFoldvr("new " + project + " --scene " + sample("scene.gltf") + " --navmesh " + (dir / "corridor.obj").string() +
-                             " --space 4x4");
-    EXPECT_EQ(r.exitCode, 0) << r.output;
-    nlohmann::json j = nlohmann::json::parse(foldvr::test::readFile(project));
-    j["bake"]["viewpoint_spacing"] = 2.0;
-    j["bake"]["view_resolution"] = 64;
-    j["fold"]["sensitivity_resolution"] = 16;
-    foldvr::test::writeFile(project, j.dump(2));
-    return project;
-}
 
 // The keys docs/formats.md "metrics.json" documents for each run.
 const std::map<std::string, std::vector<std::string>> kRunKeys = {

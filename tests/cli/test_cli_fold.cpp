@@ -7,51 +7,13 @@
 #include <nlohmann/json.hpp>
 
 #include "cli/cli_support.h"
+#include "cli/corridor_project.h"
 #include "foldvr/image.h"
 
 namespace fs = std::filesystem;
+using foldvr::test::corridorProject;
 using foldvr::test::runFoldvr;
 using foldvr::test::sample;
-
-namespace {
-
-// An L-shaped corridor one 1 m quad wide: 10 m along +z, then 6 m along +x, on the warehouse floor (y = -7.5).
-void writeCorridor(const fs::path& path) {
-    std::string obj;
-    auto v = [&](double x, double z) { obj += "v " + std::to_string(x) + " -7.5 " + std::to_string(z) + "\n"; };
-    // Leg 1: x in [30, 31], z from 4 to 14; vertices (30, z) and (31, z).
-    for (int i = 0; i <= 10; ++i) { v(30, 4 + i); v(31, 4 + i); }
-    // Leg 2: z in [13, 14], x from 31 to 37 (shares the corner quad's edge x = 31).
-    for (int i = 1; i <= 6; ++i) { v(31 + i, 13); v(31 + i, 14); }
-    // Quads counter-clockwise seen from +Y: (x0,z0) -> (x0,z1) -> (x1,z1) -> (x1,z0).
-    auto f = [&](int a, int b, int c, int d) { obj += "f " + std::to_string(a) + " " + std::to_string(b) + " " + std::to_string(c) + " " + std::to_string(d) + "\n"; };
-    for (int i = 0; i < 10; ++i) f(2 * i + 1, 2 * i + 3, 2 * i + 4, 2 * i + 2);
-    // Leg 2 quads: the first shares the corner quad's east edge (31,13)-(31,14) = vertices 20 and 22.
-    int west13 = 20, west14 = 22;
-    for (int i = 0; i < 6; ++i) {
-        const int east13 = 23 + 2 * i, east14 = 24 + 2 * i;
-        f(west13, west14, east14, east13);
-        west13 = east13;
-        west14 = east14;
-    }
-    foldvr::test::writeFile(path, obj);
-}
-
-std::string corridorProject(const fs::path& dir, const std::string& space) {
-    writeCorridor(dir / "corridor.obj");
-    const std::string project = (dir / "corridor.foldvr").string();
-    const auto r = runFoldvr("new " + project + " --scene " + sample("scene.gltf") + " --navmesh " + (dir / "corridor.obj").string() +
-                             " --space " + space);
-    EXPECT_EQ(r.exitCode, 0) << r.output;
-    nlohmann::json j = nlohmann::json::parse(foldvr::test::readFile(project));
-    j["bake"]["viewpoint_spacing"] = 2.0;
-    j["bake"]["view_resolution"] = 64;
-    j["fold"]["sensitivity_resolution"] = 16;
-    foldvr::test::writeFile(project, j.dump(2));
-    return project;
-}
-
-}  // namespace
 
 TEST(CliFold, RefusesWithoutABake) {
     const fs::path dir = foldvr::test::scratchDir();

@@ -85,7 +85,7 @@ TEST(SceneDistortion, BezierMapOfIdentityFoldingIsOneEverywhere) {
 TEST(SceneDistortion, TopHalfStatisticsUseTheMedianKey) {
     const std::vector<double> values{1.0, 2.0, 3.0, 10.0, INFINITY};
     const std::vector<double> key{0.0, 0.1, 0.5, 0.9, 0.2};
-    const DistortionStatistics all = statisticsOf(values);
+    const DistortionStatistics all = distortionStatistics(values);
     EXPECT_EQ(all.triangles, 5u);
     EXPECT_EQ(all.degenerate, 1u);
     EXPECT_DOUBLE_EQ(all.average, 4.0);

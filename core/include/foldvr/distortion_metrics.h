@@ -21,6 +21,9 @@ struct DistortionStatistics {
     size_t degenerate = 0;  // triangles whose image (or source) has no area: left out of average and maximum
 };
 
+// Average and maximum of per-triangle distortions; infinite ones (degenerate) are counted apart and left out.
+DistortionStatistics distortionStatistics(const std::vector<double>& values);
+
 // delta_n (Table 4): every quad of M split along its diagonal 0-2 into two triangles, mapped to M' (`folded`: top
 // view positions indexed like M's vertices).
 DistortionStatistics navMeshDistortion(const NavMesh& navmesh, const std::vector<glm::dvec2>& folded);

@@ -41,9 +41,7 @@ TriangleMapFunction bezierTriangleMap(const BezierMap& map);
 // float per atlas texel (FeatureMap::f).
 std::vector<double> triangleFeatureDensity(const Atlas& atlas, const std::vector<float>& f, size_t triangleCount);
 
-// Statistics of `values` over all entries and over those whose `weightKey` is >= the median key (top 50 %).
-// Non-finite values are counted as degenerate and left out of average and maximum.
-DistortionStatistics statisticsOf(const std::vector<double>& values);
+// distortionStatistics (distortion_metrics.h) of the entries whose `key` is >= the median key (the top 50 %).
 DistortionStatistics statisticsOfTopHalf(const std::vector<double>& values, const std::vector<double>& key);
 
 // All of the above at once.

@@ -13,6 +13,7 @@
 
 #include <glm/vec2.hpp>
 
+#include "foldvr/image.h"
 #include "foldvr/physical_space.h"
 
 namespace foldvr {
@@ -42,5 +43,8 @@ struct SteerToCenterResult {
 // segment. Throws InternalError for a non-positive step or radius.
 SteerToCenterResult simulateSteerToCenter(const std::vector<glm::dvec2>& path, const PhysicalSpace& space,
                                           const SteerToCenterParameters& parameters = {});
+
+// The physical trajectory in P (white), older steps darker, resets in red, with the reset count, `heightPx` tall.
+ImageRGBA8 steerToCenterTrajectoryImage(const PhysicalSpace& space, const SteerToCenterResult& result, int heightPx);
 
 }  // namespace foldvr

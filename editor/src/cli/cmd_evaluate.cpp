@@ -41,29 +41,6 @@ const char* kHelp =
     "  --no-report  metrics only\n"
     "  --no-baselines  the mass-spring tables only (no isometric folding, no S2C, no timings.json)\n";
 
-// Terminal progress of the long stages, one bar per stage name.
-class EvaluateConsole : public ConsoleContext {
-public:
-    void progress(const std::string& stage, size_t done, size_t total) override {
-        if (stage != current_) {
-            if (bar_) bar_->finish();
-            bar_ = std::make_unique<ProgressBar>(stage);
-            current_ = stage;
-        }
-        bar_->update(done, total);
-        if (InterruptGuard::interrupted()) requestCancel();
-    }
-    void done() {
-        if (bar_) bar_->finish();
-        bar_.reset();
-        current_.clear();
-    }
-
-private:
-    std::string current_;
-    std::unique_ptr<ProgressBar> bar_;
-};
-
 // The bake through `foldvr bake`'s own code path (same options, same output, same stamp).
 void bakeIfStale(const std::string& projectPath, const DerivedResults& results) {
     if (results.status(Stage::Bake) == ResultStatus::Fresh) return;
@@ -77,7 +54,7 @@ void bakeIfStale(const std::string& projectPath, const DerivedResults& results) 
 // Both foldings: the stored ones when the fold is fresh and they were made from the same inputs, otherwise the fold
 // stage again (as `foldvr fold`, whose results it also writes).
 EvaluationFoldings foldingsFor(const Project& project, const DerivedResults& results, const Scene& scene, const NavMesh& navmesh,
-                               const Atlas& atlas, const FeatureMap& map, const MassSpringSystem& system, EvaluateConsole& context) {
+                               const Atlas& atlas, const FeatureMap& map, const MassSpringSystem& system, StageConsole& context) {
     const std::string fingerprint = inputFingerprint(project, Stage::Fold);
     const std::string cachePath = results.pathOf("evaluation_foldings.json");
     if (results.status(Stage::Fold) == ResultStatus::Fresh) {
@@ -112,7 +89,7 @@ EvaluationFoldings foldingsFor(const Project& project, const DerivedResults& res
 // the fold stage again with FoldMethod::Isometric. The project's own folding (fold.json) is left as it is.
 EvaluationFoldings isometricFoldingsFor(const Project& project, const DerivedResults& results, const Scene& scene,
                                         const NavMesh& navmesh, const Atlas& atlas, const FeatureMap& map,
-                                        const MassSpringSystem& system, EvaluateConsole& context) {
+                                        const MassSpringSystem& system, StageConsole& context) {
     const std::string fingerprint = inputFingerprint(project, Stage::Fold);
     const std::string cachePath = results.pathOf("evaluation_foldings_isometric.json");
     std::optional<EvaluationFoldings> stored;
@@ -150,7 +127,7 @@ EvaluationResult evaluateProject(const std::string& projectPath, const std::stri
     const Project project = loadProject(projectPath);
     const DerivedResults results(project);
     bakeIfStale(projectPath, results);
-    EvaluateConsole context;
+    StageConsole context;
     GltfLoadOptions load;
     load.loadImages = settings.report;  // the figures render textured frames; the metrics need geometry only
     const Scene scene = loadGltf(project.scenePath(), context, load);

@@ -279,20 +279,7 @@ const WalkFrame& frameAt(const FoldingView& v, size_t i) { return v.walk[std::mi
 
 // The S2C walker's physical path in P, older steps darker, resets in red.
 ReportFigure trajectoryFigure(const EvaluationInputs& in, const SteerToCenterResult& r, const std::string& dir) {
-    glm::dvec2 lo(INFINITY), hi(-INFINITY);
-    const auto corners = in.project.space.corners();
-    for (const glm::dvec2& c : corners) lo = glm::min(lo, c), hi = glm::max(hi, c);
-    PlanCanvas canvas(lo - 0.25, hi + 0.25, kPlanHeight);
-    canvas.polygon({corners.begin(), corners.end()}, {255, 255, 255, 255}, 2);
-    for (size_t i = 1; i < r.physical.size(); ++i) {
-        const auto shade = std::uint8_t(60 + 160 * double(i) / double(r.physical.size()));
-        canvas.line(r.physical[i - 1], r.physical[i], {shade, std::uint8_t(shade / 2 + 60), 255, 255});
-    }
-    for (const glm::dvec2& p : r.resetsAt) canvas.disc(p, 2, {255, 80, 60, 255});
-    char text[160];
-    std::snprintf(text, sizeof text, "S2C: %.0f m, %zu resets (%.1f per 100 m)", r.virtualDistance, r.resetsAt.size(), r.resetsPer100m);
-    label(canvas, text);
-    writePng(dir + "/s2c_trajectory.png", canvas.image());
+    writePng(dir + "/s2c_trajectory.png", steerToCenterTrajectoryImage(in.project.space, r, kPlanHeight));
     return {"s2c_trajectory.png", "Steer-to-Center: the physical trajectory",
             "The simulated S2C walker's path in P (white) along the same walk, older steps darker, 2:1-turn resets in red."};
 }

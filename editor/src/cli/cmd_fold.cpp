@@ -30,28 +30,6 @@ const char* kHelp =
     "  --animate DIR writes top-view PNG frames of the chosen run as it folds (masses coloured by level, P drawn;\n"
     "  mass-spring only).\n";
 
-// Terminal progress for the long parts (sensitivity: thousands of cube maps), through the stage Context.
-class FoldConsole : public ConsoleContext {
-public:
-    void progress(const std::string& stage, size_t done, size_t total) override {
-        if (stage != current_) {
-            if (bar_) bar_->finish();
-            bar_ = std::make_unique<ProgressBar>(stage == "sensitivity" ? "masses (sensitivity)" : stage);
-            current_ = stage;
-        }
-        bar_->update(done, total);
-        if (InterruptGuard::interrupted()) requestCancel();
-    }
-    void done() {
-        if (bar_) bar_->finish();
-        bar_.reset();
-    }
-
-private:
-    std::string current_;
-    std::unique_ptr<ProgressBar> bar_;
-};
-
 void writeAnimation(const std::string& dir, const FoldStageResult& result, const Project& project) {
     std::filesystem::create_directories(dir);
     const FoldRun& run = result.chosen();
@@ -101,7 +79,7 @@ int runFold(int argc, char** argv) {
     }
     if (method != FoldMethod::MassSpring && args.value("animate")) throw UsageError("--animate is for the mass-spring method");
     const Project project = loadProject(args.positional()[0]);
-    FoldConsole context;
+    StageConsole context;
     InterruptGuard interrupt;
     const FoldStageResult result = foldProject(project, !args.flag("no-feature-guidance"), method, context);
     context.done();

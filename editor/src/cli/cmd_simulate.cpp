@@ -3,7 +3,6 @@
 #include <cstdio>
 #include <filesystem>
 
-#include <glm/common.hpp>
 #include <nlohmann/json.hpp>
 
 #include "cli/arguments.h"
@@ -12,7 +11,6 @@
 #include "foldvr/errors.h"
 #include "foldvr/image.h"
 #include "foldvr/navmesh.h"
-#include "foldvr/plan_canvas.h"
 #include "foldvr/project.h"
 #include "foldvr/steer_to_center.h"
 #include "foldvr/walkthrough.h"
@@ -27,26 +25,6 @@ const char* kHelp =
     "  walkthrough path of `foldvr walk` (every quad of the navigation mesh) in the project's physical space.\n"
     "  Prints resets per 100 m walked and the gains applied; --out DIR writes DIR/s2c.json and\n"
     "  DIR/s2c_trajectory.png (the physical trajectory in P, resets marked).\n";
-
-void drawTrajectory(const std::string& path, const PhysicalSpace& space, const SteerToCenterResult& r) {
-    glm::dvec2 lo(INFINITY), hi(-INFINITY);
-    for (const glm::dvec2& c : space.corners()) lo = glm::min(lo, c), hi = glm::max(hi, c);
-    PlanCanvas canvas(lo - 0.25, hi + 0.25, 720);
-    const auto corners = space.corners();
-    canvas.polygon({corners.begin(), corners.end()}, {255, 255, 255, 255}, 2);
-    // Older steps fade so the latest laps stay readable.
-    for (size_t i = 1; i < r.physical.size(); ++i) {
-        const double age = double(i) / double(r.physical.size());
-        const auto shade = std::uint8_t(60 + 160 * age);
-        canvas.line(r.physical[i - 1], r.physical[i], {shade, std::uint8_t(shade / 2 + 60), 255, 255});
-    }
-    for (const glm::dvec2& p : r.resetsAt) canvas.disc(p, 2, {255, 80, 60, 255});
-    char label[160];
-    std::snprintf(label, sizeof label, "S2C: %.0f m walked, %zu resets (%.1f per 100 m)", r.virtualDistance,
-                  r.resetsAt.size(), r.resetsPer100m);
-    canvas.text({12, 24}, label, {230, 230, 230, 255});
-    writePng(path, canvas.image());
-}
 
 }  // namespace
 
@@ -85,7 +63,7 @@ int runSimulate(int argc, char** argv) {
                                     {"translation_gain", r.translationGain},
                                     {"max_outside_m", r.maxOutside}};
         writeFileAtomically(*out + "/s2c.json", doc.dump(1) + "\n");
-        drawTrajectory(*out + "/s2c_trajectory.png", project.space, r);
+        writePng(*out + "/s2c_trajectory.png", steerToCenterTrajectoryImage(project.space, r, 720));
         std::printf("wrote %s/s2c.json and %s/s2c_trajectory.png\n", out->c_str(), out->c_str());
     }
     return 0;

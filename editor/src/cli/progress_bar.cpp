@@ -61,4 +61,20 @@ InterruptGuard::~InterruptGuard() { std::signal(SIGINT, SIG_DFL); }
 
 bool InterruptGuard::interrupted() { return gInterrupted.load(); }
 
+void StageConsole::progress(const std::string& stage, size_t done, size_t total) {
+    if (stage != current_) {
+        if (bar_) bar_->finish();
+        bar_ = std::make_unique<ProgressBar>(stage == "sensitivity" ? "masses (sensitivity)" : stage);
+        current_ = stage;
+    }
+    bar_->update(done, total);
+    if (InterruptGuard::interrupted()) requestCancel();
+}
+
+void StageConsole::done() {
+    if (bar_) bar_->finish();
+    bar_.reset();
+    current_.clear();
+}
+
 }  // namespace foldvr::cli

@@ -1,7 +1,10 @@
 #pragma once
 // A one-line terminal progress bar: "[####......] 12/420 viewpoints  0:05 elapsed  ~1:10 left".
 #include <chrono>
+#include <memory>
 #include <string>
+
+#include "foldvr/context.h"
 
 namespace foldvr::cli {
 
@@ -23,6 +26,18 @@ public:
     InterruptGuard();
     ~InterruptGuard();
     static bool interrupted();
+};
+
+// A console context for the long commands: one progress bar per stage name (renamed by `label` where given), and
+// Ctrl-C (InterruptGuard) turned into a cancel request the stage polls.
+class StageConsole : public ConsoleContext {
+public:
+    void progress(const std::string& stage, size_t done, size_t total) override;
+    void done();  // finishes the current bar
+
+private:
+    std::string current_;
+    std::unique_ptr<ProgressBar> bar_;
 };
 
 }  // namespace foldvr::cli
