@@ -21,12 +21,13 @@ namespace {
 constexpr double kMidpointWeight = 100.0;
 constexpr int kMaxArapIterations = 100;      // local/global rounds; each lowers the energy
 constexpr double kArapConvergence = 1e-12;   // metres: stop when no vertex moves more than this in a round
-// Vertices of M' outside P by more than this (metres) are pulled to P's boundary with this weight (10^4 times an
-// edge's: the residual outside falls as 1/weight, under a millimetre where a quad's edges pull a metre outward):
-// the masses are inside P, but a quad at the end of a corridor reaches half a quad beyond its last mass, where the
-// visitor would walk out of the room.
+// Vertices of M' outside P by more than this (metres) are pulled to P's boundary with this weight: the masses are
+// inside P, but a quad at the end of a corridor reaches half a quad beyond its last mass, where the visitor would
+// walk out of the room. The residual outside falls as 1/weight; 10^3 times an edge's weight keeps it under the 1 cm
+// margin the masses themselves are held to (FoldSolver::kInsideMargin), while much stronger holds crush the
+// boundary quads instead of letting their rotation give way (10^4 doubled the mean delta_n of the sample's M').
 constexpr double kContainMargin = 0.005;
-constexpr double kContainWeight = 1e4;
+constexpr double kContainWeight = 1e3;
 constexpr double kDegenerateAreaRatio = 0.01;  // a quad keeping under 1 % of its area (either sign) is degenerate
 
 double cross(glm::dvec2 a, glm::dvec2 b) { return a.x * b.y - a.y * b.x; }

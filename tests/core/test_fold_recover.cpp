@@ -80,7 +80,7 @@ TEST(FoldRecover, ContainedFitPullsTheEndQuadsIntoP) {
     const FoldedMesh plain = recoverFoldedMesh(mesh, s, r.positions);
     const FoldedMesh held = recoverFoldedMesh(mesh, s, r.positions, &space);
     EXPECT_GT(worstOutside(plain), 0.05);
-    EXPECT_LT(worstOutside(held), 0.006);  // the hold margin plus its sub-millimetre residual
+    EXPECT_LT(worstOutside(held), FoldSolver::kInsideMargin);  // held to the masses' own margin
     EXPECT_TRUE(held.flippedQuads.empty());
     // Masses at rest inside a large P: nothing is held, M' is M.
     PhysicalSpace large;

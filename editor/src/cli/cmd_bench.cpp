@@ -2,6 +2,7 @@
 #include <sys/resource.h>
 
 #include <chrono>
+#include <thread>
 #include <cstdio>
 #include <string>
 
@@ -93,6 +94,17 @@ int runBenchFold(const std::string& projectPath) {
         }
     }
     std::printf("  solver, all stiffness values, with and without FG: %.3f s\n", solverTotal);
+    {
+        // What the fold stage waits for: the driver runs the stiffness values on parallel threads.
+        RecordingContext quiet;
+        start = std::chrono::steady_clock::now();
+        const FoldReport kept = foldNavMesh(system, project.space, project.fold, quiet);
+        const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+        std::printf("  fold driver with FG, %zu stiffness values on %u thread(s): %.3f s wall (kept k %g, %s)\n",
+                    project.fold.stiffnessSet.size(),
+                    std::min<unsigned>(unsigned(project.fold.stiffnessSet.size()), std::max(1u, std::thread::hardware_concurrency())),
+                    wall, kept.stiffness, kept.fitted ? "fitted" : "not fitted");
+    }
     // The isometric baseline on the same mesh and P, with the weights the fold stage gives it.
     double isometricTotal = 0.0;
     for (bool guided : {true, false}) {
