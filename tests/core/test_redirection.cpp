@@ -291,13 +291,18 @@ TEST(FeatureBuffer, LocalMaximumFindsTheHighPatch) {
     EXPECT_FLOAT_EQ(tb.density[tb.texelAt({1.5, 0.5})], 1.0f);
 }
 
-TEST(Redirect, ThinWallFaceIsDrawnOncePerCorridor) {
-    const NavMesh m = corridors();
-    const BezierMap map = warpedMap(m, [](glm::dvec2 p) { return p; });
+// A floor triangle in the left corridor of corridors() and one on top of the thin wall between the corridors.
+Scene floorAndThinWall() {
     SceneBuilder b;
     b.triangle({0.2f, 0, 5.2f}, {0.8f, 0, 5.8f}, {0.8f, 0, 5.2f});   // floor of the left corridor
     b.triangle({1.05f, 2, 5}, {1.25f, 2, 5}, {1.15f, 2, 5.2f});       // top of the wall between the corridors
-    const Scene scene = b.done();
+    return b.done();
+}
+
+TEST(Redirect, ThinWallFaceIsDrawnOncePerCorridor) {
+    const NavMesh m = corridors();
+    const BezierMap map = warpedMap(m, [](glm::dvec2 p) { return p; });
+    const Scene scene = floorAndThinWall();
     const Atlas atlas = atlasOf(scene);
     const RedirectedScene rs = build(scene, m, map, featuresOf(scene, atlas, varyingFeatures), atlas);
     EXPECT_EQ(rs.copiedFaces, 1u);
@@ -324,10 +329,7 @@ TEST(Redirect, EachCopyTakesTheLocalMaximumInItsOwnHomeRegion) {
     // The right corridor moved 0.5 m away (the joining row's middle cell stretched): the two corridors' regions map
     // the thin wall between them differently, so the wall's copies must not share one p'_max.
     const BezierMap map = warpedMap(m, [](glm::dvec2 p) { return p.x > 1.15 ? p + glm::dvec2(0.5, 0) : p; });
-    SceneBuilder b;
-    b.triangle({0.2f, 0, 5.2f}, {0.8f, 0, 5.8f}, {0.8f, 0, 5.2f});   // floor of the left corridor
-    b.triangle({1.05f, 2, 5}, {1.25f, 2, 5}, {1.15f, 2, 5.2f});       // top of the wall between the corridors
-    const Scene scene = b.done();
+    const Scene scene = floorAndThinWall();
     const Atlas atlas = atlasOf(scene);
     const RedirectedScene rs = build(scene, m, map, featuresOf(scene, atlas, varyingFeatures), atlas);
     ASSERT_EQ(rs.copiedFaces, 1u);
@@ -407,8 +409,9 @@ TEST(Tessellation, CutsLongTopViewEdgesWithoutTJunctions) {
         (t.rangeOfTriangle[i] == 0 ? floorArea : wallArea) += a;
         if (t.rangeOfTriangle[i] == 0) floorIndices.insert(floorIndices.end(), &t.indices[3 * i], &t.indices[3 * i] + 3);
         // Same winding as the source triangle: the floor's normal (counter-clockwise seen from +Y) stays.
-        if (t.rangeOfTriangle[i] == 0)
+        if (t.rangeOfTriangle[i] == 0) {
             EXPECT_GT(glm::cross(v[1]->position - v[0]->position, v[2]->position - v[0]->position).y, 0.0f);
+        }
     }
     EXPECT_NEAR(floorArea, 16.0, 1e-4);
     EXPECT_NEAR(wallArea, 12.0, 1e-4);
@@ -656,8 +659,9 @@ TEST(FeatureBuffer, PerFrameWindowEqualsTheWholeSceneBuffer) {
         EXPECT_GT(checked, 100u);
         // Inside the window the vertex program sees the same TB as with the whole buffer.
         for (const RedirectedVertex& v : rs.vertices)
-            if (window.covers({v.position.x, v.position.z}))
+            if (window.covers({v.position.x, v.position.z})) {
                 ASSERT_EQ(redirectVertex(v, window, RenderParameters{}), redirectVertex(v, global, RenderParameters{}));
+            }
     }
 }
 

@@ -77,6 +77,7 @@ struct Document {
     // differs from it becomes one step. The journal orders mesh and project steps.
     ProjectHistory projectHistory;
     Project committed;
+    std::string committedJson;  // projectToJson(committed), kept so each frame serialises the project once only
     EditJournal journal;
     size_t meshSteps = 0;  // the mesh history's length the journal knows of
     // The status of each derived result for the project as edited (unsaved parameter changes included), worked out
@@ -93,6 +94,7 @@ std::unique_ptr<Document> openProject(const std::string& path, LogContext& log, 
     doc->project = loadProject(path);
     doc->savedProjectJson = projectToJson(doc->project);
     doc->committed = doc->project;
+    doc->committedJson = doc->savedProjectJson;
     doc->scene = loadGltf(doc->project.scenePath(), log);
     doc->navmesh = NavMeshDocument::load(doc->project.navmeshPath());
     doc->statistics = doc->scene.statistics();
@@ -140,7 +142,8 @@ void undoLast(Document& doc, TopViewPanel& topView, bool redo) {
     } else {
         redo ? doc.projectHistory.redo(doc.project) : doc.projectHistory.undo(doc.project);
         doc.committed = doc.project;
-        doc.projectDirty = projectToJson(doc.project) != doc.savedProjectJson;
+        doc.committedJson = projectToJson(doc.project);
+        doc.projectDirty = doc.committedJson != doc.savedProjectJson;
     }
     doc.meshSteps = doc.navmesh.history().undoCount();
 }
@@ -150,9 +153,12 @@ void recordEdits(Document& doc) {
     const size_t steps = doc.navmesh.history().undoCount();
     if (steps > doc.meshSteps) doc.journal.edited(EditJournal::Kind::Mesh);
     doc.meshSteps = steps;
-    if (!ImGui::IsAnyItemActive() && projectToJson(doc.project) != projectToJson(doc.committed)) {
+    if (ImGui::IsAnyItemActive()) return;
+    std::string json = projectToJson(doc.project);
+    if (json != doc.committedJson) {
         doc.projectHistory.record(doc.committed, "Edit parameters");
         doc.committed = doc.project;
+        doc.committedJson = std::move(json);
         doc.journal.edited(EditJournal::Kind::Project);
     }
 }
