@@ -45,6 +45,7 @@ find_package(embree 3 REQUIRED)
 pkg_check_modules(EPOXY REQUIRED IMPORTED_TARGET epoxy)
 
 add_subdirectory(shaders)
+add_subdirectory(runtime)
 add_subdirectory(core)
 add_subdirectory(renderer)
 if(FOLDVR_BUILD_EDITOR)

@@ -7,7 +7,7 @@ target_include_directories(foldvr_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/includ
 # Heavy dependencies (CGAL, OpenCV, tinygltf, OpenMesh internals) stay PRIVATE: they are included only by the few
 # .cpp files that need them, never by public headers, so they do not slow every translation unit down.
 target_link_libraries(foldvr_core
-  PUBLIC glm::glm Threads::Threads
+  PUBLIC foldvr::runtime glm::glm Threads::Threads
   PRIVATE foldvr_warnings Eigen3::Eigen nlohmann_json::nlohmann_json CGAL::CGAL OpenMeshCore TinyGLTF::TinyGLTF embree
           ${OpenCV_LIBS})
 target_include_directories(foldvr_core SYSTEM PRIVATE ${OpenCV_INCLUDE_DIRS})

@@ -31,8 +31,8 @@ RunMetrics evaluateRun(const Project& project, const Scene& scene, const NavMesh
                                    run.flippedQuads, run.degenerateQuads);
     m.deltaN = navMeshDistortion(navmesh, run.vertices);
     context.progress("evaluate", 1, 4);
-    const BezierMap map(navmesh, run.vertices, run.masses);
-    m.deltaG = measureSceneDistortion(scene, bezierTriangleMap(map), atlas, featureMap.f, maxTessellationEdge(navmesh));
+    const BezierMap map(navmesh.quadMesh(), run.vertices, run.masses);
+    m.deltaG = measureSceneDistortion(scene, bezierTriangleMap(map), atlas, featureMap.f, maxTessellationEdge(navmesh.quadMesh()));
     context.throwIfCancelled();
     context.progress("evaluate", 2, 4);
     const RedirectedScene redirected = buildRedirectedScene(scene, navmesh, map, atlas, featureMap, project.render, context);

@@ -67,9 +67,12 @@ NavMesh::NavMesh(NavMesh&&) noexcept = default;
 NavMesh& NavMesh::operator=(NavMesh&&) noexcept = default;
 NavMesh::~NavMesh() = default;
 NavMesh::NavMesh(const NavMesh& other)
-    : topology_(other.topology_ ? std::make_unique<NavMeshTopology>(*other.topology_) : nullptr) {}
+    : topology_(other.topology_ ? std::make_unique<NavMeshTopology>(*other.topology_) : nullptr), quadMesh_(other.quadMesh_) {}
 NavMesh& NavMesh::operator=(const NavMesh& other) {
-    if (this != &other) topology_ = other.topology_ ? std::make_unique<NavMeshTopology>(*other.topology_) : nullptr;
+    if (this != &other) {
+        topology_ = other.topology_ ? std::make_unique<NavMeshTopology>(*other.topology_) : nullptr;
+        quadMesh_ = other.quadMesh_;
+    }
     return *this;
 }
 
@@ -106,6 +109,9 @@ NavMesh NavMesh::fromRaw(const RawPolygonMesh& raw, const std::string& sourceNam
         t.faceAreas.push_back(navmesh_detail::twiceSignedArea(polygon) / 2.0);
     }
     navmesh_detail::buildFaceGrid(t);
+    std::vector<glm::dvec2> vertices(t.mesh.n_vertices());
+    for (size_t v = 0; v < vertices.size(); ++v) vertices[v] = navMesh.vertex(int(v));
+    navMesh.quadMesh_ = std::make_shared<const QuadMesh>(std::move(vertices), t.faces, navMesh.interiorEdges(), t.floorY, sourceName);
     return navMesh;
 }
 
@@ -144,17 +150,7 @@ std::array<int, 4> NavMesh::faceVertices(int f) const {
 
 glm::dvec2 NavMesh::faceCentroid(int f) const {
     const std::array<int, 4> face = faceVertices(f);
-    // Area centroid (equal to the corner mean for parallelograms), relative to the first corner for precision.
-    const glm::dvec2 origin = vertex(face[0]);
-    glm::dvec2 weighted(0.0);
-    double twiceArea = 0.0;
-    for (int k = 0; k < 4; ++k) {
-        const glm::dvec2 a = vertex(face[k]) - origin, b = vertex(face[(k + 1) % 4]) - origin;
-        const double cross = a.y * b.x - a.x * b.y;
-        weighted += (a + b) * cross;
-        twiceArea += cross;
-    }
-    return origin + weighted / (3.0 * twiceArea);
+    return quadCentroid({vertex(face[0]), vertex(face[1]), vertex(face[2]), vertex(face[3])});
 }
 
 double NavMesh::faceArea(int f) const {

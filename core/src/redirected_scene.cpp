@@ -21,7 +21,7 @@
 #include "foldvr/navmesh.h"
 #include "foldvr/redirection.h"
 #include "foldvr/scene.h"
-#include "redirect_local_max.h"
+#include "foldvr/feature_local_max.h"
 
 namespace foldvr {
 
@@ -127,9 +127,11 @@ void buildCopies(const TessellatedTriangles& mesh, const BezierMap& map, Redirec
     }
 }
 
-void buildFeatureBuffer(const Scene& scene, const NavMesh& navmesh, const BezierMap& map, const Atlas& atlas,
-                        const FeatureMap& featureMap, const RenderParameters& parameters, FeatureBuffer& tb,
-                        Context& context) {
+}  // namespace
+
+FeatureBuffer buildFeatureBuffer(const Scene& scene, const NavMesh& navmesh, const BezierMap& map, const Atlas& atlas,
+                                 const FeatureMap& featureMap, const RenderParameters& parameters, Context& context) {
+    FeatureBuffer tb;
     if (parameters.featureBufferTexelsPerMetre <= 0.0 || parameters.rMax <= parameters.rMin)
         throw InputError("", "feature buffer: needs featureBufferTexelsPerMetre > 0 and rMax > rMin");
     glm::dvec2 lo, hi;
@@ -173,55 +175,37 @@ void buildFeatureBuffer(const Scene& scene, const NavMesh& navmesh, const Bezier
             }
     }
     context.progress("redirect: feature buffer", 1, 3);
-
-    tb.density.resize(n);
-    for (size_t i = 0; i < n; ++i) tb.density[i] = redirect_detail::normalisedDensity(top[i], parameters.rMin, parameters.rMax);
-
-    // Local maximum in a square window of localMaxWindow metres (2 half + 1 texels) centred on each texel.
-    const int half = redirect_detail::localMaxHalfWindow(parameters.localMaxWindow, tb.texelSize);
-    std::vector<int> arg;
-    redirect_detail::localMaxima(top, tb.width, tb.height, half, arg);
+    tb.topView = std::move(top);
+    completeFeatureBuffer(tb, parameters);
     context.progress("redirect: feature buffer", 2, 3);
 
     // The map at each distinct p_max only (neighbouring texels mostly share their local maximum), in p_max's own
     // region: FeatureBuffer::localMaxMapped / jacobian, diagnostics; the vertices get their own (attachLocalMaxima).
-    std::vector<int> unique(arg);
+    std::vector<size_t> maxTexel(n);
+    for (size_t i = 0; i < n; ++i) maxTexel[i] = tb.texelAt(glm::dvec2(tb.localMax[i]));
+    std::vector<size_t> unique(maxTexel);
     std::sort(unique.begin(), unique.end());
     unique.erase(std::unique(unique.begin(), unique.end()), unique.end());
-    auto centre = [&](int t) {
-        return tb.origin + tb.texelSize * glm::dvec2((t % tb.width) + 0.5, (t / tb.width) + 0.5);
-    };
     std::vector<glm::vec2> mappedU(unique.size());
     std::vector<glm::vec4> jacobianU(unique.size());
     parallelFor(unique.size(), context, "redirect: local maxima", [&](size_t i) {
-        const glm::dvec2 p = centre(unique[i]);
+        const glm::dvec2 p = tb.origin + tb.texelSize * glm::dvec2(double(unique[i] % size_t(tb.width)) + 0.5, double(unique[i] / size_t(tb.width)) + 0.5);
         mappedU[i] = glm::vec2(map.map(p));
         const glm::dmat2 j = map.jacobian(p);
         jacobianU[i] = glm::vec4(j[0][0], j[0][1], j[1][0], j[1][1]);
     });
-    tb.localMax.resize(n);
     tb.localMaxMapped.resize(n);
     tb.jacobian.resize(n);
     for (size_t i = 0; i < n; ++i) {
-        const size_t u = size_t(std::lower_bound(unique.begin(), unique.end(), arg[i]) - unique.begin());
-        tb.localMax[i] = glm::vec2(centre(arg[i]));
+        const size_t u = size_t(std::lower_bound(unique.begin(), unique.end(), maxTexel[i]) - unique.begin());
         tb.localMaxMapped[i] = mappedU[u];
         tb.jacobian[i] = jacobianU[u];
     }
-    tb.topView = std::move(top);
     context.progress("redirect: feature buffer", 3, 3);
+    return tb;
 }
 
-// Metres: mapFrom(home, p_max) within this of map(p_max) is the same region's map there, whose Jacobian
-// BezierMap::jacobian gives (analytically inside M).
-constexpr double kSameRegion = 1e-9;
-// Metres: the central-difference step of mapFrom(home, .) where the home's region differs from p_max's own.
-constexpr double kJacobianStep = 1e-4;
-// Relative to |p_max - p|: how far p'_max may lie from its first-order prediction p' + J (p_max - p) before p and
-// p_max count as lying on two sides of a seam of the copy's map. Within a piece the error is second order, about
-// |d^2 map| |p_max - p|^2 / 2 with |p_max - p| under 0.75 m: under half of |p_max - p| wherever the map is smooth
-// at the window's scale, while a seam is a jump of metres.
-constexpr double kSeamTolerance = 0.5;
+namespace {
 
 // Per vertex copy, p'_max and J in the piece of the map the vertex follows: mapFrom(anchor, .) with anchor =
 // mapFromQuad(home, p), not mapFrom(home, .), which can switch to another region between p and p_max where the
@@ -248,36 +232,16 @@ void attachLocalMaxima(const BezierMap& map, const std::vector<int>& anchors, Re
     for (size_t i = 0; i < keys.size(); ++i) pMaxU[slot(i)] = pMaxOf[i];
     std::vector<glm::vec2> mappedU(unique.size());
     std::vector<glm::vec4> jacobianU(unique.size());
-    parallelFor(unique.size(), context, "redirect: local maxima per copy", [&](size_t i) {
-        const int home = unique[i].first;
-        const glm::dvec2 pMax(pMaxU[i]);
-        const glm::dvec2 mapped = map.mapFrom(home, pMax);
-        glm::dmat2 j;
-        if (glm::length(mapped - map.map(pMax)) <= kSameRegion) {
-            j = map.jacobian(pMax);
-        } else {
-            const glm::dvec2 hx(kJacobianStep, 0), hz(0, kJacobianStep);
-            j = glm::dmat2((map.mapFrom(home, pMax + hx) - map.mapFrom(home, pMax - hx)) / (2 * kJacobianStep),
-                           (map.mapFrom(home, pMax + hz) - map.mapFrom(home, pMax - hz)) / (2 * kJacobianStep));
-        }
-        mappedU[i] = glm::vec2(mapped);
-        jacobianU[i] = glm::vec4(j[0][0], j[0][1], j[1][0], j[1][1]);
-    });
+    std::vector<LocalMaxFrame> frames(unique.size());
+    parallelFor(unique.size(), context, "redirect: local maxima per copy",
+                [&](size_t i) { frames[i] = localMaxFrame(map, unique[i].first, glm::dvec2(pMaxU[i])); });
     for (size_t i = 0; i < out.vertices.size(); ++i) {
         RedirectedVertex& v = out.vertices[i];
-        const size_t u = slot(i);
-        v.localMaxMapped = mappedU[u];
-        v.jacobian = jacobianU[u];
-        // A seam of the copy's map between p and p_max (its region changes there, or J at p_max straddles one):
-        // p'_max is then not where p's piece of the map puts p_max, and W anchored there would carry the vertex
-        // metres away. Within one piece the map is smooth at the scale of the
-        // window, so p'_max stays within kSeamTolerance |p_max - p| of its first-order prediction p' + J (p_max - p).
-        // Beyond that the vertex has no local rigid frame: J = 0, and the vertex program keeps it at p'.
-        const glm::dvec2 p(v.position.x, v.position.z), pMax(pMaxOf[i]);
-        const glm::dmat2 j(v.jacobian.x, v.jacobian.y, v.jacobian.z, v.jacobian.w);
-        const glm::dvec2 predicted = glm::dvec2(v.mapped) + j * (pMax - p);
-        if (glm::length(glm::dvec2(v.localMaxMapped) - predicted) > kSeamTolerance * glm::length(pMax - p)) {
-            v.jacobian = glm::vec4(0.0f);
+        const LocalMaxFrame& frame = frames[slot(i)];
+        v.localMaxMapped = frame.mapped;
+        v.jacobian = frame.jacobian;
+        if (acrossSeam({v.position.x, v.position.z}, glm::dvec2(v.mapped), glm::dvec2(pMaxOf[i]), frame)) {
+            v.jacobian = glm::vec4(0.0f);  // no local rigid frame: the vertex program keeps the vertex at p'
             ++out.seamVertices;
         }
     }
@@ -285,11 +249,8 @@ void attachLocalMaxima(const BezierMap& map, const std::vector<int>& anchors, Re
 
 }  // namespace
 
-RedirectedScene buildRedirectedScene(const Scene& scene, const NavMesh& navmesh, const BezierMap& map, const Atlas& atlas,
-                                     const FeatureMap& featureMap, const RenderParameters& parameters, Context& context) {
-    if (featureMap.f.size() != atlas.texelTriangle.size())
-        throw InputError("", "redirection: the feature map does not match the atlas (" + std::to_string(featureMap.f.size()) +
-                                 " vs " + std::to_string(atlas.texelTriangle.size()) + " texels)");
+RedirectedScene buildRedirectedScene(const Scene& scene, const QuadMesh& navmesh, const BezierMap& map, FeatureBuffer featureBuffer,
+                                     const RenderParameters& parameters, Context& context) {
     RedirectedScene out;
     std::vector<int> anchors;
     out.sceneTriangles = scene.triangleCount();
@@ -302,7 +263,7 @@ RedirectedScene buildRedirectedScene(const Scene& scene, const NavMesh& navmesh,
                             std::to_string(kMaxTessellationPieces) + " pieces and keep longer edges");
         buildCopies(mesh, map, out, anchors, context);
     }
-    buildFeatureBuffer(scene, navmesh, map, atlas, featureMap, parameters, out.featureBuffer, context);
+    out.featureBuffer = std::move(featureBuffer);
     attachLocalMaxima(map, anchors, out, context);
     std::ostringstream s;
     s << "redirection: " << scene.triangleCount() << " triangles, " << out.tessellatedTriangles << " after cutting edges over "
@@ -311,6 +272,15 @@ RedirectedScene buildRedirectedScene(const Scene& scene, const NavMesh& navmesh,
       << out.featureBuffer.width << " x " << out.featureBuffer.height;
     context.info(s.str());
     return out;
+}
+
+RedirectedScene buildRedirectedScene(const Scene& scene, const NavMesh& navmesh, const BezierMap& map, const Atlas& atlas,
+                                     const FeatureMap& featureMap, const RenderParameters& parameters, Context& context) {
+    if (featureMap.f.size() != atlas.texelTriangle.size())
+        throw InputError("", "redirection: the feature map does not match the atlas (" + std::to_string(featureMap.f.size()) +
+                                 " vs " + std::to_string(atlas.texelTriangle.size()) + " texels)");
+    return buildRedirectedScene(scene, navmesh.quadMesh(), map, buildFeatureBuffer(scene, navmesh, map, atlas, featureMap, parameters, context),
+                                parameters, context);
 }
 
 }  // namespace foldvr

@@ -12,6 +12,7 @@
 
 #include "foldvr/errors.h"
 #include "foldvr/navmesh.h"
+#include "foldvr/quad_mesh.h"
 #include "foldvr/redirection.h"
 
 namespace foldvr {
@@ -110,12 +111,12 @@ TessellatedTriangles tessellateForRedirection(const Scene& scene, double maxEdge
     return out;
 }
 
-double maxTessellationEdge(const NavMesh& navmesh) {
+double maxTessellationEdge(const QuadMesh& navmesh) {
     std::vector<double> longest;
-    for (size_t f = 0; f < navmesh.faceCount(); ++f) {
-        const auto q = navmesh.faceVertices(int(f));
+    for (size_t f = 0; f < navmesh.quadCount(); ++f) {
+        const auto c = navmesh.corners(int(f));
         double l = 0.0;
-        for (int k = 0; k < 4; ++k) l = std::max(l, glm::length(navmesh.vertex(q[k]) - navmesh.vertex(q[(k + 1) % 4])));
+        for (int k = 0; k < 4; ++k) l = std::max(l, glm::length(c[size_t(k)] - c[size_t((k + 1) % 4)]));
         longest.push_back(l);
     }
     if (longest.empty()) return 1.0;  // no quads: nothing to follow; any positive limit

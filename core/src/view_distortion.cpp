@@ -123,7 +123,7 @@ FrameViewDistortion ViewDistortionMeter::measure(const WalkFrame& frame) const {
     const Impl& m = *impl_;
     const std::vector<char> visible = m.visibleMask(frame);
     std::vector<char> drawn(m.navmesh.faceCount(), 0);
-    for (const int q : quadsWithinGeodesicRadius(m.navmesh, std::max(frame.quad, 0), frame.virtualPosition, m.parameters.geodesicRadius))
+    for (const int q : quadsWithinGeodesicRadius(m.navmesh.quadMesh(), std::max(frame.quad, 0), frame.virtualPosition, m.parameters.geodesicRadius))
         drawn[size_t(q)] = 1;
     const double aspect = double(m.options.width) / m.options.height;
     const PerspectiveCamera vc = m.camera(frame.virtualPosition, frame.virtualYawDegrees);

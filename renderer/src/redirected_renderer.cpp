@@ -125,12 +125,12 @@ void RedirectedRenderer::setUniforms(const ViewTransform& camera, const RenderPa
     const unsigned id = program_.id();
     program_.set("uView", glm::mat4(camera.view));
     program_.set("uProjection", glm::mat4(camera.projection));
-    glProgramUniform2f(id, program_.uniform("uOrigin"), float(origin_.x), float(origin_.y));
-    program_.set("uTexelSize", float(texelSize_));
-    glProgramUniform2i(id, program_.uniform("uSize"), width_, height_);
-    glProgramUniform2i(id, program_.uniform("uOffset"), offset_.x, offset_.y);
-    program_.set("uEpsilon", float(parameters.epsilon));
-    program_.set("uSMax", float(parameters.sMax));
+    glProgramUniform2f(id, program_.uniform("uFoldvrOrigin"), float(origin_.x), float(origin_.y));
+    program_.set("uFoldvrTexelSize", float(texelSize_));
+    glProgramUniform2i(id, program_.uniform("uFoldvrSize"), width_, height_);
+    glProgramUniform2i(id, program_.uniform("uFoldvrOffset"), offset_.x, offset_.y);
+    program_.set("uFoldvrEpsilon", float(parameters.epsilon));
+    program_.set("uFoldvrSMax", float(parameters.sMax));
     program_.set("uRefinement", parameters.refinement ? 1 : 0);
     glBindTextureUnit(kFeatureUnit, featureBuffer_.get());
 }

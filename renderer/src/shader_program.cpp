@@ -2,6 +2,9 @@
 
 #include <epoxy/gl.h>
 
+#include <sstream>
+#include <string>
+
 #include <glm/gtc/type_ptr.hpp>
 
 #include "embedded_shaders.h"
@@ -10,9 +13,34 @@
 namespace foldvr {
 namespace {
 
-unsigned compile(GLenum type, const std::string& file) {
+const char* embedded(const std::string& file) {
     const char* source = embeddedShader(file.c_str());
     if (!source) throw Error("shader " + file + " is not embedded in this build (is it in shaders/?)");
+    return source;
+}
+
+// GLSL has no #include: a line `#include "name"` is replaced by the embedded shaders/name (one level; included
+// files include nothing). This is how redirect.vert shares redirect_map.glsl with the engines that include it.
+std::string expandIncludes(const std::string& file) {
+    std::istringstream in(embedded(file));
+    std::string out, line;
+    const std::string directive = "#include \"";
+    while (std::getline(in, line)) {
+        if (line.rfind(directive, 0) == 0) {
+            const size_t end = line.find('"', directive.size());
+            if (end == std::string::npos) throw Error("shaders/" + file + ": malformed #include line: " + line);
+            out += embedded(line.substr(directive.size(), end - directive.size()));
+        } else {
+            out += line;
+        }
+        out += '\n';
+    }
+    return out;
+}
+
+unsigned compile(GLenum type, const std::string& file) {
+    const std::string text = expandIncludes(file);
+    const char* source = text.c_str();
     const unsigned shader = glCreateShader(type);
     glShaderSource(shader, 1, &source, nullptr);
     glCompileShader(shader);

@@ -52,7 +52,7 @@ std::vector<glm::dvec2> warpMidpoints(const NavMesh& m, const Warp& warp,
     return out;
 }
 BezierMap makeMap(const NavMesh& m, const Warp& warp, const std::function<glm::dvec2(size_t)>& extra = nullptr) {
-    return BezierMap(m, warpVertices(m, warp), warpMidpoints(m, warp, extra));
+    return BezierMap(m.quadMesh(), warpVertices(m, warp), warpMidpoints(m, warp, extra));
 }
 
 double spectralNorm(const glm::dmat2& j) {
@@ -188,7 +188,7 @@ TEST(BezierMap, QuadWithAffineNetMapsAffinely) {
     // Beyond x = 1 the folding is not affine: bent far vertices and a moved mass on the edge x = 2.5.
     const Warp bent = [&](glm::dvec2 p) { return p.x > 1.5 ? affine(p) + glm::dvec2(0.2 * p.y, 0.3) : affine(p); };
     const auto edges = m.interiorEdges();
-    const BezierMap map(m, warpVertices(m, bent), warpMidpoints(m, bent, [&](size_t e) {
+    const BezierMap map(m.quadMesh(), warpVertices(m, bent), warpMidpoints(m, bent, [&](size_t e) {
         const double x = m.vertex(edges[e].v0).x;
         return x > 2.0 ? glm::dvec2(0.1, -0.2) : glm::dvec2(0.0);
     }));

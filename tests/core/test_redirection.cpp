@@ -54,7 +54,7 @@ BezierMap warpedMap(const NavMesh& m, const Warp& warp) {
     std::vector<glm::dvec2> vertices(m.vertexCount()), midpoints;
     for (size_t v = 0; v < vertices.size(); ++v) vertices[v] = warp(m.vertex(int(v)));
     for (const InteriorEdge& e : m.interiorEdges()) midpoints.push_back(warp(0.5 * (m.vertex(e.v0) + m.vertex(e.v1))));
-    return BezierMap(m, vertices, midpoints);
+    return BezierMap(m.quadMesh(), vertices, midpoints);
 }
 
 // Rotation by 30 degrees and a translation: a rigid folding.
@@ -515,7 +515,7 @@ TEST(Redirect, ALargeFloorTriangleIsDrawnAroundEveryQuad) {
     }
     EXPECT_NEAR(total, 6.0, 1e-4);  // nothing lost, nothing drawn twice
     // Drawing only the user's quad (radius ~0) still shows the floor under the user.
-    const std::vector<int> near = quadsWithinGeodesicRadius(m, 3, {3.5, 0.5}, 0.01);
+    const std::vector<int> near = quadsWithinGeodesicRadius(m.quadMesh(), 3, {3.5, 0.5}, 0.01);
     ASSERT_EQ(near, (std::vector<int>{3}));
     EXPECT_GT(areaAt[3], 0.5);
 }
@@ -668,14 +668,14 @@ TEST(FeatureBuffer, PerFrameWindowEqualsTheWholeSceneBuffer) {
 TEST(Geodesic, RadiusIsMeasuredAlongTheMesh) {
     const NavMesh m = lShape();
     // From quad 2's centroid (2.5, 0.5): quad 4 at (0.5, 2.5) is 2.83 m away in a straight line but 4 m along M.
-    EXPECT_EQ(quadsWithinGeodesicRadius(m, 2, {2.5, 0.5}, 3.5), (std::vector<int>{0, 1, 2, 3}));
-    EXPECT_EQ(quadsWithinGeodesicRadius(m, 2, {2.5, 0.5}, 4.0), (std::vector<int>{0, 1, 2, 3, 4}));
+    EXPECT_EQ(quadsWithinGeodesicRadius(m.quadMesh(), 2, {2.5, 0.5}, 3.5), (std::vector<int>{0, 1, 2, 3}));
+    EXPECT_EQ(quadsWithinGeodesicRadius(m.quadMesh(), 2, {2.5, 0.5}, 4.0), (std::vector<int>{0, 1, 2, 3, 4}));
     // The start offset counts: 0.4 m from the centroid, quad 1 is 1.4 m away.
-    EXPECT_EQ(quadsWithinGeodesicRadius(m, 2, {2.9, 0.5}, 1.3), (std::vector<int>{2}));
-    EXPECT_EQ(quadsWithinGeodesicRadius(m, 2, {2.9, 0.5}, 1.45), (std::vector<int>{1, 2}));
+    EXPECT_EQ(quadsWithinGeodesicRadius(m.quadMesh(), 2, {2.9, 0.5}, 1.3), (std::vector<int>{2}));
+    EXPECT_EQ(quadsWithinGeodesicRadius(m.quadMesh(), 2, {2.9, 0.5}, 1.45), (std::vector<int>{1, 2}));
     // The start quad is always included, even beyond the radius.
-    EXPECT_EQ(quadsWithinGeodesicRadius(m, 0, {0.9, 0.9}, 0.01), (std::vector<int>{0}));
-    EXPECT_TRUE(quadsWithinGeodesicRadius(m, 7, {0, 0}, 1.0).empty());  // no such quad
+    EXPECT_EQ(quadsWithinGeodesicRadius(m.quadMesh(), 0, {0.9, 0.9}, 0.01), (std::vector<int>{0}));
+    EXPECT_TRUE(quadsWithinGeodesicRadius(m.quadMesh(), 7, {0, 0}, 1.0).empty());  // no such quad
 }
 
 // Timing of the whole build on the sample project (its baked feature map and folding); disabled because it takes
@@ -703,7 +703,7 @@ TEST(Redirect, DISABLED_SampleProjectBuildTime) {
         ASSERT_NE(it, byEdge.end()) << "no mass on edge " << e.v0 << "-" << e.v1;
         midpoints.push_back(it->second);
     }
-    const BezierMap map(m, vertices, midpoints);
+    const BezierMap map(m.quadMesh(), vertices, midpoints);
     AtlasOptions options;
     options.texelsPerMetre = 10.0;
     const Atlas atlas = buildAtlas(scene, options, context);

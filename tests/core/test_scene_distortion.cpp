@@ -77,7 +77,7 @@ TEST(SceneDistortion, BezierMapOfIdentityFoldingIsOneEverywhere) {
     std::vector<glm::dvec2> vertices, midpoints;
     for (size_t v = 0; v < m.vertexCount(); ++v) vertices.push_back(m.vertex(int(v)));
     for (const InteriorEdge& e : m.interiorEdges()) midpoints.push_back(0.5 * (m.vertex(e.v0) + m.vertex(e.v1)));
-    const BezierMap map(m, vertices, midpoints);
+    const BezierMap map(m.quadMesh(), vertices, midpoints);
     const Scene s = threeTriangles();
     for (const double d : triangleDistortions(s, bezierTriangleMap(map), 0.3)) EXPECT_NEAR(d, 1.0, 1e-6);
 }

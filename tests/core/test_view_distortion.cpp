@@ -53,7 +53,7 @@ BezierMap warped(const NavMesh& m, glm::dvec2 (*warp)(glm::dvec2)) {
     std::vector<glm::dvec2> vertices, midpoints;
     for (size_t v = 0; v < m.vertexCount(); ++v) vertices.push_back(warp(m.vertex(int(v))));
     for (const InteriorEdge& e : m.interiorEdges()) midpoints.push_back(warp(0.5 * (m.vertex(e.v0) + m.vertex(e.v1))));
-    return BezierMap(m, vertices, midpoints);
+    return BezierMap(m.quadMesh(), vertices, midpoints);
 }
 
 glm::dvec2 identity(glm::dvec2 p) { return p; }

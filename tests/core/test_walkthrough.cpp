@@ -62,7 +62,7 @@ TEST(Walkthrough, IdentityFoldingGivesEqualVirtualAndPhysicalPoses) {
     const NavMesh m = lShape();
     std::vector<glm::dvec2> v;
     for (size_t i = 0; i < m.vertexCount(); ++i) v.push_back(m.vertex(int(i)));
-    const BezierMap map(m, v, midpoints(m, v));
+    const BezierMap map(m.quadMesh(), v, midpoints(m, v));
     const auto frames = walkPath(m, map, coveringPath(m), 1.2, 30.0);
     ASSERT_GT(frames.size(), 100u);
     for (const WalkFrame& f : frames) {
@@ -79,9 +79,9 @@ TEST(Walkthrough, TrackingInvertsARigidFoldingAlongTheWalk) {
     for (size_t i = 0; i < m.vertexCount(); ++i) v.push_back(rigid(m.vertex(int(i))));
     std::vector<glm::dvec2> mid;
     for (const InteriorEdge& e : m.interiorEdges()) mid.push_back(rigid(0.5 * (m.vertex(e.v0) + m.vertex(e.v1))));
-    const BezierMap map(m, v, mid);
+    const BezierMap map(m.quadMesh(), v, mid);
     const auto frames = walkPath(m, map, coveringPath(m), 1.2, 30.0);
-    Tracker tracker(m, map, frames.front().quad);
+    Tracker tracker(m.quadMesh(), map, frames.front().quad);
     for (const WalkFrame& f : frames) {
         EXPECT_NEAR(glm::length(f.physicalPosition - rigid(f.virtualPosition)), 0.0, 1e-9);
         const Tracker::Result r = tracker.update(f.physicalPosition);
@@ -104,8 +104,8 @@ TEST(Walkthrough, TrackingFollowsThePreviousQuadWhereFoldsOverlap) {
         // Reflect x > 1 across x = 1 onto [−2, 1]: the row lies over empty space left of the column, then on it.
         v.push_back(p.x > 1.0 ? glm::dvec2(2.0 - p.x, p.y) : p);
     }
-    const BezierMap map(m, v, midpoints(m, v));
-    Tracker tracker(m, map, 4);  // in the row's first quad (x in [1, 2])
+    const BezierMap map(m.quadMesh(), v, midpoints(m, v));
+    Tracker tracker(m.quadMesh(), map, 4);  // in the row's first quad (x in [1, 2])
     const Tracker::Result r = tracker.update({0.5, 3.5});  // physically over column quad 3 and row quad 4
     EXPECT_EQ(r.quad, 4);  // the previous quad wins
     tracker.reset(3);
@@ -150,7 +150,7 @@ TEST(Walkthrough, AStraightCorridorFoldedIntoPStaysInsidePAtEveryFrame) {
         const FoldReport report = foldNavMesh(system, space, FoldParameters{}, context);
         ASSERT_TRUE(report.fitted) << report.problem;
         const FoldedMesh folded = recoverFoldedMesh(mesh, system, report.positions, &space);
-        const BezierMap map(mesh, folded.vertices, report.positions);  // masses are in interiorEdges() order
+        const BezierMap map(mesh.quadMesh(), folded.vertices, report.positions);  // masses are in interiorEdges() order
         walkInside(mesh, map, {{0.5, 0.5}, {11.5, 0.5}}, space, FoldSolver::kInsideMargin);
     }
     {
@@ -165,7 +165,7 @@ TEST(Walkthrough, AStraightCorridorFoldedIntoPStaysInsidePAtEveryFrame) {
         std::vector<glm::dvec2> vertices, masses;
         for (size_t v = 0; v < mesh.vertexCount(); ++v) vertices.push_back(wind(mesh.vertex(int(v))));
         for (const InteriorEdge& e : mesh.interiorEdges()) masses.push_back(wind(0.5 * (mesh.vertex(e.v0) + mesh.vertex(e.v1))));
-        const BezierMap map(mesh, vertices, masses);
+        const BezierMap map(mesh.quadMesh(), vertices, masses);
         PhysicalSpace space;  // 4 x 4 m at the origin
         const double turned = walkInside(mesh, map, {{0.5, 0.5}, {11.5, 0.5}}, space, 0.0);
         EXPECT_NEAR(turned, glm::degrees(11.0 / 1.2), 2.0);
@@ -184,12 +184,12 @@ TEST(Walkthrough, TrackingNeverJumpsBetweenOverlappingFoldsAlongAWalk) {
     std::vector<glm::dvec2> vertices, masses;
     for (size_t v = 0; v < mesh.vertexCount(); ++v) vertices.push_back(wind(mesh.vertex(int(v))));
     for (const InteriorEdge& e : mesh.interiorEdges()) masses.push_back(wind(0.5 * (mesh.vertex(e.v0) + mesh.vertex(e.v1))));
-    const BezierMap map(mesh, vertices, masses);
+    const BezierMap map(mesh.quadMesh(), vertices, masses);
     for (const bool forward : {true, false}) {
         const std::vector<glm::dvec2> path = forward ? std::vector<glm::dvec2>{{0.5, 0.5}, {11.5, 0.5}}
                                                      : std::vector<glm::dvec2>{{11.5, 0.3}, {0.5, 0.7}};
         const auto frames = walkPath(mesh, map, path, 1.2, 30.0);
-        Tracker tracker(mesh, map, frames.front().quad);
+        Tracker tracker(mesh.quadMesh(), map, frames.front().quad);
         int previous = frames.front().quad;
         size_t overlapping = 0;
         for (const WalkFrame& f : frames) {

@@ -343,7 +343,7 @@ TEST_F(RedirectedRendererTest, ABentFloorIsDrawnWithoutCracksAlongTheQuadBorders
     std::vector<glm::dvec2> vertices, masses;
     for (size_t v = 0; v < m.vertexCount(); ++v) vertices.push_back(bend(m.vertex(int(v))));
     for (const InteriorEdge& e : m.interiorEdges()) masses.push_back(bend(0.5 * (m.vertex(e.v0) + m.vertex(e.v1))));
-    const BezierMap map(m, vertices, masses);
+    const BezierMap map(m.quadMesh(), vertices, masses);
     Scene scene;
     addQuad(scene, {2, 0, 1.5f}, {2, 0, 0}, {0, 0, 1.5f}, {0.5f, 0.5f, 0.5f, 1.0f});
     RecordingContext context;

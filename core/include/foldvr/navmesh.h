@@ -10,6 +10,8 @@
 #include <glm/vec2.hpp>
 #include <glm/vec3.hpp>
 
+#include "foldvr/quad_mesh.h"
+
 namespace foldvr {
 
 // A polygon mesh exactly as read from (or written to) an OBJ file: 0-based indices, file order kept.
@@ -71,12 +73,6 @@ RawPolygonMesh readObj(const std::string& path);
 RawPolygonMesh parseObj(const std::string& text, const std::string& sourceName);
 void writeObj(const std::string& path, const RawPolygonMesh& mesh);
 
-// An interior (shared) edge of M: where Step 2 puts a mass.
-struct InteriorEdge {
-    int v0 = -1, v1 = -1;        // endpoints; face0 traverses v0 -> v1 counter-clockwise
-    int face0 = -1, face1 = -1;  // the two faces sharing it
-};
-
 struct NavMeshTopology;  // OpenMesh data; see navmesh_topology.h
 
 // A validated quad navigation mesh. Vertex and face indices are those of the source file (0-based).
@@ -112,10 +108,14 @@ public:
     int locate(glm::dvec2 p) const;
 
     const NavMeshTopology& topology() const { return *topology_; }
+    // The same mesh as plain arrays (runtime/include/foldvr/quad_mesh.h), for the Bezier map, tracking and the
+    // runtime; built once (NavMesh is immutable).
+    const QuadMesh& quadMesh() const { return *quadMesh_; }
 
 private:
     NavMesh();
     std::unique_ptr<NavMeshTopology> topology_;
+    std::shared_ptr<const QuadMesh> quadMesh_;  // shared by copies: immutable
 };
 
 }  // namespace foldvr

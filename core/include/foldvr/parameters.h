@@ -3,6 +3,8 @@
 // parameter_fields.h lists them once for the project file, the editor's parameter panel and the validation.
 #include <vector>
 
+#include "foldvr/render_parameters.h"  // RenderParameters: the runtime reads them too
+
 namespace foldvr {
 
 // Step 1: the visual feature map (Alg. 1).
@@ -37,18 +39,6 @@ struct FoldParameters {
     int sensitivityResolution = 64;   // cube-map face size for S_i [8, 1024]
 };
 
-// Step 3: detail-preserving redirected rendering (Alg. 3).
-struct RenderParameters {
-    double rMin = 0.1;                // feature intensity mapped to 0 [0, 10]
-    double rMax = 0.6;                // feature intensity mapped to 1 (> rMin) [0, 10]
-    double sMax = 1.5;                // maximum scaling factor of Eq. 6 [1, 10]
-    double epsilon = 0.05;            // metres from p_max to q [0.001, 1]
-    double localMaxWindow = 1.0;      // metres, side of the square window for the local maximum of f [0.05, 10]
-    double featureBufferTexelsPerMetre = 20.0;  // TB resolution [1, 200]
-    double geodesicRadius = 8.0;      // metres along M within which faces are drawn [0.5, 1000]
-    bool refinement = true;           // the local detail-preserving step on top of the global Bezier map
-    double fieldOfViewDegrees = 90.0; // vertical field of view of rendered frames [10, 170]
-};
 
 // Walkthroughs.
 struct WalkParameters {

@@ -18,16 +18,7 @@
 //    BezierMap::mapFromQuad(home, p) the quad whose piece of the map gives p' (mapFrom(a, p) == mapFrom(home, p)).
 //    They are taken in the copy's own piece, like p': a copy drawn across a region split (a thin wall, a fold) must
 //    not be pulled toward where another region maps p_max.
-//  * Vertex program (per vertex, per frame): with p the vertex's virtual top-view position and TB sampled at p
-//    (nearest texel): if density > 0 and |p - p_max| > 1e-6 m:
-//        q  = p_max + epsilon * (p - p_max) / |p - p_max|            (epsilon from p_max toward p)
-//        q' = p'_max(vertex) + J(vertex) (q - p_max)                 (the map of q, to first order in epsilon)
-//        W  = the rigid 2D map taking p_max -> p'_max and the direction (q - p_max) -> (q' - p'_max)
-//        p_r = W(p)
-//        if |p'_max - p_r| / |p'_max - p'| > S_max:  p_r = (p' - p'_max) * S_max + p'_max       (Eq. 6)
-//        final = p' + density * (p_r - p')
-//    else final = p' (also where p lies outside TB, FeatureBuffer::covers). The height y is kept. Without
-//    refinement, final = p'.
+//  * Vertex program (per vertex, per frame): redirect_vertex.h (runtime), with its GLSL twin.
 #include <cstdint>
 #include <vector>
 
@@ -37,6 +28,8 @@
 #include <glm/vec3.hpp>
 
 #include "foldvr/parameters.h"
+#include "foldvr/geodesic_quads.h"
+#include "foldvr/redirect_vertex.h"
 #include "foldvr/scene.h"
 
 namespace foldvr {
@@ -44,57 +37,10 @@ namespace foldvr {
 class BezierMap;
 class Context;
 class NavMesh;
+class QuadMesh;
 struct Atlas;
 struct FeatureMap;
 struct Scene;
-
-struct FeatureBuffer {
-    glm::dvec2 origin{0.0};  // top-view (x, z) of grid cell (0, 0)'s corner
-    // This buffer's texel (x, y) is grid cell (x + offset.x, y + offset.y): 0 for the whole-scene buffer, the
-    // window's corner cell for a per-frame window (featureBufferAround), so that both find a point's texel by the
-    // same arithmetic (floor((p - origin) / texelSize)) and agree bit for bit on points on texel borders.
-    glm::ivec2 offset{0};
-    double texelSize = 0.05; // metres (1 / RenderParameters::featureBufferTexelsPerMetre)
-    int width = 0, height = 0;
-    std::vector<float> density;          // [0, 1]
-    std::vector<glm::vec2> localMax;     // p_max, virtual top view
-    // map(p_max) and BezierMap::jacobian(p_max): the values in p_max's OWN home region, which is not the region of
-    // every face copy drawn over this texel. Diagnostics only; the vertex program uses the per-copy
-    // RedirectedVertex::localMaxMapped / jacobian instead (buildRedirectedScene reuses these where they agree).
-    std::vector<glm::vec2> localMaxMapped;  // map(p_max)
-    std::vector<glm::vec4> jacobian;        // J of map(.) at p_max, column-major (J[0][0], J[0][1], J[1][0], J[1][1])
-    // f seen from above per texel (Alg. 3 line 1: the maximum f of the surface points over the texel), -1 where no
-    // surface lies; what density and localMax are computed from. Empty in a per-frame window.
-    std::vector<float> topView;
-    // Nearest texel of top-view point p, clamped to the buffer.
-    size_t texelAt(glm::dvec2 p) const;
-    // Whether p lies on the buffer (not clamped): outside it there is no feature information, and a clamped
-    // lookup would give a local maximum metres away from p, so the vertex program leaves such vertices at p'.
-    bool covers(glm::dvec2 p) const;
-};
-
-// The per-frame feature buffer TB around the user (Alg. 3 lines 2-4): the texels of `global` (aligned with its
-// grid) within a square of half-side `radius` metres around `centre`, clipped to `global`, with density and p_max
-// recomputed from global.topView: the local maximum searched over the window's texels plus half the local-maximum
-// window around them, so every texel gets exactly global's p_max and density. (f is baked and static, so the
-// top view of f itself, line 1, is global.topView; lines 2-4 run per frame.) `out` keeps its storage between
-// frames; localMaxMapped and jacobian stay empty (the vertices carry theirs). An empty global gives an empty window.
-void featureBufferAround(const FeatureBuffer& global, glm::dvec2 centre, double radius, const RenderParameters& parameters,
-                         FeatureBuffer& out);
-
-struct RedirectedVertex {
-    glm::vec3 position{0.0f};  // virtual, world space
-    glm::vec2 mapped{0.0f};    // p' of this face copy (global step)
-    glm::vec2 uv{0.0f};        // the scene's TEXCOORD_0
-    // p'_max of this copy: BezierMap::mapFrom(mapFromQuad(home, p), p_max), p_max = TB's localMax at the vertex's
-    // texel (the header comment says why not mapFrom(home, p_max)).
-    glm::vec2 localMaxMapped{0.0f};
-    // J of that map at p_max, column-major (J[0][0], J[0][1], J[1][0], J[1][1]): BezierMap::jacobian(p_max)
-    // where mapFrom(home, p_max) equals map(p_max) (within 1e-9 m, the same region there), otherwise a central
-    // difference of mapFrom(home, .) with a 1e-4 m step. Zero (the default) is singular: the refinement then leaves
-    // the vertex at p'.
-    glm::vec4 jacobian{0.0f};
-};
 
 // A run of triangles (3 vertices each, not indexed) of one material and one home quad.
 struct RedirectedBatch {
@@ -133,16 +79,17 @@ inline constexpr size_t kMaxTessellationPieces = 1 << 15;
 TessellatedTriangles tessellateForRedirection(const Scene& scene, double maxEdge, size_t maxPieces = kMaxTessellationPieces);
 // The edge limit buildRedirectedScene uses: the median over M's quads of their longest top-view edge, so a face
 // piece is never wider than about one quad (its vertices lie in its home quad or next to it).
-double maxTessellationEdge(const NavMesh& navmesh);
+double maxTessellationEdge(const QuadMesh& navmesh);
+
+// TB over M's bounds plus the local-maximum window and a margin for the walls beside the floor: the top view of f
+// (Alg. 3 line 1, from the atlas), its density and local maxima, and the diagnostics localMaxMapped / jacobian.
+FeatureBuffer buildFeatureBuffer(const Scene& scene, const NavMesh& navmesh, const BezierMap& map, const Atlas& atlas,
+                                 const FeatureMap& featureMap, const RenderParameters& parameters, Context& context);
 
 RedirectedScene buildRedirectedScene(const Scene& scene, const NavMesh& navmesh, const BezierMap& map, const Atlas& atlas,
                                      const FeatureMap& featureMap, const RenderParameters& parameters, Context& context);
-
-// The vertex program above on the CPU: the physical position (x', y, z') of one vertex.
-glm::vec3 redirectVertex(const RedirectedVertex& vertex, const FeatureBuffer& tb, const RenderParameters& parameters);
-
-// Quads of M whose centroid lies within `radius` metres of `start` measured along M (shortest paths through
-// face adjacency, centroid to centroid), starting from `startQuad`; ascending. The faces drawn around the user.
-std::vector<int> quadsWithinGeodesicRadius(const NavMesh& navmesh, int startQuad, glm::dvec2 start, double radius);
+// The same from a feature buffer already built (a package's: its topView with density and local maxima).
+RedirectedScene buildRedirectedScene(const Scene& scene, const QuadMesh& navmesh, const BezierMap& map, FeatureBuffer featureBuffer,
+                                     const RenderParameters& parameters, Context& context);
 
 }  // namespace foldvr

@@ -236,7 +236,7 @@ struct FoldingView {
 };
 
 std::unique_ptr<FoldingView> viewOf(const EvaluationInputs& in, const FoldRunData& run, const SceneGpu& gpu, Context& context) {
-    auto v = std::unique_ptr<FoldingView>(new FoldingView{BezierMap(in.navmesh, run.vertices, run.masses), {}, nullptr, {}});
+    auto v = std::unique_ptr<FoldingView>(new FoldingView{BezierMap(in.navmesh.quadMesh(), run.vertices, run.masses), {}, nullptr, {}});
     v->redirected = buildRedirectedScene(in.scene, in.navmesh, v->map, in.atlas, in.featureMap, in.project.render, context);
     v->renderer = std::make_unique<RedirectedRenderer>(gpu, v->redirected);
     v->walk = walkPath(in.navmesh, v->map, coveringPath(in.navmesh), in.project.walk.speed, in.project.walk.frameRate);
@@ -250,7 +250,7 @@ ImageRGBA8 redirectedFrame(const EvaluationInputs& in, const FoldingView& v, con
     camera.fovYDegrees = in.project.render.fieldOfViewDegrees;
     RenderParameters parameters = in.project.render;
     parameters.refinement = refinement;
-    const std::vector<int> quads = quadsWithinGeodesicRadius(in.navmesh, std::max(f.quad, 0), f.virtualPosition, parameters.geodesicRadius);
+    const std::vector<int> quads = quadsWithinGeodesicRadius(in.navmesh.quadMesh(), std::max(f.quad, 0), f.virtualPosition, parameters.geodesicRadius);
     return v.renderer->render(camera.transform(double(kFrameWidth) / kFrameHeight), quads, parameters, kFrameWidth, kFrameHeight).colour;
 }
 

@@ -20,7 +20,7 @@ int renderRedirected(const Arguments& args) {
         startQuad = int(*q);
     }
     // Tracking from the given quad: where M' overlaps itself, the quad the user came from decides.
-    Tracker tracker(session.navmesh(), session.map(), startQuad);
+    Tracker tracker(session.navmesh().quadMesh(), session.map(), startQuad);
     const glm::dvec2 physical(pose->x, pose->y);
     const Tracker::Result at = tracker.update(physical);
     if (!at.onMesh) std::fprintf(stderr, "warning: the physical position is off the folded navigation mesh; clamped to quad %d\n", at.quad);

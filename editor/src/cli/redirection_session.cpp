@@ -20,7 +20,7 @@ RedirectionSession::RedirectionSession(const std::string& projectPath, Context& 
     scene_ = loadGltf(project_.scenePath(), context);
     navmesh_ = std::make_unique<NavMesh>(NavMesh::load(project_.navmeshPath()));
     folding_ = loadFolding(results.folder(), *navmesh_);
-    map_ = std::make_unique<BezierMap>(*navmesh_, folding_.vertices, folding_.masses);
+    map_ = std::make_unique<BezierMap>(navmesh_->quadMesh(), folding_.vertices, folding_.masses);
     AtlasOptions atlasOptions;
     atlasOptions.texelsPerMetre = project_.bake.atlasTexelsPerMetre;
     const Atlas atlas = buildAtlas(scene_, atlasOptions, context);
@@ -51,7 +51,7 @@ RenderedFrame RedirectionSession::redirected(glm::dvec2 physical, double yaw, in
     camera.fovYDegrees = project_.render.fieldOfViewDegrees;
     RenderParameters parameters = project_.render;
     parameters.refinement = refinement;
-    const std::vector<int> visible = quadsWithinGeodesicRadius(*navmesh_, std::max(quad, 0), virtualPosition, parameters.geodesicRadius);
+    const std::vector<int> visible = quadsWithinGeodesicRadius(navmesh_->quadMesh(), std::max(quad, 0), virtualPosition, parameters.geodesicRadius);
     lastFrame_ = {};
     if (refinement) {
         // Alg. 3 lines 1-4 for this frame, around the user (the global step needs no TB).

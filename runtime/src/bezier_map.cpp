@@ -25,7 +25,7 @@
 
 #include "foldvr/bezier_map.h"
 #include "foldvr/errors.h"
-#include "foldvr/navmesh.h"
+#include "foldvr/quad_mesh.h"
 
 namespace foldvr {
 namespace {
@@ -74,18 +74,18 @@ RigidFrame fitRigid(const std::array<glm::dvec2, 4>& from, const std::array<glm:
 
 }  // namespace
 
-BezierMap::BezierMap(const NavMesh& mesh, std::vector<glm::dvec2> foldedVertices, std::vector<glm::dvec2> foldedMidpoints) {
-    const std::vector<InteriorEdge> edges = mesh.interiorEdges();
+BezierMap::BezierMap(const QuadMesh& mesh, std::vector<glm::dvec2> foldedVertices, std::vector<glm::dvec2> foldedMidpoints) {
+    const std::vector<InteriorEdge>& edges = mesh.interiorEdges();
     FOLDVR_CHECK(foldedVertices.size() == mesh.vertexCount(), "one folded position per navigation-mesh vertex");
     FOLDVR_CHECK(foldedMidpoints.size() == edges.size(), "one folded midpoint (mass) per interior edge");
-    const size_t faceCount = mesh.faceCount();
+    const size_t faceCount = mesh.quadCount();
     quads_.resize(faceCount);
     // Folded midpoints per (quad, local edge k = corner k -> k+1); boundary edges stay NaN until averaged below.
     std::vector<std::array<glm::dvec2, 4>> midpoints(faceCount);
     for (auto& m : midpoints) m.fill(glm::dvec2(std::numeric_limits<double>::quiet_NaN()));
     for (size_t e = 0; e < edges.size(); ++e)
         for (int face : {edges[e].face0, edges[e].face1}) {
-            const std::array<int, 4> vs = mesh.faceVertices(face);
+            const std::array<int, 4>& vs = mesh.quad(face);
             for (int k = 0; k < 4; ++k) {
                 const int a = vs[size_t(k)], b = vs[size_t((k + 1) % 4)];
                 if ((a == edges[e].v0 && b == edges[e].v1) || (a == edges[e].v1 && b == edges[e].v0))
@@ -95,7 +95,7 @@ BezierMap::BezierMap(const NavMesh& mesh, std::vector<glm::dvec2> foldedVertices
     std::vector<double> sizes(faceCount);
     for (size_t f = 0; f < faceCount; ++f) {
         Quad& quad = quads_[f];
-        const std::array<int, 4> vs = mesh.faceVertices(int(f));
+        const std::array<int, 4>& vs = mesh.quad(int(f));
         std::array<glm::dvec2, 4> folded;
         double area2 = 0.0;
         quad.lo = glm::dvec2(std::numeric_limits<double>::infinity());
@@ -115,7 +115,7 @@ BezierMap::BezierMap(const NavMesh& mesh, std::vector<glm::dvec2> foldedVertices
         quad.netM = bezier::bilinearNet(quad.corners);
         quad.netFolded = bezier::foldedNet(folded, m);
         quad.frame = fitRigid(quad.corners, folded);
-        quad.neighbours = mesh.faceNeighbours(int(f));
+        quad.neighbours = mesh.neighbours(int(f));
     }
     // The median quad size (sqrt of area) is the length unit: a single per-mesh value keeps the region rule the
     // same on both sides of any line (a per-quad size would jump where the nearest quad changes).
@@ -124,8 +124,7 @@ BezierMap::BezierMap(const NavMesh& mesh, std::vector<glm::dvec2> foldedVertices
     const double quadSize = sorted[sorted.size() / 2];
     margin_ = kMarginInQuadSizes * quadSize;
 
-    glm::dvec2 lo, hi;
-    mesh.bounds(lo, hi);
+    const glm::dvec2 lo = mesh.lo(), hi = mesh.hi();
     gridOrigin_ = lo;
     cellSize_ = quadSize;
     // At most ~4 cells per quad (elongated meshes): beyond that, larger cells.

@@ -1,10 +1,11 @@
-// The per-frame feature buffer around the user (redirection.h, featureBufferAround).
+// The feature buffer's density and local maxima, whole (completeFeatureBuffer) or per frame around the user
+// (featureBufferAround); redirect_vertex.h.
 #include <algorithm>
 #include <cmath>
 
 #include "foldvr/errors.h"
-#include "foldvr/redirection.h"
-#include "redirect_local_max.h"
+#include "foldvr/redirect_vertex.h"
+#include "foldvr/feature_local_max.h"
 
 namespace foldvr {
 
@@ -58,6 +59,26 @@ void featureBufferAround(const FeatureBuffer& global, glm::dvec2 centre, double 
             const int gx = ix0 + a % iw, gy = iy0 + a / iw;  // the maximum's global texel: its centre is p_max
             out.localMax[o] = glm::vec2(global.origin + global.texelSize * glm::dvec2(global.offset.x + gx + 0.5, global.offset.y + gy + 0.5));
         }
+}
+
+void completeFeatureBuffer(FeatureBuffer& tb, const RenderParameters& parameters) {
+    FOLDVR_CHECK(parameters.rMax > parameters.rMin, "feature buffer: needs rMax > rMin");
+    const size_t n = size_t(std::max(0, tb.width)) * size_t(std::max(0, tb.height));
+    FOLDVR_CHECK(tb.topView.size() == n, "feature buffer: one top-view value per texel");
+    tb.localMaxMapped.clear();
+    tb.jacobian.clear();
+    tb.density.resize(n);
+    for (size_t i = 0; i < n; ++i) tb.density[i] = redirect_detail::normalisedDensity(tb.topView[i], parameters.rMin, parameters.rMax);
+    // Local maximum in a square window of localMaxWindow metres (2 half + 1 texels) centred on each texel; its
+    // texel's centre is p_max.
+    const int half = redirect_detail::localMaxHalfWindow(parameters.localMaxWindow, tb.texelSize);
+    std::vector<int> arg;
+    redirect_detail::localMaxima(tb.topView, tb.width, tb.height, half, arg);
+    tb.localMax.resize(n);
+    for (size_t i = 0; i < n; ++i) {
+        const int x = arg[i] % tb.width + tb.offset.x, y = arg[i] / tb.width + tb.offset.y;
+        tb.localMax[i] = glm::vec2(tb.origin + tb.texelSize * glm::dvec2(x + 0.5, y + 0.5));
+    }
 }
 
 }  // namespace foldvr

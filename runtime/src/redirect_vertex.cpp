@@ -1,11 +1,11 @@
-// The Step 3 vertex program on the CPU (redirection.h has the math; shaders/redirect.vert must match it), and the
+// The Step 3 vertex program on the CPU (redirect_vertex.h has the math; shaders/redirect_map.glsl must match it), and the
 // nearest-texel lookup of the feature buffer TB that both use.
 #include <algorithm>
 #include <cmath>
 
 #include <glm/geometric.hpp>
 
-#include "foldvr/redirection.h"
+#include "foldvr/redirect_vertex.h"
 
 namespace foldvr {
 

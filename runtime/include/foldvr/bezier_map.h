@@ -8,7 +8,7 @@
 //    point of quad f closest to q, Rot_f the best rotation (2D Procrustes) of f's corners M -> M'. The E_f are blended
 //    with smooth partition-of-unity weights (see bezier_map.cpp); at M's boundary the blend collapses onto the quads
 //    touching the closest point, so it meets the inside map continuously.
-// This header stays light (glm, std) so the renderer and metrics can include it.
+// Part of the runtime library (glm and std only; docs/integration.md): the editor and the player share it.
 #include <array>
 #include <vector>
 
@@ -17,7 +17,7 @@
 
 namespace foldvr {
 
-class NavMesh;
+class QuadMesh;
 
 // A 3x3 control net, point (i, j) at index i + 3 j; i runs along s (corner 0 -> 1), j along t (corner 0 -> 3).
 // Corners: 0 = (0,0), 2 = (1,0), 8 = (1,1), 6 = (0,1) are the quad's vertices 0, 1, 2, 3 (faceVertices order).
@@ -55,8 +55,9 @@ class BezierMap {
 public:
     // foldedVertices: M' positions of all of M's vertices (top view), indexed like M's vertices.
     // foldedMidpoints: the moved interior-edge midpoints (the masses), in NavMesh::interiorEdges() order.
-    // Keeps its own copy of what it needs from `mesh` (the mesh may be destroyed afterwards).
-    BezierMap(const NavMesh& mesh, std::vector<glm::dvec2> foldedVertices, std::vector<glm::dvec2> foldedMidpoints);
+    // Keeps its own copy of what it needs from `mesh` (the mesh may be destroyed afterwards). Every method is const
+    // and keeps no cache: one map may be read from many threads.
+    BezierMap(const QuadMesh& mesh, std::vector<glm::dvec2> foldedVertices, std::vector<glm::dvec2> foldedMidpoints);
 
     // p -> p'. Inside M the Bezier map; outside, home region = the nearest quad's region (homeRegion).
     glm::dvec2 map(glm::dvec2 p) const;

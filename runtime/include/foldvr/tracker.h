@@ -1,0 +1,42 @@
+#pragma once
+// Tracking (METHOD.md "Tracking"): the user's physical position is mapped back to a virtual one through the quad of
+// M' they are in, followed from frame to frame across neighbouring quads (where M' overlaps itself the inverse is
+// ambiguous, so the previous quad decides). Runtime library (glm and std only). One tracker per user; it is not
+// shared between threads (the map and mesh it reads are).
+#include <glm/vec2.hpp>
+
+namespace foldvr {
+
+class BezierMap;
+class QuadMesh;
+
+class Tracker {
+public:
+    // `map` gives M' (its per-quad folded nets); both must outlive the tracker.
+    Tracker(const QuadMesh& navmesh, const BezierMap& map, int startQuad = 0);
+
+    struct Result {
+        int quad = -1;                 // the quad of M the user is in
+        glm::dvec2 virtualPosition{0}; // top view
+        bool onMesh = false;           // false: the physical point is outside every nearby quad of M' (clamped)
+    };
+    // The virtual position of a physical top-view point, searching the current quad, then its neighbours ring by
+    // ring (up to kSearchRings), and only then every quad.
+    Result update(glm::dvec2 physical);
+    int currentQuad() const { return quad_; }
+    void reset(int quad) { quad_ = quad; }
+
+    // Inverse of the map within one quad: the (s, t) of `physical` on quad f's folded patch (Newton from the
+    // inverse bilinear of its folded corners); true when inside [0, 1]^2 within kInsideTolerance.
+    bool invertInQuad(int quad, glm::dvec2 physical, glm::dvec2& st) const;
+
+    static constexpr int kSearchRings = 2;             // neighbours of neighbours: one frame never skips more
+    static constexpr double kInsideTolerance = 1e-6;   // in (s, t): points on shared edges belong to both quads
+
+private:
+    const QuadMesh& navmesh_;
+    const BezierMap& map_;
+    int quad_;
+};
+
+}  // namespace foldvr

@@ -1,0 +1,239 @@
+// The C API (foldvr_runtime.h) over LoadedPackage, Tracker and featureBufferAround: every call catches what the
+// C++ layer throws and turns it into a status and a per-thread message.
+#include "foldvr_runtime.h"
+
+#include <cmath>
+#include <exception>
+#include <new>
+#include <string>
+
+#include <glm/geometric.hpp>
+#include <glm/matrix.hpp>
+#include <glm/trigonometric.hpp>
+
+#include "foldvr/errors.h"
+#include "foldvr/loaded_package.h"
+#include "foldvr/tracker.h"
+
+struct foldvr_package {
+    foldvr::LoadedPackage loaded;
+};
+struct foldvr_tracker {
+    const foldvr_package* package;
+    foldvr::Tracker tracker;
+};
+struct foldvr_feature_window {
+    const foldvr_package* package;
+    foldvr::FeatureBuffer buffer;
+    std::vector<float> rgba;
+};
+
+namespace {
+
+thread_local std::string lastError;
+
+foldvr_status fail(foldvr_status status, const std::string& message) {
+    lastError = message;
+    return status;
+}
+
+// Runs body (returning nothing), mapping exceptions to statuses.
+template <class Body> foldvr_status guarded(Body&& body) {
+    try {
+        body();
+        return FOLDVR_OK;
+    } catch (const foldvr::InputError& e) {
+        return fail(FOLDVR_ERROR_INPUT, e.what());
+    } catch (const std::bad_alloc&) {
+        return fail(FOLDVR_ERROR_INPUT, "out of memory");
+    } catch (const std::exception& e) {
+        return fail(FOLDVR_ERROR_INTERNAL, e.what());
+    } catch (...) {
+        return fail(FOLDVR_ERROR_INTERNAL, "unknown error");
+    }
+}
+
+glm::dvec2 xz(const float* p) { return {p[0], p[1]}; }
+// camera.h convention: yaw 0 looks along -Z, counter-clockwise seen from above.
+glm::dvec2 headingOf(double yawDegrees) {
+    const double a = glm::radians(yawDegrees);
+    return {-std::sin(a), -std::cos(a)};
+}
+double yawOf(glm::dvec2 d) { return glm::degrees(std::atan2(-d.x, -d.y)); }
+
+bool validQuad(const foldvr_package* p, int quad) { return quad >= 0 && size_t(quad) < p->loaded.mesh().quadCount(); }
+
+}  // namespace
+
+extern "C" {
+
+uint32_t foldvr_runtime_package_version(void) { return foldvr::kPackageFormatVersion; }
+const char* foldvr_last_error(void) { return lastError.c_str(); }
+
+foldvr_status foldvr_package_open(const char* path, foldvr_package** out) {
+    if (!path || !out) return fail(FOLDVR_ERROR_ARGUMENT, "foldvr_package_open: null argument");
+    *out = nullptr;
+    return guarded([&] { *out = new foldvr_package{foldvr::LoadedPackage::open(path)}; });
+}
+
+void foldvr_package_close(foldvr_package* package) { delete package; }
+
+const char* foldvr_package_manifest(const foldvr_package* p) { return p ? p->loaded.package().manifest.c_str() : ""; }
+const char* foldvr_package_scene_fingerprint(const foldvr_package* p) {
+    return p ? p->loaded.package().info.sceneFingerprint.c_str() : "";
+}
+size_t foldvr_package_quad_count(const foldvr_package* p) { return p ? p->loaded.mesh().quadCount() : 0; }
+size_t foldvr_package_triangle_count(const foldvr_package* p) { return p ? p->loaded.package().triangleHome.size() : 0; }
+
+foldvr_status foldvr_package_render_parameters(const foldvr_package* p, foldvr_render_parameters* out) {
+    if (!p || !out) return fail(FOLDVR_ERROR_ARGUMENT, "foldvr_package_render_parameters: null argument");
+    const foldvr::PackageInfo& info = p->loaded.package().info;
+    out->epsilon = float(info.render.epsilon);
+    out->s_max = float(info.render.sMax);
+    out->geodesic_radius = float(info.render.geodesicRadius);
+    out->field_of_view_degrees = float(info.render.fieldOfViewDegrees);
+    out->eye_height = float(info.eyeHeight);
+    out->floor_height = float(p->loaded.mesh().floorHeight());
+    out->refinement = info.render.refinement ? 1 : 0;
+    for (int k = 0; k < 4; ++k) {
+        out->space_xz[2 * k] = float(info.space[size_t(k)].x);
+        out->space_xz[2 * k + 1] = float(info.space[size_t(k)].y);
+    }
+    return FOLDVR_OK;
+}
+
+foldvr_status foldvr_map_point(const foldvr_package* p, const float v[2], float out[2]) {
+    if (!p || !v || !out) return fail(FOLDVR_ERROR_ARGUMENT, "foldvr_map_point: null argument");
+    return guarded([&] {
+        const glm::dvec2 m = p->loaded.mapPoint(xz(v));
+        out[0] = float(m.x);
+        out[1] = float(m.y);
+    });
+}
+
+foldvr_status foldvr_map_points(const foldvr_package* p, const float* in, size_t count, float* out) {
+    if (!p || (count > 0 && (!in || !out))) return fail(FOLDVR_ERROR_ARGUMENT, "foldvr_map_points: null argument");
+    return guarded([&] {
+        for (size_t i = 0; i < count; ++i) {
+            const glm::dvec2 m = p->loaded.mapPoint({in[3 * i], in[3 * i + 2]});
+            const float y = in[3 * i + 1];
+            out[3 * i] = float(m.x);
+            out[3 * i + 1] = y;
+            out[3 * i + 2] = float(m.y);
+        }
+    });
+}
+
+int foldvr_nearest_quad(const foldvr_package* p, const float v[2]) {
+    if (!p || !v) return -1;
+    return p->loaded.map().nearestQuad(xz(v));
+}
+
+foldvr_status foldvr_prepare_vertices(const foldvr_package* p, const float* in, size_t count, int home, foldvr_vertex_attributes* out) {
+    if (!p || (count > 0 && (!in || !out))) return fail(FOLDVR_ERROR_ARGUMENT, "foldvr_prepare_vertices: null argument");
+    if (!validQuad(p, home)) return fail(FOLDVR_ERROR_ARGUMENT, "foldvr_prepare_vertices: no quad " + std::to_string(home));
+    return guarded([&] {
+        for (size_t i = 0; i < count; ++i) {
+            const foldvr::RedirectedVertex v = p->loaded.prepareVertex({in[3 * i], in[3 * i + 1], in[3 * i + 2]}, {0, 0}, home);
+            out[i] = {{v.mapped.x, v.mapped.y}, {v.localMaxMapped.x, v.localMaxMapped.y},
+                      {v.jacobian.x, v.jacobian.y, v.jacobian.z, v.jacobian.w}};
+        }
+    });
+}
+
+foldvr_status foldvr_tracker_create(const foldvr_package* p, int start, foldvr_tracker** out) {
+    if (!p || !out) return fail(FOLDVR_ERROR_ARGUMENT, "foldvr_tracker_create: null argument");
+    *out = nullptr;
+    if (!validQuad(p, start)) return fail(FOLDVR_ERROR_ARGUMENT, "foldvr_tracker_create: no quad " + std::to_string(start));
+    return guarded([&] { *out = new foldvr_tracker{p, foldvr::Tracker(p->loaded.mesh(), p->loaded.map(), start)}; });
+}
+
+void foldvr_tracker_destroy(foldvr_tracker* t) { delete t; }
+
+foldvr_status foldvr_tracker_update(foldvr_tracker* t, const float physical[2], float physicalYaw, foldvr_tracked_pose* out) {
+    if (!t || !physical || !out) return fail(FOLDVR_ERROR_ARGUMENT, "foldvr_tracker_update: null argument");
+    if (!std::isfinite(physical[0]) || !std::isfinite(physical[1]) || !std::isfinite(physicalYaw))
+        return fail(FOLDVR_ERROR_ARGUMENT, "foldvr_tracker_update: the pose is not finite");
+    return guarded([&] {
+        const foldvr::Tracker::Result r = t->tracker.update(xz(physical));
+        out->quad = r.quad;
+        out->virtual_xz[0] = float(r.virtualPosition.x);
+        out->virtual_xz[1] = float(r.virtualPosition.y);
+        out->on_mesh = r.onMesh ? 1 : 0;
+        // The virtual heading: the physical one pulled back through the map's local linear part.
+        const glm::dmat2 j = t->package->loaded.map().jacobian(r.virtualPosition);
+        const double det = glm::determinant(j);
+        const glm::dvec2 d = std::abs(det) > 1e-12 ? glm::inverse(j) * headingOf(physicalYaw) : headingOf(physicalYaw);
+        out->virtual_yaw_degrees = float(yawOf(d));
+    });
+}
+
+size_t foldvr_triangles_near(const foldvr_package* p, int quad, const float v[2], uint32_t* triangles, size_t capacity) {
+    if (!p || !v || !validQuad(p, quad)) {
+        fail(FOLDVR_ERROR_ARGUMENT, "foldvr_triangles_near: null argument or no such quad");
+        return 0;
+    }
+    std::vector<std::uint32_t> near;
+    if (guarded([&] { near = p->loaded.trianglesNear(quad, xz(v)); }) != FOLDVR_OK) return 0;
+    if (triangles)
+        for (size_t i = 0; i < near.size() && i < capacity; ++i) triangles[i] = near[i];
+    return near.size();
+}
+
+foldvr_status foldvr_feature_window_create(const foldvr_package* p, foldvr_feature_window** out) {
+    if (!p || !out) return fail(FOLDVR_ERROR_ARGUMENT, "foldvr_feature_window_create: null argument");
+    *out = nullptr;
+    return guarded([&] { *out = new foldvr_feature_window{p, {}, {}}; });
+}
+
+void foldvr_feature_window_destroy(foldvr_feature_window* w) { delete w; }
+
+foldvr_status foldvr_feature_window_update(foldvr_feature_window* w, const float v[2], float margin) {
+    if (!w || !v) return fail(FOLDVR_ERROR_ARGUMENT, "foldvr_feature_window_update: null argument");
+    if (!std::isfinite(v[0]) || !std::isfinite(v[1]) || !(margin >= 0.0f && margin <= 1000.0f))
+        return fail(FOLDVR_ERROR_ARGUMENT, "foldvr_feature_window_update: position not finite or margin outside [0, 1000] m");
+    return guarded([&] {
+        w->package->loaded.featureWindow(xz(v), margin, w->buffer);
+        const size_t n = w->buffer.density.size();
+        w->rgba.resize(4 * n);
+        for (size_t i = 0; i < n; ++i) {
+            w->rgba[4 * i] = w->buffer.density[i];
+            w->rgba[4 * i + 1] = w->buffer.localMax[i].x;
+            w->rgba[4 * i + 2] = w->buffer.localMax[i].y;
+            w->rgba[4 * i + 3] = 0.0f;
+        }
+    });
+}
+
+foldvr_status foldvr_feature_window_get(const foldvr_feature_window* w, foldvr_feature_window_info* out) {
+    if (!w || !out) return fail(FOLDVR_ERROR_ARGUMENT, "foldvr_feature_window_get: null argument");
+    out->origin_xz[0] = float(w->buffer.origin.x);
+    out->origin_xz[1] = float(w->buffer.origin.y);
+    out->offset[0] = w->buffer.offset.x;
+    out->offset[1] = w->buffer.offset.y;
+    out->texel_size = float(w->buffer.texelSize);
+    out->width = w->buffer.width;
+    out->height = w->buffer.height;
+    out->rgba = w->rgba.data();
+    return FOLDVR_OK;
+}
+
+foldvr_status foldvr_redirect_vertex(const foldvr_package* p, const foldvr_feature_window* w, const float in[3],
+                                     const foldvr_vertex_attributes* a, float out[3]) {
+    if (!p || !w || !in || !a || !out) return fail(FOLDVR_ERROR_ARGUMENT, "foldvr_redirect_vertex: null argument");
+    return guarded([&] {
+        foldvr::RedirectedVertex v;
+        v.position = {in[0], in[1], in[2]};
+        v.mapped = {a->mapped[0], a->mapped[1]};
+        v.localMaxMapped = {a->local_max_mapped[0], a->local_max_mapped[1]};
+        v.jacobian = {a->jacobian[0], a->jacobian[1], a->jacobian[2], a->jacobian[3]};
+        const glm::vec3 r = foldvr::redirectVertex(v, w->buffer, p->loaded.render());
+        out[0] = r.x;
+        out[1] = r.y;
+        out[2] = r.z;
+    });
+}
+
+const char* foldvr_redirection_glsl(void) { return foldvr::redirectionGlsl(); }
+
+}  // extern "C"
