@@ -1,4 +1,4 @@
-# tests/ mirrors the modules: core/, renderer/, cli/. One GoogleTest executable per module, every TEST a ctest case.
+# tests/ mirrors the modules: runtime/, core/, renderer/, cli/. One GoogleTest executable per module, every TEST a ctest case.
 find_package(GTest REQUIRED)
 include(GoogleTest)
 
@@ -15,10 +15,20 @@ function(foldvr_add_test_suite name folder)
   gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 300)
 endfunction()
 
+# The runtime's suite links the runtime alone: it shows the library needs nothing else.
+foldvr_add_test_suite(foldvr_runtime_tests runtime foldvr::runtime)
+# docs/integration.md's C example, linked against the runtime alone (the CLI tests run it on an exported package
+# and check that no OpenMesh, CGAL, OpenCV or ImGui symbol got in).
+add_executable(foldvr_minimal_player ${PROJECT_SOURCE_DIR}/runtime/examples/minimal_player.c)
+target_link_libraries(foldvr_minimal_player PRIVATE foldvr::runtime)
+set_target_properties(foldvr_minimal_player PROPERTIES C_STANDARD 99 C_STANDARD_REQUIRED ON)
+target_compile_options(foldvr_minimal_player PRIVATE -Wall -Wextra $<$<BOOL:${FOLDVR_WERROR}>:-Werror>)
 foldvr_add_test_suite(foldvr_core_tests core foldvr::core nlohmann_json::nlohmann_json)
 foldvr_add_test_suite(foldvr_renderer_tests renderer foldvr::core foldvr::renderer PkgConfig::EPOXY)
 if(FOLDVR_BUILD_EDITOR)
   foldvr_add_test_suite(foldvr_cli_tests cli foldvr::core nlohmann_json::nlohmann_json)
   add_dependencies(foldvr_cli_tests foldvr)
-  target_compile_definitions(foldvr_cli_tests PRIVATE FOLDVR_EXECUTABLE="$<TARGET_FILE:foldvr>")
+  add_dependencies(foldvr_cli_tests foldvr_minimal_player)
+  target_compile_definitions(foldvr_cli_tests PRIVATE FOLDVR_EXECUTABLE="$<TARGET_FILE:foldvr>"
+    FOLDVR_MINIMAL_PLAYER="$<TARGET_FILE:foldvr_minimal_player>")
 endif()

@@ -20,6 +20,8 @@ const char* kUsage =
     "       foldvr fold PROJECT [--method mass-spring|isometric] [--no-feature-guidance] [--animate DIR]\n"
     "       foldvr walk PROJECT --out DIR [--frames N] [--size WxH]\n"
     "       foldvr simulate PROJECT --method s2c [--out DIR]\n"
+    "       foldvr export PROJECT --out PKG [--update]\n"
+    "       foldvr play PKG --scene SCENE --out DIR [--frames N] [--size WxH]\n"
     "       foldvr evaluate PROJECT... --out DIR [--frames N] [--size WxH] [--no-report]\n"
     "       foldvr render PROJECT --redirected --physical x,z,yaw --out F.png [--no-refinement]\n"
     "       foldvr bench bake|fold|render PROJECT [--viewpoints N | --frames N]\n"
@@ -40,6 +42,8 @@ const Command kCommands[] = {
     {"simulate", foldvr::cli::runSimulate},
     {"navmesh", foldvr::cli::runNavMesh},
     {"evaluate", foldvr::cli::runEvaluate},
+    {"export", foldvr::cli::runExport},
+    {"play", foldvr::cli::runPlay},
     {"editor", foldvr::cli::runEditor},
 };
 

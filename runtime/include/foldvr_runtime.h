@@ -59,6 +59,8 @@ foldvr_status foldvr_package_render_parameters(const foldvr_package* package, fo
 foldvr_status foldvr_map_point(const foldvr_package* package, const float virtual_xz[2], float physical_xz[2]);
 /* The global step of `count` points (x, y, z each, packed); y is kept. out may be in. */
 foldvr_status foldvr_map_points(const foldvr_package* package, const float* virtual_xyz, size_t count, float* physical_xyz);
+/* The centroid of quad `quad` of M (virtual top view). */
+foldvr_status foldvr_quad_centroid(const foldvr_package* package, int quad, float virtual_xz[2]);
 /* The quad of M nearest to a virtual top-view point: the home quad of a face whose centroid it is. */
 int foldvr_nearest_quad(const foldvr_package* package, const float virtual_xz[2]);
 

@@ -124,6 +124,15 @@ foldvr_status foldvr_map_points(const foldvr_package* p, const float* in, size_t
     });
 }
 
+foldvr_status foldvr_quad_centroid(const foldvr_package* p, int quad, float out[2]) {
+    if (!p || !out) return fail(FOLDVR_ERROR_ARGUMENT, "foldvr_quad_centroid: null argument");
+    if (!validQuad(p, quad)) return fail(FOLDVR_ERROR_ARGUMENT, "foldvr_quad_centroid: no quad " + std::to_string(quad));
+    const glm::dvec2 c = p->loaded.mesh().centroid(quad);
+    out[0] = float(c.x);
+    out[1] = float(c.y);
+    return FOLDVR_OK;
+}
+
 int foldvr_nearest_quad(const foldvr_package* p, const float v[2]) {
     if (!p || !v) return -1;
     return p->loaded.map().nearestQuad(xz(v));

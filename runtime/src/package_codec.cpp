@@ -94,14 +94,15 @@ std::string encodeMesh(const QuadMesh& mesh) {
 }
 
 // Strictly convex and counter-clockwise seen from +Y, with an area: what NavMesh validated before export, and
-// what the Bezier map's inverse bilinear step and its quad-size grid rely on.
+// what the Bezier map's inverse bilinear step and its quad-size grid rely on. Seen from +Y with x to the right, z
+// points down the page, so counter-clockwise turns have z x - x z > 0 in (x, z) coordinates.
 bool wellShaped(const std::array<glm::dvec2, 4>& c) {
     double area2 = 0.0;
     for (int k = 0; k < 4; ++k) {
         const glm::dvec2 a = c[size_t(k)], b = c[size_t((k + 1) % 4)], d = c[size_t((k + 2) % 4)];
         const glm::dvec2 e0 = b - a, e1 = d - b;
-        if (e0.x * e1.y - e0.y * e1.x <= 0.0) return false;
-        area2 += a.x * b.y - a.y * b.x;
+        if (e0.y * e1.x - e0.x * e1.y <= 0.0) return false;
+        area2 += a.y * b.x - a.x * b.y;
     }
     return area2 > 1e-12;
 }
@@ -240,30 +241,37 @@ std::string encodePackage(const Package& p) {
         throw InputError("", "package: the atlas layer does not match its page size and count");
     if (p.featureBuffer.topView.size() != size_t(p.featureBuffer.width) * size_t(p.featureBuffer.height))
         throw InputError("", "package: the feature buffer has no top view of f");
-    const std::string sections[] = {p.manifest,          encodeInfo(p.info), encodeMesh(p.mesh),   encodeFold(p),
+    const std::string payloads[] = {p.manifest,          encodeInfo(p.info), encodeMesh(p.mesh),   encodeFold(p),
                                     encodeFeatureBuffer(p.featureBuffer), encodeAtlas(p), encodeTriangles(p), encodeHomes(p)};
-    const std::uint32_t count = std::uint32_t(std::size(sections));
+    std::vector<PackageSection> sections;
+    for (size_t i = 0; i < std::size(payloads); ++i) sections.push_back({kSectionOrder[i], payloads[i]});
+    return packSections(sections);
+}
+
+std::string packSections(const std::vector<PackageSection>& sections) {
+    const std::uint32_t count = std::uint32_t(sections.size());
     ByteWriter head;
     head.putBytes(std::string_view(kMagic, 8));
     head.put(kPackageFormatVersion);
     head.put(count);
     std::uint64_t offset = kHeaderBytes + count * kEntryBytes + 8;
-    for (std::uint32_t i = 0; i < count; ++i) {
-        head.putBytes(std::string_view(kSectionOrder[i], 4));
+    for (const PackageSection& s : sections) {
+        FOLDVR_CHECK(s.tag.size() == 4, "a package section tag has 4 characters");
+        head.putBytes(s.tag);
         head.put(std::uint32_t(0));
         head.put(offset);
-        head.put(std::uint64_t(sections[i].size()));
-        head.put(fnv1a64(sections[i].data(), sections[i].size()));
-        offset += sections[i].size();
+        head.put(std::uint64_t(s.bytes.size()));
+        head.put(fnv1a64(s.bytes.data(), s.bytes.size()));
+        offset += s.bytes.size();
     }
     std::string out = head.take();
     const std::uint64_t headChecksum = fnv1a64(out.data(), out.size());
     out.append(reinterpret_cast<const char*>(&headChecksum), 8);
-    for (const std::string& s : sections) out += s;
+    for (const PackageSection& s : sections) out += s.bytes;
     return out;
 }
 
-Package decodePackage(std::string_view bytes, const std::string& source) {
+std::vector<PackageSection> unpackSections(std::string_view bytes, const std::string& source) {
     ByteReader head(bytes, source);
     if (bytes.size() < 8 || std::memcmp(bytes.data(), kMagic, 8) != 0)
         throw InputError(source, "not a FoldVR package (no FOLDVRPK header)");
@@ -275,29 +283,43 @@ Package decodePackage(std::string_view bytes, const std::string& source) {
     const auto count = head.get<std::uint32_t>();
     if (count == 0 || count > kMaxSections) throw InputError(source, "corrupt: " + std::to_string(count) + " sections");
     struct Entry {
+        std::string tag;
         std::uint64_t offset, size, checksum;
     };
-    std::map<std::string, Entry> table;
+    std::vector<Entry> table;
     for (std::uint32_t i = 0; i < count; ++i) {
-        const std::string tag(head.getBytes(4, "the section table"));
+        std::string tag(head.getBytes(4, "the section table"));
         head.get<std::uint32_t>();
-        Entry e{head.get<std::uint64_t>(), head.get<std::uint64_t>(), head.get<std::uint64_t>()};
-        if (!table.emplace(tag, e).second) throw InputError(source, "corrupt: section " + tag + " appears twice");
+        const auto offset = head.get<std::uint64_t>(), size = head.get<std::uint64_t>(), checksum = head.get<std::uint64_t>();
+        table.push_back({std::move(tag), offset, size, checksum});
     }
     const size_t headBytes = head.position();
     if (head.get<std::uint64_t>() != fnv1a64(bytes.data(), headBytes))
         throw InputError(source, "corrupt: the header's checksum does not match (the file was damaged or cut short)");
-    auto section = [&](const char* tag) {
-        const auto it = table.find(tag);
-        if (it == table.end()) throw InputError(source, std::string("corrupt: no ") + tag + " section");
-        const Entry& e = it->second;
+    std::vector<PackageSection> sections;
+    for (const Entry& e : table) {
         if (e.offset > bytes.size() || e.size > bytes.size() - e.offset)
-            throw InputError(source, std::string("truncated: section ") + tag + " runs past the end of the file (" +
-                                         std::to_string(bytes.size()) + " bytes)");
+            throw InputError(source, "truncated: section " + e.tag + " runs past the end of the file (" + std::to_string(bytes.size()) +
+                                         " bytes)");
         const std::string_view data = bytes.substr(size_t(e.offset), size_t(e.size));
         if (fnv1a64(data.data(), data.size()) != e.checksum)
-            throw InputError(source, std::string("corrupt: section ") + tag + "'s checksum does not match");
-        return ByteReader(data, source + " (" + tag + ")");
+            throw InputError(source, "corrupt: section " + e.tag + "'s checksum does not match");
+        sections.push_back({e.tag, std::string(data)});
+    }
+    return sections;
+}
+
+Package decodePackage(std::string_view bytes, const std::string& source) {
+    const std::vector<PackageSection> sections = unpackSections(bytes, source);
+    auto section = [&](const char* tag) {
+        const PackageSection* found = nullptr;
+        for (const PackageSection& s : sections)
+            if (s.tag == tag) {
+                if (found) throw InputError(source, std::string("corrupt: section ") + tag + " appears twice");
+                found = &s;
+            }
+        if (!found) throw InputError(source, std::string("corrupt: no ") + tag + " section");
+        return ByteReader(found->bytes, source + " (" + tag + ")");
     };
     Package p;
     {

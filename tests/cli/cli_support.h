@@ -14,8 +14,9 @@ struct CommandResult {
     std::string output;  // stdout and stderr together
 };
 
-inline CommandResult runFoldvr(const std::string& arguments) {
-    const std::string command = std::string(FOLDVR_EXECUTABLE) + " " + arguments + " 2>&1";
+// Any command line, through the shell.
+inline CommandResult runCommand(const std::string& commandLine) {
+    const std::string command = commandLine + " 2>&1";
     CommandResult r;
     FILE* pipe = popen(command.c_str(), "r");
     char buffer[4096];
@@ -25,6 +26,8 @@ inline CommandResult runFoldvr(const std::string& arguments) {
     r.exitCode = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
     return r;
 }
+
+inline CommandResult runFoldvr(const std::string& arguments) { return runCommand(std::string(FOLDVR_EXECUTABLE) + " " + arguments); }
 
 // A file of the bundled sample project.
 inline std::string sample(const std::string& file) { return sourcePath("projects/underworks_warehouse/" + file).string(); }

@@ -128,8 +128,8 @@ int runBenchRender(const std::string& projectPath, size_t frameCount, int width,
     auto start = std::chrono::steady_clock::now();
     RedirectionSession session(projectPath, context);
     const double setupSeconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-    const auto frames = walkPath(session.navmesh(), session.map(), coveringPath(session.navmesh()), session.project().walk.speed,
-                                 session.project().walk.frameRate);
+    const auto frames = walkPath(session.navmesh(), session.map(), coveringPath(session.navmesh()), session.settings().walk.speed,
+                                 session.settings().walk.frameRate);
     if (frames.empty()) throw InputError(projectPath, "the walkthrough path is empty");
     const size_t count = std::min(frames.size(), frameCount);
     struct Column {
@@ -156,13 +156,13 @@ int runBenchRender(const std::string& projectPath, size_t frameCount, int width,
     }
     const double n = double(count);
     const RedirectedScene& rs = session.redirectedScene();
-    std::printf("bench render: %s\n  OpenGL: %s\n", session.project().file.c_str(), GlContext::describeCurrent().c_str());
+    std::printf("bench render: %s\n  OpenGL: %s\n", session.settings().source.c_str(), GlContext::describeCurrent().c_str());
     std::printf("  %zu frames at %dx%d along the walkthrough (setup %.2f s: scene, map, redirected scene, GL)\n", count, width,
                 height, setupSeconds);
     std::printf("  scene %zu triangles; redirected scene %zu after cutting top-view edges over %.2f m, %zu vertex copies drawn "
                 "(%zu faces copied), geodesic radius %.1f m\n",
                 rs.sceneTriangles, rs.tessellatedTriangles, rs.maxEdgeLength, rs.vertices.size() / 3, rs.copiedFaces,
-                session.project().render.geodesicRadius);
+                session.settings().render.geodesicRadius);
     const auto row = [&](const char* name, const Column& c) {
         std::printf("  %-34s %8.2f ms/frame  %5.2fx conventional  %9.0f triangles/frame\n", name, 1000.0 * c.seconds / n,
                     c.seconds / conventional.seconds, c.triangles / n);

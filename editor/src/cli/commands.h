@@ -13,6 +13,8 @@ int runWalk(int argc, char** argv);
 int runSimulate(int argc, char** argv);
 int runNavMesh(int argc, char** argv);
 int runEvaluate(int argc, char** argv);
+int runExport(int argc, char** argv);
+int runPlay(int argc, char** argv);
 int runEditor(int argc, char** argv);
 
 }  // namespace foldvr::cli

@@ -7,26 +7,54 @@
 #include "foldvr/errors.h"
 #include "foldvr/feature_map_io.h"
 #include "foldvr/gltf_loader.h"
+#include "foldvr/package.h"
 #include "foldvr/plan_canvas.h"
 
 namespace foldvr::cli {
 
-RedirectionSession::RedirectionSession(const std::string& projectPath, Context& context) : project_(loadProject(projectPath)) {
-    const DerivedResults results(project_);
+RedirectionSession::RedirectionSession(const std::string& projectPath, Context& context) {
+    const Project project = loadProject(projectPath);
+    settings_ = {project.file, project.render, project.walk, project.bake.eyeHeight, project.space.corners()};
+    const DerivedResults results(project);
     if (results.status(Stage::Bake) != ResultStatus::Fresh)
         throw InputError(results.pathOf("feature_map.bin"), "no up-to-date feature map: run foldvr bake " + projectPath);
     if (results.status(Stage::Fold) != ResultStatus::Fresh)
         throw InputError(results.pathOf("fold.json"), "no up-to-date folding: run foldvr fold " + projectPath);
-    scene_ = loadGltf(project_.scenePath(), context);
-    navmesh_ = std::make_unique<NavMesh>(NavMesh::load(project_.navmeshPath()));
-    folding_ = loadFolding(results.folder(), *navmesh_);
-    map_ = std::make_unique<BezierMap>(navmesh_->quadMesh(), folding_.vertices, folding_.masses);
+    scene_ = loadGltf(project.scenePath(), context);
+    navmesh_ = std::make_unique<NavMesh>(NavMesh::load(project.navmeshPath()));
+    const StoredFolding folding = loadFolding(results.folder(), *navmesh_);
+    foldedVertices_ = folding.vertices;
+    map_ = std::make_unique<BezierMap>(navmesh_->quadMesh(), folding.vertices, folding.masses);
     AtlasOptions atlasOptions;
-    atlasOptions.texelsPerMetre = project_.bake.atlasTexelsPerMetre;
+    atlasOptions.texelsPerMetre = project.bake.atlasTexelsPerMetre;
     const Atlas atlas = buildAtlas(scene_, atlasOptions, context);
     const FeatureMapFile map = loadFeatureMap(results.pathOf("feature_map.bin"));
     if (!matchesAtlas(map, atlas)) throw InputError(results.pathOf("feature_map.bin"), "does not match the scene's atlas: run foldvr bake --force");
-    redirected_ = buildRedirectedScene(scene_, *navmesh_, *map_, atlas, map.map, project_.render, context);
+    redirected_ = buildRedirectedScene(scene_, *navmesh_, *map_, atlas, map.map, project.render, context);
+    startRendering();
+}
+
+RedirectionSession::RedirectionSession(const std::string& packagePath, const std::string& scenePath, Context& context) {
+    Package package = readPackage(packagePath);
+    settings_ = {packagePath, package.info.render, {package.info.walkSpeed, package.info.walkFrameRate}, package.info.eyeHeight,
+                 package.info.space};
+    const std::string fingerprint = sceneFingerprint(scenePath);
+    if (fingerprint != package.info.sceneFingerprint)
+        throw InputError(scenePath, "is not the scene " + packagePath + " was exported from (fingerprint " + fingerprint + ", the package's " +
+                                        package.info.sceneFingerprint + ")");
+    scene_ = loadGltf(scenePath, context);
+    // M as a NavMesh, for the walkthrough path and the top views; the map is the package's own.
+    RawPolygonMesh raw;
+    for (const glm::dvec2& v : package.mesh.vertices()) raw.vertices.emplace_back(v.x, package.mesh.floorHeight(), v.y);
+    for (const auto& q : package.mesh.quads()) raw.faces.emplace_back(q.begin(), q.end());
+    navmesh_ = std::make_unique<NavMesh>(NavMesh::fromRaw(raw, packagePath));
+    foldedVertices_ = package.foldedVertices;
+    map_ = std::make_unique<BezierMap>(package.mesh, package.foldedVertices, package.foldedMidpoints);
+    redirected_ = buildRedirectedScene(scene_, package.mesh, *map_, std::move(package.featureBuffer), package.info.render, context);
+    startRendering();
+}
+
+void RedirectionSession::startRendering() {
     gl_ = createHeadlessContext();
     gpu_ = std::make_unique<SceneGpu>(scene_);
     sceneRenderer_ = std::make_unique<SceneRenderer>();
@@ -37,7 +65,7 @@ RenderedFrame RedirectionSession::conventional(glm::dvec2 v, double yaw, int wid
     PerspectiveCamera camera;
     camera.eye = glm::dvec3(v.x, eyeY(), v.y);
     camera.yawDegrees = yaw;
-    camera.fovYDegrees = project_.render.fieldOfViewDegrees;
+    camera.fovYDegrees = settings_.render.fieldOfViewDegrees;
     RenderedFrame frame = sceneRenderer_->render(*gpu_, camera.transform(double(width) / height), width, height);
     lastFrame_ = {sceneRenderer_->lastDrawnTriangles(), 0.0, 0};
     return frame;
@@ -48,8 +76,8 @@ RenderedFrame RedirectionSession::redirected(glm::dvec2 physical, double yaw, in
     PerspectiveCamera camera;
     camera.eye = glm::dvec3(physical.x, eyeY(), physical.y);
     camera.yawDegrees = yaw;
-    camera.fovYDegrees = project_.render.fieldOfViewDegrees;
-    RenderParameters parameters = project_.render;
+    camera.fovYDegrees = settings_.render.fieldOfViewDegrees;
+    RenderParameters parameters = settings_.render;
     parameters.refinement = refinement;
     const std::vector<int> visible = quadsWithinGeodesicRadius(navmesh_->quadMesh(), std::max(quad, 0), virtualPosition, parameters.geodesicRadius);
     lastFrame_ = {};
@@ -77,13 +105,13 @@ ImageRGBA8 RedirectionSession::topViews(glm::dvec2 virtualPosition, glm::dvec2 p
     }
     plan.disc(virtualPosition, 5, {255, 80, 60, 255});
     plan.text({10, 20}, "virtual (M)", {230, 230, 230, 255});
-    const auto corners = project_.space.corners();
+    const auto& corners = settings_.space;
     glm::dvec2 plo(INFINITY), phi(-INFINITY);
     for (const glm::dvec2& c : corners) plo = glm::min(plo, c), phi = glm::max(phi, c);
     PlanCanvas room(plo - 0.5, phi + 0.5, height);
     for (size_t f = 0; f < navmesh_->faceCount(); ++f) {
         const auto q = navmesh_->faceVertices(int(f));
-        room.polygon({folding_.vertices[q[0]], folding_.vertices[q[1]], folding_.vertices[q[2]], folding_.vertices[q[3]]}, {70, 110, 160, 120});
+        room.polygon({foldedVertices_[q[0]], foldedVertices_[q[1]], foldedVertices_[q[2]], foldedVertices_[q[3]]}, {70, 110, 160, 120});
     }
     room.polygon({corners.begin(), corners.end()}, {255, 255, 255, 255}, 2);
     room.disc(physicalPosition, 5, {255, 80, 60, 255});

@@ -1,7 +1,8 @@
 #pragma once
-// Everything `foldvr walk` and `foldvr render --redirected` need, loaded once: the project, its scene, M and M',
+// Everything `foldvr walk`, `foldvr play` and `foldvr render --redirected` need, loaded once: the scene, M and M',
 // the Bezier map, the redirected scene with its feature buffer, and the GL objects to draw the conventional and the
-// redirected frames.
+// redirected frames; from a project's derived results or from a package (the player), by the same code.
+#include <array>
 #include <memory>
 #include <string>
 
@@ -19,15 +20,27 @@
 
 namespace foldvr::cli {
 
+// What a session draws with: the project's settings, or those a package carries.
+struct SessionSettings {
+    std::string source;  // the project or package file, for messages
+    RenderParameters render;
+    WalkParameters walk;
+    double eyeHeight = 1.6;
+    std::array<glm::dvec2, 4> space{};  // P's corners
+};
+
 class RedirectionSession {
 public:
     // Throws InputError when the bake or the folding is missing or stale (naming the command to run).
     RedirectionSession(const std::string& projectPath, Context& context);
+    // From a package alone, with the scene it was baked on (geometry and textures): throws InputError naming the
+    // scene when its fingerprint differs from the one the package was exported with.
+    RedirectionSession(const std::string& packagePath, const std::string& scenePath, Context& context);
 
-    const Project& project() const { return project_; }
+    const SessionSettings& settings() const { return settings_; }
     const NavMesh& navmesh() const { return *navmesh_; }
     const BezierMap& map() const { return *map_; }
-    double eyeY() const { return navmesh_->floorHeight() + project_.bake.eyeHeight; }
+    double eyeY() const { return navmesh_->floorHeight() + settings_.eyeHeight; }
 
     // The original scene from a virtual camera.
     RenderedFrame conventional(glm::dvec2 virtualPosition, double yawDegrees, int width, int height) const;
@@ -53,10 +66,12 @@ public:
     ImageRGBA8 topViews(glm::dvec2 virtualPosition, glm::dvec2 physicalPosition, int height) const;
 
 private:
-    Project project_;
+    void startRendering();  // the GL context and renderers, once scene_ and redirected_ are in place
+
+    SessionSettings settings_;
     Scene scene_;
     std::unique_ptr<NavMesh> navmesh_;
-    StoredFolding folding_;
+    std::vector<glm::dvec2> foldedVertices_;  // M'
     std::unique_ptr<BezierMap> map_;
     RedirectedScene redirected_;
     std::unique_ptr<GlContext> gl_;

@@ -66,4 +66,13 @@ Package decodePackage(std::string_view bytes, const std::string& source);
 // Reads a package file (at most kMaxPackageBytes).
 Package readPackage(const std::string& path);
 
+// The container alone (header, table, checksums), for tools and tests that look at or rewrite single sections.
+struct PackageSection {
+    std::string tag;    // 4 characters
+    std::string bytes;
+};
+std::string packSections(const std::vector<PackageSection>& sections);
+// Checks the header, the table and every section's checksum; throws InputError naming the problem.
+std::vector<PackageSection> unpackSections(std::string_view bytes, const std::string& source);
+
 }  // namespace foldvr

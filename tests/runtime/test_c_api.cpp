@@ -1,0 +1,164 @@
+// The C API on packages with known answers: a rigid folding maps, tracks and refines as that motion; errors come
+// back as statuses with messages; a package is read from many threads at once.
+#include <cmath>
+#include <cstring>
+#include <thread>
+
+#include <gtest/gtest.h>
+
+#include "foldvr/package.h"
+#include "foldvr_runtime.h"
+#include "runtime/package_builders.h"
+#include "test_support.h"
+
+namespace foldvr {
+namespace {
+
+using test::RigidMotion;
+
+const RigidMotion kMotion{0.7, {0.5, -1.25}};
+
+struct OpenPackage {
+    foldvr_package* package = nullptr;
+    explicit OpenPackage(const Package& p, const std::string& name = "rigid.fvrpkg") {
+        const auto path = test::scratchDir() / name;
+        test::writeFile(path, encodePackage(p));
+        EXPECT_EQ(foldvr_package_open(path.c_str(), &package), FOLDVR_OK) << foldvr_last_error();
+    }
+    ~OpenPackage() { foldvr_package_close(package); }
+};
+
+TEST(RuntimeCApi, RigidFoldingMapsPointsAndVerticesRigidly) {
+    const OpenPackage open(test::rigidPackage(4, 3, kMotion));
+    ASSERT_NE(open.package, nullptr);
+    EXPECT_EQ(foldvr_package_quad_count(open.package), 12u);
+    EXPECT_STREQ(foldvr_package_scene_fingerprint(open.package), "0123456789abcdef");
+    for (const glm::dvec2 p : {glm::dvec2(0.3, 0.4), glm::dvec2(3.9, 2.2), glm::dvec2(-0.5, 1.0) /* outside M */}) {
+        const float in[2] = {float(p.x), float(p.y)};
+        float out[2];
+        ASSERT_EQ(foldvr_map_point(open.package, in, out), FOLDVR_OK);
+        const glm::dvec2 expected = kMotion(glm::dvec2(in[0], in[1]));
+        EXPECT_NEAR(out[0], expected.x, 1e-5);
+        EXPECT_NEAR(out[1], expected.y, 1e-5);
+    }
+    const float xyz[6] = {1.2f, 0.7f, 2.1f, 3.3f, -1.0f, 0.6f};
+    float mapped[6];
+    ASSERT_EQ(foldvr_map_points(open.package, xyz, 2, mapped), FOLDVR_OK);
+    EXPECT_EQ(mapped[1], 0.7f);  // heights kept
+    EXPECT_EQ(mapped[4], -1.0f);
+    EXPECT_NEAR(mapped[3], kMotion({3.3f, 0.6f}).x, 1e-5);
+}
+
+TEST(RuntimeCApi, RefinementOfARigidFoldingIsThatMotion) {
+    // W is the rigid map taking p_max to p'_max with J's rotation: for a rigid folding it is the folding itself,
+    // so every vertex lands at its rigid image wherever the density is.
+    const OpenPackage open(test::rigidPackage(4, 3, kMotion));
+    foldvr_feature_window* window = nullptr;
+    ASSERT_EQ(foldvr_feature_window_create(open.package, &window), FOLDVR_OK);
+    const float user[2] = {2.0f, 1.5f};
+    ASSERT_EQ(foldvr_feature_window_update(window, user, 2.0f), FOLDVR_OK);
+    foldvr_feature_window_info info;
+    ASSERT_EQ(foldvr_feature_window_get(window, &info), FOLDVR_OK);
+    EXPECT_GT(info.width, 0);
+    EXPECT_NEAR(info.texel_size, 0.1f, 1e-7);
+    const float vertices[9] = {2.5f, 0.0f, 1.5f, 3.2f, 1.0f, 0.4f, 0.9f, 2.0f, 2.9f};
+    foldvr_vertex_attributes attributes[3];
+    ASSERT_EQ(foldvr_prepare_vertices(open.package, vertices, 3, 5, attributes), FOLDVR_OK);
+    const double c = std::cos(kMotion.angle), s = std::sin(kMotion.angle);
+    for (int i = 0; i < 3; ++i) {
+        const glm::dvec2 expected = kMotion({vertices[3 * i], vertices[3 * i + 2]});
+        EXPECT_NEAR(attributes[i].mapped[0], expected.x, 1e-5);
+        EXPECT_NEAR(attributes[i].jacobian[0], c, 1e-5);  // column-major: J = R
+        EXPECT_NEAR(attributes[i].jacobian[1], s, 1e-5);
+        EXPECT_NEAR(attributes[i].jacobian[2], -s, 1e-5);
+        float out[3];
+        ASSERT_EQ(foldvr_redirect_vertex(open.package, window, &vertices[3 * i], &attributes[i], out), FOLDVR_OK);
+        EXPECT_NEAR(out[0], expected.x, 1e-4);
+        EXPECT_EQ(out[1], vertices[3 * i + 1]);
+        EXPECT_NEAR(out[2], expected.y, 1e-4);
+    }
+    foldvr_feature_window_destroy(window);
+}
+
+TEST(RuntimeCApi, TrackingInvertsTheFoldingAndTurnsTheHeadingBack) {
+    const OpenPackage open(test::rigidPackage(4, 3, kMotion));
+    foldvr_tracker* tracker = nullptr;
+    ASSERT_EQ(foldvr_tracker_create(open.package, 0, &tracker), FOLDVR_OK);
+    // Walk the virtual row z = 0.5 physically, from quad 0 to the last column.
+    for (double x = 0.2; x < 3.9; x += 0.25) {
+        const glm::dvec2 physical = kMotion({x, 0.5});
+        const float at[2] = {float(physical.x), float(physical.y)};
+        foldvr_tracked_pose pose;
+        ASSERT_EQ(foldvr_tracker_update(tracker, at, 30.0f, &pose), FOLDVR_OK);
+        EXPECT_EQ(pose.on_mesh, 1);
+        EXPECT_EQ(pose.quad, int(x));  // row 0: quad index = column
+        EXPECT_NEAR(pose.virtual_xz[0], x, 1e-4);
+        EXPECT_NEAR(pose.virtual_xz[1], 0.5, 1e-4);
+        // The folding turns headings by 0.7 rad from x toward z: clockwise seen from above, a yaw of -40.1 degrees.
+        // The virtual heading is the physical one turned back.
+        EXPECT_NEAR(pose.virtual_yaw_degrees, 30.0 + kMotion.angle * 180.0 / M_PI, 1e-3);
+    }
+    foldvr_tracker_destroy(tracker);
+}
+
+TEST(RuntimeCApi, TrianglesNearAreThoseHomedInQuadsWithinTheRadius) {
+    Package p = test::rigidPackage(12, 1, {}, 24);  // 12 quads in a row, triangle t homed in quad t % 12
+    p.info.render.geodesicRadius = 2.0;
+    const OpenPackage open(p, "row.fvrpkg");
+    const float user[2] = {0.5f, 0.5f};
+    const size_t n = foldvr_triangles_near(open.package, 0, user, nullptr, 0);
+    std::vector<uint32_t> triangles(n);
+    ASSERT_EQ(foldvr_triangles_near(open.package, 0, user, triangles.data(), n), n);
+    // Quads 0, 1, 2 have centroids within 2 m along the row: triangles 0-2 and 12-14.
+    EXPECT_EQ(triangles, (std::vector<uint32_t>{0, 1, 2, 12, 13, 14}));
+}
+
+TEST(RuntimeCApi, ErrorsAreStatusesWithMessages) {
+    foldvr_package* package = reinterpret_cast<foldvr_package*>(1);
+    EXPECT_EQ(foldvr_package_open("/nonexistent/p.fvrpkg", &package), FOLDVR_ERROR_INPUT);
+    EXPECT_EQ(package, nullptr);
+    EXPECT_NE(std::string(foldvr_last_error()).find("/nonexistent/p.fvrpkg"), std::string::npos);
+    const auto truncated = test::scratchDir() / "truncated.fvrpkg";
+    const std::string bytes = encodePackage(test::rigidPackage(2, 2, {}));
+    test::writeFile(truncated, bytes.substr(0, bytes.size() / 2));
+    EXPECT_EQ(foldvr_package_open(truncated.c_str(), &package), FOLDVR_ERROR_INPUT);
+    EXPECT_NE(std::string(foldvr_last_error()).find("truncated"), std::string::npos) << foldvr_last_error();
+    EXPECT_EQ(foldvr_package_open(nullptr, &package), FOLDVR_ERROR_ARGUMENT);
+    const OpenPackage open(test::rigidPackage(2, 2, {}));
+    foldvr_tracker* tracker = nullptr;
+    EXPECT_EQ(foldvr_tracker_create(open.package, 99, &tracker), FOLDVR_ERROR_ARGUMENT);
+    EXPECT_NE(std::string(foldvr_last_error()).find("no quad 99"), std::string::npos);
+    const float nan[2] = {std::nanf(""), 0.0f};
+    ASSERT_EQ(foldvr_tracker_create(open.package, 0, &tracker), FOLDVR_OK);
+    foldvr_tracked_pose pose;
+    EXPECT_EQ(foldvr_tracker_update(tracker, nan, 0.0f, &pose), FOLDVR_ERROR_ARGUMENT);
+    foldvr_tracker_destroy(tracker);
+    EXPECT_EQ(foldvr_map_point(nullptr, nan, nullptr), FOLDVR_ERROR_ARGUMENT);
+    foldvr_package_close(nullptr);  // harmless
+}
+
+TEST(RuntimeCApi, GlslDeclaresTheRefinement) {
+    const std::string glsl = foldvr_redirection_glsl();
+    for (const char* name : {"vec2 foldvrRefine(vec2 p, vec2 mapped, vec2 localMaxMapped, vec4 jacobian)", "uFoldvrFeatureBuffer",
+                             "uFoldvrOrigin", "uFoldvrOffset", "uFoldvrTexelSize", "uFoldvrSize", "uFoldvrEpsilon", "uFoldvrSMax"})
+        EXPECT_NE(glsl.find(name), std::string::npos) << name;
+    EXPECT_NE(glsl.rfind("#version", 0), 0u);  // the engine's shader has its own
+    EXPECT_EQ(glsl.find("\n#version"), std::string::npos);
+}
+
+TEST(RuntimeCApi, OnePackageReadFromManyThreads) {
+    const OpenPackage open(test::rigidPackage(6, 4, kMotion));
+    std::vector<float> points;
+    for (int i = 0; i < 2000; ++i) points.insert(points.end(), {float(i % 61) * 0.1f - 0.5f, 1.0f, float(i % 43) * 0.1f - 0.2f});
+    std::vector<float> sequential(points.size());
+    ASSERT_EQ(foldvr_map_points(open.package, points.data(), points.size() / 3, sequential.data()), FOLDVR_OK);
+    std::vector<std::vector<float>> results(4, std::vector<float>(points.size()));
+    std::vector<std::thread> threads;
+    for (auto& r : results)
+        threads.emplace_back([&] { foldvr_map_points(open.package, points.data(), points.size() / 3, r.data()); });
+    for (auto& t : threads) t.join();
+    for (const auto& r : results) EXPECT_EQ(r, sequential);
+}
+
+}  // namespace
+}  // namespace foldvr
