@@ -16,7 +16,8 @@ option(FOLDVR_WERROR "Treat warnings in FoldVR's own code as errors" OFF)
 option(FOLDVR_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
 if(FOLDVR_SANITIZE)
   # Whole program, so that containers crossing library boundaries are instrumented alike.
-  add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer -g)
+  # No recovery: the first finding fails the run (CI), with a stack trace.
+  add_compile_options(-fsanitize=address,undefined -fno-sanitize-recover=all -fno-omit-frame-pointer -g)
   add_link_options(-fsanitize=address,undefined)
 endif()
 

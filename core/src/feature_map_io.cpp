@@ -3,6 +3,7 @@
 #include <cstring>
 
 #include "foldvr/atomic_file.h"
+#include "foldvr/binary_io.h"
 #include "foldvr/errors.h"
 
 namespace foldvr {
@@ -10,15 +11,6 @@ namespace {
 
 constexpr char kMagic[8] = {'F', 'O', 'L', 'D', 'V', 'R', 'F', 'M'};
 constexpr size_t kHeaderSize = 8 + 4 + 4 + 4 + 8 + 8 + 8;  // magic, version, page size, pages, texels, used, charts
-
-std::uint64_t fnv1a(const char* data, size_t size) {
-    std::uint64_t h = 1469598103934665603ull;
-    for (size_t i = 0; i < size; ++i) {
-        h ^= static_cast<unsigned char>(data[i]);
-        h *= 1099511628211ull;
-    }
-    return h;
-}
 
 template <class T> void put(std::string& out, T value) { out.append(reinterpret_cast<const char*>(&value), sizeof value); }
 template <class T> T get(const std::string& in, size_t& at) {
@@ -42,12 +34,13 @@ void saveFeatureMap(const std::string& path, const Atlas& atlas, const FeatureMa
     put(bytes, std::uint64_t(atlas.chartCount));
     bytes.append(reinterpret_cast<const char*>(map.f.data()), texels * sizeof(float));
     bytes.append(reinterpret_cast<const char*>(map.g.data()), texels * sizeof(float));
-    put(bytes, fnv1a(bytes.data(), bytes.size()));
+    put(bytes, fnv1a64(bytes.data(), bytes.size()));
     writeFileAtomically(path, bytes);
 }
 
-FeatureMapFile loadFeatureMap(const std::string& path) {
-    const std::string bytes = readWholeFile(path);
+FeatureMapFile loadFeatureMap(const std::string& path) { return decodeFeatureMap(readWholeFile(path), path); }
+
+FeatureMapFile decodeFeatureMap(const std::string& bytes, const std::string& path) {
     if (bytes.size() < kHeaderSize + 8 || std::memcmp(bytes.data(), kMagic, 8) != 0)
         throw InputError(path, "not a FoldVR feature map (bad header)");
     size_t at = 8;
@@ -66,7 +59,7 @@ FeatureMapFile loadFeatureMap(const std::string& path) {
         throw InputError(path, "feature map header is inconsistent with its size (truncated or corrupt)");
     if (bytes.size() != kHeaderSize + texels * 8 + 8) throw InputError(path, "feature map is truncated or has trailing data");
     size_t checksumAt = bytes.size() - 8;
-    if (get<std::uint64_t>(bytes, checksumAt) != fnv1a(bytes.data(), bytes.size() - 8))
+    if (get<std::uint64_t>(bytes, checksumAt) != fnv1a64(bytes.data(), bytes.size() - 8))
         throw InputError(path, "feature map checksum mismatch (the file is corrupt); bake again");
     file.map.f.resize(texels);
     file.map.g.resize(texels);

@@ -4,11 +4,14 @@
 
 #include <tiny_gltf.h>
 
+#include <opencv2/imgproc.hpp>
+
 #include <cmath>
 #include <cstring>
 #include <filesystem>
 #include <fstream>
 #include <functional>
+#include <limits>
 #include <optional>
 
 #include <glm/gtc/matrix_inverse.hpp>
@@ -17,6 +20,7 @@
 #include <glm/gtc/type_ptr.hpp>
 #include <glm/mat4x4.hpp>
 
+#include "foldvr/atomic_file.h"
 #include "foldvr/context.h"
 #include "foldvr/errors.h"
 
@@ -117,7 +121,23 @@ private:
             if (channels == 2) { v[3] = v[1]; v[1] = v[2] = v[0]; }
             std::memcpy(&out.rgba[p * 4], v, 4);
         }
+        if (std::max(out.width, out.height) > options_.maxTextureSide) downscale(out);
         return out;
+    }
+
+    // Scales an image down so that its longer side is maxTextureSide (OpenCV's area filter averages the texels
+    // each new texel covers: no aliasing), with a warning naming it.
+    void downscale(SceneImage& image) const {
+        const double scale = double(options_.maxTextureSide) / std::max(image.width, image.height);
+        const int width = std::max(1, int(std::lround(image.width * scale))), height = std::max(1, int(std::lround(image.height * scale)));
+        const cv::Mat in(image.height, image.width, CV_8UC4, image.rgba.data());
+        cv::Mat out;
+        cv::resize(in, out, cv::Size(width, height), 0, 0, cv::INTER_AREA);
+        context_.warn(path_ + ": image '" + image.name + "' is " + std::to_string(image.width) + " x " + std::to_string(image.height) +
+                      ", scaled down to " + std::to_string(width) + " x " + std::to_string(height) + " (GltfLoadOptions::maxTextureSide)");
+        image.width = width;
+        image.height = height;
+        image.rgba.assign(out.data, out.data + size_t(width) * size_t(height) * 4);
     }
 
     glm::dmat4 localTransform(const tinygltf::Node& node, int index) const {
@@ -311,13 +331,6 @@ private:
     int skippedModes_ = 0;
 };
 
-bool looksBinary(const std::string& path) {
-    std::ifstream in(path, std::ios::binary);
-    char magic[4] = {};
-    in.read(magic, 4);
-    return in.gcount() == 4 && std::memcmp(magic, "glTF", 4) == 0;
-}
-
 std::string firstLine(std::string text) {
     while (!text.empty() && (text.back() == '\n' || text.back() == '\r' || text.back() == ' ')) text.pop_back();
     for (char& ch : text)
@@ -331,6 +344,16 @@ Scene loadGltf(const std::string& path, Context& context, const GltfLoadOptions&
     std::error_code ec;
     if (!std::filesystem::exists(path, ec)) throw InputError(path, "file not found");
     if (std::filesystem::is_directory(path, ec)) throw InputError(path, "is a folder, not a glTF file");
+    const auto size = std::filesystem::file_size(path, ec);
+    if (!ec && size > options.maxFileBytes)
+        throw InputError(path, "is " + std::to_string(size >> 20) + " MiB, above the limit of " + std::to_string(options.maxFileBytes >> 20) +
+                                   " MiB (GltfLoadOptions::maxFileBytes)");
+    const std::string base = std::filesystem::path(path).parent_path().string();
+    return parseGltf(readWholeFile(path), base.empty() ? "." : base, path, context, options);
+}
+
+Scene parseGltf(const std::string& bytes, const std::string& baseDir, const std::string& path, Context& context,
+                const GltfLoadOptions& options) {
     tinygltf::TinyGLTF loader;
     if (!options.loadImages) {
         loader.SetImageLoader([](tinygltf::Image*, const int, std::string*, std::string*, int, int, const unsigned char*, int, void*) { return true; }, nullptr);
@@ -338,9 +361,12 @@ Scene loadGltf(const std::string& path, Context& context, const GltfLoadOptions&
     tinygltf::Model model;
     std::string err, warn;
     bool ok = false;
+    const bool binary = bytes.size() >= 4 && std::memcmp(bytes.data(), "glTF", 4) == 0;
+    if (bytes.size() > std::numeric_limits<unsigned int>::max()) throw InputError(path, "is too large for the glTF reader");
     try {
-        ok = looksBinary(path) ? loader.LoadBinaryFromFile(&model, &err, &warn, path)
-                               : loader.LoadASCIIFromFile(&model, &err, &warn, path);
+        ok = binary ? loader.LoadBinaryFromMemory(&model, &err, &warn, reinterpret_cast<const unsigned char*>(bytes.data()),
+                                                  static_cast<unsigned int>(bytes.size()), baseDir)
+                    : loader.LoadASCIIFromString(&model, &err, &warn, bytes.data(), static_cast<unsigned int>(bytes.size()), baseDir);
     } catch (const std::exception& e) {
         // tinygltf's JSON layer can throw on malformed documents.
         throw InputError(path, std::string("not a valid glTF file: ") + e.what());

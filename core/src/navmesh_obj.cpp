@@ -1,6 +1,7 @@
 // OBJ import/export for navigation meshes: only "v" and "f" carry data; texture, normal, group and material
 // statements are skipped. Non-finite coordinates parse (validation reports them as NonFinite), malformed ones do not.
 #include <charconv>
+#include <filesystem>
 #include <cstdint>
 #include <limits>
 #include <string>
@@ -43,7 +44,7 @@ std::string quoted(std::string_view token) {
 
 class ObjParser {
 public:
-    explicit ObjParser(const std::string& sourceName) : sourceName_(sourceName) {}
+    ObjParser(const std::string& sourceName, const ObjLimits& limits) : sourceName_(sourceName), limits_(limits) {}
 
     RawPolygonMesh parse(std::string_view text) {
         if (text.substr(0, 3) == "\xEF\xBB\xBF") text.remove_prefix(3);  // UTF-8 byte order mark
@@ -93,6 +94,8 @@ private:
     void parseVertex(const std::vector<std::string_view>& tokens) {
         // "v x y z [w]" or "v x y z r g b" (vertex colours); only x, y, z matter.
         if (tokens.size() < 4) fail("a vertex needs three coordinates");
+        if (mesh_.vertices.size() >= limits_.maxVertices)
+            fail("more than " + std::to_string(limits_.maxVertices) + " vertices, the limit for a navigation mesh (ObjLimits::maxVertices)");
         mesh_.vertices.emplace_back(parseCoordinate(tokens[1]), parseCoordinate(tokens[2]), parseCoordinate(tokens[3]));
     }
 
@@ -113,13 +116,19 @@ private:
     }
 
     void parseFace(const std::vector<std::string_view>& tokens) {
+        if (mesh_.faces.size() >= limits_.maxFaces)
+            fail("more than " + std::to_string(limits_.maxFaces) + " faces, the limit for a navigation mesh (ObjLimits::maxFaces)");
+        if (tokens.size() - 1 > kMaxFaceCorners) fail("a face with " + std::to_string(tokens.size() - 1) + " corners");
         std::vector<int> face;
         face.reserve(tokens.size() - 1);
         for (size_t i = 1; i < tokens.size(); ++i) face.push_back(parseIndex(tokens[i]));
         mesh_.faces.push_back(std::move(face));
     }
 
+    // Navigation-mesh faces are quads; validation names other polygons, but a face of millions of corners is garbage.
+    static constexpr size_t kMaxFaceCorners = 1024;
     const std::string& sourceName_;
+    const ObjLimits& limits_;
     int lineNumber_ = 0;
     RawPolygonMesh mesh_;
 };
@@ -133,11 +142,18 @@ void appendDouble(std::string& out, double value) {
 
 }  // namespace
 
-RawPolygonMesh parseObj(const std::string& text, const std::string& sourceName) {
-    return ObjParser(sourceName).parse(text);
+RawPolygonMesh parseObj(const std::string& text, const std::string& sourceName, const ObjLimits& limits) {
+    return ObjParser(sourceName, limits).parse(text);
 }
 
-RawPolygonMesh readObj(const std::string& path) { return parseObj(readWholeFile(path), path); }
+RawPolygonMesh readObj(const std::string& path, const ObjLimits& limits) {
+    std::error_code ec;
+    const auto size = std::filesystem::file_size(path, ec);
+    if (!ec && size > limits.maxFileBytes)
+        throw InputError(path, "is " + std::to_string(size >> 20) + " MiB, above the limit of " + std::to_string(limits.maxFileBytes >> 20) +
+                                   " MiB for a navigation mesh (ObjLimits::maxFileBytes)");
+    return parseObj(readWholeFile(path), path, limits);
+}
 
 void writeObj(const std::string& path, const RawPolygonMesh& mesh) {
     for (size_t f = 0; f < mesh.faces.size(); ++f)

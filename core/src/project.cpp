@@ -202,6 +202,12 @@ void validateParameters(const Project& project, const std::string& source) {
 }
 
 Project loadProject(const std::string& path) {
+    // A project file is a few kilobytes; anything this large is not one (and would only be slow to parse).
+    constexpr std::uintmax_t kMaxProjectBytes = 16u << 20;
+    std::error_code ec;
+    const auto size = fs::file_size(path, ec);
+    if (!ec && size > kMaxProjectBytes)
+        throw InputError(path, "is " + std::to_string(size >> 20) + " MiB: not a FoldVR project (they are a few kB; the limit is 16 MiB)");
     Project p = parseProject(readWholeFile(path), path);
     p.file = fs::absolute(path).lexically_normal().string();
     return p;

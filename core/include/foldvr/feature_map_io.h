@@ -20,6 +20,8 @@ struct FeatureMapFile {
 void saveFeatureMap(const std::string& path, const Atlas& atlas, const FeatureMap& map);
 // Throws InputError naming the file for a missing, truncated, corrupted (checksum) or wrong-version file.
 FeatureMapFile loadFeatureMap(const std::string& path);
+// The same from the file's bytes; `path` names them in errors.
+FeatureMapFile decodeFeatureMap(const std::string& bytes, const std::string& path);
 // True when the file was made for this atlas layout.
 bool matchesAtlas(const FeatureMapFile& file, const Atlas& atlas);
 

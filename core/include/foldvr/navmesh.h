@@ -3,6 +3,7 @@
 // Top view: a 3D point (x, y, z) maps to the 2D point (x, z); faces are counter-clockwise seen from +Y.
 // Topology lives in OpenMesh (navmesh_topology.h); this header stays light so every module can include it.
 #include <array>
+#include <cstdint>
 #include <memory>
 #include <string>
 #include <vector>
@@ -69,8 +70,15 @@ NavMeshReport validateNavMesh(const RawPolygonMesh& mesh, const NavMeshLimits& l
 // OBJ import/export ("v x y z", "f a b c d", with a/b/c/d possibly written as a/t/n; negative indices allowed).
 // readObj throws InputError naming the file and the line for unreadable files or malformed lines.
 // writeObj is atomic (see atomic_file.h) and keeps vertex and face order.
-RawPolygonMesh readObj(const std::string& path);
-RawPolygonMesh parseObj(const std::string& text, const std::string& sourceName);
+// Limits against hostile or mistaken files (docs/robustness.md). The largest shared navigation mesh has 3 200
+// quads; a 0.25 m grid over a 250 x 250 m floor has 1 million, the default face limit.
+struct ObjLimits {
+    size_t maxVertices = 4'000'000;
+    size_t maxFaces = 1'000'000;
+    std::uint64_t maxFileBytes = std::uint64_t(1) << 30;  // 1 GiB: refused before reading
+};
+RawPolygonMesh readObj(const std::string& path, const ObjLimits& limits = {});
+RawPolygonMesh parseObj(const std::string& text, const std::string& sourceName, const ObjLimits& limits = {});
 void writeObj(const std::string& path, const RawPolygonMesh& mesh);
 
 struct NavMeshTopology;  // OpenMesh data; see navmesh_topology.h
