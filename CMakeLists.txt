@@ -21,6 +21,15 @@ if(FOLDVR_SANITIZE)
   add_link_options(-fsanitize=address,undefined)
 endif()
 
+option(FOLDVR_FUZZ "Build the libFuzzer targets in tests/fuzz (clang only; docs/robustness.md)" OFF)
+if(FOLDVR_FUZZ)
+  if(NOT CMAKE_CXX_COMPILER_ID STREQUAL "Clang")
+    message(FATAL_ERROR "FOLDVR_FUZZ needs clang (CC=clang CXX=clang++): libFuzzer is part of clang")
+  endif()
+  # Coverage instrumentation everywhere, libFuzzer's main only in the fuzz_* targets.
+  add_compile_options(-fsanitize=fuzzer-no-link)
+endif()
+
 find_program(CCACHE_PROGRAM ccache)
 if(CCACHE_PROGRAM)
   set(CMAKE_CXX_COMPILER_LAUNCHER "${CCACHE_PROGRAM}")

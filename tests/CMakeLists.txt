@@ -32,3 +32,5 @@ if(FOLDVR_BUILD_EDITOR)
   target_compile_definitions(foldvr_cli_tests PRIVATE FOLDVR_EXECUTABLE="$<TARGET_FILE:foldvr>"
     FOLDVR_MINIMAL_PLAYER="$<TARGET_FILE:foldvr_minimal_player>")
 endif()
+
+add_subdirectory(fuzz)

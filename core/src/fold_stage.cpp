@@ -146,10 +146,9 @@ void saveFoldResult(const std::string& folder, const NavMesh& navmesh, const Fol
         const auto q = navmesh.faceVertices(int(f));
         folded.faces.push_back({q[0], q[1], q[2], q[3]});
     }
-    writeObj((std::filesystem::path(folder) / "folded_navmesh.obj").string(), folded);
-
     using nlohmann::json;
-    json masses = json::array(), springs = json::array(), pairs = json::array();
+    json masses = json::array(), springs = json::array(), pairs = json::array(), vertices = json::array();
+    for (const glm::dvec2& v : run.folded.vertices) vertices.push_back(point(v));
     const MassSpringSystem& s = result.system;
     for (size_t i = 0; i < s.massCount(); ++i)
         masses.push_back({{"rest", point(s.rest[i])}, {"position", point(run.report.positions[i])}, {"sensitivity", result.sensitivity[i]},
@@ -167,10 +166,14 @@ void saveFoldResult(const std::string& folder, const NavMesh& navmesh, const Fol
                       {"sensitivity_seconds", result.sensitivitySeconds},
                       {"with_feature_guidance", summaryJson(result.withGuidance)},
                       {"without_feature_guidance", summaryJson(result.withoutGuidance)},
+                      {"vertices", vertices},
                       {"masses", masses},
                       {"springs", springs},
                       {"spring_pairs", pairs}};
+    // fold.json alone holds the result (M' and the masses), written atomically: a fold killed at any point leaves
+    // either the previous fold.json or the new one, whole. The OBJ beside it is an export for other tools.
     writeFileAtomically((std::filesystem::path(folder) / "fold.json").string(), doc.dump(1) + "\n");
+    writeObj((std::filesystem::path(folder) / "folded_navmesh.obj").string(), folded);
 }
 
 StoredFolding loadFolding(const std::string& folder, const NavMesh& navmesh) {
@@ -178,13 +181,24 @@ StoredFolding loadFolding(const std::string& folder, const NavMesh& navmesh) {
     const std::string objPath = (fs::path(folder) / "folded_navmesh.obj").string();
     const std::string jsonPath = (fs::path(folder) / "fold.json").string();
     StoredFolding stored;
-    const RawPolygonMesh folded = readObj(objPath);
-    if (folded.vertices.size() != navmesh.vertexCount() || folded.faces.size() != navmesh.faceCount())
-        throw InputError(objPath, "does not match the project's navigation mesh (fold again)");
-    for (const glm::dvec3& v : folded.vertices) stored.vertices.emplace_back(v.x, v.z);
     const nlohmann::json doc = nlohmann::json::parse(readWholeFile(jsonPath), nullptr, false);
     if (doc.is_discarded() || !doc.is_object() || doc.value("format", "") != "foldvr-fold" || !doc.contains("masses") || !doc["masses"].is_array())
         throw InputError(jsonPath, "not a FoldVR fold result");
+    if (doc.contains("vertices")) {
+        const nlohmann::json& vertices = doc["vertices"];
+        if (!vertices.is_array() || vertices.size() != navmesh.vertexCount())
+            throw InputError(jsonPath, "its folded vertices do not match the project's navigation mesh (fold again)");
+        for (const auto& v : vertices) {
+            if (!v.is_array() || v.size() != 2 || !v[0].is_number() || !v[1].is_number())
+                throw InputError(jsonPath, "a folded vertex is not [x, z]");
+            stored.vertices.emplace_back(v[0].get<double>(), v[1].get<double>());
+        }
+    } else {  // results written before fold.json carried M' (format version 1 without "vertices")
+        const RawPolygonMesh folded = readObj(objPath);
+        if (folded.vertices.size() != navmesh.vertexCount() || folded.faces.size() != navmesh.faceCount())
+            throw InputError(objPath, "does not match the project's navigation mesh (fold again)");
+        for (const glm::dvec3& v : folded.vertices) stored.vertices.emplace_back(v.x, v.z);
+    }
     const size_t expected = navmesh.interiorEdges().size();
     if (doc["masses"].size() != expected)
         throw InputError(jsonPath, "holds " + std::to_string(doc["masses"].size()) + " masses, the navigation mesh has " +

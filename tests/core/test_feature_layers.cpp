@@ -340,7 +340,9 @@ TEST(FeatureLayers, DISABLED_Timing) {
     };
     const std::pair<const char*, const SyntheticView*> views[] = {
         {"plain room corner", &plain.view}, {"tiled room corner (0.25 m tiles)", &tiled.view}, {"uniform noise", &noisy}};
-    for (const auto& [name, v] : views) {
+    for (const auto& entry : views) {
+        const char* name = entry.first;
+        const SyntheticView* v = entry.second;  // a plain variable: clang 14 cannot capture structured bindings
         ImageFloat edges, unused;
         std::vector<ImageSegment> segments;
         time("salience", [&] { unused = ittiKochSalience(v->colour); });

@@ -1,9 +1,11 @@
 // Every loader refuses a truncated copy of a valid file at every length with an InputError: no crash, no hang
-// (meshoptimizer's truncated-input loops). The sanitizer build (issue 10) runs these too.
+// (meshoptimizer's truncated-input loops). The sanitizer build (.ci/sanitize) runs these too; the package's loop is in
+// tests/runtime/test_package_format.cpp.
 #include <gtest/gtest.h>
 
 #include "foldvr/context.h"
 #include "foldvr/errors.h"
+#include "foldvr/feature_map_io.h"
 #include "foldvr/gltf_loader.h"
 #include "foldvr/navmesh.h"
 #include "foldvr/project.h"
@@ -46,4 +48,11 @@ TEST(TruncatedInputs, ProjectAtEveryLength) {
     const std::string bytes = projectToJson(p);
     for (size_t length = 0; length + 2 < bytes.size(); ++length)
         EXPECT_THROW(parseProject(bytes.substr(0, length), "p.foldvr"), InputError) << "length " << length;
+}
+
+TEST(TruncatedInputs, FeatureMapAtEveryLength) {
+    const std::string bytes = test::readFile(test::sourcePath("tests/fuzz/corpus/feature_map/4x4_one_page.bin"));
+    ASSERT_EQ(decodeFeatureMap(bytes, "f.bin").map.f.size(), 16u);  // whole, it loads
+    for (size_t length = 0; length < bytes.size(); ++length)
+        EXPECT_THROW(decodeFeatureMap(bytes.substr(0, length), "f.bin"), InputError) << "length " << length;
 }

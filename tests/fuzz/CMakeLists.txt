@@ -1,0 +1,33 @@
+# Fuzz targets, one per loader (docs/robustness.md). Each builds two ways:
+#  - replay_<target>: the target with a plain main() that runs it over files; ctest replays the seed corpus
+#    (corpus/<target>/) and every past finding (regression/<target>/) in every build, sanitized ones included;
+#  - fuzz_<target> (FOLDVR_FUZZ=ON, clang only): linked with libFuzzer, for `.ci/fuzz TARGET SECONDS`.
+set(FOLDVR_FUZZ_TARGETS gltf obj project feature_map package)
+foreach(target IN LISTS FOLDVR_FUZZ_TARGETS)
+  if(target STREQUAL "package")
+    set(libraries foldvr::runtime)
+  else()
+    set(libraries foldvr::core)
+  endif()
+  add_executable(replay_${target} fuzz_${target}.cpp replay_main.cpp)
+  target_link_libraries(replay_${target} PRIVATE foldvr_warnings ${libraries})
+  # Seeds: corpus/<target>, plus the loader tests' own files where there are some.
+  set(inputs ${CMAKE_CURRENT_SOURCE_DIR}/corpus/${target})
+  if(target STREQUAL "gltf")
+    list(APPEND inputs ${FOLDVR_TEST_DATA_DIR}/gltf)
+  elseif(target STREQUAL "obj")
+    list(APPEND inputs ${FOLDVR_TEST_DATA_DIR}/navmesh)
+  elseif(target STREQUAL "project")
+    list(APPEND inputs ${PROJECT_SOURCE_DIR}/projects/underworks_warehouse/warehouse.foldvr)
+  endif()
+  if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/regression/${target})
+    list(APPEND inputs ${CMAKE_CURRENT_SOURCE_DIR}/regression/${target})
+  endif()
+  add_test(NAME fuzz_regression_${target} COMMAND replay_${target} ${inputs})
+  set_tests_properties(fuzz_regression_${target} PROPERTIES TIMEOUT 300)
+  if(FOLDVR_FUZZ)
+    add_executable(fuzz_${target} fuzz_${target}.cpp)
+    target_link_libraries(fuzz_${target} PRIVATE foldvr_warnings ${libraries})
+    target_link_options(fuzz_${target} PRIVATE -fsanitize=fuzzer)
+  endif()
+endforeach()
