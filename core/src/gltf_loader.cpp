@@ -258,12 +258,17 @@ private:
         std::vector<std::uint32_t> corners;
         if (prim.indices >= 0) {
             const AccessorView idx = view(prim.indices, where + " indices");
-            if (idx.components != 1 || idx.componentType == TINYGLTF_COMPONENT_TYPE_FLOAT) fail(where + ": indices are not scalar integers");
+            // glTF 2.0 (3.7.2.1): indices are unsigned byte, short or int scalars.
+            if (idx.components != 1 || (idx.componentType != TINYGLTF_COMPONENT_TYPE_UNSIGNED_BYTE &&
+                                         idx.componentType != TINYGLTF_COMPONENT_TYPE_UNSIGNED_SHORT &&
+                                         idx.componentType != TINYGLTF_COMPONENT_TYPE_UNSIGNED_INT))
+                fail(where + ": indices are not unsigned integer scalars");
             corners.resize(idx.count);
             for (size_t i = 0; i < idx.count; ++i) {
                 const double v = idx.get(i, 0);
                 if (v < 0 || v >= double(positions.count))
-                    fail(where + ": index " + std::to_string(size_t(v)) + " is out of range (" + std::to_string(positions.count) + " vertices)");
+                    fail(where + ": index " + std::to_string(static_cast<long long>(v)) + " is out of range (" + std::to_string(positions.count) +
+                         " vertices)");
                 corners[i] = std::uint32_t(v);
             }
         } else {

@@ -2,41 +2,20 @@
 
 #include <nlohmann/json.hpp>
 
-#include "foldvr/atlas.h"
 #include "foldvr/atomic_file.h"
-#include "foldvr/bezier_map.h"
 #include "foldvr/context.h"
 #include "foldvr/derived_results.h"
 #include "foldvr/errors.h"
-#include "foldvr/feature_map_io.h"
-#include "foldvr/fold_stage.h"
-#include "foldvr/gltf_loader.h"
-#include "foldvr/navmesh.h"
 #include "foldvr/project.h"
 #include "foldvr/redirection.h"
-#include "foldvr/scene.h"
+#include "foldvr/redirection_inputs.h"
 
 namespace foldvr {
 
 Package buildPackage(const Project& project, Context& context) {
+    const RedirectionInputs in = loadRedirectionInputs(project, context);
+    const Scene& scene = in.scene;
     const DerivedResults results(project);
-    if (results.status(Stage::Bake) != ResultStatus::Fresh)
-        throw InputError(results.pathOf("feature_map.bin"), std::string(toString(results.status(Stage::Bake))) +
-                                                                " feature map: run foldvr bake " + project.file + " (or export --update)");
-    if (results.status(Stage::Fold) != ResultStatus::Fresh)
-        throw InputError(results.pathOf("fold.json"), std::string(toString(results.status(Stage::Fold))) +
-                                                          " folding: run foldvr fold " + project.file + " (or export --update)");
-    const Scene scene = loadGltf(project.scenePath(), context);
-    const NavMesh navmesh = NavMesh::load(project.navmeshPath());
-    const StoredFolding folding = loadFolding(results.folder(), navmesh);
-    const BezierMap map(navmesh.quadMesh(), folding.vertices, folding.masses);
-    AtlasOptions atlasOptions;
-    atlasOptions.texelsPerMetre = project.bake.atlasTexelsPerMetre;
-    const Atlas atlas = buildAtlas(scene, atlasOptions, context);
-    const FeatureMapFile featureMap = loadFeatureMap(results.pathOf("feature_map.bin"));
-    if (!matchesAtlas(featureMap, atlas))
-        throw InputError(results.pathOf("feature_map.bin"), "does not match the scene's atlas: run foldvr bake --force " + project.file);
-
     Package p;
     p.info.render = project.render;
     p.info.space = project.space.corners();
@@ -47,15 +26,15 @@ Package buildPackage(const Project& project, Context& context) {
     p.info.navmeshFingerprint = fileFingerprint(project.navmeshPath());
     p.info.bakeFingerprint = results.storedFingerprint(Stage::Bake);
     p.info.foldFingerprint = results.storedFingerprint(Stage::Fold);
-    p.mesh = navmesh.quadMesh();
-    p.foldedVertices = folding.vertices;
-    p.foldedMidpoints = folding.masses;
-    p.featureBuffer = buildFeatureBuffer(scene, navmesh, map, atlas, featureMap.map, project.render, context);
-    p.atlasPageSize = atlas.pageSize;
-    p.atlasPageCount = atlas.pageCount;
-    p.atlasTexelsPerMetre = atlas.texelsPerMetre;
-    p.atlasF = featureMap.map.f;
-    p.cornerAtlasUv = atlas.cornerUv;
+    p.mesh = in.navmesh->quadMesh();
+    p.foldedVertices = in.folding.vertices;
+    p.foldedMidpoints = in.folding.masses;
+    p.featureBuffer = buildFeatureBuffer(scene, *in.navmesh, *in.map, in.atlas, in.featureMap.map, project.render, context);
+    p.atlasPageSize = in.atlas.pageSize;
+    p.atlasPageCount = in.atlas.pageCount;
+    p.atlasTexelsPerMetre = in.atlas.texelsPerMetre;
+    p.atlasF = in.featureMap.map.f;
+    p.cornerAtlasUv = in.atlas.cornerUv;
     // A triangle's home: the quad nearest to its centroid, as the redirected scene's first copy of it.
     p.triangleHome.resize(scene.triangleCount());
     for (size_t t = 0; t < scene.triangleCount(); ++t) {
@@ -64,7 +43,7 @@ Package buildPackage(const Project& project, Context& context) {
             const glm::vec3& v = scene.vertices[scene.indices[3 * t + size_t(k)]].position;
             c += glm::dvec2(v.x, v.z) / 3.0;
         }
-        p.triangleHome[t] = map.nearestQuad(c);
+        p.triangleHome[t] = in.map->nearestQuad(c);
     }
     p.manifest = packageManifest(project, p);
     return p;

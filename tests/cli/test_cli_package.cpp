@@ -19,6 +19,7 @@
 #include "foldvr/navmesh.h"
 #include "foldvr/project.h"
 #include "foldvr/redirection.h"
+#include "foldvr/redirection_inputs.h"
 
 namespace fs = std::filesystem;
 using foldvr::test::corridorProject;
@@ -30,16 +31,8 @@ namespace {
 // The redirected scene as `foldvr walk` builds it from the project's derived results.
 RedirectedScene projectRedirectedScene(const std::string& projectPath, Context& context) {
     const Project project = loadProject(projectPath);
-    const DerivedResults results(project);
-    const Scene scene = loadGltf(project.scenePath(), context);
-    const NavMesh navmesh = NavMesh::load(project.navmeshPath());
-    const StoredFolding folding = loadFolding(results.folder(), navmesh);
-    const BezierMap map(navmesh.quadMesh(), folding.vertices, folding.masses);
-    AtlasOptions options;
-    options.texelsPerMetre = project.bake.atlasTexelsPerMetre;
-    const Atlas atlas = buildAtlas(scene, options, context);
-    const FeatureMapFile featureMap = loadFeatureMap(results.pathOf("feature_map.bin"));
-    return buildRedirectedScene(scene, navmesh, map, atlas, featureMap.map, project.render, context);
+    const RedirectionInputs in = loadRedirectionInputs(project, context);
+    return buildRedirectedScene(in.scene, *in.navmesh, *in.map, in.atlas, in.featureMap.map, project.render, context);
 }
 
 double maxChannelDifference(const ImageRGBA8& a, const ImageRGBA8& b) {

@@ -9,28 +9,19 @@
 #include "foldvr/gltf_loader.h"
 #include "foldvr/package.h"
 #include "foldvr/plan_canvas.h"
+#include "foldvr/redirection_inputs.h"
 
 namespace foldvr::cli {
 
 RedirectionSession::RedirectionSession(const std::string& projectPath, Context& context) {
     const Project project = loadProject(projectPath);
     settings_ = {project.file, project.render, project.walk, project.bake.eyeHeight, project.space.corners()};
-    const DerivedResults results(project);
-    if (results.status(Stage::Bake) != ResultStatus::Fresh)
-        throw InputError(results.pathOf("feature_map.bin"), "no up-to-date feature map: run foldvr bake " + projectPath);
-    if (results.status(Stage::Fold) != ResultStatus::Fresh)
-        throw InputError(results.pathOf("fold.json"), "no up-to-date folding: run foldvr fold " + projectPath);
-    scene_ = loadGltf(project.scenePath(), context);
-    navmesh_ = std::make_unique<NavMesh>(NavMesh::load(project.navmeshPath()));
-    const StoredFolding folding = loadFolding(results.folder(), *navmesh_);
-    foldedVertices_ = folding.vertices;
-    map_ = std::make_unique<BezierMap>(navmesh_->quadMesh(), folding.vertices, folding.masses);
-    AtlasOptions atlasOptions;
-    atlasOptions.texelsPerMetre = project.bake.atlasTexelsPerMetre;
-    const Atlas atlas = buildAtlas(scene_, atlasOptions, context);
-    const FeatureMapFile map = loadFeatureMap(results.pathOf("feature_map.bin"));
-    if (!matchesAtlas(map, atlas)) throw InputError(results.pathOf("feature_map.bin"), "does not match the scene's atlas: run foldvr bake --force");
-    redirected_ = buildRedirectedScene(scene_, *navmesh_, *map_, atlas, map.map, project.render, context);
+    RedirectionInputs in = loadRedirectionInputs(project, context);
+    scene_ = std::move(in.scene);
+    navmesh_ = std::move(in.navmesh);
+    foldedVertices_ = in.folding.vertices;
+    map_ = std::move(in.map);
+    redirected_ = buildRedirectedScene(scene_, *navmesh_, *map_, in.atlas, in.featureMap.map, project.render, context);
     startRendering();
 }
 
