@@ -151,7 +151,23 @@ std::string projectToJson(const Project& project) {
     return root.dump(2) + "\n";
 }
 
+namespace {
+Project parseProjectDocument(const std::string& text, const std::string& source);
+}  // namespace
+
 Project parseProject(const std::string& text, const std::string& source) {
+    try {
+        return parseProjectDocument(text, source);
+    } catch (const json::exception& e) {
+        // Whatever nlohmann-json throws on a document it cannot take (a number beyond double, a field of another
+        // type where a string is read) is bad input, named as such.
+        throw InputError(source, std::string("not a valid project file (") + e.what() + ")");
+    }
+}
+
+namespace {
+
+Project parseProjectDocument(const std::string& text, const std::string& source) {
     json root;
     try {
         root = json::parse(text);
@@ -186,6 +202,8 @@ Project parseProject(const std::string& text, const std::string& source) {
     validateParameters(p, source);
     return p;
 }
+
+}  // namespace
 
 void validateParameters(const Project& project, const std::string& source) {
     Project copy = project;
