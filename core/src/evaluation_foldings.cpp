@@ -110,14 +110,18 @@ std::optional<EvaluationFoldings> loadEvaluationFoldings(const std::string& path
                                                          const MassSpringSystem& system) {
     if (!std::filesystem::exists(path)) return std::nullopt;
     const json doc = json::parse(readWholeFile(path), nullptr, false);
-    if (doc.is_discarded() || !doc.is_object() || doc.value("format", "") != "foldvr-evaluation-foldings")
-        throw InputError(path, "not a FoldVR evaluation foldings file");
-    EvaluationFoldings f;
-    f.foldFingerprint = doc.value("fold_fingerprint", "");
-    f.sensitivity = readNumbers(doc.value("sensitivity", json()), system.massCount(), path, "sensitivity");
-    f.withGuidance = readRun(doc.value("with_feature_guidance", json()), navmesh, system, path);
-    f.withoutGuidance = readRun(doc.value("without_feature_guidance", json()), navmesh, system, path);
-    return f;
+    try {
+        if (doc.is_discarded() || !doc.is_object() || doc.value("format", "") != "foldvr-evaluation-foldings")
+            throw InputError(path, "not a FoldVR evaluation foldings file");
+        EvaluationFoldings f;
+        f.foldFingerprint = doc.value("fold_fingerprint", "");
+        f.sensitivity = readNumbers(doc.value("sensitivity", json()), system.massCount(), path, "sensitivity");
+        f.withGuidance = readRun(doc.value("with_feature_guidance", json()), navmesh, system, path);
+        f.withoutGuidance = readRun(doc.value("without_feature_guidance", json()), navmesh, system, path);
+        return f;
+    } catch (const json::exception& e) {  // a field of another type than the format says
+        throw InputError(path, std::string("not a valid evaluation foldings file (") + e.what() + ")");
+    }
 }
 
 }  // namespace foldvr

@@ -176,7 +176,9 @@ void saveFoldResult(const std::string& folder, const NavMesh& navmesh, const Fol
     writeObj((std::filesystem::path(folder) / "folded_navmesh.obj").string(), folded);
 }
 
-StoredFolding loadFolding(const std::string& folder, const NavMesh& navmesh) {
+namespace {
+
+StoredFolding loadFoldingChecked(const std::string& folder, const NavMesh& navmesh) {
     namespace fs = std::filesystem;
     const std::string objPath = (fs::path(folder) / "folded_navmesh.obj").string();
     const std::string jsonPath = (fs::path(folder) / "fold.json").string();
@@ -214,6 +216,17 @@ StoredFolding loadFolding(const std::string& folder, const NavMesh& navmesh) {
     }
     stored.featureGuidance = doc.value("feature_guidance", true);
     return stored;
+}
+
+}  // namespace
+
+StoredFolding loadFolding(const std::string& folder, const NavMesh& navmesh) {
+    const std::string jsonPath = (std::filesystem::path(folder) / "fold.json").string();
+    try {
+        return loadFoldingChecked(folder, navmesh);
+    } catch (const nlohmann::json::exception& e) {  // a field of another type than the format says
+        throw InputError(jsonPath, std::string("not a valid fold result (") + e.what() + "): fold again");
+    }
 }
 
 std::string formatFoldSummary(const FoldStageResult& r) {

@@ -10,6 +10,7 @@
 #include "foldvr/context.h"
 #include "foldvr/errors.h"
 #include "foldvr/feature_map_io.h"
+#include "foldvr/fold_stage.h"
 #include "foldvr/gltf_loader.h"
 #include "foldvr/image.h"
 #include "foldvr/navmesh.h"
@@ -183,4 +184,19 @@ TEST(HostileInputs, FeatureMapDeclaringMoreTexelsThanItHolds) {
     // 65536^3 texels declared (and, wrapped, 0): refused before anything is allocated.
     bytes += std::string(64, '\0');
     EXPECT_THROW(decodeFeatureMap(bytes, "hostile.bin"), InputError);
+}
+
+TEST(HostileInputs, DerivedJsonWithFieldsOfAnotherTypeIsAnInputError) {
+    const auto dir = test::scratchDir();
+    const NavMesh mesh = NavMesh::load(test::dataPath("navmesh/valid/L_shape.obj").string());
+    for (const char* text : {"{\"format\": 5}", "{\"format\": [\"foldvr-fold\"]}",
+                             "{\"format\": \"foldvr-fold\", \"vertices\": 3, \"masses\": []}"}) {
+        test::writeFile(dir / "fold.json", text);
+        try {
+            loadFolding(dir.string(), mesh);
+            ADD_FAILURE() << "accepted " << text;
+        } catch (const InputError& e) {
+            EXPECT_NE(std::string(e.what()).find("fold.json"), std::string::npos) << e.what();
+        }
+    }
 }
