@@ -61,10 +61,13 @@ FeatureMapFile decodeFeatureMap(const std::string& bytes, const std::string& pat
     size_t checksumAt = bytes.size() - 8;
     if (get<std::uint64_t>(bytes, checksumAt) != fnv1a64(bytes.data(), bytes.size() - 8))
         throw InputError(path, "feature map checksum mismatch (the file is corrupt); bake again");
+    // (An empty scene's map has no texels: its vectors have no storage, and memcpy must not see their null data().)
     file.map.f.resize(texels);
     file.map.g.resize(texels);
-    std::memcpy(file.map.f.data(), bytes.data() + kHeaderSize, texels * sizeof(float));
-    std::memcpy(file.map.g.data(), bytes.data() + kHeaderSize + texels * 4, texels * sizeof(float));
+    if (texels > 0) {
+        std::memcpy(file.map.f.data(), bytes.data() + kHeaderSize, texels * sizeof(float));
+        std::memcpy(file.map.g.data(), bytes.data() + kHeaderSize + texels * 4, texels * sizeof(float));
+    }
     return file;
 }
 
