@@ -70,4 +70,13 @@ DistortionStatistics navMeshDistortion(const NavMesh& navmesh, const std::vector
     return distortionStatistics(perTriangle);
 }
 
+double median(std::vector<double> v) {
+    if (v.empty()) return 0.0;
+    const size_t mid = v.size() / 2;
+    std::nth_element(v.begin(), v.begin() + std::ptrdiff_t(mid), v.end());
+    if (v.size() % 2 == 1) return v[mid];
+    const double upper = v[mid];
+    return 0.5 * (upper + *std::max_element(v.begin(), v.begin() + std::ptrdiff_t(mid)));
+}
+
 }  // namespace foldvr

@@ -35,7 +35,9 @@ ordered_json table5(const RunMetrics& m) {
     return {{"delta_v_avg", number(m.deltaV.refinedAverage)},
             {"delta_v_max", number(m.deltaV.refinedMaximum)},
             {"delta_v_no_refinement_avg", number(m.deltaV.globalAverage)},
-            {"delta_v_no_refinement_max", number(m.deltaV.globalMaximum)}};
+            {"delta_v_no_refinement_max", number(m.deltaV.globalMaximum)},
+            {"delta_v_median", number(m.deltaV.refinedMedian)},
+            {"delta_v_no_refinement_median", number(m.deltaV.globalMedian)}};
 }
 ordered_json walking(const RunMetrics& m) {
     return {{"translation_gain_mean", number(m.path.gainMean)},

@@ -2,19 +2,11 @@
 
 #include <algorithm>
 
+#include "foldvr/distortion_metrics.h"
 #include "foldvr/errors.h"
 
 namespace foldvr {
 namespace {
-
-double medianOf(std::vector<double> v) {
-    if (v.empty()) return 0.0;
-    const size_t mid = v.size() / 2;
-    std::nth_element(v.begin(), v.begin() + std::ptrdiff_t(mid), v.end());
-    if (v.size() % 2 == 1) return v[mid];
-    const double upper = v[mid];
-    return 0.5 * (upper + *std::max_element(v.begin(), v.begin() + std::ptrdiff_t(mid)));
-}
 
 void add(AngleStatistics& s, double degrees) {
     s.average += degrees;
@@ -35,12 +27,12 @@ PathDistortion measurePathDistortion(const MassSpringSystem& system, const std::
     FOLDVR_CHECK(springLengthRatio.size() == system.springs.size(), "one length ratio per spring");
     FOLDVR_CHECK(sensitivity.empty() || sensitivity.size() == system.massCount(), "one sensitivity per mass");
     PathDistortion d;
-    const double median = medianOf(sensitivity);
+    const double medianSensitivity = median(sensitivity);
     size_t crumpled = 0;
     for (size_t p = 0; p < system.pairs.size(); ++p) {
         const double angle = pairAngleChange[p];
         add(d.all, angle);
-        if (!sensitivity.empty() && sensitivity[size_t(system.pairs[p].centre)] >= median) add(d.highSensitivity, angle);
+        if (!sensitivity.empty() && sensitivity[size_t(system.pairs[p].centre)] >= medianSensitivity) add(d.highSensitivity, angle);
         crumpled += angle > thresholds.crumpleAngleDegrees;
     }
     finish(d.all);

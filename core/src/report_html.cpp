@@ -107,7 +107,9 @@ std::string evaluationReportHtml(const EvaluationResult& r, const std::vector<Re
     html += table("Table 5: view-dependent distortion delta_v (mean over frames)",
                   row("with refinement, average", w.deltaV.refinedAverage, o.deltaV.refinedAverage, 3) +
                       row("with refinement, worst frame", w.deltaV.refinedMaximum, o.deltaV.refinedMaximum, 3) +
+                      row("with refinement, median (mean over frames)", w.deltaV.refinedMedian, o.deltaV.refinedMedian, 3) +
                       row("global map only, average", w.deltaV.globalAverage, o.deltaV.globalAverage, 3) +
+                      row("global map only, median (mean over frames)", w.deltaV.globalMedian, o.deltaV.globalMedian, 3) +
                       row("global map only, worst frame", w.deltaV.globalMaximum, o.deltaV.globalMaximum, 3));
     html += table("Walking distortion",
                   row("translation gain, mean", w.path.gainMean, o.path.gainMean, 3, false) +

@@ -135,6 +135,7 @@ FrameViewDistortion ViewDistortionMeter::measure(const WalkFrame& frame) const {
     global.refinement = false;
     const int w = m.options.width, h = m.options.height;
     FrameViewDistortion out;
+    std::vector<double> refinedScores, globalScores;
     for (const RedirectedBatch& batch : m.redirected.batches) {
         if (!drawn[size_t(batch.homeQuad)]) continue;
         for (std::uint32_t v = batch.firstVertex; v < batch.firstVertex + batch.vertexCount; v += 3) {
@@ -155,10 +156,16 @@ FrameViewDistortion ViewDistortionMeter::measure(const WalkFrame& frame) const {
             if (!std::isfinite(r) || !std::isfinite(g)) continue;
             out.refined += r;
             out.global += g;
+            refinedScores.push_back(r);
+            globalScores.push_back(g);
             ++out.triangles;
         }
     }
-    if (out.triangles) out.refined /= double(out.triangles), out.global /= double(out.triangles);
+    if (out.triangles) {
+        out.refined /= double(out.triangles), out.global /= double(out.triangles);
+        out.refinedMedian = median(refinedScores);
+        out.globalMedian = median(globalScores);
+    }
     return out;
 }
 
@@ -171,10 +178,15 @@ ViewDistortionSummary ViewDistortionMeter::measure(const std::vector<WalkFrame>&
         ++s.frames;
         s.refinedAverage += d.refined;
         s.globalAverage += d.global;
+        s.refinedMedian += d.refinedMedian;
+        s.globalMedian += d.globalMedian;
         s.refinedMaximum = std::max(s.refinedMaximum, d.refined);
         s.globalMaximum = std::max(s.globalMaximum, d.global);
     }
-    if (s.frames) s.refinedAverage /= double(s.frames), s.globalAverage /= double(s.frames);
+    if (s.frames) {
+        s.refinedAverage /= double(s.frames), s.globalAverage /= double(s.frames);
+        s.refinedMedian /= double(s.frames), s.globalMedian /= double(s.frames);
+    }
     return s;
 }
 

@@ -56,3 +56,10 @@ TEST(DistortionMetrics, ShearGivesItsLargestSingularValue) {
 TEST(DistortionMetrics, IdentityIsOne) {
     EXPECT_NEAR(sorkineDistortion(A, B, C, A, B, C), 1.0, 1e-12);
 }
+
+TEST(DistortionMetrics, MedianOfOddEvenAndNoValues) {
+    EXPECT_EQ(median({3.0, 1.0, 2.0}), 2.0);
+    EXPECT_EQ(median({4.0, 1.0, 3.0, 2.0}), 2.5);
+    EXPECT_EQ(median({1.0, 1000.0, 1.0}), 1.0);  // one outlier moves the mean to 334, not the median
+    EXPECT_EQ(median({}), 0.0);
+}

@@ -103,6 +103,8 @@ TEST(ViewDistortion, IdentityFoldingGivesOne) {
     EXPECT_NEAR(s.refinedAverage, 1.0, 1e-4);
     EXPECT_NEAR(s.globalAverage, 1.0, 1e-4);
     EXPECT_NEAR(s.refinedMaximum, 1.0, 1e-4);
+    EXPECT_NEAR(s.refinedMedian, 1.0, 1e-4);
+    EXPECT_NEAR(s.globalMedian, 1.0, 1e-4);
 }
 
 TEST(ViewDistortion, RigidFoldingGivesOne) {
@@ -120,6 +122,14 @@ TEST(ViewDistortion, ABentFoldingDistortsTheView) {
     ASSERT_GT(s.frames, 3u);
     EXPECT_GT(s.globalAverage, 1.01);
     EXPECT_GT(s.refinedAverage, 1.0);
+    // Every score is at least 1, so is every median; no median exceeds its frame's worst triangle, which the
+    // frame's average does not exceed either when the scores are all equal (here they are not).
+    for (const FrameViewDistortion& f : s.perFrame) {
+        if (!f.triangles) continue;
+        EXPECT_GE(f.globalMedian, 1.0);
+        EXPECT_GE(f.refinedMedian, 1.0);
+    }
+    EXPECT_GT(s.globalMedian, 1.0);
 }
 
 TEST(ViewDistortion, SeesTheFloorAheadButNotBehindTheEndWall) {

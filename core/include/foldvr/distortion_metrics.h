@@ -23,6 +23,8 @@ struct DistortionStatistics {
 
 // Average and maximum of per-triangle distortions; infinite ones (degenerate) are counted apart and left out.
 DistortionStatistics distortionStatistics(const std::vector<double>& values);
+// The median (the mean of the two middle values for an even count); 0 for no values.
+double median(std::vector<double> values);
 
 // delta_n (Table 4): every quad of M split along its diagonal 0-2 into two triangles, mapped to M' (`folded`: top
 // view positions indexed like M's vertices).

@@ -41,12 +41,16 @@ struct ViewDistortionOptions {
 struct FrameViewDistortion {
     double refined = 0.0;  // average delta_v with the refinement
     double global = 0.0;   // average delta_v with the global Bezier map only
+    // The medians over the same triangles: a few triangles seen nearly edge-on in the redirected frame score in the
+    // thousands and dominate the averages, while the median says what most of the frame looks like.
+    double refinedMedian = 0.0, globalMedian = 0.0;
     size_t triangles = 0;  // triangle copies scored (finite in both)
 };
 
 struct ViewDistortionSummary {
     double refinedAverage = 0.0, globalAverage = 0.0;  // mean over frames with at least one triangle
     double refinedMaximum = 0.0, globalMaximum = 0.0;  // of the per-frame averages
+    double refinedMedian = 0.0, globalMedian = 0.0;    // mean over those frames of the per-frame medians
     size_t frames = 0;                                // frames that counted
     std::vector<FrameViewDistortion> perFrame;
 };
