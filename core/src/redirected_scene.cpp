@@ -21,7 +21,6 @@
 #include "foldvr/navmesh.h"
 #include "foldvr/redirection.h"
 #include "foldvr/scene.h"
-#include "foldvr/feature_local_max.h"
 
 namespace foldvr {
 

@@ -5,7 +5,7 @@
 
 #include "foldvr/errors.h"
 #include "foldvr/redirect_vertex.h"
-#include "foldvr/feature_local_max.h"
+#include "feature_local_max.h"
 
 namespace foldvr {
 

@@ -1,7 +1,7 @@
 #pragma once
 // The local maximum of f in a square window, per texel of a top-view image (paper Alg. 3, lines 2-3): shared by the
-// whole-scene feature buffer (redirected_scene.cpp) and the per-frame one around the user
-// (redirect_feature_window.cpp), so that both find the same p_max wherever the window lies inside the image.
+// whole-scene feature buffer (completeFeatureBuffer) and the per-frame one around the user (featureBufferAround),
+// both in redirect_feature_window.cpp, so that both find the same p_max wherever the window lies inside the image.
 #include <algorithm>
 #include <cstddef>
 #include <deque>
