@@ -15,6 +15,7 @@
 #include "foldvr/navmesh.h"
 #include "foldvr/project.h"
 #include "foldvr/render/gl_context.h"
+#include "foldvr/render/bake_stage.h"
 #include "foldvr/render/layer_renderer.h"
 #include "foldvr/render/scene_view_source.h"
 
@@ -95,43 +96,28 @@ int runBake(int argc, char** argv) {
         return 0;
     }
 
-    ConsoleContext context(args.flag("verbose"));
-    const Scene scene = loadGltf(project.scenePath(), context);
-    const NavMesh navmesh = NavMesh::load(project.navmeshPath());
-    auto gl = createHeadlessContext();
-    const SceneGpu gpu(scene);
-    const SceneRenderer renderer;
-    SceneViewSource source(gpu, renderer);
-    FeatureBaker baker(scene, navmesh, project.bake, context);
-    std::printf("baking %zu viewpoints x 6 faces at %d px, %zu atlas texels (%d page(s) of %d^2), %zu triangles\n",
-                baker.viewpoints().size(), project.bake.viewResolution, size_t(baker.atlas().usedTexels), baker.atlas().pageCount,
-                baker.atlas().pageSize, scene.triangleCount());
     if (dumping) {
+        ConsoleContext context(args.flag("verbose"));
+        const Scene scene = loadGltf(project.scenePath(), context);
+        const NavMesh navmesh = NavMesh::load(project.navmeshPath());
+        auto gl = createHeadlessContext();
+        const SceneGpu gpu(scene);
+        const SceneRenderer renderer;
+        SceneViewSource source(gpu, renderer);
+        FeatureBaker baker(scene, navmesh, project.bake, context);
         const size_t n = baker.viewpoints().size();
         const std::vector<size_t> indices = args.value("views") ? parseIndices(*args.value("views"), n) : std::vector<size_t>{0, n / 2};
         dumpViews(baker, source, scene, project.bake, indices, *args.value("dump-views"));
         return 0;
     }
-
-    ProgressBar progress("viewpoints");
-    while (!baker.finished()) {
-        if (InterruptGuard::interrupted()) {
-            progress.finish();
-            throw Cancelled();  // nothing written: the previous feature map stays as it was
-        }
-        baker.step(source);
-        progress.update(baker.viewpointsDone(), baker.viewpoints().size());
-    }
-    progress.finish();
-    const FeatureMap map = baker.finish();
-    results.ensureFolder();
-    saveFeatureMap(mapPath, baker.atlas(), map);
-    results.markFresh(Stage::Bake);
-    const BakeTimings& t = baker.timings();
-    std::printf("wrote %s in %.1f s (atlas %.2f s, detail %.2f s, render %.2f s, salience %.2f s, edges/lines/corners %.2f s, "
-                "projection %.2f s, blur %.2f s)\n",
-                mapPath.c_str(), progress.elapsedSeconds(), t.atlas, t.detail, t.render, t.salience, t.edgesLinesCorners,
-                t.projection, t.blur);
+    StageConsole context(args.flag("verbose"));  // a progress bar per viewpoint; Ctrl-C becomes a cancel the bake polls
+    const BakeStageResult result = bakeProject(project, true, context);
+    context.done();
+    const BakeTimings& t = result.timings;
+    std::printf("wrote %s: %zu viewpoints in %.1f s (atlas %.2f s, detail %.2f s, render %.2f s, salience %.2f s, "
+                "edges/lines/corners %.2f s, projection %.2f s, blur %.2f s)\n",
+                result.mapPath.c_str(), result.viewpoints, result.seconds, t.atlas, t.detail, t.render, t.salience,
+                t.edgesLinesCorners, t.projection, t.blur);
     return 0;
 }
 

@@ -64,7 +64,7 @@ bool InterruptGuard::interrupted() { return gInterrupted.load(); }
 void StageConsole::progress(const std::string& stage, size_t done, size_t total) {
     if (stage != current_) {
         if (bar_) bar_->finish();
-        bar_ = std::make_unique<ProgressBar>(stage == "sensitivity" ? "masses (sensitivity)" : stage);
+        bar_ = std::make_unique<ProgressBar>(stage == "sensitivity" ? "masses (sensitivity)" : stage == "bake" ? "viewpoints" : stage);
         current_ = stage;
     }
     bar_->update(done, total);

@@ -32,6 +32,7 @@ public:
 // Ctrl-C (InterruptGuard) turned into a cancel request the stage polls.
 class StageConsole : public ConsoleContext {
 public:
+    explicit StageConsole(bool verbose = false) : ConsoleContext(verbose) {}
     void progress(const std::string& stage, size_t done, size_t total) override;
     void done();  // finishes the current bar
 

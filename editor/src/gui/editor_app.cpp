@@ -26,11 +26,11 @@
 #include "foldvr/render/scene_renderer.h"
 #include "foldvr/view_defaults.h"
 #include "gui/edit_journal.h"
-#include "gui/fold_job.h"
 #include "gui/folding_panel.h"
 #include "gui/generate_popup.h"
 #include "gui/layers_panel.h"
 #include "gui/parameters_panel.h"
+#include "gui/stage_jobs.h"
 #include "gui/status_bar.h"
 #include "gui/top_view_panel.h"
 
@@ -234,7 +234,7 @@ void frameSelection(OrbitCamera& orbit, const Document& doc, const TopViewPanel&
     orbit.distance = std::max(2.0, 1.2 * glm::length(hi - lo));
 }
 
-void drawSidePanel(Document* doc, LogContext& log, TopViewPanel& topView, GeneratePopup& generate, FoldJob& foldJob,
+void drawSidePanel(Document* doc, LogContext& log, TopViewPanel& topView, GeneratePopup& generate, StageJobs& jobs,
                    const Layout& layout) {
     ImGui::SetNextWindowPos(ImVec2(0, 0), ImGuiCond_FirstUseEver);
     ImGui::SetNextWindowSize(ImVec2(layout.sideWidth, std::round(layout.height * 0.45f)), ImGuiCond_FirstUseEver);
@@ -284,10 +284,10 @@ void drawSidePanel(Document* doc, LogContext& log, TopViewPanel& topView, Genera
             }
         }
         ImGui::TextWrapped("Results: %s", doc->resultStatus.c_str());
-        ImGui::SameLine();
-        foldJob.drawControls(doc->project, doc->dirty());
         if (ImGui::IsItemHovered())
             ImGui::SetTooltip("stale: an input or parameter changed since the result was made (the navigation mesh as saved)");
+        ImGui::SameLine();
+        jobs.drawControls(doc->project, doc->dirty());
     }
     ImGui::Separator();
     ImGui::TextUnformatted("Log");
@@ -356,7 +356,7 @@ int runEditorApp(const EditorOptions& options) {
         GeneratePopup generate(warn);
         FoldingPanel folding(warn);
         LayersPanel layers(warn);
-        FoldJob foldJob([&log](const std::string& message) { log.log(LogLevel::Info, message); });
+        StageJobs jobs([&log](const std::string& message) { log.log(LogLevel::Info, message); });
         StatusBar statusBar;
         if (!options.projectPath.empty()) {
             try {
@@ -388,8 +388,8 @@ int runEditorApp(const EditorOptions& options) {
             handleCameraInput(orbit);
             handleFlyKeys(orbit);
             if (doc) frameSelection(orbit, *doc, topView);
-            drawSidePanel(doc.get(), log, topView, generate, foldJob, layout);
-            if (foldJob.poll() && doc) doc->statusOfJson.clear();  // the results on disk changed
+            drawSidePanel(doc.get(), log, topView, generate, jobs, layout);
+            if (jobs.poll() && doc) doc->statusOfJson.clear();  // the results on disk changed
             if (doc) {
                 handleShortcuts(*doc, topView, log);
                 ImGui::SetNextWindowPos(ImVec2(0, std::round(layout.height * 0.45f)), ImGuiCond_FirstUseEver);
@@ -415,7 +415,7 @@ int runEditorApp(const EditorOptions& options) {
                 }
                 recordEdits(*doc);
             }
-            statusBar.draw({doc ? doc->name() : "", doc && doc->dirty(), foldJob.label(), foldJob.progress(),
+            statusBar.draw({doc ? doc->name() : "", doc && doc->dirty(), jobs.label(), jobs.progress(),
                             log.lines.empty() ? "" : log.lines.back()});
             ImGui::Render();
             if (windowTitle(doc.get()) != title) {
