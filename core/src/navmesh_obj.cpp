@@ -155,44 +155,37 @@ RawPolygonMesh readObj(const std::string& path, const ObjLimits& limits) {
     return parseObj(readWholeFile(path), path, limits);
 }
 
-void writeObj(const std::string& path, const RawPolygonMesh& mesh) {
+std::string objText(const RawPolygonMesh& mesh, const std::string& pathForErrors) {
     for (size_t f = 0; f < mesh.faces.size(); ++f)
         for (int v : mesh.faces[f])
             if (v < 0)  // OBJ cannot express it: a negative index would be read back as a relative one
-                throw InputError(path, "cannot save: face " + std::to_string(f + 1) + " refers to vertex " +
-                                           std::to_string(static_cast<long long>(v) + 1));
-    writeFileAtomically(path, [&](std::ostream& stream) {
-        std::string chunk;
-        chunk += "# FoldVR navigation mesh: " + std::to_string(mesh.vertices.size()) + " vertices, " +
-                 std::to_string(mesh.faces.size()) + " faces\n";
-        chunk += "# metres, Y up; faces are counter-clockwise seen from +Y\n";
-        const auto flushIfLarge = [&] {
-            if (chunk.size() > (1u << 16)) {
-                stream << chunk;
-                chunk.clear();
-            }
-        };
-        for (const glm::dvec3& v : mesh.vertices) {
-            chunk += "v ";
-            appendDouble(chunk, v.x);
-            chunk += ' ';
-            appendDouble(chunk, v.y);
-            chunk += ' ';
-            appendDouble(chunk, v.z);
-            chunk += '\n';
-            flushIfLarge();
+                throw InputError(pathForErrors, "cannot save: face " + std::to_string(f + 1) + " refers to vertex " +
+                                                    std::to_string(static_cast<long long>(v) + 1));
+    std::string text;
+    text.reserve(mesh.vertices.size() * 40 + mesh.faces.size() * 24);
+    text += "# FoldVR navigation mesh: " + std::to_string(mesh.vertices.size()) + " vertices, " +
+            std::to_string(mesh.faces.size()) + " faces\n";
+    text += "# metres, Y up; faces are counter-clockwise seen from +Y\n";
+    for (const glm::dvec3& v : mesh.vertices) {
+        text += "v ";
+        appendDouble(text, v.x);
+        text += ' ';
+        appendDouble(text, v.y);
+        text += ' ';
+        appendDouble(text, v.z);
+        text += '\n';
+    }
+    for (const std::vector<int>& face : mesh.faces) {
+        text += 'f';
+        for (int v : face) {
+            text += ' ';
+            text += std::to_string(static_cast<long long>(v) + 1);
         }
-        for (const std::vector<int>& face : mesh.faces) {
-            chunk += 'f';
-            for (int v : face) {
-                chunk += ' ';
-                chunk += std::to_string(static_cast<long long>(v) + 1);
-            }
-            chunk += '\n';
-            flushIfLarge();
-        }
-        stream << chunk;
-    });
+        text += '\n';
+    }
+    return text;
 }
+
+void writeObj(const std::string& path, const RawPolygonMesh& mesh) { writeFileAtomically(path, objText(mesh, path)); }
 
 }  // namespace foldvr

@@ -80,6 +80,8 @@ struct ObjLimits {
 RawPolygonMesh readObj(const std::string& path, const ObjLimits& limits = {});
 RawPolygonMesh parseObj(const std::string& text, const std::string& sourceName, const ObjLimits& limits = {});
 void writeObj(const std::string& path, const RawPolygonMesh& mesh);
+// The text writeObj writes (parseObj reads it back exactly); errors name `pathForErrors`.
+std::string objText(const RawPolygonMesh& mesh, const std::string& pathForErrors);
 
 struct NavMeshTopology;  // OpenMesh data; see navmesh_topology.h
 
