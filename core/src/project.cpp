@@ -249,3 +249,22 @@ Project makeProject(const std::string& projectPath, const std::string& scenePath
 }
 
 }  // namespace foldvr
+
+namespace foldvr {
+
+Project relocatedProject(const Project& project, const std::string& newFile, const std::string& newNavmesh) {
+    Project p = makeProject(newFile, project.scenePath(), newNavmesh, project.space);
+    p.bake = project.bake;
+    p.fold = project.fold;
+    p.render = project.render;
+    p.walk = project.walk;
+    p.evaluation = project.evaluation;
+    return p;
+}
+
+std::string navmeshPathBeside(const std::string& projectFile) {
+    const fs::path p = fs::absolute(projectFile).lexically_normal();
+    return (p.parent_path() / (p.stem().string() + ".navmesh.obj")).string();
+}
+
+}  // namespace foldvr

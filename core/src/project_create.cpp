@@ -4,6 +4,7 @@
 #include "foldvr/errors.h"
 #include "foldvr/gltf_loader.h"
 #include "foldvr/navmesh.h"
+#include "foldvr/navmesh_autogen.h"
 #include "foldvr/project.h"
 
 namespace foldvr {
@@ -24,6 +25,27 @@ Project createProject(const std::string& projectPath, const std::string& scenePa
     Project project = makeProject(projectPath, scenePath, navmeshPath, space);
     saveProject(project, projectPath);
     return project;
+}
+
+}  // namespace foldvr
+
+namespace foldvr {
+
+Project createProjectWithGeneratedNavMesh(const std::string& projectPath, const std::string& scenePath,
+                                          PhysicalSpace space, bool overwrite, Context& context) {
+    std::error_code ec;
+    if (!overwrite && std::filesystem::exists(projectPath, ec))
+        throw InputError(projectPath, "already exists (pass --force to overwrite it)");
+    const std::string navmeshPath = navmeshPathBeside(projectPath);
+    if (!overwrite && std::filesystem::exists(navmeshPath, ec))
+        throw InputError(navmeshPath, "already exists: pass it as the navigation mesh, or --force to replace it");
+    GltfLoadOptions quick;
+    quick.loadImages = false;
+    const Scene scene = loadGltf(scenePath, context, quick);
+    const GeneratedNavMesh generated = generateNavMesh(scene, NavMeshGenerationParameters{}, scenePath, context);
+    writeObj(navmeshPath, generated.mesh);
+    context.info("generated " + std::to_string(generated.keptCells) + " quads from the walkable floor into " + navmeshPath);
+    return createProject(projectPath, scenePath, navmeshPath, space, true, context);
 }
 
 }  // namespace foldvr

@@ -8,6 +8,8 @@
 #include <filesystem>
 
 #include "foldvr/image.h"
+#include "foldvr/navmesh.h"
+#include "foldvr/project.h"
 #include "cli/cli_support.h"
 
 namespace fs = std::filesystem;
@@ -121,6 +123,26 @@ TEST(Cli, NewThenRenderWritesARecognisableFrame) {
     EXPECT_GT(drawn, size_t(image.width * image.height * 9 / 10));
     EXPECT_GT(hi - lo, 40);
     EXPECT_TRUE(fs::exists(depth));
+}
+
+// Without --navmesh the mesh is generated from the floor beside the project; a second run refuses to overwrite it.
+TEST(Cli, NewWithoutANavigationMeshGeneratesOneFromTheFloor) {
+    const fs::path dir = foldvr::test::scratchDir();
+    const std::string project = (dir / "gen.foldvr").string();
+    Result r = runFoldvr("new " + project + " --scene " + sample("scene.gltf"));
+    ASSERT_EQ(r.exitCode, 0) << r.output;
+    const foldvr::Project p = foldvr::loadProject(project);
+    EXPECT_EQ(p.navmesh, "gen.navmesh.obj");
+    const foldvr::NavMesh mesh = foldvr::NavMesh::load(p.navmeshPath());
+    EXPECT_GT(mesh.faceCount(), 100u);  // the warehouse floor is ~1,700 m^2 of 1 m cells
+    const std::string meshBytes = foldvr::test::readFile(p.navmeshPath());
+    r = runFoldvr("new " + (dir / "gen2.foldvr").string() + " --scene " + sample("scene.gltf"));
+    EXPECT_EQ(r.exitCode, 0) << r.output;  // another project, its own mesh
+    fs::remove(project);
+    r = runFoldvr("new " + project + " --scene " + sample("scene.gltf"));
+    EXPECT_EQ(r.exitCode, 1) << r.output;
+    EXPECT_NE(r.output.find("gen.navmesh.obj"), std::string::npos) << r.output;
+    EXPECT_TRUE(foldvr::test::readFile(p.navmeshPath()) == meshBytes);
 }
 
 TEST(Cli, EditorOpensTheSampleProjectInAWindow) {

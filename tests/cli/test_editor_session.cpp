@@ -6,7 +6,6 @@
 //
 // ImGui 1.86 polls the mouse position once per frame and keeps key state only, so the script moves first and presses
 // later, and holds each pointer position, button and key for 0.3 s (several frames), longer when a try failed.
-// There is no layers panel yet, so the "switch layers" step is not part of the sessions.
 #include <fcntl.h>
 #include <poll.h>
 #include <signal.h>
@@ -203,9 +202,12 @@ public:
     }
 
     // Starts the editor with --frames 0 and waits until it drew its first frames (the title names the project).
-    bool open(const std::string& project, const std::string& png) {
-        editor_.start({FOLDVR_EXECUTABLE, "editor", project, "--size", "1280x800", "--frames", "0", "--screenshot", png},
-                      log(), display_);
+    bool open(const std::string& project, const std::string& png, const std::vector<std::string>& extraArgs = {}) {
+        std::vector<std::string> argv{FOLDVR_EXECUTABLE, "editor", project, "--size", "1280x800", "--frames", "0", "--screenshot", png};
+        argv.insert(argv.end(), extraArgs.begin(), extraArgs.end());
+        // The recent-projects list goes to the test's folder, not the user's configuration.
+        setenv("XDG_CONFIG_HOME", (folder_ / "config").c_str(), 1);
+        editor_.start(argv, log(), display_);
         const std::string name = fs::path(project).filename().string();
         const auto deadline = Clock::now() + std::chrono::seconds(30);
         while (Clock::now() < deadline) {
@@ -223,6 +225,12 @@ public:
         xdo("key F12", 0.0);
         return editor_.wait(15);
     }
+    // Kills the editor as a crash would: no chance to save or clean up.
+    void crash() {
+        if (editor_.running()) ::kill(editor_.pid(), SIGKILL);
+        editor_.wait(5);
+    }
+    bool alive() { return editor_.running() && !editor_.wait(0.0); }
     std::string log() const { return (folder_ / "editor.log").string(); }
     std::string output() const { return foldvr::test::readFile(log()); }
 
@@ -279,9 +287,9 @@ int differingPixels(const foldvr::ImageRGBA8& a, const foldvr::ImageRGBA8& b, in
     ASSERT_FALSE(xvfb.display().empty()) << "Xvfb did not start: " << foldvr::test::readFile(folder / "xvfb.log")
 
 // Where the sessions click, in the fixed first layout of a 1280x800 window (docs/editor.md, "Layout").
-constexpr int rectangleToolX = 853, toolbarY = 37;   // Top view toolbar: the Rectangle radio button
+constexpr int rectangleToolX = 853, toolbarY = 56;   // Top view toolbar (below the menu bar): Rectangle
 constexpr int extrudeToolX = 945;                    // ... and Extrude
-constexpr int runButtonX = 360, runButtonY = 447;    // Folding window: Run
+constexpr int runButtonX = 360, runButtonY = 456;    // Folding window: Run
 
 }  // namespace
 
@@ -308,7 +316,7 @@ TEST(EditorSession, DrawUndoAndFoldLeaveTheProjectUntouched) {
     ASSERT_TRUE(cleanTitle(session.title())) << session.title();
 
     // A rectangle outside the mesh, above the sloped wall on the left.
-    EXPECT_TRUE(session.retry([&] { return session.click(rectangleToolX, toolbarY) && session.drag(730, 100, 770, 140); },
+    EXPECT_TRUE(session.retry([&] { return session.click(rectangleToolX, toolbarY) && session.drag(730, 120, 770, 160); },
                               dirtyTitle))
         << "the rectangle was not drawn: " << session.title();
     EXPECT_TRUE(session.retry([&] { return session.keys("ctrl+z"); }, cleanTitle))
@@ -325,11 +333,11 @@ TEST(EditorSession, DrawUndoAndFoldLeaveTheProjectUntouched) {
     EXPECT_GT(luminanceDeviation(shot), 20.0) << "the window looks blank";
     EXPECT_GT(differingPixels(start, shot, 0, 0, 1280, 800), 1000) << "the session left no trace on the window";
     // Undone: the top view where the rectangle was looks as at the start ...
-    EXPECT_LT(differingPixels(start, shot, 716, 80, 800, 160), 84 * 80 / 50);
+    EXPECT_LT(differingPixels(start, shot, 716, 100, 800, 180), 84 * 80 / 50);
     // ... and Redo is enabled (it is greyed out at the start).
-    EXPECT_GT(differingPixels(start, shot, 52, 150, 92, 168), 20);
+    EXPECT_GT(differingPixels(start, shot, 52, 169, 92, 187), 20);
     // The folding ran: its masses moved in the Folding window's canvas.
-    EXPECT_GT(differingPixels(start, shot, 345, 545, 690, 760), 200) << "the folding did not run";
+    EXPECT_GT(differingPixels(start, shot, 345, 555, 690, 770), 200) << "the folding did not run";
 
     // Nothing was saved.
     EXPECT_TRUE(foldvr::test::readFile(project) == projectBytes) << "the project file changed";
@@ -383,4 +391,50 @@ TEST(EditorSession, AQuadSavedWithCtrlSReachesTheNavigationMesh) {
         std::printf("try %d (inputs held %.2f s): %s\n", n, settle, failure.c_str());
     }
     EXPECT_EQ(failure, "");
+}
+
+// Autosave and recovery: an unsaved edit reaches the side file, never the project; after a crash the next session
+// offers it back (Enter recovers it) and Ctrl+S saves it and removes the side file. Ctrl+Q with unsaved changes asks
+// first: the window stays until the prompt is answered (Escape cancels).
+TEST(EditorSession, UnsavedEditsSurviveACrashAndQuitAsksFirst) {
+    const fs::path folder = foldvr::test::scratchDir();
+    START_PRIVATE_XVFB(folder, xvfb);
+    const fs::path project = copySample(folder);
+    const fs::path navmesh = project.parent_path() / "navmesh.obj", autosave = project.string() + ".autosave";
+    const std::string projectBytes = foldvr::test::readFile(project), meshBytes = foldvr::test::readFile(navmesh);
+    const size_t quadsBefore = foldvr::NavMesh::load(navmesh.string()).faceCount();
+    {
+        Session session(xvfb.display(), folder / "crashed");
+        fs::create_directories(folder / "crashed");
+        ASSERT_TRUE(session.open(project.string(), (folder / "crashed.png").string(), {"--autosave", "1"})) << session.output();
+        ASSERT_TRUE(session.retry([&] { return session.click(extrudeToolX, toolbarY) && session.drag(738, 600, 718, 600); },
+                                  dirtyTitle))
+            << "no quad was extruded: " << session.title();
+        for (int i = 0; i < 100 && !fs::exists(autosave); ++i) pause(0.1);
+        ASSERT_TRUE(fs::exists(autosave)) << "no autosave within 10 s: " << session.output();
+        session.crash();
+    }
+    EXPECT_TRUE(foldvr::test::readFile(project) == projectBytes) << "the autosave touched the project file";
+    EXPECT_TRUE(foldvr::test::readFile(navmesh) == meshBytes) << "the autosave touched navmesh.obj";
+
+    fs::create_directories(folder / "recovered");
+    Session session(xvfb.display(), folder / "recovered");
+    ASSERT_TRUE(session.open(project.string(), (folder / "recovered.png").string())) << session.output();
+    EXPECT_TRUE(session.retry([&] { return session.keys("Return"); }, dirtyTitle)) << "Enter did not recover: " << session.title();
+    EXPECT_TRUE(session.retry([&] { return session.keys("ctrl+s"); }, cleanTitle)) << "Ctrl+S did not save: " << session.title();
+    EXPECT_EQ(foldvr::NavMesh::load(navmesh.string()).faceCount(), quadsBefore + 1) << "the recovered quad was not saved";
+    EXPECT_FALSE(fs::exists(autosave)) << "saving did not remove the autosave";
+
+    EXPECT_TRUE(session.retry([&] { return session.keys("ctrl+z"); }, dirtyTitle)) << session.title();
+    ASSERT_TRUE(session.keys("ctrl+q"));
+    pause(1.0);
+    EXPECT_TRUE(session.alive()) << "Ctrl+Q closed a project with unsaved changes without asking";
+    EXPECT_TRUE(dirtyTitle(session.title())) << session.title();
+    ASSERT_TRUE(session.keys("Escape"));
+    pause(0.5);
+    EXPECT_TRUE(session.alive()) << "Escape (Cancel) closed the editor";
+    ASSERT_EQ(session.finish(), std::optional<int>(0)) << session.output();
+    EXPECT_EQ(foldvr::NavMesh::load(navmesh.string()).faceCount(), quadsBefore + 1) << "the undo reached the file unsaved";
+    const foldvr::ImageRGBA8 shot = foldvr::readPng((folder / "recovered.png").string());
+    EXPECT_GT(luminanceDeviation(shot), 20.0);
 }

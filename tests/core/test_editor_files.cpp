@@ -107,3 +107,27 @@ TEST(RecentProjects, AnUnreadableListStartsEmptyAndSaysWhy) {
 
 }  // namespace
 }  // namespace foldvr
+
+namespace foldvr {
+namespace {
+
+TEST(SaveAs, TheRelocatedProjectFindsTheSameSceneAndKeepsEveryParameter) {
+    const fs::path dir = test::scratchDir();
+    Project p = projectIn(dir);
+    p.bake.w1 = 0.123;
+    p.fold.stiffnessSet = {7.0};
+    p.space.width = 6.5;
+    const std::string newFile = (dir / "elsewhere" / "deeper" / "copy.foldvr").string();
+    const Project q = relocatedProject(p, newFile, navmeshPathBeside(newFile));
+    EXPECT_EQ(q.file, newFile);
+    EXPECT_EQ(q.scenePath(), p.scenePath());
+    EXPECT_EQ(q.scene, "../../scene.gltf");
+    EXPECT_EQ(q.navmeshPath(), (dir / "elsewhere" / "deeper" / "copy.navmesh.obj").string());
+    EXPECT_EQ(q.navmesh, "copy.navmesh.obj");
+    EXPECT_EQ(q.bake.w1, 0.123);
+    EXPECT_EQ(q.fold.stiffnessSet, std::vector<double>{7.0});
+    EXPECT_EQ(q.space.width, 6.5);
+}
+
+}  // namespace
+}  // namespace foldvr

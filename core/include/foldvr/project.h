@@ -45,6 +45,13 @@ void saveProject(Project& project, const std::string& path);
 Project makeProject(const std::string& projectPath, const std::string& scenePath, const std::string& navmeshPath,
                     const PhysicalSpace& space);
 
+// Save As: the project as it would be stored at `newFile`, every parameter kept, the scene path re-expressed
+// relative to the new folder and the navigation mesh at `newNavmesh` (relative to the working folder or absolute).
+// Nothing is written.
+Project relocatedProject(const Project& project, const std::string& newFile, const std::string& newNavmesh);
+// Where Save As and New put a project's own navigation mesh: "<folder>/<project stem>.navmesh.obj".
+std::string navmeshPathBeside(const std::string& projectFile);
+
 // Range checks of every parameter (also applied by parseProject); throws InputError(sourceName, ...).
 void validateParameters(const Project& project, const std::string& sourceName);
 
@@ -59,5 +66,10 @@ class Context;
 // and the project is saved atomically. Refuses to overwrite an existing file unless `overwrite`.
 Project createProject(const std::string& projectPath, const std::string& scenePath, const std::string& navmeshPath,
                       PhysicalSpace space, bool overwrite, Context& context);
+// A new project over a scene that has no navigation mesh yet: one is generated from the scene's walkable floor with
+// the default parameters (navmesh_autogen.h) and written beside the project (navmeshPathBeside), for the designer
+// to edit. Refuses to overwrite either file unless `overwrite`.
+Project createProjectWithGeneratedNavMesh(const std::string& projectPath, const std::string& scenePath,
+                                          PhysicalSpace space, bool overwrite, Context& context);
 
 }  // namespace foldvr

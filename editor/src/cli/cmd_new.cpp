@@ -12,9 +12,11 @@ namespace foldvr::cli {
 int runNew(int argc, char** argv) {
     Arguments args(argc, argv, 1, {{"help", false}, {"scene", true}, {"navmesh", true}, {"space", true}, {"force", false}});
     if (args.flag("help")) {
-        std::fputs("usage: foldvr new PROJECT --scene SCENE.gltf --navmesh NAVMESH.obj [--space WxD] [--force]\n"
+        std::fputs("usage: foldvr new PROJECT --scene SCENE.gltf [--navmesh NAVMESH.obj] [--space WxD] [--force]\n"
                    "  Creates a project with default parameters; the physical space (default 4x4 m) is centred on the\n"
-                   "  navigation mesh. Paths are stored relative to the project file. --force overwrites PROJECT.\n",
+                   "  navigation mesh. Paths are stored relative to the project file. Without --navmesh, one is generated\n"
+                   "  from the scene's walkable floor (as foldvr navmesh does, default parameters) into\n"
+                   "  PROJECT_STEM.navmesh.obj beside the project. --force overwrites PROJECT (and that mesh).\n",
                    stdout);
         return 0;
     }
@@ -28,8 +30,11 @@ int runNew(int argc, char** argv) {
         }
     }
     ConsoleContext context;
-    const Project project = createProject(args.positional()[0], args.required("scene"), args.required("navmesh"), space,
-                                          args.flag("force"), context);
+    const auto navmesh = args.value("navmesh");
+    const Project project =
+        navmesh ? createProject(args.positional()[0], args.required("scene"), *navmesh, space, args.flag("force"), context)
+                : createProjectWithGeneratedNavMesh(args.positional()[0], args.required("scene"), space, args.flag("force"),
+                                                    context);
     std::printf("created %s (scene %s, navigation mesh %s, physical space %.2f x %.2f m)\n", project.file.c_str(),
                 project.scene.c_str(), project.navmesh.c_str(), project.space.width, project.space.depth);
     return 0;

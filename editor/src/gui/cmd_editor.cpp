@@ -9,11 +9,12 @@
 namespace foldvr::cli {
 
 int runEditor(int argc, char** argv) {
-    Arguments args(argc, argv, 1, {{"help", false}, {"screenshot", true}, {"frames", true}, {"size", true}});
+    Arguments args(argc, argv, 1, {{"help", false}, {"screenshot", true}, {"frames", true}, {"size", true}, {"autosave", true}});
     if (args.flag("help")) {
-        std::fputs("usage: foldvr [editor] [PROJECT] [--size WxH] [--screenshot F.png [--frames N]]\n"
+        std::fputs("usage: foldvr [editor] [PROJECT] [--size WxH] [--screenshot F.png [--frames N]] [--autosave SECONDS]\n"
                    "  Opens the editor window. --screenshot draws N frames (default 3), saves the window and quits;\n"
-                   "  with --frames 0 it waits for F12 instead (for scripted sessions under Xvfb, e.g. with xdotool).\n",
+                   "  with --frames 0 it waits for F12 instead (for scripted sessions under Xvfb, e.g. with xdotool).\n"
+                   "  --autosave: seconds between autosaves of unsaved edits (default 30, at least 0.5).\n",
                    stdout);
         return 0;
     }
@@ -24,6 +25,10 @@ int runEditor(int argc, char** argv) {
     if (auto n = args.number("frames")) {
         if (*n < 0 || *n > 10000 || *n != std::floor(*n)) throw UsageError("--frames must be a whole number from 0 to 10000");
         options.frames = int(*n);
+    }
+    if (auto a = args.number("autosave")) {
+        if (!(*a >= 0.5 && *a <= 86400)) throw UsageError("--autosave must be from 0.5 to 86400 seconds");
+        options.autosaveSeconds = *a;
     }
     if (auto s = args.size("size")) std::tie(options.width, options.height) = *s;
     return gui::runEditorApp(options);

@@ -25,7 +25,9 @@
 #include "foldvr/render/gl_context.h"
 #include "foldvr/render/scene_renderer.h"
 #include "foldvr/view_defaults.h"
+#include "gui/document.h"
 #include "gui/edit_journal.h"
+#include "gui/file_actions.h"
 #include "gui/folding_panel.h"
 #include "gui/generate_popup.h"
 #include "gui/layers_panel.h"
@@ -36,15 +38,6 @@
 
 namespace foldvr::gui {
 namespace {
-
-// Feeds the log panel.
-class LogContext : public Context {
-public:
-    void log(LogLevel level, const std::string& message) override {
-        lines.push_back((level == LogLevel::Warning ? "warning: " : level == LogLevel::Error ? "error: " : "") + message);
-    }
-    std::vector<std::string> lines;
-};
 
 struct OrbitCamera {
     glm::dvec3 target{0.0};
@@ -59,73 +52,6 @@ struct OrbitCamera {
         return c;
     }
 };
-
-// The loaded project and what the viewports draw of it.
-struct Document {
-    Project project;
-    Scene scene;
-    NavMeshDocument navmesh;  // the mesh being edited, with its undo history and live validation
-    std::unique_ptr<SceneGpu> gpu;
-    SceneStatistics statistics;
-    // The scene seen from above, rendered once for the top view's background, and the rectangle it covers.
-    std::unique_ptr<RenderTarget> topView;
-    glm::dvec2 topLo{0.0}, topHi{0.0};
-    TopViewCamera topCamera;
-    std::string savedProjectJson;  // the project as last loaded or saved: dirty when it differs
-    bool projectDirty = false;
-    // Undo of project edits: `committed` is the project after the last recorded edit; a finished widget edit that
-    // differs from it becomes one step. The journal orders mesh and project steps.
-    ProjectHistory projectHistory;
-    Project committed;
-    std::string committedJson;  // projectToJson(committed), kept so each frame serialises the project once only
-    EditJournal journal;
-    size_t meshSteps = 0;  // the mesh history's length the journal knows of
-    // The status of each derived result for the project as edited (unsaved parameter changes included), worked out
-    // again only when the project changes: it reads the stamp files.
-    std::string statusOfJson;
-    std::string resultStatus;
-
-    bool dirty() const { return projectDirty || navmesh.dirty(); }
-    std::string name() const { return std::filesystem::path(project.file).filename().string(); }
-};
-
-std::unique_ptr<Document> openProject(const std::string& path, LogContext& log, const SceneRenderer& renderer) {
-    auto doc = std::make_unique<Document>();
-    doc->project = loadProject(path);
-    doc->savedProjectJson = projectToJson(doc->project);
-    doc->committed = doc->project;
-    doc->committedJson = doc->savedProjectJson;
-    doc->scene = loadGltf(doc->project.scenePath(), log);
-    doc->navmesh = NavMeshDocument::load(doc->project.navmeshPath());
-    doc->statistics = doc->scene.statistics();
-    doc->gpu = std::make_unique<SceneGpu>(doc->scene);
-    if (!doc->navmesh.report().ok()) log.log(LogLevel::Warning, "navigation mesh: " + doc->navmesh.report().summary());
-    else {
-        // The floor plan under the top view, framed as the CLI's top views are (ceilings cut away).
-        const TopViewCamera top = defaultTopView(NavMesh::fromRaw(doc->navmesh.mesh(), doc->project.navmesh),
-                                                 doc->statistics.bounds, 1.0);
-        doc->topView = std::make_unique<RenderTarget>(1024, 1024);
-        renderer.render(*doc->gpu, top.transform(), *doc->topView);
-        doc->topCamera = top;
-        doc->topLo = top.centre - top.size * 0.5;
-        doc->topHi = top.centre + top.size * 0.5;
-    }
-    log.log(LogLevel::Info, "opened " + doc->project.file);
-    return doc;
-}
-
-// Saves the project (atomically) and the navigation mesh when it changed. Errors go to the log; nothing closes.
-void saveDocument(Document& doc, LogContext& log) {
-    try {
-        saveProject(doc.project, doc.project.file);
-        doc.savedProjectJson = projectToJson(doc.project);
-        doc.projectDirty = false;
-        if (doc.navmesh.dirty()) doc.navmesh.save(doc.project.navmeshPath());
-        log.log(LogLevel::Info, "saved " + doc.project.file);
-    } catch (const Error& e) {
-        log.log(LogLevel::Error, std::string("save failed: ") + e.what());
-    }
-}
 
 bool ctrlKey(int glfwKey) {
     const ImGuiIO& io = ImGui::GetIO();
@@ -163,18 +89,21 @@ void recordEdits(Document& doc) {
     }
 }
 
-// Undo, redo and save: window-wide shortcuts.
-void handleShortcuts(Document& doc, TopViewPanel& topView, LogContext& log) {
+// Undo and redo: window-wide shortcuts (the Files ones are FileActions').
+void handleUndoShortcuts(Document& doc, TopViewPanel& topView) {
     const bool shift = ImGui::GetIO().KeyShift;
     if (ctrlKey(GLFW_KEY_Z) && !shift) undoLast(doc, topView, false);
     else if (ctrlKey(GLFW_KEY_Y) || (ctrlKey(GLFW_KEY_Z) && shift)) undoLast(doc, topView, true);
-    if (ctrlKey(GLFW_KEY_S)) saveDocument(doc, log);
 }
 
 // Fixed first layout; the panels can be moved and resized afterwards (no docking branch in Debian's ImGui).
+// `top` is the menu bar's height; `height` what is left above the status bar.
 struct Layout {
-    float sideWidth, topViewWidth, height;
-    static Layout of(float width, float height) { return {330.0f, std::round(width * 0.45f), height - StatusBar::height}; }
+    float top, sideWidth, topViewWidth, height;
+    static Layout of(float width, float height, float menuHeight) {
+        return {menuHeight, 330.0f, std::round(width * 0.45f), height - StatusBar::height - menuHeight};
+    }
+    ImVec2 at(float x, float y) const { return ImVec2(x, top + y); }
 };
 
 void handleCameraInput(OrbitCamera& orbit) {
@@ -236,11 +165,11 @@ void frameSelection(OrbitCamera& orbit, const Document& doc, const TopViewPanel&
 
 void drawSidePanel(Document* doc, LogContext& log, TopViewPanel& topView, GeneratePopup& generate, StageJobs& jobs,
                    const Layout& layout) {
-    ImGui::SetNextWindowPos(ImVec2(0, 0), ImGuiCond_FirstUseEver);
+    ImGui::SetNextWindowPos(layout.at(0, 0), ImGuiCond_FirstUseEver);
     ImGui::SetNextWindowSize(ImVec2(layout.sideWidth, std::round(layout.height * 0.45f)), ImGuiCond_FirstUseEver);
     ImGui::Begin("Project");
     if (!doc) {
-        ImGui::TextWrapped("No project. Open one with: foldvr PROJECT");
+        ImGui::TextWrapped("No project: File > New (Ctrl+N) or Open (Ctrl+O).");
     } else {
         const SceneStatistics& s = doc->statistics;
         ImGui::Text("%s%s", doc->name().c_str(), doc->dirty() ? " *" : "");
@@ -321,6 +250,33 @@ void latchF12(GLFWwindow*, int key, int, int action, int) {
 
 }  // namespace
 
+// What belongs to the open document's views: made afresh when another project opens.
+struct Workspace {
+    explicit Workspace(LogContext& log)
+        : topView(warnInto(log)), generate(warnInto(log)), folding(warnInto(log)), layers(warnInto(log)) {}
+    static std::function<void(const std::string&)> warnInto(LogContext& log) {
+        return [&log](const std::string& message) { log.log(LogLevel::Warning, message); };
+    }
+    OrbitCamera orbit;
+    TopViewPanel topView;
+    GeneratePopup generate;
+    FoldingPanel folding;
+    LayersPanel layers;
+};
+
+// The orbit camera over the navigation mesh, the top view over the floor plan.
+void frameDocument(Workspace& w, Document& doc) {
+    glm::dvec2 lo(1e300), hi(-1e300);
+    for (const glm::dvec3& v : doc.navmesh.mesh().vertices)
+        lo = glm::min(lo, glm::dvec2(v.x, v.z)), hi = glm::max(hi, glm::dvec2(v.x, v.z));
+    if (lo.x <= hi.x) {
+        const glm::dvec2 c = (lo + hi) * 0.5;
+        w.orbit.target = glm::dvec3(c.x, doc.navmesh.floorHeight(), c.y);
+        w.orbit.distance = std::max(2.0, std::max(hi.x - lo.x, hi.y - lo.y) * 1.2);
+    }
+    if (doc.topView) w.topView.setBackground(doc.topView->colourTexture(), doc.topLo, doc.topHi);
+}
+
 int runEditorApp(const EditorOptions& options) {
     if (!glfwInit()) throw Error("cannot open a window: GLFW failed to initialise (is DISPLAY set? run under Xvfb for headless use)");
     glfwWindowHint(GLFW_CONTEXT_VERSION_MAJOR, 4);
@@ -349,72 +305,77 @@ int runEditorApp(const EditorOptions& options) {
         log.log(LogLevel::Info, "OpenGL: " + GlContext::describeCurrent());
         const SceneRenderer renderer;
         std::unique_ptr<Document> doc;
-        OrbitCamera orbit;
-        TopViewPanel topView([&log](const std::string& message) { log.log(LogLevel::Warning, message); });
+        auto workspace = std::make_unique<Workspace>(log);
         ParametersPanel parameters;
-        const auto warn = [&log](const std::string& message) { log.log(LogLevel::Warning, message); };
-        GeneratePopup generate(warn);
-        FoldingPanel folding(warn);
-        LayersPanel layers(warn);
         StageJobs jobs([&log](const std::string& message) { log.log(LogLevel::Info, message); });
         StatusBar statusBar;
-        if (!options.projectPath.empty()) {
-            try {
-                doc = openProject(options.projectPath, log, renderer);
-                glm::dvec2 lo(1e300), hi(-1e300);
-                for (const glm::dvec3& v : doc->navmesh.mesh().vertices)
-                    lo = glm::min(lo, glm::dvec2(v.x, v.z)), hi = glm::max(hi, glm::dvec2(v.x, v.z));
-                if (lo.x <= hi.x) {
-                    const glm::dvec2 c = (lo + hi) * 0.5;
-                    orbit.target = glm::dvec3(c.x, doc->navmesh.floorHeight(), c.y);
-                    orbit.distance = std::max(hi.x - lo.x, hi.y - lo.y) * 1.2;
-                }
-                if (doc->topView) topView.setBackground(doc->topView->colourTexture(), doc->topLo, doc->topHi);
-            } catch (const Error& e) {
-                // The editor stays open and shows why the project did not open.
-                log.log(LogLevel::Error, e.what());
-                doc.reset();
-            }
-        }
+        FileActions files(log, renderer, [&](Document& opened) {
+            workspace = std::make_unique<Workspace>(log);
+            frameDocument(*workspace, opened);
+        });
+        if (!options.projectPath.empty()) files.openNow(options.projectPath, doc);
         std::string title;
 
-        for (int frame = 0; !glfwWindowShouldClose(window); ++frame) {
+        for (int frame = 0;; ++frame) {
             glfwPollEvents();
+            if (glfwWindowShouldClose(window)) {
+                glfwSetWindowShouldClose(window, GLFW_FALSE);  // the prompt decides
+                files.requestQuit(doc.get());
+            }
+            if (files.quitConfirmed()) break;
             ImGui_ImplOpenGL3_NewFrame();
             ImGui_ImplGlfw_NewFrame();
             ImGui::NewFrame();
+            Workspace& w = *workspace;  // this frame's; a file action below may replace it for the next one
             const ImVec2 display = ImGui::GetIO().DisplaySize;
-            const Layout layout = Layout::of(display.x, display.y);
-            handleCameraInput(orbit);
-            handleFlyKeys(orbit);
-            if (doc) frameSelection(orbit, *doc, topView);
-            drawSidePanel(doc.get(), log, topView, generate, jobs, layout);
+            float menuHeight = 0.0f;
+            if (ImGui::BeginMainMenuBar()) {
+                menuHeight = ImGui::GetWindowSize().y;
+                if (ImGui::BeginMenu("File")) {
+                    files.drawMenuItems(doc.get(), jobs.running());
+                    ImGui::EndMenu();
+                }
+                if (ImGui::BeginMenu("Edit")) {
+                    if (ImGui::MenuItem("Undo", "Ctrl+Z", false, doc && doc->journal.nextUndo())) undoLast(*doc, w.topView, false);
+                    if (ImGui::MenuItem("Redo", "Ctrl+Shift+Z", false, doc && doc->journal.nextRedo())) undoLast(*doc, w.topView, true);
+                    ImGui::EndMenu();
+                }
+                ImGui::EndMainMenuBar();
+            }
+            const Layout layout = Layout::of(display.x, display.y, menuHeight);
+            handleCameraInput(w.orbit);
+            handleFlyKeys(w.orbit);
+            files.handleShortcuts(doc.get(), jobs.running());
+            if (doc) frameSelection(w.orbit, *doc, w.topView);
+            drawSidePanel(doc.get(), log, w.topView, w.generate, jobs, layout);
             if (jobs.poll() && doc) doc->statusOfJson.clear();  // the results on disk changed
             if (doc) {
-                handleShortcuts(*doc, topView, log);
-                ImGui::SetNextWindowPos(ImVec2(0, std::round(layout.height * 0.45f)), ImGuiCond_FirstUseEver);
+                handleUndoShortcuts(*doc, w.topView);
+                ImGui::SetNextWindowPos(layout.at(0, std::round(layout.height * 0.45f)), ImGuiCond_FirstUseEver);
                 ImGui::SetNextWindowSize(ImVec2(layout.sideWidth, layout.height - std::round(layout.height * 0.45f)),
                                          ImGuiCond_FirstUseEver);
                 bool saveRequested = false;
                 if (parameters.draw(doc->project, saveRequested))
                     doc->projectDirty = projectToJson(doc->project) != doc->savedProjectJson;
                 if (saveRequested) saveDocument(*doc, log);
-                ImGui::SetNextWindowPos(ImVec2(display.x - layout.topViewWidth, 0), ImGuiCond_FirstUseEver);
+                ImGui::SetNextWindowPos(layout.at(display.x - layout.topViewWidth, 0), ImGuiCond_FirstUseEver);
                 ImGui::SetNextWindowSize(ImVec2(layout.topViewWidth, layout.height), ImGuiCond_FirstUseEver);
-                topView.draw(doc->navmesh, doc->project.space);
+                w.topView.draw(doc->navmesh, doc->project.space);
                 // Over the lower part of the 3D viewport at first.
                 const float middle = display.x - layout.sideWidth - layout.topViewWidth;
-                ImGui::SetNextWindowPos(ImVec2(layout.sideWidth + 8, std::round(layout.height * 0.5f)), ImGuiCond_FirstUseEver);
+                ImGui::SetNextWindowPos(layout.at(layout.sideWidth + 8, std::round(layout.height * 0.5f)), ImGuiCond_FirstUseEver);
                 ImGui::SetNextWindowSize(ImVec2(std::max(200.0f, middle - 16), std::round(layout.height * 0.5f) - 8),
                                          ImGuiCond_FirstUseEver);
-                folding.draw(doc->navmesh.mesh(), doc->navmesh.report().ok(), doc->project);
+                w.folding.draw(doc->navmesh.mesh(), doc->navmesh.report().ok(), doc->project);
                 if (doc->topView) {
-                    ImGui::SetNextWindowPos(ImVec2(display.x - layout.topViewWidth - 318, 8), ImGuiCond_FirstUseEver);
+                    ImGui::SetNextWindowPos(layout.at(display.x - layout.topViewWidth - 318, 8), ImGuiCond_FirstUseEver);
                     ImGui::SetNextWindowSize(ImVec2(310, 110), ImGuiCond_FirstUseEver);
-                    layers.draw(doc->project, doc->scene, doc->topCamera, topView);
+                    w.layers.draw(doc->project, doc->scene, doc->topCamera, w.topView);
                 }
                 recordEdits(*doc);
+                autosaveIfDue(*doc, log, options.autosaveSeconds);
             }
+            files.drawPopups(doc);
             statusBar.draw({doc ? doc->name() : "", doc && doc->dirty(), jobs.label(), jobs.progress(),
                             log.lines.empty() ? "" : log.lines.back()});
             ImGui::Render();
@@ -428,13 +389,13 @@ int runEditorApp(const EditorOptions& options) {
             glViewport(0, 0, width, height);
             glClearColor(0.16f, 0.17f, 0.19f, 1.0f);
             glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
-            // The 3D viewport fills the space between the side panels and the top view.
+            // The 3D viewport fills the space between the side panels and the top view, below the menu bar.
             const float scale = display.x > 0 ? float(width) / display.x : 1.0f;
             const int x0 = int(layout.sideWidth * scale), x1 = int((display.x - layout.topViewWidth) * scale);
-            const int y0 = int(StatusBar::height * scale);
-            if (doc && x1 - x0 > 16 && height - y0 > 16) {
-                glViewport(x0, y0, x1 - x0, height - y0);
-                renderer.draw(*doc->gpu, orbit.camera().transform(double(x1 - x0) / (height - y0)));
+            const int y0 = int(StatusBar::height * scale), y1 = height - int(layout.top * scale);
+            if (doc && x1 - x0 > 16 && y1 - y0 > 16) {
+                glViewport(x0, y0, x1 - x0, y1 - y0);
+                renderer.draw(*doc->gpu, workspace->orbit.camera().transform(double(x1 - x0) / (y1 - y0)));
                 glViewport(0, 0, width, height);
             }
             ImGui_ImplOpenGL3_RenderDrawData(ImGui::GetDrawData());
@@ -445,6 +406,8 @@ int runEditorApp(const EditorOptions& options) {
             }
             glfwSwapBuffers(window);
         }
+        jobs.cancel();
+        workspace.reset();
         doc.reset();  // GL objects go while the context is still current
         ImGui_ImplOpenGL3_Shutdown();
         ImGui_ImplGlfw_Shutdown();

@@ -5,6 +5,8 @@
 #include <memory>
 #include <string>
 
+#include "foldvr/autosave.h"
+
 namespace foldvr::gui {
 
 struct EditorOptions {
@@ -12,6 +14,7 @@ struct EditorOptions {
     std::string screenshotPath;  // non-empty: render `frames` frames, save the window as PNG and quit
     int frames = 3;              // 0: save and quit when F12 is pressed (scripted sessions)
     int width = 1280, height = 800;
+    double autosaveSeconds = kAutosaveSeconds;  // scripted sessions test recovery with less
 };
 
 int runEditorApp(const EditorOptions& options);

@@ -1,0 +1,91 @@
+// The open project (document.h).
+#include "gui/document.h"
+
+#include <filesystem>
+
+#include "foldvr/autosave.h"
+#include "foldvr/errors.h"
+#include "foldvr/gltf_loader.h"
+#include "foldvr/navmesh.h"
+#include "foldvr/view_defaults.h"
+
+namespace foldvr::gui {
+
+std::string Document::name() const { return std::filesystem::path(project.file).filename().string(); }
+
+std::unique_ptr<Document> openDocument(const std::string& path, LogContext& log, const SceneRenderer& renderer) {
+    auto doc = std::make_unique<Document>();
+    doc->project = loadProject(path);
+    doc->savedProjectJson = projectToJson(doc->project);
+    doc->committed = doc->project;
+    doc->committedJson = doc->savedProjectJson;
+    doc->scene = loadGltf(doc->project.scenePath(), log);
+    doc->navmesh = NavMeshDocument::load(doc->project.navmeshPath());
+    doc->statistics = doc->scene.statistics();
+    doc->gpu = std::make_unique<SceneGpu>(doc->scene);
+    if (!doc->navmesh.report().ok()) {
+        log.log(LogLevel::Warning, "navigation mesh: " + doc->navmesh.report().summary());
+    } else {
+        // The floor plan under the top view, framed as the CLI's top views are (ceilings cut away).
+        const TopViewCamera top = defaultTopView(NavMesh::fromRaw(doc->navmesh.mesh(), doc->project.navmesh),
+                                                 doc->statistics.bounds, 1.0);
+        doc->topView = std::make_unique<RenderTarget>(1024, 1024);
+        renderer.render(*doc->gpu, top.transform(), *doc->topView);
+        doc->topCamera = top;
+        doc->topLo = top.centre - top.size * 0.5;
+        doc->topHi = top.centre + top.size * 0.5;
+    }
+    log.log(LogLevel::Info, "opened " + doc->project.file);
+    return doc;
+}
+
+bool saveDocument(Document& doc, LogContext& log, const std::string& asPath) {
+    try {
+        if (!asPath.empty()) {
+            const std::string oldFile = doc.project.file;
+            Project moved = relocatedProject(doc.project, asPath, navmeshPathBeside(asPath));
+            doc.navmesh.save(moved.navmeshPath());  // the mesh first: a project never refers to a missing mesh
+            saveProject(moved, asPath);
+            doc.project = moved;
+            doc.committed = moved;
+            doc.committedJson = projectToJson(moved);
+            discardAutosave(oldFile);  // the edits now live in the new project
+        } else {
+            if (doc.navmesh.dirty()) doc.navmesh.save(doc.project.navmeshPath());
+            saveProject(doc.project, doc.project.file);
+        }
+        doc.savedProjectJson = projectToJson(doc.project);
+        doc.projectDirty = false;
+        discardAutosave(doc.project.file);
+        doc.statusOfJson.clear();
+        log.log(LogLevel::Info, "saved " + doc.project.file);
+        return true;
+    } catch (const Error& e) {
+        log.log(LogLevel::Error, std::string("save failed: ") + e.what());
+        return false;
+    }
+}
+
+void autosaveIfDue(Document& doc, LogContext& log, double intervalSeconds) {
+    const auto now = std::chrono::steady_clock::now();
+    if (!doc.dirty()) {
+        doc.lastAutosave = now;  // the interval counts from the first unsaved edit
+        return;
+    }
+    if (std::chrono::duration<double>(now - doc.lastAutosave).count() < intervalSeconds) return;
+    doc.lastAutosave = now;
+    try {
+        writeAutosave(doc.project, doc.navmesh.dirty() ? &doc.navmesh.mesh() : nullptr);
+        log.log(LogLevel::Info, "autosaved the unsaved edits to " + autosavePath(doc.project.file));
+    } catch (const Error& e) {
+        log.log(LogLevel::Warning, std::string("autosave failed: ") + e.what());
+    }
+}
+
+void applyRecoveredEdits(Document& doc, const RecoveredEdits& edits) {
+    if (edits.navmesh) doc.navmesh.execute(replaceMesh(*edits.navmesh, "Recover autosaved mesh"));
+    doc.project = edits.project;  // recordEdits makes it an undoable step, as any parameter edit
+    doc.projectDirty = projectToJson(doc.project) != doc.savedProjectJson;
+}
+
+}  // namespace foldvr::gui
