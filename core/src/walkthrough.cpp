@@ -15,9 +15,6 @@
 namespace foldvr {
 namespace {
 
-// Yaw of a heading in the top view (camera.h: forward = (-sin yaw, -cos yaw) in (x, z)).
-double yawOf(glm::dvec2 d) { return glm::degrees(std::atan2(-d.x, -d.y)); }
-
 glm::dvec2 sharedEdgeMidpoint(const NavMesh& m, int a, int b) {
     const auto va = m.faceVertices(a), vb = m.faceVertices(b);
     std::vector<int> shared;

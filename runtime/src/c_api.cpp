@@ -54,12 +54,6 @@ template <class Body> foldvr_status guarded(Body&& body) {
 }
 
 glm::dvec2 xz(const float* p) { return {p[0], p[1]}; }
-// camera.h convention: yaw 0 looks along -Z, counter-clockwise seen from above.
-glm::dvec2 headingOf(double yawDegrees) {
-    const double a = glm::radians(yawDegrees);
-    return {-std::sin(a), -std::cos(a)};
-}
-double yawOf(glm::dvec2 d) { return glm::degrees(std::atan2(-d.x, -d.y)); }
 
 bool validQuad(const foldvr_package* p, int quad) { return quad >= 0 && size_t(quad) < p->loaded.mesh().quadCount(); }
 
@@ -169,11 +163,7 @@ foldvr_status foldvr_tracker_update(foldvr_tracker* t, const float physical[2], 
         out->virtual_xz[0] = float(r.virtualPosition.x);
         out->virtual_xz[1] = float(r.virtualPosition.y);
         out->on_mesh = r.onMesh ? 1 : 0;
-        // The virtual heading: the physical one pulled back through the map's local linear part.
-        const glm::dmat2 j = t->package->loaded.map().jacobian(r.virtualPosition);
-        const double det = glm::determinant(j);
-        const glm::dvec2 d = std::abs(det) > 1e-12 ? glm::inverse(j) * headingOf(physicalYaw) : headingOf(physicalYaw);
-        out->virtual_yaw_degrees = float(yawOf(d));
+        out->virtual_yaw_degrees = float(foldvr::virtualYawDegrees(t->package->loaded.map(), r.virtualPosition, physicalYaw));
     });
 }
 

@@ -65,4 +65,18 @@ Tracker::Result Tracker::update(glm::dvec2 physical) {
     return result;
 }
 
+glm::dvec2 headingOf(double yawDegrees) {
+    const double a = yawDegrees * (3.14159265358979323846 / 180.0);
+    return {-std::sin(a), -std::cos(a)};
+}
+
+double yawOf(glm::dvec2 d) { return std::atan2(-d.x, -d.y) * (180.0 / 3.14159265358979323846); }
+
+double virtualYawDegrees(const BezierMap& map, glm::dvec2 virtualPosition, double physicalYawDegrees) {
+    const glm::dmat2 j = map.jacobian(virtualPosition);
+    const double det = glm::determinant(j);
+    const glm::dvec2 physical = headingOf(physicalYawDegrees);
+    return yawOf(std::abs(det) > 1e-12 ? glm::inverse(j) * physical : physical);
+}
+
 }  // namespace foldvr

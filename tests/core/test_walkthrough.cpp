@@ -10,6 +10,7 @@
 #include "foldvr/context.h"
 #include "foldvr/mass_spring.h"
 #include "foldvr/navmesh.h"
+#include "foldvr/preview_walk.h"
 #include "foldvr/walkthrough.h"
 #include "mesh_builders.h"
 
@@ -209,4 +210,48 @@ TEST(Walkthrough, TrackingNeverJumpsBetweenOverlappingFoldsAlongAWalk) {
         }
         EXPECT_GT(overlapping, 30u);  // the walk really crosses the overlap (>= 1.2 m of it)
     }
+}
+
+// The editor's preview walk: with the identity folding the virtual pose is the physical one; under a rigid folding
+// a step moves the virtual position by the step turned back, and the heading turns with the folding.
+TEST(PreviewWalk, IdentityFoldingWalksTheSamePathInBothSpaces) {
+    const NavMesh m = lShape();
+    std::vector<glm::dvec2> v;
+    for (size_t i = 0; i < m.vertexCount(); ++i) v.push_back(m.vertex(int(i)));
+    const BezierMap map(m.quadMesh(), v, midpoints(m, v));
+    PreviewWalk walk(m.quadMesh(), map, 0);
+    EXPECT_NEAR(glm::length(walk.pose().physical - glm::dvec2(0.5, 0.5)), 0.0, 1e-12);
+    ASSERT_TRUE(walk.place({0.5, 0.5}, 180.0));  // facing +Z, up the column
+    for (int i = 0; i < 5; ++i) ASSERT_TRUE(walk.step(0.5, 0.0, 0.0)) << i;
+    EXPECT_NEAR(glm::length(walk.pose().physical - glm::dvec2(0.5, 3.0)), 0.0, 1e-9);
+    EXPECT_NEAR(glm::length(walk.pose().virtualPosition - walk.pose().physical), 0.0, 1e-9);
+    EXPECT_NEAR(std::remainder(walk.pose().virtualYawDegrees - 180.0, 360.0), 0.0, 1e-9);
+    EXPECT_EQ(walk.pose().quad, 2);
+    // Facing +Z, right is -X: off the column's left side, so refused.
+    EXPECT_FALSE(walk.step(0.0, 1.0, 0.0));
+    EXPECT_NEAR(glm::length(walk.pose().physical - glm::dvec2(0.5, 3.0)), 0.0, 1e-12);
+    // Turned to face +X (180 + 90 = -90 degrees), 5 m would leave the row: refused, but the turn is kept.
+    EXPECT_FALSE(walk.step(5.0, 0.0, 90.0));
+    EXPECT_NEAR(std::remainder(walk.pose().physicalYawDegrees + 90.0, 360.0), 0.0, 1e-9);
+    EXPECT_NEAR(glm::length(walk.pose().physical - glm::dvec2(0.5, 3.0)), 0.0, 1e-12);
+    ASSERT_TRUE(walk.step(0.5, 0.0, 0.0));
+    EXPECT_NEAR(glm::length(walk.pose().physical - glm::dvec2(1.0, 3.0)), 0.0, 1e-9);
+}
+
+TEST(PreviewWalk, UnderARigidFoldingTheVirtualStepIsThePhysicalOneTurnedBack) {
+    const NavMesh m = lShape();
+    std::vector<glm::dvec2> v;
+    for (size_t i = 0; i < m.vertexCount(); ++i) v.push_back(rigid(m.vertex(int(i))));
+    std::vector<glm::dvec2> mid;
+    for (const InteriorEdge& e : m.interiorEdges()) mid.push_back(rigid(0.5 * (m.vertex(e.v0) + m.vertex(e.v1))));
+    const BezierMap map(m.quadMesh(), v, mid);
+    PreviewWalk walk(m.quadMesh(), map, 0);
+    EXPECT_NEAR(glm::length(walk.pose().virtualPosition - glm::dvec2(0.5, 0.5)), 0.0, 1e-7);
+    const double virtualYaw = 180.0;  // up the column in M
+    // rigid() turns (x, z) from +x toward +z: clockwise seen from above, so the physical yaw is 40.1 degrees less.
+    ASSERT_TRUE(walk.place(rigid({0.5, 0.5}), virtualYaw - glm::degrees(0.7)));
+    EXPECT_NEAR(std::remainder(walk.pose().virtualYawDegrees - virtualYaw, 360.0), 0.0, 1e-6);
+    ASSERT_TRUE(walk.step(2.0, 0.0, 0.0));
+    EXPECT_NEAR(glm::length(walk.pose().virtualPosition - glm::dvec2(0.5, 2.5)), 0.0, 1e-6);
+    EXPECT_EQ(walk.pose().quad, 2);
 }

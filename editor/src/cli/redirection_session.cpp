@@ -13,7 +13,7 @@
 
 namespace foldvr::cli {
 
-RedirectionSession::RedirectionSession(const std::string& projectPath, Context& context) {
+RedirectionSession::RedirectionSession(const std::string& projectPath, Context& context, Gl gl) {
     const Project project = loadProject(projectPath);
     settings_ = {project.file, project.render, project.walk, project.bake.eyeHeight, project.space.corners()};
     RedirectionInputs in = loadRedirectionInputs(project, context);
@@ -22,7 +22,7 @@ RedirectionSession::RedirectionSession(const std::string& projectPath, Context& 
     foldedVertices_ = in.folding.vertices;
     map_ = std::move(in.map);
     redirected_ = buildRedirectedScene(scene_, *navmesh_, *map_, in.atlas, in.featureMap.map, project.render, context);
-    startRendering();
+    startRendering(gl);
 }
 
 RedirectionSession::RedirectionSession(const std::string& packagePath, const std::string& scenePath, Context& context) {
@@ -42,11 +42,17 @@ RedirectionSession::RedirectionSession(const std::string& packagePath, const std
     foldedVertices_ = package.foldedVertices;
     map_ = std::make_unique<BezierMap>(package.mesh, package.foldedVertices, package.foldedMidpoints);
     redirected_ = buildRedirectedScene(scene_, package.mesh, *map_, std::move(package.featureBuffer), package.info.render, context);
-    startRendering();
+    startRendering(Gl::OwnHeadless);
 }
 
-void RedirectionSession::startRendering() {
-    gl_ = createHeadlessContext();
+void RedirectionSession::attachToCurrentContext() {
+    if (!gpu_) startRendering(Gl::Current);
+}
+
+void RedirectionSession::startRendering(Gl gl) {
+    if (gl == Gl::Later) return;
+    if (gl == Gl::OwnHeadless) gl_ = createHeadlessContext();
+    else GlContext::requireGl45();
     gpu_ = std::make_unique<SceneGpu>(scene_);
     sceneRenderer_ = std::make_unique<SceneRenderer>();
     redirectedRenderer_ = std::make_unique<RedirectedRenderer>(*gpu_, redirected_);

@@ -31,11 +31,18 @@ struct SessionSettings {
 
 class RedirectionSession {
 public:
+    // Where the session draws: on an offscreen context of its own (the commands), on the one current on this
+    // thread (the editor's window), which must stay current whenever the session is used, or on one that
+    // attachToCurrentContext() names later (the editor loads a session on a worker thread, without GL).
+    enum class Gl { OwnHeadless, Current, Later };
     // Throws InputError when the bake or the folding is missing or stale (naming the command to run).
-    RedirectionSession(const std::string& projectPath, Context& context);
+    RedirectionSession(const std::string& projectPath, Context& context, Gl gl = Gl::OwnHeadless);
     // From a package alone, with the scene it was baked on (geometry and textures): throws InputError naming the
     // scene when its fingerprint differs from the one the package was exported with.
     RedirectionSession(const std::string& packagePath, const std::string& scenePath, Context& context);
+
+    // With Gl::Later: creates the GL objects on the context current on the calling thread (once).
+    void attachToCurrentContext();
 
     const SessionSettings& settings() const { return settings_; }
     const NavMesh& navmesh() const { return *navmesh_; }
@@ -66,7 +73,7 @@ public:
     ImageRGBA8 topViews(glm::dvec2 virtualPosition, glm::dvec2 physicalPosition, int height) const;
 
 private:
-    void startRendering();  // the GL context and renderers, once scene_ and redirected_ are in place
+    void startRendering(Gl gl);  // the GL context and renderers, once scene_ and redirected_ are in place
 
     SessionSettings settings_;
     Scene scene_;

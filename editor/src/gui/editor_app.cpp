@@ -32,6 +32,7 @@
 #include "gui/generate_popup.h"
 #include "gui/layers_panel.h"
 #include "gui/parameters_panel.h"
+#include "gui/preview_panel.h"
 #include "gui/stage_jobs.h"
 #include "gui/status_bar.h"
 #include "gui/top_view_panel.h"
@@ -253,7 +254,7 @@ void latchF12(GLFWwindow*, int key, int, int action, int) {
 // What belongs to the open document's views: made afresh when another project opens.
 struct Workspace {
     explicit Workspace(LogContext& log)
-        : topView(warnInto(log)), generate(warnInto(log)), folding(warnInto(log)), layers(warnInto(log)) {}
+        : topView(warnInto(log)), generate(warnInto(log)), folding(warnInto(log)), layers(warnInto(log)), preview(log) {}
     static std::function<void(const std::string&)> warnInto(LogContext& log) {
         return [&log](const std::string& message) { log.log(LogLevel::Warning, message); };
     }
@@ -262,6 +263,7 @@ struct Workspace {
     GeneratePopup generate;
     FoldingPanel folding;
     LayersPanel layers;
+    PreviewPanel preview;
 };
 
 // The orbit camera over the navigation mesh, the top view over the floor plan.
@@ -372,6 +374,9 @@ int runEditorApp(const EditorOptions& options) {
                     ImGui::SetNextWindowSize(ImVec2(310, 110), ImGuiCond_FirstUseEver);
                     w.layers.draw(doc->project, doc->scene, doc->topCamera, w.topView);
                 }
+                ImGui::SetNextWindowPos(layout.at(layout.sideWidth + 8, 130), ImGuiCond_FirstUseEver);
+                ImGui::SetNextWindowSize(ImVec2(std::max(360.0f, middle - 16), 420), ImGuiCond_FirstUseEver);
+                w.preview.draw(doc->project, doc->dirty());
                 recordEdits(*doc);
                 autosaveIfDue(*doc, log, options.autosaveSeconds);
             }

@@ -39,4 +39,11 @@ private:
     int quad_;
 };
 
+// Headings (camera.h convention: yaw 0 looks along -Z, counter-clockwise seen from above, degrees).
+glm::dvec2 headingOf(double yawDegrees);
+double yawOf(glm::dvec2 direction);
+// The virtual heading of a user facing `physicalYawDegrees`: the physical direction pulled back through the map's
+// local linear part at the virtual position (the physical one itself where that part is singular).
+double virtualYawDegrees(const BezierMap& map, glm::dvec2 virtualPosition, double physicalYawDegrees);
+
 }  // namespace foldvr

@@ -1,0 +1,218 @@
+// The Preview window (preview_panel.h).
+#include "gui/preview_panel.h"
+
+#include <epoxy/gl.h>
+#include <GLFW/glfw3.h>
+#include <imgui.h>
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+
+#include "cli/redirection_session.h"
+#include "foldvr/errors.h"
+
+namespace foldvr::gui {
+namespace {
+
+constexpr double kTurnDegreesPerSecond = 90.0;  // arrow keys: a quarter turn a second, as desktop walkers do
+constexpr float kDragDegreesPerPixel = 0.3f;    // as the 3D viewport's orbit
+
+// Where the redirected frame departs from the conventional one: their colour difference (0..1) as viridis, blended
+// over the redirected frame; pixels that agree keep the frame's colour.
+ImageRGBA8 differenceOverlay(const ImageRGBA8& conventional, const ImageRGBA8& redirected) {
+    ImageFloat difference(redirected.width, redirected.height);
+    for (int y = 0; y < redirected.height; ++y)
+        for (int x = 0; x < redirected.width; ++x) {
+            const std::uint8_t *a = conventional.at(x, y), *b = redirected.at(x, y);
+            difference.at(x, y) = float(std::abs(a[0] - b[0]) + std::abs(a[1] - b[1]) + std::abs(a[2] - b[2])) / (3.0f * 255.0f);
+        }
+    ImageRGBA8 heat = colourise(difference, 0.0f, 0.5f);
+    for (int y = 0; y < heat.height; ++y)
+        for (int x = 0; x < heat.width; ++x) {
+            std::uint8_t* h = heat.at(x, y);
+            const std::uint8_t* b = redirected.at(x, y);
+            const float w = std::min(1.0f, difference.at(x, y) * 4.0f);
+            for (int c = 0; c < 3; ++c) h[c] = std::uint8_t(std::lround(w * h[c] + (1.0f - w) * b[c]));
+            h[3] = 255;
+        }
+    return heat;
+}
+
+double millisecondsSince(std::chrono::steady_clock::time_point t) {
+    return std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t).count();
+}
+
+}  // namespace
+
+PreviewPanel::PreviewPanel(Context& log) : log_(log) {}
+PreviewPanel::~PreviewPanel() = default;
+
+const PreviewPose* PreviewPanel::pose() const { return walk_ ? &walk_->pose() : nullptr; }
+
+void PreviewPanel::start(const Project& project) {
+    const std::string file = project.file;
+    loaded_.reset();
+    loading_ = std::make_unique<BackgroundJob>("preview", [this, file](Context& context) {
+        loaded_ = std::make_unique<cli::RedirectionSession>(file, context, cli::RedirectionSession::Gl::Later);
+    });
+}
+
+void PreviewPanel::finishLoading() {
+    const BackgroundJob::Status status = loading_->status();
+    for (const std::string& line : status.newLines) log_.info(line);
+    loading_.reset();  // joins the worker: loaded_ is complete
+    if (status.state != BackgroundJob::State::Succeeded) {
+        if (status.state == BackgroundJob::State::Failed) log_.warn("preview: " + status.error);  // names the command to run
+        loaded_.reset();
+        return;
+    }
+    try {
+        session_ = std::move(loaded_);
+        session_->attachToCurrentContext();
+        walk_ = std::make_unique<PreviewWalk>(session_->navmesh().quadMesh(), session_->map(), 0);
+        path_ = walkPath(session_->navmesh(), session_->map(), coveringPath(session_->navmesh()), session_->settings().walk.speed,
+                         session_->settings().walk.frameRate);
+        playTime_ = 0.0;
+        playing_ = false;
+        stale_ = true;
+    } catch (const Error& e) {
+        log_.warn(std::string("preview: ") + e.what());
+        stop();
+    }
+}
+
+void PreviewPanel::stop() {
+    walk_.reset();
+    session_.reset();
+    conventional_.clear();
+    redirected_.clear();
+    plan_.clear();
+    playing_ = false;
+}
+
+bool PreviewPanel::handleInput() {
+    const ImGuiIO& io = ImGui::GetIO();
+    if (playing_ && !path_.empty()) {
+        playTime_ += double(io.DeltaTime);
+        const size_t i = size_t(playTime_ * session_->settings().walk.frameRate);
+        if (i >= path_.size()) {
+            playing_ = false;
+            return false;
+        }
+        walk_->place(path_[i].physicalPosition, path_[i].physicalYawDegrees);
+        return true;
+    }
+    if (!ImGui::IsWindowFocused(ImGuiFocusedFlags_RootAndChildWindows) || io.WantTextInput) return false;
+    const double dt = double(io.DeltaTime), speed = session_->settings().walk.speed * (io.KeyShift ? 2.0 : 1.0);
+    double forward = 0.0, right = 0.0, turn = 0.0;
+    if (ImGui::IsKeyDown(GLFW_KEY_W)) forward += speed * dt;
+    if (ImGui::IsKeyDown(GLFW_KEY_S)) forward -= speed * dt;
+    if (ImGui::IsKeyDown(GLFW_KEY_D)) right += speed * dt;
+    if (ImGui::IsKeyDown(GLFW_KEY_A)) right -= speed * dt;
+    if (ImGui::IsKeyDown(GLFW_KEY_LEFT)) turn += kTurnDegreesPerSecond * dt;
+    if (ImGui::IsKeyDown(GLFW_KEY_RIGHT)) turn -= kTurnDegreesPerSecond * dt;
+    if (forward == 0.0 && right == 0.0 && turn == 0.0) return false;
+    walk_->step(forward, right, turn);
+    return true;
+}
+
+void PreviewPanel::render(bool moving) {
+    // Half resolution while the user walks: llvmpipe draws a quarter of the pixels, so the walk stays fluid.
+    const int width = std::max(64, int(viewWidth_) / (moving ? 2 : 1)), height = std::max(48, width * 3 / 4);
+    const PreviewPose& p = walk_->pose();
+    auto t = std::chrono::steady_clock::now();
+    const RenderedFrame conventional = session_->conventional(p.virtualPosition, p.virtualYawDegrees, width, height);
+    const double conventionalMs = millisecondsSince(t);
+    t = std::chrono::steady_clock::now();
+    const RenderedFrame redirected =
+        session_->redirected(p.physical, p.physicalYawDegrees, p.quad, p.virtualPosition, refinement_, width, height);
+    const double redirectedMs = millisecondsSince(t);
+    if (!moving) timing_ = {conventionalMs, redirectedMs, width, height};
+    conventional_.set(conventional.colour);
+    redirected_.set(overlay_ ? differenceOverlay(conventional.colour, redirected.colour) : redirected.colour);
+    plan_.set(session_->topViews(p.virtualPosition, p.physical, 180));
+}
+
+void PreviewPanel::draw(const Project& project, bool unsaved) {
+    ImGui::SetNextWindowCollapsed(true, ImGuiCond_FirstUseEver);
+    if (!ImGui::Begin("Preview")) {
+        ImGui::End();
+        return;
+    }
+    if (loading_) {
+        if (loading_->finished()) finishLoading();
+        else {
+            ImGui::TextDisabled("loading the folded scene...");
+            ImGui::SameLine();
+            if (ImGui::Button("Cancel")) loading_->cancel();
+            ImGui::End();
+            return;
+        }
+    }
+    if (!session_) {
+        ImGui::BeginDisabled(unsaved);
+        if (ImGui::Button("Start preview")) start(project);
+        ImGui::EndDisabled();
+        if (ImGui::IsItemHovered(ImGuiHoveredFlags_AllowWhenDisabled))
+            ImGui::SetTooltip(unsaved ? "save first: the preview reads the project as saved"
+                                      : "walk the folded scene: needs a fresh bake and fold");
+        ImGui::End();
+        return;
+    }
+    if (ImGui::Button("Stop")) {
+        stop();
+        ImGui::End();
+        return;
+    }
+    ImGui::SameLine();
+    if (ImGui::Button(playing_ ? "Pause" : "Play")) playing_ = !playing_;
+    if (ImGui::IsItemHovered()) ImGui::SetTooltip("walk the covering path at the project's walking speed");
+    ImGui::SameLine();
+    stale_ |= ImGui::Checkbox("refinement", &refinement_);
+    ImGui::SameLine();
+    stale_ |= ImGui::Checkbox("distortion overlay", &overlay_);
+    if (ImGui::IsItemHovered()) ImGui::SetTooltip("where the redirected view differs from the conventional one (colour difference)");
+    const float available = ImGui::GetContentRegionAvail().x;
+    const float width = std::max(64.0f, std::floor((available - ImGui::GetStyle().ItemSpacing.x) * 0.5f));
+    if (std::abs(width - viewWidth_) >= 1.0f) viewWidth_ = width, stale_ = true;
+    bool moving = handleInput();
+    const ImVec2 viewsOrigin = ImGui::GetCursorScreenPos();
+    if (ImGui::IsMouseHoveringRect(viewsOrigin, ImVec2(viewsOrigin.x + available, viewsOrigin.y + viewWidth_ * 0.75f)) &&
+        ImGui::IsMouseDragging(ImGuiMouseButton_Left) && ImGui::IsWindowFocused()) {
+        walk_->step(0.0, 0.0, -double(ImGui::GetIO().MouseDelta.x * kDragDegreesPerPixel));
+        moving = true;
+    }
+    // A full-resolution frame once the user stops.
+    if (moving || stale_ || wasMoving_) {
+        try {
+            render(moving);
+        } catch (const Error& e) {
+            log_.warn(std::string("preview: ") + e.what());
+            stop();
+            ImGui::End();
+            return;
+        }
+        stale_ = false;
+    }
+    wasMoving_ = moving;
+    const float shown = viewWidth_;
+    const ImVec2 labelAt = ImGui::GetCursorPos();
+    conventional_.draw(shown);
+    ImGui::SameLine();
+    redirected_.draw(shown);
+    ImGui::SetCursorPos(ImVec2(labelAt.x + 4, labelAt.y + 2));
+    ImGui::TextColored(ImVec4(1, 1, 1, 0.9f), "conventional");
+    ImGui::SetCursorPos(ImVec2(labelAt.x + shown + ImGui::GetStyle().ItemSpacing.x + 4, labelAt.y + 2));
+    ImGui::TextColored(ImVec4(1, 1, 1, 0.9f), overlay_ ? "redirected, difference" : "redirected");
+    ImGui::SetCursorPos(ImVec2(labelAt.x, labelAt.y + shown * 0.75f + ImGui::GetStyle().ItemSpacing.y));
+    const PreviewPose& p = walk_->pose();
+    ImGui::Text("physical (%.2f, %.2f) %.0f deg   virtual (%.2f, %.2f) %.0f deg   quad %d", p.physical.x, p.physical.y,
+                p.physicalYawDegrees, p.virtualPosition.x, p.virtualPosition.y, p.virtualYawDegrees, p.quad);
+    ImGui::TextDisabled("%dx%d: conventional %.0f ms, redirected %.0f ms   W/S/A/D walk, arrows or drag turn",
+                        timing_.width, timing_.height, timing_.conventionalMs, timing_.redirectedMs);
+    if (plan_) plan_.draw(std::min(available, float(plan_.width())));
+    ImGui::End();
+}
+
+}  // namespace foldvr::gui

@@ -1,0 +1,65 @@
+#pragma once
+// The Preview window (issue 7, "Preview"): the redirected first-person view beside the conventional one, for the
+// saved project's bake and folding (the same RedirectionSession as `foldvr walk`, drawing on the window's context).
+// W/S walk, A/D step sideways and the arrow keys (or a drag over the views) turn, in the physical space, while the
+// window has the focus (PreviewWalk: the virtual pose follows through M'); or Play walks the covering path. The
+// user's positions on M and in P are drawn below the views. Refinement on or off; the distortion overlay shows
+// where the redirected frame departs from the conventional one. While walking, the views render at half resolution.
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "foldvr/background_job.h"
+#include "foldvr/context.h"
+#include "foldvr/preview_walk.h"
+#include "foldvr/project.h"
+#include "foldvr/walkthrough.h"
+#include "gui/image_texture.h"
+
+namespace foldvr::cli {
+class RedirectionSession;
+}
+
+namespace foldvr::gui {
+
+class PreviewPanel {
+public:
+    explicit PreviewPanel(Context& log);
+    ~PreviewPanel();
+
+    // `unsaved`: the session reads the saved project, so a start waits for a save.
+    void draw(const Project& project, bool unsaved);
+    bool active() const { return session_ != nullptr; }
+    const PreviewPose* pose() const;  // while a preview runs
+
+    // Frame times of the last full-resolution render (milliseconds), for the window and the notes.
+    struct Timing {
+        double conventionalMs = 0.0, redirectedMs = 0.0;
+        int width = 0, height = 0;
+    };
+    const Timing& timing() const { return timing_; }
+
+private:
+    void start(const Project& project);
+    void finishLoading();  // the loading job ended: take its session, or log why it failed
+    void stop();
+    bool handleInput();  // true when the pose changed
+    void render(bool moving);
+
+    Context& log_;
+    std::unique_ptr<cli::RedirectionSession> session_;
+    // Loading (scene, M', the redirected scene: seconds) runs on a worker thread; the GL objects are made here after.
+    // Declared after loaded_, so a panel that goes mid-load stops and joins the worker before loaded_ goes.
+    std::unique_ptr<cli::RedirectionSession> loaded_;  // written by the worker, taken once it finished
+    std::unique_ptr<BackgroundJob> loading_;
+    std::unique_ptr<PreviewWalk> walk_;
+    std::vector<WalkFrame> path_;  // Play: the covering path's frames
+    double playTime_ = 0.0;
+    bool playing_ = false, refinement_ = true, overlay_ = false;
+    bool stale_ = true, wasMoving_ = false;
+    float viewWidth_ = 320.0f;
+    ImageTexture conventional_, redirected_, plan_;
+    Timing timing_;
+};
+
+}  // namespace foldvr::gui
