@@ -9,6 +9,7 @@
 #include <utility>
 
 #include <glm/geometric.hpp>
+#include <glm/mat2x2.hpp>
 
 namespace foldvr {
 namespace {
@@ -136,6 +137,33 @@ public:
 private:
     std::vector<int> vertices_;
     glm::dvec2 delta_;
+};
+
+class TransformVertices : public EditCommand {
+public:
+    TransformVertices(std::vector<int> vertices, glm::dvec2 centre, glm::dmat2 linear, std::string name)
+        : vertices_(std::move(vertices)), centre_(centre), linear_(linear), name_(std::move(name)) {}
+    std::string name() const override { return name_; }
+    void apply(RawPolygonMesh& mesh, double) const override {
+        for (int v : vertices_) requireVertex(mesh, v);
+        if (!std::isfinite(linear_[0][0]) || !std::isfinite(linear_[0][1]) || !std::isfinite(linear_[1][0]) ||
+            !std::isfinite(linear_[1][1]) || !std::isfinite(centre_.x) || !std::isfinite(centre_.y))
+            throw EditError("the transform is not finite");
+        if (std::abs(linear_[0][0] * linear_[1][1] - linear_[0][1] * linear_[1][0]) < 1e-9)
+            throw EditError("the transform would collapse the selection (scale 0)");
+        for (int v : std::set<int>(vertices_.begin(), vertices_.end())) {
+            glm::dvec3& p = mesh.vertices[size_t(v)];
+            const glm::dvec2 q = centre_ + linear_ * (glm::dvec2(p.x, p.z) - centre_);
+            p.x = q.x;
+            p.z = q.y;
+        }
+    }
+
+private:
+    std::vector<int> vertices_;
+    glm::dvec2 centre_;
+    glm::dmat2 linear_;
+    std::string name_;
 };
 
 // Removes the vertices in `drop` and renumbers the faces; the others keep their order.
@@ -274,6 +302,17 @@ std::unique_ptr<EditCommand> addRectangle(glm::dvec2 c0, glm::dvec2 c1) { return
 std::unique_ptr<EditCommand> extrudeEdge(int v0, int v1, glm::dvec2 offset) {
     return std::make_unique<ExtrudeEdge>(v0, v1, offset);
 }
+std::unique_ptr<EditCommand> rotateVertices(std::vector<int> vertices, glm::dvec2 centre, double radians) {
+    const double c = std::cos(radians), s = std::sin(radians);
+    // Counter-clockwise seen from +Y: +X turns toward -Z. glm is column-major: columns are the images of x and z.
+    return std::make_unique<TransformVertices>(std::move(vertices), centre, glm::dmat2(c, -s, s, c), "Rotate vertices");
+}
+
+std::unique_ptr<EditCommand> scaleVertices(std::vector<int> vertices, glm::dvec2 centre, double factor) {
+    return std::make_unique<TransformVertices>(std::move(vertices), centre, glm::dmat2(factor, 0.0, 0.0, factor),
+                                               "Scale vertices");
+}
+
 std::unique_ptr<EditCommand> moveVertices(std::vector<int> vertices, glm::dvec2 delta) {
     return std::make_unique<MoveVertices>(std::move(vertices), delta);
 }

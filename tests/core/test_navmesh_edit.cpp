@@ -133,6 +133,29 @@ TEST(NavMeshEdit, MoveVerticesMovesInTheTopViewOnly) {
     EXPECT_THROW(doc.execute(moveVertices({99}, {1, 0})), EditError);
 }
 
+TEST(NavMeshEdit, RotateAndScaleTurnAndStretchAboutTheCentreInTheTopViewOnly) {
+    NavMeshDocument doc = stripDocument();
+    const glm::dvec2 c = doc.vertex(0);
+    const glm::dvec3 before1 = strip().vertices[1], before2 = strip().vertices[2];
+    // A quarter turn counter-clockwise seen from +Y takes +X to -Z (x, z) -> (z, -x) about the centre.
+    expectUndoable(doc, rotateVertices({1, 2}, c, 1.5707963267948966), [&](const RawPolygonMesh& m) {
+        for (const auto& [v, was] : {std::pair{1, before1}, std::pair{2, before2}}) {
+            const glm::dvec2 d(was.x - c.x, was.z - c.y);
+            EXPECT_NEAR(m.vertices[size_t(v)].x, c.x + d.y, 1e-12);
+            EXPECT_NEAR(m.vertices[size_t(v)].z, c.y - d.x, 1e-12);
+            EXPECT_EQ(m.vertices[size_t(v)].y, was.y);
+        }
+        EXPECT_EQ(m.vertices[3], strip().vertices[3]);
+    });
+    expectUndoable(doc, scaleVertices({1, 1, 2}, c, 2.0), [&](const RawPolygonMesh& m) {
+        EXPECT_NEAR(m.vertices[1].x, c.x + 2.0 * (before1.x - c.x), 1e-12);  // listed twice, scaled once
+        EXPECT_NEAR(m.vertices[1].z, c.y + 2.0 * (before1.z - c.y), 1e-12);
+        EXPECT_EQ(m.vertices[1].y, before1.y);
+    });
+    EXPECT_THROW(doc.execute(scaleVertices({1}, c, 0.0)), EditError);
+    EXPECT_THROW(doc.execute(rotateVertices({99}, c, 1.0)), EditError);
+}
+
 TEST(NavMeshEdit, DeleteFacesDropsOnlyTheirNowUnusedVertices) {
     NavMeshDocument doc = stripDocument();
     const RawPolygonMesh m0 = doc.mesh();
@@ -262,7 +285,7 @@ TEST(NavMeshEdit, HundredRandomEditsUndoneGiveTheOriginalFileBack) {
         const auto pick = [&](int n) { return n > 0 ? int(random() % unsigned(n)) : 0; };
         const dvec2 p(pick(12) * 0.5, pick(12) * 0.5);
         try {
-            switch (random() % 6) {
+            switch (random() % 8) {
             case 0: doc.execute(addRectangle(p, p + dvec2(0.5 + pick(3) * 0.5, 0.5))); break;
             case 1: if (nf) { const auto& f = m.faces[size_t(pick(nf))]; const int k = pick(4);
                         doc.execute(extrudeEdge(f[size_t(k)], f[size_t((k + 1) % 4)], {0.5, 0.5})); } break;
@@ -270,6 +293,8 @@ TEST(NavMeshEdit, HundredRandomEditsUndoneGiveTheOriginalFileBack) {
             case 3: if (nf > 1) doc.execute(deleteFaces({pick(nf)})); break;
             case 4: if (nf) doc.execute(splitQuad(pick(nf), pick(4))); break;
             case 5: doc.execute(weldVertices(pick(nv), pick(nv))); break;
+            case 6: doc.execute(rotateVertices({pick(nv), pick(nv)}, p, 0.3 * (pick(5) - 2))); break;
+            case 7: doc.execute(scaleVertices({pick(nv), pick(nv), pick(nv)}, p, 0.5 + 0.25 * pick(4))); break;
             }
         } catch (const EditError&) {
             continue;  // refused edits are part of the test: they must not leave a trace

@@ -45,6 +45,10 @@ std::unique_ptr<EditCommand> addRectangle(glm::dvec2 corner0, glm::dvec2 corner1
 std::unique_ptr<EditCommand> extrudeEdge(int v0, int v1, glm::dvec2 offset);
 // Moves the vertices (top view; heights unchanged) by `delta`.
 std::unique_ptr<EditCommand> moveVertices(std::vector<int> vertices, glm::dvec2 delta);
+// Rotates the vertices about `centre` by `radians`, counter-clockwise seen from +Y (top view; heights unchanged).
+std::unique_ptr<EditCommand> rotateVertices(std::vector<int> vertices, glm::dvec2 centre, double radians);
+// Scales the vertices about `centre` by `factor` (refused for 0, which would collapse them).
+std::unique_ptr<EditCommand> scaleVertices(std::vector<int> vertices, glm::dvec2 centre, double factor);
 // Deletes the faces, then the vertices only they used; everything else keeps its order.
 std::unique_ptr<EditCommand> deleteFaces(std::vector<int> faces);
 // Splits quad `face` in two through the midpoints of its edge `edge` (0..3, from corner edge to edge+1) and of the

@@ -6,6 +6,7 @@
 #include "cli/arguments.h"
 #include "cli/commands.h"
 #include "cli/progress_bar.h"
+#include "cli/view_layers.h"
 #include "foldvr/context.h"
 #include "foldvr/derived_results.h"
 #include "foldvr/errors.h"
@@ -43,35 +44,16 @@ std::vector<size_t> parseIndices(const std::string& text, size_t count) {
     return out;
 }
 
-// Per-view layers as the paper's Fig. 2: g is the atlas's g rendered in the view (not the sparse texel splat the
-// bake sees), and the combined layer is f_v per pixel.
+// Per-view layers as the paper's Fig. 2 (view_layers.h), as DIR/view<I>_<face>_<layer>.png.
 void dumpViews(FeatureBaker& baker, ViewSource& source, const Scene& scene, const BakeParameters& parameters,
                const std::vector<size_t>& indices, const std::string& dir) {
-    static const char* kFace[6] = {"px", "nx", "py", "ny", "pz", "nz"};
     std::filesystem::create_directories(dir);
-    const LayerRenderer detailRenderer(scene, baker.atlas(), baker.detailLayer(), LayerFilter::Linear);
     for (size_t index : indices) {
         if (InterruptGuard::interrupted()) throw Cancelled();
-        auto faces = baker.inspect(index, source);
-        for (int f = 0; f < 6; ++f) {
-            FaceInspection& i = faces[f];
-            i.detail = detailRenderer.render(i.transform, i.view.colour.width, i.view.colour.height).value;
-            i.combined = combineViewLayers(i.layers, i.detail, parameters);
-            const std::string stem = dir + "/view" + std::to_string(index) + "_" + kFace[f] + "_";
-            float maxDepth = 0.0f, maxCombined = 0.0f;
-            for (float d : i.view.depth.pixels) maxDepth = std::max(maxDepth, d);
-            for (float c : i.combined.pixels) maxCombined = std::max(maxCombined, c);
-            writePng(stem + "colour.png", i.view.colour);
-            writePng(stem + "depth.png", greyscale(i.view.depth, 0.0f, maxDepth));
-            writePng(stem + "detail.png", colourise(i.detail, 0.0f, 1.0f));
-            writePng(stem + "salience.png", colourise(i.layers.salience, 0.0f, 1.0f));
-            writePng(stem + "edges.png", greyscale(i.layers.edges, 0.0f, 1.0f));
-            ImageFloat linesAndCorners = i.layers.lines;
-            for (size_t p = 0; p < linesAndCorners.pixels.size(); ++p)
-                linesAndCorners.pixels[p] = std::max(0.5f * linesAndCorners.pixels[p], i.layers.corners.pixels[p]);
-            writePng(stem + "lines_corners.png", colourise(linesAndCorners, 0.0f, 1.0f));
-            writePng(stem + "combined.png", colourise(i.combined, 0.0f, std::max(maxCombined, 1e-6f)));
-        }
+        const auto faces = viewLayerImages(baker, source, scene, parameters, index);
+        for (int f = 0; f < 6; ++f)
+            for (const NamedImage& layer : faces[size_t(f)])
+                writePng(dir + "/view" + std::to_string(index) + "_" + kCubeFaceNames[f] + "_" + layer.name + ".png", layer.image);
         std::printf("wrote the layers of viewpoint %zu to %s/\n", index, dir.c_str());
     }
 }

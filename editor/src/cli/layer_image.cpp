@@ -29,14 +29,12 @@ float percentile99OfNonZero(const std::vector<float>& values) {
 
 }  // namespace
 
-LayerImage renderLayerImage(const Project& project, const Scene& scene, const std::string& layerName,
-                            std::optional<std::pair<float, float>> range, const ViewTransform& view, int width,
-                            int height, Context& context) {
+LayerView::LayerView(const Project& project, const Scene& scene, const std::string& layerName,
+                     std::optional<std::pair<float, float>> range, Context& context) {
     const DerivedResults results(project);
     const std::string path = results.pathOf("feature_map.bin");
     if (!std::filesystem::exists(path)) throw InputError(path, "no feature map: run foldvr bake PROJECT first");
-    LayerImage out;
-    out.stale = results.status(Stage::Bake) == ResultStatus::Stale;
+    stale_ = results.status(Stage::Bake) == ResultStatus::Stale;
     const FeatureMapFile file = loadFeatureMap(path);
     AtlasOptions options;
     options.texelsPerMetre = project.bake.atlasTexelsPerMetre;
@@ -46,11 +44,20 @@ LayerImage renderLayerImage(const Project& project, const Scene& scene, const st
     const std::vector<float>& layer = layerName == "f" ? file.map.f : file.map.g;
     if (layer.size() != atlas.texelTriangle.size())
         throw InputError(path, "feature map layer " + layerName + " has the wrong size: run foldvr bake PROJECT again");
-    if (range) std::tie(out.lo, out.hi) = *range;
-    else if (layerName == "f") out.hi = std::max(percentile99OfNonZero(layer), 1e-6f);
-    const LayerRenderer renderer(scene, atlas, layer, LayerFilter::Linear);
-    const LayerFrame frame = renderer.render(view, width, height);
-    out.image = colourise(frame.value, out.lo, out.hi);
+    if (range) std::tie(lo_, hi_) = *range;
+    else if (layerName == "f") hi_ = std::max(percentile99OfNonZero(layer), 1e-6f);
+    renderer_ = std::make_unique<LayerRenderer>(scene, atlas, layer, LayerFilter::Linear);
+}
+
+LayerView::~LayerView() = default;
+
+LayerImage LayerView::render(const ViewTransform& view, int width, int height) const {
+    LayerImage out;
+    out.lo = lo_;
+    out.hi = hi_;
+    out.stale = stale_;
+    const LayerFrame frame = renderer_->render(view, width, height);
+    out.image = colourise(frame.value, lo_, hi_);
     for (int y = 0; y < height; ++y)
         for (int x = 0; x < width; ++x)
             if (frame.coverage.at(x, y) < 0.5f) {
@@ -58,6 +65,12 @@ LayerImage renderLayerImage(const Project& project, const Scene& scene, const st
                 p[0] = p[1] = p[2] = 48;
             }
     return out;
+}
+
+LayerImage renderLayerImage(const Project& project, const Scene& scene, const std::string& layerName,
+                            std::optional<std::pair<float, float>> range, const ViewTransform& view, int width,
+                            int height, Context& context) {
+    return LayerView(project, scene, layerName, range, context).render(view, width, height);
 }
 
 }  // namespace foldvr::cli

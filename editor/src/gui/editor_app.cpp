@@ -33,9 +33,11 @@
 #include "gui/layers_panel.h"
 #include "gui/parameters_panel.h"
 #include "gui/preview_panel.h"
+#include "gui/scene_viewport.h"
 #include "gui/stage_jobs.h"
 #include "gui/status_bar.h"
 #include "gui/top_view_panel.h"
+#include "gui/view_layers_panel.h"
 
 namespace foldvr::gui {
 namespace {
@@ -254,7 +256,7 @@ void latchF12(GLFWwindow*, int key, int, int action, int) {
 // What belongs to the open document's views: made afresh when another project opens.
 struct Workspace {
     explicit Workspace(LogContext& log)
-        : topView(warnInto(log)), generate(warnInto(log)), folding(warnInto(log)), layers(warnInto(log)), preview(log) {}
+        : topView(warnInto(log)), generate(warnInto(log)), folding(warnInto(log)), layers(warnInto(log)), viewLayers(log), preview(log) {}
     static std::function<void(const std::string&)> warnInto(LogContext& log) {
         return [&log](const std::string& message) { log.log(LogLevel::Warning, message); };
     }
@@ -263,7 +265,9 @@ struct Workspace {
     GeneratePopup generate;
     FoldingPanel folding;
     LayersPanel layers;
+    ViewLayersPanel viewLayers;
     PreviewPanel preview;
+    SceneViewport viewport;
 };
 
 // The orbit camera over the navigation mesh, the top view over the floor plan.
@@ -345,12 +349,18 @@ int runEditorApp(const EditorOptions& options) {
                 ImGui::EndMainMenuBar();
             }
             const Layout layout = Layout::of(display.x, display.y, menuHeight);
+            const OrbitCamera before = w.orbit;
             handleCameraInput(w.orbit);
             handleFlyKeys(w.orbit);
             files.handleShortcuts(doc.get(), jobs.running());
             if (doc) frameSelection(w.orbit, *doc, w.topView);
+            const bool cameraMoving = before.target != w.orbit.target || before.distance != w.orbit.distance ||
+                                      before.yawDegrees != w.orbit.yawDegrees || before.pitchDegrees != w.orbit.pitchDegrees;
             drawSidePanel(doc.get(), log, w.topView, w.generate, jobs, layout);
-            if (jobs.poll() && doc) doc->statusOfJson.clear();  // the results on disk changed
+            if (jobs.poll() && doc) {
+                doc->statusOfJson.clear();  // the results on disk changed
+                w.layers.reload();
+            }
             if (doc) {
                 handleUndoShortcuts(*doc, w.topView);
                 ImGui::SetNextWindowPos(layout.at(0, std::round(layout.height * 0.45f)), ImGuiCond_FirstUseEver);
@@ -362,6 +372,10 @@ int runEditorApp(const EditorOptions& options) {
                 if (saveRequested) saveDocument(*doc, log);
                 ImGui::SetNextWindowPos(layout.at(display.x - layout.topViewWidth, 0), ImGuiCond_FirstUseEver);
                 ImGui::SetNextWindowSize(ImVec2(layout.topViewWidth, layout.height), ImGuiCond_FirstUseEver);
+                std::vector<TopViewPanel::Marker> markers;
+                if (const PreviewPose* pose = w.preview.pose()) markers.push_back({pose->virtualPosition, IM_COL32(255, 80, 60, 255), "user"});
+                if (const glm::dvec3* v = w.viewLayers.viewpoint()) markers.push_back({{v->x, v->z}, IM_COL32(255, 210, 60, 255), "viewpoint"});
+                w.topView.setMarkers(std::move(markers));
                 w.topView.draw(doc->navmesh, doc->project.space);
                 // Over the lower part of the 3D viewport at first.
                 const float middle = display.x - layout.sideWidth - layout.topViewWidth;
@@ -377,30 +391,41 @@ int runEditorApp(const EditorOptions& options) {
                 ImGui::SetNextWindowPos(layout.at(layout.sideWidth + 8, 130), ImGuiCond_FirstUseEver);
                 ImGui::SetNextWindowSize(ImVec2(std::max(360.0f, middle - 16), 420), ImGuiCond_FirstUseEver);
                 w.preview.draw(doc->project, doc->dirty());
+                ImGui::SetNextWindowPos(layout.at(layout.sideWidth + 8, 160), ImGuiCond_FirstUseEver);
+                ImGui::SetNextWindowSize(ImVec2(std::max(360.0f, middle - 16), 380), ImGuiCond_FirstUseEver);
+                w.viewLayers.draw(doc->project, doc->scene, *doc->gpu, doc->navmesh.mesh(), doc->navmesh.report().ok(), renderer);
                 recordEdits(*doc);
                 autosaveIfDue(*doc, log, options.autosaveSeconds);
             }
             files.drawPopups(doc);
             statusBar.draw({doc ? doc->name() : "", doc && doc->dirty(), jobs.label(), jobs.progress(),
                             log.lines.empty() ? "" : log.lines.back()});
+            // The 3D viewport fills the space between the side panels and the top view, below the menu bar.
+            int width = 0, height = 0;
+            glfwGetFramebufferSize(window, &width, &height);
+            const float scale = display.x > 0 ? float(width) / display.x : 1.0f;
+            const int x0 = int(layout.sideWidth * scale), x1 = int((display.x - layout.topViewWidth) * scale);
+            const int y0 = int(StatusBar::height * scale), y1 = height - int(layout.top * scale);
+            Workspace& drawn = *workspace;  // a file action above may have made a new one
+            const ViewTransform view = drawn.orbit.camera().transform(double(std::max(1, x1 - x0)) / std::max(1, y1 - y0));
+            if (doc && x1 - x0 > 16 && y1 - y0 > 16 && drawn.layers.drawsModel()) {
+                // The baked layer on the model, behind every window: rendered again only when the view changed.
+                const int divisor = cameraMoving ? SceneViewport::kMovingDivisor : 1;
+                const ImageTexture& model = drawn.layers.model(view, (x1 - x0) / divisor, (y1 - y0) / divisor);
+                ImGui::GetBackgroundDrawList()->AddImage(model.id(), ImVec2(layout.sideWidth, layout.top),
+                                                         ImVec2(display.x - layout.topViewWidth, display.y - StatusBar::height));
+            }
             ImGui::Render();
             if (windowTitle(doc.get()) != title) {
                 title = windowTitle(doc.get());
                 glfwSetWindowTitle(window, title.c_str());
             }
 
-            int width = 0, height = 0;
-            glfwGetFramebufferSize(window, &width, &height);
             glViewport(0, 0, width, height);
             glClearColor(0.16f, 0.17f, 0.19f, 1.0f);
             glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
-            // The 3D viewport fills the space between the side panels and the top view, below the menu bar.
-            const float scale = display.x > 0 ? float(width) / display.x : 1.0f;
-            const int x0 = int(layout.sideWidth * scale), x1 = int((display.x - layout.topViewWidth) * scale);
-            const int y0 = int(StatusBar::height * scale), y1 = height - int(layout.top * scale);
-            if (doc && x1 - x0 > 16 && y1 - y0 > 16) {
-                glViewport(x0, y0, x1 - x0, y1 - y0);
-                renderer.draw(*doc->gpu, workspace->orbit.camera().transform(double(x1 - x0) / (y1 - y0)));
+            if (doc && x1 - x0 > 16 && y1 - y0 > 16 && !drawn.layers.drawsModel()) {
+                drawn.viewport.draw(renderer, *doc->gpu, view, x0, y0, x1 - x0, y1 - y0, cameraMoving);
                 glViewport(0, 0, width, height);
             }
             ImGui_ImplOpenGL3_RenderDrawData(ImGui::GetDrawData());

@@ -67,9 +67,10 @@ void FileActions::request(Action action, const Document* doc, const std::string&
 void FileActions::replace(std::unique_ptr<Document>& doc, std::unique_ptr<Document> next) {
     // Still dirty here means the designer chose Discard: the side file must not offer those edits again.
     if (doc && doc->dirty()) discardAutosave(doc->project.file);
+    // The views first: their jobs may read the old document, which must outlive them.
+    opened_(*next);
     doc = std::move(next);
     recent_.add(doc->project.file);
-    opened_(*doc);
 }
 
 void FileActions::openNow(const std::string& path, std::unique_ptr<Document>& doc) {

@@ -1,14 +1,20 @@
 #pragma once
-// The Layers window (issue 7): the baked feature layers f (combined feature density) and g (geometric detail) on
-// the floor plan, as an overlay of the top view with an opacity, and their colour range. Drawn with the same code as
-// `foldvr render --top --layer` (cli/layer_image.h), from the same top-view camera as the top view's background.
+// The Layers window (issue 7, "Layers"): a baked layer, f (combined feature density) or g (geometric detail), over
+// the top view's floor plan with an opacity, and on the model in the 3D viewport; the colour map's legend. Drawn
+// with the same code as `foldvr render --top --layer` (cli/layer_image.h). The per-view layers of one viewpoint
+// are the View layers window's (view_layers_panel.h).
 #include <functional>
+#include <memory>
 #include <string>
 
 #include "foldvr/camera.h"
 #include "foldvr/project.h"
-#include "foldvr/render/gl_handles.h"
 #include "foldvr/scene.h"
+#include "gui/image_texture.h"
+
+namespace foldvr::cli {
+class LayerView;
+}
 
 namespace foldvr::gui {
 
@@ -16,12 +22,19 @@ class TopViewPanel;
 
 class LayersPanel {
 public:
-    explicit LayersPanel(std::function<void(const std::string&)> log) : log_(std::move(log)) {}
+    explicit LayersPanel(std::function<void(const std::string&)> log);
+    ~LayersPanel();
 
     // `top` is the camera of the top view's background (the overlay covers the same rectangle).
     void draw(const Project& project, const Scene& scene, const TopViewCamera& top, TopViewPanel& topView);
 
     int layer() const { return layer_; }  // 0 floor plan only, 1 f, 2 g
+    // The 3D viewport shows the layer on the model instead of the textured scene.
+    bool drawsModel() const { return view_ && onModel_; }
+    // The layer on the model from `view` at width x height (rendered again only when the view or size changed).
+    const ImageTexture& model(const ViewTransform& view, int width, int height);
+    // The results on disk changed (a bake ended): the next draw loads the layer again.
+    void reload() { reload_ = true; }
 
 private:
     void build(const Project& project, const Scene& scene, const TopViewCamera& top);
@@ -29,8 +42,10 @@ private:
     std::function<void(const std::string&)> log_;
     int layer_ = 0;
     float opacity_ = 0.8f;
-    gl::Texture texture_;
-    float lo_ = 0.0f, hi_ = 1.0f;
+    bool onModel_ = false, reload_ = false;
+    std::unique_ptr<cli::LayerView> view_;
+    ImageTexture overlay_, model_;
+    ViewTransform modelView_;
 };
 
 }  // namespace foldvr::gui

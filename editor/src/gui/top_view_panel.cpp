@@ -139,7 +139,79 @@ TopViewPanel::EdgePick TopViewPanel::pickEdge(const NavMeshDocument& doc, ImVec2
 
 glm::dvec2 TopViewPanel::drawnVertex(const NavMeshDocument& doc, int v) const {
     const glm::dvec2 p = doc.vertex(v);
+    if (transform_ != Transform::None && contains(selectedVertices_, v)) return transformed(p);
     return dragging_ && contains(selectedVertices_, v) ? p + dragDelta_ : p;
+}
+
+// Rotation in 15 degree steps and scale in 0.1 steps while snapping (Alt: free), as the grid does for moves.
+glm::dvec2 TopViewPanel::transformed(glm::dvec2 p) const {
+    const ImGuiIO& io = ImGui::GetIO();
+    const glm::dvec2 mouse = toWorld(io.MousePos);
+    const bool snap = snap_.toGrid && !io.KeyAlt;
+    switch (transform_) {
+    case Transform::Grab: {
+        glm::dvec2 d = mouse - transformStart_;
+        if (snap) d = glm::round(d / snap_.gridSize) * snap_.gridSize;
+        return p + d;
+    }
+    case Transform::Rotate: {
+        const glm::dvec2 a = transformStart_ - transformCentre_, b = mouse - transformCentre_;
+        // Counter-clockwise seen from +Y is clockwise on screen (+Z points down): the sign follows the pointer.
+        double angle = std::atan2(a.x * b.y - a.y * b.x, a.x * b.x + a.y * b.y);
+        if (snap) angle = std::round(angle / (M_PI / 12.0)) * (M_PI / 12.0);
+        const double c = std::cos(angle), s = std::sin(angle);
+        const glm::dvec2 d = p - transformCentre_;
+        return transformCentre_ + glm::dvec2(c * d.x - s * d.y, s * d.x + c * d.y);
+    }
+    case Transform::Scale: {
+        const double r0 = glm::length(transformStart_ - transformCentre_);
+        double factor = r0 > 1e-9 ? glm::length(mouse - transformCentre_) / r0 : 1.0;
+        if (snap) factor = std::max(0.1, std::round(factor * 10.0) / 10.0);
+        return transformCentre_ + factor * (p - transformCentre_);
+    }
+    case Transform::None:
+        break;
+    }
+    return p;
+}
+
+void TopViewPanel::handleTransformKeys(NavMeshDocument& doc) {
+    const ImGuiIO& io = ImGui::GetIO();
+    const bool hovered = ImGui::IsItemHovered();
+    if (transform_ == Transform::None) {
+        if (!hovered || io.WantTextInput || io.KeyCtrl || selectedVertices_.empty() || dragging_) return;
+        const Transform pressed = ImGui::IsKeyPressed('G', false)   ? Transform::Grab
+                                  : ImGui::IsKeyPressed('R', false) ? Transform::Rotate
+                                  : ImGui::IsKeyPressed('S', false) ? Transform::Scale
+                                                                    : Transform::None;
+        if (pressed == Transform::None) return;
+        glm::dvec2 centre(0.0);
+        for (int v : selectedVertices_) centre += doc.vertex(v);
+        transformCentre_ = centre / double(selectedVertices_.size());
+        transformStart_ = toWorld(io.MousePos);
+        transform_ = pressed;
+        return;
+    }
+    if (keyPressed(ImGuiKey_Escape) || ImGui::IsMouseClicked(ImGuiMouseButton_Right)) {
+        transform_ = Transform::None;
+        return;
+    }
+    if (!ImGui::IsMouseClicked(ImGuiMouseButton_Left)) return;
+    // The edit is the transform in progress, applied to the selection's centre and one axis: recovered exactly by
+    // the commands of navmesh_edit.h.
+    const glm::dvec2 c = transformCentre_, unit = transformed(c + glm::dvec2(1.0, 0.0)) - transformed(c);
+    const Transform kind = transform_;
+    transform_ = Transform::None;
+    if (kind == Transform::Grab) {
+        const glm::dvec2 d = transformed(c) - c;
+        if (d != glm::dvec2(0.0)) run(doc, moveVertices(selectedVertices_, d));
+    } else if (kind == Transform::Rotate) {
+        const double angle = std::atan2(-unit.y, unit.x);  // counter-clockwise seen from +Y: +X toward -Z
+        if (angle != 0.0) run(doc, rotateVertices(selectedVertices_, c, angle));
+    } else {
+        const double factor = glm::length(unit);
+        if (factor != 1.0) run(doc, scaleVertices(selectedVertices_, c, factor));
+    }
 }
 
 // The Extrude tool sweeps along the edge's outward normal (a corridor of straight quads), by whole grid steps when
@@ -226,6 +298,7 @@ void TopViewPanel::handleTool(NavMeshDocument& doc) {
         extruding_.reset();
         dragging_ = false;
         weldFirst_ = -1;
+        boxStart_.reset();
     }
     if (ImGui::IsWindowFocused() && !io.WantTextInput && keyPressed(ImGuiKey_Delete) && !selectedFaces_.empty()) {
         run(doc, deleteFaces(selectedFaces_));
@@ -234,6 +307,32 @@ void TopViewPanel::handleTool(NavMeshDocument& doc) {
 
     switch (tool_) {
     case Tool::Select: {
+        if (transform_ != Transform::None) break;  // G / R / S own the pointer until confirmed
+        if (pressed && (io.KeyCtrl || (pickVertex(doc, io.MousePos) < 0 && pickFace(doc, mouse) < 0))) {
+            // A box selection: from empty floor, or anywhere with Ctrl.
+            boxStart_ = io.MousePos;
+            if (!io.KeyShift) clearSelection();
+            break;
+        }
+        if (boxStart_) {
+            if (released) {
+                const ImVec2 a = *boxStart_, b = io.MousePos;
+                const ImVec2 lo(std::min(a.x, b.x), std::min(a.y, b.y)), hi(std::max(a.x, b.x), std::max(a.y, b.y));
+                const auto inside = [&](int v) {
+                    const ImVec2 p = toScreen(doc.vertex(v));
+                    return p.x >= lo.x && p.x <= hi.x && p.y >= lo.y && p.y <= hi.y;
+                };
+                for (size_t v = 0; v < doc.mesh().vertices.size(); ++v)
+                    if (inside(int(v)) && !contains(selectedVertices_, int(v))) selectedVertices_.push_back(int(v));
+                for (size_t f = 0; f < doc.mesh().faces.size(); ++f) {
+                    const auto& face = doc.mesh().faces[f];
+                    if (!face.empty() && std::all_of(face.begin(), face.end(), inside) && !contains(selectedFaces_, int(f)))
+                        selectedFaces_.push_back(int(f));
+                }
+                boxStart_.reset();
+            }
+            break;
+        }
         if (pressed) {
             const int v = pickVertex(doc, io.MousePos);
             const int f = v < 0 ? pickFace(doc, mouse) : -1;
@@ -418,6 +517,21 @@ void TopViewPanel::drawScene(const NavMeshDocument& doc, const PhysicalSpace& sp
         const ImVec2 q[4] = {toScreen(b), toScreen(a), toScreen(a + d), toScreen(b + d)};
         list->AddPolyline(q, 4, previewColour, ImDrawFlags_Closed, 2.0f);
     }
+    if (boxStart_) {
+        list->AddRectFilled(*boxStart_, io.MousePos, IM_COL32(120, 170, 255, 40));
+        list->AddRect(*boxStart_, io.MousePos, previewColour, 0, 0, 1.5f);
+    }
+    if (transform_ != Transform::None) {
+        list->AddCircle(toScreen(transformCentre_), 5.0f, previewColour, 0, 2.0f);
+        list->AddLine(toScreen(transformCentre_), io.MousePos, previewColour, 1.0f);
+        const char* what = transform_ == Transform::Grab ? "move" : transform_ == Transform::Rotate ? "rotate" : "scale";
+        list->AddText(ImVec2(io.MousePos.x + 12, io.MousePos.y - 18), previewColour, what);
+    }
+    for (const Marker& m : markers_) {
+        list->AddCircleFilled(toScreen(m.position), 5.0f, m.colour);
+        list->AddCircle(toScreen(m.position), 6.0f, IM_COL32(0, 0, 0, 200), 0, 1.5f);
+        if (!m.label.empty()) list->AddText(ImVec2(toScreen(m.position).x + 8, toScreen(m.position).y - 7), m.colour, m.label.c_str());
+    }
     list->PopClipRect();
 
     // Hover: where the cursor is, and why the face under it is invalid.
@@ -483,6 +597,7 @@ void TopViewPanel::draw(NavMeshDocument& doc, PhysicalSpace& space) {
     ImGui::InvisibleButton("canvas", canvasSize_,
                            ImGuiButtonFlags_MouseButtonLeft | ImGuiButtonFlags_MouseButtonRight | ImGuiButtonFlags_MouseButtonMiddle);
     handleView();
+    handleTransformKeys(doc);
     handleTool(doc);
     handleSpaceTool(doc, space);
     drawScene(doc, space);

@@ -26,6 +26,13 @@ public:
     void setBackground(unsigned texture, glm::dvec2 lo, glm::dvec2 hi);
     // An image (row 0 at the top, e.g. a feature layer) drawn over the background with `opacity`; 0 for none.
     void setOverlay(unsigned texture, glm::dvec2 lo, glm::dvec2 hi, float opacity);
+    // Points drawn over the mesh: the preview user's virtual position, the inspected viewpoint.
+    struct Marker {
+        glm::dvec2 position{0.0};
+        ImU32 colour = IM_COL32(255, 80, 60, 255);
+        std::string label;
+    };
+    void setMarkers(std::vector<Marker> markers) { markers_ = std::move(markers); }
     // Centres the view on lo..hi.
     void frame(glm::dvec2 lo, glm::dvec2 hi);
     void clearSelection();
@@ -58,6 +65,10 @@ private:
     void drawScene(const NavMeshDocument& doc, const PhysicalSpace& space);
     void drawGrid(ImDrawList* list) const;
     void run(NavMeshDocument& doc, std::unique_ptr<EditCommand> command);
+    // G, R and S (as Blender's grab, rotate and scale) while the pointer is over the view and vertices are selected:
+    // the selection follows the pointer until a click confirms it (one undoable edit) or Esc / right click cancels.
+    void handleTransformKeys(NavMeshDocument& doc);
+    glm::dvec2 transformed(glm::dvec2 p) const;  // p under the transform in progress
     void sanitiseSelection(const NavMeshDocument& doc);
 
     std::function<void(const std::string&)> log_;
@@ -89,6 +100,11 @@ private:
     std::optional<glm::dvec2> rectangleStart_; // Rectangle tool
     std::optional<EdgePick> extruding_;        // Extrude tool
     int weldFirst_ = -1;                       // Weld tool: the vertex that goes
+    std::optional<ImVec2> boxStart_;           // Select tool: a box selection's first corner (screen)
+    enum class Transform { None, Grab, Rotate, Scale };
+    Transform transform_ = Transform::None;
+    glm::dvec2 transformCentre_{0.0}, transformStart_{0.0};  // the selection's centre, the pointer at the key press
+    std::vector<Marker> markers_;
 };
 
 }  // namespace foldvr::gui
