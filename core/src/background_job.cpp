@@ -1,6 +1,10 @@
 // A stage on a worker thread with progress, log and cancel for the UI (background_job.h).
 #include "foldvr/background_job.h"
 
+#include <sys/resource.h>
+#include <sys/syscall.h>
+#include <unistd.h>
+
 #include "foldvr/errors.h"
 
 namespace foldvr {
@@ -20,6 +24,9 @@ void BackgroundJob::JobContext::progress(const std::string& stage, size_t done, 
 
 BackgroundJob::BackgroundJob(std::string name, std::function<void(Context&)> work) : name_(std::move(name)) {
     worker_ = std::thread([this, work = std::move(work)] {
+        // Below the UI thread: the stages use every core (llvmpipe's and OpenCV's threads, which they start from
+        // here, inherit this), and the editor must keep drawing while they run. Linux takes a thread id here.
+        setpriority(PRIO_PROCESS, id_t(syscall(SYS_gettid)), kNiceness);
         State end = State::Succeeded;
         std::string error;
         try {

@@ -24,6 +24,9 @@ public:
         std::vector<std::string> newLines;  // log lines since the previous status() call
     };
 
+    // The worker's scheduling niceness (Linux nice values; the UI thread keeps 0). Threads the work starts inherit it.
+    static constexpr int kNiceness = 10;
+
     // Starts `work` at once on a thread of its own. `name` is for the UI ("fold", "bake").
     BackgroundJob(std::string name, std::function<void(Context&)> work);
     ~BackgroundJob();  // cancels and joins

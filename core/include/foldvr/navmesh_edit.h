@@ -122,6 +122,8 @@ public:
     const NavMeshReport& report() const { return report_; }
     // Changes since load or the last save (undoing back to the saved state counts as clean).
     bool dirty() const { return revision_ != savedRevision_; }
+    // A number for the mesh's current state: equal numbers, equal meshes (for caches of what is drawn of it).
+    long long revision() const { return revision_; }
     // writeObj (atomic) to `path`, or to path() when empty; then the document is clean and path() is `path`.
     void save(const std::string& path = "");
 

@@ -31,6 +31,7 @@ const char* kHelp =
     "usage: foldvr bench bake PROJECT [--viewpoints N]\n"
     "       foldvr bench fold PROJECT\n"
     "       foldvr bench render PROJECT [--frames N] [--size WxH]\n"
+    "       foldvr bench viewport PROJECT [--frames N] [--size WxH]\n"
     "  Runs Step 1 at the project's settings without writing results and prints the time of each stage (atlas,\n"
     "  detail, render, salience, edges/lines/corners, projection, blur), the counts (viewpoints, views, texels,\n"
     "  triangles) and the peak resident memory. --viewpoints N bakes only the first N viewpoints and also prints\n"
@@ -41,7 +42,10 @@ const char* kHelp =
     "  bake.\n"
     "  bench render: conventional against redirected frame time (with refinement, its per-frame top-view feature pass\n"
     "  TB included, and without) on the same N frames of the walkthrough (default 30 at 1280x720), interleaved, as\n"
-    "  ratios, with the triangles drawn per frame; needs a fresh bake and fold.\n";
+    "  ratios, with the triangles drawn per frame; needs a fresh bake and fold.\n"
+    "  bench viewport: the editor's 3D viewport, N views from its opening orbit and N at eye height along the mesh\n"
+    "  (default 12, 1280x720), at full resolution and at the half it draws while the camera moves, with the\n"
+    "  triangles left after view culling.\n";
 
 double peakResidentMegabytes() {
     rusage usage{};
@@ -188,7 +192,13 @@ int runBench(int argc, char** argv) {
         if (frames < 1) throw UsageError("--frames must be at least 1");
         return runBenchRender(args.positional()[1], size_t(frames), w, h);
     }
-    if (args.positional().size() != 2 || args.positional()[0] != "bake") throw UsageError("usage: foldvr bench bake|fold|render PROJECT");
+    if (args.positional().size() == 2 && args.positional()[0] == "viewport") {
+        const auto [w, h] = args.size("size").value_or(std::make_pair(1280, 720));
+        const double frames = args.number("frames").value_or(12);
+        if (frames < 1) throw UsageError("--frames must be at least 1");
+        return runBenchViewport(args.positional()[1], size_t(frames), w, h);
+    }
+    if (args.positional().size() != 2 || args.positional()[0] != "bake") throw UsageError("usage: foldvr bench bake|fold|render|viewport PROJECT");
     const auto start = std::chrono::steady_clock::now();
     const Project project = loadProject(args.positional()[1]);
     ConsoleContext context;

@@ -1,6 +1,9 @@
 #pragma once
 // The subcommands of `foldvr`. Each parses its own options and returns the process exit code:
 // 0 success, 1 runtime or input error (one line on stderr naming the file and the problem), 2 usage error.
+#include <cstddef>
+#include <string>
+
 namespace foldvr::cli {
 
 int runInfo(int argc, char** argv);
@@ -16,5 +19,8 @@ int runEvaluate(int argc, char** argv);
 int runExport(int argc, char** argv);
 int runPlay(int argc, char** argv);
 int runEditor(int argc, char** argv);
+
+// `foldvr bench viewport` (cmd_bench_viewport.cpp), dispatched by runBench.
+int runBenchViewport(const std::string& projectPath, size_t views, int width, int height);
 
 }  // namespace foldvr::cli

@@ -9,12 +9,14 @@
 namespace foldvr::cli {
 
 int runEditor(int argc, char** argv) {
-    Arguments args(argc, argv, 1, {{"help", false}, {"screenshot", true}, {"frames", true}, {"size", true}, {"autosave", true}});
+    Arguments args(argc, argv, 1, {{"help", false}, {"screenshot", true}, {"frames", true}, {"size", true}, {"autosave", true}, {"frame-stats", false}});
     if (args.flag("help")) {
         std::fputs("usage: foldvr [editor] [PROJECT] [--size WxH] [--screenshot F.png [--frames N]] [--autosave SECONDS]\n"
                    "  Opens the editor window. --screenshot draws N frames (default 3), saves the window and quits;\n"
                    "  with --frames 0 it waits for F12 instead (for scripted sessions under Xvfb, e.g. with xdotool).\n"
-                   "  --autosave: seconds between autosaves of unsaved edits (default 30, at least 0.5).\n",
+                   "  --autosave: seconds between autosaves of unsaved edits (default 30, at least 0.5).\n"
+                   "  --frame-stats: print frame times on exit (median, 95th percentile, worst), also for the frames\n"
+                   "  drawn while a bake or fold ran in the background.\n",
                    stdout);
         return 0;
     }
@@ -30,6 +32,7 @@ int runEditor(int argc, char** argv) {
         if (!(*a >= 0.5 && *a <= 86400)) throw UsageError("--autosave must be from 0.5 to 86400 seconds");
         options.autosaveSeconds = *a;
     }
+    options.frameStatistics = args.flag("frame-stats");
     if (auto s = args.size("size")) std::tie(options.width, options.height) = *s;
     return gui::runEditorApp(options);
 }

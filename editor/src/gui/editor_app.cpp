@@ -9,9 +9,13 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <cstring>
 #include <filesystem>
 #include <optional>
+
+#include <glm/geometric.hpp>
+#include <glm/trigonometric.hpp>
 
 #include "foldvr/context.h"
 #include "foldvr/errors.h"
@@ -150,6 +154,27 @@ void handleFlyKeys(OrbitCamera& orbit) {
     orbit.target += glm::normalize(move) * speed * double(io.DeltaTime);
 }
 
+// A click (no drag) in the 3D viewport picks the navigation-mesh face under the pointer: the ray through the pixel
+// meets the mesh's floor plane (the mesh is flat at its floor height), and the top view selects that face.
+void pickInViewport(const OrbitCamera& orbit, Document& doc, TopViewPanel& topView, ImVec2 lo, ImVec2 hi) {
+    const ImGuiIO& io = ImGui::GetIO();
+    if (io.WantCaptureMouse || !ImGui::IsMouseReleased(ImGuiMouseButton_Left) || io.MouseDragMaxDistanceSqr[0] > 16.0f) return;
+    const ImVec2 m = io.MousePos;
+    if (m.x < lo.x || m.y < lo.y || m.x >= hi.x || m.y >= hi.y) return;
+    const PerspectiveCamera c = orbit.camera();
+    const glm::dvec3 forward = c.forward();
+    const glm::dvec3 right = glm::normalize(glm::cross(forward, glm::dvec3(0, 1, 0)));
+    const glm::dvec3 up = glm::cross(right, forward);
+    const double aspect = double(hi.x - lo.x) / double(hi.y - lo.y), t = std::tan(glm::radians(c.fovYDegrees) * 0.5);
+    const double x = 2.0 * (m.x - lo.x) / (hi.x - lo.x) - 1.0, y = 1.0 - 2.0 * (m.y - lo.y) / (hi.y - lo.y);
+    const glm::dvec3 ray = forward + right * (x * t * aspect) + up * (y * t);
+    if (std::abs(ray.y) < 1e-9) return;
+    const double along = (doc.navmesh.floorHeight() - c.eye.y) / ray.y;
+    if (along <= 0.0) return;  // the floor is behind the camera
+    const glm::dvec3 hit = c.eye + ray * along;
+    topView.selectFaceAt(doc.navmesh, glm::dvec2(hit.x, hit.z), io.KeyShift);
+}
+
 // F frames the top view's selection (or the whole navigation mesh) in the 3D viewport.
 void frameSelection(OrbitCamera& orbit, const Document& doc, const TopViewPanel& topView) {
     const ImGuiIO& io = ImGui::GetIO();
@@ -232,6 +257,15 @@ void drawSidePanel(Document* doc, LogContext& log, TopViewPanel& topView, Genera
 
 std::string windowTitle(const Document* doc) {
     return doc ? "FoldVR - " + doc->name() + (doc->dirty() ? " *" : "") : "FoldVR";
+}
+
+// Median, 95th percentile and worst of frame times (milliseconds), with the frame count.
+void printFrameTimes(const char* what, std::vector<double> ms) {
+    if (ms.empty()) return;
+    std::sort(ms.begin(), ms.end());
+    const auto at = [&](double q) { return ms[std::min(ms.size() - 1, size_t(q * double(ms.size() - 1) + 0.5))]; };
+    std::printf("frame times %s: %zu frames, median %.1f ms (%.0f fps), 95th percentile %.1f ms, worst %.1f ms\n", what,
+                ms.size(), at(0.5), 1000.0 / std::max(1e-9, at(0.5)), at(0.95), ms.back());
 }
 
 void saveWindow(const std::string& path, int width, int height) {
@@ -321,9 +355,16 @@ int runEditorApp(const EditorOptions& options) {
         });
         if (!options.projectPath.empty()) files.openNow(options.projectPath, doc);
         std::string title;
+        std::vector<double> frameMs, jobFrameMs;  // --frame-stats
+        double lastFrame = glfwGetTime();
 
         for (int frame = 0;; ++frame) {
             glfwPollEvents();
+            if (options.frameStatistics) {
+                const double now = glfwGetTime();
+                if (frame > 0) (jobs.running() ? jobFrameMs : frameMs).push_back(1000.0 * (now - lastFrame));
+                lastFrame = now;
+            }
             if (glfwWindowShouldClose(window)) {
                 glfwSetWindowShouldClose(window, GLFW_FALSE);  // the prompt decides
                 files.requestQuit(doc.get());
@@ -353,7 +394,11 @@ int runEditorApp(const EditorOptions& options) {
             handleCameraInput(w.orbit);
             handleFlyKeys(w.orbit);
             files.handleShortcuts(doc.get(), jobs.running());
-            if (doc) frameSelection(w.orbit, *doc, w.topView);
+            if (doc) {
+                frameSelection(w.orbit, *doc, w.topView);
+                pickInViewport(w.orbit, *doc, w.topView, ImVec2(layout.sideWidth, layout.top),
+                               ImVec2(display.x - layout.topViewWidth, display.y - StatusBar::height));
+            }
             const bool cameraMoving = before.target != w.orbit.target || before.distance != w.orbit.distance ||
                                       before.yawDegrees != w.orbit.yawDegrees || before.pitchDegrees != w.orbit.pitchDegrees;
             drawSidePanel(doc.get(), log, w.topView, w.generate, jobs, layout);
@@ -408,6 +453,15 @@ int runEditorApp(const EditorOptions& options) {
             const int y0 = int(StatusBar::height * scale), y1 = height - int(layout.top * scale);
             Workspace& drawn = *workspace;  // a file action above may have made a new one
             const ViewTransform view = drawn.orbit.camera().transform(double(std::max(1, x1 - x0)) / std::max(1, y1 - y0));
+            if (doc && x1 - x0 > 16 && y1 - y0 > 16 && !drawn.layers.drawsModel()) {
+                // The scene, behind every window: drawn again only when the view changed (SceneViewport).
+                drawn.viewport.render(renderer, *doc->gpu, view, x1 - x0, y1 - y0, cameraMoving);
+                glViewport(0, 0, width, height);
+                ImGui::GetBackgroundDrawList()->AddImage(ImTextureID(std::uintptr_t(drawn.viewport.texture())),
+                                                         ImVec2(layout.sideWidth, layout.top),
+                                                         ImVec2(display.x - layout.topViewWidth, display.y - StatusBar::height),
+                                                         ImVec2(0, 1), ImVec2(1, 0));
+            }
             if (doc && x1 - x0 > 16 && y1 - y0 > 16 && drawn.layers.drawsModel()) {
                 // The baked layer on the model, behind every window: rendered again only when the view changed.
                 const int divisor = cameraMoving ? SceneViewport::kMovingDivisor : 1;
@@ -424,10 +478,6 @@ int runEditorApp(const EditorOptions& options) {
             glViewport(0, 0, width, height);
             glClearColor(0.16f, 0.17f, 0.19f, 1.0f);
             glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
-            if (doc && x1 - x0 > 16 && y1 - y0 > 16 && !drawn.layers.drawsModel()) {
-                drawn.viewport.draw(renderer, *doc->gpu, view, x0, y0, x1 - x0, y1 - y0, cameraMoving);
-                glViewport(0, 0, width, height);
-            }
             ImGui_ImplOpenGL3_RenderDrawData(ImGui::GetDrawData());
             const bool shotNow = options.frames > 0 ? frame + 1 >= options.frames : f12Pressed;
             if (!options.screenshotPath.empty() && shotNow) {
@@ -435,6 +485,10 @@ int runEditorApp(const EditorOptions& options) {
                 break;
             }
             glfwSwapBuffers(window);
+        }
+        if (options.frameStatistics) {
+            printFrameTimes("while idle", frameMs);
+            printFrameTimes("while a job ran", jobFrameMs);
         }
         jobs.cancel();
         workspace.reset();

@@ -15,6 +15,7 @@ struct EditorOptions {
     int frames = 3;              // 0: save and quit when F12 is pressed (scripted sessions)
     int width = 1280, height = 800;
     double autosaveSeconds = kAutosaveSeconds;  // scripted sessions test recovery with less
+    bool frameStatistics = false;  // print frame-time figures on exit (all frames, and those while a job ran)
 };
 
 int runEditorApp(const EditorOptions& options);

@@ -49,6 +49,7 @@ ImU32 angleColour(double degrees) {
 
 void FoldingPanel::prepare(const RawPolygonMesh& raw, const Project& project) {
     animation_.reset();
+    ++generation_;
     try {
         const NavMesh navmesh = NavMesh::fromRaw(raw, project.navmesh);
         MassSpringSystem system = buildMassSpringSystem(navmesh);
@@ -126,27 +127,33 @@ void FoldingPanel::draw(const RawPolygonMesh& mesh, bool meshValid, const Projec
     ImGui::End();
 }
 
-void FoldingPanel::drawCanvas(const FoldSnapshot& s, const PhysicalSpace& space) const {
+void FoldingPanel::drawCanvas(const FoldSnapshot& s, const PhysicalSpace& space) {
     const ImVec2 origin = ImGui::GetCursorScreenPos(), avail = ImGui::GetContentRegionAvail();
     if (avail.x < 32 || avail.y < 32) return;
-    ImDrawList* list = ImGui::GetWindowDrawList();
-    list->AddRectFilled(origin, ImVec2(origin.x + avail.x, origin.y + avail.y), IM_COL32(24, 24, 28, 255));
-    // Frame P and the masses together, +X right and +Z down like the top view.
-    glm::dvec2 lo(1e300), hi(-1e300);
-    for (const glm::dvec2& c : space.corners()) lo = glm::min(lo, c), hi = glm::max(hi, c);
-    for (const glm::dvec2& p : s.positions) lo = glm::min(lo, p), hi = glm::max(hi, p);
-    const double scale = std::min((avail.x - 16) / (hi.x - lo.x), (avail.y - 16) / (hi.y - lo.y));
-    const auto screen = [&](glm::dvec2 p) {
-        return ImVec2(origin.x + 8 + float((p.x - lo.x) * scale), origin.y + 8 + float((p.y - lo.y) * scale));
-    };
-    const auto corners = space.corners();
-    for (size_t i = 0; i < 4; ++i) list->AddLine(screen(corners[i]), screen(corners[(i + 1) % 4]), IM_COL32(255, 255, 255, 255), 2.0f);
-    const MassSpringSystem& system = animation_->system();
-    for (const auto& spring : system.springs) {
-        const double change = 0.5 * (s.massAngleChange[size_t(spring[0])] + s.massAngleChange[size_t(spring[1])]);
-        list->AddLine(screen(s.positions[size_t(spring[0])]), screen(s.positions[size_t(spring[1])]), angleColour(change));
-    }
-    for (size_t m = 0; m < s.positions.size(); ++m) list->AddCircleFilled(screen(s.positions[m]), 2.0f, toImGui(levelColour(levels_[m])));
+    CanvasKey key;
+    key.add(generation_).add(s.iterations).add(avail.x).add(avail.y).add(space.width).add(space.depth).add(space.centre);
+    key.add(space.rotationDegrees);
+    canvas_.draw(ImGui::GetWindowDrawList(), origin, avail, key.value(), [&](ImDrawList& canvas) {
+        ImDrawList* list = &canvas;
+        list->AddRectFilled(origin, ImVec2(origin.x + avail.x, origin.y + avail.y), IM_COL32(24, 24, 28, 255));
+        // Frame P and the masses together, +X right and +Z down like the top view.
+        glm::dvec2 lo(1e300), hi(-1e300);
+        for (const glm::dvec2& c : space.corners()) lo = glm::min(lo, c), hi = glm::max(hi, c);
+        for (const glm::dvec2& p : s.positions) lo = glm::min(lo, p), hi = glm::max(hi, p);
+        const double scale = std::min((avail.x - 16) / (hi.x - lo.x), (avail.y - 16) / (hi.y - lo.y));
+        const auto screen = [&](glm::dvec2 p) {
+            return ImVec2(origin.x + 8 + float((p.x - lo.x) * scale), origin.y + 8 + float((p.y - lo.y) * scale));
+        };
+        const auto corners = space.corners();
+        for (size_t i = 0; i < 4; ++i) list->AddLine(screen(corners[i]), screen(corners[(i + 1) % 4]), IM_COL32(255, 255, 255, 255), 2.0f);
+        const MassSpringSystem& system = animation_->system();
+        for (const auto& spring : system.springs) {
+            const double change = 0.5 * (s.massAngleChange[size_t(spring[0])] + s.massAngleChange[size_t(spring[1])]);
+            list->AddLine(screen(s.positions[size_t(spring[0])]), screen(s.positions[size_t(spring[1])]), angleColour(change));
+        }
+        for (size_t m = 0; m < s.positions.size(); ++m)
+            list->AddCircleFilled(screen(s.positions[m]), 2.0f, toImGui(levelColour(levels_[m])));
+    });
     ImGui::Dummy(avail);
     if (ImGui::IsItemHovered())
         ImGui::SetTooltip("masses: sensitivity level (blue 0 .. red 3); springs: angle change (grey 0 .. red 45+ deg)");

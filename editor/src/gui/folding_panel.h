@@ -5,11 +5,13 @@
 // waits for a step.
 #include <cstdint>
 #include <functional>
+#include <cstdint>
 #include <memory>
 #include <string>
 #include <vector>
 
 #include "foldvr/fold_animation.h"
+#include "gui/canvas_cache.h"
 #include "foldvr/navmesh.h"
 #include "foldvr/project.h"
 
@@ -24,10 +26,12 @@ public:
 
 private:
     void prepare(const RawPolygonMesh& mesh, const Project& project);  // a fresh animation of the current mesh
-    void drawCanvas(const FoldSnapshot& snapshot, const PhysicalSpace& space) const;
+    void drawCanvas(const FoldSnapshot& snapshot, const PhysicalSpace& space);
 
     std::function<void(const std::string&)> log_;
     std::unique_ptr<FoldAnimation> animation_;
+    std::uint64_t generation_ = 0;    // counts prepare(): a new animation is a new drawing
+    CanvasCache canvas_;              // the masses and springs, drawn again when a step changed them
     std::vector<int> levels_;         // per mass, as used by the animation
     std::uint64_t preparedMesh_ = 0;  // fingerprint of the mesh the animation folds
     std::string levelSource_;         // where the levels came from, shown under the controls

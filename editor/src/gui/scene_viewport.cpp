@@ -7,23 +7,29 @@
 
 namespace foldvr::gui {
 
-void SceneViewport::draw(const SceneRenderer& renderer, const SceneGpu& scene, const ViewTransform& view, int x0, int y0,
-                         int width, int height, bool moving) {
-    if (!moving) {
-        glViewport(x0, y0, width, height);
-        renderer.draw(scene, view);
-        return;
+void SceneViewport::render(const SceneRenderer& renderer, const SceneGpu& scene, const ViewTransform& view, int width,
+                           int height, bool moving) {
+    const int divisor = moving ? kMovingDivisor : 1;
+    const int w = std::max(1, width / divisor), h = std::max(1, height / divisor);
+    std::unique_ptr<RenderTarget>& target = moving ? reduced_ : full_;
+    if (!target || target->width() != w || target->height() != h) {
+        target = std::make_unique<RenderTarget>(w, h);
+        if (!moving) cachedValid_ = false;
     }
-    const int w = std::max(1, width / kMovingDivisor), h = std::max(1, height / kMovingDivisor);
-    if (!reduced_ || reduced_->width() != w || reduced_->height() != h) reduced_ = std::make_unique<RenderTarget>(w, h);
-    glBindFramebuffer(GL_FRAMEBUFFER, reduced_->framebuffer());
-    glViewport(0, 0, w, h);
-    reduced_->clear();
-    renderer.draw(scene, view);
-    glBindFramebuffer(GL_FRAMEBUFFER, 0);
-    glNamedFramebufferReadBuffer(reduced_->framebuffer(), GL_COLOR_ATTACHMENT0);  // the colour, not the linear depth
-    glBlitNamedFramebuffer(reduced_->framebuffer(), 0, 0, 0, w, h, x0, y0, x0 + width, y0 + height, GL_COLOR_BUFFER_BIT,
-                           GL_LINEAR);
+    const bool cached = !moving && cachedValid_ && cachedScene_ == &scene && cachedView_.view == view.view &&
+                        cachedView_.projection == view.projection;
+    if (!cached) {
+        // A texture drawn by ImGui rather than a blit to the window: on llvmpipe the blit stalled every few frames.
+        glBindFramebuffer(GL_FRAMEBUFFER, target->framebuffer());
+        glViewport(0, 0, w, h);
+        target->clear();
+        renderer.draw(scene, view);
+        glBindFramebuffer(GL_FRAMEBUFFER, 0);
+        cachedValid_ = !moving;
+        cachedView_ = view;
+        cachedScene_ = &scene;
+    }
+    shown_ = target->colourTexture();
 }
 
 }  // namespace foldvr::gui

@@ -1,8 +1,8 @@
 #pragma once
-// The 3D viewport's drawing (issue 7, "Performance"): the scene straight into the window while the camera rests,
-// and at half resolution into an offscreen target stretched over the viewport while it moves (llvmpipe's cost grows
-// with the pixels; the scene renderer already culls clusters outside the view). Or, instead of the textured scene,
-// a baked layer on the model (LayersPanel), drawn as the viewport's background.
+// The 3D viewport's drawing (issue 7, "Performance"): the scene is rendered into an offscreen target only when the
+// view changed, and the window shows that texture behind its panels; while the camera moves, at half resolution,
+// stretched over the viewport (llvmpipe's cost grows with the pixels; the scene renderer already culls clusters
+// outside the view). Instead of the textured scene the viewport may show a baked layer (LayersPanel).
 #include <memory>
 
 #include "foldvr/camera.h"
@@ -12,13 +12,19 @@ namespace foldvr::gui {
 
 class SceneViewport {
 public:
-    // Framebuffer pixels: the viewport is [x0, x0 + width) x [y0, y0 + height) of the window, GL's origin bottom left.
-    void draw(const SceneRenderer& renderer, const SceneGpu& scene, const ViewTransform& view, int x0, int y0, int width,
-              int height, bool moving);
-    static constexpr int kMovingDivisor = 2;  // resolution divisor while the camera moves
+    // Renders `view` at width x height (divided by kMovingDivisor when `moving`) unless the last render was of the
+    // same view, size and scene at full resolution.
+    void render(const SceneRenderer& renderer, const SceneGpu& scene, const ViewTransform& view, int width, int height,
+                bool moving);
+    unsigned texture() const { return shown_; }  // GL texture of the last render, row 0 at the bottom
+    static constexpr int kMovingDivisor = 2;
 
 private:
-    std::unique_ptr<RenderTarget> reduced_;
+    std::unique_ptr<RenderTarget> reduced_, full_;
+    ViewTransform cachedView_;
+    const SceneGpu* cachedScene_ = nullptr;
+    bool cachedValid_ = false;
+    unsigned shown_ = 0;
 };
 
 }  // namespace foldvr::gui

@@ -1,5 +1,7 @@
 #include "gui/top_view_panel.h"
 
+#include "gui/canvas_cache.h"
+
 #include <algorithm>
 #include <cmath>
 #include <cstdint>
@@ -438,6 +440,15 @@ void TopViewPanel::drawGrid(ImDrawList* list) const {
     }
 }
 
+void TopViewPanel::selectFaceAt(const NavMeshDocument& doc, glm::dvec2 p, bool add) {
+    const int f = pickFace(doc, p);
+    if (!add) clearSelection();
+    if (f < 0) return;
+    toggle(selectedFaces_, f);
+    for (int c : doc.mesh().faces[size_t(f)])
+        if (!contains(selectedVertices_, c)) selectedVertices_.push_back(c);
+}
+
 void TopViewPanel::setOverlay(unsigned texture, glm::dvec2 lo, glm::dvec2 hi, float opacity) {
     overlay_ = texture;
     overlayLo_ = lo;
@@ -449,18 +460,6 @@ void TopViewPanel::drawScene(const NavMeshDocument& doc, const PhysicalSpace& sp
     ImDrawList* list = ImGui::GetWindowDrawList();
     const ImVec2 max(canvasMin_.x + canvasSize_.x, canvasMin_.y + canvasSize_.y);
     list->PushClipRect(canvasMin_, max, true);
-    list->AddRectFilled(canvasMin_, max, IM_COL32(24, 25, 30, 255));
-    if (background_) {
-        // GL textures have row 0 at the bottom; the top view's -Z (image top) is at v = 1.
-        list->AddImage(ImTextureID(std::uintptr_t(background_)), toScreen(backgroundLo_), toScreen(backgroundHi_),
-                       ImVec2(0, 1), ImVec2(1, 0), IM_COL32(255, 255, 255, 150));
-    }
-    if (overlay_) {
-        list->AddImage(ImTextureID(std::uintptr_t(overlay_)), toScreen(overlayLo_), toScreen(overlayHi_), ImVec2(0, 0),
-                       ImVec2(1, 1), IM_COL32(255, 255, 255, int(255 * overlayOpacity_)));
-    }
-    drawGrid(list);
-
     const RawPolygonMesh& mesh = doc.mesh();
     // Faces named by the validation, with their messages for the hover tooltip.
     std::vector<std::vector<const NavMeshIssue*>> faceIssues(mesh.faces.size());
@@ -469,31 +468,57 @@ void TopViewPanel::drawScene(const NavMeshDocument& doc, const PhysicalSpace& sp
         for (int f : {issue.face, issue.problem == NavMeshProblem::Disconnected ? -1 : issue.otherFace})
             if (f >= 0 && size_t(f) < mesh.faces.size()) faceIssues[size_t(f)].push_back(&issue);
 
-    const auto valid = [&](int v) { return v >= 0 && size_t(v) < mesh.vertices.size(); };
-    for (size_t f = 0; f < mesh.faces.size(); ++f) {
-        std::vector<ImVec2> points;
-        for (int v : mesh.faces[f])
-            if (valid(v)) points.push_back(toScreen(drawnVertex(doc, v)));
-        if (points.size() < 3) continue;
-        const bool bad = !faceIssues[f].empty();
-        const bool selected = contains(selectedFaces_, int(f));
-        // Concave faces are still filled (as a fan) so the user sees them; they are red anyway.
-        list->AddConvexPolyFilled(points.data(), int(points.size()), selected ? selectedFill : bad ? badFill : faceFill);
-        list->AddPolyline(points.data(), int(points.size()), bad ? badEdge : faceEdge, ImDrawFlags_Closed, bad ? 2.0f : 1.0f);
-    }
-    // Vertices only when they are far enough apart to be told apart.
-    if (pixelsPerMetre_ >= 25.0)
-        for (size_t v = 0; v < mesh.vertices.size(); ++v)
-            list->AddCircleFilled(toScreen(drawnVertex(doc, int(v))), 2.0f, IM_COL32(200, 210, 230, 200));
-    for (int v : selectedVertices_) list->AddCircleFilled(toScreen(drawnVertex(doc, v)), 4.0f, selectedVertex);
-    if (weldFirst_ >= 0) list->AddCircle(toScreen(doc.vertex(weldFirst_)), 7.0f, selectedVertex, 0, 2.0f);
+    // Everything but the pointer's feedback, drawn again only when one of these changes.
+    const bool moving = dragging_ || transform_ != Transform::None;
+    CanvasKey key;
+    key.add(doc.revision()).add(centre_).add(pixelsPerMetre_).add(canvasSize_.x).add(canvasSize_.y).add(background_);
+    key.add(overlay_).add(overlayOpacity_).add(snap_.toGrid).add(snap_.gridSize).add(weldFirst_).add(space.width);
+    key.add(space.depth).add(space.centre).add(space.rotationDegrees).add(moving);
+    key.addAll(selectedVertices_.data(), selectedVertices_.size()).add(int(-1));
+    key.addAll(selectedFaces_.data(), selectedFaces_.size());
+    if (moving) key.add(dragDelta_).add(ImGui::GetIO().MousePos.x).add(ImGui::GetIO().MousePos.y).add(ImGui::GetIO().KeyAlt);
+    canvas_.draw(list, canvasMin_, canvasSize_, key.value(), [&](ImDrawList& canvas) {
+        ImDrawList* list = &canvas;
+        list->AddRectFilled(canvasMin_, max, IM_COL32(24, 25, 30, 255));
+        if (background_) {
+            // GL textures have row 0 at the bottom; the top view's -Z (image top) is at v = 1.
+            list->AddImage(ImTextureID(std::uintptr_t(background_)), toScreen(backgroundLo_), toScreen(backgroundHi_),
+                           ImVec2(0, 1), ImVec2(1, 0), IM_COL32(255, 255, 255, 150));
+        }
+        if (overlay_) {
+            list->AddImage(ImTextureID(std::uintptr_t(overlay_)), toScreen(overlayLo_), toScreen(overlayHi_), ImVec2(0, 0),
+                           ImVec2(1, 1), IM_COL32(255, 255, 255, int(255 * overlayOpacity_)));
+        }
+        drawGrid(list);
+        const auto valid = [&](int v) { return v >= 0 && size_t(v) < mesh.vertices.size(); };
+        // Faces are filled without anti-aliased fringes: their outlines (anti-aliased) hide the edges anyway.
+        for (size_t f = 0; f < mesh.faces.size(); ++f) {
+            std::vector<ImVec2> points;
+            for (int v : mesh.faces[f])
+                if (valid(v)) points.push_back(toScreen(drawnVertex(doc, v)));
+            if (points.size() < 3) continue;
+            const bool bad = !faceIssues[f].empty();
+            const bool selected = contains(selectedFaces_, int(f));
+            // Concave faces are still filled (as a fan) so the user sees them; they are red anyway.
+            list->Flags &= ~ImDrawListFlags_AntiAliasedFill;
+            list->AddConvexPolyFilled(points.data(), int(points.size()), selected ? selectedFill : bad ? badFill : faceFill);
+            list->Flags |= ImDrawListFlags_AntiAliasedFill;
+            list->AddPolyline(points.data(), int(points.size()), bad ? badEdge : faceEdge, ImDrawFlags_Closed, bad ? 2.0f : 1.0f);
+        }
+        // Vertices only when they are far enough apart to be told apart.
+        if (pixelsPerMetre_ >= 25.0)
+            for (size_t v = 0; v < mesh.vertices.size(); ++v)
+                list->AddCircleFilled(toScreen(drawnVertex(doc, int(v))), 2.0f, IM_COL32(200, 210, 230, 200));
+        for (int v : selectedVertices_) list->AddCircleFilled(toScreen(drawnVertex(doc, v)), 4.0f, selectedVertex);
+        if (weldFirst_ >= 0) list->AddCircle(toScreen(doc.vertex(weldFirst_)), 7.0f, selectedVertex, 0, 2.0f);
 
-    // The physical space P.
-    const auto corners = space.corners();
-    ImVec2 spacePoints[4];
-    for (int i = 0; i < 4; ++i) spacePoints[i] = toScreen(corners[size_t(i)]);
-    list->AddPolyline(spacePoints, 4, spaceColour, ImDrawFlags_Closed, 2.0f);
-    list->AddText(ImVec2(spacePoints[0].x + 4, spacePoints[0].y + 2), spaceColour, "P");
+        // The physical space P.
+        const auto corners = space.corners();
+        ImVec2 spacePoints[4];
+        for (int i = 0; i < 4; ++i) spacePoints[i] = toScreen(corners[size_t(i)]);
+        list->AddPolyline(spacePoints, 4, spaceColour, ImDrawFlags_Closed, 2.0f);
+        list->AddText(ImVec2(spacePoints[0].x + 4, spacePoints[0].y + 2), spaceColour, "P");
+    });
 
     // Tool previews.
     const ImGuiIO& io = ImGui::GetIO();

@@ -12,6 +12,7 @@
 
 #include "foldvr/navmesh_edit.h"
 #include "foldvr/physical_space.h"
+#include "gui/canvas_cache.h"
 
 namespace foldvr::gui {
 
@@ -36,6 +37,8 @@ public:
     // Centres the view on lo..hi.
     void frame(glm::dvec2 lo, glm::dvec2 hi);
     void clearSelection();
+    // Picking from the 3D viewport: selects the face under top-view point p (Shift adds to the selection).
+    void selectFaceAt(const NavMeshDocument& doc, glm::dvec2 p, bool add);
     const std::vector<int>& selectedVertices() const { return selectedVertices_; }
     const std::vector<int>& selectedFaces() const { return selectedFaces_; }
 
@@ -105,6 +108,7 @@ private:
     Transform transform_ = Transform::None;
     glm::dvec2 transformCentre_{0.0}, transformStart_{0.0};  // the selection's centre, the pointer at the key press
     std::vector<Marker> markers_;
+    CanvasCache canvas_;  // the floor plan, mesh and P (drawScene)
 };
 
 }  // namespace foldvr::gui
