@@ -290,6 +290,8 @@ int differingPixels(const foldvr::ImageRGBA8& a, const foldvr::ImageRGBA8& b, in
 constexpr int rectangleToolX = 853, toolbarY = 56;   // Top view toolbar (below the menu bar): Rectangle
 constexpr int extrudeToolX = 945;                    // ... and Extrude
 constexpr int runButtonX = 360, runButtonY = 456;    // Folding window: Run
+constexpr int layerComboX = 470, layerComboY = 63;   // Layers window: the layer combo (f: 42 px below)
+constexpr int onModelX = 402, onModelY = 109;        // ... and "on the model", once a layer is shown
 
 }  // namespace
 
@@ -437,4 +439,40 @@ TEST(EditorSession, UnsavedEditsSurviveACrashAndQuitAsksFirst) {
     EXPECT_EQ(foldvr::NavMesh::load(navmesh.string()).faceCount(), quadsBefore + 1) << "the undo reached the file unsaved";
     const foldvr::ImageRGBA8 shot = foldvr::readPng((folder / "recovered.png").string());
     EXPECT_GT(luminanceDeviation(shot), 20.0);
+}
+
+// Switch layers: after a (coarse) bake, choosing f in the Layers window colours the top view's floor plan, and "on
+// the model" shows it in the 3D viewport instead of the textured scene.
+TEST(EditorSession, SwitchingToTheFeatureLayerColoursTheTopViewAndTheModel) {
+    const fs::path folder = foldvr::test::scratchDir();
+    START_PRIVATE_XVFB(folder, xvfb);
+    const fs::path project = copySample(folder);
+    foldvr::Project p = foldvr::loadProject(project.string());
+    p.bake.viewpointSpacing = 4.0;  // a bake of seconds: the layer only has to exist
+    p.bake.viewResolution = 64;
+    foldvr::saveProject(p, project.string());
+    const auto baked = foldvr::test::runFoldvr("bake " + project.string());
+    ASSERT_EQ(baked.exitCode, 0) << baked.output;
+    const std::string startPng = (folder / "start.png").string(), png = (folder / "layers.png").string();
+    {
+        Child editor;
+        editor.start({FOLDVR_EXECUTABLE, "editor", project.string(), "--size", "1280x800", "--frames", "5", "--screenshot", startPng},
+                     (folder / "start.log").string(), xvfb.display());
+        ASSERT_EQ(editor.wait(30), std::optional<int>(0)) << foldvr::test::readFile(folder / "start.log");
+    }
+    Session session(xvfb.display(), folder);
+    ASSERT_TRUE(session.open(project.string(), png)) << session.output();
+    session.settle = 0.5;
+    // The Layers window's combo, then its second item ("f: feature density"), then "on the model".
+    ASSERT_TRUE(session.click(layerComboX, layerComboY));
+    ASSERT_TRUE(session.click(layerComboX, layerComboY + 42));
+    pause(1.0);
+    ASSERT_TRUE(session.click(onModelX, onModelY));
+    pause(1.0);
+    ASSERT_EQ(session.finish(), std::optional<int>(0)) << session.output();
+    const foldvr::ImageRGBA8 start = foldvr::readPng(startPng), shot = foldvr::readPng(png);
+    const int topViewArea = (1270 - 716) * (760 - 100), viewportArea = (700 - 340) * (390 - 250);
+    EXPECT_GT(differingPixels(start, shot, 716, 100, 1270, 760), topViewArea / 5) << "the top view shows no layer";
+    EXPECT_GT(differingPixels(start, shot, 340, 250, 700, 390), viewportArea / 5) << "the model shows no layer";
+    EXPECT_EQ(session.output().find("no feature map"), std::string::npos) << session.output();
 }

@@ -430,13 +430,13 @@ int runEditorApp(const EditorOptions& options) {
                 w.folding.draw(doc->navmesh.mesh(), doc->navmesh.report().ok(), doc->project);
                 if (doc->topView) {
                     ImGui::SetNextWindowPos(layout.at(display.x - layout.topViewWidth - 318, 8), ImGuiCond_FirstUseEver);
-                    ImGui::SetNextWindowSize(ImVec2(310, 110), ImGuiCond_FirstUseEver);
+                    ImGui::SetNextWindowSize(ImVec2(310, 150), ImGuiCond_FirstUseEver);
                     w.layers.draw(doc->project, doc->scene, doc->topCamera, w.topView);
                 }
-                ImGui::SetNextWindowPos(layout.at(layout.sideWidth + 8, 130), ImGuiCond_FirstUseEver);
+                ImGui::SetNextWindowPos(layout.at(layout.sideWidth + 8, 170), ImGuiCond_FirstUseEver);
                 ImGui::SetNextWindowSize(ImVec2(std::max(360.0f, middle - 16), 420), ImGuiCond_FirstUseEver);
                 w.preview.draw(doc->project, doc->dirty());
-                ImGui::SetNextWindowPos(layout.at(layout.sideWidth + 8, 160), ImGuiCond_FirstUseEver);
+                ImGui::SetNextWindowPos(layout.at(layout.sideWidth + 8, 200), ImGuiCond_FirstUseEver);
                 ImGui::SetNextWindowSize(ImVec2(std::max(360.0f, middle - 16), 380), ImGuiCond_FirstUseEver);
                 w.viewLayers.draw(doc->project, doc->scene, *doc->gpu, doc->navmesh.mesh(), doc->navmesh.report().ok(), renderer);
                 recordEdits(*doc);
