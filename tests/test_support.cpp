@@ -2,10 +2,22 @@
 
 #include <gtest/gtest.h>
 
+#include <cstdlib>
 #include <fstream>
 #include <sstream>
 
 namespace foldvr::test {
+namespace {
+
+// The editor keeps its recent-projects list in the user's configuration folder: tests, and the foldvr processes they
+// start (which inherit the environment), use one of their own.
+const bool kPrivateConfiguration = [] {
+    const auto dir = std::filesystem::temp_directory_path() / "foldvr-tests" / "config";
+    setenv("XDG_CONFIG_HOME", dir.c_str(), 1);
+    return true;
+}();
+
+}  // namespace
 
 std::filesystem::path dataPath(const std::string& relative) { return std::filesystem::path(FOLDVR_TEST_DATA_DIR) / relative; }
 

@@ -358,8 +358,23 @@ int runEditorApp(const EditorOptions& options) {
         std::vector<double> frameMs, jobFrameMs;  // --frame-stats
         double lastFrame = glfwGetTime();
 
+        double lastInput = glfwGetTime(), frameStart = glfwGetTime();
         for (int frame = 0;; ++frame) {
-            glfwPollEvents();
+            {
+                // 60 frames a second within a second of the user's last input, 30 otherwise: between frames the
+                // thread sleeps in glfwWaitEventsTimeout, which input ends at once, so the cores go to the jobs.
+                const double now = glfwGetTime(), period = now - lastInput < 1.0 ? 1.0 / 60.0 : 1.0 / 30.0;
+                const double wait = frameStart + period - now;
+                // A --frames N screenshot draws its frames back to back; every interactive session is paced.
+                const bool paced = options.screenshotPath.empty() || options.frames == 0;
+                if (paced && wait > 0.0) {
+                    glfwWaitEventsTimeout(std::max(0.0, wait));
+                    if (glfwGetTime() < frameStart + period - 1e-3) lastInput = glfwGetTime();  // woken by an event
+                } else {
+                    glfwPollEvents();
+                }
+                frameStart = glfwGetTime();
+            }
             if (options.frameStatistics) {
                 const double now = glfwGetTime();
                 if (frame > 0) (jobs.running() ? jobFrameMs : frameMs).push_back(1000.0 * (now - lastFrame));
