@@ -335,6 +335,15 @@ void TopViewPanel::handleTool(NavMeshDocument& doc) {
             }
             break;
         }
+        if (pressed && io.KeyAlt) {
+            // Alt+click: the edge under the pointer (its two vertices), as Blender's Alt+click picks edges.
+            const EdgePick e = pickEdge(doc, io.MousePos, false);
+            if (!io.KeyShift) clearSelection();
+            if (e.face >= 0)
+                for (int v : {e.v0, e.v1})
+                    if (!contains(selectedVertices_, v)) selectedVertices_.push_back(v);
+            break;
+        }
         if (pressed) {
             const int v = pickVertex(doc, io.MousePos);
             const int f = v < 0 ? pickFace(doc, mouse) : -1;
