@@ -9,6 +9,7 @@
 #include <tuple>
 
 #include <glm/common.hpp>
+#include <glm/geometric.hpp>
 
 namespace foldvr {
 namespace {
@@ -29,10 +30,36 @@ std::vector<std::uint32_t> clusterTriangles(const Scene& scene, std::vector<Draw
             auto& list = cells[key];
             list.insert(list.end(), {scene.indices[i], scene.indices[i + 1], scene.indices[i + 2]});
         }
-        for (const auto& [key, list] : cells) {
+        for (auto& [key, list] : cells) {
+            // Largest triangles first (stable, so equal areas keep the scene's order), for the coarse draw.
+            const size_t n = list.size() / 3;
+            std::vector<float> area(n);
+            std::vector<size_t> order(n);
+            double total = 0.0;
+            for (size_t t = 0; t < n; ++t) {
+                const glm::vec3 a = scene.vertices[list[3 * t]].position, b = scene.vertices[list[3 * t + 1]].position,
+                                c = scene.vertices[list[3 * t + 2]].position;
+                area[t] = 0.5f * glm::length(glm::cross(b - a, c - a));
+                total += double(area[t]);
+                order[t] = t;
+            }
+            std::stable_sort(order.begin(), order.end(), [&](size_t x, size_t y) { return area[x] > area[y]; });
+            std::vector<std::uint32_t> sorted;
+            sorted.reserve(list.size());
+            size_t coarse = 0;
+            double covered = 0.0;
+            for (size_t t : order) {
+                sorted.insert(sorted.end(), {list[3 * t], list[3 * t + 1], list[3 * t + 2]});
+                if (covered < double(SceneGpu::kCoarseArea) * total || coarse == 0) {
+                    covered += double(area[t]);
+                    ++coarse;
+                }
+            }
+            list = std::move(sorted);
             DrawCluster cluster;
             cluster.firstIndex = std::uint32_t(out.size());
             cluster.indexCount = std::uint32_t(list.size());
+            cluster.coarseIndexCount = std::uint32_t(3 * coarse);
             cluster.range = int(r);
             cluster.lo = cluster.hi = scene.vertices[list[0]].position;
             for (std::uint32_t v : list) {

@@ -27,7 +27,7 @@ bool boxMayBeVisible(const glm::mat4& viewProjection, const glm::vec3& lo, const
 
 SceneRenderer::SceneRenderer() : program_("scene.vert", "scene.frag") {}
 
-void SceneRenderer::draw(const SceneGpu& gpu, const ViewTransform& view) const {
+void SceneRenderer::draw(const SceneGpu& gpu, const ViewTransform& view, Detail detail) const {
     GlStateGuard guard;
     glEnable(GL_DEPTH_TEST);
     glDepthFunc(GL_LESS);
@@ -44,12 +44,13 @@ void SceneRenderer::draw(const SceneGpu& gpu, const ViewTransform& view) const {
     drawnTriangles_ = 0;
     for (const DrawCluster& cluster : gpu.clusters()) {
         if (!boxMayBeVisible(viewProjection, cluster.lo, cluster.hi)) continue;
-        drawnTriangles_ += cluster.indexCount / 3;
+        const std::uint32_t count = detail == Detail::Coarse ? cluster.coarseIndexCount : cluster.indexCount;
+        drawnTriangles_ += count / 3;
         if (cluster.range != boundRange) {
             bindSceneMaterial(program_, gpu, cluster.range);
             boundRange = cluster.range;
         }
-        glDrawElements(GL_TRIANGLES, GLsizei(cluster.indexCount), GL_UNSIGNED_INT,
+        glDrawElements(GL_TRIANGLES, GLsizei(count), GL_UNSIGNED_INT,
                        reinterpret_cast<const void*>(size_t(cluster.firstIndex) * sizeof(std::uint32_t)));
     }
     glBindTextureUnit(0, 0);

@@ -141,3 +141,50 @@ TEST_F(SceneRendererTest, RestoresTheViewportAndFramebuffer) {
     EXPECT_EQ(framebuffer, 0);
     EXPECT_FALSE(glIsEnabled(GL_DEPTH_TEST));
 }
+
+// The coarse draw the editor uses while its camera moves: each cluster's largest triangles, covering at least
+// kCoarseArea of its surface, and not the small ones.
+TEST_F(SceneRendererTest, TheCoarseDrawKeepsTheLargeTrianglesAndDropsTheSmallDetail) {
+    Scene scene;
+    const auto vertex = [&](glm::vec3 p) {
+        scene.vertices.push_back({p, glm::vec3(0, 0, 1), glm::vec2(0)});
+        return std::uint32_t(scene.vertices.size() - 1);
+    };
+    // One draw range, one 4 m cell: a 2 x 2 m wall (4 m^2 in two triangles) and 100 slivers of 0.005 m^2 beside it.
+    for (const glm::vec3& p : {glm::vec3(0.1f, 0.1f, -3), glm::vec3(2.1f, 0.1f, -3), glm::vec3(2.1f, 2.1f, -3), glm::vec3(0.1f, 2.1f, -3)})
+        vertex(p);
+    for (std::uint32_t i : {0u, 1u, 2u, 0u, 2u, 3u}) scene.indices.push_back(i);
+    for (int t = 0; t < 100; ++t) {
+        const float x = 2.5f + 0.01f * float(t % 10), y = 0.2f + 0.3f * float(t / 10);
+        for (const glm::vec3& p : {glm::vec3(x, y, -3), glm::vec3(x + 0.1f, y, -3), glm::vec3(x, y + 0.1f, -3)})
+            scene.indices.push_back(vertex(p));
+    }
+    DrawRange range;
+    range.indexCount = std::uint32_t(scene.indices.size());
+    scene.ranges.push_back(range);
+    scene.materials.push_back(SceneMaterial{});
+    const SceneGpu gpu(scene);
+    ASSERT_EQ(gpu.clusters().size(), 1u);
+    // 90 % of 4.5 m^2 is 4.05: the two wall triangles (4) and ten slivers (0.05).
+    EXPECT_EQ(gpu.clusters()[0].indexCount, 306u);
+    EXPECT_EQ(gpu.clusters()[0].coarseIndexCount, 36u);
+    const SceneRenderer renderer;
+    PerspectiveCamera camera;
+    camera.eye = {1.5, 1.2, 0};
+    camera.fovYDegrees = 90;
+    renderer.render(gpu, camera.transform(1.0), 32, 32);
+    EXPECT_EQ(renderer.lastDrawnTriangles(), 102u);
+    RenderTarget target(32, 32);
+    glBindFramebuffer(GL_FRAMEBUFFER, target.framebuffer());
+    glViewport(0, 0, 32, 32);
+    target.clear();
+    renderer.draw(gpu, camera.transform(1.0), SceneRenderer::Detail::Coarse);
+    glBindFramebuffer(GL_FRAMEBUFFER, 0);
+    EXPECT_EQ(renderer.lastDrawnTriangles(), 12u);
+    // The wall is there: the pixel straight ahead of (1.1, 1.1) sees it.
+    const RenderedFrame coarse = target.read();
+    size_t wall = 0;
+    for (int y = 0; y < 32; ++y)
+        for (int x = 0; x < 32; ++x) wall += coarse.depth.at(x, y) > 2.9f && coarse.depth.at(x, y) < 3.1f;
+    EXPECT_GT(wall, 100u);
+}

@@ -1,6 +1,6 @@
-// foldvr bench viewport PROJECT: the editor's 3D viewport cost on a scene, at full resolution (the camera at rest)
-// against the reduced one it draws while the camera moves (SceneViewport), from the editor's opening orbit and from
-// eye height along the navigation mesh, with the triangles that survive view culling.
+// foldvr bench viewport PROJECT: the editor's 3D viewport cost on a scene, at full resolution and detail (the camera
+// at rest) against the half resolution and coarse detail it draws while the camera moves (SceneViewport), from the
+// editor's opening orbit and from eye height along the navigation mesh, with the triangles drawn.
 #include <epoxy/gl.h>
 
 #include <algorithm>
@@ -25,7 +25,7 @@ struct Timing {
 
 // Draws `cameras` into a target of width x height, each once to warm up and then timed to the GPU's end (glFinish).
 Timing timeViews(const SceneRenderer& renderer, const SceneGpu& gpu, const std::vector<PerspectiveCamera>& cameras, int width,
-                 int height) {
+                 int height, SceneRenderer::Detail detail) {
     RenderTarget target(width, height);
     Timing t;
     for (const PerspectiveCamera& c : cameras) {
@@ -33,11 +33,11 @@ Timing timeViews(const SceneRenderer& renderer, const SceneGpu& gpu, const std::
         glBindFramebuffer(GL_FRAMEBUFFER, target.framebuffer());
         glViewport(0, 0, width, height);
         target.clear();
-        renderer.draw(gpu, view);
+        renderer.draw(gpu, view, detail);
         glFinish();
         const auto start = std::chrono::steady_clock::now();
         target.clear();
-        renderer.draw(gpu, view);
+        renderer.draw(gpu, view, detail);
         glFinish();
         t.milliseconds += std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
         t.triangles += double(renderer.lastDrawnTriangles());
@@ -83,11 +83,12 @@ int runBenchViewport(const std::string& projectPath, size_t views, int width, in
     std::printf("bench viewport: %s\n  %zu triangles; OpenGL: %s\n", project.file.c_str(), scene.triangleCount(),
                 GlContext::describeCurrent().c_str());
     for (const auto& [name, cameras] : {std::pair{"orbit", &orbit}, std::pair{"eye height", &eye}}) {
-        const Timing full = timeViews(renderer, gpu, *cameras, width, height);
-        const Timing reduced = timeViews(renderer, gpu, *cameras, width / 2, height / 2);
-        std::printf("  %-10s %dx%d %7.1f ms (%.0f triangles after culling)   %dx%d while moving %7.1f ms   ratio %.2f\n", name,
-                    width, height, full.milliseconds, full.triangles, width / 2, height / 2, reduced.milliseconds,
-                    reduced.milliseconds / std::max(1e-9, full.milliseconds));
+        const Timing full = timeViews(renderer, gpu, *cameras, width, height, SceneRenderer::Detail::Full);
+        const Timing reduced = timeViews(renderer, gpu, *cameras, width / 2, height / 2, SceneRenderer::Detail::Coarse);
+        std::printf("  %-10s at rest %dx%d %7.1f ms (%.0f triangles after culling); moving %dx%d coarse %7.1f ms (%.0f "
+                    "triangles), ratio %.2f\n",
+                    name, width, height, full.milliseconds, full.triangles, width / 2, height / 2, reduced.milliseconds,
+                    reduced.triangles, reduced.milliseconds / std::max(1e-9, full.milliseconds));
     }
     return 0;
 }

@@ -355,7 +355,8 @@ int runEditorApp(const EditorOptions& options) {
         });
         if (!options.projectPath.empty()) files.openNow(options.projectPath, doc);
         std::string title;
-        std::vector<double> frameMs, jobFrameMs;  // --frame-stats
+        std::vector<double> frameMs, jobFrameMs, movingFrameMs;  // --frame-stats
+        bool lastFrameMoved = false;
         double lastFrame = glfwGetTime();
 
         double lastInput = glfwGetTime(), frameStart = glfwGetTime();
@@ -377,7 +378,7 @@ int runEditorApp(const EditorOptions& options) {
             }
             if (options.frameStatistics) {
                 const double now = glfwGetTime();
-                if (frame > 0) (jobs.running() ? jobFrameMs : frameMs).push_back(1000.0 * (now - lastFrame));
+                if (frame > 0) (lastFrameMoved ? movingFrameMs : jobs.running() ? jobFrameMs : frameMs).push_back(1000.0 * (now - lastFrame));
                 lastFrame = now;
             }
             if (glfwWindowShouldClose(window)) {
@@ -416,6 +417,7 @@ int runEditorApp(const EditorOptions& options) {
             }
             const bool cameraMoving = before.target != w.orbit.target || before.distance != w.orbit.distance ||
                                       before.yawDegrees != w.orbit.yawDegrees || before.pitchDegrees != w.orbit.pitchDegrees;
+            lastFrameMoved = cameraMoving;
             drawSidePanel(doc.get(), log, w.topView, w.generate, jobs, layout);
             if (jobs.poll() && doc) {
                 doc->statusOfJson.clear();  // the results on disk changed
@@ -504,6 +506,7 @@ int runEditorApp(const EditorOptions& options) {
         if (options.frameStatistics) {
             printFrameTimes("while idle", frameMs);
             printFrameTimes("while a job ran", jobFrameMs);
+            printFrameTimes("while the 3D camera moved", movingFrameMs);
         }
         jobs.cancel();
         workspace.reset();

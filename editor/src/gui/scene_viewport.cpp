@@ -23,7 +23,7 @@ void SceneViewport::render(const SceneRenderer& renderer, const SceneGpu& scene,
         glBindFramebuffer(GL_FRAMEBUFFER, target->framebuffer());
         glViewport(0, 0, w, h);
         target->clear();
-        renderer.draw(scene, view);
+        renderer.draw(scene, view, moving ? SceneRenderer::Detail::Coarse : SceneRenderer::Detail::Full);
         glBindFramebuffer(GL_FRAMEBUFFER, 0);
         cachedValid_ = !moving;
         cachedView_ = view;
