@@ -44,6 +44,15 @@ glm::dvec2 rigid(glm::dvec2 p) {
     return {c * p.x - s * p.y + 10.0, s * p.x + c * p.y - 3.0};
 }
 
+// M folded by rigid(): vertices and interior-edge midpoints moved alike.
+BezierMap rigidFolding(const NavMesh& m) {
+    std::vector<glm::dvec2> v;
+    for (size_t i = 0; i < m.vertexCount(); ++i) v.push_back(rigid(m.vertex(int(i))));
+    std::vector<glm::dvec2> mid;
+    for (const InteriorEdge& e : m.interiorEdges()) mid.push_back(rigid(0.5 * (m.vertex(e.v0) + m.vertex(e.v1))));
+    return BezierMap(m.quadMesh(), v, mid);
+}
+
 }  // namespace
 
 TEST(Walkthrough, CoveringPathVisitsEveryQuadThroughSharedEdges) {
@@ -76,11 +85,7 @@ TEST(Walkthrough, IdentityFoldingGivesEqualVirtualAndPhysicalPoses) {
 
 TEST(Walkthrough, TrackingInvertsARigidFoldingAlongTheWalk) {
     const NavMesh m = lShape();
-    std::vector<glm::dvec2> v;
-    for (size_t i = 0; i < m.vertexCount(); ++i) v.push_back(rigid(m.vertex(int(i))));
-    std::vector<glm::dvec2> mid;
-    for (const InteriorEdge& e : m.interiorEdges()) mid.push_back(rigid(0.5 * (m.vertex(e.v0) + m.vertex(e.v1))));
-    const BezierMap map(m.quadMesh(), v, mid);
+    const BezierMap map = rigidFolding(m);
     const auto frames = walkPath(m, map, coveringPath(m), 1.2, 30.0);
     Tracker tracker(m.quadMesh(), map, frames.front().quad);
     for (const WalkFrame& f : frames) {
@@ -240,11 +245,7 @@ TEST(PreviewWalk, IdentityFoldingWalksTheSamePathInBothSpaces) {
 
 TEST(PreviewWalk, UnderARigidFoldingTheVirtualStepIsThePhysicalOneTurnedBack) {
     const NavMesh m = lShape();
-    std::vector<glm::dvec2> v;
-    for (size_t i = 0; i < m.vertexCount(); ++i) v.push_back(rigid(m.vertex(int(i))));
-    std::vector<glm::dvec2> mid;
-    for (const InteriorEdge& e : m.interiorEdges()) mid.push_back(rigid(0.5 * (m.vertex(e.v0) + m.vertex(e.v1))));
-    const BezierMap map(m.quadMesh(), v, mid);
+    const BezierMap map = rigidFolding(m);
     PreviewWalk walk(m.quadMesh(), map, 0);
     EXPECT_NEAR(glm::length(walk.pose().virtualPosition - glm::dvec2(0.5, 0.5)), 0.0, 1e-7);
     const double virtualYaw = 180.0;  // up the column in M
