@@ -46,20 +46,20 @@ std::vector<std::uint32_t> clusterTriangles(const Scene& scene, std::vector<Draw
             std::stable_sort(order.begin(), order.end(), [&](size_t x, size_t y) { return area[x] > area[y]; });
             std::vector<std::uint32_t> sorted;
             sorted.reserve(list.size());
-            size_t coarse = 0;
+            std::array<size_t, 2> coarse{0, 0};
             double covered = 0.0;
             for (size_t t : order) {
                 sorted.insert(sorted.end(), {list[3 * t], list[3 * t + 1], list[3 * t + 2]});
-                if (covered < double(SceneGpu::kCoarseArea) * total || coarse == 0) {
-                    covered += double(area[t]);
-                    ++coarse;
-                }
+                // A level takes triangles until it covers its fraction (and at least one).
+                for (size_t l = 0; l < coarse.size(); ++l)
+                    if (covered < double(SceneGpu::kCoarseAreas[l]) * total || coarse[l] == 0) ++coarse[l];
+                covered += double(area[t]);
             }
             list = std::move(sorted);
             DrawCluster cluster;
             cluster.firstIndex = std::uint32_t(out.size());
             cluster.indexCount = std::uint32_t(list.size());
-            cluster.coarseIndexCount = std::uint32_t(3 * coarse);
+            for (size_t l = 0; l < coarse.size(); ++l) cluster.coarseIndexCount[l] = std::uint32_t(3 * coarse[l]);
             cluster.range = int(r);
             cluster.lo = cluster.hi = scene.vertices[list[0]].position;
             for (std::uint32_t v : list) {

@@ -44,7 +44,9 @@ void SceneRenderer::draw(const SceneGpu& gpu, const ViewTransform& view, Detail 
     drawnTriangles_ = 0;
     for (const DrawCluster& cluster : gpu.clusters()) {
         if (!boxMayBeVisible(viewProjection, cluster.lo, cluster.hi)) continue;
-        const std::uint32_t count = detail == Detail::Coarse ? cluster.coarseIndexCount : cluster.indexCount;
+        const std::uint32_t count = detail == Detail::Coarse     ? cluster.coarseIndexCount[0]
+                                    : detail == Detail::Coarser ? cluster.coarseIndexCount[1]
+                                                                : cluster.indexCount;
         drawnTriangles_ += count / 3;
         if (cluster.range != boundRange) {
             bindSceneMaterial(program_, gpu, cluster.range);

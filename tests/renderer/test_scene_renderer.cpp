@@ -167,7 +167,9 @@ TEST_F(SceneRendererTest, TheCoarseDrawKeepsTheLargeTrianglesAndDropsTheSmallDet
     ASSERT_EQ(gpu.clusters().size(), 1u);
     // 90 % of 4.5 m^2 is 4.05: the two wall triangles (4) and ten slivers (0.05).
     EXPECT_EQ(gpu.clusters()[0].indexCount, 306u);
-    EXPECT_EQ(gpu.clusters()[0].coarseIndexCount, 36u);
+    EXPECT_EQ(gpu.clusters()[0].coarseIndexCount[0], 36u);
+    // 60 % of it is 2.7: the two wall triangles alone.
+    EXPECT_EQ(gpu.clusters()[0].coarseIndexCount[1], 6u);
     const SceneRenderer renderer;
     PerspectiveCamera camera;
     camera.eye = {1.5, 1.2, 0};
@@ -181,6 +183,8 @@ TEST_F(SceneRendererTest, TheCoarseDrawKeepsTheLargeTrianglesAndDropsTheSmallDet
     renderer.draw(gpu, camera.transform(1.0), SceneRenderer::Detail::Coarse);
     glBindFramebuffer(GL_FRAMEBUFFER, 0);
     EXPECT_EQ(renderer.lastDrawnTriangles(), 12u);
+    renderer.draw(gpu, camera.transform(1.0), SceneRenderer::Detail::Coarser);
+    EXPECT_EQ(renderer.lastDrawnTriangles(), 2u);
     // The wall is there: the pixel straight ahead of (1.1, 1.1) sees it.
     const RenderedFrame coarse = target.read();
     size_t wall = 0;

@@ -84,11 +84,13 @@ int runBenchViewport(const std::string& projectPath, size_t views, int width, in
                 GlContext::describeCurrent().c_str());
     for (const auto& [name, cameras] : {std::pair{"orbit", &orbit}, std::pair{"eye height", &eye}}) {
         const Timing full = timeViews(renderer, gpu, *cameras, width, height, SceneRenderer::Detail::Full);
-        const Timing reduced = timeViews(renderer, gpu, *cameras, width / 2, height / 2, SceneRenderer::Detail::Coarse);
-        std::printf("  %-10s at rest %dx%d %7.1f ms (%.0f triangles after culling); moving %dx%d coarse %7.1f ms (%.0f "
-                    "triangles), ratio %.2f\n",
-                    name, width, height, full.milliseconds, full.triangles, width / 2, height / 2, reduced.milliseconds,
-                    reduced.triangles, reduced.milliseconds / std::max(1e-9, full.milliseconds));
+        const Timing coarse = timeViews(renderer, gpu, *cameras, width / 2, height / 2, SceneRenderer::Detail::Coarse);
+        const Timing coarser = timeViews(renderer, gpu, *cameras, width / 2, height / 2, SceneRenderer::Detail::Coarser);
+        std::printf("  %-10s at rest %dx%d %6.1f ms (%.0f triangles after culling); moving %dx%d: coarse %6.1f ms (%.0f "
+                    "triangles, ratio %.2f), coarser %6.1f ms (%.0f, %.2f)\n",
+                    name, width, height, full.milliseconds, full.triangles, width / 2, height / 2, coarse.milliseconds,
+                    coarse.triangles, coarse.milliseconds / std::max(1e-9, full.milliseconds), coarser.milliseconds,
+                    coarser.triangles, coarser.milliseconds / std::max(1e-9, full.milliseconds));
     }
     return 0;
 }

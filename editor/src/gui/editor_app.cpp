@@ -359,7 +359,7 @@ int runEditorApp(const EditorOptions& options) {
         bool lastFrameMoved = false;
         double lastFrame = glfwGetTime();
 
-        double lastInput = glfwGetTime(), frameStart = glfwGetTime();
+        double lastInput = glfwGetTime(), frameStart = glfwGetTime(), previousFrameSeconds = 0.0;
         for (int frame = 0;; ++frame) {
             {
                 // 60 frames a second within a second of the user's last input, 30 otherwise: between frames the
@@ -374,6 +374,7 @@ int runEditorApp(const EditorOptions& options) {
                 } else {
                     glfwPollEvents();
                 }
+                previousFrameSeconds = glfwGetTime() - frameStart;
                 frameStart = glfwGetTime();
             }
             if (options.frameStatistics) {
@@ -472,7 +473,7 @@ int runEditorApp(const EditorOptions& options) {
             const ViewTransform view = drawn.orbit.camera().transform(double(std::max(1, x1 - x0)) / std::max(1, y1 - y0));
             if (doc && x1 - x0 > 16 && y1 - y0 > 16 && !drawn.layers.drawsModel()) {
                 // The scene, behind every window: drawn again only when the view changed (SceneViewport).
-                drawn.viewport.render(renderer, *doc->gpu, view, x1 - x0, y1 - y0, cameraMoving);
+                drawn.viewport.render(renderer, *doc->gpu, view, x1 - x0, y1 - y0, cameraMoving, previousFrameSeconds);
                 glViewport(0, 0, width, height);
                 ImGui::GetBackgroundDrawList()->AddImage(ImTextureID(std::uintptr_t(drawn.viewport.texture())),
                                                          ImVec2(layout.sideWidth, layout.top),

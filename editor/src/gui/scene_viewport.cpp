@@ -8,7 +8,9 @@
 namespace foldvr::gui {
 
 void SceneViewport::render(const SceneRenderer& renderer, const SceneGpu& scene, const ViewTransform& view, int width,
-                           int height, bool moving) {
+                           int height, bool moving, double lastFrameSeconds) {
+    // Once coarser for a move, the rest of that move stays coarser: switching back and forth would flicker.
+    coarser_ = moving && (coarser_ || lastFrameSeconds > kTargetFrameSeconds);
     const int divisor = moving ? kMovingDivisor : 1;
     const int w = std::max(1, width / divisor), h = std::max(1, height / divisor);
     std::unique_ptr<RenderTarget>& target = moving ? reduced_ : full_;
@@ -23,7 +25,8 @@ void SceneViewport::render(const SceneRenderer& renderer, const SceneGpu& scene,
         glBindFramebuffer(GL_FRAMEBUFFER, target->framebuffer());
         glViewport(0, 0, w, h);
         target->clear();
-        renderer.draw(scene, view, moving ? SceneRenderer::Detail::Coarse : SceneRenderer::Detail::Full);
+        renderer.draw(scene, view,
+                      !moving ? SceneRenderer::Detail::Full : coarser_ ? SceneRenderer::Detail::Coarser : SceneRenderer::Detail::Coarse);
         glBindFramebuffer(GL_FRAMEBUFFER, 0);
         cachedValid_ = !moving;
         cachedView_ = view;

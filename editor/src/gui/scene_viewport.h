@@ -14,17 +14,19 @@ namespace foldvr::gui {
 class SceneViewport {
 public:
     // Renders `view` at width x height (divided by kMovingDivisor when `moving`) unless the last render was of the
-    // same view, size and scene at full resolution.
+    // same view, size and scene at full resolution. While moving, the coarse detail level, and the coarser one for
+    // the rest of the move once a frame (`lastFrameSeconds`, the window's) took longer than kTargetFrameSeconds.
     void render(const SceneRenderer& renderer, const SceneGpu& scene, const ViewTransform& view, int width, int height,
-                bool moving);
+                bool moving, double lastFrameSeconds);
     unsigned texture() const { return shown_; }  // GL texture of the last render, row 0 at the bottom
     static constexpr int kMovingDivisor = 2;
+    static constexpr double kTargetFrameSeconds = 1.0 / 30.0;  // the 30 fps
 
 private:
     std::unique_ptr<RenderTarget> reduced_, full_;
     ViewTransform cachedView_;
     const SceneGpu* cachedScene_ = nullptr;
-    bool cachedValid_ = false;
+    bool cachedValid_ = false, coarser_ = false;
     unsigned shown_ = 0;
 };
 

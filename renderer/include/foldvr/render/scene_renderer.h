@@ -39,9 +39,10 @@ class SceneRenderer {
 public:
     SceneRenderer();  // requires a current GL 4.5 context; compiles shaders/scene.{vert,frag}
 
-    // Draws into the currently bound framebuffer with the current viewport. Detail::Coarse draws each cluster's
-    // largest triangles only (DrawCluster::coarseIndexCount), for views that are replaced a frame later.
-    enum class Detail { Full, Coarse };
+    // Draws into the currently bound framebuffer with the current viewport. Detail::Coarse and Coarser draw each
+    // cluster's largest triangles only (DrawCluster::coarseIndexCount, SceneGpu::kCoarseAreas), for views that are
+    // replaced a frame later.
+    enum class Detail { Full, Coarse, Coarser };
     void draw(const SceneGpu& scene, const ViewTransform& view, Detail detail = Detail::Full) const;
     // Clears `target`, draws into it and reads it back.
     RenderedFrame render(const SceneGpu& scene, const ViewTransform& view, RenderTarget& target) const;
