@@ -8,6 +8,7 @@
 #include <algorithm>
 #include <chrono>
 #include <cmath>
+#include <cstdio>
 
 #include "cli/redirection_session.h"
 #include "foldvr/errors.h"
@@ -53,6 +54,7 @@ const PreviewPose* PreviewPanel::pose() const { return walk_ ? &walk_->pose() : 
 void PreviewPanel::start(const Project& project) {
     const std::string file = project.file;
     loaded_.reset();
+    loadStart_ = std::chrono::steady_clock::now();
     loading_ = std::make_unique<BackgroundJob>("preview", [this, file](Context& context) {
         loaded_ = std::make_unique<cli::RedirectionSession>(file, context, cli::RedirectionSession::Gl::Later);
     });
@@ -76,6 +78,10 @@ void PreviewPanel::finishLoading() {
         playTime_ = 0.0;
         playing_ = false;
         stale_ = true;
+        char line[96];
+        std::snprintf(line, sizeof line, "preview: the folded scene loaded in %.1f s",
+                      std::chrono::duration<double>(std::chrono::steady_clock::now() - loadStart_).count());
+        log_.info(line);
     } catch (const Error& e) {
         log_.warn(std::string("preview: ") + e.what());
         stop();

@@ -5,6 +5,7 @@
 // window has the focus (PreviewWalk: the virtual pose follows through M'); or Play walks the covering path. The
 // user's positions on M and in P are drawn below the views. Refinement on or off; the distortion overlay shows
 // where the redirected frame departs from the conventional one. While walking, the views render at half resolution.
+#include <chrono>
 #include <memory>
 #include <string>
 #include <vector>
@@ -52,6 +53,7 @@ private:
     // Declared after loaded_, so a panel that goes mid-load stops and joins the worker before loaded_ goes.
     std::unique_ptr<cli::RedirectionSession> loaded_;  // written by the worker, taken once it finished
     std::unique_ptr<BackgroundJob> loading_;
+    std::chrono::steady_clock::time_point loadStart_;
     std::unique_ptr<PreviewWalk> walk_;
     std::vector<WalkFrame> path_;  // Play: the covering path's frames
     double playTime_ = 0.0;
