@@ -9,6 +9,7 @@
 #include <fcntl.h>
 #include <poll.h>
 #include <signal.h>
+#include <sys/file.h>
 #include <sys/prctl.h>
 #include <sys/wait.h>
 #include <unistd.h>
@@ -106,6 +107,16 @@ private:
 class PrivateXvfb {
 public:
     explicit PrivateXvfb(const fs::path& folder) {
+        // One server starts at a time (ctest runs the sessions in parallel): servers starting together race for a
+        // display number, a suspect in a CI run where an editor could not connect to its server mid-test.
+        const int lock = open((fs::temp_directory_path() / "foldvr-xvfb.lock").c_str(), O_CREAT | O_RDWR, 0644);
+        if (lock >= 0) flock(lock, LOCK_EX);
+        struct Unlock {
+            int fd;
+            ~Unlock() {
+                if (fd >= 0) close(fd);  // releases the lock
+            }
+        } unlock{lock};
         int fds[2];
         if (pipe(fds) != 0) return;
         server_.start({"Xvfb", "-displayfd", std::to_string(fds[1]), "-screen", "0", "1280x1024x24", "-nolisten", "tcp"},
@@ -421,7 +432,14 @@ TEST(EditorSession, UnsavedEditsSurviveACrashAndQuitAsksFirst) {
 
     fs::create_directories(folder / "recovered");
     Session session(xvfb.display(), folder / "recovered");
-    ASSERT_TRUE(session.open(project.string(), (folder / "recovered.png").string())) << session.output();
+    // Once, in a CI run with the other sessions in parallel, the editor reopened right after the crash could not
+    // connect to the server (GLFW failed to initialise); the reopening is tried three times, a second apart.
+    bool reopened = false;
+    for (int attempt = 0; attempt < 3 && !reopened; ++attempt) {
+        if (attempt > 0) pause(1.0);
+        reopened = session.open(project.string(), (folder / "recovered.png").string());
+    }
+    ASSERT_TRUE(reopened) << session.output();
     EXPECT_TRUE(session.retry([&] { return session.keys("Return"); }, dirtyTitle)) << "Enter did not recover: " << session.title();
     EXPECT_TRUE(session.retry([&] { return session.keys("ctrl+s"); }, cleanTitle)) << "Ctrl+S did not save: " << session.title();
     EXPECT_EQ(foldvr::NavMesh::load(navmesh.string()).faceCount(), quadsBefore + 1) << "the recovered quad was not saved";
