@@ -38,6 +38,7 @@
 #include "gui/parameters_panel.h"
 #include "gui/preview_panel.h"
 #include "gui/scene_viewport.h"
+#include "gui/shortcuts.h"
 #include "gui/stage_jobs.h"
 #include "gui/status_bar.h"
 #include "gui/top_view_panel.h"
@@ -59,11 +60,6 @@ struct OrbitCamera {
         return c;
     }
 };
-
-bool ctrlKey(int glfwKey) {
-    const ImGuiIO& io = ImGui::GetIO();
-    return io.KeyCtrl && !io.WantTextInput && ImGui::IsKeyPressed(glfwKey, false);
-}
 
 // Undo or redo the latest edit, of the mesh or of the project, in the order they were made.
 void undoLast(Document& doc, TopViewPanel& topView, bool redo) {
@@ -99,8 +95,8 @@ void recordEdits(Document& doc) {
 // Undo and redo: window-wide shortcuts (the Files ones are FileActions').
 void handleUndoShortcuts(Document& doc, TopViewPanel& topView) {
     const bool shift = ImGui::GetIO().KeyShift;
-    if (ctrlKey(GLFW_KEY_Z) && !shift) undoLast(doc, topView, false);
-    else if (ctrlKey(GLFW_KEY_Y) || (ctrlKey(GLFW_KEY_Z) && shift)) undoLast(doc, topView, true);
+    if (ctrlShortcut(GLFW_KEY_Z) && !shift) undoLast(doc, topView, false);
+    else if (ctrlShortcut(GLFW_KEY_Y) || (ctrlShortcut(GLFW_KEY_Z) && shift)) undoLast(doc, topView, true);
 }
 
 // Fixed first layout; the panels can be moved and resized afterwards (no docking branch in Debian's ImGui).

@@ -9,16 +9,14 @@
 #include <filesystem>
 
 #include "foldvr/errors.h"
+#include "gui/shortcuts.h"
 
 namespace foldvr::gui {
 namespace {
 
 namespace fs = std::filesystem;
 
-bool ctrlPressed(int glfwKey, bool shift) {
-    const ImGuiIO& io = ImGui::GetIO();
-    return io.KeyCtrl && io.KeyShift == shift && !io.WantTextInput && ImGui::IsKeyPressed(glfwKey, false);
-}
+bool ctrlPressed(int glfwKey, bool shift) { return ctrlShortcut(glfwKey) && ImGui::GetIO().KeyShift == shift; }
 
 std::string folderOf(const Document* doc) {
     return doc ? fs::path(doc->project.file).parent_path().string() : fs::current_path().string();

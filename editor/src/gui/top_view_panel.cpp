@@ -470,12 +470,19 @@ void TopViewPanel::drawScene(const NavMeshDocument& doc, const PhysicalSpace& sp
     const ImVec2 max(canvasMin_.x + canvasSize_.x, canvasMin_.y + canvasSize_.y);
     list->PushClipRect(canvasMin_, max, true);
     const RawPolygonMesh& mesh = doc.mesh();
-    // Faces named by the validation, with their messages for the hover tooltip.
-    std::vector<std::vector<const NavMeshIssue*>> faceIssues(mesh.faces.size());
-    for (const NavMeshIssue& issue : doc.report().issues)
-        // A disconnected piece names a face of the main piece as its other face: only the piece is red.
-        for (int f : {issue.face, issue.problem == NavMeshProblem::Disconnected ? -1 : issue.otherFace})
-            if (f >= 0 && size_t(f) < mesh.faces.size()) faceIssues[size_t(f)].push_back(&issue);
+    // Faces named by the validation, with their messages for the hover tooltip. Worked out only when the canvas is
+    // painted or hovered, not every frame.
+    std::vector<std::vector<const NavMeshIssue*>> faceIssues;
+    const auto issuesByFace = [&]() -> const std::vector<std::vector<const NavMeshIssue*>>& {
+        if (faceIssues.empty() && !mesh.faces.empty()) {
+            faceIssues.resize(mesh.faces.size());
+            for (const NavMeshIssue& issue : doc.report().issues)
+                // A disconnected piece names a face of the main piece as its other face: only the piece is red.
+                for (int f : {issue.face, issue.problem == NavMeshProblem::Disconnected ? -1 : issue.otherFace})
+                    if (f >= 0 && size_t(f) < mesh.faces.size()) faceIssues[size_t(f)].push_back(&issue);
+        }
+        return faceIssues;
+    };
 
     // Everything but the pointer's feedback, drawn again only when one of these changes.
     const bool moving = dragging_ || transform_ != Transform::None;
@@ -506,7 +513,7 @@ void TopViewPanel::drawScene(const NavMeshDocument& doc, const PhysicalSpace& sp
             for (int v : mesh.faces[f])
                 if (valid(v)) points.push_back(toScreen(drawnVertex(doc, v)));
             if (points.size() < 3) continue;
-            const bool bad = !faceIssues[f].empty();
+            const bool bad = !issuesByFace()[f].empty();
             const bool selected = contains(selectedFaces_, int(f));
             // Concave faces are still filled (as a fan) so the user sees them; they are red anyway.
             list->Flags &= ~ImDrawListFlags_AntiAliasedFill;
@@ -575,7 +582,7 @@ void TopViewPanel::drawScene(const NavMeshDocument& doc, const PhysicalSpace& sp
         ImGui::Text("x %.2f  z %.2f m", mouse.x, mouse.y);
         if (f >= 0) {
             ImGui::Text("face %d", f + 1);
-            for (const NavMeshIssue* issue : faceIssues[size_t(f)])
+            for (const NavMeshIssue* issue : issuesByFace()[size_t(f)])
                 ImGui::TextColored(ImVec4(1, 0.45f, 0.45f, 1), "%s", issue->message.c_str());
         }
         ImGui::EndTooltip();
