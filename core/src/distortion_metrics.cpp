@@ -26,19 +26,33 @@ bool planarEdges(const glm::dvec3& a, const glm::dvec3& b, const glm::dvec3& c, 
 
 }  // namespace
 
-double sorkineDistortion(const glm::dvec3& a, const glm::dvec3& b, const glm::dvec3& c, const glm::dvec3& a2,
-                         const glm::dvec3& b2, const glm::dvec3& c2) {
+bool affineSingularValues(const glm::dvec3& a, const glm::dvec3& b, const glm::dvec3& c, const glm::dvec3& a2,
+                          const glm::dvec3& b2, const glm::dvec3& c2, SingularValues& out) {
     glm::dmat2 before, after;
-    if (!planarEdges(a, b, c, before) || !planarEdges(a2, b2, c2, after)) return std::numeric_limits<double>::infinity();
+    if (!planarEdges(a, b, c, before) || !planarEdges(a2, b2, c2, after)) return false;
     // J maps the source's local edges onto the image's; only its singular values matter (frames are arbitrary).
     const glm::dmat2 j = after * glm::inverse(before);
     // Singular values of a 2x2 matrix in closed form: from the eigenvalues of J^T J.
     const double p = j[0][0] * j[0][0] + j[0][1] * j[0][1] + j[1][0] * j[1][0] + j[1][1] * j[1][1];
     const double det = std::abs(glm::determinant(j));
     const double root = std::sqrt(std::max(0.0, p * p / 4.0 - det * det));
-    const double sMax = std::sqrt(p / 2.0 + root), sMin = std::sqrt(std::max(0.0, p / 2.0 - root));
-    if (sMin <= 0.0) return std::numeric_limits<double>::infinity();
-    return std::max(sMax, 1.0 / sMin);
+    out.largest = std::sqrt(p / 2.0 + root);
+    out.smallest = std::sqrt(std::max(0.0, p / 2.0 - root));
+    return out.smallest > 0.0;
+}
+
+double sorkineDistortion(const glm::dvec3& a, const glm::dvec3& b, const glm::dvec3& c, const glm::dvec3& a2,
+                         const glm::dvec3& b2, const glm::dvec3& c2) {
+    SingularValues s;
+    if (!affineSingularValues(a, b, c, a2, b2, c2, s)) return std::numeric_limits<double>::infinity();
+    return std::max(s.largest, 1.0 / s.smallest);
+}
+
+double stretchDistortion(const glm::dvec3& a, const glm::dvec3& b, const glm::dvec3& c, const glm::dvec3& a2,
+                         const glm::dvec3& b2, const glm::dvec3& c2) {
+    SingularValues s;
+    if (!affineSingularValues(a, b, c, a2, b2, c2, s)) return std::numeric_limits<double>::infinity();
+    return s.largest / s.smallest;
 }
 
 DistortionStatistics distortionStatistics(const std::vector<double>& values) {

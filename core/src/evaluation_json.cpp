@@ -37,7 +37,9 @@ ordered_json table5(const RunMetrics& m) {
             {"delta_v_no_refinement_avg", number(m.deltaV.globalAverage)},
             {"delta_v_no_refinement_max", number(m.deltaV.globalMaximum)},
             {"delta_v_median", number(m.deltaV.refinedMedian)},
-            {"delta_v_no_refinement_median", number(m.deltaV.globalMedian)}};
+            {"delta_v_no_refinement_median", number(m.deltaV.globalMedian)},
+            {"stretch_v_median", number(m.deltaV.refinedStretchMedian)},
+            {"stretch_v_no_refinement_median", number(m.deltaV.globalStretchMedian)}};
 }
 ordered_json walking(const RunMetrics& m) {
     return {{"translation_gain_mean", number(m.path.gainMean)},

@@ -110,7 +110,11 @@ std::string evaluationReportHtml(const EvaluationResult& r, const std::vector<Re
                       row("with refinement, median (mean over frames)", w.deltaV.refinedMedian, o.deltaV.refinedMedian, 3) +
                       row("global map only, average", w.deltaV.globalAverage, o.deltaV.globalAverage, 3) +
                       row("global map only, median (mean over frames)", w.deltaV.globalMedian, o.deltaV.globalMedian, 3) +
-                      row("global map only, worst frame", w.deltaV.globalMaximum, o.deltaV.globalMaximum, 3));
+                      row("global map only, worst frame", w.deltaV.globalMaximum, o.deltaV.globalMaximum, 3) +
+                      row("stretch sigma_max / sigma_min with refinement, median", w.deltaV.refinedStretchMedian,
+                          o.deltaV.refinedStretchMedian, 3) +
+                      row("stretch sigma_max / sigma_min, global map only, median", w.deltaV.globalStretchMedian,
+                          o.deltaV.globalStretchMedian, 3));
     html += table("Walking distortion",
                   row("translation gain, mean", w.path.gainMean, o.path.gainMean, 3, false) +
                       row("translation gain, minimum", w.path.gainMin, o.path.gainMin, 3, false) +

@@ -39,6 +39,11 @@ double sorkineDistortion2d(glm::dvec2 a, glm::dvec2 b, glm::dvec2 c, glm::dvec2 
     return sorkineDistortion(lift(a), lift(b), lift(c), lift(a2), lift(b2), lift(c2));
 }
 
+double stretchDistortion2d(glm::dvec2 a, glm::dvec2 b, glm::dvec2 c, glm::dvec2 a2, glm::dvec2 b2, glm::dvec2 c2) {
+    auto lift = [](glm::dvec2 p) { return glm::dvec3(p.x, p.y, 0.0); };
+    return stretchDistortion(lift(a), lift(b), lift(c), lift(a2), lift(b2), lift(c2));
+}
+
 struct ViewDistortionMeter::Impl {
     const Scene& scene;
     const Atlas& atlas;
@@ -135,7 +140,7 @@ FrameViewDistortion ViewDistortionMeter::measure(const WalkFrame& frame) const {
     global.refinement = false;
     const int w = m.options.width, h = m.options.height;
     FrameViewDistortion out;
-    std::vector<double> refinedScores, globalScores;
+    std::vector<double> refinedScores, globalScores, refinedStretches, globalStretches;
     for (const RedirectedBatch& batch : m.redirected.batches) {
         if (!drawn[size_t(batch.homeQuad)]) continue;
         for (std::uint32_t v = batch.firstVertex; v < batch.firstVertex + batch.vertexCount; v += 3) {
@@ -158,6 +163,11 @@ FrameViewDistortion ViewDistortionMeter::measure(const WalkFrame& frame) const {
             out.global += g;
             refinedScores.push_back(r);
             globalScores.push_back(g);
+            // Finite whenever Sorkine's measure is (the same singular values).
+            refinedStretches.push_back(stretchDistortion2d(conventional[0], conventional[1], conventional[2], withRefinement[0],
+                                                           withRefinement[1], withRefinement[2]));
+            globalStretches.push_back(stretchDistortion2d(conventional[0], conventional[1], conventional[2], withoutRefinement[0],
+                                                          withoutRefinement[1], withoutRefinement[2]));
             ++out.triangles;
         }
     }
@@ -165,6 +175,8 @@ FrameViewDistortion ViewDistortionMeter::measure(const WalkFrame& frame) const {
         out.refined /= double(out.triangles), out.global /= double(out.triangles);
         out.refinedMedian = median(refinedScores);
         out.globalMedian = median(globalScores);
+        out.refinedStretchMedian = median(refinedStretches);
+        out.globalStretchMedian = median(globalStretches);
     }
     return out;
 }
@@ -180,12 +192,15 @@ ViewDistortionSummary ViewDistortionMeter::measure(const std::vector<WalkFrame>&
         s.globalAverage += d.global;
         s.refinedMedian += d.refinedMedian;
         s.globalMedian += d.globalMedian;
+        s.refinedStretchMedian += d.refinedStretchMedian;
+        s.globalStretchMedian += d.globalStretchMedian;
         s.refinedMaximum = std::max(s.refinedMaximum, d.refined);
         s.globalMaximum = std::max(s.globalMaximum, d.global);
     }
     if (s.frames) {
         s.refinedAverage /= double(s.frames), s.globalAverage /= double(s.frames);
         s.refinedMedian /= double(s.frames), s.globalMedian /= double(s.frames);
+        s.refinedStretchMedian /= double(s.frames), s.globalStretchMedian /= double(s.frames);
     }
     return s;
 }

@@ -1,7 +1,7 @@
 // foldvr evaluate end to end on a small corridor navigation mesh inside the sample scene (baked coarsely, so the
 // test takes seconds; the sample project itself needs minutes to fold both runs): runs the stale stages, writes
 // metrics.json with every documented key (the same bytes on a second run), a report whose every <img> is a
-// readable PNG (and that headless Chromium opens with no missing image, when installed), and the batch comparison;
+// readable PNG (and that headless Chromium opens with no missing image: required by .ci/test, skipped elsewhere when not installed), and the batch comparison;
 // with the baselines, the method comparison rows (mass-spring, isometric, S2C) in metrics.json "methods",
 // report.html and timings.json.
 #include <gtest/gtest.h>
@@ -31,7 +31,7 @@ const std::map<std::string, std::vector<std::string>> kRunKeys = {
     {"table2", {"delta_g_avg", "delta_g_max", "high_detail_delta_g_avg", "high_detail_delta_g_max"}},
     {"table4", {"delta_n_avg", "delta_n_max"}},
     {"table5", {"delta_v_avg", "delta_v_max", "delta_v_no_refinement_avg", "delta_v_no_refinement_max", "delta_v_median",
-                "delta_v_no_refinement_median"}},
+                "delta_v_no_refinement_median", "stretch_v_median", "stretch_v_no_refinement_median"}},
     {"walking", {"translation_gain_mean", "translation_gain_min", "translation_gain_max", "translation_gain_inside_thresholds",
                  "crumpled_fraction", "flipped_quads", "degenerate_quads"}},
     {"counts", {"spring_pairs", "high_sensitivity_spring_pairs", "triangles", "degenerate_triangles", "high_detail_triangles",
@@ -136,6 +136,9 @@ TEST(CliEvaluate, RunsTheStaleStagesAndWritesEveryDocumentedKeyAndAReport) {
         pclose(pipe);
         EXPECT_NE(dom.find("data-broken-images=\"0\""), std::string::npos) << "chromium found missing images or did not load:\n"
                                                                              << dom.substr(0, 2000);
+    } else if (std::getenv("FOLDVR_REQUIRE_CHROMIUM") != nullptr) {
+        ADD_FAILURE() << "chromium is not installed, but FOLDVR_REQUIRE_CHROMIUM asks for the headless browser check "
+                         "(.ci/install-deps installs it)";
     } else {
         std::printf("chromium is not installed: the headless browser check is skipped (docs/evaluation.md)\n");
     }

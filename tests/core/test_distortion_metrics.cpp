@@ -63,3 +63,17 @@ TEST(DistortionMetrics, MedianOfOddEvenAndNoValues) {
     EXPECT_EQ(median({1.0, 1000.0, 1.0}), 1.0);  // one outlier moves the mean to 334, not the median
     EXPECT_EQ(median({}), 0.0);
 }
+
+TEST(DistortionMetrics, StretchIgnoresSizeAndScoresShape) {
+    // A similarity (rotation, uniform scale by 3, translation) keeps the shape: stretch 1, where Sorkine's measure is 3.
+    const double c = std::cos(0.4), s = std::sin(0.4);
+    auto similar = [&](glm::dvec3 p) { return 3.0 * glm::dvec3(c * p.x - s * p.z, p.y, s * p.x + c * p.z) + glm::dvec3(1, 2, 3); };
+    EXPECT_NEAR(stretchDistortion(A, B, C, similar(A), similar(B), similar(C)), 1.0, 1e-12);
+    EXPECT_NEAR(sorkineDistortion(A, B, C, similar(A), similar(B), similar(C)), 3.0, 1e-12);
+    // Stretched by 3 along x: sigma 3 and 1, so 3; the shear [[1, 1], [0, 1]]: phi / (1 / phi) = phi^2.
+    const glm::dvec3 a(0, 0, 0), b(1, 0, 0), d(0, 0, 1);
+    EXPECT_NEAR(stretchDistortion(a, b, d, a, glm::dvec3(3, 0, 0), d), 3.0, 1e-12);
+    const double phi = (1.0 + std::sqrt(5.0)) / 2.0;
+    EXPECT_NEAR(stretchDistortion(a, b, d, a, b, glm::dvec3(1, 0, 1)), phi * phi, 1e-12);
+    EXPECT_TRUE(std::isinf(stretchDistortion(A, B, C, A, A, A)));
+}

@@ -93,6 +93,8 @@ TEST(ViewDistortion, TwoDimensionalKnownAnswers) {
     EXPECT_NEAR(sorkineDistortion2d(a, b, c, 0.5 * a, 0.5 * b, 0.5 * c), 2.0, 1e-12);
     auto shear = [](glm::dvec2 p) { return glm::dvec2(p.x + p.y, p.y); };
     EXPECT_NEAR(sorkineDistortion2d(a, b, c, shear(a), shear(b), shear(c)), (1.0 + std::sqrt(5.0)) / 2.0, 1e-12);
+    EXPECT_NEAR(stretchDistortion2d(a, b, c, 2.0 * a, 2.0 * b, 2.0 * c), 1.0, 1e-12);  // a change of size only
+    EXPECT_NEAR(stretchDistortion2d(a, b, c, shear(a), shear(b), shear(c)), (3.0 + std::sqrt(5.0)) / 2.0, 1e-12);  // phi^2
 }
 
 TEST(ViewDistortion, IdentityFoldingGivesOne) {
@@ -105,6 +107,8 @@ TEST(ViewDistortion, IdentityFoldingGivesOne) {
     EXPECT_NEAR(s.refinedMaximum, 1.0, 1e-4);
     EXPECT_NEAR(s.refinedMedian, 1.0, 1e-4);
     EXPECT_NEAR(s.globalMedian, 1.0, 1e-4);
+    EXPECT_NEAR(s.refinedStretchMedian, 1.0, 1e-4);
+    EXPECT_NEAR(s.globalStretchMedian, 1.0, 1e-4);
 }
 
 TEST(ViewDistortion, RigidFoldingGivesOne) {
@@ -114,6 +118,7 @@ TEST(ViewDistortion, RigidFoldingGivesOne) {
     ASSERT_GT(s.frames, 3u);
     EXPECT_NEAR(s.refinedAverage, 1.0, 1e-3);
     EXPECT_NEAR(s.globalAverage, 1.0, 1e-3);
+    EXPECT_NEAR(s.refinedStretchMedian, 1.0, 1e-3);
 }
 
 TEST(ViewDistortion, ABentFoldingDistortsTheView) {
@@ -128,8 +133,10 @@ TEST(ViewDistortion, ABentFoldingDistortsTheView) {
         if (!f.triangles) continue;
         EXPECT_GE(f.globalMedian, 1.0);
         EXPECT_GE(f.refinedMedian, 1.0);
+        EXPECT_GE(f.globalStretchMedian, 1.0);
     }
     EXPECT_GT(s.globalMedian, 1.0);
+    EXPECT_GT(s.globalStretchMedian, 1.0);
 }
 
 TEST(ViewDistortion, SeesTheFloorAheadButNotBehindTheEndWall) {

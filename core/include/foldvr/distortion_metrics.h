@@ -11,8 +11,22 @@ namespace foldvr {
 
 class NavMesh;
 
+// The singular values of the affine map taking triangle (a, b, c) onto (a2, b2, c2), each within its own plane;
+// false for a degenerate triangle or image (the values are then unset).
+struct SingularValues {
+    double largest = 0.0, smallest = 0.0;
+};
+bool affineSingularValues(const glm::dvec3& a, const glm::dvec3& b, const glm::dvec3& c, const glm::dvec3& a2,
+                          const glm::dvec3& b2, const glm::dvec3& c2, SingularValues& out);
+
 // Distortion of the triangle (a, b, c) mapped to (a2, b2, c2); infinity for a degenerate triangle or image.
 double sorkineDistortion(const glm::dvec3& a, const glm::dvec3& b, const glm::dvec3& c, const glm::dvec3& a2,
+                         const glm::dvec3& b2, const glm::dvec3& c2);
+
+// The anisotropy (stretch) of the same map, sigma_max / sigma_min: 1 for any similarity (a rigid motion with a uniform
+// scale), so it scores a change of shape and ignores a change of size, which Sorkine's measure mixes in; infinity
+// for a degenerate triangle or image. Not one of the paper's measures: it separates the two effects in delta_v.
+double stretchDistortion(const glm::dvec3& a, const glm::dvec3& b, const glm::dvec3& c, const glm::dvec3& a2,
                          const glm::dvec3& b2, const glm::dvec3& c2);
 
 struct DistortionStatistics {

@@ -30,6 +30,8 @@ struct WalkFrame;
 
 // Sorkine's measure of the 2D triangle (a, b, c) mapped to (a2, b2, c2); infinity for a degenerate one.
 double sorkineDistortion2d(glm::dvec2 a, glm::dvec2 b, glm::dvec2 c, glm::dvec2 a2, glm::dvec2 b2, glm::dvec2 c2);
+// Its stretch sigma_max / sigma_min (distortion_metrics.h, stretchDistortion); infinity for a degenerate one.
+double stretchDistortion2d(glm::dvec2 a, glm::dvec2 b, glm::dvec2 c, glm::dvec2 a2, glm::dvec2 b2, glm::dvec2 c2);
 
 struct ViewDistortionOptions {
     int width = 320, height = 240;       // pixels of the reference frame the projections are measured in [8, 8192]
@@ -44,6 +46,11 @@ struct FrameViewDistortion {
     // The medians over the same triangles: a few triangles seen nearly edge-on in the redirected frame score in the
     // thousands and dominate the averages, while the median says what most of the frame looks like.
     double refinedMedian = 0.0, globalMedian = 0.0;
+    // The same triangles' stretch sigma_max / sigma_min, medians: the change of shape alone. Under a strong global
+    // compression (translation gain ~0.3) Sorkine's measure is mostly the change of size, which the refinement does
+    // not remove (it restores lengths around p_max while the camera distances stay compressed); what it removes is
+    // the stretching (Fig. 8's statue), and this is where that shows.
+    double refinedStretchMedian = 0.0, globalStretchMedian = 0.0;
     size_t triangles = 0;  // triangle copies scored (finite in both)
 };
 
@@ -51,6 +58,7 @@ struct ViewDistortionSummary {
     double refinedAverage = 0.0, globalAverage = 0.0;  // mean over frames with at least one triangle
     double refinedMaximum = 0.0, globalMaximum = 0.0;  // of the per-frame averages
     double refinedMedian = 0.0, globalMedian = 0.0;    // mean over those frames of the per-frame medians
+    double refinedStretchMedian = 0.0, globalStretchMedian = 0.0;  // mean over those frames of the per-frame medians
     size_t frames = 0;                                // frames that counted
     std::vector<FrameViewDistortion> perFrame;
 };
