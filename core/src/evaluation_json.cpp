@@ -39,7 +39,10 @@ ordered_json table5(const RunMetrics& m) {
             {"delta_v_median", number(m.deltaV.refinedMedian)},
             {"delta_v_no_refinement_median", number(m.deltaV.globalMedian)},
             {"stretch_v_median", number(m.deltaV.refinedStretchMedian)},
-            {"stretch_v_no_refinement_median", number(m.deltaV.globalStretchMedian)}};
+            {"stretch_v_no_refinement_median", number(m.deltaV.globalStretchMedian)},
+            {"stretch_v_one_region_median", number(m.deltaV.refinedStretchMedianOneRegion)},
+            {"stretch_v_one_region_no_refinement_median", number(m.deltaV.globalStretchMedianOneRegion)},
+            {"one_region_fraction", number(m.deltaV.oneRegionFraction)}};
 }
 ordered_json walking(const RunMetrics& m) {
     return {{"translation_gain_mean", number(m.path.gainMean)},

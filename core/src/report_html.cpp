@@ -114,7 +114,13 @@ std::string evaluationReportHtml(const EvaluationResult& r, const std::vector<Re
                       row("stretch sigma_max / sigma_min with refinement, median", w.deltaV.refinedStretchMedian,
                           o.deltaV.refinedStretchMedian, 3) +
                       row("stretch sigma_max / sigma_min, global map only, median", w.deltaV.globalStretchMedian,
-                          o.deltaV.globalStretchMedian, 3));
+                          o.deltaV.globalStretchMedian, 3) +
+                      row("stretch inside one refinement region, with refinement, median", w.deltaV.refinedStretchMedianOneRegion,
+                          o.deltaV.refinedStretchMedianOneRegion, 3) +
+                      row("stretch inside one refinement region, global map only, median", w.deltaV.globalStretchMedianOneRegion,
+                          o.deltaV.globalStretchMedianOneRegion, 3) +
+                      row("triangles inside one refinement region, %", 100.0 * w.deltaV.oneRegionFraction,
+                          100.0 * o.deltaV.oneRegionFraction, 1, false));
     html += table("Walking distortion",
                   row("translation gain, mean", w.path.gainMean, o.path.gainMean, 3, false) +
                       row("translation gain, minimum", w.path.gainMin, o.path.gainMin, 3, false) +

@@ -140,7 +140,21 @@ FrameViewDistortion ViewDistortionMeter::measure(const WalkFrame& frame) const {
     global.refinement = false;
     const int w = m.options.width, h = m.options.height;
     FrameViewDistortion out;
-    std::vector<double> refinedScores, globalScores, refinedStretches, globalStretches;
+    std::vector<double> refinedScores, globalScores, refinedStretches, globalStretches, refinedOneRegion, globalOneRegion;
+    const FeatureBuffer& tb = m.redirected.featureBuffer;
+    // Whether the refinement moves the three vertices of a copy by one map: the same p_max and a density > 0 at
+    // each (redirectVertex reads both from the vertex's texel), all on the buffer.
+    const auto oneRegion = [&](std::uint32_t first) {
+        glm::vec2 pMax[3];
+        for (int k = 0; k < 3; ++k) {
+            const glm::vec3& p = m.redirected.vertices[first + std::uint32_t(k)].position;
+            if (!tb.covers({p.x, p.z})) return false;
+            const size_t t = tb.texelAt({p.x, p.z});
+            if (!(tb.density[t] > 0.0f)) return false;
+            pMax[k] = tb.localMax[t];
+        }
+        return pMax[0] == pMax[1] && pMax[1] == pMax[2];
+    };
     for (const RedirectedBatch& batch : m.redirected.batches) {
         if (!drawn[size_t(batch.homeQuad)]) continue;
         for (std::uint32_t v = batch.firstVertex; v < batch.firstVertex + batch.vertexCount; v += 3) {
@@ -168,6 +182,10 @@ FrameViewDistortion ViewDistortionMeter::measure(const WalkFrame& frame) const {
                                                            withRefinement[1], withRefinement[2]));
             globalStretches.push_back(stretchDistortion2d(conventional[0], conventional[1], conventional[2], withoutRefinement[0],
                                                           withoutRefinement[1], withoutRefinement[2]));
+            if (tb.width > 0 && oneRegion(v)) {
+                refinedOneRegion.push_back(refinedStretches.back());
+                globalOneRegion.push_back(globalStretches.back());
+            }
             ++out.triangles;
         }
     }
@@ -177,12 +195,16 @@ FrameViewDistortion ViewDistortionMeter::measure(const WalkFrame& frame) const {
         out.globalMedian = median(globalScores);
         out.refinedStretchMedian = median(refinedStretches);
         out.globalStretchMedian = median(globalStretches);
+        out.refinedStretchMedianOneRegion = median(refinedOneRegion);
+        out.globalStretchMedianOneRegion = median(globalOneRegion);
+        out.oneRegionTriangles = refinedOneRegion.size();
     }
     return out;
 }
 
 ViewDistortionSummary ViewDistortionMeter::measure(const std::vector<WalkFrame>& frames) const {
     ViewDistortionSummary s;
+    size_t triangles = 0, oneRegion = 0, oneRegionFrames = 0;
     for (const WalkFrame& f : frames) {
         s.perFrame.push_back(measure(f));
         const FrameViewDistortion& d = s.perFrame.back();
@@ -194,6 +216,13 @@ ViewDistortionSummary ViewDistortionMeter::measure(const std::vector<WalkFrame>&
         s.globalMedian += d.globalMedian;
         s.refinedStretchMedian += d.refinedStretchMedian;
         s.globalStretchMedian += d.globalStretchMedian;
+        triangles += d.triangles;
+        oneRegion += d.oneRegionTriangles;
+        if (d.oneRegionTriangles) {
+            ++oneRegionFrames;
+            s.refinedStretchMedianOneRegion += d.refinedStretchMedianOneRegion;
+            s.globalStretchMedianOneRegion += d.globalStretchMedianOneRegion;
+        }
         s.refinedMaximum = std::max(s.refinedMaximum, d.refined);
         s.globalMaximum = std::max(s.globalMaximum, d.global);
     }
@@ -201,6 +230,11 @@ ViewDistortionSummary ViewDistortionMeter::measure(const std::vector<WalkFrame>&
         s.refinedAverage /= double(s.frames), s.globalAverage /= double(s.frames);
         s.refinedMedian /= double(s.frames), s.globalMedian /= double(s.frames);
         s.refinedStretchMedian /= double(s.frames), s.globalStretchMedian /= double(s.frames);
+        s.oneRegionFraction = double(oneRegion) / double(triangles);
+    }
+    if (oneRegionFrames) {
+        s.refinedStretchMedianOneRegion /= double(oneRegionFrames);
+        s.globalStretchMedianOneRegion /= double(oneRegionFrames);
     }
     return s;
 }

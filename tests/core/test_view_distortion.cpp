@@ -2,6 +2,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <cstdio>
 
 #include "foldvr/atlas.h"
 #include "foldvr/bezier_map.h"
@@ -62,6 +63,7 @@ glm::dvec2 rigid(glm::dvec2 p) {  // 30 degrees about the origin, then shifted
     return glm::dvec2(c * p.x - n * p.y + 2.0, n * p.x + c * p.y - 1.0);
 }
 glm::dvec2 bend(glm::dvec2 p) { return {p.x, p.y + 0.15 * p.x * p.x}; }
+glm::dvec2 halve(glm::dvec2 p) { return 0.5 * p; }  // the corridor at half size, heights kept
 
 struct Fixture {
     Scene scene = corridorScene();
@@ -109,6 +111,26 @@ TEST(ViewDistortion, IdentityFoldingGivesOne) {
     EXPECT_NEAR(s.globalMedian, 1.0, 1e-4);
     EXPECT_NEAR(s.refinedStretchMedian, 1.0, 1e-4);
     EXPECT_NEAR(s.globalStretchMedian, 1.0, 1e-4);
+    EXPECT_GT(s.oneRegionFraction, 0.0);
+    EXPECT_NEAR(s.refinedStretchMedianOneRegion, 1.0, 1e-4);
+}
+
+TEST(ViewDistortion, TheRefinementUndoesStretchInsideOneRegion) {
+    // The global map halves every top-view length and keeps heights: seen from the (halved) physical pose, lateral
+    // image extents stay and vertical ones double, so every triangle is stretched 2:1. Inside one refinement region
+    // the vertices are scaled back toward their virtual size about p'_max (Eq. 6, by up to S_max = 1.5), which widens
+    // what the global map narrowed, so the shape comes closer to the conventional frame's (the paper's Fig. 8).
+    Fixture fx;
+    const ViewDistortionSummary s = fx.walk(warped(fx.navmesh, halve));
+    ASSERT_GT(s.frames, 3u);
+    EXPECT_GT(s.oneRegionFraction, 0.05);
+    EXPECT_LT(s.oneRegionFraction, 1.0);
+    EXPECT_NEAR(s.globalStretchMedianOneRegion, 2.0, 0.05);
+    EXPECT_NEAR(s.globalStretchMedian, 2.0, 0.05);
+    std::printf("stretch inside one region: %.3f global, %.3f refined (%.0f %% of the triangles); all triangles: %.3f, %.3f\n",
+                s.globalStretchMedianOneRegion, s.refinedStretchMedianOneRegion, 100.0 * s.oneRegionFraction, s.globalStretchMedian,
+                s.refinedStretchMedian);
+    EXPECT_LT(s.refinedStretchMedianOneRegion, s.globalStretchMedianOneRegion - 0.05);
 }
 
 TEST(ViewDistortion, RigidFoldingGivesOne) {

@@ -46,12 +46,16 @@ struct FrameViewDistortion {
     // The medians over the same triangles: a few triangles seen nearly edge-on in the redirected frame score in the
     // thousands and dominate the averages, while the median says what most of the frame looks like.
     double refinedMedian = 0.0, globalMedian = 0.0;
-    // The same triangles' stretch sigma_max / sigma_min, medians: the change of shape alone. Under a strong global
-    // compression (translation gain ~0.3) Sorkine's measure is mostly the change of size, which the refinement does
-    // not remove (it restores lengths around p_max while the camera distances stay compressed); what it removes is
-    // the stretching (Fig. 8's statue), and this is where that shows.
+    // The same triangles' stretch sigma_max / sigma_min, medians: the change of shape alone (Sorkine's measure mixes
+    // in the change of size, and the refinement enlarges what the global map compressed).
     double refinedStretchMedian = 0.0, globalStretchMedian = 0.0;
-    size_t triangles = 0;  // triangle copies scored (finite in both)
+    // The stretch medians over the triangles inside one refinement region: all three vertices see the same p_max
+    // with a density > 0, so the refinement moves them by one map (Eq. 6, then the density blend). The other
+    // triangles straddle a border between two p_max (or between refined and unrefined texels): their vertices
+    // follow different maps, which shears them.
+    double refinedStretchMedianOneRegion = 0.0, globalStretchMedianOneRegion = 0.0;
+    size_t triangles = 0;           // triangle copies scored (finite in both)
+    size_t oneRegionTriangles = 0;  // of which inside one refinement region
 };
 
 struct ViewDistortionSummary {
@@ -59,6 +63,10 @@ struct ViewDistortionSummary {
     double refinedMaximum = 0.0, globalMaximum = 0.0;  // of the per-frame averages
     double refinedMedian = 0.0, globalMedian = 0.0;    // mean over those frames of the per-frame medians
     double refinedStretchMedian = 0.0, globalStretchMedian = 0.0;  // mean over those frames of the per-frame medians
+    // Mean over the frames with one-region triangles of their per-frame medians, and the fraction of the scored
+    // triangles (all frames) that lie inside one region.
+    double refinedStretchMedianOneRegion = 0.0, globalStretchMedianOneRegion = 0.0;
+    double oneRegionFraction = 0.0;
     size_t frames = 0;                                // frames that counted
     std::vector<FrameViewDistortion> perFrame;
 };

@@ -191,6 +191,8 @@ void printSummary(const EvaluationResult& r) {
     line("delta_v median (global map only)", w.deltaV.globalMedian, o.deltaV.globalMedian);
     line("stretch_v median (refinement)", w.deltaV.refinedStretchMedian, o.deltaV.refinedStretchMedian);
     line("stretch_v median (global map only)", w.deltaV.globalStretchMedian, o.deltaV.globalStretchMedian);
+    line("  inside one region (refinement)", w.deltaV.refinedStretchMedianOneRegion, o.deltaV.refinedStretchMedianOneRegion);
+    line("  inside one region (global map only)", w.deltaV.globalStretchMedianOneRegion, o.deltaV.globalStretchMedianOneRegion);
     if (!r.methods.empty())
         std::printf("  %-24s %9s %9s %9s %9s %9s %8s %9s %8s\n", "method", "delta_g", "hd dg", "delta_n", "delta_v", "angle", "gain",
                     "resets", "time s");
