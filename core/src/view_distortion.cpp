@@ -64,6 +64,13 @@ struct ViewDistortionMeter::Impl {
             throw InputError("view distortion options", "frame size, visibility resolution, minimum area or tolerance out of range");
     }
 
+    // Stretch of every scored triangle copy, appended frame after frame; the one-region ones also apart.
+    struct StretchSamples {
+        std::vector<double> refined, global, refinedOneRegion, globalOneRegion;
+    };
+    // delta_v of one frame; appends its triangles' stretches to `samples`.
+    FrameViewDistortion score(const WalkFrame& frame, StretchSamples& samples) const;
+
     PerspectiveCamera camera(glm::dvec2 position, double yaw) const {
         PerspectiveCamera c;
         c.eye = {position.x, eyeY, position.y};
@@ -124,8 +131,8 @@ std::vector<int> ViewDistortionMeter::visibleCopies(const WalkFrame& frame) cons
     return out;
 }
 
-FrameViewDistortion ViewDistortionMeter::measure(const WalkFrame& frame) const {
-    const Impl& m = *impl_;
+FrameViewDistortion ViewDistortionMeter::Impl::score(const WalkFrame& frame, StretchSamples& samples) const {
+    const Impl& m = *this;
     const std::vector<char> visible = m.visibleMask(frame);
     std::vector<char> drawn(m.navmesh.faceCount(), 0);
     for (const int q : quadsWithinGeodesicRadius(m.navmesh.quadMesh(), std::max(frame.quad, 0), frame.virtualPosition, m.parameters.geodesicRadius))
@@ -140,7 +147,8 @@ FrameViewDistortion ViewDistortionMeter::measure(const WalkFrame& frame) const {
     global.refinement = false;
     const int w = m.options.width, h = m.options.height;
     FrameViewDistortion out;
-    std::vector<double> refinedScores, globalScores, refinedStretches, globalStretches, refinedOneRegion, globalOneRegion;
+    std::vector<double> refinedScores, globalScores;
+    const size_t stretchStart = samples.refined.size(), oneRegionStart = samples.refinedOneRegion.size();
     const FeatureBuffer& tb = m.redirected.featureBuffer;
     // Whether the refinement moves the three vertices of a copy by one map: the same p_max and a density > 0 at
     // each (redirectVertex reads both from the vertex's texel), all on the buffer.
@@ -178,13 +186,13 @@ FrameViewDistortion ViewDistortionMeter::measure(const WalkFrame& frame) const {
             refinedScores.push_back(r);
             globalScores.push_back(g);
             // Finite whenever Sorkine's measure is (the same singular values).
-            refinedStretches.push_back(stretchDistortion2d(conventional[0], conventional[1], conventional[2], withRefinement[0],
-                                                           withRefinement[1], withRefinement[2]));
-            globalStretches.push_back(stretchDistortion2d(conventional[0], conventional[1], conventional[2], withoutRefinement[0],
-                                                          withoutRefinement[1], withoutRefinement[2]));
+            samples.refined.push_back(stretchDistortion2d(conventional[0], conventional[1], conventional[2], withRefinement[0],
+                                                          withRefinement[1], withRefinement[2]));
+            samples.global.push_back(stretchDistortion2d(conventional[0], conventional[1], conventional[2], withoutRefinement[0],
+                                                         withoutRefinement[1], withoutRefinement[2]));
             if (tb.width > 0 && oneRegion(v)) {
-                refinedOneRegion.push_back(refinedStretches.back());
-                globalOneRegion.push_back(globalStretches.back());
+                samples.refinedOneRegion.push_back(samples.refined.back());
+                samples.globalOneRegion.push_back(samples.global.back());
             }
             ++out.triangles;
         }
@@ -193,20 +201,28 @@ FrameViewDistortion ViewDistortionMeter::measure(const WalkFrame& frame) const {
         out.refined /= double(out.triangles), out.global /= double(out.triangles);
         out.refinedMedian = median(refinedScores);
         out.globalMedian = median(globalScores);
-        out.refinedStretchMedian = median(refinedStretches);
-        out.globalStretchMedian = median(globalStretches);
-        out.refinedStretchMedianOneRegion = median(refinedOneRegion);
-        out.globalStretchMedianOneRegion = median(globalOneRegion);
-        out.oneRegionTriangles = refinedOneRegion.size();
+        const auto since = [](const std::vector<double>& v, size_t first) {
+            return median(std::vector<double>(v.begin() + std::ptrdiff_t(first), v.end()));
+        };
+        out.refinedStretchMedian = since(samples.refined, stretchStart);
+        out.globalStretchMedian = since(samples.global, stretchStart);
+        out.refinedStretchMedianOneRegion = since(samples.refinedOneRegion, oneRegionStart);
+        out.globalStretchMedianOneRegion = since(samples.globalOneRegion, oneRegionStart);
+        out.oneRegionTriangles = samples.refinedOneRegion.size() - oneRegionStart;
     }
     return out;
 }
 
+FrameViewDistortion ViewDistortionMeter::measure(const WalkFrame& frame) const {
+    Impl::StretchSamples samples;
+    return impl_->score(frame, samples);
+}
+
 ViewDistortionSummary ViewDistortionMeter::measure(const std::vector<WalkFrame>& frames) const {
     ViewDistortionSummary s;
-    size_t triangles = 0, oneRegion = 0, oneRegionFrames = 0;
+    Impl::StretchSamples pooled;
     for (const WalkFrame& f : frames) {
-        s.perFrame.push_back(measure(f));
+        s.perFrame.push_back(impl_->score(f, pooled));
         const FrameViewDistortion& d = s.perFrame.back();
         if (!d.triangles) continue;
         ++s.frames;
@@ -214,28 +230,20 @@ ViewDistortionSummary ViewDistortionMeter::measure(const std::vector<WalkFrame>&
         s.globalAverage += d.global;
         s.refinedMedian += d.refinedMedian;
         s.globalMedian += d.globalMedian;
-        s.refinedStretchMedian += d.refinedStretchMedian;
-        s.globalStretchMedian += d.globalStretchMedian;
-        triangles += d.triangles;
-        oneRegion += d.oneRegionTriangles;
-        if (d.oneRegionTriangles) {
-            ++oneRegionFrames;
-            s.refinedStretchMedianOneRegion += d.refinedStretchMedianOneRegion;
-            s.globalStretchMedianOneRegion += d.globalStretchMedianOneRegion;
-        }
         s.refinedMaximum = std::max(s.refinedMaximum, d.refined);
         s.globalMaximum = std::max(s.globalMaximum, d.global);
     }
     if (s.frames) {
         s.refinedAverage /= double(s.frames), s.globalAverage /= double(s.frames);
         s.refinedMedian /= double(s.frames), s.globalMedian /= double(s.frames);
-        s.refinedStretchMedian /= double(s.frames), s.globalStretchMedian /= double(s.frames);
-        s.oneRegionFraction = double(oneRegion) / double(triangles);
     }
-    if (oneRegionFrames) {
-        s.refinedStretchMedianOneRegion /= double(oneRegionFrames);
-        s.globalStretchMedianOneRegion /= double(oneRegionFrames);
-    }
+    // Pooled over every scored (frame, triangle): a frame that sees a handful of triangles up close would otherwise
+    // weigh as much as one that sees thousands.
+    s.refinedStretchMedian = median(pooled.refined);
+    s.globalStretchMedian = median(pooled.global);
+    s.refinedStretchMedianOneRegion = median(pooled.refinedOneRegion);
+    s.globalStretchMedianOneRegion = median(pooled.globalOneRegion);
+    if (!pooled.refined.empty()) s.oneRegionFraction = double(pooled.refinedOneRegion.size()) / double(pooled.refined.size());
     return s;
 }
 

@@ -62,9 +62,10 @@ struct ViewDistortionSummary {
     double refinedAverage = 0.0, globalAverage = 0.0;  // mean over frames with at least one triangle
     double refinedMaximum = 0.0, globalMaximum = 0.0;  // of the per-frame averages
     double refinedMedian = 0.0, globalMedian = 0.0;    // mean over those frames of the per-frame medians
-    double refinedStretchMedian = 0.0, globalStretchMedian = 0.0;  // mean over those frames of the per-frame medians
-    // Mean over the frames with one-region triangles of their per-frame medians, and the fraction of the scored
-    // triangles (all frames) that lie inside one region.
+    // Stretch medians over every scored (frame, triangle) pair, pooled: a frame that sees a few triangles up close
+    // would weigh as much as one that sees thousands in a mean of per-frame medians. All of them, and those inside
+    // one refinement region, with the fraction of the scored pairs that are.
+    double refinedStretchMedian = 0.0, globalStretchMedian = 0.0;
     double refinedStretchMedianOneRegion = 0.0, globalStretchMedianOneRegion = 0.0;
     double oneRegionFraction = 0.0;
     size_t frames = 0;                                // frames that counted
