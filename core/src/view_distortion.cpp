@@ -176,21 +176,23 @@ FrameViewDistortion ViewDistortionMeter::Impl::score(const WalkFrame& frame, Str
                      project(pvp, glm::dvec3(redirectVertex(rv, m.redirected.featureBuffer, global)), w, h, pc.nearPlane, withoutRefinement[k]);
             }
             if (!ok || area2d(conventional[0], conventional[1], conventional[2]) < m.options.minProjectedArea) continue;
-            const double r = sorkineDistortion2d(conventional[0], conventional[1], conventional[2], withRefinement[0],
-                                                 withRefinement[1], withRefinement[2]);
-            const double g = sorkineDistortion2d(conventional[0], conventional[1], conventional[2], withoutRefinement[0],
-                                                 withoutRefinement[1], withoutRefinement[2]);
-            if (!std::isfinite(r) || !std::isfinite(g)) continue;
+            // One singular value decomposition per map gives both measures (Sorkine's and the stretch).
+            const auto lift = [](glm::dvec2 p) { return glm::dvec3(p.x, p.y, 0.0); };
+            const auto singular = [&](const glm::dvec2 (&image)[3], SingularValues& out) {
+                return affineSingularValues(lift(conventional[0]), lift(conventional[1]), lift(conventional[2]), lift(image[0]),
+                                            lift(image[1]), lift(image[2]), out);
+            };
+            SingularValues refinedMap, globalMap;
+            if (!singular(withRefinement, refinedMap) || !singular(withoutRefinement, globalMap)) continue;  // degenerate
+            const double r = std::max(refinedMap.largest, 1.0 / refinedMap.smallest);
+            const double g = std::max(globalMap.largest, 1.0 / globalMap.smallest);
             out.refined += r;
             out.global += g;
             refinedScores.push_back(r);
             globalScores.push_back(g);
-            // Finite whenever Sorkine's measure is (the same singular values).
-            samples.refined.push_back(stretchDistortion2d(conventional[0], conventional[1], conventional[2], withRefinement[0],
-                                                          withRefinement[1], withRefinement[2]));
-            samples.global.push_back(stretchDistortion2d(conventional[0], conventional[1], conventional[2], withoutRefinement[0],
-                                                         withoutRefinement[1], withoutRefinement[2]));
-            if (tb.width > 0 && oneRegion(v)) {
+            samples.refined.push_back(refinedMap.largest / refinedMap.smallest);
+            samples.global.push_back(globalMap.largest / globalMap.smallest);
+            if (oneRegion(v)) {  // false everywhere without a feature buffer (covers() is false)
                 samples.refinedOneRegion.push_back(samples.refined.back());
                 samples.globalOneRegion.push_back(samples.global.back());
             }

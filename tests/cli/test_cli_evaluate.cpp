@@ -1,7 +1,8 @@
 // foldvr evaluate end to end on a small corridor navigation mesh inside the sample scene (baked coarsely, so the
 // test takes seconds; the sample project itself needs minutes to fold both runs): runs the stale stages, writes
 // metrics.json with every documented key (the same bytes on a second run), a report whose every <img> is a
-// readable PNG (and that headless Chromium opens with no missing image: required by .ci/test, skipped elsewhere when not installed), and the batch comparison;
+// readable PNG (and that headless Chromium opens with no missing image: required by .ci/test, skipped elsewhere
+// when it is not installed), and the batch comparison;
 // with the baselines, the method comparison rows (mass-spring, isometric, S2C) in metrics.json "methods",
 // report.html and timings.json.
 #include <gtest/gtest.h>
@@ -31,7 +32,8 @@ const std::map<std::string, std::vector<std::string>> kRunKeys = {
     {"table2", {"delta_g_avg", "delta_g_max", "high_detail_delta_g_avg", "high_detail_delta_g_max"}},
     {"table4", {"delta_n_avg", "delta_n_max"}},
     {"table5", {"delta_v_avg", "delta_v_max", "delta_v_no_refinement_avg", "delta_v_no_refinement_max", "delta_v_median",
-                "delta_v_no_refinement_median", "stretch_v_median", "stretch_v_no_refinement_median", "stretch_v_one_region_median", "stretch_v_one_region_no_refinement_median", "one_region_fraction"}},
+                "delta_v_no_refinement_median", "stretch_v_median", "stretch_v_no_refinement_median",
+                "stretch_v_one_region_median", "stretch_v_one_region_no_refinement_median", "one_region_fraction"}},
     {"walking", {"translation_gain_mean", "translation_gain_min", "translation_gain_max", "translation_gain_inside_thresholds",
                  "crumpled_fraction", "flipped_quads", "degenerate_quads"}},
     {"counts", {"spring_pairs", "high_sensitivity_spring_pairs", "triangles", "degenerate_triangles", "high_detail_triangles",

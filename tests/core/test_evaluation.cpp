@@ -119,7 +119,8 @@ TEST(Evaluation, MetricsJsonHasEveryDocumentedKeyAndIsDeterministic) {
             EXPECT_TRUE(j[run]["table2"][key].is_number()) << run << " " << key;
         for (const char* key : {"delta_n_avg", "delta_n_max"}) EXPECT_TRUE(j[run]["table4"][key].is_number()) << key;
         for (const char* key : {"delta_v_avg", "delta_v_max", "delta_v_no_refinement_avg", "delta_v_no_refinement_max", "delta_v_median",
-                                "delta_v_no_refinement_median", "stretch_v_median", "stretch_v_no_refinement_median", "stretch_v_one_region_median", "stretch_v_one_region_no_refinement_median", "one_region_fraction"})
+                                "delta_v_no_refinement_median", "stretch_v_median", "stretch_v_no_refinement_median",
+                                "stretch_v_one_region_median", "stretch_v_one_region_no_refinement_median", "one_region_fraction"})
             EXPECT_TRUE(j[run]["table5"][key].is_number()) << key;
         for (const char* key : {"translation_gain_mean", "translation_gain_min", "translation_gain_max",
                                 "translation_gain_inside_thresholds", "crumpled_fraction", "flipped_quads", "degenerate_quads"})
