@@ -9,8 +9,17 @@ layout(location = 2) in vec2 inUv;
 // region of p_max's own texel may map it elsewhere (thin walls, folds), so TB does not carry them.
 layout(location = 3) in vec2 inLocalMaxMapped;
 layout(location = 4) in vec4 inJacobian;  // column-major
+// The vertex's bilinear (s, t) in its copy's home quad, clamped to [0, 1]: the fog interpolates the per-frame
+// distances along M of that quad's corners with it, so vertices shared by neighbouring home quads fade alike.
+layout(location = 5) in vec2 inHomeST;
 
 uniform bool uRefinement;  // off: the global step alone
+// Off: the virtual scene as it is (the conventional frame restricted to the faces drawn, for the visitor metrics).
+uniform bool uUnmapped;
+// Distances along M of the batch's home quad corners this frame (faceVertices order) and the fog band.
+uniform vec4 uFoldvrCornerDistances;
+uniform float uFoldvrFogStart;  // metres along M where fading begins
+uniform float uFoldvrFogEnd;    // ... and where a face is all fog
 
 uniform mat4 uView;
 uniform mat4 uProjection;
@@ -18,6 +27,8 @@ uniform mat4 uProjection;
 out vec3 vViewPosition;
 out vec3 vNormal;
 out vec2 vUv;
+out float vFog;
+flat out uint vFaceId;  // 1 + the triangle's index in RedirectedScene::vertices / 3 (0: no face)
 // The final physical world position, captured by transform feedback in the tests (RedirectedRenderer::
 // capturePositions); the in-shader layout keeps ShaderProgram's plain vertex + fragment linking.
 layout(xfb_buffer = 0, xfb_offset = 0, xfb_stride = 12) out vec3 vPhysical;
@@ -25,7 +36,8 @@ layout(xfb_buffer = 0, xfb_offset = 0, xfb_stride = 12) out vec3 vPhysical;
 #include "redirect_map.glsl"
 
 void main() {
-    const vec2 topView = uRefinement ? foldvrRefine(inPosition.xz, inMapped, inLocalMaxMapped, inJacobian) : inMapped;
+    const vec2 topView = uUnmapped ? inPosition.xz
+                       : uRefinement ? foldvrRefine(inPosition.xz, inMapped, inLocalMaxMapped, inJacobian) : inMapped;
     const vec3 physical = vec3(topView.x, inPosition.y, topView.y);  // the height is kept
     vPhysical = physical;
     const vec4 viewPosition = uView * vec4(physical, 1.0);
@@ -33,5 +45,7 @@ void main() {
     // Redirected vertices carry no normal and scene.frag is unlit (it ignores vNormal): any constant will do.
     vNormal = vec3(0.0, 1.0, 0.0);
     vUv = inUv;
+    vFog = foldvrFog(foldvrDistanceAlongMesh(uFoldvrCornerDistances, inHomeST), uFoldvrFogStart, uFoldvrFogEnd);
+    vFaceId = uint(gl_VertexID / 3) + 1u;
     gl_Position = uProjection * viewPosition;
 }

@@ -50,3 +50,18 @@ vec2 foldvrRefine(vec2 p, vec2 mapped, vec2 localMaxMapped, vec4 jacobian) {
     if (length(localMaxMapped - pr) > uFoldvrSMax * length(localMaxMapped - mapped)) pr = (mapped - localMaxMapped) * uFoldvrSMax + localMaxMapped;
     return mapped + density * (pr - mapped);
 }
+
+
+// The designed cut-off (docs/method.md "Draw radius and fog"). cornerDistances: the distances along M from the user
+// to the 4 corners of the vertex's home quad this frame (faceVertices order: (s, t) = (0,0), (1,0), (1,1), (0,1));
+// homeST: the vertex's clamped bilinear coordinates in that quad. Bilinear, so two quads sharing an edge agree on it.
+float foldvrDistanceAlongMesh(vec4 cornerDistances, vec2 homeST) {
+    const float bottom = mix(cornerDistances.x, cornerDistances.y, homeST.x);
+    const float top = mix(cornerDistances.w, cornerDistances.z, homeST.x);
+    return mix(bottom, top, homeST.y);
+}
+// 0: clear, 1: all fog; smooth (C1) between fogStart and fogEnd, none when fogEnd <= fogStart.
+float foldvrFog(float distanceAlongMesh, float fogStart, float fogEnd) {
+    if (!(fogEnd > fogStart)) return 0.0;
+    return smoothstep(fogStart, fogEnd, distanceAlongMesh);
+}

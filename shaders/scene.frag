@@ -3,20 +3,25 @@
 in vec3 vViewPosition;
 in vec3 vNormal;
 in vec2 vUv;
+in float vFog;
+flat in uint vFaceId;
 
 uniform vec4 uBaseColorFactor;
 uniform bool uHasTexture;
 uniform bool uAlphaMask;
 uniform float uAlphaCutoff;
 layout(binding = 0) uniform sampler2D uBaseColorTexture;
+uniform vec3 uFogColour;
 
 layout(location = 0) out vec4 outColor;
 layout(location = 1) out float outLinearDepth;
+layout(location = 2) out uint outFaceId;  // RenderTarget's face-id attachment (dropped where none is bound)
 
 void main() {
     vec4 color = uBaseColorFactor;
     if (uHasTexture) color *= texture(uBaseColorTexture, vUv);
     if (uAlphaMask && color.a < uAlphaCutoff) discard;
-    outColor = vec4(color.rgb, 1.0);
+    outColor = vec4(mix(color.rgb, uFogColour, vFog), 1.0);
     outLinearDepth = -vViewPosition.z;
+    outFaceId = vFaceId;
 }

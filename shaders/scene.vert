@@ -10,11 +10,15 @@ uniform mat4 uProjection;
 out vec3 vViewPosition;
 out vec3 vNormal;
 out vec2 vUv;
+out float vFog;         // the scene as it is has no fog
+flat out uint vFaceId;  // and no face ids (0)
 
 void main() {
     vec4 viewPosition = uView * vec4(inPosition, 1.0);
     vViewPosition = viewPosition.xyz;
     vNormal = inNormal;
     vUv = inUv;
+    vFog = 0.0;
+    vFaceId = 0u;
     gl_Position = uProjection * viewPosition;
 }

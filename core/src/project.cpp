@@ -41,7 +41,9 @@ struct FieldReader {
         if (it == in.end()) fail(info, "missing");
         return *it;
     }
+    bool absentButOptional(const FieldInfo& info) const { return info.optional && !in.contains(info.key); }
     void operator()(const FieldInfo& info, double& value) {
+        if (absentButOptional(info)) return;
         const json& j = field(info);
         if (!j.is_number()) fail(info, "must be a number");
         value = j.get<double>();

@@ -19,6 +19,7 @@
 #include "foldvr/errors.h"
 #include "foldvr/feature_bake.h"
 #include "foldvr/navmesh.h"
+#include "foldvr/quad_mesh.h"
 #include "foldvr/redirection.h"
 #include "foldvr/scene.h"
 
@@ -83,8 +84,8 @@ std::vector<int> triangleHomes(const BezierMap& map, const glm::dvec2 corners[3]
 
 // Fills out.vertices and out.batches; anchors[i] = BezierMap::mapFromQuad(home, p) of vertex i, the quad whose
 // piece of the map vertex i follows (attachLocalMaxima maps p_max with it).
-void buildCopies(const TessellatedTriangles& mesh, const BezierMap& map, RedirectedScene& out, std::vector<int>& anchors,
-                 Context& context) {
+void buildCopies(const TessellatedTriangles& mesh, const QuadMesh& navmesh, const BezierMap& map, RedirectedScene& out,
+                 std::vector<int>& anchors, Context& context) {
     // Triangles in range order (tessellateForRedirection keeps it), with their range.
     std::vector<std::pair<std::uint32_t, int>> triangles(mesh.rangeOfTriangle.size());
     for (size_t t = 0; t < triangles.size(); ++t) triangles[t] = {std::uint32_t(t), mesh.rangeOfTriangle[t]};
@@ -104,6 +105,8 @@ void buildCopies(const TessellatedTriangles& mesh, const BezierMap& map, Redirec
         return std::tie(a.home, a.range, a.triangle) < std::tie(b.home, b.range, b.triangle);
     });
     out.vertices.resize(copies.size() * 3);
+    out.sourceTriangle.resize(copies.size());
+    for (size_t i = 0; i < copies.size(); ++i) out.sourceTriangle[i] = copies[i].triangle;
     anchors.assign(out.vertices.size(), 0);
     parallelFor(copies.size(), context, "redirect: global map", [&](size_t i) {
         const Copy& c = copies[i];
@@ -116,6 +119,7 @@ void buildCopies(const TessellatedTriangles& mesh, const BezierMap& map, Redirec
             const int anchor = map.mapFromQuad(c.home, p);
             anchors[3 * i + size_t(k)] = anchor;
             rv.mapped = glm::vec2(map.mapFrom(anchor, p));  // == mapFrom(c.home, p)
+            rv.homeST = glm::vec2(glm::clamp(bezier::invertBilinear(navmesh.corners(c.home), p), 0.0, 1.0));
         }
     });
     for (size_t i = 0; i < copies.size(); ++i) {
@@ -260,7 +264,7 @@ RedirectedScene buildRedirectedScene(const Scene& scene, const QuadMesh& navmesh
         if (mesh.capped > 0)
             context.warn("redirection: " + std::to_string(mesh.capped) + " triangles need more than " +
                             std::to_string(kMaxTessellationPieces) + " pieces and keep longer edges");
-        buildCopies(mesh, map, out, anchors, context);
+        buildCopies(mesh, navmesh, map, out, anchors, context);
     }
     out.featureBuffer = std::move(featureBuffer);
     attachLocalMaxima(map, anchors, out, context);

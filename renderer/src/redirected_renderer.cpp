@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cstddef>
+#include <utility>
 
 #include <epoxy/gl.h>
 
@@ -100,6 +101,7 @@ RedirectedRenderer::RedirectedRenderer(const SceneGpu& sceneGpu, const Redirecte
         {2, 2, offsetof(RedirectedVertex, uv)},
         {3, 2, offsetof(RedirectedVertex, localMaxMapped)},
         {4, 4, offsetof(RedirectedVertex, jacobian)},
+        {5, 2, offsetof(RedirectedVertex, homeST)},
     };
     for (const auto& a : attributes) {
         glEnableVertexArrayAttrib(name, a.location);
@@ -121,6 +123,12 @@ void RedirectedRenderer::setFeatureBuffer(const FeatureBuffer& tb) {
     texelSize_ = tb.texelSize;
 }
 
+void RedirectedRenderer::setFog(std::vector<glm::vec4> cornerDistances, FogBand band, float grey) {
+    fogCorners_ = std::move(cornerDistances);
+    fogBand_ = band;
+    fogGrey_ = grey;
+}
+
 void RedirectedRenderer::setUniforms(const ViewTransform& camera, const RenderParameters& parameters) const {
     const unsigned id = program_.id();
     program_.set("uView", glm::mat4(camera.view));
@@ -132,6 +140,11 @@ void RedirectedRenderer::setUniforms(const ViewTransform& camera, const RenderPa
     program_.set("uFoldvrEpsilon", float(parameters.epsilon));
     program_.set("uFoldvrSMax", float(parameters.sMax));
     program_.set("uRefinement", parameters.refinement ? 1 : 0);
+    program_.set("uUnmapped", unmapped_ ? 1 : 0);
+    program_.set("uFoldvrFogStart", float(fogBand_.start));
+    program_.set("uFoldvrFogEnd", fogCorners_.empty() ? float(fogBand_.start) : float(fogBand_.end));
+    program_.set("uFoldvrCornerDistances", glm::vec4(0.0f));
+    glProgramUniform3f(id, program_.uniform("uFogColour"), fogGrey_, fogGrey_, fogGrey_);
     glBindTextureUnit(kFeatureUnit, featureBuffer_.get());
 }
 
@@ -159,6 +172,8 @@ void RedirectedRenderer::draw(const ViewTransform& physicalCamera, const std::ve
             bindRange(batch.range);
             boundRange = batch.range;
         }
+        if (!fogCorners_.empty() && size_t(batch.homeQuad) < fogCorners_.size())
+            program_.set("uFoldvrCornerDistances", fogCorners_[size_t(batch.homeQuad)]);
         glDrawArrays(GL_TRIANGLES, GLint(batch.firstVertex), GLsizei(batch.vertexCount));
     }
     glBindTextureUnit(0, 0);

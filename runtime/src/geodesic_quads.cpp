@@ -43,4 +43,72 @@ std::vector<int> quadsWithinGeodesicRadius(const QuadMesh& navmesh, int startQua
     return out;
 }
 
+std::vector<double> geodesicVertexDistances(const QuadMesh& mesh, int startQuad, glm::dvec2 start, double radius) {
+    const double inf = std::numeric_limits<double>::infinity();
+    std::vector<double> best(mesh.vertexCount(), inf);
+    if (startQuad < 0 || size_t(startQuad) >= mesh.quadCount()) return best;
+    // Vertex adjacency: the 4 edges and 2 diagonals of every quad.
+    std::vector<std::vector<int>> adjacent(mesh.vertexCount());
+    for (const auto& q : mesh.quads())
+        for (int a = 0; a < 4; ++a)
+            for (int b = a + 1; b < 4; ++b) {
+                adjacent[size_t(q[size_t(a)])].push_back(q[size_t(b)]);
+                adjacent[size_t(q[size_t(b)])].push_back(q[size_t(a)]);
+            }
+    using Entry = std::pair<double, int>;
+    std::priority_queue<Entry, std::vector<Entry>, std::greater<Entry>> open;
+    for (const int v : mesh.quad(startQuad)) {
+        const double d = glm::length(mesh.vertex(v) - start);
+        if (d < best[size_t(v)]) best[size_t(v)] = d, open.push({d, v});
+    }
+    while (!open.empty()) {
+        const auto [d, v] = open.top();
+        open.pop();
+        if (d > best[size_t(v)]) continue;
+        for (const int w : adjacent[size_t(v)]) {
+            const double dw = d + glm::length(mesh.vertex(w) - mesh.vertex(v));
+            if (dw <= radius && dw < best[size_t(w)]) {
+                best[size_t(w)] = dw;
+                open.push({dw, w});
+            }
+        }
+    }
+    for (double& d : best)
+        if (d > radius) d = inf;
+    return best;
+}
+
+FogBand fogBand(const QuadMesh& mesh, double geodesicRadius, double fogDistance) {
+    std::vector<double> diagonals;
+    for (size_t f = 0; f < mesh.quadCount(); ++f) {
+        const auto c = mesh.corners(int(f));
+        diagonals.push_back(std::max(glm::length(c[2] - c[0]), glm::length(c[3] - c[1])));
+    }
+    double diagonal = 0.0;
+    if (!diagonals.empty()) {
+        std::nth_element(diagonals.begin(), diagonals.begin() + long(diagonals.size() / 2), diagonals.end());
+        diagonal = diagonals[diagonals.size() / 2];
+    }
+    FogBand band;
+    if (!(fogDistance > 0.0)) return band;
+    band.end = std::max(0.0, geodesicRadius - diagonal);
+    band.start = std::max(0.0, band.end - fogDistance);
+    return band;
+}
+
+double fogFactor(double distanceAlongMesh, const FogBand& band) {
+    if (!(band.end > band.start)) return 0.0;
+    const double x = std::clamp((distanceAlongMesh - band.start) / (band.end - band.start), 0.0, 1.0);
+    return x * x * (3.0 - 2.0 * x);
+}
+
+std::vector<glm::vec4> fogCornerDistances(const QuadMesh& mesh, const std::vector<double>& vertexDistances, double cap) {
+    std::vector<glm::vec4> out(mesh.quadCount());
+    for (size_t f = 0; f < mesh.quadCount(); ++f) {
+        const auto& q = mesh.quad(int(f));
+        for (int k = 0; k < 4; ++k) out[f][k] = float(std::min(cap, vertexDistances[size_t(q[size_t(k)])]));
+    }
+    return out;
+}
+
 }  // namespace foldvr

@@ -11,6 +11,8 @@ struct FieldInfo {
     double min, max;   // inclusive limits (for lists: of each element)
     const char* unit;  // "" when unitless
     const char* help;
+    // Added after the first project files were written: a file without it keeps the default (read as it was).
+    bool optional = false;
 };
 
 // visitor(const FieldInfo&, T& value) with T one of double, int, bool, std::vector<double>.
@@ -58,6 +60,9 @@ template <class Visitor> void visitFields(RenderParameters& p, Visitor&& v) {
     v(FieldInfo{"geodesic_radius", 0.5, 1000, "m", "faces within this distance along M are drawn"}, p.geodesicRadius);
     v(FieldInfo{"refinement", 0, 1, "", "apply the local detail-preserving step"}, p.refinement);
     v(FieldInfo{"field_of_view", 10, 170, "deg", "vertical field of view of rendered frames"}, p.fieldOfViewDegrees);
+    v(FieldInfo{"fog_distance", 0, 100, "m", "faces fade to the fog colour over this many metres before the geodesic radius (0: off)", true},
+      p.fogDistance);
+    v(FieldInfo{"fog_grey", 0, 1, "", "grey level of the fog colour (and of the background behind it)", true}, p.fogGrey);
 }
 
 template <class Visitor> void visitFields(WalkParameters& p, Visitor&& v) {

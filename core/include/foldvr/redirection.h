@@ -52,6 +52,9 @@ struct RedirectedBatch {
 struct RedirectedScene {
     std::vector<RedirectedVertex> vertices;
     std::vector<RedirectedBatch> batches;  // ordered by home quad, then range
+    // Per drawn triangle (vertices / 3): the index of the tessellated triangle it is a copy of, so two copies of
+    // one face (both sides of a thin wall) count as one face in the visitor metrics (visitor_metrics.h).
+    std::vector<std::uint32_t> sourceTriangle;
     FeatureBuffer featureBuffer;
     size_t copiedFaces = 0;  // faces drawn more than once (near far-apart regions)
     // Triangle counts: the scene's, and after tessellateForRedirection (before copies).

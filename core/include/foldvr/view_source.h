@@ -1,4 +1,6 @@
 #pragma once
+#include <cstdint>
+#include <vector>
 // What the core stages need from a renderer, without depending on GL: "render this view of the scene".
 // renderer/scene_view_source.h implements it with OpenGL; tests may implement it on the CPU.
 #include "foldvr/camera.h"
@@ -11,6 +13,9 @@ namespace foldvr {
 struct RenderedView {
     ImageRGBA8 colour;
     ImageFloat depth;
+    // Per pixel, 1 + the index of the redirected-scene triangle drawn there (RedirectedScene::vertices / 3), 0 where
+    // none was: filled by the redirected renderer, all 0 for the scene renderer. Row 0 at the top, like colour.
+    std::vector<std::uint32_t> faceIds;
 };
 
 class ViewSource {

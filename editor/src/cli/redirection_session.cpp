@@ -10,6 +10,7 @@
 #include "foldvr/package.h"
 #include "foldvr/plan_canvas.h"
 #include "foldvr/redirection_inputs.h"
+#include "foldvr/tracker.h"
 
 namespace foldvr::cli {
 
@@ -68,6 +69,21 @@ RenderedFrame RedirectionSession::conventional(glm::dvec2 v, double yaw, int wid
     return frame;
 }
 
+std::vector<int> RedirectionSession::prepareDrawnFaces(int quad, glm::dvec2 virtualPosition) const {
+    const QuadMesh& mesh = navmesh_->quadMesh();
+    const double radius = settings_.render.geodesicRadius;
+    const int start = std::max(quad, 0);
+    const FogBand band = fogBand(mesh, radius, settings_.render.fogDistance);
+    if (band.end > band.start) {
+        // Corners out of reach read as all fog (the band's end), whatever lies beyond.
+        redirectedRenderer_->setFog(fogCornerDistances(mesh, geodesicVertexDistances(mesh, start, virtualPosition, 2.0 * radius), band.end),
+                                    band, float(settings_.render.fogGrey));
+    } else {
+        redirectedRenderer_->setFog({}, band, float(settings_.render.fogGrey));
+    }
+    return quadsWithinGeodesicRadius(mesh, start, virtualPosition, radius);
+}
+
 RenderedFrame RedirectionSession::redirected(glm::dvec2 physical, double yaw, int quad, glm::dvec2 virtualPosition, bool refinement,
                                              int width, int height) const {
     PerspectiveCamera camera;
@@ -76,7 +92,7 @@ RenderedFrame RedirectionSession::redirected(glm::dvec2 physical, double yaw, in
     camera.fovYDegrees = settings_.render.fieldOfViewDegrees;
     RenderParameters parameters = settings_.render;
     parameters.refinement = refinement;
-    const std::vector<int> visible = quadsWithinGeodesicRadius(navmesh_->quadMesh(), std::max(quad, 0), virtualPosition, parameters.geodesicRadius);
+    const std::vector<int> visible = prepareDrawnFaces(quad, virtualPosition);
     lastFrame_ = {};
     if (refinement) {
         // Alg. 3 lines 1-4 for this frame, around the user (the global step needs no TB).
@@ -87,9 +103,42 @@ RenderedFrame RedirectionSession::redirected(glm::dvec2 physical, double yaw, in
         lastFrame_.featurePassSeconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
         lastFrame_.featureTexels = frameFeatureBuffer_.width * frameFeatureBuffer_.height;
     }
+    redirectedRenderer_->setUnmapped(false);
     RenderedFrame frame = redirectedRenderer_->render(camera.transform(double(width) / height), visible, parameters, width, height);
     lastFrame_.triangles = redirectedRenderer_->lastDrawnTriangles();
     return frame;
+}
+
+RenderedFrame RedirectionSession::drawnConventional(glm::dvec2 virtualPosition, double yaw, int quad, glm::dvec2 eye, int width,
+                                                    int height) const {
+    PerspectiveCamera camera;
+    camera.eye = glm::dvec3(eye.x, eyeY(), eye.y);
+    camera.yawDegrees = yaw;
+    camera.fovYDegrees = settings_.render.fieldOfViewDegrees;
+    const std::vector<int> visible = prepareDrawnFaces(quad, virtualPosition);
+    redirectedRenderer_->setUnmapped(true);
+    RenderedFrame frame = redirectedRenderer_->render(camera.transform(double(width) / height), visible, settings_.render, width, height);
+    redirectedRenderer_->setUnmapped(false);
+    return frame;
+}
+
+VisitorFrameScore RedirectionSession::scoreVisitor(const WalkFrame& f, int width, int height, VisitorFrames* keep) const {
+    VisitorFrames frames;
+    frames.conventional = conventional(f.virtualPosition, f.virtualYawDegrees, width, height);
+    frames.drawn = drawnConventional(f.virtualPosition, f.virtualYawDegrees, f.quad, f.virtualPosition, width, height);
+    frames.redirected = redirected(f.physicalPosition, f.physicalYawDegrees, f.quad, f.virtualPosition, settings_.render.refinement, width, height);
+    const VisitorFrameScore score =
+        scoreVisitorFrame(frames.conventional, frames.drawn, frames.redirected, redirected_.sourceTriangle, settings_.render.fogGrey);
+    if (keep) *keep = std::move(frames);
+    return score;
+}
+
+double RedirectionSession::headMotionSsim(const WalkFrame& f, int width, int height) const {
+    // 5 cm to the right of the view direction: what a tiny head motion alone costs the SSIM.
+    const glm::dvec2 forward = headingOf(f.virtualYawDegrees), right(-forward.y, forward.x);
+    const RenderedFrame a = drawnConventional(f.virtualPosition, f.virtualYawDegrees, f.quad, f.virtualPosition, width, height);
+    const RenderedFrame b = drawnConventional(f.virtualPosition, f.virtualYawDegrees, f.quad, f.virtualPosition + 0.05 * right, width, height);
+    return frameSsim(a.colour, b.colour, settings_.render.fogGrey);
 }
 
 ImageRGBA8 RedirectionSession::topViews(glm::dvec2 virtualPosition, glm::dvec2 physicalPosition, int height) const {

@@ -17,6 +17,8 @@
 #include "foldvr/render/redirected_renderer.h"
 #include "foldvr/render/scene_renderer.h"
 #include "foldvr/scene.h"
+#include "foldvr/visitor_metrics.h"
+#include "foldvr/walkthrough.h"
 
 namespace foldvr::cli {
 
@@ -58,6 +60,18 @@ public:
     RenderedFrame redirected(glm::dvec2 physicalPosition, double yawDegrees, int quad, glm::dvec2 virtualPosition,
                              bool refinement, int width, int height) const;
 
+    // The conventional frame as the draw radius and fog leave it: the faces the redirected frame at this pose
+    // draws, unmapped, from a virtual eye at `eye` (the user's virtual position, or beside it), with the fog.
+    RenderedFrame drawnConventional(glm::dvec2 virtualPosition, double yawDegrees, int quad, glm::dvec2 eye, int width, int height) const;
+    // What the visitor sees at one frame of a walk (visitor_metrics.h), with the session's refinement setting;
+    // `keep` receives the three renders when given (figures).
+    struct VisitorFrames {
+        RenderedFrame conventional, drawn, redirected;
+    };
+    VisitorFrameScore scoreVisitor(const WalkFrame& frame, int width, int height, VisitorFrames* keep = nullptr) const;
+    // SSIM of two drawn conventional frames 5 cm apart at this frame's pose.
+    double headMotionSsim(const WalkFrame& frame, int width, int height) const;
+
     // What the last frame cost and drew (for `foldvr bench render`).
     struct FrameStatistics {
         size_t triangles = 0;              // submitted to GL
@@ -73,7 +87,9 @@ public:
     ImageRGBA8 topViews(glm::dvec2 virtualPosition, glm::dvec2 physicalPosition, int height) const;
 
 private:
-    void startRendering(Gl gl);  // the GL context and renderers, once scene_ and redirected_ are in place
+    void startRendering(Gl gl);
+    // The quads drawn around the user this frame (within the geodesic radius), with the renderer's fog set for it.
+    std::vector<int> prepareDrawnFaces(int quad, glm::dvec2 virtualPosition) const;  // the GL context and renderers, once scene_ and redirected_ are in place
 
     SessionSettings settings_;
     Scene scene_;

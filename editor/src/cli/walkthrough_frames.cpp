@@ -1,5 +1,7 @@
 #include "cli/walkthrough_frames.h"
 
+#include <algorithm>
+#include <cmath>
 #include <cstdio>
 #include <filesystem>
 
@@ -9,6 +11,47 @@
 #include "foldvr/walkthrough.h"
 
 namespace foldvr::cli {
+
+ImageRGBA8 overFog(const ImageRGBA8& image, double fogGrey) {
+    ImageRGBA8 out = image;
+    const double fog = std::clamp(fogGrey, 0.0, 1.0) * 255.0;
+    for (int y = 0; y < out.height; ++y)
+        for (int x = 0; x < out.width; ++x) {
+            std::uint8_t* p = out.at(x, y);
+            const double a = p[3] / 255.0;
+            for (int c = 0; c < 3; ++c) p[c] = std::uint8_t(std::lround(a * p[c] + (1.0 - a) * fog));
+            p[3] = 255;
+        }
+    return out;
+}
+
+ImageRGBA8 visitorMarksImage(const RedirectionSession::VisitorFrames& views, const std::vector<std::uint32_t>& sourceTriangle,
+                             double fogGrey) {
+    // The redirected frame, dimmed, with holes in red, ghosts in magenta and cut-off (culled by design) in blue.
+    ImageRGBA8 out = overFog(views.redirected.colour, fogGrey);
+    const std::vector<std::uint8_t> marks = visitorPixelMarks(views.conventional, views.drawn, views.redirected, sourceTriangle);
+    static const std::uint8_t colours[4][3] = {{0, 0, 0}, {255, 30, 30}, {255, 0, 255}, {60, 110, 255}};
+    for (int y = 0; y < out.height; ++y)
+        for (int x = 0; x < out.width; ++x) {
+            std::uint8_t* p = out.at(x, y);
+            const std::uint8_t m = marks[size_t(y) * size_t(out.width) + size_t(x)];
+            for (int c = 0; c < 3; ++c) p[c] = m == 0 ? std::uint8_t(p[c] / 2) : colours[m][c];
+        }
+    return out;
+}
+
+void printVisitorSummary(const VisitorSummary& s, double radius) {
+    std::printf("what the visitor sees, %zu frames at draw radius %.1f m (median / 90th percentile / worst):\n", s.frames, radius);
+    std::printf("  holes    %6.2f %% %6.2f %% %6.2f %%   (goal: 0 / under 1 %% / under 5 %%)\n", 100 * s.holes.median,
+                100 * s.holes.p90, 100 * s.holes.worst);
+    std::printf("  ghosts   %6.2f %% %6.2f %% %6.2f %%   (goal: under 1 %% in every frame)\n", 100 * s.ghosts.median,
+                100 * s.ghosts.p90, 100 * s.ghosts.worst);
+    std::printf("  cut-off  %6.2f %% %6.2f %% %6.2f %%   (culled by design beyond the radius, faded by the fog)\n",
+                100 * s.cutOff.median, 100 * s.cutOff.p90, 100 * s.cutOff.worst);
+    std::printf("  SSIM     %6.3f   %6.3f   %6.3f     (10th percentile and worst; two conventional frames 5 cm apart: %.3f)\n",
+                s.ssim.median, s.ssim.p90, s.ssim.worst, s.ssimHeadMotionMedian);
+    for (const std::string& miss : visitorGoalMisses(s)) std::printf("  goal missed: %s\n", miss.c_str());
+}
 
 void writeWalkthrough(const RedirectionSession& session, const std::string& out, size_t frameCount, int width, int height) {
     const auto frames = walkPath(session.navmesh(), session.map(), coveringPath(session.navmesh()), session.settings().walk.speed,
@@ -26,19 +69,38 @@ void writeWalkthrough(const RedirectionSession& session, const std::string& out,
     writeFileAtomically(out + "/walk.csv", csv);
     const size_t count = std::min(frames.size(), frameCount);
     ProgressBar progress("frames");
+    std::vector<VisitorFrameScore> scores;
+    std::vector<double> headMotion;
+    std::string visitorCsv = "frame,walk_frame,holes,ghosts,cut_off,ssim,ssim_head_motion\n";
+    const double fog = session.settings().render.fogGrey;
     for (size_t k = 0; k < count; ++k) {
         const size_t i = count == 1 ? 0 : k * (frames.size() - 1) / (count - 1);
         const WalkFrame& f = frames[i];
-        const RenderedFrame conventional = session.conventional(f.virtualPosition, f.virtualYawDegrees, width, height);
-        const RenderedFrame refined = session.redirected(f.physicalPosition, f.physicalYawDegrees, f.quad, f.virtualPosition, true, width, height);
-        const RenderedFrame global = session.redirected(f.physicalPosition, f.physicalYawDegrees, f.quad, f.virtualPosition, false, width, height);
+        RedirectionSession::VisitorFrames views;
+        const VisitorFrameScore score = session.scoreVisitor(f, width, height, &views);
+        scores.push_back(score);
+        headMotion.push_back(session.headMotionSsim(f, width, height));
+        const RenderedFrame other = session.redirected(f.physicalPosition, f.physicalYawDegrees, f.quad, f.virtualPosition,
+                                                       !session.settings().render.refinement, width, height);
+        const ImageRGBA8 marks = visitorMarksImage(views, session.redirectedScene().sourceTriangle, fog);
+        const ImageRGBA8 conventional = overFog(views.conventional.colour, fog), redirected = overFog(views.redirected.colour, fog),
+                         second = overFog(other.colour, fog);
         const ImageRGBA8 tops = session.topViews(f.virtualPosition, f.physicalPosition, height);
+        const bool refinedFirst = session.settings().render.refinement;
+        const ImageRGBA8& refined = refinedFirst ? redirected : second;
+        const ImageRGBA8& global = refinedFirst ? second : redirected;
         char name[64];
         std::snprintf(name, sizeof name, "/frame_%04zu.png", k);
-        writePng(out + name, sideBySide({&conventional.colour, &refined.colour, &global.colour, &tops}));
+        writePng(out + name, sideBySide({&conventional, &refined, &global, &marks, &tops}));
+        char line[200];
+        std::snprintf(line, sizeof line, "%zu,%zu,%.5f,%.5f,%.5f,%.4f,%.4f\n", k, i, score.holes, score.ghosts, score.cutOff, score.ssim,
+                      headMotion.back());
+        visitorCsv += line;
         progress.update(k + 1, count);
     }
     progress.finish();
+    writeFileAtomically(out + "/visitor.csv", visitorCsv);
+    printVisitorSummary(summariseVisitorFrames(scores, headMotion), session.settings().render.geodesicRadius);
     std::printf("walked %zu frames (%.1f s, %.1f m); wrote %zu of them and walk.csv to %s/\n", frames.size(), frames.back().time,
                 frames.back().time * session.settings().walk.speed, count, out.c_str());
 }

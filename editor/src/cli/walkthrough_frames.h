@@ -5,11 +5,21 @@
 // poses. The same code for both, so a package plays exactly what its project walks.
 #include <cstddef>
 #include <string>
+#include <vector>
 
 #include "cli/redirection_session.h"
 
 namespace foldvr::cli {
 
+// Empty pixels painted the fog colour, alpha 1: what a headset shows where nothing is drawn.
+ImageRGBA8 overFog(const ImageRGBA8& image, double fogGrey);
+// The redirected frame with its holes (red), ghosts (magenta) and cut-off pixels (blue) marked.
+ImageRGBA8 visitorMarksImage(const RedirectionSession::VisitorFrames& views, const std::vector<std::uint32_t>& sourceTriangle,
+                             double fogGrey);
+void printVisitorSummary(const VisitorSummary& summary, double radius);
+
+// Also writes out/visitor.csv: per written frame its holes, ghosts, cut-off, SSIM and the SSIM of a 5 cm head
+// motion, and prints their summary (visitor_metrics.h).
 void writeWalkthrough(const RedirectionSession& session, const std::string& out, size_t frameCount, int width, int height);
 
 }  // namespace foldvr::cli

@@ -4,6 +4,7 @@
 #include <vector>
 
 #include <glm/vec2.hpp>
+#include <glm/vec4.hpp>
 
 namespace foldvr {
 
@@ -12,5 +13,23 @@ class QuadMesh;
 // Quads of M whose centroid lies within `radius` metres of `start` measured along M (shortest paths through
 // face adjacency, centroid to centroid), starting from `startQuad`; ascending. The faces drawn around the user.
 std::vector<int> quadsWithinGeodesicRadius(const QuadMesh& mesh, int startQuad, glm::dvec2 start, double radius);
+
+// Distances along M from `start` (a point of startQuad) to M's vertices: Dijkstra over the quads' edges and both
+// diagonals (at most 8 % longer than the straight line across a grid of squares), from startQuad's corners.
+// Vertices farther than `radius` are +infinity. What the fog reads per frame (fogCornerDistances).
+std::vector<double> geodesicVertexDistances(const QuadMesh& mesh, int startQuad, glm::dvec2 start, double radius);
+
+// The fog band along M (docs/method.md "Draw radius and fog"): a face is clear before `start` metres and all fog
+// from `end`. `end` lies one median quad diagonal inside the geodesic radius, so the corners a cut quad shares with
+// a drawn one are all fog already: what the radius cuts has faded. start == end: no fog.
+struct FogBand {
+    double start = 0.0, end = 0.0;
+};
+FogBand fogBand(const QuadMesh& mesh, double geodesicRadius, double fogDistance);
+// 0 clear, 1 all fog: smoothstep over the band (the GLSL foldvrFog).
+double fogFactor(double distanceAlongMesh, const FogBand& band);
+// Per quad, the distances of its 4 corners (faceVertices order) from geodesicVertexDistances, capped at `cap`
+// (so that a corner out of reach reads as all fog, not infinity, in a shader).
+std::vector<glm::vec4> fogCornerDistances(const QuadMesh& mesh, const std::vector<double>& vertexDistances, double cap);
 
 }  // namespace foldvr

@@ -77,6 +77,9 @@ struct RedirectedVertex {
     // difference of mapFrom(home, .) with a 1e-4 m step. Zero (the default) is singular: the refinement then leaves
     // the vertex at p'.
     glm::vec4 jacobian{0.0f};
+    // The vertex's bilinear (s, t) in its copy's home quad of M, clamped to [0, 1]: where the fog reads the distance
+    // along M (fogDistanceAlongMesh), continuous across quads since neighbouring quads share their corners.
+    glm::vec2 homeST{0.0f};
 };
 
 // TB's density and local maxima (Alg. 3 lines 2-4) from its topView (line 1), for the whole buffer: what

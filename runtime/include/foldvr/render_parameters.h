@@ -15,6 +15,10 @@ struct RenderParameters {
     double geodesicRadius = 8.0;      // metres along M within which faces are drawn [0.5, 1000]
     bool refinement = true;           // the local detail-preserving step on top of the global Bezier map
     double fieldOfViewDegrees = 90.0; // vertical field of view of rendered frames [10, 170]
+    // The designed cut-off (docs/method.md "Draw radius and fog"): a face fades to the fog colour over the last
+    // fogDistance metres along M before geodesicRadius, so what the radius cuts has already faded. 0 turns it off.
+    double fogDistance = 2.0;         // metres [0, 100]
+    double fogGrey = 0.55;            // grey level of the fog colour [0, 1]
 };
 
 }  // namespace foldvr

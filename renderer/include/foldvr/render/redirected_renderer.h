@@ -8,6 +8,7 @@
 #include <glm/vec3.hpp>
 
 #include "foldvr/camera.h"
+#include "foldvr/geodesic_quads.h"
 #include "foldvr/parameters.h"
 #include "foldvr/redirection.h"
 #include "foldvr/render/gl_handles.h"
@@ -43,6 +44,12 @@ public:
     // Replaces TB (the per-frame window around the user, featureBufferAround, or any other buffer on the same
     // grid): re-uploads density and p_max, in place when the size is unchanged. The vertices' p'_max and J stay.
     void setFeatureBuffer(const FeatureBuffer& tb);
+    // The fog of the next draws (docs/method.md "Draw radius and fog"): per quad of M, the distances along M of its
+    // corners this frame (fogCornerDistances; empty: no fog), the band and the fog's grey level.
+    void setFog(std::vector<glm::vec4> cornerDistances, FogBand band, float grey);
+    // On: the next draws put every vertex at its virtual position (the conventional frame of the faces drawn, with
+    // the same fog), for the visitor metrics. Off (the default): the redirected frame.
+    void setUnmapped(bool unmapped) { unmapped_ = unmapped; }
     // Triangles the last draw() (or render()) submitted.
     size_t lastDrawnTriangles() const { return drawnTriangles_; }
 
@@ -53,6 +60,10 @@ private:
     const SceneGpu& sceneGpu_;
     std::vector<RedirectedBatch> batches_;
     size_t vertexCount_ = 0;
+    std::vector<glm::vec4> fogCorners_;
+    FogBand fogBand_;
+    float fogGrey_ = 0.0f;
+    bool unmapped_ = false;
     glm::dvec2 origin_{0.0};
     glm::ivec2 offset_{0};
     mutable size_t drawnTriangles_ = 0;  // statistics of the last draw

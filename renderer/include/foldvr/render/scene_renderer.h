@@ -31,7 +31,7 @@ public:
 private:
     int width_, height_;
     gl::Framebuffer fbo_;
-    gl::Texture colour_, depth_;
+    gl::Texture colour_, depth_, faceIds_;
     gl::Renderbuffer depthStencil_;
 };
 
