@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <array>
 #include <cmath>
+#include <limits>
 #include <vector>
 
 #include <glm/geometric.hpp>
@@ -14,7 +15,19 @@
 
 namespace foldvr {
 
-Tracker::Tracker(const QuadMesh& navmesh, const BezierMap& map, int startQuad) : navmesh_(navmesh), map_(map), quad_(startQuad) {}
+Tracker::Tracker(const QuadMesh& navmesh, const BezierMap& map, int startQuad) : navmesh_(navmesh), map_(map), quad_(startQuad) {
+    // The sub-step: a quarter of the median folded quad's shorter diagonal, so one sub-step crosses at most into a
+    // neighbour (or a corner's neighbour, ring 2) of the quad it starts in.
+    std::vector<double> sizes;
+    for (size_t f = 0; f < navmesh.quadCount(); ++f) {
+        const BezierNet& net = map.netFolded(int(f));
+        sizes.push_back(std::min(glm::length(net.p[8] - net.p[0]), glm::length(net.p[6] - net.p[2])));
+    }
+    if (!sizes.empty()) {
+        std::nth_element(sizes.begin(), sizes.begin() + long(sizes.size() / 2), sizes.end());
+        if (sizes[sizes.size() / 2] > 0.0) subStep_ = 0.25 * sizes[sizes.size() / 2];
+    }
+}
 
 bool Tracker::invertInQuad(int quad, glm::dvec2 physical, glm::dvec2& st) const {
     const BezierNet& net = map_.netFolded(quad);
@@ -32,36 +45,75 @@ bool Tracker::invertInQuad(int quad, glm::dvec2 physical, glm::dvec2& st) const 
            glm::length(bezier::evaluate(net, st) - physical) < 1e-6;
 }
 
-Tracker::Result Tracker::update(glm::dvec2 physical) {
-    Result result;
-    glm::dvec2 st;
-    auto found = [&](int f) {
-        quad_ = f;
-        result.quad = f;
-        result.virtualPosition = bezier::bilinear(navmesh_.corners(f), glm::clamp(st, 0.0, 1.0));
-        result.onMesh = true;
-        return result;
-    };
-    // Breadth-first rings around the current quad: the previous quad wins where M' overlaps itself.
-    std::vector<int> ring{quad_}, seen{quad_};
-    for (int depth = 0; depth <= kSearchRings && !ring.empty(); ++depth) {
-        for (int f : ring)
-            if (invertInQuad(f, physical, st)) return found(f);
-        std::vector<int> next;
-        for (int f : ring)
-            for (int n : navmesh_.neighbours(f))
-                if (std::find(seen.begin(), seen.end(), n) == seen.end()) {
-                    seen.push_back(n);
-                    next.push_back(n);
-                }
-        ring = std::move(next);
+std::vector<int> Tracker::rings() const {
+    std::vector<int> out{quad_};
+    size_t ringStart = 0;
+    for (int depth = 0; depth < kSearchRings; ++depth) {
+        const size_t ringEnd = out.size();
+        for (size_t i = ringStart; i < ringEnd; ++i)
+            for (int n : navmesh_.neighbours(out[i]))
+                if (std::find(out.begin(), out.end(), n) == out.end()) out.push_back(n);
+        ringStart = ringEnd;
     }
-    for (int f = 0; f < int(navmesh_.quadCount()); ++f)
-        if (invertInQuad(f, physical, st)) return found(f);
-    // Off M': stay in the current quad, clamped to its border.
-    invertInQuad(quad_, physical, st);
-    result.quad = quad_;
-    result.virtualPosition = bezier::bilinear(navmesh_.corners(quad_), glm::clamp(st, 0.0, 1.0));
+    return out;
+}
+
+Tracker::Result Tracker::clampToRings(glm::dvec2 physical) {
+    // Held on the user's own layer: the closest point of the nearby folded patches, found per quad from the clamped
+    // inverse (exact for points beyond an edge of a near-bilinear patch, a close upper bound near its corners).
+    Result result;
+    double best = std::numeric_limits<double>::infinity();
+    for (int f : rings()) {
+        glm::dvec2 st;
+        invertInQuad(f, physical, st);
+        st = glm::clamp(st, 0.0, 1.0);
+        const double d = glm::length(bezier::evaluate(map_.netFolded(f), st) - physical);
+        if (d < best) {
+            best = d;
+            result.quad = f;
+            result.virtualPosition = bezier::bilinear(navmesh_.corners(f), st);
+        }
+    }
+    quad_ = result.quad;
+    return result;
+}
+
+Tracker::Result Tracker::step(glm::dvec2 physical) {
+    glm::dvec2 st;
+    for (int f : rings())  // the previous quad wins where M' overlaps itself
+        if (invertInQuad(f, physical, st)) {
+            quad_ = f;
+            Result result;
+            result.quad = f;
+            result.virtualPosition = bezier::bilinear(navmesh_.corners(f), glm::clamp(st, 0.0, 1.0));
+            result.onMesh = true;
+            return result;
+        }
+    return clampToRings(physical);
+}
+
+Tracker::Result Tracker::update(glm::dvec2 physical) {
+    if (!placed_) {
+        // No previous position: the start quad's rings first, then every quad (the user is put on M once).
+        placed_ = true;
+        lastPhysical_ = physical;
+        Result near = step(physical);
+        if (near.onMesh) return near;
+        glm::dvec2 st;
+        for (int f = 0; f < int(navmesh_.quadCount()); ++f)
+            if (invertInQuad(f, physical, st)) {
+                quad_ = f;
+                return step(physical);
+            }
+        return near;
+    }
+    // Walk the step in sub-steps; the user stays on the layer they walk on.
+    const glm::dvec2 from = lastPhysical_;
+    lastPhysical_ = physical;
+    const double length = glm::length(physical - from);
+    const int count = std::max(1, int(std::ceil(length / subStep_)));
+    Result result;
+    for (int k = 1; k <= count; ++k) result = step(from + (physical - from) * (double(k) / count));
     return result;
 }
 

@@ -1,8 +1,14 @@
 #pragma once
-// Tracking (METHOD.md "Tracking"): the user's physical position is mapped back to a virtual one through the quad of
-// M' they are in, followed from frame to frame across neighbouring quads (where M' overlaps itself the inverse is
-// ambiguous, so the previous quad decides). Runtime library (glm and std only). One tracker per user; it is not
-// shared between threads (the map and mesh it reads are).
+// Tracking (docs/method.md "Tracking"): the user's physical position is mapped back to a virtual one through the
+// quad of M' they are in, followed from frame to frame across neighbouring quads (where M' overlaps itself the
+// inverse is ambiguous, so the previous quad decides). A physical step is walked in sub-steps shorter than half a
+// quad, each searched among the current quad's neighbours only, so the virtual position moves continuously and
+// never jumps to another layer of M'; off the edge of M' the user is held on their own layer, at the closest point
+// of the quads around them. Only the first update (after construction or reset) may search all of M.
+// Runtime library (glm and std only). One tracker per user; it is not shared between threads (the map and mesh it
+// reads are).
+#include <vector>
+
 #include <glm/vec2.hpp>
 
 namespace foldvr {
@@ -20,23 +26,36 @@ public:
         glm::dvec2 virtualPosition{0}; // top view
         bool onMesh = false;           // false: the physical point is outside every nearby quad of M' (clamped)
     };
-    // The virtual position of a physical top-view point, searching the current quad, then its neighbours ring by
-    // ring (up to kSearchRings), and only then every quad.
+    // The virtual position of a physical top-view point. The first call searches the start quad, its rings of
+    // neighbours, and then every quad; later calls walk from the previous physical position (see above).
     Result update(glm::dvec2 physical);
     int currentQuad() const { return quad_; }
-    void reset(int quad) { quad_ = quad; }
+    // Starts again at `quad` with no previous position (the next update may search all of M).
+    void reset(int quad) {
+        quad_ = quad;
+        placed_ = false;
+    }
 
     // Inverse of the map within one quad: the (s, t) of `physical` on quad f's folded patch (Newton from the
     // inverse bilinear of its folded corners); true when inside [0, 1]^2 within kInsideTolerance.
     bool invertInQuad(int quad, glm::dvec2 physical, glm::dvec2& st) const;
 
-    static constexpr int kSearchRings = 2;             // neighbours of neighbours: one frame never skips more
+    static constexpr int kSearchRings = 2;             // neighbours of neighbours: a sub-step crossing a corner
     static constexpr double kInsideTolerance = 1e-6;   // in (s, t): points on shared edges belong to both quads
 
 private:
+    // The quads within kSearchRings of the current one, nearest ring first (the current quad first).
+    std::vector<int> rings() const;
+    // One sub-step to `physical`: the quad of the rings that holds it, else the closest point of the rings' patches.
+    Result step(glm::dvec2 physical);
+    Result clampToRings(glm::dvec2 physical);
+
     const QuadMesh& navmesh_;
     const BezierMap& map_;
     int quad_;
+    bool placed_ = false;          // false until the first update: no previous position to walk from
+    glm::dvec2 lastPhysical_{0.0};
+    double subStep_ = 0.25;        // metres: a quarter of the median physical quad size
 };
 
 // Headings (camera.h convention: yaw 0 looks along -Z, counter-clockwise seen from above, degrees).

@@ -1,0 +1,100 @@
+// Tracking that never jumps: a physical step moves the virtual position continuously, by at most the step times the
+// map's largest local gain plus 5 cm, and off the edge of M' the user is held on their own layer.
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+#include <glm/geometric.hpp>
+
+#include "foldvr/bezier_map.h"
+#include "foldvr/geodesic_quads.h"
+#include "foldvr/tracker.h"
+#include "package_builders.h"
+
+namespace foldvr {
+namespace {
+
+constexpr double kPi = 3.14159265358979323846;
+
+// A corridor of `length` 1 m quads (x in [0, length], z in [0, 1]) wound around the origin: the centreline z = 0.5
+// on the circle of `radius`, x measured along it. Past 2 pi the layers lie exactly on top of each other.
+struct WoundCorridor {
+    QuadMesh mesh;
+    std::vector<glm::dvec2> folded, midpoints;
+    double radius;
+    glm::dvec2 wind(glm::dvec2 p) const {
+        const double a = p.x / radius, r = radius + (p.y - 0.5);
+        return {r * std::cos(a), r * std::sin(a)};
+    }
+    WoundCorridor(int length, double r) : mesh(test::gridQuadMesh(length, 1)), radius(r) {
+        for (const glm::dvec2& v : mesh.vertices()) folded.push_back(wind(v));
+        for (const InteriorEdge& e : mesh.interiorEdges()) midpoints.push_back(wind(0.5 * (mesh.vertex(e.v0) + mesh.vertex(e.v1))));
+    }
+};
+
+TEST(Tracker, AWalkAroundACorridorWoundPastTwoPiStaysOnItsLayerAndNeverJumps) {
+    const WoundCorridor c(30, 3.0);  // 30 m wound around a 3 m circle: 1.6 turns
+    const BezierMap map(c.mesh, c.folded, c.midpoints);
+    Tracker tracker(c.mesh, map, 0);
+    // The largest virtual / physical gain of this map: at the inner edge, radius / (radius - 0.5).
+    const double maxGain = c.radius / (c.radius - 0.5);
+    glm::dvec2 previousVirtual = tracker.update(c.wind({0.5, 0.5})).virtualPosition;
+    glm::dvec2 previousPhysical = c.wind({0.5, 0.5});
+    // Along the centreline at 4 cm a step to 1.5 turns, swaying across the corridor, then 3 m past its end.
+    const double end = 30.0 + 3.0;
+    int steps = 0;
+    for (double s = 0.54; s <= end; s += 0.04, ++steps) {
+        const double sway = 0.5 + 0.3 * std::sin(s);
+        // Past the end along the winding's tangent: over the first layer physically, off the user's own.
+        const double a = 30.0 / c.radius;
+        const glm::dvec2 physical = s <= 30.0 ? c.wind({s, sway}) : c.wind({30.0, sway}) + (s - 30.0) * glm::dvec2(-std::sin(a), std::cos(a));
+        const Tracker::Result r = tracker.update(physical);
+        const double physicalStep = glm::length(physical - previousPhysical);
+        ASSERT_LE(glm::length(r.virtualPosition - previousVirtual), physicalStep * maxGain + 0.05) << "at s = " << s;
+        if (s < 29.9) {
+            ASSERT_TRUE(r.onMesh);
+            // Its own layer: the virtual position is where it walked, not the layer beneath (2 pi r = 18.85 m back).
+            EXPECT_NEAR(r.virtualPosition.x, s, 0.01) << "at s = " << s;  // the patches approximate the circle
+        }
+        if (s > 30.5) {
+            EXPECT_FALSE(r.onMesh);
+            EXPECT_GT(r.virtualPosition.x, 28.0);  // held at the end of its layer, not matched elsewhere on M
+        }
+        previousVirtual = r.virtualPosition;
+        previousPhysical = physical;
+    }
+    EXPECT_GT(steps, 800);
+}
+
+TEST(Tracker, OnlyTheFirstUpdateSearchesAllOfTheMesh) {
+    // The first update has no previous position: it finds the user anywhere on M. After that a point on another
+    // layer of M' is not jumped to: the user walks there through their own layer or is held at its edge.
+    const WoundCorridor c(30, 3.0);
+    const BezierMap map(c.mesh, c.folded, c.midpoints);
+    Tracker tracker(c.mesh, map, 0);
+    const Tracker::Result placed = tracker.update(c.wind({25.5, 0.5}));  // over layer 1's x = 6.65 and layer 2's 25.5
+    ASSERT_TRUE(placed.onMesh);
+    EXPECT_NEAR(placed.virtualPosition.x, 6.65, 0.01);  // the start quad's nearest match: layer 1, found by the search
+    tracker.reset(25);
+    EXPECT_NEAR(tracker.update(c.wind({25.5, 0.5})).virtualPosition.x, 25.5, 0.01);  // the start quad decides
+    // A step of 0.3 m along the layer stays on it.
+    EXPECT_NEAR(tracker.update(c.wind({25.8, 0.5})).virtualPosition.x, 25.8, 0.01);
+}
+
+TEST(Fog, DistancesAlongMeshAndTheBandFadeBeforeTheRadius) {
+    const QuadMesh mesh = test::gridQuadMesh(20, 1);
+    const std::vector<double> d = geodesicVertexDistances(mesh, 0, {0.5, 0.5}, 10.0);
+    // Vertex (5, 0): the graph path over the quads' edges and diagonals.
+    EXPECT_NEAR(d[5], std::sqrt(0.5) + 4.0, 1e-9);  // to corner (1, 0), then along the edge
+    EXPECT_TRUE(std::isinf(d[15]));
+    const FogBand band = fogBand(mesh, 8.0, 2.0);
+    EXPECT_NEAR(band.end, 8.0 - std::sqrt(2.0), 1e-9);  // one quad diagonal inside the radius
+    EXPECT_NEAR(band.start, band.end - 2.0, 1e-9);
+    EXPECT_EQ(fogFactor(band.start - 0.1, band), 0.0);
+    EXPECT_EQ(fogFactor(band.end, band), 1.0);
+    EXPECT_NEAR(fogFactor(0.5 * (band.start + band.end), band), 0.5, 1e-12);
+    EXPECT_EQ(fogFactor(100.0, fogBand(mesh, 8.0, 0.0)), 0.0);  // fog off
+}
+
+}  // namespace
+}  // namespace foldvr
