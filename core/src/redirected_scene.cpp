@@ -106,7 +106,7 @@ void buildCopies(const TessellatedTriangles& mesh, const QuadMesh& navmesh, cons
     });
     out.vertices.resize(copies.size() * 3);
     out.sourceTriangle.resize(copies.size());
-    for (size_t i = 0; i < copies.size(); ++i) out.sourceTriangle[i] = copies[i].triangle;
+    for (size_t i = 0; i < copies.size(); ++i) out.sourceTriangle[i] = mesh.sceneTriangleOfTriangle[copies[i].triangle];
     anchors.assign(out.vertices.size(), 0);
     parallelFor(copies.size(), context, "redirect: global map", [&](size_t i) {
         const Copy& c = copies[i];

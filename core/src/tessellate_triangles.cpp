@@ -40,7 +40,8 @@ public:
         out_.vertices = scene.vertices;
     }
 
-    void cut(std::uint32_t a, std::uint32_t b, std::uint32_t c, int range) {
+    void cut(std::uint32_t a, std::uint32_t b, std::uint32_t c, int range, std::uint32_t sceneTriangle) {
+        sceneTriangle_ = sceneTriangle;
         stack_.assign(1, {a, b, c});
         size_t pieces = 1;  // emitted + waiting
         bool capped = false;
@@ -74,6 +75,7 @@ private:
     void emit(std::uint32_t a, std::uint32_t b, std::uint32_t c, int range) {
         out_.indices.insert(out_.indices.end(), {a, b, c});
         out_.rangeOfTriangle.push_back(range);
+        out_.sceneTriangleOfTriangle.push_back(sceneTriangle_);
     }
     // One midpoint per edge (unordered pair of vertex indices), whichever triangle cuts it first.
     std::uint32_t midpointOf(std::uint32_t a, std::uint32_t b) {
@@ -89,6 +91,7 @@ private:
 
     double maxEdge_;
     size_t maxPieces_;
+    std::uint32_t sceneTriangle_ = 0;  // of the triangle being cut
     TessellatedTriangles& out_;
     std::vector<std::array<std::uint32_t, 3>> stack_;
     std::unordered_map<std::uint64_t, std::uint32_t> midpoints_;
@@ -105,7 +108,7 @@ TessellatedTriangles tessellateForRedirection(const Scene& scene, double maxEdge
         const DrawRange& range = scene.ranges[r];
         for (std::uint32_t i = 0; i + 3 <= range.indexCount; i += 3) {
             const std::uint32_t* t = &scene.indices[range.firstIndex + i];
-            cutter.cut(t[0], t[1], t[2], int(r));
+            cutter.cut(t[0], t[1], t[2], int(r), (range.firstIndex + i) / 3);
         }
     }
     return out;

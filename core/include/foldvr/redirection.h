@@ -52,8 +52,9 @@ struct RedirectedBatch {
 struct RedirectedScene {
     std::vector<RedirectedVertex> vertices;
     std::vector<RedirectedBatch> batches;  // ordered by home quad, then range
-    // Per drawn triangle (vertices / 3): the index of the tessellated triangle it is a copy of, so two copies of
-    // one face (both sides of a thin wall) count as one face in the visitor metrics (visitor_metrics.h).
+    // Per drawn triangle (vertices / 3): the scene triangle it is a piece (or a copy of a piece) of, so that the
+    // pieces of one face and its copies on both sides of a thin wall count as that face in the visitor metrics
+    // (visitor_metrics.h): a bend shows other parts of a wall seen in the conventional frame, not other faces.
     std::vector<std::uint32_t> sourceTriangle;
     FeatureBuffer featureBuffer;
     size_t copiedFaces = 0;  // faces drawn more than once (near far-apart regions)
@@ -76,6 +77,7 @@ struct TessellatedTriangles {
     std::vector<SceneVertex> vertices;    // the scene's vertices, then the added midpoints
     std::vector<std::uint32_t> indices;   // three per triangle, ranges in order
     std::vector<int> rangeOfTriangle;     // Scene::ranges entry of each triangle
+    std::vector<std::uint32_t> sceneTriangleOfTriangle;  // the scene triangle (index / 3 into Scene::indices) cut
     size_t capped = 0;                    // scene triangles left with edges longer than maxEdge
 };
 inline constexpr size_t kMaxTessellationPieces = 1 << 15;

@@ -1,0 +1,95 @@
+// The visitor metrics on frames whose answer is known: identical frames, a known missing region, a known far
+// layer drawn in, a face culled by the draw radius.
+#include <gtest/gtest.h>
+
+#include "foldvr/visitor_metrics.h"
+
+namespace foldvr {
+namespace {
+
+constexpr int kW = 40, kH = 30;
+
+// A frame whose every pixel shows face `id` (0: nothing) at `depth` metres, in a grey of `grey`.
+RenderedView uniformFrame(std::uint32_t id, float depth, std::uint8_t grey = 128) {
+    RenderedView v{ImageRGBA8(kW, kH), ImageFloat(kW, kH, id ? depth : 0.0f), std::vector<std::uint32_t>(size_t(kW) * kH, id)};
+    for (int y = 0; y < kH; ++y)
+        for (int x = 0; x < kW; ++x) {
+            std::uint8_t* p = v.colour.at(x, y);
+            // A gradient, so SSIM has structure to compare.
+            p[0] = p[1] = p[2] = std::uint8_t(id ? (grey + 3 * x) % 256 : 0);
+            p[3] = id ? 255 : 0;
+        }
+    return v;
+}
+
+// Copies of the redirected scene's triangles: face ids 1 and 2 are two copies of triangle 7, id 3 is triangle 9.
+const std::vector<std::uint32_t> kSources = {7, 7, 9};
+
+void clearColumns(RenderedView& v, int x0, int x1) {
+    for (int y = 0; y < kH; ++y)
+        for (int x = x0; x < x1; ++x) {
+            v.faceIds[size_t(y) * kW + size_t(x)] = 0;
+            v.depth.at(x, y) = 0.0f;
+            v.colour.at(x, y)[3] = 0;
+        }
+}
+
+TEST(VisitorMetrics, IdenticalFramesScoreNothingAndSsimOne) {
+    const RenderedView conventional = uniformFrame(1, 3.0f), drawn = uniformFrame(1, 3.0f), redirected = uniformFrame(1, 3.0f);
+    const VisitorFrameScore s = scoreVisitorFrame(conventional, drawn, redirected, kSources, 0.5);
+    EXPECT_EQ(s.holes, 0.0);
+    EXPECT_EQ(s.ghosts, 0.0);
+    EXPECT_EQ(s.cutOff, 0.0);
+    EXPECT_NEAR(s.ssim, 1.0, 1e-9);
+}
+
+TEST(VisitorMetrics, AMissingRegionOfTheRedirectedFrameIsAHole) {
+    const RenderedView conventional = uniformFrame(1, 3.0f), drawn = uniformFrame(1, 3.0f);
+    RenderedView redirected = uniformFrame(1, 3.0f);
+    clearColumns(redirected, 0, 10);  // a quarter of the frame shows nothing
+    const VisitorFrameScore s = scoreVisitorFrame(conventional, drawn, redirected, kSources, 0.5);
+    EXPECT_DOUBLE_EQ(s.holes, 0.25);
+    EXPECT_EQ(s.ghosts, 0.0);
+    EXPECT_EQ(s.cutOff, 0.0);
+    EXPECT_LT(s.ssim, 0.95);
+}
+
+TEST(VisitorMetrics, AFarLayerDrawnInIsAGhostButAnotherCopyOfAVisibleFaceIsNot) {
+    const RenderedView conventional = uniformFrame(1, 3.0f), drawn = uniformFrame(1, 3.0f);
+    RenderedView redirected = uniformFrame(2, 3.0f);  // the other copy of triangle 7: the same face
+    EXPECT_EQ(scoreVisitorFrame(conventional, drawn, redirected, kSources, 0.5).ghosts, 0.0);
+    for (int y = 0; y < kH; ++y)
+        for (int x = 30; x < kW; ++x) redirected.faceIds[size_t(y) * kW + size_t(x)] = 3;  // triangle 9, seen nowhere
+    EXPECT_DOUBLE_EQ(scoreVisitorFrame(conventional, drawn, redirected, kSources, 0.5).ghosts, 0.25);
+}
+
+TEST(VisitorMetrics, AFaceTheRadiusCullsIsCutOffNotAHole) {
+    // The conventional frame sees a wall at 3 m over the left half; the drawn faces do not include it (behind it,
+    // at 9 m, lies a drawn face), and the redirected frame shows nothing there.
+    RenderedView conventional = uniformFrame(1, 3.0f);
+    RenderedView drawn = uniformFrame(1, 3.0f), redirected = uniformFrame(1, 3.0f);
+    for (int y = 0; y < kH; ++y)
+        for (int x = 0; x < 20; ++x) drawn.depth.at(x, y) = 9.0f;
+    clearColumns(redirected, 0, 20);
+    const VisitorFrameScore s = scoreVisitorFrame(conventional, drawn, redirected, kSources, 0.5);
+    EXPECT_DOUBLE_EQ(s.cutOff, 0.5);
+    EXPECT_EQ(s.holes, 0.0);
+}
+
+TEST(VisitorMetrics, SummaryAndGoal) {
+    std::vector<VisitorFrameScore> frames(10);
+    for (size_t i = 0; i < frames.size(); ++i) frames[i].holes = i == 9 ? 0.2 : 0.0;
+    const VisitorSummary s = summariseVisitorFrames(frames, {0.9, 0.8});
+    EXPECT_EQ(s.holes.median, 0.0);
+    EXPECT_DOUBLE_EQ(s.holes.worst, 0.2);
+    EXPECT_NEAR(s.holes.p90, 0.02, 1e-12);  // interpolated between the 9th and 10th frames
+    EXPECT_NEAR(s.ssimHeadMotionMedian, 0.85, 1e-12);
+    const std::vector<std::string> misses = visitorGoalMisses(s);
+    ASSERT_EQ(misses.size(), 2u);  // the 90th percentile (2 %) and the worst frame (20 %)
+    EXPECT_NE(misses[1].find("worst"), std::string::npos);
+    frames[9].holes = 0.0;
+    EXPECT_TRUE(visitorGoalMisses(summariseVisitorFrames(frames, {})).empty());
+}
+
+}  // namespace
+}  // namespace foldvr

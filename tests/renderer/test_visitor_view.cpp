@@ -1,0 +1,171 @@
+// What the visitor sees, rendered: a 1.5 m corridor with walls, end walls and a side room 1-3 m from M behind a
+// door, bent into an arc by an isometric folding of its centreline; the identity and a rigid folding. Holes,
+// ghosts and cut-off from the renderer's face ids (visitor_metrics.h) at 50 poses of a walk along it.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <cstdlib>
+#include <string>
+
+#include <glm/glm.hpp>
+
+#include "foldvr/atlas.h"
+#include "foldvr/bezier_map.h"
+#include "foldvr/context.h"
+#include "foldvr/feature_bake.h"
+#include "foldvr/geodesic_quads.h"
+#include "foldvr/image.h"
+#include "foldvr/navmesh.h"
+#include "foldvr/redirection.h"
+#include "foldvr/render/gl_context.h"
+#include "foldvr/render/redirected_renderer.h"
+#include "foldvr/render/scene_renderer.h"
+#include "foldvr/visitor_metrics.h"
+#include "foldvr/walkthrough.h"
+#include "mesh_builders.h"
+#include "scene_builders.h"
+
+using namespace foldvr;
+
+namespace {
+
+using foldvr::test::addQuad;
+constexpr double kLength = 16.0, kWidth = 1.5, kHeight = 2.5;
+
+// M: 0.5 m quads over x in [0, 16], z in [0, 1.5].
+NavMesh corridorMesh() {
+    foldvr::test::MeshBuilder b;
+    for (int i = 0; i < 32; ++i)
+        for (int j = 0; j < 3; ++j) b.box(0.5 * i, 0.5 * j, 0.5 * (i + 1), 0.5 * (j + 1));
+    return b.build("bent corridor");
+}
+
+// A wall from (x0, z0) to (x1, z1) on the floor, kHeight tall, in its own colour.
+void wall(Scene& s, glm::vec2 a, glm::vec2 b, glm::vec4 colour) {
+    const glm::vec2 c = 0.5f * (a + b), h = 0.5f * (b - a);
+    addQuad(s, {c.x, float(kHeight / 2), c.y}, {h.x, 0, h.y}, {0, float(kHeight / 2), 0}, colour);
+}
+
+Scene corridorScene() {
+    Scene s;
+    addQuad(s, {8, 0, 0.75f}, {8.2f, 0, 0}, {0, 0, 0.85f}, {0.5f, 0.5f, 0.5f, 1});                  // corridor floor
+    addQuad(s, {8, 0, 3.05f}, {2.0f, 0, 0}, {0, 0, 1.45f}, {0.4f, 0.35f, 0.3f, 1});                  // side-room floor
+    // Ceilings, as indoor scenes have: without them a bend moves the walls' silhouettes against the empty sky, which
+    // the pixel-wise hole count would score although nothing tore.
+    addQuad(s, {8, float(kHeight), 0.75f}, {8.2f, 0, 0}, {0, 0, 0.85f}, {0.9f, 0.9f, 0.9f, 1});
+    addQuad(s, {8, float(kHeight), 3.05f}, {2.0f, 0, 0}, {0, 0, 1.45f}, {0.85f, 0.85f, 0.8f, 1});
+    wall(s, {-0.1f, -0.1f}, {16.1f, -0.1f}, {0.8f, 0.2f, 0.2f, 1});                                   // near wall
+    wall(s, {-0.1f, 1.6f}, {7.0f, 1.6f}, {0.2f, 0.7f, 0.2f, 1});                                      // far wall, left of the door
+    wall(s, {9.0f, 1.6f}, {16.1f, 1.6f}, {0.2f, 0.6f, 0.3f, 1});                                      // ... right of it
+    wall(s, {-0.1f, -0.1f}, {-0.1f, 1.6f}, {0.9f, 0.9f, 0.2f, 1});                                    // end walls
+    wall(s, {16.1f, -0.1f}, {16.1f, 1.6f}, {0.2f, 0.9f, 0.9f, 1});
+    wall(s, {6.0f, 1.6f}, {6.0f, 4.5f}, {0.3f, 0.3f, 0.9f, 1});                                       // side room, 1-3 m from M
+    wall(s, {10.0f, 1.6f}, {10.0f, 4.5f}, {0.6f, 0.3f, 0.9f, 1});
+    wall(s, {6.0f, 4.5f}, {10.0f, 4.5f}, {0.9f, 0.5f, 0.1f, 1});
+    return s;
+}
+
+// The centreline z = 0.75 wound onto a circle of radius 4 m: x is arc length, z - 0.75 the distance inward.
+glm::dvec2 bend(glm::dvec2 p) {
+    const double r = 4.0, a = p.x / r, rho = r - (p.y - 0.75);
+    return {rho * std::sin(a), r - rho * std::cos(a) + 0.75};
+}
+
+struct Folding {
+    BezierMap map;
+    static Folding of(const NavMesh& m, const std::function<glm::dvec2(glm::dvec2)>& f) {
+        std::vector<glm::dvec2> vertices, masses;
+        for (size_t v = 0; v < m.vertexCount(); ++v) vertices.push_back(f(m.vertex(int(v))));
+        for (const InteriorEdge& e : m.interiorEdges()) masses.push_back(f(0.5 * (m.vertex(e.v0) + m.vertex(e.v1))));
+        return {BezierMap(m.quadMesh(), vertices, masses)};
+    }
+};
+
+class VisitorViewTest : public ::testing::Test {
+protected:
+    static void SetUpTestSuite() { context_ = createHeadlessContext(); }
+    static void TearDownTestSuite() { context_.reset(); }
+    static std::unique_ptr<GlContext> context_;
+
+    // The walk's 50 poses along the centreline, scored as the session scores them.
+    std::vector<VisitorFrameScore> walk(const NavMesh& m, const BezierMap& map, const RenderParameters& parameters) {
+        const Scene scene = corridorScene();
+        RecordingContext context;
+        const Atlas atlas = buildAtlas(scene, AtlasOptions{}, context);
+        FeatureMap features;
+        features.f.assign(atlas.texelTriangle.size(), 0.0f);
+        features.g = features.f;
+        const RedirectedScene redirected = buildRedirectedScene(scene, m, map, atlas, features, parameters, context);
+        const SceneGpu gpu(scene);
+        RedirectedRenderer renderer(gpu, redirected);
+        const SceneRenderer sceneRenderer;
+        const auto frames = walkPath(m, map, {{0.4, 0.75}, {15.6, 0.75}}, 1.2, 30.0);
+        std::vector<VisitorFrameScore> scores;
+        const FogBand band = fogBand(m.quadMesh(), parameters.geodesicRadius, parameters.fogDistance);
+        for (int k = 0; k < 50; ++k) {
+            const WalkFrame& f = frames[size_t(k) * (frames.size() - 1) / 49];
+            PerspectiveCamera virtualCamera, physicalCamera;
+            virtualCamera.eye = {f.virtualPosition.x, 1.6, f.virtualPosition.y};
+            // Alternate looking along the corridor and toward the side room's door, so the room is seen.
+            const double turn = (k % 2) ? 60.0 : 0.0;
+            virtualCamera.yawDegrees = f.virtualYawDegrees + turn;
+            physicalCamera.eye = {f.physicalPosition.x, 1.6, f.physicalPosition.y};
+            physicalCamera.yawDegrees = f.physicalYawDegrees + turn;
+            const std::vector<int> visible = quadsWithinGeodesicRadius(m.quadMesh(), f.quad, f.virtualPosition, parameters.geodesicRadius);
+            renderer.setFog(fogCornerDistances(m.quadMesh(), geodesicVertexDistances(m.quadMesh(), f.quad, f.virtualPosition, 16.0), band.end),
+                            band, float(parameters.fogGrey));
+            const RenderedFrame conventional = sceneRenderer.render(gpu, virtualCamera.transform(4.0 / 3.0), 160, 120);
+            renderer.setUnmapped(true);
+            const RenderedFrame drawn = renderer.render(virtualCamera.transform(4.0 / 3.0), visible, parameters, 160, 120);
+            renderer.setUnmapped(false);
+            const RenderedFrame frame = renderer.render(physicalCamera.transform(4.0 / 3.0), visible, parameters, 160, 120);
+            scores.push_back(scoreVisitorFrame(conventional, drawn, frame, redirected.sourceTriangle, parameters.fogGrey));
+            if (const char* dump = std::getenv("FOLDVR_DUMP_VISITOR_FRAMES"); dump && k < 4) {
+                writePng(std::string(dump) + "/pose" + std::to_string(k) + "_conventional.png", conventional.colour);
+                writePng(std::string(dump) + "/pose" + std::to_string(k) + "_drawn.png", drawn.colour);
+                writePng(std::string(dump) + "/pose" + std::to_string(k) + "_redirected.png", frame.colour);
+            }
+        }
+        return scores;
+    }
+};
+std::unique_ptr<GlContext> VisitorViewTest::context_;
+
+}  // namespace
+
+TEST_F(VisitorViewTest, TheIdentityFoldingShowsTheConventionalFrame) {
+    const NavMesh m = corridorMesh();
+    const Folding identity = Folding::of(m, [](glm::dvec2 p) { return p; });
+    RenderParameters parameters;
+    parameters.geodesicRadius = 40.0;  // nothing cut: the drawn frame is the conventional one
+    for (const VisitorFrameScore& s : walk(m, identity.map, parameters)) {
+        EXPECT_EQ(s.holes, 0.0);
+        EXPECT_EQ(s.ghosts, 0.0);
+        EXPECT_EQ(s.cutOff, 0.0);
+        EXPECT_NEAR(s.ssim, 1.0, 1e-6);
+    }
+}
+
+TEST_F(VisitorViewTest, ARigidFoldingShowsTheSameFacesFromTheMovedCamera) {
+    const NavMesh m = corridorMesh();
+    const double c = std::cos(0.8), s = std::sin(0.8);
+    const Folding rigid = Folding::of(m, [=](glm::dvec2 p) { return glm::dvec2(c * p.x - s * p.y + 3.0, s * p.x + c * p.y - 1.0); });
+    for (const VisitorFrameScore& score : walk(m, rigid.map, RenderParameters{})) {
+        EXPECT_LT(score.holes, 1e-3);
+        EXPECT_LT(score.ghosts, 1e-3);
+        EXPECT_GT(score.ssim, 0.9);
+    }
+}
+
+TEST_F(VisitorViewTest, ACorridorBentIntoAnArcWithWallsAndASideRoomHasNoHoles) {
+    const NavMesh m = corridorMesh();
+    const Folding bent = Folding::of(m, bend);
+    const std::vector<VisitorFrameScore> scores = walk(m, bent.map, RenderParameters{});
+    double worstHoles = 0.0, worstGhosts = 0.0;
+    for (const VisitorFrameScore& s : scores) worstHoles = std::max(worstHoles, s.holes), worstGhosts = std::max(worstGhosts, s.ghosts);
+    std::printf("bent corridor: worst holes %.4f %%, worst ghosts %.4f %% over %zu poses\n", 100 * worstHoles, 100 * worstGhosts, scores.size());
+    for (size_t k = 0; k < scores.size(); ++k) {
+        EXPECT_LT(scores[k].holes, 1e-3) << "pose " << k;
+        EXPECT_LT(scores[k].ghosts, 1e-2) << "pose " << k;
+    }
+}
