@@ -77,6 +77,13 @@ TEST(Project, EveryMissingFieldIsNamed) {
         for (auto& [key, ignored] : value.items()) {
             nlohmann::json broken = full;
             broken[group].erase(key);
+            if (group == "render" && (key == "fog_distance" || key == "fog_grey")) {
+                // Added later: files written before it load with the default.
+                const Project p = parseProject(broken.dump(), "old.foldvr");
+                EXPECT_EQ(key == "fog_distance" ? p.render.fogDistance : p.render.fogGrey,
+                          key == "fog_distance" ? RenderParameters{}.fogDistance : RenderParameters{}.fogGrey);
+                continue;
+            }
             try {
                 parseProject(broken.dump(), "broken.foldvr");
                 ADD_FAILURE() << group << "." << key << " not required";
