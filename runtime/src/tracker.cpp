@@ -58,12 +58,12 @@ std::vector<int> Tracker::rings() const {
     return out;
 }
 
-Tracker::Result Tracker::clampToRings(glm::dvec2 physical) {
+Tracker::Result Tracker::clampToRings(glm::dvec2 physical, const std::vector<int>& nearby) {
     // Held on the user's own layer: the closest point of the nearby folded patches, found per quad from the clamped
     // inverse (exact for points beyond an edge of a near-bilinear patch, a close upper bound near its corners).
     Result result;
     double best = std::numeric_limits<double>::infinity();
-    for (int f : rings()) {
+    for (int f : nearby) {
         glm::dvec2 st;
         invertInQuad(f, physical, st);
         st = glm::clamp(st, 0.0, 1.0);
@@ -80,7 +80,8 @@ Tracker::Result Tracker::clampToRings(glm::dvec2 physical) {
 
 Tracker::Result Tracker::step(glm::dvec2 physical) {
     glm::dvec2 st;
-    for (int f : rings())  // the previous quad wins where M' overlaps itself
+    const std::vector<int> nearby = rings();
+    for (int f : nearby)  // the previous quad wins where M' overlaps itself
         if (invertInQuad(f, physical, st)) {
             quad_ = f;
             Result result;
@@ -89,7 +90,7 @@ Tracker::Result Tracker::step(glm::dvec2 physical) {
             result.onMesh = true;
             return result;
         }
-    return clampToRings(physical);
+    return clampToRings(physical, nearby);
 }
 
 Tracker::Result Tracker::update(glm::dvec2 physical) {

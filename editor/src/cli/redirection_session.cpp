@@ -57,6 +57,7 @@ void RedirectionSession::startRendering(Gl gl) {
     gpu_ = std::make_unique<SceneGpu>(scene_);
     sceneRenderer_ = std::make_unique<SceneRenderer>();
     redirectedRenderer_ = std::make_unique<RedirectedRenderer>(*gpu_, redirected_);
+    fogBand_ = fogBand(navmesh_->quadMesh(), settings_.render.geodesicRadius, settings_.render.fogDistance);
 }
 
 RenderedFrame RedirectionSession::conventional(glm::dvec2 v, double yaw, int width, int height) const {
@@ -73,7 +74,7 @@ std::vector<int> RedirectionSession::prepareDrawnFaces(int quad, glm::dvec2 virt
     const QuadMesh& mesh = navmesh_->quadMesh();
     const double radius = settings_.render.geodesicRadius;
     const int start = std::max(quad, 0);
-    const FogBand band = fogBand(mesh, radius, settings_.render.fogDistance);
+    const FogBand band = fogBand_;
     if (band.end > band.start) {
         // Corners out of reach read as all fog (the band's end), whatever lies beyond.
         redirectedRenderer_->setFog(fogCornerDistances(mesh, geodesicVertexDistances(mesh, start, virtualPosition, 2.0 * radius), band.end),
@@ -133,12 +134,12 @@ VisitorFrameScore RedirectionSession::scoreVisitor(const WalkFrame& f, int width
     return score;
 }
 
-double RedirectionSession::headMotionSsim(const WalkFrame& f, int width, int height) const {
+double RedirectionSession::headMotionSsim(const WalkFrame& f, const RenderedFrame& drawn) const {
     // 5 cm to the right of the view direction: what a tiny head motion alone costs the SSIM.
     const glm::dvec2 forward = headingOf(f.virtualYawDegrees), right(-forward.y, forward.x);
-    const RenderedFrame a = drawnConventional(f.virtualPosition, f.virtualYawDegrees, f.quad, f.virtualPosition, width, height);
-    const RenderedFrame b = drawnConventional(f.virtualPosition, f.virtualYawDegrees, f.quad, f.virtualPosition + 0.05 * right, width, height);
-    return frameSsim(a.colour, b.colour, settings_.render.fogGrey);
+    const RenderedFrame moved = drawnConventional(f.virtualPosition, f.virtualYawDegrees, f.quad, f.virtualPosition + 0.05 * right,
+                                                  drawn.colour.width, drawn.colour.height);
+    return frameSsim(drawn.colour, moved.colour, settings_.render.fogGrey);
 }
 
 ImageRGBA8 RedirectionSession::topViews(glm::dvec2 virtualPosition, glm::dvec2 physicalPosition, int height) const {

@@ -69,8 +69,8 @@ public:
         RenderedFrame conventional, drawn, redirected;
     };
     VisitorFrameScore scoreVisitor(const WalkFrame& frame, int width, int height, VisitorFrames* keep = nullptr) const;
-    // SSIM of two drawn conventional frames 5 cm apart at this frame's pose.
-    double headMotionSsim(const WalkFrame& frame, int width, int height) const;
+    // SSIM of `drawn` (drawnConventional at this frame's pose) against the same drawn 5 cm beside it.
+    double headMotionSsim(const WalkFrame& frame, const RenderedFrame& drawn) const;
 
     // What the last frame cost and drew (for `foldvr bench render`).
     struct FrameStatistics {
@@ -103,6 +103,7 @@ private:
     std::unique_ptr<RedirectedRenderer> redirectedRenderer_;
     mutable FeatureBuffer frameFeatureBuffer_;  // the per-frame TB, storage reused
     mutable FrameStatistics lastFrame_;
+    FogBand fogBand_;  // of the session's mesh and parameters (a median over the quads: once, not per frame)
 };
 
 // Two or more images of equal height side by side.

@@ -79,7 +79,7 @@ void writeWalkthrough(const RedirectionSession& session, const std::string& out,
         RedirectionSession::VisitorFrames views;
         const VisitorFrameScore score = session.scoreVisitor(f, width, height, &views);
         scores.push_back(score);
-        headMotion.push_back(session.headMotionSsim(f, width, height));
+        headMotion.push_back(session.headMotionSsim(f, views.drawn));
         const RenderedFrame other = session.redirected(f.physicalPosition, f.physicalYawDegrees, f.quad, f.virtualPosition,
                                                        !session.settings().render.refinement, width, height);
         const ImageRGBA8 marks = visitorMarksImage(views, session.redirectedScene().sourceTriangle, fog);

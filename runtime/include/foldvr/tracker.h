@@ -48,7 +48,7 @@ private:
     std::vector<int> rings() const;
     // One sub-step to `physical`: the quad of the rings that holds it, else the closest point of the rings' patches.
     Result step(glm::dvec2 physical);
-    Result clampToRings(glm::dvec2 physical);
+    Result clampToRings(glm::dvec2 physical, const std::vector<int>& nearby);
 
     const QuadMesh& navmesh_;
     const BezierMap& map_;
