@@ -1,6 +1,7 @@
 #include "foldvr/path_metrics.h"
 
 #include <algorithm>
+#include <limits>
 
 #include "foldvr/distortion_metrics.h"
 #include "foldvr/errors.h"
@@ -39,11 +40,16 @@ PathDistortion measurePathDistortion(const MassSpringSystem& system, const std::
     finish(d.highSensitivity);
     d.crumpledFraction = system.pairs.empty() ? 0.0 : double(crumpled) / double(system.pairs.size());
     if (!springLengthRatio.empty()) {
-        d.gainMin = *std::min_element(springLengthRatio.begin(), springLengthRatio.end());
-        d.gainMax = *std::max_element(springLengthRatio.begin(), springLengthRatio.end());
+        // Translation gain is virtual / physical distance (Steinicke et al. 2010), the inverse of the stored
+        // physical / virtual spring length ratio. A spring folded to nothing has an unbounded gain: it is capped
+        // at kCollapsedSpringGain so that means stay finite and the spring still counts as outside the thresholds.
+        d.gainMin = std::numeric_limits<double>::max();
         size_t inside = 0;
-        for (double g : springLengthRatio) {
+        for (double ratio : springLengthRatio) {
+            const double g = ratio > 1.0 / kCollapsedSpringGain ? 1.0 / ratio : kCollapsedSpringGain;
             d.gainMean += g;
+            d.gainMin = std::min(d.gainMin, g);
+            d.gainMax = std::max(d.gainMax, g);
             inside += g >= thresholds.gainLow && g <= thresholds.gainHigh;
         }
         d.gainMean /= double(springLengthRatio.size());

@@ -74,7 +74,7 @@ struct Fixture {
         foldings.sensitivity.resize(system.massCount());
         for (size_t i = 0; i < system.massCount(); ++i) foldings.sensitivity[i] = double(i % 7);
         foldings.withGuidance = foldings.withoutGuidance = identityRun(navmesh, system);
-        // The unguided run: everything halved about the origin (delta_n and delta_g 2, gain 0.5).
+        // The unguided run: everything halved about the origin (delta_n and delta_g 2, gain 2).
         for (glm::dvec2& v : foldings.withoutGuidance.vertices) v *= 0.5;
         for (glm::dvec2& v : foldings.withoutGuidance.masses) v *= 0.5;
         foldings.withoutGuidance.springLengthRatio.assign(system.springs.size(), 0.5);
@@ -99,7 +99,7 @@ TEST(Evaluation, IdentityFoldingHasNoDistortionAndHalvingScoresTwo) {
     const RunMetrics& o = r.withoutGuidance;
     EXPECT_NEAR(o.deltaN.average, 2.0, 1e-9);
     EXPECT_NEAR(o.deltaG.all.average, 2.0, 1e-5);  // floor and walls alike: the top view halved, heights kept
-    EXPECT_NEAR(o.path.gainMean, 0.5, 1e-12);
+    EXPECT_NEAR(o.path.gainMean, 2.0, 1e-12);
     EXPECT_EQ(o.path.gainInsideThresholds, 0.0);
 }
 

@@ -31,10 +31,19 @@ TEST(PathMetrics, AveragesMaximaAndTheHighSensitivityHalf) {
     EXPECT_NEAR(d.highSensitivity.average, 20.0, 1e-12);
     EXPECT_DOUBLE_EQ(d.highSensitivity.maximum, 30.0);
     EXPECT_NEAR(d.crumpledFraction, 1.0 / 3.0, 1e-12);
-    EXPECT_NEAR(d.gainMean, 2.7 / 3.0, 1e-12);
-    EXPECT_DOUBLE_EQ(d.gainMin, 0.5);
-    EXPECT_DOUBLE_EQ(d.gainMax, 1.2);
-    EXPECT_NEAR(d.gainInsideThresholds, 2.0 / 3.0, 1e-12);  // 1.0 and 1.2 lie in [0.86, 1.26]
+    // Length ratios (physical / virtual) 1, 0.5, 1.2 are gains (virtual / physical) 1, 2, 1 / 1.2.
+    EXPECT_NEAR(d.gainMean, (1.0 + 2.0 + 1.0 / 1.2) / 3.0, 1e-12);
+    EXPECT_DOUBLE_EQ(d.gainMin, 1.0 / 1.2);
+    EXPECT_DOUBLE_EQ(d.gainMax, 2.0);
+    EXPECT_NEAR(d.gainInsideThresholds, 1.0 / 3.0, 1e-12);  // only 1.0 lies in [0.86, 1.26]; 1 / 1.2 = 0.833 does not
+}
+
+TEST(PathMetrics, ACollapsedSpringHasTheCappedGain) {
+    const MassSpringSystem s = tinySystem();
+    const PathDistortion d = measurePathDistortion(s, {0.0, 0.0, 0.0}, {1.0, 0.0, 1.0}, {}, EvaluationParameters{});
+    EXPECT_DOUBLE_EQ(d.gainMax, kCollapsedSpringGain);
+    EXPECT_DOUBLE_EQ(d.gainMin, 1.0);
+    EXPECT_NEAR(d.gainInsideThresholds, 2.0 / 3.0, 1e-12);
 }
 
 TEST(PathMetrics, ReductionPercent) {

@@ -7,6 +7,9 @@
 
 namespace foldvr {
 
+// The gain reported for a spring folded to (almost) zero length, whose true gain is unbounded.
+inline constexpr double kCollapsedSpringGain = 1e6;
+
 struct AngleStatistics {
     double average = 0.0;  // degrees
     double maximum = 0.0;  // degrees
@@ -16,7 +19,7 @@ struct AngleStatistics {
 struct PathDistortion {
     AngleStatistics all;             // every spring pair
     AngleStatistics highSensitivity; // pairs centred on a mass whose S_i is in the top 50 % (S_i >= the median)
-    // Walking distortion: translation gain = physical / virtual spring length.
+    // Walking distortion: translation gain = virtual / physical spring length (Steinicke et al. 2010).
     double gainMean = 0.0, gainMin = 0.0, gainMax = 0.0;
     double gainInsideThresholds = 0.0;  // fraction of springs with gain in [gainLow, gainHigh]
     double crumpledFraction = 0.0;      // fraction of pairs turned by more than crumpleAngleDegrees
