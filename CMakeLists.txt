@@ -46,7 +46,7 @@ find_package(PkgConfig REQUIRED)
 find_package(Eigen3 3.3 REQUIRED NO_MODULE)
 find_package(nlohmann_json 3 REQUIRED)
 find_package(glm REQUIRED)
-find_package(OpenCV REQUIRED COMPONENTS core imgproc imgcodecs quality)
+find_package(OpenCV REQUIRED COMPONENTS core imgproc imgcodecs quality ximgproc)
 find_package(CGAL REQUIRED)
 # CONFIG: CGAL ships a FindOpenMesh module that would shadow OpenMesh's own package file.
 find_package(OpenMesh CONFIG REQUIRED)

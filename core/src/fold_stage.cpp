@@ -99,6 +99,10 @@ FoldMethod parseFoldMethod(const std::string& name) {
     throw InputError("", "unknown folding method '" + name + "' (use mass-spring or isometric)");
 }
 
+FoldMethod projectFoldMethod(const FoldParameters& parameters) {
+    return parameters.keepWalkingLength ? FoldMethod::Isometric : FoldMethod::MassSpring;
+}
+
 FoldStageResult runFoldStage(const Project& project, const Scene& scene, const NavMesh& navmesh, const Atlas& atlas,
                              const FeatureMap& featureMap, bool featureGuidance, Context& context, FoldMethod method) {
     FoldStageResult result;

@@ -1,6 +1,8 @@
 // NavMesh: a validated quad mesh kept in OpenMesh, with file order of vertices and faces preserved.
 #include "foldvr/navmesh.h"
 
+#include <cmath>
+
 #include <algorithm>
 
 #include <glm/common.hpp>
@@ -161,6 +163,19 @@ double NavMesh::faceArea(int f) const {
 double NavMesh::walkableArea() const {
     double sum = 0.0;
     for (double area : topology_->faceAreas) sum += area;
+    return sum;
+}
+
+double NavMesh::boundaryLength() const {
+    // OpenMesh knows the boundary half-edges: sum their lengths in the top view.
+    const auto& mesh = topology_->mesh;
+    double sum = 0.0;
+    for (const auto edge : mesh.edges())
+        if (mesh.is_boundary(edge)) {
+            const auto h = mesh.halfedge_handle(edge, 0);
+            const auto a = mesh.point(mesh.from_vertex_handle(h)), b = mesh.point(mesh.to_vertex_handle(h));
+            sum += std::hypot(a[0] - b[0], a[2] - b[2]);
+        }
     return sum;
 }
 

@@ -16,6 +16,7 @@
 #include "foldvr/context.h"
 #include "foldvr/errors.h"
 #include "foldvr/scene.h"
+#include "navmesh_grid.h"
 
 namespace foldvr {
 namespace {
@@ -129,20 +130,25 @@ void checkParameters(const NavMeshGenerationParameters& p, const std::string& so
 
 }  // namespace
 
-GeneratedNavMesh generateNavMesh(const Scene& scene, const NavMeshGenerationParameters& parameters,
-                                 const std::string& sourceName, Context& context) {
+namespace navmesh_grid {
+
+WalkableGrid sampleWalkableGrid(const Scene& scene, const NavMeshGenerationParameters& parameters,
+                                const std::string& sourceName, Context& context) {
     checkParameters(parameters, sourceName);
     const VerticalProbe probe(scene, parameters.maxSlopeDegrees);
     if (probe.empty()) throw InputError(sourceName, "the scene has no triangles to stand on");
     const Bounds3 b = scene.statistics().bounds;
     const double cell = parameters.cellSize;
-    const int columns = std::max(1, int(std::ceil((double(b.hi.x) - double(b.lo.x)) / cell)));
-    const int rows = std::max(1, int(std::ceil((double(b.hi.z) - double(b.lo.z)) / cell)));
+    WalkableGrid grid;
+    grid.cell = cell;
+    grid.columns = std::max(1, int(std::ceil((double(b.hi.x) - double(b.lo.x)) / cell)));
+    grid.rows = std::max(1, int(std::ceil((double(b.hi.z) - double(b.lo.z)) / cell)));
+    const int columns = grid.columns, rows = grid.rows;
     constexpr long kMaxCells = 4'000'000;  // 2,000 x 2,000 cells; beyond that the cell size is wrong for the scene
     if (long(columns) * long(rows) > kMaxCells)
         throw InputError(sourceName, "a " + std::to_string(cell) + " m grid over this scene has more than 4 million cells: use a larger cell size");
     const glm::dvec2 origin(b.lo.x, b.lo.z);
-
+    grid.origin = origin;
     // Standing heights at every cell's five samples (centre first).
     const double inset = 0.5 * cell * parameters.cornerInset;
     const std::array<glm::dvec2, 5> offsets{glm::dvec2(0, 0), {-inset, -inset}, {-inset, inset}, {inset, inset}, {inset, -inset}};
@@ -161,7 +167,7 @@ GeneratedNavMesh generateNavMesh(const Scene& scene, const NavMeshGenerationPara
         context.progress("navmesh", size_t(r + 1), size_t(rows));
     }
 
-    GeneratedNavMesh out;
+    WalkableGrid& out = grid;
     out.floorHeight = parameters.floorHeight;
     if (std::isnan(out.floorHeight)) {
         // The main indoor level: the 5 cm band where most cell centres can stand under a ceiling (roofs are
@@ -184,7 +190,8 @@ GeneratedNavMesh generateNavMesh(const Scene& scene, const NavMeshGenerationPara
                 if (counts(h) && std::lround(h.height / 0.05) == best->first) sum += h.height, ++n;
         out.floorHeight = sum / double(n);
     }
-    std::vector<char> walkable(samples.size(), 0);
+    std::vector<char>& walkable = out.walkable;
+    walkable.assign(samples.size(), 0);
     for (size_t i = 0; i < samples.size(); ++i)
         walkable[i] = std::all_of(samples[i].begin(), samples[i].end(), [&](const std::vector<Standing>& heights) {
             return std::any_of(heights.begin(), heights.end(), [&](const Standing& h) {
@@ -193,13 +200,16 @@ GeneratedNavMesh generateNavMesh(const Scene& scene, const NavMeshGenerationPara
         });
     out.walkableCells = size_t(std::count(walkable.begin(), walkable.end(), 1));
     if (out.walkableCells == 0) throw InputError(sourceName, "no walkable cell at the floor height");
+    return grid;
+}
 
-    // The largest edge-connected piece (a navigation mesh is one piece). Flood fill in row-major order, so ties go
-    // to the piece met first.
-    std::vector<int> piece(samples.size(), -1);
+
+std::vector<char> largestEdgeConnectedPiece(const std::vector<char>& cells, int columns, int rows, size_t& keptCells) {
+    // Flood fill in row-major order, so ties go to the piece met first.
+    std::vector<int> piece(cells.size(), -1);
     std::vector<size_t> pieceSize;
-    for (size_t start = 0; start < samples.size(); ++start) {
-        if (!walkable[start] || piece[start] >= 0) continue;
+    for (size_t start = 0; start < cells.size(); ++start) {
+        if (!cells[start] || piece[start] >= 0) continue;
         const int id = int(pieceSize.size());
         pieceSize.push_back(0);
         std::vector<size_t> stack{start};
@@ -213,25 +223,47 @@ GeneratedNavMesh generateNavMesh(const Scene& scene, const NavMeshGenerationPara
                 const int nc = c + dc, nr = r + dr;
                 if (nc < 0 || nr < 0 || nc >= columns || nr >= rows) continue;
                 const size_t j = size_t(nr) * size_t(columns) + size_t(nc);
-                if (walkable[j] && piece[j] < 0) piece[j] = id, stack.push_back(j);
+                if (cells[j] && piece[j] < 0) piece[j] = id, stack.push_back(j);
             }
         }
     }
-    const int kept = int(std::max_element(pieceSize.begin(), pieceSize.end()) - pieceSize.begin());
-    out.keptCells = pieceSize[size_t(kept)];
+    std::vector<char> kept(cells.size(), 0);
+    keptCells = 0;
+    if (pieceSize.empty()) return kept;
+    const int best = int(std::max_element(pieceSize.begin(), pieceSize.end()) - pieceSize.begin());
+    keptCells = pieceSize[size_t(best)];
+    for (size_t i = 0; i < cells.size(); ++i) kept[i] = piece[i] == best;
+    return kept;
+}
 
-    // Quads over the kept cells, vertices shared at the grid nodes, (x0,z0) -> (x0,z1) -> (x1,z1) -> (x1,z0):
-    // counter-clockwise seen from +Y.
+RawPolygonMesh quadsOfCells(const std::vector<char>& cells, const WalkableGrid& grid) {
+    // Vertices shared at the grid nodes, (x0,z0) -> (x0,z1) -> (x1,z1) -> (x1,z0): counter-clockwise seen from +Y.
+    RawPolygonMesh mesh;
     std::map<std::pair<int, int>, int> nodes;
     const auto node = [&](int c, int r) {
-        const auto [it, inserted] = nodes.try_emplace({c, r}, int(out.mesh.vertices.size()));
-        if (inserted) out.mesh.vertices.push_back({origin.x + c * cell, out.floorHeight, origin.y + r * cell});
+        const auto [it, inserted] = nodes.try_emplace({c, r}, int(mesh.vertices.size()));
+        if (inserted) mesh.vertices.push_back({grid.origin.x + c * grid.cell, grid.floorHeight, grid.origin.y + r * grid.cell});
         return it->second;
     };
-    for (int r = 0; r < rows; ++r)
-        for (int c = 0; c < columns; ++c)
-            if (piece[size_t(r) * size_t(columns) + size_t(c)] == kept)
-                out.mesh.faces.push_back({node(c, r), node(c, r + 1), node(c + 1, r + 1), node(c + 1, r)});
+    for (int r = 0; r < grid.rows; ++r)
+        for (int c = 0; c < grid.columns; ++c)
+            if (cells[size_t(r) * size_t(grid.columns) + size_t(c)])
+                mesh.faces.push_back({node(c, r), node(c, r + 1), node(c + 1, r + 1), node(c + 1, r)});
+    return mesh;
+}
+
+}  // namespace navmesh_grid
+
+GeneratedNavMesh generateNavMesh(const Scene& scene, const NavMeshGenerationParameters& parameters,
+                                 const std::string& sourceName, Context& context) {
+    using namespace navmesh_grid;
+    const WalkableGrid grid = sampleWalkableGrid(scene, parameters, sourceName, context);
+    GeneratedNavMesh out;
+    out.floorHeight = grid.floorHeight;
+    out.walkableCells = grid.walkableCells;
+    // The largest edge-connected piece: a navigation mesh is one piece.
+    const std::vector<char> kept = largestEdgeConnectedPiece(grid.walkable, grid.columns, grid.rows, out.keptCells);
+    out.mesh = quadsOfCells(kept, grid);
     return out;
 }
 

@@ -50,6 +50,7 @@ struct FieldReader {
         checkRange(info, value);
     }
     void operator()(const FieldInfo& info, int& value) {
+        if (absentButOptional(info)) return;
         const json& j = field(info);
         if (!j.is_number_integer()) fail(info, "must be an integer");
         const auto v = j.get<long long>();
@@ -57,11 +58,13 @@ struct FieldReader {
         value = int(v);
     }
     void operator()(const FieldInfo& info, bool& value) {
+        if (absentButOptional(info)) return;
         const json& j = field(info);
         if (!j.is_boolean()) fail(info, "must be true or false");
         value = j.get<bool>();
     }
     void operator()(const FieldInfo& info, std::vector<double>& value) {
+        if (absentButOptional(info)) return;
         const json& j = field(info);
         if (!j.is_array() || j.empty()) fail(info, "must be a non-empty list of numbers");
         value.clear();

@@ -1,3 +1,4 @@
+#include <cmath>
 #include <filesystem>
 
 #include "foldvr/context.h"
@@ -32,7 +33,7 @@ Project createProject(const std::string& projectPath, const std::string& scenePa
 namespace foldvr {
 
 Project createProjectWithGeneratedNavMesh(const std::string& projectPath, const std::string& scenePath,
-                                          PhysicalSpace space, bool overwrite, Context& context) {
+                                          PhysicalSpace space, bool overwrite, Context& context, double pathWidth) {
     std::error_code ec;
     if (!overwrite && std::filesystem::exists(projectPath, ec))
         throw InputError(projectPath, "already exists (pass --force to overwrite it)");
@@ -42,6 +43,20 @@ Project createProjectWithGeneratedNavMesh(const std::string& projectPath, const 
     GltfLoadOptions quick;
     quick.loadImages = false;
     const Scene scene = loadGltf(scenePath, context, quick);
+    if (pathWidth > 0.0) {
+        NavMeshGenerationParameters quads;
+        quads.cellSize = 0.5 * pathWidth;  // two quads across a path, the most generatePathNetwork allows
+        PathNetworkParameters paths;
+        paths.width = pathWidth;
+        const GeneratedPathNetwork network = generatePathNetwork(scene, quads, paths, scenePath, context);
+        writeObj(navmeshPath, network.navmesh.mesh);
+        context.info("generated a path network of " + std::to_string(network.navmesh.keptCells) + " quads (" +
+                     std::to_string(int(std::lround(network.skeletonLength))) + " m of paths) into " + navmeshPath);
+        Project project = createProject(projectPath, scenePath, navmeshPath, space, true, context);
+        project.fold.keepWalkingLength = true;
+        saveProject(project, projectPath);
+        return project;
+    }
     const GeneratedNavMesh generated = generateNavMesh(scene, NavMeshGenerationParameters{}, scenePath, context);
     writeObj(navmeshPath, generated.mesh);
     context.info("generated " + std::to_string(generated.keptCells) + " quads from the walkable floor into " + navmeshPath);

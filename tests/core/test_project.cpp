@@ -27,6 +27,7 @@ Project changedProject() {
     p.bake.w3 = 0.9;
     p.bake.viewResolution = 128;
     p.fold.stiffnessSet = {1.0, 3.0};
+    p.fold.keepWalkingLength = true;
     p.render.refinement = false;
     p.walk.speed = 1.4;
     p.evaluation.gainHigh = 1.3;
@@ -56,6 +57,7 @@ TEST(Project, SaveAndLoadRoundTripEveryField) {
     EXPECT_EQ(q.scene, "scene/scene.gltf");
     EXPECT_DOUBLE_EQ(q.space.rotationDegrees, 30.0);
     EXPECT_EQ(q.fold.stiffnessSet, (std::vector<double>{1.0, 3.0}));
+    EXPECT_TRUE(q.fold.keepWalkingLength);
     EXPECT_FALSE(q.render.refinement);
     EXPECT_EQ(q.file, fs::absolute(path).lexically_normal().string());
 }
@@ -82,6 +84,11 @@ TEST(Project, EveryMissingFieldIsNamed) {
                 const Project p = parseProject(broken.dump(), "old.foldvr");
                 EXPECT_EQ(key == "fog_distance" ? p.render.fogDistance : p.render.fogGrey,
                           key == "fog_distance" ? RenderParameters{}.fogDistance : RenderParameters{}.fogGrey);
+                continue;
+            }
+            if (group == "fold" && key == "keep_walking_length") {
+                const Project p = parseProject(broken.dump(), "old.foldvr");
+                EXPECT_FALSE(p.fold.keepWalkingLength);  // older projects fold as they did: mass-spring
                 continue;
             }
             try {

@@ -24,6 +24,8 @@ enum class FoldMethod { MassSpring, Isometric };
 const char* toString(FoldMethod method);  // "mass-spring", "isometric"
 // Parses the names above; throws InputError("", ...) for anything else.
 FoldMethod parseFoldMethod(const std::string& name);
+// The method a project folds with unless told otherwise (FoldParameters::keepWalkingLength).
+FoldMethod projectFoldMethod(const FoldParameters& parameters);
 
 struct FoldRun {
     FoldReport report;

@@ -109,6 +109,7 @@ public:
     glm::dvec2 faceCentroid(int f) const;
     double faceArea(int f) const;
     double walkableArea() const;                   // sum of face areas, square metres
+    double boundaryLength() const;                 // metres of edges with one face (outline and holes)
     void bounds(glm::dvec2& lo, glm::dvec2& hi) const;
 
     std::vector<InteriorEdge> interiorEdges() const;  // in a deterministic order (by face0, then edge in face)

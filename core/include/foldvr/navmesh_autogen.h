@@ -40,4 +40,24 @@ struct GeneratedNavMesh {
 GeneratedNavMesh generateNavMesh(const Scene& scene, const NavMeshGenerationParameters& parameters,
                                  const std::string& sourceName, Context& context);
 
+// A path network (METHOD.md "Paths, not floors"; docs/method.md "Path networks"): the skeleton of the walkable
+// floor, pruned of spurs shorter than the width, widened to the width, as grid quads of parameters.cellSize.
+struct PathNetworkParameters {
+    double width = 1.5;  // metres across a path: the paper's corridors are 1-2 m wide [0.3, 10]
+};
+
+struct GeneratedPathNetwork {
+    GeneratedNavMesh navmesh;     // the quads along the paths; walkableCells / keptCells count path cells
+    double floorArea = 0.0;       // m^2 of the walkable floor the skeleton was taken from (quad-sized cells)
+    double skeletonLength = 0.0;  // metres of skeleton after pruning
+    size_t spursPruned = 0;       // spurs shorter than the width removed
+};
+
+// The same sampling as generateNavMesh at a third of the quad size, so the skeleton runs through the floor's
+// middle to a third of a quad. Throws InputError(sourceName, ...) as generateNavMesh does, and when the quads are
+// wider than half the path (a path must be at least two quads across to stay connected through its turns).
+GeneratedPathNetwork generatePathNetwork(const Scene& scene, const NavMeshGenerationParameters& parameters,
+                                         const PathNetworkParameters& paths, const std::string& sourceName,
+                                         Context& context);
+
 }  // namespace foldvr

@@ -48,6 +48,8 @@ template <class Visitor> void visitFields(FoldParameters& p, Visitor&& v) {
     v(FieldInfo{"tolerance", 1e-9, 1, "", "equilibrium threshold on forces and velocities"}, p.tolerance);
     v(FieldInfo{"max_iterations", 1, 1e7, "", "iteration limit per stiffness value"}, p.maxIterations);
     v(FieldInfo{"sensitivity_resolution", 8, 1024, "px", "cube-map face size for the sensitivity S_i"}, p.sensitivityResolution);
+    v(FieldInfo{"keep_walking_length", 0, 1, "", "fold isometrically, keeping walking lengths (path networks); off: the paper's mass-spring", true},
+      p.keepWalkingLength);
 }
 
 template <class Visitor> void visitFields(RenderParameters& p, Visitor&& v) {

@@ -37,6 +37,9 @@ struct FoldParameters {
     double tolerance = 1e-4;          // equilibrium when every force and velocity is below this [1e-9, 1]
     int maxIterations = 20000;        // per stiffness value [1, 10^7]
     int sensitivityResolution = 64;   // cube-map face size for S_i [8, 1024]
+    // Fold with the isometric method, which keeps walking lengths on path networks (docs/method.md "Which folding
+    // keeps walking length"), instead of the paper's mass-spring system. On for projects of paths (`new --paths`).
+    bool keepWalkingLength = false;
 };
 
 

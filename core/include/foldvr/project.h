@@ -68,8 +68,10 @@ Project createProject(const std::string& projectPath, const std::string& scenePa
                       PhysicalSpace space, bool overwrite, Context& context);
 // A new project over a scene that has no navigation mesh yet: one is generated from the scene's walkable floor with
 // the default parameters (navmesh_autogen.h) and written beside the project (navmeshPathBeside), for the designer
-// to edit. Refuses to overwrite either file unless `overwrite`.
+// to edit. With `pathWidth` > 0 it is a path network of that width (navmesh_autogen.h: generatePathNetwork) and the
+// project folds keeping walking length (FoldParameters::keepWalkingLength). Refuses to overwrite either file
+// unless `overwrite`.
 Project createProjectWithGeneratedNavMesh(const std::string& projectPath, const std::string& scenePath,
-                                          PhysicalSpace space, bool overwrite, Context& context);
+                                          PhysicalSpace space, bool overwrite, Context& context, double pathWidth = 0.0);
 
 }  // namespace foldvr

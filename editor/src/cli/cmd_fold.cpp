@@ -15,18 +15,22 @@
 #include "foldvr/navmesh.h"
 #include "foldvr/plan_canvas.h"
 #include "foldvr/project.h"
+#include "foldvr/room_fit.h"
 
 namespace foldvr::cli {
 namespace {
 
 const char* kHelp =
     "usage: foldvr fold PROJECT [--method mass-spring|isometric] [--no-feature-guidance] [--animate DIR]\n"
+    "  States M's area against P's and the gain a shrink into P would give, then folds with --method, by default\n"
+    "  the project's (isometric when fold.keep_walking_length is on, as for projects of paths; else mass-spring).\n"
     "  Computes the sensitivity of every mass from the baked feature map, folds the navigation mesh into the\n"
     "  physical space with and without feature guidance, and writes PROJECT.d/folded_navmesh.obj (M' of the\n"
     "  feature-guided run, or of the unguided one with --no-feature-guidance) and PROJECT.d/fold.json.\n"
     "  Prints the path-distortion summary (the paper's Table 1) for both runs.\n"
     "  --method isometric folds with the SAM-style isometric baseline instead of the mass-spring system (a\n"
     "  re-implementation; feature guidance then weights each quad's distortion by its sensitivity level).\n"
+
     "  --animate DIR writes top-view PNG frames of the chosen run as it folds (masses coloured by level, P drawn;\n"
     "  mass-spring only).\n";
 
@@ -71,14 +75,21 @@ int runFold(int argc, char** argv) {
         return 0;
     }
     if (args.positional().size() != 1) throw UsageError("fold needs exactly one PROJECT");
-    FoldMethod method = FoldMethod::MassSpring;
+    const Project project = loadProject(args.positional()[0]);
+    FoldMethod method = projectFoldMethod(project.fold);
     if (auto name = args.value("method")) {
         if (*name != toString(FoldMethod::MassSpring) && *name != toString(FoldMethod::Isometric))
             throw UsageError("--method must be mass-spring or isometric, not '" + *name + "'");
         method = parseFoldMethod(*name);
     }
     if (method != FoldMethod::MassSpring && args.value("animate")) throw UsageError("--animate is for the mass-spring method");
-    const Project project = loadProject(args.positional()[0]);
+    {
+        const NavMesh navmesh = NavMesh::load(project.navmeshPath());
+        std::printf("%s\n", describeRoomFit(estimateRoomFit(navmesh.walkableArea(), navmesh.boundaryLength(), project.space, project.evaluation),
+                                            project.evaluation).c_str());
+        std::printf("folding with the %s method%s\n", toString(method),
+                    args.value("method") ? "" : " (the project's fold.keep_walking_length)");
+    }
     StageConsole context;
     InterruptGuard interrupt;
     const FoldStageResult result = foldProject(project, !args.flag("no-feature-guidance"), method, context);

@@ -12,6 +12,8 @@
 #include "foldvr/gltf_loader.h"
 #include "foldvr/navmesh.h"
 #include "foldvr/project.h"
+#include "foldvr/room_fit.h"
+#include "foldvr/fold_stage.h"
 
 namespace foldvr::cli {
 namespace {
@@ -60,6 +62,9 @@ int infoProject(const std::string& path) {
     std::printf("scene: %s\n%s", project.scenePath().c_str(), formatSceneStatistics(scene.statistics()).c_str());
     const NavMesh navmesh = NavMesh::load(project.navmeshPath());
     std::printf("navigation mesh: %s\n%s", project.navmeshPath().c_str(), formatNavMeshStatistics(navmesh).c_str());
+    std::printf("room fit: %s\n", describeRoomFit(estimateRoomFit(navmesh.walkableArea(), navmesh.boundaryLength(), project.space, project.evaluation),
+                                                  project.evaluation).c_str());
+    std::printf("folding method: %s\n", toString(projectFoldMethod(project.fold)));
     const DerivedResults results(project);
     std::printf("derived results: %s\n", results.folder().c_str());
     for (Stage s : {Stage::Bake, Stage::Fold, Stage::Walk, Stage::Evaluate})

@@ -15,12 +15,16 @@ namespace {
 
 const char* kHelp =
     "usage: foldvr navmesh SCENE --out F.obj [--cell M] [--eye-height M] [--clearance M] [--max-slope DEG]\n"
-    "                      [--step M] [--floor Y]\n"
+    "                      [--step M] [--floor Y] [--paths [--width M]]\n"
     "  Generates a quad navigation mesh over the scene's walkable floor: a grid of --cell metre quads (default 1)\n"
     "  kept where an upward-facing surface no steeper than --max-slope (default 30) lies within --step (default\n"
     "  0.25 m) of the floor height with --clearance (default 2 m, at least --eye-height, default 1.6) of head room,\n"
     "  the largest connected piece. The floor height is --floor, or the level where most cells stand under a\n"
-    "  ceiling. The result is validated like any navigation mesh and written atomically.\n";
+    "  ceiling. The result is validated like any navigation mesh and written atomically.\n"
+    "  --paths generates a path network instead: the skeleton of the walkable floor (sampled at a third of the\n"
+    "  cell), pruned of spurs shorter than --width (default 1.5 m), widened to --width, as quads of --cell metres\n"
+    "  (default and most: half the width). Whole floors cannot be folded into a small room without shrinking\n"
+    "  every step; paths can (docs/method.md \"Path networks\").\n";
 
 class NavMeshConsole : public ConsoleContext {
 public:
@@ -38,7 +42,7 @@ private:
 
 int runNavMesh(int argc, char** argv) {
     Arguments args(argc, argv, 1, {{"help", false}, {"out", true}, {"cell", true}, {"eye-height", true},
-                                   {"clearance", true}, {"max-slope", true}, {"step", true}, {"floor", true}});
+                                   {"clearance", true}, {"max-slope", true}, {"step", true}, {"floor", true}, {"paths", false}, {"width", true}});
     if (args.flag("help")) {
         std::fputs(kHelp, stdout);
         return 0;
@@ -52,11 +56,27 @@ int runNavMesh(int argc, char** argv) {
     p.maxSlopeDegrees = args.number("max-slope").value_or(p.maxSlopeDegrees);
     p.stepTolerance = args.number("step").value_or(p.stepTolerance);
     p.floorHeight = args.number("floor").value_or(p.floorHeight);
+    const bool paths = args.flag("paths");
+    PathNetworkParameters pathParameters;
+    pathParameters.width = args.number("width").value_or(pathParameters.width);
+    if (!paths && args.value("width")) throw UsageError("--width is for --paths");
+    if (paths) p.cellSize = args.number("cell").value_or(0.5 * pathParameters.width);
     NavMeshConsole context;
     GltfLoadOptions geometryOnly;
     geometryOnly.loadImages = false;
     const Scene scene = loadGltf(scenePath, context, geometryOnly);
     InterruptGuard interrupt;
+    if (paths) {
+        const GeneratedPathNetwork network = generatePathNetwork(scene, p, pathParameters, scenePath, context);
+        context.done();
+        const NavMesh mesh = NavMesh::fromRaw(network.navmesh.mesh, out);
+        mesh.save(out);
+        std::printf("floor at y = %.3f m, %.1f m^2 of it under quads of %.2f m; skeleton %.1f m after pruning %zu spurs "
+                    "shorter than %.2f m; paths %.2f m wide: %zu quads, %.1f m^2; wrote %s\n",
+                    network.navmesh.floorHeight, network.floorArea, p.cellSize, network.skeletonLength,
+                    network.spursPruned, pathParameters.width, pathParameters.width, network.navmesh.keptCells, mesh.walkableArea(), out.c_str());
+        return 0;
+    }
     const GeneratedNavMesh generated = generateNavMesh(scene, p, scenePath, context);
     context.done();
     const NavMesh mesh = NavMesh::fromRaw(generated.mesh, out);

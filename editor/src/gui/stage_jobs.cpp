@@ -32,7 +32,7 @@ void StageJobs::startBake(const Project& project) {
 void StageJobs::startFold(const Project& project) {
     const Project copy = project;
     start("fold", [copy](Context& context) {
-        const FoldStageResult result = foldProject(copy, true, FoldMethod::MassSpring, context);
+        const FoldStageResult result = foldProject(copy, true, projectFoldMethod(copy.fold), context);
         const FoldRun& run = result.chosen();
         char line[256];
         std::snprintf(line, sizeof line, "%s: avg angle change %.2f deg with FG, %.2f without; solver %.1f s",

@@ -1,0 +1,45 @@
+#include "foldvr/room_fit.h"
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+
+namespace foldvr {
+
+RoomFit estimateRoomFit(double navmeshArea, double navmeshBoundaryLength, const PhysicalSpace& space,
+                        const EvaluationParameters& thresholds) {
+    RoomFit fit;
+    fit.navmeshArea = navmeshArea;
+    fit.spaceArea = space.area();
+    fit.uniformShrinkGain = fit.spaceArea > 0.0 ? std::sqrt(navmeshArea / fit.spaceArea) : 0.0;
+    fit.meanWidth = navmeshBoundaryLength > 0.0 ? 2.0 * navmeshArea / navmeshBoundaryLength : 0.0;
+    const double side = std::min(space.width, space.depth);
+    fit.shrinks = fit.uniformShrinkGain > thresholds.gainHigh && fit.meanWidth >= 0.5 * side;
+    // r / (r - w/2) <= high and r / (r + w/2) >= low give w <= 2 r c with c the smaller of 1 - 1/high and
+    // 1/low - 1; with r = (s - w) / 2 that is w <= c s / (1 + c).
+    const double c = std::max(0.0, std::min(1.0 - 1.0 / thresholds.gainHigh, 1.0 / thresholds.gainLow - 1.0));
+    fit.widestPathForTurns = c * side / (1.0 + c);
+    return fit;
+}
+
+std::string describeRoomFit(const RoomFit& fit, const EvaluationParameters& thresholds) {
+    char line[512];
+    std::snprintf(line, sizeof line,
+                  "M has %.1f m^2 (mean width %.2f m) for %.1f m^2 of P: folded without overlap every step would "
+                  "have a gain of %.2f (sqrt of the area ratio); paths up to %.2f m wide can U-turn in this room with "
+                  "gains in [%.2f, %.2f]",
+                  fit.navmeshArea, fit.meanWidth, fit.spaceArea, fit.uniformShrinkGain, fit.widestPathForTurns,
+                  thresholds.gainLow, thresholds.gainHigh);
+    std::string text = line;
+    if (fit.shrinks)
+        text += ". This is a floor, not paths: it can only be shrunk into P. Draw paths (foldvr navmesh --paths) or "
+                "use a larger room to walk it at gain ~1";
+    else if (fit.uniformShrinkGain > thresholds.gainHigh)
+        text += ". These are paths: folded with overlaps in P (fold.keep_walking_length) they keep more of their "
+                "length than a shrink";
+    else
+        text += ". M fits P without shrinking";
+    return text;
+}
+
+}  // namespace foldvr

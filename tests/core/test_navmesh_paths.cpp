@@ -1,0 +1,118 @@
+// Path networks from the walkable floor: the middle of a hall, loops around a pillar, spurs pruned by the width.
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+#include "foldvr/context.h"
+#include "foldvr/errors.h"
+#include "foldvr/navmesh.h"
+#include "foldvr/navmesh_autogen.h"
+#include "scene_builders.h"
+
+namespace foldvr {
+namespace {
+
+using test::addQuad;
+
+void addBox(Scene& s, glm::vec3 lo, glm::vec3 hi) {
+    const glm::vec3 c = 0.5f * (lo + hi), h = 0.5f * (hi - lo);
+    addQuad(s, c + glm::vec3(0, h.y, 0), {h.x, 0, 0}, {0, 0, -h.z});
+    addQuad(s, c - glm::vec3(0, h.y, 0), {h.x, 0, 0}, {0, 0, h.z});
+    addQuad(s, c + glm::vec3(h.x, 0, 0), {0, 0, -h.z}, {0, h.y, 0});
+    addQuad(s, c - glm::vec3(h.x, 0, 0), {0, 0, h.z}, {0, h.y, 0});
+    addQuad(s, c + glm::vec3(0, 0, h.z), {h.x, 0, 0}, {0, h.y, 0});
+    addQuad(s, c - glm::vec3(0, 0, h.z), {-h.x, 0, 0}, {0, h.y, 0});
+}
+
+// A hall from (0, 0) to (w, d) in the top view: floor, ceiling at 3 m, walls of 0.2 m inside the outline.
+Scene hall(float w, float d) {
+    Scene s;
+    addQuad(s, {w / 2, 0, d / 2}, {w / 2, 0, 0}, {0, 0, -d / 2});
+    addQuad(s, {w / 2, 3, d / 2}, {w / 2, 0, 0}, {0, 0, d / 2});
+    addBox(s, {0, 0, 0}, {w, 3, 0.2f});
+    addBox(s, {0, 0, d - 0.2f}, {w, 3, d});
+    addBox(s, {0, 0, 0}, {0.2f, 3, d});
+    addBox(s, {w - 0.2f, 0, 0}, {w, 3, d});
+    return s;
+}
+
+GeneratedPathNetwork paths(const Scene& scene, double width, double cell) {
+    RecordingContext context;
+    NavMeshGenerationParameters p;
+    p.cellSize = cell;
+    PathNetworkParameters network;
+    network.width = width;
+    return generatePathNetwork(scene, p, network, "hall.gltf", context);
+}
+
+TEST(NavMeshPaths, AHallGivesAPathAlongItsMiddleNotTheWholeFloor) {
+    const Scene scene = hall(24, 6);
+    const GeneratedPathNetwork g = paths(scene, 1.5, 0.5);
+    const NavMesh mesh = NavMesh::fromRaw(g.navmesh.mesh, "generated");  // valid or throws
+    // Along the hall's middle third every quad is near its centre line z = 3: within half the width and a cell.
+    size_t middle = 0;
+    for (size_t f = 0; f < mesh.faceCount(); ++f) {
+        const glm::dvec2 c = mesh.faceCentroid(int(f));
+        if (c.x < 8 || c.x > 16) continue;
+        ++middle;
+        EXPECT_LE(std::abs(c.y - 3.0), 0.75 + 0.5) << "quad at " << c.x << ", " << c.y;
+    }
+    // 8 m of a 1.5 m path is 12 m^2: 48 quads of 0.25 m^2, give or take a row of the grid.
+    EXPECT_NEAR(double(middle) * 0.25, 12.0, 4.0);
+    EXPECT_LT(mesh.walkableArea(), 0.5 * g.floorArea);
+    EXPECT_GT(g.skeletonLength, 24.0 - 6.0 - 1.0);  // the middle line, at least
+}
+
+TEST(NavMeshPaths, APillarGivesALoopAroundIt) {
+    Scene scene = hall(12, 12);
+    addBox(scene, {4, 0, 4}, {8, 3, 8});  // a 4 x 4 m pillar in the middle: the floor is a ring 3.8 m wide
+    const GeneratedPathNetwork g = paths(scene, 1.5, 0.5);
+    const NavMesh mesh = NavMesh::fromRaw(g.navmesh.mesh, "generated");
+    bool west = false, east = false, north = false, south = false;
+    for (size_t f = 0; f < mesh.faceCount(); ++f) {
+        const glm::dvec2 c = mesh.faceCentroid(int(f));
+        EXPECT_FALSE(c.x > 4 && c.x < 8 && c.y > 4 && c.y < 8) << "a quad inside the pillar at " << c.x << ", " << c.y;
+        west |= c.x < 4 && c.y > 5 && c.y < 7;
+        east |= c.x > 8 && c.y > 5 && c.y < 7;
+        north |= c.y < 4 && c.x > 5 && c.x < 7;
+        south |= c.y > 8 && c.x > 5 && c.x < 7;
+    }
+    EXPECT_TRUE(west && east && north && south) << "the loop is broken";
+    // A ring's boundary: the outer and the inner outline, each about the loop's length.
+    EXPECT_GT(mesh.boundaryLength(), 2.0 * 4 * 4.0);
+}
+
+TEST(NavMeshPaths, ASpurShorterThanTheWidthIsPruned) {
+    // A 2.6 m wide corridor (z from 0.2 to 2.8) with a 1.2 m x 1.2 m niche in its side wall, halfway along.
+    Scene withNiche = hall(20, 4.2f);
+    addBox(withNiche, {0, 0, 3 - 0.2f}, {9.4f, 3, 4.2f});
+    addBox(withNiche, {10.6f, 0, 3 - 0.2f}, {20, 3, 4.2f});
+    const auto reachesNiche = [](const GeneratedPathNetwork& g) {
+        const NavMesh mesh = NavMesh::fromRaw(g.navmesh.mesh, "generated");
+        for (size_t f = 0; f < mesh.faceCount(); ++f)
+            if (mesh.faceCentroid(int(f)).y > 3.4) return true;
+        return false;
+    };
+    // The niche's spur runs from the corridor's middle (z = 1.5) to about 0.6 m short of the niche's end (z = 4):
+    // about 1.9 m. Quads beyond z = 3.4 are more than half a 3 m width from the corridor's middle.
+    const GeneratedPathNetwork wide = paths(withNiche, 3.0, 0.5);
+    const GeneratedPathNetwork narrow = paths(withNiche, 1.0, 0.5);
+    EXPECT_GT(wide.spursPruned, 0u);
+    EXPECT_FALSE(reachesNiche(wide)) << "a 1.9 m spur is shorter than a 3 m width";
+    EXPECT_TRUE(reachesNiche(narrow)) << "a 1.9 m spur is longer than a 1 m width";
+}
+
+TEST(NavMeshPaths, QuadsWiderThanHalfThePathAreRefusedNamingTheScene) {
+    const Scene scene = hall(10, 4);
+    try {
+        paths(scene, 1.5, 1.0);
+        FAIL() << "1 m quads on a 1.5 m path";
+    } catch (const InputError& e) {
+        EXPECT_NE(std::string(e.what()).find("hall.gltf"), std::string::npos) << e.what();
+        EXPECT_NE(std::string(e.what()).find("two quads across"), std::string::npos) << e.what();
+    }
+    EXPECT_THROW(paths(scene, 0.1, 0.05), InputError);  // narrower than a person
+}
+
+}  // namespace
+}  // namespace foldvr

@@ -1,0 +1,54 @@
+// What to expect before folding: the uniform-shrink gain, the mean width, floors told from paths.
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+#include "foldvr/room_fit.h"
+
+namespace foldvr {
+namespace {
+
+TEST(RoomFit, AFloorOfFourTimesTheRoomShrinksByTwo) {
+    PhysicalSpace room;  // 4 x 4 m
+    // A 8 x 8 m floor: 64 m^2 of M, 32 m of outline, mean width 4 m.
+    const RoomFit fit = estimateRoomFit(64.0, 32.0, room, EvaluationParameters{});
+    EXPECT_DOUBLE_EQ(fit.uniformShrinkGain, 2.0);
+    EXPECT_DOUBLE_EQ(fit.meanWidth, 4.0);
+    EXPECT_TRUE(fit.shrinks);
+    EXPECT_NE(describeRoomFit(fit, EvaluationParameters{}).find("--paths"), std::string::npos);
+}
+
+TEST(RoomFit, PathsOfTheSameAreaAreNotAFloor) {
+    PhysicalSpace room;
+    // 64 m^2 as a 1.5 m wide strip: 42.7 m long, outline 2 x (42.7 + 1.5).
+    const double length = 64.0 / 1.5;
+    const RoomFit fit = estimateRoomFit(64.0, 2.0 * (length + 1.5), room, EvaluationParameters{});
+    EXPECT_DOUBLE_EQ(fit.uniformShrinkGain, 2.0);
+    EXPECT_NEAR(fit.meanWidth, 1.5, 0.06);
+    EXPECT_FALSE(fit.shrinks);
+}
+
+TEST(RoomFit, TheWidestPathForTurnsKeepsBothEdgesInsideTheThresholds) {
+    PhysicalSpace room;
+    room.width = 6.0;  // the shorter side (4 m) bounds the U-turn
+    const EvaluationParameters t;
+    const RoomFit fit = estimateRoomFit(10.0, 20.0, room, t);
+    const double w = fit.widestPathForTurns, r = (4.0 - w) / 2.0;
+    EXPECT_GT(w, 0.0);
+    // At that width one edge sits on its threshold and the other inside.
+    const double inner = r / (r - w / 2), outer = r / (r + w / 2);
+    EXPECT_LE(inner, t.gainHigh + 1e-12);
+    EXPECT_GE(outer, t.gainLow - 1e-12);
+    EXPECT_TRUE(std::abs(inner - t.gainHigh) < 1e-9 || std::abs(outer - t.gainLow) < 1e-9);
+}
+
+TEST(RoomFit, AMeshThatFitsNeedsNoHint) {
+    PhysicalSpace room;
+    const RoomFit fit = estimateRoomFit(9.0, 12.0, room, EvaluationParameters{});
+    EXPECT_FALSE(fit.shrinks);
+    EXPECT_LT(fit.uniformShrinkGain, 1.0);
+    EXPECT_NE(describeRoomFit(fit, EvaluationParameters{}).find("fits P"), std::string::npos);
+}
+
+}  // namespace
+}  // namespace foldvr
