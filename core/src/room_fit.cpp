@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <map>
 
 namespace foldvr {
 
@@ -20,6 +21,28 @@ RoomFit estimateRoomFit(double navmeshArea, double navmeshBoundaryLength, const 
     const double c = std::max(0.0, std::min(1.0 - 1.0 / thresholds.gainHigh, 1.0 / thresholds.gainLow - 1.0));
     fit.widestPathForTurns = c * side / (1.0 + c);
     return fit;
+}
+
+RoomFit estimateRoomFit(const RawPolygonMesh& mesh, const PhysicalSpace& space, const EvaluationParameters& thresholds) {
+    double area = 0.0, boundary = 0.0;
+    std::map<std::pair<int, int>, int> uses;
+    const auto valid = [&](int v) { return v >= 0 && size_t(v) < mesh.vertices.size(); };
+    for (const std::vector<int>& face : mesh.faces) {
+        double twiceArea = 0.0;
+        for (size_t i = 0; i < face.size(); ++i) {
+            const int a = face[i], b = face[(i + 1) % face.size()];
+            if (!valid(a) || !valid(b)) continue;
+            twiceArea += mesh.vertices[size_t(a)].x * mesh.vertices[size_t(b)].z - mesh.vertices[size_t(b)].x * mesh.vertices[size_t(a)].z;
+            ++uses[{std::min(a, b), std::max(a, b)}];
+        }
+        area += 0.5 * std::abs(twiceArea);
+    }
+    for (const auto& [edge, count] : uses)
+        if (count == 1) {
+            const glm::dvec3 d = mesh.vertices[size_t(edge.second)] - mesh.vertices[size_t(edge.first)];
+            boundary += std::hypot(d.x, d.z);
+        }
+    return estimateRoomFit(area, boundary, space, thresholds);
 }
 
 std::string describeRoomFit(const RoomFit& fit, const EvaluationParameters& thresholds) {

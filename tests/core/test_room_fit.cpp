@@ -50,5 +50,15 @@ TEST(RoomFit, AMeshThatFitsNeedsNoHint) {
     EXPECT_NE(describeRoomFit(fit, EvaluationParameters{}).find("fits P"), std::string::npos);
 }
 
+TEST(RoomFit, AnEditedMeshIsMeasuredFromItsFaces) {
+    // A 3 x 1 strip of unit quads: area 3, outline 8, mean width 0.75.
+    RawPolygonMesh strip;
+    for (int i = 0; i <= 3; ++i) strip.vertices.push_back({double(i), 0.0, 0.0}), strip.vertices.push_back({double(i), 0.0, 1.0});
+    for (int i = 0; i < 3; ++i) strip.faces.push_back({2 * i, 2 * i + 1, 2 * i + 3, 2 * i + 2});
+    const RoomFit fit = estimateRoomFit(strip, PhysicalSpace{}, EvaluationParameters{});
+    EXPECT_DOUBLE_EQ(fit.navmeshArea, 3.0);
+    EXPECT_DOUBLE_EQ(fit.meanWidth, 0.75);
+}
+
 }  // namespace
 }  // namespace foldvr

@@ -5,6 +5,7 @@
 // where they are far apart along M, can fold at gain 1.
 #include <string>
 
+#include "foldvr/navmesh.h"
 #include "foldvr/parameters.h"
 #include "foldvr/physical_space.h"
 
@@ -27,6 +28,10 @@ struct RoomFit {
 
 RoomFit estimateRoomFit(double navmeshArea, double navmeshBoundaryLength, const PhysicalSpace& space,
                         const EvaluationParameters& thresholds);
+
+// The same from a mesh being edited (not yet validated): top-view area by the shoelace formula, boundary = the
+// edges used by one face.
+RoomFit estimateRoomFit(const RawPolygonMesh& mesh, const PhysicalSpace& space, const EvaluationParameters& thresholds);
 
 // One line for the designer: the areas, the gain a shrink gives, and (when it shrinks) what to do about it.
 std::string describeRoomFit(const RoomFit& fit, const EvaluationParameters& thresholds);

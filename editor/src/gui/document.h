@@ -50,6 +50,8 @@ struct Document {
     // The status of each derived result for the project as edited (unsaved parameter changes included), worked out
     // again only when the project changes: it reads the stamp files.
     std::string statusOfJson;
+    long long roomFitRevision = -1;  // navmesh revision the room fit line was computed for
+    std::string roomFit;
     std::string resultStatus;
     // Autosave: when the edits were last written to the side file (or the document became dirty).
     std::chrono::steady_clock::time_point lastAutosave = std::chrono::steady_clock::now();

@@ -25,6 +25,8 @@
 #include "foldvr/navmesh_edit.h"
 #include "foldvr/derived_results.h"
 #include "foldvr/project.h"
+#include "foldvr/room_fit.h"
+#include "foldvr/fold_stage.h"
 #include "foldvr/project_history.h"
 #include "foldvr/render/gl_context.h"
 #include "foldvr/render/scene_renderer.h"
@@ -226,8 +228,11 @@ void drawSidePanel(Document* doc, LogContext& log, TopViewPanel& topView, Genera
             ImGui::SetTooltip("%s (Ctrl+Y, Ctrl+Shift+Z)", stepName(nextRedo, true).c_str());
         generate.draw(doc->scene, doc->project.scene, doc->navmesh);
         ImGui::Text("Physical space: %.1f x %.1f m", doc->project.space.width, doc->project.space.depth);
-        if (const std::string json = projectToJson(doc->project); json != doc->statusOfJson) {
+        if (const std::string json = projectToJson(doc->project); json != doc->statusOfJson || doc->roomFitRevision != doc->navmesh.revision()) {
             doc->statusOfJson = json;
+            doc->roomFitRevision = doc->navmesh.revision();
+            const RoomFit fit = estimateRoomFit(mesh, doc->project.space, doc->project.evaluation);
+            doc->roomFit = describeRoomFit(fit, doc->project.evaluation) + "; folding: " + toString(projectFoldMethod(doc->project.fold));
             doc->resultStatus.clear();
             const DerivedResults results(doc->project);
             for (const Stage stage : {Stage::Bake, Stage::Fold}) {
@@ -236,6 +241,7 @@ void drawSidePanel(Document* doc, LogContext& log, TopViewPanel& topView, Genera
                                      (status == ResultStatus::Fresh ? "fresh" : status == ResultStatus::Stale ? "stale" : "missing");
             }
         }
+        ImGui::TextWrapped("Room fit: %s", doc->roomFit.c_str());
         ImGui::TextWrapped("Results: %s", doc->resultStatus.c_str());
         if (ImGui::IsItemHovered())
             ImGui::SetTooltip("stale: an input or parameter changed since the result was made (the navigation mesh as saved)");

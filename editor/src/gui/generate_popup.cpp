@@ -15,6 +15,16 @@ void GeneratePopup::draw(const Scene& scene, const std::string& sceneName, NavMe
     if (ImGui::IsItemHovered()) ImGui::SetTooltip("replace the navigation mesh by quads over the scene's walkable floor (undoable)");
     if (!ImGui::BeginPopup("generate")) return;
     NavMeshGenerationParameters& p = parameters_;
+    PathNetworkParameters& paths = pathParameters_;
+    ImGui::Checkbox("paths, not the whole floor", &paths_);
+    if (ImGui::IsItemHovered())
+        ImGui::SetTooltip("the floor's skeleton widened to the path width: paths can be folded into a small room at gain ~1,\n"
+                          "a whole floor only shrunk (docs/method.md \"Path networks\")");
+    if (paths_) {
+        ImGui::SetNextItemWidth(120);
+        ImGui::InputDouble("path width (m)", &paths.width, 0.25, 0.5, "%.2f");
+        if (p.cellSize > 0.5 * paths.width) p.cellSize = 0.5 * paths.width;  // two quads across at least
+    }
     ImGui::SetNextItemWidth(120);
     ImGui::InputDouble("cell size (m)", &p.cellSize, 0.25, 1.0, "%.2f");
     ImGui::SetNextItemWidth(120);
@@ -26,6 +36,19 @@ void GeneratePopup::draw(const Scene& scene, const std::string& sceneName, NavMe
     if (ImGui::Button("Generate")) {
         try {
             RecordingContext quiet;
+            if (paths_) {
+                const GeneratedPathNetwork g = generatePathNetwork(scene, p, paths, sceneName, quiet);
+                doc.execute(replaceMesh(g.navmesh.mesh, "Generate paths"));
+                char line[256];
+                std::snprintf(line, sizeof line,
+                              "generated %zu quads along %.1f m of %.2f m wide paths (Ctrl+Z restores the previous mesh); "
+                              "fold.keep_walking_length folds them keeping length",
+                              g.navmesh.keptCells, g.skeletonLength, paths.width);
+                log_(line);
+                ImGui::CloseCurrentPopup();
+                ImGui::EndPopup();
+                return;
+            }
             const GeneratedNavMesh g = generateNavMesh(scene, p, sceneName, quiet);
             doc.execute(replaceMesh(g.mesh, "Generate from floor"));
             char line[160];

@@ -1,6 +1,7 @@
 #pragma once
 // "Generate from floor": the navigation mesh generated from the scene's walkable floor (navmesh_autogen.h) with the
-// designer's cell size, head room and slope, replacing the mesh as one undoable edit.
+// designer's cell size, head room and slope, or a path network of the floor (generatePathNetwork), replacing the
+// mesh as one undoable edit.
 #include <functional>
 #include <string>
 
@@ -19,6 +20,8 @@ public:
 private:
     std::function<void(const std::string&)> log_;
     NavMeshGenerationParameters parameters_;
+    PathNetworkParameters pathParameters_;
+    bool paths_ = false;
 };
 
 }  // namespace foldvr::gui
