@@ -1,5 +1,5 @@
 /* A minimal use of the FoldVR runtime (docs/integration.md): open a package, then per frame track the user, choose
- * the triangles to draw and refresh the feature buffer, as an engine would. Here the "user" walks 1 m from the
+ * the triangles to draw, refresh the feature buffer and the fog's distances, as an engine would. Here the "user" walks 1 m from the
  * physical image of quad 0's centre toward the middle of the room, and each frame is printed instead of drawn.
  * Build: cc minimal_player.c -lfoldvr_runtime -lfoldvr_shaders -lstdc++ -lm */
 #include <math.h>
@@ -20,8 +20,9 @@ int main(int argc, char** argv) {
     }
     foldvr_render_parameters parameters;
     foldvr_package_render_parameters(package, &parameters);
-    printf("package: %zu quads, %zu scene triangles, geodesic radius %.1f m\n", foldvr_package_quad_count(package),
-           foldvr_package_triangle_count(package), parameters.geodesic_radius);
+    printf("package: %zu quads, %zu scene triangles, geodesic radius %.1f m, fog from %.1f to %.1f m\n",
+           foldvr_package_quad_count(package), foldvr_package_triangle_count(package), parameters.geodesic_radius,
+           parameters.fog_start, parameters.fog_end);
 
     /* Where the user starts: quad 0's centre, seen in the room. */
     float start_virtual[2], physical[2];
@@ -37,6 +38,8 @@ int main(int argc, char** argv) {
     }
     size_t capacity = foldvr_package_triangle_count(package);
     uint32_t* triangles = malloc((capacity > 0 ? capacity : 1) * sizeof *triangles);
+    const size_t quads = foldvr_package_quad_count(package);
+    float* fog = malloc(4 * (quads > 0 ? quads : 1) * sizeof *fog); /* 4 corner distances per quad */
     /* Heading toward the room's middle; yaw 0 looks along -Z, counter-clockwise seen from above. */
     float middle[2] = {0.0f, 0.0f};
     for (int k = 0; k < 4; ++k) {
@@ -57,12 +60,16 @@ int main(int argc, char** argv) {
         foldvr_feature_window_info info;
         foldvr_feature_window_update(window, pose.virtual_xz, 2.0f);
         foldvr_feature_window_get(window, &info);
-        printf("frame %d: physical (%.3f, %.3f) -> quad %d virtual (%.3f, %.3f) yaw %.1f, %zu triangles, TB %d x %d\n", frame,
-               physical[0], physical[1], pose.quad, pose.virtual_xz[0], pose.virtual_xz[1], pose.virtual_yaw_degrees, count,
-               info.width, info.height);
+        /* 4. The fog: distances along M to every quad's corners, read per vertex by foldvrDistanceAlongMesh. */
+        foldvr_fog_corner_distances(package, pose.quad, pose.virtual_xz, fog, quads);
+        printf("frame %d: physical (%.3f, %.3f) -> quad %d virtual (%.3f, %.3f) yaw %.1f, %zu triangles, TB %d x %d, "
+               "quad 0 corner at %.2f m\n",
+               frame, physical[0], physical[1], pose.quad, pose.virtual_xz[0], pose.virtual_xz[1], pose.virtual_yaw_degrees,
+               count, info.width, info.height, fog[0]);
         physical[0] += 0.1f * dx; /* 10 cm forward */
         physical[1] += 0.1f * dz;
     }
+    free(fog);
     free(triangles);
     foldvr_feature_window_destroy(window);
     foldvr_tracker_destroy(tracker);

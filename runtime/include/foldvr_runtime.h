@@ -51,6 +51,11 @@ typedef struct foldvr_render_parameters {
     float floor_height;    /* y of the navigation mesh */
     int refinement;        /* 0: draw with the global step alone (p') */
     float space_xz[8];     /* the physical space's 4 corners, counter-clockwise */
+    /* The fog (docs/method.md "Draw radius and fog"): a face is clear before fog_start metres along M from the user
+     * and all fog_grey from fog_end, which lies inside geodesic_radius, so what the radius cuts has faded. Pass
+     * both to foldvrFog (foldvr_redirection_glsl); fog_start == fog_end: no fog. */
+    float fog_start, fog_end; /* metres along M */
+    float fog_grey;           /* grey level of the fog colour, 0-1 */
 } foldvr_render_parameters;
 foldvr_status foldvr_package_render_parameters(const foldvr_package* package, foldvr_render_parameters* out);
 
@@ -70,6 +75,7 @@ typedef struct foldvr_vertex_attributes {
     float mapped[2];           /* p' */
     float local_max_mapped[2]; /* p'_max */
     float jacobian[4];         /* J at p_max, column-major; all 0 where the vertex keeps p' */
+    float home_st[2];          /* bilinear (s, t) in the home quad, clamped to [0, 1]: where the fog reads */
 } foldvr_vertex_attributes;
 foldvr_status foldvr_prepare_vertices(const foldvr_package* package, const float* virtual_xyz, size_t count, int home_quad,
                                       foldvr_vertex_attributes* out);
@@ -87,6 +93,12 @@ foldvr_status foldvr_tracker_create(const foldvr_package* package, int start_qua
 void foldvr_tracker_destroy(foldvr_tracker* tracker);
 foldvr_status foldvr_tracker_update(foldvr_tracker* tracker, const float physical_xz[2], float physical_yaw_degrees,
                                     foldvr_tracked_pose* out);
+
+/* The fog's input for this frame: for quads 0..capacity-1 of M, the distances along M from the user (at
+ * virtual_xz in quad `quad`) to its 4 corners, 4 floats per quad, capped at fog_end (out of reach reads as all fog).
+ * A vertex's distance is foldvrDistanceAlongMesh(its home quad's 4 values, home_st). Returns the quad count. */
+size_t foldvr_fog_corner_distances(const foldvr_package* package, int quad, const float virtual_xz[2], float* distances,
+                                   size_t capacity);
 
 /* The scene's triangles (index / 3 into the baked scene's index buffer) to draw around the user, ascending. Writes
  * at most `capacity` and returns how many there are (call with capacity 0 to size the buffer). */

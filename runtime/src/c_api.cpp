@@ -12,6 +12,7 @@
 #include <glm/trigonometric.hpp>
 
 #include "foldvr/errors.h"
+#include "foldvr/geodesic_quads.h"
 #include "foldvr/loaded_package.h"
 #include "foldvr/tracker.h"
 
@@ -93,7 +94,12 @@ foldvr_status foldvr_package_render_parameters(const foldvr_package* p, foldvr_r
         out->space_xz[2 * k] = float(info.space[size_t(k)].x);
         out->space_xz[2 * k + 1] = float(info.space[size_t(k)].y);
     }
-    return FOLDVR_OK;
+    return guarded([&] {
+        const foldvr::FogBand band = foldvr::fogBand(p->loaded.mesh(), info.render.geodesicRadius, info.render.fogDistance);
+        out->fog_start = float(band.start);
+        out->fog_end = float(band.end);
+        out->fog_grey = float(info.render.fogGrey);
+    });
 }
 
 foldvr_status foldvr_map_point(const foldvr_package* p, const float v[2], float out[2]) {
@@ -139,7 +145,7 @@ foldvr_status foldvr_prepare_vertices(const foldvr_package* p, const float* in, 
         for (size_t i = 0; i < count; ++i) {
             const foldvr::RedirectedVertex v = p->loaded.prepareVertex({in[3 * i], in[3 * i + 1], in[3 * i + 2]}, {0, 0}, home);
             out[i] = {{v.mapped.x, v.mapped.y}, {v.localMaxMapped.x, v.localMaxMapped.y},
-                      {v.jacobian.x, v.jacobian.y, v.jacobian.z, v.jacobian.w}};
+                      {v.jacobian.x, v.jacobian.y, v.jacobian.z, v.jacobian.w}, {v.homeST.x, v.homeST.y}};
         }
     });
 }
@@ -165,6 +171,26 @@ foldvr_status foldvr_tracker_update(foldvr_tracker* t, const float physical[2], 
         out->on_mesh = r.onMesh ? 1 : 0;
         out->virtual_yaw_degrees = float(foldvr::virtualYawDegrees(t->package->loaded.map(), r.virtualPosition, physicalYaw));
     });
+}
+
+size_t foldvr_fog_corner_distances(const foldvr_package* p, int quad, const float v[2], float* distances, size_t capacity) {
+    if (!p || !v || !validQuad(p, quad) || (capacity > 0 && !distances)) {
+        fail(FOLDVR_ERROR_ARGUMENT, "foldvr_fog_corner_distances: null argument or no such quad");
+        return 0;
+    }
+    const foldvr::QuadMesh& mesh = p->loaded.mesh();
+    const foldvr::RenderParameters& render = p->loaded.package().info.render;
+    std::vector<glm::vec4> corners;
+    const foldvr_status status = guarded([&] {
+        const foldvr::FogBand band = foldvr::fogBand(mesh, render.geodesicRadius, render.fogDistance);
+        // Dijkstra to twice the radius, as the editor does: a drawn quad's far corners still get a distance.
+        corners = foldvr::fogCornerDistances(
+            mesh, foldvr::geodesicVertexDistances(mesh, quad, xz(v), 2.0 * render.geodesicRadius), float(band.end));
+    });
+    if (status != FOLDVR_OK) return 0;
+    for (size_t q = 0; q < corners.size() && q < capacity; ++q)
+        for (int k = 0; k < 4; ++k) distances[4 * q + size_t(k)] = corners[q][k];
+    return corners.size();
 }
 
 size_t foldvr_triangles_near(const foldvr_package* p, int quad, const float v[2], uint32_t* triangles, size_t capacity) {

@@ -2,6 +2,8 @@
 
 #include <algorithm>
 
+#include <glm/common.hpp>
+
 #include "embedded_shaders.h"
 #include "foldvr/geodesic_quads.h"
 
@@ -20,6 +22,8 @@ RedirectedVertex LoadedPackage::prepareVertex(glm::vec3 position, glm::vec2 uv, 
     const glm::dvec2 p(position.x, position.z);
     const int anchor = map_->mapFromQuad(homeQuad, p);
     v.mapped = glm::vec2(map_->mapFrom(anchor, p));
+    // Where the fog reads the distance along M (redirect_vertex.h), as the editor's redirected scene does.
+    v.homeST = glm::vec2(glm::clamp(bezier::invertBilinear(package_.mesh.corners(homeQuad), p), 0.0, 1.0));
     const FeatureBuffer& tb = package_.featureBuffer;
     if (tb.width <= 0 || tb.height <= 0) return v;
     const glm::dvec2 pMax(tb.localMax[tb.texelAt(p)]);

@@ -47,6 +47,8 @@ std::string encodeInfo(const PackageInfo& info) {
                      r.fieldOfViewDegrees})
         w.put(v);
     w.put(std::uint32_t(r.refinement ? 1 : 0));
+    w.put(r.fogDistance);
+    w.put(r.fogGrey);
     for (const glm::dvec2& c : info.space) w.put(c);
     w.put(info.eyeHeight);
     w.put(info.walkSpeed);
@@ -63,6 +65,8 @@ PackageInfo decodeInfo(ByteReader r) {
                       &p.fieldOfViewDegrees})
         *v = r.get<double>();
     p.refinement = r.get<std::uint32_t>() != 0;
+    p.fogDistance = r.get<double>();
+    p.fogGrey = r.get<double>();
     for (glm::dvec2& c : info.space) c = r.get<glm::dvec2>();
     info.eyeHeight = r.get<double>();
     info.walkSpeed = r.get<double>();
@@ -74,7 +78,7 @@ PackageInfo decodeInfo(ByteReader r) {
     auto in = [](double v, double lo, double hi) { return std::isfinite(v) && v >= lo && v <= hi; };
     if (!(in(p.rMin, 0, 10) && in(p.rMax, 0, 10) && p.rMax > p.rMin && in(p.sMax, 1, 10) && in(p.epsilon, 0.001, 1) &&
           in(p.localMaxWindow, 0.05, 10) && in(p.featureBufferTexelsPerMetre, 1, 200) && in(p.geodesicRadius, 0.5, 1000) &&
-          in(p.fieldOfViewDegrees, 10, 170) && in(info.eyeHeight, 0.1, 3) && in(info.walkSpeed, 0.1, 10) && in(info.walkFrameRate, 1, 240)))
+          in(p.fieldOfViewDegrees, 10, 170) && in(p.fogDistance, 0, 100) && in(p.fogGrey, 0, 1) && in(info.eyeHeight, 0.1, 3) && in(info.walkSpeed, 0.1, 10) && in(info.walkFrameRate, 1, 240)))
         throw InputError(r.source(), "corrupt: a rendering or walking parameter is out of its range");
     for (const glm::dvec2& c : info.space)
         if (!finite(c)) throw InputError(r.source(), "corrupt: a corner of the physical space is not finite");
@@ -279,7 +283,8 @@ std::vector<PackageSection> unpackSections(std::string_view bytes, const std::st
     const auto version = head.get<std::uint32_t>();
     if (version != kPackageFormatVersion)
         throw InputError(source, "package format version " + std::to_string(version) + " is not supported (this FoldVR reads version " +
-                                     std::to_string(kPackageFormatVersion) + "); export it again with this FoldVR");
+                                     std::to_string(kPackageFormatVersion) + "); export it again with this FoldVR: "
+                                     "foldvr export PROJECT --out PACKAGE --update");
     const auto count = head.get<std::uint32_t>();
     if (count == 0 || count > kMaxSections) throw InputError(source, "corrupt: " + std::to_string(count) + " sections");
     struct Entry {

@@ -22,6 +22,14 @@ Tracker::Tracker(const QuadMesh& navmesh, const BezierMap& map, int startQuad) :
     for (size_t f = 0; f < navmesh.quadCount(); ++f) {
         const BezierNet& net = map.netFolded(int(f));
         sizes.push_back(std::min(glm::length(net.p[8] - net.p[0]), glm::length(net.p[6] - net.p[2])));
+        // The largest gain: virtual over folded length of the quad's sides and diagonals.
+        const std::array<glm::dvec2, 4> folded = {net.p[0], net.p[2], net.p[8], net.p[6]};
+        const std::array<glm::dvec2, 4> virt = navmesh.corners(int(f));
+        for (int i = 0; i < 4; ++i)
+            for (int j = i + 1; j < 4; ++j) {
+                const double physical = glm::length(folded[size_t(i)] - folded[size_t(j)]);
+                if (physical > 1e-9) maxGain_ = std::max(maxGain_, glm::length(virt[size_t(i)] - virt[size_t(j)]) / physical);
+            }
     }
     if (!sizes.empty()) {
         std::nth_element(sizes.begin(), sizes.begin() + long(sizes.size() / 2), sizes.end());
@@ -29,11 +37,11 @@ Tracker::Tracker(const QuadMesh& navmesh, const BezierMap& map, int startQuad) :
     }
 }
 
-bool Tracker::invertInQuad(int quad, glm::dvec2 physical, glm::dvec2& st) const {
+bool Tracker::invertInQuad(int quad, glm::dvec2 physical, glm::dvec2& st, const glm::dvec2* guess) const {
     const BezierNet& net = map_.netFolded(quad);
     // The folded patch's corners start Newton close to the answer; the patch is near bilinear within one quad.
     const std::array<glm::dvec2, 4> corners = {net.p[0], net.p[2], net.p[8], net.p[6]};
-    st = bezier::invertBilinear(corners, physical);
+    st = guess ? *guess : bezier::invertBilinear(corners, physical);
     for (int iteration = 0; iteration < 8; ++iteration) {
         const glm::dvec2 r = bezier::evaluate(net, st) - physical;
         const glm::dmat2 j = bezier::derivatives(net, st);
@@ -72,9 +80,11 @@ Tracker::Result Tracker::clampToRings(glm::dvec2 physical, const std::vector<int
             best = d;
             result.quad = f;
             result.virtualPosition = bezier::bilinear(navmesh_.corners(f), st);
+            st_ = st;
         }
     }
     quad_ = result.quad;
+    haveST_ = result.quad >= 0;
     return result;
 }
 
@@ -82,8 +92,11 @@ Tracker::Result Tracker::step(glm::dvec2 physical) {
     glm::dvec2 st;
     const std::vector<int> nearby = rings();
     for (int f : nearby)  // the previous quad wins where M' overlaps itself
-        if (invertInQuad(f, physical, st)) {
+        // In the current quad Newton starts from the last sub-step's (s, t), within a quarter quad of this one.
+        if ((f == quad_ && haveST_ && invertInQuad(f, physical, st, &st_)) || invertInQuad(f, physical, st)) {
             quad_ = f;
+            st_ = st;
+            haveST_ = true;
             Result result;
             result.quad = f;
             result.virtualPosition = bezier::bilinear(navmesh_.corners(f), glm::clamp(st, 0.0, 1.0));
@@ -99,12 +112,16 @@ Tracker::Result Tracker::update(glm::dvec2 physical) {
         placed_ = true;
         lastPhysical_ = physical;
         Result near = step(physical);
+        reported_ = near.virtualPosition;
         if (near.onMesh) return near;
         glm::dvec2 st;
         for (int f = 0; f < int(navmesh_.quadCount()); ++f)
             if (invertInQuad(f, physical, st)) {
                 quad_ = f;
-                return step(physical);
+                haveST_ = false;
+                const Result placed = step(physical);
+                reported_ = placed.virtualPosition;
+                return placed;
             }
         return near;
     }
@@ -115,6 +132,14 @@ Tracker::Result Tracker::update(glm::dvec2 physical) {
     const int count = std::max(1, int(std::ceil(length / subStep_)));
     Result result;
     for (int k = 1; k <= count; ++k) result = step(from + (physical - from) * (double(k) / count));
+    // Held off M', the closest point of the nearby patches can switch between patches, and stepping back on can
+    // land away from it: the reported position moves at most length x the largest gain, so it never jumps; it
+    // catches up with the inverse within a few steps.
+    const glm::dvec2 target = result.virtualPosition;
+    const glm::dvec2 move = target - reported_;
+    const double allowed = length * maxGain_;
+    result.virtualPosition = glm::length(move) > allowed ? reported_ + move * (allowed / glm::length(move)) : target;
+    reported_ = result.virtualPosition;
     return result;
 }
 

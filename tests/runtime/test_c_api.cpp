@@ -3,6 +3,7 @@
 #include <cmath>
 #include <cstring>
 #include <thread>
+#include <vector>
 
 #include <gtest/gtest.h>
 
@@ -78,6 +79,37 @@ TEST(RuntimeCApi, RefinementOfARigidFoldingIsThatMotion) {
         EXPECT_NEAR(out[2], expected.y, 1e-4);
     }
     foldvr_feature_window_destroy(window);
+}
+
+TEST(RuntimeCApi, TheFogReadsTheDistanceAlongMFromThePackage) {
+    Package p = test::rigidPackage(4, 3, kMotion);
+    p.info.render.geodesicRadius = 3.0;
+    p.info.render.fogDistance = 1.0;
+    p.info.render.fogGrey = 0.4;
+    const OpenPackage open(p);
+    foldvr_render_parameters r;
+    ASSERT_EQ(foldvr_package_render_parameters(open.package, &r), FOLDVR_OK);
+    EXPECT_FLOAT_EQ(r.fog_grey, 0.4f);
+    EXPECT_LT(r.fog_end, 3.0f);  // inside the radius: what it cuts has faded
+    EXPECT_NEAR(r.fog_end - r.fog_start, 1.0f, 1e-6);
+    // The user at the centre of quad 0 of the 4 x 3 grid of unit quads.
+    const float user[2] = {0.5f, 0.5f};
+    ASSERT_EQ(foldvr_fog_corner_distances(open.package, 0, user, nullptr, 0), 12u);
+    std::vector<float> corners(4 * 12);
+    ASSERT_EQ(foldvr_fog_corner_distances(open.package, 0, user, corners.data(), 12), 12u);
+    for (int k = 0; k < 4; ++k) EXPECT_NEAR(corners[size_t(k)], std::sqrt(0.5f), 1e-5);  // quad 0's own corners
+    for (float d : corners) EXPECT_LE(d, r.fog_end);                                      // capped
+    // A vertex of quad 5 (x and z in [1, 2]): its bilinear distance is the straight one within the 8 % of paths
+    // along edges and diagonals, plus the bilinear error over one quad.
+    const float vertex[3] = {1.25f, 0.0f, 1.75f};
+    foldvr_vertex_attributes a;
+    ASSERT_EQ(foldvr_prepare_vertices(open.package, vertex, 1, 5, &a), FOLDVR_OK);
+    const float* c = &corners[4 * 5];
+    const float bottom = c[0] + (c[1] - c[0]) * a.home_st[0], top = c[3] + (c[2] - c[3]) * a.home_st[0];
+    const float along = bottom + (top - bottom) * a.home_st[1];
+    EXPECT_NEAR(along, std::hypot(0.75f, 1.25f), 0.2f) << "s, t = " << a.home_st[0] << ", " << a.home_st[1];
+    EXPECT_EQ(foldvr_fog_corner_distances(open.package, 99, user, corners.data(), 12), 0u);
+    EXPECT_NE(std::string(foldvr_last_error()).find("no such quad"), std::string::npos);
 }
 
 TEST(RuntimeCApi, TrackingInvertsTheFoldingAndTurnsTheHeadingBack) {

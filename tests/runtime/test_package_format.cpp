@@ -83,6 +83,26 @@ TEST(PackageFormat, OtherVersionsAreRefusedByName) {
     EXPECT_NE(messageOf("not a package at all").find("not a FoldVR package"), std::string::npos);
 }
 
+TEST(PackageFormat, AVersionOnePackageIsRefusedWithTheFix) {
+    // Version 1 had no fog in INFO: an engine reading it would draw the cut-off edge unfaded.
+    std::string bytes = encodePackage(rigidPackage(3, 2, {}));
+    const std::uint32_t old = 1;
+    std::memcpy(bytes.data() + 8, &old, 4);
+    const std::string message = messageOf(bytes);
+    EXPECT_EQ(message.rfind("pkg: ", 0), 0u) << message;
+    EXPECT_NE(message.find("package format version 1 is not supported"), std::string::npos) << message;
+    EXPECT_NE(message.find("foldvr export PROJECT --out PACKAGE --update"), std::string::npos) << message;
+}
+
+TEST(PackageFormat, TheFogTravelsWithThePackage) {
+    Package in = rigidPackage(3, 2, {});
+    in.info.render.fogDistance = 3.25;
+    in.info.render.fogGrey = 0.3;
+    const Package out = decodePackage(encodePackage(in), "pkg");
+    EXPECT_EQ(out.info.render.fogDistance, 3.25);
+    EXPECT_EQ(out.info.render.fogGrey, 0.3);
+}
+
 // Sections rewritten with valid checksums: the contents themselves are checked.
 std::string withSection(const Package& p, const std::string& tag, const std::function<void(std::string&)>& edit) {
     std::vector<PackageSection> sections = unpackSections(encodePackage(p), "pkg");

@@ -5,7 +5,8 @@
 // Layout, little-endian: a header (magic "FOLDVRPK", format version, section count), a table of sections (tag,
 // offset, size, FNV-1a of the bytes), a checksum of header and table, then the sections:
 //   MANI  the manifest: UTF-8 JSON for people and tools (version, units, space, parameters, input hashes)
-//   INFO  what the runtime reads of the manifest, binary: parameters, P's corners, walking, input fingerprints
+//   INFO  what the runtime reads of the manifest, binary: parameters (the fog's since version 2), P's corners,
+//         walking, input fingerprints
 //   MESH  M: vertices (x, z), quads (4 vertex indices, counter-clockwise from +Y), interior edges, floor height
 //   FOLD  M': the folded vertices and the masses (one per interior edge, in MESH's edge order)
 //   TBUF  the feature buffer's top view of f (origin, texel size, size, one float per texel; -1 = no surface)
@@ -29,7 +30,8 @@
 namespace foldvr {
 
 // Bumped whenever the layout or the meaning of a field changes; readers accept exactly this version.
-inline constexpr std::uint32_t kPackageFormatVersion = 1;
+// 2: INFO carries the fog (render.fog_distance, render.fog_grey), so engines fade what the draw radius cuts.
+inline constexpr std::uint32_t kPackageFormatVersion = 2;
 // Refuse larger files before reading them: a package of the largest shared scene is about 60 MB.
 inline constexpr std::uint64_t kMaxPackageBytes = std::uint64_t(4) << 30;
 

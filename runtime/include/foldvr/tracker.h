@@ -4,7 +4,8 @@
 // inverse is ambiguous, so the previous quad decides). A physical step is walked in sub-steps shorter than half a
 // quad, each searched among the current quad's neighbours only, so the virtual position moves continuously and
 // never jumps to another layer of M'; off the edge of M' the user is held on their own layer, at the closest point
-// of the quads around them. Only the first update (after construction or reset) may search all of M.
+// of the quads around them. Only the first update (after construction or reset) may search all of M. A physical
+// step of d metres moves the returned virtual position by at most d times the map's largest quad gain.
 // Runtime library (glm and std only). One tracker per user; it is not shared between threads (the map and mesh it
 // reads are).
 #include <vector>
@@ -34,11 +35,13 @@ public:
     void reset(int quad) {
         quad_ = quad;
         placed_ = false;
+        haveST_ = false;
     }
 
-    // Inverse of the map within one quad: the (s, t) of `physical` on quad f's folded patch (Newton from the
-    // inverse bilinear of its folded corners); true when inside [0, 1]^2 within kInsideTolerance.
-    bool invertInQuad(int quad, glm::dvec2 physical, glm::dvec2& st) const;
+    // Inverse of the map within one quad: the (s, t) of `physical` on quad f's folded patch (Newton from `guess`,
+    // or from the inverse bilinear of its folded corners when null); true when inside [0, 1]^2 within
+    // kInsideTolerance. A strongly bent patch can cover a point twice: the guess keeps the root the user walks on.
+    bool invertInQuad(int quad, glm::dvec2 physical, glm::dvec2& st, const glm::dvec2* guess = nullptr) const;
 
     static constexpr int kSearchRings = 2;             // neighbours of neighbours: a sub-step crossing a corner
     static constexpr double kInsideTolerance = 1e-6;   // in (s, t): points on shared edges belong to both quads
@@ -55,6 +58,10 @@ private:
     int quad_;
     bool placed_ = false;          // false until the first update: no previous position to walk from
     glm::dvec2 lastPhysical_{0.0};
+    glm::dvec2 st_{0.0};           // the user's (s, t) in quad_ after the last sub-step, when haveST_
+    bool haveST_ = false;
+    glm::dvec2 reported_{0.0};     // the virtual position the last update returned
+    double maxGain_ = 1.0;         // virtual / folded length, the largest over every quad's sides and diagonals
     double subStep_ = 0.25;        // metres: a quarter of the median physical quad size
 };
 
