@@ -35,13 +35,17 @@ RunMetrics evaluateRun(const Project& project, const Scene& scene, const NavMesh
     m.deltaG = measureSceneDistortion(scene, bezierTriangleMap(map), atlas, featureMap.f, maxTessellationEdge(navmesh.quadMesh()));
     context.throwIfCancelled();
     context.progress("evaluate", 2, 4);
-    const RedirectedScene redirected = buildRedirectedScene(scene, navmesh, map, atlas, featureMap, project.render, context);
+    RedirectedScene redirected = buildRedirectedScene(scene, navmesh, map, atlas, featureMap, project.render, context);
     context.progress("evaluate", 3, 4);
     m.frames = sampleFrames(walkPath(navmesh, map, coveringPath(navmesh), project.walk.speed, project.walk.frameRate),
                             options.viewFrames);
     const ViewDistortionMeter meter(scene, atlas, featureMap.f, navmesh, redirected, project.render,
                                     navmesh.floorHeight() + project.bake.eyeHeight, options.view);
     m.deltaV = meter.measure(m.frames);
+    if (options.scoreVisitor) {
+        context.throwIfCancelled();
+        m.visitor = options.scoreVisitor(run, std::move(redirected), m.frames);  // the meter is done with it
+    }
     context.progress("evaluate", 4, 4);
     return m;
 }

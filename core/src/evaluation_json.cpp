@@ -63,9 +63,25 @@ ordered_json counts(const RunMetrics& m) {
             {"delta_v_frames", m.deltaV.frames}};
 }
 
+// What the visitor sees (visitor_metrics.h), fractions of the frame; SSIM's p90 and worst are its 10th percentile
+// and minimum (the worse tail).
+ordered_json visitorJson(const std::optional<VisitorSummary>& v) {
+    if (!v) return nullptr;
+    const auto stat = [](const VisitorStatistic& s) {
+        return ordered_json{{"median", number(s.median)}, {"p90", number(s.p90)}, {"worst", number(s.worst)}};
+    };
+    return {{"frames", v->frames},
+            {"holes", stat(v->holes)},
+            {"ghosts", stat(v->ghosts)},
+            {"cut_off", stat(v->cutOff)},
+            {"ssim", stat(v->ssim)},
+            {"ssim_head_motion_median", number(v->ssimHeadMotionMedian)},
+            {"goal_met", visitorGoalMisses(*v).empty()}};
+}
+
 ordered_json runJson(const RunMetrics& m) {
     return {{"table1", table1(m)}, {"table2", table2(m)}, {"table4", table4(m)},
-            {"table5", table5(m)}, {"walking", walking(m)}, {"counts", counts(m)}};
+            {"table5", table5(m)}, {"walking", walking(m)}, {"visitor", visitorJson(m.visitor)}, {"counts", counts(m)}};
 }
 
 // reductionPercent(without, with) for every number of the tables (walking distortion too).
@@ -102,7 +118,8 @@ ordered_json methodJson(const MethodRow& row) {
             {"translation_gain_inside_thresholds", number(row.translationGainInside)},
             {"crumpled_pairs", m ? ordered_json(crumpledPairs(*m)) : ordered_json(nullptr)},
             {"flipped_quads", m ? ordered_json(m->path.flippedQuads) : ordered_json(nullptr)},
-            {"resets_per_100m", number(row.resetsPer100m)}};
+            {"resets_per_100m", number(row.resetsPer100m)},
+            {"visitor", m ? visitorJson(m->visitor) : ordered_json(nullptr)}};
 }
 
 ordered_json metricsDocument(const EvaluationResult& r) {

@@ -24,12 +24,14 @@ std::string escape(const std::string& text) {
     return out;
 }
 
-std::string cell(double v, int decimals) {
-    if (!std::isfinite(v)) return "<td>-</td>";
+std::string fixedText(double v, int decimals) {
+    if (!std::isfinite(v)) return "-";
     char b[64];
-    std::snprintf(b, sizeof b, "<td>%.*f</td>", decimals, v);
+    std::snprintf(b, sizeof b, "%.*f", decimals, v);
     return b;
 }
+
+std::string cell(double v, int decimals) { return "<td>" + fixedText(v, decimals) + "</td>"; }
 
 // One row: the metric, with FG, without FG, reduction in percent (left empty where lower is not better: gains).
 std::string row(const std::string& name, double with, double without, int decimals, bool lowerIsBetter = true) {
@@ -50,12 +52,17 @@ std::string methodsTable(const std::vector<MethodRow>& rows) {
         "re-implementations of SAM (Dong et al. 2017) and Steer-to-Center (Razzaque; OpenRDW's defaults). S2C has no "
         "folded mesh M', so it has no delta_g, delta_n, delta_v or angle change; it does not scale translation (gain 1) "
         "but resets the walker at the walls. Time: the fold solve (all stiffness values for the mass-spring; the "
-        "sensitivity, shared, not included) or the S2C simulation, measured when it ran (not in metrics.json).</p>\n"
+        "sensitivity, shared, not included) or the S2C simulation, measured when it ran (not in metrics.json). Visitor: "
+        "on the delta_v frames, the share of pixels where the conventional frame shows a drawn face and the redirected "
+        "frame nothing (holes), where the redirected frame shows a face visible nowhere in the conventional one (ghosts), "
+        "and the SSIM against the conventional frame with the same fog, beside that of a 5 cm head motion; red where "
+        "the goal (holes median 0, p90 under 1 %, worst under 5 %, ghosts under 1 %) is missed.</p>\n"
         "<table>\n<tr><th>method</th><th>delta_g avg</th><th>delta_g max</th><th>high-detail delta_g avg</th>"
         "<th>high-detail delta_g max</th><th>delta_n avg</th><th>delta_n max</th><th>delta_v avg</th>"
         "<th>angle change avg (deg)</th><th>angle change max (deg)</th><th>translation gain mean</th>"
         "<th>gain in [0.86, 1.26], %</th><th>crumpled pairs</th><th>flipped quads</th><th>resets per 100 m</th>"
-        "<th>time (s)</th></tr>\n";
+        "<th>time (s)</th><th>visitor holes median / p90 / worst, %</th><th>ghosts median / worst, %</th>"
+        "<th>SSIM median (head motion)</th></tr>\n";
     const std::string na = "<td>n/a</td>";
     for (const MethodRow& row : rows) {
         html += "<tr><th>" + escape(row.label) + "</th>";
@@ -71,7 +78,18 @@ std::string methodsTable(const std::vector<MethodRow>& rows) {
         html += row.metrics ? "<td>" + std::to_string(crumpledPairs(*row.metrics)) + "</td><td>" +
                                   std::to_string(row.metrics->path.flippedQuads) + "</td>"
                             : na + na;
-        html += cell(row.resetsPer100m, 2) + (row.seconds >= 0.0 ? cell(row.seconds, 2) : na) + "</tr>\n";
+        html += cell(row.resetsPer100m, 2) + (row.seconds >= 0.0 ? cell(row.seconds, 2) : na);
+        if (row.metrics && row.metrics->visitor) {
+            const VisitorSummary& v = *row.metrics->visitor;
+            const bool met = visitorGoalMisses(v).empty();
+            html += "<td" + std::string(met ? "" : " style=\"color:#b00\"") + ">" + fixedText(100 * v.holes.median, 1) + " / " +
+                    fixedText(100 * v.holes.p90, 1) + " / " + fixedText(100 * v.holes.worst, 1) + "</td><td>" +
+                    fixedText(100 * v.ghosts.median, 1) + " / " + fixedText(100 * v.ghosts.worst, 1) + "</td><td>" +
+                    fixedText(v.ssim.median, 3) + " (" + fixedText(v.ssimHeadMotionMedian, 3) + ")</td>";
+        } else {
+            html += na + na + na;
+        }
+        html += "</tr>\n";
     }
     return html + "</table>\n";
 }

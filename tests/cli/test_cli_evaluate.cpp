@@ -44,7 +44,7 @@ const std::map<std::string, std::vector<std::string>> kRunKeys = {
 const std::vector<std::string> kMethodRowKeys = {
     "key", "label", "delta_g_avg", "delta_g_max", "high_detail_delta_g_avg", "high_detail_delta_g_max", "delta_n_avg",
     "delta_n_max", "delta_v_avg", "angle_change_avg_deg", "angle_change_max_deg", "translation_gain_mean",
-    "translation_gain_inside_thresholds", "crumpled_pairs", "flipped_quads", "resets_per_100m"};
+    "translation_gain_inside_thresholds", "crumpled_pairs", "flipped_quads", "resets_per_100m", "visitor"};
 const std::vector<std::string> kMethodLabels = {"mass-spring with FG", "mass-spring without FG", "isometric (SAM-style)",
                                                 "isometric with FG", "S2C"};
 
@@ -90,6 +90,22 @@ TEST(CliEvaluate, RunsTheStaleStagesAndWritesEveryDocumentedKeyAndAReport) {
         EXPECT_FALSE(methods[i].contains("seconds"));  // times stay out of metrics.json
     }
     EXPECT_EQ(methods[0]["delta_g_avg"], j["with_feature_guidance"]["table2"]["delta_g_avg"]);
+    // What the visitor sees, per folding: fractions in [0, 1], SSIM in [-1, 1]; S2C has none.
+    for (size_t i = 0; i < 4; ++i) {
+        const nlohmann::json& v = methods[i]["visitor"];
+        ASSERT_TRUE(v.is_object()) << i << ": " << methods[i].dump();
+        EXPECT_EQ(v["frames"], j["settings"]["view_frames"]);
+        for (const char* key : {"holes", "ghosts", "cut_off"})
+            for (const char* at : {"median", "p90", "worst"}) {
+                const double x = v[key][at].get<double>();
+                EXPECT_TRUE(x >= 0.0 && x <= 1.0) << i << "." << key << "." << at << " = " << x;
+            }
+        EXPECT_LE(v["holes"]["median"].get<double>(), v["holes"]["worst"].get<double>());
+        EXPECT_GE(v["ssim"]["median"].get<double>(), v["ssim"]["worst"].get<double>());  // SSIM's worst is its minimum
+        EXPECT_TRUE(v["goal_met"].is_boolean());
+    }
+    EXPECT_TRUE(methods[4]["visitor"].is_null());
+    EXPECT_EQ(methods[0]["visitor"], j["with_feature_guidance"]["visitor"]);
     EXPECT_EQ(methods[1]["delta_n_max"], j["without_feature_guidance"]["table4"]["delta_n_max"]);
     EXPECT_EQ(methods[1]["translation_gain_mean"], j["without_feature_guidance"]["walking"]["translation_gain_mean"]);
     for (size_t i = 0; i < 4; ++i) {

@@ -3,6 +3,7 @@
 // and the delta_v column of Table 5, for the folding with and for the folding without feature guidance, and the
 // reduction in percent. The fold stage stores only the chosen run's M'; evaluation needs both, so it keeps both
 // runs in "<project>.d/evaluation_foldings.json", tagged with the fold stage's input fingerprint.
+#include <functional>
 #include <optional>
 #include <string>
 #include <vector>
@@ -13,6 +14,7 @@
 #include "foldvr/path_metrics.h"
 #include "foldvr/scene_distortion.h"
 #include "foldvr/view_distortion.h"
+#include "foldvr/visitor_metrics.h"
 #include "foldvr/walkthrough.h"
 
 namespace foldvr {
@@ -24,6 +26,7 @@ struct FeatureMap;
 struct FoldStageResult;
 struct MassSpringSystem;
 struct Project;
+struct RedirectedScene;
 struct Scene;
 
 // One folding as the evaluation needs it.
@@ -55,6 +58,9 @@ std::optional<EvaluationFoldings> loadEvaluationFoldings(const std::string& path
 struct EvaluationOptions {
     size_t viewFrames = 16;        // walkthrough frames sampled evenly for delta_v [1, 10^5]
     ViewDistortionOptions view;    // reference frame size and visibility resolution
+    // What the visitor sees (visitor_metrics.h) on the same frames, at the view size: needs GL, so the caller
+    // supplies it (the CLI renders; core has no renderer). Unset: RunMetrics::visitor stays empty.
+    std::function<VisitorSummary(const FoldRunData& run, RedirectedScene&& redirected, const std::vector<WalkFrame>& frames)> scoreVisitor;
 };
 
 struct RunMetrics {
@@ -63,6 +69,7 @@ struct RunMetrics {
     SceneDistortion deltaG;             // Table 2 (per triangle too)
     ViewDistortionSummary deltaV;       // Table 5: refined and global
     std::vector<WalkFrame> frames;      // the frames delta_v was measured on
+    std::optional<VisitorSummary> visitor;  // holes, ghosts, cut-off and SSIM on those frames, when scored
 };
 
 // One row of the method comparison (issue 9; evaluation_methods.h): a folding method, or Steer-to-Center.

@@ -10,6 +10,7 @@
 #include "cli/cmd_evaluate_figures.h"
 #include "cli/commands.h"
 #include "cli/progress_bar.h"
+#include "cli/redirection_session.h"
 #include "foldvr/atomic_file.h"
 #include "foldvr/context.h"
 #include "foldvr/derived_results.h"
@@ -39,7 +40,9 @@ const char* kHelp =
     "  --frames N   walkthrough frames for delta_v (default 16)\n"
     "  --size WxH   the frame size delta_v is measured in (default 320x240)\n"
     "  --no-report  metrics only\n"
-    "  --no-baselines  the mass-spring tables only (no isometric folding, no S2C, no timings.json)\n";
+    "  --no-baselines  the mass-spring tables only (no isometric folding, no S2C, no timings.json)\n"
+    "  Every folding is also scored for what the visitor sees on the delta_v frames (holes, ghosts, cut-off and\n"
+    "  SSIM, as foldvr walk does; metrics.json \"visitor\").\n";
 
 // The bake through `foldvr bake`'s own code path (same options, same output, same stamp).
 void bakeIfStale(const std::string& projectPath, const DerivedResults& results) {
@@ -129,7 +132,7 @@ EvaluationResult evaluateProject(const std::string& projectPath, const std::stri
     bakeIfStale(projectPath, results);
     StageConsole context;
     GltfLoadOptions load;
-    load.loadImages = settings.report;  // the figures render textured frames; the metrics need geometry only
+    load.loadImages = true;  // the figures and the visitor's SSIM compare textured frames
     const Scene scene = loadGltf(project.scenePath(), context, load);
     const NavMesh navmesh = NavMesh::load(project.navmeshPath());
     AtlasOptions atlasOptions;
@@ -139,17 +142,24 @@ EvaluationResult evaluateProject(const std::string& projectPath, const std::stri
     const FeatureMapFile map = loadFeatureMap(mapPath);
     if (!matchesAtlas(map, atlas)) throw InputError(mapPath, "the feature map does not match the scene's atlas: run foldvr bake --force");
     const MassSpringSystem system = buildMassSpringSystem(navmesh);
+    EvaluationOptions options = settings.options;
+    // What the visitor sees, per folding on the delta_v frames: a session of its own over that folding.
+    const SessionSettings sessionSettings{project.file, project.render, project.walk, project.bake.eyeHeight, project.space.corners()};
+    options.scoreVisitor = [&](const FoldRunData& run, RedirectedScene&& redirected, const std::vector<WalkFrame>& frames) {
+        const RedirectionSession session(sessionSettings, scene, navmesh, run.vertices, run.masses, std::move(redirected));
+        return scoreVisitorWalk(session, frames, options.view.width, options.view.height);
+    };
     const EvaluationFoldings foldings = foldingsFor(project, results, scene, navmesh, atlas, map.map, system, context);
-    EvaluationResult result = evaluateFoldings(project, scene, navmesh, atlas, map.map, foldings, settings.options, context);
+    EvaluationResult result = evaluateFoldings(project, scene, navmesh, atlas, map.map, foldings, options, context);
     context.done();
     std::optional<Baselines> baselines;
     if (settings.baselines) {
         baselines = Baselines{isometricFoldingsFor(project, results, scene, navmesh, atlas, map.map, system, context), {}};
         const EvaluationFoldings& iso = baselines->isometric;
         const RunMetrics plain = evaluateRun(project, scene, navmesh, atlas, map.map, system, iso.sensitivity, iso.withoutGuidance,
-                                             settings.options, context);
+                                             options, context);
         const RunMetrics weighted = evaluateRun(project, scene, navmesh, atlas, map.map, system, iso.sensitivity, iso.withGuidance,
-                                                settings.options, context);
+                                                options, context);
         context.done();
         double walkSeconds = 0.0;
         baselines->walk = simulateEvaluationWalk(project, navmesh, walkSeconds);
@@ -193,16 +203,27 @@ void printSummary(const EvaluationResult& r) {
     line("stretch_v median (global map only)", w.deltaV.globalStretchMedian, o.deltaV.globalStretchMedian);
     line("  inside one region (refinement)", w.deltaV.refinedStretchMedianOneRegion, o.deltaV.refinedStretchMedianOneRegion);
     line("  inside one region (global map only)", w.deltaV.globalStretchMedianOneRegion, o.deltaV.globalStretchMedianOneRegion);
+    for (const auto& [label, run] : {std::pair{"with FG", &w}, std::pair{"without FG", &o}})
+        if (run->visitor)
+            std::printf("  visitor, %-10s holes %5.1f / %5.1f / %5.1f %%, ghosts %5.1f / %5.1f / %5.1f %%, SSIM %.3f (head motion %.3f)%s\n",
+                        label, 100 * run->visitor->holes.median, 100 * run->visitor->holes.p90, 100 * run->visitor->holes.worst,
+                        100 * run->visitor->ghosts.median, 100 * run->visitor->ghosts.p90, 100 * run->visitor->ghosts.worst,
+                        run->visitor->ssim.median, run->visitor->ssimHeadMotionMedian,
+                        visitorGoalMisses(*run->visitor).empty() ? "" : "  (goal missed)");
     if (!r.methods.empty())
-        std::printf("  %-24s %9s %9s %9s %9s %9s %8s %9s %8s\n", "method", "delta_g", "hd dg", "delta_n", "delta_v", "angle", "gain",
-                    "resets", "time s");
+        std::printf("  %-24s %9s %9s %9s %9s %9s %8s %9s %8s %9s %9s\n", "method", "delta_g", "hd dg", "delta_n", "delta_v", "angle", "gain",
+                    "resets", "time s", "holes p90", "ghost max");
     for (const MethodRow& row : r.methods) {
         std::printf("  %-24s", row.label.c_str());
         const RunMetrics& m = row.metrics ? *row.metrics : r.withGuidance;  // only read when there is a folding
         for (const double v : {m.deltaG.all.average, m.deltaG.highDetail.average, m.deltaN.average, m.deltaV.refinedAverage, m.path.all.average})
             row.metrics ? std::printf(" %9.3f", v) : std::printf(" %9s", "n/a");
         std::printf(" %8.3f %9.2f", row.translationGainMean, row.resetsPer100m);
-        row.seconds >= 0.0 ? std::printf(" %8.2f\n", row.seconds) : std::printf(" %8s\n", "n/a");
+        row.seconds >= 0.0 ? std::printf(" %8.2f", row.seconds) : std::printf(" %8s", "n/a");
+        if (row.metrics && row.metrics->visitor)
+            std::printf(" %8.1f%% %8.1f%%\n", 100 * row.metrics->visitor->holes.p90, 100 * row.metrics->visitor->ghosts.worst);
+        else
+            std::printf(" %9s %9s\n", "n/a", "n/a");
     }
     std::fflush(stdout);
 }

@@ -46,6 +46,26 @@ RedirectionSession::RedirectionSession(const std::string& packagePath, const std
     startRendering(Gl::OwnHeadless);
 }
 
+RedirectionSession::RedirectionSession(SessionSettings settings, const Scene& scene, const NavMesh& navmesh,
+                                       std::vector<glm::dvec2> foldedVertices, const std::vector<glm::dvec2>& foldedMidpoints,
+                                       RedirectedScene redirected)
+    : settings_(std::move(settings)), scene_(scene), navmesh_(std::make_unique<NavMesh>(navmesh)),
+      foldedVertices_(std::move(foldedVertices)), redirected_(std::move(redirected)) {
+    map_ = std::make_unique<BezierMap>(navmesh_->quadMesh(), foldedVertices_, foldedMidpoints);
+    startRendering(Gl::OwnHeadless);
+}
+
+VisitorSummary scoreVisitorWalk(const RedirectionSession& session, const std::vector<WalkFrame>& frames, int width, int height) {
+    std::vector<VisitorFrameScore> scores;
+    std::vector<double> headMotion;
+    for (const WalkFrame& f : frames) {
+        RedirectionSession::VisitorFrames views;
+        scores.push_back(session.scoreVisitor(f, width, height, &views));
+        headMotion.push_back(session.headMotionSsim(f, views.drawn));
+    }
+    return summariseVisitorFrames(scores, headMotion);
+}
+
 void RedirectionSession::attachToCurrentContext() {
     if (!gpu_) startRendering(Gl::Current);
 }

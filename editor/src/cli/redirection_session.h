@@ -43,6 +43,11 @@ public:
     // scene when its fingerprint differs from the one the package was exported with.
     RedirectionSession(const std::string& packagePath, const std::string& scenePath, Context& context);
 
+    // From a folding in memory (evaluate scores each method's): copies of the scene and M, M' and its masses, and
+    // the redirected scene already built from them. Draws on its own offscreen context.
+    RedirectionSession(SessionSettings settings, const Scene& scene, const NavMesh& navmesh, std::vector<glm::dvec2> foldedVertices,
+                       const std::vector<glm::dvec2>& foldedMidpoints, RedirectedScene redirected);
+
     // With Gl::Later: creates the GL objects on the context current on the calling thread (once).
     void attachToCurrentContext();
 
@@ -105,6 +110,10 @@ private:
     mutable FrameStatistics lastFrame_;
     FogBand fogBand_;  // of the session's mesh and parameters (a median over the quads: once, not per frame)
 };
+
+// The visitor figures of a walk (median / 90th percentile / worst, and the head-motion SSIM), `frames` scored
+// with the session's settings.
+VisitorSummary scoreVisitorWalk(const RedirectionSession& session, const std::vector<WalkFrame>& frames, int width, int height);
 
 // Two or more images of equal height side by side.
 ImageRGBA8 sideBySide(const std::vector<const ImageRGBA8*>& images);
