@@ -20,6 +20,17 @@ bool sameSurface(float a, float b) { return std::abs(a - b) <= 0.005f + 0.002f *
 
 enum Mark : std::uint8_t { kNone = 0, kHole = 1, kGhost = 2, kCutOff = 3 };
 
+// A pixel the visitor sees as fog: nothing drawn (the clear colour is the fog's), or a face faded all the way to
+// the fog colour, to within 3 of 255 levels per channel (under 1.2 % of the range, below what a viewer tells
+// apart on a flat grey). Where both frames show fog, the visitor sees no difference: neither a hole nor a ghost.
+bool looksLikeFog(const ImageRGBA8& colour, size_t i, std::uint8_t fog) {
+    const std::uint8_t* p = &colour.pixels[4 * i];
+    if (p[3] == 0) return true;
+    for (int c = 0; c < 3; ++c)
+        if (std::abs(int(p[c]) - int(fog)) > 3) return false;
+    return true;
+}
+
 void checkSizes(const RenderedView& conventional, const RenderedView& drawn, const RenderedView& redirected) {
     const size_t n = size_t(conventional.depth.width) * size_t(conventional.depth.height);
     FOLDVR_CHECK(conventional.depth.pixels.size() == n && drawn.depth.pixels.size() == n && drawn.faceIds.size() == n &&
@@ -30,8 +41,11 @@ void checkSizes(const RenderedView& conventional, const RenderedView& drawn, con
 // Per pixel: whether the conventional frame's face there is one of those drawn (the drawn render shows the same
 // surface), and the set of faces so visible.
 std::vector<std::uint8_t> marks(const RenderedView& conventional, const RenderedView& drawn, const RenderedView& redirected,
-                                const std::vector<std::uint32_t>& sourceTriangle) {
+                                const std::vector<std::uint32_t>& sourceTriangle, double fogGrey) {
     checkSizes(conventional, drawn, redirected);
+    const auto fog = std::uint8_t(std::lround(std::clamp(fogGrey, 0.0, 1.0) * 255.0));
+    const bool colours = drawn.colour.pixels.size() == 4 * drawn.faceIds.size() &&
+                         redirected.colour.pixels.size() == 4 * redirected.faceIds.size();
     const size_t n = drawn.faceIds.size();
     const auto source = [&](std::uint32_t id) {
         FOLDVR_CHECK(id >= 1 && id - 1 < sourceTriangle.size(), "face id outside the redirected scene");
@@ -52,8 +66,11 @@ std::vector<std::uint8_t> marks(const RenderedView& conventional, const Rendered
     }
     for (size_t i = 0; i < n; ++i) {
         const std::uint32_t r = redirected.faceIds[i];
-        if (r == 0) {
-            if (shownAndDrawn[i]) out[i] = kHole;
+        const bool redirectedFog = r == 0 || (colours && looksLikeFog(redirected.colour, i, fog));
+        const bool drawnFog = colours && looksLikeFog(drawn.colour, i, fog);
+        if (redirectedFog) {
+            // Nothing, or all fog, where the drawn frame shows a face that has not faded: a hole.
+            if (shownAndDrawn[i] && !drawnFog) out[i] = kHole;
         } else if (!visible.count(source(r))) {
             out[i] = kGhost;
         }
@@ -85,8 +102,8 @@ double quantile(std::vector<double> v, double q) {
 }  // namespace
 
 std::vector<std::uint8_t> visitorPixelMarks(const RenderedView& conventional, const RenderedView& drawn, const RenderedView& redirected,
-                                            const std::vector<std::uint32_t>& sourceTriangle) {
-    return marks(conventional, drawn, redirected, sourceTriangle);
+                                            const std::vector<std::uint32_t>& sourceTriangle, double fogGrey) {
+    return marks(conventional, drawn, redirected, sourceTriangle, fogGrey);
 }
 
 double frameSsim(const ImageRGBA8& a, const ImageRGBA8& b, double fogGrey) {
@@ -97,7 +114,7 @@ double frameSsim(const ImageRGBA8& a, const ImageRGBA8& b, double fogGrey) {
 
 VisitorFrameScore scoreVisitorFrame(const RenderedView& conventional, const RenderedView& drawn, const RenderedView& redirected,
                                     const std::vector<std::uint32_t>& sourceTriangle, double fogGrey) {
-    const std::vector<std::uint8_t> m = marks(conventional, drawn, redirected, sourceTriangle);
+    const std::vector<std::uint8_t> m = marks(conventional, drawn, redirected, sourceTriangle, fogGrey);
     VisitorFrameScore score;
     const double n = double(std::max<size_t>(1, m.size()));
     for (const std::uint8_t k : m) {

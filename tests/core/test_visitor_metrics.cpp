@@ -2,6 +2,8 @@
 // layer drawn in, a face culled by the draw radius.
 #include <gtest/gtest.h>
 
+#include <cmath>
+
 #include "foldvr/visitor_metrics.h"
 
 namespace foldvr {
@@ -22,6 +24,9 @@ RenderedView uniformFrame(std::uint32_t id, float depth, std::uint8_t grey = 128
     return v;
 }
 
+// The fog's grey: 0.05 (13 of 255), a level no pixel of uniformFrame takes.
+constexpr double kFog = 0.05;
+
 // Copies of the redirected scene's triangles: face ids 1 and 2 are two copies of triangle 7, id 3 is triangle 9.
 const std::vector<std::uint32_t> kSources = {7, 7, 9};
 
@@ -36,7 +41,7 @@ void clearColumns(RenderedView& v, int x0, int x1) {
 
 TEST(VisitorMetrics, IdenticalFramesScoreNothingAndSsimOne) {
     const RenderedView conventional = uniformFrame(1, 3.0f), drawn = uniformFrame(1, 3.0f), redirected = uniformFrame(1, 3.0f);
-    const VisitorFrameScore s = scoreVisitorFrame(conventional, drawn, redirected, kSources, 0.5);
+    const VisitorFrameScore s = scoreVisitorFrame(conventional, drawn, redirected, kSources, kFog);
     EXPECT_EQ(s.holes, 0.0);
     EXPECT_EQ(s.ghosts, 0.0);
     EXPECT_EQ(s.cutOff, 0.0);
@@ -47,7 +52,7 @@ TEST(VisitorMetrics, AMissingRegionOfTheRedirectedFrameIsAHole) {
     const RenderedView conventional = uniformFrame(1, 3.0f), drawn = uniformFrame(1, 3.0f);
     RenderedView redirected = uniformFrame(1, 3.0f);
     clearColumns(redirected, 0, 10);  // a quarter of the frame shows nothing
-    const VisitorFrameScore s = scoreVisitorFrame(conventional, drawn, redirected, kSources, 0.5);
+    const VisitorFrameScore s = scoreVisitorFrame(conventional, drawn, redirected, kSources, kFog);
     EXPECT_DOUBLE_EQ(s.holes, 0.25);
     EXPECT_EQ(s.ghosts, 0.0);
     EXPECT_EQ(s.cutOff, 0.0);
@@ -57,10 +62,10 @@ TEST(VisitorMetrics, AMissingRegionOfTheRedirectedFrameIsAHole) {
 TEST(VisitorMetrics, AFarLayerDrawnInIsAGhostButAnotherCopyOfAVisibleFaceIsNot) {
     const RenderedView conventional = uniformFrame(1, 3.0f), drawn = uniformFrame(1, 3.0f);
     RenderedView redirected = uniformFrame(2, 3.0f);  // the other copy of triangle 7: the same face
-    EXPECT_EQ(scoreVisitorFrame(conventional, drawn, redirected, kSources, 0.5).ghosts, 0.0);
+    EXPECT_EQ(scoreVisitorFrame(conventional, drawn, redirected, kSources, kFog).ghosts, 0.0);
     for (int y = 0; y < kH; ++y)
         for (int x = 30; x < kW; ++x) redirected.faceIds[size_t(y) * kW + size_t(x)] = 3;  // triangle 9, seen nowhere
-    EXPECT_DOUBLE_EQ(scoreVisitorFrame(conventional, drawn, redirected, kSources, 0.5).ghosts, 0.25);
+    EXPECT_DOUBLE_EQ(scoreVisitorFrame(conventional, drawn, redirected, kSources, kFog).ghosts, 0.25);
 }
 
 TEST(VisitorMetrics, AFaceTheRadiusCullsIsCutOffNotAHole) {
@@ -71,9 +76,36 @@ TEST(VisitorMetrics, AFaceTheRadiusCullsIsCutOffNotAHole) {
     for (int y = 0; y < kH; ++y)
         for (int x = 0; x < 20; ++x) drawn.depth.at(x, y) = 9.0f;
     clearColumns(redirected, 0, 20);
-    const VisitorFrameScore s = scoreVisitorFrame(conventional, drawn, redirected, kSources, 0.5);
+    const VisitorFrameScore s = scoreVisitorFrame(conventional, drawn, redirected, kSources, kFog);
     EXPECT_DOUBLE_EQ(s.cutOff, 0.5);
     EXPECT_EQ(s.holes, 0.0);
+}
+
+void fadeColumns(RenderedView& v, int x0, int x1, std::uint8_t fog) {
+    for (int y = 0; y < kH; ++y)
+        for (int x = x0; x < x1; ++x) {
+            std::uint8_t* p = v.colour.at(x, y);
+            p[0] = p[1] = p[2] = fog;
+        }
+}
+
+TEST(VisitorMetrics, FogOnFogIsNeitherAHoleNorAGhost) {
+    const std::uint8_t fog = std::uint8_t(std::lround(kFog * 255.0));
+    const RenderedView conventional = uniformFrame(1, 3.0f);
+    // The drawn frame has faded its left half all the way to fog; the redirected frame shows nothing there.
+    RenderedView drawn = uniformFrame(1, 3.0f), redirected = uniformFrame(1, 3.0f);
+    fadeColumns(drawn, 0, 20, fog);
+    clearColumns(redirected, 0, 20);
+    EXPECT_EQ(scoreVisitorFrame(conventional, drawn, redirected, kSources, kFog).holes, 0.0);
+    // Where the drawn frame still shows the face, the same empty pixels are holes.
+    clearColumns(redirected, 0, 30);
+    EXPECT_DOUBLE_EQ(scoreVisitorFrame(conventional, drawn, redirected, kSources, kFog).holes, 0.25);
+    // A far layer drawn in but faded to fog is not a ghost; unfaded, it is.
+    RenderedView far = uniformFrame(3, 3.0f);
+    fadeColumns(far, 0, 40, std::uint8_t(fog + 2));  // within 3 levels of the fog
+    EXPECT_EQ(scoreVisitorFrame(conventional, uniformFrame(1, 3.0f), far, kSources, kFog).ghosts, 0.0);
+    fadeColumns(far, 0, 10, std::uint8_t(fog + 20));
+    EXPECT_DOUBLE_EQ(scoreVisitorFrame(conventional, uniformFrame(1, 3.0f), far, kSources, kFog).ghosts, 0.25);
 }
 
 TEST(VisitorMetrics, SummaryAndGoal) {

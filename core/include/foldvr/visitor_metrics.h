@@ -6,9 +6,10 @@
 //                 virtual camera, with the fog: the conventional frame as the draw radius and fog leave it;
 //   redirected    the mapped faces from the physical camera, with the fog;
 // the fractions of the frame's pixels that are
-//   holes    the conventional frame shows a face that is drawn, and the redirected frame shows nothing there;
+//   holes    the conventional frame shows a face that is drawn, and the redirected frame shows nothing or fog
+//            there while the drawn frame has not faded it to fog;
 //   ghosts   the redirected frame shows a face visible nowhere in the conventional frame (another fold, geometry
-//            mapped in from elsewhere);
+//            mapped in from elsewhere), not faded to fog;
 //   cut-off  the conventional frame shows a face the draw radius culls (by design: the fog hides it);
 // and the grey-level SSIM of the redirected frame against `drawn` (both composited over the fog colour).
 #include <cstdint>
@@ -31,7 +32,7 @@ VisitorFrameScore scoreVisitorFrame(const RenderedView& conventional, const Rend
 
 // Per-pixel marks of one frame for figures: 0 nothing, 1 hole, 2 ghost, 3 cut-off (row 0 at the top).
 std::vector<std::uint8_t> visitorPixelMarks(const RenderedView& conventional, const RenderedView& drawn, const RenderedView& redirected,
-                                            const std::vector<std::uint32_t>& sourceTriangle);
+                                            const std::vector<std::uint32_t>& sourceTriangle, double fogGrey);
 
 // Grey-level SSIM (OpenCV quality, Wang et al. 2004) of two frames of equal size, both composited over `fogGrey`.
 double frameSsim(const ImageRGBA8& a, const ImageRGBA8& b, double fogGrey);

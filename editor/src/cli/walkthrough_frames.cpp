@@ -29,7 +29,7 @@ ImageRGBA8 visitorMarksImage(const RedirectionSession::VisitorFrames& views, con
                              double fogGrey) {
     // The redirected frame, dimmed, with holes in red, ghosts in magenta and cut-off (culled by design) in blue.
     ImageRGBA8 out = overFog(views.redirected.colour, fogGrey);
-    const std::vector<std::uint8_t> marks = visitorPixelMarks(views.conventional, views.drawn, views.redirected, sourceTriangle);
+    const std::vector<std::uint8_t> marks = visitorPixelMarks(views.conventional, views.drawn, views.redirected, sourceTriangle, fogGrey);
     static const std::uint8_t colours[4][3] = {{0, 0, 0}, {255, 30, 30}, {255, 0, 255}, {60, 110, 255}};
     for (int y = 0; y < out.height; ++y)
         for (int x = 0; x < out.width; ++x) {
