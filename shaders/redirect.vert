@@ -12,6 +12,9 @@ layout(location = 4) in vec4 inJacobian;  // column-major
 // The vertex's bilinear (s, t) in its copy's home quad, clamped to [0, 1]: the fog interpolates the per-frame
 // distances along M of that quad's corners with it, so vertices shared by neighbouring home quads fade alike.
 layout(location = 5) in vec2 inHomeST;
+// Metres from the vertex to its home quad (0 on M): added to the distance along M, so geometry far beside the
+// paths fades too (what the map cannot carry far from M, the fog hides).
+layout(location = 6) in float inOffMesh;
 
 uniform bool uRefinement;  // off: the global step alone
 // Off: the virtual scene as it is (the conventional frame restricted to the faces drawn, for the visitor metrics).
@@ -45,7 +48,7 @@ void main() {
     // Redirected vertices carry no normal and scene.frag is unlit (it ignores vNormal): any constant will do.
     vNormal = vec3(0.0, 1.0, 0.0);
     vUv = inUv;
-    vFog = foldvrFog(foldvrDistanceAlongMesh(uFoldvrCornerDistances, inHomeST), uFoldvrFogStart, uFoldvrFogEnd);
+    vFog = foldvrFog(foldvrDistanceAlongMesh(uFoldvrCornerDistances, inHomeST) + inOffMesh, uFoldvrFogStart, uFoldvrFogEnd);
     vFaceId = uint(gl_VertexID / 3) + 1u;
     gl_Position = uProjection * viewPosition;
 }

@@ -21,6 +21,9 @@ void main() {
     vec4 color = uBaseColorFactor;
     if (uHasTexture) color *= texture(uBaseColorTexture, vUv);
     if (uAlphaMask && color.a < uAlphaCutoff) discard;
+    // All fog: the face is beyond the fog's end. It is not drawn, so that it hides nothing (a face far from M that
+    // the map throws across the view would otherwise stand in it as a grey slab); docs/method.md.
+    if (vFog >= 0.999) discard;
     outColor = vec4(mix(color.rgb, uFogColour, vFog), 1.0);
     outLinearDepth = -vViewPosition.z;
     outFaceId = vFaceId;

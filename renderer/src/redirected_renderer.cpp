@@ -102,6 +102,7 @@ RedirectedRenderer::RedirectedRenderer(const SceneGpu& sceneGpu, const Redirecte
         {3, 2, offsetof(RedirectedVertex, localMaxMapped)},
         {4, 4, offsetof(RedirectedVertex, jacobian)},
         {5, 2, offsetof(RedirectedVertex, homeST)},
+        {6, 1, offsetof(RedirectedVertex, offMesh)},
     };
     for (const auto& a : attributes) {
         glEnableVertexArrayAttrib(name, a.location);

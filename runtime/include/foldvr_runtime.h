@@ -76,6 +76,7 @@ typedef struct foldvr_vertex_attributes {
     float local_max_mapped[2]; /* p'_max */
     float jacobian[4];         /* J at p_max, column-major; all 0 where the vertex keeps p' */
     float home_st[2];          /* bilinear (s, t) in the home quad, clamped to [0, 1]: where the fog reads */
+    float off_mesh;            /* metres from the vertex to its home quad: added to its distance along M */
 } foldvr_vertex_attributes;
 foldvr_status foldvr_prepare_vertices(const foldvr_package* package, const float* virtual_xyz, size_t count, int home_quad,
                                       foldvr_vertex_attributes* out);
@@ -96,7 +97,8 @@ foldvr_status foldvr_tracker_update(foldvr_tracker* tracker, const float physica
 
 /* The fog's input for this frame: for quads 0..capacity-1 of M, the distances along M from the user (at
  * virtual_xz in quad `quad`) to its 4 corners, 4 floats per quad, capped at fog_end (out of reach reads as all fog).
- * A vertex's distance is foldvrDistanceAlongMesh(its home quad's 4 values, home_st). Returns the quad count. */
+ * A vertex's distance is foldvrDistanceAlongMesh(its home quad's 4 values, home_st) + off_mesh; a fragment that is
+ * all fog is discarded. Returns the quad count. */
 size_t foldvr_fog_corner_distances(const foldvr_package* package, int quad, const float virtual_xz[2], float* distances,
                                    size_t capacity);
 

@@ -145,7 +145,7 @@ foldvr_status foldvr_prepare_vertices(const foldvr_package* p, const float* in, 
         for (size_t i = 0; i < count; ++i) {
             const foldvr::RedirectedVertex v = p->loaded.prepareVertex({in[3 * i], in[3 * i + 1], in[3 * i + 2]}, {0, 0}, home);
             out[i] = {{v.mapped.x, v.mapped.y}, {v.localMaxMapped.x, v.localMaxMapped.y},
-                      {v.jacobian.x, v.jacobian.y, v.jacobian.z, v.jacobian.w}, {v.homeST.x, v.homeST.y}};
+                      {v.jacobian.x, v.jacobian.y, v.jacobian.z, v.jacobian.w}, {v.homeST.x, v.homeST.y}, v.offMesh};
         }
     });
 }

@@ -3,6 +3,7 @@
 #include <algorithm>
 
 #include <glm/common.hpp>
+#include <glm/geometric.hpp>
 
 #include "embedded_shaders.h"
 #include "foldvr/geodesic_quads.h"
@@ -23,7 +24,10 @@ RedirectedVertex LoadedPackage::prepareVertex(glm::vec3 position, glm::vec2 uv, 
     const int anchor = map_->mapFromQuad(homeQuad, p);
     v.mapped = glm::vec2(map_->mapFrom(anchor, p));
     // Where the fog reads the distance along M (redirect_vertex.h), as the editor's redirected scene does.
-    v.homeST = glm::vec2(glm::clamp(bezier::invertBilinear(package_.mesh.corners(homeQuad), p), 0.0, 1.0));
+    const std::array<glm::dvec2, 4> corners = package_.mesh.corners(homeQuad);
+    const glm::dvec2 st = glm::clamp(bezier::invertBilinear(corners, p), 0.0, 1.0);
+    v.homeST = glm::vec2(st);
+    v.offMesh = float(glm::length(p - bezier::bilinear(corners, st)));
     const FeatureBuffer& tb = package_.featureBuffer;
     if (tb.width <= 0 || tb.height <= 0) return v;
     const glm::dvec2 pMax(tb.localMax[tb.texelAt(p)]);

@@ -146,6 +146,29 @@ TEST(Redirect, IdentityFoldingKeepsEveryVertex) {
     EXPECT_GT(withDensity, rs.vertices.size() / 2);  // the refinement really ran
 }
 
+TEST(Redirect, EveryVertexKnowsItsDistanceOffItsHomeQuad) {
+    // The fog adds it to the distance along M: 0 on the floor of M, the walls 0.5 m beside and beyond the strip at
+    // their distance from their own home quad (unit cell [h, h + 1] x [0, 1]).
+    const NavMesh m = strip();
+    const BezierMap map = warpedMap(m, [](glm::dvec2 p) { return p; });
+    const Scene scene = stripScene();
+    const Atlas atlas = atlasOf(scene);
+    const RedirectedScene rs = build(scene, m, map, featuresOf(scene, atlas, varyingFeatures), atlas);
+    size_t beside = 0;
+    for (const RedirectedBatch& batch : rs.batches)
+        for (std::uint32_t i = batch.firstVertex; i < batch.firstVertex + batch.vertexCount; ++i) {
+            const RedirectedVertex& v = rs.vertices[i];
+            const double h = batch.homeQuad;
+            const double dx = std::max({h - v.position.x, 0.0, v.position.x - (h + 1)});
+            const double dz = std::max({0.0 - v.position.z, 0.0, v.position.z - 1.0});
+            EXPECT_NEAR(v.offMesh, std::hypot(dx, dz), 1e-5) << "vertex at " << v.position.x << ", " << v.position.z;
+            EXPECT_GE(v.homeST.x, 0.0f);
+            EXPECT_LE(v.homeST.y, 1.0f);
+            beside += v.offMesh >= 0.5f - 1e-5f;
+        }
+    EXPECT_GT(beside, 0u);
+}
+
 TEST(Redirect, RigidFoldingGivesTheRigidMotion) {
     const NavMesh m = strip();
     const BezierMap map = warpedMap(m, rigid);

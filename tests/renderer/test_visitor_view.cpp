@@ -169,3 +169,58 @@ TEST_F(VisitorViewTest, ACorridorBentIntoAnArcWithWallsAndASideRoomHasNoHoles) {
         EXPECT_LT(scores[k].ghosts, 1e-2) << "pose " << k;
     }
 }
+
+TEST_F(VisitorViewTest, FacesBeyondTheFogAreNotDrawnAndFacesBesideMFadeByTheirDistanceOffIt) {
+    // The identity folding, looking down the straight corridor from x = 0.4: along M a surface at x lies x - 0.4
+    // away, so with R = 10 m (fog from 7.3 to 9.3 m) nothing beyond x = 9.7 may be drawn, though home quads reach
+    // x = 10.4 and the conventional frame sees the end wall at 16.1.
+    const NavMesh m = corridorMesh();
+    const Folding identity = Folding::of(m, [](glm::dvec2 p) { return p; });
+    RenderParameters parameters;
+    parameters.geodesicRadius = 10.0;
+    parameters.refinement = false;
+    const Scene scene = corridorScene();
+    RecordingContext context;
+    const Atlas atlas = buildAtlas(scene, AtlasOptions{}, context);
+    FeatureMap features;
+    features.f.assign(atlas.texelTriangle.size(), 0.0f);
+    features.g = features.f;
+    const RedirectedScene redirected = buildRedirectedScene(scene, m, identity.map, atlas, features, parameters, context);
+    const SceneGpu gpu(scene);
+    RedirectedRenderer renderer(gpu, redirected);
+    const glm::dvec2 at(0.4, 0.75);
+    const int quad = m.locate(at);
+    const FogBand band = fogBand(m.quadMesh(), parameters.geodesicRadius, parameters.fogDistance);
+    ASSERT_NEAR(band.end, 10.0 - std::sqrt(0.5), 1e-9);
+    renderer.setFog(fogCornerDistances(m.quadMesh(), geodesicVertexDistances(m.quadMesh(), quad, at, 20.0), float(band.end)), band,
+                    float(parameters.fogGrey));
+    PerspectiveCamera camera;
+    camera.eye = {at.x, 1.6, at.y};
+    camera.yawDegrees = -90.0;  // along +x
+    const std::vector<int> visible = quadsWithinGeodesicRadius(m.quadMesh(), quad, at, parameters.geodesicRadius);
+    const RenderedFrame frame = renderer.render(camera.transform(4.0 / 3.0), visible, parameters, 160, 120);
+    float deepest = 0.0f;
+    for (float d : frame.depth.pixels) deepest = std::max(deepest, d);
+    EXPECT_LT(deepest, float(band.end) + 0.3f) << "a face all fog was drawn";
+    EXPECT_GT(deepest, float(band.start));  // the faded part is drawn
+    // The side room's far wall (z = 4.5, 3 m off M) fades by its distance off M: for a user at x = 1 its home
+    // quads (x from 6 to 10) lie 5-9 m along M, plus 3 m off it: 8-12 m, all in the fog band or beyond. Along M
+    // alone its nearest part (5 m) would be clear. Seen through the door from x = 8.
+    const glm::dvec2 user(1.0, 0.75), door(8.0, 0.75);
+    const int userQuad = m.locate(user);
+    renderer.setFog(fogCornerDistances(m.quadMesh(), geodesicVertexDistances(m.quadMesh(), userQuad, user, 20.0), float(band.end)), band,
+                    float(parameters.fogGrey));
+    camera.eye = {door.x, 1.6, door.y};
+    camera.yawDegrees = 180.0;  // along +z, through the door
+    const RenderedFrame room = renderer.render(camera.transform(4.0 / 3.0), quadsWithinGeodesicRadius(m.quadMesh(), userQuad, user, 10.0),
+                                               parameters, 160, 120);
+    size_t clear = 0, drawn = 0;
+    for (size_t i = 0; i < room.faceIds.size(); ++i) {
+        if (room.faceIds[i] == 0) continue;
+        ++drawn;
+        const std::uint8_t* p = &room.colour.pixels[4 * i];
+        clear += p[0] == 230 && p[1] == 128 && p[2] == 26;  // the orange wall's own colour, unfaded
+    }
+    EXPECT_GT(drawn, 0u);
+    EXPECT_EQ(clear, 0u) << "the far wall of the side room was not faded by its distance off M";
+}

@@ -80,6 +80,9 @@ struct RedirectedVertex {
     // The vertex's bilinear (s, t) in its copy's home quad of M, clamped to [0, 1]: where the fog reads the distance
     // along M (fogDistanceAlongMesh), continuous across quads since neighbouring quads share their corners.
     glm::vec2 homeST{0.0f};
+    // Metres from the vertex to its home quad in the top view (0 on M): the fog adds it to the distance along M,
+    // so geometry far beside the paths fades like geometry far along them (docs/method.md "Draw radius and fog").
+    float offMesh = 0.0f;
 };
 
 // TB's density and local maxima (Alg. 3 lines 2-4) from its topView (line 1), for the whole buffer: what
