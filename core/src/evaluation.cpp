@@ -30,6 +30,7 @@ RunMetrics evaluateRun(const Project& project, const Scene& scene, const NavMesh
     m.path = measurePathDistortion(system, run.pairAngleChange, run.springLengthRatio, sensitivity, project.evaluation,
                                    run.flippedQuads, run.degenerateQuads);
     m.deltaN = navMeshDistortion(navmesh, run.vertices);
+    m.overlaps = measureFoldOverlaps(navmesh, run.vertices, project.render.geodesicRadius);
     context.progress("evaluate", 1, 4);
     const BezierMap map(navmesh.quadMesh(), run.vertices, run.masses);
     m.deltaG = measureSceneDistortion(scene, bezierTriangleMap(map), atlas, featureMap.f, maxTessellationEdge(navmesh.quadMesh()));

@@ -51,7 +51,10 @@ ordered_json walking(const RunMetrics& m) {
             {"translation_gain_inside_thresholds", number(m.path.gainInsideThresholds)},
             {"crumpled_fraction", number(m.path.crumpledFraction)},
             {"flipped_quads", m.path.flippedQuads},
-            {"degenerate_quads", m.path.degenerateQuads}};
+            {"degenerate_quads", m.path.degenerateQuads},
+            {"overlapping_pairs", m.overlaps.overlappingPairs},
+            {"safe_radius_m", number(m.overlaps.safeRadius)},
+            {"near_overlaps", m.overlaps.nearOverlaps}};
 }
 ordered_json counts(const RunMetrics& m) {
     return {{"spring_pairs", m.path.all.pairs},
@@ -118,6 +121,7 @@ ordered_json methodJson(const MethodRow& row) {
             {"translation_gain_inside_thresholds", number(row.translationGainInside)},
             {"crumpled_pairs", m ? ordered_json(crumpledPairs(*m)) : ordered_json(nullptr)},
             {"flipped_quads", m ? ordered_json(m->path.flippedQuads) : ordered_json(nullptr)},
+            {"safe_radius_m", m ? number(m->overlaps.safeRadius) : ordered_json(nullptr)},
             {"resets_per_100m", number(row.resetsPer100m)},
             {"visitor", m ? visitorJson(m->visitor) : ordered_json(nullptr)}};
 }

@@ -1,6 +1,7 @@
 #include "foldvr/fold_stage.h"
 
 #include <algorithm>
+#include <cmath>
 #include <chrono>
 #include <cstdio>
 #include <exception>
@@ -59,6 +60,7 @@ FoldRun foldWithLevels(MassSpringSystem system, const std::vector<int>& levels, 
         classifyFoldedQuads(navmesh, run.folded);
     }
     run.navmeshDistortion = navMeshDistortion(navmesh, run.folded.vertices);
+    run.overlaps = measureFoldOverlaps(navmesh, run.folded.vertices, project.render.geodesicRadius);
     run.distortion = measurePathDistortion(system, run.report.pairAngleChange, run.report.springLengthRatio, sensitivity,
                                            project.evaluation, run.folded.flippedQuads.size(), run.folded.degenerateQuads.size());
     return run;
@@ -86,7 +88,10 @@ nlohmann::json summaryJson(const FoldRun& run) {
             {"delta_n_max", run.navmeshDistortion.maximum},
             {"delta_n_degenerate_triangles", run.navmeshDistortion.degenerate},
             {"flipped_quads", run.folded.flippedQuads},
-            {"degenerate_quads", run.folded.degenerateQuads}};
+            {"degenerate_quads", run.folded.degenerateQuads},
+            {"overlapping_pairs", run.overlaps.overlappingPairs},
+            {"safe_radius_m", std::isfinite(run.overlaps.safeRadius) ? nlohmann::json(run.overlaps.safeRadius) : nlohmann::json(nullptr)},
+            {"near_overlaps", run.overlaps.nearOverlaps}};
 }
 
 }  // namespace
@@ -261,7 +266,20 @@ std::string formatFoldSummary(const FoldStageResult& r) {
                   w.degenerateQuads, o.flippedQuads, o.degenerateQuads, r.withGuidance.navmeshDistortion.average,
                   r.withGuidance.navmeshDistortion.maximum, r.withoutGuidance.navmeshDistortion.average,
                   r.withoutGuidance.navmeshDistortion.maximum);
-    return buffer;
+    std::string text = buffer;
+    const auto radius = [](const FoldOverlaps& o) {
+        char b[32];
+        if (std::isfinite(o.safeRadius)) std::snprintf(b, sizeof b, "%.2f m", o.safeRadius);
+        else std::snprintf(b, sizeof b, "none");
+        return std::string(b);
+    };
+    std::snprintf(buffer, sizeof buffer,
+                  "overlaps of M' in P (pairs of quads; R* = the draw radius below which none is drawn together)\n"
+                  "  overlapping pairs / R* / near the draw radius  %zu / %s / %zu      %zu / %s / %zu\n",
+                  r.withGuidance.overlaps.overlappingPairs, radius(r.withGuidance.overlaps).c_str(), r.withGuidance.overlaps.nearOverlaps,
+                  r.withoutGuidance.overlaps.overlappingPairs, radius(r.withoutGuidance.overlaps).c_str(),
+                  r.withoutGuidance.overlaps.nearOverlaps);
+    return text + buffer;
 }
 
 }  // namespace foldvr

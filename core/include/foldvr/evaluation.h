@@ -11,6 +11,7 @@
 #include <glm/vec2.hpp>
 
 #include "foldvr/distortion_metrics.h"
+#include "foldvr/fold_overlaps.h"
 #include "foldvr/path_metrics.h"
 #include "foldvr/scene_distortion.h"
 #include "foldvr/view_distortion.h"
@@ -70,6 +71,7 @@ struct RunMetrics {
     ViewDistortionSummary deltaV;       // Table 5: refined and global
     std::vector<WalkFrame> frames;      // the frames delta_v was measured on
     std::optional<VisitorSummary> visitor;  // holes, ghosts, cut-off and SSIM on those frames, when scored
+    FoldOverlaps overlaps;              // of M' in P: R* and the near overlaps at the draw radius
 };
 
 // One row of the method comparison (issue 9; evaluation_methods.h): a folding method, or Steer-to-Center.

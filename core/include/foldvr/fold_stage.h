@@ -8,6 +8,7 @@
 #include "foldvr/atlas.h"
 #include "foldvr/distortion_metrics.h"
 #include "foldvr/feature_bake.h"
+#include "foldvr/fold_overlaps.h"
 #include "foldvr/mass_spring.h"
 #include "foldvr/path_metrics.h"
 
@@ -32,6 +33,7 @@ struct FoldRun {
     FoldedMesh folded;
     PathDistortion distortion;
     DistortionStatistics navmeshDistortion;  // delta_n: Sorkine distortion of M -> M' (quads split in two)
+    FoldOverlaps overlaps;       // of M' in P, near ones at the project's draw radius (fold_overlaps.h)
     double solverSeconds = 0.0;  // all stiffness values
 };
 

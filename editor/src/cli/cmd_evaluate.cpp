@@ -211,8 +211,8 @@ void printSummary(const EvaluationResult& r) {
                         run->visitor->ssim.median, run->visitor->ssimHeadMotionMedian,
                         visitorGoalMisses(*run->visitor).empty() ? "" : "  (goal missed)");
     if (!r.methods.empty())
-        std::printf("  %-24s %9s %9s %9s %9s %9s %8s %9s %8s %9s %9s\n", "method", "delta_g", "hd dg", "delta_n", "delta_v", "angle", "gain",
-                    "resets", "time s", "holes p90", "ghost max");
+        std::printf("  %-24s %9s %9s %9s %9s %9s %8s %9s %8s %9s %9s %7s\n", "method", "delta_g", "hd dg", "delta_n", "delta_v", "angle", "gain",
+                    "resets", "time s", "holes p90", "ghost max", "R* m");
     for (const MethodRow& row : r.methods) {
         std::printf("  %-24s", row.label.c_str());
         const RunMetrics& m = row.metrics ? *row.metrics : r.withGuidance;  // only read when there is a folding
@@ -221,9 +221,11 @@ void printSummary(const EvaluationResult& r) {
         std::printf(" %8.3f %9.2f", row.translationGainMean, row.resetsPer100m);
         row.seconds >= 0.0 ? std::printf(" %8.2f", row.seconds) : std::printf(" %8s", "n/a");
         if (row.metrics && row.metrics->visitor)
-            std::printf(" %8.1f%% %8.1f%%\n", 100 * row.metrics->visitor->holes.p90, 100 * row.metrics->visitor->ghosts.worst);
+            std::printf(" %8.1f%% %8.1f%%", 100 * row.metrics->visitor->holes.p90, 100 * row.metrics->visitor->ghosts.worst);
         else
-            std::printf(" %9s %9s\n", "n/a", "n/a");
+            std::printf(" %9s %9s", "n/a", "n/a");
+        if (row.metrics && std::isfinite(row.metrics->overlaps.safeRadius)) std::printf(" %7.2f\n", row.metrics->overlaps.safeRadius);
+        else std::printf(" %7s\n", row.metrics ? "none" : "n/a");
     }
     std::fflush(stdout);
 }
