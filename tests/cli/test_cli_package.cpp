@@ -148,6 +148,8 @@ TEST(CliPackage, ExportThenPlayReproducesTheWalkAndItsMappedVertices) {
     r = runFoldvr("export " + project + " --out " + package);
     ASSERT_EQ(r.exitCode, 0) << r.output;
     EXPECT_NE(r.output.find("exported"), std::string::npos) << r.output;
+    // The export plays the package's walk and says what the visitor sees (a missed goal warns, never fails).
+    EXPECT_NE(r.output.find("the package's walk, 12 frames at draw radius"), std::string::npos) << r.output;
 
     // The package alone (and the scene's geometry) plays the same walkthrough.
     r = runFoldvr("play " + package + " --scene " + test::sample("scene.gltf") + " --out " + (dir / "play").string() +
@@ -199,7 +201,9 @@ TEST(CliPackage, ExportThenPlayReproducesTheWalkAndItsMappedVertices) {
     ASSERT_EQ(runFoldvr("fold " + project + " --method isometric").exitCode, 0);
     r = runFoldvr("walk " + project + " --out " + (dir / "walk_iso").string() + " --frames 1 --size 32x24");
     ASSERT_EQ(r.exitCode, 0) << r.output;
-    ASSERT_EQ(runFoldvr("export " + project + " --out " + (dir / "iso.fvrpkg").string()).exitCode, 0);
+    r = runFoldvr("export " + project + " --out " + (dir / "iso.fvrpkg").string() + " --no-check");
+    ASSERT_EQ(r.exitCode, 0) << r.output;
+    EXPECT_EQ(r.output.find("the package's walk"), std::string::npos) << r.output;
     checkTrackingThroughTheCApi((dir / "iso.fvrpkg").string(), dir / "walk_iso" / "walk.csv");
     const auto symbols = test::runCommand("nm -C " + std::string(FOLDVR_MINIMAL_PLAYER));
     ASSERT_EQ(symbols.exitCode, 0) << "nm is part of binutils";

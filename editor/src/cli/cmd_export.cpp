@@ -6,6 +6,9 @@
 #include "cli/arguments.h"
 #include "cli/commands.h"
 #include "cli/progress_bar.h"
+#include "cli/redirection_session.h"
+#include "foldvr/evaluation.h"
+#include "foldvr/walkthrough.h"
 #include "foldvr/derived_results.h"
 #include "foldvr/package_export.h"
 #include "foldvr/project.h"
@@ -14,11 +17,13 @@ namespace foldvr::cli {
 namespace {
 
 const char* kHelp =
-    "usage: foldvr export PROJECT --out PKG [--update]\n"
+    "usage: foldvr export PROJECT --out PKG [--update] [--no-check]\n"
     "  Writes the redirection package PKG (docs/formats.md \"Package\"): the manifest, M and M', the feature buffer,\n"
     "  the baked atlas layer f and the scene's atlas coordinates and home quads, for the runtime library and\n"
     "  `foldvr play`. Refuses a project whose bake or folding is missing or stale, unless --update, which runs\n"
-    "  `foldvr bake` and `foldvr fold` first where needed. PKG is written atomically.\n";
+    "  `foldvr bake` and `foldvr fold` first where needed. PKG is written atomically.\n"
+    "  Then plays 12 frames of its covering walk from the package and prints what the visitor sees (holes, ghosts,\n"
+    "  SSIM; docs/method.md), warning when the goal is missed; --no-check skips this.\n";
 
 // Runs another subcommand in this process, as `foldvr NAME PROJECT` would.
 int runStage(int (*run)(int, char**), const char* name, const std::string& project) {
@@ -27,10 +32,13 @@ int runStage(int (*run)(int, char**), const char* name, const std::string& proje
     return run(2, argv.data());
 }
 
+// Frames of the covering walk the export check scores: a dozen poses spread over the walk, a few seconds.
+constexpr size_t kCheckFrames = 12;
+
 }  // namespace
 
 int runExport(int argc, char** argv) {
-    Arguments args(argc, argv, 1, {{"help", false}, {"out", true}, {"update", false}});
+    Arguments args(argc, argv, 1, {{"help", false}, {"out", true}, {"update", false}, {"no-check", false}});
     if (args.flag("help")) {
         std::fputs(kHelp, stdout);
         return 0;
@@ -49,6 +57,23 @@ int runExport(int argc, char** argv) {
     const size_t bytes = exportPackage(project, out, context);
     context.done();
     std::printf("exported %s (%.1f MB)\n", out.c_str(), double(bytes) / 1e6);
+    std::fflush(stdout);
+    if (args.flag("no-check")) return 0;
+    // What a visitor of this package sees, from the package itself, on frames of its covering walk: a warning
+    // (not a failure) when the goal is missed, so the designer knows before handing it over.
+    const RedirectionSession session(out, project.scenePath(), context);
+    const std::vector<WalkFrame> frames =
+        sampleFrames(walkPath(session.navmesh(), session.map(), coveringPath(session.navmesh()), session.settings().walk.speed,
+                              session.settings().walk.frameRate),
+                     kCheckFrames);
+    const VisitorSummary visitor = scoreVisitorWalk(session, frames, 320, 240);
+    std::printf("the package's walk, %zu frames at draw radius %.1f m: holes %.1f / %.1f / %.1f %%, ghosts %.1f / %.1f / %.1f %% "
+                "(median / p90 / worst), SSIM median %.3f\n",
+                visitor.frames, session.settings().render.geodesicRadius, 100 * visitor.holes.median, 100 * visitor.holes.p90,
+                100 * visitor.holes.worst, 100 * visitor.ghosts.median, 100 * visitor.ghosts.p90, 100 * visitor.ghosts.worst,
+                visitor.ssim.median);
+    std::fflush(stdout);  // before the warnings on stderr
+    for (const std::string& miss : visitorGoalMisses(visitor)) context.warn("the visitor's view misses the goal: " + miss);
     return 0;
 }
 

@@ -101,6 +101,15 @@ int runFold(int argc, char** argv) {
                 result.withGuidance.solverSeconds, result.withGuidance.report.stiffness, result.withGuidance.report.iterations,
                 result.withoutGuidance.solverSeconds, result.withoutGuidance.report.stiffness, result.withoutGuidance.report.iterations);
     std::printf("%s", formatFoldSummary(result).c_str());
+    if (const FoldOverlaps& o = result.chosen().overlaps; o.nearOverlaps > 0) {
+        std::fflush(stdout);
+        char line[256];
+        std::snprintf(line, sizeof line,
+                      "%zu pairs of quads closer than the draw radius (%.1f m) along M overlap in P (R* = %.2f m): "
+                      "the visitor can see another part of the scene through the one they are in",
+                      o.nearOverlaps, project.render.geodesicRadius, o.safeRadius);
+        context.warn(line);
+    }
     if (!run.report.fitted)
         throw InputError(project.file, "the navigation mesh does not fit the " + std::to_string(project.space.width) + " x " +
                                            std::to_string(project.space.depth) + " m physical space: " + run.report.problem);
