@@ -120,12 +120,17 @@ RedirectedScene build(const Scene& scene, const NavMesh& m, const BezierMap& map
     return buildRedirectedScene(scene, m, map, atlas, features, parameters, context);
 }
 
-TEST(Redirect, IdentityFoldingKeepsEveryVertex) {
+// The strip's scene redirected by the identity folding.
+RedirectedScene identityStrip() {
     const NavMesh m = strip();
     const BezierMap map = warpedMap(m, [](glm::dvec2 p) { return p; });
     const Scene scene = stripScene();
     const Atlas atlas = atlasOf(scene);
-    const RedirectedScene rs = build(scene, m, map, featuresOf(scene, atlas, varyingFeatures), atlas);
+    return build(scene, m, map, featuresOf(scene, atlas, varyingFeatures), atlas);
+}
+
+TEST(Redirect, IdentityFoldingKeepsEveryVertex) {
+    const RedirectedScene rs = identityStrip();
     ASSERT_EQ(rs.vertices.size(), 3 * rs.tessellatedTriangles);  // nothing copied on a strip
     EXPECT_EQ(rs.copiedFaces, 0u);
     size_t withDensity = 0;
@@ -149,11 +154,7 @@ TEST(Redirect, IdentityFoldingKeepsEveryVertex) {
 TEST(Redirect, EveryVertexKnowsItsDistanceOffItsHomeQuad) {
     // The fog adds it to the distance along M: 0 on the floor of M, the walls 0.5 m beside and beyond the strip at
     // their distance from their own home quad (unit cell [h, h + 1] x [0, 1]).
-    const NavMesh m = strip();
-    const BezierMap map = warpedMap(m, [](glm::dvec2 p) { return p; });
-    const Scene scene = stripScene();
-    const Atlas atlas = atlasOf(scene);
-    const RedirectedScene rs = build(scene, m, map, featuresOf(scene, atlas, varyingFeatures), atlas);
+    const RedirectedScene rs = identityStrip();
     size_t beside = 0;
     for (const RedirectedBatch& batch : rs.batches)
         for (std::uint32_t i = batch.firstVertex; i < batch.firstVertex + batch.vertexCount; ++i) {

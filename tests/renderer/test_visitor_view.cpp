@@ -87,15 +87,21 @@ protected:
     static void TearDownTestSuite() { context_.reset(); }
     static std::unique_ptr<GlContext> context_;
 
-    // The walk's 50 poses along the centreline, scored as the session scores them.
-    std::vector<VisitorFrameScore> walk(const NavMesh& m, const BezierMap& map, const RenderParameters& parameters) {
-        const Scene scene = corridorScene();
+    // The corridor's scene redirected by `map`, with no features (the global map only where refinement is off).
+    static RedirectedScene redirectedCorridor(const Scene& scene, const NavMesh& m, const BezierMap& map,
+                                              const RenderParameters& parameters) {
         RecordingContext context;
         const Atlas atlas = buildAtlas(scene, AtlasOptions{}, context);
         FeatureMap features;
         features.f.assign(atlas.texelTriangle.size(), 0.0f);
         features.g = features.f;
-        const RedirectedScene redirected = buildRedirectedScene(scene, m, map, atlas, features, parameters, context);
+        return buildRedirectedScene(scene, m, map, atlas, features, parameters, context);
+    }
+
+    // The walk's 50 poses along the centreline, scored as the session scores them.
+    std::vector<VisitorFrameScore> walk(const NavMesh& m, const BezierMap& map, const RenderParameters& parameters) {
+        const Scene scene = corridorScene();
+        const RedirectedScene redirected = redirectedCorridor(scene, m, map, parameters);
         const SceneGpu gpu(scene);
         RedirectedRenderer renderer(gpu, redirected);
         const SceneRenderer sceneRenderer;
@@ -180,12 +186,7 @@ TEST_F(VisitorViewTest, FacesBeyondTheFogAreNotDrawnAndFacesBesideMFadeByTheirDi
     parameters.geodesicRadius = 10.0;
     parameters.refinement = false;
     const Scene scene = corridorScene();
-    RecordingContext context;
-    const Atlas atlas = buildAtlas(scene, AtlasOptions{}, context);
-    FeatureMap features;
-    features.f.assign(atlas.texelTriangle.size(), 0.0f);
-    features.g = features.f;
-    const RedirectedScene redirected = buildRedirectedScene(scene, m, identity.map, atlas, features, parameters, context);
+    const RedirectedScene redirected = redirectedCorridor(scene, m, identity.map, parameters);
     const SceneGpu gpu(scene);
     RedirectedRenderer renderer(gpu, redirected);
     const glm::dvec2 at(0.4, 0.75);
