@@ -33,6 +33,8 @@ RunMetrics evaluateRun(const Project& project, const Scene& scene, const NavMesh
     m.overlaps = measureFoldOverlaps(navmesh, run.vertices, project.render.geodesicRadius);
     context.progress("evaluate", 1, 4);
     const BezierMap map(navmesh.quadMesh(), run.vertices, run.masses);
+    m.middleWalk = measureWalkGain(map, middleWalk(navmesh), project.evaluation);
+    m.coverWalk = measureWalkGain(map, coveringPath(navmesh), project.evaluation);
     m.deltaG = measureSceneDistortion(scene, bezierTriangleMap(map), atlas, featureMap.f, maxTessellationEdge(navmesh.quadMesh()));
     context.throwIfCancelled();
     context.progress("evaluate", 2, 4);

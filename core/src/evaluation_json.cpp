@@ -54,7 +54,12 @@ ordered_json walking(const RunMetrics& m) {
             {"degenerate_quads", m.path.degenerateQuads},
             {"overlapping_pairs", m.overlaps.overlappingPairs},
             {"safe_radius_m", number(m.overlaps.safeRadius)},
-            {"near_overlaps", m.overlaps.nearOverlaps}};
+            {"near_overlaps", m.overlaps.nearOverlaps},
+            {"middle_walk_length_m", number(m.middleWalk.virtualLength)},
+            {"middle_walk_gain_inside", number(m.middleWalk.insideFraction)},
+            {"middle_walk_gain_median", number(m.middleWalk.median)},
+            {"cover_walk_gain_inside", number(m.coverWalk.insideFraction)},
+            {"cover_walk_gain_median", number(m.coverWalk.median)}};
 }
 ordered_json counts(const RunMetrics& m) {
     return {{"spring_pairs", m.path.all.pairs},
@@ -122,6 +127,7 @@ ordered_json methodJson(const MethodRow& row) {
             {"crumpled_pairs", m ? ordered_json(crumpledPairs(*m)) : ordered_json(nullptr)},
             {"flipped_quads", m ? ordered_json(m->path.flippedQuads) : ordered_json(nullptr)},
             {"safe_radius_m", m ? number(m->overlaps.safeRadius) : ordered_json(nullptr)},
+            {"middle_walk_gain_inside", m ? number(m->middleWalk.insideFraction) : number(1.0)},
             {"resets_per_100m", number(row.resetsPer100m)},
             {"visitor", m ? visitorJson(m->visitor) : ordered_json(nullptr)}};
 }

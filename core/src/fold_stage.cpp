@@ -11,6 +11,7 @@
 #include <nlohmann/json.hpp>
 
 #include "foldvr/atomic_file.h"
+#include "foldvr/bezier_map.h"
 #include "foldvr/context.h"
 #include "foldvr/errors.h"
 #include "foldvr/isometric_fold.h"
@@ -18,6 +19,7 @@
 #include "foldvr/project.h"
 #include "foldvr/scene.h"
 #include "foldvr/sensitivity.h"
+#include "foldvr/walkthrough.h"
 
 namespace foldvr {
 namespace {
@@ -61,6 +63,11 @@ FoldRun foldWithLevels(MassSpringSystem system, const std::vector<int>& levels, 
     }
     run.navmeshDistortion = navMeshDistortion(navmesh, run.folded.vertices);
     run.overlaps = measureFoldOverlaps(navmesh, run.folded.vertices, project.render.geodesicRadius);
+    if (run.report.positions.size() == navmesh.interiorEdges().size()) {
+        const BezierMap map(navmesh.quadMesh(), run.folded.vertices, run.report.positions);
+        run.middleWalk = measureWalkGain(map, middleWalk(navmesh), project.evaluation);
+        run.coverWalk = measureWalkGain(map, coveringPath(navmesh), project.evaluation);
+    }
     run.distortion = measurePathDistortion(system, run.report.pairAngleChange, run.report.springLengthRatio, sensitivity,
                                            project.evaluation, run.folded.flippedQuads.size(), run.folded.degenerateQuads.size());
     return run;
@@ -91,7 +98,11 @@ nlohmann::json summaryJson(const FoldRun& run) {
             {"degenerate_quads", run.folded.degenerateQuads},
             {"overlapping_pairs", run.overlaps.overlappingPairs},
             {"safe_radius_m", std::isfinite(run.overlaps.safeRadius) ? nlohmann::json(run.overlaps.safeRadius) : nlohmann::json(nullptr)},
-            {"near_overlaps", run.overlaps.nearOverlaps}};
+            {"near_overlaps", run.overlaps.nearOverlaps},
+            {"middle_walk_gain_inside", run.middleWalk.insideFraction},
+            {"middle_walk_gain_median", run.middleWalk.median},
+            {"cover_walk_gain_inside", run.coverWalk.insideFraction},
+            {"cover_walk_gain_median", run.coverWalk.median}};
 }
 
 }  // namespace
@@ -279,6 +290,16 @@ std::string formatFoldSummary(const FoldStageResult& r) {
                   r.withGuidance.overlaps.overlappingPairs, radius(r.withGuidance.overlaps).c_str(), r.withGuidance.overlaps.nearOverlaps,
                   r.withoutGuidance.overlaps.overlappingPairs, radius(r.withoutGuidance.overlaps).c_str(),
                   r.withoutGuidance.overlaps.nearOverlaps);
+    text += buffer;
+    std::snprintf(buffer, sizeof buffer,
+                  "gain per walked metre, inside the detection thresholds / median (middle walk along M's skeleton)\n"
+                  "  middle walk (%5.1f m)                   %6.1f%% / %5.3f        %6.1f%% / %5.3f\n"
+                  "  covering walk (%5.1f m)                 %6.1f%% / %5.3f        %6.1f%% / %5.3f\n",
+                  r.withGuidance.middleWalk.virtualLength,
+                  100 * r.withGuidance.middleWalk.insideFraction, r.withGuidance.middleWalk.median,
+                  100 * r.withoutGuidance.middleWalk.insideFraction, r.withoutGuidance.middleWalk.median,
+                  r.withGuidance.coverWalk.virtualLength, 100 * r.withGuidance.coverWalk.insideFraction,
+                  r.withGuidance.coverWalk.median, 100 * r.withoutGuidance.coverWalk.insideFraction, r.withoutGuidance.coverWalk.median);
     return text + buffer;
 }
 

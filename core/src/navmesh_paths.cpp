@@ -10,6 +10,7 @@
 #include "foldvr/errors.h"
 #include "foldvr/navmesh_autogen.h"
 #include "navmesh_grid.h"
+#include "skeleton.h"
 
 namespace foldvr {
 namespace {
@@ -18,60 +19,6 @@ using navmesh_grid::WalkableGrid;
 
 // Fine samples per quad side: odd, so that a quad's centre is a fine cell's centre.
 constexpr int kFinePerCell = 3;
-
-const cv::Point kNeighbours[8] = {{-1, -1}, {0, -1}, {1, -1}, {-1, 0}, {1, 0}, {-1, 1}, {0, 1}, {1, 1}};
-// The same neighbours in circular order.
-const cv::Point kAround[8] = {{-1, -1}, {0, -1}, {1, -1}, {1, 0}, {1, 1}, {0, 1}, {-1, 1}, {-1, 0}};
-
-// Branches leaving a skeleton pixel: the 0 -> 1 transitions around it (the crossing number). Counting neighbours
-// instead would take the corner pixel of a thinned staircase, which has three neighbours, for a junction.
-int branchesAt(const cv::Mat& skeleton, cv::Point p) {
-    int n = 0;
-    for (int i = 0; i < 8; ++i) n += !skeleton.at<uchar>(p + kAround[i]) && skeleton.at<uchar>(p + kAround[(i + 1) % 8]);
-    return n;
-}
-
-// Removes the branches that run from an end point to a junction in less than `minLength` pixels, until none is
-// left (a removed spur can leave a shorter one behind at the same junction). A branch from end to end is the
-// whole skeleton of a corridor and is kept. The image has a zero border, so neighbours never leave it.
-size_t pruneSpurs(cv::Mat& skeleton, double minLength) {
-    size_t pruned = 0;
-    for (bool changed = true; changed;) {
-        changed = false;
-        std::vector<cv::Point> ends;
-        for (int y = 1; y + 1 < skeleton.rows; ++y)
-            for (int x = 1; x + 1 < skeleton.cols; ++x)
-                if (skeleton.at<uchar>(y, x) && branchesAt(skeleton, {x, y}) == 1) ends.push_back({x, y});
-        for (const cv::Point& end : ends) {
-            if (!skeleton.at<uchar>(end)) continue;  // removed with an earlier spur
-            std::vector<cv::Point> branch{end};
-            double length = 0.0;
-            bool reachedJunction = false;
-            for (cv::Point at = end;;) {
-                cv::Point next(-1, -1);
-                for (const cv::Point& d : kNeighbours) {
-                    const cv::Point q = at + d;
-                    if (!skeleton.at<uchar>(q) || std::find(branch.begin(), branch.end(), q) != branch.end()) continue;
-                    if (branchesAt(skeleton, q) >= 3) {
-                        reachedJunction = true;
-                        break;
-                    }
-                    // Prefer an edge neighbour: a diagonal step past one would skip a skeleton pixel.
-                    if (next.x < 0 || (d.x == 0 || d.y == 0)) next = q;
-                }
-                if (reachedJunction || next.x < 0 || length >= minLength) break;
-                length += (next - at).x != 0 && (next - at).y != 0 ? M_SQRT2 : 1.0;
-                branch.push_back(next);
-                at = next;
-            }
-            if (!reachedJunction || length >= minLength) continue;
-            for (const cv::Point& p : branch) skeleton.at<uchar>(p) = 0;
-            ++pruned;
-            changed = true;
-        }
-    }
-    return pruned;
-}
 
 }  // namespace
 
@@ -122,24 +69,24 @@ GeneratedPathNetwork generatePathNetwork(const Scene& scene, const NavMeshGenera
         for (int c = 0; c < coarse.columns; ++c)
             if (floor[coarse.index(c, r)])
                 mask(cv::Rect(pad + c * kFinePerCell, pad + r * kFinePerCell, kFinePerCell, kFinePerCell)).setTo(255);
-    cv::Mat skeleton;
-    cv::ximgproc::thinning(mask, skeleton, cv::ximgproc::THINNING_ZHANGSUEN);
+    cv::Mat thin;
+    cv::ximgproc::thinning(mask, thin, cv::ximgproc::THINNING_ZHANGSUEN);
     GeneratedPathNetwork out;
     out.floorArea = double(floorCells) * coarse.cell * coarse.cell;
-    out.spursPruned = pruneSpurs(skeleton, paths.width / fine.cell);
-    for (int y = 1; y + 1 < skeleton.rows; ++y)
-        for (int x = 1; x + 1 < skeleton.cols; ++x)
-            if (skeleton.at<uchar>(y, x)) {
+    out.spursPruned = skeleton::pruneSpurs(thin, paths.width / fine.cell);
+    for (int y = 1; y + 1 < thin.rows; ++y)
+        for (int x = 1; x + 1 < thin.cols; ++x)
+            if (thin.at<uchar>(y, x)) {
                 // Each pixel's share of the length: half of each step to a neighbour (edge 1, diagonal sqrt 2).
                 double share = 0.0;
-                for (const cv::Point& d : kNeighbours)
-                    if (skeleton.at<uchar>(cv::Point(x, y) + d)) share += 0.5 * (d.x && d.y ? M_SQRT2 : 1.0);
+                for (const cv::Point& d : skeleton::kNeighbours)
+                    if (thin.at<uchar>(cv::Point(x, y) + d)) share += 0.5 * (d.x && d.y ? M_SQRT2 : 1.0);
                 out.skeletonLength += share * fine.cell;
             }
 
     // Widened to the width: a quad is on a path when its centre is within half the width of the skeleton, or the
     // skeleton crosses it (so the path stays connected where it runs diagonally through quad corners).
-    cv::Mat notSkeleton = skeleton == 0;
+    cv::Mat notSkeleton = thin == 0;
     cv::Mat distance;
     cv::distanceTransform(notSkeleton, distance, cv::DIST_L2, cv::DIST_MASK_PRECISE);
     std::vector<char> onPath(quadFits.size(), 0);
@@ -148,7 +95,7 @@ GeneratedPathNetwork generatePathNetwork(const Scene& scene, const NavMeshGenera
             if (!floor[coarse.index(c, r)]) continue;
             const cv::Rect block(pad + c * kFinePerCell, pad + r * kFinePerCell, kFinePerCell, kFinePerCell);
             const float centre = distance.at<float>(block.y + kFinePerCell / 2, block.x + kFinePerCell / 2);
-            onPath[coarse.index(c, r)] = double(centre) * fine.cell <= 0.5 * paths.width + 1e-6 || cv::countNonZero(skeleton(block)) > 0;
+            onPath[coarse.index(c, r)] = double(centre) * fine.cell <= 0.5 * paths.width + 1e-6 || cv::countNonZero(thin(block)) > 0;
         }
     out.navmesh.floorHeight = fine.floorHeight;
     out.navmesh.walkableCells = size_t(std::count(onPath.begin(), onPath.end(), 1));

@@ -35,7 +35,8 @@ const std::map<std::string, std::vector<std::string>> kRunKeys = {
                 "delta_v_no_refinement_median", "stretch_v_median", "stretch_v_no_refinement_median",
                 "stretch_v_one_region_median", "stretch_v_one_region_no_refinement_median", "one_region_fraction"}},
     {"walking", {"translation_gain_mean", "translation_gain_min", "translation_gain_max", "translation_gain_inside_thresholds",
-                 "crumpled_fraction", "flipped_quads", "degenerate_quads", "overlapping_pairs", "safe_radius_m", "near_overlaps"}},
+                 "crumpled_fraction", "flipped_quads", "degenerate_quads", "overlapping_pairs", "safe_radius_m", "near_overlaps", "middle_walk_length_m", "middle_walk_gain_inside",
+                 "middle_walk_gain_median", "cover_walk_gain_inside", "cover_walk_gain_median"}},
     {"counts", {"spring_pairs", "high_sensitivity_spring_pairs", "triangles", "degenerate_triangles", "high_detail_triangles",
                 "navmesh_triangles", "delta_v_frames"}},
 };
@@ -44,7 +45,7 @@ const std::map<std::string, std::vector<std::string>> kRunKeys = {
 const std::vector<std::string> kMethodRowKeys = {
     "key", "label", "delta_g_avg", "delta_g_max", "high_detail_delta_g_avg", "high_detail_delta_g_max", "delta_n_avg",
     "delta_n_max", "delta_v_avg", "angle_change_avg_deg", "angle_change_max_deg", "translation_gain_mean",
-    "translation_gain_inside_thresholds", "crumpled_pairs", "flipped_quads", "safe_radius_m", "resets_per_100m", "visitor"};
+    "translation_gain_inside_thresholds", "crumpled_pairs", "flipped_quads", "safe_radius_m", "middle_walk_gain_inside", "resets_per_100m", "visitor"};
 const std::vector<std::string> kMethodLabels = {"mass-spring with FG", "mass-spring without FG", "isometric (SAM-style)",
                                                 "isometric with FG", "S2C"};
 

@@ -16,6 +16,7 @@
 #include "foldvr/scene_distortion.h"
 #include "foldvr/view_distortion.h"
 #include "foldvr/visitor_metrics.h"
+#include "foldvr/walking_gain.h"
 #include "foldvr/walkthrough.h"
 
 namespace foldvr {
@@ -72,6 +73,7 @@ struct RunMetrics {
     std::vector<WalkFrame> frames;      // the frames delta_v was measured on
     std::optional<VisitorSummary> visitor;  // holes, ghosts, cut-off and SSIM on those frames, when scored
     FoldOverlaps overlaps;              // of M' in P: R* and the near overlaps at the draw radius
+    WalkGain middleWalk, coverWalk;     // gain per walked metre (walking_gain.h)
 };
 
 // One row of the method comparison (issue 9; evaluation_methods.h): a folding method, or Steer-to-Center.

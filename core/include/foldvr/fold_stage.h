@@ -9,6 +9,7 @@
 #include "foldvr/distortion_metrics.h"
 #include "foldvr/feature_bake.h"
 #include "foldvr/fold_overlaps.h"
+#include "foldvr/walking_gain.h"
 #include "foldvr/mass_spring.h"
 #include "foldvr/path_metrics.h"
 
@@ -34,6 +35,7 @@ struct FoldRun {
     PathDistortion distortion;
     DistortionStatistics navmeshDistortion;  // delta_n: Sorkine distortion of M -> M' (quads split in two)
     FoldOverlaps overlaps;       // of M' in P, near ones at the project's draw radius (fold_overlaps.h)
+    WalkGain middleWalk, coverWalk;  // the gain per walked metre (walking_gain.h)
     double solverSeconds = 0.0;  // all stiffness values
 };
 

@@ -1,0 +1,129 @@
+// Walking gains on routes through M (walking_gain.h).
+#include "foldvr/walking_gain.h"
+
+#include <algorithm>
+#include <cmath>
+#include <vector>
+
+#include <glm/geometric.hpp>
+#include <opencv2/imgproc.hpp>
+#include <opencv2/ximgproc.hpp>
+
+#include "foldvr/bezier_map.h"
+#include "foldvr/navmesh.h"
+#include "skeleton.h"
+
+namespace foldvr {
+namespace {
+
+struct Piece {
+    double length, gain;  // virtual metres, virtual / physical
+};
+
+double weightedQuantile(std::vector<Piece> pieces, double q) {
+    if (pieces.empty()) return 0.0;
+    std::sort(pieces.begin(), pieces.end(), [](const Piece& a, const Piece& b) { return a.gain < b.gain; });
+    double total = 0.0;
+    for (const Piece& p : pieces) total += p.length;
+    double seen = 0.0;
+    for (const Piece& p : pieces) {
+        seen += p.length;
+        if (seen >= q * total) return p.gain;
+    }
+    return pieces.back().gain;
+}
+
+}  // namespace
+
+WalkGain measureWalkGain(const BezierMap& map, const std::vector<glm::dvec2>& route, const EvaluationParameters& thresholds) {
+    WalkGain out;
+    std::vector<Piece> pieces;
+    double pieceVirtual = 0.0, piecePhysical = 0.0;
+    const auto close = [&] {
+        if (pieceVirtual <= 0.0) return;
+        // A metre folded to nothing has an unbounded gain: as the spring metrics do, it counts outside.
+        pieces.push_back({pieceVirtual, piecePhysical > 1e-9 ? pieceVirtual / piecePhysical : 1e6});
+        pieceVirtual = piecePhysical = 0.0;
+    };
+    for (size_t i = 1; i < route.size(); ++i) {
+        const double v = glm::length(route[i] - route[i - 1]);
+        const double p = glm::length(map.map(route[i]) - map.map(route[i - 1]));
+        out.virtualLength += v;
+        out.physicalLength += p;
+        pieceVirtual += v;
+        piecePhysical += p;
+        if (pieceVirtual >= 1.0) close();
+    }
+    close();
+    double inside = 0.0;
+    for (const Piece& p : pieces) inside += (p.gain >= thresholds.gainLow && p.gain <= thresholds.gainHigh) ? p.length : 0.0;
+    out.insideFraction = out.virtualLength > 0.0 ? inside / out.virtualLength : 0.0;
+    out.median = weightedQuantile(pieces, 0.5);
+    out.p10 = weightedQuantile(pieces, 0.1);
+    out.p90 = weightedQuantile(pieces, 0.9);
+    return out;
+}
+
+std::vector<glm::dvec2> middleWalk(const NavMesh& mesh) {
+    if (mesh.faceCount() == 0) return {};
+    std::vector<double> edges;
+    for (size_t f = 0; f < mesh.faceCount(); ++f) {
+        const auto q = mesh.faceVertices(int(f));
+        for (size_t k = 0; k < 4; ++k) edges.push_back(glm::length(mesh.vertex(q[k]) - mesh.vertex(q[(k + 1) % 4])));
+    }
+    std::nth_element(edges.begin(), edges.begin() + long(edges.size() / 2), edges.end());
+    const double pixel = std::max(0.01, 0.25 * edges[edges.size() / 2]);
+    glm::dvec2 lo, hi;
+    mesh.bounds(lo, hi);
+    const glm::dvec2 origin = lo - 2.0 * pixel;  // a zero border of two pixels
+    const int width = int(std::ceil((hi.x - origin.x) / pixel)) + 2, height = int(std::ceil((hi.y - origin.y) / pixel)) + 2;
+    cv::Mat mask = cv::Mat::zeros(height, width, CV_8U);
+    const auto toPixel = [&](glm::dvec2 p) { return cv::Point(int(std::lround((p.x - origin.x) / pixel)), int(std::lround((p.y - origin.y) / pixel))); };
+    for (size_t f = 0; f < mesh.faceCount(); ++f) {
+        const auto q = mesh.faceVertices(int(f));
+        const cv::Point corners[4] = {toPixel(mesh.vertex(q[0])), toPixel(mesh.vertex(q[1])), toPixel(mesh.vertex(q[2])), toPixel(mesh.vertex(q[3]))};
+        cv::fillConvexPoly(mask, corners, 4, 255);
+    }
+    cv::Mat thin;
+    cv::ximgproc::thinning(mask, thin, cv::ximgproc::THINNING_ZHANGSUEN);
+    const double meanWidth = mesh.boundaryLength() > 0.0 ? 2.0 * mesh.walkableArea() / mesh.boundaryLength() : 0.0;
+    skeleton::pruneSpurs(thin, meanWidth / pixel);
+    // Depth-first from an end point (or any pixel of a loop), the route entering and leaving every pixel.
+    cv::Point start(-1, -1);
+    for (int y = 1; y + 1 < thin.rows && start.x < 0; ++y)
+        for (int x = 1; x + 1 < thin.cols; ++x)
+            if (thin.at<uchar>(y, x) && (start.x < 0 || skeleton::branchesAt(thin, {x, y}) == 1)) {
+                start = {x, y};
+                if (skeleton::branchesAt(thin, start) == 1) break;
+            }
+    std::vector<glm::dvec2> route;
+    if (start.x < 0) return route;
+    const auto centre = [&](cv::Point p) { return origin + pixel * glm::dvec2(p.x, p.y); };
+    cv::Mat seen = cv::Mat::zeros(thin.size(), CV_8U);
+    std::vector<std::pair<cv::Point, int>> stack{{start, 0}};
+    seen.at<uchar>(start) = 1;
+    route.push_back(centre(start));
+    size_t lastNew = 0;  // the route's index where the last unvisited pixel was reached
+    while (!stack.empty()) {
+        auto& [at, next] = stack.back();
+        bool moved = false;
+        while (next < 8) {
+            const cv::Point q = at + skeleton::kNeighbours[next++];
+            if (thin.at<uchar>(q) && !seen.at<uchar>(q)) {
+                seen.at<uchar>(q) = 1;
+                route.push_back(centre(q));
+                lastNew = route.size() - 1;
+                stack.push_back({q, 0});
+                moved = true;
+                break;
+            }
+        }
+        if (moved) continue;
+        stack.pop_back();
+        if (!stack.empty()) route.push_back(centre(stack.back().first));  // walking back to the branch point
+    }
+    route.resize(lastNew + 1);  // no walk back to the start once everything is seen
+    return route;
+}
+
+}  // namespace foldvr
