@@ -80,4 +80,12 @@ inline NavMesh thinWallCorridors() {
     return b.build("corridors");
 }
 
+// A 1 m wide strip of 0.5 m quads along x in [0, length] (two rows).
+inline NavMesh halfMetreStrip(double length) {
+    MeshBuilder b;
+    for (int i = 0; i < int(length / 0.5); ++i)
+        for (int j = 0; j < 2; ++j) b.box(0.5 * i, 0.5 * j, 0.5 * (i + 1), 0.5 * (j + 1));
+    return b.build("strip");
+}
+
 }  // namespace foldvr::test

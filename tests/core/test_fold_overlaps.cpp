@@ -10,13 +10,7 @@
 namespace foldvr {
 namespace {
 
-// A 1 m wide strip of 0.5 m quads along x in [0, length].
-NavMesh strip(double length) {
-    test::MeshBuilder b;
-    for (int i = 0; i < int(length / 0.5); ++i)
-        for (int j = 0; j < 2; ++j) b.box(0.5 * i, 0.5 * j, 0.5 * (i + 1), 0.5 * (j + 1));
-    return b.build("strip");
-}
+using test::halfMetreStrip;
 
 std::vector<glm::dvec2> folded(const NavMesh& m, glm::dvec2 (*f)(glm::dvec2)) {
     std::vector<glm::dvec2> out;
@@ -33,7 +27,7 @@ glm::dvec2 wound(glm::dvec2 p) {
 }
 
 TEST(FoldOverlaps, TheIdentityOverlapsNowhere) {
-    const NavMesh m = strip(10.0);
+    const NavMesh m = halfMetreStrip(10.0);
     const FoldOverlaps o = measureFoldOverlaps(m, folded(m, [](glm::dvec2 p) { return p; }), 8.0);
     EXPECT_EQ(o.overlappingPairs, 0u);
     EXPECT_TRUE(std::isinf(o.safeRadius));
@@ -43,7 +37,7 @@ TEST(FoldOverlaps, TheIdentityOverlapsNowhere) {
 TEST(FoldOverlaps, AStripWoundPastOneTurnOverlapsOneTurnAlong) {
     // 20 m on a circle of 12.57 m: the quads at arc length s and s + 12.57 lie on each other, so R* is one turn
     // (to a quad, centroid to centroid), and no pair is near at R = 8 m while some are at R = 13 m.
-    const NavMesh m = strip(20.0);
+    const NavMesh m = halfMetreStrip(20.0);
     const std::vector<glm::dvec2> p = folded(m, wound);
     const double turn = 2.0 * M_PI * kRadius;
     const FoldOverlaps at8 = measureFoldOverlaps(m, p, 8.0);

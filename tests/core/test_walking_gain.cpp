@@ -11,13 +11,7 @@
 namespace foldvr {
 namespace {
 
-// A 1 m wide strip of 0.5 m quads along x in [0, length].
-NavMesh strip(double length) {
-    test::MeshBuilder b;
-    for (int i = 0; i < int(length / 0.5); ++i)
-        for (int j = 0; j < 2; ++j) b.box(0.5 * i, 0.5 * j, 0.5 * (i + 1), 0.5 * (j + 1));
-    return b.build("strip");
-}
+using test::halfMetreStrip;
 
 BezierMap mapOf(const NavMesh& m, const std::function<glm::dvec2(glm::dvec2)>& f) {
     std::vector<glm::dvec2> vertices, masses;
@@ -27,7 +21,7 @@ BezierMap mapOf(const NavMesh& m, const std::function<glm::dvec2(glm::dvec2)>& f
 }
 
 TEST(WalkingGain, TheIdentityHasGainOneAndAShrinkByHalfHasGainTwo) {
-    const NavMesh m = strip(10.0);
+    const NavMesh m = halfMetreStrip(10.0);
     const std::vector<glm::dvec2> route = middleWalk(m);
     const WalkGain same = measureWalkGain(mapOf(m, [](glm::dvec2 p) { return p; }), route, EvaluationParameters{});
     EXPECT_NEAR(same.median, 1.0, 1e-9);
@@ -41,7 +35,7 @@ TEST(WalkingGain, TheIdentityHasGainOneAndAShrinkByHalfHasGainTwo) {
 
 TEST(WalkingGain, HalfTheRouteShrunkIsHalfInside) {
     // x in [0, 5] kept, beyond it compressed to a half along x: gains 1 then 2.
-    const NavMesh m = strip(10.0);
+    const NavMesh m = halfMetreStrip(10.0);
     const BezierMap map = mapOf(m, [](glm::dvec2 p) { return p.x <= 5.0 ? p : glm::dvec2(5.0 + 0.5 * (p.x - 5.0), p.y); });
     std::vector<glm::dvec2> route;
     for (int i = 0; i <= 100; ++i) route.push_back({0.1 * i, 0.5});
@@ -54,7 +48,7 @@ TEST(WalkingGain, HalfTheRouteShrunkIsHalfInside) {
 }
 
 TEST(WalkingGain, TheMiddleWalkOfAStripRunsAlongItsMiddleOnce) {
-    const NavMesh m = strip(10.0);
+    const NavMesh m = halfMetreStrip(10.0);
     const std::vector<glm::dvec2> route = middleWalk(m);
     ASSERT_GT(route.size(), 10u);
     double length = 0.0;
