@@ -226,7 +226,10 @@ public:
                 pause(1.0);  // the top view frames the mesh once its canvas size is known, a frame later
                 return true;
             }
-            if (editor_.wait(0.0)) return false;  // it exited (or crashed) before drawing
+            if (const auto status = editor_.wait(0.0)) {  // it exited (or crashed) before drawing
+                exitStatus_ = *status;
+                return false;
+            }
             pause(0.1);
         }
         return false;
@@ -243,10 +246,14 @@ public:
     }
     bool alive() { return editor_.running() && !editor_.wait(0.0); }
     std::string log() const { return (folder_ / "editor.log").string(); }
-    std::string output() const { return foldvr::test::readFile(log()); }
+    // The editor's log, and how it ended when it exited before its window showed (128 + N: killed by signal N).
+    std::string output() const {
+        return foldvr::test::readFile(log()) + (exitStatus_ ? "\n(the editor exited with status " + std::to_string(*exitStatus_) + ")" : "");
+    }
 
 private:
     static std::string xy(int x, int y) { return std::to_string(x) + " " + std::to_string(y); }
+    std::optional<int> exitStatus_;
     std::string display_;
     fs::path folder_;
     Child editor_;
