@@ -77,6 +77,13 @@ TEST(CliWalk, WalksTheFoldedCorridorAndRendersRedirectedFrames) {
     EXPECT_NE(csv.find("physical_yaw_deg"), std::string::npos);
     // 1.2 m/s at 30 fps along a path of about 2 x 16 m: hundreds of frames.
     EXPECT_GT(std::count(csv.begin(), csv.end(), '\n'), 500);
+    // The middle walk runs the corridor's skeleton once: shorter than the covering walk, still a walk.
+    r = runFoldvr("walk " + project + " --out " + (dir / "middle").string() + " --frames 2 --size 64x48 --route middle");
+    ASSERT_EQ(r.exitCode, 0) << r.output;
+    const std::string middle = foldvr::test::readFile(dir / "middle" / "walk.csv");
+    EXPECT_GT(std::count(middle.begin(), middle.end(), '\n'), 100);
+    EXPECT_LT(std::count(middle.begin(), middle.end(), '\n'), std::count(csv.begin(), csv.end(), '\n'));
+    EXPECT_EQ(runFoldvr("walk " + project + " --out " + (dir / "x").string() + " --route sideways").exitCode, 2);
 
     const nlohmann::json p = nlohmann::json::parse(foldvr::test::readFile(project))["physical_space"];
     const std::string pose = std::to_string(p["centre"][0].get<double>()) + "," + std::to_string(p["centre"][1].get<double>()) + ",0";

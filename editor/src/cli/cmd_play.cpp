@@ -12,16 +12,17 @@ namespace foldvr::cli {
 namespace {
 
 const char* kHelp =
-    "usage: foldvr play PKG --scene SCENE --out DIR [--frames N] [--size WxH]\n"
+    "usage: foldvr play PKG --scene SCENE --out DIR [--frames N] [--size WxH] [--route cover|middle]\n"
     "  Plays the package PKG (from `foldvr export`) on SCENE, the glTF it was baked on (refused when its\n"
     "  fingerprint differs), and writes what `foldvr walk` writes for the project it came from: N frames (default\n"
     "  8) along a path that visits every quad, conventional beside redirected with and without refinement and the\n"
-    "  top views, as DIR/frame_NNNN.png, and DIR/walk.csv. --size is per view (default 320x240).\n";
+    "  top views, as DIR/frame_NNNN.png, and DIR/walk.csv. --size is per view (default 320x240). --route as for\n"
+    "  foldvr walk.\n";
 
 }  // namespace
 
 int runPlay(int argc, char** argv) {
-    Arguments args(argc, argv, 1, {{"help", false}, {"scene", true}, {"out", true}, {"frames", true}, {"size", true}});
+    Arguments args(argc, argv, 1, {{"help", false}, {"scene", true}, {"out", true}, {"frames", true}, {"size", true}, {"route", true}});
     if (args.flag("help")) {
         std::fputs(kHelp, stdout);
         return 0;
@@ -33,7 +34,7 @@ int runPlay(int argc, char** argv) {
     if (n < 1 || n > 100000 || n != std::floor(n)) throw UsageError("--frames must be a whole number from 1 to 100000");
     ConsoleContext context;
     RedirectionSession session(args.positional()[0], scene, context);
-    writeWalkthrough(session, out, size_t(n), width, height);
+    writeWalkthrough(session, out, size_t(n), width, height, parseWalkRoute(args.value("route").value_or("cover")));
     return 0;
 }
 

@@ -13,17 +13,18 @@ namespace foldvr::cli {
 namespace {
 
 const char* kHelp =
-    "usage: foldvr walk PROJECT --out DIR [--frames N] [--size WxH]\n"
+    "usage: foldvr walk PROJECT --out DIR [--frames N] [--size WxH] [--route cover|middle]\n"
     "  Walks a path that visits every quad of the navigation mesh at the project's walking speed and writes N\n"
     "  frames sampled evenly along it (default 8) as DIR/frame_NNNN.png: the conventional frame (virtual camera,\n"
     "  original scene), the redirected frame (physical camera, mapped scene) with refinement and without it, and\n"
     "  the top views of M (virtual position) and P (physical position). Also writes DIR/walk.csv with every\n"
-    "  frame's time, virtual and physical pose and quad. --size is per view (default 320x240).\n";
+    "  frame's time, virtual and physical pose and quad. --size is per view (default 320x240).\n"
+    "  --route middle walks the middle of M instead (its skeleton, depth-first: where visitors keep to).\n";
 
 }  // namespace
 
 int runWalk(int argc, char** argv) {
-    Arguments args(argc, argv, 1, {{"help", false}, {"out", true}, {"frames", true}, {"size", true}});
+    Arguments args(argc, argv, 1, {{"help", false}, {"out", true}, {"frames", true}, {"size", true}, {"route", true}});
     if (args.flag("help")) {
         std::fputs(kHelp, stdout);
         return 0;
@@ -36,7 +37,7 @@ int runWalk(int argc, char** argv) {
 
     ConsoleContext context;
     RedirectionSession session(args.positional()[0], context);
-    writeWalkthrough(session, out, size_t(n), width, height);
+    writeWalkthrough(session, out, size_t(n), width, height, parseWalkRoute(args.value("route").value_or("cover")));
     return 0;
 }
 

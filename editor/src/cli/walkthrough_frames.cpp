@@ -5,9 +5,11 @@
 #include <cstdio>
 #include <filesystem>
 
+#include "cli/arguments.h"
 #include "cli/progress_bar.h"
 #include "foldvr/atomic_file.h"
 #include "foldvr/errors.h"
+#include "foldvr/walking_gain.h"
 #include "foldvr/walkthrough.h"
 
 namespace foldvr::cli {
@@ -53,9 +55,16 @@ void printVisitorSummary(const VisitorSummary& s, double radius) {
     for (const std::string& miss : visitorGoalMisses(s)) std::printf("  goal missed: %s\n", miss.c_str());
 }
 
-void writeWalkthrough(const RedirectionSession& session, const std::string& out, size_t frameCount, int width, int height) {
-    const auto frames = walkPath(session.navmesh(), session.map(), coveringPath(session.navmesh()), session.settings().walk.speed,
-                                 session.settings().walk.frameRate);
+WalkRoute parseWalkRoute(const std::string& name) {
+    if (name == "cover") return WalkRoute::Cover;
+    if (name == "middle") return WalkRoute::Middle;
+    throw UsageError("--route must be cover or middle, not '" + name + "'");
+}
+
+void writeWalkthrough(const RedirectionSession& session, const std::string& out, size_t frameCount, int width, int height,
+                      WalkRoute route) {
+    const std::vector<glm::dvec2> path = route == WalkRoute::Middle ? middleWalk(session.navmesh()) : coveringPath(session.navmesh());
+    const auto frames = walkPath(session.navmesh(), session.map(), path, session.settings().walk.speed, session.settings().walk.frameRate);
     if (frames.empty()) throw InputError(session.settings().source, "the walkthrough path is empty");
     std::filesystem::create_directories(out);
     std::string csv = "frame,time_s,virtual_x,virtual_z,virtual_yaw_deg,physical_x,physical_z,physical_yaw_deg,quad\n";

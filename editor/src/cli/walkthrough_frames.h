@@ -20,6 +20,11 @@ void printVisitorSummary(const VisitorSummary& summary, double radius);
 
 // Also writes out/visitor.csv: per written frame its holes, ghosts, cut-off, SSIM and the SSIM of a 5 cm head
 // motion, and prints their summary (visitor_metrics.h).
-void writeWalkthrough(const RedirectionSession& session, const std::string& out, size_t frameCount, int width, int height);
+// The route: the covering walk (every quad) or the middle walk (along M's skeleton, walking_gain.h).
+enum class WalkRoute { Cover, Middle };
+// Parses "cover" or "middle"; throws UsageError otherwise.
+WalkRoute parseWalkRoute(const std::string& name);
+void writeWalkthrough(const RedirectionSession& session, const std::string& out, size_t frameCount, int width, int height,
+                      WalkRoute route = WalkRoute::Cover);
 
 }  // namespace foldvr::cli
