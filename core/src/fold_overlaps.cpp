@@ -5,7 +5,8 @@
 #include <algorithm>
 #include <array>
 #include <cmath>
-#include <queue>
+#include <limits>
+
 #include <boost/variant/get.hpp>
 
 #include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
@@ -13,9 +14,9 @@
 #include <CGAL/box_intersection_d.h>
 #include <CGAL/intersections.h>
 
-#include <glm/geometric.hpp>
-
+#include "foldvr/geodesic_quads.h"
 #include "foldvr/navmesh.h"
+#include "foldvr/quad_mesh.h"
 
 namespace foldvr {
 namespace {
@@ -35,27 +36,6 @@ double overlapArea(const Triangle& a, const Triangle& b) {
     if (const std::vector<Point>* polygon = boost::get<std::vector<Point>>(&*result))
         return std::abs(CGAL::polygon_area_2(polygon->begin(), polygon->end(), Kernel()));
     return 0.0;  // a point or a segment: touching only
-}
-
-// Distances along M from quad `from` to every quad, centroid to centroid through shared edges (as
-// quadsWithinGeodesicRadius measures), up to `limit`.
-std::vector<double> quadDistances(const NavMesh& mesh, int from, double limit) {
-    const QuadMesh& q = mesh.quadMesh();
-    std::vector<double> best(q.quadCount(), std::numeric_limits<double>::infinity());
-    using Entry = std::pair<double, int>;
-    std::priority_queue<Entry, std::vector<Entry>, std::greater<Entry>> open;
-    best[size_t(from)] = 0.0;
-    open.push({0.0, from});
-    while (!open.empty()) {
-        const auto [d, f] = open.top();
-        open.pop();
-        if (d > best[size_t(f)]) continue;
-        for (const int g : q.neighbours(f)) {
-            const double dg = d + glm::length(q.centroid(g) - q.centroid(f));
-            if (dg <= limit && dg < best[size_t(g)]) best[size_t(g)] = dg, open.push({dg, g});
-        }
-    }
-    return best;
 }
 
 }  // namespace
@@ -96,7 +76,9 @@ FoldOverlaps measureFoldOverlaps(const NavMesh& mesh, const std::vector<glm::dve
     });
     for (size_t f = 0; f < n; ++f) {
         if (partners[f].empty()) continue;
-        const std::vector<double> d = quadDistances(mesh, int(f), std::numeric_limits<double>::infinity());
+        // As the draw radius is measured: centroid to centroid through shared edges.
+        const QuadMesh& q = mesh.quadMesh();
+        const std::vector<double> d = geodesicQuadDistances(q, int(f), q.centroid(int(f)), std::numeric_limits<double>::infinity());
         std::sort(partners[f].begin(), partners[f].end());
         for (const int g : partners[f]) {
             out.safeRadius = std::min(out.safeRadius, d[size_t(g)]);

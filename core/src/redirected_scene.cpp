@@ -119,10 +119,7 @@ void buildCopies(const TessellatedTriangles& mesh, const QuadMesh& navmesh, cons
             const int anchor = map.mapFromQuad(c.home, p);
             anchors[3 * i + size_t(k)] = anchor;
             rv.mapped = glm::vec2(map.mapFrom(anchor, p));  // == mapFrom(c.home, p)
-            const std::array<glm::dvec2, 4> corners = navmesh.corners(c.home);
-            const glm::dvec2 st = glm::clamp(bezier::invertBilinear(corners, p), 0.0, 1.0);
-            rv.homeST = glm::vec2(st);
-            rv.offMesh = float(glm::length(p - bezier::bilinear(corners, st)));
+            setFogCoordinates(rv, navmesh.corners(c.home));
         }
     });
     for (size_t i = 0; i < copies.size(); ++i) {

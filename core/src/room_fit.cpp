@@ -45,6 +45,10 @@ RoomFit estimateRoomFit(const RawPolygonMesh& mesh, const PhysicalSpace& space, 
     return estimateRoomFit(area, boundary, space, thresholds);
 }
 
+RoomFit estimateRoomFit(const NavMesh& mesh, const PhysicalSpace& space, const EvaluationParameters& thresholds) {
+    return estimateRoomFit(mesh.walkableArea(), mesh.boundaryLength(), space, thresholds);
+}
+
 std::string describeRoomFit(const RoomFit& fit, const EvaluationParameters& thresholds) {
     char line[512];
     std::snprintf(line, sizeof line,

@@ -88,14 +88,18 @@ std::vector<glm::dvec2> middleWalk(const NavMesh& mesh) {
     cv::ximgproc::thinning(mask, thin, cv::ximgproc::THINNING_ZHANGSUEN);
     const double meanWidth = mesh.boundaryLength() > 0.0 ? 2.0 * mesh.walkableArea() / mesh.boundaryLength() : 0.0;
     skeleton::pruneSpurs(thin, meanWidth / pixel);
-    // Depth-first from an end point (or any pixel of a loop), the route entering and leaving every pixel.
-    cv::Point start(-1, -1);
-    for (int y = 1; y + 1 < thin.rows && start.x < 0; ++y)
-        for (int x = 1; x + 1 < thin.cols; ++x)
-            if (thin.at<uchar>(y, x) && (start.x < 0 || skeleton::branchesAt(thin, {x, y}) == 1)) {
-                start = {x, y};
-                if (skeleton::branchesAt(thin, start) == 1) break;
+    // Depth-first from an end point (or, on a skeleton of loops only, its first pixel), the route entering and
+    // leaving every pixel.
+    const cv::Point start = [&] {
+        cv::Point first(-1, -1);
+        for (int y = 1; y + 1 < thin.rows; ++y)
+            for (int x = 1; x + 1 < thin.cols; ++x) {
+                if (!thin.at<uchar>(y, x)) continue;
+                if (skeleton::branchesAt(thin, {x, y}) == 1) return cv::Point(x, y);
+                if (first.x < 0) first = {x, y};
             }
+        return first;
+    }();
     std::vector<glm::dvec2> route;
     if (start.x < 0) return route;
     const auto centre = [&](cv::Point p) { return origin + pixel * glm::dvec2(p.x, p.y); };

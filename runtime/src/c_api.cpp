@@ -94,12 +94,10 @@ foldvr_status foldvr_package_render_parameters(const foldvr_package* p, foldvr_r
         out->space_xz[2 * k] = float(info.space[size_t(k)].x);
         out->space_xz[2 * k + 1] = float(info.space[size_t(k)].y);
     }
-    return guarded([&] {
-        const foldvr::FogBand band = foldvr::fogBand(p->loaded.mesh(), info.render.geodesicRadius, info.render.fogDistance);
-        out->fog_start = float(band.start);
-        out->fog_end = float(band.end);
-        out->fog_grey = float(info.render.fogGrey);
-    });
+    out->fog_start = float(p->loaded.fogBand().start);
+    out->fog_end = float(p->loaded.fogBand().end);
+    out->fog_grey = float(info.render.fogGrey);
+    return FOLDVR_OK;
 }
 
 foldvr_status foldvr_map_point(const foldvr_package* p, const float v[2], float out[2]) {
@@ -178,14 +176,9 @@ size_t foldvr_fog_corner_distances(const foldvr_package* p, int quad, const floa
         fail(FOLDVR_ERROR_ARGUMENT, "foldvr_fog_corner_distances: null argument or no such quad");
         return 0;
     }
-    const foldvr::QuadMesh& mesh = p->loaded.mesh();
-    const foldvr::RenderParameters& render = p->loaded.package().info.render;
     std::vector<glm::vec4> corners;
     const foldvr_status status = guarded([&] {
-        const foldvr::FogBand band = foldvr::fogBand(mesh, render.geodesicRadius, render.fogDistance);
-        // Dijkstra to twice the radius, as the editor does: a drawn quad's far corners still get a distance.
-        corners = foldvr::fogCornerDistances(
-            mesh, foldvr::geodesicVertexDistances(mesh, quad, xz(v), 2.0 * render.geodesicRadius), float(band.end));
+        corners = foldvr::fogCornerDistancesAround(p->loaded.mesh(), quad, xz(v), p->loaded.render().geodesicRadius, p->loaded.fogBand());
     });
     if (status != FOLDVR_OK) return 0;
     for (size_t q = 0; q < corners.size() && q < capacity; ++q)

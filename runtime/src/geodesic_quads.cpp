@@ -13,23 +13,19 @@
 
 namespace foldvr {
 
-std::vector<int> quadsWithinGeodesicRadius(const QuadMesh& navmesh, int startQuad, glm::dvec2 start, double radius) {
+std::vector<double> geodesicQuadDistances(const QuadMesh& navmesh, int startQuad, glm::dvec2 start, double radius) {
     const int n = int(navmesh.quadCount());
-    if (startQuad < 0 || startQuad >= n) return {};
     std::vector<double> best(size_t(n), std::numeric_limits<double>::infinity());
+    if (startQuad < 0 || startQuad >= n) return best;
     using Entry = std::pair<double, int>;  // (distance, quad); ties pop the lower quad first: deterministic
     std::priority_queue<Entry, std::vector<Entry>, std::greater<Entry>> open;
-    // The start quad is always drawn (the user stands in it), whatever the radius.
+    // The start quad always has its distance (the user stands in it), whatever the radius.
     best[size_t(startQuad)] = glm::length(start - navmesh.centroid(startQuad));
     open.push({best[size_t(startQuad)], startQuad});
-    std::vector<int> out{startQuad};
-    std::vector<char> settled(size_t(n), 0);
     while (!open.empty()) {
         const auto [d, f] = open.top();
         open.pop();
-        if (settled[size_t(f)] || d > best[size_t(f)]) continue;
-        settled[size_t(f)] = 1;
-        if (f != startQuad) out.push_back(f);
+        if (d > best[size_t(f)]) continue;
         const glm::dvec2 c = navmesh.centroid(f);
         for (const int g : navmesh.neighbours(f)) {
             const double dg = d + glm::length(navmesh.centroid(g) - c);
@@ -39,7 +35,14 @@ std::vector<int> quadsWithinGeodesicRadius(const QuadMesh& navmesh, int startQua
             }
         }
     }
-    std::sort(out.begin(), out.end());
+    return best;
+}
+
+std::vector<int> quadsWithinGeodesicRadius(const QuadMesh& navmesh, int startQuad, glm::dvec2 start, double radius) {
+    const std::vector<double> d = geodesicQuadDistances(navmesh, startQuad, start, radius);
+    std::vector<int> out;
+    for (size_t f = 0; f < d.size(); ++f)
+        if (d[f] < std::numeric_limits<double>::infinity()) out.push_back(int(f));
     return out;
 }
 
@@ -47,14 +50,6 @@ std::vector<double> geodesicVertexDistances(const QuadMesh& mesh, int startQuad,
     const double inf = std::numeric_limits<double>::infinity();
     std::vector<double> best(mesh.vertexCount(), inf);
     if (startQuad < 0 || size_t(startQuad) >= mesh.quadCount()) return best;
-    // Vertex adjacency: the 4 edges and 2 diagonals of every quad.
-    std::vector<std::vector<int>> adjacent(mesh.vertexCount());
-    for (const auto& q : mesh.quads())
-        for (int a = 0; a < 4; ++a)
-            for (int b = a + 1; b < 4; ++b) {
-                adjacent[size_t(q[size_t(a)])].push_back(q[size_t(b)]);
-                adjacent[size_t(q[size_t(b)])].push_back(q[size_t(a)]);
-            }
     using Entry = std::pair<double, int>;
     std::priority_queue<Entry, std::vector<Entry>, std::greater<Entry>> open;
     for (const int v : mesh.quad(startQuad)) {
@@ -65,7 +60,7 @@ std::vector<double> geodesicVertexDistances(const QuadMesh& mesh, int startQuad,
         const auto [d, v] = open.top();
         open.pop();
         if (d > best[size_t(v)]) continue;
-        for (const int w : adjacent[size_t(v)]) {
+        for (const int w : mesh.vertexNeighbours(v)) {
             const double dw = d + glm::length(mesh.vertex(w) - mesh.vertex(v));
             if (dw <= radius && dw < best[size_t(w)]) {
                 best[size_t(w)] = dw;
@@ -109,6 +104,13 @@ std::vector<glm::vec4> fogCornerDistances(const QuadMesh& mesh, const std::vecto
         for (int k = 0; k < 4; ++k) out[f][k] = float(std::min(cap, vertexDistances[size_t(q[size_t(k)])]));
     }
     return out;
+}
+
+std::vector<glm::vec4> fogCornerDistancesAround(const QuadMesh& mesh, int startQuad, glm::dvec2 start, double geodesicRadius,
+                                                const FogBand& band) {
+    // Dijkstra to twice the radius: a drawn quad's far corners still get a distance. Beyond it a corner reads as
+    // all fog (the band's end), not infinity.
+    return fogCornerDistances(mesh, geodesicVertexDistances(mesh, startQuad, start, 2.0 * geodesicRadius), band.end);
 }
 
 }  // namespace foldvr

@@ -2,9 +2,6 @@
 
 #include <algorithm>
 
-#include <glm/common.hpp>
-#include <glm/geometric.hpp>
-
 #include "embedded_shaders.h"
 #include "foldvr/geodesic_quads.h"
 
@@ -14,6 +11,7 @@ LoadedPackage::LoadedPackage(Package package) : package_(std::move(package)) {
     map_ = std::make_unique<BezierMap>(package_.mesh, package_.foldedVertices, package_.foldedMidpoints);
     trianglesOfQuad_.assign(package_.mesh.quadCount(), {});
     for (size_t t = 0; t < package_.triangleHome.size(); ++t) trianglesOfQuad_[size_t(package_.triangleHome[t])].push_back(std::uint32_t(t));
+    fogBand_ = foldvr::fogBand(package_.mesh, render().geodesicRadius, render().fogDistance);
 }
 
 RedirectedVertex LoadedPackage::prepareVertex(glm::vec3 position, glm::vec2 uv, int homeQuad) const {
@@ -23,11 +21,7 @@ RedirectedVertex LoadedPackage::prepareVertex(glm::vec3 position, glm::vec2 uv, 
     const glm::dvec2 p(position.x, position.z);
     const int anchor = map_->mapFromQuad(homeQuad, p);
     v.mapped = glm::vec2(map_->mapFrom(anchor, p));
-    // Where the fog reads the distance along M (redirect_vertex.h), as the editor's redirected scene does.
-    const std::array<glm::dvec2, 4> corners = package_.mesh.corners(homeQuad);
-    const glm::dvec2 st = glm::clamp(bezier::invertBilinear(corners, p), 0.0, 1.0);
-    v.homeST = glm::vec2(st);
-    v.offMesh = float(glm::length(p - bezier::bilinear(corners, st)));
+    setFogCoordinates(v, package_.mesh.corners(homeQuad));  // as the editor's redirected scene does
     const FeatureBuffer& tb = package_.featureBuffer;
     if (tb.width <= 0 || tb.height <= 0) return v;
     const glm::dvec2 pMax(tb.localMax[tb.texelAt(p)]);

@@ -64,6 +64,15 @@ QuadMesh::QuadMesh(std::vector<glm::dvec2> vertices, std::vector<std::array<int,
     }
     centroids_.resize(quads_.size());
     for (size_t f = 0; f < quads_.size(); ++f) centroids_[f] = quadCentroid(corners(int(f)));
+    vertexNeighbours_.assign(vertices_.size(), {});
+    for (const std::array<int, 4>& q : quads_)
+        for (int a = 0; a < 4; ++a)
+            for (int b = 0; b < 4; ++b)
+                if (a != b) vertexNeighbours_[size_t(q[size_t(a)])].push_back(q[size_t(b)]);
+    for (std::vector<int>& n : vertexNeighbours_) {
+        std::sort(n.begin(), n.end());
+        n.erase(std::unique(n.begin(), n.end()), n.end());
+    }
 }
 
 std::array<glm::dvec2, 4> QuadMesh::corners(int f) const {

@@ -3,8 +3,10 @@
 #include <algorithm>
 #include <cmath>
 
+#include <glm/common.hpp>
 #include <glm/geometric.hpp>
 
+#include "foldvr/bezier_map.h"
 #include "foldvr/redirect_vertex.h"
 
 namespace foldvr {
@@ -62,6 +64,13 @@ glm::vec3 redirectVertex(const RedirectedVertex& vertex, const FeatureBuffer& tb
         }
     }
     return {float(final.x), vertex.position.y, float(final.y)};
+}
+
+void setFogCoordinates(RedirectedVertex& vertex, const std::array<glm::dvec2, 4>& homeCorners) {
+    const glm::dvec2 p(vertex.position.x, vertex.position.z);
+    const glm::dvec2 st = glm::clamp(bezier::invertBilinear(homeCorners, p), 0.0, 1.0);
+    vertex.homeST = glm::vec2(st);
+    vertex.offMesh = float(glm::length(p - bezier::bilinear(homeCorners, st)));
 }
 
 }  // namespace foldvr

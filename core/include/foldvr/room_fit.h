@@ -33,6 +33,9 @@ RoomFit estimateRoomFit(double navmeshArea, double navmeshBoundaryLength, const 
 // edges used by one face.
 RoomFit estimateRoomFit(const RawPolygonMesh& mesh, const PhysicalSpace& space, const EvaluationParameters& thresholds);
 
+// The same for a validated navigation mesh (its area and boundary length).
+RoomFit estimateRoomFit(const NavMesh& mesh, const PhysicalSpace& space, const EvaluationParameters& thresholds);
+
 // One line for the designer: the areas, the gain a shrink gives, and (when it shrinks) what to do about it.
 std::string describeRoomFit(const RoomFit& fit, const EvaluationParameters& thresholds);
 

@@ -85,7 +85,7 @@ int runFold(int argc, char** argv) {
     if (method != FoldMethod::MassSpring && args.value("animate")) throw UsageError("--animate is for the mass-spring method");
     {
         const NavMesh navmesh = NavMesh::load(project.navmeshPath());
-        std::printf("%s\n", describeRoomFit(estimateRoomFit(navmesh.walkableArea(), navmesh.boundaryLength(), project.space, project.evaluation),
+        std::printf("%s\n", describeRoomFit(estimateRoomFit(navmesh, project.space, project.evaluation),
                                             project.evaluation).c_str());
         std::printf("folding with the %s method%s\n", toString(method),
                     args.value("method") ? "" : " (the project's fold.keep_walking_length)");

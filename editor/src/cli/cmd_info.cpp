@@ -62,7 +62,7 @@ int infoProject(const std::string& path) {
     std::printf("scene: %s\n%s", project.scenePath().c_str(), formatSceneStatistics(scene.statistics()).c_str());
     const NavMesh navmesh = NavMesh::load(project.navmeshPath());
     std::printf("navigation mesh: %s\n%s", project.navmeshPath().c_str(), formatNavMeshStatistics(navmesh).c_str());
-    std::printf("room fit: %s\n", describeRoomFit(estimateRoomFit(navmesh.walkableArea(), navmesh.boundaryLength(), project.space, project.evaluation),
+    std::printf("room fit: %s\n", describeRoomFit(estimateRoomFit(navmesh, project.space, project.evaluation),
                                                   project.evaluation).c_str());
     std::printf("folding method: %s\n", toString(projectFoldMethod(project.fold)));
     const DerivedResults results(project);

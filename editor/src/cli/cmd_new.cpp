@@ -47,7 +47,7 @@ int runNew(int argc, char** argv) {
     std::printf("created %s (scene %s, navigation mesh %s, physical space %.2f x %.2f m)\n", project.file.c_str(),
                 project.scene.c_str(), project.navmesh.c_str(), project.space.width, project.space.depth);
     const NavMesh mesh = NavMesh::load(project.navmeshPath());
-    std::printf("%s\nfolding method: %s\n", describeRoomFit(estimateRoomFit(mesh.walkableArea(), mesh.boundaryLength(), project.space, project.evaluation), project.evaluation).c_str(),
+    std::printf("%s\nfolding method: %s\n", describeRoomFit(estimateRoomFit(mesh, project.space, project.evaluation), project.evaluation).c_str(),
                 toString(projectFoldMethod(project.fold)));
     return 0;
 }

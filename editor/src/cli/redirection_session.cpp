@@ -95,13 +95,9 @@ std::vector<int> RedirectionSession::prepareDrawnFaces(int quad, glm::dvec2 virt
     const double radius = settings_.render.geodesicRadius;
     const int start = std::max(quad, 0);
     const FogBand band = fogBand_;
-    if (band.end > band.start) {
-        // Corners out of reach read as all fog (the band's end), whatever lies beyond.
-        redirectedRenderer_->setFog(fogCornerDistances(mesh, geodesicVertexDistances(mesh, start, virtualPosition, 2.0 * radius), band.end),
-                                    band, float(settings_.render.fogGrey));
-    } else {
-        redirectedRenderer_->setFog({}, band, float(settings_.render.fogGrey));
-    }
+    redirectedRenderer_->setFog(band.end > band.start ? fogCornerDistancesAround(mesh, start, virtualPosition, radius, band)
+                                                      : std::vector<glm::vec4>{},
+                                band, float(settings_.render.fogGrey));
     return quadsWithinGeodesicRadius(mesh, start, virtualPosition, radius);
 }
 

@@ -10,8 +10,11 @@ namespace foldvr {
 
 class QuadMesh;
 
-// Quads of M whose centroid lies within `radius` metres of `start` measured along M (shortest paths through
-// face adjacency, centroid to centroid), starting from `startQuad`; ascending. The faces drawn around the user.
+// Distances along M from `start` (a point of `startQuad`) to every quad's centroid: shortest paths through face
+// adjacency, centroid to centroid. +infinity beyond `radius` (the start quad always has its distance).
+std::vector<double> geodesicQuadDistances(const QuadMesh& mesh, int startQuad, glm::dvec2 start, double radius);
+// Quads of M whose centroid lies within `radius` metres of `start` measured along M (geodesicQuadDistances),
+// starting from `startQuad`; ascending. The faces drawn around the user.
 std::vector<int> quadsWithinGeodesicRadius(const QuadMesh& mesh, int startQuad, glm::dvec2 start, double radius);
 
 // Distances along M from `start` (a point of startQuad) to M's vertices: Dijkstra over the quads' edges and both
@@ -31,5 +34,9 @@ double fogFactor(double distanceAlongMesh, const FogBand& band);
 // Per quad, the distances of its 4 corners (faceVertices order) from geodesicVertexDistances, capped at `cap`
 // (so that a corner out of reach reads as all fog, not infinity, in a shader).
 std::vector<glm::vec4> fogCornerDistances(const QuadMesh& mesh, const std::vector<double>& vertexDistances, double cap);
+// The fog's per-frame input around a user at `start` in `startQuad`: fogCornerDistances of the vertex distances
+// (measured to twice the radius), capped at the band's end. What the editor, `walk` and the C API upload.
+std::vector<glm::vec4> fogCornerDistancesAround(const QuadMesh& mesh, int startQuad, glm::dvec2 start, double geodesicRadius,
+                                                const FogBand& band);
 
 }  // namespace foldvr

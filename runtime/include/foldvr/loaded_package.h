@@ -11,6 +11,7 @@
 #include <glm/vec3.hpp>
 
 #include "foldvr/bezier_map.h"
+#include "foldvr/geodesic_quads.h"
 #include "foldvr/package.h"
 #include "foldvr/redirect_vertex.h"
 
@@ -25,6 +26,8 @@ public:
     const QuadMesh& mesh() const { return package_.mesh; }
     const BezierMap& map() const { return *map_; }
     const RenderParameters& render() const { return package_.info.render; }
+    // The fog band of the package's mesh and parameters (a median over the quads: computed once, at load).
+    const FogBand& fogBand() const { return fogBand_; }
 
     // The global step of a virtual top-view point: p -> p' (BezierMap::map).
     glm::dvec2 mapPoint(glm::dvec2 virtualPoint) const { return map_->map(virtualPoint); }
@@ -44,6 +47,7 @@ private:
     Package package_;
     std::unique_ptr<BezierMap> map_;
     std::vector<std::vector<std::uint32_t>> trianglesOfQuad_;
+    FogBand fogBand_;
 };
 
 // The GLSL of the vertex program's refinement (shaders/redirect_map.glsl): uniforms, the TB lookup and

@@ -38,6 +38,9 @@ public:
     std::array<glm::dvec2, 4> corners(int f) const;
     glm::dvec2 centroid(int f) const { return centroids_[size_t(f)]; }
     const std::vector<int>& neighbours(int f) const { return neighbours_[size_t(f)]; }  // sharing an edge, ascending
+    // The vertices sharing a quad with v (its edges and both diagonals), ascending: the graph the fog's distances
+    // along M are measured on, built once since it is read every frame.
+    const std::vector<int>& vertexNeighbours(int v) const { return vertexNeighbours_[size_t(v)]; }
     const std::vector<InteriorEdge>& interiorEdges() const { return interiorEdges_; }
     double floorHeight() const { return floorHeight_; }
     glm::dvec2 lo() const { return lo_; }  // top-view bounds
@@ -48,6 +51,7 @@ private:
     std::vector<std::array<int, 4>> quads_;
     std::vector<InteriorEdge> interiorEdges_;
     std::vector<std::vector<int>> neighbours_;
+    std::vector<std::vector<int>> vertexNeighbours_;
     std::vector<glm::dvec2> centroids_;
     double floorHeight_ = 0.0;
     glm::dvec2 lo_{0.0}, hi_{0.0};

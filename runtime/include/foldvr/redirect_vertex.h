@@ -16,6 +16,7 @@
 //
 // p'_max(vertex) and J(vertex) are per vertex copy, computed offline (localMaxFrame): p_max is TB's local maximum at
 // the vertex's texel, mapped in the piece of the map the vertex itself follows.
+#include <array>
 #include <cstddef>
 #include <vector>
 
@@ -104,6 +105,10 @@ bool acrossSeam(glm::dvec2 p, glm::dvec2 mapped, glm::dvec2 pMax, const LocalMax
 
 // The vertex program on the CPU: the physical position (x', y, z') of one vertex.
 glm::vec3 redirectVertex(const RedirectedVertex& vertex, const FeatureBuffer& tb, const RenderParameters& parameters);
+
+// The fog's coordinates of a vertex (its position set) drawn from a home quad with these virtual corners: homeST,
+// its clamped bilinear (s, t) there, and offMesh, its top-view distance from the point those give.
+void setFogCoordinates(RedirectedVertex& vertex, const std::array<glm::dvec2, 4>& homeCorners);
 
 
 }  // namespace foldvr
