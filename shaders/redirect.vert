@@ -24,6 +24,12 @@ uniform vec4 uFoldvrCornerDistances;
 uniform float uFoldvrFogStart;  // metres along M where fading begins
 uniform float uFoldvrFogEnd;    // ... and where a face is all fog
 
+// On: a face is drawn only where its scene triangle is marked shown (shaders/shown_faces.comp, from the conventional
+// frame's face ids); the others are clipped whole. docs/method.md "Shown faces only".
+uniform bool uFoldvrShownOnly;
+layout(std430, binding = 2) readonly buffer FoldvrSourceTriangle { uint foldvrSourceTriangle[]; };
+layout(std430, binding = 3) readonly buffer FoldvrShownTriangle { uint foldvrShownTriangle[]; };
+
 uniform mat4 uView;
 uniform mat4 uProjection;
 
@@ -31,6 +37,7 @@ out vec3 vViewPosition;
 out vec3 vNormal;
 out vec2 vUv;
 out float vFog;
+out float vAlongMesh;  // metres along M plus off M (foldvrOcclusionDepth)
 flat out uint vFaceId;  // 1 + the triangle's index in RedirectedScene::vertices / 3 (0: no face)
 // The final physical world position, captured by transform feedback in the tests (RedirectedRenderer::
 // capturePositions); the in-shader layout keeps ShaderProgram's plain vertex + fragment linking.
@@ -48,7 +55,10 @@ void main() {
     // Redirected vertices carry no normal and scene.frag is unlit (it ignores vNormal): any constant will do.
     vNormal = vec3(0.0, 1.0, 0.0);
     vUv = inUv;
-    vFog = foldvrFog(foldvrDistanceAlongMesh(uFoldvrCornerDistances, inHomeST) + inOffMesh, uFoldvrFogStart, uFoldvrFogEnd);
+    vAlongMesh = foldvrDistanceAlongMesh(uFoldvrCornerDistances, inHomeST) + inOffMesh;
+    vFog = foldvrFog(vAlongMesh, uFoldvrFogStart, uFoldvrFogEnd);
     vFaceId = uint(gl_VertexID / 3) + 1u;
     gl_Position = uProjection * viewPosition;
+    // Outside the clip volume at every vertex of the triangle: clipped whole, no fragment.
+    if (uFoldvrShownOnly && foldvrShownTriangle[foldvrSourceTriangle[gl_VertexID / 3]] == 0u) gl_Position = vec4(0.0, 0.0, 2.0, 1.0);
 }

@@ -65,3 +65,15 @@ float foldvrFog(float distanceAlongMesh, float fogStart, float fogEnd) {
     if (!(fogEnd > fogStart)) return 0.0;
     return smoothstep(fogStart, fogEnd, distanceAlongMesh);
 }
+
+// Which surface a pixel shows (docs/method.md "Occlusion along M"): the farther of the eye distance and the
+// distance along M (plus off M) decides, so a face from another fold, near in P but far along M, stays behind the
+// faces of the visitor's own surroundings instead of being thrown across them. The distance along M is first
+// brought below the straight distance it may overstate: by up to 8 % (the Dijkstra over quad edges and diagonals,
+// geodesicVertexDistances) and one quad's interpolation (slack: medianQuadDiagonal, uFoldvrOcclusionSlack), so
+// that where M is straight, near faces keep the eye's order and the identity folding gives the conventional frame.
+// Returns a depth-buffer value in [0, 1), monotonic in both and needing no range: d / (d + 1 m).
+float foldvrOcclusionDepth(float eyeDistance, float distanceAlongMesh, float slack) {
+    const float d = max(eyeDistance, distanceAlongMesh / 1.08 - slack);
+    return d / (d + 1.0);
+}

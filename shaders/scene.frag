@@ -4,6 +4,7 @@ in vec3 vViewPosition;
 in vec3 vNormal;
 in vec2 vUv;
 in float vFog;
+in float vAlongMesh;
 flat in uint vFaceId;
 
 uniform vec4 uBaseColorFactor;
@@ -12,6 +13,11 @@ uniform bool uAlphaMask;
 uniform float uAlphaCutoff;
 layout(binding = 0) uniform sampler2D uBaseColorTexture;
 uniform vec3 uFogColour;
+// On: occlusion by foldvrOcclusionDepth (redirected frames); off: the usual depth (the scene as it is).
+uniform bool uFoldvrOcclusionAlongMesh;
+uniform float uFoldvrOcclusionSlack;  // metres (foldvrOcclusionDepth)
+
+#include "redirect_map.glsl"
 
 layout(location = 0) out vec4 outColor;
 layout(location = 1) out float outLinearDepth;
@@ -27,4 +33,5 @@ void main() {
     outColor = vec4(mix(color.rgb, uFogColour, vFog), 1.0);
     outLinearDepth = -vViewPosition.z;
     outFaceId = vFaceId;
+    gl_FragDepth = uFoldvrOcclusionAlongMesh ? foldvrOcclusionDepth(length(vViewPosition), vAlongMesh, uFoldvrOcclusionSlack) : gl_FragCoord.z;
 }

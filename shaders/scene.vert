@@ -11,6 +11,7 @@ out vec3 vViewPosition;
 out vec3 vNormal;
 out vec2 vUv;
 out float vFog;         // the scene as it is has no fog
+out float vAlongMesh;   // and no distance along M
 flat out uint vFaceId;  // and no face ids (0)
 
 void main() {
@@ -19,6 +20,7 @@ void main() {
     vNormal = inNormal;
     vUv = inUv;
     vFog = 0.0;
+    vAlongMesh = 0.0;
     vFaceId = 0u;
     gl_Position = uProjection * viewPosition;
 }

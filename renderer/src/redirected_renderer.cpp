@@ -77,7 +77,7 @@ bool batchVisible(const RedirectedBatch& batch, const std::vector<int>& visibleQ
 
 RedirectedRenderer::RedirectedRenderer(const SceneGpu& sceneGpu, const RedirectedScene& redirected)
     : sceneGpu_(sceneGpu), batches_(redirected.batches), vertexCount_(redirected.vertices.size()),
-      program_("redirect.vert", "scene.frag") {
+      program_("redirect.vert", "scene.frag"), markShown_("shown_faces.comp") {
     const int rangeCount = int(sceneGpu.scene().ranges.size());
     for (const RedirectedBatch& b : batches_) {
         FOLDVR_CHECK(size_t(b.firstVertex) + b.vertexCount <= vertexCount_, "redirected batch past the vertices");
@@ -91,6 +91,23 @@ RedirectedRenderer::RedirectedRenderer(const SceneGpu& sceneGpu, const Redirecte
     // A zero-size store is invalid for some drivers' mapping paths; one vertex's worth keeps it well-formed.
     const size_t bytes = std::max<size_t>(1, redirected.vertices.size()) * sizeof(RedirectedVertex);
     glNamedBufferStorage(name, GLsizeiptr(bytes), redirected.vertices.empty() ? nullptr : redirected.vertices.data(), 0);
+
+    // The shown-faces gate (redirect.vert): the scene triangle of each redirected one, and a flag per scene
+    // triangle. By scene triangle, as the visitor metrics count, not by piece of the tessellation: where M bends,
+    // the redirected frame shows other pieces of the walls the conventional one shows, and gating pieces would
+    // replace them by fog (docs/method.md "Shown faces only"). One element at least, as for the vertices; a scene
+    // built without them (tests of the map alone): each triangle is its own.
+    std::vector<std::uint32_t> source = redirected.sourceTriangle;
+    if (source.empty())
+        for (size_t t = 0; t < vertexCount_ / 3; ++t) source.push_back(std::uint32_t(t));
+    FOLDVR_CHECK(source.size() * 3 == vertexCount_, "redirected scene: source triangles do not match the vertices");
+    for (const std::uint32_t t : source) sceneTriangles_ = std::max<size_t>(sceneTriangles_, size_t(t) + 1);
+    glCreateBuffers(1, &name);
+    sourceTriangle_ = gl::Buffer(name);
+    glNamedBufferStorage(name, GLsizeiptr(std::max<size_t>(1, source.size()) * sizeof(std::uint32_t)), source.empty() ? nullptr : source.data(), 0);
+    glCreateBuffers(1, &name);
+    shownTriangle_ = gl::Buffer(name);
+    glNamedBufferStorage(name, GLsizeiptr(std::max<size_t>(1, sceneTriangles_) * sizeof(std::uint32_t)), nullptr, GL_DYNAMIC_STORAGE_BIT);
 
     glCreateVertexArrays(1, &name);
     vao_ = gl::VertexArray(name);
@@ -130,7 +147,8 @@ void RedirectedRenderer::setFog(std::vector<glm::vec4> cornerDistances, FogBand 
     fogGrey_ = grey;
 }
 
-void RedirectedRenderer::setUniforms(const ViewTransform& camera, const RenderParameters& parameters) const {
+void RedirectedRenderer::setUniforms(const ViewTransform& camera, const RenderParameters& parameters, bool unmapped,
+                                     bool shownOnly) const {
     const unsigned id = program_.id();
     program_.set("uView", glm::mat4(camera.view));
     program_.set("uProjection", glm::mat4(camera.projection));
@@ -141,7 +159,11 @@ void RedirectedRenderer::setUniforms(const ViewTransform& camera, const RenderPa
     program_.set("uFoldvrEpsilon", float(parameters.epsilon));
     program_.set("uFoldvrSMax", float(parameters.sMax));
     program_.set("uRefinement", parameters.refinement ? 1 : 0);
-    program_.set("uUnmapped", unmapped_ ? 1 : 0);
+    program_.set("uUnmapped", unmapped ? 1 : 0);
+    // The scene as it is keeps its own occlusion and every face: it is the conventional frame.
+    program_.set("uFoldvrOcclusionAlongMesh", !unmapped && parameters.occlusionAlongMesh ? 1 : 0);
+    program_.set("uFoldvrShownOnly", shownOnly ? 1 : 0);
+    program_.set("uFoldvrOcclusionSlack", occlusionSlack_);
     program_.set("uFoldvrFogStart", float(fogBand_.start));
     program_.set("uFoldvrFogEnd", fogCorners_.empty() ? float(fogBand_.start) : float(fogBand_.end));
     program_.set("uFoldvrCornerDistances", glm::vec4(0.0f));
@@ -152,18 +174,10 @@ void RedirectedRenderer::setUniforms(const ViewTransform& camera, const RenderPa
 // The range's material, exactly as SceneRenderer::draw binds it (same fragment shader, same uniforms).
 void RedirectedRenderer::bindRange(int rangeIndex) const { bindSceneMaterial(program_, sceneGpu_, rangeIndex); }
 
-void RedirectedRenderer::draw(const ViewTransform& physicalCamera, const std::vector<int>& visibleQuads,
-                              const RenderParameters& parameters) const {
-    GlStateGuard guard;
-    FeatureUnitGuard featureUnit;
-    glEnable(GL_DEPTH_TEST);
-    glDepthFunc(GL_LESS);
-    glDepthMask(GL_TRUE);
-    glDisable(GL_CULL_FACE);  // as SceneRenderer: mixed windings, single-sided walls seen from both sides
-    glDisable(GL_BLEND);
-    glUseProgram(program_.id());
-    setUniforms(physicalCamera, parameters);
+void RedirectedRenderer::drawBatches(const std::vector<int>& visibleQuads) const {
     glBindVertexArray(vao_.get());
+    glBindBufferBase(GL_SHADER_STORAGE_BUFFER, 2, sourceTriangle_.get());
+    glBindBufferBase(GL_SHADER_STORAGE_BUFFER, 3, shownTriangle_.get());
     int boundRange = -1;
     drawnTriangles_ = 0;
     for (const RedirectedBatch& batch : batches_) {
@@ -177,7 +191,58 @@ void RedirectedRenderer::draw(const ViewTransform& physicalCamera, const std::ve
             program_.set("uFoldvrCornerDistances", fogCorners_[size_t(batch.homeQuad)]);
         glDrawArrays(GL_TRIANGLES, GLint(batch.firstVertex), GLsizei(batch.vertexCount));
     }
+    glBindBufferBase(GL_SHADER_STORAGE_BUFFER, 2, 0);
+    glBindBufferBase(GL_SHADER_STORAGE_BUFFER, 3, 0);
     glBindTextureUnit(0, 0);
+}
+
+void RedirectedRenderer::markShownTriangles(const std::vector<int>& visibleQuads, const RenderParameters& parameters) const {
+    GLint viewport[4] = {};
+    glGetIntegerv(GL_VIEWPORT, viewport);
+    const int width = std::max(1, int(viewport[2])), height = std::max(1, int(viewport[3]));
+    if (!shownTarget_ || shownTarget_->width() != width || shownTarget_->height() != height)
+        shownTarget_ = std::make_unique<RenderTarget>(width, height);
+    {
+        GlStateGuard guard;
+        glBindFramebuffer(GL_DRAW_FRAMEBUFFER, shownTarget_->framebuffer());
+        glViewport(0, 0, width, height);
+        shownTarget_->clear();
+        setUniforms(*conventionalCamera_, parameters, true, false);
+        drawBatches(visibleQuads);
+    }
+    const GLuint zero = 0;
+    glClearNamedBufferData(shownTriangle_.get(), GL_R32UI, GL_RED_INTEGER, GL_UNSIGNED_INT, &zero);
+    // The face ids were written by the draw above and the flags by the clear: both visible to the compute pass
+    // once these barriers pass, and its writes to the vertex pass after the next.
+    glMemoryBarrier(GL_FRAMEBUFFER_BARRIER_BIT | GL_SHADER_IMAGE_ACCESS_BARRIER_BIT | GL_SHADER_STORAGE_BARRIER_BIT);
+    glUseProgram(markShown_.id());
+    glBindImageTexture(0, shownTarget_->faceIdTexture(), 0, GL_FALSE, 0, GL_READ_ONLY, GL_R32UI);
+    glBindBufferBase(GL_SHADER_STORAGE_BUFFER, 2, sourceTriangle_.get());
+    glBindBufferBase(GL_SHADER_STORAGE_BUFFER, 3, shownTriangle_.get());
+    glDispatchCompute(GLuint((width + 7) / 8), GLuint((height + 7) / 8), 1);
+    glMemoryBarrier(GL_SHADER_STORAGE_BARRIER_BIT);
+    glBindImageTexture(0, 0, 0, GL_FALSE, 0, GL_READ_ONLY, GL_R32UI);
+    glBindBufferBase(GL_SHADER_STORAGE_BUFFER, 2, 0);
+    glBindBufferBase(GL_SHADER_STORAGE_BUFFER, 3, 0);
+}
+
+void RedirectedRenderer::draw(const ViewTransform& physicalCamera, const std::vector<int>& visibleQuads,
+                              const RenderParameters& parameters) const {
+    GlStateGuard guard;
+    FeatureUnitGuard featureUnit;
+    glEnable(GL_DEPTH_TEST);
+    glDepthFunc(GL_LESS);
+    glDepthMask(GL_TRUE);
+    glDisable(GL_CULL_FACE);  // as SceneRenderer: mixed windings, single-sided walls seen from both sides
+    glDisable(GL_BLEND);
+    glUseProgram(program_.id());
+    const bool shownOnly = !unmapped_ && parameters.shownFacesOnly && conventionalCamera_;
+    if (shownOnly) {
+        markShownTriangles(visibleQuads, parameters);
+        glUseProgram(program_.id());
+    }
+    setUniforms(physicalCamera, parameters, unmapped_, shownOnly);
+    drawBatches(visibleQuads);
 }
 
 RenderedFrame RedirectedRenderer::render(const ViewTransform& physicalCamera, const std::vector<int>& visibleQuads,
@@ -225,7 +290,7 @@ std::vector<glm::vec3> RedirectedRenderer::capturePositions(const RenderParamete
     glBindFramebuffer(GL_DRAW_FRAMEBUFFER, name);
 
     glUseProgram(program_.id());
-    setUniforms(ViewTransform{}, parameters);
+    setUniforms(ViewTransform{}, parameters, unmapped_, false);
     glBindVertexArray(vao_.get());
     glEnable(GL_RASTERIZER_DISCARD);  // positions only: no fragments
     glBindTransformFeedback(GL_TRANSFORM_FEEDBACK, feedback);

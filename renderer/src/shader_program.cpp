@@ -55,6 +55,17 @@ unsigned compile(GLenum type, const std::string& file) {
     return shader;
 }
 
+void link(unsigned program, const std::string& files) {
+    glLinkProgram(program);
+    GLint ok = 0;
+    glGetProgramiv(program, GL_LINK_STATUS, &ok);
+    if (!ok) {
+        char log[4096] = {};
+        glGetProgramInfoLog(program, sizeof log, nullptr, log);
+        throw Error("shaders/" + files + ": link failed: " + log);
+    }
+}
+
 }  // namespace
 
 ShaderProgram::ShaderProgram(const std::string& vertexFile, const std::string& fragmentFile) {
@@ -69,16 +80,17 @@ ShaderProgram::ShaderProgram(const std::string& vertexFile, const std::string& f
     program_ = gl::Program(glCreateProgram());
     glAttachShader(program_.get(), vs);
     glAttachShader(program_.get(), fs);
-    glLinkProgram(program_.get());
-    glDeleteShader(vs);
+    glDeleteShader(vs);  // flagged only: freed with the program, so a failed link below leaks nothing
     glDeleteShader(fs);
-    GLint ok = 0;
-    glGetProgramiv(program_.get(), GL_LINK_STATUS, &ok);
-    if (!ok) {
-        char log[4096] = {};
-        glGetProgramInfoLog(program_.get(), sizeof log, nullptr, log);
-        throw Error("shaders/" + vertexFile + " + " + fragmentFile + ": link failed: " + log);
-    }
+    link(program_.get(), vertexFile + " + " + fragmentFile);
+}
+
+ShaderProgram::ShaderProgram(const std::string& computeFile) {
+    const unsigned cs = compile(GL_COMPUTE_SHADER, computeFile);
+    program_ = gl::Program(glCreateProgram());
+    glAttachShader(program_.get(), cs);
+    glDeleteShader(cs);
+    link(program_.get(), computeFile);
 }
 
 int ShaderProgram::uniform(const char* name) const { return glGetUniformLocation(program_.get(), name); }

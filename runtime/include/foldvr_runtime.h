@@ -56,6 +56,13 @@ typedef struct foldvr_render_parameters {
      * both to foldvrFog (foldvr_redirection_glsl); fog_start == fog_end: no fog. */
     float fog_start, fog_end; /* metres along M */
     float fog_grey;           /* grey level of the fog colour, 0-1 */
+    /* Which faces a pixel shows (docs/integration.md "Which faces a pixel shows"). occlusion_along_mesh: write
+     * foldvrOcclusionDepth(eye distance, distance along M + off_mesh) as the fragment's depth, so a face from another
+     * fold stays behind the visitor's surroundings. shown_faces_only: draw only the triangles a face-id pass from
+     * the virtual eye (the conventional view) shows. 0 and 0: the paper's frame. */
+    int occlusion_along_mesh;
+    int shown_faces_only;
+    float occlusion_slack;    /* metres: foldvrOcclusionDepth's slack (the median quad diagonal of M) */
 } foldvr_render_parameters;
 foldvr_status foldvr_package_render_parameters(const foldvr_package* package, foldvr_render_parameters* out);
 

@@ -97,6 +97,9 @@ foldvr_status foldvr_package_render_parameters(const foldvr_package* p, foldvr_r
     out->fog_start = float(p->loaded.fogBand().start);
     out->fog_end = float(p->loaded.fogBand().end);
     out->fog_grey = float(info.render.fogGrey);
+    out->occlusion_along_mesh = info.render.occlusionAlongMesh ? 1 : 0;
+    out->shown_faces_only = info.render.shownFacesOnly ? 1 : 0;
+    out->occlusion_slack = float(medianQuadDiagonal(p->loaded.mesh()));
     return FOLDVR_OK;
 }
 

@@ -73,7 +73,7 @@ std::vector<double> geodesicVertexDistances(const QuadMesh& mesh, int startQuad,
     return best;
 }
 
-FogBand fogBand(const QuadMesh& mesh, double geodesicRadius, double fogDistance) {
+double medianQuadDiagonal(const QuadMesh& mesh) {
     std::vector<double> diagonals;
     for (size_t f = 0; f < mesh.quadCount(); ++f) {
         const auto c = mesh.corners(int(f));
@@ -84,6 +84,11 @@ FogBand fogBand(const QuadMesh& mesh, double geodesicRadius, double fogDistance)
         std::nth_element(diagonals.begin(), diagonals.begin() + long(diagonals.size() / 2), diagonals.end());
         diagonal = diagonals[diagonals.size() / 2];
     }
+    return diagonal;
+}
+
+FogBand fogBand(const QuadMesh& mesh, double geodesicRadius, double fogDistance) {
+    const double diagonal = medianQuadDiagonal(mesh);
     FogBand band;
     if (!(fogDistance > 0.0)) return band;
     band.end = std::max(0.0, geodesicRadius - diagonal);

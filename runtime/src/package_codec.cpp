@@ -49,6 +49,7 @@ std::string encodeInfo(const PackageInfo& info) {
     w.put(std::uint32_t(r.refinement ? 1 : 0));
     w.put(r.fogDistance);
     w.put(r.fogGrey);
+    w.put(std::uint32_t((r.occlusionAlongMesh ? 1u : 0u) | (r.shownFacesOnly ? 2u : 0u)));
     for (const glm::dvec2& c : info.space) w.put(c);
     w.put(info.eyeHeight);
     w.put(info.walkSpeed);
@@ -67,6 +68,10 @@ PackageInfo decodeInfo(ByteReader r) {
     p.refinement = r.get<std::uint32_t>() != 0;
     p.fogDistance = r.get<double>();
     p.fogGrey = r.get<double>();
+    const auto visibility = r.get<std::uint32_t>();
+    if (visibility > 3u) throw InputError(r.source(), "corrupt: unknown visibility flags " + std::to_string(visibility));
+    p.occlusionAlongMesh = (visibility & 1u) != 0;
+    p.shownFacesOnly = (visibility & 2u) != 0;
     for (glm::dvec2& c : info.space) c = r.get<glm::dvec2>();
     info.eyeHeight = r.get<double>();
     info.walkSpeed = r.get<double>();

@@ -5,6 +5,7 @@
 
 #include <cmath>
 #include <cstdlib>
+#include <set>
 #include <string>
 
 #include <glm/glm.hpp>
@@ -104,6 +105,7 @@ protected:
         const RedirectedScene redirected = redirectedCorridor(scene, m, map, parameters);
         const SceneGpu gpu(scene);
         RedirectedRenderer renderer(gpu, redirected);
+        renderer.setOcclusionSlack(float(medianQuadDiagonal(m.quadMesh())));
         const SceneRenderer sceneRenderer;
         const auto frames = walkPath(m, map, {{0.4, 0.75}, {15.6, 0.75}}, 1.2, 30.0);
         std::vector<VisitorFrameScore> scores;
@@ -144,11 +146,16 @@ TEST_F(VisitorViewTest, TheIdentityFoldingShowsTheConventionalFrame) {
     const Folding identity = Folding::of(m, [](glm::dvec2 p) { return p; });
     RenderParameters parameters;
     parameters.geodesicRadius = 40.0;  // nothing cut: the drawn frame is the conventional one
-    for (const VisitorFrameScore& s : walk(m, identity.map, parameters)) {
-        EXPECT_EQ(s.holes, 0.0);
-        EXPECT_EQ(s.ghosts, 0.0);
-        EXPECT_EQ(s.cutOff, 0.0);
-        EXPECT_NEAR(s.ssim, 1.0, 1e-6);
+    // The paper's depth gives the frame to the pixel. Occlusion along M orders faces by another (equal) distance, so
+    // where two faces meet (a wall's corner) a tie may go the other way: a few edge pixels, no face lost or added.
+    for (const bool occlusion : {false, true}) {
+        parameters.occlusionAlongMesh = occlusion;
+        for (const VisitorFrameScore& s : walk(m, identity.map, parameters)) {
+            EXPECT_EQ(s.holes, 0.0);
+            EXPECT_EQ(s.ghosts, 0.0);
+            EXPECT_EQ(s.cutOff, 0.0);
+            EXPECT_NEAR(s.ssim, 1.0, occlusion ? 1e-3 : 1e-6);
+        }
     }
 }
 
@@ -224,4 +231,114 @@ TEST_F(VisitorViewTest, FacesBeyondTheFogAreNotDrawnAndFacesBesideMFadeByTheirDi
     }
     EXPECT_GT(drawn, 0u);
     EXPECT_EQ(clear, 0u) << "the far wall of the side room was not faded by its distance off M";
+}
+
+namespace {
+
+// The home quad of the redirected triangle behind face id `id` (1 + its index).
+int homeQuadOfFace(const RedirectedScene& redirected, std::uint32_t id) {
+    const std::uint32_t vertex = 3 * (id - 1);
+    for (const RedirectedBatch& b : redirected.batches)
+        if (vertex >= b.firstVertex && vertex < b.firstVertex + b.vertexCount) return b.homeQuad;
+    return -1;
+}
+
+// The corridor folded in half at x = 8: the far half comes back over the near one, narrowed to 0.8 of its width
+// about the centreline, so its walls stand 0.17 m inside the near half's. Far along M (8-16 m), near in P.
+glm::dvec2 foldInHalf(glm::dvec2 p) {
+    if (p.x <= 8.0) return p;
+    return {16.0 - p.x, 0.75 + 0.8 * (p.y - 0.75)};
+}
+
+}  // namespace
+
+TEST_F(VisitorViewTest, OcclusionAlongMKeepsAnotherFoldBehindTheVisitorsSurroundings) {
+    // From x = 2 looking along +x, the near half of the corridor fills the view but for the far end. The far half,
+    // folded back 0.17 m in front of the near half's walls, covers them in P; along M it is 6-14 m away, so with
+    // occlusion along M it stays behind. Without it (the paper's frame) it is what the visitor sees. Counted where
+    // the unfolded corridor shows the near half (the rest shows the far half either way), beyond its first metre
+    // past the crease, which is as far along M as the near half's last one.
+    const NavMesh m = corridorMesh();
+    RenderParameters parameters;
+    parameters.geodesicRadius = 40.0;
+    parameters.fogDistance = 0.0;
+    parameters.refinement = false;
+    const Scene scene = corridorScene();
+    const SceneGpu gpu(scene);
+    const glm::dvec2 at(2.0, 0.75);
+    const int quad = m.locate(at);
+    PerspectiveCamera camera;
+    camera.eye = {at.x, 1.6, at.y};
+    camera.yawDegrees = -90.0;  // along +x
+    const auto render = [&](const BezierMap& map, RedirectedScene& redirected) {
+        redirected = redirectedCorridor(scene, m, map, parameters);
+        RedirectedRenderer renderer(gpu, redirected);
+        renderer.setOcclusionSlack(float(medianQuadDiagonal(m.quadMesh())));
+        renderer.setFog(fogCornerDistances(m.quadMesh(), geodesicVertexDistances(m.quadMesh(), quad, at, 40.0), 40.0f), FogBand{},
+                        float(parameters.fogGrey));
+        return renderer.render(camera.transform(4.0 / 3.0), {}, parameters, 160, 120);
+    };
+    const auto homeX = [&](const RedirectedScene& r, std::uint32_t id) { return m.quadMesh().centroid(homeQuadOfFace(r, id)).x; };
+    RedirectedScene unfoldedScene, foldedScene;
+    const RenderedFrame unfolded = render(Folding::of(m, [](glm::dvec2 p) { return p; }).map, unfoldedScene);
+    const Folding folded = Folding::of(m, foldInHalf);
+    const auto farHalfShare = [&](bool occlusion) {
+        parameters.occlusionAlongMesh = occlusion;
+        const RenderedFrame frame = render(folded.map, foldedScene);
+        size_t nearHalf = 0, farHalf = 0;
+        for (size_t i = 0; i < frame.faceIds.size(); ++i) {
+            if (unfolded.faceIds[i] == 0 || homeX(unfoldedScene, unfolded.faceIds[i]) > 8.0) continue;
+            ++nearHalf;
+            farHalf += frame.faceIds[i] != 0 && homeX(foldedScene, frame.faceIds[i]) > 9.0;
+        }
+        EXPECT_GT(nearHalf, 160u * 120u / 2);
+        return double(farHalf) / double(nearHalf);
+    };
+    EXPECT_GT(farHalfShare(false), 0.2) << "the folded-back half does not cover the near one: the test shows nothing";
+    EXPECT_LT(farHalfShare(true), 0.005);
+}
+
+TEST_F(VisitorViewTest, ShownFacesOnlyDrawsWhatTheConventionalFrameShowsAndNothingElse) {
+    // The identity folding. With the conventional camera at the physical one, the gate removes nothing: the frame is
+    // the ungated one (occlusion along M off, so that both passes order faces alike). With the conventional camera
+    // turned 90 degrees, only the scene triangles it sees may be drawn.
+    const NavMesh m = corridorMesh();
+    const Folding identity = Folding::of(m, [](glm::dvec2 p) { return p; });
+    RenderParameters parameters;
+    parameters.geodesicRadius = 40.0;
+    parameters.refinement = false;
+    parameters.occlusionAlongMesh = false;
+    const Scene scene = corridorScene();
+    const RedirectedScene redirected = redirectedCorridor(scene, m, identity.map, parameters);
+    const SceneGpu gpu(scene);
+    RedirectedRenderer renderer(gpu, redirected);
+    PerspectiveCamera ahead, back;
+    ahead.eye = back.eye = {4.0, 1.6, 0.75};
+    ahead.yawDegrees = -90.0;  // along +x
+    back.yawDegrees = 0.0;     // toward the near wall
+    const ViewTransform view = ahead.transform(4.0 / 3.0);
+    parameters.shownFacesOnly = true;
+    renderer.setConventionalCamera(std::nullopt);
+    const RenderedFrame ungated = renderer.render(view, {}, parameters, 160, 120);
+    renderer.setConventionalCamera(view);
+    const RenderedFrame same = renderer.render(view, {}, parameters, 160, 120);
+    EXPECT_EQ(same.faceIds, ungated.faceIds);
+    EXPECT_EQ(same.colour.pixels, ungated.colour.pixels);
+
+    renderer.setUnmapped(true);
+    const RenderedFrame seenBack = renderer.render(back.transform(4.0 / 3.0), {}, parameters, 160, 120);
+    renderer.setUnmapped(false);
+    std::set<std::uint32_t> shown;
+    for (const std::uint32_t id : seenBack.faceIds)
+        if (id != 0) shown.insert(redirected.sourceTriangle[id - 1]);
+    renderer.setConventionalCamera(back.transform(4.0 / 3.0));
+    const RenderedFrame gated = renderer.render(view, {}, parameters, 160, 120);
+    size_t drawn = 0, unseen = 0, unseenUngated = 0;
+    for (size_t i = 0; i < gated.faceIds.size(); ++i) {
+        if (const std::uint32_t id = gated.faceIds[i]; id != 0) ++drawn, unseen += !shown.count(redirected.sourceTriangle[id - 1]);
+        if (const std::uint32_t id = ungated.faceIds[i]; id != 0) unseenUngated += !shown.count(redirected.sourceTriangle[id - 1]);
+    }
+    EXPECT_GT(drawn, 160u * 120u / 20);  // the near wall, floor and ceiling, seen both ways
+    EXPECT_EQ(unseen, 0u);
+    EXPECT_GT(unseenUngated, 160u * 120u / 20) << "looking ahead shows mostly faces not seen looking back: the test shows nothing";
 }

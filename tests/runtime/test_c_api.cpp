@@ -90,6 +90,8 @@ TEST(RuntimeCApi, TheFogReadsTheDistanceAlongMFromThePackage) {
     foldvr_render_parameters r;
     ASSERT_EQ(foldvr_package_render_parameters(open.package, &r), FOLDVR_OK);
     EXPECT_FLOAT_EQ(r.fog_grey, 0.4f);
+    EXPECT_EQ(r.occlusion_along_mesh, 1);  // the defaults (RenderParameters)
+    EXPECT_EQ(r.shown_faces_only, 1);
     EXPECT_LT(r.fog_end, 3.0f);  // inside the radius: what it cuts has faded
     EXPECT_NEAR(r.fog_end - r.fog_start, 1.0f, 1e-6);
     // The user at the centre of quad 0 of the 4 x 3 grid of unit quads.

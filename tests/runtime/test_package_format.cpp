@@ -83,15 +83,16 @@ TEST(PackageFormat, OtherVersionsAreRefusedByName) {
     EXPECT_NE(messageOf("not a package at all").find("not a FoldVR package"), std::string::npos);
 }
 
-TEST(PackageFormat, AVersionOnePackageIsRefusedWithTheFix) {
-    // Version 1 had no fog in INFO: an engine reading it would draw the cut-off edge unfaded.
-    std::string bytes = encodePackage(rigidPackage(3, 2, {}));
-    const std::uint32_t old = 1;
-    std::memcpy(bytes.data() + 8, &old, 4);
-    const std::string message = messageOf(bytes);
-    EXPECT_EQ(message.rfind("pkg: ", 0), 0u) << message;
-    EXPECT_NE(message.find("package format version 1 is not supported"), std::string::npos) << message;
-    EXPECT_NE(message.find("foldvr export PROJECT --out PACKAGE --update"), std::string::npos) << message;
+TEST(PackageFormat, OlderPackagesAreRefusedWithTheFix) {
+    // Version 1 had no fog in INFO (an engine would draw the cut-off edge unfaded), version 2 no visibility flags.
+    for (const std::uint32_t old : {1u, 2u}) {
+        std::string bytes = encodePackage(rigidPackage(3, 2, {}));
+        std::memcpy(bytes.data() + 8, &old, 4);
+        const std::string message = messageOf(bytes);
+        EXPECT_EQ(message.rfind("pkg: ", 0), 0u) << message;
+        EXPECT_NE(message.find("package format version " + std::to_string(old) + " is not supported"), std::string::npos) << message;
+        EXPECT_NE(message.find("foldvr export PROJECT --out PACKAGE --update"), std::string::npos) << message;
+    }
 }
 
 TEST(PackageFormat, TheFogTravelsWithThePackage) {
@@ -101,6 +102,18 @@ TEST(PackageFormat, TheFogTravelsWithThePackage) {
     const Package out = decodePackage(encodePackage(in), "pkg");
     EXPECT_EQ(out.info.render.fogDistance, 3.25);
     EXPECT_EQ(out.info.render.fogGrey, 0.3);
+}
+
+TEST(PackageFormat, WhichFacesAPixelShowsTravelsWithThePackage) {
+    for (const bool occlusion : {false, true})
+        for (const bool shown : {false, true}) {
+            Package in = rigidPackage(3, 2, {});
+            in.info.render.occlusionAlongMesh = occlusion;
+            in.info.render.shownFacesOnly = shown;
+            const Package out = decodePackage(encodePackage(in), "pkg");
+            EXPECT_EQ(out.info.render.occlusionAlongMesh, occlusion);
+            EXPECT_EQ(out.info.render.shownFacesOnly, shown);
+        }
 }
 
 // Sections rewritten with valid checksums: the contents themselves are checked.
@@ -133,6 +146,8 @@ TEST(PackageFormat, InconsistentSectionsAreRefused) {
     expectRefused("HOME", setU32(4, 6), "home quad is out of range");
     // rMax below rMin (INFO starts with rMin, rMax as doubles).
     expectRefused("INFO", [](std::string& b) { const double v = 0.05; std::memcpy(b.data() + 8, &v, 8); }, "out of its range");
+    // Visibility flags no reader knows (INFO: 8 doubles, refinement, 2 doubles, then the flags).
+    expectRefused("INFO", setU32(8 * 8 + 4 + 2 * 8, 4), "unknown visibility flags 4");
     // A section missing altogether.
     std::vector<PackageSection> sections = unpackSections(encodePackage(p), "pkg");
     sections.erase(sections.begin() + 3);

@@ -65,6 +65,10 @@ template <class Visitor> void visitFields(RenderParameters& p, Visitor&& v) {
     v(FieldInfo{"fog_distance", 0, 100, "m", "faces fade to the fog colour over this many metres before the geodesic radius (0: off)", true},
       p.fogDistance);
     v(FieldInfo{"fog_grey", 0, 1, "", "grey level of the fog colour (and of the background behind it)", true}, p.fogGrey);
+    v(FieldInfo{"occlusion_along_mesh", 0, 1, "", "a pixel shows the face nearest by the farther of eye distance and distance along M", true},
+      p.occlusionAlongMesh);
+    v(FieldInfo{"shown_faces_only", 0, 1, "", "draw only the faces the conventional frame shows (one extra face-id pass)", true},
+      p.shownFacesOnly);
 }
 
 template <class Visitor> void visitFields(WalkParameters& p, Visitor&& v) {

@@ -152,10 +152,10 @@ int runBenchRender(const std::string& projectPath, size_t frameCount, int width,
         // Interleaved, so that load changes on this shared machine hit all three alike.
         timed(conventional, [&] { session.conventional(f.virtualPosition, f.virtualYawDegrees, width, height); });
         timed(refined, [&] {
-            session.redirected(f.physicalPosition, f.physicalYawDegrees, f.quad, f.virtualPosition, true, width, height);
+            session.redirected(f.physicalPosition, f.physicalYawDegrees, f.quad, f.virtualPosition, f.virtualYawDegrees, true, width, height);
         });
         timed(global, [&] {
-            session.redirected(f.physicalPosition, f.physicalYawDegrees, f.quad, f.virtualPosition, false, width, height);
+            session.redirected(f.physicalPosition, f.physicalYawDegrees, f.quad, f.virtualPosition, f.virtualYawDegrees, false, width, height);
         });
     }
     const double n = double(count);

@@ -24,7 +24,9 @@ int renderRedirected(const Arguments& args) {
     const glm::dvec2 physical(pose->x, pose->y);
     const Tracker::Result at = tracker.update(physical);
     if (!at.onMesh) std::fprintf(stderr, "warning: the physical position is off the folded navigation mesh; clamped to quad %d\n", at.quad);
-    const RenderedFrame frame = session.redirected(physical, pose->z, at.quad, at.virtualPosition, !args.flag("no-refinement"), width, height);
+    const RenderedFrame frame = session.redirected(physical, pose->z, at.quad, at.virtualPosition,
+                                                   virtualYawDegrees(session.map(), at.virtualPosition, pose->z),
+                                                   !args.flag("no-refinement"), width, height);
     writePng(out, frame.colour);
     if (auto depth = args.value("depth")) writeDepthPng(*depth, frame.depth);
     std::printf("wrote %s (%dx%d): physical (%.3f, %.3f) yaw %.1f -> virtual (%.3f, %.3f) in quad %d\n", out.c_str(), width, height,

@@ -77,6 +77,7 @@ void RedirectionSession::startRendering(Gl gl) {
     gpu_ = std::make_unique<SceneGpu>(scene_);
     sceneRenderer_ = std::make_unique<SceneRenderer>();
     redirectedRenderer_ = std::make_unique<RedirectedRenderer>(*gpu_, redirected_);
+    redirectedRenderer_->setOcclusionSlack(float(medianQuadDiagonal(navmesh_->quadMesh())));
     fogBand_ = fogBand(navmesh_->quadMesh(), settings_.render.geodesicRadius, settings_.render.fogDistance);
 }
 
@@ -101,8 +102,8 @@ std::vector<int> RedirectionSession::prepareDrawnFaces(int quad, glm::dvec2 virt
     return quadsWithinGeodesicRadius(mesh, start, virtualPosition, radius);
 }
 
-RenderedFrame RedirectionSession::redirected(glm::dvec2 physical, double yaw, int quad, glm::dvec2 virtualPosition, bool refinement,
-                                             int width, int height) const {
+RenderedFrame RedirectionSession::redirected(glm::dvec2 physical, double yaw, int quad, glm::dvec2 virtualPosition,
+                                             double virtualYaw, bool refinement, int width, int height) const {
     PerspectiveCamera camera;
     camera.eye = glm::dvec3(physical.x, eyeY(), physical.y);
     camera.yawDegrees = yaw;
@@ -120,6 +121,10 @@ RenderedFrame RedirectionSession::redirected(glm::dvec2 physical, double yaw, in
         lastFrame_.featurePassSeconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
         lastFrame_.featureTexels = frameFeatureBuffer_.width * frameFeatureBuffer_.height;
     }
+    PerspectiveCamera virtualCamera = camera;
+    virtualCamera.eye = glm::dvec3(virtualPosition.x, eyeY(), virtualPosition.y);
+    virtualCamera.yawDegrees = virtualYaw;
+    redirectedRenderer_->setConventionalCamera(virtualCamera.transform(double(width) / height));
     redirectedRenderer_->setUnmapped(false);
     RenderedFrame frame = redirectedRenderer_->render(camera.transform(double(width) / height), visible, parameters, width, height);
     lastFrame_.triangles = redirectedRenderer_->lastDrawnTriangles();
@@ -143,7 +148,8 @@ VisitorFrameScore RedirectionSession::scoreVisitor(const WalkFrame& f, int width
     VisitorFrames frames;
     frames.conventional = conventional(f.virtualPosition, f.virtualYawDegrees, width, height);
     frames.drawn = drawnConventional(f.virtualPosition, f.virtualYawDegrees, f.quad, f.virtualPosition, width, height);
-    frames.redirected = redirected(f.physicalPosition, f.physicalYawDegrees, f.quad, f.virtualPosition, settings_.render.refinement, width, height);
+    frames.redirected = redirected(f.physicalPosition, f.physicalYawDegrees, f.quad, f.virtualPosition, f.virtualYawDegrees,
+                                   settings_.render.refinement, width, height);
     const VisitorFrameScore score =
         scoreVisitorFrame(frames.conventional, frames.drawn, frames.redirected, redirected_.sourceTriangle, settings_.render.fogGrey);
     if (keep) *keep = std::move(frames);

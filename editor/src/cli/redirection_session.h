@@ -59,11 +59,12 @@ public:
     // The original scene from a virtual camera.
     RenderedFrame conventional(glm::dvec2 virtualPosition, double yawDegrees, int width, int height) const;
     // The mapped scene from the physical head pose; the faces drawn are those within the geodesic radius of the
-    // user's virtual position along M. refinement on or off. With refinement, the frame starts with its top-view
+    // user's virtual position along M (and, with RenderParameters::shownFacesOnly, those the conventional frame
+    // from the virtual pose shows). refinement on or off. With refinement, the frame starts with its top-view
     // feature pass: TB around the virtual position (featureBufferAround, within the geodesic radius plus
     // kFeatureWindowMargin), uploaded for the vertex program.
     RenderedFrame redirected(glm::dvec2 physicalPosition, double yawDegrees, int quad, glm::dvec2 virtualPosition,
-                             bool refinement, int width, int height) const;
+                             double virtualYawDegrees, bool refinement, int width, int height) const;
 
     // The conventional frame as the draw radius and fog leave it: the faces the redirected frame at this pose
     // draws, unmapped, from a virtual eye at `eye` (the user's virtual position, or beside it), with the fog.

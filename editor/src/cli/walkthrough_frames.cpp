@@ -89,7 +89,7 @@ void writeWalkthrough(const RedirectionSession& session, const std::string& out,
         const VisitorFrameScore score = session.scoreVisitor(f, width, height, &views);
         scores.push_back(score);
         headMotion.push_back(session.headMotionSsim(f, views.drawn));
-        const RenderedFrame other = session.redirected(f.physicalPosition, f.physicalYawDegrees, f.quad, f.virtualPosition,
+        const RenderedFrame other = session.redirected(f.physicalPosition, f.physicalYawDegrees, f.quad, f.virtualPosition, f.virtualYawDegrees,
                                                        !session.settings().render.refinement, width, height);
         const ImageRGBA8 marks = visitorMarksImage(views, session.redirectedScene().sourceTriangle, fog);
         const ImageRGBA8 conventional = overFog(views.conventional.colour, fog), redirected = overFog(views.redirected.colour, fog),

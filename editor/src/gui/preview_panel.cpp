@@ -132,7 +132,7 @@ void PreviewPanel::render(bool moving) {
     const double conventionalMs = millisecondsSince(t);
     t = std::chrono::steady_clock::now();
     const RenderedFrame redirected =
-        session_->redirected(p.physical, p.physicalYawDegrees, p.quad, p.virtualPosition, refinement_, width, height);
+        session_->redirected(p.physical, p.physicalYawDegrees, p.quad, p.virtualPosition, p.virtualYawDegrees, refinement_, width, height);
     const double redirectedMs = millisecondsSince(t);
     if (!moving) timing_ = {conventionalMs, redirectedMs, width, height};
     conventional_.set(conventional.colour);

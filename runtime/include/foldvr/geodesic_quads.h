@@ -22,6 +22,10 @@ std::vector<int> quadsWithinGeodesicRadius(const QuadMesh& mesh, int startQuad, 
 // Vertices farther than `radius` are +infinity. What the fog reads per frame (fogCornerDistances).
 std::vector<double> geodesicVertexDistances(const QuadMesh& mesh, int startQuad, glm::dvec2 start, double radius);
 
+// The median over M's quads of the longer diagonal: how far a distance interpolated across one quad from its
+// corners may run past the true one (the fog band's margin, the occlusion's slack).
+double medianQuadDiagonal(const QuadMesh& mesh);
+
 // The fog band along M (docs/method.md "Draw radius and fog"): a face is clear before `start` metres and all fog
 // from `end`. `end` lies one median quad diagonal inside the geodesic radius, so the corners a cut quad shares with
 // a drawn one are all fog already: what the radius cuts has faded. start == end: no fog.

@@ -31,7 +31,8 @@ namespace foldvr {
 
 // Bumped whenever the layout or the meaning of a field changes; readers accept exactly this version.
 // 2: INFO carries the fog (render.fog_distance, render.fog_grey), so engines fade what the draw radius cuts.
-inline constexpr std::uint32_t kPackageFormatVersion = 2;
+// 3: INFO carries which faces a pixel shows (render.occlusion_along_mesh, render.shown_faces_only).
+inline constexpr std::uint32_t kPackageFormatVersion = 3;
 // Refuse larger files before reading them: a package of the largest shared scene is about 60 MB.
 inline constexpr std::uint64_t kMaxPackageBytes = std::uint64_t(4) << 30;
 

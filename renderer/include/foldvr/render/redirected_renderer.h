@@ -3,6 +3,8 @@
 // vertex to its physical position (global Bezier step baked per vertex + the per-frame detail-preserving step
 // guided by the feature buffer TB), shaders/scene.frag colours it like SceneRenderer. Every call sets the GL state
 // it needs and restores it.
+#include <memory>
+#include <optional>
 #include <vector>
 
 #include <glm/vec3.hpp>
@@ -47,15 +49,25 @@ public:
     // The fog of the next draws (docs/method.md "Draw radius and fog"): per quad of M, the distances along M of its
     // corners this frame (fogCornerDistances; empty: no fog), the band and the fog's grey level.
     void setFog(std::vector<glm::vec4> cornerDistances, FogBand band, float grey);
+    // The slack of the occlusion along M (foldvrOcclusionDepth in shaders/redirect_map.glsl): medianQuadDiagonal
+    // of M. 0 until set.
+    void setOcclusionSlack(float metres) { occlusionSlack_ = metres; }
     // On: the next draws put every vertex at its virtual position (the conventional frame of the faces drawn, with
     // the same fog), for the visitor metrics. Off (the default): the redirected frame.
     void setUnmapped(bool unmapped) { unmapped_ = unmapped; }
+    // The virtual camera of this frame (the conventional frame's). With RenderParameters::shownFacesOnly, each
+    // redirected draw first renders the faces unmapped from it into face ids at the viewport's size and draws only
+    // the scene triangles seen there (docs/method.md "Shown faces only"); none set: every face is drawn.
+    void setConventionalCamera(std::optional<ViewTransform> camera) { conventionalCamera_ = std::move(camera); }
     // Triangles the last draw() (or render()) submitted.
     size_t lastDrawnTriangles() const { return drawnTriangles_; }
 
 private:
-    void setUniforms(const ViewTransform& camera, const RenderParameters& parameters) const;
+    void setUniforms(const ViewTransform& camera, const RenderParameters& parameters, bool unmapped, bool shownOnly) const;
     void bindRange(int range) const;
+    void drawBatches(const std::vector<int>& visibleQuads) const;
+    // Fills shownTriangle_ from the conventional camera's face ids, at the current viewport's size.
+    void markShownTriangles(const std::vector<int>& visibleQuads, const RenderParameters& parameters) const;
 
     const SceneGpu& sceneGpu_;
     std::vector<RedirectedBatch> batches_;
@@ -63,7 +75,9 @@ private:
     std::vector<glm::vec4> fogCorners_;
     FogBand fogBand_;
     float fogGrey_ = 0.0f;
+    float occlusionSlack_ = 0.0f;
     bool unmapped_ = false;
+    std::optional<ViewTransform> conventionalCamera_;
     glm::dvec2 origin_{0.0};
     glm::ivec2 offset_{0};
     mutable size_t drawnTriangles_ = 0;  // statistics of the last draw
@@ -73,6 +87,11 @@ private:
     gl::Buffer vertices_;
     gl::VertexArray vao_;
     gl::Texture featureBuffer_;  // GL_TEXTURE_2D_ARRAY, RGBA32F, 1 layer (see redirect.vert)
+    ShaderProgram markShown_;    // shaders/shown_faces.comp
+    gl::Buffer sourceTriangle_;  // per redirected triangle: its scene triangle (RedirectedScene::sourceTriangle)
+    gl::Buffer shownTriangle_;   // per scene triangle: 1 where the conventional frame shows it
+    size_t sceneTriangles_ = 0;
+    mutable std::unique_ptr<RenderTarget> shownTarget_;  // the conventional pass's face ids, resized with the viewport
 };
 
 }  // namespace foldvr

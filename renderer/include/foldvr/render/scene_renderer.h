@@ -25,6 +25,7 @@ public:
     int height() const { return height_; }
     unsigned framebuffer() const { return fbo_.get(); }
     unsigned colourTexture() const { return colour_.get(); }
+    unsigned faceIdTexture() const { return faceIds_.get(); }  // GL_R32UI, 0 where no face
     void clear() const;
     RenderedFrame read() const;
 
