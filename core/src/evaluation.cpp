@@ -47,7 +47,9 @@ RunMetrics evaluateRun(const Project& project, const Scene& scene, const NavMesh
     m.deltaV = meter.measure(m.frames);
     if (options.scoreVisitor) {
         context.throwIfCancelled();
-        m.visitor = options.scoreVisitor(run, std::move(redirected), m.frames);  // the meter is done with it
+        VisitorScores scores = options.scoreVisitor(run, std::move(redirected), m.frames);  // the meter is done with it
+        m.visitor = std::move(scores.rendering);
+        m.visitorPaperRendering = std::move(scores.paperRendering);
     }
     context.progress("evaluate", 4, 4);
     return m;

@@ -89,7 +89,8 @@ ordered_json visitorJson(const std::optional<VisitorSummary>& v) {
 
 ordered_json runJson(const RunMetrics& m) {
     return {{"table1", table1(m)}, {"table2", table2(m)}, {"table4", table4(m)},
-            {"table5", table5(m)}, {"walking", walking(m)}, {"visitor", visitorJson(m.visitor)}, {"counts", counts(m)}};
+            {"table5", table5(m)}, {"walking", walking(m)}, {"visitor", visitorJson(m.visitor)},
+            {"visitor_paper_rendering", visitorJson(m.visitorPaperRendering)}, {"counts", counts(m)}};
 }
 
 // reductionPercent(without, with) for every number of the tables (walking distortion too).

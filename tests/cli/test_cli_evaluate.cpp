@@ -82,6 +82,13 @@ TEST(CliEvaluate, RunsTheStaleStagesAndWritesEveryDocumentedKeyAndAReport) {
         for (const std::string& key : keys) EXPECT_TRUE(j["reduction_percent"][table].contains(key)) << table << "." << key;
     }
     EXPECT_EQ(j["with_feature_guidance"]["counts"]["delta_v_frames"].get<int>() > 0, true);
+    // The default rendering is not the paper's: the paper's is scored beside it, on the same frames.
+    for (const char* run : {"with_feature_guidance", "without_feature_guidance"}) {
+        const nlohmann::json& paper = j[run]["visitor_paper_rendering"];
+        ASSERT_TRUE(paper.is_object()) << run;
+        EXPECT_EQ(paper["frames"], j[run]["visitor"]["frames"]);
+        EXPECT_LT(j[run]["visitor"]["ghosts"]["worst"].get<double>(), 0.005) << "shown faces only draws no face the conventional frame hides";
+    }
 
     // The method comparison: five rows on the same walk; the mass-spring rows repeat the tables above; S2C has no M'.
     const nlohmann::json& methods = j["methods"];

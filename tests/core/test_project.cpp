@@ -29,6 +29,7 @@ Project changedProject() {
     p.fold.stiffnessSet = {1.0, 3.0};
     p.fold.keepWalkingLength = true;
     p.render.refinement = false;
+    p.render.shownFacesOnly = false;
     p.walk.speed = 1.4;
     p.evaluation.gainHigh = 1.3;
     return p;
@@ -59,6 +60,8 @@ TEST(Project, SaveAndLoadRoundTripEveryField) {
     EXPECT_EQ(q.fold.stiffnessSet, (std::vector<double>{1.0, 3.0}));
     EXPECT_TRUE(q.fold.keepWalkingLength);
     EXPECT_FALSE(q.render.refinement);
+    EXPECT_FALSE(q.render.shownFacesOnly);
+    EXPECT_TRUE(q.render.occlusionAlongMesh);
     EXPECT_EQ(q.file, fs::absolute(path).lexically_normal().string());
 }
 
@@ -84,6 +87,12 @@ TEST(Project, EveryMissingFieldIsNamed) {
                 const Project p = parseProject(broken.dump(), "old.foldvr");
                 EXPECT_EQ(key == "fog_distance" ? p.render.fogDistance : p.render.fogGrey,
                           key == "fog_distance" ? RenderParameters{}.fogDistance : RenderParameters{}.fogGrey);
+                continue;
+            }
+            if (group == "render" && (key == "occlusion_along_mesh" || key == "shown_faces_only")) {
+                // Added later too: older projects get the default rendering (docs/method.md "Which faces a pixel shows").
+                const Project p = parseProject(broken.dump(), "old.foldvr");
+                EXPECT_EQ(key == "occlusion_along_mesh" ? p.render.occlusionAlongMesh : p.render.shownFacesOnly, true);
                 continue;
             }
             if (group == "fold" && key == "keep_walking_length") {

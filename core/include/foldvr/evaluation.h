@@ -57,12 +57,19 @@ void saveEvaluationFoldings(const std::string& path, const EvaluationFoldings& f
 std::optional<EvaluationFoldings> loadEvaluationFoldings(const std::string& path, const NavMesh& navmesh,
                                                          const MassSpringSystem& system);
 
+// What the visitor sees with the project's rendering, and with the paper's (every face within R drawn, depth in
+// P: docs/method.md "Which faces a pixel shows") when the project's is another.
+struct VisitorScores {
+    VisitorSummary rendering;
+    std::optional<VisitorSummary> paperRendering;
+};
+
 struct EvaluationOptions {
     size_t viewFrames = 16;        // walkthrough frames sampled evenly for delta_v [1, 10^5]
     ViewDistortionOptions view;    // reference frame size and visibility resolution
     // What the visitor sees (visitor_metrics.h) on the same frames, at the view size: needs GL, so the caller
     // supplies it (the CLI renders; core has no renderer). Unset: RunMetrics::visitor stays empty.
-    std::function<VisitorSummary(const FoldRunData& run, RedirectedScene&& redirected, const std::vector<WalkFrame>& frames)> scoreVisitor;
+    std::function<VisitorScores(const FoldRunData& run, RedirectedScene&& redirected, const std::vector<WalkFrame>& frames)> scoreVisitor;
 };
 
 struct RunMetrics {
@@ -72,6 +79,7 @@ struct RunMetrics {
     ViewDistortionSummary deltaV;       // Table 5: refined and global
     std::vector<WalkFrame> frames;      // the frames delta_v was measured on
     std::optional<VisitorSummary> visitor;  // holes, ghosts, cut-off and SSIM on those frames, when scored
+    std::optional<VisitorSummary> visitorPaperRendering;  // the same with the paper's rendering, when it differs
     FoldOverlaps overlaps;              // of M' in P: R* and the near overlaps at the draw radius
     WalkGain middleWalk, coverWalk;     // gain per walked metre (walking_gain.h)
 };

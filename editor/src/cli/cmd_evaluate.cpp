@@ -146,8 +146,13 @@ EvaluationResult evaluateProject(const std::string& projectPath, const std::stri
     // What the visitor sees, per folding on the delta_v frames: a session of its own over that folding.
     const SessionSettings sessionSettings{project.file, project.render, project.walk, project.bake.eyeHeight, project.space.corners()};
     options.scoreVisitor = [&](const FoldRunData& run, RedirectedScene&& redirected, const std::vector<WalkFrame>& frames) {
-        const RedirectionSession session(sessionSettings, scene, navmesh, run.vertices, run.masses, std::move(redirected));
-        return scoreVisitorWalk(session, frames, options.view.width, options.view.height);
+        RedirectionSession session(sessionSettings, scene, navmesh, run.vertices, run.masses, std::move(redirected));
+        VisitorScores scores{scoreVisitorWalk(session, frames, options.view.width, options.view.height), std::nullopt};
+        if (project.render.occlusionAlongMesh || project.render.shownFacesOnly) {
+            session.setVisibility(false, false);
+            scores.paperRendering = scoreVisitorWalk(session, frames, options.view.width, options.view.height);
+        }
+        return scores;
     };
     const EvaluationFoldings foldings = foldingsFor(project, results, scene, navmesh, atlas, map.map, system, context);
     EvaluationResult result = evaluateFoldings(project, scene, navmesh, atlas, map.map, foldings, options, context);
@@ -210,6 +215,13 @@ void printSummary(const EvaluationResult& r) {
                         100 * run->visitor->ghosts.median, 100 * run->visitor->ghosts.p90, 100 * run->visitor->ghosts.worst,
                         run->visitor->ssim.median, run->visitor->ssimHeadMotionMedian,
                         visitorGoalMisses(*run->visitor).empty() ? "" : "  (goal missed)");
+    for (const auto& [label, run] : {std::pair{"with FG", &w}, std::pair{"without FG", &o}})
+        if (run->visitorPaperRendering)
+            std::printf("  the paper's rendering, %-10s holes %5.1f / %5.1f / %5.1f %%, ghosts %5.1f / %5.1f / %5.1f %%, SSIM %.3f\n", label,
+                        100 * run->visitorPaperRendering->holes.median, 100 * run->visitorPaperRendering->holes.p90,
+                        100 * run->visitorPaperRendering->holes.worst, 100 * run->visitorPaperRendering->ghosts.median,
+                        100 * run->visitorPaperRendering->ghosts.p90, 100 * run->visitorPaperRendering->ghosts.worst,
+                        run->visitorPaperRendering->ssim.median);
     if (!r.methods.empty())
         std::printf("  %-24s %9s %9s %9s %9s %9s %8s %9s %8s %9s %9s %7s\n", "method", "delta_g", "hd dg", "delta_n", "delta_v", "angle", "gain",
                     "resets", "time s", "holes p90", "ghost max", "R* m");

@@ -52,6 +52,12 @@ public:
     void attachToCurrentContext();
 
     const SessionSettings& settings() const { return settings_; }
+    // Which faces a pixel shows in the next frames (RenderParameters::occlusionAlongMesh, shownFacesOnly): evaluate
+    // scores the paper's rendering (both off) on the same session.
+    void setVisibility(bool occlusionAlongMesh, bool shownFacesOnly) {
+        settings_.render.occlusionAlongMesh = occlusionAlongMesh;
+        settings_.render.shownFacesOnly = shownFacesOnly;
+    }
     const NavMesh& navmesh() const { return *navmesh_; }
     const BezierMap& map() const { return *map_; }
     double eyeY() const { return navmesh_->floorHeight() + settings_.eyeHeight; }
