@@ -11,6 +11,7 @@
 #include <cstdio>
 
 #include "cli/redirection_session.h"
+#include "cli/walkthrough_frames.h"
 #include "foldvr/errors.h"
 
 namespace foldvr::gui {
@@ -127,6 +128,22 @@ void PreviewPanel::render(bool moving) {
     // Half resolution while the user walks: llvmpipe draws a quarter of the pixels, so the walk stays fluid.
     const int width = std::max(64, int(viewWidth_) / (moving ? 2 : 1)), height = std::max(48, width * 3 / 4);
     const PreviewPose& p = walk_->pose();
+    if (overlay_ == Overlay::Visitor) {
+        // The three renders the metrics compare (conventional, drawn, redirected), as walk and evaluate score them.
+        WalkFrame f;
+        f.virtualPosition = p.virtualPosition;
+        f.virtualYawDegrees = p.virtualYawDegrees;
+        f.physicalPosition = p.physical;
+        f.physicalYawDegrees = p.physicalYawDegrees;
+        f.quad = p.quad;
+        cli::RedirectionSession::VisitorFrames views;
+        visitorScore_ = session_->scoreVisitor(f, width, height, &views);
+        const double fog = session_->settings().render.fogGrey;
+        conventional_.set(cli::overFog(views.conventional.colour, fog));
+        redirected_.set(cli::visitorMarksImage(views, session_->redirectedScene().sourceTriangle, fog));
+        plan_.set(session_->topViews(p.virtualPosition, p.physical, 180));
+        return;
+    }
     auto t = std::chrono::steady_clock::now();
     const RenderedFrame conventional = session_->conventional(p.virtualPosition, p.virtualYawDegrees, width, height);
     const double conventionalMs = millisecondsSince(t);
@@ -136,7 +153,7 @@ void PreviewPanel::render(bool moving) {
     const double redirectedMs = millisecondsSince(t);
     if (!moving) timing_ = {conventionalMs, redirectedMs, width, height};
     conventional_.set(conventional.colour);
-    redirected_.set(overlay_ ? differenceOverlay(conventional.colour, redirected.colour) : redirected.colour);
+    redirected_.set(overlay_ == Overlay::Difference ? differenceOverlay(conventional.colour, redirected.colour) : redirected.colour);
     plan_.set(session_->topViews(p.virtualPosition, p.physical, 180));
 }
 
@@ -177,8 +194,12 @@ void PreviewPanel::draw(const Project& project, bool unsaved) {
     ImGui::SameLine();
     stale_ |= ImGui::Checkbox("refinement", &refinement_);
     ImGui::SameLine();
-    stale_ |= ImGui::Checkbox("distortion overlay", &overlay_);
-    if (ImGui::IsItemHovered()) ImGui::SetTooltip("where the redirected view differs from the conventional one (colour difference)");
+    ImGui::SetNextItemWidth(150);
+    int overlay = int(overlay_);
+    if (ImGui::Combo("overlay", &overlay, "none\0colour difference\0holes and ghosts\0")) overlay_ = Overlay(overlay), stale_ = true;
+    if (ImGui::IsItemHovered())
+        ImGui::SetTooltip("colour difference: where the redirected view differs from the conventional one\n"
+                          "holes and ghosts: holes red, ghosts magenta, cut off by the draw radius blue (as walk and evaluate count them)");
     const float available = ImGui::GetContentRegionAvail().x;
     const float width = std::max(64.0f, std::floor((available - ImGui::GetStyle().ItemSpacing.x) * 0.5f));
     if (std::abs(width - viewWidth_) >= 1.0f) viewWidth_ = width, stale_ = true;
@@ -210,11 +231,17 @@ void PreviewPanel::draw(const Project& project, bool unsaved) {
     ImGui::SetCursorPos(ImVec2(labelAt.x + 4, labelAt.y + 2));
     ImGui::TextColored(ImVec4(1, 1, 1, 0.9f), "conventional");
     ImGui::SetCursorPos(ImVec2(labelAt.x + shown + ImGui::GetStyle().ItemSpacing.x + 4, labelAt.y + 2));
-    ImGui::TextColored(ImVec4(1, 1, 1, 0.9f), overlay_ ? "redirected, difference" : "redirected");
+    ImGui::TextColored(ImVec4(1, 1, 1, 0.9f), "%s",
+                       overlay_ == Overlay::Difference ? "redirected, difference"
+                       : overlay_ == Overlay::Visitor  ? "redirected: holes red, ghosts magenta, cut-off blue"
+                                                       : "redirected");
     ImGui::SetCursorPos(ImVec2(labelAt.x, labelAt.y + shown * 0.75f + ImGui::GetStyle().ItemSpacing.y));
     const PreviewPose& p = walk_->pose();
     ImGui::Text("physical (%.2f, %.2f) %.0f deg   virtual (%.2f, %.2f) %.0f deg   quad %d", p.physical.x, p.physical.y,
                 p.physicalYawDegrees, p.virtualPosition.x, p.virtualPosition.y, p.virtualYawDegrees, p.quad);
+    if (overlay_ == Overlay::Visitor)
+        ImGui::Text("holes %.1f %%, ghosts %.1f %%, cut-off %.1f %%, SSIM %.3f (goal: holes 0, ghosts under 1 %%)", 100 * visitorScore_.holes,
+                    100 * visitorScore_.ghosts, 100 * visitorScore_.cutOff, visitorScore_.ssim);
     ImGui::TextDisabled("%dx%d: conventional %.0f ms, redirected %.0f ms   W/S/A/D walk, arrows or drag turn",
                         timing_.width, timing_.height, timing_.conventionalMs, timing_.redirectedMs);
     if (plan_) plan_.draw(std::min(available, float(plan_.width())));

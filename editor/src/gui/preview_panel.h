@@ -3,8 +3,10 @@
 // saved project's bake and folding (the same RedirectionSession as `foldvr walk`, drawing on the window's context).
 // W/S walk, A/D step sideways and the arrow keys (or a drag over the views) turn, in the physical space, while the
 // window has the focus (PreviewWalk: the virtual pose follows through M'); or Play walks the covering path. The
-// user's positions on M and in P are drawn below the views. Refinement on or off; the distortion overlay shows
-// where the redirected frame departs from the conventional one. While walking, the views render at half resolution.
+// user's positions on M and in P are drawn below the views. Refinement on or off; an overlay shows where the
+// redirected frame departs from the conventional one (colour difference), or what the visitor metrics count there
+// (holes, ghosts, cut-off: docs/method.md "What the visitor sees"). While walking, the views render at half
+// resolution.
 #include <chrono>
 #include <memory>
 #include <string>
@@ -14,6 +16,7 @@
 #include "foldvr/context.h"
 #include "foldvr/preview_walk.h"
 #include "foldvr/project.h"
+#include "foldvr/visitor_metrics.h"
 #include "foldvr/walkthrough.h"
 #include "gui/image_texture.h"
 
@@ -57,7 +60,10 @@ private:
     std::unique_ptr<PreviewWalk> walk_;
     std::vector<WalkFrame> path_;  // Play: the covering path's frames
     double playTime_ = 0.0;
-    bool playing_ = false, refinement_ = true, overlay_ = false;
+    enum class Overlay { None, Difference, Visitor };
+    bool playing_ = false, refinement_ = true;
+    Overlay overlay_ = Overlay::None;
+    VisitorFrameScore visitorScore_;  // of the last frame rendered with Overlay::Visitor
     bool stale_ = true, wasMoving_ = false;
     float viewWidth_ = 320.0f;
     ImageTexture conventional_, redirected_, plan_;
