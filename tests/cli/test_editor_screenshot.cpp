@@ -3,10 +3,12 @@
 #include <gtest/gtest.h>
 
 #include <cstdlib>
+#include <cstring>
 #include <filesystem>
 
 #include "cli/cli_support.h"
 #include "foldvr/image.h"
+#include "foldvr/workspace_layout.h"
 
 namespace {
 
@@ -69,4 +71,35 @@ TEST(EditorScreenshot, AProjectThatDoesNotOpenLeavesTheEditorRunning) {
     const foldvr::ImageRGBA8 image = foldvr::readPng(png);
     EXPECT_EQ(image.width, 800);
     EXPECT_FALSE(regionStats(image, 0, 0, 330, 300).uniform);  // the project panel with the error in its log
+}
+
+// The tiled workspace follows the window's size, and the splits the designer left are read at start and written
+// back at exit (docs/editor.md "Workspace"; each test has its own XDG_CONFIG_HOME).
+TEST(EditorScreenshot, TheWorkspaceFollowsTheWindowAndKeepsTheSavedSplits) {
+    REQUIRE_DISPLAY();
+    const std::filesystem::path dir = foldvr::test::scratchDir();
+    // A configuration folder of this test's own: the suite's shared one must not carry these splits to other tests.
+    setenv("XDG_CONFIG_HOME", (dir / "config").c_str(), 1);
+    const std::string project = sample("warehouse.foldvr");
+    const std::string wide = (dir / "wide.png").string(), split = (dir / "split.png").string();
+    ASSERT_EQ(runFoldvr("editor " + project + " --size 1600x900 --frames 5 --screenshot " + wide).exitCode, 0);
+    const foldvr::ImageRGBA8 a = foldvr::readPng(wide);
+    ASSERT_EQ(a.width, 1600);
+    // The top view keeps its 45 % of the wider window: the mesh fills its part, right of 55 %.
+    EXPECT_GT(regionStats(a, 900, 100, 1590, 700).meshBlue, (690 * 600) / 8);
+
+    const std::string store = foldvr::defaultWorkspaceStorePath();
+    ASSERT_NE(store.rfind(dir.string(), 0), std::string::npos) << store;  // the test's own folder, not the user's
+    foldvr::WorkspaceSplits splits;
+    splits.leftWidth = 0.45f;
+    ASSERT_EQ(foldvr::saveWorkspaceSplits(store, splits), "");
+    ASSERT_EQ(runFoldvr("editor " + project + " --size 1600x900 --frames 5 --screenshot " + split).exitCode, 0);
+    const foldvr::ImageRGBA8 b = foldvr::readPng(split);
+    // From 26 % to 45 % of the width the 3D viewport gave way to the Project and Parameters windows.
+    int differing = 0;
+    for (int y = 100; y < 700; ++y)
+        for (int x = 440; x < 700; ++x) differing += std::memcmp(a.at(x, y), b.at(x, y), 3) != 0;
+    EXPECT_GT(differing, (260 * 600) / 2) << "the saved split was not applied";
+    std::string problem;
+    EXPECT_FLOAT_EQ(foldvr::loadWorkspaceSplits(store, problem).leftWidth, 0.45f) << problem;
 }

@@ -304,12 +304,14 @@ int differingPixels(const foldvr::ImageRGBA8& a, const foldvr::ImageRGBA8& b, in
     PrivateXvfb xvfb(folder);                                                                          \
     ASSERT_FALSE(xvfb.display().empty()) << "Xvfb did not start: " << foldvr::test::readFile(folder / "xvfb.log")
 
-// Where the sessions click, in the fixed first layout of a 1280x800 window (docs/editor.md, "Layout").
+// Where the sessions click, in the default tiled workspace of a 1280x800 window (docs/editor.md, "Workspace"; each
+// session has its own configuration folder, so no saved splits move them).
 constexpr int rectangleToolX = 853, toolbarY = 56;   // Top view toolbar (below the menu bar): Rectangle
 constexpr int extrudeToolX = 945;                    // ... and Extrude
-constexpr int runButtonX = 360, runButtonY = 456;    // Folding window: Run
-constexpr int layerComboX = 470, layerComboY = 63;   // Layers window: the layer combo (f: 42 px below)
-constexpr int onModelX = 402, onModelY = 109;        // ... and "on the model", once a layer is shown
+constexpr int leftBoundaryX = 775, leftBoundaryY = 500;  // the mesh's straight left boundary in the top view's lower half
+constexpr int runButtonX = 357, runButtonY = 483;    // Folding, the dock's first tab: Run
+constexpr int layerComboX = 788, layerComboY = 665;  // Layers, under the top view: the layer combo (f: 42 px below)
+constexpr int onModelX = 720, onModelY = 711;        // ... and "on the model", once a layer is shown
 
 }  // namespace
 
@@ -357,7 +359,7 @@ TEST(EditorSession, DrawUndoAndFoldLeaveTheProjectUntouched) {
     // ... and Redo is enabled (it is greyed out at the start).
     EXPECT_GT(differingPixels(start, shot, 52, 169, 92, 187), 20);
     // The folding ran: its masses moved in the Folding window's canvas.
-    EXPECT_GT(differingPixels(start, shot, 345, 555, 690, 770), 200) << "the folding did not run";
+    EXPECT_GT(differingPixels(start, shot, 345, 590, 690, 765), 200) << "the folding did not run";
 
     // Nothing was saved.
     EXPECT_TRUE(foldvr::test::readFile(project) == projectBytes) << "the project file changed";
@@ -375,9 +377,10 @@ static std::string extrudeAndSave(const std::string& display, const fs::path& fo
     Session session(display, folder);
     session.settle = settle;
     if (!session.open(project.string(), png)) return "no editor window: " + session.output();
-    // The straight left boundary of the mesh runs down x ~ 738 in the lower half of the top view: drag one of its
-    // edges 20 pixels (about 1.5 m) to the left, onto the bare floor beside the wall.
-    if (!session.click(extrudeToolX, toolbarY) || !session.drag(738, 600, 718, 600) || !session.waitForTitle(dirtyTitle, 3))
+    // The straight left boundary of the mesh runs down the lower half of the top view: drag one of its edges 20
+    // pixels (about 1.5 m) to the left, onto the bare floor beside the wall.
+    if (!session.click(extrudeToolX, toolbarY) || !session.drag(leftBoundaryX, leftBoundaryY, leftBoundaryX - 20, leftBoundaryY) ||
+        !session.waitForTitle(dirtyTitle, 3))
         return "no quad was extruded: " + session.title();
     if (!session.keys("ctrl+s") || !session.waitForTitle(cleanTitle, 3)) return "Ctrl+S did not save: " + session.title();
     if (session.finish() != std::optional<int>(0)) return "the editor did not quit on F12: " + session.output();
@@ -427,7 +430,8 @@ TEST(EditorSession, UnsavedEditsSurviveACrashAndQuitAsksFirst) {
         Session session(xvfb.display(), folder / "crashed");
         fs::create_directories(folder / "crashed");
         ASSERT_TRUE(session.open(project.string(), (folder / "crashed.png").string(), {"--autosave", "1"})) << session.output();
-        ASSERT_TRUE(session.retry([&] { return session.click(extrudeToolX, toolbarY) && session.drag(738, 600, 718, 600); },
+        ASSERT_TRUE(session.retry([&] { return session.click(extrudeToolX, toolbarY) &&
+                                                  session.drag(leftBoundaryX, leftBoundaryY, leftBoundaryX - 20, leftBoundaryY); },
                                   dirtyTitle))
             << "no quad was extruded: " << session.title();
         for (int i = 0; i < 100 && !fs::exists(autosave); ++i) pause(0.1);
@@ -496,8 +500,8 @@ TEST(EditorSession, SwitchingToTheFeatureLayerColoursTheTopViewAndTheModel) {
     pause(1.0);
     ASSERT_EQ(session.finish(), std::optional<int>(0)) << session.output();
     const foldvr::ImageRGBA8 start = foldvr::readPng(startPng), shot = foldvr::readPng(png);
-    const int topViewArea = (1270 - 716) * (760 - 100), viewportArea = (700 - 340) * (390 - 250);
-    EXPECT_GT(differingPixels(start, shot, 716, 100, 1270, 760), topViewArea / 5) << "the top view shows no layer";
-    EXPECT_GT(differingPixels(start, shot, 340, 250, 700, 390), viewportArea / 5) << "the model shows no layer";
+    const int topViewArea = (1270 - 716) * (610 - 100), viewportArea = (695 - 340) * (385 - 250);
+    EXPECT_GT(differingPixels(start, shot, 716, 100, 1270, 610), topViewArea / 5) << "the top view shows no layer";
+    EXPECT_GT(differingPixels(start, shot, 340, 250, 695, 385), viewportArea / 5) << "the model shows no layer";
     EXPECT_EQ(session.output().find("no feature map"), std::string::npos) << session.output();
 }

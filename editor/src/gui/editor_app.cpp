@@ -45,6 +45,7 @@
 #include "gui/status_bar.h"
 #include "gui/top_view_panel.h"
 #include "gui/view_layers_panel.h"
+#include "gui/workspace_tiles.h"
 
 namespace foldvr::gui {
 namespace {
@@ -101,15 +102,6 @@ void handleUndoShortcuts(Document& doc, TopViewPanel& topView) {
     else if (ctrlShortcut(GLFW_KEY_Y) || (ctrlShortcut(GLFW_KEY_Z) && shift)) undoLast(doc, topView, true);
 }
 
-// Fixed first layout; the panels can be moved and resized afterwards (no docking branch in Debian's ImGui).
-// `top` is the menu bar's height; `height` what is left above the status bar.
-struct Layout {
-    float top, sideWidth, topViewWidth, height;
-    static Layout of(float width, float height, float menuHeight) {
-        return {menuHeight, 330.0f, std::round(width * 0.45f), height - StatusBar::height - menuHeight};
-    }
-    ImVec2 at(float x, float y) const { return ImVec2(x, top + y); }
-};
 
 void handleCameraInput(OrbitCamera& orbit) {
     ImGuiIO& io = ImGui::GetIO();
@@ -190,9 +182,8 @@ void frameSelection(OrbitCamera& orbit, const Document& doc, const TopViewPanel&
 }
 
 void drawSidePanel(Document* doc, LogContext& log, TopViewPanel& topView, GeneratePopup& generate, StageJobs& jobs,
-                   const Layout& layout) {
-    ImGui::SetNextWindowPos(layout.at(0, 0), ImGuiCond_FirstUseEver);
-    ImGui::SetNextWindowSize(ImVec2(layout.sideWidth, std::round(layout.height * 0.45f)), ImGuiCond_FirstUseEver);
+                   const WorkspaceRect& tile) {
+    placeNextWindow(tile);
     ImGui::Begin("Project");
     if (!doc) {
         ImGui::TextWrapped("No project: File > New (Ctrl+N) or Open (Ctrl+O).");
@@ -304,6 +295,7 @@ struct Workspace {
     ViewLayersPanel viewLayers;
     PreviewPanel preview;
     SceneViewport viewport;
+    DockPanel dockShown = DockPanel::Folding;
 };
 
 // The orbit camera over the navigation mesh, the top view over the floor plan.
@@ -356,6 +348,14 @@ int runEditorApp(const EditorOptions& options) {
             frameDocument(*workspace, opened);
         });
         if (!options.projectPath.empty()) files.openNow(options.projectPath, doc);
+        // The workspace's splits, as the designer left them (workspace_layout.h); saved when a drag ends and at exit.
+        const std::string splitsPath = defaultWorkspaceStorePath();
+        std::string splitsProblem;
+        WorkspaceSplits splits = loadWorkspaceSplits(splitsPath, splitsProblem);
+        if (!splitsProblem.empty()) log.log(LogLevel::Warning, splitsProblem);
+        const auto saveSplits = [&] {
+            if (const std::string problem = saveWorkspaceSplits(splitsPath, splits); !problem.empty()) log.log(LogLevel::Warning, problem);
+        };
         std::string title;
         std::vector<double> frameMs, jobFrameMs, movingFrameMs;  // --frame-stats
         bool lastFrameMoved = false;
@@ -408,86 +408,87 @@ int runEditorApp(const EditorOptions& options) {
                 }
                 ImGui::EndMainMenuBar();
             }
-            const Layout layout = Layout::of(display.x, display.y, menuHeight);
+            // The tiled workspace (docs/editor.md "Workspace"): every window on its tile, resized by the splitters.
+            const float areaHeight = display.y - menuHeight - StatusBar::height;
+            const WorkspaceTiles tiles = layOutWorkspace(display.x, display.y, menuHeight, StatusBar::height, splits);
+            const WorkspaceRect& view3d = tiles.viewport;
             const OrbitCamera before = w.orbit;
-            handleCameraInput(w.orbit);
-            handleFlyKeys(w.orbit);
+            if (tiles.viewportShown) {
+                handleCameraInput(w.orbit);
+                handleFlyKeys(w.orbit);
+            }
             files.handleShortcuts(doc.get(), jobs.running());
-            if (doc) {
+            if (doc && tiles.viewportShown) {
                 frameSelection(w.orbit, *doc, w.topView);
-                pickInViewport(w.orbit, *doc, w.topView, ImVec2(layout.sideWidth, layout.top),
-                               ImVec2(display.x - layout.topViewWidth, display.y - StatusBar::height));
+                pickInViewport(w.orbit, *doc, w.topView, ImVec2(view3d.x, view3d.y), ImVec2(view3d.right(), view3d.bottom()));
             }
             const bool cameraMoving = before.target != w.orbit.target || before.distance != w.orbit.distance ||
                                       before.yawDegrees != w.orbit.yawDegrees || before.pitchDegrees != w.orbit.pitchDegrees;
             lastFrameMoved = cameraMoving;
-            drawSidePanel(doc.get(), log, w.topView, w.generate, jobs, layout);
+            drawSidePanel(doc.get(), log, w.topView, w.generate, jobs, tiles.project);
             if (jobs.poll() && doc) {
                 doc->statusOfJson.clear();  // the results on disk changed
                 w.layers.reload();
             }
             if (doc) {
                 handleUndoShortcuts(*doc, w.topView);
-                ImGui::SetNextWindowPos(layout.at(0, std::round(layout.height * 0.45f)), ImGuiCond_FirstUseEver);
-                ImGui::SetNextWindowSize(ImVec2(layout.sideWidth, layout.height - std::round(layout.height * 0.45f)),
-                                         ImGuiCond_FirstUseEver);
+                placeNextWindow(tiles.parameters);
                 bool saveRequested = false;
                 if (parameters.draw(doc->project, saveRequested))
                     doc->projectDirty = projectToJson(doc->project) != doc->savedProjectJson;
                 if (saveRequested) saveDocument(*doc, log);
-                ImGui::SetNextWindowPos(layout.at(display.x - layout.topViewWidth, 0), ImGuiCond_FirstUseEver);
-                ImGui::SetNextWindowSize(ImVec2(layout.topViewWidth, layout.height), ImGuiCond_FirstUseEver);
-                std::vector<TopViewPanel::Marker> markers;
-                if (const PreviewPose* pose = w.preview.pose()) markers.push_back({pose->virtualPosition, IM_COL32(255, 80, 60, 255), "user"});
-                if (const glm::dvec3* v = w.viewLayers.viewpoint()) markers.push_back({{v->x, v->z}, IM_COL32(255, 210, 60, 255), "viewpoint"});
-                w.topView.setMarkers(std::move(markers));
-                w.topView.draw(doc->navmesh, doc->project.space);
-                // Over the lower part of the 3D viewport at first.
-                const float middle = display.x - layout.sideWidth - layout.topViewWidth;
-                ImGui::SetNextWindowPos(layout.at(layout.sideWidth + 8, std::round(layout.height * 0.5f)), ImGuiCond_FirstUseEver);
-                ImGui::SetNextWindowSize(ImVec2(std::max(200.0f, middle - 16), std::round(layout.height * 0.5f) - 8),
-                                         ImGuiCond_FirstUseEver);
-                w.folding.draw(doc->navmesh.mesh(), doc->navmesh.report().ok(), doc->project);
-                if (doc->topView) {
-                    ImGui::SetNextWindowPos(layout.at(display.x - layout.topViewWidth - 318, 8), ImGuiCond_FirstUseEver);
-                    ImGui::SetNextWindowSize(ImVec2(310, 150), ImGuiCond_FirstUseEver);
-                    w.layers.draw(doc->project, doc->scene, doc->topCamera, w.topView);
+                if (tiles.rightColumnShown) {
+                    // The Layers window needs the scene's top view; without it the Top view takes the whole column.
+                    WorkspaceRect topTile = tiles.topView;
+                    if (!doc->topView) topTile.height = tiles.layers.bottom() - topTile.y;
+                    placeNextWindow(topTile);
+                    std::vector<TopViewPanel::Marker> markers;
+                    if (const PreviewPose* pose = w.preview.pose()) markers.push_back({pose->virtualPosition, IM_COL32(255, 80, 60, 255), "user"});
+                    if (const glm::dvec3* v = w.viewLayers.viewpoint()) markers.push_back({{v->x, v->z}, IM_COL32(255, 210, 60, 255), "viewpoint"});
+                    w.topView.setMarkers(std::move(markers));
+                    w.topView.draw(doc->navmesh, doc->project.space);
+                    if (doc->topView) {
+                        placeNextWindow(tiles.layers);
+                        w.layers.draw(doc->project, doc->scene, doc->topCamera, w.topView);
+                    }
                 }
-                ImGui::SetNextWindowPos(layout.at(layout.sideWidth + 8, 170), ImGuiCond_FirstUseEver);
-                ImGui::SetNextWindowSize(ImVec2(std::max(360.0f, middle - 16), 420), ImGuiCond_FirstUseEver);
-                w.preview.draw(doc->project, doc->dirty());
-                ImGui::SetNextWindowPos(layout.at(layout.sideWidth + 8, 200), ImGuiCond_FirstUseEver);
-                ImGui::SetNextWindowSize(ImVec2(std::max(360.0f, middle - 16), 380), ImGuiCond_FirstUseEver);
-                w.viewLayers.draw(doc->project, doc->scene, *doc->gpu, doc->navmesh.mesh(), doc->navmesh.report().ok(), renderer);
+                if (drawDockTabs(tiles.dockTabs, w.dockShown, splits)) saveSplits();
+                placeNextWindow(tiles.dock);
+                switch (w.dockShown) {
+                    case DockPanel::Folding: w.folding.draw(doc->navmesh.mesh(), doc->navmesh.report().ok(), doc->project); break;
+                    case DockPanel::Preview: w.preview.draw(doc->project, doc->dirty()); break;
+                    case DockPanel::ViewLayers:
+                        w.viewLayers.draw(doc->project, doc->scene, *doc->gpu, doc->navmesh.mesh(), doc->navmesh.report().ok(), renderer);
+                        break;
+                }
                 recordEdits(*doc);
                 autosaveIfDue(*doc, log, options.autosaveSeconds);
             }
+            if (drawSplitters(tiles, splits, display.x, areaHeight)) saveSplits();
             files.drawPopups(doc);
             statusBar.draw({doc ? doc->name() : "", doc && doc->dirty(), jobs.label(), jobs.progress(),
                             log.lines.empty() ? "" : log.lines.back()});
-            // The 3D viewport fills the space between the side panels and the top view, below the menu bar.
+            // The 3D viewport fills its tile, behind every window.
             int width = 0, height = 0;
             glfwGetFramebufferSize(window, &width, &height);
             const float scale = display.x > 0 ? float(width) / display.x : 1.0f;
-            const int x0 = int(layout.sideWidth * scale), x1 = int((display.x - layout.topViewWidth) * scale);
-            const int y0 = int(StatusBar::height * scale), y1 = height - int(layout.top * scale);
+            const int x0 = int(view3d.x * scale), x1 = int(view3d.right() * scale);
+            const int y0 = int((display.y - view3d.bottom()) * scale), y1 = int((display.y - view3d.y) * scale);
             Workspace& drawn = *workspace;  // a file action above may have made a new one
             const ViewTransform view = drawn.orbit.camera().transform(double(std::max(1, x1 - x0)) / std::max(1, y1 - y0));
-            if (doc && x1 - x0 > 16 && y1 - y0 > 16 && !drawn.layers.drawsModel()) {
+            const ImVec2 lo(view3d.x, view3d.y), hi(view3d.right(), view3d.bottom());
+            if (doc && tiles.viewportShown && x1 - x0 > 16 && y1 - y0 > 16 && !drawn.layers.drawsModel()) {
                 // The scene, behind every window: drawn again only when the view changed (SceneViewport).
                 drawn.viewport.render(renderer, *doc->gpu, view, x1 - x0, y1 - y0, cameraMoving, previousFrameSeconds);
                 glViewport(0, 0, width, height);
-                ImGui::GetBackgroundDrawList()->AddImage(ImTextureID(std::uintptr_t(drawn.viewport.texture())),
-                                                         ImVec2(layout.sideWidth, layout.top),
-                                                         ImVec2(display.x - layout.topViewWidth, display.y - StatusBar::height),
-                                                         ImVec2(0, 1), ImVec2(1, 0));
+                ImGui::GetBackgroundDrawList()->AddImage(ImTextureID(std::uintptr_t(drawn.viewport.texture())), lo, hi, ImVec2(0, 1),
+                                                         ImVec2(1, 0));
             }
-            if (doc && x1 - x0 > 16 && y1 - y0 > 16 && drawn.layers.drawsModel()) {
+            if (doc && tiles.viewportShown && x1 - x0 > 16 && y1 - y0 > 16 && drawn.layers.drawsModel()) {
                 // The baked layer on the model, behind every window: rendered again only when the view changed.
                 const int divisor = cameraMoving ? SceneViewport::kMovingDivisor : 1;
                 const ImageTexture& model = drawn.layers.model(view, (x1 - x0) / divisor, (y1 - y0) / divisor);
-                ImGui::GetBackgroundDrawList()->AddImage(model.id(), ImVec2(layout.sideWidth, layout.top),
-                                                         ImVec2(display.x - layout.topViewWidth, display.y - StatusBar::height));
+                ImGui::GetBackgroundDrawList()->AddImage(model.id(), lo, hi);
             }
             ImGui::Render();
             if (windowTitle(doc.get()) != title) {
@@ -511,6 +512,7 @@ int runEditorApp(const EditorOptions& options) {
             printFrameTimes("while a job ran", jobFrameMs);
             printFrameTimes("while the 3D camera moved", movingFrameMs);
         }
+        saveSplits();
         jobs.cancel();
         workspace.reset();
         doc.reset();  // GL objects go while the context is still current

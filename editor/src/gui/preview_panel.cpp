@@ -153,12 +153,13 @@ void PreviewPanel::render(bool moving) {
     const double redirectedMs = millisecondsSince(t);
     if (!moving) timing_ = {conventionalMs, redirectedMs, width, height};
     conventional_.set(conventional.colour);
-    redirected_.set(overlay_ == Overlay::Difference ? differenceOverlay(conventional.colour, redirected.colour) : redirected.colour);
+    // Over the fog colour, as a headset shows empty pixels (and as walk's frames do).
+    const ImageRGBA8 shown = cli::overFog(redirected.colour, session_->settings().render.fogGrey);
+    redirected_.set(overlay_ == Overlay::Difference ? differenceOverlay(conventional.colour, shown) : shown);
     plan_.set(session_->topViews(p.virtualPosition, p.physical, 180));
 }
 
 void PreviewPanel::draw(const Project& project, bool unsaved) {
-    ImGui::SetNextWindowCollapsed(true, ImGuiCond_FirstUseEver);
     if (!ImGui::Begin("Preview")) {
         ImGui::End();
         return;

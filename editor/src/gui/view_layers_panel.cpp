@@ -37,7 +37,6 @@ void ViewLayersPanel::inspect(const Scene& scene, const SceneGpu& gpu, const Bak
 
 void ViewLayersPanel::draw(const Project& project, const Scene& scene, const SceneGpu& gpu, const RawPolygonMesh& mesh,
                            bool meshValid, const SceneRenderer& renderer) {
-    ImGui::SetNextWindowCollapsed(true, ImGuiCond_FirstUseEver);
     if (!ImGui::Begin("View layers")) {
         ImGui::End();
         return;
