@@ -73,8 +73,8 @@ TEST(EditorScreenshot, AProjectThatDoesNotOpenLeavesTheEditorRunning) {
     EXPECT_FALSE(regionStats(image, 0, 0, 330, 300).uniform);  // the project panel with the error in its log
 }
 
-// The tiled workspace follows the window's size, and the splits the designer left are read at start and written
-// back at exit (docs/editor.md "Workspace"; each test has its own XDG_CONFIG_HOME).
+// The tiled workspace follows the window's size, and the splits the designer left are read at start; a session that
+// drags no splitter leaves them as they are (docs/editor.md "Workspace").
 TEST(EditorScreenshot, TheWorkspaceFollowsTheWindowAndKeepsTheSavedSplits) {
     REQUIRE_DISPLAY();
     const std::filesystem::path dir = foldvr::test::scratchDir();
@@ -93,6 +93,7 @@ TEST(EditorScreenshot, TheWorkspaceFollowsTheWindowAndKeepsTheSavedSplits) {
     foldvr::WorkspaceSplits splits;
     splits.leftWidth = 0.45f;
     ASSERT_EQ(foldvr::saveWorkspaceSplits(store, splits), "");
+    const std::string stored = foldvr::test::readFile(store);
     ASSERT_EQ(runFoldvr("editor " + project + " --size 1600x900 --frames 5 --screenshot " + split).exitCode, 0);
     const foldvr::ImageRGBA8 b = foldvr::readPng(split);
     // From 26 % to 45 % of the width the 3D viewport gave way to the Project and Parameters windows.
@@ -100,6 +101,5 @@ TEST(EditorScreenshot, TheWorkspaceFollowsTheWindowAndKeepsTheSavedSplits) {
     for (int y = 100; y < 700; ++y)
         for (int x = 440; x < 700; ++x) differing += std::memcmp(a.at(x, y), b.at(x, y), 3) != 0;
     EXPECT_GT(differing, (260 * 600) / 2) << "the saved split was not applied";
-    std::string problem;
-    EXPECT_FLOAT_EQ(foldvr::loadWorkspaceSplits(store, problem).leftWidth, 0.45f) << problem;
+    EXPECT_EQ(foldvr::test::readFile(store), stored);
 }

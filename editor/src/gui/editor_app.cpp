@@ -348,7 +348,8 @@ int runEditorApp(const EditorOptions& options) {
             frameDocument(*workspace, opened);
         });
         if (!options.projectPath.empty()) files.openNow(options.projectPath, doc);
-        // The workspace's splits, as the designer left them (workspace_layout.h); saved when a drag ends and at exit.
+        // The workspace's splits, as the designer left them (workspace_layout.h); saved when a drag or the enlarge
+        // toggle changes them, never otherwise (a session that changed nothing writes nothing).
         const std::string splitsPath = defaultWorkspaceStorePath();
         std::string splitsProblem;
         WorkspaceSplits splits = loadWorkspaceSplits(splitsPath, splitsProblem);
@@ -512,7 +513,6 @@ int runEditorApp(const EditorOptions& options) {
             printFrameTimes("while a job ran", jobFrameMs);
             printFrameTimes("while the 3D camera moved", movingFrameMs);
         }
-        saveSplits();
         jobs.cancel();
         workspace.reset();
         doc.reset();  // GL objects go while the context is still current

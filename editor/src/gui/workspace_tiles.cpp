@@ -14,8 +14,11 @@ constexpr ImGuiWindowFlags kBareWindow = ImGuiWindowFlags_NoDecoration | ImGuiWi
 
 // One handle: a bare window over the gap with an invisible button; while it is dragged, `fraction` moves by the
 // pointer's motion over `reference` pixels (negated with `inverted`, for splits measured from the far side).
-bool splitter(const char* id, const WorkspaceRect& gap, bool vertical, float& fraction, float reference, bool inverted) {
-    if (gap.width <= 0.0f || gap.height <= 0.0f || reference <= 0.0f) return false;
+struct Handle {
+    bool dragged = false, released = false;
+};
+Handle splitter(const char* id, const WorkspaceRect& gap, bool vertical, float& fraction, float reference, bool inverted) {
+    if (gap.width <= 0.0f || gap.height <= 0.0f || reference <= 0.0f) return {};
     ImGui::SetNextWindowPos(ImVec2(gap.x, gap.y), ImGuiCond_Always);
     ImGui::SetNextWindowSize(ImVec2(gap.width, gap.height), ImGuiCond_Always);
     ImGui::PushStyleVar(ImGuiStyleVar_WindowPadding, ImVec2(0, 0));
@@ -35,7 +38,7 @@ bool splitter(const char* id, const WorkspaceRect& gap, bool vertical, float& fr
     const bool released = ImGui::IsItemDeactivated();
     ImGui::End();
     ImGui::PopStyleVar(2);
-    return released;
+    return {active, released};
 }
 
 }  // namespace
@@ -49,17 +52,19 @@ void placeNextWindow(const WorkspaceRect& tile) {
 bool drawSplitters(const WorkspaceTiles& t, WorkspaceSplits& s, float width, float areaHeight) {
     const float g = kWorkspaceGap;
     const float top = t.project.y, bottom = t.parameters.bottom();
-    bool released = false;
-    released |= splitter("##split left", {t.project.right(), top, g, bottom - top}, true, s.leftWidth, width, false);
-    released |= splitter("##split project", {t.project.x, t.project.bottom(), t.project.width, g}, false, s.projectHeight, areaHeight, false);
+    bool dragged = false, released = false;
+    const auto take = [&](Handle h) { dragged |= h.dragged, released |= h.released; };
+    take(splitter("##split left", {t.project.right(), top, g, bottom - top}, true, s.leftWidth, width, false));
+    take(splitter("##split project", {t.project.x, t.project.bottom(), t.project.width, g}, false, s.projectHeight, areaHeight, false));
     if (t.rightColumnShown) {
-        released |= splitter("##split right", {t.viewport.right(), top, g, bottom - top}, true, s.rightWidth, width, true);
-        released |= splitter("##split top view", {t.topView.x, t.topView.bottom(), t.topView.width, g}, false, s.topViewHeight,
-                             areaHeight, false);
+        take(splitter("##split right", {t.viewport.right(), top, g, bottom - top}, true, s.rightWidth, width, true));
+        take(splitter("##split top view", {t.topView.x, t.topView.bottom(), t.topView.width, g}, false, s.topViewHeight, areaHeight, false));
     }
     if (t.viewportShown)
-        released |= splitter("##split dock", {t.viewport.x, t.viewport.bottom(), t.viewport.width, g}, false, s.dockHeight, areaHeight, true);
-    s = clampedSplits(s, width, areaHeight);
+        take(splitter("##split dock", {t.viewport.x, t.viewport.bottom(), t.viewport.width, g}, false, s.dockHeight, areaHeight, true));
+    // Only a drag changes the splits: a window too small for them lays them out clamped but keeps them as they are,
+    // so that the next, larger window gets them back.
+    if (dragged) s = clampedSplits(s, width, areaHeight);
     return released;
 }
 

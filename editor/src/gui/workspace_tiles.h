@@ -10,8 +10,8 @@ namespace foldvr::gui {
 void placeNextWindow(const WorkspaceRect& tile);
 
 // The handles in the gaps between the tiles of `tiles` (laid out from `splits` for a window `width` wide whose area
-// between the bars is `areaHeight` tall): dragging one moves its split, clamped to what the layout honours.
-// Returns true on the frame a drag ends (the time to save).
+// between the bars is `areaHeight` tall): dragging one moves its split, clamped to what the layout honours at this
+// size. Returns true on the frame a drag ends (the time to save); nothing else changes `splits`.
 bool drawSplitters(const WorkspaceTiles& tiles, WorkspaceSplits& splits, float width, float areaHeight);
 
 // What the dock under the 3D viewport shows.
