@@ -141,7 +141,7 @@ int runBenchRender(const std::string& projectPath, size_t frameCount, int width,
         void add(double s, const RedirectionSession::FrameStatistics& f) {
             seconds += s, triangles += double(f.triangles), featurePass += f.featurePassSeconds, texels += f.featureTexels;
         }
-    } conventional, refined, global;
+    } conventional, refined, global, paper;
     const auto timed = [&](Column& column, const auto& draw) {
         const auto t = std::chrono::steady_clock::now();
         draw();  // renders and reads the frame back: the whole frame's cost, TB pass included where there is one
@@ -149,7 +149,7 @@ int runBenchRender(const std::string& projectPath, size_t frameCount, int width,
     };
     for (size_t k = 0; k < count; ++k) {
         const WalkFrame& f = frames[count == 1 ? 0 : k * (frames.size() - 1) / (count - 1)];
-        // Interleaved, so that load changes on this shared machine hit all three alike.
+        // Interleaved, so that load changes on this shared machine hit all four alike.
         timed(conventional, [&] { session.conventional(f.virtualPosition, f.virtualYawDegrees, width, height); });
         timed(refined, [&] {
             session.redirected(f.physicalPosition, f.physicalYawDegrees, f.quad, f.virtualPosition, f.virtualYawDegrees, true, width, height);
@@ -157,6 +157,15 @@ int runBenchRender(const std::string& projectPath, size_t frameCount, int width,
         timed(global, [&] {
             session.redirected(f.physicalPosition, f.physicalYawDegrees, f.quad, f.virtualPosition, f.virtualYawDegrees, false, width, height);
         });
+        // The paper's rendering (every face within the radius, depth in P): what the project's choice of which faces
+        // a pixel shows costs (docs/method.md "Which faces a pixel shows").
+        const RenderParameters& render = session.settings().render;
+        const bool occlusion = render.occlusionAlongMesh, shown = render.shownFacesOnly;
+        session.setVisibility(false, false);
+        timed(paper, [&] {
+            session.redirected(f.physicalPosition, f.physicalYawDegrees, f.quad, f.virtualPosition, f.virtualYawDegrees, true, width, height);
+        });
+        session.setVisibility(occlusion, shown);
     }
     const double n = double(count);
     const RedirectedScene& rs = session.redirectedScene();
@@ -174,6 +183,10 @@ int runBenchRender(const std::string& projectPath, size_t frameCount, int width,
     row("conventional", conventional);
     row("redirected, refinement (with TB)", refined);
     row("redirected, global only", global);
+    row("redirected, refinement, paper's", paper);
+    std::printf("  which faces a pixel shows (occlusion along M %s, shown faces only %s): %.2fx the paper's rendering\n",
+                session.settings().render.occlusionAlongMesh ? "on" : "off", session.settings().render.shownFacesOnly ? "on" : "off",
+                refined.seconds / paper.seconds);
     std::printf("  per-frame top-view feature pass (TB around the user, CPU + upload, inside the refined time): %.2f ms/frame, "
                 "%.0f texels\n", 1000.0 * refined.featurePass / n, refined.texels / n);
     return 0;
