@@ -1,5 +1,5 @@
 #version 450 core
-// Step 3 vertex program (paper Alg. 3, METHOD.md "Step 3"): moves each virtual vertex to its physical position.
+// Step 3 vertex program (paper Alg. 3, docs/pipeline.md "Step 3"): moves each virtual vertex to its physical position.
 // The refinement itself is redirect_map.glsl (the part engines include too); ShaderProgram expands the #include.
 // Pairs with scene.frag (same varyings, unlit).
 layout(location = 0) in vec3 inPosition;  // virtual, world space
@@ -25,7 +25,7 @@ uniform float uFoldvrFogStart;  // metres along M where fading begins
 uniform float uFoldvrFogEnd;    // ... and where a face is all fog
 
 // On: a face is drawn only where its scene triangle is marked shown (shaders/shown_faces.comp, from the conventional
-// frame's face ids); the others are clipped whole. docs/method.md "Shown faces only".
+// frame's face ids); the others are clipped whole. docs/method.md "Which faces a pixel shows".
 uniform bool uFoldvrShownOnly;
 layout(std430, binding = 2) readonly buffer FoldvrSourceTriangle { uint foldvrSourceTriangle[]; };
 layout(std430, binding = 3) readonly buffer FoldvrShownTriangle { uint foldvrShownTriangle[]; };

@@ -1,4 +1,4 @@
-// FoldVR's detail-preserving refinement (paper Alg. 3, METHOD.md "Step 3"), for inclusion into a vertex shader
+// FoldVR's detail-preserving refinement (paper Alg. 3, docs/pipeline.md "Step 3"), for inclusion into a vertex shader
 // after its #version line (GLSL 4.50 core; redirect.vert includes it, and engines get it from the runtime's
 // redirectionGlsl() / foldvr_redirection_glsl()). The math is the one written out in
 // runtime/include/foldvr/redirect_vertex.h; redirectVertex() is its CPU twin and the tests compare the two, so keep
@@ -66,7 +66,7 @@ float foldvrFog(float distanceAlongMesh, float fogStart, float fogEnd) {
     return smoothstep(fogStart, fogEnd, distanceAlongMesh);
 }
 
-// Which surface a pixel shows (docs/method.md "Occlusion along M"): the farther of the eye distance and the
+// Which surface a pixel shows (docs/method.md "Which faces a pixel shows"): the farther of the eye distance and the
 // distance along M (plus off M) decides, so a face from another fold, near in P but far along M, stays behind the
 // faces of the visitor's own surroundings instead of being thrown across them. The distance along M is first
 // brought below the straight distance it may overstate: by up to 8 % (the Dijkstra over quad edges and diagonals,

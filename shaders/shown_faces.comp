@@ -1,5 +1,6 @@
 #version 450 core
-// Marks the scene triangles the conventional frame shows (docs/method.md "Shown faces only"): one invocation per
+// Marks the scene triangles the conventional frame shows (docs/method.md "Which faces a pixel shows"): one invocation
+// per
 // pixel of the face-id image of the virtual camera's pass (RedirectedRenderer draws it unmapped); id 0 is no face.
 // The pieces and copies of a triangle share it (RedirectedScene::sourceTriangle), so the redirected pass draws
 // them all.

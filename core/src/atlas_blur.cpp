@@ -1,4 +1,4 @@
-// Atlas step 4: the chart-respecting 5x5 Gaussian (METHOD.md Step 1 "Filter"; atlas.h).
+// Atlas step 4: the chart-respecting 5x5 Gaussian (docs/pipeline.md "Step 1", Filter; atlas.h).
 #include <algorithm>
 #include <atomic>
 #include <cmath>
@@ -11,7 +11,7 @@
 namespace foldvr {
 namespace {
 
-constexpr int kRadius = 2;  // texels: the 5x5 window of METHOD.md
+constexpr int kRadius = 2;  // texels: the 5x5 window of docs/pipeline.md "Step 1"
 // Rows per work item: large enough that the atomic counter is cheap, small enough to balance empty page areas.
 constexpr int kRowsPerTask = 16;
 // Below this many texels a second thread costs more than it saves.

@@ -1,5 +1,6 @@
 // Alg. 2 line 12, M' = Mesh(S), which the paper leaves open: an as-rigid-as-possible fit of all vertices of M to the
-// masses (METHOD.md "Recovering M'"). Unknowns are the vertex positions p and one rotation R_f per quad; energy
+// masses (docs/pipeline.md "Step 2", Recovering M'). Unknowns are the vertex positions p and one rotation R_f per
+// quad; energy
 //   sum_f sum_{edges a->b of f} |(p_b - p_a) - R_f (r_b - r_a)|^2  +  w sum_masses |(p_v0 + p_v1)/2 - m_i|^2,
 // minimised by alternating rotations (2D Procrustes per quad) and positions (one sparse factorisation, reused).
 // Rotations start from the masses themselves, so a rigid motion of all masses is reproduced from the first solve.

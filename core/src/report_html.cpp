@@ -44,7 +44,8 @@ std::string table(const std::string& title, const std::string& rows) {
            "</table>\n";
 }
 
-// The comparison of methods (issue 9): one row per method, "n/a" where a method has no M' (S2C).
+// The comparison of methods (docs/evaluation.md "Comparison of methods"): one row per method, "n/a" where a method
+// has no M' (S2C).
 std::string methodsTable(const std::vector<MethodRow>& rows) {
     if (rows.empty()) return "";
     std::string html =

@@ -1,5 +1,5 @@
 // BezierMap: per-quad lookup of the Bezier map inside M, and its extension outside M by blended per-quad frames over
-// home regions (METHOD.md "Outside M").
+// home regions (docs/pipeline.md "Step 3", Outside M).
 //
 // Outside M, for q with nearest quad n at distance d > 0, margin m = max(1.5 x median quad size, d):
 //   path_f  = min over edge paths n -> f of the largest quad distance on the path (minimax; path_n = d)

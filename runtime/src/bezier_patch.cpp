@@ -1,4 +1,4 @@
-// Quadratic Bezier patches of the quads (METHOD.md "Bezier mapping"): control nets, evaluation, derivatives and the
+// Quadratic Bezier patches of the quads (docs/pipeline.md "Step 3"): control nets, evaluation, derivatives and the
 // inverse of the bilinear map of M.
 #include <algorithm>
 #include <cmath>

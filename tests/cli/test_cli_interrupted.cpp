@@ -1,5 +1,5 @@
 // A bake or a fold killed (SIGKILL) at any point leaves the previous result whole, loadable and marked stale, or
-// the new one whole and marked fresh: never a half-written file or a fresh stamp on an old result (issue 10).
+// the new one whole and marked fresh: never a half-written file or a fresh stamp on an old result (docs/robustness.md).
 #include <signal.h>
 #include <sys/wait.h>
 #include <unistd.h>

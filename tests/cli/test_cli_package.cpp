@@ -1,4 +1,5 @@
-// Export and play (issue 8): a package plays the walkthrough of the project it came from, maps its vertices as the
+// Export and play (docs/integration.md): a package plays the walkthrough of the project it came from, maps its
+// vertices as the
 // project does, refuses a stale project, a scene it was not made for and a damaged file, and the C example runs
 // on it with the runtime alone.
 #include <cmath>

@@ -1,4 +1,5 @@
-// GUI smoke test (issue 7): scripted editor sessions driven by real X input events. Each test starts its own Xvfb
+// GUI smoke test (docs/editor.md): scripted editor sessions driven by real X input events. Each test starts its own
+// Xvfb
 // server (ctest runs tests in parallel under one shared Xvfb, and a developer's DISPLAY must not get its pointer
 // moved), opens the editor on a copy of the sample project with --frames 0, moves the pointer and presses keys with
 // xdotool (XTEST events, as a user's), and quits with F12, which saves the screenshot. Every wait is bounded: each

@@ -1,4 +1,4 @@
-// The editor's file services without a GUI (issue 7, "Files"): the autosave side file and its recovery, and the
+// The editor's file services without a GUI (docs/editor.md "Files"): the autosave side file and its recovery, and the
 // recent-projects list.
 #include <gtest/gtest.h>
 

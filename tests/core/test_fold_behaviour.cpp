@@ -1,4 +1,4 @@
-// Step 2 behaviour the paper describes, on small meshes with known answers (issue 4, "Tests must show").
+// Step 2 behaviour the paper describes, on small meshes with known answers (docs/pipeline.md "Step 2").
 #include <gtest/gtest.h>
 
 #include <cmath>

@@ -1,4 +1,4 @@
-// The isometric baseline (issue 9): untouched when M fits, locally injective, monotone energy, a documented stop.
+// The isometric baseline: untouched when M fits, locally injective, monotone energy, a documented stop.
 #include <gtest/gtest.h>
 
 #include <cmath>

@@ -468,7 +468,8 @@ TEST(Tessellation, APieceLimitBoundsHugeTriangles) {
     EXPECT_EQ(t.capped, 1u);
 }
 
-// --- Tests issue 5 asks for -----------------------------------------------------------------------------------------
+// --- Tracking and walking (docs/method.md "Tracking")
+// -----------------------------------------------------------------------------------------
 
 // A smooth, non-affine folding of a 4 x 3 grid of unit quads: a bend plus a shear that varies along the grid.
 glm::dvec2 bend(glm::dvec2 p) { return {p.x + 0.25 * std::sin(1.3 * p.y), p.y + 0.08 * p.x * p.x}; }

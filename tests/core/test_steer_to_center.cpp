@@ -1,4 +1,4 @@
-// The Steer-to-Center baseline (issue 9): stays inside P, needs no reset in a room larger than the walk, and turns
+// The Steer-to-Center baseline: stays inside P, needs no reset in a room larger than the walk, and turns
 // by the documented gains.
 #include <gtest/gtest.h>
 

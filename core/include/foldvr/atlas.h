@@ -1,5 +1,5 @@
 #pragma once
-// Atlas A (METHOD.md Step 1): a unique surface parameterisation of the whole scene, like a lightmap UV set, so
+// Atlas A (docs/pipeline.md "Step 1"): a unique surface parameterisation of the whole scene, like a lightmap UV set, so
 // that per-surface layers (feature intensity f, geometric detail g) can be stored once per texel and sampled by a
 // renderer as a texture. The scene's own UVs repeat and overlap, so they are not used.
 //

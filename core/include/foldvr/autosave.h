@@ -1,5 +1,6 @@
 #pragma once
-// Autosave and crash recovery for the editor (issue 7, "Files"). While a project has unsaved edits the editor writes
+// Autosave and crash recovery for the editor (docs/editor.md "Files"). While a project has unsaved edits the editor
+// writes
 // them, every kAutosaveSeconds, to a side file beside the project, "<project file>.autosave": the project as edited
 // and, when it differs from its file, the navigation mesh as edited. Saving or discarding the edits removes the side
 // file, so one that exists when a project opens means the last session ended without saving: the editor offers to

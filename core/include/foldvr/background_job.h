@@ -1,5 +1,5 @@
 #pragma once
-// A long stage (a fold, a bake) run on a worker thread for the editor (issue 7, "Jobs"): the UI thread reads its
+// A long stage (a fold, a bake) run on a worker thread for the editor (docs/editor.md "Jobs"): the UI thread reads its
 // progress and log lines every frame without waiting, and may cancel it; the job's Context is what the stage
 // polls, so cancelling stops it at its next check and nothing half-written is left (the stages write atomically).
 #include <atomic>

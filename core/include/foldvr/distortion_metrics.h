@@ -1,5 +1,5 @@
 #pragma once
-// Sorkine's distortion of a triangle under a map (METHOD.md "Metrics", the paper's Eq. 7): with sigma_max and
+// Sorkine's distortion of a triangle under a map (docs/pipeline.md "Metrics", the paper's Eq. 7): with sigma_max and
 // sigma_min the singular values of the triangle's affine map (from its own plane to the image triangle's plane),
 // delta = max(sigma_max, 1 / sigma_min). 1 for a rigid motion; > 1 for any stretch or compression.
 #include <vector>

@@ -1,5 +1,5 @@
 #pragma once
-// The evaluate stage (issue 6; METHOD.md "Metrics"; docs/evaluation.md): every metric of the paper's Tables 1, 2, 4
+// The evaluate stage (docs/pipeline.md "Metrics"; docs/evaluation.md): every metric of the paper's Tables 1, 2, 4
 // and the delta_v column of Table 5, for the folding with and for the folding without feature guidance, and the
 // reduction in percent. The fold stage stores only the chosen run's M'; evaluation needs both, so it keeps both
 // runs in "<project>.d/evaluation_foldings.json", tagged with the fold stage's input fingerprint.
@@ -84,7 +84,7 @@ struct RunMetrics {
     WalkGain middleWalk, coverWalk;     // gain per walked metre (walking_gain.h)
 };
 
-// One row of the method comparison (issue 9; evaluation_methods.h): a folding method, or Steer-to-Center.
+// One row of the method comparison (evaluation_methods.h): a folding method, or Steer-to-Center.
 struct MethodRow {
     std::string key;                 // "mass_spring_fg", "mass_spring", "isometric", "isometric_fg", "s2c"
     std::string label;               // "mass-spring with FG", ..., "S2C"

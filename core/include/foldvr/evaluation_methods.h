@@ -1,5 +1,5 @@
 #pragma once
-// The method comparison of `foldvr evaluate` (issue 9; docs/evaluation.md "Comparison of methods"): the paper's
+// The method comparison of `foldvr evaluate` (docs/evaluation.md "Comparison of methods"): the paper's
 // mass-spring folding with and without feature guidance, the isometric (SAM-style) baseline with and without feature
 // weights, and Steer-to-Center, on the same scene and the same walk (the walkthrough's covering path). The rows keep
 // the times to compute apart: metrics.json gets the metrics (reproducible), timings.json the seconds.

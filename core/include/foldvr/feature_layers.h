@@ -1,5 +1,5 @@
 #pragma once
-// Step 1, "Per view" (METHOD.md): the view-dependent feature layers of one rendered view - salience S, edges E,
+// Step 1, "Per view" (docs/pipeline.md): the view-dependent feature layers of one rendered view - salience S, edges E,
 // lines L and right-angle corners C - from its colour image CB and linear depth image ZB (metres, 0 = nothing drawn).
 // Every layer has the view's size, rows top to bottom, values in [0, 1].
 //

@@ -1,5 +1,5 @@
 #pragma once
-// The editor's folding view (issue 7): one FoldSolver run on a worker thread that the UI runs, pauses, steps and
+// The editor's folding view (docs/editor.md): one FoldSolver run on a worker thread that the UI runs, pauses, steps and
 // resets, reading snapshots of its state without waiting for a step to finish (a step of the 3,200-mass sample takes
 // tens of milliseconds, longer than a frame). Headless, so its behaviour is tested without a window.
 #include <condition_variable>

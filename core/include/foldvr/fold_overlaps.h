@@ -1,5 +1,5 @@
 #pragma once
-// Where parts of M' overlap in P (METHOD.md "Paths, not floors"): overlaps are how paths fold into a small room,
+// Where parts of M' overlap in P (docs/pipeline.md "Paths, not floors"): overlaps are how paths fold into a small room,
 // and they are harmless while the two parts are farther apart along M than the draw radius, since they are then
 // never drawn together. R* (safeRadius) is the largest draw radius at which no drawn quad overlaps another drawn
 // quad: the smallest distance along M, centroid to centroid through edge-adjacent quads as the draw radius is

@@ -1,5 +1,5 @@
 #pragma once
-// Geometric detail g (METHOD.md Step 1, Eq. 1): per vertex, the mean over its one-ring neighbours v_i of
+// Geometric detail g (docs/pipeline.md "Step 1", Eq. 1): per vertex, the mean over its one-ring neighbours v_i of
 // arccos(n_i . n) / |x_i - x|, with area-weighted vertex normals, on the mesh welded by position (so that split
 // normals at UV seams or per-face vertices do not hide creases). Normalised to [0, 1] by a percentile.
 #include <vector>

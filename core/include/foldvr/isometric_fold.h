@@ -1,5 +1,5 @@
 #pragma once
-// The isometric baseline (issue 9): a re-implementation in the spirit of Smooth Assembled Mappings (Dong et al.
+// The isometric baseline: a re-implementation in the spirit of Smooth Assembled Mappings (Dong et al.
 // 2017), not the authors' code. M's quads, split along their 0-2 diagonal, are mapped into P by minimising the
 // symmetric Dirichlet energy of every triangle's Jacobian J (SAM's low isometric distortion energy):
 //   E_t = w_t A_t (sigma_1^2 + sigma_1^-2 + sigma_2^2 + sigma_2^-2) = w_t A_t (|J|_F^2 + |J^-1|_F^2),

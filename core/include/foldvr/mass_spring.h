@@ -1,11 +1,12 @@
 #pragma once
-// Step 2 of the method (Alg. 2, METHOD.md "Step 2"): the mass-spring system built from the navigation mesh M, the
+// Step 2 of the method (Alg. 2, docs/pipeline.md "Step 2"): the mass-spring system built from the navigation mesh M,
+// the
 // solver that folds it into the physical space P, the driver that tries every stiffness value, and the recovery of
 // the folded mesh M' from the masses.
 //
 // Forces and energy. Every force of the paper is written as the negative gradient of one energy, so that the
 // solver can take implicit (backward-Euler) steps that converge in tens to hundreds of iterations instead of the
-// 10^4 - 3x10^5 explicit steps METHOD.md reports:
+// 10^4 - 3x10^5 explicit steps a damped explicit integration needs:
 //   spring (Eq. 3)        E = k/2 (l - l0)^2                       -> tension k (l - l0) along the spring
 //                         (plus a barrier that keeps l above 5 % of l0, from 10 % down; see fold_solver.cpp)
 //   spring pair (Eq. 4-5) E = k 2^(L a)/2 * lj0 * lk0 * dtheta^2   -> forces perpendicular to the two springs,
@@ -153,7 +154,8 @@ struct FoldReport {
 FoldReport foldNavMesh(const MassSpringSystem& system, const PhysicalSpace& space, const FoldParameters& params,
                        Context& context);
 
-// M' (METHOD.md "Recovering M'"): every vertex of M placed so that interior-edge midpoints follow their masses and
+// M' (docs/pipeline.md "Step 2", Recovering M'): every vertex of M placed so that interior-edge midpoints follow
+// their masses and
 // each quad stays as rigid as possible (an as-rigid-as-possible fit: per-quad rotations, sparse least squares).
 // A rigid motion of all masses gives the same rigid motion of M up to round-off. Flipped quads have reversed
 // orientation; degenerate quads keep under kDegenerateAreaRatio of their area (see fold_recover.cpp).

@@ -1,5 +1,5 @@
 #pragma once
-// The navigation mesh M: a quad mesh over the walkable floor plan at one floor height (METHOD.md "Inputs").
+// The navigation mesh M: a quad mesh over the walkable floor plan at one floor height (docs/pipeline.md "Inputs").
 // Top view: a 3D point (x, y, z) maps to the 2D point (x, z); faces are counter-clockwise seen from +Y.
 // Topology lives in OpenMesh (navmesh_topology.h); this header stays light so every module can include it.
 #include <array>

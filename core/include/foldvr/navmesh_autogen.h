@@ -1,5 +1,6 @@
 #pragma once
-// A navigation mesh generated from the scene's walkable floor (issue 7, "auto-generate"): a grid of square quads
+// A navigation mesh generated from the scene's walkable floor (docs/editor.md "Layout", Generate from floor): a grid
+// of square quads
 // over the floor plan, each kept where the floor under it is walkable, level with the floor, and has head room.
 // Vertical lines through sample points are intersected with the scene's triangles (a CGAL AABB tree); a sample is
 // walkable when it meets an upward-facing surface no steeper than maxSlopeDegrees within stepTolerance of the
@@ -15,7 +16,7 @@ class Context;
 struct Scene;
 
 struct NavMeshGenerationParameters {
-    double cellSize = 1.0;          // metres, side of each quad: designers draw 1-2 m quads (METHOD.md) [0.05, 10]
+    double cellSize = 1.0;          // metres, side of each quad: designers draw 1-2 m quads [0.05, 10]
     double eyeHeight = 1.6;         // metres; the head room must hold the eyes plus headroom above them [0.1, 3]
     double headClearance = 2.0;     // metres of free space above the floor (at least eyeHeight) [0.1, 10]
     double maxSlopeDegrees = 30.0;  // steepest walkable surface [0, 89]
@@ -40,7 +41,7 @@ struct GeneratedNavMesh {
 GeneratedNavMesh generateNavMesh(const Scene& scene, const NavMeshGenerationParameters& parameters,
                                  const std::string& sourceName, Context& context);
 
-// A path network (METHOD.md "Paths, not floors"; docs/method.md "Path networks"): the skeleton of the walkable
+// A path network (docs/pipeline.md "Paths, not floors"; docs/method.md "Path networks"): the skeleton of the walkable
 // floor, pruned of spurs shorter than the width, widened to the width, as grid quads of parameters.cellSize.
 struct PathNetworkParameters {
     double width = 1.5;  // metres across a path: the paper's corridors are 1-2 m wide [0.3, 10]

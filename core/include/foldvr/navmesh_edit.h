@@ -1,6 +1,6 @@
 #pragma once
-// Editing the navigation mesh M (the editor's authoring tools, issue 7): an editable document over a RawPolygonMesh,
-// edit commands and an undo/redo history. Headless, so every edit is testable without a window.
+// Editing the navigation mesh M (the editor's authoring tools, docs/editor.md "Navigation-mesh tools (top view)"):
+// an editable document over a RawPolygonMesh, edit commands and an undo/redo history. Headless, so every edit is testable without a window.
 //
 // Undo is snapshot based: before a command runs, the history keeps a copy of the whole mesh, and undo puts that copy
 // back. A copy is ~100 KB even for the 1690-quad sample, so a few hundred steps cost a few tens of MB, and restoring

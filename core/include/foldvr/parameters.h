@@ -1,5 +1,5 @@
 #pragma once
-// Every tunable of the pipeline, grouped by stage (METHOD.md). Each field states its default, unit and limits;
+// Every tunable of the pipeline, grouped by stage (docs/pipeline.md). Each field states its default, unit and limits;
 // parameter_fields.h lists them once for the project file, the editor's parameter panel and the validation.
 #include <vector>
 
@@ -13,7 +13,7 @@ struct BakeParameters {
     double viewpointSpacing = 1.0;      // metres between viewpoints on the navigation mesh grid [0.1, 20]
     double eyeHeight = 1.6;             // metres above the floor [0.1, 3]
     int viewResolution = 256;           // pixels per cube face side [32, 2048]
-    // f_v = (w1 S + w2)(w3 E + w4 L + w5 C) + w6 g  (METHOD.md defaults)
+    // f_v = (w1 S + w2)(w3 E + w4 L + w5 C) + w6 g  (docs/pipeline.md "Step 1" defaults)
     double w1 = 0.6, w2 = 0.4, w3 = 0.7, w4 = 0.4, w5 = 0.4, w6 = 0.4;  // each [0, 10]
     double detailPercentile = 95.0;     // g is divided by this percentile, then clamped to [0, 1] [50, 100]
     double occlusionEpsilon = 0.02;     // relative depth difference still counted as visible [0.001, 0.5]
@@ -49,7 +49,7 @@ struct WalkParameters {
     double frameRate = 30.0;     // frames per second of a walkthrough [1, 240]
 };
 
-// Evaluation thresholds (METHOD.md "Metrics").
+// Evaluation thresholds (docs/pipeline.md "Metrics").
 struct EvaluationParameters {
     double gainLow = 0.86;             // translation-gain detection thresholds, Steinicke et al. 2010
     double gainHigh = 1.26;

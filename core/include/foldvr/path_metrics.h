@@ -1,5 +1,6 @@
 #pragma once
-// Path and walking distortion of a folding (METHOD.md "Metrics"; the paper's Table 1), from the mass-spring state.
+// Path and walking distortion of a folding (docs/pipeline.md "Metrics"; the paper's Table 1), from the mass-spring
+// state.
 #include <vector>
 
 #include "foldvr/mass_spring.h"

@@ -1,5 +1,5 @@
 #pragma once
-// The physical space P: a rectangle in the XZ plane (the tracked room), METHOD.md "Inputs".
+// The physical space P: a rectangle in the XZ plane (the tracked room), docs/pipeline.md "Inputs".
 #include <array>
 #include <string>
 

@@ -1,5 +1,5 @@
 #pragma once
-// The editor's preview walk (issue 7, "Preview"): a user walking the physical space with the keys. The physical
+// The editor's preview walk (docs/editor.md "Preview"): a user walking the physical space with the keys. The physical
 // pose moves; the virtual pose follows through M' (Tracker) with the heading pulled back through the map's local
 // linear part, as the runtime's tracker gives an engine. A step that would leave M' is refused, so the user stays
 // on the folded mesh (and so inside P, which holds M').

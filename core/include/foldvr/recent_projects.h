@@ -1,5 +1,5 @@
 #pragma once
-// The editor's recent projects (issue 7, "Files"): the last kMaxEntries project files opened or saved, newest
+// The editor's recent projects (docs/editor.md "Files"): the last kMaxEntries project files opened or saved, newest
 // first, kept in the user's configuration folder so they outlive the session. A missing or unreadable list is an
 // empty one (it is a convenience, never a reason not to start); saving is atomic.
 #include <string>

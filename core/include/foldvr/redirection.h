@@ -1,5 +1,5 @@
 #pragma once
-// Step 3 data (METHOD.md "Step 3", paper Alg. 3), built once per folding M' and shared by the CPU reference and
+// Step 3 data (docs/pipeline.md "Step 3", paper Alg. 3), built once per folding M' and shared by the CPU reference and
 // the GL renderer (renderer/redirected_renderer.h, shaders/redirect.vert), which must compute the same thing:
 //
 //  * Tessellation: scene faces are first cut to top-view edges no longer than about a quad

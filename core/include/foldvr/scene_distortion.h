@@ -1,5 +1,5 @@
 #pragma once
-// View-independent distortion delta_g (METHOD.md "Metrics", the paper's Table 2): Sorkine's measure of every VE
+// View-independent distortion delta_g (docs/pipeline.md "Metrics", the paper's Table 2): Sorkine's measure of every VE
 // triangle under the Step 2 map p -> p' (top view mapped, height kept), averaged and maximised over all triangles
 // and over the high-detail ones: those whose feature density (the mean baked f over the triangle's atlas texels)
 // is in the top 50 % (density >= the median, the same rule as the top-50 % sensitivity masses of Table 1).

@@ -1,5 +1,5 @@
 #pragma once
-// Step 2, the distortion sensitivity S_i of each mass (METHOD.md "Sensitivity", paper Sect. 3.3): a cube map at the
+// Step 2, the distortion sensitivity S_i of each mass (docs/pipeline.md "Step 2", paper Sect. 3.3): a cube map at the
 // mass's eye showing the baked feature intensity f, and S_i = mean over all 6 R^2 cube texels of f x depth (linear
 // depth in metres along the face's view axis; texels that see nothing count 0).
 //

@@ -1,5 +1,5 @@
 #pragma once
-// The Steer-to-Center baseline (issue 9; Razzaque's redirected walking as OpenRDW implements it, re-implemented
+// The Steer-to-Center baseline (Razzaque's redirected walking as OpenRDW implements it, re-implemented
 // here): a simulated walker follows a virtual path while rotation and curvature gains steer its physical heading
 // toward the centre of P, and a 2:1-turn reset (the user turns 180 degrees physically while the view turns 360)
 // reverses it wherever the next step would enter the reset buffer along P's walls.

@@ -1,5 +1,5 @@
 #pragma once
-// Viewpoints V of Step 1: a regular grid over the navigation mesh at eye height (METHOD.md "Viewpoints").
+// Viewpoints V of Step 1: a regular grid over the navigation mesh at eye height (docs/pipeline.md "Step 1").
 #include <vector>
 
 #include <glm/vec3.hpp>

@@ -1,5 +1,5 @@
 #pragma once
-// Walking the folded scene (METHOD.md "Tracking", issue 5): the user's physical position is mapped back to a
+// Walking the folded scene (docs/method.md "Tracking"): the user's physical position is mapped back to a
 // virtual one through the quad of M' they are in, followed from frame to frame across neighbouring quads (where M'
 // overlaps itself the inverse is ambiguous, so the previous quad decides); and walkthroughs along M that give, per
 // frame, the virtual pose and the physical pose.

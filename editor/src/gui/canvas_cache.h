@@ -1,7 +1,7 @@
 #pragma once
 // A drawing of many shapes (the top view's mesh, the folding's masses and springs) kept as a texture while it does
 // not change: each frame then costs llvmpipe one textured rectangle instead of thousands of small polygons, which
-// is what keeps the window at 30 fps here (issue 7, "Performance"). The drawing is recorded into an ImGui draw
+// is what keeps the window at 30 fps here (docs/editor.md "Performance"). The drawing is recorded into an ImGui draw
 // list of its own and rendered by the ImGui backend into the texture whenever its key changes.
 #include <cstdint>
 #include <functional>

@@ -1,7 +1,7 @@
 #pragma once
 // The editor window (GLFW + Dear ImGui): a 3D viewport of the project's scene with an orbit camera and a side panel.
 // Panels: Project (with the log), Parameters, Top view (navigation-mesh authoring) and a status bar; layers,
-// folding and preview grow in issue 7.
+// folding and preview (docs/editor.md).
 #include <memory>
 #include <string>
 

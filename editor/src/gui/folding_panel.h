@@ -1,5 +1,5 @@
 #pragma once
-// The folding view (issue 7): the mass-spring solver of Step 2 run, paused, stepped and reset on the current
+// The folding view (docs/editor.md): the mass-spring solver of Step 2 run, paused, stepped and reset on the current
 // navigation mesh while M folds into P; masses coloured by sensitivity level, springs by angle change, with live
 // plots of the energy and the average angle change. The solver runs on FoldAnimation's thread, so the UI never
 // waits for a step.

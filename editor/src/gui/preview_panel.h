@@ -1,5 +1,5 @@
 #pragma once
-// The Preview window (issue 7, "Preview"): the redirected first-person view beside the conventional one, for the
+// The Preview window (docs/editor.md "Preview"): the redirected first-person view beside the conventional one, for the
 // saved project's bake and folding (the same RedirectionSession as `foldvr walk`, drawing on the window's context).
 // W/S walk, A/D step sideways and the arrow keys (or a drag over the views) turn, in the physical space, while the
 // window has the focus (PreviewWalk: the virtual pose follows through M'); or Play walks the covering path. The

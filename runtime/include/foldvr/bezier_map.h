@@ -1,5 +1,5 @@
 #pragma once
-// The virtual-to-physical map p -> p' of Step 3 (METHOD.md "Bezier mapping", "Outside M"; paper Sect. 3.4, Fig. 5),
+// The virtual-to-physical map p -> p' of Step 3 (docs/pipeline.md "Step 3"; paper Sect. 3.4, Fig. 5),
 // CPU reference. 2D on the top view (x, z); callers keep the height y.
 //  - Inside M: each quad carries a quadratic Bezier patch (3x3 net). On M the net reproduces the quad's bilinear map,
 //    so (s, t) = inverse bilinear of p; p' = the patch of the folded net M' at (s, t). Neighbouring quads share

@@ -19,7 +19,7 @@ struct RenderParameters {
     // fogDistance metres along M before geodesicRadius, so what the radius cuts has already faded. 0 turns it off.
     double fogDistance = 2.0;         // metres [0, 100]
     double fogGrey = 0.55;            // grey level of the fog colour [0, 1]
-    // Which faces a redirected pixel shows (docs/method.md "Occlusion along M" and "Shown faces only"). Off, both:
+    // Which faces a redirected pixel shows (docs/method.md "Which faces a pixel shows"). Off, both:
     // the paper's frame (depth in P, every face within the radius drawn).
     bool occlusionAlongMesh = true;   // depth = the farther of eye distance and distance along M (+ off M)
     bool shownFacesOnly = true;       // draw only the scene triangles the conventional (virtual-eye) frame shows

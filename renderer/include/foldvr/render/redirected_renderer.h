@@ -57,7 +57,7 @@ public:
     void setUnmapped(bool unmapped) { unmapped_ = unmapped; }
     // The virtual camera of this frame (the conventional frame's). With RenderParameters::shownFacesOnly, each
     // redirected draw first renders the faces unmapped from it into face ids at the viewport's size and draws only
-    // the scene triangles seen there (docs/method.md "Shown faces only"); none set: every face is drawn.
+    // the scene triangles seen there (docs/method.md "Which faces a pixel shows"); none set: every face is drawn.
     void setConventionalCamera(std::optional<ViewTransform> camera) { conventionalCamera_ = std::move(camera); }
     // Triangles the last draw() (or render()) submitted.
     size_t lastDrawnTriangles() const { return drawnTriangles_; }
