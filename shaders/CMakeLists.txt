@@ -12,4 +12,4 @@ add_custom_command(
   COMMENT "Embedding GLSL shaders")
 add_library(foldvr_shaders STATIC ${FOLDVR_EMBEDDED_SHADERS})
 add_library(foldvr::shaders ALIAS foldvr_shaders)
-target_include_directories(foldvr_shaders PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_include_directories(foldvr_shaders PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}>)

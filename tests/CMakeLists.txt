@@ -31,6 +31,12 @@ if(FOLDVR_BUILD_EDITOR)
   add_dependencies(foldvr_cli_tests foldvr_minimal_player)
   target_compile_definitions(foldvr_cli_tests PRIVATE FOLDVR_EXECUTABLE="$<TARGET_FILE:foldvr>"
     FOLDVR_MINIMAL_PLAYER="$<TARGET_FILE:foldvr_minimal_player>")
+  # The install rules, as an engine meets them: install into a fresh prefix (the foldvr executable included), build
+  # and run the C example against it.
+  add_test(NAME Install.TheRuntimeInstallsAsAPackageAnEngineBuildsAgainst
+           COMMAND ${CMAKE_COMMAND} -DBUILD_DIR=${PROJECT_BINARY_DIR} -DSOURCE_DIR=${PROJECT_SOURCE_DIR}
+                   -DWORK_DIR=${CMAKE_CURRENT_BINARY_DIR}/install_check -P ${CMAKE_CURRENT_SOURCE_DIR}/install/check_install.cmake)
+  set_tests_properties(Install.TheRuntimeInstallsAsAPackageAnEngineBuildsAgainst PROPERTIES TIMEOUT 300)
 endif()
 
 add_subdirectory(fuzz)

@@ -294,8 +294,11 @@ TEST_F(VisitorViewTest, OcclusionAlongMKeepsAnotherFoldBehindTheVisitorsSurround
         EXPECT_GT(nearHalf, 160u * 120u / 2);
         return double(farHalf) / double(nearHalf);
     };
-    EXPECT_GT(farHalfShare(false), 0.2) << "the folded-back half does not cover the near one: the test shows nothing";
-    EXPECT_LT(farHalfShare(true), 0.005);
+    const double paper = farHalfShare(false), alongM = farHalfShare(true);
+    std::printf("corridor folded in half: the far half covers %.2f %% of the near half with depth in P, %.2f %% with occlusion along M\n",
+                100 * paper, 100 * alongM);
+    EXPECT_GT(paper, 0.2) << "the folded-back half does not cover the near one: the test shows nothing";
+    EXPECT_LT(alongM, 0.005);
 }
 
 TEST_F(VisitorViewTest, ShownFacesOnlyDrawsWhatTheConventionalFrameShowsAndNothingElse) {

@@ -1,0 +1,41 @@
+# cmake -DBUILD_DIR=... -DSOURCE_DIR=... -DWORK_DIR=... -P check_install.cmake
+# Installs the build into a fresh prefix, checks that the installed files name nothing in the source or build tree,
+# then builds and runs the runtime's C example against the prefix as an engine would (docs/integration.md).
+file(REMOVE_RECURSE ${WORK_DIR})
+set(prefix ${WORK_DIR}/prefix)
+execute_process(COMMAND ${CMAKE_COMMAND} --install ${BUILD_DIR} --prefix ${prefix} RESULT_VARIABLE rc OUTPUT_QUIET)
+if(NOT rc EQUAL 0)
+  message(FATAL_ERROR "cmake --install failed (${rc})")
+endif()
+foreach(f bin/foldvr include/foldvr_runtime.h include/foldvr/bezier_map.h lib/libfoldvr_runtime.a
+          lib/cmake/FoldVRRuntime/FoldVRRuntimeConfig.cmake share/foldvr/examples/minimal_player.c)
+  if(NOT EXISTS ${prefix}/${f})
+    message(FATAL_ERROR "not installed: ${f}")
+  endif()
+endforeach()
+file(GLOB_RECURSE configs ${prefix}/lib/cmake/*.cmake)
+foreach(f IN LISTS configs)
+  file(READ ${f} text)
+  foreach(tree ${SOURCE_DIR} ${BUILD_DIR})
+    string(FIND "${text}" "${tree}" at)
+    if(NOT at EQUAL -1)
+      message(FATAL_ERROR "${f} names ${tree}: the installed package must stand on its own")
+    endif()
+  endforeach()
+endforeach()
+execute_process(COMMAND ${CMAKE_COMMAND} -S ${SOURCE_DIR}/tests/install -B ${WORK_DIR}/build -DCMAKE_PREFIX_PATH=${prefix}
+                        -DFOLDVR_EXAMPLE=${prefix}/share/foldvr/examples/minimal_player.c -DCMAKE_BUILD_TYPE=Release
+                RESULT_VARIABLE rc OUTPUT_VARIABLE out ERROR_VARIABLE out)
+if(NOT rc EQUAL 0)
+  message(FATAL_ERROR "configuring against the installed runtime failed:\n${out}")
+endif()
+execute_process(COMMAND ${CMAKE_COMMAND} --build ${WORK_DIR}/build RESULT_VARIABLE rc OUTPUT_VARIABLE out ERROR_VARIABLE out)
+if(NOT rc EQUAL 0)
+  message(FATAL_ERROR "building against the installed runtime failed:\n${out}")
+endif()
+# Without a package it must say how it is used (exit 2): it linked and runs.
+execute_process(COMMAND ${WORK_DIR}/build/player RESULT_VARIABLE rc ERROR_VARIABLE err)
+if(NOT rc EQUAL 2 OR NOT err MATCHES "usage: minimal_player PACKAGE")
+  message(FATAL_ERROR "the example built against the installed runtime does not run (${rc}): ${err}")
+endif()
+message(STATUS "installed to ${prefix}; the C example builds and runs against it")
