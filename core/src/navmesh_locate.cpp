@@ -8,7 +8,7 @@
 #include <glm/common.hpp>
 
 #include "foldvr/navmesh.h"
-#include "foldvr/navmesh_topology.h"
+#include "navmesh_topology.h"
 
 namespace foldvr {
 namespace navmesh_detail {

@@ -14,7 +14,7 @@
 #include <glm/geometric.hpp>
 
 #include "foldvr/navmesh.h"
-#include "foldvr/navmesh_topology.h"
+#include "navmesh_topology.h"
 
 namespace foldvr {
 namespace {

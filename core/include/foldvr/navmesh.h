@@ -1,7 +1,8 @@
 #pragma once
 // The navigation mesh M: a quad mesh over the walkable floor plan at one floor height (docs/pipeline.md "Inputs").
 // Top view: a 3D point (x, y, z) maps to the 2D point (x, z); faces are counter-clockwise seen from +Y.
-// Topology lives in OpenMesh (navmesh_topology.h); this header stays light so every module can include it.
+// Topology lives in OpenMesh (core/src/navmesh_topology.h, private to the navmesh sources); this header stays light
+// so every module can include it.
 #include <array>
 #include <cstdint>
 #include <memory>
@@ -83,7 +84,7 @@ void writeObj(const std::string& path, const RawPolygonMesh& mesh);
 // The text writeObj writes (parseObj reads it back exactly); errors name `pathForErrors`.
 std::string objText(const RawPolygonMesh& mesh, const std::string& pathForErrors);
 
-struct NavMeshTopology;  // OpenMesh data; see navmesh_topology.h
+struct NavMeshTopology;  // OpenMesh data; see core/src/navmesh_topology.h
 
 // A validated quad navigation mesh. Vertex and face indices are those of the source file (0-based).
 class NavMesh {

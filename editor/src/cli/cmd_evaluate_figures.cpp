@@ -6,10 +6,12 @@
 #include <map>
 
 #include "cli/redirection_session.h"
+#include "cli/walkthrough_frames.h"
 #include "foldvr/bezier_map.h"
 #include "foldvr/camera.h"
 #include "foldvr/context.h"
 #include "foldvr/errors.h"
+#include "foldvr/geodesic_quads.h"
 #include "foldvr/plan_canvas.h"
 #include "foldvr/redirection.h"
 #include "foldvr/render/layer_renderer.h"
@@ -239,6 +241,7 @@ std::unique_ptr<FoldingView> viewOf(const EvaluationInputs& in, const FoldRunDat
     auto v = std::unique_ptr<FoldingView>(new FoldingView{BezierMap(in.navmesh.quadMesh(), run.vertices, run.masses), {}, nullptr, {}});
     v->redirected = buildRedirectedScene(in.scene, in.navmesh, v->map, in.atlas, in.featureMap, in.project.render, context);
     v->renderer = std::make_unique<RedirectedRenderer>(gpu, v->redirected);
+    v->renderer->setOcclusionSlack(float(medianQuadDiagonal(in.navmesh.quadMesh())));
     v->walk = walkPath(in.navmesh, v->map, coveringPath(in.navmesh), in.project.walk.speed, in.project.walk.frameRate);
     return v;
 }
@@ -250,8 +253,20 @@ ImageRGBA8 redirectedFrame(const EvaluationInputs& in, const FoldingView& v, con
     camera.fovYDegrees = in.project.render.fieldOfViewDegrees;
     RenderParameters parameters = in.project.render;
     parameters.refinement = refinement;
-    const std::vector<int> quads = quadsWithinGeodesicRadius(in.navmesh.quadMesh(), std::max(f.quad, 0), f.virtualPosition, parameters.geodesicRadius);
-    return v.renderer->render(camera.transform(double(kFrameWidth) / kFrameHeight), quads, parameters, kFrameWidth, kFrameHeight).colour;
+    // As the visitor sees it (RedirectionSession::redirected): the fog, and which faces a pixel shows.
+    const QuadMesh& mesh = in.navmesh.quadMesh();
+    const int start = std::max(f.quad, 0);
+    const FogBand band = fogBand(mesh, parameters.geodesicRadius, parameters.fogDistance);
+    v.renderer->setFog(band.end > band.start ? fogCornerDistancesAround(mesh, start, f.virtualPosition, parameters.geodesicRadius, band)
+                                             : std::vector<glm::vec4>{},
+                       band, float(parameters.fogGrey));
+    const double aspect = double(kFrameWidth) / kFrameHeight;
+    PerspectiveCamera virtualCamera = camera;
+    virtualCamera.eye = glm::dvec3(f.virtualPosition.x, camera.eye.y, f.virtualPosition.y);
+    virtualCamera.yawDegrees = f.virtualYawDegrees;
+    v.renderer->setConventionalCamera(virtualCamera.transform(aspect));
+    const std::vector<int> quads = quadsWithinGeodesicRadius(mesh, start, f.virtualPosition, parameters.geodesicRadius);
+    return overFog(v.renderer->render(camera.transform(aspect), quads, parameters, kFrameWidth, kFrameHeight).colour, parameters.fogGrey);
 }
 
 ImageRGBA8 titled(ImageRGBA8 image, const std::string& title) {
