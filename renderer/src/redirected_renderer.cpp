@@ -96,8 +96,7 @@ RedirectedRenderer::RedirectedRenderer(const SceneGpu& sceneGpu, const Redirecte
     // triangle. By scene triangle, as the visitor metrics count, not by piece of the tessellation: where M bends,
     // the redirected frame shows other pieces of the walls the conventional one shows, and gating pieces would
     // replace them by fog (docs/method.md "Which faces a pixel shows"). One element at least, as for the vertices; a
-    // scene
-    // built without them (tests of the map alone): each triangle is its own.
+    // scene built without them (tests of the map alone): each triangle is its own.
     std::vector<std::uint32_t> source = redirected.sourceTriangle;
     if (source.empty())
         for (size_t t = 0; t < vertexCount_ / 3; ++t) source.push_back(std::uint32_t(t));

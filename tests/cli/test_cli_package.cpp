@@ -1,7 +1,6 @@
 // Export and play (docs/integration.md): a package plays the walkthrough of the project it came from, maps its
-// vertices as the
-// project does, refuses a stale project, a scene it was not made for and a damaged file, and the C example runs
-// on it with the runtime alone.
+// vertices as the project does, refuses a stale project, a scene it was not made for and a damaged file, and the C
+// example runs on it with the runtime alone.
 #include <cmath>
 #include <filesystem>
 #include <sstream>

@@ -1,6 +1,5 @@
 // GUI smoke test (docs/editor.md): scripted editor sessions driven by real X input events. Each test starts its own
-// Xvfb
-// server (ctest runs tests in parallel under one shared Xvfb, and a developer's DISPLAY must not get its pointer
+// Xvfb server (ctest runs tests in parallel under one shared Xvfb, and a developer's DISPLAY must not get its pointer
 // moved), opens the editor on a copy of the sample project with --frames 0, moves the pointer and presses keys with
 // xdotool (XTEST events, as a user's), and quits with F12, which saves the screenshot. Every wait is bounded: each
 // xdotool call runs under `timeout`, and the editor and Xvfb are killed when a test ends early.
@@ -309,7 +308,7 @@ int differingPixels(const foldvr::ImageRGBA8& a, const foldvr::ImageRGBA8& b, in
 // session has its own configuration folder, so no saved splits move them).
 constexpr int rectangleToolX = 853, toolbarY = 56;   // Top view toolbar (below the menu bar): Rectangle
 constexpr int extrudeToolX = 945;                    // ... and Extrude
-constexpr int leftBoundaryX = 775, leftBoundaryY = 500;  // the mesh's straight left boundary in the top view's lower half
+constexpr int leftBoundaryX = 775, leftBoundaryY = 500;  // the mesh's straight left edge, lower top view
 constexpr int runButtonX = 357, runButtonY = 483;    // Folding, the dock's first tab: Run
 constexpr int layerComboX = 788, layerComboY = 665;  // Layers, under the top view: the layer combo (f: 42 px below)
 constexpr int onModelX = 720, onModelY = 711;        // ... and "on the model", once a layer is shown

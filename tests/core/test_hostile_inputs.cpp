@@ -1,7 +1,6 @@
 // Hostile and huge inputs (docs/robustness.md): declared counts far beyond the file, indices out of range, NaN
-// positions,
-// a 10-million-quad navigation mesh, an 8k x 8k texture. Each gives a clear error or a documented limit, quickly,
-// without the memory a naive reader would ask for (docs/robustness.md lists the limits).
+// positions, a 10-million-quad navigation mesh, an 8k x 8k texture. Each gives a clear error or a documented limit,
+// quickly, without the memory a naive reader would ask for (docs/robustness.md lists the limits).
 #include <chrono>
 #include <cmath>
 #include <cstring>

@@ -604,11 +604,11 @@ TEST(Redirect, HighFeatureDensityMovesTowardTheRigidImageAndZeroChangesNothing) 
 
 TEST(Redirect, RefinementStepIsBoundedByTheLocalMap) {
     // Two corridors beside a thin wall, folded apart (the left one bent and stretched, the right one compressed,
-    // moved 2 m to the right and turned), with walls
-    // along both sides of the thin wall drawn once per corridor, and features everywhere. Each vertex's step is
-    // density (p_r - p'), with |p_r - p'_max| <= |p - p_max| (W is rigid) and Eq. 6; so the step is at most
-    // density (|p - p_max| + |p'_max - p'|), and |p'_max - p'| stays within (|J| + 1/2) |p - p_max| of the local
-    // map (or the vertex keeps p'). p_max lies within the window: |p - p_max| <= (half + 1) texels * sqrt(2).
+    // moved 2 m to the right and turned), with walls along both sides of the thin wall drawn once per corridor, and
+    // features everywhere. Each vertex's step is density (p_r - p'), with |p_r - p'_max| <= |p - p_max| (W is rigid)
+    // and Eq. 6; so the step is at most density (|p - p_max| + |p'_max - p'|), and |p'_max - p'| stays within (|J| +
+    // 1/2) |p - p_max| of the local map (or the vertex keeps p'). p_max lies within the window: |p - p_max| <= (half
+    // + 1) texels * sqrt(2).
     const NavMesh m = corridors();
     const auto fold = [](glm::dvec2 p) {
         if (p.x < 1.15) return glm::dvec2(p.x + 0.1 * std::sin(p.y), 1.2 * p.y);  // bent and stretched

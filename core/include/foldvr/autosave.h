@@ -1,10 +1,9 @@
 #pragma once
 // Autosave and crash recovery for the editor (docs/editor.md "Files"). While a project has unsaved edits the editor
-// writes
-// them, every kAutosaveSeconds, to a side file beside the project, "<project file>.autosave": the project as edited
-// and, when it differs from its file, the navigation mesh as edited. Saving or discarding the edits removes the side
-// file, so one that exists when a project opens means the last session ended without saving: the editor offers to
-// recover from it. The project file and the mesh's OBJ are never touched by an autosave.
+// writes them, every kAutosaveSeconds, to a side file beside the project, "<project file>.autosave": the project as
+// edited and, when it differs from its file, the navigation mesh as edited. Saving or discarding the edits removes
+// the side file, so one that exists when a project opens means the last session ended without saving: the editor
+// offers to recover from it. The project file and the mesh's OBJ are never touched by an autosave.
 #include <optional>
 #include <string>
 

@@ -1,8 +1,7 @@
 #pragma once
 // Step 2 of the method (Alg. 2, docs/pipeline.md "Step 2"): the mass-spring system built from the navigation mesh M,
-// the
-// solver that folds it into the physical space P, the driver that tries every stiffness value, and the recovery of
-// the folded mesh M' from the masses.
+// the solver that folds it into the physical space P, the driver that tries every stiffness value, and the recovery
+// of the folded mesh M' from the masses.
 //
 // Forces and energy. Every force of the paper is written as the negative gradient of one energy, so that the
 // solver can take implicit (backward-Euler) steps that converge in tens to hundreds of iterations instead of the
@@ -155,10 +154,9 @@ FoldReport foldNavMesh(const MassSpringSystem& system, const PhysicalSpace& spac
                        Context& context);
 
 // M' (docs/pipeline.md "Step 2", Recovering M'): every vertex of M placed so that interior-edge midpoints follow
-// their masses and
-// each quad stays as rigid as possible (an as-rigid-as-possible fit: per-quad rotations, sparse least squares).
-// A rigid motion of all masses gives the same rigid motion of M up to round-off. Flipped quads have reversed
-// orientation; degenerate quads keep under kDegenerateAreaRatio of their area (see fold_recover.cpp).
+// their masses and each quad stays as rigid as possible (an as-rigid-as-possible fit: per-quad rotations, sparse
+// least squares). A rigid motion of all masses gives the same rigid motion of M up to round-off. Flipped quads have
+// reversed orientation; degenerate quads keep under kDegenerateAreaRatio of their area (see fold_recover.cpp).
 struct FoldedMesh {
     std::vector<glm::dvec2> vertices;  // top view, indexed like M's vertices
     std::vector<int> flippedQuads, degenerateQuads;  // ascending face indices

@@ -1,11 +1,10 @@
 #pragma once
 // A navigation mesh generated from the scene's walkable floor (docs/editor.md "Layout", Generate from floor): a grid
-// of square quads
-// over the floor plan, each kept where the floor under it is walkable, level with the floor, and has head room.
-// Vertical lines through sample points are intersected with the scene's triangles (a CGAL AABB tree); a sample is
-// walkable when it meets an upward-facing surface no steeper than maxSlopeDegrees within stepTolerance of the
-// floor height, with no other surface within headClearance above it. The result is the largest edge-connected piece of walkable
-// cells, a valid NavMesh the designer then edits.
+// of square quads over the floor plan, each kept where the floor under it is walkable, level with the floor, and has
+// head room. Vertical lines through sample points are intersected with the scene's triangles (a CGAL AABB tree); a
+// sample is walkable when it meets an upward-facing surface no steeper than maxSlopeDegrees within stepTolerance of
+// the floor height, with no other surface within headClearance above it. The result is the largest edge-connected
+// piece of walkable cells, a valid NavMesh the designer then edits.
 #include <limits>
 
 #include "foldvr/navmesh.h"

@@ -63,8 +63,7 @@ class Context;
 
 // Creates a project for a scene and navigation mesh: both are loaded and validated first (InputError otherwise),
 // the physical space is centred on the navigation mesh's bounds (docs/pipeline.md "Step 2": start from M as it is,
-// centred on P),
-// and the project is saved atomically. Refuses to overwrite an existing file unless `overwrite`.
+// centred on P), and the project is saved atomically. Refuses to overwrite an existing file unless `overwrite`.
 Project createProject(const std::string& projectPath, const std::string& scenePath, const std::string& navmeshPath,
                       PhysicalSpace space, bool overwrite, Context& context);
 // A new project over a scene that has no navigation mesh yet: one is generated from the scene's walkable floor with

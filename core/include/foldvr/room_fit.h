@@ -1,8 +1,7 @@
 #pragma once
 // What to expect before folding (docs/pipeline.md "Paths, not floors"): whether M can be walked at gain ~1 in P, or
-// only
-// shrunk. A navigation mesh folded into P without overlap shrinks every step by about sqrt(area(P) / area(M)), so
-// a visitor's translation gain (virtual / physical) is sqrt(area(M) / area(P)); only paths, which may overlap in P
+// only shrunk. A navigation mesh folded into P without overlap shrinks every step by about sqrt(area(P) / area(M)),
+// so a visitor's translation gain (virtual / physical) is sqrt(area(M) / area(P)); only paths, which may overlap in P
 // where they are far apart along M, can fold at gain 1.
 #include <string>
 

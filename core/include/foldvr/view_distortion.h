@@ -1,10 +1,9 @@
 #pragma once
 // View-dependent distortion delta_v (docs/pipeline.md "Metrics", the paper's Table 5 and Fig. 8): per triangle
-// visible in
-// the conventional frame (virtual camera, original scene), the 2D affine map from its projection there to its
-// projection in the redirected frame (physical camera, mapped vertices of Step 3, with or without the refinement),
-// scored with Sorkine's max(sigma_max, 1 / sigma_min); averaged over the visible triangles of a frame, then over the
-// frames of a walkthrough.
+// visible in the conventional frame (virtual camera, original scene), the 2D affine map from its projection there to
+// its projection in the redirected frame (physical camera, mapped vertices of Step 3, with or without the
+// refinement), scored with Sorkine's max(sigma_max, 1 / sigma_min); averaged over the visible triangles of a frame,
+// then over the frames of a walkthrough.
 //
 // Triangles are the face copies the redirected frame draws (RedirectedScene: the scene tessellated to about a quad
 // and copied per home region), those whose home quad lies within the geodesic radius (as RedirectedRenderer).

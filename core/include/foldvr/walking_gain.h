@@ -1,9 +1,8 @@
 #pragma once
 // The translation gain a visitor feels on a walk (docs/pipeline.md "Metrics"; docs/method.md "Walking gain and R*"):
-// a route
-// through M cut into metres of virtual walking, each metre's gain its virtual length over the length of its image
-// under the folding's map. Reported on the middle walk (along the middle of M, where visitors keep to) and on the
-// covering walk (every quad, edges included: a strip of width w turned at radius r has gains 1 +- w / 2r there).
+// a route through M cut into metres of virtual walking, each metre's gain its virtual length over the length of its
+// image under the folding's map. Reported on the middle walk (along the middle of M, where visitors keep to) and on
+// the covering walk (every quad, edges included: a strip of width w turned at radius r has gains 1 +- w / 2r there).
 #include <vector>
 
 #include <glm/vec2.hpp>

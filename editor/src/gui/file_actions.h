@@ -1,7 +1,6 @@
 #pragma once
 // The editor's Files (docs/editor.md): New, Open, Open Recent, Save, Save As and Quit, from the File menu and with
-// their
-// shortcuts (Ctrl+N, Ctrl+O, Ctrl+S, Ctrl+Shift+S, Ctrl+Q); a prompt (Save / Discard / Cancel) before anything
+// their shortcuts (Ctrl+N, Ctrl+O, Ctrl+S, Ctrl+Shift+S, Ctrl+Q); a prompt (Save / Discard / Cancel) before anything
 // replaces or closes a project with unsaved changes; the autosave every kAutosaveSeconds and the offer to recover
 // from it when a project opens. Errors (a bad file, a failed save) go to the log; the editor stays open.
 #include <functional>

@@ -1,7 +1,6 @@
 #pragma once
 // The Layers window (docs/editor.md "Layers"): a baked layer, f (combined feature density) or g (geometric detail),
-// over
-// the top view's floor plan with an opacity, and on the model in the 3D viewport; the colour map's legend. Drawn
+// over the top view's floor plan with an opacity, and on the model in the 3D viewport; the colour map's legend. Drawn
 // with the same code as `foldvr render --top --layer` (cli/layer_image.h). The per-view layers of one viewpoint
 // are the View layers window's (view_layers_panel.h).
 #include <functional>

@@ -1,7 +1,6 @@
 #pragma once
 // The 3D viewport's drawing (docs/editor.md "Performance"): the scene is rendered into an offscreen target only when
-// the
-// view changed, and the window shows that texture behind its panels; while the camera moves, at half resolution,
+// the view changed, and the window shows that texture behind its panels; while the camera moves, at half resolution,
 // stretched over the viewport and with each cluster's small-detail triangles left out (SceneGpu::kCoarseArea):
 // llvmpipe's cost grows with the pixels and the triangles; the scene renderer already culls clusters outside the
 // view. Instead of the textured scene the viewport may show a baked layer (LayersPanel).

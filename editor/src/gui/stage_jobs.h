@@ -1,8 +1,7 @@
 #pragma once
 // The editor's background stages (docs/editor.md "Jobs"): `foldvr bake` (bakeProject) and `foldvr fold` (foldProject)
-// for
-// the saved project on a worker thread, started and cancelled from the Project panel, their progress in the status
-// bar and their messages in the log. One job at a time: both stages use every core.
+// for the saved project on a worker thread, started and cancelled from the Project panel, their progress in the
+// status bar and their messages in the log. One job at a time: both stages use every core.
 #include <functional>
 #include <memory>
 #include <string>

@@ -1,7 +1,6 @@
 #pragma once
 // Step 3's detail-preserving vertex program (paper Alg. 3, docs/pipeline.md "Step 3") and its feature buffer TB: the
-// part
-// of the redirection a VR application runs every frame. Runtime library (glm and std only); its GLSL twin is
+// part of the redirection a VR application runs every frame. Runtime library (glm and std only); its GLSL twin is
 // shaders/redirect_map.glsl (redirectionGlsl()), and the tests compare the two.
 //
 // Per vertex, per frame, with p the vertex's virtual top-view position and TB sampled at p
