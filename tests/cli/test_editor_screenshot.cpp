@@ -7,6 +7,7 @@
 #include <filesystem>
 
 #include "cli/cli_support.h"
+#include "cli/corridor_project.h"
 #include "foldvr/image.h"
 #include "foldvr/workspace_layout.h"
 
@@ -102,4 +103,40 @@ TEST(EditorScreenshot, TheWorkspaceFollowsTheWindowAndKeepsTheSavedSplits) {
         for (int x = 440; x < 700; ++x) differing += std::memcmp(a.at(x, y), b.at(x, y), 3) != 0;
     EXPECT_GT(differing, (260 * 600) / 2) << "the saved split was not applied";
     EXPECT_EQ(foldvr::test::readFile(store), stored);
+}
+
+// The top view shows where the stored folding lays quads that are near along M over each other in P (docs/editor.md
+// "Layout"): a 16 m corridor folded length-keeping into 2 x 2 m overlaps itself within the 8 m draw radius; with a
+// radius of half a metre (shorter than any two non-adjacent quads are apart) nothing is near.
+TEST(EditorScreenshot, TheTopViewShowsTheFoldingsNearOverlaps) {
+    REQUIRE_DISPLAY();
+    const std::filesystem::path dir = foldvr::test::scratchDir();
+    setenv("XDG_CONFIG_HOME", (dir / "config").c_str(), 1);
+    const std::string project = foldvr::test::corridorProject(dir / "p", "2x2");
+    nlohmann::json j = nlohmann::json::parse(foldvr::test::readFile(project));
+    j["fold"]["keep_walking_length"] = true;
+    foldvr::test::writeFile(project, j.dump(2));
+    ASSERT_EQ(runFoldvr("bake " + project).exitCode, 0);
+    const auto folded = runFoldvr("fold " + project);
+    ASSERT_EQ(folded.exitCode, 0) << folded.output;
+    const nlohmann::json fold = nlohmann::json::parse(foldvr::test::readFile(dir / "p" / "corridor.foldvr.d" / "fold.json"));
+    ASSERT_GT(fold["with_feature_guidance"]["near_overlaps"].get<int>(), 0) << "the corridor does not overlap itself: the test shows nothing";
+    const auto magenta = [&](const std::string& png) {
+        const foldvr::ImageRGBA8 image = foldvr::readPng(png);
+        int n = 0;
+        for (int y = 90; y < 610; ++y)
+            for (int x = 716; x < 1270; ++x) {
+                const std::uint8_t* p = image.at(x, y);
+                n += p[0] > p[1] + 60 && p[2] > p[1] + 40;
+            }
+        return n;
+    };
+    const std::string near = (dir / "near.png").string(), none = (dir / "none.png").string();
+    ASSERT_EQ(runFoldvr("editor " + project + " --size 1280x800 --frames 5 --screenshot " + near).exitCode, 0);
+    j["render"]["geodesic_radius"] = 0.5;  // a render parameter: the folding stays fresh
+    foldvr::test::writeFile(project, j.dump(2));
+    ASSERT_EQ(runFoldvr("editor " + project + " --size 1280x800 --frames 5 --screenshot " + none).exitCode, 0);
+    const int shown = magenta(near), without = magenta(none);
+    EXPECT_GT(shown, 200) << "no near overlap is drawn in the top view";
+    EXPECT_LT(without, shown / 20) << "overlaps drawn although none is near along M";
 }

@@ -53,6 +53,11 @@ struct Document {
     long long roomFitRevision = -1;  // navmesh revision the room fit line was computed for
     std::string roomFit;
     std::string resultStatus;
+    // The stored folding's near overlaps (quads of M closer than the draw radius along M whose images overlap in P),
+    // shown in the top view while the fold result is fresh and the mesh unedited; with their summary line.
+    std::vector<int> nearOverlapFaces;
+    std::string overlapSummary;
+    bool showOverlaps = true;
     // Autosave: when the edits were last written to the side file (or the document became dirty).
     std::chrono::steady_clock::time_point lastAutosave = std::chrono::steady_clock::now();
 

@@ -26,6 +26,7 @@
 #include "foldvr/derived_results.h"
 #include "foldvr/project.h"
 #include "foldvr/room_fit.h"
+#include "foldvr/fold_overlaps.h"
 #include "foldvr/fold_stage.h"
 #include "foldvr/project_history.h"
 #include "foldvr/render/gl_context.h"
@@ -181,6 +182,31 @@ void frameSelection(OrbitCamera& orbit, const Document& doc, const TopViewPanel&
     orbit.distance = std::max(2.0, 1.2 * glm::length(hi - lo));
 }
 
+// The fold result's near overlaps for the top view (fold_overlaps.h), while the result is fresh and the mesh is as
+// saved (its faces are the folding's). Read again whenever the result status is.
+void findNearOverlaps(Document& doc, const DerivedResults& results) {
+    doc.nearOverlapFaces.clear();
+    doc.overlapSummary.clear();
+    if (results.status(Stage::Fold) != ResultStatus::Fresh || doc.navmesh.dirty()) return;
+    try {
+        const NavMesh saved = NavMesh::load(doc.project.navmeshPath());
+        const FoldOverlaps o = measureFoldOverlaps(saved, loadFolding(results.folder(), saved).vertices, doc.project.render.geodesicRadius);
+        for (const auto& [a, b] : o.near) doc.nearOverlapFaces.push_back(a), doc.nearOverlapFaces.push_back(b);
+        std::sort(doc.nearOverlapFaces.begin(), doc.nearOverlapFaces.end());
+        doc.nearOverlapFaces.erase(std::unique(doc.nearOverlapFaces.begin(), doc.nearOverlapFaces.end()), doc.nearOverlapFaces.end());
+        char line[256];
+        if (o.overlappingPairs == 0) std::snprintf(line, sizeof line, "Folding: no two quads overlap in P");
+        else
+            std::snprintf(line, sizeof line,
+                          "Folding: R* %.2f m; %zu pairs of quads closer than %.1f m along M overlap in P (%zu quads, magenta "
+                          "in the top view)",
+                          o.safeRadius, o.nearOverlaps, doc.project.render.geodesicRadius, doc.nearOverlapFaces.size());
+        doc.overlapSummary = line;
+    } catch (const Error& e) {
+        doc.overlapSummary = std::string("Folding: the near overlaps could not be read (") + e.what() + ")";
+    }
+}
+
 void drawSidePanel(Document* doc, LogContext& log, TopViewPanel& topView, GeneratePopup& generate, StageJobs& jobs,
                    const WorkspaceRect& tile) {
     placeNextWindow(tile);
@@ -231,11 +257,16 @@ void drawSidePanel(Document* doc, LogContext& log, TopViewPanel& topView, Genera
                 doc->resultStatus += std::string(doc->resultStatus.empty() ? "" : ", ") + stageName(stage) + " " +
                                      (status == ResultStatus::Fresh ? "fresh" : status == ResultStatus::Stale ? "stale" : "missing");
             }
+            findNearOverlaps(*doc, results);
         }
         ImGui::TextWrapped("Room fit: %s", doc->roomFit.c_str());
         ImGui::TextWrapped("Results: %s", doc->resultStatus.c_str());
         if (ImGui::IsItemHovered())
             ImGui::SetTooltip("stale: an input or parameter changed since the result was made (the navigation mesh as saved)");
+        if (!doc->overlapSummary.empty()) {
+            if (!doc->nearOverlapFaces.empty()) ImGui::Checkbox("##near overlaps", &doc->showOverlaps), ImGui::SameLine();
+            ImGui::TextWrapped("%s", doc->overlapSummary.c_str());
+        }
         ImGui::SameLine();
         jobs.drawControls(doc->project, doc->dirty());
     }
@@ -447,6 +478,7 @@ int runEditorApp(const EditorOptions& options) {
                     if (const PreviewPose* pose = w.preview.pose()) markers.push_back({pose->virtualPosition, IM_COL32(255, 80, 60, 255), "user"});
                     if (const glm::dvec3* v = w.viewLayers.viewpoint()) markers.push_back({{v->x, v->z}, IM_COL32(255, 210, 60, 255), "viewpoint"});
                     w.topView.setMarkers(std::move(markers));
+                    w.topView.setOverlapFaces(doc->showOverlaps ? doc->nearOverlapFaces : std::vector<int>{});
                     w.topView.draw(doc->navmesh, doc->project.space);
                     if (doc->topView) {
                         placeNextWindow(tiles.layers);

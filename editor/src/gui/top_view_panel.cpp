@@ -20,6 +20,7 @@ const ImU32 faceEdge = IM_COL32(120, 170, 255, 200);
 const ImU32 badFill = IM_COL32(230, 40, 40, 120);
 const ImU32 badEdge = IM_COL32(255, 80, 80, 255);
 const ImU32 selectedFill = IM_COL32(255, 160, 40, 110);
+const ImU32 overlapFill = IM_COL32(240, 60, 200, 120);  // magenta, as the ghosts another fold shows
 const ImU32 selectedVertex = IM_COL32(255, 220, 60, 255);
 const ImU32 previewColour = IM_COL32(120, 255, 140, 255);
 const ImU32 spaceColour = IM_COL32(60, 230, 120, 255);
@@ -491,7 +492,8 @@ void TopViewPanel::drawScene(const NavMeshDocument& doc, const PhysicalSpace& sp
     key.add(overlay_).add(overlayOpacity_).add(snap_.toGrid).add(snap_.gridSize).add(weldFirst_).add(space.width);
     key.add(space.depth).add(space.centre).add(space.rotationDegrees).add(moving);
     key.addAll(selectedVertices_.data(), selectedVertices_.size()).add(int(-1));
-    key.addAll(selectedFaces_.data(), selectedFaces_.size());
+    key.addAll(selectedFaces_.data(), selectedFaces_.size()).add(int(-1));
+    key.addAll(overlapFaces_.data(), overlapFaces_.size());
     if (moving) key.add(dragDelta_).add(ImGui::GetIO().MousePos.x).add(ImGui::GetIO().MousePos.y).add(ImGui::GetIO().KeyAlt);
     canvas_.draw(list, canvasMin_, canvasSize_, key.value(), [&](ImDrawList& canvas) {
         ImDrawList* list = &canvas;
@@ -515,9 +517,11 @@ void TopViewPanel::drawScene(const NavMeshDocument& doc, const PhysicalSpace& sp
             if (points.size() < 3) continue;
             const bool bad = !issuesByFace()[f].empty();
             const bool selected = contains(selectedFaces_, int(f));
+            const bool overlapping = std::binary_search(overlapFaces_.begin(), overlapFaces_.end(), int(f));
             // Concave faces are still filled (as a fan) so the user sees them; they are red anyway.
             list->Flags &= ~ImDrawListFlags_AntiAliasedFill;
-            list->AddConvexPolyFilled(points.data(), int(points.size()), selected ? selectedFill : bad ? badFill : faceFill);
+            list->AddConvexPolyFilled(points.data(), int(points.size()),
+                                      selected ? selectedFill : bad ? badFill : overlapping ? overlapFill : faceFill);
             list->Flags |= ImDrawListFlags_AntiAliasedFill;
             list->AddPolyline(points.data(), int(points.size()), bad ? badEdge : faceEdge, ImDrawFlags_Closed, bad ? 2.0f : 1.0f);
         }

@@ -34,6 +34,9 @@ public:
         std::string label;
     };
     void setMarkers(std::vector<Marker> markers) { markers_ = std::move(markers); }
+    // Faces drawn in the overlap colour (the stored folding's near overlaps: docs/method.md "Walking gain and R*"),
+    // ascending; empty: none.
+    void setOverlapFaces(std::vector<int> faces) { overlapFaces_ = std::move(faces); }
     // Centres the view on lo..hi.
     void frame(glm::dvec2 lo, glm::dvec2 hi);
     void clearSelection();
@@ -95,6 +98,7 @@ private:
     float overlayOpacity_ = 1.0f;
 
     std::vector<int> selectedVertices_, selectedFaces_;
+    std::vector<int> overlapFaces_;
     // Interaction in progress.
     bool dragging_ = false;        // moving the selection
     glm::dvec2 dragStart_{0.0};    // snapped top-view point where it started
