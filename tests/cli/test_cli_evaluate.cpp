@@ -201,6 +201,24 @@ TEST(CliEvaluate, RunsTheStaleStagesAndWritesEveryDocumentedKeyAndAReport) {
     EXPECT_EQ(rows["scenes"][0], withoutMethods);
 }
 
+// A project that keeps walking length folds isometrically: evaluate compares the paper's mass-spring runs, but the
+// project's own folding, which export and walk play, stays its method's.
+TEST(CliEvaluate, ALengthKeepingProjectKeepsItsOwnFolding) {
+    const fs::path dir = foldvr::test::scratchDir();
+    const std::string project = corridorProject(dir / "p");
+    nlohmann::json j = nlohmann::json::parse(foldvr::test::readFile(project));
+    j["fold"]["keep_walking_length"] = true;
+    foldvr::test::writeFile(project, j.dump(2));
+    auto r = runFoldvr("evaluate " + project + " --out " + (dir / "out").string() + " --frames 1 --no-report");
+    ASSERT_EQ(r.exitCode, 0) << r.output;
+    EXPECT_NE(r.output.find("folding the project's own way (isometric)"), std::string::npos) << r.output;
+    const nlohmann::json fold = nlohmann::json::parse(foldvr::test::readFile(dir / "p" / "corridor.foldvr.d" / "fold.json"));
+    EXPECT_EQ(fold["method"], "isometric");
+    // The folding is fresh: export takes it without folding again.
+    r = runFoldvr("export " + project + " --out " + (dir / "p.fvrpkg").string() + " --no-check");
+    EXPECT_EQ(r.exitCode, 0) << r.output;
+}
+
 TEST(CliEvaluate, UsageErrors) {
     EXPECT_EQ(runFoldvr("evaluate --out x").exitCode, 2);
     EXPECT_EQ(runFoldvr("evaluate " + sample("warehouse.foldvr")).exitCode, 2);  // no --out

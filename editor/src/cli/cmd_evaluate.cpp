@@ -76,13 +76,29 @@ EvaluationFoldings foldingsFor(const Project& project, const DerivedResults& res
     }
     std::printf("folding with and without feature guidance\n");
     std::fflush(stdout);
+    // The paper's mass-spring, with and without feature guidance: the runs these tables compare.
     const FoldStageResult fold = runFoldStage(project, scene, navmesh, atlas, map, featureGuidance, context);
     context.done();
     if (!fold.chosen().report.fitted)
         throw InputError(project.file, "the navigation mesh does not fit the physical space: " + fold.chosen().report.problem);
     results.ensureFolder();
-    saveFoldResult(results.folder(), navmesh, fold);
-    results.markFresh(Stage::Fold);
+    // The project's own folding (fold.json) is its method's: these runs when it folds with the mass-spring, else the
+    // fold stage of its method when that result is not fresh (a length-keeping project must not be left with a
+    // mass-spring folding that export and walk would then play).
+    const FoldMethod method = projectFoldMethod(project.fold);
+    if (method == FoldMethod::MassSpring) {
+        saveFoldResult(results.folder(), navmesh, fold);
+        results.markFresh(Stage::Fold);
+    } else if (results.status(Stage::Fold) != ResultStatus::Fresh) {
+        std::printf("folding the project's own way (%s)\n", toString(method));
+        std::fflush(stdout);
+        const FoldStageResult own = runFoldStage(project, scene, navmesh, atlas, map, featureGuidance, context, method);
+        context.done();
+        if (!own.chosen().report.fitted)
+            throw InputError(project.file, "the navigation mesh does not fit the physical space: " + own.chosen().report.problem);
+        saveFoldResult(results.folder(), navmesh, own);
+        results.markFresh(Stage::Fold);
+    }
     EvaluationFoldings foldings = foldingsOf(fold, fingerprint);
     saveEvaluationFoldings(cachePath, foldings);
     return foldings;
