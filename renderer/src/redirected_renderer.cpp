@@ -212,9 +212,8 @@ void RedirectedRenderer::markShownTriangles(const std::vector<int>& visibleQuads
     }
     const GLuint zero = 0;
     glClearNamedBufferData(shownTriangle_.get(), GL_R32UI, GL_RED_INTEGER, GL_UNSIGNED_INT, &zero);
-    // The face ids were written by the draw above and the flags by the clear: both visible to the compute pass
-    // once these barriers pass, and its writes to the vertex pass after the next.
-    glMemoryBarrier(GL_FRAMEBUFFER_BARRIER_BIT | GL_SHADER_IMAGE_ACCESS_BARRIER_BIT | GL_SHADER_STORAGE_BARRIER_BIT);
+    // The face ids (framebuffer writes) and the cleared flags reach the compute pass in command order; its own writes
+    // (shader storage, incoherent) need the barrier after it before the vertex pass reads them.
     glUseProgram(markShown_.id());
     glBindImageTexture(0, shownTarget_->faceIdTexture(), 0, GL_FALSE, 0, GL_READ_ONLY, GL_R32UI);
     glBindBufferBase(GL_SHADER_STORAGE_BUFFER, 2, sourceTriangle_.get());
