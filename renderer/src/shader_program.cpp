@@ -2,6 +2,7 @@
 
 #include <epoxy/gl.h>
 
+#include <optional>
 #include <sstream>
 #include <string>
 
@@ -38,32 +39,35 @@ std::string expandIncludes(const std::string& file) {
     return out;
 }
 
+// GL's log of a failed compile or link (shaders and programs report through their own pair of getters), or
+// nothing when `status` is true.
+template <class GetStatus, class GetLog>
+std::optional<std::string> failureLog(unsigned object, GLenum status, GetStatus getStatus, GetLog getLog) {
+    GLint ok = 0;
+    getStatus(object, status, &ok);
+    if (ok) return std::nullopt;
+    char log[4096] = {};
+    getLog(object, sizeof log, nullptr, log);
+    return std::string(log);
+}
+
 unsigned compile(GLenum type, const std::string& file) {
     const std::string text = expandIncludes(file);
     const char* source = text.c_str();
     const unsigned shader = glCreateShader(type);
     glShaderSource(shader, 1, &source, nullptr);
     glCompileShader(shader);
-    GLint ok = 0;
-    glGetShaderiv(shader, GL_COMPILE_STATUS, &ok);
-    if (!ok) {
-        char log[4096] = {};
-        glGetShaderInfoLog(shader, sizeof log, nullptr, log);
+    if (const auto log = failureLog(shader, GL_COMPILE_STATUS, glGetShaderiv, glGetShaderInfoLog)) {
         glDeleteShader(shader);
-        throw Error("shaders/" + file + ": compile failed: " + log);
+        throw Error("shaders/" + file + ": compile failed: " + *log);
     }
     return shader;
 }
 
 void link(unsigned program, const std::string& files) {
     glLinkProgram(program);
-    GLint ok = 0;
-    glGetProgramiv(program, GL_LINK_STATUS, &ok);
-    if (!ok) {
-        char log[4096] = {};
-        glGetProgramInfoLog(program, sizeof log, nullptr, log);
-        throw Error("shaders/" + files + ": link failed: " + log);
-    }
+    if (const auto log = failureLog(program, GL_LINK_STATUS, glGetProgramiv, glGetProgramInfoLog))
+        throw Error("shaders/" + files + ": link failed: " + *log);
 }
 
 }  // namespace
