@@ -42,8 +42,12 @@ ImageRGBA8 visitorMarksImage(const RedirectionSession::VisitorFrames& views, con
     return out;
 }
 
-void printVisitorSummary(const VisitorSummary& s, double radius) {
-    std::printf("what the visitor sees, %zu frames at draw radius %.1f m (median / 90th percentile / worst):\n", s.frames, radius);
+void printVisitorSummary(const VisitorSummary& s, const RenderParameters& render) {
+    std::printf("what the visitor sees, %zu frames at draw radius %.1f m (median / 90th percentile / worst):\n", s.frames,
+                render.geodesicRadius);
+    std::printf("  rendering: %s%s\n",
+                render.occlusionAlongMesh ? "occlusion along M" : "depth in P",
+                render.shownFacesOnly ? ", shown faces only (no ghost can occur: holes carry the cost)" : ", every face within the radius");
     std::printf("  holes    %6.2f %% %6.2f %% %6.2f %%   (goal: 0 / under 1 %% / under 5 %%)\n", 100 * s.holes.median,
                 100 * s.holes.p90, 100 * s.holes.worst);
     std::printf("  ghosts   %6.2f %% %6.2f %% %6.2f %%   (goal: under 1 %% in every frame)\n", 100 * s.ghosts.median,
@@ -109,7 +113,7 @@ void writeWalkthrough(const RedirectionSession& session, const std::string& out,
     }
     progress.finish();
     writeFileAtomically(out + "/visitor.csv", visitorCsv);
-    printVisitorSummary(summariseVisitorFrames(scores, headMotion), session.settings().render.geodesicRadius);
+    printVisitorSummary(summariseVisitorFrames(scores, headMotion), session.settings().render);
     std::printf("walked %zu frames (%.1f s, %.1f m); wrote %zu of them and walk.csv to %s/\n", frames.size(), frames.back().time,
                 frames.back().time * session.settings().walk.speed, count, out.c_str());
 }

@@ -16,7 +16,8 @@ ImageRGBA8 overFog(const ImageRGBA8& image, double fogGrey);
 // The redirected frame with its holes (red), ghosts (magenta) and cut-off pixels (blue) marked.
 ImageRGBA8 visitorMarksImage(const RedirectionSession::VisitorFrames& views, const std::vector<std::uint32_t>& sourceTriangle,
                              double fogGrey);
-void printVisitorSummary(const VisitorSummary& summary, double radius);
+// The walk's figures at the draw radius, with which faces a pixel showed (docs/method.md "Which faces a pixel shows").
+void printVisitorSummary(const VisitorSummary& summary, const RenderParameters& render);
 
 // Also writes out/visitor.csv: per written frame its holes, ghosts, cut-off, SSIM and the SSIM of a 5 cm head
 // motion, and prints their summary (visitor_metrics.h).
