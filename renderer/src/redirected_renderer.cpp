@@ -147,6 +147,15 @@ void RedirectedRenderer::setFog(std::vector<glm::vec4> cornerDistances, FogBand 
     fogGrey_ = grey;
 }
 
+std::vector<int> RedirectedRenderer::placeUser(const QuadMesh& mesh, int quad, glm::dvec2 virtualPosition,
+                                              const RenderParameters& parameters, const FogBand& band) {
+    const int start = std::max(quad, 0);
+    const double radius = parameters.geodesicRadius;
+    setFog(band.end > band.start ? fogCornerDistancesAround(mesh, start, virtualPosition, radius, band) : std::vector<glm::vec4>{},
+           band, float(parameters.fogGrey));
+    return quadsWithinGeodesicRadius(mesh, start, virtualPosition, radius);
+}
+
 void RedirectedRenderer::setUniforms(const ViewTransform& camera, const RenderParameters& parameters, bool unmapped,
                                      bool shownOnly) const {
     const unsigned id = program_.id();

@@ -235,6 +235,7 @@ struct FoldingView {
     RedirectedScene redirected;
     std::unique_ptr<RedirectedRenderer> renderer;
     std::vector<WalkFrame> walk;
+    FogBand fog;
 };
 
 std::unique_ptr<FoldingView> viewOf(const EvaluationInputs& in, const FoldRunData& run, const SceneGpu& gpu, Context& context) {
@@ -243,6 +244,7 @@ std::unique_ptr<FoldingView> viewOf(const EvaluationInputs& in, const FoldRunDat
     v->renderer = std::make_unique<RedirectedRenderer>(gpu, v->redirected);
     v->renderer->setOcclusionSlack(float(medianQuadDiagonal(in.navmesh.quadMesh())));
     v->walk = walkPath(in.navmesh, v->map, coveringPath(in.navmesh), in.project.walk.speed, in.project.walk.frameRate);
+    v->fog = fogBand(in.navmesh.quadMesh(), in.project.render.geodesicRadius, in.project.render.fogDistance);
     return v;
 }
 
@@ -254,18 +256,12 @@ ImageRGBA8 redirectedFrame(const EvaluationInputs& in, const FoldingView& v, con
     RenderParameters parameters = in.project.render;
     parameters.refinement = refinement;
     // As the visitor sees it (RedirectionSession::redirected): the fog, and which faces a pixel shows.
-    const QuadMesh& mesh = in.navmesh.quadMesh();
-    const int start = std::max(f.quad, 0);
-    const FogBand band = fogBand(mesh, parameters.geodesicRadius, parameters.fogDistance);
-    v.renderer->setFog(band.end > band.start ? fogCornerDistancesAround(mesh, start, f.virtualPosition, parameters.geodesicRadius, band)
-                                             : std::vector<glm::vec4>{},
-                       band, float(parameters.fogGrey));
+    const std::vector<int> quads = v.renderer->placeUser(in.navmesh.quadMesh(), f.quad, f.virtualPosition, parameters, v.fog);
     const double aspect = double(kFrameWidth) / kFrameHeight;
     PerspectiveCamera virtualCamera = camera;
     virtualCamera.eye = glm::dvec3(f.virtualPosition.x, camera.eye.y, f.virtualPosition.y);
     virtualCamera.yawDegrees = f.virtualYawDegrees;
     v.renderer->setConventionalCamera(virtualCamera.transform(aspect));
-    const std::vector<int> quads = quadsWithinGeodesicRadius(mesh, start, f.virtualPosition, parameters.geodesicRadius);
     return overFog(v.renderer->render(camera.transform(aspect), quads, parameters, kFrameWidth, kFrameHeight).colour, parameters.fogGrey);
 }
 

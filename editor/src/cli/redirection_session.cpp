@@ -92,14 +92,7 @@ RenderedFrame RedirectionSession::conventional(glm::dvec2 v, double yaw, int wid
 }
 
 std::vector<int> RedirectionSession::prepareDrawnFaces(int quad, glm::dvec2 virtualPosition) const {
-    const QuadMesh& mesh = navmesh_->quadMesh();
-    const double radius = settings_.render.geodesicRadius;
-    const int start = std::max(quad, 0);
-    const FogBand band = fogBand_;
-    redirectedRenderer_->setFog(band.end > band.start ? fogCornerDistancesAround(mesh, start, virtualPosition, radius, band)
-                                                      : std::vector<glm::vec4>{},
-                                band, float(settings_.render.fogGrey));
-    return quadsWithinGeodesicRadius(mesh, start, virtualPosition, radius);
+    return redirectedRenderer_->placeUser(navmesh_->quadMesh(), quad, virtualPosition, settings_.render, fogBand_);
 }
 
 RenderedFrame RedirectionSession::redirected(glm::dvec2 physical, double yaw, int quad, glm::dvec2 virtualPosition,

@@ -57,6 +57,7 @@ struct Document {
     // shown in the top view while the fold result is fresh and the mesh unedited; with their summary line.
     std::vector<int> nearOverlapFaces;
     std::string overlapSummary;
+    std::string overlapsOf;  // the stored folding, radius and mesh state they were found for (read again only when it changes)
     bool showOverlaps = true;
     // Autosave: when the edits were last written to the side file (or the document became dirty).
     std::chrono::steady_clock::time_point lastAutosave = std::chrono::steady_clock::now();

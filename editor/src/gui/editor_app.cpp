@@ -183,11 +183,16 @@ void frameSelection(OrbitCamera& orbit, const Document& doc, const TopViewPanel&
 }
 
 // The fold result's near overlaps for the top view (fold_overlaps.h), while the result is fresh and the mesh is as
-// saved (its faces are the folding's). Read again whenever the result status is.
+// saved (its faces are the folding's). The status is read again at every parameter edit (every frame of a slider
+// drag), the folding only when the stored one, the radius or the mesh's saved state changed.
 void findNearOverlaps(Document& doc, const DerivedResults& results) {
+    const bool shown = results.status(Stage::Fold) == ResultStatus::Fresh && !doc.navmesh.dirty();
+    const std::string of = shown ? results.storedFingerprint(Stage::Fold) + " " + std::to_string(doc.project.render.geodesicRadius) : "";
+    if (of == doc.overlapsOf) return;
+    doc.overlapsOf = of;
     doc.nearOverlapFaces.clear();
     doc.overlapSummary.clear();
-    if (results.status(Stage::Fold) != ResultStatus::Fresh || doc.navmesh.dirty()) return;
+    if (!shown) return;
     try {
         const NavMesh saved = NavMesh::load(doc.project.navmeshPath());
         const FoldOverlaps o = measureFoldOverlaps(saved, loadFolding(results.folder(), saved).vertices, doc.project.render.geodesicRadius);

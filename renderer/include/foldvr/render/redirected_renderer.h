@@ -49,6 +49,10 @@ public:
     // The fog of the next draws (docs/method.md "Draw radius and fog"): per quad of M, the distances along M of its
     // corners this frame (fogCornerDistances; empty: no fog), the band and the fog's grey level.
     void setFog(std::vector<glm::vec4> cornerDistances, FogBand band, float grey);
+    // The user's place on M for the next draws: the fog around `virtualPosition` in `quad` (with `band`, from
+    // fogBand, and parameters.fogGrey); returns the quads whose faces are drawn, those within the geodesic radius.
+    std::vector<int> placeUser(const QuadMesh& mesh, int quad, glm::dvec2 virtualPosition, const RenderParameters& parameters,
+                               const FogBand& band);
     // The slack of the occlusion along M (foldvrOcclusionDepth in shaders/redirect_map.glsl): medianQuadDiagonal
     // of M. 0 until set.
     void setOcclusionSlack(float metres) { occlusionSlack_ = metres; }
