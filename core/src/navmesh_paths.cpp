@@ -4,13 +4,17 @@
 #include <sstream>
 #include <vector>
 
+#include <glm/common.hpp>
+#include <glm/geometric.hpp>
 #include <opencv2/imgproc.hpp>
 #include <opencv2/ximgproc.hpp>
 
 #include "foldvr/errors.h"
 #include "foldvr/navmesh_autogen.h"
+#include "navmesh_aligned_paths.h"
 #include "navmesh_grid.h"
 #include "skeleton.h"
+#include "skeleton_graph.h"
 
 namespace foldvr {
 namespace {
@@ -19,6 +23,53 @@ using navmesh_grid::WalkableGrid;
 
 // Fine samples per quad side: odd, so that a quad's centre is a fine cell's centre.
 constexpr int kFinePerCell = 3;
+
+// The quads of the mesh that leave the walkable floor (their centres): a quad's centre and its corners pulled a
+// quarter toward it must stand on walkable fine cells (a corner may reach a few centimetres past the floor's
+// sampled edge).
+std::vector<glm::dvec2> quadsOffTheFloor(const RawPolygonMesh& mesh, const WalkableGrid& fine) {
+    const auto walkable = [&](glm::dvec2 p) {
+        const int c = int(std::floor((p.x - fine.origin.x) / fine.cell)), r = int(std::floor((p.y - fine.origin.y) / fine.cell));
+        return c >= 0 && r >= 0 && c < fine.columns && r < fine.rows && fine.walkable[fine.index(c, r)];
+    };
+    std::vector<glm::dvec2> off;
+    for (const auto& f : mesh.faces) {
+        glm::dvec2 centre(0.0);
+        for (const int v : f) centre += glm::dvec2(mesh.vertices[size_t(v)].x, mesh.vertices[size_t(v)].z);
+        centre /= double(f.size());
+        bool on = walkable(centre);
+        for (const int v : f) on = on && walkable(glm::mix(glm::dvec2(mesh.vertices[size_t(v)].x, mesh.vertices[size_t(v)].z), centre, 0.25));
+        if (!on) off.push_back(centre);
+    }
+    return off;
+}
+
+// Quads following the paths of `graph` on the floor of `fine`: where quads would leave the floor, the paths within
+// a width of them are narrowed by a third and the mesh built again, a few times. False with `problem` set when no
+// such mesh is found.
+bool quadsAlongThePaths(SkeletonGraph graph, const WalkableGrid& fine, double width, double quadLength,
+                        RawPolygonMesh& mesh, std::string& problem) {
+    constexpr int kNarrowings = 4;
+    for (int attempt = 0; attempt <= kNarrowings; ++attempt) {
+        if (!alignedPathQuads(graph, width, quadLength, fine.floorHeight, mesh, problem)) return false;
+        const NavMeshReport report = validateNavMesh(mesh);
+        if (!report.ok()) {
+            problem = report.summary();
+            return false;
+        }
+        const std::vector<glm::dvec2> off = quadsOffTheFloor(mesh, fine);
+        if (off.empty()) return true;
+        problem = std::to_string(off.size()) + " quads following the paths would leave the walkable floor";
+        for (const glm::dvec2& c : off) {
+            for (auto& e : graph.edges)
+                for (size_t k = 0; k < e.points.size(); ++k)
+                    if (glm::length(e.points[k] - c) < width) e.halfWidth[k] *= 2.0 / 3.0;
+            for (auto& n : graph.nodes)
+                if (glm::length(n.position - c) < width) n.halfWidth *= 2.0 / 3.0;
+        }
+    }
+    return false;
+}
 
 }  // namespace
 
@@ -84,6 +135,30 @@ GeneratedPathNetwork generatePathNetwork(const Scene& scene, const NavMeshGenera
                 out.skeletonLength += share * fine.cell;
             }
 
+    if (paths.followPaths) {
+        // The half-widths from the walkable floor itself, not from the quad-sized cells (a staircase where the
+        // floor runs diagonally).
+        skeleton::MeshSkeleton raster;
+        raster.mask = cv::Mat::zeros(mask.size(), CV_8U);
+        for (int r = 0; r < fine.rows && r + 2 * pad < mask.rows; ++r)
+            for (int c = 0; c < fine.columns && c + 2 * pad < mask.cols; ++c)
+                if (fine.walkable[fine.index(c, r)]) raster.mask.at<uchar>(r + pad, c + pad) = 255;
+        raster.thin = thin;
+        raster.pixel = fine.cell;
+        raster.origin = fine.origin + (0.5 - pad) * fine.cell;  // pixel (1, 1) is fine cell (0, 0), centred
+        const SkeletonGraph graph = skeletonGraph(raster, fine.cell);
+        RawPolygonMesh aligned;
+        std::string problem = "the floor has no skeleton";
+        if (!graph.edges.empty() && quadsAlongThePaths(graph, fine, paths.width, parameters.cellSize, aligned, problem)) {
+            out.navmesh.floorHeight = fine.floorHeight;
+            out.navmesh.walkableCells = out.navmesh.keptCells = aligned.faces.size();
+            out.navmesh.mesh = std::move(aligned);
+            out.followsPaths = true;
+            return out;
+        }
+        out.gridReason = problem;
+    }
+
     // Widened to the width: a quad is on a path when its centre is within half the width of the skeleton, or the
     // skeleton crosses it (so the path stays connected where it runs diagonally through quad corners).
     cv::Mat notSkeleton = thin == 0;
@@ -102,6 +177,13 @@ GeneratedPathNetwork generatePathNetwork(const Scene& scene, const NavMeshGenera
     const std::vector<char> kept = navmesh_grid::largestEdgeConnectedPiece(onPath, coarse.columns, coarse.rows, out.navmesh.keptCells);
     out.navmesh.mesh = navmesh_grid::quadsOfCells(kept, coarse);
     return out;
+}
+
+std::string describePathQuads(const GeneratedPathNetwork& network) {
+    if (network.followsPaths) return "the quads follow the paths (two across, a fan of quads at each junction)";
+    std::string text = "grid quads (a staircase where a path runs diagonally)";
+    if (!network.gridReason.empty()) text += ": quads following the paths could not be built (" + network.gridReason + ")";
+    return text;
 }
 
 }  // namespace foldvr

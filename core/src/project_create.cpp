@@ -51,7 +51,8 @@ Project createProjectWithGeneratedNavMesh(const std::string& projectPath, const 
         const GeneratedPathNetwork network = generatePathNetwork(scene, quads, paths, scenePath, context);
         writeObj(navmeshPath, network.navmesh.mesh);
         context.info("generated a path network of " + std::to_string(network.navmesh.keptCells) + " quads (" +
-                     std::to_string(int(std::lround(network.skeletonLength))) + " m of paths) into " + navmeshPath);
+                     std::to_string(int(std::lround(network.skeletonLength))) + " m of paths) into " + navmeshPath + "; " +
+                     describePathQuads(network));
         Project project = createProject(projectPath, scenePath, navmeshPath, space, true, context);
         project.fold.keepWalkingLength = true;
         saveProject(project, projectPath);

@@ -5,6 +5,12 @@
 #include <cmath>
 #include <vector>
 
+#include <glm/geometric.hpp>
+#include <opencv2/imgproc.hpp>
+#include <opencv2/ximgproc.hpp>
+
+#include "foldvr/navmesh.h"
+
 namespace foldvr::skeleton {
 namespace {
 
@@ -56,6 +62,38 @@ size_t pruneSpurs(cv::Mat& skeleton, double minLength) {
         }
     }
     return pruned;
+}
+
+MeshSkeleton meshSkeleton(const NavMesh& mesh) {
+    MeshSkeleton out;
+    std::vector<double> edges;
+    for (size_t f = 0; f < mesh.faceCount(); ++f) {
+        const auto q = mesh.faceVertices(int(f));
+        for (size_t k = 0; k < 4; ++k) edges.push_back(glm::length(mesh.vertex(q[k]) - mesh.vertex(q[(k + 1) % 4])));
+    }
+    if (edges.empty()) return out;
+    std::nth_element(edges.begin(), edges.begin() + long(edges.size() / 2), edges.end());
+    const double pixel = std::max(0.01, 0.25 * edges[edges.size() / 2]);
+    glm::dvec2 lo, hi;
+    mesh.bounds(lo, hi);
+    const glm::dvec2 origin = lo - 2.0 * pixel;  // a zero border of two pixels
+    const int width = int(std::ceil((hi.x - origin.x) / pixel)) + 2, height = int(std::ceil((hi.y - origin.y) / pixel)) + 2;
+    cv::Mat mask = cv::Mat::zeros(height, width, CV_8U);
+    const auto toPixel = [&](glm::dvec2 p) { return cv::Point(int(std::lround((p.x - origin.x) / pixel)), int(std::lround((p.y - origin.y) / pixel))); };
+    for (size_t f = 0; f < mesh.faceCount(); ++f) {
+        const auto q = mesh.faceVertices(int(f));
+        const cv::Point corners[4] = {toPixel(mesh.vertex(q[0])), toPixel(mesh.vertex(q[1])), toPixel(mesh.vertex(q[2])), toPixel(mesh.vertex(q[3]))};
+        cv::fillConvexPoly(mask, corners, 4, 255);
+    }
+    cv::Mat thin;
+    cv::ximgproc::thinning(mask, thin, cv::ximgproc::THINNING_ZHANGSUEN);
+    const double meanWidth = mesh.boundaryLength() > 0.0 ? 2.0 * mesh.walkableArea() / mesh.boundaryLength() : 0.0;
+    pruneSpurs(thin, meanWidth / pixel);
+    out.mask = mask;
+    out.thin = thin;
+    out.pixel = pixel;
+    out.origin = origin;
+    return out;
 }
 
 }  // namespace foldvr::skeleton

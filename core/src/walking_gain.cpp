@@ -66,28 +66,8 @@ WalkGain measureWalkGain(const BezierMap& map, const std::vector<glm::dvec2>& ro
 
 std::vector<glm::dvec2> middleWalk(const NavMesh& mesh) {
     if (mesh.faceCount() == 0) return {};
-    std::vector<double> edges;
-    for (size_t f = 0; f < mesh.faceCount(); ++f) {
-        const auto q = mesh.faceVertices(int(f));
-        for (size_t k = 0; k < 4; ++k) edges.push_back(glm::length(mesh.vertex(q[k]) - mesh.vertex(q[(k + 1) % 4])));
-    }
-    std::nth_element(edges.begin(), edges.begin() + long(edges.size() / 2), edges.end());
-    const double pixel = std::max(0.01, 0.25 * edges[edges.size() / 2]);
-    glm::dvec2 lo, hi;
-    mesh.bounds(lo, hi);
-    const glm::dvec2 origin = lo - 2.0 * pixel;  // a zero border of two pixels
-    const int width = int(std::ceil((hi.x - origin.x) / pixel)) + 2, height = int(std::ceil((hi.y - origin.y) / pixel)) + 2;
-    cv::Mat mask = cv::Mat::zeros(height, width, CV_8U);
-    const auto toPixel = [&](glm::dvec2 p) { return cv::Point(int(std::lround((p.x - origin.x) / pixel)), int(std::lround((p.y - origin.y) / pixel))); };
-    for (size_t f = 0; f < mesh.faceCount(); ++f) {
-        const auto q = mesh.faceVertices(int(f));
-        const cv::Point corners[4] = {toPixel(mesh.vertex(q[0])), toPixel(mesh.vertex(q[1])), toPixel(mesh.vertex(q[2])), toPixel(mesh.vertex(q[3]))};
-        cv::fillConvexPoly(mask, corners, 4, 255);
-    }
-    cv::Mat thin;
-    cv::ximgproc::thinning(mask, thin, cv::ximgproc::THINNING_ZHANGSUEN);
-    const double meanWidth = mesh.boundaryLength() > 0.0 ? 2.0 * mesh.walkableArea() / mesh.boundaryLength() : 0.0;
-    skeleton::pruneSpurs(thin, meanWidth / pixel);
+    const skeleton::MeshSkeleton sk = skeleton::meshSkeleton(mesh);
+    const cv::Mat& thin = sk.thin;
     // Depth-first from an end point (or, on a skeleton of loops only, its first pixel), the route entering and
     // leaving every pixel.
     const cv::Point start = [&] {
@@ -102,7 +82,7 @@ std::vector<glm::dvec2> middleWalk(const NavMesh& mesh) {
     }();
     std::vector<glm::dvec2> route;
     if (start.x < 0) return route;
-    const auto centre = [&](cv::Point p) { return origin + pixel * glm::dvec2(p.x, p.y); };
+    const auto centre = [&](cv::Point p) { return sk.centre(p); };
     cv::Mat seen = cv::Mat::zeros(thin.size(), CV_8U);
     std::vector<std::pair<cv::Point, int>> stack{{start, 0}};
     seen.at<uchar>(start) = 1;

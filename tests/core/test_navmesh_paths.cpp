@@ -2,6 +2,9 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <vector>
+
+#include <glm/geometric.hpp>
 
 #include "foldvr/context.h"
 #include "foldvr/errors.h"
@@ -36,13 +39,37 @@ Scene hall(float w, float d) {
     return s;
 }
 
-GeneratedPathNetwork paths(const Scene& scene, double width, double cell) {
+GeneratedPathNetwork paths(const Scene& scene, double width, double cell, bool followPaths = true) {
     RecordingContext context;
     NavMeshGenerationParameters p;
     p.cellSize = cell;
     PathNetworkParameters network;
     network.width = width;
+    network.followPaths = followPaths;
     return generatePathNetwork(scene, p, network, "hall.gltf", context);
+}
+
+// A floor and a ceiling (3 m up) of `length` x `width` centred at `centre`, running along `direction` (top view).
+void addCorridor(Scene& s, glm::vec2 centre, glm::vec2 direction, float length, float width) {
+    const glm::vec3 along = glm::vec3(direction.x, 0, direction.y) * (0.5f * length);
+    const glm::vec3 across = glm::vec3(direction.y, 0, -direction.x) * (0.5f * width);
+    addQuad(s, {centre.x, 0, centre.y}, along, across);
+    addQuad(s, {centre.x, 3, centre.y}, across, along);
+}
+
+// The fraction of quads with an edge within 10 degrees of `direction`.
+double alignedFraction(const NavMesh& mesh, glm::dvec2 direction) {
+    size_t aligned = 0;
+    for (size_t f = 0; f < mesh.faceCount(); ++f) {
+        const auto q = mesh.faceVertices(int(f));
+        bool any = false;
+        for (size_t k = 0; k < 4; ++k) {
+            const glm::dvec2 e = glm::normalize(mesh.vertex(q[(k + 1) % 4]) - mesh.vertex(q[k]));
+            any |= std::abs(glm::dot(e, direction)) > std::cos(10.0 * M_PI / 180.0);
+        }
+        aligned += any;
+    }
+    return double(aligned) / double(mesh.faceCount());
 }
 
 TEST(NavMeshPaths, AHallGivesAPathAlongItsMiddleNotTheWholeFloor) {
@@ -90,16 +117,76 @@ TEST(NavMeshPaths, ASpurShorterThanTheWidthIsPruned) {
     const auto reachesNiche = [](const GeneratedPathNetwork& g) {
         const NavMesh mesh = NavMesh::fromRaw(g.navmesh.mesh, "generated");
         for (size_t f = 0; f < mesh.faceCount(); ++f)
-            if (mesh.faceCentroid(int(f)).y > 3.4) return true;
+            if (mesh.faceCentroid(int(f)).y > 3.0) return true;
         return false;
     };
     // The niche's spur runs from the corridor's middle (z = 1.5) to about 0.6 m short of the niche's end (z = 4):
-    // about 1.9 m. Quads beyond z = 3.4 are more than half a 3 m width from the corridor's middle.
+    // about 1.9 m. A quad centred beyond z = 3 stands in the niche (its mouth is at z = 2.8), more than half a 3 m
+    // width from the corridor's middle.
     const GeneratedPathNetwork wide = paths(withNiche, 3.0, 0.5);
     const GeneratedPathNetwork narrow = paths(withNiche, 1.0, 0.5);
     EXPECT_GT(wide.spursPruned, 0u);
     EXPECT_FALSE(reachesNiche(wide)) << "a 1.9 m spur is shorter than a 3 m width";
     EXPECT_TRUE(reachesNiche(narrow)) << "a 1.9 m spur is longer than a 1 m width";
+}
+
+TEST(NavMeshPaths, TheQuadsFollowADiagonalPathWhereGridQuadsMakeAStaircase) {
+    Scene scene;
+    const glm::vec2 diagonal = glm::normalize(glm::vec2(1, 1));
+    addCorridor(scene, {10, 10}, diagonal, 18, 3);
+    const GeneratedPathNetwork followed = paths(scene, 1.5, 0.75), grid = paths(scene, 1.5, 0.75, false);
+    ASSERT_TRUE(followed.followsPaths) << followed.gridReason;
+    EXPECT_FALSE(grid.followsPaths);
+    const NavMesh along = NavMesh::fromRaw(followed.navmesh.mesh, "followed"), staircase = NavMesh::fromRaw(grid.navmesh.mesh, "grid");
+    EXPECT_GT(alignedFraction(along, diagonal), 0.8);
+    EXPECT_LT(alignedFraction(staircase, diagonal), 0.05);
+    // Two quads across 1.5 m, each about 0.75 m long: the strip's area is the path's, about 1.5 m x its length
+    // (the skeleton's, less what the ends' pruning took).
+    EXPECT_NEAR(along.walkableArea(), 1.5 * followed.skeletonLength, 0.2 * 1.5 * followed.skeletonLength);
+}
+
+TEST(NavMeshPaths, AJunctionIsAFanOfQuadsSharingTheStripsVerticesWithoutTJunctions) {
+    Scene scene;
+    addCorridor(scene, {10, 2}, {1, 0}, 20, 3);   // z from 0.5 to 3.5
+    addCorridor(scene, {10, 8}, {0, 1}, 9, 3);    // a side corridor from z = 3.5 to 12.5, x from 8.5 to 11.5
+    const GeneratedPathNetwork g = paths(scene, 1.5, 0.75);
+    ASSERT_TRUE(g.followsPaths) << g.gridReason;
+    const NavMesh mesh = NavMesh::fromRaw(g.navmesh.mesh, "junction");
+    // One piece through shared edges.
+    std::vector<char> seen(mesh.faceCount(), 0);
+    std::vector<int> stack{0};
+    seen[0] = 1;
+    size_t reached = 1;
+    while (!stack.empty()) {
+        const int f = stack.back();
+        stack.pop_back();
+        for (const int n : mesh.faceNeighbours(f))
+            if (!seen[size_t(n)]) seen[size_t(n)] = 1, ++reached, stack.push_back(n);
+    }
+    EXPECT_EQ(reached, mesh.faceCount());
+    // No vertex lies inside an edge it does not end (a T-junction would leave a crack the folding can open).
+    for (size_t f = 0; f < mesh.faceCount(); ++f) {
+        const auto q = mesh.faceVertices(int(f));
+        for (size_t k = 0; k < 4; ++k) {
+            const glm::dvec2 a = mesh.vertex(q[k]), b = mesh.vertex(q[(k + 1) % 4]);
+            for (size_t v = 0; v < mesh.vertexCount(); ++v) {
+                if (int(v) == q[k] || int(v) == q[(k + 1) % 4]) continue;
+                const glm::dvec2 p = mesh.vertex(int(v)), d = b - a;
+                const double u = glm::dot(p - a, d) / glm::dot(d, d);
+                if (u <= 0.01 || u >= 0.99) continue;
+                EXPECT_GT(glm::length(p - (a + u * d)), 1e-3) << "vertex " << v << " inside an edge of quad " << f;
+            }
+        }
+    }
+    // The side corridor's strip reaches the junction: quads stand in both corridors and where they meet.
+    bool side = false, main = false, meet = false;
+    for (size_t f = 0; f < mesh.faceCount(); ++f) {
+        const glm::dvec2 c = mesh.faceCentroid(int(f));
+        side |= c.y > 7;
+        main |= c.x < 4 || c.x > 16;
+        meet |= std::abs(c.x - 10) < 1 && std::abs(c.y - 2.5) < 1.5;
+    }
+    EXPECT_TRUE(side && main && meet);
 }
 
 TEST(NavMeshPaths, QuadsWiderThanHalfThePathAreRefusedNamingTheScene) {

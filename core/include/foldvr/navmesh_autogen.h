@@ -44,6 +44,9 @@ GeneratedNavMesh generateNavMesh(const Scene& scene, const NavMeshGenerationPara
 // floor, pruned of spurs shorter than the width, widened to the width, as grid quads of parameters.cellSize.
 struct PathNetworkParameters {
     double width = 1.5;  // metres across a path: the paper's corridors are 1-2 m wide [0.3, 10]
+    // Quads that follow the paths (two across, cellSize long, fans at junctions); false, or where they cannot be
+    // built or would leave the walkable floor: grid quads, a staircase where a path runs diagonally.
+    bool followPaths = true;
 };
 
 struct GeneratedPathNetwork {
@@ -51,7 +54,12 @@ struct GeneratedPathNetwork {
     double floorArea = 0.0;       // m^2 of the walkable floor the skeleton was taken from (quad-sized cells)
     double skeletonLength = 0.0;  // metres of skeleton after pruning
     size_t spursPruned = 0;       // spurs shorter than the width removed
+    bool followsPaths = false;    // the quads follow the paths (else grid quads)
+    std::string gridReason;       // why grid quads were used although followPaths was asked for
 };
+
+// What kind of quads a path network has, for the designer: following the paths, or grid quads and why.
+std::string describePathQuads(const GeneratedPathNetwork& network);
 
 // The same sampling as generateNavMesh at a third of the quad size, so the skeleton runs through the floor's
 // middle to a third of a quad. Throws InputError(sourceName, ...) as generateNavMesh does, and when the quads are

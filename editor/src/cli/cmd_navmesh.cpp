@@ -15,16 +15,18 @@ namespace {
 
 const char* kHelp =
     "usage: foldvr navmesh SCENE --out F.obj [--cell M] [--eye-height M] [--clearance M] [--max-slope DEG]\n"
-    "                      [--step M] [--floor Y] [--paths [--width M]]\n"
+    "                      [--step M] [--floor Y] [--paths [--width M] [--grid]]\n"
     "  Generates a quad navigation mesh over the scene's walkable floor: a grid of --cell metre quads (default 1)\n"
     "  kept where an upward-facing surface no steeper than --max-slope (default 30) lies within --step (default\n"
     "  0.25 m) of the floor height with --clearance (default 2 m, at least --eye-height, default 1.6) of head room,\n"
     "  the largest connected piece. The floor height is --floor, or the level where most cells stand under a\n"
     "  ceiling. The result is validated like any navigation mesh and written atomically.\n"
     "  --paths generates a path network instead: the skeleton of the walkable floor (sampled at a third of the\n"
-    "  cell), pruned of spurs shorter than --width (default 1.5 m), widened to --width, as quads of --cell metres\n"
-    "  (default and most: half the width). Whole floors cannot be folded into a small room without shrinking\n"
-    "  every step; paths can (docs/method.md \"Path networks\").\n";
+    "  cell), pruned of spurs shorter than --width (default 1.5 m), as strips two quads across that follow the\n"
+    "  paths, --cell metres long (default and most: half the width), with a fan of quads at each junction; where\n"
+    "  such strips cannot be built, or with --grid, grid quads of --cell metres within half the width of the\n"
+    "  skeleton (a staircase where a path runs diagonally); the output says which. Whole floors cannot be folded\n"
+    "  into a small room without shrinking every step; paths can (docs/method.md \"Path networks\").\n";
 
 class NavMeshConsole : public ConsoleContext {
 public:
@@ -42,7 +44,8 @@ private:
 
 int runNavMesh(int argc, char** argv) {
     Arguments args(argc, argv, 1, {{"help", false}, {"out", true}, {"cell", true}, {"eye-height", true},
-                                   {"clearance", true}, {"max-slope", true}, {"step", true}, {"floor", true}, {"paths", false}, {"width", true}});
+                                   {"clearance", true}, {"max-slope", true}, {"step", true}, {"floor", true}, {"paths", false}, {"width", true},
+                                   {"grid", false}});
     if (args.flag("help")) {
         std::fputs(kHelp, stdout);
         return 0;
@@ -60,6 +63,8 @@ int runNavMesh(int argc, char** argv) {
     PathNetworkParameters pathParameters;
     pathParameters.width = args.number("width").value_or(pathParameters.width);
     if (!paths && args.value("width")) throw UsageError("--width is for --paths");
+    if (!paths && args.flag("grid")) throw UsageError("--grid is for --paths");
+    pathParameters.followPaths = !args.flag("grid");
     if (paths) p.cellSize = args.number("cell").value_or(0.5 * pathParameters.width);
     NavMeshConsole context;
     GltfLoadOptions geometryOnly;
@@ -75,6 +80,7 @@ int runNavMesh(int argc, char** argv) {
                     "shorter than %.2f m; paths %.2f m wide: %zu quads, %.1f m^2; wrote %s\n",
                     network.navmesh.floorHeight, network.floorArea, p.cellSize, network.skeletonLength,
                     network.spursPruned, pathParameters.width, pathParameters.width, network.navmesh.keptCells, mesh.walkableArea(), out.c_str());
+        std::printf("%s\n", describePathQuads(network).c_str());
         return 0;
     }
     const GeneratedNavMesh generated = generateNavMesh(scene, p, scenePath, context);

@@ -42,9 +42,9 @@ void GeneratePopup::draw(const Scene& scene, const std::string& sceneName, NavMe
                 char line[256];
                 std::snprintf(line, sizeof line,
                               "generated %zu quads along %.1f m of %.2f m wide paths (Ctrl+Z restores the previous mesh); "
-                              "fold.keep_walking_length folds them keeping length",
+                              "fold.keep_walking_length folds them keeping length; ",
                               g.navmesh.keptCells, g.skeletonLength, paths.width);
-                log_(line);
+                log_(std::string(line) + describePathQuads(g));
                 ImGui::CloseCurrentPopup();
                 ImGui::EndPopup();
                 return;
