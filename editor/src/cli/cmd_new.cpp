@@ -21,7 +21,8 @@ int runNew(int argc, char** argv) {
                    "  from the scene's walkable floor (as foldvr navmesh does, default parameters) into\n"
                    "  PROJECT_STEM.navmesh.obj beside the project. --force overwrites PROJECT (and that mesh).\n"
                    "  --paths [--width M] generates a path network instead (foldvr navmesh --paths; default width 1.5 m,\n"
-                   "  quads of half the width) and sets fold.keep_walking_length, so the project folds isometrically.\n",
+                   "  quads of half the width) and sets fold.keep_walking_length, so the project folds isometrically.\n"
+                   "  Narrower paths keep more walking length in a small room (docs/evaluation.md \"How wide a path\").\n",
                    stdout);
         return 0;
     }
@@ -34,7 +35,7 @@ int runNew(int argc, char** argv) {
             throw UsageError("--space: " + e.problem());
         }
     }
-    ConsoleContext context;
+    ConsoleContext context(true);  // what was generated, and how (the quads of a path network), is worth reading
     const auto navmesh = args.value("navmesh");
     const bool paths = args.flag("paths");
     if (navmesh && paths) throw UsageError("--paths generates the navigation mesh: leave out --navmesh");
