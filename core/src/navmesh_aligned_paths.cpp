@@ -132,7 +132,7 @@ SkeletonGraph contracted(SkeletonGraph g, double minLength) {
 }  // namespace
 
 bool alignedPathQuads(const SkeletonGraph& skeleton, double width, double quadLength, double floorHeight,
-                      RawPolygonMesh& mesh, std::string& problem) {
+                      RawPolygonMesh& mesh, std::string& problem, const AlignedPathOptions& options) {
     mesh = {};
     // A fan reaches about half the width into each of its edges: an edge needs that at both ends, and a quarter quad.
     const SkeletonGraph graph = contracted(skeleton, width + 0.25 * quadLength);
@@ -144,7 +144,7 @@ bool alignedPathQuads(const SkeletonGraph& skeleton, double width, double quadLe
     };
     std::vector<std::array<int, 4>> quads;  // counter-clockwise in (x, z) while building
     std::vector<Polyline> lines;
-    for (const auto& e : graph.edges) lines.push_back(straightEnds(graph, e, width));
+    for (const auto& e : graph.edges) lines.push_back(options.skeletonEnds ? straightEnds(graph, e, width) : Polyline(e.points, e.halfWidth));
 
     // The arms of every node, by angle.
     std::vector<std::vector<Arm>> arms(graph.nodes.size());
@@ -173,7 +173,8 @@ bool alignedPathQuads(const SkeletonGraph& skeleton, double width, double quadLe
             const Polyline& l = lines[a[0].edge];
             const glm::dvec2 t = a[0].atFrom ? l.tangent(0.0) : -l.tangent(l.length());
             const double floorHalf = l.halfWidthAt(a[0].atFrom ? 0.0 : l.length()) - 0.25 * quadLength;
-            const double h = std::clamp(floorHalf, 0.25 * width, half), beyond = std::clamp(floorHalf, 0.0, half);
+            const double h = std::clamp(floorHalf, 0.25 * width, half);
+            const double beyond = options.skeletonEnds ? std::clamp(floorHalf, 0.0, half) : 0.0;
             const glm::dvec2 end = c - beyond * t;
             a[0].middle = vertex(end);
             a[0].right = vertex(end - h * left(t));

@@ -9,9 +9,15 @@
 
 namespace foldvr {
 
+struct AlignedPathOptions {
+    // A skeleton from thinning stops about the floor's half-width short of a dead end's wall and curls there: go on
+    // past it by up to half the width, and run its last two widths straight. Off for a path a designer drew.
+    bool skeletonEnds = true;
+};
+
 // Returns false with `problem` set when the graph cannot be meshed so (edges shorter between two junctions than the
 // junctions need, a fan quad that is not convex, strips that cross); the quads are counter-clockwise seen from +Y.
 bool alignedPathQuads(const SkeletonGraph& graph, double width, double quadLength, double floorHeight,
-                      RawPolygonMesh& mesh, std::string& problem);
+                      RawPolygonMesh& mesh, std::string& problem, const AlignedPathOptions& options = {});
 
 }  // namespace foldvr
