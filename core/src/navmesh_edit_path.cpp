@@ -70,27 +70,45 @@ std::optional<Joint> jointNear(const RawPolygonMesh& mesh, glm::dvec2 end, doubl
     return best;
 }
 
-// The polyline with every corner rounded by a circular arc of `radius` (less where the segments beside it are too
-// short for it), so that the strip's inner side does not fold over in a turn (its quads need a radius of more
-// than half the width).
-std::vector<glm::dvec2> rounded(const std::vector<glm::dvec2>& p, double radius) {
-    std::vector<glm::dvec2> out{p.front()};
-    for (size_t i = 1; i + 1 < p.size(); ++i) {
+// The polyline with every corner rounded by a circular arc of `radius`, less where the segments beside it are too
+// short (two corners share a segment's length, a corner next to an end has all of it), so that the strip's inner
+// side does not fold over in a turn. Throws EditError where a turn gets a radius under half the width.
+std::vector<glm::dvec2> rounded(const std::vector<glm::dvec2>& p, double radius, double width) {
+    const size_t n = p.size();
+    std::vector<double> turn(n, 0.0), tangent(n, 0.0);
+    for (size_t i = 1; i + 1 < n; ++i) {
         const glm::dvec2 a = glm::normalize(p[i] - p[i - 1]), b = glm::normalize(p[i + 1] - p[i]);
-        const double turn = std::acos(std::clamp(glm::dot(a, b), -1.0, 1.0));
-        if (turn < 1e-3) {
+        turn[i] = std::acos(std::clamp(glm::dot(a, b), -1.0, 1.0));
+        tangent[i] = turn[i] < 1e-3 ? 0.0 : radius * std::tan(0.5 * turn[i]);
+    }
+    for (size_t i = 0; i + 1 < n; ++i) {
+        const double length = glm::length(p[i + 1] - p[i]), used = tangent[i] + tangent[i + 1];
+        if (used > length) {
+            const double scale = length / used;
+            tangent[i] *= scale;
+            tangent[i + 1] *= scale;
+        }
+    }
+    std::vector<glm::dvec2> out{p.front()};
+    for (size_t i = 1; i + 1 < n; ++i) {
+        if (tangent[i] <= 0.0) {
             out.push_back(p[i]);
             continue;
         }
-        const double room = 0.5 * std::min(glm::length(p[i] - p[i - 1]), glm::length(p[i + 1] - p[i]));
-        const double tangent = std::min(radius * std::tan(0.5 * turn), room);
-        const double r = tangent / std::tan(0.5 * turn);
-        const glm::dvec2 start = p[i] - tangent * a;
+        const glm::dvec2 a = glm::normalize(p[i] - p[i - 1]), b = glm::normalize(p[i + 1] - p[i]);
+        const double r = tangent[i] / std::tan(0.5 * turn[i]);
+        if (r < 0.55 * width) {
+            std::ostringstream m;
+            m << "the turn at (" << p[i].x << ", " << p[i].y << ") is too tight for a " << width
+              << " m path: place the nodes beside it farther apart";
+            throw EditError(m.str());
+        }
+        const glm::dvec2 start = p[i] - tangent[i] * a;
         const double side = a.x * b.y - a.y * b.x > 0.0 ? 1.0 : -1.0;
         const glm::dvec2 centre = start + side * r * glm::dvec2(-a.y, a.x);
-        const int pieces = std::max(2, int(std::ceil(turn * r / kPolylineStep)));
+        const int pieces = std::max(2, int(std::ceil(turn[i] * r / kPolylineStep)));
         for (int k = 0; k <= pieces; ++k) {
-            const double angle = side * turn * double(k) / pieces;
+            const double angle = side * turn[i] * double(k) / pieces;
             const glm::dvec2 from = start - centre;
             out.push_back(centre + glm::dvec2(std::cos(angle) * from.x - std::sin(angle) * from.y,
                                               std::sin(angle) * from.x + std::cos(angle) * from.y));
@@ -140,12 +158,15 @@ public:
             if (!joints[size_t(end)]) continue;
             const Joint& j = *joints[size_t(end)];
             const glm::dvec2 m = top(mesh.vertices[size_t(j.middle)]), out = m + quadLength_ * j.outward;
+            // Straight out for a quad, unless the next node already lies that way.
+            const glm::dvec2 next = end == 0 ? line[1] : line[line.size() - 2];
+            const bool straight = glm::dot(glm::normalize(next - m), j.outward) > std::cos(10.0 * M_PI / 180.0);
             if (end == 0) {
                 line.front() = m;
-                if (line.size() < 2 || glm::length(line[1] - m) > quadLength_) line.insert(line.begin() + 1, out);
+                if (!straight && glm::length(line[1] - m) > quadLength_) line.insert(line.begin() + 1, out);
             } else {
                 line.back() = m;
-                if (glm::length(line[line.size() - 2] - m) > quadLength_) line.insert(line.end() - 1, out);
+                if (!straight && glm::length(line[line.size() - 2] - m) > quadLength_) line.insert(line.end() - 1, out);
             }
         }
         SkeletonGraph graph;
@@ -154,7 +175,7 @@ public:
         edge.from = 0;
         edge.to = 1;
         // Turns at a radius of 0.6 widths: the inner side's quads keep a fifth of their length.
-        edge.points = densified(rounded(line, 0.6 * width_));
+        edge.points = densified(rounded(line, 0.6 * width_, width_));
         // The strip builder narrows to the floor a quarter quad inside it: the floor here is the path itself.
         edge.halfWidth.assign(edge.points.size(), 0.5 * width_ + 0.25 * quadLength_);
         for (auto& n : graph.nodes) n.halfWidth = 0.5 * width_ + 0.25 * quadLength_;

@@ -308,6 +308,7 @@ int differingPixels(const foldvr::ImageRGBA8& a, const foldvr::ImageRGBA8& b, in
 // session has its own configuration folder, so no saved splits move them).
 constexpr int rectangleToolX = 853, toolbarY = 56;   // Top view toolbar (below the menu bar): Rectangle
 constexpr int extrudeToolX = 945;                    // ... and Extrude
+constexpr int pathToolX = 1160;                      // ... and Path
 constexpr int leftBoundaryX = 775, leftBoundaryY = 500;  // the mesh's straight left edge, lower top view
 constexpr int runButtonX = 357, runButtonY = 483;    // Folding, the dock's first tab: Run
 constexpr int layerComboX = 788, layerComboY = 665;  // Layers, under the top view: the layer combo (f: 42 px below)
@@ -410,6 +411,48 @@ TEST(EditorSession, AQuadSavedWithCtrlSReachesTheNavigationMesh) {
     int n = 0;
     for (double settle : {0.3, 0.6, 1.2}) {
         failure = extrudeAndSave(xvfb.display(), folder / ("try" + std::to_string(++n)), settle);
+        if (failure.empty()) break;
+        std::printf("try %d (inputs held %.2f s): %s\n", n, settle, failure.c_str());
+    }
+    EXPECT_EQ(failure, "");
+}
+
+// One try of drawing a path with the Path tool from the mesh's left boundary onto the bare floor beside it and
+// saving: "" when it worked, else what went wrong.
+static std::string drawPathAndSave(const std::string& display, const fs::path& folder, double settle) {
+    const fs::path project = copySample(folder);
+    const fs::path navmesh = project.parent_path() / "navmesh.obj";
+    const size_t quadsBefore = foldvr::NavMesh::load(navmesh.string()).faceCount();
+    Session session(display, folder);
+    session.settle = settle;
+    if (!session.open(project.string(), (folder / "session.png").string())) return "no editor window: " + session.output();
+    // Three nodes: on the boundary, 30 pixels (about 2.5 m) left of it, and 40 pixels up from there; Enter makes it.
+    if (!session.click(pathToolX, toolbarY) || !session.click(leftBoundaryX, leftBoundaryY) ||
+        !session.click(leftBoundaryX - 30, leftBoundaryY) || !session.click(leftBoundaryX - 30, leftBoundaryY - 40) ||
+        !session.keys("Return") || !session.waitForTitle(dirtyTitle, 3))
+        return "no path was drawn: " + session.title();
+    if (!session.keys("ctrl+s") || !session.waitForTitle(cleanTitle, 3)) return "Ctrl+S did not save: " + session.title();
+    if (session.finish() != std::optional<int>(0)) return "the editor did not quit on F12: " + session.output();
+    try {
+        // Loading validates it: the strip joined the mesh without overlapping it.
+        const foldvr::NavMesh mesh = foldvr::NavMesh::load(navmesh.string());
+        if (mesh.faceCount() < quadsBefore + 4)
+            return "the saved mesh has " + std::to_string(mesh.faceCount()) + " quads, " + std::to_string(quadsBefore) + " before";
+    } catch (const std::exception& e) {
+        return std::string("the saved mesh does not load: ") + e.what();
+    }
+    return "";
+}
+
+// The Path tool: three clicks and Enter give a strip of quads joined to the mesh, saved with Ctrl+S (tried up to
+// three times, on fresh copies and with inputs held longer, as the other drawing sessions).
+TEST(EditorSession, APathDrawnWithThePathToolJoinsTheMeshAndIsSaved) {
+    const fs::path folder = foldvr::test::scratchDir();
+    START_PRIVATE_XVFB(folder, xvfb);
+    std::string failure;
+    int n = 0;
+    for (double settle : {0.3, 0.6, 1.2}) {
+        failure = drawPathAndSave(xvfb.display(), folder / ("try" + std::to_string(++n)), settle);
         if (failure.empty()) break;
         std::printf("try %d (inputs held %.2f s): %s\n", n, settle, failure.c_str());
     }

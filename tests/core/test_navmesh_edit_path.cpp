@@ -90,6 +90,13 @@ TEST(NavMeshEditPath, APathOverTheMeshIsRefusedAndTheMeshKept) {
     EXPECT_THROW(doc.execute(addPath({{0, 0}}, 1.5, 0.75)), EditError);
     EXPECT_THROW(doc.execute(addPath({{0, 5}, {4, 5}}, 0.1, 0.05)), EditError);   // narrower than a person
     EXPECT_THROW(doc.execute(addPath({{0, 5}, {4, 5}}, 1.5, 1.0)), EditError);    // quads wider than half the path
+    // A U-turn whose nodes are 0.5 m apart cannot be rounded wide enough for 1.5 m.
+    try {
+        doc.execute(addPath({{0, 5}, {4, 5}, {4, 5.5}, {0, 5.5}}, 1.5, 0.75));
+        FAIL() << "a turn tighter than the path is wide";
+    } catch (const EditError& e) {
+        EXPECT_NE(std::string(e.what()).find("too tight"), std::string::npos) << e.what();
+    }
 }
 
 }  // namespace

@@ -249,8 +249,8 @@ void TopViewPanel::sanitiseSelection(const NavMeshDocument& doc) {
 }
 
 void TopViewPanel::drawToolbar(NavMeshDocument& doc) {
-    static const char* names[] = {"Select", "Quad", "Rectangle", "Extrude", "Split", "Weld", "Space"};
-    for (int t = 0; t < 7; ++t) {
+    static const char* names[] = {"Select", "Quad", "Rectangle", "Extrude", "Split", "Weld", "Path", "Space"};
+    for (int t = 0; t < 8; ++t) {
         if (t) ImGui::SameLine();
         if (ImGui::RadioButton(names[t], tool_ == Tool(t))) {
             tool_ = Tool(t);
@@ -258,16 +258,22 @@ void TopViewPanel::drawToolbar(NavMeshDocument& doc) {
             rectangleStart_.reset();
             extruding_.reset();
             weldFirst_ = -1;
+            path_.clear();
             spaceDrag_.reset();
         }
-        if (t == 6 && ImGui::IsItemHovered()) ImGui::SetTooltip("drag inside P to move it, a corner to resize it");
+        if (Tool(t) == Tool::Space && ImGui::IsItemHovered()) ImGui::SetTooltip("drag inside P to move it, a corner to resize it");
     }
-    ImGui::SameLine();
+    // The second line: the settings, then the mesh's validity (the tools take the first line's width).
     ImGui::Checkbox("Snap", &snap_.toGrid);
     snap_.toVertices = snap_.toGrid;
     ImGui::SameLine();
     ImGui::SetNextItemWidth(70);
     if (ImGui::InputDouble("grid m", &snap_.gridSize, 0, 0, "%.2f")) snap_.gridSize = std::clamp(snap_.gridSize, 0.01, 100.0);
+    if (tool_ == Tool::Path) {
+        ImGui::SameLine();
+        path_.drawSettings();
+    }
+    ImGui::SameLine();
     const NavMeshReport& report = doc.report();
     if (report.ok())
         ImGui::TextColored(ImVec4(0.5f, 0.9f, 0.5f, 1), "Valid: %zu quads", doc.mesh().faces.size());
@@ -302,6 +308,7 @@ void TopViewPanel::handleTool(NavMeshDocument& doc) {
         dragging_ = false;
         weldFirst_ = -1;
         boxStart_.reset();
+        path_.clear();
     }
     if (ImGui::IsWindowFocused() && !io.WantTextInput && keyPressed(ImGuiKey_Delete) && !selectedFaces_.empty()) {
         run(doc, deleteFaces(selectedFaces_));
@@ -386,6 +393,16 @@ void TopViewPanel::handleTool(NavMeshDocument& doc) {
             }
         }
         break;
+    case Tool::Path: {
+        if (pressed) path_.addNode(snapped(doc, mouse));
+        const bool finish = (hovered && ImGui::IsMouseDoubleClicked(ImGuiMouseButton_Left)) ||
+                            (ImGui::IsWindowFocused() && !io.WantTextInput &&
+                             (keyPressed(ImGuiKey_Enter) || keyPressed(ImGuiKey_KeyPadEnter)));
+        if (ImGui::IsWindowFocused() && !io.WantTextInput && keyPressed(ImGuiKey_Backspace)) path_.removeLastNode();
+        if (finish)
+            if (std::unique_ptr<EditCommand> command = path_.finish()) run(doc, std::move(command));
+        break;
+    }
     case Tool::Rectangle:
         if (pressed) rectangleStart_ = snapped(doc, mouse);
         if (rectangleStart_ && released) {
@@ -551,6 +568,8 @@ void TopViewPanel::drawScene(const NavMeshDocument& doc, const PhysicalSpace& sp
         list->AddPolyline(points.data(), int(points.size()), previewColour, ImDrawFlags_None, 2.0f);
         for (const ImVec2& p : points) list->AddCircleFilled(p, 3.0f, previewColour);
     }
+    if (tool_ == Tool::Path && (!path_.nodes().empty() || hovered))
+        path_.drawPreview(list, [&](glm::dvec2 p) { return toScreen(p); }, pixelsPerMetre_, snapped(doc, mouse));
     if (tool_ == Tool::Rectangle && rectangleStart_)
         list->AddRect(toScreen(*rectangleStart_), toScreen(snapped(doc, mouse)), previewColour, 0, 0, 2.0f);
     if ((tool_ == Tool::Extrude || tool_ == Tool::Split) && hovered && !extruding_) {

@@ -13,12 +13,13 @@
 #include "foldvr/navmesh_edit.h"
 #include "foldvr/physical_space.h"
 #include "gui/canvas_cache.h"
+#include "gui/path_tool.h"
 
 namespace foldvr::gui {
 
 class TopViewPanel {
 public:
-    enum class Tool { Select, Quad, Rectangle, Extrude, Split, Weld, Space };
+    enum class Tool { Select, Quad, Rectangle, Extrude, Split, Weld, Path, Space };
 
     // Errors of refused edits go here (the log panel).
     explicit TopViewPanel(std::function<void(const std::string&)> log) : log_(std::move(log)) {}
@@ -107,6 +108,7 @@ private:
     std::optional<glm::dvec2> rectangleStart_; // Rectangle tool
     std::optional<EdgePick> extruding_;        // Extrude tool
     int weldFirst_ = -1;                       // Weld tool: the vertex that goes
+    PathTool path_;                            // Path tool: its nodes and width
     std::optional<ImVec2> boxStart_;           // Select tool: a box selection's first corner (screen)
     enum class Transform { None, Grab, Rotate, Scale };
     Transform transform_ = Transform::None;

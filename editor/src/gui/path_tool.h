@@ -1,0 +1,38 @@
+#pragma once
+// The top view's Path tool (docs/editor.md "Navigation-mesh tools"): click the nodes of a polyline, Enter or a double
+// click makes it a strip of quads two across (navmesh_edit.h addPath, one undoable edit), Backspace takes the last
+// node back, Esc drops them all. The strip's width is the tool's own setting; its quads are half as long.
+#include <functional>
+#include <memory>
+#include <vector>
+
+#include <glm/vec2.hpp>
+#include <imgui.h>
+
+#include "foldvr/navmesh_edit.h"
+
+namespace foldvr::gui {
+
+class PathTool {
+public:
+    double width = 1.5;  // metres, [0.3, 10]
+
+    void addNode(glm::dvec2 p) { nodes_.push_back(p); }
+    void removeLastNode() {
+        if (!nodes_.empty()) nodes_.pop_back();
+    }
+    void clear() { nodes_.clear(); }
+    const std::vector<glm::dvec2>& nodes() const { return nodes_; }
+    // The command for the nodes so far (and clears them), or null with fewer than two.
+    std::unique_ptr<EditCommand> finish();
+    // The toolbar's width field.
+    void drawSettings();
+    // The polyline drawn so far to `pointer`, as wide as the strip will be, onto `list`.
+    void drawPreview(ImDrawList* list, const std::function<ImVec2(glm::dvec2)>& toScreen, double pixelsPerMetre,
+                     glm::dvec2 pointer) const;
+
+private:
+    std::vector<glm::dvec2> nodes_;
+};
+
+}  // namespace foldvr::gui
