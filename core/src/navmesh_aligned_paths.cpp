@@ -231,22 +231,35 @@ bool alignedPathQuads(const SkeletonGraph& skeleton, double width, double quadLe
             return false;
         }
         const int pieces = std::max(1, int(std::lround((s1 - s0) / quadLength)));
-        std::array<int, 3> previous{first.right, first.middle, first.leftSide};
-        for (int k = 1; k <= pieces; ++k) {
-            std::array<int, 3> next;
-            if (k == pieces) {
-                // Seen outward from the far node the sides swap.
-                next = {last.leftSide, last.middle, last.right};
-            } else {
-                const double s = s0 + (s1 - s0) * k / pieces;
-                const glm::dvec2 p = l.at(s), n = left(l.tangent(s));
-                // Narrower where the floor is: the strip stays a quarter quad inside it.
-                const double h = std::clamp(l.halfWidthAt(s) - 0.25 * quadLength, 0.25 * width, half);
-                next = {vertex(p - h * n), vertex(p), vertex(p + h * n)};
-            }
-            quads.push_back({previous[0], next[0], next[1], previous[1]});
-            quads.push_back({previous[1], next[1], next[2], previous[2]});
-            previous = next;
+        std::vector<std::array<int, 3>> sections{{first.right, first.middle, first.leftSide}};
+        for (int k = 1; k < pieces; ++k) {
+            const double s = s0 + (s1 - s0) * k / pieces;
+            const glm::dvec2 p = l.at(s), n = left(l.tangent(s));
+            // Narrower where the floor is: the strip stays a quarter quad inside it.
+            const double h = std::clamp(l.halfWidthAt(s) - 0.25 * quadLength, 0.25 * width, half);
+            sections.push_back({vertex(p - h * n), vertex(p), vertex(p + h * n)});
+        }
+        // Seen outward from the far node the sides swap.
+        sections.push_back({last.leftSide, last.middle, last.right});
+        // A junction's cross-section is skewed (its sides end where the neighbouring arms' do), and a path may bend
+        // more tightly than half its width for a moment: where the quads between the last cross-section kept and
+        // the next would not be convex, the next one goes, and the quads reach to the one after it.
+        const auto convexBetween = [&](const std::array<int, 3>& a, const std::array<int, 3>& b) {
+            const auto corners = [&](int i0, int i1, int i2, int i3) {
+                return std::array<glm::dvec2, 4>{v2[size_t(i0)], v2[size_t(i1)], v2[size_t(i2)], v2[size_t(i3)]};
+            };
+            return strictlyConvex(corners(a[0], b[0], b[1], a[1])) && strictlyConvex(corners(a[1], b[1], b[2], a[2]));
+        };
+        std::vector<std::array<int, 3>> kept{sections.front()};
+        for (size_t k = 1; k + 1 < sections.size(); ++k)
+            if (convexBetween(kept.back(), sections[k])) kept.push_back(sections[k]);
+        kept.push_back(sections.back());
+        while (kept.size() > 2 && !convexBetween(kept[kept.size() - 2], kept.back())) kept.erase(kept.end() - 2);
+        for (size_t k = 1; k < kept.size(); ++k) {
+            const auto& a = kept[k - 1];
+            const auto& b = kept[k];
+            quads.push_back({a[0], b[0], b[1], a[1]});
+            quads.push_back({a[1], b[1], b[2], a[2]});
         }
     }
     for (const auto& q : quads) {
@@ -259,9 +272,17 @@ bool alignedPathQuads(const SkeletonGraph& skeleton, double width, double quadLe
             return false;
         }
     }
-    for (const glm::dvec2& p : v2) mesh.vertices.push_back({p.x, floorHeight, p.y});
+    // Only the vertices the quads use (a cross-section left out leaves its own), in order.
+    std::vector<int> index(v2.size(), -1);
+    for (const auto& q : quads)
+        for (const int v : q) index[size_t(v)] = 0;
+    for (size_t v = 0; v < v2.size(); ++v)
+        if (index[v] == 0) {
+            index[v] = int(mesh.vertices.size());
+            mesh.vertices.push_back({v2[v].x, floorHeight, v2[v].y});
+        }
     // Counter-clockwise seen from +Y is clockwise in (x, z): reversed.
-    for (const auto& q : quads) mesh.faces.push_back({q[3], q[2], q[1], q[0]});
+    for (const auto& q : quads) mesh.faces.push_back({index[size_t(q[3])], index[size_t(q[2])], index[size_t(q[1])], index[size_t(q[0])]});
     return true;
 }
 
