@@ -130,6 +130,20 @@ void checkParameters(const NavMeshGenerationParameters& p, const std::string& so
 
 }  // namespace
 
+std::vector<char> standsOnFloor(const Scene& scene, const std::vector<glm::dvec2>& points, double floorHeight,
+                                const NavMeshGenerationParameters& parameters) {
+    checkParameters(parameters, "");
+    const VerticalProbe probe(scene, parameters.maxSlopeDegrees);
+    std::vector<char> out(points.size(), 0);
+    if (probe.empty()) return out;
+    for (size_t i = 0; i < points.size(); ++i) {
+        const std::vector<Standing> heights = standingHeights(probe.surfacesAt(points[i].x, points[i].y), parameters.headClearance);
+        out[i] = std::any_of(heights.begin(), heights.end(),
+                             [&](const Standing& h) { return std::abs(h.height - floorHeight) <= parameters.stepTolerance; });
+    }
+    return out;
+}
+
 namespace navmesh_grid {
 
 WalkableGrid sampleWalkableGrid(const Scene& scene, const NavMeshGenerationParameters& parameters,

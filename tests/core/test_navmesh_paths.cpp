@@ -189,6 +189,20 @@ TEST(NavMeshPaths, AJunctionIsAFanOfQuadsSharingTheStripsVerticesWithoutTJunctio
     EXPECT_TRUE(side && main && meet);
 }
 
+TEST(NavMeshPaths, APointOnAnObstacleOrOffTheFloorIsNotStoodOn) {
+    Scene scene = hall(12, 12);
+    addBox(scene, {4, 0, 4}, {8, 3, 8});  // a pillar
+    addBox(scene, {1, 0, 9}, {2, 0.8f, 10});  // a crate, 0.8 m high
+    const std::vector<char> stands = standsOnFloor(scene, {{2, 2}, {6, 6}, {1.5, 9.5}, {20, 20}, {10, 10}}, 0.0, {});
+    ASSERT_EQ(stands.size(), 5u);
+    EXPECT_TRUE(stands[0]);   // the floor
+    EXPECT_FALSE(stands[1]);  // inside the pillar
+    EXPECT_FALSE(stands[2]);  // on the crate: 0.8 m above the floor, more than a step
+    EXPECT_FALSE(stands[3]);  // outside the hall
+    EXPECT_TRUE(stands[4]);
+    EXPECT_FALSE(standsOnFloor(scene, {{2, 2}}, 1.0, {})[0]);  // a floor a metre lower than asked for
+}
+
 TEST(NavMeshPaths, QuadsWiderThanHalfThePathAreRefusedNamingTheScene) {
     const Scene scene = hall(10, 4);
     try {

@@ -58,6 +58,12 @@ struct GeneratedPathNetwork {
     std::string gridReason;       // why grid quads were used although followPaths was asked for
 };
 
+// For each top-view point, whether a visitor can stand there at `floorHeight` (within parameters.stepTolerance, with
+// parameters.headClearance free above), as the generators sample the floor. What the Path tool checks under a path
+// drawn by hand (a wall, a crate or a drop under it). Throws InputError for parameters out of range.
+std::vector<char> standsOnFloor(const Scene& scene, const std::vector<glm::dvec2>& points, double floorHeight,
+                                const NavMeshGenerationParameters& parameters);
+
 // What kind of quads a path network has, for the designer: following the paths, or grid quads and why.
 std::string describePathQuads(const GeneratedPathNetwork& network);
 

@@ -484,6 +484,7 @@ int runEditorApp(const EditorOptions& options) {
                     if (const glm::dvec3* v = w.viewLayers.viewpoint()) markers.push_back({{v->x, v->z}, IM_COL32(255, 210, 60, 255), "viewpoint"});
                     w.topView.setMarkers(std::move(markers));
                     w.topView.setOverlapFaces(doc->showOverlaps ? doc->nearOverlapFaces : std::vector<int>{});
+                    w.topView.setFloorCheck(floorCheckOver(doc->scene));
                     w.topView.draw(doc->navmesh, doc->project.space);
                     if (doc->topView) {
                         placeNextWindow(tiles.layers);

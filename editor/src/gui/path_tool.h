@@ -11,7 +11,16 @@
 
 #include "foldvr/navmesh_edit.h"
 
+namespace foldvr {
+struct Scene;
+}
+
 namespace foldvr::gui {
+
+// Which faces of `mesh` from `firstNewFace` on do not stand on `scene`'s walkable floor at the mesh's height: their
+// centre, or a corner pulled a quarter toward it, where no visitor can stand (default generator parameters), as the
+// path-network generator checks its quads. `scene` must outlive the returned function.
+std::function<std::vector<int>(const RawPolygonMesh&, size_t)> floorCheckOver(const Scene& scene);
 
 class PathTool {
 public:

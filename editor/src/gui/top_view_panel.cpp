@@ -241,6 +241,19 @@ void TopViewPanel::run(NavMeshDocument& doc, std::unique_ptr<EditCommand> comman
     sanitiseSelection(doc);
 }
 
+void TopViewPanel::flagOffFloor(const NavMeshDocument& doc, size_t firstNewFace) {
+    try {
+        offFloorFaces_ = floorCheck_(doc.mesh(), firstNewFace);
+    } catch (const Error& e) {
+        log_(std::string("the floor under the path could not be checked: ") + e.what());
+        return;
+    }
+    offFloorRevision_ = doc.revision();
+    if (offFloorFaces_.empty()) return;
+    log_(std::to_string(offFloorFaces_.size()) + " of the path's " + std::to_string(doc.mesh().faces.size() - firstNewFace) +
+         " quads stand off the walkable floor (marked red): over a wall, a prop or a drop; Ctrl+Z takes the path back");
+}
+
 void TopViewPanel::sanitiseSelection(const NavMeshDocument& doc) {
     const int nv = int(doc.mesh().vertices.size()), nf = int(doc.mesh().faces.size());
     std::erase_if(selectedVertices_, [&](int v) { return v >= nv; });
@@ -400,7 +413,12 @@ void TopViewPanel::handleTool(NavMeshDocument& doc) {
                              (keyPressed(ImGuiKey_Enter) || keyPressed(ImGuiKey_KeyPadEnter)));
         if (ImGui::IsWindowFocused() && !io.WantTextInput && keyPressed(ImGuiKey_Backspace)) path_.removeLastNode();
         if (finish)
-            if (std::unique_ptr<EditCommand> command = path_.finish()) run(doc, std::move(command));
+            if (std::unique_ptr<EditCommand> command = path_.finish()) {
+                const size_t facesBefore = doc.mesh().faces.size();
+                const long long revision = doc.revision();
+                run(doc, std::move(command));
+                if (doc.revision() != revision && floorCheck_) flagOffFloor(doc, facesBefore);
+            }
         break;
     }
     case Tool::Rectangle:
@@ -510,7 +528,8 @@ void TopViewPanel::drawScene(const NavMeshDocument& doc, const PhysicalSpace& sp
     key.add(space.depth).add(space.centre).add(space.rotationDegrees).add(moving);
     key.addAll(selectedVertices_.data(), selectedVertices_.size()).add(int(-1));
     key.addAll(selectedFaces_.data(), selectedFaces_.size()).add(int(-1));
-    key.addAll(overlapFaces_.data(), overlapFaces_.size());
+    key.addAll(overlapFaces_.data(), overlapFaces_.size()).add(int(-1));
+    key.addAll(offFloorFaces_.data(), offFloorFaces_.size()).add(offFloorRevision_);
     if (moving) key.add(dragDelta_).add(ImGui::GetIO().MousePos.x).add(ImGui::GetIO().MousePos.y).add(ImGui::GetIO().KeyAlt);
     canvas_.draw(list, canvasMin_, canvasSize_, key.value(), [&](ImDrawList& canvas) {
         ImDrawList* list = &canvas;
@@ -532,7 +551,8 @@ void TopViewPanel::drawScene(const NavMeshDocument& doc, const PhysicalSpace& sp
             for (int v : mesh.faces[f])
                 if (valid(v)) points.push_back(toScreen(drawnVertex(doc, v)));
             if (points.size() < 3) continue;
-            const bool bad = !issuesByFace()[f].empty();
+            const bool bad = !issuesByFace()[f].empty() ||
+                             (offFloorRevision_ == doc.revision() && std::binary_search(offFloorFaces_.begin(), offFloorFaces_.end(), int(f)));
             const bool selected = contains(selectedFaces_, int(f));
             const bool overlapping = std::binary_search(overlapFaces_.begin(), overlapFaces_.end(), int(f));
             // Concave faces are still filled (as a fan) so the user sees them; they are red anyway.

@@ -38,6 +38,10 @@ public:
     // Faces drawn in the overlap colour (the stored folding's near overlaps: docs/method.md "Walking gain and R*"),
     // ascending; empty: none.
     void setOverlapFaces(std::vector<int> faces) { overlapFaces_ = std::move(faces); }
+    // Which of the faces from `firstNewFace` on do not stand on the scene's walkable floor (navmesh_autogen.h
+    // standsOnFloor); the Path tool asks after each path and marks them until the next edit. Unset: no check.
+    using FloorCheck = std::function<std::vector<int>(const RawPolygonMesh& mesh, size_t firstNewFace)>;
+    void setFloorCheck(FloorCheck check) { floorCheck_ = std::move(check); }
     // Centres the view on lo..hi.
     void frame(glm::dvec2 lo, glm::dvec2 hi);
     void clearSelection();
@@ -77,6 +81,7 @@ private:
     void handleTransformKeys(NavMeshDocument& doc);
     glm::dvec2 transformed(glm::dvec2 p) const;  // p under the transform in progress
     void sanitiseSelection(const NavMeshDocument& doc);
+    void flagOffFloor(const NavMeshDocument& doc, size_t firstNewFace);
 
     std::function<void(const std::string&)> log_;
     // The Space tool's drag: -1 moves P, 0..3 drags that corner (the opposite one stays), from P as it was.
@@ -100,6 +105,9 @@ private:
 
     std::vector<int> selectedVertices_, selectedFaces_;
     std::vector<int> overlapFaces_;
+    FloorCheck floorCheck_;
+    std::vector<int> offFloorFaces_;  // of the last path drawn, ascending
+    long long offFloorRevision_ = -1;  // the document revision they belong to
     // Interaction in progress.
     bool dragging_ = false;        // moving the selection
     glm::dvec2 dragStart_{0.0};    // snapped top-view point where it started
