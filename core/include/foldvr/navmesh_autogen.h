@@ -8,6 +8,7 @@
 #include <limits>
 
 #include "foldvr/navmesh.h"
+#include "foldvr/render_parameters.h"  // kDefaultEyeHeight
 
 namespace foldvr {
 
@@ -16,7 +17,7 @@ struct Scene;
 
 struct NavMeshGenerationParameters {
     double cellSize = 1.0;          // metres, side of each quad: designers draw 1-2 m quads [0.05, 10]
-    double eyeHeight = 1.6;         // metres; the head room must hold the eyes plus headroom above them [0.1, 3]
+    double eyeHeight = kDefaultEyeHeight;         // metres; the head room must hold the eyes plus headroom above them [0.1, 3]
     double headClearance = 2.0;     // metres of free space above the floor (at least eyeHeight) [0.1, 10]
     double maxSlopeDegrees = 30.0;  // steepest walkable surface [0, 89]
     double stepTolerance = 0.25;    // metres a walkable surface may sit above or below the floor height [0, 2]

@@ -11,7 +11,7 @@ namespace foldvr {
 struct BakeParameters {
     double atlasTexelsPerMetre = 10.0;  // texels per metre of surface [1, 200]; at least one texel per triangle
     double viewpointSpacing = 1.0;      // metres between viewpoints on the navigation mesh grid [0.1, 20]
-    double eyeHeight = 1.6;             // metres above the floor [0.1, 3]
+    double eyeHeight = kDefaultEyeHeight;             // metres above the floor [0.1, 3]
     int viewResolution = 256;           // pixels per cube face side [32, 2048]
     // f_v = (w1 S + w2)(w3 E + w4 L + w5 C) + w6 g  (docs/pipeline.md "Step 1" defaults)
     double w1 = 0.6, w2 = 0.4, w3 = 0.7, w4 = 0.4, w5 = 0.4, w6 = 0.4;  // each [0, 10]

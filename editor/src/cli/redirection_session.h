@@ -11,6 +11,7 @@
 #include "foldvr/context.h"
 #include "foldvr/fold_stage.h"
 #include "foldvr/navmesh.h"
+#include "foldvr/parameters.h"
 #include "foldvr/project.h"
 #include "foldvr/redirection.h"
 #include "foldvr/render/gl_context.h"
@@ -27,7 +28,7 @@ struct SessionSettings {
     std::string source;  // the project or package file, for messages
     RenderParameters render;
     WalkParameters walk;
-    double eyeHeight = 1.6;
+    double eyeHeight = kDefaultEyeHeight;
     std::array<glm::dvec2, 4> space{};  // P's corners
 };
 

@@ -39,7 +39,7 @@ inline constexpr std::uint64_t kMaxPackageBytes = std::uint64_t(4) << 30;
 struct PackageInfo {
     RenderParameters render;
     std::array<glm::dvec2, 4> space{};  // P's corners, counter-clockwise, metres
-    double eyeHeight = 1.6;             // metres above the floor
+    double eyeHeight = kDefaultEyeHeight;             // metres above the floor
     double walkSpeed = 1.2;             // m/s, for walkthroughs
     double walkFrameRate = 30.0;        // frames per second, for walkthroughs
     // 16 hex digits each (derived_results.h): the scene file with what it references, the navigation mesh, and

@@ -4,6 +4,10 @@
 
 namespace foldvr {
 
+// The visitor's eye height above the floor where nothing else says it (metres): a standing adult's. The bake's
+// viewpoints, the generators' head room, the package and the sessions all start from it.
+inline constexpr double kDefaultEyeHeight = 1.6;
+
 // Step 3: detail-preserving redirected rendering (Alg. 3).
 struct RenderParameters {
     double rMin = 0.1;                // feature intensity mapped to 0 [0, 10]
