@@ -214,10 +214,21 @@ public:
 
     // Starts the editor with --frames 0 and waits until it drew its first frames (the title names the project).
     bool open(const std::string& project, const std::string& png, const std::vector<std::string>& extraArgs = {}) {
+        // With the other sessions' servers starting beside it, GLFW now and then cannot connect to this one at the
+        // first try (seen in CI runs): the editor then exits before drawing, and is started again, up to 3 times.
+        for (int attempt = 0; attempt < 3; ++attempt) {
+            if (attempt > 0) pause(1.0);
+            if (openOnce(project, png, extraArgs)) return true;
+            if (!exitStatus_ || foldvr::test::readFile(log()).find("GLFW failed to initialise") == std::string::npos) return false;
+        }
+        return false;
+    }
+    bool openOnce(const std::string& project, const std::string& png, const std::vector<std::string>& extraArgs) {
         std::vector<std::string> argv{FOLDVR_EXECUTABLE, "editor", project, "--size", "1280x800", "--frames", "0", "--screenshot", png};
         argv.insert(argv.end(), extraArgs.begin(), extraArgs.end());
         // The recent-projects list goes to the test's folder, not the user's configuration.
         setenv("XDG_CONFIG_HOME", (folder_ / "config").c_str(), 1);
+        exitStatus_.reset();
         editor_.start(argv, log(), display_);
         const std::string name = fs::path(project).filename().string();
         const auto deadline = Clock::now() + std::chrono::seconds(30);

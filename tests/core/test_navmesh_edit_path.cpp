@@ -8,27 +8,10 @@
 
 #include "foldvr/navmesh.h"
 #include "foldvr/navmesh_edit.h"
+#include "mesh_checks.h"
 
 namespace foldvr {
 namespace {
-
-glm::dvec2 top(const glm::dvec3& p) { return {p.x, p.z}; }
-
-// No vertex lies inside an edge it does not end: the mesh is conforming (no T-junction).
-void expectNoTJunction(const RawPolygonMesh& mesh) {
-    for (size_t f = 0; f < mesh.faces.size(); ++f)
-        for (size_t k = 0; k < 4; ++k) {
-            const int a = mesh.faces[f][k], b = mesh.faces[f][(k + 1) % 4];
-            const glm::dvec2 pa = top(mesh.vertices[size_t(a)]), d = top(mesh.vertices[size_t(b)]) - pa;
-            for (size_t v = 0; v < mesh.vertices.size(); ++v) {
-                if (int(v) == a || int(v) == b) continue;
-                const glm::dvec2 p = top(mesh.vertices[v]);
-                const double u = glm::dot(p - pa, d) / glm::dot(d, d);
-                if (u <= 0.01 || u >= 0.99) continue;
-                EXPECT_GT(glm::length(p - (pa + u * d)), 1e-3) << "vertex " << v << " inside an edge of face " << f;
-            }
-        }
-}
 
 TEST(NavMeshEditPath, APolylineBecomesAStripTwoQuadsAcrossThatFollowsIt) {
     NavMeshDocument doc;
@@ -44,7 +27,7 @@ TEST(NavMeshEditPath, APolylineBecomesAStripTwoQuadsAcrossThatFollowsIt) {
         const double toSecond = p.y >= 0 ? std::abs(p.x - 6) : glm::length(p - glm::dvec2(6, 0));
         EXPECT_LE(std::min(toFirst, toSecond), 0.75 * std::sqrt(2.0) + 1e-6) << "vertex at " << p.x << ", " << p.y;
     }
-    expectNoTJunction(doc.mesh());
+    test::expectNoTJunction(mesh);
     EXPECT_EQ(doc.history().undoName(), "Add path");
     ASSERT_TRUE(doc.undo());
     EXPECT_TRUE(doc.mesh().faces.empty());
@@ -57,19 +40,8 @@ TEST(NavMeshEditPath, APathDrawnFromTheEndOfAnotherSharesItsEndVertices) {
     // Starting 20 cm from the first path's end, going on north-east.
     doc.execute(addPath({{5.2, 0.1}, {8, -3}}, 1.5, 0.75));
     const NavMesh mesh = NavMesh::fromRaw(doc.mesh(), "joined");
-    // One piece: every face reachable from the first through shared edges.
-    std::vector<char> seen(mesh.faceCount(), 0);
-    std::vector<int> stack{0};
-    seen[0] = 1;
-    size_t reached = 1;
-    while (!stack.empty()) {
-        const int f = stack.back();
-        stack.pop_back();
-        for (const int n : mesh.faceNeighbours(f))
-            if (!seen[size_t(n)]) seen[size_t(n)] = 1, ++reached, stack.push_back(n);
-    }
-    EXPECT_EQ(reached, mesh.faceCount());
-    expectNoTJunction(doc.mesh());
+    EXPECT_EQ(test::facesReachableFromFirst(mesh), mesh.faceCount()) << "not one piece";
+    test::expectNoTJunction(mesh);
     // The second strip uses the first one's three end vertices, and no other of its vertices.
     std::set<int> first, second;
     for (size_t f = 0; f < doc.mesh().faces.size(); ++f)

@@ -10,6 +10,7 @@
 #include "foldvr/errors.h"
 #include "foldvr/navmesh.h"
 #include "foldvr/navmesh_autogen.h"
+#include "mesh_checks.h"
 #include "scene_builders.h"
 
 namespace foldvr {
@@ -152,32 +153,8 @@ TEST(NavMeshPaths, AJunctionIsAFanOfQuadsSharingTheStripsVerticesWithoutTJunctio
     const GeneratedPathNetwork g = paths(scene, 1.5, 0.75);
     ASSERT_TRUE(g.followsPaths) << g.gridReason;
     const NavMesh mesh = NavMesh::fromRaw(g.navmesh.mesh, "junction");
-    // One piece through shared edges.
-    std::vector<char> seen(mesh.faceCount(), 0);
-    std::vector<int> stack{0};
-    seen[0] = 1;
-    size_t reached = 1;
-    while (!stack.empty()) {
-        const int f = stack.back();
-        stack.pop_back();
-        for (const int n : mesh.faceNeighbours(f))
-            if (!seen[size_t(n)]) seen[size_t(n)] = 1, ++reached, stack.push_back(n);
-    }
-    EXPECT_EQ(reached, mesh.faceCount());
-    // No vertex lies inside an edge it does not end (a T-junction would leave a crack the folding can open).
-    for (size_t f = 0; f < mesh.faceCount(); ++f) {
-        const auto q = mesh.faceVertices(int(f));
-        for (size_t k = 0; k < 4; ++k) {
-            const glm::dvec2 a = mesh.vertex(q[k]), b = mesh.vertex(q[(k + 1) % 4]);
-            for (size_t v = 0; v < mesh.vertexCount(); ++v) {
-                if (int(v) == q[k] || int(v) == q[(k + 1) % 4]) continue;
-                const glm::dvec2 p = mesh.vertex(int(v)), d = b - a;
-                const double u = glm::dot(p - a, d) / glm::dot(d, d);
-                if (u <= 0.01 || u >= 0.99) continue;
-                EXPECT_GT(glm::length(p - (a + u * d)), 1e-3) << "vertex " << v << " inside an edge of quad " << f;
-            }
-        }
-    }
+    EXPECT_EQ(test::facesReachableFromFirst(mesh), mesh.faceCount()) << "not one piece";
+    test::expectNoTJunction(mesh);
     // The side corridor's strip reaches the junction: quads stand in both corridors and where they meet.
     bool side = false, main = false, meet = false;
     for (size_t f = 0; f < mesh.faceCount(); ++f) {
