@@ -56,6 +56,16 @@ int cubeFaceOf(const glm::vec3& d) {
     return d.z >= 0 ? 4 : 5;
 }
 
+// f_v = (w1 S + w2)(w3 E + w4 L + w5 C) + w6 g (docs/pipeline.md "Step 1"), in the three pieces the bake keeps: the
+// salience term, the structure term, and their combination with the geometric detail. Templated on the number type
+// so the per-texel accumulation stays in float and the inspection's layer in double, as they were written.
+double salienceTerm(const BakeParameters& p, double s) { return p.w1 * s + p.w2; }
+double structureTerm(const BakeParameters& p, double e, double l, double c) { return p.w3 * e + p.w4 * l + p.w5 * c; }
+template <typename T>
+T viewFeature(T salience, T structure, T w6, T detail) {
+    return salience * structure + w6 * detail;
+}
+
 }  // namespace
 
 // Per-pixel terms of one face: salience term (w1 S + w2), structure term (w3 E + w4 L + w5 C) and depth.
@@ -121,8 +131,8 @@ FeatureBaker::FaceResult FeatureBaker::processFace(const RenderedView& view, con
     r.salienceTerm.resize(n);
     r.structureTerm.resize(n);
     for (size_t i = 0; i < n; ++i) {
-        r.salienceTerm[i] = float(parameters_.w1 * layers.salience.pixels[i] + parameters_.w2);
-        r.structureTerm[i] = float(parameters_.w3 * e.pixels[i] + parameters_.w4 * l.pixels[i] + parameters_.w5 * c.pixels[i]);
+        r.salienceTerm[i] = float(salienceTerm(parameters_, layers.salience.pixels[i]));
+        r.structureTerm[i] = float(structureTerm(parameters_, e.pixels[i], l.pixels[i], c.pixels[i]));
     }
     r.depth = view.depth.pixels;
     timings.edgesLinesCorners += secondsSince(start);
@@ -147,7 +157,7 @@ void FeatureBaker::accumulate(size_t viewpoint, const std::array<FaceResult, 6>&
         const float zb = r.depth[pixel];
         // For a perspective projection clip.w is the linear depth -z_view.
         if (zb <= 0.0f || std::abs(clip.w - zb) > epsilon * zb) return;  // occluded (or nothing drawn there)
-        const float fv = r.salienceTerm[pixel] * r.structureTerm[pixel] + w6 * texelDetail_[i];
+        const float fv = viewFeature(r.salienceTerm[pixel], r.structureTerm[pixel], w6, texelDetail_[i]);
         onVisible(face, pixel, fv);
     };
     if (inspection) {
@@ -235,9 +245,9 @@ std::vector<float> FeatureBaker::detailLayer() const {
 ImageFloat combineViewLayers(const ViewLayers& layers, const ImageFloat& detail, const BakeParameters& p) {
     ImageFloat out(layers.salience.width, layers.salience.height);
     for (size_t i = 0; i < out.pixels.size(); ++i)
-        out.pixels[i] = float((p.w1 * layers.salience.pixels[i] + p.w2) *
-                                  (p.w3 * layers.edges.pixels[i] + p.w4 * layers.lines.pixels[i] + p.w5 * layers.corners.pixels[i]) +
-                              p.w6 * detail.pixels[i]);
+        out.pixels[i] = float(viewFeature(salienceTerm(p, layers.salience.pixels[i]),
+                                          structureTerm(p, layers.edges.pixels[i], layers.lines.pixels[i], layers.corners.pixels[i]),
+                                          p.w6, double(detail.pixels[i])));
     return out;
 }
 
