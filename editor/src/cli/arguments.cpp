@@ -1,5 +1,7 @@
 #include "cli/arguments.h"
 
+#include <cstdio>
+
 #include <cmath>
 #include <cstdlib>
 #include <sstream>
@@ -86,6 +88,18 @@ std::optional<std::pair<int, int>> Arguments::size(const std::string& name) cons
     if (w < 1 || h < 1 || w > 16384 || h > 16384 || w != std::floor(w) || h != std::floor(h))
         throw UsageError("--" + name + ": width and height must be whole numbers from 1 to 16384");
     return std::make_pair(int(w), int(h));
+}
+
+std::optional<Arguments> parseSubcommand(int argc, char** argv, const std::string& command, const std::string& what,
+                                         std::vector<OptionSpec> options, const char* help) {
+    options.insert(options.begin(), {"help", false});
+    Arguments args(argc, argv, 1, options);
+    if (args.flag("help")) {
+        std::fputs(help, stdout);
+        return std::nullopt;
+    }
+    if (args.positional().size() != 1) throw UsageError(command + " needs exactly one " + what);
+    return args;
 }
 
 }  // namespace foldvr::cli

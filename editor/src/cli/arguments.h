@@ -42,4 +42,10 @@ private:
     std::map<std::string, std::string> values_;
 };
 
+// The preamble of a subcommand that takes one positional argument: its options (--help is added), `help` printed
+// when --help is given (then nullopt: the command returns 0), and "COMMAND needs exactly one WHAT" as a UsageError
+// for any other number of positional arguments.
+std::optional<Arguments> parseSubcommand(int argc, char** argv, const std::string& command, const std::string& what,
+                                         std::vector<OptionSpec> options, const char* help);
+
 }  // namespace foldvr::cli

@@ -61,12 +61,11 @@ void dumpViews(FeatureBaker& baker, ViewSource& source, const Scene& scene, cons
 }  // namespace
 
 int runBake(int argc, char** argv) {
-    Arguments args(argc, argv, 1, {{"help", false}, {"force", false}, {"dump-views", true}, {"views", true}, {"verbose", false}});
-    if (args.flag("help")) {
-        std::fputs(kHelp, stdout);
-        return 0;
-    }
-    if (args.positional().size() != 1) throw UsageError("bake needs exactly one PROJECT");
+    const std::optional<Arguments> parsed =
+        parseSubcommand(argc, argv, "bake", "PROJECT", {{"force", false}, {"dump-views", true}, {"views", true},
+                        {"verbose", false}}, kHelp);
+    if (!parsed) return 0;
+    const Arguments& args = *parsed;
     // From here on Ctrl-C only sets a flag that the viewpoint loop checks: nothing half-written, whenever it comes.
     InterruptGuard interrupt;
     const Project project = loadProject(args.positional()[0]);

@@ -38,12 +38,11 @@ constexpr size_t kCheckFrames = 12;
 }  // namespace
 
 int runExport(int argc, char** argv) {
-    Arguments args(argc, argv, 1, {{"help", false}, {"out", true}, {"update", false}, {"no-check", false}});
-    if (args.flag("help")) {
-        std::fputs(kHelp, stdout);
-        return 0;
-    }
-    if (args.positional().size() != 1) throw UsageError("export needs exactly one PROJECT");
+    const std::optional<Arguments> parsed =
+        parseSubcommand(argc, argv, "export", "PROJECT", {{"out", true}, {"update", false}, {"no-check", false}},
+                        kHelp);
+    if (!parsed) return 0;
+    const Arguments& args = *parsed;
     const std::string out = args.required("out");
     const std::string projectPath = args.positional()[0];
     if (args.flag("update")) {

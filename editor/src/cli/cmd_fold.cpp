@@ -69,12 +69,11 @@ void writeAnimation(const std::string& dir, const FoldStageResult& result, const
 }  // namespace
 
 int runFold(int argc, char** argv) {
-    Arguments args(argc, argv, 1, {{"help", false}, {"no-feature-guidance", false}, {"animate", true}, {"method", true}, {"verbose", false}});
-    if (args.flag("help")) {
-        std::fputs(kHelp, stdout);
-        return 0;
-    }
-    if (args.positional().size() != 1) throw UsageError("fold needs exactly one PROJECT");
+    const std::optional<Arguments> parsed =
+        parseSubcommand(argc, argv, "fold", "PROJECT", {{"no-feature-guidance", false}, {"animate", true},
+                        {"method", true}, {"verbose", false}}, kHelp);
+    if (!parsed) return 0;
+    const Arguments& args = *parsed;
     const Project project = loadProject(args.positional()[0]);
     FoldMethod method = projectFoldMethod(project.fold);
     if (auto name = args.value("method")) {

@@ -75,12 +75,10 @@ int infoProject(const std::string& path) {
 }  // namespace
 
 int runInfo(int argc, char** argv) {
-    Arguments args(argc, argv, 1, {{"help", false}});
-    if (args.flag("help")) {
-        std::fputs(kHelp, stdout);
-        return 0;
-    }
-    if (args.positional().size() != 1) throw UsageError("info needs exactly one FILE");
+    const std::optional<Arguments> parsed =
+        parseSubcommand(argc, argv, "info", "FILE", {}, kHelp);
+    if (!parsed) return 0;
+    const Arguments& args = *parsed;
     const std::string path = args.positional()[0];
     const std::string ext = lowerExtension(path);
     if (ext == ".gltf" || ext == ".glb") return infoScene(path);

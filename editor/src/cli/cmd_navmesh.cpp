@@ -43,14 +43,12 @@ private:
 }  // namespace
 
 int runNavMesh(int argc, char** argv) {
-    Arguments args(argc, argv, 1, {{"help", false}, {"out", true}, {"cell", true}, {"eye-height", true},
-                                   {"clearance", true}, {"max-slope", true}, {"step", true}, {"floor", true}, {"paths", false}, {"width", true},
-                                   {"grid", false}});
-    if (args.flag("help")) {
-        std::fputs(kHelp, stdout);
-        return 0;
-    }
-    if (args.positional().size() != 1) throw UsageError("navmesh needs exactly one SCENE");
+    const std::optional<Arguments> parsed =
+        parseSubcommand(argc, argv, "navmesh", "SCENE", {{"out", true}, {"cell", true}, {"eye-height", true},
+                        {"clearance", true}, {"max-slope", true}, {"step", true}, {"floor", true},
+                        {"paths", false}, {"width", true}, {"grid", false}}, kHelp);
+    if (!parsed) return 0;
+    const Arguments& args = *parsed;
     const std::string scenePath = args.positional()[0], out = args.required("out");
     NavMeshGenerationParameters p;
     p.cellSize = args.number("cell").value_or(p.cellSize);

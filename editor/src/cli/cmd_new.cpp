@@ -11,22 +11,26 @@
 #include "foldvr/room_fit.h"
 
 namespace foldvr::cli {
+namespace {
+
+const char* kHelp =
+    "usage: foldvr new PROJECT --scene SCENE.gltf [--navmesh NAVMESH.obj] [--space WxD] [--force]\n"
+    "  Creates a project with default parameters; the physical space (default 4x4 m) is centred on the\n"
+    "  navigation mesh. Paths are stored relative to the project file. Without --navmesh, one is generated\n"
+    "  from the scene's walkable floor (as foldvr navmesh does, default parameters) into\n"
+    "  PROJECT_STEM.navmesh.obj beside the project. --force overwrites PROJECT (and that mesh).\n"
+    "  --paths [--width M] generates a path network instead (foldvr navmesh --paths; default width 1.5 m,\n"
+    "  quads of half the width) and sets fold.keep_walking_length, so the project folds isometrically.\n"
+    "  Narrower paths keep more walking length in a small room (docs/evaluation.md \"How wide a path\").\n";
+
+}  // namespace
 
 int runNew(int argc, char** argv) {
-    Arguments args(argc, argv, 1, {{"help", false}, {"scene", true}, {"navmesh", true}, {"space", true}, {"force", false}, {"paths", false}, {"width", true}});
-    if (args.flag("help")) {
-        std::fputs("usage: foldvr new PROJECT --scene SCENE.gltf [--navmesh NAVMESH.obj] [--space WxD] [--force]\n"
-                   "  Creates a project with default parameters; the physical space (default 4x4 m) is centred on the\n"
-                   "  navigation mesh. Paths are stored relative to the project file. Without --navmesh, one is generated\n"
-                   "  from the scene's walkable floor (as foldvr navmesh does, default parameters) into\n"
-                   "  PROJECT_STEM.navmesh.obj beside the project. --force overwrites PROJECT (and that mesh).\n"
-                   "  --paths [--width M] generates a path network instead (foldvr navmesh --paths; default width 1.5 m,\n"
-                   "  quads of half the width) and sets fold.keep_walking_length, so the project folds isometrically.\n"
-                   "  Narrower paths keep more walking length in a small room (docs/evaluation.md \"How wide a path\").\n",
-                   stdout);
-        return 0;
-    }
-    if (args.positional().size() != 1) throw UsageError("new needs exactly one PROJECT path");
+    const std::optional<Arguments> parsed =
+        parseSubcommand(argc, argv, "new", "PROJECT path", {{"scene", true}, {"navmesh", true}, {"space", true},
+                        {"force", false}, {"paths", false}, {"width", true}}, kHelp);
+    if (!parsed) return 0;
+    const Arguments& args = *parsed;
     PhysicalSpace space;
     if (auto s = args.value("space")) {
         try {

@@ -22,12 +22,11 @@ const char* kHelp =
 }  // namespace
 
 int runPlay(int argc, char** argv) {
-    Arguments args(argc, argv, 1, {{"help", false}, {"scene", true}, {"out", true}, {"frames", true}, {"size", true}, {"route", true}});
-    if (args.flag("help")) {
-        std::fputs(kHelp, stdout);
-        return 0;
-    }
-    if (args.positional().size() != 1) throw UsageError("play needs exactly one PKG");
+    const std::optional<Arguments> parsed =
+        parseSubcommand(argc, argv, "play", "PKG", {{"scene", true}, {"out", true}, {"frames", true},
+                        {"size", true}, {"route", true}}, kHelp);
+    if (!parsed) return 0;
+    const Arguments& args = *parsed;
     const std::string scene = args.required("scene"), out = args.required("out");
     const auto [width, height] = args.size("size").value_or(std::make_pair(320, 240));
     const double n = args.number("frames").value_or(8);

@@ -154,15 +154,13 @@ ImageRGBA8 foldedPlan(const ImageRGBA8& floorPlan, const TopViewCamera& top, con
 int renderRedirected(const Arguments& args);  // cmd_render_redirected.cpp
 
 int runRender(int argc, char** argv) {
-    Arguments args(argc, argv, 1,
-                   {{"help", false}, {"out", true}, {"depth", true}, {"size", true}, {"eye", true}, {"yaw", true},
-                    {"pitch", true}, {"fov", true}, {"top", false}, {"verbose", false}, {"layer", true}, {"range", true},
-                    {"folded", false}, {"redirected", false}, {"physical", true}, {"quad", true}, {"no-refinement", false}});
-    if (args.flag("help")) {
-        std::fputs(kHelp, stdout);
-        return 0;
-    }
-    if (args.positional().size() != 1) throw UsageError("render needs exactly one PROJECT");
+    const std::optional<Arguments> parsed =
+        parseSubcommand(argc, argv, "render", "PROJECT", {{"out", true}, {"depth", true}, {"size", true},
+                        {"eye", true}, {"yaw", true}, {"pitch", true}, {"fov", true}, {"top", false},
+                        {"verbose", false}, {"layer", true}, {"range", true}, {"folded", false},
+                        {"redirected", false}, {"physical", true}, {"quad", true}, {"no-refinement", false}}, kHelp);
+    if (!parsed) return 0;
+    const Arguments& args = *parsed;
     if (args.flag("redirected")) return renderRedirected(args);
     if (args.value("physical") || args.value("quad") || args.flag("no-refinement"))
         throw UsageError("--physical, --quad and --no-refinement need --redirected");

@@ -29,12 +29,10 @@ const char* kHelp =
 }  // namespace
 
 int runSimulate(int argc, char** argv) {
-    Arguments args(argc, argv, 1, {{"help", false}, {"method", true}, {"out", true}});
-    if (args.flag("help")) {
-        std::fputs(kHelp, stdout);
-        return 0;
-    }
-    if (args.positional().size() != 1) throw UsageError("simulate needs exactly one PROJECT");
+    const std::optional<Arguments> parsed =
+        parseSubcommand(argc, argv, "simulate", "PROJECT", {{"method", true}, {"out", true}}, kHelp);
+    if (!parsed) return 0;
+    const Arguments& args = *parsed;
     const std::string method = args.value("method").value_or("s2c");
     if (method != "s2c") throw UsageError("--method must be s2c (Steer-to-Center), not '" + method + "'");
     const Project project = loadProject(args.positional()[0]);

@@ -24,12 +24,11 @@ const char* kHelp =
 }  // namespace
 
 int runWalk(int argc, char** argv) {
-    Arguments args(argc, argv, 1, {{"help", false}, {"out", true}, {"frames", true}, {"size", true}, {"route", true}});
-    if (args.flag("help")) {
-        std::fputs(kHelp, stdout);
-        return 0;
-    }
-    if (args.positional().size() != 1) throw UsageError("walk needs exactly one PROJECT");
+    const std::optional<Arguments> parsed =
+        parseSubcommand(argc, argv, "walk", "PROJECT", {{"out", true}, {"frames", true}, {"size", true},
+                        {"route", true}}, kHelp);
+    if (!parsed) return 0;
+    const Arguments& args = *parsed;
     const std::string out = args.required("out");
     const auto [width, height] = args.size("size").value_or(std::make_pair(320, 240));
     const double n = args.number("frames").value_or(8);
