@@ -12,6 +12,7 @@
 #include <CGAL/AABB_tree.h>
 #include <CGAL/AABB_triangle_primitive.h>
 #include <CGAL/Simple_cartesian.h>
+#include <glm/common.hpp>
 
 #include "foldvr/context.h"
 #include "foldvr/errors.h"
@@ -130,6 +131,24 @@ void checkParameters(const NavMeshGenerationParameters& p, const std::string& so
 
 }  // namespace
 
+std::vector<int> facesOffTheFloor(const Scene& scene, const RawPolygonMesh& mesh, size_t firstFace, double floorHeight,
+                                  const NavMeshGenerationParameters& parameters) {
+    std::vector<glm::dvec2> points;
+    std::vector<size_t> firstPoint;
+    for (size_t f = firstFace; f < mesh.faces.size(); ++f) {
+        firstPoint.push_back(points.size());
+        const std::vector<glm::dvec2> probe = navmesh_grid::floorProbePoints(mesh, f);
+        points.insert(points.end(), probe.begin(), probe.end());
+    }
+    firstPoint.push_back(points.size());
+    const std::vector<char> stands = standsOnFloor(scene, points, floorHeight, parameters);
+    std::vector<int> off;
+    for (size_t i = 0; i + 1 < firstPoint.size(); ++i)
+        if (!std::all_of(stands.begin() + long(firstPoint[i]), stands.begin() + long(firstPoint[i + 1]), [](char c) { return c != 0; }))
+            off.push_back(int(firstFace + i));
+    return off;
+}
+
 std::vector<char> standsOnFloor(const Scene& scene, const std::vector<glm::dvec2>& points, double floorHeight,
                                 const NavMeshGenerationParameters& parameters) {
     checkParameters(parameters, "");
@@ -145,6 +164,16 @@ std::vector<char> standsOnFloor(const Scene& scene, const std::vector<glm::dvec2
 }
 
 namespace navmesh_grid {
+
+std::vector<glm::dvec2> floorProbePoints(const RawPolygonMesh& mesh, size_t face) {
+    const auto top = [&](int v) { return glm::dvec2(mesh.vertices[size_t(v)].x, mesh.vertices[size_t(v)].z); };
+    glm::dvec2 centre(0.0);
+    for (const int v : mesh.faces[face]) centre += top(v);
+    centre /= double(mesh.faces[face].size());
+    std::vector<glm::dvec2> points{centre};
+    for (const int v : mesh.faces[face]) points.push_back(glm::mix(top(v), centre, 0.25));
+    return points;
+}
 
 WalkableGrid sampleWalkableGrid(const Scene& scene, const NavMeshGenerationParameters& parameters,
                                 const std::string& sourceName, Context& context) {

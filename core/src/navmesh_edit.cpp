@@ -11,14 +11,13 @@
 #include <glm/geometric.hpp>
 #include <glm/mat2x2.hpp>
 
+#include "navmesh_edit_internal.h"
+
 namespace foldvr {
 namespace {
 
-// New corners closer than this to an existing vertex reuse it: snapping puts them exactly on it, and 1e-6 m is far
-// below any meaningful cell size.
-constexpr double reuseDistance = 1e-6;
-
-glm::dvec2 top(const glm::dvec3& p) { return {p.x, p.z}; }
+using edit_detail::findOrAddVertex;
+using edit_detail::top;
 
 // Twice the signed area seen from +Y: positive for counter-clockwise (x right, z toward the viewer's bottom), the
 // same sign convention as validateNavMesh.
@@ -39,14 +38,6 @@ void requireVertex(const RawPolygonMesh& mesh, int v) {
 
 void requireFace(const RawPolygonMesh& mesh, int f) {
     if (f < 0 || size_t(f) >= mesh.faces.size()) throw EditError("there is no face " + oneBased(f));
-}
-
-// An existing vertex at p, or a new one at the floor height.
-int findOrAddVertex(RawPolygonMesh& mesh, glm::dvec2 p, double floorHeight) {
-    for (size_t v = 0; v < mesh.vertices.size(); ++v)
-        if (glm::length(top(mesh.vertices[v]) - p) <= reuseDistance) return int(v);
-    mesh.vertices.emplace_back(p.x, floorHeight, p.y);
-    return int(mesh.vertices.size() - 1);
 }
 
 void appendQuad(RawPolygonMesh& mesh, std::array<glm::dvec2, 4> corners, double floorHeight) {

@@ -3,12 +3,15 @@
 #include <algorithm>
 #include <cmath>
 #include <optional>
+#include <set>
+#include <utility>
 #include <sstream>
 
 #include <glm/geometric.hpp>
 
 #include "foldvr/navmesh_edit.h"
 #include "navmesh_aligned_paths.h"
+#include "navmesh_edit_internal.h"
 #include "skeleton_graph.h"
 
 namespace foldvr {
@@ -20,7 +23,8 @@ constexpr double kStraightEndDegrees = 150.0;
 // drawn segments.
 constexpr double kPolylineStep = 0.05;
 
-glm::dvec2 top(const glm::dvec3& p) { return {p.x, p.z}; }
+using edit_detail::findOrAddVertex;
+using edit_detail::top;
 
 // Where a path end joins the mesh: the boundary vertices (before, middle, after) along the boundary, and the
 // direction out of the mesh across them.
@@ -29,19 +33,24 @@ struct Joint {
     glm::dvec2 outward{0.0};
 };
 
-std::optional<Joint> jointNear(const RawPolygonMesh& mesh, glm::dvec2 end, double width) {
-    // Boundary edges: directed edges of a face whose reverse no face has.
-    std::vector<std::array<int, 3>> boundary;  // (a, b, face)
+// The boundary edges: directed edges (a, b) of a face (the third value) whose reverse no face has.
+std::vector<std::array<int, 3>> boundaryEdges(const RawPolygonMesh& mesh) {
+    std::set<std::pair<int, int>> directed;
+    for (const auto& face : mesh.faces)
+        for (size_t i = 0; i < face.size(); ++i) directed.insert({face[i], face[(i + 1) % face.size()]});
+    std::vector<std::array<int, 3>> boundary;
     for (size_t f = 0; f < mesh.faces.size(); ++f) {
         const auto& face = mesh.faces[f];
         for (size_t i = 0; i < face.size(); ++i) {
             const int a = face[i], b = face[(i + 1) % face.size()];
-            bool shared = false;
-            for (const auto& other : mesh.faces)
-                for (size_t j = 0; j < other.size() && !shared; ++j) shared = other[j] == b && other[(j + 1) % other.size()] == a;
-            if (!shared) boundary.push_back({a, b, int(f)});
+            if (!directed.count({b, a})) boundary.push_back({a, b, int(f)});
         }
     }
+    return boundary;
+}
+
+std::optional<Joint> jointNear(const RawPolygonMesh& mesh, const std::vector<std::array<int, 3>>& boundary, glm::dvec2 end,
+                               double width) {
     std::optional<Joint> best;
     double bestDistance = width;
     for (const auto& in : boundary) {
@@ -152,7 +161,9 @@ public:
             if (line.empty() || glm::length(p - line.back()) > 1e-6) line.push_back(p);
         if (line.size() < 2) throw EditError("a path needs two distinct points");
         // Ends that join the mesh start on its boundary, straight out of it for a quad.
-        std::array<std::optional<Joint>, 2> joints{jointNear(mesh, line.front(), width_), jointNear(mesh, line.back(), width_)};
+        const std::vector<std::array<int, 3>> boundary = boundaryEdges(mesh);
+        std::array<std::optional<Joint>, 2> joints{jointNear(mesh, boundary, line.front(), width_),
+                                                   jointNear(mesh, boundary, line.back(), width_)};
         if (joints[0] && joints[1] && joints[0]->middle == joints[1]->middle) joints[1].reset();
         for (const int end : {0, 1}) {
             if (!joints[size_t(end)]) continue;
@@ -200,18 +211,10 @@ public:
                 strip.vertices[size_t(v)] = mesh.vertices[size_t(side)];
             }
         }
+        // The strip's vertices at a mesh vertex (the joined ends) are that vertex.
         RawPolygonMesh edited = mesh;
         std::vector<int> index(strip.vertices.size());
-        for (size_t v = 0; v < strip.vertices.size(); ++v) {
-            int found = -1;
-            for (size_t w = 0; w < edited.vertices.size() && found < 0; ++w)
-                if (glm::length(top(edited.vertices[w]) - top(strip.vertices[v])) <= 1e-6) found = int(w);
-            if (found < 0) {
-                edited.vertices.push_back({strip.vertices[v].x, floorHeight, strip.vertices[v].z});
-                found = int(edited.vertices.size() - 1);
-            }
-            index[v] = found;
-        }
+        for (size_t v = 0; v < strip.vertices.size(); ++v) index[v] = findOrAddVertex(edited, top(strip.vertices[v]), floorHeight);
         for (const auto& f : strip.faces) {
             std::vector<int> face;
             for (const int v : f) face.push_back(index[size_t(v)]);

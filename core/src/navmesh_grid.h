@@ -33,6 +33,10 @@ WalkableGrid sampleWalkableGrid(const Scene& scene, const NavMeshGenerationParam
 // The largest piece of `cells` connected through shared cell edges (ties: the one met first in row-major order).
 std::vector<char> largestEdgeConnectedPiece(const std::vector<char>& cells, int columns, int rows, size_t& keptCells);
 
+// Where a face of `mesh` must stand on walkable floor for a visitor to use it: its centre first, then its corners
+// pulled a quarter toward the centre (a corner may reach a few centimetres past the floor's sampled edge).
+std::vector<glm::dvec2> floorProbePoints(const RawPolygonMesh& mesh, size_t face);
+
 // One quad per set cell of a grid shaped like `grid`, vertices shared at the grid nodes.
 RawPolygonMesh quadsOfCells(const std::vector<char>& cells, const WalkableGrid& grid);
 

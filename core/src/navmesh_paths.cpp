@@ -24,22 +24,17 @@ using navmesh_grid::WalkableGrid;
 // Fine samples per quad side: odd, so that a quad's centre is a fine cell's centre.
 constexpr int kFinePerCell = 3;
 
-// The quads of the mesh that leave the walkable floor (their centres): a quad's centre and its corners pulled a
-// quarter toward it must stand on walkable fine cells (a corner may reach a few centimetres past the floor's
-// sampled edge).
+// The quads of the mesh that leave the walkable floor (their centres): a probe point of theirs
+// (navmesh_grid::floorProbePoints) is not on a walkable fine cell.
 std::vector<glm::dvec2> quadsOffTheFloor(const RawPolygonMesh& mesh, const WalkableGrid& fine) {
     const auto walkable = [&](glm::dvec2 p) {
         const int c = int(std::floor((p.x - fine.origin.x) / fine.cell)), r = int(std::floor((p.y - fine.origin.y) / fine.cell));
         return c >= 0 && r >= 0 && c < fine.columns && r < fine.rows && fine.walkable[fine.index(c, r)];
     };
     std::vector<glm::dvec2> off;
-    for (const auto& f : mesh.faces) {
-        glm::dvec2 centre(0.0);
-        for (const int v : f) centre += glm::dvec2(mesh.vertices[size_t(v)].x, mesh.vertices[size_t(v)].z);
-        centre /= double(f.size());
-        bool on = walkable(centre);
-        for (const int v : f) on = on && walkable(glm::mix(glm::dvec2(mesh.vertices[size_t(v)].x, mesh.vertices[size_t(v)].z), centre, 0.25));
-        if (!on) off.push_back(centre);
+    for (size_t f = 0; f < mesh.faces.size(); ++f) {
+        const std::vector<glm::dvec2> probe = navmesh_grid::floorProbePoints(mesh, f);
+        if (!std::all_of(probe.begin(), probe.end(), walkable)) off.push_back(probe.front());
     }
     return off;
 }

@@ -64,6 +64,10 @@ struct GeneratedPathNetwork {
 // drawn by hand (a wall, a crate or a drop under it). Throws InputError for parameters out of range.
 std::vector<char> standsOnFloor(const Scene& scene, const std::vector<glm::dvec2>& points, double floorHeight,
                                 const NavMeshGenerationParameters& parameters);
+// The faces of `mesh` from `firstFace` on that no visitor can use: their centre, or a corner pulled a quarter toward
+// it, is not stood on (standsOnFloor), the rule the path-network generator holds its quads to. Ascending.
+std::vector<int> facesOffTheFloor(const Scene& scene, const RawPolygonMesh& mesh, size_t firstFace, double floorHeight,
+                                  const NavMeshGenerationParameters& parameters);
 
 // What kind of quads a path network has, for the designer: following the paths, or grid quads and why.
 std::string describePathQuads(const GeneratedPathNetwork& network);

@@ -3,36 +3,14 @@
 
 #include <algorithm>
 
-#include <glm/common.hpp>
-
 #include "foldvr/navmesh_autogen.h"
 #include "foldvr/scene.h"
 
 namespace foldvr::gui {
 
-std::function<std::vector<int>(const RawPolygonMesh&, size_t)> floorCheckOver(const Scene& scene) {
-    return [&scene](const RawPolygonMesh& mesh, size_t firstNewFace) {
-        std::vector<glm::dvec2> points;
-        double height = 0.0;
-        for (const glm::dvec3& v : mesh.vertices) height += v.y;
-        height = mesh.vertices.empty() ? 0.0 : height / double(mesh.vertices.size());
-        for (size_t f = firstNewFace; f < mesh.faces.size(); ++f) {
-            glm::dvec2 centre(0.0);
-            for (const int v : mesh.faces[f]) centre += glm::dvec2(mesh.vertices[size_t(v)].x, mesh.vertices[size_t(v)].z);
-            centre /= double(mesh.faces[f].size());
-            points.push_back(centre);
-            for (const int v : mesh.faces[f])
-                points.push_back(glm::mix(glm::dvec2(mesh.vertices[size_t(v)].x, mesh.vertices[size_t(v)].z), centre, 0.25));
-        }
-        const std::vector<char> stands = standsOnFloor(scene, points, height, NavMeshGenerationParameters{});
-        std::vector<int> off;
-        size_t k = 0;
-        for (size_t f = firstNewFace; f < mesh.faces.size(); ++f) {
-            bool on = true;
-            for (size_t i = 0; i <= mesh.faces[f].size(); ++i) on = on && stands[k++];
-            if (!on) off.push_back(int(f));
-        }
-        return off;
+std::function<std::vector<int>(const RawPolygonMesh&, size_t, double)> floorCheckOver(const Scene& scene) {
+    return [&scene](const RawPolygonMesh& mesh, size_t firstNewFace, double floorHeight) {
+        return facesOffTheFloor(scene, mesh, firstNewFace, floorHeight, NavMeshGenerationParameters{});
     };
 }
 

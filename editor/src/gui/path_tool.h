@@ -17,10 +17,9 @@ struct Scene;
 
 namespace foldvr::gui {
 
-// Which faces of `mesh` from `firstNewFace` on do not stand on `scene`'s walkable floor at the mesh's height: their
-// centre, or a corner pulled a quarter toward it, where no visitor can stand (default generator parameters), as the
-// path-network generator checks its quads. `scene` must outlive the returned function.
-std::function<std::vector<int>(const RawPolygonMesh&, size_t)> floorCheckOver(const Scene& scene);
+// Which faces of a mesh from a first face on stand off `scene`'s walkable floor at a floor height (facesOffTheFloor,
+// default generator parameters). `scene` must outlive the returned function.
+std::function<std::vector<int>(const RawPolygonMesh&, size_t, double)> floorCheckOver(const Scene& scene);
 
 class PathTool {
 public:

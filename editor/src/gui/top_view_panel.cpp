@@ -243,7 +243,7 @@ void TopViewPanel::run(NavMeshDocument& doc, std::unique_ptr<EditCommand> comman
 
 void TopViewPanel::flagOffFloor(const NavMeshDocument& doc, size_t firstNewFace) {
     try {
-        offFloorFaces_ = floorCheck_(doc.mesh(), firstNewFace);
+        offFloorFaces_ = floorCheck_(doc.mesh(), firstNewFace, doc.floorHeight());
     } catch (const Error& e) {
         log_(std::string("the floor under the path could not be checked: ") + e.what());
         return;

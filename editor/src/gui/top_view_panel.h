@@ -38,9 +38,10 @@ public:
     // Faces drawn in the overlap colour (the stored folding's near overlaps: docs/method.md "Walking gain and R*"),
     // ascending; empty: none.
     void setOverlapFaces(std::vector<int> faces) { overlapFaces_ = std::move(faces); }
-    // Which of the faces from `firstNewFace` on do not stand on the scene's walkable floor (navmesh_autogen.h
-    // standsOnFloor); the Path tool asks after each path and marks them until the next edit. Unset: no check.
-    using FloorCheck = std::function<std::vector<int>(const RawPolygonMesh& mesh, size_t firstNewFace)>;
+    // Which of the faces from `firstNewFace` on stand off the scene's walkable floor at `floorHeight`
+    // (navmesh_autogen.h facesOffTheFloor); the Path tool asks after each path and marks them until the next edit.
+    // Unset: no check.
+    using FloorCheck = std::function<std::vector<int>(const RawPolygonMesh& mesh, size_t firstNewFace, double floorHeight)>;
     void setFloorCheck(FloorCheck check) { floorCheck_ = std::move(check); }
     // Centres the view on lo..hi.
     void frame(glm::dvec2 lo, glm::dvec2 hi);
