@@ -411,6 +411,20 @@ static std::string extrudeAndSave(const std::string& display, const fs::path& fo
     return "";
 }
 
+// A session whose missed inputs cannot be told from a wrong edit until its end, tried again on a fresh copy (in
+// folder/tryN) with inputs held longer, up to three times: "" as soon as one try works, else the last failure.
+static std::string triedThreeTimes(const std::string& display, const fs::path& folder,
+                                   std::string (*once)(const std::string&, const fs::path&, double)) {
+    std::string failure;
+    int n = 0;
+    for (double settle : {0.3, 0.6, 1.2}) {
+        failure = once(display, folder / ("try" + std::to_string(++n)), settle);
+        if (failure.empty()) break;
+        std::printf("try %d (inputs held %.2f s): %s\n", n, settle, failure.c_str());
+    }
+    return failure;
+}
+
 // Extrude a boundary edge into a new quad and save with Ctrl+S: the saved mesh has one more quad and still loads.
 // (An extruded quad rather than a drawn rectangle: it is connected to the mesh, so the saved mesh stays valid.)
 // A try whose inputs were missed on a loaded machine cannot be told from a wrong edit until the end, so the whole
@@ -418,14 +432,7 @@ static std::string extrudeAndSave(const std::string& display, const fs::path& fo
 TEST(EditorSession, AQuadSavedWithCtrlSReachesTheNavigationMesh) {
     const fs::path folder = foldvr::test::scratchDir();
     START_PRIVATE_XVFB(folder, xvfb);
-    std::string failure;
-    int n = 0;
-    for (double settle : {0.3, 0.6, 1.2}) {
-        failure = extrudeAndSave(xvfb.display(), folder / ("try" + std::to_string(++n)), settle);
-        if (failure.empty()) break;
-        std::printf("try %d (inputs held %.2f s): %s\n", n, settle, failure.c_str());
-    }
-    EXPECT_EQ(failure, "");
+    EXPECT_EQ(triedThreeTimes(xvfb.display(), folder, extrudeAndSave), "");
 }
 
 // One try of drawing a path with the Path tool from the mesh's left boundary onto the bare floor beside it and
@@ -460,14 +467,7 @@ static std::string drawPathAndSave(const std::string& display, const fs::path& f
 TEST(EditorSession, APathDrawnWithThePathToolJoinsTheMeshAndIsSaved) {
     const fs::path folder = foldvr::test::scratchDir();
     START_PRIVATE_XVFB(folder, xvfb);
-    std::string failure;
-    int n = 0;
-    for (double settle : {0.3, 0.6, 1.2}) {
-        failure = drawPathAndSave(xvfb.display(), folder / ("try" + std::to_string(++n)), settle);
-        if (failure.empty()) break;
-        std::printf("try %d (inputs held %.2f s): %s\n", n, settle, failure.c_str());
-    }
-    EXPECT_EQ(failure, "");
+    EXPECT_EQ(triedThreeTimes(xvfb.display(), folder, drawPathAndSave), "");
 }
 
 // Autosave and recovery: an unsaved edit reaches the side file, never the project; after a crash the next session
