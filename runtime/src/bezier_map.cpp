@@ -5,15 +5,21 @@
 //   path_f  = min over edge paths n -> f of the largest quad distance on the path (minimax; path_n = d)
 //   region  = quads with path_f < d + 2 m                                  (homeRegion)
 //   E_f(q)  = patch'_f(c_f) + Rot_f (q - c_f)          c_f: the point of quad f closest to q
-//   w_f     = fall((d_f - d) / b) * fall((path_f - d - m) / m),  b = min(d, m),  fall(x) = 1 - 3x^2 + 2x^3 on [0, 1]
+//   w_f     = fall((d_f - d) / b) * fall((path_f - d - m) / m),  b = min(d, s / 5),  fall(x) = 1 - 3x^2 + 2x^3 on [0, 1]
+//             (s: the median quad size)
 //   p'      = sum w_f E_f / sum w_f
 // Continuity for a fixed n: d_f, c_f, d and path_f are continuous in q and fall is C1 with zero slope where a quad
 // leaves, so quads enter or leave the blend (also by joining through far quads) with zero weight. Where the nearest
 // quad changes from n1 to n2, the result is unchanged if path(n1 -> n2) <= d + m (then every path_f is the same from
 // either); otherwise n1 and n2 are different regions (a thin wall) and the map may jump there, by design.
 // At M's boundary d -> 0: only the quads touching the closest point x keep weight, and there c_f = x so E_f =
-// patch'(x), the inside map. Distortion stays bounded: blended closest points lie within 2 d of each other while the
-// weights vary over a distance ~ d.
+// patch'(x), the inside map.
+// The distance band b is narrow on purpose: it only has to keep the map continuous where the nearest quad changes.
+// Every farther quad it blends pulls the point toward that quad's rotated copy, and where M' bends at a radius under
+// d (a 1.5 m path turned in a 4 m room, with props 1-3 m beside it) those copies point every way and their average
+// drags walls and props toward the bend's centre, out of the view. So beyond M the map is the nearest quad's rigid
+// extension, blended with its neighbours across seams a fifth of a quad wide (docs/method.md "The map beyond M");
+// the price is stretch across a seam where two nearest quads are folded apart, instead of a collapse everywhere.
 // Exactness: for a rigid M' every E_f is that motion (patch' is the motion, Rot_f its rotation), so the blend is too.
 #include <algorithm>
 #include <cmath>
@@ -35,6 +41,8 @@ double cross(glm::dvec2 a, glm::dvec2 b) { return a.x * b.y - a.y * b.x; }
 // Region margin in quad sizes: wide enough that the quads around an inner corner (one quad away) blend, narrow
 // enough that a corridor a few quads away along M is not pulled in.
 constexpr double kMarginInQuadSizes = 1.5;
+// Width of the band of distances over which quads beyond the nearest one fade in, in quad sizes (see the top).
+constexpr double kBlendBandInQuadSizes = 0.2;
 // Margin growth with the distance from M. A point on the bisector of an inner corner of M, at distance a from both
 // arms, is a / sin(theta / 2) from the corner's quads, theta the angle of the gap outside M (90 degrees for an
 // L-shaped floor). 0.5 > 1 / sin(45 deg) - 1 = 0.414 keeps both arms of right-angle (and wider, down to 84 degrees)
@@ -123,6 +131,7 @@ BezierMap::BezierMap(const QuadMesh& mesh, std::vector<glm::dvec2> foldedVertice
     std::nth_element(sorted.begin(), sorted.begin() + long(sorted.size() / 2), sorted.end());
     const double quadSize = sorted[sorted.size() / 2];
     margin_ = kMarginInQuadSizes * quadSize;
+    blendBand_ = kBlendBandInQuadSizes * quadSize;
 
     const glm::dvec2 lo = mesh.lo(), hi = mesh.hi();
     gridOrigin_ = lo;
@@ -259,7 +268,7 @@ glm::dvec2 BezierMap::bezierIn(int f, glm::dvec2 p) const {
 }
 
 glm::dvec2 BezierMap::extend(int nearest, const std::vector<Member>& region, glm::dvec2 p) const {
-    const double d = distance(nearest, p), margin = marginAt(d), band = std::min(d, margin);
+    const double d = distance(nearest, p), margin = marginAt(d), band = std::min(d, blendBand_);
     const auto fall = [](double x) {  // 1 at x <= 0, 0 at x >= 1, C1 (zero slope at both ends)
         x = std::clamp(x, 0.0, 1.0);
         return 1.0 - x * x * (3.0 - 2.0 * x);

@@ -259,6 +259,33 @@ TEST(BezierMap, ContinuousAcrossQuadsAroundCornersAndAtTheBoundary) {
     expectContinuous(f, circle({1.5, 1.5}, 4.0, h), h, "far ring");
 }
 
+// A 1.5 m strip of 0.75 m quads bent isometrically around a circle (its middle on radius 1.5 m, as a path turned
+// in a small room): a prop 1-3 m beyond the strip's outer edge has one rigid place, on the radius through its foot
+// point. Blending the frames of quads far along the bend would pull it toward the circle's centre.
+TEST(BezierMap, BeyondABendPropsKeepTheirDistanceFromTheEdge) {
+    MeshBuilder b;
+    const int length = 12;  // quads along the strip: 9 m, turned by 6 rad
+    for (int i = 0; i < length; ++i) b.box(0.75 * i, 0.0, 0.75 * (i + 1), 0.75), b.box(0.75 * i, 0.75, 0.75 * (i + 1), 1.5);
+    const NavMesh mesh = b.build("strip");
+    const double middle = 1.5, centreline = 0.75;  // radius of the strip's middle line; its z in M
+    // (x, z) -> the point at arc length x along the circle (clockwise, so orientation is kept), at radius
+    // middle + (z - centreline): the outer edge is z = 1.5.
+    const auto bend = [&](glm::dvec2 p) {
+        const double angle = -p.x / middle, radius = middle + (p.y - centreline);
+        return glm::dvec2(radius * std::cos(angle), radius * std::sin(angle));
+    };
+    const BezierMap map = makeMap(mesh, bend);
+    for (double along : {3.0, 4.5, 6.0})
+        for (double beyond : {1.0, 2.0, 3.0}) {
+            const glm::dvec2 prop(along, 1.5 + beyond);
+            const double radius = glm::length(map.map(prop));
+            // Each quad turns by 0.5 rad here, so its rigid frame's normal is up to 0.25 rad off the circle's (3 % of
+            // the distance) and the quads within the blend's band add a little; blending every quad within the
+            // distance (as this map once did) lands 9-21 % short.
+            EXPECT_NEAR(radius, middle + 0.75 + beyond, 0.08 * beyond) << "prop " << along << ", " << beyond << " m beyond";
+        }
+}
+
 TEST(BezierMap, ThinWallSeparatesRegions) {
     const NavMesh m = corridors();
     // Corridor A (x < 1) stays; corridor B (x > 1.3) slides and tilts, more so far from the joining row.

@@ -120,6 +120,7 @@ private:
 
     std::vector<Quad> quads_;
     double margin_ = 0.0;
+    double blendBand_ = 0.0;  // metres: b of the blend beyond M (bezier_map.cpp)
     // Uniform grid over the quads' boxes (cells about one quad) for nearest and radius queries.
     glm::dvec2 gridOrigin_{0.0};
     double cellSize_ = 1.0;
