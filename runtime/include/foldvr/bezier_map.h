@@ -6,8 +6,8 @@
 //    corners and edge midpoints, so the map is continuous across quads.
 //  - Outside M: each quad f of the point's home region extends the map by E_f(q) = patch'_f(c) + Rot_f (q - c), c the
 //    point of quad f closest to q, Rot_f the best rotation (2D Procrustes) of f's corners M -> M'. The E_f are blended
-//    with smooth partition-of-unity weights (see bezier_map.cpp); at M's boundary the blend collapses onto the quads
-//    touching the closest point, so it meets the inside map continuously.
+//    with smooth partition-of-unity weights that keep little more than the nearest quad (see bezier_map.cpp); at M's
+//    boundary the blend collapses onto the quads touching the closest point, so it meets the inside map continuously.
 // Part of the runtime library (glm and std only; docs/integration.md): the editor and the player share it.
 #include <array>
 #include <vector>
