@@ -22,8 +22,8 @@ void ConsoleContext::log(LogLevel level, const std::string& message) {
 }
 
 void ChildContext::log(LogLevel level, const std::string& message) {
-    // One parent may have several children logging at once; recursive because a child's parent may itself be a
-    // child (the fold stage's second run folds its stiffness values on threads of its own).
+    // One parent may have several children logging at once (the fold stage's two runs, with and without feature
+    // guidance, on two threads); recursive because a child's parent may itself be a child.
     static std::recursive_mutex mutex;
     std::lock_guard<std::recursive_mutex> lock(mutex);
     parent_.log(level, message);

@@ -1,12 +1,8 @@
-// Alg. 2 run "multiple times, initializing the mass-spring system with different stiffness coefficients": one
-// FoldSolver per k, keeping the fitted equilibrium whose spring-pair angles changed the least.
+// Step 2's driver: the minimiser of the mass-spring energy for one stiffness (docs/method.md "Step 2 solved
+// directly": every k gives the same one, so the paper's runs over a set of k have nothing left to choose from).
 #include <algorithm>
-#include <atomic>
 #include <cmath>
-#include <exception>
-#include <memory>
 #include <sstream>
-#include <thread>
 
 #include "foldvr/context.h"
 #include "foldvr/errors.h"
@@ -75,67 +71,11 @@ FoldReport runStiffness(const MassSpringSystem& system, const PhysicalSpace& spa
 
 FoldReport foldNavMesh(const MassSpringSystem& system, const PhysicalSpace& space, const FoldParameters& params,
                        Context& context) {
-    FOLDVR_CHECK(!params.stiffnessSet.empty(), "the stiffness set is empty");
-    const size_t total = params.stiffnessSet.size();
-    context.progress("fold", 0, total);
-    // The runs are independent, so they share the cores; each result lands in its own slot and the choice below
-    // reads them in the order of the stiffness set, so the outcome does not depend on the thread count.
-    std::vector<FoldReport> runs(total);
-    std::vector<std::exception_ptr> errors(total);
-    std::atomic<size_t> next{0}, done{0};
-    const auto work = [&](Context& runContext, bool reportsProgress) {
-        for (size_t run; (run = next.fetch_add(1)) < total;) {
-            try {
-                runs[run] = runStiffness(system, space, params, params.stiffnessSet[run], runContext);
-            } catch (...) {
-                errors[run] = std::current_exception();
-                context.requestCancel();  // the other runs stop early; the error is rethrown below
-            }
-            const size_t finished = done.fetch_add(1) + 1;
-            if (reportsProgress) context.progress("fold", finished, total);
-        }
-    };
-    const size_t threads = std::min<size_t>(total, std::max(1u, std::thread::hardware_concurrency()));
-    std::vector<std::thread> helpers;
-    std::vector<std::unique_ptr<ChildContext>> children;
-    // Every run logs through a child context (serialised); only this thread reports progress.
-    for (size_t t = 0; t < threads; ++t) children.push_back(std::make_unique<ChildContext>(context));
-    for (size_t t = 1; t < threads; ++t) helpers.emplace_back(work, std::ref(*children[t]), false);
-    work(*children[0], true);
-    for (std::thread& t : helpers) t.join();
-    // The first real error, not the cancellations it caused in the other runs.
-    std::exception_ptr first;
-    for (const std::exception_ptr& e : errors) {
-        if (!e) continue;
-        try {
-            std::rethrow_exception(e);
-        } catch (const Cancelled&) {
-            if (!first) first = e;
-        } catch (...) {
-            std::rethrow_exception(e);
-        }
-    }
-    if (first) std::rethrow_exception(first);
-
-    FoldReport best;
-    bool haveBest = false;
-    std::string problems;
-    for (size_t run = 0; run < total; ++run) {
-        FoldReport& r = runs[run];
-        if (!r.fitted)
-            problems += (problems.empty() ? "k = " : "; k = ") + std::to_string(params.stiffnessSet[run]) + ": " + r.problem;
-        // Fitted beats unfitted; among fitted the least total angle change, among unfitted the least outside. Strict
-        // comparisons keep the first of equals, so the choice depends only on the order of the stiffness set.
-        const bool better = !haveBest || (r.fitted && !best.fitted) ||
-                            (r.fitted && best.fitted && r.totalAngleChange < best.totalAngleChange) ||
-                            (!r.fitted && !best.fitted && r.maxOutside < best.maxOutside);
-        if (better) {
-            best = std::move(r);
-            haveBest = true;
-        }
-    }
-    if (!best.fitted) best.problem = "no stiffness value fitted M into P: " + problems;
-    return best;
+    context.progress("fold", 0, 1);
+    FoldReport r = runStiffness(system, space, params, kFoldStiffness, context);
+    context.progress("fold", 1, 1);
+    if (!r.fitted) r.problem = "M does not fit into P: " + r.problem;
+    return r;
 }
 
 }  // namespace foldvr

@@ -29,9 +29,30 @@ constexpr double kMaxGainFactor = 1024.0;
 // masses stay outside, without converging each intermediate gain fully (dimensionless).
 constexpr double kIntermediateTolerance = 100.0;
 constexpr size_t kExactRetry = 8;         // steps between tries of the exact Hessian while it is indefinite
+// The minimiser's shift of the Hessian's diagonal, per unit stiffness (N/m per N/m): the least keeps the matrix
+// positive definite where the energy is flat (a free translation once every mass is inside P, where no boundary
+// term holds the mesh); a step that does not lower the energy multiplies it by kShiftGrowth, turning the step
+// toward a short gradient step (Levenberg-Marquardt), and a full step divides it again. Past kMaxShift the step is
+// under 1e-9 of the gradient's: a stall.
+constexpr double kMinShift = 1e-6;
+constexpr double kMaxShift = 1e9;
+constexpr double kShiftGrowth = 16.0;
 
 double length(glm::dvec2 v) { return std::sqrt(v.x * v.x + v.y * v.y); }
 double dot(glm::dvec2 a, glm::dvec2 b) { return a.x * b.x + a.y * b.y; }
+
+// Per spring pair: its weight k 2^(L a) (Eq. 5, L the level of its centre) and the product of its rest lengths.
+void pairTerms(const MassSpringSystem& system, double a, double k, std::vector<double>& weight, std::vector<double>& scale2) {
+    weight.clear();
+    scale2.clear();
+    weight.reserve(system.pairs.size());
+    scale2.reserve(system.pairs.size());
+    for (const auto& p : system.pairs) {
+        weight.push_back(k * std::pow(2.0, double(system.levels[size_t(p.centre)]) * a));
+        const glm::dvec2 c = system.rest[size_t(p.centre)];
+        scale2.push_back(length(system.rest[size_t(p.a)] - c) * length(system.rest[size_t(p.b)] - c));
+    }
+}
 
 }  // namespace
 
@@ -42,19 +63,14 @@ struct FoldSolver::Linear {
 };
 
 FoldSolver::FoldSolver(const MassSpringSystem& system, const PhysicalSpace& space, const FoldParameters& params,
-                       double stiffness)
-    : system_(system), space_(space), params_(params), k_(stiffness), gain_(params.boundaryGain),
-      timeStep_(kInitialTimeStep) {
+                       double stiffness, std::optional<FoldDynamics> dynamics)
+    : system_(system), space_(space), params_(params), dynamics_(dynamics), k_(stiffness), gain_(params.boundaryGain),
+      timeStep_(kInitialTimeStep), shift_(kMinShift * stiffness) {
+    FOLDVR_CHECK(!dynamics || (dynamics->damping >= 0 && std::isfinite(dynamics->damping)), "damping must be non-negative");
     FOLDVR_CHECK(stiffness > 0 && std::isfinite(stiffness), "stiffness must be positive");
     FOLDVR_CHECK(params.boundaryGain > 0, "boundary gain must be positive");
     FOLDVR_CHECK(system.levels.size() == system.rest.size(), "one sensitivity level per mass");
-    pairWeight_.reserve(system.pairs.size());
-    pairScale2_.reserve(system.pairs.size());
-    for (const auto& p : system.pairs) {
-        pairWeight_.push_back(k_ * std::pow(2.0, double(system.levels[size_t(p.centre)]) * params.a));
-        const glm::dvec2 c = system.rest[size_t(p.centre)];
-        pairScale2_.push_back(length(system.rest[size_t(p.a)] - c) * length(system.rest[size_t(p.b)] - c));
-    }
+    pairTerms(system, params.a, k_, pairWeight_, pairScale2_);
     // M as it is, its bounding box centred on P (pre-scaling would give a trivial, fully compressed equilibrium).
     const glm::dvec2 shift = space.centre - system.meshBoundsCentre;
     x_.reserve(system.rest.size());
@@ -74,7 +90,11 @@ void FoldSolver::updateForces() {
     for (const glm::dvec2& f : forces_) maxForce_ = std::max(maxForce_, length(f));
 }
 
-bool FoldSolver::equilibrium() const { return maxForce_ < params_.tolerance && maxSpeed_ < params_.tolerance; }
+// The minimiser's tolerance is per unit stiffness, so that every k stops at the same point (its steps do not depend
+// on k: forces and Hessian both scale with it); the dynamics keep the paper's absolute one.
+double FoldSolver::forceTolerance() const { return dynamics_ ? params_.tolerance : params_.tolerance * k_; }
+
+bool FoldSolver::equilibrium() const { return maxForce_ < forceTolerance() && maxSpeed_ < params_.tolerance; }
 
 bool FoldSolver::converged() const { return equilibrium() && massesOutside() == 0; }
 
@@ -99,10 +119,14 @@ void FoldSolver::step() {
     const fold_detail::EnergyModel model{system_, space_, k_, gain_, pairWeight_, pairScale2_};
     ++iterations_;
     for (;;) {
-        const double h = timeStep_, inertia = kUnitMass * (1.0 / (h * h) + params_.damping / h);
+        // Dynamics: the inertia and velocity of a backward-Euler step of length h. Minimiser: no motion, only the
+        // shift (a Newton step on E with Levenberg-Marquardt damping).
+        const double h = timeStep_;
+        const double inertia = dynamics_ ? kUnitMass * (1.0 / (h * h) + dynamics_->damping / h) : shift_;
+        const double momentum = dynamics_ ? kUnitMass / h : 0.0;
         Eigen::VectorXd rhs(int(2 * n));
         for (size_t i = 0; i < n; ++i) {
-            const glm::dvec2 r = forces_[i] + (kUnitMass / h) * v_[i];
+            const glm::dvec2 r = forces_[i] + momentum * v_[i];
             rhs[int(2 * i)] = r.x;
             rhs[int(2 * i + 1)] = r.y;
         }
@@ -136,7 +160,7 @@ void FoldSolver::step() {
                 for (size_t i = 0; i < n; ++i) {
                     const glm::dvec2 d(alpha * dx[int(2 * i)], alpha * dx[int(2 * i + 1)]);
                     y[i] = x_[i] + d;
-                    move += 0.5 * inertia * dot(d, d) - (kUnitMass / h) * dot(v_[i], d);
+                    move += dynamics_ ? 0.5 * inertia * dot(d, d) - momentum * dot(v_[i], d) : 0.0;
                 }
                 const double g = move + model.evaluate(y, nullptr, nullptr) - energy_;
                 accepted = g <= kArmijo * alpha * slope;
@@ -144,9 +168,22 @@ void FoldSolver::step() {
             alpha *= 2.0;  // undo the last halving of the loop
         }
         if (accepted) {
-            for (size_t i = 0; i < n; ++i) v_[i] = (y[i] - x_[i]) / h;
+            if (dynamics_)
+                for (size_t i = 0; i < n; ++i) v_[i] = (y[i] - x_[i]) / h;
             x_ = std::move(y);
-            if (alpha == 1.0) timeStep_ = std::min(kMaxTimeStep, timeStep_ * kTimeStepGrowth);
+            if (alpha == 1.0) {
+                timeStep_ = std::min(kMaxTimeStep, timeStep_ * kTimeStepGrowth);
+                shift_ = std::max(kMinShift * k_, shift_ / kShiftGrowth);
+            }
+            break;
+        }
+        if (!dynamics_) {  // the minimiser: no descent along this step, so a shorter one closer to the gradient
+            if (shift_ < kMaxShift * k_) {
+                shift_ *= kShiftGrowth;
+                continue;
+            }
+            problem_ = "stalled after " + std::to_string(iterations_) + " iterations with a residual force of " +
+                       std::to_string(maxForce_) + " N (k = " + std::to_string(k_) + ")";
             break;
         }
         // No descent at this time step (round-off near a minimum, or a poor linearisation): shorten it, which
@@ -168,6 +205,15 @@ void FoldSolver::step() {
     for (const glm::dvec2& v : v_) maxSpeed_ = std::max(maxSpeed_, length(v));
     updateForces();
     checkStop();
+    if (!dynamics_ && converged()) projectIntoSpace();
+}
+
+// The penalty leaves masses at most kInsideMargin outside P at equilibrium; the minimiser's result is put inside
+// exactly, so that containment is a hard constraint of the folding (docs/method.md "Step 2 solved directly"). The
+// move is under a centimetre, so the reported force and energy are those of the equilibrium just found.
+void FoldSolver::projectIntoSpace() {
+    for (glm::dvec2& x : x_)
+        if (space_.distanceOutside(x) > 0.0) x = space_.closestPoint(x);
 }
 
 std::string FoldSolver::outsideText() const {
@@ -182,7 +228,7 @@ void FoldSolver::checkStop() {
         return;
     }
     if (converged()) return;
-    const bool nearEquilibrium = maxForce_ < kIntermediateTolerance * params_.tolerance &&
+    const bool nearEquilibrium = maxForce_ < kIntermediateTolerance * forceTolerance() &&
                                  maxSpeed_ < kIntermediateTolerance * params_.tolerance;
     const double maxGain = kMaxGainFactor * params_.boundaryGain;
     if (nearEquilibrium && massesOutside() > 0 && gain_ < maxGain) {

@@ -63,17 +63,6 @@ struct FieldReader {
         if (!j.is_boolean()) fail(info, "must be true or false");
         value = j.get<bool>();
     }
-    void operator()(const FieldInfo& info, std::vector<double>& value) {
-        if (absentButOptional(info)) return;
-        const json& j = field(info);
-        if (!j.is_array() || j.empty()) fail(info, "must be a non-empty list of numbers");
-        value.clear();
-        for (const json& e : j) {
-            if (!e.is_number()) fail(info, "must be a non-empty list of numbers");
-            value.push_back(e.get<double>());
-            checkRange(info, value.back());
-        }
-    }
 };
 
 // Range checks on values already in memory (the editor and the CLI change them).
@@ -88,10 +77,6 @@ struct FieldChecker {
     void operator()(const FieldInfo& info, double& v) const { check(info, v); }
     void operator()(const FieldInfo& info, int& v) const { check(info, v); }
     void operator()(const FieldInfo&, bool&) const {}
-    void operator()(const FieldInfo& info, std::vector<double>& v) const {
-        if (v.empty()) throw InputError(source, "parameter \"" + group + "." + info.key + "\" is an empty list");
-        for (double e : v) check(info, e);
-    }
 };
 
 template <class Group> json writeGroup(const Group& group) {
@@ -125,6 +110,16 @@ std::string requireString(const json& obj, const std::string& key, const std::st
     if (it == obj.end()) throw InputError(source, "field \"" + key + "\": missing");
     if (!it->is_string() || it->get<std::string>().empty()) throw InputError(source, "field \"" + key + "\": must be a non-empty string");
     return it->get<std::string>();
+}
+
+// Fields of older project files that the folding no longer reads: the minimiser gives the same folding for every
+// stiffness and has no motion to damp (docs/method.md "Step 2 solved directly").
+void noteDroppedFoldFields(const json& fold, std::vector<std::string>& notes) {
+    for (const char* key : {"stiffness_set", "damping"})
+        if (fold.contains(key))
+            notes.push_back(std::string("fold.") + key +
+                            " is no longer used (the folding minimises the energy, which gives the same result for every "
+                            "stiffness and has no motion to damp); it is dropped when the project is saved");
 }
 
 }  // namespace
@@ -201,6 +196,7 @@ Project parseProjectDocument(const std::string& text, const std::string& source)
     if (!(p.space.width > 0) || !(p.space.depth > 0)) throw InputError(source, "field \"physical_space\": width and depth must be positive");
     readGroup(root, "bake", p.bake, source);
     readGroup(root, "fold", p.fold, source);
+    noteDroppedFoldFields(root["fold"], p.migrationNotes);
     readGroup(root, "render", p.render, source);
     readGroup(root, "walk", p.walk, source);
     readGroup(root, "evaluation", p.evaluation, source);

@@ -52,7 +52,7 @@ std::string methodsTable(const std::vector<MethodRow>& rows) {
         "<h2>Comparison of methods on the same scene and walk</h2>\n<p>The isometric mapping and S2C are FoldVR's own "
         "re-implementations of SAM (Dong et al. 2017) and Steer-to-Center (Razzaque; OpenRDW's defaults). S2C has no "
         "folded mesh M', so it has no delta_g, delta_n, delta_v or angle change; it does not scale translation (gain 1) "
-        "but resets the walker at the walls. Time: the fold solve (all stiffness values for the mass-spring; the "
+        "but resets the walker at the walls. Time: the fold solve (the "
         "sensitivity, shared, not included) or the S2C simulation, measured when it ran (not in metrics.json). Visitor: "
         "on the delta_v frames, the share of pixels where the conventional frame shows a drawn face and the redirected "
         "frame nothing (holes), where the redirected frame shows a face visible nowhere in the conventional one (ghosts), "

@@ -35,7 +35,7 @@ TEST(Autosave, RecoversTheEditedProjectAndMeshExactly) {
     Project edited = projectIn(dir);
     const std::string savedBytes = test::readFile(edited.file);
     edited.space.width = 5.25;
-    edited.fold.stiffnessSet = {0.3, 3.0};
+    edited.fold.boundaryGain = 7.5;
     const RawPolygonMesh mesh = twoQuads();
     EXPECT_FALSE(readAutosave(edited.file).has_value());
     writeAutosave(edited, &mesh);
@@ -115,7 +115,7 @@ TEST(SaveAs, TheRelocatedProjectFindsTheSameSceneAndKeepsEveryParameter) {
     const fs::path dir = test::scratchDir();
     Project p = projectIn(dir);
     p.bake.w1 = 0.123;
-    p.fold.stiffnessSet = {7.0};
+    p.fold.boundaryGain = 7.0;
     p.space.width = 6.5;
     const std::string newFile = (dir / "elsewhere" / "deeper" / "copy.foldvr").string();
     const Project q = relocatedProject(p, newFile, navmeshPathBeside(newFile));
@@ -125,7 +125,7 @@ TEST(SaveAs, TheRelocatedProjectFindsTheSameSceneAndKeepsEveryParameter) {
     EXPECT_EQ(q.navmeshPath(), (dir / "elsewhere" / "deeper" / "copy.navmesh.obj").string());
     EXPECT_EQ(q.navmesh, "copy.navmesh.obj");
     EXPECT_EQ(q.bake.w1, 0.123);
-    EXPECT_EQ(q.fold.stiffnessSet, std::vector<double>{7.0});
+    EXPECT_EQ(q.fold.boundaryGain, 7.0);
     EXPECT_EQ(q.space.width, 6.5);
 }
 

@@ -6,6 +6,7 @@
 #include <cmath>
 #include <iostream>
 #include <numeric>
+#include <optional>
 #include <set>
 #include <utility>
 
@@ -145,6 +146,40 @@ TEST(FoldSolver, LCorridorOfTwelveMetresFitsFourByFour) {
     EXPECT_LT(solver.maxForce(), FoldParameters{}.tolerance);
 }
 
+// The energy is k times that of k = 1 and the minimiser's steps do not depend on k, so the paper's stiffness set has
+// nothing to choose from; the damped dynamics, with unit masses, take a path that does depend on k.
+TEST(FoldSolver, TheMinimiserGivesTheSameFoldingForEveryStiffness) {
+    const MassSpringSystem s = buildMassSpringSystem(lCorridor());
+    const PhysicalSpace space;
+    const auto run = [&](double k, std::optional<FoldDynamics> dynamics) {
+        FoldSolver solver(s, space, FoldParameters{}, k, dynamics);
+        while (!solver.finished()) solver.step();
+        EXPECT_TRUE(solver.converged()) << solver.problem();
+        return solver.positions();
+    };
+    const auto largestMove = [](const std::vector<glm::dvec2>& a, const std::vector<glm::dvec2>& b) {
+        double d = 0.0;
+        for (size_t i = 0; i < a.size(); ++i) d = std::max(d, length(a[i] - b[i]));
+        return d;
+    };
+    const std::vector<glm::dvec2> unit = run(1.0, std::nullopt);
+    for (double k : {0.5, 2.0, 4.0}) EXPECT_LT(largestMove(run(k, std::nullopt), unit), 1e-9) << "k " << k;
+    EXPECT_GT(largestMove(run(0.5, FoldDynamics{}), run(4.0, FoldDynamics{})), 1e-6);
+}
+
+// Containment is hard: the minimiser's result has every mass inside P, not within the penalty's centimetre (the
+// dynamics stop there).
+TEST(FoldSolver, TheMinimiserEndsWithEveryMassInsideP) {
+    const MassSpringSystem s = buildMassSpringSystem(grid(8, 8));
+    PhysicalSpace space;
+    space.rotationDegrees = 20.0;
+    FoldSolver solver(s, space, FoldParameters{}, 1.0);
+    while (!solver.finished()) solver.step();
+    ASSERT_TRUE(solver.converged()) << solver.problem();
+    // Zero up to the round-off of P's rotation (a rotated rectangle's own corners are 1e-16 m off it).
+    for (const glm::dvec2& p : solver.positions()) EXPECT_LT(space.distanceOutside(p), 1e-12);
+}
+
 TEST(FoldSolver, WideRoomFitsAndStaysInsideP) {
     const MassSpringSystem s = buildMassSpringSystem(grid(6, 6));
     PhysicalSpace space;
@@ -227,9 +262,7 @@ TEST(FoldDriver, WarehouseFitsFourByFour) {
     const MassSpringSystem s = buildMassSpringSystem(mesh);
     const auto start = std::chrono::steady_clock::now();
     RecordingContext context;
-    FoldParameters params;
-    params.stiffnessSet = {1.0};
-    const FoldReport r = foldNavMesh(s, PhysicalSpace{}, params, context);
+    const FoldReport r = foldNavMesh(s, PhysicalSpace{}, FoldParameters{}, context);
     const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
     const auto& d = r.pairAngleChange;
     const auto& l = r.springLengthRatio;

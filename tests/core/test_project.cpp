@@ -26,7 +26,7 @@ Project changedProject() {
     p.space.rotationDegrees = 30.0;
     p.bake.w3 = 0.9;
     p.bake.viewResolution = 128;
-    p.fold.stiffnessSet = {1.0, 3.0};
+    p.fold.boundaryGain = 3.0;
     p.fold.keepWalkingLength = true;
     p.render.refinement = false;
     p.render.shownFacesOnly = false;
@@ -49,6 +49,28 @@ Project sampleProjectIn(const fs::path& dir) {
 
 }  // namespace
 
+// Older files carry the stiffness set and the damping of the paper's dynamics: they load, say that the fields are no
+// longer used, and leave the file at the next save.
+TEST(Project, AnOlderFileWithTheStiffnessSetAndDampingLoadsAndSaysTheyAreDropped) {
+    const auto path = (test::scratchDir() / "old.foldvr").string();
+    Project p = changedProject();
+    saveProject(p, path);
+    nlohmann::json old = nlohmann::json::parse(test::readFile(path));
+    old["fold"]["stiffness_set"] = {0.5, 1.0, 2.0, 4.0};
+    old["fold"]["damping"] = 0.5;
+    test::writeFile(path, old.dump(2));
+    Project loaded = loadProject(path);
+    ASSERT_EQ(loaded.migrationNotes.size(), 2u);
+    EXPECT_NE(loaded.migrationNotes[0].find("fold.stiffness_set is no longer used"), std::string::npos);
+    EXPECT_NE(loaded.migrationNotes[1].find("fold.damping is no longer used"), std::string::npos);
+    EXPECT_EQ(projectToJson(loaded), projectToJson(p));
+    saveProject(loaded, path);
+    const std::string saved = test::readFile(path);
+    EXPECT_EQ(saved.find("stiffness_set"), std::string::npos);
+    EXPECT_EQ(saved.find("damping"), std::string::npos);
+    EXPECT_TRUE(loadProject(path).migrationNotes.empty());
+}
+
 TEST(Project, SaveAndLoadRoundTripEveryField) {
     const auto path = (test::scratchDir() / "p.foldvr").string();
     Project p = changedProject();
@@ -57,7 +79,7 @@ TEST(Project, SaveAndLoadRoundTripEveryField) {
     EXPECT_EQ(projectToJson(q), projectToJson(p));
     EXPECT_EQ(q.scene, "scene/scene.gltf");
     EXPECT_DOUBLE_EQ(q.space.rotationDegrees, 30.0);
-    EXPECT_EQ(q.fold.stiffnessSet, (std::vector<double>{1.0, 3.0}));
+    EXPECT_EQ(q.fold.boundaryGain, 3.0);
     EXPECT_TRUE(q.fold.keepWalkingLength);
     EXPECT_FALSE(q.render.refinement);
     EXPECT_FALSE(q.render.shownFacesOnly);

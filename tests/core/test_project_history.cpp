@@ -25,7 +25,7 @@ TEST(ProjectHistory, UndoRestoresEveryEditExactlyAndRedoReplaysIt) {
         const Project before = p;
         switch (random() % 4) {
             case 0: p.bake.w1 = std::uniform_real_distribution<double>(0, 10)(random); break;
-            case 1: p.fold.stiffnessSet.push_back(1.0 + i * 0.1); break;
+            case 1: p.fold.boundaryGain = 1.0 + i * 0.1; break;
             case 2: p.space.width = std::uniform_real_distribution<double>(1, 20)(random); break;
             default: p.render.refinement = !p.render.refinement; break;
         }

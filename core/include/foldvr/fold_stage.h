@@ -36,7 +36,7 @@ struct FoldRun {
     DistortionStatistics navmeshDistortion;  // delta_n: Sorkine distortion of M -> M' (quads split in two)
     FoldOverlaps overlaps;       // of M' in P, near ones at the project's draw radius (fold_overlaps.h)
     WalkGain middleWalk, coverWalk;  // the gain per walked metre (walking_gain.h)
-    double solverSeconds = 0.0;  // all stiffness values
+    double solverSeconds = 0.0;  // the solve, the sensitivity not included
 };
 
 struct FoldStageResult {

@@ -1,7 +1,7 @@
 #pragma once
 // Step 2 of the method (Alg. 2, docs/pipeline.md "Step 2"): the mass-spring system built from the navigation mesh M,
-// the solver that folds it into the physical space P, the driver that tries every stiffness value, and the recovery
-// of the folded mesh M' from the masses.
+// the solver that folds it into the physical space P (the energy's minimiser, and the paper's damped dynamics it is
+// compared against), the driver, and the recovery of the folded mesh M' from the masses.
 //
 // Forces and energy. Every force of the paper is written as the negative gradient of one energy, so that the
 // solver can take implicit (backward-Euler) steps that converge in tens to hundreds of iterations instead of the
@@ -18,6 +18,7 @@
 #include <array>
 #include <cstddef>
 #include <memory>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -73,17 +74,28 @@ struct PairForces {
 PairForces deformationResistance(glm::dvec2 centre, glm::dvec2 a, glm::dvec2 b, double restAngle, double weight,
                                  double lengthScale2);
 
+// The paper's Alg. 2 as motion: unit masses (1 kg) with this velocity damping, integrated in time. Kept as the row
+// the direct minimisation is compared against (`foldvr bench fold`).
+struct FoldDynamics {
+    double damping = 0.5;  // per second
+};
+
 // The steppable solver of Alg. 2 lines 2-11 for one stiffness k (the editor animates it; results are bit-identical
-// for equal inputs). Unit masses (1 kg). Each step() is one linearised backward-Euler step with the damping of
-// FoldParameters, followed by a line search on the step's incremental potential; the time step grows while full
-// steps succeed (pseudo-transient continuation), so late steps are Newton steps toward the equilibrium.
+// for equal inputs). By default it minimises the energy directly (docs/method.md "Step 2 solved directly"): each
+// step() is a Newton step (exact Hessian where positive definite, else the projected one, shifted by a
+// Levenberg-Marquardt term) with a line search on the energy. The energy is k times that of k = 1 and the steps do
+// not depend on k, so every k gives the same folding. With `dynamics`, each step is instead one linearised
+// backward-Euler step of the damped motion with a line search on its incremental potential, the time step growing
+// while full steps succeed (pseudo-transient continuation), so late steps are Newton steps too; k then shapes the
+// path through the early motion, and so which equilibrium is reached.
 // If an (intermediate) equilibrium leaves masses outside P, the boundary gain grows (to at most 1024x the parameter,
-// kMaxGainFactor in fold_solver.cpp) and the solver goes on. It stops, not fitted, with problem() saying why and how many masses are
-// outside by how much, when the gain may grow no more, when no step lowers the energy any more, or at maxIterations.
+// kMaxGainFactor in fold_solver.cpp) and the solver goes on; the minimiser's final equilibrium, at most 1 cm outside,
+// is projected into P. It stops, not fitted, with problem() saying why and how many masses are outside by how much,
+// when the gain may grow no more, when no step lowers the energy any more, or at maxIterations.
 class FoldSolver {
 public:
     FoldSolver(const MassSpringSystem& system, const PhysicalSpace& space, const FoldParameters& params,
-               double stiffness);
+               double stiffness, std::optional<FoldDynamics> dynamics = std::nullopt);
     ~FoldSolver();
     FoldSolver(FoldSolver&&) noexcept;
     FoldSolver& operator=(FoldSolver&&) = delete;  // holds a reference to its system
@@ -92,7 +104,7 @@ public:
 
     const std::vector<glm::dvec2>& positions() const { return x_; }
     double energy() const { return energy_; }  // total energy at positions(), joules
-    bool equilibrium() const;                  // every force and velocity under FoldParameters::tolerance
+    bool equilibrium() const;  // every force under the tolerance (per unit k for the minimiser), every velocity too
     bool converged() const;  // equilibrium() and every mass inside P (within kInsideMargin)
     bool finished() const { return converged() || !problem_.empty(); }
     const std::string& problem() const { return problem_; }  // why it stopped without converging, or empty
@@ -109,14 +121,18 @@ public:
 private:
     void updateForces();  // forces_, maxForce_, energy_ at x_
     void checkStop();
+    void projectIntoSpace();
+    double forceTolerance() const;
     std::string outsideText() const;  // "N of M masses outside P (by up to D m)"
 
     const MassSpringSystem& system_;
     PhysicalSpace space_;
     FoldParameters params_;
+    std::optional<FoldDynamics> dynamics_;
     double k_;
     double gain_;
-    double timeStep_;
+    double timeStep_;  // the dynamics' h
+    double shift_;     // the minimiser's Levenberg-Marquardt shift, N/m
     bool exactWorked_ = false;  // the last step's exact Hessian was positive definite
     struct Linear;              // the Hessian's pattern and the linear solver, kept between steps (fold_solver.cpp)
     std::unique_ptr<Linear> linear_;
@@ -146,10 +162,15 @@ struct FoldReport {
     std::vector<double> springLengthRatio; // per spring
 };
 
-// Runs FoldSolver for every k in params.stiffnessSet (in order) and keeps the fitted run with the least total angle
-// change (the first on ties). When none fits, the run whose worst mass is least outside is returned with
-// fitted = false. The runs share the machine's cores (one thread each, up to the core count); the result does not
-// depend on how many. Reports progress "fold" per stiffness value and polls cancellation between steps.
+// The paper runs Alg. 2 "multiple times, initializing the mass-spring system with different stiffness coefficients"
+// and keeps the least total angle change. The energy is k times that of k = 1, so its minimiser is the same for
+// every k; the set only ever chose among paths of the damped motion (FoldDynamics). FoldVR folds once, at this k.
+// The paper's set stays for the comparison (`foldvr bench fold`).
+inline constexpr double kFoldStiffness = 1.0;
+inline constexpr std::array<double, 4> kPaperStiffnessSet{0.5, 1.0, 2.0, 4.0};
+
+// Runs the minimiser (FoldSolver without dynamics) at kFoldStiffness to its end. When it does not fit, the result
+// says so (fitted = false, problem). Reports progress "fold" and polls cancellation between steps.
 FoldReport foldNavMesh(const MassSpringSystem& system, const PhysicalSpace& space, const FoldParameters& params,
                        Context& context);
 

@@ -15,7 +15,7 @@ struct FieldInfo {
     bool optional = false;
 };
 
-// visitor(const FieldInfo&, T& value) with T one of double, int, bool, std::vector<double>.
+// visitor(const FieldInfo&, T& value) with T one of double, int, bool.
 template <class Visitor> void visitFields(BakeParameters& p, Visitor&& v) {
     v(FieldInfo{"atlas_texels_per_metre", 1, 200, "texels/m", "atlas density on the scene's surfaces"}, p.atlasTexelsPerMetre);
     v(FieldInfo{"viewpoint_spacing", 0.1, 20, "m", "grid spacing of the viewpoints over the navigation mesh"}, p.viewpointSpacing);
@@ -42,11 +42,9 @@ template <class Visitor> void visitFields(BakeParameters& p, Visitor&& v) {
 
 template <class Visitor> void visitFields(FoldParameters& p, Visitor&& v) {
     v(FieldInfo{"a", 0, 4, "", "sensitivity exponent in F = dtheta k 2^(L a)"}, p.a);
-    v(FieldInfo{"stiffness_set", 1e-4, 1e4, "", "spring coefficients tried; the least angle change is kept"}, p.stiffnessSet);
     v(FieldInfo{"boundary_gain", 0.01, 1000, "1/m", "boundary force per metre outside P, relative to k"}, p.boundaryGain);
-    v(FieldInfo{"damping", 0, 100, "1/s", "velocity damping"}, p.damping);
-    v(FieldInfo{"tolerance", 1e-9, 1, "", "equilibrium threshold on forces and velocities"}, p.tolerance);
-    v(FieldInfo{"max_iterations", 1, 1e7, "", "iteration limit per stiffness value"}, p.maxIterations);
+    v(FieldInfo{"tolerance", 1e-9, 1, "N", "equilibrium threshold on every force, per unit stiffness"}, p.tolerance);
+    v(FieldInfo{"max_iterations", 1, 1e7, "", "Newton step limit"}, p.maxIterations);
     v(FieldInfo{"sensitivity_resolution", 8, 1024, "px", "cube-map face size for the sensitivity S_i"}, p.sensitivityResolution);
     v(FieldInfo{"keep_walking_length", 0, 1, "", "fold isometrically, keeping walking lengths (path networks); off: the paper's mass-spring", true},
       p.keepWalkingLength);

@@ -31,11 +31,9 @@ struct BakeParameters {
 // Step 2: the mass-spring folding (Alg. 2).
 struct FoldParameters {
     double a = 1.0;                                        // sensitivity exponent: F = dtheta k 2^(L a) [0, 4]
-    std::vector<double> stiffnessSet{0.5, 1.0, 2.0, 4.0};  // spring coefficients k tried; least angle change kept
     double boundaryGain = 4.0;        // boundary force per metre outside P, relative to k [0.01, 1000]
-    double damping = 0.5;             // velocity damping per unit time [0, 100]
-    double tolerance = 1e-4;          // equilibrium when every force and velocity is below this [1e-9, 1]
-    int maxIterations = 20000;        // per stiffness value [1, 10^7]
+    double tolerance = 1e-4;          // equilibrium when every force per unit k is below this, N [1e-9, 1]
+    int maxIterations = 20000;        // Newton steps [1, 10^7]
     int sensitivityResolution = 64;   // cube-map face size for S_i [8, 1024]
     // Fold with the isometric method, which keeps walking lengths on path networks (docs/method.md "Which folding
     // keeps walking length"), instead of the paper's mass-spring system. On for projects of paths (`new --paths`).

@@ -3,6 +3,7 @@
 // JSON (docs/formats.md); paths inside are relative to the project file. Derived results live in a folder beside
 // it (derived_results.h).
 #include <string>
+#include <vector>
 
 #include "foldvr/parameters.h"
 #include "foldvr/physical_space.h"
@@ -23,6 +24,9 @@ struct Project {
 
     // Set by loadProject / saveProject: the absolute path of the project file.
     std::string file;
+    // Set by parseProject: what reading changed in an older file (fields no longer used, dropped at the next save),
+    // one sentence each, for the caller to tell the designer.
+    std::vector<std::string> migrationNotes;
 
     std::string folder() const;                              // the project file's folder (absolute)
     std::string resolve(const std::string& relative) const;  // relative to folder(); absolute paths unchanged

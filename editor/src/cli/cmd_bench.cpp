@@ -2,9 +2,10 @@
 #include <sys/resource.h>
 
 #include <chrono>
-#include <thread>
 #include <cstdio>
 #include <string>
+
+#include <glm/geometric.hpp>
 
 #include "cli/arguments.h"
 #include "cli/commands.h"
@@ -36,10 +37,11 @@ const char* kHelp =
     "  detail, render, salience, edges/lines/corners, projection, blur), the counts (viewpoints, views, texels,\n"
     "  triangles) and the peak resident memory. --viewpoints N bakes only the first N viewpoints and also prints\n"
     "  the extrapolated total for all of them.\n"
-    "  bench fold: the sensitivity of all masses (Embree cube maps) and, for each stiffness value, the solver's\n"
-    "  time, iterations and time per iteration, with the mass count, then the isometric (SAM-style) baseline's\n"
-    "  solve with and without feature weights in the same run (Newton steps, time, energy per area); needs a fresh\n"
-    "  bake.\n"
+    "  bench fold: the sensitivity of all masses (Embree cube maps); the minimiser (what fold runs) with and\n"
+    "  without feature guidance, and, for each k of the paper's stiffness set, its damped dynamics: time,\n"
+    "  iterations and time per iteration, and the ratio of the sums, with the mass count; then the isometric\n"
+    "  (SAM-style) baseline's solve with and without feature weights in the same run (Newton steps, time, energy\n"
+    "  per area); needs a fresh bake.\n"
     "  bench render: conventional against redirected frame time (with refinement, its per-frame top-view feature pass\n"
     "  TB included, and without) on the same N frames of the walkthrough (default 30 at 1280x720), interleaved, as\n"
     "  ratios, with the triangles drawn per frame; needs a fresh bake and fold.\n"
@@ -82,33 +84,51 @@ int runBenchFold(const std::string& projectPath) {
                 scene.triangleCount(), navmesh.faceCount(), system.massCount(), system.springs.size(), system.pairs.size());
     std::printf("  sensitivity: %.2f s for %zu masses at %d^2 x 6 (%.2f ms per mass)\n", sensitivitySeconds, eyes.size(),
                 options.resolution, 1000.0 * sensitivitySeconds / double(std::max<size_t>(1, eyes.size())));
-    double solverTotal = 0.0;
+    // The minimiser (what fold runs), with and without feature guidance, then the paper's damped motion for every k
+    // of its set: old against new in the same run.
+    const auto solve = [&](FoldSolver& solver) {
+        const auto t0 = std::chrono::steady_clock::now();
+        while (!solver.finished()) solver.step();
+        return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+    };
+    const auto row = [](const char* label, bool guided, double k, const FoldSolver& solver, double seconds) {
+        std::printf("  %-10s %-10s k %-5.3g %s  %6zu iterations  %8.3f s  %8.3f ms/iteration\n", label,
+                    guided ? "with FG" : "without FG", k, solver.converged() ? "fitted    " : "not fitted", solver.iterations(),
+                    seconds, 1000.0 * seconds / double(std::max<size_t>(1, solver.iterations())));
+    };
+    double minimiserTotal = 0.0, dynamicsTotal = 0.0;
     for (bool guided : {true, false}) {
         MassSpringSystem s = system;
         if (!guided) std::fill(s.levels.begin(), s.levels.end(), 0);
-        for (double k : project.fold.stiffnessSet) {
-            FoldSolver solver(s, project.space, project.fold, k);
-            start = std::chrono::steady_clock::now();
-            while (!solver.finished()) solver.step();
-            const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-            solverTotal += seconds;
-            std::printf("  %-10s k %-6.3g %s  %6zu iterations  %8.3f s  %8.3f ms/iteration\n", guided ? "with FG" : "without FG", k,
-                        solver.converged() ? "fitted    " : "not fitted", solver.iterations(), seconds,
-                        1000.0 * seconds / double(std::max<size_t>(1, solver.iterations())));
+        FoldSolver solver(s, project.space, project.fold, kFoldStiffness);
+        const double seconds = solve(solver);
+        minimiserTotal += seconds;
+        row("minimiser", guided, kFoldStiffness, solver, seconds);
+        if (guided) {
+            // The minimiser's steps do not depend on k: the paper's other values give the same folding.
+            double largest = 0.0;
+            for (double k : kPaperStiffnessSet) {
+                if (k == kFoldStiffness) continue;
+                FoldSolver other(s, project.space, project.fold, k);
+                solve(other);
+                for (size_t i = 0; i < s.massCount(); ++i)
+                    largest = std::max(largest, glm::length(other.positions()[i] - solver.positions()[i]));
+            }
+            std::printf("  minimiser with FG at the paper's other k (0.5, 2, 4): masses at most %.3g m from k 1's\n", largest);
         }
     }
-    std::printf("  solver, all stiffness values, with and without FG: %.3f s\n", solverTotal);
-    {
-        // What the fold stage waits for: the driver runs the stiffness values on parallel threads.
-        RecordingContext quiet;
-        start = std::chrono::steady_clock::now();
-        const FoldReport kept = foldNavMesh(system, project.space, project.fold, quiet);
-        const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-        std::printf("  fold driver with FG, %zu stiffness values on %u thread(s): %.3f s wall (kept k %g, %s)\n",
-                    project.fold.stiffnessSet.size(),
-                    std::min<unsigned>(unsigned(project.fold.stiffnessSet.size()), std::max(1u, std::thread::hardware_concurrency())),
-                    wall, kept.stiffness, kept.fitted ? "fitted" : "not fitted");
+    for (bool guided : {true, false}) {
+        MassSpringSystem s = system;
+        if (!guided) std::fill(s.levels.begin(), s.levels.end(), 0);
+        for (double k : kPaperStiffnessSet) {
+            FoldSolver solver(s, project.space, project.fold, k, FoldDynamics{});
+            const double seconds = solve(solver);
+            dynamicsTotal += seconds;
+            row("dynamics", guided, k, solver, seconds);
+        }
     }
+    std::printf("  minimiser, with and without FG: %.3f s; the paper's dynamics, all 4 stiffness values, with and without FG: "
+                "%.3f s (%.1fx)\n", minimiserTotal, dynamicsTotal, dynamicsTotal / std::max(1e-9, minimiserTotal));
     // The isometric baseline on the same mesh and P, with the weights the fold stage gives it.
     double isometricTotal = 0.0;
     for (bool guided : {true, false}) {

@@ -75,6 +75,7 @@ int runFold(int argc, char** argv) {
     if (!parsed) return 0;
     const Arguments& args = *parsed;
     const Project project = loadProject(args.positional()[0]);
+    for (const std::string& note : project.migrationNotes) std::fprintf(stderr, "note: %s: %s\n", project.file.c_str(), note.c_str());
     FoldMethod method = projectFoldMethod(project.fold);
     if (auto name = args.value("method")) {
         if (*name != toString(FoldMethod::MassSpring) && *name != toString(FoldMethod::Isometric))

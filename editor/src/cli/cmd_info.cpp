@@ -52,6 +52,7 @@ int infoNavMesh(const std::string& path) {
 
 int infoProject(const std::string& path) {
     const Project project = loadProject(path);
+    for (const std::string& note : project.migrationNotes) std::fprintf(stderr, "note: %s: %s\n", project.file.c_str(), note.c_str());
     std::printf("project: %s\n  scene: %s\n  navigation mesh: %s\n", project.file.c_str(), project.scene.c_str(), project.navmesh.c_str());
     std::printf("  physical space: %.3f x %.3f m, centre (%.3f, %.3f), rotation %.1f deg\n", project.space.width,
                 project.space.depth, project.space.centre.x, project.space.centre.y, project.space.rotationDegrees);

@@ -35,6 +35,7 @@ std::unique_ptr<Document> openDocument(const std::string& path, LogContext& log,
         doc->topLo = top.centre - top.size * 0.5;
         doc->topHi = top.centre + top.size * 0.5;
     }
+    for (const std::string& note : doc->project.migrationNotes) log.log(LogLevel::Warning, doc->project.file + ": " + note);
     log.log(LogLevel::Info, "opened " + doc->project.file);
     return doc;
 }

@@ -29,12 +29,6 @@ std::uint64_t fingerprint(const RawPolygonMesh& mesh) {
     return h;
 }
 
-std::string formatK(double k) {
-    char text[32];
-    std::snprintf(text, sizeof text, "%g", k);
-    return text;
-}
-
 ImU32 toImGui(Rgba c) { return IM_COL32(c.r, c.g, c.b, c.a); }
 
 // Angle change to colour: grey-blue at 0, through yellow, to red at 45 degrees and beyond.
@@ -67,9 +61,7 @@ void FoldingPanel::prepare(const RawPolygonMesh& raw, const Project& project) {
             levelSource_ = "levels 0: without feature guidance";
         }
         system.levels = levels_;
-        const std::vector<double>& ks = project.fold.stiffnessSet;
-        stiffnessIndex_ = std::clamp(stiffnessIndex_, 0, int(ks.size()) - 1);
-        animation_ = std::make_unique<FoldAnimation>(std::move(system), project.space, project.fold, ks[size_t(stiffnessIndex_)]);
+        animation_ = std::make_unique<FoldAnimation>(std::move(system), project.space, project.fold, kFoldStiffness);
         preparedMesh_ = fingerprint(raw);
     } catch (const Error& e) {
         log_(std::string("folding view: ") + e.what());
@@ -78,26 +70,14 @@ void FoldingPanel::prepare(const RawPolygonMesh& raw, const Project& project) {
 
 void FoldingPanel::draw(const RawPolygonMesh& mesh, bool meshValid, const Project& project) {
     ImGui::Begin("Folding");
-    if (!meshValid || project.fold.stiffnessSet.empty()) {
+    if (!meshValid) {
         ImGui::TextWrapped("Folding needs a valid navigation mesh (fix the faces drawn in red).");
         ImGui::End();
         return;
     }
     const bool stale = animation_ && fingerprint(mesh) != preparedMesh_;
-    // Controls: k, feature guidance, run / pause / step / reset.
-    const std::vector<double>& ks = project.fold.stiffnessSet;
-    const std::string preview = formatK(ks[size_t(std::clamp(stiffnessIndex_, 0, int(ks.size()) - 1))]);
-    ImGui::SetNextItemWidth(90);
-    if (ImGui::BeginCombo("k", preview.c_str())) {
-        for (int i = 0; i < int(ks.size()); ++i)
-            if (ImGui::Selectable(formatK(ks[size_t(i)]).c_str(), i == stiffnessIndex_)) {
-                stiffnessIndex_ = i;
-                animation_.reset();
-            }
-        ImGui::EndCombo();
-    }
-    if (ImGui::IsItemHovered()) ImGui::SetTooltip("spring stiffness of this run (fold.stiffness_set)");
-    ImGui::SameLine();
+    // Controls: feature guidance, run / pause / step / reset. The steps are the minimiser's iterates, the same for
+    // every stiffness (docs/method.md "Step 2 solved directly"), so there is no k to choose.
     if (ImGui::Checkbox("feature guidance", &featureGuidance_)) animation_.reset();
     if (!animation_) prepare(mesh, project);
     if (!animation_) {

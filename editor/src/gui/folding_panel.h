@@ -35,7 +35,6 @@ private:
     std::vector<int> levels_;         // per mass, as used by the animation
     std::uint64_t preparedMesh_ = 0;  // fingerprint of the mesh the animation folds
     std::string levelSource_;         // where the levels came from, shown under the controls
-    int stiffnessIndex_ = 0;
     bool featureGuidance_ = true;
 };
 

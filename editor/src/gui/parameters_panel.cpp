@@ -20,11 +20,6 @@ std::string describe(double value) {
 }
 std::string describe(int value) { return std::to_string(value); }
 std::string describe(bool value) { return value ? "on" : "off"; }
-std::string describe(const std::vector<double>& values) {
-    std::string text;
-    for (double v : values) text += (text.empty() ? "" : ", ") + describe(v);
-    return text;
-}
 
 // One row per field: the widget, a tooltip and a reset button. The defaults come from a default-constructed group
 // visited in the same order, so they cannot drift from parameters.h.
@@ -85,19 +80,6 @@ private:
         return ImGui::DragInt(info.key, &value, 1.0f, lo, hi, "%d", ImGuiSliderFlags_AlwaysClamp);
     }
     static bool edit(const FieldInfo& info, bool& value) { return ImGui::Checkbox(info.key, &value); }
-    static bool edit(const FieldInfo& info, std::vector<double>& values) {
-        bool changed = false;
-        ImGui::TextUnformatted(info.key);
-        for (size_t i = 0; i < values.size(); ++i) {
-            ImGui::PushID(int(i));
-            ImGui::SameLine();
-            ImGui::SetNextItemWidth(48);
-            changed |= ImGui::DragScalar("##v", ImGuiDataType_Double, &values[i], 0.05f, &info.min, &info.max, "%.3g",
-                                         ImGuiSliderFlags_AlwaysClamp | ImGuiSliderFlags_Logarithmic);
-            ImGui::PopID();
-        }
-        return changed;
-    }
 
     Group& group_;
     std::vector<std::string> defaults_;
