@@ -4,10 +4,12 @@
 #include <cmath>
 #include <chrono>
 #include <cstdio>
+#include <limits>
 #include <exception>
 #include <filesystem>
 #include <thread>
 
+#include <glm/geometric.hpp>
 #include <nlohmann/json.hpp>
 
 #include "foldvr/atomic_file.h"
@@ -42,6 +44,32 @@ FoldReport isometricReport(const MassSpringSystem& system, const PhysicalSpace& 
     return r;
 }
 
+// Per triangle of the isometric folding (two per quad), the direction of the middle walk's nearest segment: where a
+// visitor walks there.
+std::vector<glm::dvec2> walkingDirections(const NavMesh& navmesh) {
+    const std::vector<glm::dvec2> route = middleWalk(navmesh);
+    std::vector<glm::dvec2> out;
+    out.reserve(2 * navmesh.faceCount());
+    for (size_t f = 0; f < navmesh.faceCount(); ++f) {
+        const auto q = navmesh.faceVertices(int(f));
+        for (const std::array<int, 3> tri : {std::array<int, 3>{q[0], q[1], q[2]}, std::array<int, 3>{q[0], q[2], q[3]}}) {
+            const glm::dvec2 c = (navmesh.vertex(tri[0]) + navmesh.vertex(tri[1]) + navmesh.vertex(tri[2])) / 3.0;
+            double best = std::numeric_limits<double>::infinity();
+            glm::dvec2 direction(0.0);
+            for (size_t i = 0; i + 1 < route.size(); ++i) {
+                const glm::dvec2 a = route[i], ab = route[i + 1] - a;
+                const double ll = glm::dot(ab, ab);
+                if (!(ll > 0.0)) continue;
+                const double t = std::clamp(glm::dot(c - a, ab) / ll, 0.0, 1.0);
+                const double d = glm::length(c - (a + t * ab));
+                if (d < best) best = d, direction = ab / std::sqrt(ll);
+            }
+            out.push_back(direction);
+        }
+    }
+    return out;
+}
+
 FoldRun foldWithLevels(MassSpringSystem system, const std::vector<int>& levels, const NavMesh& navmesh,
                        const std::vector<double>& sensitivity, const Project& project, FoldMethod method,
                        Context& context) {
@@ -55,7 +83,12 @@ FoldRun foldWithLevels(MassSpringSystem system, const std::vector<int>& levels, 
     } else {
         const bool guided = std::any_of(levels.begin(), levels.end(), [](int l) { return l != 0; });
         const std::vector<double> weights = guided ? featureTriangleWeights(navmesh, levels, project.fold.a) : std::vector<double>{};
-        const IsometricFoldResult iso = foldIsometric(navmesh, project.space, weights, IsometricFoldOptions{}, context);
+        IsometricFoldOptions options;
+        if (project.fold.walkingWeight > 0.0) {
+            options.walkingWeight = project.fold.walkingWeight;
+            options.walkingDirection = walkingDirections(navmesh);
+        }
+        const IsometricFoldResult iso = foldIsometric(navmesh, project.space, weights, options, context);
         run.solverSeconds = secondsSince(start);
         run.report = isometricReport(system, project.space, iso);
         run.folded.vertices = iso.vertices;

@@ -34,6 +34,7 @@ struct Triangle {
     double weightedArea;          // w_t A_t, m^2
     // f = vec(J) (column-major) = B x_t, x_t = (x0, y0, x1, y1, x2, y2): B[i + 2j][2v + i] = c[v][j].
     std::array<std::array<double, 2>, 3> c;
+    glm::dvec2 walking{0.0};  // the unit walking direction d in M, or zero (no walking term)
 };
 
 struct Wall {
@@ -47,10 +48,24 @@ struct Problem {
     double clearance = 0.0;  // barrier activation distance, metres
     double barrierWeight = 0.0;
     double weightedAreaSum = 0.0;
+    double walkingWeight = 0.0;
 };
 
+// The walking term of a triangle: with u = J d, s = |u|^2, its value walkingWeight (s + 1/s) and, in f = vec(J),
+// u = T f for T = [[d.x, 0, d.y, 0], [0, d.x, 0, d.y]].
+Eigen::Matrix<double, 2, 4> walkingRows(glm::dvec2 d) {
+    Eigen::Matrix<double, 2, 4> T;
+    T << d.x, 0.0, d.y, 0.0, 0.0, d.x, 0.0, d.y;
+    return T;
+}
+double walkingTerm(const Problem& p, const Triangle& t, const Eigen::Vector4d& f) {
+    if (t.walking == glm::dvec2(0.0)) return 0.0;
+    const double s = (walkingRows(t.walking) * f).squaredNorm();
+    return p.walkingWeight * (s + 1.0 / s);
+}
+
 Problem buildProblem(const NavMesh& mesh, const PhysicalSpace& space, const std::vector<double>& weight,
-                     double clearance) {
+                     double clearance, const IsometricFoldOptions& options) {
     Problem p;
     for (size_t f = 0; f < mesh.faceCount(); ++f) {
         const auto q = mesh.faceVertices(int(f));
@@ -68,6 +83,8 @@ Problem buildProblem(const NavMesh& mesh, const PhysicalSpace& space, const std:
                 t.c[2][size_t(j)] = t.restInverse(1, j);
                 t.c[0][size_t(j)] = -(t.restInverse(0, j) + t.restInverse(1, j));
             }
+            if (!options.walkingDirection.empty() && options.walkingWeight > 0.0)
+                t.walking = options.walkingDirection[2 * f + size_t(half)];
             p.weightedAreaSum += t.weightedArea;
             p.triangles.push_back(t);
         }
@@ -78,6 +95,7 @@ Problem buildProblem(const NavMesh& mesh, const PhysicalSpace& space, const std:
     };
     p.walls = {wall(-ax, space.width / 2), wall(ax, space.width / 2), wall(-az, space.depth / 2), wall(az, space.depth / 2)};
     p.clearance = clearance;
+    p.walkingWeight = options.walkingWeight;
     // A vertex at half the clearance then costs about one mean triangle's distortion energy: the barrier matters
     // only at the walls, whatever the mesh's size.
     p.barrierWeight = p.weightedAreaSum / double(p.triangles.size()) / (clearance * clearance);
@@ -110,14 +128,15 @@ Eigen::Vector4d jacobianOf(const Triangle& t, const std::vector<glm::dvec2>& x) 
     return f;
 }
 
-// The symmetric Dirichlet part: infinity once a triangle is degenerate or flipped.
-double distortionEnergy(const Problem& p, const std::vector<glm::dvec2>& x) {
+// The symmetric Dirichlet part (with the walking term unless `isometryOnly`): infinity once a triangle is
+// degenerate or flipped.
+double distortionEnergy(const Problem& p, const std::vector<glm::dvec2>& x, bool isometryOnly = false) {
     double e = 0.0;
     for (const Triangle& t : p.triangles) {
         const Eigen::Vector4d f = jacobianOf(t, x);
         const double det = f[0] * f[3] - f[2] * f[1];
         if (!(det > 0.0)) return kInfinity;
-        e += t.weightedArea * f.squaredNorm() * (1.0 + 1.0 / (det * det));
+        e += t.weightedArea * (f.squaredNorm() * (1.0 + 1.0 / (det * det)) + (isometryOnly ? 0.0 : walkingTerm(p, t, f)));
     }
     return e;
 }
@@ -148,9 +167,19 @@ void derivatives(const Problem& p, const std::vector<glm::dvec2>& x, Eigen::Vect
         const Eigen::Vector4d g(f[3], -f[2], -f[1], f[0]);
         const double inv2 = 1.0 / (i3 * i3), inv3 = inv2 / i3, inv4 = inv2 * inv2;
         const Eigen::Vector4d dPsi = 2.0 * (1.0 + inv2) * f - 2.0 * i2 * inv3 * g;
+        Eigen::Vector4d dPsiAll = dPsi;
         Eigen::Matrix4d hPsi = 2.0 * (1.0 + inv2) * Eigen::Matrix4d::Identity() -
                                4.0 * inv3 * (f * g.transpose() + g * f.transpose()) +
                                6.0 * i2 * inv4 * g * g.transpose() - 2.0 * i2 * inv3 * h3;
+        if (t.walking != glm::dvec2(0.0)) {
+            // walkingWeight (s + 1/s): d/ds = 1 - 1/s^2, d2/ds2 = 2/s^3; ds/df = 2 T^T u.
+            const Eigen::Matrix<double, 2, 4> T = walkingRows(t.walking);
+            const Eigen::Vector2d u = T * f;
+            const double s = u.squaredNorm(), w = p.walkingWeight;
+            const Eigen::Vector4d ds = 2.0 * T.transpose() * u;
+            dPsiAll += w * (1.0 - 1.0 / (s * s)) * ds;
+            hPsi += w * ((1.0 - 1.0 / (s * s)) * 2.0 * T.transpose() * T + (2.0 / (s * s * s)) * ds * ds.transpose());
+        }
         // Projected Newton: the triangle's Hessian with its negative eigenvalues clamped to zero.
         const Eigen::SelfAdjointEigenSolver<Eigen::Matrix4d> eig(hPsi);
         hPsi = eig.eigenvectors() * eig.eigenvalues().cwiseMax(0.0).asDiagonal() * eig.eigenvectors().transpose();
@@ -158,7 +187,7 @@ void derivatives(const Problem& p, const std::vector<glm::dvec2>& x, Eigen::Vect
         for (int v = 0; v < 3; ++v)
             for (int j = 0; j < 2; ++j)
                 for (int i = 0; i < 2; ++i) B(i + 2 * j, 2 * v + i) = t.c[size_t(v)][size_t(j)];
-        const Eigen::Matrix<double, 6, 1> gx = t.weightedArea * B.transpose() * dPsi;
+        const Eigen::Matrix<double, 6, 1> gx = t.weightedArea * B.transpose() * dPsiAll;
         const Eigen::Matrix<double, 6, 6> hx = t.weightedArea * B.transpose() * hPsi * B;
         for (int a = 0; a < 3; ++a)
             for (int i = 0; i < 2; ++i) {
@@ -259,7 +288,9 @@ IsometricFoldResult foldIsometric(const NavMesh& mesh, const PhysicalSpace& spac
     FOLDVR_CHECK(triangleWeight.empty() || triangleWeight.size() == 2 * mesh.faceCount(), "two weights per quad");
     FOLDVR_CHECK(options.wallClearanceRatio > 0 && options.wallClearanceRatio < 0.25, "clearance ratio in (0, 0.25)");
     const double clearance = options.wallClearanceRatio * std::min(space.width, space.depth);
-    const Problem problem = buildProblem(mesh, space, triangleWeight, clearance);
+    FOLDVR_CHECK(options.walkingDirection.empty() || options.walkingDirection.size() == 2 * mesh.faceCount(),
+                 "two walking directions per quad");
+    const Problem problem = buildProblem(mesh, space, triangleWeight, clearance, options);
     IsometricFoldResult result;
     std::vector<glm::dvec2> x = startingLayout(mesh, space, clearance);
     double e = energy(problem, x);
@@ -325,7 +356,7 @@ IsometricFoldResult foldIsometric(const NavMesh& mesh, const PhysicalSpace& spac
         m << "iteration limit " << options.maxIterations << " reached";
         result.problem = m.str();
     }
-    result.distortionPerArea = distortionEnergy(problem, x) / problem.weightedAreaSum;
+    result.distortionPerArea = distortionEnergy(problem, x, true) / problem.weightedAreaSum;
     result.vertices = std::move(x);
     return result;
 }

@@ -1,7 +1,10 @@
 // The isometric baseline: untouched when M fits, locally injective, monotone energy, a documented stop.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
+
+#include <glm/geometric.hpp>
 
 #include "foldvr/context.h"
 #include "foldvr/distortion_metrics.h"
@@ -110,6 +113,42 @@ TEST(IsometricFold, HeavierWeightKeepsThoseQuadsCloserToIsometric) {
         return sum / double(heavy.size());
     };
     EXPECT_LT(heavyDistortion(weighted.vertices), heavyDistortion(plain.vertices));
+}
+
+// A corridor 2 quads wide and 24 long (0.5 m quads: 12 m x 1 m) into a 3 m room has to bend and shrink somewhere;
+// with the walking term along its length, its middle line keeps more of its length than with SAM's energy alone.
+TEST(IsometricFold, TheWalkingTermKeepsTheMiddleLinesSegmentsNearerTheirLength) {
+    const NavMesh mesh = test::grid(24, 2, 0.5);
+    const PhysicalSpace space = spaceAround(mesh, 3, 3);
+    RecordingContext context;
+    IsometricFoldOptions walking;
+    walking.walkingWeight = 2.0;
+    walking.walkingDirection.assign(2 * mesh.faceCount(), glm::dvec2(1.0, 0.0));
+    const IsometricFoldResult plain = foldIsometric(mesh, space, {}, {}, context);
+    const IsometricFoldResult kept = foldIsometric(mesh, space, {}, walking, context);
+    ASSERT_TRUE(plain.converged && kept.converged);
+    EXPECT_GT(smallestAreaRatio(mesh, kept.vertices), 0.0);
+    // The middle line: the vertices at z = 0.5 (the row between the two rows of quads), in x order.
+    std::vector<int> middle;
+    for (size_t v = 0; v < mesh.vertexCount(); ++v)
+        if (std::abs(mesh.vertex(int(v)).y - 0.5) < 1e-9) middle.push_back(int(v));
+    std::sort(middle.begin(), middle.end(), [&](int a, int b) { return mesh.vertex(a).x < mesh.vertex(b).x; });
+    ASSERT_EQ(middle.size(), 25u);
+    // Per 0.5 m segment of the middle line: how far its folded length is from its own (stretch and shrink do not
+    // cancel), the mean and the worst.
+    const auto deviation = [&](const std::vector<glm::dvec2>& x, bool worst) {
+        double sum = 0.0, most = 0.0;
+        for (size_t i = 0; i + 1 < middle.size(); ++i) {
+            const double d = std::abs(glm::length(x[size_t(middle[i + 1])] - x[size_t(middle[i])]) / 0.5 - 1.0);
+            sum += d;
+            most = std::max(most, d);
+        }
+        return worst ? most : sum / double(middle.size() - 1);
+    };
+    EXPECT_LT(deviation(kept.vertices, false), deviation(plain.vertices, false))
+        << deviation(plain.vertices, false) << " -> " << deviation(kept.vertices, false);
+    EXPECT_LT(deviation(kept.vertices, true), deviation(plain.vertices, true))
+        << deviation(plain.vertices, true) << " -> " << deviation(kept.vertices, true);
 }
 
 TEST(IsometricFold, FeatureWeightsFollowTheHighestLevelOnEachQuad) {

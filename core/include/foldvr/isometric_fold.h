@@ -29,6 +29,11 @@ struct IsometricFoldOptions {
     // The wall barrier acts within this fraction of P's shorter side from a wall (2 %: 8 cm in a 4 m room), so a
     // mesh that fits with that clearance is not touched by it.
     double wallClearanceRatio = 0.02;
+    // Walking length: per triangle (as triangleWeight), the unit direction in M a visitor walks there (zero: none),
+    // and the weight of keeping lengths along it, w_t A_t walkingWeight (s + 1/s) with s = |J d|^2 (the symmetric
+    // Dirichlet of J restricted to d: 2 at an isometry). 0 turns it off.
+    std::vector<glm::dvec2> walkingDirection;
+    double walkingWeight = 0.0;
 };
 
 struct IsometricFoldResult {

@@ -48,6 +48,8 @@ template <class Visitor> void visitFields(FoldParameters& p, Visitor&& v) {
     v(FieldInfo{"sensitivity_resolution", 8, 1024, "px", "cube-map face size for the sensitivity S_i"}, p.sensitivityResolution);
     v(FieldInfo{"keep_walking_length", 0, 1, "", "fold isometrically, keeping walking lengths (path networks); off: the paper's mass-spring", true},
       p.keepWalkingLength);
+    v(FieldInfo{"walking_weight", 0, 100, "", "isometric folding: weight of lengths along the middle walk; 0 off", true},
+      p.walkingWeight);
 }
 
 template <class Visitor> void visitFields(RenderParameters& p, Visitor&& v) {

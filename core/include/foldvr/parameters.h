@@ -38,6 +38,9 @@ struct FoldParameters {
     // Fold with the isometric method, which keeps walking lengths on path networks (docs/method.md "Which folding
     // keeps walking length"), instead of the paper's mass-spring system. On for projects of paths (`new --paths`).
     bool keepWalkingLength = false;
+    // The isometric folding's weight on lengths along the middle walk (docs/method.md "Which folding keeps walking
+    // length"): 2 makes the length along a visitor's direction count as much as the whole isometry. [0, 100]
+    double walkingWeight = 2.0;
 };
 
 

@@ -105,10 +105,13 @@ EvaluationFoldings foldingsFor(const Project& project, const DerivedResults& res
 }
 
 // The isometric baseline's two runs (with and without feature weights): stored ones made from the same inputs, or
-// the fold stage again with FoldMethod::Isometric. The project's own folding (fold.json) is left as it is.
-EvaluationFoldings isometricFoldingsFor(const Project& project, const DerivedResults& results, const Scene& scene,
+// the fold stage again with FoldMethod::Isometric. The project's own folding (fold.json) is left as it is. The
+// baseline is SAM's energy alone: without the walking term that the project's own isometric folding may add.
+EvaluationFoldings isometricFoldingsFor(const Project& ownProject, const DerivedResults& results, const Scene& scene,
                                         const NavMesh& navmesh, const Atlas& atlas, const FeatureMap& map,
                                         const MassSpringSystem& system, StageConsole& context) {
+    Project project = ownProject;
+    project.fold.walkingWeight = 0.0;
     const std::string fingerprint = inputFingerprint(project, Stage::Fold);
     const std::string cachePath = results.pathOf("evaluation_foldings_isometric.json");
     std::optional<EvaluationFoldings> stored;
