@@ -23,8 +23,8 @@
 // Exactness: for a rigid M' every E_f is that motion (patch' is the motion, Rot_f its rotation), so the blend is too.
 #include <algorithm>
 #include <cmath>
+#include <cstdint>
 #include <limits>
-#include <unordered_map>
 
 #include <glm/geometric.hpp>
 #include <glm/matrix.hpp>
@@ -230,27 +230,40 @@ double BezierMap::marginAt(double nearestDistance) const {
 std::vector<BezierMap::Member> BezierMap::reach(int from, glm::dvec2 p, double limit) const {
     // Minimax Dijkstra: a quad's path value is the largest distance met on the best path to it. It is continuous in
     // p (a min of maxes of continuous distances), which is what lets weights fade where regions join or part.
-    std::unordered_map<int, Member> seen;  // best entry so far per quad
+    // The best entry so far per quad lives in a per-thread array indexed by quad, valid where its stamp is this
+    // call's: every scene vertex runs this once or twice, and a hash map's allocations were half of its time.
+    struct Scratch {
+        std::vector<Member> best;
+        std::vector<std::uint64_t> stamp;
+        std::uint64_t now = 0;
+    };
+    thread_local Scratch scratch;
+    if (scratch.best.size() < quads_.size()) {
+        scratch.best.resize(quads_.size());
+        scratch.stamp.assign(quads_.size(), 0);
+    }
+    const std::uint64_t now = ++scratch.now;  // a new map on this thread starts at a fresh stamp too
     const auto later = [](const Member& a, const Member& b) { return a.path > b.path || (a.path == b.path && a.quad > b.quad); };
     const double d0 = distance(from, p);
     std::vector<Member> open{{from, d0, d0}}, done;
-    seen[from] = open[0];
+    scratch.best[size_t(from)] = open[0];
+    scratch.stamp[size_t(from)] = now;
     while (!open.empty()) {
         std::pop_heap(open.begin(), open.end(), later);
         const Member m = open.back();
         open.pop_back();
-        if (m.path > seen[m.quad].path) continue;  // stale: a better path was queued later
+        if (m.path > scratch.best[size_t(m.quad)].path) continue;  // stale: a better path was queued later
         done.push_back(m);
         for (int n : quads_[size_t(m.quad)].neighbours) {
-            auto it = seen.find(n);
-            if (it == seen.end()) {
-                const double d = distance(n, p);
-                it = seen.emplace(n, Member{n, d, std::numeric_limits<double>::infinity()}).first;
+            Member& entry = scratch.best[size_t(n)];
+            if (scratch.stamp[size_t(n)] != now) {
+                scratch.stamp[size_t(n)] = now;
+                entry = Member{n, distance(n, p), std::numeric_limits<double>::infinity()};
             }
-            const double path = std::max(m.path, it->second.distance);
-            if (!(path < limit) || path >= it->second.path) continue;
-            it->second.path = path;
-            open.push_back(it->second);
+            const double path = std::max(m.path, entry.distance);
+            if (!(path < limit) || path >= entry.path) continue;
+            entry.path = path;
+            open.push_back(entry);
             std::push_heap(open.begin(), open.end(), later);
         }
     }
