@@ -29,7 +29,7 @@ Package buildPackage(const Project& project, Context& context) {
     p.mesh = in.navmesh->quadMesh();
     p.foldedVertices = in.folding.vertices;
     p.foldedMidpoints = in.folding.masses;
-    p.featureBuffer = buildFeatureBuffer(scene, *in.navmesh, *in.map, in.atlas, in.featureMap.map, project.render, context);
+    p.featureBuffer = buildFeatureBuffer(scene, *in.navmesh, in.atlas, in.featureMap.map, project.render, context);
     p.atlasPageSize = in.atlas.pageSize;
     p.atlasPageCount = in.atlas.pageCount;
     p.atlasTexelsPerMetre = in.atlas.texelsPerMetre;

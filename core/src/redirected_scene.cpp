@@ -118,7 +118,7 @@ void buildCopies(const TessellatedTriangles& mesh, const QuadMesh& navmesh, cons
             const glm::dvec2 p = topView(v.position);
             const int anchor = map.mapFromQuad(c.home, p);
             anchors[3 * i + size_t(k)] = anchor;
-            rv.mapped = glm::vec2(map.mapFrom(anchor, p));  // == mapFrom(c.home, p)
+            rv.mapped = glm::vec2(map.mapAtNearest(anchor, p));  // == mapFrom(c.home, p)
             setFogCoordinates(rv, navmesh.corners(c.home));
         }
     });
@@ -132,8 +132,8 @@ void buildCopies(const TessellatedTriangles& mesh, const QuadMesh& navmesh, cons
 
 }  // namespace
 
-FeatureBuffer buildFeatureBuffer(const Scene& scene, const NavMesh& navmesh, const BezierMap& map, const Atlas& atlas,
-                                 const FeatureMap& featureMap, const RenderParameters& parameters, Context& context) {
+FeatureBuffer buildFeatureBuffer(const Scene& scene, const NavMesh& navmesh, const Atlas& atlas, const FeatureMap& featureMap,
+                                 const RenderParameters& parameters, Context& context) {
     FeatureBuffer tb;
     if (parameters.featureBufferTexelsPerMetre <= 0.0 || parameters.rMax <= parameters.rMin)
         throw InputError("", "feature buffer: needs featureBufferTexelsPerMetre > 0 and rMax > rMin");
@@ -177,13 +177,17 @@ FeatureBuffer buildFeatureBuffer(const Scene& scene, const NavMesh& navmesh, con
                 cell = std::max(cell, f);
             }
     }
-    context.progress("redirect: feature buffer", 1, 3);
+    context.progress("redirect: feature buffer", 1, 2);
     tb.topView = std::move(top);
     completeFeatureBuffer(tb, parameters);
-    context.progress("redirect: feature buffer", 2, 3);
+    context.progress("redirect: feature buffer", 2, 2);
+    return tb;
+}
 
+void mapLocalMaxima(FeatureBuffer& tb, const BezierMap& map, Context& context) {
+    const size_t n = tb.localMax.size();
     // The map at each distinct p_max only (neighbouring texels mostly share their local maximum), in p_max's own
-    // region: FeatureBuffer::localMaxMapped / jacobian, diagnostics; the vertices get their own (attachLocalMaxima).
+    // region; the vertices get their own (attachLocalMaxima).
     std::vector<size_t> maxTexel(n);
     for (size_t i = 0; i < n; ++i) maxTexel[i] = tb.texelAt(glm::dvec2(tb.localMax[i]));
     std::vector<size_t> unique(maxTexel);
@@ -204,8 +208,6 @@ FeatureBuffer buildFeatureBuffer(const Scene& scene, const NavMesh& navmesh, con
         tb.localMaxMapped[i] = mappedU[u];
         tb.jacobian[i] = jacobianU[u];
     }
-    context.progress("redirect: feature buffer", 3, 3);
-    return tb;
 }
 
 namespace {
@@ -282,7 +284,7 @@ RedirectedScene buildRedirectedScene(const Scene& scene, const NavMesh& navmesh,
     if (featureMap.f.size() != atlas.texelTriangle.size())
         throw InputError("", "redirection: the feature map does not match the atlas (" + std::to_string(featureMap.f.size()) +
                                  " vs " + std::to_string(atlas.texelTriangle.size()) + " texels)");
-    return buildRedirectedScene(scene, navmesh.quadMesh(), map, buildFeatureBuffer(scene, navmesh, map, atlas, featureMap, parameters, context),
+    return buildRedirectedScene(scene, navmesh.quadMesh(), map, buildFeatureBuffer(scene, navmesh, atlas, featureMap, parameters, context),
                                 parameters, context);
 }
 

@@ -314,13 +314,18 @@ int BezierMap::mapFromQuad(int homeQuad, glm::dvec2 p) const {
     const double dHome = distance(homeQuad, p);
     int nearest = homeQuad;
     double dNearest = dHome;
-    for (const Member& m : reach(homeQuad, p, dHome + marginAt(dHome)))
+    // Inside the home quad none is nearer, and the quads as near (p on their shared boundary) all touch p: the
+    // search needs to pass only those.
+    const double limit = dHome == 0.0 ? std::numeric_limits<double>::min() : dHome + marginAt(dHome);
+    for (const Member& m : reach(homeQuad, p, limit))
         if (m.distance < dNearest || (m.distance == dNearest && m.quad < nearest)) nearest = m.quad, dNearest = m.distance;
     return nearest;
 }
 
-glm::dvec2 BezierMap::mapFrom(int homeQuad, glm::dvec2 p) const {
-    const int nearest = mapFromQuad(homeQuad, p);
+glm::dvec2 BezierMap::mapFrom(int homeQuad, glm::dvec2 p) const { return mapAtNearest(mapFromQuad(homeQuad, p), p); }
+
+glm::dvec2 BezierMap::mapAtNearest(int nearest, glm::dvec2 p) const {
+    FOLDVR_CHECK(nearest >= 0 && size_t(nearest) < quads_.size(), "quad out of range");
     if (distance(nearest, p) == 0.0) return bezierIn(nearest, p);  // on M within the region
     return extend(nearest, region(nearest, p), p);
 }

@@ -20,7 +20,7 @@ RedirectedVertex LoadedPackage::prepareVertex(glm::vec3 position, glm::vec2 uv, 
     v.uv = uv;
     const glm::dvec2 p(position.x, position.z);
     const int anchor = map_->mapFromQuad(homeQuad, p);
-    v.mapped = glm::vec2(map_->mapFrom(anchor, p));
+    v.mapped = glm::vec2(map_->mapAtNearest(anchor, p));
     setFogCoordinates(v, package_.mesh.corners(homeQuad));  // as the editor's redirected scene does
     const FeatureBuffer& tb = package_.featureBuffer;
     if (tb.width <= 0 || tb.height <= 0) return v;

@@ -284,7 +284,9 @@ TEST(FeatureBuffer, LocalMaximumFindsTheHighPatch) {
     const FeatureMap features =
         featuresOf(scene, atlas, [&](glm::vec3 p) { return onPatch({p.x, p.z}, 0.0) ? 1.0f : 0.2f; });
     RenderParameters parameters;  // window 1 m, 20 texels / m
-    const RedirectedScene rs = build(scene, m, map, features, atlas, parameters);
+    RedirectedScene rs = build(scene, m, map, features, atlas, parameters);
+    RecordingContext context;
+    mapLocalMaxima(rs.featureBuffer, map, context);
     const FeatureBuffer& tb = rs.featureBuffer;
     ASSERT_GT(tb.width, 0);
     // The buffer covers M plus the window and 2 m.
@@ -735,8 +737,9 @@ TEST(Redirect, DISABLED_SampleProjectBuildTime) {
     const FeatureMapFile file = loadFeatureMap((data / "feature_map.bin").string());
     ASSERT_TRUE(matchesAtlas(file, atlas));
     const auto start = std::chrono::steady_clock::now();
-    const RedirectedScene rs = buildRedirectedScene(scene, m, map, atlas, file.map, RenderParameters{}, context);
+    RedirectedScene rs = buildRedirectedScene(scene, m, map, atlas, file.map, RenderParameters{}, context);
     const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+    mapLocalMaxima(rs.featureBuffer, map, context);  // TB's own p'_max and J, to compare with the copies' below
     std::printf("buildRedirectedScene: %.3f s, %zu triangles, %zu after tessellation (edges <= %.2f m), %zu drawn, "
                 "%zu copied, %zu batches, %zu seam vertices, TB %d x %d\n",
                 seconds, scene.triangleCount(), rs.tessellatedTriangles, rs.maxEdgeLength, rs.vertices.size() / 3,

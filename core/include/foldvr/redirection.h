@@ -87,9 +87,13 @@ TessellatedTriangles tessellateForRedirection(const Scene& scene, double maxEdge
 double maxTessellationEdge(const QuadMesh& navmesh);
 
 // TB over M's bounds plus the local-maximum window and a margin for the walls beside the floor: the top view of f
-// (Alg. 3 line 1, from the atlas), its density and local maxima, and the diagnostics localMaxMapped / jacobian.
-FeatureBuffer buildFeatureBuffer(const Scene& scene, const NavMesh& navmesh, const BezierMap& map, const Atlas& atlas,
-                                 const FeatureMap& featureMap, const RenderParameters& parameters, Context& context);
+// (Alg. 3 line 1, from the atlas), its density and local maxima. The diagnostics localMaxMapped / jacobian stay
+// empty: nothing draws with them, and mapping every local maximum cost half of the preview's start
+// (`foldvr bench preview`); mapLocalMaxima fills them where they are wanted.
+FeatureBuffer buildFeatureBuffer(const Scene& scene, const NavMesh& navmesh, const Atlas& atlas, const FeatureMap& featureMap,
+                                 const RenderParameters& parameters, Context& context);
+// Fills tb.localMaxMapped and tb.jacobian: the map and its Jacobian at every texel's p_max, in p_max's own region.
+void mapLocalMaxima(FeatureBuffer& tb, const BezierMap& map, Context& context);
 
 RedirectedScene buildRedirectedScene(const Scene& scene, const NavMesh& navmesh, const BezierMap& map, const Atlas& atlas,
                                      const FeatureMap& featureMap, const RenderParameters& parameters, Context& context);

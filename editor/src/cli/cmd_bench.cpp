@@ -31,6 +31,7 @@ namespace {
 const char* kHelp =
     "usage: foldvr bench bake PROJECT [--viewpoints N]\n"
     "       foldvr bench fold PROJECT\n"
+    "       foldvr bench preview PROJECT\n"
     "       foldvr bench render PROJECT [--frames N] [--size WxH]\n"
     "       foldvr bench viewport PROJECT [--frames N] [--size WxH]\n"
     "  Runs Step 1 at the project's settings without writing results and prints the time of each stage (atlas,\n"
@@ -42,6 +43,9 @@ const char* kHelp =
     "  iterations and time per iteration, and the ratio of the sums, with the mass count; then the isometric\n"
     "  (SAM-style) baseline's solve with and without feature weights in the same run (Newton steps, time, energy\n"
     "  per area); needs a fresh bake.\n"
+    "  bench preview: the redirected preview cold, from the project file to its first redirected frame at\n"
+    "  1280x720, per stage (inputs, each stage of the redirected scene, the session's GL start, the frame);\n"
+    "  needs a fresh bake and fold.\n"
     "  bench render: conventional against redirected frame time (with refinement, its per-frame top-view feature pass\n"
     "  TB included, and without) on the same N frames of the walkthrough (default 30 at 1280x720), interleaved, as\n"
     "  ratios, with the triangles drawn per frame; needs a fresh bake and fold.\n"
@@ -219,6 +223,7 @@ int runBench(int argc, char** argv) {
         return 0;
     }
     if (args.positional().size() == 2 && args.positional()[0] == "fold") return runBenchFold(args.positional()[1]);
+    if (args.positional().size() == 2 && args.positional()[0] == "preview") return runBenchPreview(args.positional()[1]);
     if (args.positional().size() == 2 && args.positional()[0] == "render") {
         const auto [w, h] = args.size("size").value_or(std::make_pair(1280, 720));
         const double frames = args.number("frames").value_or(30);
@@ -231,7 +236,7 @@ int runBench(int argc, char** argv) {
         if (frames < 1) throw UsageError("--frames must be at least 1");
         return runBenchViewport(args.positional()[1], size_t(frames), w, h);
     }
-    if (args.positional().size() != 2 || args.positional()[0] != "bake") throw UsageError("usage: foldvr bench bake|fold|render|viewport PROJECT");
+    if (args.positional().size() != 2 || args.positional()[0] != "bake") throw UsageError("usage: foldvr bench bake|fold|preview|render|viewport PROJECT");
     const auto start = std::chrono::steady_clock::now();
     const Project project = loadProject(args.positional()[1]);
     ConsoleContext context;

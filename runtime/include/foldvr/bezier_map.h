@@ -72,6 +72,9 @@ public:
     // follows p's own piece of the map more closely than mapFrom(h, x), which may switch to another region where h
     // is far from p (a face copied across a thin wall). The refinement's p'_max uses it.
     int mapFromQuad(int homeQuad, glm::dvec2 p) const;
+    // mapFrom's map once its quad is known: mapAtNearest(mapFromQuad(h, p), p) == mapFrom(h, p), without searching
+    // for that quad again.
+    glm::dvec2 mapAtNearest(int nearestQuad, glm::dvec2 p) const;
     // d p' / d p (columns: d/dx, d/dz). Inside M analytic (chain rule through the inverse bilinear map); outside by
     // central differences of map() (step in metres, see bezier_map.cpp).
     glm::dmat2 jacobian(glm::dvec2 p) const;
