@@ -69,15 +69,14 @@ struct Copy {
 std::vector<int> triangleHomes(const BezierMap& map, const glm::dvec2 corners[3]) {
     const glm::dvec2 c = (corners[0] + corners[1] + corners[2]) / 3.0;
     std::vector<int> homes{map.nearestQuad(c)};
-    std::vector<std::vector<int>> regions{map.homeRegion(c)};
+    std::vector<glm::dvec2> regionPoints{c};  // whose region each home stands for: homes[i] is nearest to it
     for (int k = 0; k < 3; ++k) {
         const int n = map.nearestQuad(corners[k]);
-        const bool known = std::any_of(regions.begin(), regions.end(), [&](const std::vector<int>& r) {
-            return std::binary_search(r.begin(), r.end(), n);  // homeRegion is ascending
-        });
+        bool known = false;
+        for (size_t r = 0; r < homes.size() && !known; ++r) known = map.regionHas(homes[r], regionPoints[r], n);
         if (known) continue;
         homes.push_back(n);
-        regions.push_back(map.homeRegion(corners[k]));
+        regionPoints.push_back(corners[k]);
     }
     return homes;
 }
@@ -108,20 +107,31 @@ void buildCopies(const TessellatedTriangles& mesh, const QuadMesh& navmesh, cons
     out.sourceTriangle.resize(copies.size());
     for (size_t i = 0; i < copies.size(); ++i) out.sourceTriangle[i] = mesh.sceneTriangleOfTriangle[copies[i].triangle];
     anchors.assign(out.vertices.size(), 0);
-    parallelFor(copies.size(), context, "redirect: global map", [&](size_t i) {
-        const Copy& c = copies[i];
-        for (int k = 0; k < 3; ++k) {
-            const SceneVertex& v = mesh.vertices[mesh.indices[3 * c.triangle + k]];
-            RedirectedVertex& rv = out.vertices[3 * i + size_t(k)];
-            rv.position = v.position;
-            rv.uv = v.uv;
-            const glm::dvec2 p = topView(v.position);
-            const int anchor = map.mapFromQuad(c.home, p);
-            anchors[3 * i + size_t(k)] = anchor;
-            rv.mapped = glm::vec2(map.mapAtNearest(anchor, p));  // == mapFrom(c.home, p)
-            setFogCoordinates(rv, navmesh.corners(c.home));
-        }
+    // The map depends on the vertex and the home only, and a vertex is a corner of several triangles of one home:
+    // each distinct (home, vertex) is mapped once.
+    std::vector<std::pair<int, std::uint32_t>> keys(out.vertices.size());
+    for (size_t i = 0; i < copies.size(); ++i)
+        for (int k = 0; k < 3; ++k) keys[3 * i + size_t(k)] = {copies[i].home, mesh.indices[3 * copies[i].triangle + k]};
+    std::vector<std::pair<int, std::uint32_t>> unique(keys);
+    std::sort(unique.begin(), unique.end());
+    unique.erase(std::unique(unique.begin(), unique.end()), unique.end());
+    std::vector<int> anchorOf(unique.size());
+    std::vector<glm::vec2> mappedOf(unique.size());
+    parallelFor(unique.size(), context, "redirect: global map", [&](size_t u) {
+        const glm::dvec2 p = topView(mesh.vertices[unique[u].second].position);
+        anchorOf[u] = map.mapFromQuad(unique[u].first, p);
+        mappedOf[u] = glm::vec2(map.mapAtNearest(anchorOf[u], p));  // == mapFrom(home, p)
     });
+    for (size_t i = 0; i < out.vertices.size(); ++i) {
+        const size_t u = size_t(std::lower_bound(unique.begin(), unique.end(), keys[i]) - unique.begin());
+        const SceneVertex& v = mesh.vertices[keys[i].second];
+        RedirectedVertex& rv = out.vertices[i];
+        rv.position = v.position;
+        rv.uv = v.uv;
+        anchors[i] = anchorOf[u];
+        rv.mapped = mappedOf[u];
+        setFogCoordinates(rv, navmesh.corners(keys[i].first));
+    }
     for (size_t i = 0; i < copies.size(); ++i) {
         if (out.batches.empty() || out.batches.back().homeQuad != copies[i].home ||
             out.batches.back().range != copies[i].range)

@@ -227,7 +227,7 @@ double BezierMap::marginAt(double nearestDistance) const {
     return std::max(margin_, kMarginPerDistance * nearestDistance);
 }
 
-std::vector<BezierMap::Member> BezierMap::reach(int from, glm::dvec2 p, double limit) const {
+std::vector<BezierMap::Member> BezierMap::reach(int from, glm::dvec2 p, double limit, int target) const {
     // Minimax Dijkstra: a quad's path value is the largest distance met on the best path to it. It is continuous in
     // p (a min of maxes of continuous distances), which is what lets weights fade where regions join or part.
     // The best entry so far per quad lives in a per-thread array indexed by quad, valid where its stamp is this
@@ -254,6 +254,7 @@ std::vector<BezierMap::Member> BezierMap::reach(int from, glm::dvec2 p, double l
         open.pop_back();
         if (m.path > scratch.best[size_t(m.quad)].path) continue;  // stale: a better path was queued later
         done.push_back(m);
+        if (m.quad == target) break;
         for (int n : quads_[size_t(m.quad)].neighbours) {
             Member& entry = scratch.best[size_t(n)];
             if (scratch.stamp[size_t(n)] != now) {
@@ -328,6 +329,12 @@ glm::dvec2 BezierMap::mapAtNearest(int nearest, glm::dvec2 p) const {
     FOLDVR_CHECK(nearest >= 0 && size_t(nearest) < quads_.size(), "quad out of range");
     if (distance(nearest, p) == 0.0) return bezierIn(nearest, p);  // on M within the region
     return extend(nearest, region(nearest, p), p);
+}
+
+bool BezierMap::regionHas(int nearestQuad, glm::dvec2 p, int quad) const {
+    const double d = distance(nearestQuad, p);
+    const std::vector<Member> found = reach(nearestQuad, p, d + 2.0 * marginAt(d), quad);
+    return !found.empty() && found.back().quad == quad;
 }
 
 std::vector<int> BezierMap::homeRegion(glm::dvec2 p) const {

@@ -122,6 +122,11 @@ TEST(Project, EveryMissingFieldIsNamed) {
                 EXPECT_FALSE(p.fold.keepWalkingLength);  // older projects fold as they did: mass-spring
                 continue;
             }
+            if (group == "fold" && key == "walking_weight") {
+                const Project p = parseProject(broken.dump(), "old.foldvr");
+                EXPECT_EQ(p.fold.walkingWeight, FoldParameters{}.walkingWeight);  // added later: the default
+                continue;
+            }
             try {
                 parseProject(broken.dump(), "broken.foldvr");
                 ADD_FAILURE() << group << "." << key << " not required";

@@ -83,6 +83,9 @@ public:
     // all closer than d + 2 margin(d). Two corridors separated by a thin wall are different regions unless they join
     // that close.
     std::vector<int> homeRegion(glm::dvec2 p) const;
+    // Whether `quad` lies in the region of `nearestQuad` (the quad nearest to p) at p: the same as searching
+    // homeRegion(p), but the search stops once the quad is found.
+    bool regionHas(int nearestQuad, glm::dvec2 p, int quad) const;
     // The nearest quad to p (distance 0 inside; lowest index on ties), the home quad map() uses.
     int nearestQuad(glm::dvec2 p) const;
 
@@ -115,8 +118,9 @@ private:
     int containingQuad(glm::dvec2 p) const;
     std::vector<int> quadsNear(glm::dvec2 p, double radius) const;  // a superset of quads within radius
     double marginAt(double nearestDistance) const;
-    // Quads reachable from `from` through quads with path value below `limit` (minimax Dijkstra over edges).
-    std::vector<Member> reach(int from, glm::dvec2 p, double limit) const;
+    // Quads reachable from `from` through quads with path value below `limit` (minimax Dijkstra over edges), in
+    // the order found; with a `target`, the search stops once it has been found (it is then the last member).
+    std::vector<Member> reach(int from, glm::dvec2 p, double limit, int target = -1) const;
     std::vector<Member> region(int nearest, glm::dvec2 p) const;
     glm::dvec2 bezierIn(int f, glm::dvec2 p) const;
     glm::dvec2 extend(int nearest, const std::vector<Member>& region, glm::dvec2 p) const;
