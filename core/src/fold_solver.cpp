@@ -1,4 +1,5 @@
-// Alg. 2 lines 2-11: forces of the mass-spring system (as gradients of one energy) and its implicit integration.
+// Alg. 2 lines 2-11: the mass-spring system's equilibrium, as the minimiser of its energy (the forces' potential)
+// or, for comparison, by the paper's damped motion integrated implicitly.
 #include <algorithm>
 #include <cmath>
 #include <limits>
@@ -110,9 +111,11 @@ size_t FoldSolver::massesOutside() const {
     return n;
 }
 
-// Backward Euler for m dv/dt = F(x) - c m v, linearised at x: (m (1/h^2 + c/h) I + H) dx = F + (m/h) v. The
-// line search minimises the step's incremental potential G(y) = m (1/h^2 + c/h)/2 |y - x|^2 - (m/h) v.(y - x) +
-// E(y), whose minimiser is the exact backward-Euler step, so every accepted step lowers G (unconditionally stable).
+// Minimiser: (H + s I) dx = F, s the Levenberg-Marquardt shift, with a line search on E. Dynamics: backward Euler
+// for m dv/dt = F(x) - c m v, linearised at x: (m (1/h^2 + c/h) I + H) dx = F + (m/h) v, the line search on the
+// step's incremental potential G(y) = m (1/h^2 + c/h)/2 |y - x|^2 - (m/h) v.(y - x) + E(y), whose minimiser is the
+// exact backward-Euler step, so every accepted step lowers G (unconditionally stable). Both are the same code with
+// the inertia and momentum terms zero for the minimiser.
 void FoldSolver::step() {
     if (finished()) return;
     const size_t n = x_.size();

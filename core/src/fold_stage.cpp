@@ -4,9 +4,9 @@
 #include <cmath>
 #include <chrono>
 #include <cstdio>
-#include <limits>
 #include <exception>
 #include <filesystem>
+#include <limits>
 #include <thread>
 
 #include <glm/geometric.hpp>
@@ -45,7 +45,8 @@ FoldReport isometricReport(const MassSpringSystem& system, const PhysicalSpace& 
 }
 
 // Per triangle of the isometric folding (two per quad), the direction of the middle walk's nearest segment: where a
-// visitor walks there.
+// visitor walks there. A plain scan (a few thousand triangles against a route of a few hundred segments runs in well
+// under a second); CGAL's AABB tree would bring its heavy headers into this file for no measurable gain.
 std::vector<glm::dvec2> walkingDirections(const NavMesh& navmesh) {
     const std::vector<glm::dvec2> route = middleWalk(navmesh);
     std::vector<glm::dvec2> out;

@@ -3,7 +3,9 @@
 // 2017), not the authors' code. M's quads, split along their 0-2 diagonal, are mapped into P by minimising the
 // symmetric Dirichlet energy of every triangle's Jacobian J (SAM's low isometric distortion energy):
 //   E_t = w_t A_t (sigma_1^2 + sigma_1^-2 + sigma_2^2 + sigma_2^-2) = w_t A_t (|J|_F^2 + |J^-1|_F^2),
-// 4 w_t A_t at an isometry and infinite for a degenerate triangle, plus a barrier that keeps every vertex inside P.
+// 4 w_t A_t at an isometry and infinite for a degenerate triangle, plus a barrier that keeps every vertex inside P,
+// and optionally FoldVR's walking term (IsometricFoldOptions::walkingWeight, docs/method.md "Which folding keeps
+// walking length"), which SAM does not have.
 // A projected Newton method (per-triangle Hessians made positive semi-definite, Eigen's sparse LDLT) with a line
 // search that never lets a triangle flip or a vertex cross a wall, from M scaled uniformly into P (injective), so
 // the result is locally injective. SAM's patch decomposition and assembly is not implemented: the shared
