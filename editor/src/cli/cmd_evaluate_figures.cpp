@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdint>
 #include <cstdio>
 #include <map>
 
@@ -27,11 +28,18 @@ namespace {
 constexpr int kPlanHeight = 480;               // pixels of a floor-plan panel
 constexpr int kFrameWidth = 400, kFrameHeight = 300;  // pixels of a rendered frame
 
-// value in [lo, hi] through viridis (image.h's colour map), as one colour.
+// value in [lo, hi] through viridis (image.h's colour map), as one colour: the map's 256 colours are made once and
+// the value quantised as colourise does. Colourising a 1 x 1 image per spring and quad took a quarter of evaluate's
+// time on a gallery (OpenCV's set-up per call).
 Rgba heat(double value, double lo, double hi) {
-    ImageFloat one(1, 1, float(value));
-    const ImageRGBA8 c = colourise(one, float(lo), float(hi));
-    return {c.pixels[0], c.pixels[1], c.pixels[2], 255};
+    static const ImageRGBA8 palette = [] {
+        ImageFloat ramp(256, 1);
+        for (int i = 0; i < 256; ++i) ramp.at(i, 0) = float(i);
+        return colourise(ramp, 0.0f, 255.0f);
+    }();
+    const float scale = float(hi) > float(lo) ? 255.0f / (float(hi) - float(lo)) : 0.0f;
+    const size_t i = size_t(std::uint8_t(std::clamp((float(value) - float(lo)) * scale, 0.0f, 255.0f)));
+    return {palette.pixels[4 * i], palette.pixels[4 * i + 1], palette.pixels[4 * i + 2], 255};
 }
 
 double percentile(std::vector<double> v, double p) {
