@@ -66,12 +66,13 @@ struct Copy {
 // (the centroid's region for the first, the vertex's own region for the others). So a triangle spanning a thin
 // wall between two corridors, whose vertices have nearest quads on both sides in regions not joined near it, is
 // drawn once per side; a triangle whose vertices all fall into one region (the usual case) is drawn once.
-std::vector<int> triangleHomes(const BezierMap& map, const glm::dvec2 corners[3]) {
+// `nearest[k]`: map.nearestQuad(corners[k]), shared by the triangles around a vertex, so found once per vertex.
+std::vector<int> triangleHomes(const BezierMap& map, const glm::dvec2 corners[3], const int nearest[3]) {
     const glm::dvec2 c = (corners[0] + corners[1] + corners[2]) / 3.0;
     std::vector<int> homes{map.nearestQuad(c)};
     std::vector<glm::dvec2> regionPoints{c};  // whose region each home stands for: homes[i] is nearest to it
     for (int k = 0; k < 3; ++k) {
-        const int n = map.nearestQuad(corners[k]);
+        const int n = nearest[k];
         bool known = false;
         for (size_t r = 0; r < homes.size() && !known; ++r) known = map.regionHas(homes[r], regionPoints[r], n);
         if (known) continue;
@@ -88,12 +89,21 @@ void buildCopies(const TessellatedTriangles& mesh, const QuadMesh& navmesh, cons
     // Triangles in range order (tessellateForRedirection keeps it), with their range.
     std::vector<std::pair<std::uint32_t, int>> triangles(mesh.rangeOfTriangle.size());
     for (size_t t = 0; t < triangles.size(); ++t) triangles[t] = {std::uint32_t(t), mesh.rangeOfTriangle[t]};
+    std::vector<int> nearestOfVertex(mesh.vertices.size());
+    parallelFor(mesh.vertices.size(), context, "redirect: homes", [&](size_t v) {
+        nearestOfVertex[v] = map.nearestQuad(topView(mesh.vertices[v].position));
+    });
     std::vector<std::vector<int>> homes(triangles.size());
     parallelFor(triangles.size(), context, "redirect: homes", [&](size_t i) {
         const std::uint32_t t = triangles[i].first;
         glm::dvec2 corners[3];
-        for (int k = 0; k < 3; ++k) corners[k] = topView(mesh.vertices[mesh.indices[3 * t + k]].position);
-        homes[i] = triangleHomes(map, corners);
+        int nearest[3];
+        for (int k = 0; k < 3; ++k) {
+            const std::uint32_t v = mesh.indices[3 * t + k];
+            corners[k] = topView(mesh.vertices[v].position);
+            nearest[k] = nearestOfVertex[v];
+        }
+        homes[i] = triangleHomes(map, corners, nearest);
     });
     std::vector<Copy> copies;
     for (size_t i = 0; i < triangles.size(); ++i) {
