@@ -47,8 +47,7 @@ FoldReport isometricReport(const MassSpringSystem& system, const PhysicalSpace& 
 // Per triangle of the isometric folding (two per quad), the direction of the middle walk's nearest segment: where a
 // visitor walks there. A plain scan (a few thousand triangles against a route of a few hundred segments runs in well
 // under a second); CGAL's AABB tree would bring its heavy headers into this file for no measurable gain.
-std::vector<glm::dvec2> walkingDirections(const NavMesh& navmesh) {
-    const std::vector<glm::dvec2> route = middleWalk(navmesh);
+std::vector<glm::dvec2> walkingDirections(const NavMesh& navmesh, const std::vector<glm::dvec2>& route) {
     std::vector<glm::dvec2> out;
     out.reserve(2 * navmesh.faceCount());
     for (size_t f = 0; f < navmesh.faceCount(); ++f) {
@@ -71,9 +70,15 @@ std::vector<glm::dvec2> walkingDirections(const NavMesh& navmesh) {
     return out;
 }
 
+// What both runs of a fold stage walk and fold along, found once from M: the middle walk and the covering walk (the
+// walking figures), and the isometric folding's walking directions (empty unless it uses them).
+struct WalkRoutes {
+    std::vector<glm::dvec2> middle, cover, walkingDirection;
+};
+
 FoldRun foldWithLevels(MassSpringSystem system, const std::vector<int>& levels, const NavMesh& navmesh,
                        const std::vector<double>& sensitivity, const Project& project, FoldMethod method,
-                       Context& context) {
+                       const WalkRoutes& routes, Context& context) {
     system.levels = levels;
     FoldRun run;
     const auto start = Clock::now();
@@ -85,9 +90,9 @@ FoldRun foldWithLevels(MassSpringSystem system, const std::vector<int>& levels, 
         const bool guided = std::any_of(levels.begin(), levels.end(), [](int l) { return l != 0; });
         const std::vector<double> weights = guided ? featureTriangleWeights(navmesh, levels, project.fold.a) : std::vector<double>{};
         IsometricFoldOptions options;
-        if (project.fold.walkingWeight > 0.0) {
+        if (!routes.walkingDirection.empty()) {
             options.walkingWeight = project.fold.walkingWeight;
-            options.walkingDirection = walkingDirections(navmesh);
+            options.walkingDirection = routes.walkingDirection;
         }
         const IsometricFoldResult iso = foldIsometric(navmesh, project.space, weights, options, context);
         run.solverSeconds = secondsSince(start);
@@ -99,8 +104,8 @@ FoldRun foldWithLevels(MassSpringSystem system, const std::vector<int>& levels, 
     run.overlaps = measureFoldOverlaps(navmesh, run.folded.vertices, project.render.geodesicRadius);
     if (run.report.positions.size() == navmesh.interiorEdges().size()) {
         const BezierMap map(navmesh.quadMesh(), run.folded.vertices, run.report.positions);
-        run.middleWalk = measureWalkGain(map, middleWalk(navmesh), project.evaluation);
-        run.coverWalk = measureWalkGain(map, coveringPath(navmesh), project.evaluation);
+        run.middleWalk = measureWalkGain(map, routes.middle, project.evaluation);
+        run.coverWalk = measureWalkGain(map, routes.cover, project.evaluation);
     }
     run.distortion = measurePathDistortion(system, run.report.pairAngleChange, run.report.springLengthRatio, sensitivity,
                                            project.evaluation, run.folded.flippedQuads.size(), run.folded.degenerateQuads.size());
@@ -169,19 +174,22 @@ FoldStageResult runFoldStage(const Project& project, const Scene& scene, const N
     result.sensitivitySeconds = secondsSince(start);
     const std::vector<int> levels = sensitivityLevels(result.sensitivity);
     result.system.levels = levels;
+    WalkRoutes routes{middleWalk(navmesh), coveringPath(navmesh), {}};
+    if (method == FoldMethod::Isometric && project.fold.walkingWeight > 0.0)
+        routes.walkingDirection = walkingDirections(navmesh, routes.middle);
     // The two runs are independent: the unguided one runs on a second thread (deterministic either way).
     std::exception_ptr otherError;
     std::thread other([&] {
         try {
             ChildContext child(context);
             result.withoutGuidance = foldWithLevels(result.system, std::vector<int>(levels.size(), 0), navmesh,
-                                                    result.sensitivity, project, method, child);
+                                                    result.sensitivity, project, method, routes, child);
         } catch (...) {
             otherError = std::current_exception();
         }
     });
     try {
-        result.withGuidance = foldWithLevels(result.system, levels, navmesh, result.sensitivity, project, method, context);
+        result.withGuidance = foldWithLevels(result.system, levels, navmesh, result.sensitivity, project, method, routes, context);
     } catch (...) {
         context.requestCancel();  // stop the other run early, then report this error
         other.join();
