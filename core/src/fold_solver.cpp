@@ -175,8 +175,8 @@ void FoldSolver::step() {
                 for (size_t i = 0; i < n; ++i) v_[i] = (y[i] - x_[i]) / h;
             x_ = std::move(y);
             if (alpha == 1.0) {
-                timeStep_ = std::min(kMaxTimeStep, timeStep_ * kTimeStepGrowth);
-                shift_ = std::max(kMinShift * k_, shift_ / kShiftGrowth);
+                if (dynamics_) timeStep_ = std::min(kMaxTimeStep, timeStep_ * kTimeStepGrowth);
+                else shift_ = std::max(kMinShift * k_, shift_ / kShiftGrowth);
             }
             break;
         }
