@@ -82,6 +82,7 @@ ordered_json visitorJson(const std::optional<VisitorSummary>& v) {
             {"holes", stat(v->holes)},
             {"ghosts", stat(v->ghosts)},
             {"cut_off", stat(v->cutOff)},
+            {"faded", stat(v->faded)},
             {"ssim", stat(v->ssim)},
             {"ssim_head_motion_median", number(v->ssimHeadMotionMedian)},
             {"goal_met", visitorGoalMisses(*v).empty()}};

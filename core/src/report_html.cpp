@@ -56,6 +56,7 @@ std::string methodsTable(const std::vector<MethodRow>& rows) {
         "sensitivity, shared, not included) or the S2C simulation, measured when it ran (not in metrics.json). Visitor: "
         "on the delta_v frames, the share of pixels where the conventional frame shows a drawn face and the redirected "
         "frame nothing (holes), where the redirected frame shows a face visible nowhere in the conventional one (ghosts), "
+        "where both show a drawn face faded all the way by the fog (faded: within the radius, but fog), "
         "and the SSIM against the conventional frame with the same fog, beside that of a 5 cm head motion; red where "
         "the goal (holes median 0, p90 under 1 %, worst under 5 %, ghosts under 1 %) is missed.</p>\n"
         "<table>\n<tr><th>method</th><th>delta_g avg</th><th>delta_g max</th><th>high-detail delta_g avg</th>"
@@ -63,7 +64,7 @@ std::string methodsTable(const std::vector<MethodRow>& rows) {
         "<th>angle change avg (deg)</th><th>angle change max (deg)</th><th>translation gain mean</th>"
         "<th>gain in [0.86, 1.26], %</th><th>crumpled pairs</th><th>flipped quads</th><th>resets per 100 m</th>"
         "<th>time (s)</th><th>visitor holes median / p90 / worst, %</th><th>ghosts median / worst, %</th>"
-        "<th>SSIM median (head motion)</th></tr>\n";
+        "<th>faded median / p90, %</th><th>SSIM median (head motion)</th></tr>\n";
     const std::string na = "<td>n/a</td>";
     for (const MethodRow& row : rows) {
         html += "<tr><th>" + escape(row.label) + "</th>";
@@ -86,9 +87,9 @@ std::string methodsTable(const std::vector<MethodRow>& rows) {
             html += "<td" + std::string(met ? "" : " style=\"color:#b00\"") + ">" + fixedText(100 * v.holes.median, 1) + " / " +
                     fixedText(100 * v.holes.p90, 1) + " / " + fixedText(100 * v.holes.worst, 1) + "</td><td>" +
                     fixedText(100 * v.ghosts.median, 1) + " / " + fixedText(100 * v.ghosts.worst, 1) + "</td><td>" +
-                    fixedText(v.ssim.median, 3) + " (" + fixedText(v.ssimHeadMotionMedian, 3) + ")</td>";
+                    fixedText(100 * v.faded.median, 1) + " / " + fixedText(100 * v.faded.p90, 1) + "</td><td>" + fixedText(v.ssim.median, 3) + " (" + fixedText(v.ssimHeadMotionMedian, 3) + ")</td>";
         } else {
-            html += na + na + na;
+            html += na + na + na + na;
         }
         html += "</tr>\n";
     }

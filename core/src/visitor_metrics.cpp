@@ -18,7 +18,7 @@ namespace {
 // their own planes) agree to float rounding; a few millimetres plus 0.2 % absorbs that and nothing else.
 bool sameSurface(float a, float b) { return std::abs(a - b) <= 0.005f + 0.002f * std::max(a, b); }
 
-enum Mark : std::uint8_t { kNone = 0, kHole = 1, kGhost = 2, kCutOff = 3 };
+enum Mark : std::uint8_t { kNone = 0, kHole = 1, kGhost = 2, kCutOff = 3, kFaded = 4 };
 
 // A pixel the visitor sees as fog: nothing drawn (the clear colour is the fog's), or a face faded all the way to
 // the fog colour, to within 3 of 255 levels per channel (under 1.2 % of the range, below what a viewer tells
@@ -70,7 +70,7 @@ std::vector<std::uint8_t> marks(const RenderedView& conventional, const Rendered
         const bool drawnFog = colours && looksLikeFog(drawn.colour, i, fog);
         if (redirectedFog) {
             // Nothing, or all fog, where the drawn frame shows a face that has not faded: a hole.
-            if (shownAndDrawn[i] && !drawnFog) out[i] = kHole;
+            if (shownAndDrawn[i]) out[i] = drawnFog ? kFaded : kHole;
         } else if (!visible.count(source(r))) {
             out[i] = kGhost;
         }
@@ -121,10 +121,12 @@ VisitorFrameScore scoreVisitorFrame(const RenderedView& conventional, const Rend
         score.holes += k == kHole;
         score.ghosts += k == kGhost;
         score.cutOff += k == kCutOff;
+        score.faded += k == kFaded;
     }
     score.holes /= n;
     score.ghosts /= n;
     score.cutOff /= n;
+    score.faded /= n;
     score.ssim = frameSsim(redirected.colour, drawn.colour, fogGrey);
     return score;
 }
@@ -144,6 +146,7 @@ VisitorSummary summariseVisitorFrames(const std::vector<VisitorFrameScore>& fram
     s.holes = statistic(&VisitorFrameScore::holes, false);
     s.ghosts = statistic(&VisitorFrameScore::ghosts, false);
     s.cutOff = statistic(&VisitorFrameScore::cutOff, false);
+    s.faded = statistic(&VisitorFrameScore::faded, false);
     s.ssim = statistic(&VisitorFrameScore::ssim, true);
     s.ssimHeadMotionMedian = headMotionSsim.empty() ? 1.0 : quantile(headMotionSsim, 0.5);
     return s;

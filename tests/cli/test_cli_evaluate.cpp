@@ -105,7 +105,7 @@ TEST(CliEvaluate, RunsTheStaleStagesAndWritesEveryDocumentedKeyAndAReport) {
         const nlohmann::json& v = methods[i]["visitor"];
         ASSERT_TRUE(v.is_object()) << i << ": " << methods[i].dump();
         EXPECT_EQ(v["frames"], j["settings"]["view_frames"]);
-        for (const char* key : {"holes", "ghosts", "cut_off"})
+        for (const char* key : {"holes", "ghosts", "cut_off", "faded"})
             for (const char* at : {"median", "p90", "worst"}) {
                 const double x = v[key][at].get<double>();
                 EXPECT_TRUE(x >= 0.0 && x <= 1.0) << i << "." << key << "." << at << " = " << x;

@@ -45,6 +45,7 @@ TEST(VisitorMetrics, IdenticalFramesScoreNothingAndSsimOne) {
     EXPECT_EQ(s.holes, 0.0);
     EXPECT_EQ(s.ghosts, 0.0);
     EXPECT_EQ(s.cutOff, 0.0);
+    EXPECT_EQ(s.faded, 0.0);
     EXPECT_NEAR(s.ssim, 1.0, 1e-9);
 }
 
@@ -96,7 +97,11 @@ TEST(VisitorMetrics, FogOnFogIsNeitherAHoleNorAGhost) {
     RenderedView drawn = uniformFrame(1, 3.0f), redirected = uniformFrame(1, 3.0f);
     fadeColumns(drawn, 0, 20, fog);
     clearColumns(redirected, 0, 20);
-    EXPECT_EQ(scoreVisitorFrame(conventional, drawn, redirected, kSources, kFog).holes, 0.0);
+    const VisitorFrameScore fogOnFog = scoreVisitorFrame(conventional, drawn, redirected, kSources, kFog);
+    EXPECT_EQ(fogOnFog.holes, 0.0);
+    // Within the radius, but fog to the visitor: the fog's cost, counted apart.
+    EXPECT_DOUBLE_EQ(fogOnFog.faded, 0.5);
+    EXPECT_EQ(fogOnFog.cutOff, 0.0);
     // Where the drawn frame still shows the face, the same empty pixels are holes.
     clearColumns(redirected, 0, 30);
     EXPECT_DOUBLE_EQ(scoreVisitorFrame(conventional, drawn, redirected, kSources, kFog).holes, 0.25);

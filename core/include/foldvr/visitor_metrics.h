@@ -11,6 +11,8 @@
 //   ghosts   the redirected frame shows a face visible nowhere in the conventional frame (another fold, geometry
 //            mapped in from elsewhere), not faded to fog;
 //   cut-off  the conventional frame shows a face the draw radius culls (by design: the fog hides it);
+//   faded    the conventional frame shows a drawn face that the fog has faded all the way in both the drawn and
+//            the redirected frame (within R, but the visitor sees fog there: what the fog costs);
 // and the grey-level SSIM of the redirected frame against `drawn` (both composited over the fog colour).
 #include <cstdint>
 #include <string>
@@ -21,7 +23,7 @@
 namespace foldvr {
 
 struct VisitorFrameScore {
-    double holes = 0.0, ghosts = 0.0, cutOff = 0.0;  // fractions of the frame's pixels
+    double holes = 0.0, ghosts = 0.0, cutOff = 0.0, faded = 0.0;  // fractions of the frame's pixels
     double ssim = 1.0;
 };
 
@@ -30,7 +32,7 @@ struct VisitorFrameScore {
 VisitorFrameScore scoreVisitorFrame(const RenderedView& conventional, const RenderedView& drawn, const RenderedView& redirected,
                                     const std::vector<std::uint32_t>& sourceTriangle, double fogGrey);
 
-// Per-pixel marks of one frame for figures: 0 nothing, 1 hole, 2 ghost, 3 cut-off (row 0 at the top).
+// Per-pixel marks of one frame for figures: 0 nothing, 1 hole, 2 ghost, 3 cut-off, 4 faded (row 0 at the top).
 std::vector<std::uint8_t> visitorPixelMarks(const RenderedView& conventional, const RenderedView& drawn, const RenderedView& redirected,
                                             const std::vector<std::uint32_t>& sourceTriangle, double fogGrey);
 
@@ -43,7 +45,7 @@ struct VisitorStatistic {
 };
 struct VisitorSummary {
     size_t frames = 0;
-    VisitorStatistic holes, ghosts, cutOff, ssim;
+    VisitorStatistic holes, ghosts, cutOff, faded, ssim;
     // SSIM of two conventional frames 5 cm apart (what a tiny head motion alone costs), median over the walk.
     double ssimHeadMotionMedian = 1.0;
 };

@@ -29,10 +29,11 @@ ImageRGBA8 overFog(const ImageRGBA8& image, double fogGrey) {
 
 ImageRGBA8 visitorMarksImage(const RedirectionSession::VisitorFrames& views, const std::vector<std::uint32_t>& sourceTriangle,
                              double fogGrey) {
-    // The redirected frame, dimmed, with holes in red, ghosts in magenta and cut-off (culled by design) in blue.
+    // The redirected frame, dimmed, with holes in red, ghosts in magenta, cut-off (culled by design) in blue and
+    // faded (drawn, but all fog) in amber.
     ImageRGBA8 out = overFog(views.redirected.colour, fogGrey);
     const std::vector<std::uint8_t> marks = visitorPixelMarks(views.conventional, views.drawn, views.redirected, sourceTriangle, fogGrey);
-    static const std::uint8_t colours[4][3] = {{0, 0, 0}, {255, 30, 30}, {255, 0, 255}, {60, 110, 255}};
+    static const std::uint8_t colours[5][3] = {{0, 0, 0}, {255, 30, 30}, {255, 0, 255}, {60, 110, 255}, {230, 170, 40}};
     for (int y = 0; y < out.height; ++y)
         for (int x = 0; x < out.width; ++x) {
             std::uint8_t* p = out.at(x, y);
@@ -54,6 +55,8 @@ void printVisitorSummary(const VisitorSummary& s, const RenderParameters& render
                 100 * s.ghosts.p90, 100 * s.ghosts.worst);
     std::printf("  cut-off  %6.2f %% %6.2f %% %6.2f %%   (culled by design beyond the radius, faded by the fog)\n",
                 100 * s.cutOff.median, 100 * s.cutOff.p90, 100 * s.cutOff.worst);
+    std::printf("  faded    %6.2f %% %6.2f %% %6.2f %%   (within the radius, but the fog has faded it all the way)\n",
+                100 * s.faded.median, 100 * s.faded.p90, 100 * s.faded.worst);
     std::printf("  SSIM     %6.3f   %6.3f   %6.3f     (10th percentile and worst; two conventional frames 5 cm apart: %.3f)\n",
                 s.ssim.median, s.ssim.p90, s.ssim.worst, s.ssimHeadMotionMedian);
     for (const std::string& miss : visitorGoalMisses(s)) std::printf("  goal missed: %s\n", miss.c_str());
@@ -84,7 +87,7 @@ void writeWalkthrough(const RedirectionSession& session, const std::string& out,
     ProgressBar progress("frames");
     std::vector<VisitorFrameScore> scores;
     std::vector<double> headMotion;
-    std::string visitorCsv = "frame,walk_frame,holes,ghosts,cut_off,ssim,ssim_head_motion\n";
+    std::string visitorCsv = "frame,walk_frame,holes,ghosts,cut_off,faded,ssim,ssim_head_motion\n";
     const double fog = session.settings().render.fogGrey;
     for (size_t k = 0; k < count; ++k) {
         const size_t i = count == 1 ? 0 : k * (frames.size() - 1) / (count - 1);
@@ -106,8 +109,8 @@ void writeWalkthrough(const RedirectionSession& session, const std::string& out,
         std::snprintf(name, sizeof name, "/frame_%04zu.png", k);
         writePng(out + name, sideBySide({&conventional, &refined, &global, &marks, &tops}));
         char line[200];
-        std::snprintf(line, sizeof line, "%zu,%zu,%.5f,%.5f,%.5f,%.4f,%.4f\n", k, i, score.holes, score.ghosts, score.cutOff, score.ssim,
-                      headMotion.back());
+        std::snprintf(line, sizeof line, "%zu,%zu,%.5f,%.5f,%.5f,%.5f,%.4f,%.4f\n", k, i, score.holes, score.ghosts, score.cutOff, score.faded,
+                      score.ssim, headMotion.back());
         visitorCsv += line;
         progress.update(k + 1, count);
     }

@@ -200,7 +200,7 @@ void PreviewPanel::draw(const Project& project, bool unsaved) {
     if (ImGui::Combo("overlay", &overlay, "none\0colour difference\0holes and ghosts\0")) overlay_ = Overlay(overlay), stale_ = true;
     if (ImGui::IsItemHovered())
         ImGui::SetTooltip("colour difference: where the redirected view differs from the conventional one\n"
-                          "holes and ghosts: holes red, ghosts magenta, cut off by the draw radius blue (as walk and evaluate count them)");
+                          "holes and ghosts: holes red, ghosts magenta, cut off by the draw radius blue, faded by the fog amber (as walk and evaluate count them)");
     const float available = ImGui::GetContentRegionAvail().x;
     const float width = std::max(64.0f, std::floor((available - ImGui::GetStyle().ItemSpacing.x) * 0.5f));
     if (std::abs(width - viewWidth_) >= 1.0f) viewWidth_ = width, stale_ = true;
@@ -234,15 +234,16 @@ void PreviewPanel::draw(const Project& project, bool unsaved) {
     ImGui::SetCursorPos(ImVec2(labelAt.x + shown + ImGui::GetStyle().ItemSpacing.x + 4, labelAt.y + 2));
     ImGui::TextColored(ImVec4(1, 1, 1, 0.9f), "%s",
                        overlay_ == Overlay::Difference ? "redirected, difference"
-                       : overlay_ == Overlay::Visitor  ? "redirected: holes red, ghosts magenta, cut-off blue"
+                       : overlay_ == Overlay::Visitor  ? "redirected: holes red, ghosts magenta, cut-off blue, faded amber"
                                                        : "redirected");
     ImGui::SetCursorPos(ImVec2(labelAt.x, labelAt.y + shown * 0.75f + ImGui::GetStyle().ItemSpacing.y));
     const PreviewPose& p = walk_->pose();
     ImGui::Text("physical (%.2f, %.2f) %.0f deg   virtual (%.2f, %.2f) %.0f deg   quad %d", p.physical.x, p.physical.y,
                 p.physicalYawDegrees, p.virtualPosition.x, p.virtualPosition.y, p.virtualYawDegrees, p.quad);
     if (overlay_ == Overlay::Visitor)
-        ImGui::Text("holes %.1f %%, ghosts %.1f %%, cut-off %.1f %%, SSIM %.3f (goal: holes 0, ghosts under 1 %%)", 100 * visitorScore_.holes,
-                    100 * visitorScore_.ghosts, 100 * visitorScore_.cutOff, visitorScore_.ssim);
+        ImGui::Text("holes %.1f %%, ghosts %.1f %%, cut-off %.1f %%, faded %.1f %%, SSIM %.3f (goal: holes 0, ghosts under 1 %%)",
+                    100 * visitorScore_.holes, 100 * visitorScore_.ghosts, 100 * visitorScore_.cutOff, 100 * visitorScore_.faded,
+                    visitorScore_.ssim);
     ImGui::TextDisabled("%dx%d: conventional %.0f ms, redirected %.0f ms   W/S/A/D walk, arrows or drag turn",
                         timing_.width, timing_.height, timing_.conventionalMs, timing_.redirectedMs);
     if (plan_) plan_.draw(std::min(available, float(plan_.width())));
