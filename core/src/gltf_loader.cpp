@@ -3,6 +3,7 @@
 #include "foldvr/gltf_loader.h"
 
 #include <tiny_gltf.h>
+#include <nlohmann/json.hpp>
 
 #include <opencv2/imgproc.hpp>
 
@@ -13,6 +14,7 @@
 #include <functional>
 #include <limits>
 #include <optional>
+#include <string_view>
 
 #include <glm/gtc/matrix_inverse.hpp>
 #include <glm/gtc/matrix_transform.hpp>
@@ -343,6 +345,34 @@ std::string firstLine(std::string text) {
     return text;
 }
 
+// The JSON text of a .gltf, or the JSON chunk of a .glb (header: magic, version, length; then chunk length, type,
+// data); empty when the container is too short to hold one (tinygltf then names the problem).
+std::string_view gltfJsonText(const std::string& bytes, bool binary) {
+    if (!binary) return bytes;
+    if (bytes.size() < 20) return {};
+    std::uint32_t length = 0;
+    std::memcpy(&length, bytes.data() + 12, 4);
+    if (std::memcmp(bytes.data() + 16, "JSON", 4) != 0 || length > bytes.size() - 20) return {};
+    return std::string_view(bytes).substr(20, length);
+}
+
+// A required extension changes what the data means (Draco-compressed geometry has no plain accessors): read
+// without it, the file fails with a message about its symptom ("accessor[0] invalid bufferView") instead of its
+// cause. So required extensions are checked first, against those the reader honours: KHR_mesh_quantization only
+// widens the accessor types, which the reader converts (normalised or not) like any other.
+void refuseUnsupportedRequiredExtensions(const std::string& bytes, bool binary, const std::string& path) {
+    const nlohmann::json doc = nlohmann::json::parse(gltfJsonText(bytes, binary), nullptr, /*allow_exceptions=*/false);
+    if (!doc.is_object() || !doc.contains("extensionsRequired") || !doc["extensionsRequired"].is_array()) return;
+    std::string unsupported;
+    for (const nlohmann::json& name : doc["extensionsRequired"]) {
+        if (!name.is_string() || name.get<std::string>() == "KHR_mesh_quantization") continue;
+        unsupported += (unsupported.empty() ? "" : ", ") + name.get<std::string>();
+    }
+    if (!unsupported.empty())
+        throw InputError(path, "requires the glTF extension " + unsupported + ", which is not supported (export the scene without it, "
+                               "e.g. without Draco compression)");
+}
+
 }  // namespace
 
 Scene loadGltf(const std::string& path, Context& context, const GltfLoadOptions& options) {
@@ -368,6 +398,7 @@ Scene parseGltf(const std::string& bytes, const std::string& baseDir, const std:
     bool ok = false;
     const bool binary = bytes.size() >= 4 && std::memcmp(bytes.data(), "glTF", 4) == 0;
     if (bytes.size() > std::numeric_limits<unsigned int>::max()) throw InputError(path, "is too large for the glTF reader");
+    refuseUnsupportedRequiredExtensions(bytes, binary, path);
     try {
         ok = binary ? loader.LoadBinaryFromMemory(&model, &err, &warn, reinterpret_cast<const unsigned char*>(bytes.data()),
                                                   static_cast<unsigned int>(bytes.size()), baseDir)

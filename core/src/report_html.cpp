@@ -1,5 +1,9 @@
 // report.html (evaluation_report.h): plain HTML with a small inline style sheet.
+#include <algorithm>
 #include <cmath>
+#include <iterator>
+#include <utility>
+#include <vector>
 #include <cstdio>
 #include <regex>
 
@@ -58,39 +62,55 @@ std::string methodsTable(const std::vector<MethodRow>& rows) {
         "frame nothing (holes), where the redirected frame shows a face visible nowhere in the conventional one (ghosts), "
         "where both show a drawn face faded all the way by the fog (faded: within the radius, but fog), "
         "and the SSIM against the conventional frame with the same fog, beside that of a 5 cm head motion; red where "
-        "the goal (holes median 0, p90 under 1 %, worst under 5 %, ghosts under 1 %) is missed.</p>\n"
-        "<table>\n<tr><th>method</th><th>delta_g avg</th><th>delta_g max</th><th>high-detail delta_g avg</th>"
-        "<th>high-detail delta_g max</th><th>delta_n avg</th><th>delta_n max</th><th>delta_v avg</th>"
-        "<th>angle change avg (deg)</th><th>angle change max (deg)</th><th>translation gain mean</th>"
-        "<th>gain in [0.86, 1.26], %</th><th>crumpled pairs</th><th>flipped quads</th><th>resets per 100 m</th>"
-        "<th>time (s)</th><th>visitor holes median / p90 / worst, %</th><th>ghosts median / worst, %</th>"
-        "<th>faded median / p90, %</th><th>SSIM median (head motion)</th></tr>\n";
-    const std::string na = "<td>n/a</td>";
-    for (const MethodRow& row : rows) {
-        html += "<tr><th>" + escape(row.label) + "</th>";
+        "the goal (holes median 0, p90 under 1 %, worst under 5 %, ghosts under 1 %) is missed.</p>\n";
+    // Figures as rows and methods as columns: a method adds a column of short numbers, where a row per method with a
+    // column per figure ran to 19 columns and off the page.
+    std::vector<std::pair<std::string, std::vector<std::string>>> figures;
+    const auto put = [&](const std::string& figure, size_t method, const std::string& cellHtml) {
+        auto at = std::find_if(figures.begin(), figures.end(), [&](const auto& f) { return f.first == figure; });
+        if (at == figures.end()) at = figures.insert(figures.end(), {figure, std::vector<std::string>(rows.size(), "<td>n/a</td>")});
+        at->second[method] = cellHtml;
+    };
+    const char* geometric[] = {"delta_g avg", "delta_g max", "high-detail delta_g avg", "high-detail delta_g max", "delta_n avg",
+                               "delta_n max", "delta_v avg", "angle change avg (deg)", "angle change max (deg)"};
+    for (size_t k = 0; k < rows.size(); ++k) {
+        const MethodRow& row = rows[k];
         if (row.metrics) {
             const RunMetrics& m = *row.metrics;
-            html += cell(m.deltaG.all.average, 3) + cell(m.deltaG.all.maximum, 3) + cell(m.deltaG.highDetail.average, 3) +
-                    cell(m.deltaG.highDetail.maximum, 3) + cell(m.deltaN.average, 3) + cell(m.deltaN.maximum, 3) +
-                    cell(m.deltaV.refinedAverage, 3) + cell(m.path.all.average, 2) + cell(m.path.all.maximum, 2);
+            const double values[] = {m.deltaG.all.average, m.deltaG.all.maximum, m.deltaG.highDetail.average, m.deltaG.highDetail.maximum,
+                                     m.deltaN.average,     m.deltaN.maximum,     m.deltaV.refinedAverage,     m.path.all.average,
+                                     m.path.all.maximum};
+            for (size_t i = 0; i < std::size(values); ++i) put(geometric[i], k, cell(values[i], i < 7 ? 3 : 2));
         } else {
-            for (int k = 0; k < 9; ++k) html += na;
+            for (const char* figure : geometric) put(figure, k, "<td>n/a</td>");
         }
-        html += cell(row.translationGainMean, 3) + cell(100.0 * row.translationGainInside, 1);
-        html += row.metrics ? "<td>" + std::to_string(crumpledPairs(*row.metrics)) + "</td><td>" +
-                                  std::to_string(row.metrics->path.flippedQuads) + "</td>"
-                            : na + na;
-        html += cell(row.resetsPer100m, 2) + (row.seconds >= 0.0 ? cell(row.seconds, 2) : na);
+        put("translation gain mean", k, cell(row.translationGainMean, 3));
+        put("gain in [0.86, 1.26], %", k, cell(100.0 * row.translationGainInside, 1));
+        put("crumpled pairs", k, row.metrics ? "<td>" + std::to_string(crumpledPairs(*row.metrics)) + "</td>" : "<td>n/a</td>");
+        put("flipped quads", k, row.metrics ? "<td>" + std::to_string(row.metrics->path.flippedQuads) + "</td>" : "<td>n/a</td>");
+        put("resets per 100 m", k, cell(row.resetsPer100m, 2));
+        put("time (s)", k, row.seconds >= 0.0 ? cell(row.seconds, 2) : "<td>n/a</td>");
         if (row.metrics && row.metrics->visitor) {
             const VisitorSummary& v = *row.metrics->visitor;
             const bool met = visitorGoalMisses(v).empty();
-            html += "<td" + std::string(met ? "" : " style=\"color:#b00\"") + ">" + fixedText(100 * v.holes.median, 1) + " / " +
-                    fixedText(100 * v.holes.p90, 1) + " / " + fixedText(100 * v.holes.worst, 1) + "</td><td>" +
-                    fixedText(100 * v.ghosts.median, 1) + " / " + fixedText(100 * v.ghosts.worst, 1) + "</td><td>" +
-                    fixedText(100 * v.faded.median, 1) + " / " + fixedText(100 * v.faded.p90, 1) + "</td><td>" + fixedText(v.ssim.median, 3) + " (" + fixedText(v.ssimHeadMotionMedian, 3) + ")</td>";
+            put("visitor holes median / p90 / worst, %", k,
+                "<td" + std::string(met ? "" : " style=\"color:#b00\"") + ">" + fixedText(100 * v.holes.median, 1) + " / " +
+                    fixedText(100 * v.holes.p90, 1) + " / " + fixedText(100 * v.holes.worst, 1) + "</td>");
+            put("ghosts median / worst, %", k, "<td>" + fixedText(100 * v.ghosts.median, 1) + " / " + fixedText(100 * v.ghosts.worst, 1) + "</td>");
+            put("faded median / p90, %", k, "<td>" + fixedText(100 * v.faded.median, 1) + " / " + fixedText(100 * v.faded.p90, 1) + "</td>");
+            put("SSIM median (head motion)", k, "<td>" + fixedText(v.ssim.median, 3) + " (" + fixedText(v.ssimHeadMotionMedian, 3) + ")</td>");
         } else {
-            html += na + na + na + na;
+            for (const char* figure : {"visitor holes median / p90 / worst, %", "ghosts median / worst, %", "faded median / p90, %",
+                                       "SSIM median (head motion)"})
+                put(figure, k, "<td>n/a</td>");
         }
+    }
+    html += "<table>\n<tr><th>figure</th>";
+    for (const MethodRow& row : rows) html += "<th>" + escape(row.label) + "</th>";
+    html += "</tr>\n";
+    for (const auto& [figure, cells] : figures) {
+        html += "<tr><th>" + escape(figure) + "</th>";
+        for (const std::string& c : cells) html += c;
         html += "</tr>\n";
     }
     return html + "</table>\n";

@@ -42,6 +42,14 @@ TEST(Cli, InfoOnTheSampleProjectShowsItsParts) {
     EXPECT_EQ(r.exitCode, 0) << r.output;
     EXPECT_NE(r.output.find("quads: 1690"), std::string::npos) << r.output;
     EXPECT_NE(r.output.find("walkable area: 422.50 m^2"), std::string::npos) << r.output;
+    // The project's scene reads as the scene alone does.
+    const Result scene = runFoldvr("info " + sample("scene.gltf"));
+    const auto texturedLine = [](const std::string& out) {
+        const size_t at = out.find("textured fraction:");
+        return at == std::string::npos ? std::string() : out.substr(at, out.find('\n', at) - at);
+    };
+    EXPECT_EQ(texturedLine(r.output), "textured fraction: 1.000") << r.output;
+    EXPECT_EQ(texturedLine(r.output), texturedLine(scene.output));
 }
 
 TEST(Cli, CorruptGltfIsAOneLineErrorWithExitCode1) {

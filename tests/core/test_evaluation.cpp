@@ -211,7 +211,12 @@ TEST(EvaluationMethods, RowsGoToMetricsJsonWithoutTimesAndS2CHasNoMPrime) {
     EXPECT_EQ(timings["methods"][3]["seconds"], 4.25);
     EXPECT_TRUE(timings["methods"][4]["seconds"].is_null());  // unknown
     const std::string html = evaluationReportHtml(r, {});
-    EXPECT_NE(html.find("<tr><th>S2C</th><td>n/a</td>"), std::string::npos);
+    // Methods as columns (S2C the last), figures as rows: S2C has no delta_g.
+    EXPECT_NE(html.find("<th>S2C</th></tr>"), std::string::npos);
+    const size_t deltaG = html.find("<tr><th>delta_g avg</th>");
+    ASSERT_NE(deltaG, std::string::npos);
+    const std::string deltaGRow = html.substr(deltaG, html.find("</tr>", deltaG) - deltaG);
+    EXPECT_EQ(deltaGRow.substr(deltaGRow.rfind("<td>")), "<td>n/a</td>") << deltaGRow;
     EXPECT_NE(html.find("<td>4.25</td>"), std::string::npos);
     EXPECT_NE(html.find("<td>12.50</td>"), std::string::npos);
 }

@@ -1,6 +1,8 @@
 #include <gtest/gtest.h>
 
 #include <filesystem>
+#include <fstream>
+#include <iterator>
 
 #include <glm/geometric.hpp>
 
@@ -128,4 +130,50 @@ TEST(GltfLoader, RealSceneMatchesItsSourceNotes) {
     EXPECT_NEAR(s.bounds.hi.y, 10.0, 1e-3);
     EXPECT_NEAR(s.bounds.hi.z, 27.0, 1e-3);
     EXPECT_TRUE(context.warnings.empty()) << context.warnings;
+}
+
+namespace {
+
+// The file's text with `extra` (JSON members, comma-terminated) inserted as the first members of its top object.
+std::string withTopLevelMembers(const std::string& path, const std::string& extra) {
+    std::ifstream in(path, std::ios::binary);
+    std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+    return text.insert(text.find('{') + 1, extra);
+}
+
+// A GLB holding `json` as its only chunk (padded with spaces to 4 bytes, as the container requires).
+std::string glbOf(std::string json) {
+    while (json.size() % 4) json += ' ';
+    const auto u32 = [](std::uint32_t v) { return std::string(reinterpret_cast<const char*>(&v), 4); };
+    return "glTF" + u32(2) + u32(std::uint32_t(20 + json.size())) + u32(std::uint32_t(json.size())) + "JSON" + json;
+}
+
+}  // namespace
+
+TEST(GltfLoader, AnUnsupportedRequiredExtensionIsNamedNotItsSymptom) {
+    // What a Draco-compressed file looks like to a reader without Draco: accessors with no bufferView.
+    const std::string draco = R"({"asset":{"version":"2.0"},"extensionsUsed":["KHR_draco_mesh_compression"],
+        "extensionsRequired":["KHR_draco_mesh_compression"],"scene":0,"scenes":[{"nodes":[0]}],"nodes":[{"mesh":0}],
+        "meshes":[{"primitives":[{"attributes":{"POSITION":0},"extensions":{"KHR_draco_mesh_compression":{"bufferView":0,"attributes":{"POSITION":0}}}}]}],
+        "accessors":[{"componentType":5126,"count":3,"type":"VEC3","min":[0,0,0],"max":[1,1,1]}],
+        "buffers":[{"byteLength":4,"uri":"data:application/octet-stream;base64,AAAAAA=="}],"bufferViews":[{"buffer":0,"byteLength":4}]})";
+    for (const std::string& bytes : {draco, glbOf(draco)}) {
+        RecordingContext context;
+        try {
+            parseGltf(bytes, ".", "engine.gltf", context);
+            FAIL() << "no error";
+        } catch (const InputError& e) {
+            EXPECT_EQ(e.file(), "engine.gltf");
+            EXPECT_NE(e.problem().find("KHR_draco_mesh_compression"), std::string::npos) << e.problem();
+            EXPECT_NE(e.problem().find("not supported"), std::string::npos) << e.problem();
+        }
+    }
+}
+
+TEST(GltfLoader, ARequiredExtensionTheReaderHonoursStillLoads) {
+    // KHR_mesh_quantization only widens the accessor types, which the reader converts.
+    const std::string path = test::dataPath("gltf/two_cubes_and_triangle.gltf");
+    const std::string bytes = withTopLevelMembers(path, R"("extensionsRequired":["KHR_mesh_quantization"],)");
+    RecordingContext context;
+    expectTwoCubesAndTriangle(parseGltf(bytes, std::filesystem::path(path).parent_path().string(), path, context));
 }

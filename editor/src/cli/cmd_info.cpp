@@ -57,9 +57,8 @@ int infoProject(const std::string& path) {
     std::printf("  physical space: %.3f x %.3f m, centre (%.3f, %.3f), rotation %.1f deg\n", project.space.width,
                 project.space.depth, project.space.centre.x, project.space.centre.y, project.space.rotationDegrees);
     ConsoleContext context;
-    GltfLoadOptions quick;
-    quick.loadImages = false;
-    const Scene scene = loadGltf(project.scenePath(), context, quick);
+    // With the textures decoded, as `info SCENE` loads it: the textured fraction counts loaded textures only.
+    const Scene scene = loadGltf(project.scenePath(), context);
     std::printf("scene: %s\n%s", project.scenePath().c_str(), formatSceneStatistics(scene.statistics()).c_str());
     const NavMesh navmesh = NavMesh::load(project.navmeshPath());
     std::printf("navigation mesh: %s\n%s", project.navmeshPath().c_str(), formatNavMeshStatistics(navmesh).c_str());
