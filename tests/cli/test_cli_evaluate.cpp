@@ -52,7 +52,10 @@ const std::vector<std::string> kMethodLabels = {"mass-spring with FG", "mass-spr
 // Counts the images a browser could not load once the page has loaded, into an attribute of <body>.
 const char* kBrokenImageProbe =
     "<script>window.addEventListener('load', () => { const broken = [...document.images].filter("
-    "i => !i.complete || i.naturalWidth === 0); document.body.setAttribute('data-broken-images', String(broken.length)); });"
+    "i => !i.complete || i.naturalWidth === 0); document.body.setAttribute('data-broken-images', String(broken.length));"
+    // Whether every table fits the window's width (the page must not scroll sideways at 1300 px).
+    " const wide = [...document.querySelectorAll('table')].filter(t => t.getBoundingClientRect().right > window.innerWidth);"
+    " document.body.setAttribute('data-tables-too-wide', String(wide.length)); });"
     "</script>";
 
 }  // namespace
@@ -142,8 +145,8 @@ TEST(CliEvaluate, RunsTheStaleStagesAndWritesEveryDocumentedKeyAndAReport) {
     EXPECT_GE(images.size(), 7u);
     for (const char* figure : {"methods_frames.png", "s2c_trajectory.png"})
         EXPECT_NE(std::find(images.begin(), images.end(), figure), images.end()) << figure;
-    for (const std::string& label : kMethodLabels) EXPECT_NE(html.find("<tr><th>" + label + "</th>"), std::string::npos) << label;
-    EXPECT_NE(html.find("<td>n/a</td>"), std::string::npos);  // S2C's missing M' columns
+    for (const std::string& label : kMethodLabels) EXPECT_NE(html.find("<th>" + label + "</th>"), std::string::npos) << label;  // a column each
+    EXPECT_NE(html.find("<td>n/a</td>"), std::string::npos);  // S2C's missing M' figures
     for (const std::string& src : images) {
         const foldvr::ImageRGBA8 png = foldvr::readPng((dir / "out" / src).string());
         EXPECT_GT(png.width, 16) << src;
@@ -155,7 +158,7 @@ TEST(CliEvaluate, RunsTheStaleStagesAndWritesEveryDocumentedKeyAndAReport) {
         std::string page = html;
         page.insert(page.rfind("</body>"), kBrokenImageProbe);
         foldvr::test::writeFile(dir / "out" / "report_check.html", page);
-        const std::string command = "timeout 120 chromium --headless=new --no-sandbox --disable-gpu --virtual-time-budget=10000 "
+        const std::string command = "timeout 120 chromium --headless=new --no-sandbox --disable-gpu --virtual-time-budget=10000 --window-size=1300,900 "
                                     "--dump-dom file://" + (dir / "out" / "report_check.html").string() + " 2>/dev/null";
         std::string dom;
         FILE* pipe = popen(command.c_str(), "r");
@@ -164,6 +167,7 @@ TEST(CliEvaluate, RunsTheStaleStagesAndWritesEveryDocumentedKeyAndAReport) {
         pclose(pipe);
         EXPECT_NE(dom.find("data-broken-images=\"0\""), std::string::npos) << "chromium found missing images or did not load:\n"
                                                                              << dom.substr(0, 2000);
+        EXPECT_NE(dom.find("data-tables-too-wide=\"0\""), std::string::npos) << "a table of the report is wider than 1300 px";
     } else if (std::getenv("FOLDVR_REQUIRE_CHROMIUM") != nullptr) {
         ADD_FAILURE() << "chromium is not installed, but FOLDVR_REQUIRE_CHROMIUM asks for the headless browser check "
                          "(.ci/install-deps installs it)";
