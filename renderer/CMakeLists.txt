@@ -3,4 +3,5 @@ file(GLOB FOLDVR_RENDERER_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/
 add_library(foldvr_renderer STATIC ${FOLDVR_RENDERER_SOURCES})
 add_library(foldvr::renderer ALIAS foldvr_renderer)
 target_include_directories(foldvr_renderer PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
-target_link_libraries(foldvr_renderer PUBLIC foldvr::core PRIVATE foldvr_warnings foldvr::shaders PkgConfig::EPOXY)
+target_link_libraries(foldvr_renderer PUBLIC foldvr::core PRIVATE foldvr_warnings PkgConfig::EPOXY)
+target_include_directories(foldvr_renderer PRIVATE ${PROJECT_SOURCE_DIR}/shaders)  # embedded_shaders.h (the runtime holds the text)

@@ -1,7 +1,7 @@
 /* A minimal use of the FoldVR runtime (docs/integration.md): open a package, then per frame track the user, choose
  * the triangles to draw, refresh the feature buffer and the fog's distances, as an engine would. Here the "user" walks 1 m from the
  * physical image of quad 0's centre toward the middle of the room, and each frame is printed instead of drawn.
- * Build: cc minimal_player.c -lfoldvr_runtime -lfoldvr_shaders -lstdc++ -lm */
+ * Build: cc minimal_player.c $(pkg-config --cflags --libs foldvr-runtime)   (installed; docs/integration.md) */
 #include <math.h>
 #include <stdio.h>
 #include <stdlib.h>

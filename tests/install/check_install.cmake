@@ -1,14 +1,17 @@
 # cmake -DBUILD_DIR=... -DSOURCE_DIR=... -DWORK_DIR=... -P check_install.cmake
-# Installs the build into a fresh prefix, checks that the installed files name nothing in the source or build tree,
-# then builds and runs the runtime's C example against the prefix as an engine would (docs/integration.md).
+# Installs the build into a fresh prefix, checks that the installed files name nothing in the source or build tree
+# and that the shared library exports the C API only, then builds the runtime's C example against the prefix as
+# engines do (CMake's package, static and shared; pkg-config) and runs each on the sample package, which the
+# installed foldvr makes (docs/integration.md).
 file(REMOVE_RECURSE ${WORK_DIR})
 set(prefix ${WORK_DIR}/prefix)
 execute_process(COMMAND ${CMAKE_COMMAND} --install ${BUILD_DIR} --prefix ${prefix} RESULT_VARIABLE rc OUTPUT_QUIET)
 if(NOT rc EQUAL 0)
   message(FATAL_ERROR "cmake --install failed (${rc})")
 endif()
-foreach(f bin/foldvr include/foldvr_runtime.h include/foldvr/bezier_map.h lib/libfoldvr_runtime.a
-          lib/cmake/FoldVRRuntime/FoldVRRuntimeConfig.cmake share/foldvr/examples/minimal_player.c)
+foreach(f bin/foldvr include/foldvr_runtime.h include/foldvr/bezier_map.h lib/libfoldvr_runtime.a lib/libfoldvr_runtime.so
+          lib/libfoldvr_runtime.so.0 lib/cmake/FoldVRRuntime/FoldVRRuntimeConfig.cmake lib/pkgconfig/foldvr-runtime.pc
+          share/foldvr/examples/minimal_player.c share/foldvr/shaders/redirect_map.glsl)
   if(NOT EXISTS ${prefix}/${f})
     message(FATAL_ERROR "not installed: ${f}")
   endif()
@@ -23,6 +26,50 @@ foreach(f IN LISTS configs)
     endif()
   endforeach()
 endforeach()
+
+# The shared library: SONAME of the major version, and no symbol but the C API's (and the version node's).
+find_program(NM nm REQUIRED)
+find_program(OBJDUMP objdump REQUIRED)
+execute_process(COMMAND ${OBJDUMP} -p ${prefix}/lib/libfoldvr_runtime.so OUTPUT_VARIABLE dynamic)
+if(NOT dynamic MATCHES "SONAME +libfoldvr_runtime\\.so\\.0")
+  message(FATAL_ERROR "libfoldvr_runtime.so has no SONAME libfoldvr_runtime.so.0:\n${dynamic}")
+endif()
+execute_process(COMMAND ${NM} -D --defined-only ${prefix}/lib/libfoldvr_runtime.so OUTPUT_VARIABLE symbols)
+string(REGEX MATCHALL "[^\n]+" lines "${symbols}")
+set(exported 0)
+foreach(line IN LISTS lines)
+  string(REGEX REPLACE "^.* " "" name "${line}")
+  string(REGEX REPLACE "@.*$" "" name "${name}")
+  if(name STREQUAL "FOLDVR_RUNTIME_0")
+    continue()
+  endif()
+  if(NOT name MATCHES "^foldvr_")
+    message(FATAL_ERROR "libfoldvr_runtime.so exports ${name}, which is not part of the C API")
+  endif()
+  math(EXPR exported "${exported} + 1")
+endforeach()
+file(READ ${prefix}/include/foldvr_runtime.h header)
+string(REGEX MATCHALL "foldvr_[a-z0-9_]+\\(" declared "${header}")
+list(REMOVE_DUPLICATES declared)
+list(LENGTH declared declaredCount)
+if(NOT exported EQUAL declaredCount)
+  message(FATAL_ERROR "libfoldvr_runtime.so exports ${exported} functions, foldvr_runtime.h declares ${declaredCount}")
+endif()
+
+# The sample package, made by the installed executable from a copy of the bundled path-network project.
+set(sample ${WORK_DIR}/sample)
+file(MAKE_DIRECTORY ${sample})
+foreach(f scene.gltf scene.bin textures warehouse_paths.foldvr warehouse_paths.navmesh.obj)
+  file(COPY ${SOURCE_DIR}/projects/underworks_warehouse/${f} DESTINATION ${sample})
+endforeach()
+foreach(step bake fold "export;--out;${sample}/warehouse_paths.fvrpkg")
+  execute_process(COMMAND ${prefix}/bin/foldvr ${step} ${sample}/warehouse_paths.foldvr RESULT_VARIABLE rc OUTPUT_VARIABLE out ERROR_VARIABLE out)
+  if(NOT rc EQUAL 0)
+    message(FATAL_ERROR "the installed foldvr failed: foldvr ${step}:\n${out}")
+  endif()
+endforeach()
+set(package ${sample}/warehouse_paths.fvrpkg)
+
 execute_process(COMMAND ${CMAKE_COMMAND} -S ${SOURCE_DIR}/tests/install -B ${WORK_DIR}/build -DCMAKE_PREFIX_PATH=${prefix}
                         -DFOLDVR_EXAMPLE=${prefix}/share/foldvr/examples/minimal_player.c -DCMAKE_BUILD_TYPE=Release
                 RESULT_VARIABLE rc OUTPUT_VARIABLE out ERROR_VARIABLE out)
@@ -33,9 +80,50 @@ execute_process(COMMAND ${CMAKE_COMMAND} --build ${WORK_DIR}/build RESULT_VARIAB
 if(NOT rc EQUAL 0)
   message(FATAL_ERROR "building against the installed runtime failed:\n${out}")
 endif()
-# Without a package it must say how it is used (exit 2): it linked and runs.
-execute_process(COMMAND ${WORK_DIR}/build/player RESULT_VARIABLE rc ERROR_VARIABLE err)
-if(NOT rc EQUAL 2 OR NOT err MATCHES "usage: minimal_player PACKAGE")
-  message(FATAL_ERROR "the example built against the installed runtime does not run (${rc}): ${err}")
+# Each build of the example: without a package it says how it is used (exit 2), with the sample package it plays
+# it (exit 0, the frames it printed).
+function(check_player player)
+  execute_process(COMMAND ${CMAKE_COMMAND} -E env LD_LIBRARY_PATH=${prefix}/lib ${player} RESULT_VARIABLE rc ERROR_VARIABLE err)
+  if(NOT rc EQUAL 2 OR NOT err MATCHES "usage: minimal_player PACKAGE")
+    message(FATAL_ERROR "${player}, built against the installed runtime, does not run (${rc}): ${err}")
+  endif()
+  execute_process(COMMAND ${CMAKE_COMMAND} -E env LD_LIBRARY_PATH=${prefix}/lib ${player} ${package}
+                  RESULT_VARIABLE rc OUTPUT_VARIABLE out ERROR_VARIABLE err)
+  if(NOT rc EQUAL 0 OR NOT out MATCHES "package: [0-9]+ quads")
+    message(FATAL_ERROR "${player} did not play the sample package (${rc}):\n${out}${err}")
+  endif()
+endfunction()
+check_player(${WORK_DIR}/build/player)
+check_player(${WORK_DIR}/build/player_shared)
+# The shared build needs the shared library, and nothing of the C++ inside it.
+execute_process(COMMAND ${OBJDUMP} -p ${WORK_DIR}/build/player_shared OUTPUT_VARIABLE dynamic)
+if(NOT dynamic MATCHES "NEEDED +libfoldvr_runtime\\.so\\.0")
+  message(FATAL_ERROR "player_shared does not load libfoldvr_runtime.so.0:\n${dynamic}")
 endif()
-message(STATUS "installed to ${prefix}; the C example builds and runs against it")
+
+# pkg-config, as a C build without CMake meets it: shared by default, static with --static.
+find_program(PKG_CONFIG pkg-config REQUIRED)
+find_program(CC NAMES cc gcc REQUIRED)
+foreach(kind shared static)
+  set(flags --cflags --libs)
+  if(kind STREQUAL "static")
+    set(flags --static ${flags})
+  endif()
+  execute_process(COMMAND ${CMAKE_COMMAND} -E env PKG_CONFIG_PATH=${prefix}/lib/pkgconfig ${PKG_CONFIG} ${flags} foldvr-runtime
+                  RESULT_VARIABLE rc OUTPUT_VARIABLE pc ERROR_VARIABLE err OUTPUT_STRIP_TRAILING_WHITESPACE)
+  if(NOT rc EQUAL 0)
+    message(FATAL_ERROR "pkg-config foldvr-runtime failed: ${err}")
+  endif()
+  separate_arguments(pc UNIX_COMMAND "${pc}")
+  if(kind STREQUAL "static")
+    # The archive, though the shared library lies beside it, in the place pkg-config gave (before libstdc++).
+    list(TRANSFORM pc REPLACE "^-lfoldvr_runtime$" "-l:libfoldvr_runtime.a")
+  endif()
+  execute_process(COMMAND ${CC} -std=c99 ${prefix}/share/foldvr/examples/minimal_player.c ${pc} -lm -o ${WORK_DIR}/player_pc_${kind}
+                  RESULT_VARIABLE rc OUTPUT_VARIABLE out ERROR_VARIABLE out)
+  if(NOT rc EQUAL 0)
+    message(FATAL_ERROR "cc with pkg-config (${kind}) failed:\n${out}")
+  endif()
+  check_player(${WORK_DIR}/player_pc_${kind})
+endforeach()
+message(STATUS "installed to ${prefix}; the C example builds against it (CMake static and shared, pkg-config shared and static) and plays the sample package")
