@@ -117,6 +117,18 @@ std::string inputFingerprint(const Project& project, Stage stage) {
     return f.hex();
 }
 
+std::string layerFingerprint(const Project& project) {
+    Fnv1a f;
+    f.add(sceneFingerprint(project.scenePath()));
+    json layers = json::parse(projectToJson(project))["bake"];
+    for (const char* key : {"w1", "w2", "w3", "w4", "w5", "w6", "blur_sigma", "viewpoint_spacing", "eye_height"}) {
+        FOLDVR_CHECK(layers.contains(key), std::string("the project's bake has no ") + key);
+        layers.erase(key);
+    }
+    f.add(layers.dump());
+    return f.hex();
+}
+
 DerivedResults::DerivedResults(const Project& project) : project_(project), folder_(project.derivedFolder()) {
     FOLDVR_CHECK(!project.file.empty(), "the project must be saved before it has derived results");
 }

@@ -16,6 +16,7 @@
 #include "foldvr/navmesh.h"
 #include "foldvr/scene.h"
 #include "foldvr/viewpoints.h"
+#include "foldvr/feature_terms.h"
 
 namespace foldvr {
 namespace {
@@ -56,26 +57,25 @@ int cubeFaceOf(const glm::vec3& d) {
     return d.z >= 0 ? 4 : 5;
 }
 
-// f_v = (w1 S + w2)(w3 E + w4 L + w5 C) + w6 g (docs/pipeline.md "Step 1"), in the three pieces the bake keeps: the
-// salience term, the structure term, and their combination with the geometric detail. Templated on the number type
-// so the per-texel accumulation stays in float and the inspection's layer in double, as they were written.
-double salienceTerm(const BakeParameters& p, double s) { return p.w1 * s + p.w2; }
-double structureTerm(const BakeParameters& p, double e, double l, double c) { return p.w3 * e + p.w4 * l + p.w5 * c; }
-template <typename T>
-T viewFeature(T salience, T structure, T w6, T detail) {
-    return salience * structure + w6 * detail;
+// The structure factor of each combination c = E + 2 L + 4 C of the binary layers (feature_terms.h).
+std::array<float, 8> structureFactors(const BakeParameters& p) {
+    std::array<float, 8> out{};
+    for (int c = 0; c < 8; ++c) out[size_t(c)] = structureFactor(p, c & 1, (c >> 1) & 1, (c >> 2) & 1);
+    return out;
 }
 
 }  // namespace
 
-// Per-pixel terms of one face: salience term (w1 S + w2), structure term (w3 E + w4 L + w5 C) and depth.
+// Per pixel of one face: the salience S, the combination of the binary layers E, L, C (feature_terms.h) and depth.
 struct FeatureBaker::FaceResult {
     int size = 0;
     glm::mat4 viewProjection{1.0f};
-    std::vector<float> salienceTerm, structureTerm, depth;
+    std::vector<float> salience, depth;
+    std::vector<std::uint8_t> combination;
 };
 
-FeatureBaker::FeatureBaker(const Scene& scene, const NavMesh& navmesh, const BakeParameters& parameters, Context& context)
+FeatureBaker::FeatureBaker(const Scene& scene, const NavMesh& navmesh, const BakeParameters& parameters, Context& context,
+                           FeatureTerms* resumeFrom)
     : scene_(scene), parameters_(parameters), context_(context) {
     auto start = Clock::now();
     AtlasOptions atlasOptions;
@@ -98,10 +98,32 @@ FeatureBaker::FeatureBaker(const Scene& scene, const NavMesh& navmesh, const Bak
                                b.y * detail.perVertex[corner[2]]);
     }
     timings_.detail = secondsSince(start);
-    f_.assign(atlas_.texelTriangle.size(), 0.0f);
     viewpoints_ = sampleViewpoints(navmesh, parameters.viewpointSpacing, parameters.eyeHeight);
-    context.info("bake: " + std::to_string(viewpoints_.size()) + " viewpoints, " + std::to_string(texels_.size()) +
-                 " texels, " + std::to_string(scene.triangleCount()) + " triangles");
+    // Resume from earlier terms when they hold only viewpoints that are still here: the maximum over the views they
+    // hold is part of the maximum over all, so only the others are baked (feature_terms.h).
+    std::vector<char> baked(viewpoints_.size(), 0);
+    bool resume = resumeFrom && resumeFrom->matchesAtlas(atlas_) && resumeFrom->seen.size() == texels_.size();
+    if (resume) {
+        for (const glm::dvec3& v : resumeFrom->viewpoints) {
+            const auto at = std::find(viewpoints_.begin(), viewpoints_.end(), v);
+            if (at == viewpoints_.end()) {
+                resume = false;  // a viewpoint was taken away: its maximum cannot be undone
+                break;
+            }
+            baked[size_t(at - viewpoints_.begin())] = 1;
+        }
+    }
+    if (resume) {
+        terms_ = std::move(*resumeFrom);
+    } else {
+        terms_ = FeatureTerms::forAtlas(atlas_, texels_.size());
+        std::fill(baked.begin(), baked.end(), 0);
+    }
+    resumed_ = resume;
+    for (size_t v = 0; v < viewpoints_.size(); ++v)
+        if (!baked[v]) toBake_.push_back(v);
+    context.info("bake: " + std::to_string(toBake_.size()) + " of " + std::to_string(viewpoints_.size()) + " viewpoints, " +
+                 std::to_string(texels_.size()) + " texels, " + std::to_string(scene.triangleCount()) + " triangles");
 }
 
 FeatureBaker::~FeatureBaker() {
@@ -128,12 +150,9 @@ FeatureBaker::FaceResult FeatureBaker::processFace(const RenderedView& view, con
     r.size = view.colour.width;
     r.viewProjection = glm::mat4(transform.projection * transform.view);
     const size_t n = view.depth.pixels.size();
-    r.salienceTerm.resize(n);
-    r.structureTerm.resize(n);
-    for (size_t i = 0; i < n; ++i) {
-        r.salienceTerm[i] = float(salienceTerm(parameters_, layers.salience.pixels[i]));
-        r.structureTerm[i] = float(structureTerm(parameters_, e.pixels[i], l.pixels[i], c.pixels[i]));
-    }
+    r.salience = layers.salience.pixels;
+    r.combination.resize(n);
+    for (size_t i = 0; i < n; ++i) r.combination[i] = std::uint8_t(featureCombination(e.pixels[i], l.pixels[i], c.pixels[i]));
     r.depth = view.depth.pixels;
     timings.edgesLinesCorners += secondsSince(start);
     if (keepLayers) *keepLayers = std::move(layers);
@@ -144,6 +163,7 @@ void FeatureBaker::accumulate(size_t viewpoint, const std::array<FaceResult, 6>&
     const auto start = Clock::now();
     const glm::vec3 eye(viewpoints_[viewpoint]);
     const float epsilon = float(parameters_.occlusionEpsilon), w6 = float(parameters_.w6);
+    const std::array<float, 8> structure = structureFactors(parameters_);
     auto visit = [&](size_t i, auto&& onVisible) {
         const glm::vec3 p = texelPosition_[i];
         const int face = cubeFaceOf(p - eye);
@@ -157,12 +177,12 @@ void FeatureBaker::accumulate(size_t viewpoint, const std::array<FaceResult, 6>&
         const float zb = r.depth[pixel];
         // For a perspective projection clip.w is the linear depth -z_view.
         if (zb <= 0.0f || std::abs(clip.w - zb) > epsilon * zb) return;  // occluded (or nothing drawn there)
-        const float fv = viewFeature(r.salienceTerm[pixel], r.structureTerm[pixel], w6, texelDetail_[i]);
-        onVisible(face, pixel, fv);
+        onVisible(face, r, pixel);
     };
     if (inspection) {
         for (size_t i = 0; i < texels_.size(); ++i)
-            visit(i, [&](int face, size_t pixel, float fv) {
+            visit(i, [&](int face, const FaceResult& r, size_t pixel) {
+                const float fv = viewFeature(salienceFactor(parameters_, r.salience[pixel]), structure[r.combination[pixel]], w6, texelDetail_[i]);
                 (*inspection)[face].detail.pixels[pixel] = std::max((*inspection)[face].detail.pixels[pixel], texelDetail_[i]);
                 (*inspection)[face].combined.pixels[pixel] = std::max((*inspection)[face].combined.pixels[pixel], fv);
             });
@@ -170,14 +190,14 @@ void FeatureBaker::accumulate(size_t viewpoint, const std::array<FaceResult, 6>&
     }
     // Each texel is written by one thread only: no synchronisation needed.
     parallelFor(texels_.size(), /*grain=*/4096, [&](size_t i) {
-        visit(i, [&](int, size_t, float fv) { f_[texels_[i]] = std::max(f_[texels_[i]], fv); });
+        visit(i, [&](int, const FaceResult& r, size_t pixel) { terms_.add(i, r.combination[pixel], r.salience[pixel]); });
     });
     timings_.projection += secondsSince(start);
 }
 
 void FeatureBaker::step(ViewSource& source) {
     FOLDVR_CHECK(!finished(), "every viewpoint is baked already");
-    const size_t viewpoint = done_;
+    const size_t viewpoint = toBake_[done_];
     const auto transforms = cubeMapFaces(viewpoints_[viewpoint], kNearPlane, kFarPlane);
     // Rendering stays on the calling (GL) thread. llvmpipe shades vertices on that thread, so a vertex-bound scene
     // leaves the other cores idle: the image stages of this viewpoint run in the background while the caller
@@ -198,6 +218,7 @@ void FeatureBaker::step(ViewSource& source) {
             timings_.edgesLinesCorners += t.edgesLinesCorners;
         }
         accumulate(viewpoint, faces, nullptr);
+        terms_.viewpoints.push_back(viewpoints_[viewpoint]);
     });
     ++done_;
 }
@@ -228,11 +249,19 @@ FeatureMap FeatureBaker::finish() {
     FOLDVR_CHECK(finished(), "finish() before every viewpoint was baked");
     waitForPending();
     const auto start = Clock::now();
-    FeatureMap map;
-    map.f = f_;
-    blurWithinCharts(atlas_, map.f, parameters_.blurSigma);
-    map.g = detailLayer();
+    FeatureMap map = combine(terms_, parameters_);
     timings_.blur = secondsSince(start);
+    return map;
+}
+
+FeatureMap FeatureBaker::combine(const FeatureTerms& terms, const BakeParameters& parameters) const {
+    FOLDVR_CHECK(terms.matchesAtlas(atlas_) && terms.seen.size() == texels_.size(), "feature terms of another atlas");
+    const std::vector<float> f = combineFeatureTerms(terms, texelDetail_, parameters);
+    FeatureMap map;
+    map.f.assign(atlas_.texelTriangle.size(), 0.0f);
+    for (size_t i = 0; i < texels_.size(); ++i) map.f[texels_[i]] = f[i];
+    blurWithinCharts(atlas_, map.f, parameters.blurSigma);
+    map.g = detailLayer();
     return map;
 }
 
@@ -245,9 +274,9 @@ std::vector<float> FeatureBaker::detailLayer() const {
 ImageFloat combineViewLayers(const ViewLayers& layers, const ImageFloat& detail, const BakeParameters& p) {
     ImageFloat out(layers.salience.width, layers.salience.height);
     for (size_t i = 0; i < out.pixels.size(); ++i)
-        out.pixels[i] = float(viewFeature(salienceTerm(p, layers.salience.pixels[i]),
-                                          structureTerm(p, layers.edges.pixels[i], layers.lines.pixels[i], layers.corners.pixels[i]),
-                                          p.w6, double(detail.pixels[i])));
+        out.pixels[i] = viewFeature(salienceFactor(p, layers.salience.pixels[i]),
+                                    structureFactor(p, layers.edges.pixels[i], layers.lines.pixels[i], layers.corners.pixels[i]),
+                                    float(p.w6), detail.pixels[i]);
     return out;
 }
 
@@ -257,7 +286,7 @@ FeatureMap bakeFeatureMap(const Scene& scene, const NavMesh& navmesh, const Bake
     while (!baker.finished()) {
         context.throwIfCancelled();
         baker.step(source);
-        context.progress("bake", baker.viewpointsDone(), baker.viewpoints().size());
+        context.progress("bake", baker.viewpointsDone(), baker.viewpointsToBake());
     }
     FeatureMap map = baker.finish();
     if (timings) *timings = baker.timings();

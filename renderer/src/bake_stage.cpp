@@ -2,15 +2,25 @@
 #include "foldvr/render/bake_stage.h"
 
 #include <chrono>
+#include <filesystem>
+#include <optional>
 
 #include "foldvr/derived_results.h"
 #include "foldvr/feature_map_io.h"
+#include "foldvr/feature_terms.h"
+#include "foldvr/errors.h"
 #include "foldvr/gltf_loader.h"
 #include "foldvr/navmesh.h"
 #include "foldvr/render/gl_context.h"
 #include "foldvr/render/scene_view_source.h"
 
 namespace foldvr {
+
+std::string describeBake(const BakeStageResult& r) {
+    if (!r.resumed) return "baked " + std::to_string(r.viewpointsBaked) + " viewpoints";
+    if (r.viewpointsBaked == 0) return "combined f from the kept terms (no viewpoint rendered)";
+    return "baked " + std::to_string(r.viewpointsBaked) + " of " + std::to_string(r.viewpoints) + " viewpoints (the others from the kept terms)";
+}
 
 BakeStageResult bakeProject(const Project& project, bool force, Context& context) {
     const auto start = std::chrono::steady_clock::now();
@@ -24,25 +34,45 @@ BakeStageResult bakeProject(const Project& project, bool force, Context& context
     const Scene scene = loadGltf(project.scenePath(), context);
     const NavMesh navmesh = NavMesh::load(project.navmeshPath());
     context.throwIfCancelled();
-    const auto gl = createHeadlessContext();
-    {
+    // The terms of the last bake, when they were made from this scene with these layer settings (feature_terms.h).
+    const std::string termsPath = results.pathOf("feature_terms.bin"), layers = layerFingerprint(project);
+    std::optional<FeatureTerms> earlier;
+    std::error_code ec;
+    if (!force && std::filesystem::exists(termsPath, ec)) {
+        try {
+            earlier = loadFeatureTerms(termsPath);
+            if (earlier->layerFingerprint != layers) earlier.reset();
+        } catch (const InputError& e) {
+            context.warn(std::string(e.what()) + ": baking every viewpoint");
+        }
+    }
+    FeatureBaker baker(scene, navmesh, project.bake, context, earlier ? &*earlier : nullptr);
+    result.viewpoints = baker.viewpoints().size();
+    result.viewpointsBaked = baker.viewpointsToBake();
+    result.resumed = baker.resumed();
+    if (!baker.finished()) {
+        const auto gl = createHeadlessContext();
         const SceneGpu gpu(scene);
         const SceneRenderer renderer;
         SceneViewSource source(gpu, renderer);
-        FeatureBaker baker(scene, navmesh, project.bake, context);
-        result.viewpoints = baker.viewpoints().size();
         while (!baker.finished()) {
             context.throwIfCancelled();  // between viewpoints: nothing written yet
             baker.step(source);
-            context.progress("bake", baker.viewpointsDone(), baker.viewpoints().size());
+            context.progress("bake", baker.viewpointsDone(), baker.viewpointsToBake());
         }
-        context.throwIfCancelled();
-        const FeatureMap map = baker.finish();
-        results.ensureFolder();
-        saveFeatureMap(result.mapPath, baker.atlas(), map);
-        results.markFresh(Stage::Bake);
-        result.timings = baker.timings();
+        baker.waitForPending();
     }  // GL objects go while their context is current
+    context.throwIfCancelled();
+    const FeatureMap map = baker.finish();
+    FeatureTerms terms = baker.terms();
+    terms.layerFingerprint = layers;
+    results.ensureFolder();
+    saveFeatureMap(result.mapPath, baker.atlas(), map);
+    saveFeatureTerms(termsPath, terms);
+    result.termsPath = termsPath;
+    result.termsMemoryBytes = terms.memoryBytes();
+    results.markFresh(Stage::Bake);
+    result.timings = baker.timings();
     result.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
     return result;
 }

@@ -56,6 +56,32 @@ TEST(CliBake, BakesMarksFreshAndSkipsWhenUpToDate) {
     EXPECT_NE(r.output.find("legend:"), std::string::npos) << r.output;
 }
 
+TEST(CliBake, AWeightChangeOnlyRecombinesAndALayerSettingBakesEveryViewpoint) {
+    const fs::path dir = foldvr::test::scratchDir();
+    const std::string project = coarseProject(dir);
+    auto r = runFoldvr("bake " + project);
+    ASSERT_EQ(r.exitCode, 0) << r.output;
+    EXPECT_TRUE(fs::exists(dir / "coarse.foldvr.d" / "feature_terms.bin"));
+    nlohmann::json j = nlohmann::json::parse(foldvr::test::readFile(project));
+    j["bake"]["w3"] = 1.5;
+    foldvr::test::writeFile(project, j.dump(2));
+    r = runFoldvr("bake " + project);
+    ASSERT_EQ(r.exitCode, 0) << r.output;
+    EXPECT_NE(r.output.find("combined f from the kept terms (no viewpoint rendered)"), std::string::npos) << r.output;
+    EXPECT_NE(runFoldvr("info " + project).output.find("bake      fresh"), std::string::npos);
+    const std::string recombined = foldvr::test::readFile(dir / "coarse.foldvr.d" / "feature_map.bin");
+    r = runFoldvr("bake " + project + " --force");
+    ASSERT_EQ(r.exitCode, 0) << r.output;
+    EXPECT_EQ(foldvr::test::readFile(dir / "coarse.foldvr.d" / "feature_map.bin"), recombined) << "recombined differs from a new bake";
+    // Canny's thresholds change the layers themselves: every viewpoint again.
+    j["bake"]["canny_low"] = 30.0;
+    foldvr::test::writeFile(project, j.dump(2));
+    r = runFoldvr("bake " + project);
+    ASSERT_EQ(r.exitCode, 0) << r.output;
+    EXPECT_EQ(r.output.find("kept terms"), std::string::npos) << r.output;
+    EXPECT_NE(r.output.find("wrote"), std::string::npos) << r.output;
+}
+
 TEST(CliBake, CtrlCLeavesThePreviousFeatureMap) {
     const fs::path dir = foldvr::test::scratchDir();
     const std::string project = coarseProject(dir);

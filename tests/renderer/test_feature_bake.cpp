@@ -7,6 +7,8 @@
 #include "foldvr/errors.h"
 #include "foldvr/feature_bake.h"
 #include "foldvr/feature_map_io.h"
+#include "foldvr/feature_terms.h"
+#include "foldvr/viewpoints.h"
 #include "foldvr/navmesh.h"
 #include "foldvr/render/gl_context.h"
 #include "foldvr/render/scene_view_source.h"
@@ -77,16 +79,22 @@ protected:
     static void TearDownTestSuite() { context_.reset(); }
     static std::unique_ptr<GlContext> context_;
 
-    FeatureMap bake(const Scene& scene, const NavMesh& navmesh, BakeParameters p, Atlas* atlasOut = nullptr) {
+    // With `terms`: resumes from them (FeatureBaker's resumeFrom) and returns the new terms there; `rendered`
+    // receives the viewpoints the bake rendered.
+    FeatureMap bake(const Scene& scene, const NavMesh& navmesh, BakeParameters p, Atlas* atlasOut = nullptr,
+                    FeatureTerms* terms = nullptr, size_t* rendered = nullptr) {
         p.viewResolution = 128;
         RecordingContext log;
         const SceneGpu gpu(scene);
         const SceneRenderer renderer;
         SceneViewSource source(gpu, renderer);
-        FeatureBaker baker(scene, navmesh, p, log);
+        FeatureBaker baker(scene, navmesh, p, log, terms);
+        if (rendered) *rendered = baker.viewpointsToBake();
         while (!baker.finished()) baker.step(source);
         if (atlasOut) *atlasOut = baker.atlas();
-        return baker.finish();
+        FeatureMap map = baker.finish();
+        if (terms) *terms = baker.terms();
+        return map;
     }
 };
 std::unique_ptr<GlContext> FeatureBakeTest::context_;
@@ -178,4 +186,96 @@ TEST_F(FeatureBakeTest, CorruptOrTruncatedFeatureMapsAreRefused) {
     flipped[bytes.size() / 2] ^= 0x40;
     test::writeFile(dir / "c.bin", flipped);
     EXPECT_THROW(loadFeatureMap((dir / "c.bin").string()), InputError);
+}
+
+namespace {
+
+// The left half of floorNavMesh (x in [-2, 0]): its viewpoint grid starts where the whole floor's does, so its
+// viewpoints are a subset of the floor's.
+NavMesh leftHalfNavMesh() {
+    RawPolygonMesh raw;
+    for (int z = 0; z <= 2; ++z)
+        for (int x = 0; x <= 1; ++x) raw.vertices.push_back({-2.0 + 2.0 * x, 0.0, -2.0 + 2.0 * z});
+    for (int z = 0; z < 2; ++z) raw.faces.push_back({z * 2, z * 2 + 2, z * 2 + 3, z * 2 + 1});
+    return NavMesh::fromRaw(raw, "left half");
+}
+
+Scene twoWalls() {
+    Scene scene = sceneWithMaterials();
+    addRectangle(scene, {0, 1.5f, -4}, {2, 0, 0}, {0, 1.5f, 0}, 1);
+    addRectangle(scene, {-4, 1.5f, 0}, {0, 0, 2}, {0, 1.5f, 0}, 0);
+    addRectangle(scene, {4, 1.5f, 1}, {0, 0, -2}, {0, 1.5f, 0}, 1);
+    return scene;
+}
+
+float largestDifference(const std::vector<float>& a, const std::vector<float>& b) {
+    EXPECT_EQ(a.size(), b.size());
+    float d = 0.0f;
+    for (size_t i = 0; i < std::min(a.size(), b.size()); ++i) d = std::max(d, std::abs(a[i] - b[i]));
+    return d;
+}
+
+}  // namespace
+
+TEST_F(FeatureBakeTest, AWeightChangeRecombinedFromTheKeptTermsGivesTheMapOfANewBake) {
+    const Scene scene = twoWalls();
+    const NavMesh navmesh = floorNavMesh();
+    FeatureTerms terms;
+    Atlas atlas;
+    const FeatureMap before = bake(scene, navmesh, BakeParameters{}, &atlas, &terms);
+    BakeParameters tuned;
+    tuned.w1 = 2.5, tuned.w2 = 0.05, tuned.w3 = 0.1, tuned.w4 = 3.0, tuned.w5 = 1.7, tuned.w6 = 0.9, tuned.blurSigma = 2.0;
+    const FeatureMap rebaked = bake(scene, navmesh, tuned);
+    ASSERT_GT(largestDifference(before.f, rebaked.f), 0.1f) << "the weights must change f for this to test anything";
+    // The recombination renders nothing: a baker resuming from terms with every viewpoint has none left to bake.
+    size_t rendered = 99;
+    FeatureTerms kept = terms;
+    const FeatureMap recombined = bake(scene, navmesh, tuned, nullptr, &kept, &rendered);
+    EXPECT_EQ(rendered, 0u);
+    EXPECT_LE(largestDifference(recombined.f, rebaked.f), 1e-4f);
+    EXPECT_EQ(recombined.g, rebaked.g);
+}
+
+TEST_F(FeatureBakeTest, AMeshEditThatAddsViewpointsBakesOnlyThoseAndOneThatRemovesSomeBakesAll) {
+    const Scene scene = twoWalls();
+    const NavMesh half = leftHalfNavMesh(), whole = floorNavMesh();
+    const size_t halfViews = sampleViewpoints(half, 1.0, 1.6).size(), wholeViews = sampleViewpoints(whole, 1.0, 1.6).size();
+    ASSERT_LT(halfViews, wholeViews);
+    FeatureTerms terms;
+    bake(scene, half, BakeParameters{}, nullptr, &terms);
+    EXPECT_EQ(terms.viewpoints.size(), halfViews);
+    size_t rendered = 0;
+    const FeatureMap grown = bake(scene, whole, BakeParameters{}, nullptr, &terms, &rendered);
+    EXPECT_EQ(rendered, wholeViews - halfViews);
+    EXPECT_EQ(grown.f, bake(scene, whole, BakeParameters{}).f);
+    // Back to the half: the terms hold viewpoints the half does not have, so every viewpoint is baked again.
+    bake(scene, half, BakeParameters{}, nullptr, &terms, &rendered);
+    EXPECT_EQ(rendered, halfViews);
+    EXPECT_EQ(terms.viewpoints.size(), halfViews);
+}
+
+TEST_F(FeatureBakeTest, TheKeptTermsReloadExactlyAndCorruptOrTruncatedOnesAreRefused) {
+    FeatureTerms terms;
+    Atlas atlas;
+    bake(twoWalls(), floorNavMesh(), BakeParameters{}, &atlas, &terms);
+    terms.layerFingerprint = "0123456789abcdef";
+    const auto dir = test::scratchDir();
+    const std::string path = (dir / "feature_terms.bin").string();
+    saveFeatureTerms(path, terms);
+    const FeatureTerms back = loadFeatureTerms(path);
+    EXPECT_TRUE(back.matchesAtlas(atlas));
+    EXPECT_EQ(back.layerFingerprint, terms.layerFingerprint);
+    EXPECT_EQ(back.viewpoints, terms.viewpoints);
+    EXPECT_EQ(back.seen, terms.seen);
+    const std::vector<float> g(terms.seen.size(), 0.25f);
+    EXPECT_EQ(combineFeatureTerms(back, g, BakeParameters{}), combineFeatureTerms(terms, g, BakeParameters{}));
+    const std::string bytes = test::readFile(path);
+    for (size_t length : {size_t(0), size_t(7), size_t(40), bytes.size() / 2, bytes.size() - 1}) {
+        test::writeFile(dir / "t.bin", bytes.substr(0, length));
+        EXPECT_THROW(loadFeatureTerms((dir / "t.bin").string()), InputError) << length;
+    }
+    std::string flipped = bytes;
+    flipped[bytes.size() / 2] ^= 0x40;
+    test::writeFile(dir / "c.bin", flipped);
+    EXPECT_THROW(loadFeatureTerms((dir / "c.bin").string()), InputError);
 }

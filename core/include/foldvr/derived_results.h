@@ -18,6 +18,11 @@ const char* toString(ResultStatus status);
 // mesh, the physical space, and the parameter groups the stage reads. Throws InputError if an input is unreadable.
 std::string inputFingerprint(const Project& project, Stage stage);
 
+// Of what the bake's kept terms depend on (feature_terms.h): the scene and the layer settings, i.e. the bake's
+// parameters other than the weights w1-w6 and the blur (applied when f is combined) and the viewpoint spacing and
+// eye height (the terms record their viewpoints themselves).
+std::string layerFingerprint(const Project& project);
+
 // Hash of a file's bytes, and of a glTF's referenced buffers and images too.
 std::string fileFingerprint(const std::string& path);
 std::string sceneFingerprint(const std::string& gltfPath);

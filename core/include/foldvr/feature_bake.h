@@ -1,7 +1,9 @@
 #pragma once
 // Step 1, the bake (Alg. 1): every atlas texel is projected into the cube faces of every viewpoint; where it is
 // visible (its depth matches the view's depth buffer within a relative epsilon) the view's layers give
-// f_v = (w1 S + w2)(w3 E + w4 L + w5 C) + w6 g, and f = max(f, f_v). Then the chart-respecting blur.
+// f_v = (w1 S + w2)(w3 E + w4 L + w5 C) + w6 g, and f = max(f, f_v). Then the chart-respecting blur. The maximum is
+// kept as FeatureTerms (the largest S per combination of the binary layers, feature_terms.h), from which f is
+// combined for any weights: the bake's f is that combination, so a weight change recombined equals a new bake.
 // FeatureBaker is the stateful form (one viewpoint a step, for progress and cancellation); bakeFeatureMap the
 // one-shot form.
 #include <array>
@@ -11,6 +13,7 @@
 
 #include "foldvr/atlas.h"
 #include "foldvr/feature_layers.h"
+#include "foldvr/feature_terms.h"
 #include "foldvr/parameters.h"
 #include "foldvr/view_source.h"
 
@@ -46,24 +49,34 @@ ImageFloat combineViewLayers(const ViewLayers& layers, const ImageFloat& detail,
 
 class FeatureBaker {
 public:
-    // Builds the atlas, geometric detail and viewpoints. The scene must outlive the baker.
-    FeatureBaker(const Scene& scene, const NavMesh& navmesh, const BakeParameters& parameters, Context& context);
+    // Builds the atlas, geometric detail and viewpoints. The scene must outlive the baker. With `resumeFrom` (terms
+    // of an earlier bake of the same scene and layer settings, layerFingerprint in derived_results.h), the baker
+    // takes them over (moved from) when they match its atlas and hold no viewpoint it does not have, and bakes only
+    // the viewpoints they lack (none: a weight change; a few: a mesh edit that added quads). Else it bakes all.
+    FeatureBaker(const Scene& scene, const NavMesh& navmesh, const BakeParameters& parameters, Context& context,
+                 FeatureTerms* resumeFrom = nullptr);
     ~FeatureBaker();
 
     const Atlas& atlas() const { return atlas_; }
     // g for every atlas texel (0 on empty texels), available from construction on.
     std::vector<float> detailLayer() const;
-    const std::vector<glm::dvec3>& viewpoints() const { return viewpoints_; }
-    size_t viewpointsDone() const { return done_; }
-    bool finished() const { return done_ == viewpoints_.size(); }
+    const std::vector<glm::dvec3>& viewpoints() const { return viewpoints_; }  // all of them (inspect's indices)
+    size_t viewpointsToBake() const { return toBake_.size(); }  // those step() renders: all, or those resumeFrom lacked
+    size_t viewpointsDone() const { return done_; }             // of viewpointsToBake
+    bool finished() const { return done_ == toBake_.size(); }
+    bool resumed() const { return resumed_; }
+    // The terms so far (after finish(): of every viewpoint), to keep beside the map.
+    const FeatureTerms& terms() const { return terms_; }
 
     // Renders the next viewpoint's six faces through `source` (on the calling thread) and accumulates them into f
     // in the background; the next step, inspect() and finish() wait for it.
     void step(ViewSource& source);
     // The six faces of viewpoint `index` with all layers (does not change the bake).
     std::array<FaceInspection, 6> inspect(size_t index, ViewSource& source);
-    // Blurs f within charts and returns the map; call once, after the last step.
+    // Combines f from the terms, blurs it within charts and returns the map; call once, after the last step.
     FeatureMap finish();
+    // The map these terms give with these parameters' weights and blur (what finish() does with the baker's own).
+    FeatureMap combine(const FeatureTerms& terms, const BakeParameters& parameters) const;
     const BakeTimings& timings() const { return timings_; }
     // Waits until the last step's background work is accumulated (rethrows its error).
     void waitForPending();
@@ -82,8 +95,10 @@ private:
     std::vector<size_t> texels_;            // indices of non-empty atlas texels
     std::vector<glm::vec3> texelPosition_;  // world position of each texel in texels_
     std::vector<float> texelDetail_;        // g of each texel in texels_
-    std::vector<float> f_;                  // per atlas texel
-    size_t done_ = 0;             // viewpoints rendered (the last one may still be accumulating)
+    FeatureTerms terms_;                    // per texel in texels_
+    std::vector<size_t> toBake_;            // indices into viewpoints_ that step() renders, in order
+    bool resumed_ = false;
+    size_t done_ = 0;             // of toBake_ rendered (the last one may still be accumulating)
     std::future<void> pending_;   // the image stages and accumulation of the last rendered viewpoint
     BakeTimings timings_;
 };

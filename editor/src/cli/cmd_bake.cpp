@@ -27,6 +27,10 @@ const char* kHelp =
     "usage: foldvr bake PROJECT [--force] [--dump-views DIR [--views I,J,...]] [--verbose]\n"
     "  Bakes the visual feature map (f and g on the scene's atlas) into PROJECT.d/feature_map.bin. Skips the work\n"
     "  when the stored map is up to date, unless --force. Ctrl-C stops it and leaves the previous map as it was.\n"
+    "  Keeps the layer terms beside it (feature_terms.bin): after a change of the weights w1-w6 or of the blur only\n"
+    "  f is combined again (no viewpoint rendered), and after a mesh edit that only added viewpoints only those are\n"
+    "  baked. A new scene or layer setting (Canny, Hough, corners, occlusion, view or atlas resolution), or\n"
+    "  --force, bakes every viewpoint.\n"
     "  --dump-views writes the per-view layers (colour, depth, detail, salience, edges, lines, corners, combined)\n"
     "  of the viewpoints given by --views (indices; default: the first and the middle one) as PNGs into DIR.\n";
 
@@ -92,13 +96,15 @@ int runBake(int argc, char** argv) {
         return 0;
     }
     StageConsole context(args.flag("verbose"));  // a progress bar per viewpoint; Ctrl-C becomes a cancel the bake polls
-    const BakeStageResult result = bakeProject(project, true, context);
+    const BakeStageResult result = bakeProject(project, args.flag("force"), context);
     context.done();
     const BakeTimings& t = result.timings;
-    std::printf("wrote %s: %zu viewpoints in %.1f s (atlas %.2f s, detail %.2f s, render %.2f s, salience %.2f s, "
-                "edges/lines/corners %.2f s, projection %.2f s, blur %.2f s)\n",
-                result.mapPath.c_str(), result.viewpoints, result.seconds, t.atlas, t.detail, t.render, t.salience,
+    std::printf("wrote %s: %s in %.1f s (atlas %.2f s, detail %.2f s, render %.2f s, salience %.2f s, "
+                "edges/lines/corners %.2f s, projection %.2f s, combination and blur %.2f s)\n",
+                result.mapPath.c_str(), describeBake(result).c_str(), result.seconds, t.atlas, t.detail, t.render, t.salience,
                 t.edgesLinesCorners, t.projection, t.blur);
+    std::printf("kept the layer terms for weight changes: %s (%.1f MB in memory)\n", result.termsPath.c_str(),
+                double(result.termsMemoryBytes) / 1e6);
     return 0;
 }
 

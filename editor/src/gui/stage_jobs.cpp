@@ -21,10 +21,9 @@ void StageJobs::startBake(const Project& project) {
     const Project copy = project;  // the worker bakes what was saved, whatever the UI edits meanwhile
     start("bake", [copy](Context& context) {
         // On its own EGL context: the window's context stays with the UI thread.
-        const BakeStageResult result = bakeProject(copy, true, context);
-        char line[256];
-        std::snprintf(line, sizeof line, "baked %zu viewpoints in %.1f s: %s", result.viewpoints, result.seconds,
-                      result.mapPath.c_str());
+        const BakeStageResult result = bakeProject(copy, /*force=*/false, context);
+        char line[512];
+        std::snprintf(line, sizeof line, "%s in %.1f s: %s", describeBake(result).c_str(), result.seconds, result.mapPath.c_str());
         context.info(line);
     });
 }
@@ -52,7 +51,7 @@ void StageJobs::drawControls(const Project& project, bool unsaved) {
     ImGui::BeginDisabled(unsaved);
     if (ImGui::Button("Bake")) startBake(project);
     if (ImGui::IsItemHovered(ImGuiHoveredFlags_AllowWhenDisabled))
-        ImGui::SetTooltip("%s", unsaved ? why : "Step 1, the feature map, in the background (as foldvr bake --force)");
+        ImGui::SetTooltip("%s", unsaved ? why : "Step 1, the feature map, in the background (as foldvr bake: a weight change only recombines f)");
     ImGui::SameLine();
     if (ImGui::Button("Fold")) startFold(project);
     if (ImGui::IsItemHovered(ImGuiHoveredFlags_AllowWhenDisabled))
