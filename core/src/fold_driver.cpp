@@ -52,8 +52,8 @@ FoldReport reportOf(const MassSpringSystem& system, const FoldSolver& solver) {
 
 // Runs the solver for one k to its end; cancellation is polled between steps.
 FoldReport runStiffness(const MassSpringSystem& system, const PhysicalSpace& space, const FoldParameters& params,
-                        double k, Context& context) {
-    FoldSolver solver(system, space, params, k);
+                        double k, Context& context, const std::vector<glm::dvec2>& start) {
+    FoldSolver solver(system, space, params, k, std::nullopt, start);
     while (!solver.finished()) {
         context.throwIfCancelled();
         solver.step();
@@ -70,9 +70,9 @@ FoldReport runStiffness(const MassSpringSystem& system, const PhysicalSpace& spa
 }  // namespace
 
 FoldReport foldNavMesh(const MassSpringSystem& system, const PhysicalSpace& space, const FoldParameters& params,
-                       Context& context) {
+                       Context& context, const std::vector<glm::dvec2>& start) {
     context.progress("fold", 0, 1);
-    FoldReport r = runStiffness(system, space, params, kFoldStiffness, context);
+    FoldReport r = runStiffness(system, space, params, kFoldStiffness, context, start);
     context.progress("fold", 1, 1);
     if (!r.fitted) r.problem = "M does not fit into P: " + r.problem;
     return r;

@@ -64,7 +64,7 @@ struct FoldSolver::Linear {
 };
 
 FoldSolver::FoldSolver(const MassSpringSystem& system, const PhysicalSpace& space, const FoldParameters& params,
-                       double stiffness, std::optional<FoldDynamics> dynamics)
+                       double stiffness, std::optional<FoldDynamics> dynamics, const std::vector<glm::dvec2>& start)
     : system_(system), space_(space), params_(params), dynamics_(dynamics), k_(stiffness), gain_(params.boundaryGain),
       timeStep_(kInitialTimeStep), shift_(kMinShift * stiffness) {
     FOLDVR_CHECK(!dynamics || (dynamics->damping >= 0 && std::isfinite(dynamics->damping)), "damping must be non-negative");
@@ -76,6 +76,10 @@ FoldSolver::FoldSolver(const MassSpringSystem& system, const PhysicalSpace& spac
     const glm::dvec2 shift = space.centre - system.meshBoundsCentre;
     x_.reserve(system.rest.size());
     for (const glm::dvec2& r : system.rest) x_.push_back(r + shift);
+    if (!start.empty()) {
+        FOLDVR_CHECK(start.size() == x_.size(), "one start position per mass");
+        x_ = start;
+    }
     v_.assign(x_.size(), glm::dvec2(0.0));
     updateForces();
     checkStop();

@@ -70,20 +70,19 @@ std::vector<glm::dvec2> walkingDirections(const NavMesh& navmesh, const std::vec
     return out;
 }
 
-// What both runs of a fold stage walk and fold along, found once from M: the middle walk and the covering walk (the
-// walking figures), and the isometric folding's walking directions (empty unless it uses them).
-struct WalkRoutes {
-    std::vector<glm::dvec2> middle, cover, walkingDirection;
-};
 
+void measureRun(FoldRun& run, const MassSpringSystem& system, const NavMesh& navmesh, const std::vector<double>& sensitivity,
+                const Project& project, const WalkRoutes& routes);
+
+// `warm`: an earlier run of this mesh whose positions (moved into project.space) the solve starts from.
 FoldRun foldWithLevels(MassSpringSystem system, const std::vector<int>& levels, const NavMesh& navmesh,
                        const std::vector<double>& sensitivity, const Project& project, FoldMethod method,
-                       const WalkRoutes& routes, Context& context) {
+                       const WalkRoutes& routes, Context& context, const FoldRun* warm = nullptr) {
     system.levels = levels;
     FoldRun run;
     const auto start = Clock::now();
     if (method == FoldMethod::MassSpring) {
-        run.report = foldNavMesh(system, project.space, project.fold, context);
+        run.report = foldNavMesh(system, project.space, project.fold, context, warm ? warm->report.positions : std::vector<glm::dvec2>{});
         run.solverSeconds = secondsSince(start);
         run.folded = recoverFoldedMesh(navmesh, system, run.report.positions, &project.space);
     } else {
@@ -94,12 +93,20 @@ FoldRun foldWithLevels(MassSpringSystem system, const std::vector<int>& levels, 
             options.walkingWeight = project.fold.walkingWeight;
             options.walkingDirection = routes.walkingDirection;
         }
+        if (warm) options.start = warm->folded.vertices;
         const IsometricFoldResult iso = foldIsometric(navmesh, project.space, weights, options, context);
         run.solverSeconds = secondsSince(start);
         run.report = isometricReport(system, project.space, iso);
         run.folded.vertices = iso.vertices;
         classifyFoldedQuads(navmesh, run.folded);
     }
+    measureRun(run, system, navmesh, sensitivity, project, routes);
+    return run;
+}
+
+// The figures of a run's M' (everything but the solve).
+void measureRun(FoldRun& run, const MassSpringSystem& system, const NavMesh& navmesh, const std::vector<double>& sensitivity,
+                const Project& project, const WalkRoutes& routes) {
     run.navmeshDistortion = navMeshDistortion(navmesh, run.folded.vertices);
     run.overlaps = measureFoldOverlaps(navmesh, run.folded.vertices, project.render.geodesicRadius);
     if (run.report.positions.size() == navmesh.interiorEdges().size()) {
@@ -109,7 +116,6 @@ FoldRun foldWithLevels(MassSpringSystem system, const std::vector<int>& levels, 
     }
     run.distortion = measurePathDistortion(system, run.report.pairAngleChange, run.report.springLengthRatio, sensitivity,
                                            project.evaluation, run.folded.flippedQuads.size(), run.folded.degenerateQuads.size());
-    return run;
 }
 
 nlohmann::json point(glm::dvec2 p) { return nlohmann::json::array({p.x, p.y}); }
@@ -158,11 +164,71 @@ FoldMethod projectFoldMethod(const FoldParameters& parameters) {
     return parameters.keepWalkingLength ? FoldMethod::Isometric : FoldMethod::MassSpring;
 }
 
+namespace {
+
+// Solves the runs asked for (from `earlier`'s where given) and re-measures the others with result.sensitivity. The
+// two solves are independent: the unguided one runs on a second thread (deterministic either way).
+void foldBothRuns(FoldStageResult& result, const NavMesh& navmesh, const Project& project, const FoldStageResult* earlier,
+                  bool guided, bool unguided, Context& context) {
+    const std::vector<int>& levels = result.system.levels;
+    const FoldMethod method = result.method;
+    std::exception_ptr otherError;
+    std::thread other;
+    if (unguided)
+        other = std::thread([&] {
+            try {
+                ChildContext child(context);
+                result.withoutGuidance = foldWithLevels(result.system, std::vector<int>(levels.size(), 0), navmesh, result.sensitivity,
+                                                        project, method, result.routes, child, earlier ? &earlier->withoutGuidance : nullptr);
+            } catch (...) {
+                otherError = std::current_exception();
+            }
+        });
+    else
+        measureRun(result.withoutGuidance, result.system, navmesh, result.sensitivity, project, result.routes);
+    try {
+        if (guided)
+            result.withGuidance = foldWithLevels(result.system, levels, navmesh, result.sensitivity, project, method, result.routes, context,
+                                                 earlier ? &earlier->withGuidance : nullptr);
+        else
+            measureRun(result.withGuidance, result.system, navmesh, result.sensitivity, project, result.routes);
+    } catch (...) {
+        context.requestCancel();  // stop the other run early, then report this error
+        if (other.joinable()) other.join();
+        throw;
+    }
+    if (other.joinable()) other.join();
+    if (otherError) std::rethrow_exception(otherError);
+}
+
+}  // namespace
+
+FoldStageResult refoldStage(const Project& project, const NavMesh& navmesh, const FoldStageResult& earlier,
+                            std::vector<double> sensitivity, bool guided, bool unguided, Context& context) {
+    FoldStageResult result = earlier;
+    result.sensitivity = std::move(sensitivity);
+    result.system.levels = sensitivityLevels(result.sensitivity);
+    FoldStageResult start = earlier;  // the earlier runs, moved into the new room
+    for (FoldRun* run : {&start.withGuidance, &start.withoutGuidance}) {
+        for (glm::dvec2& p : run->report.positions) p = moveIntoRoom(p, earlier.space, project.space);
+        for (glm::dvec2& p : run->folded.vertices) p = moveIntoRoom(p, earlier.space, project.space);
+    }
+    result.space = project.space;
+    foldBothRuns(result, navmesh, project, &start, guided, unguided, context);
+    return result;
+}
+
+glm::dvec2 moveIntoRoom(glm::dvec2 p, const PhysicalSpace& from, const PhysicalSpace& to) {
+    const glm::dvec2 local = from.toLocal(p);
+    return to.fromLocal({local.x * to.width / from.width, local.y * to.depth / from.depth});
+}
+
 FoldStageResult runFoldStage(const Project& project, const Scene& scene, const NavMesh& navmesh, const Atlas& atlas,
                              const FeatureMap& featureMap, bool featureGuidance, Context& context, FoldMethod method) {
     FoldStageResult result;
     result.featureGuidance = featureGuidance;
     result.method = method;
+    result.space = project.space;
     result.system = buildMassSpringSystem(navmesh);
     std::vector<glm::dvec3> eyes;
     const double eyeY = navmesh.floorHeight() + project.bake.eyeHeight;
@@ -172,31 +238,11 @@ FoldStageResult runFoldStage(const Project& project, const Scene& scene, const N
     const auto start = Clock::now();
     result.sensitivity = computeSensitivity(scene, atlas, featureMap.f, eyes, options, context);
     result.sensitivitySeconds = secondsSince(start);
-    const std::vector<int> levels = sensitivityLevels(result.sensitivity);
-    result.system.levels = levels;
-    WalkRoutes routes{middleWalk(navmesh), coveringPath(navmesh), {}};
+    result.system.levels = sensitivityLevels(result.sensitivity);
+    result.routes = WalkRoutes{middleWalk(navmesh), coveringPath(navmesh), {}};
     if (method == FoldMethod::Isometric && project.fold.walkingWeight > 0.0)
-        routes.walkingDirection = walkingDirections(navmesh, routes.middle);
-    // The two runs are independent: the unguided one runs on a second thread (deterministic either way).
-    std::exception_ptr otherError;
-    std::thread other([&] {
-        try {
-            ChildContext child(context);
-            result.withoutGuidance = foldWithLevels(result.system, std::vector<int>(levels.size(), 0), navmesh,
-                                                    result.sensitivity, project, method, routes, child);
-        } catch (...) {
-            otherError = std::current_exception();
-        }
-    });
-    try {
-        result.withGuidance = foldWithLevels(result.system, levels, navmesh, result.sensitivity, project, method, routes, context);
-    } catch (...) {
-        context.requestCancel();  // stop the other run early, then report this error
-        other.join();
-        throw;
-    }
-    other.join();
-    if (otherError) std::rethrow_exception(otherError);
+        result.routes.walkingDirection = walkingDirections(navmesh, result.routes.middle);
+    foldBothRuns(result, navmesh, project, nullptr, true, true, context);
     return result;
 }
 

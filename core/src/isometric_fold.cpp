@@ -295,6 +295,10 @@ IsometricFoldResult foldIsometric(const NavMesh& mesh, const PhysicalSpace& spac
     std::vector<glm::dvec2> x = startingLayout(mesh, space, clearance);
     double e = energy(problem, x);
     FOLDVR_CHECK(std::isfinite(e), "the starting layout is feasible");
+    if (options.start.size() == x.size()) {
+        const double warm = energy(problem, options.start);
+        if (std::isfinite(warm)) x = options.start, e = warm;
+    }
     result.energyHistory.push_back(e);
     const int n = int(2 * x.size());
     Eigen::VectorXd gradient;

@@ -12,6 +12,7 @@
 #include "foldvr/walking_gain.h"
 #include "foldvr/mass_spring.h"
 #include "foldvr/path_metrics.h"
+#include "foldvr/physical_space.h"
 
 namespace foldvr {
 
@@ -39,6 +40,12 @@ struct FoldRun {
     double solverSeconds = 0.0;  // the solve, the sensitivity not included
 };
 
+// What both runs of a fold stage walk and fold along, found once from M: the middle walk and the covering walk (the
+// walking figures), and the isometric folding's walking directions (empty unless it uses them).
+struct WalkRoutes {
+    std::vector<glm::dvec2> middle, cover, walkingDirection;
+};
+
 struct FoldStageResult {
     MassSpringSystem system;          // levels as used by the feature-guided run
     std::vector<double> sensitivity;  // S_i per mass
@@ -46,6 +53,8 @@ struct FoldStageResult {
     bool featureGuidance = true;      // which run is the project's folding
     FoldMethod method = FoldMethod::MassSpring;
     double sensitivitySeconds = 0.0;
+    WalkRoutes routes;
+    PhysicalSpace space;              // the room it was folded into
     const FoldRun& chosen() const { return featureGuidance ? withGuidance : withoutGuidance; }
 };
 
@@ -56,6 +65,16 @@ struct FoldStageResult {
 FoldStageResult runFoldStage(const Project& project, const Scene& scene, const NavMesh& navmesh, const Atlas& atlas,
                              const FeatureMap& featureMap, bool featureGuidance, Context& context,
                              FoldMethod method = FoldMethod::MassSpring);
+
+// The stage again after an edit, from `earlier` (a result of the same mesh and method): the tune loop (docs/method.md
+// "Tune and see"). `sensitivity` is the new S_i (the earlier one when f did not change); the levels follow from it.
+// The runs `guided` / `unguided` are solved again, each starting from its earlier positions moved into
+// project.space (moveIntoRoom); the others keep their M' and are only measured again (their figures read S_i).
+FoldStageResult refoldStage(const Project& project, const NavMesh& navmesh, const FoldStageResult& earlier,
+                            std::vector<double> sensitivity, bool guided, bool unguided, Context& context);
+// A point of room `from` at the same place relative to room `to` (scaled with the room's sides, which keeps a
+// folding inside and its triangles' orientation).
+glm::dvec2 moveIntoRoom(glm::dvec2 p, const PhysicalSpace& from, const PhysicalSpace& to);
 
 // The whole of `foldvr fold` for a project (the subcommand and the editor's fold job): checks that the bake is
 // fresh (InputError naming feature_map.bin otherwise), loads the scene's geometry, the navigation mesh as saved, the

@@ -36,6 +36,10 @@ struct IsometricFoldOptions {
     // Dirichlet of J restricted to d: 2 at an isometry). 0 turns it off.
     std::vector<glm::dvec2> walkingDirection;
     double walkingWeight = 0.0;
+    // Where to start (M' of an earlier solve, indexed like M's vertices), instead of M shrunk into P: the tune loop
+    // starts from its current result (docs/method.md "Tune and see"). Used when it is feasible (every triangle
+    // unflipped and clear of the walls); otherwise the usual start.
+    std::vector<glm::dvec2> start;
 };
 
 struct IsometricFoldResult {

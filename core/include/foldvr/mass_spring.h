@@ -94,8 +94,10 @@ struct FoldDynamics {
 // when the gain may grow no more, when no step lowers the energy any more, or at maxIterations.
 class FoldSolver {
 public:
+    // `start`: the masses' positions to start from (an earlier solve's, in the tune loop: docs/method.md "Tune and
+    // see"); empty: M as it is, centred on P.
     FoldSolver(const MassSpringSystem& system, const PhysicalSpace& space, const FoldParameters& params,
-               double stiffness, std::optional<FoldDynamics> dynamics = std::nullopt);
+               double stiffness, std::optional<FoldDynamics> dynamics = std::nullopt, const std::vector<glm::dvec2>& start = {});
     ~FoldSolver();
     FoldSolver(FoldSolver&&) noexcept;
     FoldSolver& operator=(FoldSolver&&) = delete;  // holds a reference to its system
@@ -172,7 +174,7 @@ inline constexpr std::array<double, 4> kPaperStiffnessSet{0.5, 1.0, 2.0, 4.0};
 // Runs the minimiser (FoldSolver without dynamics) at kFoldStiffness to its end. When it does not fit, the result
 // says so (fitted = false, problem). Reports progress "fold" and polls cancellation between steps.
 FoldReport foldNavMesh(const MassSpringSystem& system, const PhysicalSpace& space, const FoldParameters& params,
-                       Context& context);
+                       Context& context, const std::vector<glm::dvec2>& start = {});
 
 // M' (docs/pipeline.md "Step 2", Recovering M'): every vertex of M placed so that interior-edge midpoints follow
 // their masses and each quad stays as rigid as possible (an as-rigid-as-possible fit: per-quad rotations, sparse

@@ -32,6 +32,7 @@ const char* kHelp =
     "usage: foldvr bench bake PROJECT [--viewpoints N]\n"
     "       foldvr bench fold PROJECT\n"
     "       foldvr bench preview PROJECT\n"
+    "       foldvr bench tune PROJECT\n"
     "       foldvr bench render PROJECT [--frames N] [--size WxH]\n"
     "       foldvr bench viewport PROJECT [--frames N] [--size WxH]\n"
     "  Runs Step 1 at the project's settings without writing results and prints the time of each stage (atlas,\n"
@@ -46,6 +47,10 @@ const char* kHelp =
     "  bench preview: the redirected preview cold, from the project file to its first redirected frame at\n"
     "  1280x720, per stage (inputs, each stage of the redirected scene, the session's GL start, the frame);\n"
     "  needs a fresh bake and fold.\n"
+    "  bench tune: the tune loop (a session of the project held in memory): a change of the weights (to a new f,\n"
+    "  S_i and folding), of the sensitivity exponent a and of the room (to a new folding), each from the current\n"
+    "  result, with what was recomputed and the guided run's figures beside the same project folded from M; needs\n"
+    "  a bake that kept its terms (foldvr bake).\n"
     "  bench render: conventional against redirected frame time (with refinement, its per-frame top-view feature pass\n"
     "  TB included, and without) on the same N frames of the walkthrough (default 30 at 1280x720), interleaved, as\n"
     "  ratios, with the triangles drawn per frame; needs a fresh bake and fold.\n"
@@ -224,6 +229,7 @@ int runBench(int argc, char** argv) {
     }
     if (args.positional().size() == 2 && args.positional()[0] == "fold") return runBenchFold(args.positional()[1]);
     if (args.positional().size() == 2 && args.positional()[0] == "preview") return runBenchPreview(args.positional()[1]);
+    if (args.positional().size() == 2 && args.positional()[0] == "tune") return runBenchTune(args.positional()[1]);
     if (args.positional().size() == 2 && args.positional()[0] == "render") {
         const auto [w, h] = args.size("size").value_or(std::make_pair(1280, 720));
         const double frames = args.number("frames").value_or(30);
@@ -236,7 +242,7 @@ int runBench(int argc, char** argv) {
         if (frames < 1) throw UsageError("--frames must be at least 1");
         return runBenchViewport(args.positional()[1], size_t(frames), w, h);
     }
-    if (args.positional().size() != 2 || args.positional()[0] != "bake") throw UsageError("usage: foldvr bench bake|fold|preview|render|viewport PROJECT");
+    if (args.positional().size() != 2 || args.positional()[0] != "bake") throw UsageError("usage: foldvr bench bake|fold|preview|render|tune|viewport PROJECT");
     const auto start = std::chrono::steady_clock::now();
     const Project project = loadProject(args.positional()[1]);
     ConsoleContext context;

@@ -23,5 +23,6 @@ int runEditor(int argc, char** argv);
 // `foldvr bench viewport` (cmd_bench_viewport.cpp), dispatched by runBench.
 int runBenchViewport(const std::string& projectPath, size_t views, int width, int height);
 int runBenchPreview(const std::string& projectPath);  // cmd_bench_preview.cpp
+int runBenchTune(const std::string& projectPath);     // cmd_bench_tune.cpp
 
 }  // namespace foldvr::cli
