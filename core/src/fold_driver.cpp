@@ -44,6 +44,7 @@ FoldReport reportOf(const MassSpringSystem& system, const FoldSolver& solver) {
     r.boundaryGain = solver.boundaryGain();
     r.problem = solver.problem();
     r.positions = solver.positions();
+    r.equilibriumPositions = solver.equilibriumPositions();
     r.pairAngleChange = pairAngleChanges(system, r.positions);
     for (double d : r.pairAngleChange) r.totalAngleChange += d;
     r.springLengthRatio = springLengthRatios(system, r.positions);
@@ -52,8 +53,8 @@ FoldReport reportOf(const MassSpringSystem& system, const FoldSolver& solver) {
 
 // Runs the solver for one k to its end; cancellation is polled between steps.
 FoldReport runStiffness(const MassSpringSystem& system, const PhysicalSpace& space, const FoldParameters& params,
-                        double k, Context& context, const std::vector<glm::dvec2>& start) {
-    FoldSolver solver(system, space, params, k, std::nullopt, start);
+                        double k, Context& context, const std::vector<glm::dvec2>& start, double startGain) {
+    FoldSolver solver(system, space, params, k, std::nullopt, start, startGain);
     while (!solver.finished()) {
         context.throwIfCancelled();
         solver.step();
@@ -70,9 +71,9 @@ FoldReport runStiffness(const MassSpringSystem& system, const PhysicalSpace& spa
 }  // namespace
 
 FoldReport foldNavMesh(const MassSpringSystem& system, const PhysicalSpace& space, const FoldParameters& params,
-                       Context& context, const std::vector<glm::dvec2>& start) {
+                       Context& context, const std::vector<glm::dvec2>& start, double startGain) {
     context.progress("fold", 0, 1);
-    FoldReport r = runStiffness(system, space, params, kFoldStiffness, context, start);
+    FoldReport r = runStiffness(system, space, params, kFoldStiffness, context, start, startGain);
     context.progress("fold", 1, 1);
     if (!r.fitted) r.problem = "M does not fit into P: " + r.problem;
     return r;

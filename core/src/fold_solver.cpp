@@ -64,7 +64,8 @@ struct FoldSolver::Linear {
 };
 
 FoldSolver::FoldSolver(const MassSpringSystem& system, const PhysicalSpace& space, const FoldParameters& params,
-                       double stiffness, std::optional<FoldDynamics> dynamics, const std::vector<glm::dvec2>& start)
+                       double stiffness, std::optional<FoldDynamics> dynamics, const std::vector<glm::dvec2>& start,
+                       double startGain)
     : system_(system), space_(space), params_(params), dynamics_(dynamics), k_(stiffness), gain_(params.boundaryGain),
       timeStep_(kInitialTimeStep), shift_(kMinShift * stiffness) {
     FOLDVR_CHECK(!dynamics || (dynamics->damping >= 0 && std::isfinite(dynamics->damping)), "damping must be non-negative");
@@ -79,6 +80,7 @@ FoldSolver::FoldSolver(const MassSpringSystem& system, const PhysicalSpace& spac
     if (!start.empty()) {
         FOLDVR_CHECK(start.size() == x_.size(), "one start position per mass");
         x_ = start;
+        if (startGain > 0.0) gain_ = std::min(startGain, kMaxGainFactor * params.boundaryGain);
     }
     v_.assign(x_.size(), glm::dvec2(0.0));
     updateForces();
@@ -212,7 +214,10 @@ void FoldSolver::step() {
     for (const glm::dvec2& v : v_) maxSpeed_ = std::max(maxSpeed_, length(v));
     updateForces();
     checkStop();
-    if (!dynamics_ && converged()) projectIntoSpace();
+    if (!dynamics_ && converged()) {
+        equilibrium_ = x_;
+        projectIntoSpace();
+    }
 }
 
 // The penalty leaves masses at most kInsideMargin outside P at equilibrium; the minimiser's result is put inside

@@ -82,7 +82,11 @@ FoldRun foldWithLevels(MassSpringSystem system, const std::vector<int>& levels, 
     FoldRun run;
     const auto start = Clock::now();
     if (method == FoldMethod::MassSpring) {
-        run.report = foldNavMesh(system, project.space, project.fold, context, warm ? warm->report.positions : std::vector<glm::dvec2>{});
+        // From the earlier equilibrium before its projection into P (mass_spring.h says why), with the gain it had.
+        const std::vector<glm::dvec2> none;
+        const std::vector<glm::dvec2>& from = !warm ? none : warm->report.equilibriumPositions.empty() ? warm->report.positions
+                                                                                                        : warm->report.equilibriumPositions;
+        run.report = foldNavMesh(system, project.space, project.fold, context, from, warm ? warm->report.boundaryGain : 0.0);
         run.solverSeconds = secondsSince(start);
         run.folded = recoverFoldedMesh(navmesh, system, run.report.positions, &project.space);
     } else {
@@ -211,6 +215,7 @@ FoldStageResult refoldStage(const Project& project, const NavMesh& navmesh, cons
     FoldStageResult start = earlier;  // the earlier runs, moved into the new room
     for (FoldRun* run : {&start.withGuidance, &start.withoutGuidance}) {
         for (glm::dvec2& p : run->report.positions) p = moveIntoRoom(p, earlier.space, project.space);
+        for (glm::dvec2& p : run->report.equilibriumPositions) p = moveIntoRoom(p, earlier.space, project.space);
         for (glm::dvec2& p : run->folded.vertices) p = moveIntoRoom(p, earlier.space, project.space);
     }
     result.space = project.space;

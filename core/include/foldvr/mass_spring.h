@@ -95,9 +95,11 @@ struct FoldDynamics {
 class FoldSolver {
 public:
     // `start`: the masses' positions to start from (an earlier solve's, in the tune loop: docs/method.md "Tune and
-    // see"); empty: M as it is, centred on P.
+    // see"), with the boundary gain that solve ended with (`startGain`, relative to k; 0: the parameter's), since
+    // its masses on P's boundary are held there by that gain; empty: M as it is, centred on P.
     FoldSolver(const MassSpringSystem& system, const PhysicalSpace& space, const FoldParameters& params,
-               double stiffness, std::optional<FoldDynamics> dynamics = std::nullopt, const std::vector<glm::dvec2>& start = {});
+               double stiffness, std::optional<FoldDynamics> dynamics = std::nullopt, const std::vector<glm::dvec2>& start = {},
+               double startGain = 0.0);
     ~FoldSolver();
     FoldSolver(FoldSolver&&) noexcept;
     FoldSolver& operator=(FoldSolver&&) = delete;  // holds a reference to its system
@@ -105,6 +107,9 @@ public:
     void step();  // one integration step; does nothing once finished()
 
     const std::vector<glm::dvec2>& positions() const { return x_; }
+    // The minimiser's equilibrium before its masses were put inside P exactly (empty before it converged): where a
+    // warm start resumes from, since the projection can squeeze a short spring past the barrier's end.
+    const std::vector<glm::dvec2>& equilibriumPositions() const { return equilibrium_; }
     double energy() const { return energy_; }  // total energy at positions(), joules
     bool equilibrium() const;  // every force under the tolerance (per unit k for the minimiser), every velocity too
     bool converged() const;  // equilibrium() and every mass inside P (within kInsideMargin)
@@ -133,6 +138,7 @@ private:
     std::optional<FoldDynamics> dynamics_;
     double k_;
     double gain_;
+    std::vector<glm::dvec2> equilibrium_;
     double timeStep_;  // the dynamics' h
     double shift_;     // the minimiser's Levenberg-Marquardt shift, N/m
     bool exactWorked_ = false;  // the last step's exact Hessian was positive definite
@@ -160,6 +166,7 @@ struct FoldReport {
     double maxOutside = 0.0;    // metres the worst mass of the kept run is outside P
     std::string problem;        // what did not fit, by how much (empty when fitted)
     std::vector<glm::dvec2> positions;     // masses, physical top-view coordinates
+    std::vector<glm::dvec2> equilibriumPositions;  // the same before they were put inside P (FoldSolver's; may be empty)
     std::vector<double> pairAngleChange;   // degrees, per SpringPair
     std::vector<double> springLengthRatio; // per spring
 };
@@ -174,7 +181,7 @@ inline constexpr std::array<double, 4> kPaperStiffnessSet{0.5, 1.0, 2.0, 4.0};
 // Runs the minimiser (FoldSolver without dynamics) at kFoldStiffness to its end. When it does not fit, the result
 // says so (fitted = false, problem). Reports progress "fold" and polls cancellation between steps.
 FoldReport foldNavMesh(const MassSpringSystem& system, const PhysicalSpace& space, const FoldParameters& params,
-                       Context& context, const std::vector<glm::dvec2>& start = {});
+                       Context& context, const std::vector<glm::dvec2>& start = {}, double startGain = 0.0);
 
 // M' (docs/pipeline.md "Step 2", Recovering M'): every vertex of M placed so that interior-edge midpoints follow
 // their masses and each quad stays as rigid as possible (an as-rigid-as-possible fit: per-quad rotations, sparse

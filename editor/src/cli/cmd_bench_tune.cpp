@@ -38,6 +38,7 @@ void printRun(const char* label, const FoldRun& run) {
                 "middle walk inside %5.1f %%\n",
                 label, run.report.fitted ? "fitted" : "NOT FITTED", run.report.iterations, run.distortion.all.average,
                 100.0 * run.distortion.gainInsideThresholds, 100.0 * run.middleWalk.insideFraction);
+    if (!run.report.fitted) std::printf("      %-24s %s\n", "", run.report.problem.c_str());
 }
 
 }  // namespace
