@@ -85,6 +85,11 @@ FoldSolver::FoldSolver(const MassSpringSystem& system, const PhysicalSpace& spac
     v_.assign(x_.size(), glm::dvec2(0.0));
     updateForces();
     checkStop();
+    // A warm start may begin at an equilibrium: it ends there as any other, inside P.
+    if (!dynamics_ && converged()) {
+        equilibrium_ = x_;
+        projectIntoSpace();
+    }
 }
 
 FoldSolver::~FoldSolver() = default;
