@@ -121,6 +121,12 @@ TuneSession::Update TuneSession::retune(const Project& edited, Context& context)
     return u;
 }
 
+void TuneSession::restore(Snapshot snapshot) {
+    project_ = std::move(snapshot.project);
+    map_ = std::move(snapshot.map);
+    result_ = std::move(snapshot.result);
+}
+
 void TuneSession::save() const {
     const DerivedResults results(project_);
     results.ensureFolder();

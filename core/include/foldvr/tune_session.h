@@ -38,6 +38,15 @@ public:
     const Project& project() const { return project_; }
     const FoldStageResult& result() const { return result_; }
     const FeatureMap& featureMap() const { return map_; }
+    // What the session holds for one project, to keep and to go back to without recomputing (an undo).
+    struct Snapshot {
+        Project project;
+        FeatureMap map;
+        FoldStageResult result;
+    };
+    Snapshot snapshot() const { return {project_, map_, result_}; }
+    // Back to a snapshot of this session (the same scene, mesh and layer settings: the caller kept it).
+    void restore(Snapshot snapshot);
     // Writes the feature map and the folding into the project's results folder as `foldvr bake` and `foldvr fold`
     // would, and marks both fresh for project().
     void save() const;
