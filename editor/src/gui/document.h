@@ -15,6 +15,7 @@
 #include "foldvr/project_history.h"
 #include "foldvr/render/scene_renderer.h"
 #include "foldvr/scene.h"
+#include "foldvr/tune_loop.h"
 #include "gui/edit_journal.h"
 
 namespace foldvr::gui {
@@ -61,6 +62,9 @@ struct Document {
     bool showOverlaps = true;
     // Autosave: when the edits were last written to the side file (or the document became dirty).
     std::chrono::steady_clock::time_point lastAutosave = std::chrono::steady_clock::now();
+
+    // The live retune's loop while "Live retune" is ticked (live_retune.h).
+    std::unique_ptr<TuneLoop> liveRetune;
 
     bool dirty() const { return projectDirty || navmesh.dirty(); }
     std::string name() const;

@@ -38,6 +38,7 @@
 #include "gui/folding_panel.h"
 #include "gui/generate_popup.h"
 #include "gui/layers_panel.h"
+#include "gui/live_retune.h"
 #include "gui/parameters_panel.h"
 #include "gui/preview_panel.h"
 #include "gui/scene_viewport.h"
@@ -274,6 +275,7 @@ void drawSidePanel(Document* doc, LogContext& log, TopViewPanel& topView, Genera
         }
         ImGui::SameLine();
         jobs.drawControls(doc->project, doc->dirty());
+        drawLiveRetune(*doc, log, jobs.running());
     }
     ImGui::Separator();
     ImGui::TextUnformatted("Log");
@@ -465,6 +467,10 @@ int runEditorApp(const EditorOptions& options) {
             drawSidePanel(doc.get(), log, w.topView, w.generate, jobs, tiles.project);
             if (jobs.poll() && doc) {
                 doc->statusOfJson.clear();  // the results on disk changed
+                w.layers.reload();
+            }
+            if (doc && updateLiveRetune(*doc, log, ImGui::GetTime(), jobs.running())) {
+                doc->statusOfJson.clear();  // the live retune wrote new results
                 w.layers.reload();
             }
             if (doc) {
