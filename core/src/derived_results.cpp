@@ -1,4 +1,5 @@
 #include "foldvr/derived_results.h"
+#include "foldvr/parameter_fields.h"
 
 #include <cstdint>
 #include <cstdio>
@@ -44,11 +45,23 @@ std::string hashOf(const std::string& bytes) {
 std::string stampPath(const std::string& folder, Stage stage) { return (fs::path(folder) / (std::string(stageName(stage)) + ".stamp.json")).string(); }
 
 // The parameter groups each stage reads, as JSON text (order of keys is fixed by nlohmann's sorted objects).
+// Stamps written before some parameters were renamed hold fingerprints of their old names: a fingerprint reads each
+// renamed field under its old name, so the renaming alone leaves every stored result fresh.
+template <class Group> json withLegacyKeys(json j) {
+    Group defaults;
+    visitFields(defaults, [&](const FieldInfo& info, auto&) {
+        if (!info.legacyKey || !j.contains(info.key)) return;
+        j[info.legacyKey] = j[info.key];
+        j.erase(info.key);
+    });
+    return j;
+}
+
 std::string parametersOf(const Project& p, Stage stage) {
     const json all = json::parse(projectToJson(p));
     switch (stage) {
-        case Stage::Bake: return all["bake"].dump();
-        case Stage::Fold: return all["fold"].dump() + all["physical_space"].dump();
+        case Stage::Bake: return withLegacyKeys<BakeParameters>(all["bake"]).dump();
+        case Stage::Fold: return withLegacyKeys<FoldParameters>(all["fold"]).dump() + all["physical_space"].dump();
         case Stage::Walk: return all["render"].dump() + all["walk"].dump();
         case Stage::Evaluate: return all["evaluation"].dump();
     }
@@ -120,7 +133,7 @@ std::string inputFingerprint(const Project& project, Stage stage) {
 std::string layerFingerprint(const Project& project) {
     Fnv1a f;
     f.add(sceneFingerprint(project.scenePath()));
-    json layers = json::parse(projectToJson(project))["bake"];
+    json layers = withLegacyKeys<BakeParameters>(json::parse(projectToJson(project))["bake"]);
     for (const char* key : {"w1", "w2", "w3", "w4", "w5", "w6", "blur_sigma", "viewpoint_spacing", "eye_height"}) {
         FOLDVR_CHECK(layers.contains(key), std::string("the project's bake has no ") + key);
         layers.erase(key);

@@ -162,7 +162,7 @@ FeatureBaker::FaceResult FeatureBaker::processFace(const RenderedView& view, con
 void FeatureBaker::accumulate(size_t viewpoint, const std::array<FaceResult, 6>& faces, std::array<FaceInspection, 6>* inspection) {
     const auto start = Clock::now();
     const glm::vec3 eye(viewpoints_[viewpoint]);
-    const float epsilon = float(parameters_.occlusionEpsilon), w6 = float(parameters_.w6);
+    const float epsilon = float(parameters_.occlusionEpsilon), w6 = float(parameters_.detailWeight);
     const std::array<float, 8> structure = structureFactors(parameters_);
     auto visit = [&](size_t i, auto&& onVisible) {
         const glm::vec3 p = texelPosition_[i];
@@ -276,7 +276,7 @@ ImageFloat combineViewLayers(const ViewLayers& layers, const ImageFloat& detail,
     for (size_t i = 0; i < out.pixels.size(); ++i)
         out.pixels[i] = viewFeature(salienceFactor(p, layers.salience.pixels[i]),
                                     structureFactor(p, layers.edges.pixels[i], layers.lines.pixels[i], layers.corners.pixels[i]),
-                                    float(p.w6), detail.pixels[i]);
+                                    float(p.detailWeight), detail.pixels[i]);
     return out;
 }
 

@@ -70,7 +70,7 @@ std::vector<float> combineFeatureTerms(const FeatureTerms& terms, const std::vec
     FOLDVR_CHECK(detail.size() == terms.seen.size(), "feature terms and geometric detail of different atlases");
     float structure[8];
     for (int c = 0; c < 8; ++c) structure[c] = structureFactor(p, c & 1, (c >> 1) & 1, (c >> 2) & 1);
-    const float w6 = float(p.w6);
+    const float w6 = float(p.detailWeight);
     std::vector<float> f(terms.seen.size(), 0.0f);
     for (size_t i = 0; i < f.size(); ++i) {
         float best = 0.0f;  // what the bake's f starts from

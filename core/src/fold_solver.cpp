@@ -72,7 +72,7 @@ FoldSolver::FoldSolver(const MassSpringSystem& system, const PhysicalSpace& spac
     FOLDVR_CHECK(stiffness > 0 && std::isfinite(stiffness), "stiffness must be positive");
     FOLDVR_CHECK(params.boundaryGain > 0, "boundary gain must be positive");
     FOLDVR_CHECK(system.levels.size() == system.rest.size(), "one sensitivity level per mass");
-    pairTerms(system, params.a, k_, pairWeight_, pairScale2_);
+    pairTerms(system, params.sensitivityExponent, k_, pairWeight_, pairScale2_);
     // M as it is, its bounding box centred on P (pre-scaling would give a trivial, fully compressed equilibrium).
     const glm::dvec2 shift = space.centre - system.meshBoundsCentre;
     x_.reserve(system.rest.size());

@@ -91,7 +91,7 @@ FoldRun foldWithLevels(MassSpringSystem system, const std::vector<int>& levels, 
         run.folded = recoverFoldedMesh(navmesh, system, run.report.positions, &project.space);
     } else {
         const bool guided = std::any_of(levels.begin(), levels.end(), [](int l) { return l != 0; });
-        const std::vector<double> weights = guided ? featureTriangleWeights(navmesh, levels, project.fold.a) : std::vector<double>{};
+        const std::vector<double> weights = guided ? featureTriangleWeights(navmesh, levels, project.fold.sensitivityExponent) : std::vector<double>{};
         IsometricFoldOptions options;
         if (!routes.walkingDirection.empty()) {
             options.walkingWeight = project.fold.walkingWeight;

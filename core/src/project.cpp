@@ -28,6 +28,7 @@ struct FieldReader {
     const json& in;
     std::string group;
     std::string source;
+    std::vector<std::string>& renamed;  // "old -> new" of the fields read under an older name
 
     [[noreturn]] void fail(const FieldInfo& info, const std::string& problem) const {
         throw InputError(source, "field \"" + group + "." + info.key + "\": " + problem);
@@ -38,10 +39,15 @@ struct FieldReader {
     }
     const json& field(const FieldInfo& info) const {
         auto it = in.find(info.key);
+        if (it == in.end() && info.legacyKey) {
+            it = in.find(info.legacyKey);
+            if (it != in.end()) renamed.push_back(std::string(info.legacyKey) + " -> " + info.key);
+        }
         if (it == in.end()) fail(info, "missing");
         return *it;
     }
-    bool absentButOptional(const FieldInfo& info) const { return info.optional && !in.contains(info.key); }
+    bool present(const FieldInfo& info) const { return in.contains(info.key) || (info.legacyKey && in.contains(info.legacyKey)); }
+    bool absentButOptional(const FieldInfo& info) const { return info.optional && !present(info); }
     void operator()(const FieldInfo& info, double& value) {
         if (absentButOptional(info)) return;
         const json& j = field(info);
@@ -93,8 +99,14 @@ const json& requireObject(const json& root, const std::string& key, const std::s
     return *it;
 }
 
-template <class Group> void readGroup(const json& root, const std::string& key, Group& group, const std::string& source) {
-    visitFields(group, FieldReader{requireObject(root, key, source), key, source});
+template <class Group>
+void readGroup(const json& root, const std::string& key, Group& group, const std::string& source, std::vector<std::string>& notes) {
+    std::vector<std::string> renamed;
+    visitFields(group, FieldReader{requireObject(root, key, source), key, source, renamed});
+    if (renamed.empty()) return;
+    std::string note = key + " fields renamed to say what they are:";
+    for (size_t i = 0; i < renamed.size(); ++i) note += (i ? ", " : " ") + renamed[i];
+    notes.push_back(note + " (read from the old names, written under the new ones when the project is saved)");
 }
 
 double requireNumber(const json& obj, const std::string& path, const std::string& key, const std::string& source) {
@@ -194,12 +206,12 @@ Project parseProjectDocument(const std::string& text, const std::string& source)
         throw InputError(source, "field \"physical_space.centre\": must be [x, z] in metres");
     p.space.centre = {(*centre)[0].get<double>(), (*centre)[1].get<double>()};
     if (!(p.space.width > 0) || !(p.space.depth > 0)) throw InputError(source, "field \"physical_space\": width and depth must be positive");
-    readGroup(root, "bake", p.bake, source);
-    readGroup(root, "fold", p.fold, source);
+    readGroup(root, "bake", p.bake, source, p.migrationNotes);
+    readGroup(root, "fold", p.fold, source, p.migrationNotes);
     noteDroppedFoldFields(root["fold"], p.migrationNotes);
-    readGroup(root, "render", p.render, source);
-    readGroup(root, "walk", p.walk, source);
-    readGroup(root, "evaluation", p.evaluation, source);
+    readGroup(root, "render", p.render, source, p.migrationNotes);
+    readGroup(root, "walk", p.walk, source, p.migrationNotes);
+    readGroup(root, "evaluation", p.evaluation, source, p.migrationNotes);
     validateParameters(p, source);
     return p;
 }

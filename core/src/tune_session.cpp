@@ -24,7 +24,7 @@ double secondsSince(Clock::time_point t) { return std::chrono::duration<double>(
 using nlohmann::json;
 
 // The bake settings f is combined with (feature_terms.h): the rest fix the layers and the viewpoints.
-constexpr const char* kCombinationKeys[] = {"w1", "w2", "w3", "w4", "w5", "w6", "blur_sigma"};
+constexpr const char* kCombinationKeys[] = {"salience_weight", "salience_offset", "edge_weight", "line_weight", "corner_weight", "detail_weight", "blur_sigma"};
 
 json withoutKeys(json j, std::initializer_list<const char*> keys) {
     for (const char* key : keys) j.erase(key);
@@ -82,7 +82,7 @@ TuneSession::Update TuneSession::retune(const Project& edited, Context& context)
     Update u;
     u.recombined = before["bake"] != after["bake"];
     const bool foldChanged = before["fold"] != after["fold"];
-    const bool onlyExponent = foldChanged && withoutKeys(before["fold"], {"a"}) == withoutKeys(after["fold"], {"a"});
+    const bool onlyExponent = foldChanged && withoutKeys(before["fold"], {"sensitivity_exponent"}) == withoutKeys(after["fold"], {"sensitivity_exponent"});
     const bool roomChanged = before["physical_space"] != after["physical_space"];
     u.sensitivity = u.recombined;
     u.guided = u.recombined || foldChanged || roomChanged;

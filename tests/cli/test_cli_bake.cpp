@@ -46,7 +46,7 @@ TEST(CliBake, BakesMarksFreshAndSkipsWhenUpToDate) {
     EXPECT_NE(r.output.find("up to date"), std::string::npos) << r.output;
     // A Step 1 parameter change makes it stale.
     nlohmann::json j = nlohmann::json::parse(foldvr::test::readFile(project));
-    j["bake"]["w1"] = 0.5;
+    j["bake"]["salience_weight"] = 0.5;
     foldvr::test::writeFile(project, j.dump(2));
     r = runFoldvr("info " + project);
     EXPECT_NE(r.output.find("bake      stale"), std::string::npos) << r.output;
@@ -63,7 +63,7 @@ TEST(CliBake, AWeightChangeOnlyRecombinesAndALayerSettingBakesEveryViewpoint) {
     ASSERT_EQ(r.exitCode, 0) << r.output;
     EXPECT_TRUE(fs::exists(dir / "coarse.foldvr.d" / "feature_terms.bin"));
     nlohmann::json j = nlohmann::json::parse(foldvr::test::readFile(project));
-    j["bake"]["w3"] = 1.5;
+    j["bake"]["edge_weight"] = 1.5;
     foldvr::test::writeFile(project, j.dump(2));
     r = runFoldvr("bake " + project);
     ASSERT_EQ(r.exitCode, 0) << r.output;

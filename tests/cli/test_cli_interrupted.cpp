@@ -80,7 +80,7 @@ TEST(CliInterrupted, ABakeKilledAnywhereLeavesAWholeFeatureMapMarkedForWhatItIs)
     ASSERT_EQ(runFoldvr("bake " + project).exitCode, 0);
     const std::string map = project + ".d/feature_map.bin";
     const std::string previous = test::readFile(map);
-    editProject(project, [](nlohmann::json& j) { j["bake"]["w1"] = j["bake"]["w1"].get<double>() + 0.1; });
+    editProject(project, [](nlohmann::json& j) { j["bake"]["salience_weight"] = j["bake"]["salience_weight"].get<double>() + 0.1; });
     int killedMidway = 0;
     for (const int ms : {30, 150, 400, 800, 1500, 2500, 4000}) {
         const bool killed = runAndKill("bake", project, std::chrono::milliseconds(ms));

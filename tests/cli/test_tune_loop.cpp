@@ -28,8 +28,8 @@ TEST(TuneLoop, ADraggedSliderGivesOneUpdateAnUndoRestoresWithoutRecomputingAndTh
     // A slider dragged over three values within the settle time: nothing starts while it moves.
     Project edited = original;
     for (const double t : {10.0, 10.05, 10.1}) {
-        edited.bake.w1 += 0.1;
-        edited.fold.a += 0.1;
+        edited.bake.salienceWeight += 0.1;
+        edited.fold.sensitivityExponent += 0.1;
         loop.request(edited, t);
         EXPECT_FALSE(loop.poll(t + 0.01));
         EXPECT_EQ(loop.state(), TuneLoop::State::Stale);

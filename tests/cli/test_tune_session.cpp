@@ -41,7 +41,7 @@ TEST(TuneSession, AWeightChangeGivesTheFeatureMapOfANewBakeAndRefoldsOnlyTheGuid
     TuneSession session(project, context);
     const FoldRun unguidedBefore = session.result().withoutGuidance;
     Project edited = project;
-    edited.bake.w1 = 2.0, edited.bake.w5 = 1.5;
+    edited.bake.salienceWeight = 2.0, edited.bake.cornerWeight = 1.5;
     const TuneSession::Update u = session.retune(edited, context);
     EXPECT_TRUE(u.recombined && u.sensitivity && u.guided);
     EXPECT_FALSE(u.unguided);
@@ -80,7 +80,7 @@ TEST(TuneSession, ARigidMoveOfTheRoomMovesTheFoldingRigidlyAndTheExponentRefolds
     }
     EXPECT_LT(largest, 1e-3) << "metres";
     Project steeper = moved;
-    steeper.fold.a += 0.5;
+    steeper.fold.sensitivityExponent += 0.5;
     const TuneSession::Update v = session.retune(steeper, context);
     EXPECT_TRUE(v.guided);
     EXPECT_FALSE(v.unguided || v.recombined || v.sensitivity);
@@ -95,11 +95,11 @@ TEST(TuneSession, ALayerSettingNeedsABakeAndACancelledUpdateLeavesTheSessionAsIt
     edited.bake.cannyLow = 10.0;
     EXPECT_THROW(session.retune(edited, context), InputError);
     edited = project;
-    edited.fold.a += 1.0;
+    edited.fold.sensitivityExponent += 1.0;
     QuietContext cancelled;
     cancelled.requestCancel();
     EXPECT_THROW(session.retune(edited, cancelled), Cancelled);
-    EXPECT_EQ(session.project().fold.a, project.fold.a);
+    EXPECT_EQ(session.project().fold.sensitivityExponent, project.fold.sensitivityExponent);
     // Without kept terms there is nothing to tune from.
     fs::remove(dir / "corridor.foldvr.d" / "feature_terms.bin");
     EXPECT_THROW(TuneSession(project, context), InputError);

@@ -114,7 +114,7 @@ namespace {
 TEST(SaveAs, TheRelocatedProjectFindsTheSameSceneAndKeepsEveryParameter) {
     const fs::path dir = test::scratchDir();
     Project p = projectIn(dir);
-    p.bake.w1 = 0.123;
+    p.bake.salienceWeight = 0.123;
     p.fold.boundaryGain = 7.0;
     p.space.width = 6.5;
     const std::string newFile = (dir / "elsewhere" / "deeper" / "copy.foldvr").string();
@@ -124,7 +124,7 @@ TEST(SaveAs, TheRelocatedProjectFindsTheSameSceneAndKeepsEveryParameter) {
     EXPECT_EQ(q.scene, "../../scene.gltf");
     EXPECT_EQ(q.navmeshPath(), (dir / "elsewhere" / "deeper" / "copy.navmesh.obj").string());
     EXPECT_EQ(q.navmesh, "copy.navmesh.obj");
-    EXPECT_EQ(q.bake.w1, 0.123);
+    EXPECT_EQ(q.bake.salienceWeight, 0.123);
     EXPECT_EQ(q.fold.boundaryGain, 7.0);
     EXPECT_EQ(q.space.width, 6.5);
 }

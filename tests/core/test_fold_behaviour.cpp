@@ -93,7 +93,7 @@ TEST(FoldBehaviour, RaisingTheLevelOfOneMassLowersItsAngleChangeAndRaisesItElsew
     system.levels.assign(system.massCount(), 0);
     system.levels[size_t(chosen)] = 3;
     FoldParameters p = defaults();
-    p.a = 2.0;  // 2^(3 x 2) = 64 times stiffer there
+    p.sensitivityExponent = 2.0;  // 2^(3 x 2) = 64 times stiffer there
     const FoldReport guided = foldNavMesh(system, space, p, context);
     ASSERT_TRUE(guided.fitted) << guided.problem;
     const auto [flatAt, flatElsewhere] = angleAtAndElsewhere(system, flat.pairAngleChange, chosen);

@@ -192,7 +192,7 @@ TEST(FoldSolver, WideRoomFitsAndStaysInsideP) {
 TEST(FoldSolver, HighSensitivityBendsLess) {
     MassSpringSystem s = buildMassSpringSystem(lCorridor());
     FoldParameters params;
-    params.a = 1.0;
+    params.sensitivityExponent = 1.0;
     const PhysicalSpace space;
     const FoldReport plain = fold(s, space, params);
     s.levels.assign(s.massCount(), 3);

@@ -24,7 +24,7 @@ Project changedProject() {
     p.space.depth = 3.25;
     p.space.centre = {1.5, -2.0};
     p.space.rotationDegrees = 30.0;
-    p.bake.w3 = 0.9;
+    p.bake.edgeWeight = 0.9;
     p.bake.viewResolution = 128;
     p.fold.boundaryGain = 3.0;
     p.fold.keepWalkingLength = true;
@@ -68,6 +68,44 @@ TEST(Project, AnOlderFileWithTheStiffnessSetAndDampingLoadsAndSaysTheyAreDropped
     const std::string saved = test::readFile(path);
     EXPECT_EQ(saved.find("stiffness_set"), std::string::npos);
     EXPECT_EQ(saved.find("damping"), std::string::npos);
+    EXPECT_TRUE(loadProject(path).migrationNotes.empty());
+}
+
+TEST(Project, AnOlderFileWithThePapersSymbolsLoadsTheirValuesAndKeepsItsResultsFresh) {
+    const auto dir = test::scratchDir();
+    const auto path = (dir / "symbols.foldvr").string();
+    std::filesystem::create_directories(dir / "scene");
+    test::writeFile(dir / "scene" / "scene.gltf", "{}");  // what the fingerprints read: bytes, not a scene
+    test::writeFile(dir / "navmesh.obj", "v 0 0 0\n");
+    Project p = changedProject();
+    p.bake.salienceWeight = 1.25, p.bake.detailWeight = 0.75, p.fold.sensitivityExponent = 2.5;
+    saveProject(p, path);
+    const std::string bakeFingerprint = inputFingerprint(p, Stage::Bake), foldFingerprint = inputFingerprint(p, Stage::Fold);
+    // The same project as files were written before the renaming: w1..w6 and a.
+    nlohmann::json old = nlohmann::json::parse(test::readFile(path));
+    const std::pair<const char*, const char*> bakeNames[] = {{"salience_weight", "w1"}, {"salience_offset", "w2"}, {"edge_weight", "w3"},
+                                                             {"line_weight", "w4"}, {"corner_weight", "w5"}, {"detail_weight", "w6"}};
+    for (const auto& [now, before] : bakeNames) {
+        old["bake"][before] = old["bake"][now];
+        old["bake"].erase(now);
+    }
+    old["fold"]["a"] = old["fold"]["sensitivity_exponent"];
+    old["fold"].erase("sensitivity_exponent");
+    test::writeFile(path, old.dump(2));
+    Project loaded = loadProject(path);
+    EXPECT_EQ(loaded.bake.salienceWeight, 1.25);
+    EXPECT_EQ(loaded.bake.detailWeight, 0.75);
+    EXPECT_EQ(loaded.fold.sensitivityExponent, 2.5);
+    ASSERT_EQ(loaded.migrationNotes.size(), 2u);
+    EXPECT_NE(loaded.migrationNotes[0].find("w1 -> salience_weight"), std::string::npos) << loaded.migrationNotes[0];
+    EXPECT_NE(loaded.migrationNotes[1].find("a -> sensitivity_exponent"), std::string::npos) << loaded.migrationNotes[1];
+    // Stamps written before the renaming still match: the fingerprints read the renamed fields under the old names.
+    EXPECT_EQ(inputFingerprint(loaded, Stage::Bake), bakeFingerprint);
+    EXPECT_EQ(inputFingerprint(loaded, Stage::Fold), foldFingerprint);
+    saveProject(loaded, path);
+    const std::string saved = test::readFile(path);
+    EXPECT_NE(saved.find("\"salience_weight\""), std::string::npos);
+    EXPECT_EQ(saved.find("\"w1\""), std::string::npos);
     EXPECT_TRUE(loadProject(path).migrationNotes.empty());
 }
 
@@ -146,7 +184,7 @@ TEST(Project, OutOfRangeAndWrongTypesAreRefused) {
     j["bake"]["view_resolution"] = 5;
     EXPECT_THROW(parseProject(j.dump(), "p"), InputError);
     j = nlohmann::json::parse(projectToJson(changedProject()));
-    j["fold"]["a"] = "one";
+    j["fold"]["sensitivity_exponent"] = "one";
     EXPECT_THROW(parseProject(j.dump(), "p"), InputError);
     j = nlohmann::json::parse(projectToJson(changedProject()));
     j["version"] = 99;
@@ -194,10 +232,10 @@ TEST(DerivedResults, StaleWhenAnInputChanges) {
     EXPECT_EQ(results.status(Stage::Fold), ResultStatus::Fresh);
 
     // A fold parameter makes the fold stale but not the bake.
-    p.fold.a = 2.0;
+    p.fold.sensitivityExponent = 2.0;
     EXPECT_EQ(results.status(Stage::Bake), ResultStatus::Fresh);
     EXPECT_EQ(results.status(Stage::Fold), ResultStatus::Stale);
-    p.fold.a = 1.0;
+    p.fold.sensitivityExponent = 1.0;
     EXPECT_EQ(results.status(Stage::Fold), ResultStatus::Fresh);
 
     // A changed texture makes the bake and everything after it stale.

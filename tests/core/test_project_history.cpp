@@ -24,7 +24,7 @@ TEST(ProjectHistory, UndoRestoresEveryEditExactlyAndRedoReplaysIt) {
     for (int i = 0; i < 50; ++i) {
         const Project before = p;
         switch (random() % 4) {
-            case 0: p.bake.w1 = std::uniform_real_distribution<double>(0, 10)(random); break;
+            case 0: p.bake.salienceWeight = std::uniform_real_distribution<double>(0, 10)(random); break;
             case 1: p.fold.boundaryGain = 1.0 + i * 0.1; break;
             case 2: p.space.width = std::uniform_real_distribution<double>(1, 20)(random); break;
             default: p.render.refinement = !p.render.refinement; break;
@@ -43,7 +43,7 @@ TEST(ProjectHistory, UndoRestoresEveryEditExactlyAndRedoReplaysIt) {
     EXPECT_EQ(projectToJson(p), states[1]);
     // A new edit after an undo drops what could be redone.
     const Project before = p;
-    p.bake.w2 = 0.123;
+    p.bake.salienceOffset = 0.123;
     history.record(before, "Edit w2");
     EXPECT_FALSE(history.canRedo());
     EXPECT_EQ(history.undoName(), "Edit w2");

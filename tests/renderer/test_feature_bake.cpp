@@ -106,7 +106,7 @@ TEST_F(FeatureBakeTest, PlainWallScoresLowCheckerboardWallHigh) {
     const size_t plain = addRectangle(scene, {0, 1.5f, -4}, {2, 0, 0}, {0, 1.5f, 0}, 0);     // in front, grey
     const size_t checker = addRectangle(scene, {0, 1.5f, 4}, {-2, 0, 0}, {0, 1.5f, 0}, 1);   // behind, checkered
     BakeParameters p;
-    p.w6 = 0.0;  // look at the image layers alone: both walls are flat
+    p.detailWeight = 0.0;  // look at the image layers alone: both walls are flat
     Atlas atlas;
     const FeatureMap map = bake(scene, floorNavMesh(), p, &atlas);
     // Means over the inner part of each wall (0.5 m from its border): the plain wall's only structure is its
@@ -224,7 +224,7 @@ TEST_F(FeatureBakeTest, AWeightChangeRecombinedFromTheKeptTermsGivesTheMapOfANew
     Atlas atlas;
     const FeatureMap before = bake(scene, navmesh, BakeParameters{}, &atlas, &terms);
     BakeParameters tuned;
-    tuned.w1 = 2.5, tuned.w2 = 0.05, tuned.w3 = 0.1, tuned.w4 = 3.0, tuned.w5 = 1.7, tuned.w6 = 0.9, tuned.blurSigma = 2.0;
+    tuned.salienceWeight = 2.5, tuned.salienceOffset = 0.05, tuned.edgeWeight = 0.1, tuned.lineWeight = 3.0, tuned.cornerWeight = 1.7, tuned.detailWeight = 0.9, tuned.blurSigma = 2.0;
     const FeatureMap rebaked = bake(scene, navmesh, tuned);
     ASSERT_GT(largestDifference(before.f, rebaked.f), 0.1f) << "the weights must change f for this to test anything";
     // The recombination renders nothing: a baker resuming from terms with every viewpoint has none left to bake.

@@ -24,8 +24,8 @@ inline constexpr std::uint32_t kFeatureTermsFormatVersion = 1;
 // f_v = (w1 S + w2)(w3 E + w4 L + w5 C) + w6 g (paper Eq. 1; docs/pipeline.md "Step 1"), in the pieces the bake and
 // the recombination share: the salience factor and the structure factor (each rounded to float, as the per-pixel
 // images keep them), and their combination with g, in float.
-inline float salienceFactor(const BakeParameters& p, double s) { return float(p.w1 * s + p.w2); }
-inline float structureFactor(const BakeParameters& p, double e, double l, double c) { return float(p.w3 * e + p.w4 * l + p.w5 * c); }
+inline float salienceFactor(const BakeParameters& p, double s) { return float(p.salienceWeight * s + p.salienceOffset); }
+inline float structureFactor(const BakeParameters& p, double e, double l, double c) { return float(p.edgeWeight * e + p.lineWeight * l + p.cornerWeight * c); }
 inline float viewFeature(float salience, float structure, float w6, float detail) { return salience * structure + w6 * detail; }
 
 struct FeatureTerms {

@@ -13,6 +13,8 @@ struct FieldInfo {
     const char* help;
     // Added after the first project files were written: a file without it keeps the default (read as it was).
     bool optional = false;
+    // The key it had before it was renamed (the paper's symbol), still read from older files with a migration note.
+    const char* legacyKey = nullptr;
 };
 
 // visitor(const FieldInfo&, T& value) with T one of double, int, bool.
@@ -21,12 +23,12 @@ template <class Visitor> void visitFields(BakeParameters& p, Visitor&& v) {
     v(FieldInfo{"viewpoint_spacing", 0.1, 20, "m", "grid spacing of the viewpoints over the navigation mesh"}, p.viewpointSpacing);
     v(FieldInfo{"eye_height", 0.1, 3, "m", "viewpoint height above the floor"}, p.eyeHeight);
     v(FieldInfo{"view_resolution", 32, 2048, "px", "side of each cube face rendered per viewpoint"}, p.viewResolution);
-    v(FieldInfo{"w1", 0, 10, "", "weight of salience S"}, p.w1);
-    v(FieldInfo{"w2", 0, 10, "", "salience offset"}, p.w2);
-    v(FieldInfo{"w3", 0, 10, "", "weight of edges E"}, p.w3);
-    v(FieldInfo{"w4", 0, 10, "", "weight of lines L"}, p.w4);
-    v(FieldInfo{"w5", 0, 10, "", "weight of corners C"}, p.w5);
-    v(FieldInfo{"w6", 0, 10, "", "weight of geometric detail g"}, p.w6);
+    v(FieldInfo{"salience_weight", 0, 10, "", "w1, weight of salience S", false, "w1"}, p.salienceWeight);
+    v(FieldInfo{"salience_offset", 0, 10, "", "w2, salience offset: f_v = (w1 S + w2)(...)", false, "w2"}, p.salienceOffset);
+    v(FieldInfo{"edge_weight", 0, 10, "", "w3, weight of edges E", false, "w3"}, p.edgeWeight);
+    v(FieldInfo{"line_weight", 0, 10, "", "w4, weight of lines L", false, "w4"}, p.lineWeight);
+    v(FieldInfo{"corner_weight", 0, 10, "", "w5, weight of right-angle corners C", false, "w5"}, p.cornerWeight);
+    v(FieldInfo{"detail_weight", 0, 10, "", "w6, weight of geometric detail g", false, "w6"}, p.detailWeight);
     v(FieldInfo{"detail_percentile", 50, 100, "%", "g is divided by this percentile and clamped to [0, 1]"}, p.detailPercentile);
     v(FieldInfo{"occlusion_epsilon", 0.001, 0.5, "", "relative depth tolerance of the visibility test"}, p.occlusionEpsilon);
     v(FieldInfo{"canny_low", 0, 1000, "", "Canny low threshold on the grey colour image"}, p.cannyLow);
@@ -41,7 +43,8 @@ template <class Visitor> void visitFields(BakeParameters& p, Visitor&& v) {
 }
 
 template <class Visitor> void visitFields(FoldParameters& p, Visitor&& v) {
-    v(FieldInfo{"a", 0, 4, "", "sensitivity exponent in F = dtheta k 2^(L a)"}, p.a);
+    v(FieldInfo{"sensitivity_exponent", 0, 4, "", "a, sensitivity exponent in the bending force F = dtheta k 2^(L a)", false, "a"},
+      p.sensitivityExponent);
     v(FieldInfo{"boundary_gain", 0.01, 1000, "1/m", "boundary force per metre outside P, relative to k"}, p.boundaryGain);
     v(FieldInfo{"tolerance", 1e-9, 1, "N", "equilibrium threshold on every force, per unit stiffness"}, p.tolerance);
     v(FieldInfo{"max_iterations", 1, 1e7, "", "Newton step limit"}, p.maxIterations);

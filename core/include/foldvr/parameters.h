@@ -13,8 +13,13 @@ struct BakeParameters {
     double viewpointSpacing = 1.0;      // metres between viewpoints on the navigation mesh grid [0.1, 20]
     double eyeHeight = kDefaultEyeHeight;             // metres above the floor [0.1, 3]
     int viewResolution = 256;           // pixels per cube face side [32, 2048]
-    // f_v = (w1 S + w2)(w3 E + w4 L + w5 C) + w6 g  (docs/pipeline.md "Step 1" defaults)
-    double w1 = 0.6, w2 = 0.4, w3 = 0.7, w4 = 0.4, w5 = 0.4, w6 = 0.4;  // each [0, 10]
+    // f_v = (w1 S + w2)(w3 E + w4 L + w5 C) + w6 g (paper Eq. 1; docs/pipeline.md "Step 1" defaults), each [0, 10]
+    double salienceWeight = 0.6;  // w1, of the salience S
+    double salienceOffset = 0.4;  // w2, added to w1 S
+    double edgeWeight = 0.7;      // w3, of the edges E
+    double lineWeight = 0.4;      // w4, of the lines L
+    double cornerWeight = 0.4;    // w5, of the right-angle corners C
+    double detailWeight = 0.4;    // w6, of the geometric detail g
     double detailPercentile = 95.0;     // g is divided by this percentile, then clamped to [0, 1] [50, 100]
     double occlusionEpsilon = 0.02;     // relative depth difference still counted as visible [0.001, 0.5]
     double cannyLow = 50.0;             // Canny hysteresis thresholds on the 8-bit grey image [0, 1000]
@@ -30,7 +35,7 @@ struct BakeParameters {
 
 // Step 2: the mass-spring folding (Alg. 2).
 struct FoldParameters {
-    double a = 1.0;                                        // sensitivity exponent: F = dtheta k 2^(L a) [0, 4]
+    double sensitivityExponent = 1.0;  // a, in the bending force F = dtheta k 2^(L a) [0, 4]
     double boundaryGain = 4.0;        // boundary force per metre outside P, relative to k [0.01, 1000]
     double tolerance = 1e-4;          // equilibrium when every force per unit k is below this, N [1e-9, 1]
     int maxIterations = 20000;        // Newton steps [1, 10^7]

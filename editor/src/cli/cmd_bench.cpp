@@ -141,7 +141,7 @@ int runBenchFold(const std::string& projectPath) {
     // The isometric baseline on the same mesh and P, with the weights the fold stage gives it.
     double isometricTotal = 0.0;
     for (bool guided : {true, false}) {
-        const std::vector<double> weights = guided ? featureTriangleWeights(navmesh, system.levels, project.fold.a) : std::vector<double>{};
+        const std::vector<double> weights = guided ? featureTriangleWeights(navmesh, system.levels, project.fold.sensitivityExponent) : std::vector<double>{};
         start = std::chrono::steady_clock::now();
         const IsometricFoldResult iso = foldIsometric(navmesh, project.space, weights, IsometricFoldOptions{}, context);
         const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();

@@ -58,9 +58,9 @@ int runBenchTune(const std::string& projectPath) {
         std::function<void(Project&)> apply;
     };
     const std::vector<Edit> edits = {
-        {"weights w1 + 0.2, w4 + 0.1", 3.0, [](Project& p) { p.bake.w1 += 0.2, p.bake.w4 += 0.1; }},
-        {"weights back", 3.0, [](Project& p) { p.bake.w1 -= 0.2, p.bake.w4 -= 0.1; }},
-        {"sensitivity exponent a + 0.25", 0.5, [](Project& p) { p.fold.a += 0.25; }},
+        {"weights w1 + 0.2, w4 + 0.1", 3.0, [](Project& p) { p.bake.salienceWeight += 0.2, p.bake.lineWeight += 0.1; }},
+        {"weights back", 3.0, [](Project& p) { p.bake.salienceWeight -= 0.2, p.bake.lineWeight -= 0.1; }},
+        {"sensitivity exponent a + 0.25", 0.5, [](Project& p) { p.fold.sensitivityExponent += 0.25; }},
         {"room 0.2 m wider", 0.5, [](Project& p) { p.space.width += 0.2; }},
         {"room turned 5 degrees", 0.5, [](Project& p) { p.space.rotationDegrees += 5.0; }},
     };
