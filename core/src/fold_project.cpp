@@ -1,5 +1,6 @@
 // `foldvr fold` as one call (fold_stage.h: foldProject), shared by the subcommand and the editor's fold job.
 #include "foldvr/atlas.h"
+#include "foldvr/baked_map.h"
 #include "foldvr/context.h"
 #include "foldvr/derived_results.h"
 #include "foldvr/errors.h"
@@ -12,22 +13,15 @@
 namespace foldvr {
 
 FoldStageResult foldProject(const Project& project, bool featureGuidance, FoldMethod method, Context& context) {
-    const DerivedResults results(project);
-    const std::string mapPath = results.pathOf("feature_map.bin");
-    switch (results.status(Stage::Bake)) {
-        case ResultStatus::Missing: throw InputError(mapPath, "no feature map: run foldvr bake " + project.file + " first");
-        case ResultStatus::Stale: throw InputError(mapPath, "the feature map is stale (an input changed): run foldvr bake " + project.file);
-        case ResultStatus::Fresh: break;
-    }
+    requireFreshBake(project);  // before the scene is loaded
     GltfLoadOptions geometryOnly;
     geometryOnly.loadImages = false;  // the sensitivity reads f from the atlas, not the textures
     const Scene scene = loadGltf(project.scenePath(), context, geometryOnly);
     const NavMesh navmesh = NavMesh::load(project.navmeshPath());
-    AtlasOptions atlasOptions;
-    atlasOptions.texelsPerMetre = project.bake.atlasTexelsPerMetre;
-    const Atlas atlas = buildAtlas(scene, atlasOptions, context);
-    const FeatureMapFile map = loadFeatureMap(mapPath);
-    if (!matchesAtlas(map, atlas)) throw InputError(mapPath, "the feature map does not match the scene's atlas: run foldvr bake --force");
+    const BakedMap baked = loadBakedMap(project, scene, context);
+    const Atlas& atlas = baked.atlas;
+    const FeatureMapFile& map = baked.file;
+    const DerivedResults results(project);
     FoldStageResult result = runFoldStage(project, scene, navmesh, atlas, map.map, featureGuidance, context, method);
     if (result.chosen().report.fitted) {
         results.ensureFolder();

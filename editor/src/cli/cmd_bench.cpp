@@ -17,6 +17,7 @@
 #include "foldvr/feature_map_io.h"
 #include "foldvr/mass_spring.h"
 #include "foldvr/sensitivity.h"
+#include "foldvr/baked_map.h"
 #include "foldvr/feature_bake.h"
 #include "foldvr/gltf_loader.h"
 #include "foldvr/isometric_fold.h"
@@ -68,18 +69,15 @@ double peakResidentMegabytes() {
 
 int runBenchFold(const std::string& projectPath) {
     const Project project = loadProject(projectPath);
-    const DerivedResults results(project);
-    if (results.status(Stage::Bake) != ResultStatus::Fresh)
-        throw InputError(results.pathOf("feature_map.bin"), "no fresh feature map: run foldvr bake " + projectPath + " first");
+    requireFreshBake(project);
     ConsoleContext context;
     GltfLoadOptions geometryOnly;
     geometryOnly.loadImages = false;
     const Scene scene = loadGltf(project.scenePath(), context, geometryOnly);
     const NavMesh navmesh = NavMesh::load(project.navmeshPath());
-    AtlasOptions atlasOptions;
-    atlasOptions.texelsPerMetre = project.bake.atlasTexelsPerMetre;
-    const Atlas atlas = buildAtlas(scene, atlasOptions, context);
-    const FeatureMapFile map = loadFeatureMap(results.pathOf("feature_map.bin"));
+    const BakedMap baked = loadBakedMap(project, scene, context);
+    const Atlas& atlas = baked.atlas;
+    const FeatureMapFile& map = baked.file;
     MassSpringSystem system = buildMassSpringSystem(navmesh);
     std::vector<glm::dvec3> eyes;
     for (const glm::dvec2& m : system.rest) eyes.emplace_back(m.x, navmesh.floorHeight() + project.bake.eyeHeight, m.y);

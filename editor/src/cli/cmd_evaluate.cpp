@@ -11,6 +11,7 @@
 #include "cli/commands.h"
 #include "cli/progress_bar.h"
 #include "cli/redirection_session.h"
+#include "foldvr/baked_map.h"
 #include "foldvr/atomic_file.h"
 #include "foldvr/context.h"
 #include "foldvr/derived_results.h"
@@ -154,12 +155,9 @@ EvaluationResult evaluateProject(const std::string& projectPath, const std::stri
     load.loadImages = true;  // the figures and the visitor's SSIM compare textured frames
     const Scene scene = loadGltf(project.scenePath(), context, load);
     const NavMesh navmesh = NavMesh::load(project.navmeshPath());
-    AtlasOptions atlasOptions;
-    atlasOptions.texelsPerMetre = project.bake.atlasTexelsPerMetre;
-    const Atlas atlas = buildAtlas(scene, atlasOptions, context);
-    const std::string mapPath = results.pathOf("feature_map.bin");
-    const FeatureMapFile map = loadFeatureMap(mapPath);
-    if (!matchesAtlas(map, atlas)) throw InputError(mapPath, "the feature map does not match the scene's atlas: run foldvr bake --force");
+    const BakedMap baked = loadBakedMap(project, scene, context);
+    const Atlas& atlas = baked.atlas;
+    const FeatureMapFile& map = baked.file;
     const MassSpringSystem system = buildMassSpringSystem(navmesh);
     EvaluationOptions options = settings.options;
     // What the visitor sees, per folding on the delta_v frames: a session of its own over that folding.

@@ -1,11 +1,14 @@
 // A baked layer drawn and colourised from a view (layer_image.h).
 #include "cli/layer_image.h"
 
+#include "foldvr/baked_map.h"
+
 #include <algorithm>
 #include <filesystem>
 #include <vector>
 
 #include "foldvr/atlas.h"
+#include "foldvr/baked_map.h"
 #include "foldvr/derived_results.h"
 #include "foldvr/errors.h"
 #include "foldvr/feature_map_io.h"
@@ -31,16 +34,11 @@ float percentile99OfNonZero(const std::vector<float>& values) {
 
 LayerView::LayerView(const Project& project, const Scene& scene, const std::string& layerName,
                      std::optional<std::pair<float, float>> range, Context& context) {
-    const DerivedResults results(project);
-    const std::string path = results.pathOf("feature_map.bin");
-    if (!std::filesystem::exists(path)) throw InputError(path, "no feature map: run foldvr bake PROJECT first");
-    stale_ = results.status(Stage::Bake) == ResultStatus::Stale;
-    const FeatureMapFile file = loadFeatureMap(path);
-    AtlasOptions options;
-    options.texelsPerMetre = project.bake.atlasTexelsPerMetre;
-    const Atlas atlas = buildAtlas(scene, options, context);
-    if (!matchesAtlas(file, atlas))
-        throw InputError(path, "feature map does not match the scene's atlas: run foldvr bake PROJECT again");
+    const BakedMap baked = loadBakedMap(project, scene, context, Freshness::StaleAllowed);
+    stale_ = baked.stale;
+    const FeatureMapFile& file = baked.file;
+    const Atlas& atlas = baked.atlas;
+    const std::string path = DerivedResults(project).pathOf("feature_map.bin");
     const std::vector<float>& layer = layerName == "f" ? file.map.f : file.map.g;
     if (layer.size() != atlas.texelTriangle.size())
         throw InputError(path, "feature map layer " + layerName + " has the wrong size: run foldvr bake PROJECT again");
