@@ -20,11 +20,6 @@ using foldvr::test::runFoldvr;
 namespace foldvr {
 namespace {
 
-class QuietContext : public Context {
-public:
-    void log(LogLevel, const std::string&) override {}
-};
-
 Project bakedCorridor(const fs::path& dir) {
     const std::string path = test::corridorProject(dir);
     const auto r = runFoldvr("bake " + path);
@@ -37,7 +32,7 @@ Project bakedCorridor(const fs::path& dir) {
 TEST(TuneSession, AWeightChangeGivesTheFeatureMapOfANewBakeAndRefoldsOnlyTheGuidedRun) {
     const fs::path dir = test::scratchDir();
     const Project project = bakedCorridor(dir);
-    QuietContext context;
+    RecordingContext context;
     TuneSession session(project, context);
     const FoldRun unguidedBefore = session.result().withoutGuidance;
     Project edited = project;
@@ -62,7 +57,7 @@ TEST(TuneSession, AWeightChangeGivesTheFeatureMapOfANewBakeAndRefoldsOnlyTheGuid
 TEST(TuneSession, ARigidMoveOfTheRoomMovesTheFoldingRigidlyAndTheExponentRefoldsOnlyTheGuidedRun) {
     const fs::path dir = test::scratchDir();
     const Project project = bakedCorridor(dir);
-    QuietContext context;
+    RecordingContext context;
     TuneSession session(project, context);
     const FoldStageResult before = session.result();
     Project moved = project;
@@ -89,14 +84,14 @@ TEST(TuneSession, ARigidMoveOfTheRoomMovesTheFoldingRigidlyAndTheExponentRefolds
 TEST(TuneSession, ALayerSettingNeedsABakeAndACancelledUpdateLeavesTheSessionAsItWas) {
     const fs::path dir = test::scratchDir();
     const Project project = bakedCorridor(dir);
-    QuietContext context;
+    RecordingContext context;
     TuneSession session(project, context);
     Project edited = project;
     edited.bake.cannyLow = 10.0;
     EXPECT_THROW(session.retune(edited, context), InputError);
     edited = project;
     edited.fold.sensitivityExponent += 1.0;
-    QuietContext cancelled;
+    RecordingContext cancelled;
     cancelled.requestCancel();
     EXPECT_THROW(session.retune(edited, cancelled), Cancelled);
     EXPECT_EQ(session.project().fold.sensitivityExponent, project.fold.sensitivityExponent);

@@ -20,12 +20,6 @@ namespace {
 using Clock = std::chrono::steady_clock;
 double secondsSince(Clock::time_point t) { return std::chrono::duration<double>(Clock::now() - t).count(); }
 
-// Quiet: the figures are printed here, not the stages' own lines.
-class QuietContext : public Context {
-public:
-    void log(LogLevel, const std::string&) override {}
-};
-
 std::string recomputed(const TuneSession::Update& u) {
     std::string out;
     for (const auto& [done, name] : {std::pair{u.recombined, "f"}, {u.sensitivity, "S_i"}, {u.guided, "guided run"}, {u.unguided, "unguided run"}})
@@ -45,7 +39,7 @@ void printRun(const char* label, const FoldRun& run) {
 
 int runBenchTune(const std::string& projectPath) {
     const Project original = loadProject(projectPath);
-    QuietContext context;
+    RecordingContext context;
     auto start = Clock::now();
     TuneSession session(original, context);
     std::printf("bench tune: %s (%zu masses, %s)\n", original.file.c_str(), session.result().system.massCount(),
