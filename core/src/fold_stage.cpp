@@ -70,7 +70,6 @@ std::vector<glm::dvec2> walkingDirections(const NavMesh& navmesh, const std::vec
     return out;
 }
 
-
 void measureRun(FoldRun& run, const MassSpringSystem& system, const NavMesh& navmesh, const std::vector<double>& sensitivity,
                 const Project& project, const WalkRoutes& routes);
 
@@ -219,6 +218,12 @@ FoldStageResult refoldStage(const Project& project, const NavMesh& navmesh, cons
         for (glm::dvec2& p : run->folded.vertices) p = moveIntoRoom(p, earlier.space, project.space);
     }
     result.space = project.space;
+    // The walking directions follow the walking weight: found when it is switched on, dropped when off.
+    if (result.method == FoldMethod::Isometric && project.fold.walkingWeight > 0.0) {
+        if (result.routes.walkingDirection.empty()) result.routes.walkingDirection = walkingDirections(navmesh, result.routes.middle);
+    } else {
+        result.routes.walkingDirection.clear();
+    }
     foldBothRuns(result, navmesh, project, &start, guided, unguided, context);
     return result;
 }
