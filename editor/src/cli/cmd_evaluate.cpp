@@ -11,8 +11,9 @@
 #include "cli/commands.h"
 #include "cli/progress_bar.h"
 #include "cli/redirection_session.h"
-#include "foldvr/baked_map.h"
+#include "cli/stage_runs.h"
 #include "foldvr/atomic_file.h"
+#include "foldvr/baked_map.h"
 #include "foldvr/context.h"
 #include "foldvr/derived_results.h"
 #include "foldvr/errors.h"
@@ -46,15 +47,6 @@ const char* kHelp =
     "  SSIM, as foldvr walk does; metrics.json \"visitor\").\n";
 
 // The bake through `foldvr bake`'s own code path (same options, same output, same stamp).
-void bakeIfStale(const std::string& projectPath, const DerivedResults& results) {
-    if (results.status(Stage::Bake) == ResultStatus::Fresh) return;
-    std::printf("the feature map is %s: baking\n", toString(results.status(Stage::Bake)));
-    std::fflush(stdout);  // in order with the progress bars on stderr, also in a log file
-    std::string name = "foldvr bake", path = projectPath;
-    char* argv[] = {name.data(), path.data(), nullptr};
-    if (runBake(2, argv) != 0) throw InputError(projectPath, "the bake failed");
-}
-
 // Both foldings: the stored ones when the fold is fresh and they were made from the same inputs, otherwise the fold
 // stage again (as `foldvr fold`, whose results it also writes).
 EvaluationFoldings foldingsFor(const Project& project, const DerivedResults& results, const Scene& scene, const NavMesh& navmesh,
@@ -149,8 +141,8 @@ EvaluationResult evaluateProject(const std::string& projectPath, const std::stri
     std::filesystem::create_directories(out);
     const Project project = loadProject(projectPath);
     const DerivedResults results(project);
-    bakeIfStale(projectPath, results);
     StageConsole context;
+    bakeIfStale(project, context);
     GltfLoadOptions load;
     load.loadImages = true;  // the figures and the visitor's SSIM compare textured frames
     const Scene scene = loadGltf(project.scenePath(), context, load);

@@ -7,6 +7,7 @@
 #include "cli/commands.h"
 #include "cli/progress_bar.h"
 #include "cli/redirection_session.h"
+#include "cli/stage_runs.h"
 #include "foldvr/evaluation.h"
 #include "foldvr/walkthrough.h"
 #include "foldvr/derived_results.h"
@@ -26,12 +27,6 @@ const char* kHelp =
     "  SSIM; docs/method.md), warning when the goal is missed; --no-check skips this.\n";
 
 // Runs another subcommand in this process, as `foldvr NAME PROJECT` would.
-int runStage(int (*run)(int, char**), const char* name, const std::string& project) {
-    std::string command = std::string("foldvr ") + name, path = project;
-    std::vector<char*> argv{command.data(), path.data(), nullptr};
-    return run(2, argv.data());
-}
-
 // Frames of the covering walk the export check scores: a dozen poses spread over the walk, a few seconds.
 constexpr size_t kCheckFrames = 12;
 
@@ -45,14 +40,13 @@ int runExport(int argc, char** argv) {
     const Arguments& args = *parsed;
     const std::string out = args.required("out");
     const std::string projectPath = args.positional()[0];
-    if (args.flag("update")) {
-        const Project project = loadProject(projectPath);
-        const DerivedResults results(project);
-        if (results.status(Stage::Bake) != ResultStatus::Fresh && runStage(runBake, "bake", projectPath) != 0) return 1;
-        if (results.status(Stage::Fold) != ResultStatus::Fresh && runStage(runFold, "fold", projectPath) != 0) return 1;
-    }
     const Project project = loadProject(projectPath);
     StageConsole context;
+    if (args.flag("update")) {
+        InterruptGuard interrupt;  // Ctrl-C stops the bake or fold between steps, leaving the previous results
+        bakeIfStale(project, context);
+        foldIfStale(project, context);
+    }
     const size_t bytes = exportPackage(project, out, context);
     context.done();
     std::printf("exported %s (%.1f MB)\n", out.c_str(), double(bytes) / 1e6);
