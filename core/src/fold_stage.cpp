@@ -234,7 +234,8 @@ glm::dvec2 moveIntoRoom(glm::dvec2 p, const PhysicalSpace& from, const PhysicalS
 }
 
 FoldStageResult runFoldStage(const Project& project, const Scene& scene, const NavMesh& navmesh, const Atlas& atlas,
-                             const FeatureMap& featureMap, bool featureGuidance, Context& context, FoldMethod method) {
+                             const FeatureMap& featureMap, bool featureGuidance, Context& context, FoldMethod method,
+                             const std::vector<double>* knownSensitivity) {
     FoldStageResult result;
     result.featureGuidance = featureGuidance;
     result.method = method;
@@ -246,7 +247,12 @@ FoldStageResult runFoldStage(const Project& project, const Scene& scene, const N
     SensitivityOptions options;
     options.resolution = project.fold.sensitivityResolution;
     const auto start = Clock::now();
-    result.sensitivity = computeSensitivity(scene, atlas, featureMap.f, eyes, options, context);
+    if (knownSensitivity) {
+        FOLDVR_CHECK(knownSensitivity->size() == eyes.size(), "one known S_i per mass");
+        result.sensitivity = *knownSensitivity;
+    } else {
+        result.sensitivity = computeSensitivity(scene, atlas, featureMap.f, eyes, options, context);
+    }
     result.sensitivitySeconds = secondsSince(start);
     result.system.levels = sensitivityLevels(result.sensitivity);
     result.routes = WalkRoutes{middleWalk(navmesh), coveringPath(navmesh), {}};

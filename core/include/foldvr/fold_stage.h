@@ -62,9 +62,11 @@ struct FoldStageResult {
 // through `context` ("sensitivity", then "fold" or "isometric"). With FoldMethod::Isometric the masses of the
 // result are the midpoints of M''s interior edges (so the Bezier map and the path metrics apply unchanged), and
 // "with feature guidance" weights each quad's triangles by its sensitivity level (featureTriangleWeights).
+// `knownSensitivity`: S_i of these inputs computed already (another run of the stage on the same scene, map and M:
+// `evaluate` folds them up to three ways), used instead of casting the cube maps again.
 FoldStageResult runFoldStage(const Project& project, const Scene& scene, const NavMesh& navmesh, const Atlas& atlas,
                              const FeatureMap& featureMap, bool featureGuidance, Context& context,
-                             FoldMethod method = FoldMethod::MassSpring);
+                             FoldMethod method = FoldMethod::MassSpring, const std::vector<double>* knownSensitivity = nullptr);
 
 // The stage again after an edit, from `earlier` (a result of the same mesh and method): the tune loop (docs/method.md
 // "Tune and see"). `sensitivity` is the new S_i (the earlier one when f did not change); the levels follow from it.

@@ -49,8 +49,22 @@ const char* kHelp =
 // The bake through `foldvr bake`'s own code path (same options, same output, same stamp).
 // Both foldings: the stored ones when the fold is fresh and they were made from the same inputs, otherwise the fold
 // stage again (as `foldvr fold`, whose results it also writes).
+// S_i of the project's inputs, computed by the first fold stage that needs it and reused by the others (it depends on
+// the scene, f, M and the sensitivity resolution only, which every folding of one evaluate shares).
+using SensitivityCache = std::optional<std::vector<double>>;
+
+FoldStageResult foldStage(const Project& project, const Scene& scene, const NavMesh& navmesh, const Atlas& atlas,
+                          const FeatureMap& map, bool featureGuidance, StageConsole& context, FoldMethod method,
+                          SensitivityCache& sensitivity) {
+    FoldStageResult result = runFoldStage(project, scene, navmesh, atlas, map, featureGuidance, context, method,
+                                          sensitivity ? &*sensitivity : nullptr);
+    if (!sensitivity) sensitivity = result.sensitivity;
+    return result;
+}
+
 EvaluationFoldings foldingsFor(const Project& project, const DerivedResults& results, const Scene& scene, const NavMesh& navmesh,
-                               const Atlas& atlas, const FeatureMap& map, const MassSpringSystem& system, StageConsole& context) {
+                               const Atlas& atlas, const FeatureMap& map, const MassSpringSystem& system, StageConsole& context,
+                               SensitivityCache& sensitivity) {
     const std::string fingerprint = inputFingerprint(project, Stage::Fold);
     const std::string cachePath = results.pathOf("evaluation_foldings.json");
     if (results.status(Stage::Fold) == ResultStatus::Fresh) {
@@ -70,7 +84,7 @@ EvaluationFoldings foldingsFor(const Project& project, const DerivedResults& res
     std::printf("folding with and without feature guidance\n");
     std::fflush(stdout);
     // The paper's mass-spring, with and without feature guidance: the runs these tables compare.
-    const FoldStageResult fold = runFoldStage(project, scene, navmesh, atlas, map, featureGuidance, context);
+    const FoldStageResult fold = foldStage(project, scene, navmesh, atlas, map, featureGuidance, context, FoldMethod::MassSpring, sensitivity);
     context.done();
     if (!fold.chosen().report.fitted)
         throw InputError(project.file, "the navigation mesh does not fit the physical space: " + fold.chosen().report.problem);
@@ -85,7 +99,7 @@ EvaluationFoldings foldingsFor(const Project& project, const DerivedResults& res
     } else if (results.status(Stage::Fold) != ResultStatus::Fresh) {
         std::printf("folding the project's own way (%s)\n", toString(method));
         std::fflush(stdout);
-        const FoldStageResult own = runFoldStage(project, scene, navmesh, atlas, map, featureGuidance, context, method);
+        const FoldStageResult own = foldStage(project, scene, navmesh, atlas, map, featureGuidance, context, method, sensitivity);
         context.done();
         if (!own.chosen().report.fitted)
             throw InputError(project.file, "the navigation mesh does not fit the physical space: " + own.chosen().report.problem);
@@ -102,7 +116,7 @@ EvaluationFoldings foldingsFor(const Project& project, const DerivedResults& res
 // baseline is SAM's energy alone: without the walking term that the project's own isometric folding may add.
 EvaluationFoldings isometricFoldingsFor(const Project& ownProject, const DerivedResults& results, const Scene& scene,
                                         const NavMesh& navmesh, const Atlas& atlas, const FeatureMap& map,
-                                        const MassSpringSystem& system, StageConsole& context) {
+                                        const MassSpringSystem& system, StageConsole& context, SensitivityCache& sensitivity) {
     Project project = ownProject;
     project.fold.walkingWeight = 0.0;
     const std::string fingerprint = inputFingerprint(project, Stage::Fold);
@@ -116,7 +130,7 @@ EvaluationFoldings isometricFoldingsFor(const Project& ownProject, const Derived
     if (stored && stored->foldFingerprint == fingerprint) return *stored;
     std::printf("isometric (SAM-style) baseline: with and without feature weights\n");
     std::fflush(stdout);
-    const FoldStageResult fold = runFoldStage(project, scene, navmesh, atlas, map, true, context, FoldMethod::Isometric);
+    const FoldStageResult fold = foldStage(project, scene, navmesh, atlas, map, true, context, FoldMethod::Isometric, sensitivity);
     context.done();
     for (const FoldRun* run : {&fold.withGuidance, &fold.withoutGuidance})
         if (!run->report.fitted) context.warn("the isometric baseline did not converge: " + run->report.problem);
@@ -163,12 +177,13 @@ EvaluationResult evaluateProject(const std::string& projectPath, const std::stri
         }
         return scores;
     };
-    const EvaluationFoldings foldings = foldingsFor(project, results, scene, navmesh, atlas, map.map, system, context);
+    SensitivityCache sensitivity;
+    const EvaluationFoldings foldings = foldingsFor(project, results, scene, navmesh, atlas, map.map, system, context, sensitivity);
     EvaluationResult result = evaluateFoldings(project, scene, navmesh, atlas, map.map, foldings, options, context);
     context.done();
     std::optional<Baselines> baselines;
     if (settings.baselines) {
-        baselines = Baselines{isometricFoldingsFor(project, results, scene, navmesh, atlas, map.map, system, context), {}};
+        baselines = Baselines{isometricFoldingsFor(project, results, scene, navmesh, atlas, map.map, system, context, sensitivity), {}};
         const EvaluationFoldings& iso = baselines->isometric;
         const RunMetrics plain = evaluateRun(project, scene, navmesh, atlas, map.map, system, iso.sensitivity, iso.withoutGuidance,
                                              options, context);
