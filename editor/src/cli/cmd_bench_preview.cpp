@@ -65,7 +65,7 @@ int runBenchPreview(const std::string& projectPath) {
     RedirectedScene redirected = buildRedirectedScene(in.scene, *in.navmesh, *in.map, in.atlas, in.featureMap.map, project.render, clock);
     const double built = secondsSince(start);
     const SessionSettings settings{project.file, project.render, project.walk, project.bake.eyeHeight, project.space.corners()};
-    RedirectionSession session(settings, in.scene, *in.navmesh, in.folding.vertices, in.folding.masses, std::move(redirected));
+    RedirectionSession session(settings, std::move(in), std::move(redirected));
     const double gl = secondsSince(start);
     const auto frames = walkPath(session.navmesh(), session.map(), coveringPath(session.navmesh()), project.walk.speed,
                                  project.walk.frameRate);
@@ -82,7 +82,7 @@ int runBenchPreview(const std::string& projectPath) {
         since += seconds;
     }
     std::printf("  %-34s %8.2f s\n", "redirected scene, the rest", built - since);
-    std::printf("  %-34s %8.2f s\n", "session: map, GL start, upload", gl - built);
+    std::printf("  %-34s %8.2f s\n", "session: GL start, upload", gl - built);
     std::printf("  %-34s %8.2f s\n", "walkthrough and first frame", total - gl);
     std::printf("  %-34s %8.2f s\n", "total", total);
     return 0;

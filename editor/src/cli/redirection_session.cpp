@@ -18,12 +18,22 @@ RedirectionSession::RedirectionSession(const std::string& projectPath, Context& 
     const Project project = loadProject(projectPath);
     settings_ = {project.file, project.render, project.walk, project.bake.eyeHeight, project.space.corners()};
     RedirectionInputs in = loadRedirectionInputs(project, context);
+    redirected_ = buildRedirectedScene(in.scene, *in.navmesh, *in.map, in.atlas, in.featureMap.map, project.render, context);
+    takeInputs(std::move(in));
+    startRendering(gl);
+}
+
+RedirectionSession::RedirectionSession(SessionSettings settings, RedirectionInputs&& inputs, RedirectedScene redirected, Gl gl)
+    : settings_(std::move(settings)), redirected_(std::move(redirected)) {
+    takeInputs(std::move(inputs));
+    startRendering(gl);
+}
+
+void RedirectionSession::takeInputs(RedirectionInputs&& in) {
     scene_ = std::move(in.scene);
     navmesh_ = std::move(in.navmesh);
-    foldedVertices_ = in.folding.vertices;
+    foldedVertices_ = std::move(in.folding.vertices);
     map_ = std::move(in.map);
-    redirected_ = buildRedirectedScene(scene_, *navmesh_, *map_, in.atlas, in.featureMap.map, project.render, context);
-    startRendering(gl);
 }
 
 RedirectionSession::RedirectionSession(const std::string& packagePath, const std::string& scenePath, Context& context) {

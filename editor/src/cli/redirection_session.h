@@ -13,6 +13,7 @@
 #include "foldvr/navmesh.h"
 #include "foldvr/parameters.h"
 #include "foldvr/project.h"
+#include "foldvr/redirection_inputs.h"
 #include "foldvr/redirection.h"
 #include "foldvr/render/gl_context.h"
 #include "foldvr/render/redirected_renderer.h"
@@ -43,6 +44,10 @@ public:
     // From a package alone, with the scene it was baked on (geometry and textures): throws InputError naming the
     // scene when its fingerprint differs from the one the package was exported with.
     RedirectionSession(const std::string& packagePath, const std::string& scenePath, Context& context);
+
+    // From a project's Step 3 inputs already loaded and its redirected scene already built (what the first
+    // constructor does in one go; `foldvr bench preview` times the parts): both are moved in, nothing is rebuilt.
+    RedirectionSession(SessionSettings settings, RedirectionInputs&& inputs, RedirectedScene redirected, Gl gl = Gl::OwnHeadless);
 
     // From a folding in memory (evaluate scores each method's): copies of the scene and M, M' and its masses, and
     // the redirected scene already built from them. Draws on its own offscreen context.
@@ -101,6 +106,7 @@ public:
 
 private:
     void startRendering(Gl gl);
+    void takeInputs(RedirectionInputs&& inputs);  // the scene, M, M' and the map (the bake's parts are not kept)
     // The quads drawn around the user this frame (within the geodesic radius), with the renderer's fog set for it.
     std::vector<int> prepareDrawnFaces(int quad, glm::dvec2 virtualPosition) const;  // the GL context and renderers, once scene_ and redirected_ are in place
 
