@@ -107,6 +107,12 @@ FoldRun foldWithLevels(MassSpringSystem system, const std::vector<int>& levels, 
     return run;
 }
 
+// The figures that read S_i (the high-sensitivity angle change): all a run kept by a refold needs again.
+void measureSensitiveFigures(FoldRun& run, const MassSpringSystem& system, const std::vector<double>& sensitivity, const Project& project) {
+    run.distortion = measurePathDistortion(system, run.report.pairAngleChange, run.report.springLengthRatio, sensitivity,
+                                           project.evaluation, run.folded.flippedQuads.size(), run.folded.degenerateQuads.size());
+}
+
 // The figures of a run's M' (everything but the solve).
 void measureRun(FoldRun& run, const MassSpringSystem& system, const NavMesh& navmesh, const std::vector<double>& sensitivity,
                 const Project& project, const WalkRoutes& routes) {
@@ -117,8 +123,7 @@ void measureRun(FoldRun& run, const MassSpringSystem& system, const NavMesh& nav
         run.middleWalk = measureWalkGain(map, routes.middle, project.evaluation);
         run.coverWalk = measureWalkGain(map, routes.cover, project.evaluation);
     }
-    run.distortion = measurePathDistortion(system, run.report.pairAngleChange, run.report.springLengthRatio, sensitivity,
-                                           project.evaluation, run.folded.flippedQuads.size(), run.folded.degenerateQuads.size());
+    measureSensitiveFigures(run, system, sensitivity, project);
 }
 
 nlohmann::json point(glm::dvec2 p) { return nlohmann::json::array({p.x, p.y}); }
@@ -171,8 +176,16 @@ namespace {
 
 // Solves the runs asked for (from `earlier`'s where given) and re-measures the others with result.sensitivity. The
 // two solves are independent: the unguided one runs on a second thread (deterministic either way).
+// A run kept as it is: its figures again, all of them when what they read besides S_i changed (`all`: the draw
+// radius, the gain thresholds), else only those that read S_i.
+void keptRunFigures(FoldRun& run, const MassSpringSystem& system, const NavMesh& navmesh, const std::vector<double>& sensitivity,
+                    const Project& project, const WalkRoutes& routes, bool all) {
+    if (all) measureRun(run, system, navmesh, sensitivity, project, routes);
+    else measureSensitiveFigures(run, system, sensitivity, project);
+}
+
 void foldBothRuns(FoldStageResult& result, const NavMesh& navmesh, const Project& project, const FoldStageResult* earlier,
-                  bool guided, bool unguided, Context& context) {
+                  bool guided, bool unguided, bool remeasureAll, Context& context) {
     const std::vector<int>& levels = result.system.levels;
     const FoldMethod method = result.method;
     std::exception_ptr otherError;
@@ -188,13 +201,13 @@ void foldBothRuns(FoldStageResult& result, const NavMesh& navmesh, const Project
             }
         });
     else
-        measureRun(result.withoutGuidance, result.system, navmesh, result.sensitivity, project, result.routes);
+        keptRunFigures(result.withoutGuidance, result.system, navmesh, result.sensitivity, project, result.routes, remeasureAll);
     try {
         if (guided)
             result.withGuidance = foldWithLevels(result.system, levels, navmesh, result.sensitivity, project, method, result.routes, context,
                                                  earlier ? &earlier->withGuidance : nullptr);
         else
-            measureRun(result.withGuidance, result.system, navmesh, result.sensitivity, project, result.routes);
+            keptRunFigures(result.withGuidance, result.system, navmesh, result.sensitivity, project, result.routes, remeasureAll);
     } catch (...) {
         context.requestCancel();  // stop the other run early, then report this error
         if (other.joinable()) other.join();
@@ -224,7 +237,13 @@ FoldStageResult refoldStage(const Project& project, const NavMesh& navmesh, cons
     } else {
         result.routes.walkingDirection.clear();
     }
-    foldBothRuns(result, navmesh, project, &start, guided, unguided, context);
+    // The kept runs' other figures read the draw radius and the evaluation's thresholds.
+    const EvaluationParameters& was = earlier.measuredEvaluation;
+    const bool remeasureAll = project.render.geodesicRadius != earlier.measuredRadius || project.evaluation.gainLow != was.gainLow ||
+                              project.evaluation.gainHigh != was.gainHigh || project.evaluation.crumpleAngleDegrees != was.crumpleAngleDegrees;
+    result.measuredRadius = project.render.geodesicRadius;
+    result.measuredEvaluation = project.evaluation;
+    foldBothRuns(result, navmesh, project, &start, guided, unguided, remeasureAll, context);
     return result;
 }
 
@@ -240,6 +259,8 @@ FoldStageResult runFoldStage(const Project& project, const Scene& scene, const N
     result.featureGuidance = featureGuidance;
     result.method = method;
     result.space = project.space;
+    result.measuredRadius = project.render.geodesicRadius;
+    result.measuredEvaluation = project.evaluation;
     result.system = buildMassSpringSystem(navmesh);
     std::vector<glm::dvec3> eyes;
     const double eyeY = navmesh.floorHeight() + project.bake.eyeHeight;
@@ -258,7 +279,7 @@ FoldStageResult runFoldStage(const Project& project, const Scene& scene, const N
     result.routes = WalkRoutes{middleWalk(navmesh), coveringPath(navmesh), {}};
     if (method == FoldMethod::Isometric && project.fold.walkingWeight > 0.0)
         result.routes.walkingDirection = walkingDirections(navmesh, result.routes.middle);
-    foldBothRuns(result, navmesh, project, nullptr, true, true, context);
+    foldBothRuns(result, navmesh, project, nullptr, true, true, true, context);
     return result;
 }
 

@@ -41,6 +41,14 @@ TEST(TuneSession, AWeightChangeGivesTheFeatureMapOfANewBakeAndRefoldsOnlyTheGuid
     EXPECT_TRUE(u.recombined && u.sensitivity && u.guided);
     EXPECT_FALSE(u.unguided);
     EXPECT_EQ(session.result().withoutGuidance.report.positions, unguidedBefore.report.positions);
+    // Its figures are those of the same run in a session started on the edited project (those that read S_i again).
+    TuneSession fresh(edited, context);
+    const FoldRun& kept = session.result().withoutGuidance;
+    const FoldRun& cold = fresh.result().withoutGuidance;
+    EXPECT_EQ(kept.distortion.highSensitivity.average, cold.distortion.highSensitivity.average);
+    EXPECT_EQ(kept.distortion.all.average, cold.distortion.all.average);
+    EXPECT_EQ(kept.middleWalk.insideFraction, cold.middleWalk.insideFraction);
+    EXPECT_EQ(kept.overlaps.safeRadius, cold.overlaps.safeRadius);
     // The same weights baked from scratch give the same f.
     const std::string rebaked = (dir / "rebaked.foldvr").string();
     Project copy = edited;

@@ -12,6 +12,7 @@
 #include "foldvr/walking_gain.h"
 #include "foldvr/mass_spring.h"
 #include "foldvr/path_metrics.h"
+#include "foldvr/parameters.h"
 #include "foldvr/physical_space.h"
 
 namespace foldvr {
@@ -55,6 +56,8 @@ struct FoldStageResult {
     double sensitivitySeconds = 0.0;
     WalkRoutes routes;
     PhysicalSpace space;              // the room it was folded into
+    double measuredRadius = 0.0;      // the draw radius and the thresholds its figures were measured with
+    EvaluationParameters measuredEvaluation;
     const FoldRun& chosen() const { return featureGuidance ? withGuidance : withoutGuidance; }
 };
 
