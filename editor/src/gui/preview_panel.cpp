@@ -240,10 +240,19 @@ void PreviewPanel::draw(const Project& project, bool unsaved) {
     const PreviewPose& p = walk_->pose();
     ImGui::Text("physical (%.2f, %.2f) %.0f deg   virtual (%.2f, %.2f) %.0f deg   quad %d", p.physical.x, p.physical.y,
                 p.physicalYawDegrees, p.virtualPosition.x, p.virtualPosition.y, p.virtualYawDegrees, p.quad);
-    if (overlay_ == Overlay::Visitor)
-        ImGui::Text("holes %.1f %%, ghosts %.1f %%, cut-off %.1f %%, faded %.1f %%, SSIM %.3f (goal: holes 0, ghosts under 1 %%)",
-                    100 * visitorScore_.holes, 100 * visitorScore_.ghosts, 100 * visitorScore_.cutOff, 100 * visitorScore_.faded,
-                    visitorScore_.ssim);
+    if (overlay_ == Overlay::Visitor) {
+        // A frame past the walk's worst-frame goal (holes 5 %, ghosts 1 %: visitorGoalMisses) is flagged where the
+        // designer looks, with what usually causes it (docs/evaluation.md "Where the holes come from").
+        const bool missed = visitorScore_.holes >= 0.05 || visitorScore_.ghosts >= 0.01;
+        const ImVec4 colour = missed ? ImVec4(1.0f, 0.45f, 0.4f, 1.0f) : ImGui::GetStyleColorVec4(ImGuiCol_Text);
+        ImGui::TextColored(colour, "holes %.1f %%, ghosts %.1f %%, cut-off %.1f %%, faded %.1f %%, SSIM %.3f (goal: holes 0, ghosts under 1 %%)",
+                           100 * visitorScore_.holes, 100 * visitorScore_.ghosts, 100 * visitorScore_.cutOff, 100 * visitorScore_.faded,
+                           visitorScore_.ssim);
+        if (missed)
+            ImGui::TextColored(colour, "this view misses the goal: where M' turns tighter than the walls' distance from M (open halls, "
+                                       "walls beside wide paths), the map carries them away; narrower paths nearer the walls or a "
+                                       "larger room help");
+    }
     ImGui::TextDisabled("%dx%d: conventional %.0f ms, redirected %.0f ms   W/S/A/D walk, arrows or drag turn",
                         timing_.width, timing_.height, timing_.conventionalMs, timing_.redirectedMs);
     if (plan_) plan_.draw(std::min(available, float(plan_.width())));
