@@ -252,6 +252,13 @@ glm::dvec2 moveIntoRoom(glm::dvec2 p, const PhysicalSpace& from, const PhysicalS
     return to.fromLocal({local.x * to.width / from.width, local.y * to.depth / from.depth});
 }
 
+std::vector<glm::dvec3> sensitivityEyes(const MassSpringSystem& system, const NavMesh& navmesh, const Project& project) {
+    std::vector<glm::dvec3> eyes;
+    const double y = navmesh.floorHeight() + project.bake.eyeHeight;
+    for (const glm::dvec2& m : system.rest) eyes.emplace_back(m.x, y, m.y);
+    return eyes;
+}
+
 FoldStageResult runFoldStage(const Project& project, const Scene& scene, const NavMesh& navmesh, const Atlas& atlas,
                              const FeatureMap& featureMap, bool featureGuidance, Context& context, FoldMethod method,
                              const std::vector<double>* knownSensitivity) {
@@ -262,9 +269,7 @@ FoldStageResult runFoldStage(const Project& project, const Scene& scene, const N
     result.measuredRadius = project.render.geodesicRadius;
     result.measuredEvaluation = project.evaluation;
     result.system = buildMassSpringSystem(navmesh);
-    std::vector<glm::dvec3> eyes;
-    const double eyeY = navmesh.floorHeight() + project.bake.eyeHeight;
-    for (const glm::dvec2& m : result.system.rest) eyes.emplace_back(m.x, eyeY, m.y);
+    const std::vector<glm::dvec3> eyes = sensitivityEyes(result.system, navmesh, project);
     SensitivityOptions options;
     options.resolution = project.fold.sensitivityResolution;
     const auto start = Clock::now();

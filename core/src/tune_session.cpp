@@ -37,13 +37,6 @@ json bakeLayers(const json& project) {
     return bake;
 }
 
-std::vector<glm::dvec3> sensitivityEyes(const MassSpringSystem& system, const NavMesh& navmesh, double eyeHeight) {
-    std::vector<glm::dvec3> eyes;
-    const double y = navmesh.floorHeight() + eyeHeight;
-    for (const glm::dvec2& m : system.rest) eyes.emplace_back(m.x, y, m.y);
-    return eyes;
-}
-
 }  // namespace
 
 struct TuneSession::Loaded {
@@ -66,9 +59,15 @@ TuneSession::TuneSession(const Project& project, Context& context) : project_(pr
     if (!loaded_->baker->finished())
         throw InputError(termsPath, "holds other viewpoints than the navigation mesh's: run foldvr bake " + project.file);
     map_ = loaded_->baker->combine(loaded_->baker->terms(), project.bake);
+    // The session's ray caster casts the first S_i too, so that the scene's BVH is built once.
     loaded_->caster = std::make_unique<SceneRayCaster>(loaded_->scene);
+    SensitivityOptions options;
+    options.resolution = project.fold.sensitivityResolution;
+    const std::vector<double> sensitivity =
+        computeSensitivity(*loaded_->caster, loaded_->baker->atlas(), map_.f,
+                           sensitivityEyes(buildMassSpringSystem(loaded_->navmesh), loaded_->navmesh, project), options, context);
     result_ = runFoldStage(project, loaded_->scene, loaded_->navmesh, loaded_->baker->atlas(), map_, /*featureGuidance=*/true, context,
-                           projectFoldMethod(project.fold));
+                           projectFoldMethod(project.fold), &sensitivity);
 }
 
 TuneSession::~TuneSession() = default;
@@ -84,29 +83,24 @@ TuneSession::Update TuneSession::retune(const Project& edited, Context& context)
     const bool foldChanged = before["fold"] != after["fold"];
     const bool onlyExponent = foldChanged && withoutKeys(before["fold"], {"sensitivity_exponent"}) == withoutKeys(after["fold"], {"sensitivity_exponent"});
     const bool roomChanged = before["physical_space"] != after["physical_space"];
-    u.sensitivity = u.recombined;
     u.guided = u.recombined || foldChanged || roomChanged;
     u.unguided = (foldChanged && !onlyExponent) || roomChanged;
 
     FeatureMap map = map_;
     std::vector<double> sensitivity = result_.sensitivity;
     if (u.recombined) {
-        auto t = Clock::now();
+        const auto t = Clock::now();
         map = loaded_->baker->combine(loaded_->baker->terms(), edited.bake);
         u.combineSeconds = secondsSince(t);
-        t = Clock::now();
+    }
+    // S_i reads f and is cast at the sensitivity resolution: again when either changed.
+    u.sensitivity = u.recombined || edited.fold.sensitivityResolution != project_.fold.sensitivityResolution;
+    if (u.sensitivity) {
+        const auto t = Clock::now();
         SensitivityOptions options;
         options.resolution = edited.fold.sensitivityResolution;
         sensitivity = computeSensitivity(*loaded_->caster, loaded_->baker->atlas(), map.f,
-                                         sensitivityEyes(result_.system, loaded_->navmesh, edited.bake.eyeHeight), options, context);
-        u.sensitivitySeconds = secondsSince(t);
-    } else if (edited.fold.sensitivityResolution != project_.fold.sensitivityResolution) {
-        auto t = Clock::now();
-        SensitivityOptions options;
-        options.resolution = edited.fold.sensitivityResolution;
-        sensitivity = computeSensitivity(*loaded_->caster, loaded_->baker->atlas(), map.f,
-                                         sensitivityEyes(result_.system, loaded_->navmesh, edited.bake.eyeHeight), options, context);
-        u.sensitivity = true;
+                                         sensitivityEyes(result_.system, loaded_->navmesh, edited), options, context);
         u.sensitivitySeconds = secondsSince(t);
     }
     const auto t = Clock::now();

@@ -61,6 +61,9 @@ struct FoldStageResult {
     const FoldRun& chosen() const { return featureGuidance ? withGuidance : withoutGuidance; }
 };
 
+// Where S_i is measured from: each mass's rest position at the project's eye height above M's floor.
+std::vector<glm::dvec3> sensitivityEyes(const MassSpringSystem& system, const NavMesh& navmesh, const Project& project);
+
 // `featureMap` and `atlas` are the project's bake (loaded and checked by the caller). Progress and cancellation go
 // through `context` ("sensitivity", then "fold" or "isometric"). With FoldMethod::Isometric the masses of the
 // result are the midpoints of M''s interior edges (so the Bezier map and the path metrics apply unchanged), and

@@ -79,8 +79,7 @@ int runBenchFold(const std::string& projectPath) {
     const Atlas& atlas = baked.atlas;
     const FeatureMapFile& map = baked.file;
     MassSpringSystem system = buildMassSpringSystem(navmesh);
-    std::vector<glm::dvec3> eyes;
-    for (const glm::dvec2& m : system.rest) eyes.emplace_back(m.x, navmesh.floorHeight() + project.bake.eyeHeight, m.y);
+    const std::vector<glm::dvec3> eyes = sensitivityEyes(system, navmesh, project);
     SensitivityOptions options;
     options.resolution = project.fold.sensitivityResolution;
     auto start = std::chrono::steady_clock::now();
