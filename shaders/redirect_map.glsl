@@ -1,7 +1,7 @@
 // FoldVR's detail-preserving refinement (paper Alg. 3, docs/pipeline.md "Step 3"), for inclusion into a vertex shader
 // after its #version line (GLSL 4.50 core; redirect.vert includes it, and engines get it from the runtime's
 // redirectionGlsl() / foldvr_redirection_glsl()). The math is the one written out in
-// runtime/include/foldvr/redirect_vertex.h; redirectVertex() is its CPU twin and the tests compare the two, so keep
+// runtime/include/foldvr/runtime/redirect_vertex.h; redirectVertex() is its CPU twin and the tests compare the two, so keep
 // them in step. Every name starts with foldvr / uFoldvr so it does not clash with the engine's.
 
 // The feature buffer TB, one RGBA32F layer, fetched at the nearest texel (no filtering: p_max belongs to one texel

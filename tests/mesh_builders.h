@@ -6,7 +6,7 @@
 #include <utility>
 #include <vector>
 
-#include "foldvr/navmesh.h"
+#include "foldvr/core/navmesh/navmesh.h"
 
 namespace foldvr::test {
 

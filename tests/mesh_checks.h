@@ -5,7 +5,7 @@
 #include <glm/geometric.hpp>
 #include <gtest/gtest.h>
 
-#include "foldvr/navmesh.h"
+#include "foldvr/core/navmesh/navmesh.h"
 
 namespace foldvr::test {
 

@@ -2,7 +2,7 @@
 // Small scenes built in code for the tests: known geometry, known colours, known answers.
 #include <glm/geometric.hpp>
 
-#include "foldvr/scene.h"
+#include "foldvr/core/scene/scene.h"
 
 namespace foldvr::test {
 

@@ -5,7 +5,7 @@
 
 #include "cli/arguments.h"
 #include "cli/commands.h"
-#include "foldvr/errors.h"
+#include "foldvr/runtime/errors.h"
 
 namespace {
 

@@ -5,14 +5,14 @@
 #include <filesystem>
 #include <optional>
 
-#include "foldvr/derived_results.h"
-#include "foldvr/feature_map_io.h"
-#include "foldvr/feature_terms.h"
-#include "foldvr/errors.h"
-#include "foldvr/gltf_loader.h"
-#include "foldvr/navmesh.h"
+#include "foldvr/core/features/feature_map_io.h"
+#include "foldvr/core/features/feature_terms.h"
+#include "foldvr/core/navmesh/navmesh.h"
+#include "foldvr/core/project/derived_results.h"
+#include "foldvr/core/scene/gltf_loader.h"
 #include "foldvr/render/gl_context.h"
 #include "foldvr/render/scene_view_source.h"
+#include "foldvr/runtime/errors.h"
 
 namespace foldvr {
 

@@ -5,7 +5,7 @@
 
 #include <vector>
 
-#include "foldvr/errors.h"
+#include "foldvr/runtime/errors.h"
 
 namespace foldvr {
 namespace {

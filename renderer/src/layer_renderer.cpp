@@ -9,7 +9,7 @@
 #include <cstring>
 #include <string>
 
-#include "foldvr/errors.h"
+#include "foldvr/runtime/errors.h"
 
 namespace foldvr {
 namespace {

@@ -6,7 +6,7 @@
 
 #include <epoxy/gl.h>
 
-#include "foldvr/errors.h"
+#include "foldvr/runtime/errors.h"
 #include "gl_state_guard.h"
 #include "material_binding.h"
 

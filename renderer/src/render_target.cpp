@@ -2,8 +2,8 @@
 
 #include <cstring>
 
-#include "foldvr/errors.h"
 #include "foldvr/render/scene_renderer.h"
+#include "foldvr/runtime/errors.h"
 
 namespace foldvr {
 

@@ -29,9 +29,9 @@
 #include <glm/geometric.hpp>
 #include <glm/matrix.hpp>
 
-#include "foldvr/bezier_map.h"
-#include "foldvr/errors.h"
-#include "foldvr/quad_mesh.h"
+#include "foldvr/runtime/bezier_map.h"
+#include "foldvr/runtime/errors.h"
+#include "foldvr/runtime/quad_mesh.h"
 
 namespace foldvr {
 namespace {

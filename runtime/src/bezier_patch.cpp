@@ -8,7 +8,7 @@
 #include <glm/mat2x2.hpp>
 #include <glm/matrix.hpp>
 
-#include "foldvr/bezier_map.h"
+#include "foldvr/runtime/bezier_map.h"
 
 namespace foldvr::bezier {
 namespace {

@@ -11,10 +11,10 @@
 #include <glm/matrix.hpp>
 #include <glm/trigonometric.hpp>
 
-#include "foldvr/errors.h"
-#include "foldvr/geodesic_quads.h"
-#include "foldvr/loaded_package.h"
-#include "foldvr/tracker.h"
+#include "foldvr/runtime/errors.h"
+#include "foldvr/runtime/geodesic_quads.h"
+#include "foldvr/runtime/loaded_package.h"
+#include "foldvr/runtime/tracker.h"
 
 struct foldvr_package {
     foldvr::LoadedPackage loaded;

@@ -1,4 +1,4 @@
-#include "foldvr/errors.h"
+#include "foldvr/runtime/errors.h"
 
 namespace foldvr {
 

@@ -8,8 +8,8 @@
 
 #include <glm/geometric.hpp>
 
-#include "foldvr/geodesic_quads.h"
-#include "foldvr/quad_mesh.h"
+#include "foldvr/runtime/geodesic_quads.h"
+#include "foldvr/runtime/quad_mesh.h"
 
 namespace foldvr {
 

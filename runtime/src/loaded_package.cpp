@@ -1,9 +1,9 @@
-#include "foldvr/loaded_package.h"
+#include "foldvr/runtime/loaded_package.h"
 
 #include <algorithm>
 
 #include "embedded_shaders.h"
-#include "foldvr/geodesic_quads.h"
+#include "foldvr/runtime/geodesic_quads.h"
 
 namespace foldvr {
 

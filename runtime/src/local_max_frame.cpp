@@ -1,8 +1,8 @@
 // p'_max and J per vertex copy (redirect_vertex.h, localMaxFrame), and the seam test that drops them.
 #include <glm/geometric.hpp>
 
-#include "foldvr/bezier_map.h"
-#include "foldvr/redirect_vertex.h"
+#include "foldvr/runtime/bezier_map.h"
+#include "foldvr/runtime/redirect_vertex.h"
 
 namespace foldvr {
 namespace {

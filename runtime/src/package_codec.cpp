@@ -8,8 +8,8 @@
 #include <map>
 #include <sstream>
 
-#include "foldvr/binary_io.h"
-#include "foldvr/package.h"
+#include "foldvr/runtime/binary_io.h"
+#include "foldvr/runtime/package.h"
 
 namespace foldvr {
 namespace {

@@ -1,11 +1,11 @@
-#include "foldvr/quad_mesh.h"
+#include "foldvr/runtime/quad_mesh.h"
 
 #include <algorithm>
 #include <cmath>
 
 #include <glm/common.hpp>
 
-#include "foldvr/errors.h"
+#include "foldvr/runtime/errors.h"
 
 namespace foldvr {
 

@@ -3,8 +3,8 @@
 #include <algorithm>
 #include <cmath>
 
-#include "foldvr/errors.h"
-#include "foldvr/redirect_vertex.h"
+#include "foldvr/runtime/errors.h"
+#include "foldvr/runtime/redirect_vertex.h"
 #include "feature_local_max.h"
 
 namespace foldvr {

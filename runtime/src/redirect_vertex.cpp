@@ -6,8 +6,8 @@
 #include <glm/common.hpp>
 #include <glm/geometric.hpp>
 
-#include "foldvr/bezier_map.h"
-#include "foldvr/redirect_vertex.h"
+#include "foldvr/runtime/bezier_map.h"
+#include "foldvr/runtime/redirect_vertex.h"
 
 namespace foldvr {
 

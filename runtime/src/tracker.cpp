@@ -1,4 +1,4 @@
-#include "foldvr/tracker.h"
+#include "foldvr/runtime/tracker.h"
 
 #include <algorithm>
 #include <array>
@@ -10,8 +10,8 @@
 #include <glm/mat2x2.hpp>
 #include <glm/matrix.hpp>
 
-#include "foldvr/bezier_map.h"
-#include "foldvr/quad_mesh.h"
+#include "foldvr/runtime/bezier_map.h"
+#include "foldvr/runtime/quad_mesh.h"
 
 namespace foldvr {
 

@@ -7,9 +7,9 @@
 #include <cstdlib>
 #include <filesystem>
 
-#include "foldvr/image.h"
-#include "foldvr/navmesh.h"
-#include "foldvr/project.h"
+#include "foldvr/core/navmesh/navmesh.h"
+#include "foldvr/core/project/project.h"
+#include "foldvr/core/scene/image.h"
 #include "cli/cli_support.h"
 
 namespace fs = std::filesystem;

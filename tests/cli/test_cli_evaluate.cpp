@@ -16,8 +16,8 @@
 
 #include "cli/cli_support.h"
 #include "cli/corridor_project.h"
-#include "foldvr/evaluation_report.h"
-#include "foldvr/image.h"
+#include "foldvr/core/evaluation/evaluation_report.h"
+#include "foldvr/core/scene/image.h"
 
 namespace fs = std::filesystem;
 using foldvr::test::corridorProject;

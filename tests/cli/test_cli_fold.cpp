@@ -8,7 +8,7 @@
 
 #include "cli/cli_support.h"
 #include "cli/corridor_project.h"
-#include "foldvr/image.h"
+#include "foldvr/core/scene/image.h"
 
 namespace fs = std::filesystem;
 using foldvr::test::corridorProject;

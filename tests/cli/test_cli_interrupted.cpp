@@ -13,11 +13,11 @@
 
 #include "cli/cli_support.h"
 #include "cli/corridor_project.h"
-#include "foldvr/derived_results.h"
-#include "foldvr/feature_map_io.h"
-#include "foldvr/fold_stage.h"
-#include "foldvr/navmesh.h"
-#include "foldvr/project.h"
+#include "foldvr/core/features/feature_map_io.h"
+#include "foldvr/core/fold/fold_stage.h"
+#include "foldvr/core/navmesh/navmesh.h"
+#include "foldvr/core/project/derived_results.h"
+#include "foldvr/core/project/project.h"
 
 namespace fs = std::filesystem;
 using foldvr::test::corridorProject;

@@ -4,7 +4,7 @@
 #include <filesystem>
 
 #include "cli/cli_support.h"
-#include "foldvr/navmesh.h"
+#include "foldvr/core/navmesh/navmesh.h"
 
 namespace fs = std::filesystem;
 using foldvr::test::runFoldvr;

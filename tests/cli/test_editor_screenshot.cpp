@@ -8,8 +8,8 @@
 
 #include "cli/cli_support.h"
 #include "cli/corridor_project.h"
-#include "foldvr/image.h"
-#include "foldvr/workspace_layout.h"
+#include "foldvr/core/authoring/workspace_layout.h"
+#include "foldvr/core/scene/image.h"
 
 namespace {
 

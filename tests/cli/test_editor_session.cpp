@@ -28,9 +28,9 @@
 #include <vector>
 
 #include "cli/cli_support.h"
-#include "foldvr/image.h"
-#include "foldvr/navmesh.h"
-#include "foldvr/project.h"
+#include "foldvr/core/navmesh/navmesh.h"
+#include "foldvr/core/project/project.h"
+#include "foldvr/core/scene/image.h"
 
 namespace {
 

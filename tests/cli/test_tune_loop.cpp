@@ -4,9 +4,9 @@
 
 #include "cli/cli_support.h"
 #include "corridor_project.h"
-#include "foldvr/derived_results.h"
-#include "foldvr/project.h"
-#include "foldvr/tune_loop.h"
+#include "foldvr/core/authoring/tune_loop.h"
+#include "foldvr/core/project/derived_results.h"
+#include "foldvr/core/project/project.h"
 
 namespace fs = std::filesystem;
 using foldvr::test::runFoldvr;

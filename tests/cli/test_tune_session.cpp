@@ -8,11 +8,11 @@
 
 #include "cli/cli_support.h"
 #include "corridor_project.h"
-#include "foldvr/context.h"
-#include "foldvr/errors.h"
-#include "foldvr/feature_map_io.h"
-#include "foldvr/project.h"
-#include "foldvr/tune_session.h"
+#include "foldvr/core/authoring/tune_session.h"
+#include "foldvr/core/features/feature_map_io.h"
+#include "foldvr/core/project/context.h"
+#include "foldvr/core/project/project.h"
+#include "foldvr/runtime/errors.h"
 
 namespace fs = std::filesystem;
 using foldvr::test::runFoldvr;

@@ -13,11 +13,11 @@
 
 #include <glm/geometric.hpp>
 
-#include "foldvr/atlas.h"
-#include "foldvr/context.h"
-#include "foldvr/errors.h"
-#include "foldvr/gltf_loader.h"
-#include "foldvr/scene.h"
+#include "foldvr/core/project/context.h"
+#include "foldvr/core/scene/atlas.h"
+#include "foldvr/core/scene/gltf_loader.h"
+#include "foldvr/core/scene/scene.h"
+#include "foldvr/runtime/errors.h"
 #include "test_support.h"
 
 namespace foldvr {

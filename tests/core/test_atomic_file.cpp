@@ -6,8 +6,8 @@
 
 #include <filesystem>
 
-#include "foldvr/atomic_file.h"
-#include "foldvr/errors.h"
+#include "foldvr/core/project/atomic_file.h"
+#include "foldvr/runtime/errors.h"
 #include "test_support.h"
 
 using namespace foldvr;

@@ -6,8 +6,8 @@
 #include <stdexcept>
 #include <thread>
 
-#include "foldvr/background_job.h"
-#include "foldvr/errors.h"
+#include "foldvr/core/authoring/background_job.h"
+#include "foldvr/runtime/errors.h"
 
 namespace foldvr {
 namespace {

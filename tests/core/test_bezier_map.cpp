@@ -14,8 +14,8 @@
 #include <glm/geometric.hpp>
 #include <glm/matrix.hpp>
 
-#include "foldvr/bezier_map.h"
-#include "foldvr/navmesh.h"
+#include "foldvr/core/navmesh/navmesh.h"
+#include "foldvr/runtime/bezier_map.h"
 #include "mesh_builders.h"
 
 namespace foldvr {

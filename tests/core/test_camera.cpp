@@ -1,6 +1,6 @@
 #include <gtest/gtest.h>
 
-#include "foldvr/camera.h"
+#include "foldvr/core/scene/camera.h"
 
 using namespace foldvr;
 

@@ -2,7 +2,7 @@
 
 #include <cmath>
 
-#include "foldvr/distortion_metrics.h"
+#include "foldvr/core/metrics/distortion_metrics.h"
 #include "mesh_builders.h"
 
 using namespace foldvr;

@@ -4,11 +4,11 @@
 
 #include <filesystem>
 
-#include "foldvr/autosave.h"
-#include "foldvr/errors.h"
-#include "foldvr/navmesh.h"
-#include "foldvr/project.h"
-#include "foldvr/recent_projects.h"
+#include "foldvr/core/authoring/autosave.h"
+#include "foldvr/core/authoring/recent_projects.h"
+#include "foldvr/core/navmesh/navmesh.h"
+#include "foldvr/core/project/project.h"
+#include "foldvr/runtime/errors.h"
 #include "test_support.h"
 
 namespace foldvr {

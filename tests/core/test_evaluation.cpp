@@ -7,17 +7,17 @@
 
 #include <nlohmann/json.hpp>
 
-#include "foldvr/atlas.h"
-#include "foldvr/context.h"
-#include "foldvr/errors.h"
-#include "foldvr/evaluation.h"
-#include "foldvr/evaluation_methods.h"
-#include "foldvr/evaluation_report.h"
-#include "foldvr/feature_bake.h"
-#include "foldvr/mass_spring.h"
-#include "foldvr/navmesh.h"
-#include "foldvr/project.h"
-#include "foldvr/scene.h"
+#include "foldvr/core/evaluation/evaluation.h"
+#include "foldvr/core/evaluation/evaluation_methods.h"
+#include "foldvr/core/evaluation/evaluation_report.h"
+#include "foldvr/core/features/feature_bake.h"
+#include "foldvr/core/fold/mass_spring.h"
+#include "foldvr/core/navmesh/navmesh.h"
+#include "foldvr/core/project/context.h"
+#include "foldvr/core/project/project.h"
+#include "foldvr/core/scene/atlas.h"
+#include "foldvr/core/scene/scene.h"
+#include "foldvr/runtime/errors.h"
 #include "mesh_builders.h"
 #include "test_support.h"
 

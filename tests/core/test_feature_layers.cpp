@@ -10,7 +10,7 @@
 #include <glm/gtc/matrix_transform.hpp>
 #include <glm/matrix.hpp>
 
-#include "foldvr/feature_layers.h"
+#include "foldvr/core/features/feature_layers.h"
 
 using namespace foldvr;
 

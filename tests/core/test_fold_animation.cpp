@@ -1,8 +1,8 @@
 // The folding view's solver thread: stepping, running to the end and resetting match the solver run directly.
 #include <gtest/gtest.h>
 
-#include "foldvr/fold_animation.h"
-#include "foldvr/mass_spring.h"
+#include "foldvr/core/fold/fold_animation.h"
+#include "foldvr/core/fold/mass_spring.h"
 #include "mesh_builders.h"
 
 namespace foldvr {

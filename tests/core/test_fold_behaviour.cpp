@@ -7,8 +7,8 @@
 
 #include <glm/geometric.hpp>
 
-#include "foldvr/context.h"
-#include "foldvr/mass_spring.h"
+#include "foldvr/core/fold/mass_spring.h"
+#include "foldvr/core/project/context.h"
 #include "mesh_builders.h"
 
 using namespace foldvr;

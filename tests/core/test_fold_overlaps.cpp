@@ -3,8 +3,8 @@
 
 #include <cmath>
 
-#include "foldvr/fold_overlaps.h"
-#include "foldvr/navmesh.h"
+#include "foldvr/core/fold/fold_overlaps.h"
+#include "foldvr/core/navmesh/navmesh.h"
 #include "mesh_builders.h"
 
 namespace foldvr {

@@ -5,8 +5,8 @@
 #include <cmath>
 #include <utility>
 
-#include "foldvr/context.h"
-#include "foldvr/mass_spring.h"
+#include "foldvr/core/fold/mass_spring.h"
+#include "foldvr/core/project/context.h"
 #include "mesh_builders.h"
 
 namespace foldvr {

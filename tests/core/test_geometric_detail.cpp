@@ -2,7 +2,7 @@
 
 #include <glm/geometric.hpp>
 
-#include "foldvr/geometric_detail.h"
+#include "foldvr/core/features/geometric_detail.h"
 
 using namespace foldvr;
 

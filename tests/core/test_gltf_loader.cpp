@@ -6,9 +6,9 @@
 
 #include <glm/geometric.hpp>
 
-#include "foldvr/context.h"
-#include "foldvr/errors.h"
-#include "foldvr/gltf_loader.h"
+#include "foldvr/core/project/context.h"
+#include "foldvr/core/scene/gltf_loader.h"
+#include "foldvr/runtime/errors.h"
 #include "test_support.h"
 
 using namespace foldvr;

@@ -7,13 +7,13 @@
 
 #include <gtest/gtest.h>
 
-#include "foldvr/context.h"
-#include "foldvr/errors.h"
-#include "foldvr/feature_map_io.h"
-#include "foldvr/fold_stage.h"
-#include "foldvr/gltf_loader.h"
-#include "foldvr/image.h"
-#include "foldvr/navmesh.h"
+#include "foldvr/core/features/feature_map_io.h"
+#include "foldvr/core/fold/fold_stage.h"
+#include "foldvr/core/navmesh/navmesh.h"
+#include "foldvr/core/project/context.h"
+#include "foldvr/core/scene/gltf_loader.h"
+#include "foldvr/core/scene/image.h"
+#include "foldvr/runtime/errors.h"
 #include "test_support.h"
 
 using namespace foldvr;

@@ -6,11 +6,11 @@
 
 #include <glm/geometric.hpp>
 
-#include "foldvr/context.h"
-#include "foldvr/distortion_metrics.h"
-#include "foldvr/isometric_fold.h"
-#include "foldvr/navmesh.h"
-#include "foldvr/physical_space.h"
+#include "foldvr/core/fold/isometric_fold.h"
+#include "foldvr/core/metrics/distortion_metrics.h"
+#include "foldvr/core/navmesh/navmesh.h"
+#include "foldvr/core/project/context.h"
+#include "foldvr/core/project/physical_space.h"
 #include "mesh_builders.h"
 #include "test_support.h"
 

@@ -10,9 +10,9 @@
 #include <set>
 #include <utility>
 
-#include "foldvr/context.h"
-#include "foldvr/errors.h"
-#include "foldvr/mass_spring.h"
+#include "foldvr/core/fold/mass_spring.h"
+#include "foldvr/core/project/context.h"
+#include "foldvr/runtime/errors.h"
 #include "test_support.h"
 #include "mesh_builders.h"
 

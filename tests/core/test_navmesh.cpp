@@ -5,8 +5,8 @@
 #include <cmath>
 #include <string>
 
-#include "foldvr/errors.h"
-#include "foldvr/navmesh.h"
+#include "foldvr/core/navmesh/navmesh.h"
+#include "foldvr/runtime/errors.h"
 #include "test_support.h"
 
 namespace foldvr {

@@ -3,10 +3,10 @@
 
 #include <cmath>
 
-#include "foldvr/context.h"
-#include "foldvr/errors.h"
-#include "foldvr/navmesh.h"
-#include "foldvr/navmesh_autogen.h"
+#include "foldvr/core/navmesh/navmesh.h"
+#include "foldvr/core/navmesh/navmesh_autogen.h"
+#include "foldvr/core/project/context.h"
+#include "foldvr/runtime/errors.h"
 #include "scene_builders.h"
 
 namespace foldvr {

@@ -3,8 +3,8 @@
 
 #include <random>
 
-#include "foldvr/navmesh.h"
-#include "foldvr/navmesh_edit.h"
+#include "foldvr/core/navmesh/navmesh.h"
+#include "foldvr/core/navmesh/navmesh_edit.h"
 #include "test_support.h"
 
 namespace foldvr {

@@ -6,8 +6,8 @@
 
 #include <glm/geometric.hpp>
 
-#include "foldvr/navmesh.h"
-#include "foldvr/navmesh_edit.h"
+#include "foldvr/core/navmesh/navmesh.h"
+#include "foldvr/core/navmesh/navmesh_edit.h"
 #include "mesh_checks.h"
 
 namespace foldvr {

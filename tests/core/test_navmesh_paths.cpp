@@ -6,10 +6,10 @@
 
 #include <glm/geometric.hpp>
 
-#include "foldvr/context.h"
-#include "foldvr/errors.h"
-#include "foldvr/navmesh.h"
-#include "foldvr/navmesh_autogen.h"
+#include "foldvr/core/navmesh/navmesh.h"
+#include "foldvr/core/navmesh/navmesh_autogen.h"
+#include "foldvr/core/project/context.h"
+#include "foldvr/runtime/errors.h"
 #include "mesh_checks.h"
 #include "scene_builders.h"
 

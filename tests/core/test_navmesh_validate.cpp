@@ -8,8 +8,8 @@
 #include <set>
 #include <string>
 
-#include "foldvr/errors.h"
-#include "foldvr/navmesh.h"
+#include "foldvr/core/navmesh/navmesh.h"
+#include "foldvr/runtime/errors.h"
 #include "test_support.h"
 
 namespace foldvr {

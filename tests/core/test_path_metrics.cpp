@@ -1,6 +1,6 @@
 #include <gtest/gtest.h>
 
-#include "foldvr/path_metrics.h"
+#include "foldvr/core/metrics/path_metrics.h"
 
 using namespace foldvr;
 

@@ -4,11 +4,11 @@
 
 #include <nlohmann/json.hpp>
 
-#include "foldvr/atomic_file.h"
-#include "foldvr/context.h"
-#include "foldvr/derived_results.h"
-#include "foldvr/errors.h"
-#include "foldvr/project.h"
+#include "foldvr/core/project/atomic_file.h"
+#include "foldvr/core/project/context.h"
+#include "foldvr/core/project/derived_results.h"
+#include "foldvr/core/project/project.h"
+#include "foldvr/runtime/errors.h"
 #include "test_support.h"
 
 using namespace foldvr;

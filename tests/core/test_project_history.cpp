@@ -3,8 +3,8 @@
 
 #include <random>
 
-#include "foldvr/project.h"
-#include "foldvr/project_history.h"
+#include "foldvr/core/authoring/project_history.h"
+#include "foldvr/core/project/project.h"
 
 namespace foldvr {
 namespace {

@@ -20,16 +20,16 @@
 
 #include <glm/geometric.hpp>
 
-#include "foldvr/atlas.h"
-#include "foldvr/bezier_map.h"
-#include "foldvr/context.h"
-#include "foldvr/distortion_metrics.h"
-#include "foldvr/feature_bake.h"
-#include "foldvr/feature_map_io.h"
-#include "foldvr/gltf_loader.h"
-#include "foldvr/navmesh.h"
-#include "foldvr/redirection.h"
-#include "foldvr/scene.h"
+#include "foldvr/core/features/feature_bake.h"
+#include "foldvr/core/features/feature_map_io.h"
+#include "foldvr/core/metrics/distortion_metrics.h"
+#include "foldvr/core/navmesh/navmesh.h"
+#include "foldvr/core/project/context.h"
+#include "foldvr/core/redirection/redirection.h"
+#include "foldvr/core/scene/atlas.h"
+#include "foldvr/core/scene/gltf_loader.h"
+#include "foldvr/core/scene/scene.h"
+#include "foldvr/runtime/bezier_map.h"
 #include "test_support.h"
 #include "mesh_builders.h"
 

@@ -3,7 +3,7 @@
 
 #include <cmath>
 
-#include "foldvr/room_fit.h"
+#include "foldvr/core/project/room_fit.h"
 
 namespace foldvr {
 namespace {

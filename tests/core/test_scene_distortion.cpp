@@ -4,12 +4,12 @@
 
 #include <cmath>
 
-#include "foldvr/atlas.h"
-#include "foldvr/bezier_map.h"
-#include "foldvr/context.h"
-#include "foldvr/navmesh.h"
-#include "foldvr/scene.h"
-#include "foldvr/scene_distortion.h"
+#include "foldvr/core/metrics/scene_distortion.h"
+#include "foldvr/core/navmesh/navmesh.h"
+#include "foldvr/core/project/context.h"
+#include "foldvr/core/scene/atlas.h"
+#include "foldvr/core/scene/scene.h"
+#include "foldvr/runtime/bezier_map.h"
 #include "mesh_builders.h"
 
 namespace foldvr {

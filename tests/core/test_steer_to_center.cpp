@@ -6,9 +6,9 @@
 
 #include <glm/geometric.hpp>
 
-#include "foldvr/navmesh.h"
-#include "foldvr/steer_to_center.h"
-#include "foldvr/walkthrough.h"
+#include "foldvr/core/evaluation/steer_to_center.h"
+#include "foldvr/core/navmesh/navmesh.h"
+#include "foldvr/core/redirection/walkthrough.h"
 #include "mesh_builders.h"
 #include "test_support.h"
 

@@ -3,12 +3,12 @@
 // tests/runtime/test_package_format.cpp.
 #include <gtest/gtest.h>
 
-#include "foldvr/context.h"
-#include "foldvr/errors.h"
-#include "foldvr/feature_map_io.h"
-#include "foldvr/gltf_loader.h"
-#include "foldvr/navmesh.h"
-#include "foldvr/project.h"
+#include "foldvr/core/features/feature_map_io.h"
+#include "foldvr/core/navmesh/navmesh.h"
+#include "foldvr/core/project/context.h"
+#include "foldvr/core/project/project.h"
+#include "foldvr/core/scene/gltf_loader.h"
+#include "foldvr/runtime/errors.h"
 #include "test_support.h"
 
 using namespace foldvr;

@@ -4,15 +4,15 @@
 #include <cmath>
 #include <cstdio>
 
-#include "foldvr/atlas.h"
-#include "foldvr/bezier_map.h"
-#include "foldvr/context.h"
-#include "foldvr/feature_bake.h"
-#include "foldvr/navmesh.h"
-#include "foldvr/redirection.h"
-#include "foldvr/scene.h"
-#include "foldvr/view_distortion.h"
-#include "foldvr/walkthrough.h"
+#include "foldvr/core/features/feature_bake.h"
+#include "foldvr/core/metrics/view_distortion.h"
+#include "foldvr/core/navmesh/navmesh.h"
+#include "foldvr/core/project/context.h"
+#include "foldvr/core/redirection/redirection.h"
+#include "foldvr/core/redirection/walkthrough.h"
+#include "foldvr/core/scene/atlas.h"
+#include "foldvr/core/scene/scene.h"
+#include "foldvr/runtime/bezier_map.h"
 #include "mesh_builders.h"
 
 namespace foldvr {

@@ -4,7 +4,7 @@
 
 #include <cmath>
 
-#include "foldvr/visitor_metrics.h"
+#include "foldvr/core/metrics/visitor_metrics.h"
 
 namespace foldvr {
 namespace {

@@ -3,9 +3,9 @@
 
 #include <cmath>
 
-#include "foldvr/bezier_map.h"
-#include "foldvr/navmesh.h"
-#include "foldvr/walking_gain.h"
+#include "foldvr/core/metrics/walking_gain.h"
+#include "foldvr/core/navmesh/navmesh.h"
+#include "foldvr/runtime/bezier_map.h"
 #include "mesh_builders.h"
 
 namespace foldvr {

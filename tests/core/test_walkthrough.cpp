@@ -6,12 +6,12 @@
 #include <glm/geometric.hpp>
 #include <glm/trigonometric.hpp>
 
-#include "foldvr/bezier_map.h"
-#include "foldvr/context.h"
-#include "foldvr/mass_spring.h"
-#include "foldvr/navmesh.h"
-#include "foldvr/preview_walk.h"
-#include "foldvr/walkthrough.h"
+#include "foldvr/core/fold/mass_spring.h"
+#include "foldvr/core/navmesh/navmesh.h"
+#include "foldvr/core/project/context.h"
+#include "foldvr/core/redirection/preview_walk.h"
+#include "foldvr/core/redirection/walkthrough.h"
+#include "foldvr/runtime/bezier_map.h"
 #include "mesh_builders.h"
 
 using namespace foldvr;

@@ -6,7 +6,7 @@
 #include <fstream>
 #include <vector>
 
-#include "foldvr/workspace_layout.h"
+#include "foldvr/core/authoring/workspace_layout.h"
 #include "test_support.h"
 
 using namespace foldvr;

@@ -2,7 +2,7 @@
 // The Context the core loaders' fuzz targets pass: warnings are expected and dropped.
 #include <string>
 
-#include "foldvr/context.h"
+#include "foldvr/core/project/context.h"
 
 namespace foldvr::fuzz {
 

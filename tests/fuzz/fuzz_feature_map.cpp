@@ -2,8 +2,8 @@
 // its trailing checksum recomputed, so that mutations also reach the checks behind the checksum.
 #include <cstring>
 
-#include "foldvr/binary_io.h"
-#include "foldvr/feature_map_io.h"
+#include "foldvr/core/features/feature_map_io.h"
+#include "foldvr/runtime/binary_io.h"
 #include "fuzz_support.h"
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, size_t size) {

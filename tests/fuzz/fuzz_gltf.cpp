@@ -1,5 +1,5 @@
 // Fuzz target: a glTF or GLB scene from bytes (external files resolve nowhere).
-#include "foldvr/gltf_loader.h"
+#include "foldvr/core/scene/gltf_loader.h"
 #include "fuzz_context.h"
 #include "fuzz_support.h"
 

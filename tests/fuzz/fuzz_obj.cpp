@@ -1,5 +1,5 @@
 // Fuzz target: a navigation-mesh OBJ, then its validation and, when valid, the NavMesh and its plain QuadMesh.
-#include "foldvr/navmesh.h"
+#include "foldvr/core/navmesh/navmesh.h"
 #include "fuzz_support.h"
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, size_t size) {

@@ -4,9 +4,9 @@
 // reach the section decoders behind the checksums.
 #include <cstring>
 
-#include "foldvr/binary_io.h"
-#include "foldvr/loaded_package.h"
-#include "foldvr/tracker.h"
+#include "foldvr/runtime/binary_io.h"
+#include "foldvr/runtime/loaded_package.h"
+#include "foldvr/runtime/tracker.h"
 #include "fuzz_support.h"
 
 namespace {

@@ -1,5 +1,5 @@
 // Fuzz target: a project file (JSON), and writing it back.
-#include "foldvr/project.h"
+#include "foldvr/core/project/project.h"
 #include "fuzz_support.h"
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, size_t size) {

@@ -8,7 +8,7 @@
 #include <exception>
 #include <string>
 
-#include "foldvr/errors.h"
+#include "foldvr/runtime/errors.h"
 
 namespace foldvr::fuzz {
 

@@ -9,7 +9,7 @@ execute_process(COMMAND ${CMAKE_COMMAND} --install ${BUILD_DIR} --prefix ${prefi
 if(NOT rc EQUAL 0)
   message(FATAL_ERROR "cmake --install failed (${rc})")
 endif()
-foreach(f bin/foldvr include/foldvr_runtime.h include/foldvr/bezier_map.h lib/libfoldvr_runtime.a lib/libfoldvr_runtime.so
+foreach(f bin/foldvr include/foldvr_runtime.h include/foldvr/runtime/bezier_map.h lib/libfoldvr_runtime.a lib/libfoldvr_runtime.so
           lib/libfoldvr_runtime.so.0 lib/cmake/FoldVRRuntime/FoldVRRuntimeConfig.cmake lib/pkgconfig/foldvr-runtime.pc
           share/foldvr/examples/minimal_player.c share/foldvr/shaders/redirect_map.glsl)
   if(NOT EXISTS ${prefix}/${f})

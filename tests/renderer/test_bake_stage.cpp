@@ -2,11 +2,11 @@
 // headless context, and cancellable without touching the stored map.
 #include <gtest/gtest.h>
 
-#include "foldvr/background_job.h"
-#include "foldvr/derived_results.h"
-#include "foldvr/errors.h"
-#include "foldvr/project.h"
+#include "foldvr/core/authoring/background_job.h"
+#include "foldvr/core/project/derived_results.h"
+#include "foldvr/core/project/project.h"
 #include "foldvr/render/bake_stage.h"
+#include "foldvr/runtime/errors.h"
 #include "test_support.h"
 
 namespace foldvr {

@@ -3,15 +3,15 @@
 
 #include <algorithm>
 
-#include "foldvr/context.h"
-#include "foldvr/errors.h"
-#include "foldvr/feature_bake.h"
-#include "foldvr/feature_map_io.h"
-#include "foldvr/feature_terms.h"
-#include "foldvr/viewpoints.h"
-#include "foldvr/navmesh.h"
+#include "foldvr/core/features/feature_bake.h"
+#include "foldvr/core/features/feature_map_io.h"
+#include "foldvr/core/features/feature_terms.h"
+#include "foldvr/core/features/viewpoints.h"
+#include "foldvr/core/navmesh/navmesh.h"
+#include "foldvr/core/project/context.h"
 #include "foldvr/render/gl_context.h"
 #include "foldvr/render/scene_view_source.h"
+#include "foldvr/runtime/errors.h"
 #include "test_support.h"
 
 using namespace foldvr;

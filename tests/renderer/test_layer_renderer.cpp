@@ -3,8 +3,8 @@
 
 #include <epoxy/gl.h>
 
-#include "foldvr/atlas.h"
-#include "foldvr/context.h"
+#include "foldvr/core/project/context.h"
+#include "foldvr/core/scene/atlas.h"
 #include "foldvr/render/gl_context.h"
 #include "foldvr/render/layer_renderer.h"
 #include "scene_builders.h"

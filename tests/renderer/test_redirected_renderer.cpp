@@ -11,14 +11,14 @@
 
 #include <glm/glm.hpp>
 
-#include "foldvr/atlas.h"
-#include "foldvr/bezier_map.h"
-#include "foldvr/context.h"
-#include "foldvr/feature_bake.h"
-#include "foldvr/navmesh.h"
+#include "foldvr/core/features/feature_bake.h"
+#include "foldvr/core/navmesh/navmesh.h"
+#include "foldvr/core/project/context.h"
+#include "foldvr/core/scene/atlas.h"
 #include "foldvr/render/gl_context.h"
 #include "foldvr/render/redirected_renderer.h"
 #include "foldvr/render/scene_renderer.h"
+#include "foldvr/runtime/bezier_map.h"
 #include "mesh_builders.h"
 #include "scene_builders.h"
 

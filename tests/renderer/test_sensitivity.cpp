@@ -6,17 +6,17 @@
 #include <cmath>
 #include <cstdio>
 
-#include "foldvr/atlas.h"
-#include "foldvr/camera.h"
-#include "foldvr/context.h"
-#include "foldvr/errors.h"
-#include "foldvr/gltf_loader.h"
-#include "foldvr/navmesh.h"
+#include "foldvr/core/fold/sensitivity.h"
+#include "foldvr/core/navmesh/navmesh.h"
+#include "foldvr/core/project/context.h"
+#include "foldvr/core/scene/atlas.h"
+#include "foldvr/core/scene/camera.h"
+#include "foldvr/core/scene/gltf_loader.h"
 #include "foldvr/render/gl_context.h"
 #include "foldvr/render/layer_renderer.h"
 #include "foldvr/render/scene_gpu.h"
 #include "foldvr/render/scene_renderer.h"
-#include "foldvr/sensitivity.h"
+#include "foldvr/runtime/errors.h"
 #include "test_support.h"
 
 using namespace foldvr;

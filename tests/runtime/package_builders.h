@@ -7,7 +7,7 @@
 
 #include <glm/geometric.hpp>
 
-#include "foldvr/package.h"
+#include "foldvr/runtime/package.h"
 
 namespace foldvr::test {
 

@@ -7,7 +7,7 @@
 
 #include <gtest/gtest.h>
 
-#include "foldvr/package.h"
+#include "foldvr/runtime/package.h"
 #include "foldvr_runtime.h"
 #include "runtime/package_builders.h"
 #include "test_support.h"

@@ -6,9 +6,9 @@
 
 #include <gtest/gtest.h>
 
-#include "foldvr/binary_io.h"
-#include "foldvr/errors.h"
-#include "foldvr/package.h"
+#include "foldvr/runtime/binary_io.h"
+#include "foldvr/runtime/errors.h"
+#include "foldvr/runtime/package.h"
 #include "runtime/package_builders.h"
 
 namespace foldvr {

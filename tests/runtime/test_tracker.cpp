@@ -6,9 +6,9 @@
 
 #include <glm/geometric.hpp>
 
-#include "foldvr/bezier_map.h"
-#include "foldvr/geodesic_quads.h"
-#include "foldvr/tracker.h"
+#include "foldvr/runtime/bezier_map.h"
+#include "foldvr/runtime/geodesic_quads.h"
+#include "foldvr/runtime/tracker.h"
 #include "package_builders.h"
 
 namespace foldvr {

@@ -10,12 +10,12 @@
 
 #include "cli/commands.h"
 #include "cli/redirection_session.h"
-#include "foldvr/context.h"
-#include "foldvr/errors.h"
-#include "foldvr/project.h"
-#include "foldvr/redirection.h"
-#include "foldvr/redirection_inputs.h"
-#include "foldvr/walkthrough.h"
+#include "foldvr/core/project/context.h"
+#include "foldvr/core/project/project.h"
+#include "foldvr/core/redirection/redirection.h"
+#include "foldvr/core/redirection/redirection_inputs.h"
+#include "foldvr/core/redirection/walkthrough.h"
+#include "foldvr/runtime/errors.h"
 
 namespace foldvr::cli {
 namespace {

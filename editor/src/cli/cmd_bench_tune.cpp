@@ -9,10 +9,10 @@
 #include <vector>
 
 #include "cli/commands.h"
-#include "foldvr/context.h"
-#include "foldvr/fold_stage.h"
-#include "foldvr/project.h"
-#include "foldvr/tune_session.h"
+#include "foldvr/core/authoring/tune_session.h"
+#include "foldvr/core/fold/fold_stage.h"
+#include "foldvr/core/project/context.h"
+#include "foldvr/core/project/project.h"
 
 namespace foldvr::cli {
 namespace {

@@ -8,11 +8,11 @@
 #include <cstdio>
 
 #include "cli/commands.h"
-#include "foldvr/camera.h"
-#include "foldvr/context.h"
-#include "foldvr/gltf_loader.h"
-#include "foldvr/navmesh.h"
-#include "foldvr/project.h"
+#include "foldvr/core/navmesh/navmesh.h"
+#include "foldvr/core/project/context.h"
+#include "foldvr/core/project/project.h"
+#include "foldvr/core/scene/camera.h"
+#include "foldvr/core/scene/gltf_loader.h"
 #include "foldvr/render/gl_context.h"
 #include "foldvr/render/scene_renderer.h"
 

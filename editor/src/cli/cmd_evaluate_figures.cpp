@@ -8,19 +8,19 @@
 
 #include "cli/redirection_session.h"
 #include "cli/walkthrough_frames.h"
-#include "foldvr/bezier_map.h"
-#include "foldvr/camera.h"
-#include "foldvr/context.h"
-#include "foldvr/errors.h"
-#include "foldvr/geodesic_quads.h"
-#include "foldvr/plan_canvas.h"
-#include "foldvr/redirection.h"
+#include "foldvr/core/project/context.h"
+#include "foldvr/core/redirection/redirection.h"
+#include "foldvr/core/redirection/walkthrough.h"
+#include "foldvr/core/scene/camera.h"
+#include "foldvr/core/scene/plan_canvas.h"
+#include "foldvr/core/scene/view_defaults.h"
 #include "foldvr/render/layer_renderer.h"
 #include "foldvr/render/redirected_renderer.h"
 #include "foldvr/render/scene_gpu.h"
 #include "foldvr/render/scene_renderer.h"
-#include "foldvr/view_defaults.h"
-#include "foldvr/walkthrough.h"
+#include "foldvr/runtime/bezier_map.h"
+#include "foldvr/runtime/errors.h"
+#include "foldvr/runtime/geodesic_quads.h"
 
 namespace foldvr::cli {
 namespace {

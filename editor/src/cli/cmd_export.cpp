@@ -8,11 +8,11 @@
 #include "cli/progress_bar.h"
 #include "cli/redirection_session.h"
 #include "cli/stage_runs.h"
-#include "foldvr/evaluation.h"
-#include "foldvr/walkthrough.h"
-#include "foldvr/derived_results.h"
-#include "foldvr/package_export.h"
-#include "foldvr/project.h"
+#include "foldvr/core/evaluation/evaluation.h"
+#include "foldvr/core/project/derived_results.h"
+#include "foldvr/core/project/project.h"
+#include "foldvr/core/redirection/package_export.h"
+#include "foldvr/core/redirection/walkthrough.h"
 
 namespace foldvr::cli {
 namespace {

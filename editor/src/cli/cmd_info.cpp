@@ -6,14 +6,14 @@
 #include "cli/arguments.h"
 #include "cli/commands.h"
 #include "cli/report_format.h"
-#include "foldvr/context.h"
-#include "foldvr/derived_results.h"
-#include "foldvr/errors.h"
-#include "foldvr/gltf_loader.h"
-#include "foldvr/navmesh.h"
-#include "foldvr/project.h"
-#include "foldvr/room_fit.h"
-#include "foldvr/fold_stage.h"
+#include "foldvr/core/fold/fold_stage.h"
+#include "foldvr/core/navmesh/navmesh.h"
+#include "foldvr/core/project/context.h"
+#include "foldvr/core/project/derived_results.h"
+#include "foldvr/core/project/project.h"
+#include "foldvr/core/project/room_fit.h"
+#include "foldvr/core/scene/gltf_loader.h"
+#include "foldvr/runtime/errors.h"
 
 namespace foldvr::cli {
 namespace {

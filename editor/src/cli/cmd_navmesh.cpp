@@ -4,11 +4,11 @@
 #include "cli/arguments.h"
 #include "cli/commands.h"
 #include "cli/progress_bar.h"
-#include "foldvr/context.h"
-#include "foldvr/errors.h"
-#include "foldvr/gltf_loader.h"
-#include "foldvr/navmesh.h"
-#include "foldvr/navmesh_autogen.h"
+#include "foldvr/core/navmesh/navmesh.h"
+#include "foldvr/core/navmesh/navmesh_autogen.h"
+#include "foldvr/core/project/context.h"
+#include "foldvr/core/scene/gltf_loader.h"
+#include "foldvr/runtime/errors.h"
 
 namespace foldvr::cli {
 namespace {

@@ -3,7 +3,7 @@
 
 #include "cli/arguments.h"
 #include "cli/redirection_session.h"
-#include "foldvr/walkthrough.h"
+#include "foldvr/core/redirection/walkthrough.h"
 
 namespace foldvr::cli {
 

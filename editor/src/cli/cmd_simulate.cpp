@@ -7,13 +7,13 @@
 
 #include "cli/arguments.h"
 #include "cli/commands.h"
-#include "foldvr/atomic_file.h"
-#include "foldvr/errors.h"
-#include "foldvr/image.h"
-#include "foldvr/navmesh.h"
-#include "foldvr/project.h"
-#include "foldvr/steer_to_center.h"
-#include "foldvr/walkthrough.h"
+#include "foldvr/core/evaluation/steer_to_center.h"
+#include "foldvr/core/navmesh/navmesh.h"
+#include "foldvr/core/project/atomic_file.h"
+#include "foldvr/core/project/project.h"
+#include "foldvr/core/redirection/walkthrough.h"
+#include "foldvr/core/scene/image.h"
+#include "foldvr/runtime/errors.h"
 
 namespace foldvr::cli {
 namespace {

@@ -7,7 +7,7 @@
 #include "cli/commands.h"
 #include "cli/redirection_session.h"
 #include "cli/walkthrough_frames.h"
-#include "foldvr/errors.h"
+#include "foldvr/runtime/errors.h"
 
 namespace foldvr::cli {
 namespace {

@@ -1,20 +1,20 @@
 // A baked layer drawn and colourised from a view (layer_image.h).
 #include "cli/layer_image.h"
 
-#include "foldvr/baked_map.h"
+#include "foldvr/core/project/baked_map.h"
 
 #include <algorithm>
 #include <filesystem>
 #include <vector>
 
-#include "foldvr/atlas.h"
-#include "foldvr/baked_map.h"
-#include "foldvr/derived_results.h"
-#include "foldvr/errors.h"
-#include "foldvr/feature_map_io.h"
-#include "foldvr/project.h"
+#include "foldvr/core/features/feature_map_io.h"
+#include "foldvr/core/project/baked_map.h"
+#include "foldvr/core/project/derived_results.h"
+#include "foldvr/core/project/project.h"
+#include "foldvr/core/scene/atlas.h"
+#include "foldvr/core/scene/scene.h"
 #include "foldvr/render/layer_renderer.h"
-#include "foldvr/scene.h"
+#include "foldvr/runtime/errors.h"
 
 namespace foldvr::cli {
 namespace {

@@ -6,8 +6,8 @@
 #include <string>
 #include <utility>
 
-#include "foldvr/camera.h"
-#include "foldvr/image.h"
+#include "foldvr/core/scene/camera.h"
+#include "foldvr/core/scene/image.h"
 
 namespace foldvr {
 class Context;

@@ -4,7 +4,7 @@
 #include <memory>
 #include <string>
 
-#include "foldvr/context.h"
+#include "foldvr/core/project/context.h"
 
 namespace foldvr::cli {
 

@@ -3,14 +3,14 @@
 #include <algorithm>
 #include <chrono>
 
-#include "foldvr/derived_results.h"
-#include "foldvr/errors.h"
-#include "foldvr/feature_map_io.h"
-#include "foldvr/gltf_loader.h"
-#include "foldvr/package.h"
-#include "foldvr/plan_canvas.h"
-#include "foldvr/redirection_inputs.h"
-#include "foldvr/tracker.h"
+#include "foldvr/core/features/feature_map_io.h"
+#include "foldvr/core/project/derived_results.h"
+#include "foldvr/core/redirection/redirection_inputs.h"
+#include "foldvr/core/scene/gltf_loader.h"
+#include "foldvr/core/scene/plan_canvas.h"
+#include "foldvr/runtime/errors.h"
+#include "foldvr/runtime/package.h"
+#include "foldvr/runtime/tracker.h"
 
 namespace foldvr::cli {
 

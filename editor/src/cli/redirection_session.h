@@ -6,21 +6,21 @@
 #include <memory>
 #include <string>
 
-#include "foldvr/atlas.h"
-#include "foldvr/bezier_map.h"
-#include "foldvr/context.h"
-#include "foldvr/fold_stage.h"
-#include "foldvr/navmesh.h"
-#include "foldvr/parameters.h"
-#include "foldvr/project.h"
-#include "foldvr/redirection_inputs.h"
-#include "foldvr/redirection.h"
+#include "foldvr/core/fold/fold_stage.h"
+#include "foldvr/core/metrics/visitor_metrics.h"
+#include "foldvr/core/navmesh/navmesh.h"
+#include "foldvr/core/project/context.h"
+#include "foldvr/core/project/parameters.h"
+#include "foldvr/core/project/project.h"
+#include "foldvr/core/redirection/redirection.h"
+#include "foldvr/core/redirection/redirection_inputs.h"
+#include "foldvr/core/redirection/walkthrough.h"
+#include "foldvr/core/scene/atlas.h"
+#include "foldvr/core/scene/scene.h"
 #include "foldvr/render/gl_context.h"
 #include "foldvr/render/redirected_renderer.h"
 #include "foldvr/render/scene_renderer.h"
-#include "foldvr/scene.h"
-#include "foldvr/visitor_metrics.h"
-#include "foldvr/walkthrough.h"
+#include "foldvr/runtime/bezier_map.h"
 
 namespace foldvr::cli {
 

@@ -2,8 +2,8 @@
 
 #include <cstdio>
 
-#include "foldvr/navmesh.h"
-#include "foldvr/scene.h"
+#include "foldvr/core/navmesh/navmesh.h"
+#include "foldvr/core/scene/scene.h"
 
 namespace foldvr::cli {
 namespace {

@@ -3,10 +3,10 @@
 
 #include <cstdio>
 
-#include "foldvr/derived_results.h"
-#include "foldvr/errors.h"
-#include "foldvr/fold_stage.h"
+#include "foldvr/core/fold/fold_stage.h"
+#include "foldvr/core/project/derived_results.h"
 #include "foldvr/render/bake_stage.h"
+#include "foldvr/runtime/errors.h"
 
 namespace foldvr::cli {
 

@@ -3,7 +3,7 @@
 // another command's argv): `evaluate` bakes, `export --update` bakes and folds, as `foldvr bake` and `foldvr fold`
 // do, with their progress bars and Ctrl-C through `context`.
 #include "cli/progress_bar.h"
-#include "foldvr/project.h"
+#include "foldvr/core/project/project.h"
 
 namespace foldvr::cli {
 

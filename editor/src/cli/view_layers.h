@@ -6,8 +6,8 @@
 #include <string>
 #include <vector>
 
-#include "foldvr/feature_bake.h"
-#include "foldvr/image.h"
+#include "foldvr/core/features/feature_bake.h"
+#include "foldvr/core/scene/image.h"
 
 namespace foldvr::cli {
 

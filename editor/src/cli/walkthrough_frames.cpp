@@ -7,10 +7,10 @@
 
 #include "cli/arguments.h"
 #include "cli/progress_bar.h"
-#include "foldvr/atomic_file.h"
-#include "foldvr/errors.h"
-#include "foldvr/walking_gain.h"
-#include "foldvr/walkthrough.h"
+#include "foldvr/core/metrics/walking_gain.h"
+#include "foldvr/core/project/atomic_file.h"
+#include "foldvr/core/redirection/walkthrough.h"
+#include "foldvr/runtime/errors.h"
 
 namespace foldvr::cli {
 

@@ -3,11 +3,11 @@
 
 #include <filesystem>
 
-#include "foldvr/autosave.h"
-#include "foldvr/errors.h"
-#include "foldvr/gltf_loader.h"
-#include "foldvr/navmesh.h"
-#include "foldvr/view_defaults.h"
+#include "foldvr/core/authoring/autosave.h"
+#include "foldvr/core/navmesh/navmesh.h"
+#include "foldvr/core/scene/gltf_loader.h"
+#include "foldvr/core/scene/view_defaults.h"
+#include "foldvr/runtime/errors.h"
 
 namespace foldvr::gui {
 

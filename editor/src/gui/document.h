@@ -7,15 +7,15 @@
 #include <string>
 #include <vector>
 
-#include "foldvr/autosave.h"
-#include "foldvr/camera.h"
-#include "foldvr/context.h"
-#include "foldvr/navmesh_edit.h"
-#include "foldvr/project.h"
-#include "foldvr/project_history.h"
+#include "foldvr/core/authoring/autosave.h"
+#include "foldvr/core/authoring/project_history.h"
+#include "foldvr/core/authoring/tune_loop.h"
+#include "foldvr/core/navmesh/navmesh_edit.h"
+#include "foldvr/core/project/context.h"
+#include "foldvr/core/project/project.h"
+#include "foldvr/core/scene/camera.h"
+#include "foldvr/core/scene/scene.h"
 #include "foldvr/render/scene_renderer.h"
-#include "foldvr/scene.h"
-#include "foldvr/tune_loop.h"
 #include "gui/edit_journal.h"
 
 namespace foldvr::gui {

@@ -5,7 +5,7 @@
 #include <memory>
 #include <string>
 
-#include "foldvr/autosave.h"
+#include "foldvr/core/authoring/autosave.h"
 
 namespace foldvr::gui {
 

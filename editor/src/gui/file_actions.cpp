@@ -8,7 +8,7 @@
 #include <cstring>
 #include <filesystem>
 
-#include "foldvr/errors.h"
+#include "foldvr/runtime/errors.h"
 #include "gui/shortcuts.h"
 
 namespace foldvr::gui {

@@ -8,9 +8,9 @@
 #include <optional>
 #include <string>
 
-#include "foldvr/autosave.h"
-#include "foldvr/physical_space.h"
-#include "foldvr/recent_projects.h"
+#include "foldvr/core/authoring/autosave.h"
+#include "foldvr/core/authoring/recent_projects.h"
+#include "foldvr/core/project/physical_space.h"
 #include "gui/document.h"
 #include "gui/path_dialog.h"
 

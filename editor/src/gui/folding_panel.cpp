@@ -9,10 +9,10 @@
 #include <glm/common.hpp>
 #include <imgui.h>
 
-#include "foldvr/derived_results.h"
-#include "foldvr/errors.h"
-#include "foldvr/fold_stage.h"
-#include "foldvr/plan_canvas.h"
+#include "foldvr/core/fold/fold_stage.h"
+#include "foldvr/core/project/derived_results.h"
+#include "foldvr/core/scene/plan_canvas.h"
+#include "foldvr/runtime/errors.h"
 
 namespace foldvr::gui {
 namespace {

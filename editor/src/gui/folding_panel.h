@@ -10,10 +10,10 @@
 #include <string>
 #include <vector>
 
-#include "foldvr/fold_animation.h"
+#include "foldvr/core/fold/fold_animation.h"
 #include "gui/canvas_cache.h"
-#include "foldvr/navmesh.h"
-#include "foldvr/project.h"
+#include "foldvr/core/navmesh/navmesh.h"
+#include "foldvr/core/project/project.h"
 
 namespace foldvr::gui {
 

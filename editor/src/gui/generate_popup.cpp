@@ -5,8 +5,8 @@
 
 #include <imgui.h>
 
-#include "foldvr/context.h"
-#include "foldvr/errors.h"
+#include "foldvr/core/project/context.h"
+#include "foldvr/runtime/errors.h"
 
 namespace foldvr::gui {
 

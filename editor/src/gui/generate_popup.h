@@ -5,9 +5,9 @@
 #include <functional>
 #include <string>
 
-#include "foldvr/navmesh_autogen.h"
-#include "foldvr/navmesh_edit.h"
-#include "foldvr/scene.h"
+#include "foldvr/core/navmesh/navmesh_autogen.h"
+#include "foldvr/core/navmesh/navmesh_edit.h"
+#include "foldvr/core/scene/scene.h"
 
 namespace foldvr::gui {
 

@@ -3,7 +3,7 @@
 // a new size makes a new texture). For the preview frames, the per-view layers and the layer overlays.
 #include <imgui.h>
 
-#include "foldvr/image.h"
+#include "foldvr/core/scene/image.h"
 #include "foldvr/render/gl_handles.h"
 
 namespace foldvr::gui {

@@ -5,8 +5,8 @@
 #include <imgui.h>
 
 #include "cli/layer_image.h"
-#include "foldvr/context.h"
-#include "foldvr/errors.h"
+#include "foldvr/core/project/context.h"
+#include "foldvr/runtime/errors.h"
 #include "gui/top_view_panel.h"
 
 namespace foldvr::gui {

@@ -7,9 +7,9 @@
 #include <memory>
 #include <string>
 
-#include "foldvr/camera.h"
-#include "foldvr/project.h"
-#include "foldvr/scene.h"
+#include "foldvr/core/project/project.h"
+#include "foldvr/core/scene/camera.h"
+#include "foldvr/core/scene/scene.h"
 #include "gui/image_texture.h"
 
 namespace foldvr::cli {

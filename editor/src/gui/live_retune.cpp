@@ -3,7 +3,7 @@
 
 #include <imgui.h>
 
-#include "foldvr/tune_loop.h"
+#include "foldvr/core/authoring/tune_loop.h"
 
 namespace foldvr::gui {
 

@@ -8,7 +8,7 @@
 #include <type_traits>
 #include <vector>
 
-#include "foldvr/parameter_fields.h"
+#include "foldvr/core/project/parameter_fields.h"
 
 namespace foldvr::gui {
 namespace {

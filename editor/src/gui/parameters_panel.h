@@ -1,7 +1,7 @@
 #pragma once
 // Every parameter of the project (parameter_fields.h), grouped by stage, each with its limits, unit, help and
 // default as a tooltip and a reset button. Values are clamped to their limits as they are typed.
-#include "foldvr/project.h"
+#include "foldvr/core/project/project.h"
 
 namespace foldvr::gui {
 

@@ -3,8 +3,8 @@
 
 #include <algorithm>
 
-#include "foldvr/navmesh_autogen.h"
-#include "foldvr/scene.h"
+#include "foldvr/core/navmesh/navmesh_autogen.h"
+#include "foldvr/core/scene/scene.h"
 
 namespace foldvr::gui {
 

@@ -9,7 +9,7 @@
 #include <glm/vec2.hpp>
 #include <imgui.h>
 
-#include "foldvr/navmesh_edit.h"
+#include "foldvr/core/navmesh/navmesh_edit.h"
 
 namespace foldvr {
 struct Scene;

@@ -12,7 +12,7 @@
 
 #include "cli/redirection_session.h"
 #include "cli/walkthrough_frames.h"
-#include "foldvr/errors.h"
+#include "foldvr/runtime/errors.h"
 
 namespace foldvr::gui {
 namespace {

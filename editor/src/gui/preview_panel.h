@@ -12,12 +12,12 @@
 #include <string>
 #include <vector>
 
-#include "foldvr/background_job.h"
-#include "foldvr/context.h"
-#include "foldvr/preview_walk.h"
-#include "foldvr/project.h"
-#include "foldvr/visitor_metrics.h"
-#include "foldvr/walkthrough.h"
+#include "foldvr/core/authoring/background_job.h"
+#include "foldvr/core/metrics/visitor_metrics.h"
+#include "foldvr/core/project/context.h"
+#include "foldvr/core/project/project.h"
+#include "foldvr/core/redirection/preview_walk.h"
+#include "foldvr/core/redirection/walkthrough.h"
 #include "gui/image_texture.h"
 
 namespace foldvr::cli {

@@ -6,7 +6,7 @@
 // view. Instead of the textured scene the viewport may show a baked layer (LayersPanel).
 #include <memory>
 
-#include "foldvr/camera.h"
+#include "foldvr/core/scene/camera.h"
 #include "foldvr/render/scene_renderer.h"
 
 namespace foldvr::gui {

@@ -5,7 +5,7 @@
 
 #include <imgui.h>
 
-#include "foldvr/fold_stage.h"
+#include "foldvr/core/fold/fold_stage.h"
 #include "foldvr/render/bake_stage.h"
 
 namespace foldvr::gui {

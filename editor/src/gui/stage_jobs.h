@@ -6,8 +6,8 @@
 #include <memory>
 #include <string>
 
-#include "foldvr/background_job.h"
-#include "foldvr/project.h"
+#include "foldvr/core/authoring/background_job.h"
+#include "foldvr/core/project/project.h"
 
 namespace foldvr::gui {
 

@@ -10,8 +10,8 @@
 #include <glm/vec2.hpp>
 #include <imgui.h>
 
-#include "foldvr/navmesh_edit.h"
-#include "foldvr/physical_space.h"
+#include "foldvr/core/navmesh/navmesh_edit.h"
+#include "foldvr/core/project/physical_space.h"
 #include "gui/canvas_cache.h"
 #include "gui/path_tool.h"
 

@@ -6,8 +6,8 @@
 #include <algorithm>
 
 #include "cli/view_layers.h"
-#include "foldvr/errors.h"
 #include "foldvr/render/scene_view_source.h"
+#include "foldvr/runtime/errors.h"
 
 namespace foldvr::gui {
 

@@ -8,11 +8,11 @@
 #include <string>
 #include <vector>
 
-#include "foldvr/background_job.h"
-#include "foldvr/context.h"
-#include "foldvr/feature_bake.h"
-#include "foldvr/navmesh.h"
-#include "foldvr/project.h"
+#include "foldvr/core/authoring/background_job.h"
+#include "foldvr/core/features/feature_bake.h"
+#include "foldvr/core/navmesh/navmesh.h"
+#include "foldvr/core/project/context.h"
+#include "foldvr/core/project/project.h"
 #include "foldvr/render/scene_renderer.h"
 #include "gui/image_texture.h"
 

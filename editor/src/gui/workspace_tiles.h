@@ -1,7 +1,7 @@
 #pragma once
 // The tiled workspace on screen (core workspace_layout.h has the geometry and its storage): each window placed on
 // its tile every frame, the splitter handles in the gaps, and the dock's tabs. docs/editor.md "Workspace".
-#include "foldvr/workspace_layout.h"
+#include "foldvr/core/authoring/workspace_layout.h"
 
 namespace foldvr::gui {
 

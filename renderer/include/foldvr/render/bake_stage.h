@@ -8,9 +8,9 @@
 // and a mesh edit that only added viewpoints bakes those. `force` bakes every viewpoint.
 #include <string>
 
-#include "foldvr/context.h"
-#include "foldvr/feature_bake.h"
-#include "foldvr/project.h"
+#include "foldvr/core/features/feature_bake.h"
+#include "foldvr/core/project/context.h"
+#include "foldvr/core/project/project.h"
 
 namespace foldvr {
 

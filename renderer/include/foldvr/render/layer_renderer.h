@@ -6,12 +6,12 @@
 #include <cstdint>
 #include <vector>
 
-#include "foldvr/atlas.h"
-#include "foldvr/camera.h"
-#include "foldvr/image.h"
+#include "foldvr/core/scene/atlas.h"
+#include "foldvr/core/scene/camera.h"
+#include "foldvr/core/scene/image.h"
+#include "foldvr/core/scene/scene.h"
 #include "foldvr/render/gl_handles.h"
 #include "foldvr/render/shader_program.h"
-#include "foldvr/scene.h"
 
 namespace foldvr {
 

@@ -9,14 +9,14 @@
 
 #include <glm/vec3.hpp>
 
-#include "foldvr/camera.h"
-#include "foldvr/geodesic_quads.h"
-#include "foldvr/parameters.h"
-#include "foldvr/redirection.h"
+#include "foldvr/core/project/parameters.h"
+#include "foldvr/core/redirection/redirection.h"
+#include "foldvr/core/scene/camera.h"
 #include "foldvr/render/gl_handles.h"
 #include "foldvr/render/scene_gpu.h"
 #include "foldvr/render/scene_renderer.h"
 #include "foldvr/render/shader_program.h"
+#include "foldvr/runtime/geodesic_quads.h"
 
 namespace foldvr {
 

@@ -3,8 +3,8 @@
 #include <array>
 #include <vector>
 
+#include "foldvr/core/scene/scene.h"
 #include "foldvr/render/gl_handles.h"
-#include "foldvr/scene.h"
 
 namespace foldvr {
 

@@ -4,12 +4,12 @@
 #include <array>
 #include <memory>
 
-#include "foldvr/camera.h"
-#include "foldvr/image.h"
+#include "foldvr/core/scene/camera.h"
+#include "foldvr/core/scene/image.h"
+#include "foldvr/core/scene/view_source.h"
 #include "foldvr/render/gl_handles.h"
 #include "foldvr/render/scene_gpu.h"
 #include "foldvr/render/shader_program.h"
-#include "foldvr/view_source.h"
 
 namespace foldvr {
 

@@ -2,8 +2,8 @@
 // ViewSource over OpenGL: renders a SceneGpu, reusing one offscreen target while the size stays the same.
 #include <memory>
 
+#include "foldvr/core/scene/view_source.h"
 #include "foldvr/render/scene_renderer.h"
-#include "foldvr/view_source.h"
 
 namespace foldvr {
 

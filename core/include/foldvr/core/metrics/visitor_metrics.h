@@ -1,0 +1,58 @@
+#pragma once
+// What the visitor sees (docs/method.md "What the visitor sees"): per walkthrough frame, from the face-id buffers of
+// three renders at one pose,
+//   conventional  the whole scene from the virtual camera (depth only is read);
+//   drawn         the faces the redirected frame draws (those within the draw radius along M), unmapped, from the
+//                 virtual camera, with the fog: the conventional frame as the draw radius and fog leave it;
+//   redirected    the mapped faces from the physical camera, with the fog;
+// the fractions of the frame's pixels that are
+//   holes    the conventional frame shows a face that is drawn, and the redirected frame shows nothing or fog
+//            there while the drawn frame has not faded it to fog;
+//   ghosts   the redirected frame shows a face visible nowhere in the conventional frame (another fold, geometry
+//            mapped in from elsewhere), not faded to fog;
+//   cut-off  the conventional frame shows a face the draw radius culls (by design: the fog hides it);
+//   faded    the conventional frame shows a drawn face that the fog has faded all the way in both the drawn and
+//            the redirected frame (within R, but the visitor sees fog there: what the fog costs);
+// and the grey-level SSIM of the redirected frame against `drawn` (both composited over the fog colour).
+#include <cstdint>
+#include <string>
+#include <vector>
+
+#include "foldvr/core/scene/view_source.h"
+
+namespace foldvr {
+
+struct VisitorFrameScore {
+    double holes = 0.0, ghosts = 0.0, cutOff = 0.0, faded = 0.0;  // fractions of the frame's pixels
+    double ssim = 1.0;
+};
+
+// `sourceTriangle`: RedirectedScene::sourceTriangle (face ids are 1 + an index into it), so that the two copies of
+// a face drawn on both sides of a thin wall count as one face. `fogGrey`: the fog colour empty pixels take.
+VisitorFrameScore scoreVisitorFrame(const RenderedView& conventional, const RenderedView& drawn, const RenderedView& redirected,
+                                    const std::vector<std::uint32_t>& sourceTriangle, double fogGrey);
+
+// Per-pixel marks of one frame for figures: 0 nothing, 1 hole, 2 ghost, 3 cut-off, 4 faded (row 0 at the top).
+std::vector<std::uint8_t> visitorPixelMarks(const RenderedView& conventional, const RenderedView& drawn, const RenderedView& redirected,
+                                            const std::vector<std::uint32_t>& sourceTriangle, double fogGrey);
+
+// Grey-level SSIM (OpenCV quality, Wang et al. 2004) of two frames of equal size, both composited over `fogGrey`.
+double frameSsim(const ImageRGBA8& a, const ImageRGBA8& b, double fogGrey);
+
+// Median, 90th percentile and maximum over a walk (for SSIM: median, 10th percentile and minimum, the worse tail).
+struct VisitorStatistic {
+    double median = 0.0, p90 = 0.0, worst = 0.0;
+};
+struct VisitorSummary {
+    size_t frames = 0;
+    VisitorStatistic holes, ghosts, cutOff, faded, ssim;
+    // SSIM of two conventional frames 5 cm apart (what a tiny head motion alone costs), median over the walk.
+    double ssimHeadMotionMedian = 1.0;
+};
+VisitorSummary summariseVisitorFrames(const std::vector<VisitorFrameScore>& frames, const std::vector<double>& headMotionSsim);
+
+// The goal a package's walk is held to (docs/method.md): holes median 0, 90th percentile under 1 %, worst frame
+// under 5 %; ghosts under 1 % in every frame. Empty when met, else one line per figure missed.
+std::vector<std::string> visitorGoalMisses(const VisitorSummary& summary);
+
+}  // namespace foldvr

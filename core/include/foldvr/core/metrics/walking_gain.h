@@ -1,0 +1,32 @@
+#pragma once
+// The translation gain a visitor feels on a walk (docs/pipeline.md "Metrics"; docs/method.md "Walking gain and R*"):
+// a route through M cut into metres of virtual walking, each metre's gain its virtual length over the length of its
+// image under the folding's map. Reported on the middle walk (along the middle of M, where visitors keep to) and on
+// the covering walk (every quad, edges included: a strip of width w turned at radius r has gains 1 +- w / 2r there).
+#include <vector>
+
+#include <glm/vec2.hpp>
+
+#include "foldvr/core/project/parameters.h"
+
+namespace foldvr {
+
+class BezierMap;
+class NavMesh;
+
+struct WalkGain {
+    double virtualLength = 0.0, physicalLength = 0.0;  // metres of the route and of its image
+    double insideFraction = 0.0;  // of the virtual length whose metre has a gain in [gainLow, gainHigh]
+    double median = 0.0, p10 = 0.0, p90 = 0.0;  // of the per-metre gains, weighted by length
+};
+
+// `route`: virtual top-view points, consecutive ones joined by straight steps no longer than a metre.
+WalkGain measureWalkGain(const BezierMap& map, const std::vector<glm::dvec2>& route, const EvaluationParameters& thresholds);
+
+// The middle walk: M rasterised at a quarter of its median quad edge, thinned (OpenCV Zhang-Suen) to its
+// skeleton, spurs shorter than M's mean width (2 area / boundary length) pruned as the thinning's corner artefacts,
+// then walked depth-first from one end, so every skeleton pixel is visited and each branch walked at most twice
+// (dead ends there and back; no walk back to the start at the end).
+std::vector<glm::dvec2> middleWalk(const NavMesh& mesh);
+
+}  // namespace foldvr

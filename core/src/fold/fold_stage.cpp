@@ -1,0 +1,436 @@
+#include "foldvr/core/fold/fold_stage.h"
+
+#include <algorithm>
+#include <cmath>
+#include <chrono>
+#include <cstdio>
+#include <exception>
+#include <filesystem>
+#include <limits>
+#include <thread>
+
+#include <glm/geometric.hpp>
+#include <nlohmann/json.hpp>
+
+#include "foldvr/core/fold/isometric_fold.h"
+#include "foldvr/core/fold/sensitivity.h"
+#include "foldvr/core/navmesh/navmesh.h"
+#include "foldvr/core/project/atomic_file.h"
+#include "foldvr/core/project/context.h"
+#include "foldvr/core/project/project.h"
+#include "foldvr/core/redirection/walkthrough.h"
+#include "foldvr/core/scene/scene.h"
+#include "foldvr/runtime/bezier_map.h"
+#include "foldvr/runtime/errors.h"
+
+namespace foldvr {
+namespace {
+
+using Clock = std::chrono::steady_clock;
+double secondsSince(Clock::time_point t) { return std::chrono::duration<double>(Clock::now() - t).count(); }
+
+// The isometric M' seen through the mass-spring system: masses at its interior-edge midpoints.
+FoldReport isometricReport(const MassSpringSystem& system, const PhysicalSpace& space, const IsometricFoldResult& iso) {
+    FoldReport r;
+    r.fitted = iso.converged;
+    r.iterations = iso.iterations;
+    r.problem = iso.problem;
+    for (const InteriorEdge& e : system.edges)
+        r.positions.push_back(0.5 * (iso.vertices[size_t(e.v0)] + iso.vertices[size_t(e.v1)]));
+    for (const glm::dvec2& p : r.positions) r.maxOutside = std::max(r.maxOutside, space.distanceOutside(p));
+    r.pairAngleChange = pairAngleChanges(system, r.positions);
+    for (double d : r.pairAngleChange) r.totalAngleChange += d;
+    r.springLengthRatio = springLengthRatios(system, r.positions);
+    return r;
+}
+
+// Per triangle of the isometric folding (two per quad), the direction of the middle walk's nearest segment: where a
+// visitor walks there. A plain scan (a few thousand triangles against a route of a few hundred segments runs in well
+// under a second); CGAL's AABB tree would bring its heavy headers into this file for no measurable gain.
+std::vector<glm::dvec2> walkingDirections(const NavMesh& navmesh, const std::vector<glm::dvec2>& route) {
+    std::vector<glm::dvec2> out;
+    out.reserve(2 * navmesh.faceCount());
+    for (size_t f = 0; f < navmesh.faceCount(); ++f) {
+        const auto q = navmesh.faceVertices(int(f));
+        for (const std::array<int, 3> tri : {std::array<int, 3>{q[0], q[1], q[2]}, std::array<int, 3>{q[0], q[2], q[3]}}) {
+            const glm::dvec2 c = (navmesh.vertex(tri[0]) + navmesh.vertex(tri[1]) + navmesh.vertex(tri[2])) / 3.0;
+            double best = std::numeric_limits<double>::infinity();
+            glm::dvec2 direction(0.0);
+            for (size_t i = 0; i + 1 < route.size(); ++i) {
+                const glm::dvec2 a = route[i], ab = route[i + 1] - a;
+                const double ll = glm::dot(ab, ab);
+                if (!(ll > 0.0)) continue;
+                const double t = std::clamp(glm::dot(c - a, ab) / ll, 0.0, 1.0);
+                const double d = glm::length(c - (a + t * ab));
+                if (d < best) best = d, direction = ab / std::sqrt(ll);
+            }
+            out.push_back(direction);
+        }
+    }
+    return out;
+}
+
+void measureRun(FoldRun& run, const MassSpringSystem& system, const NavMesh& navmesh, const std::vector<double>& sensitivity,
+                const Project& project, const WalkRoutes& routes);
+
+// `warm`: an earlier run of this mesh whose positions (moved into project.space) the solve starts from.
+FoldRun foldWithLevels(MassSpringSystem system, const std::vector<int>& levels, const NavMesh& navmesh,
+                       const std::vector<double>& sensitivity, const Project& project, FoldMethod method,
+                       const WalkRoutes& routes, Context& context, const FoldRun* warm = nullptr) {
+    system.levels = levels;
+    FoldRun run;
+    const auto start = Clock::now();
+    if (method == FoldMethod::MassSpring) {
+        // From the earlier equilibrium before its projection into P (mass_spring.h says why), with the gain it had.
+        const std::vector<glm::dvec2> none;
+        const std::vector<glm::dvec2>& from = !warm ? none : warm->report.equilibriumPositions.empty() ? warm->report.positions
+                                                                                                        : warm->report.equilibriumPositions;
+        run.report = foldNavMesh(system, project.space, project.fold, context, from, warm ? warm->report.boundaryGain : 0.0);
+        run.solverSeconds = secondsSince(start);
+        run.folded = recoverFoldedMesh(navmesh, system, run.report.positions, &project.space);
+    } else {
+        const bool guided = std::any_of(levels.begin(), levels.end(), [](int l) { return l != 0; });
+        const std::vector<double> weights = guided ? featureTriangleWeights(navmesh, levels, project.fold.sensitivityExponent) : std::vector<double>{};
+        IsometricFoldOptions options;
+        if (!routes.walkingDirection.empty()) {
+            options.walkingWeight = project.fold.walkingWeight;
+            options.walkingDirection = routes.walkingDirection;
+        }
+        if (warm) options.start = warm->folded.vertices;
+        const IsometricFoldResult iso = foldIsometric(navmesh, project.space, weights, options, context);
+        run.solverSeconds = secondsSince(start);
+        run.report = isometricReport(system, project.space, iso);
+        run.folded.vertices = iso.vertices;
+        classifyFoldedQuads(navmesh, run.folded);
+    }
+    measureRun(run, system, navmesh, sensitivity, project, routes);
+    return run;
+}
+
+// The figures that read S_i (the high-sensitivity angle change): all a run kept by a refold needs again.
+void measureSensitiveFigures(FoldRun& run, const MassSpringSystem& system, const std::vector<double>& sensitivity, const Project& project) {
+    run.distortion = measurePathDistortion(system, run.report.pairAngleChange, run.report.springLengthRatio, sensitivity,
+                                           project.evaluation, run.folded.flippedQuads.size(), run.folded.degenerateQuads.size());
+}
+
+// The figures of a run's M' (everything but the solve).
+void measureRun(FoldRun& run, const MassSpringSystem& system, const NavMesh& navmesh, const std::vector<double>& sensitivity,
+                const Project& project, const WalkRoutes& routes) {
+    run.navmeshDistortion = navMeshDistortion(navmesh, run.folded.vertices);
+    run.overlaps = measureFoldOverlaps(navmesh, run.folded.vertices, project.render.geodesicRadius);
+    if (run.report.positions.size() == navmesh.interiorEdges().size()) {
+        const BezierMap map(navmesh.quadMesh(), run.folded.vertices, run.report.positions);
+        run.middleWalk = measureWalkGain(map, routes.middle, project.evaluation);
+        run.coverWalk = measureWalkGain(map, routes.cover, project.evaluation);
+    }
+    measureSensitiveFigures(run, system, sensitivity, project);
+}
+
+nlohmann::json point(glm::dvec2 p) { return nlohmann::json::array({p.x, p.y}); }
+
+nlohmann::json summaryJson(const FoldRun& run) {
+    const PathDistortion& d = run.distortion;
+    return {{"fitted", run.report.fitted},
+            {"problem", run.report.problem},
+            {"stiffness", run.report.stiffness},
+            {"iterations", run.report.iterations},
+            {"solver_seconds", run.solverSeconds},
+            {"angle_change_avg_deg", d.all.average},
+            {"angle_change_max_deg", d.all.maximum},
+            {"high_sensitivity_angle_change_avg_deg", d.highSensitivity.average},
+            {"high_sensitivity_angle_change_max_deg", d.highSensitivity.maximum},
+            {"translation_gain_mean", d.gainMean},
+            {"translation_gain_min", d.gainMin},
+            {"translation_gain_max", d.gainMax},
+            {"translation_gain_inside_thresholds", d.gainInsideThresholds},
+            {"crumpled_fraction", d.crumpledFraction},
+            {"delta_n_avg", run.navmeshDistortion.average},
+            {"delta_n_max", run.navmeshDistortion.maximum},
+            {"delta_n_degenerate_triangles", run.navmeshDistortion.degenerate},
+            {"flipped_quads", run.folded.flippedQuads},
+            {"degenerate_quads", run.folded.degenerateQuads},
+            {"overlapping_pairs", run.overlaps.overlappingPairs},
+            {"safe_radius_m", std::isfinite(run.overlaps.safeRadius) ? nlohmann::json(run.overlaps.safeRadius) : nlohmann::json(nullptr)},
+            {"near_overlaps", run.overlaps.nearOverlaps},
+            {"middle_walk_gain_inside", run.middleWalk.insideFraction},
+            {"middle_walk_gain_median", run.middleWalk.median},
+            {"cover_walk_gain_inside", run.coverWalk.insideFraction},
+            {"cover_walk_gain_median", run.coverWalk.median}};
+}
+
+}  // namespace
+
+const char* toString(FoldMethod method) { return method == FoldMethod::MassSpring ? "mass-spring" : "isometric"; }
+
+FoldMethod parseFoldMethod(const std::string& name) {
+    for (const FoldMethod m : {FoldMethod::MassSpring, FoldMethod::Isometric})
+        if (name == toString(m)) return m;
+    throw InputError("", "unknown folding method '" + name + "' (use mass-spring or isometric)");
+}
+
+FoldMethod projectFoldMethod(const FoldParameters& parameters) {
+    return parameters.keepWalkingLength ? FoldMethod::Isometric : FoldMethod::MassSpring;
+}
+
+namespace {
+
+// Solves the runs asked for (from `earlier`'s where given) and re-measures the others with result.sensitivity. The
+// two solves are independent: the unguided one runs on a second thread (deterministic either way).
+// A run kept as it is: its figures again, all of them when what they read besides S_i changed (`all`: the draw
+// radius, the gain thresholds), else only those that read S_i.
+void keptRunFigures(FoldRun& run, const MassSpringSystem& system, const NavMesh& navmesh, const std::vector<double>& sensitivity,
+                    const Project& project, const WalkRoutes& routes, bool all) {
+    if (all) measureRun(run, system, navmesh, sensitivity, project, routes);
+    else measureSensitiveFigures(run, system, sensitivity, project);
+}
+
+void foldBothRuns(FoldStageResult& result, const NavMesh& navmesh, const Project& project, const FoldStageResult* earlier,
+                  bool guided, bool unguided, bool remeasureAll, Context& context) {
+    const std::vector<int>& levels = result.system.levels;
+    const FoldMethod method = result.method;
+    std::exception_ptr otherError;
+    std::thread other;
+    if (unguided)
+        other = std::thread([&] {
+            try {
+                ChildContext child(context);
+                result.withoutGuidance = foldWithLevels(result.system, std::vector<int>(levels.size(), 0), navmesh, result.sensitivity,
+                                                        project, method, result.routes, child, earlier ? &earlier->withoutGuidance : nullptr);
+            } catch (...) {
+                otherError = std::current_exception();
+            }
+        });
+    else
+        keptRunFigures(result.withoutGuidance, result.system, navmesh, result.sensitivity, project, result.routes, remeasureAll);
+    try {
+        if (guided)
+            result.withGuidance = foldWithLevels(result.system, levels, navmesh, result.sensitivity, project, method, result.routes, context,
+                                                 earlier ? &earlier->withGuidance : nullptr);
+        else
+            keptRunFigures(result.withGuidance, result.system, navmesh, result.sensitivity, project, result.routes, remeasureAll);
+    } catch (...) {
+        context.requestCancel();  // stop the other run early, then report this error
+        if (other.joinable()) other.join();
+        throw;
+    }
+    if (other.joinable()) other.join();
+    if (otherError) std::rethrow_exception(otherError);
+}
+
+}  // namespace
+
+FoldStageResult refoldStage(const Project& project, const NavMesh& navmesh, const FoldStageResult& earlier,
+                            std::vector<double> sensitivity, bool guided, bool unguided, Context& context) {
+    FoldStageResult result = earlier;
+    result.sensitivity = std::move(sensitivity);
+    result.system.levels = sensitivityLevels(result.sensitivity);
+    FoldStageResult start = earlier;  // the earlier runs, moved into the new room
+    for (FoldRun* run : {&start.withGuidance, &start.withoutGuidance}) {
+        for (glm::dvec2& p : run->report.positions) p = moveIntoRoom(p, earlier.space, project.space);
+        for (glm::dvec2& p : run->report.equilibriumPositions) p = moveIntoRoom(p, earlier.space, project.space);
+        for (glm::dvec2& p : run->folded.vertices) p = moveIntoRoom(p, earlier.space, project.space);
+    }
+    result.space = project.space;
+    // The walking directions follow the walking weight: found when it is switched on, dropped when off.
+    if (result.method == FoldMethod::Isometric && project.fold.walkingWeight > 0.0) {
+        if (result.routes.walkingDirection.empty()) result.routes.walkingDirection = walkingDirections(navmesh, result.routes.middle);
+    } else {
+        result.routes.walkingDirection.clear();
+    }
+    // The kept runs' other figures read the draw radius and the evaluation's thresholds.
+    const EvaluationParameters& was = earlier.measuredEvaluation;
+    const bool remeasureAll = project.render.geodesicRadius != earlier.measuredRadius || project.evaluation.gainLow != was.gainLow ||
+                              project.evaluation.gainHigh != was.gainHigh || project.evaluation.crumpleAngleDegrees != was.crumpleAngleDegrees;
+    result.measuredRadius = project.render.geodesicRadius;
+    result.measuredEvaluation = project.evaluation;
+    foldBothRuns(result, navmesh, project, &start, guided, unguided, remeasureAll, context);
+    return result;
+}
+
+glm::dvec2 moveIntoRoom(glm::dvec2 p, const PhysicalSpace& from, const PhysicalSpace& to) {
+    const glm::dvec2 local = from.toLocal(p);
+    return to.fromLocal({local.x * to.width / from.width, local.y * to.depth / from.depth});
+}
+
+std::vector<glm::dvec3> sensitivityEyes(const MassSpringSystem& system, const NavMesh& navmesh, const Project& project) {
+    std::vector<glm::dvec3> eyes;
+    const double y = navmesh.floorHeight() + project.bake.eyeHeight;
+    for (const glm::dvec2& m : system.rest) eyes.emplace_back(m.x, y, m.y);
+    return eyes;
+}
+
+FoldStageResult runFoldStage(const Project& project, const Scene& scene, const NavMesh& navmesh, const Atlas& atlas,
+                             const FeatureMap& featureMap, bool featureGuidance, Context& context, FoldMethod method,
+                             const std::vector<double>* knownSensitivity) {
+    FoldStageResult result;
+    result.featureGuidance = featureGuidance;
+    result.method = method;
+    result.space = project.space;
+    result.measuredRadius = project.render.geodesicRadius;
+    result.measuredEvaluation = project.evaluation;
+    result.system = buildMassSpringSystem(navmesh);
+    const std::vector<glm::dvec3> eyes = sensitivityEyes(result.system, navmesh, project);
+    SensitivityOptions options;
+    options.resolution = project.fold.sensitivityResolution;
+    const auto start = Clock::now();
+    if (knownSensitivity) {
+        FOLDVR_CHECK(knownSensitivity->size() == eyes.size(), "one known S_i per mass");
+        result.sensitivity = *knownSensitivity;
+    } else {
+        result.sensitivity = computeSensitivity(scene, atlas, featureMap.f, eyes, options, context);
+    }
+    result.sensitivitySeconds = secondsSince(start);
+    result.system.levels = sensitivityLevels(result.sensitivity);
+    result.routes = WalkRoutes{middleWalk(navmesh), coveringPath(navmesh), {}};
+    if (method == FoldMethod::Isometric && project.fold.walkingWeight > 0.0)
+        result.routes.walkingDirection = walkingDirections(navmesh, result.routes.middle);
+    foldBothRuns(result, navmesh, project, nullptr, true, true, true, context);
+    return result;
+}
+
+void saveFoldResult(const std::string& folder, const NavMesh& navmesh, const FoldStageResult& result) {
+    const FoldRun& run = result.chosen();
+    RawPolygonMesh folded;
+    for (const glm::dvec2& v : run.folded.vertices) folded.vertices.emplace_back(v.x, navmesh.floorHeight(), v.y);
+    for (size_t f = 0; f < navmesh.faceCount(); ++f) {
+        const auto q = navmesh.faceVertices(int(f));
+        folded.faces.push_back({q[0], q[1], q[2], q[3]});
+    }
+    using nlohmann::json;
+    json masses = json::array(), springs = json::array(), pairs = json::array(), vertices = json::array();
+    for (const glm::dvec2& v : run.folded.vertices) vertices.push_back(point(v));
+    const MassSpringSystem& s = result.system;
+    for (size_t i = 0; i < s.massCount(); ++i)
+        masses.push_back({{"rest", point(s.rest[i])}, {"position", point(run.report.positions[i])}, {"sensitivity", result.sensitivity[i]},
+                          {"level", result.featureGuidance ? s.levels[i] : 0}, {"edge", {s.edges[i].v0, s.edges[i].v1}}});
+    for (size_t i = 0; i < s.springs.size(); ++i)
+        springs.push_back({{"masses", {s.springs[i][0], s.springs[i][1]}}, {"rest_length", s.restLength[i]},
+                           {"length_ratio", run.report.springLengthRatio[i]}});
+    for (size_t i = 0; i < s.pairs.size(); ++i)
+        pairs.push_back({{"centre", s.pairs[i].centre}, {"a", s.pairs[i].a}, {"b", s.pairs[i].b},
+                         {"angle_change_deg", run.report.pairAngleChange[i]}});
+    const json doc = {{"format", "foldvr-fold"},
+                      {"version", 1},
+                      {"method", toString(result.method)},
+                      {"feature_guidance", result.featureGuidance},
+                      {"sensitivity_seconds", result.sensitivitySeconds},
+                      {"with_feature_guidance", summaryJson(result.withGuidance)},
+                      {"without_feature_guidance", summaryJson(result.withoutGuidance)},
+                      {"vertices", vertices},
+                      {"masses", masses},
+                      {"springs", springs},
+                      {"spring_pairs", pairs}};
+    // fold.json alone holds the result (M' and the masses), written atomically: a fold killed at any point leaves
+    // either the previous fold.json or the new one, whole. The OBJ beside it is an export for other tools.
+    writeFileAtomically((std::filesystem::path(folder) / "fold.json").string(), doc.dump(1) + "\n");
+    writeObj((std::filesystem::path(folder) / "folded_navmesh.obj").string(), folded);
+}
+
+namespace {
+
+StoredFolding loadFoldingChecked(const std::string& folder, const NavMesh& navmesh) {
+    namespace fs = std::filesystem;
+    const std::string objPath = (fs::path(folder) / "folded_navmesh.obj").string();
+    const std::string jsonPath = (fs::path(folder) / "fold.json").string();
+    StoredFolding stored;
+    const nlohmann::json doc = nlohmann::json::parse(readWholeFile(jsonPath), nullptr, false);
+    if (doc.is_discarded() || !doc.is_object() || doc.value("format", "") != "foldvr-fold" || !doc.contains("masses") || !doc["masses"].is_array())
+        throw InputError(jsonPath, "not a FoldVR fold result");
+    if (doc.contains("vertices")) {
+        const nlohmann::json& vertices = doc["vertices"];
+        if (!vertices.is_array() || vertices.size() != navmesh.vertexCount())
+            throw InputError(jsonPath, "its folded vertices do not match the project's navigation mesh (fold again)");
+        for (const auto& v : vertices) {
+            if (!v.is_array() || v.size() != 2 || !v[0].is_number() || !v[1].is_number())
+                throw InputError(jsonPath, "a folded vertex is not [x, z]");
+            stored.vertices.emplace_back(v[0].get<double>(), v[1].get<double>());
+        }
+    } else {  // results written before fold.json carried M' (format version 1 without "vertices")
+        const RawPolygonMesh folded = readObj(objPath);
+        if (folded.vertices.size() != navmesh.vertexCount() || folded.faces.size() != navmesh.faceCount())
+            throw InputError(objPath, "does not match the project's navigation mesh (fold again)");
+        for (const glm::dvec3& v : folded.vertices) stored.vertices.emplace_back(v.x, v.z);
+    }
+    const size_t expected = navmesh.interiorEdges().size();
+    if (doc["masses"].size() != expected)
+        throw InputError(jsonPath, "holds " + std::to_string(doc["masses"].size()) + " masses, the navigation mesh has " +
+                                       std::to_string(expected) + " interior edges (fold again)");
+    for (const auto& m : doc["masses"]) {
+        const auto& p = m.value("position", nlohmann::json());
+        if (!p.is_array() || p.size() != 2 || !p[0].is_number() || !p[1].is_number())
+            throw InputError(jsonPath, "a mass has no [x, z] position");
+        stored.masses.emplace_back(p[0].get<double>(), p[1].get<double>());
+        const auto& sensitivity = m.value("sensitivity", nlohmann::json());
+        if (!sensitivity.is_number()) throw InputError(jsonPath, "a mass has no sensitivity");
+        stored.sensitivity.push_back(sensitivity.get<double>());
+    }
+    stored.featureGuidance = doc.value("feature_guidance", true);
+    return stored;
+}
+
+}  // namespace
+
+StoredFolding loadFolding(const std::string& folder, const NavMesh& navmesh) {
+    const std::string jsonPath = (std::filesystem::path(folder) / "fold.json").string();
+    try {
+        return loadFoldingChecked(folder, navmesh);
+    } catch (const nlohmann::json::exception& e) {  // a field of another type than the format says
+        throw InputError(jsonPath, std::string("not a valid fold result (") + e.what() + "): fold again");
+    }
+}
+
+std::string formatFoldSummary(const FoldStageResult& r) {
+    const PathDistortion& w = r.withGuidance.distortion;
+    const PathDistortion& o = r.withoutGuidance.distortion;
+    char buffer[2048];
+    std::snprintf(buffer, sizeof buffer,
+                  "folding method: %s\n"
+                  "path distortion (angle change of spring pairs, degrees)   %10s %10s %8s\n"
+                  "  whole path, average                                    %10.2f %10.2f %7.1f%%\n"
+                  "  whole path, maximum                                    %10.2f %10.2f %7.1f%%\n"
+                  "  top-50%% sensitivity, average                           %10.2f %10.2f %7.1f%%\n"
+                  "  top-50%% sensitivity, maximum                           %10.2f %10.2f %7.1f%%\n"
+                  "walking distortion\n"
+                  "  translation gain mean [min, max]          %6.3f [%5.3f, %5.3f]   %6.3f [%5.3f, %5.3f]\n"
+                  "  springs with gain in detection thresholds  %10.1f%%   %10.1f%%\n"
+                  "  crumpled spring pairs                      %10.1f%%   %10.1f%%\n"
+                  "  flipped / degenerate quads of M'           %6zu / %-6zu  %6zu / %-6zu\n"
+                  "navigation-mesh distortion delta_n (Sorkine), average / maximum\n"
+                  "                                             %7.2f / %-9.2f %7.2f / %-9.2f\n",
+                  r.method == FoldMethod::MassSpring ? "mass-spring (Alg. 2)" : "isometric (SAM-style re-implementation)",
+                  "with FG", "without FG", "red.", w.all.average, o.all.average, reductionPercent(o.all.average, w.all.average),
+                  w.all.maximum, o.all.maximum, reductionPercent(o.all.maximum, w.all.maximum), w.highSensitivity.average,
+                  o.highSensitivity.average, reductionPercent(o.highSensitivity.average, w.highSensitivity.average),
+                  w.highSensitivity.maximum, o.highSensitivity.maximum, reductionPercent(o.highSensitivity.maximum, w.highSensitivity.maximum),
+                  w.gainMean, w.gainMin, w.gainMax, o.gainMean, o.gainMin, o.gainMax, 100.0 * w.gainInsideThresholds,
+                  100.0 * o.gainInsideThresholds, 100.0 * w.crumpledFraction, 100.0 * o.crumpledFraction, w.flippedQuads,
+                  w.degenerateQuads, o.flippedQuads, o.degenerateQuads, r.withGuidance.navmeshDistortion.average,
+                  r.withGuidance.navmeshDistortion.maximum, r.withoutGuidance.navmeshDistortion.average,
+                  r.withoutGuidance.navmeshDistortion.maximum);
+    std::string text = buffer;
+    const auto radius = [](const FoldOverlaps& o) {
+        char b[32];
+        if (std::isfinite(o.safeRadius)) std::snprintf(b, sizeof b, "%.2f m", o.safeRadius);
+        else std::snprintf(b, sizeof b, "none");
+        return std::string(b);
+    };
+    std::snprintf(buffer, sizeof buffer,
+                  "overlaps of M' in P (pairs of quads; R* = the draw radius below which none is drawn together)\n"
+                  "  overlapping pairs / R* / near the draw radius  %zu / %s / %zu      %zu / %s / %zu\n",
+                  r.withGuidance.overlaps.overlappingPairs, radius(r.withGuidance.overlaps).c_str(), r.withGuidance.overlaps.nearOverlaps,
+                  r.withoutGuidance.overlaps.overlappingPairs, radius(r.withoutGuidance.overlaps).c_str(),
+                  r.withoutGuidance.overlaps.nearOverlaps);
+    text += buffer;
+    std::snprintf(buffer, sizeof buffer,
+                  "gain per walked metre, inside the detection thresholds / median (middle walk along M's skeleton)\n"
+                  "  middle walk (%5.1f m)                   %6.1f%% / %5.3f        %6.1f%% / %5.3f\n"
+                  "  covering walk (%5.1f m)                 %6.1f%% / %5.3f        %6.1f%% / %5.3f\n",
+                  r.withGuidance.middleWalk.virtualLength,
+                  100 * r.withGuidance.middleWalk.insideFraction, r.withGuidance.middleWalk.median,
+                  100 * r.withoutGuidance.middleWalk.insideFraction, r.withoutGuidance.middleWalk.median,
+                  r.withGuidance.coverWalk.virtualLength, 100 * r.withGuidance.coverWalk.insideFraction,
+                  r.withGuidance.coverWalk.median, 100 * r.withoutGuidance.coverWalk.insideFraction, r.withoutGuidance.coverWalk.median);
+    return text + buffer;
+}
+
+}  // namespace foldvr

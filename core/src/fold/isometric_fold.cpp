@@ -1,0 +1,368 @@
+// The isometric baseline (isometric_fold.h): symmetric Dirichlet energy with a wall barrier, projected Newton.
+#include "foldvr/core/fold/isometric_fold.h"
+
+#include <algorithm>
+#include <array>
+#include <cmath>
+#include <limits>
+#include <sstream>
+
+#include <Eigen/Dense>
+#include <Eigen/Sparse>
+#include <Eigen/SparseCholesky>
+#include <glm/common.hpp>
+
+#include "foldvr/core/navmesh/navmesh.h"
+#include "foldvr/core/project/context.h"
+#include "foldvr/core/project/physical_space.h"
+#include "foldvr/runtime/errors.h"
+
+namespace foldvr {
+namespace {
+
+constexpr double kInfinity = std::numeric_limits<double>::infinity();
+constexpr double kArmijo = 1e-4;         // sufficient decrease of the line search (the usual value)
+constexpr int kMaxHalvings = 40;
+constexpr double kStepFraction = 0.8;    // of the largest step before a triangle flips or a vertex reaches a wall
+// Regularisation of the Newton matrix relative to its mean diagonal: the energy is invariant under rigid motions, so
+// without the barrier the Hessian has a three-dimensional null space (dimensionless; raised x100 on a failure).
+constexpr double kRegularisation = 1e-10;
+
+struct Triangle {
+    std::array<int, 3> v;
+    Eigen::Matrix2d restInverse;  // inverse of the rest edge matrix [r1 - r0, r2 - r0]
+    double weightedArea;          // w_t A_t, m^2
+    // f = vec(J) (column-major) = B x_t, x_t = (x0, y0, x1, y1, x2, y2): B[i + 2j][2v + i] = c[v][j].
+    std::array<std::array<double, 2>, 3> c;
+    glm::dvec2 walking{0.0};  // the unit walking direction d in M, or zero (no walking term)
+};
+
+struct Wall {
+    glm::dvec2 inward;  // unit normal pointing into P
+    double offset;      // distance to the wall = inward . x - offset
+};
+
+struct Problem {
+    std::vector<Triangle> triangles;
+    std::array<Wall, 4> walls;
+    double clearance = 0.0;  // barrier activation distance, metres
+    double barrierWeight = 0.0;
+    double weightedAreaSum = 0.0;
+    double walkingWeight = 0.0;
+};
+
+// The walking term of a triangle: with u = J d, s = |u|^2, its value walkingWeight (s + 1/s) and, in f = vec(J),
+// u = T f for T = [[d.x, 0, d.y, 0], [0, d.x, 0, d.y]].
+Eigen::Matrix<double, 2, 4> walkingRows(glm::dvec2 d) {
+    Eigen::Matrix<double, 2, 4> T;
+    T << d.x, 0.0, d.y, 0.0, 0.0, d.x, 0.0, d.y;
+    return T;
+}
+double walkingTerm(const Problem& p, const Triangle& t, const Eigen::Vector4d& f) {
+    if (t.walking == glm::dvec2(0.0)) return 0.0;
+    const double s = (walkingRows(t.walking) * f).squaredNorm();
+    return p.walkingWeight * (s + 1.0 / s);
+}
+
+Problem buildProblem(const NavMesh& mesh, const PhysicalSpace& space, const std::vector<double>& weight,
+                     double clearance, const IsometricFoldOptions& options) {
+    Problem p;
+    for (size_t f = 0; f < mesh.faceCount(); ++f) {
+        const auto q = mesh.faceVertices(int(f));
+        for (int half = 0; half < 2; ++half) {
+            Triangle t;
+            t.v = half == 0 ? std::array<int, 3>{q[0], q[1], q[2]} : std::array<int, 3>{q[0], q[2], q[3]};
+            const glm::dvec2 r0 = mesh.vertex(t.v[0]), e1 = mesh.vertex(t.v[1]) - r0, e2 = mesh.vertex(t.v[2]) - r0;
+            Eigen::Matrix2d rest;
+            rest << e1.x, e2.x, e1.y, e2.y;
+            t.restInverse = rest.inverse();
+            const double w = weight.empty() ? 1.0 : weight[2 * f + size_t(half)];
+            t.weightedArea = w * 0.5 * std::abs(rest.determinant());
+            for (int j = 0; j < 2; ++j) {
+                t.c[1][size_t(j)] = t.restInverse(0, j);
+                t.c[2][size_t(j)] = t.restInverse(1, j);
+                t.c[0][size_t(j)] = -(t.restInverse(0, j) + t.restInverse(1, j));
+            }
+            if (!options.walkingDirection.empty() && options.walkingWeight > 0.0)
+                t.walking = options.walkingDirection[2 * f + size_t(half)];
+            p.weightedAreaSum += t.weightedArea;
+            p.triangles.push_back(t);
+        }
+    }
+    const glm::dvec2 ax = space.fromLocal({1.0, 0.0}) - space.centre, az = space.fromLocal({0.0, 1.0}) - space.centre;
+    const auto wall = [&](glm::dvec2 inward, double half) {
+        return Wall{inward, inward.x * space.centre.x + inward.y * space.centre.y - half};
+    };
+    p.walls = {wall(-ax, space.width / 2), wall(ax, space.width / 2), wall(-az, space.depth / 2), wall(az, space.depth / 2)};
+    p.clearance = clearance;
+    p.walkingWeight = options.walkingWeight;
+    // A vertex at half the clearance then costs about one mean triangle's distortion energy: the barrier matters
+    // only at the walls, whatever the mesh's size.
+    p.barrierWeight = p.weightedAreaSum / double(p.triangles.size()) / (clearance * clearance);
+    return p;
+}
+
+double wallDistance(const Wall& w, glm::dvec2 x) { return w.inward.x * x.x + w.inward.y * x.y - w.offset; }
+
+// IPC's barrier -(d - D)^2 ln(d / D) for d < D (C2 at D, infinite at 0): value, first and second derivative.
+std::array<double, 3> barrier(double d, double D) {
+    if (d >= D) return {0.0, 0.0, 0.0};
+    const double u = d - D, ln = std::log(d / D);
+    return {-u * u * ln, -2 * u * ln - u * u / d, -2 * ln - 4 * u / d + u * u / (d * d)};
+}
+
+// Symmetric Dirichlet of J (column-major f) and its f-gradient and (projected) f-Hessian: Psi = I2 (1 + 1/I3^2),
+// I2 = |f|^2, I3 = det J.
+struct TriangleTerms {
+    Eigen::Vector4d f;
+    double psi = kInfinity;
+};
+
+Eigen::Vector4d jacobianOf(const Triangle& t, const std::vector<glm::dvec2>& x) {
+    Eigen::Vector4d f = Eigen::Vector4d::Zero();
+    for (size_t v = 0; v < 3; ++v)
+        for (size_t j = 0; j < 2; ++j) {
+            f[int(2 * j)] += t.c[v][j] * x[size_t(t.v[v])].x;
+            f[int(2 * j + 1)] += t.c[v][j] * x[size_t(t.v[v])].y;
+        }
+    return f;
+}
+
+// The symmetric Dirichlet part (with the walking term unless `isometryOnly`): infinity once a triangle is
+// degenerate or flipped.
+double distortionEnergy(const Problem& p, const std::vector<glm::dvec2>& x, bool isometryOnly = false) {
+    double e = 0.0;
+    for (const Triangle& t : p.triangles) {
+        const Eigen::Vector4d f = jacobianOf(t, x);
+        const double det = f[0] * f[3] - f[2] * f[1];
+        if (!(det > 0.0)) return kInfinity;
+        e += t.weightedArea * (f.squaredNorm() * (1.0 + 1.0 / (det * det)) + (isometryOnly ? 0.0 : walkingTerm(p, t, f)));
+    }
+    return e;
+}
+
+// Distortion plus the wall barrier: infinity outside P.
+double energy(const Problem& p, const std::vector<glm::dvec2>& x) {
+    double e = distortionEnergy(p, x);
+    for (const glm::dvec2& v : x)
+        for (const Wall& w : p.walls) {
+            const double d = wallDistance(w, v);
+            if (!(d > 0.0)) return kInfinity;
+            e += p.barrierWeight * barrier(d, p.clearance)[0];
+        }
+    return e;
+}
+
+// Gradient and positive semi-definite Hessian (triplets) of the whole energy at a feasible x.
+void derivatives(const Problem& p, const std::vector<glm::dvec2>& x, Eigen::VectorXd& gradient,
+                 std::vector<Eigen::Triplet<double>>& hessian) {
+    gradient.setZero(int(2 * x.size()));
+    hessian.clear();
+    Eigen::Matrix4d h3 = Eigen::Matrix4d::Zero();  // d2 I3 / df2
+    h3(0, 3) = h3(3, 0) = 1.0;
+    h3(1, 2) = h3(2, 1) = -1.0;
+    for (const Triangle& t : p.triangles) {
+        const Eigen::Vector4d f = jacobianOf(t, x);
+        const double i3 = f[0] * f[3] - f[2] * f[1], i2 = f.squaredNorm();
+        const Eigen::Vector4d g(f[3], -f[2], -f[1], f[0]);
+        const double inv2 = 1.0 / (i3 * i3), inv3 = inv2 / i3, inv4 = inv2 * inv2;
+        const Eigen::Vector4d dPsi = 2.0 * (1.0 + inv2) * f - 2.0 * i2 * inv3 * g;
+        Eigen::Vector4d dPsiAll = dPsi;
+        Eigen::Matrix4d hPsi = 2.0 * (1.0 + inv2) * Eigen::Matrix4d::Identity() -
+                               4.0 * inv3 * (f * g.transpose() + g * f.transpose()) +
+                               6.0 * i2 * inv4 * g * g.transpose() - 2.0 * i2 * inv3 * h3;
+        if (t.walking != glm::dvec2(0.0)) {
+            // walkingWeight (s + 1/s): d/ds = 1 - 1/s^2, d2/ds2 = 2/s^3; ds/df = 2 T^T u.
+            const Eigen::Matrix<double, 2, 4> T = walkingRows(t.walking);
+            const Eigen::Vector2d u = T * f;
+            const double s = u.squaredNorm(), w = p.walkingWeight;
+            const Eigen::Vector4d ds = 2.0 * T.transpose() * u;
+            dPsiAll += w * (1.0 - 1.0 / (s * s)) * ds;
+            hPsi += w * ((1.0 - 1.0 / (s * s)) * 2.0 * T.transpose() * T + (2.0 / (s * s * s)) * ds * ds.transpose());
+        }
+        // Projected Newton: the triangle's Hessian with its negative eigenvalues clamped to zero.
+        const Eigen::SelfAdjointEigenSolver<Eigen::Matrix4d> eig(hPsi);
+        hPsi = eig.eigenvectors() * eig.eigenvalues().cwiseMax(0.0).asDiagonal() * eig.eigenvectors().transpose();
+        Eigen::Matrix<double, 4, 6> B = Eigen::Matrix<double, 4, 6>::Zero();
+        for (int v = 0; v < 3; ++v)
+            for (int j = 0; j < 2; ++j)
+                for (int i = 0; i < 2; ++i) B(i + 2 * j, 2 * v + i) = t.c[size_t(v)][size_t(j)];
+        const Eigen::Matrix<double, 6, 1> gx = t.weightedArea * B.transpose() * dPsiAll;
+        const Eigen::Matrix<double, 6, 6> hx = t.weightedArea * B.transpose() * hPsi * B;
+        for (int a = 0; a < 3; ++a)
+            for (int i = 0; i < 2; ++i) {
+                gradient[2 * t.v[size_t(a)] + i] += gx[2 * a + i];
+                for (int b = 0; b < 3; ++b)
+                    for (int k = 0; k < 2; ++k)
+                        hessian.emplace_back(2 * t.v[size_t(a)] + i, 2 * t.v[size_t(b)] + k, hx(2 * a + i, 2 * b + k));
+            }
+    }
+    for (size_t v = 0; v < x.size(); ++v)
+        for (const Wall& w : p.walls) {
+            const auto b = barrier(wallDistance(w, x[v]), p.clearance);
+            if (b[1] == 0.0 && b[2] == 0.0) continue;
+            const double g = p.barrierWeight * b[1], h = p.barrierWeight * b[2];  // h >= 0 below the clearance
+            const int r = int(2 * v);
+            gradient[r] += g * w.inward.x;
+            gradient[r + 1] += g * w.inward.y;
+            hessian.emplace_back(r, r, h * w.inward.x * w.inward.x);
+            hessian.emplace_back(r, r + 1, h * w.inward.x * w.inward.y);
+            hessian.emplace_back(r + 1, r, h * w.inward.x * w.inward.y);
+            hessian.emplace_back(r + 1, r + 1, h * w.inward.y * w.inward.y);
+        }
+}
+
+// Smallest positive root of a t^2 + b t + c (c > 0), or infinity.
+double firstPositiveRoot(double a, double b, double c) {
+    if (std::abs(a) < 1e-300) return b < 0 ? -c / b : kInfinity;
+    const double disc = b * b - 4 * a * c;
+    if (disc < 0) return kInfinity;
+    const double s = std::sqrt(disc);
+    // Numerically stable pair of roots.
+    const double q = -0.5 * (b + (b >= 0 ? s : -s));
+    double best = kInfinity;
+    for (const double r : {q / a, q != 0.0 ? c / q : kInfinity})
+        if (r > 0) best = std::min(best, r);
+    return best;
+}
+
+// The largest step along dx before a triangle degenerates or a vertex reaches a wall.
+double maxFeasibleStep(const Problem& p, const std::vector<glm::dvec2>& x, const Eigen::VectorXd& dx) {
+    double step = kInfinity;
+    const auto d = [&](int v) { return glm::dvec2(dx[2 * v], dx[2 * v + 1]); };
+    for (const Triangle& t : p.triangles) {
+        const glm::dvec2 e1 = x[size_t(t.v[1])] - x[size_t(t.v[0])], e2 = x[size_t(t.v[2])] - x[size_t(t.v[0])];
+        const glm::dvec2 d1 = d(t.v[1]) - d(t.v[0]), d2 = d(t.v[2]) - d(t.v[0]);
+        // det[e1 + s d1, e2 + s d2] has the sign of det J (positive) at s = 0.
+        const double c = e1.x * e2.y - e1.y * e2.x;
+        const double b = e1.x * d2.y + d1.x * e2.y - e1.y * d2.x - d1.y * e2.x;
+        const double a = d1.x * d2.y - d1.y * d2.x;
+        const double sign = c > 0 ? 1.0 : -1.0;  // the rest orientation's sign
+        step = std::min(step, firstPositiveRoot(sign * a, sign * b, sign * c));
+    }
+    for (size_t v = 0; v < x.size(); ++v)
+        for (const Wall& w : p.walls) {
+            const double rate = w.inward.x * dx[int(2 * v)] + w.inward.y * dx[int(2 * v + 1)];
+            if (rate < 0) step = std::min(step, -wallDistance(w, x[v]) / rate);
+        }
+    return step;
+}
+
+// M itself when it keeps the barrier's clearance from every wall (nothing to do), else M centred on P (in P's
+// frame) and scaled uniformly to fit with twice the clearance: injective and inside, a feasible start.
+std::vector<glm::dvec2> startingLayout(const NavMesh& mesh, const PhysicalSpace& space, double clearance) {
+    std::vector<glm::dvec2> x(mesh.vertexCount());
+    for (size_t v = 0; v < x.size(); ++v) x[v] = mesh.vertex(int(v));
+    if (std::all_of(x.begin(), x.end(), [&](glm::dvec2 p) { return space.contains(p, clearance); })) return x;
+    glm::dvec2 lo(kInfinity), hi(-kInfinity);
+    for (const glm::dvec2& p : x) {
+        const glm::dvec2 l = space.toLocal(p);
+        lo = glm::min(lo, l);
+        hi = glm::max(hi, l);
+    }
+    const glm::dvec2 centre = 0.5 * (lo + hi), half = 0.5 * (hi - lo);
+    const double scale = std::min({1.0, (space.width / 2 - 2 * clearance) / half.x,
+                                   (space.depth / 2 - 2 * clearance) / half.y});
+    for (glm::dvec2& p : x) p = space.fromLocal(scale * (space.toLocal(p) - centre));
+    return x;
+}
+
+}  // namespace
+
+std::vector<double> featureTriangleWeights(const NavMesh& mesh, const std::vector<int>& massLevels, double a) {
+    const std::vector<InteriorEdge> edges = mesh.interiorEdges();
+    FOLDVR_CHECK(massLevels.size() == edges.size(), "one level per mass");
+    std::vector<int> quadLevel(mesh.faceCount(), 0);
+    for (size_t i = 0; i < edges.size(); ++i)
+        for (const int f : {edges[i].face0, edges[i].face1})
+            quadLevel[size_t(f)] = std::max(quadLevel[size_t(f)], massLevels[i]);
+    std::vector<double> weight;
+    weight.reserve(2 * mesh.faceCount());
+    for (const int level : quadLevel) weight.insert(weight.end(), 2, std::pow(2.0, double(level) * a));
+    return weight;
+}
+
+IsometricFoldResult foldIsometric(const NavMesh& mesh, const PhysicalSpace& space,
+                                  const std::vector<double>& triangleWeight, const IsometricFoldOptions& options,
+                                  Context& context) {
+    FOLDVR_CHECK(triangleWeight.empty() || triangleWeight.size() == 2 * mesh.faceCount(), "two weights per quad");
+    FOLDVR_CHECK(options.wallClearanceRatio > 0 && options.wallClearanceRatio < 0.25, "clearance ratio in (0, 0.25)");
+    const double clearance = options.wallClearanceRatio * std::min(space.width, space.depth);
+    FOLDVR_CHECK(options.walkingDirection.empty() || options.walkingDirection.size() == 2 * mesh.faceCount(),
+                 "two walking directions per quad");
+    const Problem problem = buildProblem(mesh, space, triangleWeight, clearance, options);
+    IsometricFoldResult result;
+    std::vector<glm::dvec2> x = startingLayout(mesh, space, clearance);
+    double e = energy(problem, x);
+    FOLDVR_CHECK(std::isfinite(e), "the starting layout is feasible");
+    if (options.start.size() == x.size()) {
+        const double warm = energy(problem, options.start);
+        if (std::isfinite(warm)) x = options.start, e = warm;
+    }
+    result.energyHistory.push_back(e);
+    const int n = int(2 * x.size());
+    Eigen::VectorXd gradient;
+    std::vector<Eigen::Triplet<double>> triplets;
+    Eigen::SimplicialLDLT<Eigen::SparseMatrix<double>> ldlt;
+    bool analysed = false;
+    std::vector<glm::dvec2> y(x.size());
+    while (result.iterations < size_t(std::max(options.maxIterations, 0))) {
+        context.throwIfCancelled();
+        derivatives(problem, x, gradient, triplets);
+        Eigen::SparseMatrix<double> H(n, n);
+        H.setFromTriplets(triplets.begin(), triplets.end());
+        double meanDiagonal = 0.0;
+        for (int i = 0; i < n; ++i) meanDiagonal += H.coeff(i, i);
+        meanDiagonal = std::max(meanDiagonal / n, 1e-300);
+        Eigen::VectorXd dx;
+        for (double mu = kRegularisation; mu < 1.0; mu *= 100.0) {
+            Eigen::SparseMatrix<double> A = H;
+            for (int i = 0; i < n; ++i) A.coeffRef(i, i) += mu * meanDiagonal;
+            if (!analysed) ldlt.analyzePattern(A), analysed = true;
+            ldlt.factorize(A);
+            if (ldlt.info() == Eigen::Success && ldlt.vectorD().minCoeff() > 0.0) {
+                dx = ldlt.solve(-gradient);
+                break;
+            }
+        }
+        if (dx.size() == 0) {
+            result.problem = "the Newton matrix could not be factorised";
+            break;
+        }
+        const double decrement = -gradient.dot(dx);  // predicted decrease x 2
+        result.predictedDecrease = std::max(0.0, 0.5 * decrement);
+        if (!(decrement > 0.0) || 0.5 * decrement < options.tolerance * e) {
+            result.converged = true;
+            break;
+        }
+        double alpha = std::min(1.0, kStepFraction * maxFeasibleStep(problem, x, dx));
+        bool accepted = false;
+        double next = e;
+        for (int halving = 0; halving < kMaxHalvings && !accepted; ++halving, alpha *= 0.5) {
+            for (size_t v = 0; v < x.size(); ++v) y[v] = x[v] + alpha * glm::dvec2(dx[int(2 * v)], dx[int(2 * v + 1)]);
+            next = energy(problem, y);
+            accepted = next <= e - kArmijo * alpha * decrement;
+        }
+        ++result.iterations;
+        if (!accepted) {
+            // Round-off at the minimum: no step lowers the energy measurably. The decrement says how close it is.
+            result.converged = 0.5 * decrement < 1e3 * options.tolerance * e;
+            if (!result.converged) result.problem = "the line search found no decrease";
+            break;
+        }
+        std::swap(x, y);
+        e = next;
+        result.energyHistory.push_back(e);
+        context.progress("isometric", result.iterations, 0);
+    }
+    if (!result.converged && result.problem.empty()) {
+        std::ostringstream m;
+        m << "iteration limit " << options.maxIterations << " reached";
+        result.problem = m.str();
+    }
+    result.distortionPerArea = distortionEnergy(problem, x, true) / problem.weightedAreaSum;
+    result.vertices = std::move(x);
+    return result;
+}
+
+}  // namespace foldvr

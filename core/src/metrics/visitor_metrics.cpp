@@ -1,0 +1,170 @@
+// The visitor metrics of one frame and of a walk (visitor_metrics.h). SSIM is OpenCV contrib's quality module.
+#include "foldvr/core/metrics/visitor_metrics.h"
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <unordered_set>
+
+#include <opencv2/core.hpp>
+#include <opencv2/quality.hpp>
+
+#include "foldvr/runtime/errors.h"
+
+namespace foldvr {
+namespace {
+
+// Linear depths of the same surface in two renders (the drawn faces are the scene's triangles cut into pieces in
+// their own planes) agree to float rounding; a few millimetres plus 0.2 % absorbs that and nothing else.
+bool sameSurface(float a, float b) { return std::abs(a - b) <= 0.005f + 0.002f * std::max(a, b); }
+
+enum Mark : std::uint8_t { kNone = 0, kHole = 1, kGhost = 2, kCutOff = 3, kFaded = 4 };
+
+// A pixel the visitor sees as fog: nothing drawn (the clear colour is the fog's), or a face faded all the way to
+// the fog colour, to within 3 of 255 levels per channel (under 1.2 % of the range, below what a viewer tells
+// apart on a flat grey). Where both frames show fog, the visitor sees no difference: neither a hole nor a ghost.
+bool looksLikeFog(const ImageRGBA8& colour, size_t i, std::uint8_t fog) {
+    const std::uint8_t* p = &colour.pixels[4 * i];
+    if (p[3] == 0) return true;
+    for (int c = 0; c < 3; ++c)
+        if (std::abs(int(p[c]) - int(fog)) > 3) return false;
+    return true;
+}
+
+void checkSizes(const RenderedView& conventional, const RenderedView& drawn, const RenderedView& redirected) {
+    const size_t n = size_t(conventional.depth.width) * size_t(conventional.depth.height);
+    FOLDVR_CHECK(conventional.depth.pixels.size() == n && drawn.depth.pixels.size() == n && drawn.faceIds.size() == n &&
+                     redirected.faceIds.size() == n,
+                 "visitor metrics need three frames of one size, two of them with face ids");
+}
+
+// Per pixel: whether the conventional frame's face there is one of those drawn (the drawn render shows the same
+// surface), and the set of faces so visible.
+std::vector<std::uint8_t> marks(const RenderedView& conventional, const RenderedView& drawn, const RenderedView& redirected,
+                                const std::vector<std::uint32_t>& sourceTriangle, double fogGrey) {
+    checkSizes(conventional, drawn, redirected);
+    const auto fog = std::uint8_t(std::lround(std::clamp(fogGrey, 0.0, 1.0) * 255.0));
+    const bool colours = drawn.colour.pixels.size() == 4 * drawn.faceIds.size() &&
+                         redirected.colour.pixels.size() == 4 * redirected.faceIds.size();
+    const size_t n = drawn.faceIds.size();
+    const auto source = [&](std::uint32_t id) {
+        FOLDVR_CHECK(id >= 1 && id - 1 < sourceTriangle.size(), "face id outside the redirected scene");
+        return sourceTriangle[id - 1];
+    };
+    std::vector<std::uint8_t> out(n, kNone);
+    std::vector<char> shownAndDrawn(n, 0);
+    std::unordered_set<std::uint32_t> visible;
+    for (size_t i = 0; i < n; ++i) {
+        const float c = conventional.depth.pixels[i];
+        if (!(c > 0.0f)) continue;
+        if (drawn.faceIds[i] != 0 && sameSurface(c, drawn.depth.pixels[i])) {
+            shownAndDrawn[i] = 1;
+            visible.insert(source(drawn.faceIds[i]));
+        } else {
+            out[i] = kCutOff;
+        }
+    }
+    for (size_t i = 0; i < n; ++i) {
+        const std::uint32_t r = redirected.faceIds[i];
+        const bool redirectedFog = r == 0 || (colours && looksLikeFog(redirected.colour, i, fog));
+        const bool drawnFog = colours && looksLikeFog(drawn.colour, i, fog);
+        if (redirectedFog) {
+            // Nothing, or all fog, where the drawn frame shows a face that has not faded: a hole.
+            if (shownAndDrawn[i]) out[i] = drawnFog ? kFaded : kHole;
+        } else if (!visible.count(source(r))) {
+            out[i] = kGhost;
+        }
+    }
+    return out;
+}
+
+cv::Mat greyOverFog(const ImageRGBA8& image, double fogGrey) {
+    cv::Mat grey(image.height, image.width, CV_8UC1);
+    const auto fog = std::uint8_t(std::lround(std::clamp(fogGrey, 0.0, 1.0) * 255.0));
+    for (int y = 0; y < image.height; ++y)
+        for (int x = 0; x < image.width; ++x) {
+            const std::uint8_t* p = image.at(x, y);
+            const double a = p[3] / 255.0;
+            const double luma = 0.299 * p[0] + 0.587 * p[1] + 0.114 * p[2];
+            grey.at<std::uint8_t>(y, x) = std::uint8_t(std::lround(a * luma + (1.0 - a) * fog));
+        }
+    return grey;
+}
+
+double quantile(std::vector<double> v, double q) {
+    if (v.empty()) return 0.0;
+    std::sort(v.begin(), v.end());
+    const double at = q * double(v.size() - 1);
+    const size_t lo = size_t(std::floor(at)), hi = std::min(v.size() - 1, lo + 1);
+    return v[lo] + (at - double(lo)) * (v[hi] - v[lo]);
+}
+
+}  // namespace
+
+std::vector<std::uint8_t> visitorPixelMarks(const RenderedView& conventional, const RenderedView& drawn, const RenderedView& redirected,
+                                            const std::vector<std::uint32_t>& sourceTriangle, double fogGrey) {
+    return marks(conventional, drawn, redirected, sourceTriangle, fogGrey);
+}
+
+double frameSsim(const ImageRGBA8& a, const ImageRGBA8& b, double fogGrey) {
+    FOLDVR_CHECK(a.width == b.width && a.height == b.height, "SSIM needs two frames of one size");
+    const cv::Scalar s = cv::quality::QualitySSIM::compute(greyOverFog(a, fogGrey), greyOverFog(b, fogGrey), cv::noArray());
+    return s[0];
+}
+
+VisitorFrameScore scoreVisitorFrame(const RenderedView& conventional, const RenderedView& drawn, const RenderedView& redirected,
+                                    const std::vector<std::uint32_t>& sourceTriangle, double fogGrey) {
+    const std::vector<std::uint8_t> m = marks(conventional, drawn, redirected, sourceTriangle, fogGrey);
+    VisitorFrameScore score;
+    const double n = double(std::max<size_t>(1, m.size()));
+    for (const std::uint8_t k : m) {
+        score.holes += k == kHole;
+        score.ghosts += k == kGhost;
+        score.cutOff += k == kCutOff;
+        score.faded += k == kFaded;
+    }
+    score.holes /= n;
+    score.ghosts /= n;
+    score.cutOff /= n;
+    score.faded /= n;
+    score.ssim = frameSsim(redirected.colour, drawn.colour, fogGrey);
+    return score;
+}
+
+VisitorSummary summariseVisitorFrames(const std::vector<VisitorFrameScore>& frames, const std::vector<double>& headMotionSsim) {
+    VisitorSummary s;
+    s.frames = frames.size();
+    const auto statistic = [&](double VisitorFrameScore::*field, bool higherIsBetter) {
+        std::vector<double> v;
+        for (const VisitorFrameScore& f : frames) v.push_back(f.*field);
+        VisitorStatistic out;
+        out.median = quantile(v, 0.5);
+        out.p90 = quantile(v, higherIsBetter ? 0.1 : 0.9);
+        out.worst = v.empty() ? 0.0 : higherIsBetter ? *std::min_element(v.begin(), v.end()) : *std::max_element(v.begin(), v.end());
+        return out;
+    };
+    s.holes = statistic(&VisitorFrameScore::holes, false);
+    s.ghosts = statistic(&VisitorFrameScore::ghosts, false);
+    s.cutOff = statistic(&VisitorFrameScore::cutOff, false);
+    s.faded = statistic(&VisitorFrameScore::faded, false);
+    s.ssim = statistic(&VisitorFrameScore::ssim, true);
+    s.ssimHeadMotionMedian = headMotionSsim.empty() ? 1.0 : quantile(headMotionSsim, 0.5);
+    return s;
+}
+
+std::vector<std::string> visitorGoalMisses(const VisitorSummary& s) {
+    std::vector<std::string> misses;
+    char line[160];
+    const auto miss = [&](bool failed, const char* what, double value, const char* goal) {
+        if (!failed) return;
+        std::snprintf(line, sizeof line, "%s %.2f %% (goal: %s)", what, 100.0 * value, goal);
+        misses.emplace_back(line);
+    };
+    miss(s.holes.median > 0.0, "holes, median frame:", s.holes.median, "0 %");
+    miss(s.holes.p90 >= 0.01, "holes, 90th percentile:", s.holes.p90, "under 1 %");
+    miss(s.holes.worst >= 0.05, "holes, worst frame:", s.holes.worst, "under 5 %");
+    miss(s.ghosts.worst >= 0.01, "ghosts, worst frame:", s.ghosts.worst, "under 1 % in every frame");
+    return misses;
+}
+
+}  // namespace foldvr

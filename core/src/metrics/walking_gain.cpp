@@ -1,0 +1,113 @@
+// Walking gains on routes through M (walking_gain.h).
+#include "foldvr/core/metrics/walking_gain.h"
+
+#include <algorithm>
+#include <cmath>
+#include <vector>
+
+#include <glm/geometric.hpp>
+#include <opencv2/imgproc.hpp>
+#include <opencv2/ximgproc.hpp>
+
+#include "foldvr/core/navmesh/navmesh.h"
+#include "foldvr/runtime/bezier_map.h"
+#include "navmesh/skeleton.h"
+
+namespace foldvr {
+namespace {
+
+struct Piece {
+    double length, gain;  // virtual metres, virtual / physical
+};
+
+double weightedQuantile(std::vector<Piece> pieces, double q) {
+    if (pieces.empty()) return 0.0;
+    std::sort(pieces.begin(), pieces.end(), [](const Piece& a, const Piece& b) { return a.gain < b.gain; });
+    double total = 0.0;
+    for (const Piece& p : pieces) total += p.length;
+    double seen = 0.0;
+    for (const Piece& p : pieces) {
+        seen += p.length;
+        if (seen >= q * total) return p.gain;
+    }
+    return pieces.back().gain;
+}
+
+}  // namespace
+
+WalkGain measureWalkGain(const BezierMap& map, const std::vector<glm::dvec2>& route, const EvaluationParameters& thresholds) {
+    WalkGain out;
+    std::vector<Piece> pieces;
+    double pieceVirtual = 0.0, piecePhysical = 0.0;
+    const auto close = [&] {
+        if (pieceVirtual <= 0.0) return;
+        // A metre folded to nothing has an unbounded gain: as the spring metrics do, it counts outside.
+        pieces.push_back({pieceVirtual, piecePhysical > 1e-9 ? pieceVirtual / piecePhysical : 1e6});
+        pieceVirtual = piecePhysical = 0.0;
+    };
+    for (size_t i = 1; i < route.size(); ++i) {
+        const double v = glm::length(route[i] - route[i - 1]);
+        const double p = glm::length(map.map(route[i]) - map.map(route[i - 1]));
+        out.virtualLength += v;
+        out.physicalLength += p;
+        pieceVirtual += v;
+        piecePhysical += p;
+        if (pieceVirtual >= 1.0) close();
+    }
+    close();
+    double inside = 0.0;
+    for (const Piece& p : pieces) inside += (p.gain >= thresholds.gainLow && p.gain <= thresholds.gainHigh) ? p.length : 0.0;
+    out.insideFraction = out.virtualLength > 0.0 ? inside / out.virtualLength : 0.0;
+    out.median = weightedQuantile(pieces, 0.5);
+    out.p10 = weightedQuantile(pieces, 0.1);
+    out.p90 = weightedQuantile(pieces, 0.9);
+    return out;
+}
+
+std::vector<glm::dvec2> middleWalk(const NavMesh& mesh) {
+    if (mesh.faceCount() == 0) return {};
+    const skeleton::MeshSkeleton sk = skeleton::meshSkeleton(mesh);
+    const cv::Mat& thin = sk.thin;
+    // Depth-first from an end point (or, on a skeleton of loops only, its first pixel), the route entering and
+    // leaving every pixel.
+    const cv::Point start = [&] {
+        cv::Point first(-1, -1);
+        for (int y = 1; y + 1 < thin.rows; ++y)
+            for (int x = 1; x + 1 < thin.cols; ++x) {
+                if (!thin.at<uchar>(y, x)) continue;
+                if (skeleton::branchesAt(thin, {x, y}) == 1) return cv::Point(x, y);
+                if (first.x < 0) first = {x, y};
+            }
+        return first;
+    }();
+    std::vector<glm::dvec2> route;
+    if (start.x < 0) return route;
+    const auto centre = [&](cv::Point p) { return sk.centre(p); };
+    cv::Mat seen = cv::Mat::zeros(thin.size(), CV_8U);
+    std::vector<std::pair<cv::Point, int>> stack{{start, 0}};
+    seen.at<uchar>(start) = 1;
+    route.push_back(centre(start));
+    size_t lastNew = 0;  // the route's index where the last unvisited pixel was reached
+    while (!stack.empty()) {
+        auto& [at, next] = stack.back();
+        bool moved = false;
+        while (next < 8) {
+            const cv::Point q = at + skeleton::kNeighbours[next++];
+            if (thin.at<uchar>(q) && !seen.at<uchar>(q)) {
+                seen.at<uchar>(q) = 1;
+                route.push_back(centre(q));
+                lastNew = route.size() - 1;
+                stack.push_back({q, 0});
+                moved = true;
+                break;
+            }
+        }
+        if (moved) continue;
+        stack.pop_back();
+        if (!stack.empty()) route.push_back(centre(stack.back().first));  // walking back to the branch point
+    }
+    route.resize(lastNew + 1);  // no walk back to the start once everything is seen
+    return route;
+}
+
+}  // namespace foldvr

@@ -1,0 +1,23 @@
+#pragma once
+// Quads that follow the paths (docs/method.md "Path networks"): along every edge of the floor's skeleton graph a
+// strip two quads across, the quads about `quadLength` long; around every node where edges meet a fan of one quad
+// per pair of neighbouring edges, sharing the strips' end vertices, so the mesh has no T-junction. Internal to core.
+#include <string>
+
+#include "foldvr/core/navmesh/navmesh.h"
+#include "skeleton_graph.h"
+
+namespace foldvr {
+
+struct AlignedPathOptions {
+    // A skeleton from thinning stops about the floor's half-width short of a dead end's wall and curls there: go on
+    // past it by up to half the width, and run its last two widths straight. Off for a path a designer drew.
+    bool skeletonEnds = true;
+};
+
+// Returns false with `problem` set when the graph cannot be meshed so (edges shorter between two junctions than the
+// junctions need, a fan quad that is not convex, strips that cross); the quads are counter-clockwise seen from +Y.
+bool alignedPathQuads(const SkeletonGraph& graph, double width, double quadLength, double floorHeight,
+                      RawPolygonMesh& mesh, std::string& problem, const AlignedPathOptions& options = {});
+
+}  // namespace foldvr

@@ -1,0 +1,184 @@
+// Path networks from the walkable floor (navmesh_autogen.h, docs/method.md "Path networks").
+#include <algorithm>
+#include <cmath>
+#include <sstream>
+#include <vector>
+
+#include <glm/common.hpp>
+#include <glm/geometric.hpp>
+#include <opencv2/imgproc.hpp>
+#include <opencv2/ximgproc.hpp>
+
+#include "foldvr/core/navmesh/navmesh_autogen.h"
+#include "foldvr/runtime/errors.h"
+#include "navmesh_aligned_paths.h"
+#include "navmesh_grid.h"
+#include "skeleton.h"
+#include "skeleton_graph.h"
+
+namespace foldvr {
+namespace {
+
+using navmesh_grid::WalkableGrid;
+
+// Fine samples per quad side: odd, so that a quad's centre is a fine cell's centre.
+constexpr int kFinePerCell = 3;
+
+// The quads of the mesh that leave the walkable floor (their centres): a probe point of theirs
+// (navmesh_grid::floorProbePoints) is not on a walkable fine cell.
+std::vector<glm::dvec2> quadsOffTheFloor(const RawPolygonMesh& mesh, const WalkableGrid& fine) {
+    const auto walkable = [&](glm::dvec2 p) {
+        const int c = int(std::floor((p.x - fine.origin.x) / fine.cell)), r = int(std::floor((p.y - fine.origin.y) / fine.cell));
+        return c >= 0 && r >= 0 && c < fine.columns && r < fine.rows && fine.walkable[fine.index(c, r)];
+    };
+    std::vector<glm::dvec2> off;
+    for (size_t f = 0; f < mesh.faces.size(); ++f) {
+        const std::vector<glm::dvec2> probe = navmesh_grid::floorProbePoints(mesh, f);
+        if (!std::all_of(probe.begin(), probe.end(), walkable)) off.push_back(probe.front());
+    }
+    return off;
+}
+
+// Quads following the paths of `graph` on the floor of `fine`: where quads would leave the floor, the paths within
+// a width of them are narrowed by a third and the mesh built again, a few times. False with `problem` set when no
+// such mesh is found.
+bool quadsAlongThePaths(SkeletonGraph graph, const WalkableGrid& fine, double width, double quadLength,
+                        RawPolygonMesh& mesh, std::string& problem) {
+    constexpr int kNarrowings = 4;
+    for (int attempt = 0; attempt <= kNarrowings; ++attempt) {
+        if (!alignedPathQuads(graph, width, quadLength, fine.floorHeight, mesh, problem)) return false;
+        const NavMeshReport report = validateNavMesh(mesh);
+        if (!report.ok()) {
+            problem = report.summary();
+            return false;
+        }
+        const std::vector<glm::dvec2> off = quadsOffTheFloor(mesh, fine);
+        if (off.empty()) return true;
+        problem = std::to_string(off.size()) + " quads following the paths would leave the walkable floor";
+        for (const glm::dvec2& c : off) {
+            for (auto& e : graph.edges)
+                for (size_t k = 0; k < e.points.size(); ++k)
+                    if (glm::length(e.points[k] - c) < width) e.halfWidth[k] *= 2.0 / 3.0;
+            for (auto& n : graph.nodes)
+                if (glm::length(n.position - c) < width) n.halfWidth *= 2.0 / 3.0;
+        }
+    }
+    return false;
+}
+
+}  // namespace
+
+GeneratedPathNetwork generatePathNetwork(const Scene& scene, const NavMeshGenerationParameters& parameters,
+                                         const PathNetworkParameters& paths, const std::string& sourceName,
+                                         Context& context) {
+    if (!(paths.width >= 0.3 && paths.width <= 10.0)) {
+        std::ostringstream m;
+        m << "path width " << paths.width << " is outside [0.3, 10]";
+        throw InputError(sourceName, m.str());
+    }
+    if (!(parameters.cellSize <= 0.5 * paths.width + 1e-9)) {
+        std::ostringstream m;
+        m << "quads of " << parameters.cellSize << " m are wider than half the " << paths.width
+          << " m path width: a path must be at least two quads across to stay connected through its turns";
+        throw InputError(sourceName, m.str());
+    }
+    NavMeshGenerationParameters fineParameters = parameters;
+    fineParameters.cellSize = parameters.cellSize / kFinePerCell;
+    const WalkableGrid fine = navmesh_grid::sampleWalkableGrid(scene, fineParameters, sourceName, context);
+
+    // The quad grid: a quad can stand where all its fine cells are walkable, and those quads' largest piece is
+    // the floor the skeleton is taken from (so the skeleton only runs where quads can follow it).
+    WalkableGrid coarse;
+    coarse.cell = parameters.cellSize;
+    coarse.origin = fine.origin;
+    coarse.floorHeight = fine.floorHeight;
+    coarse.columns = (fine.columns + kFinePerCell - 1) / kFinePerCell;
+    coarse.rows = (fine.rows + kFinePerCell - 1) / kFinePerCell;
+    std::vector<char> quadFits(size_t(coarse.columns) * size_t(coarse.rows), 0);
+    for (int r = 0; r < coarse.rows; ++r)
+        for (int c = 0; c < coarse.columns; ++c) {
+            bool all = true;
+            for (int fr = r * kFinePerCell; all && fr < (r + 1) * kFinePerCell; ++fr)
+                for (int fc = c * kFinePerCell; all && fc < (c + 1) * kFinePerCell; ++fc)
+                    all = fr < fine.rows && fc < fine.columns && fine.walkable[fine.index(fc, fr)];
+            quadFits[coarse.index(c, r)] = all;
+        }
+    size_t floorCells = 0;
+    const std::vector<char> floor = navmesh_grid::largestEdgeConnectedPiece(quadFits, coarse.columns, coarse.rows, floorCells);
+    if (floorCells == 0) throw InputError(sourceName, "no quad of " + std::to_string(parameters.cellSize) + " m fits on the walkable floor");
+
+    // The floor at fine resolution with a one-pixel zero border, thinned to its skeleton (Zhang-Suen keeps the
+    // topology: branches and loops around obstacles stay).
+    const int pad = 1;
+    cv::Mat mask = cv::Mat::zeros(coarse.rows * kFinePerCell + 2 * pad, coarse.columns * kFinePerCell + 2 * pad, CV_8U);
+    for (int r = 0; r < coarse.rows; ++r)
+        for (int c = 0; c < coarse.columns; ++c)
+            if (floor[coarse.index(c, r)])
+                mask(cv::Rect(pad + c * kFinePerCell, pad + r * kFinePerCell, kFinePerCell, kFinePerCell)).setTo(255);
+    cv::Mat thin;
+    cv::ximgproc::thinning(mask, thin, cv::ximgproc::THINNING_ZHANGSUEN);
+    GeneratedPathNetwork out;
+    out.floorArea = double(floorCells) * coarse.cell * coarse.cell;
+    out.spursPruned = skeleton::pruneSpurs(thin, paths.width / fine.cell);
+    for (int y = 1; y + 1 < thin.rows; ++y)
+        for (int x = 1; x + 1 < thin.cols; ++x)
+            if (thin.at<uchar>(y, x)) {
+                // Each pixel's share of the length: half of each step to a neighbour (edge 1, diagonal sqrt 2).
+                double share = 0.0;
+                for (const cv::Point& d : skeleton::kNeighbours)
+                    if (thin.at<uchar>(cv::Point(x, y) + d)) share += 0.5 * (d.x && d.y ? M_SQRT2 : 1.0);
+                out.skeletonLength += share * fine.cell;
+            }
+
+    if (paths.followPaths) {
+        // The half-widths from the walkable floor itself, not from the quad-sized cells (a staircase where the
+        // floor runs diagonally).
+        skeleton::MeshSkeleton raster;
+        raster.mask = cv::Mat::zeros(mask.size(), CV_8U);
+        for (int r = 0; r < fine.rows && r + 2 * pad < mask.rows; ++r)
+            for (int c = 0; c < fine.columns && c + 2 * pad < mask.cols; ++c)
+                if (fine.walkable[fine.index(c, r)]) raster.mask.at<uchar>(r + pad, c + pad) = 255;
+        raster.thin = thin;
+        raster.pixel = fine.cell;
+        raster.origin = fine.origin + (0.5 - pad) * fine.cell;  // pixel (1, 1) is fine cell (0, 0), centred
+        const SkeletonGraph graph = skeletonGraph(raster, fine.cell);
+        RawPolygonMesh aligned;
+        std::string problem = "the floor has no skeleton";
+        if (!graph.edges.empty() && quadsAlongThePaths(graph, fine, paths.width, parameters.cellSize, aligned, problem)) {
+            out.navmesh.floorHeight = fine.floorHeight;
+            out.navmesh.walkableCells = out.navmesh.keptCells = aligned.faces.size();
+            out.navmesh.mesh = std::move(aligned);
+            out.followsPaths = true;
+            return out;
+        }
+        out.gridReason = problem;
+    }
+
+    // Widened to the width: a quad is on a path when its centre is within half the width of the skeleton, or the
+    // skeleton crosses it (so the path stays connected where it runs diagonally through quad corners).
+    cv::Mat notSkeleton = thin == 0;
+    cv::Mat distance;
+    cv::distanceTransform(notSkeleton, distance, cv::DIST_L2, cv::DIST_MASK_PRECISE);
+    std::vector<char> onPath(quadFits.size(), 0);
+    for (int r = 0; r < coarse.rows; ++r)
+        for (int c = 0; c < coarse.columns; ++c) {
+            if (!floor[coarse.index(c, r)]) continue;
+            const cv::Rect block(pad + c * kFinePerCell, pad + r * kFinePerCell, kFinePerCell, kFinePerCell);
+            const float centre = distance.at<float>(block.y + kFinePerCell / 2, block.x + kFinePerCell / 2);
+            onPath[coarse.index(c, r)] = double(centre) * fine.cell <= 0.5 * paths.width + 1e-6 || cv::countNonZero(thin(block)) > 0;
+        }
+    out.navmesh.floorHeight = fine.floorHeight;
+    out.navmesh.walkableCells = size_t(std::count(onPath.begin(), onPath.end(), 1));
+    const std::vector<char> kept = navmesh_grid::largestEdgeConnectedPiece(onPath, coarse.columns, coarse.rows, out.navmesh.keptCells);
+    out.navmesh.mesh = navmesh_grid::quadsOfCells(kept, coarse);
+    return out;
+}
+
+std::string describePathQuads(const GeneratedPathNetwork& network) {
+    if (network.followsPaths) return "the quads follow the paths (two across, a fan of quads at each junction)";
+    std::string text = "grid quads (a staircase where a path runs diagonally)";
+    if (!network.gridReason.empty()) text += ": quads following the paths could not be built (" + network.gridReason + ")";
+    return text;
+}
+
+}  // namespace foldvr

@@ -1,0 +1,57 @@
+#pragma once
+// A package ready to play: the package's data with its Bezier map built, and the per-frame queries an engine makes
+// (docs/integration.md). Runtime library (glm and std only). Immutable after construction, so one LoadedPackage
+// may be read from any number of threads; each user keeps their own Tracker (tracker.h) and feature window.
+#include <cstdint>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include <glm/vec2.hpp>
+#include <glm/vec3.hpp>
+
+#include "foldvr/runtime/bezier_map.h"
+#include "foldvr/runtime/geodesic_quads.h"
+#include "foldvr/runtime/package.h"
+#include "foldvr/runtime/redirect_vertex.h"
+
+namespace foldvr {
+
+class LoadedPackage {
+public:
+    explicit LoadedPackage(Package package);
+    static LoadedPackage open(const std::string& path) { return LoadedPackage(readPackage(path)); }
+
+    const Package& package() const { return package_; }
+    const QuadMesh& mesh() const { return package_.mesh; }
+    const BezierMap& map() const { return *map_; }
+    const RenderParameters& render() const { return package_.info.render; }
+    // The fog band of the package's mesh and parameters (a median over the quads: computed once, at load).
+    const FogBand& fogBand() const { return fogBand_; }
+
+    // The global step of a virtual top-view point: p -> p' (BezierMap::map).
+    glm::dvec2 mapPoint(glm::dvec2 virtualPoint) const { return map_->map(virtualPoint); }
+    // The vertex program's inputs for a vertex of a face drawn from home quad `homeQuad` (a face's home: the quad
+    // nearest its centroid): p' in the piece of the map the vertex follows, and p'_max and J there (J = 0 across a
+    // seam). What buildRedirectedScene gives each vertex copy of the baked scene.
+    RedirectedVertex prepareVertex(glm::vec3 position, glm::vec2 uv, int homeQuad) const;
+    // The quads within the geodesic radius of the user (at virtualPosition, in quad `quad`), ascending.
+    std::vector<int> quadsNear(int quad, glm::dvec2 virtualPosition) const;
+    // The baked scene's triangles (index / 3 into its index buffer) whose home quad is among quadsNear, ascending.
+    std::vector<std::uint32_t> trianglesNear(int quad, glm::dvec2 virtualPosition) const;
+    // The per-frame feature buffer around the user (featureBufferAround over the package's TB): the geodesic radius
+    // plus `margin` metres. `out` keeps its storage between frames.
+    void featureWindow(glm::dvec2 virtualPosition, double margin, FeatureBuffer& out) const;
+
+private:
+    Package package_;
+    std::unique_ptr<BezierMap> map_;
+    std::vector<std::vector<std::uint32_t>> trianglesOfQuad_;
+    FogBand fogBand_;
+};
+
+// The GLSL of the vertex program's refinement (shaders/redirect_map.glsl): uniforms, the TB lookup and
+// foldvrRefine(). An engine inserts it into its vertex shader after the #version line.
+const char* redirectionGlsl();
+
+}  // namespace foldvr
