@@ -7,10 +7,10 @@
 #include <cstdlib>
 #include <filesystem>
 
+#include "cli/cli_support.h"
 #include "foldvr/core/navmesh/navmesh.h"
 #include "foldvr/core/project/project.h"
 #include "foldvr/core/scene/image.h"
-#include "cli/cli_support.h"
 
 namespace fs = std::filesystem;
 

@@ -13,8 +13,8 @@
 #include "foldvr/core/fold/mass_spring.h"
 #include "foldvr/core/project/context.h"
 #include "foldvr/runtime/errors.h"
-#include "test_support.h"
 #include "mesh_builders.h"
+#include "test_support.h"
 
 namespace foldvr {
 namespace {

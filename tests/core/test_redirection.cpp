@@ -30,8 +30,8 @@
 #include "foldvr/core/scene/gltf_loader.h"
 #include "foldvr/core/scene/scene.h"
 #include "foldvr/runtime/bezier_map.h"
-#include "test_support.h"
 #include "mesh_builders.h"
+#include "test_support.h"
 
 namespace foldvr {
 namespace {

@@ -6,7 +6,6 @@
 #include "cli/arguments.h"
 #include "cli/commands.h"
 #include "cli/progress_bar.h"
-#include "cli/view_layers.h"
 #include "foldvr/core/features/feature_bake.h"
 #include "foldvr/core/features/feature_map_io.h"
 #include "foldvr/core/navmesh/navmesh.h"
@@ -19,6 +18,7 @@
 #include "foldvr/render/layer_renderer.h"
 #include "foldvr/render/scene_view_source.h"
 #include "foldvr/runtime/errors.h"
+#include "services/view_layers.h"
 
 namespace foldvr::cli {
 namespace {
@@ -54,10 +54,10 @@ void dumpViews(FeatureBaker& baker, ViewSource& source, const Scene& scene, cons
     std::filesystem::create_directories(dir);
     for (size_t index : indices) {
         if (InterruptGuard::interrupted()) throw Cancelled();
-        const auto faces = viewLayerImages(baker, source, scene, parameters, index);
+        const auto faces = services::viewLayerImages(baker, source, scene, parameters, index);
         for (int f = 0; f < 6; ++f)
-            for (const NamedImage& layer : faces[size_t(f)])
-                writePng(dir + "/view" + std::to_string(index) + "_" + kCubeFaceNames[f] + "_" + layer.name + ".png", layer.image);
+            for (const services::NamedImage& layer : faces[size_t(f)])
+                writePng(dir + "/view" + std::to_string(index) + "_" + services::kCubeFaceNames[f] + "_" + layer.name + ".png", layer.image);
         std::printf("wrote the layers of viewpoint %zu to %s/\n", index, dir.c_str());
     }
 }

@@ -9,7 +9,6 @@
 
 #include "cli/arguments.h"
 #include "cli/commands.h"
-#include "cli/redirection_session.h"
 #include "foldvr/core/features/feature_bake.h"
 #include "foldvr/core/features/feature_map_io.h"
 #include "foldvr/core/fold/isometric_fold.h"
@@ -25,6 +24,7 @@
 #include "foldvr/render/gl_context.h"
 #include "foldvr/render/scene_view_source.h"
 #include "foldvr/runtime/errors.h"
+#include "services/redirection_session.h"
 
 namespace foldvr::cli {
 namespace {
@@ -156,7 +156,7 @@ int runBenchFold(const std::string& projectPath) {
 int runBenchRender(const std::string& projectPath, size_t frameCount, int width, int height) {
     ConsoleContext context;
     auto start = std::chrono::steady_clock::now();
-    RedirectionSession session(projectPath, context);
+    services::RedirectionSession session(projectPath, context);
     const double setupSeconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
     const auto frames = walkPath(session.navmesh(), session.map(), coveringPath(session.navmesh()), session.settings().walk.speed,
                                  session.settings().walk.frameRate);
@@ -164,7 +164,7 @@ int runBenchRender(const std::string& projectPath, size_t frameCount, int width,
     const size_t count = std::min(frames.size(), frameCount);
     struct Column {
         double seconds = 0.0, triangles = 0.0, featurePass = 0.0, texels = 0.0;
-        void add(double s, const RedirectionSession::FrameStatistics& f) {
+        void add(double s, const services::RedirectionSession::FrameStatistics& f) {
             seconds += s, triangles += double(f.triangles), featurePass += f.featurePassSeconds, texels += f.featureTexels;
         }
     } conventional, refined, global, paper;

@@ -9,13 +9,13 @@
 #include <vector>
 
 #include "cli/commands.h"
-#include "cli/redirection_session.h"
 #include "foldvr/core/project/context.h"
 #include "foldvr/core/project/project.h"
 #include "foldvr/core/redirection/redirection.h"
 #include "foldvr/core/redirection/redirection_inputs.h"
 #include "foldvr/core/redirection/walkthrough.h"
 #include "foldvr/runtime/errors.h"
+#include "services/redirection_session.h"
 
 namespace foldvr::cli {
 namespace {
@@ -64,8 +64,8 @@ int runBenchPreview(const std::string& projectPath) {
     clock.forget();
     RedirectedScene redirected = buildRedirectedScene(in.scene, *in.navmesh, *in.map, in.atlas, in.featureMap.map, project.render, clock);
     const double built = secondsSince(start);
-    const SessionSettings settings{project.file, project.render, project.walk, project.bake.eyeHeight, project.space.corners()};
-    RedirectionSession session(settings, std::move(in), std::move(redirected));
+    const services::SessionSettings settings{project.file, project.render, project.walk, project.bake.eyeHeight, project.space.corners()};
+    services::RedirectionSession session(settings, std::move(in), std::move(redirected));
     const double gl = secondsSince(start);
     const auto frames = walkPath(session.navmesh(), session.map(), coveringPath(session.navmesh()), project.walk.speed,
                                  project.walk.frameRate);

@@ -10,20 +10,16 @@
 #include "cli/cmd_evaluate_figures.h"
 #include "cli/commands.h"
 #include "cli/progress_bar.h"
-#include "cli/redirection_session.h"
 #include "cli/stage_runs.h"
-#include "foldvr/atomic_file.h"
-#include "foldvr/baked_map.h"
-#include "foldvr/context.h"
-#include "foldvr/derived_results.h"
-#include "foldvr/errors.h"
-#include "foldvr/evaluation.h"
-#include "foldvr/evaluation_methods.h"
-#include "foldvr/evaluation_report.h"
-#include "foldvr/feature_map_io.h"
-#include "foldvr/fold_stage.h"
-#include "foldvr/gltf_loader.h"
+#include "foldvr/core/evaluation/evaluate_project.h"
+#include "foldvr/core/evaluation/evaluation.h"
+#include "foldvr/core/evaluation/evaluation_methods.h"
+#include "foldvr/core/evaluation/evaluation_report.h"
+#include "foldvr/core/project/atomic_file.h"
+#include "foldvr/core/project/context.h"
 #include "foldvr/render/gl_context.h"
+#include "foldvr/runtime/errors.h"
+#include "services/redirection_session.h"
 
 namespace foldvr::cli {
 namespace {
@@ -46,173 +42,45 @@ const char* kHelp =
     "  Every folding is also scored for what the visitor sees on the delta_v frames (holes, ghosts, cut-off and\n"
     "  SSIM, as foldvr walk does; metrics.json \"visitor\").\n";
 
-// The bake through `foldvr bake`'s own code path (same options, same output, same stamp).
-// Both foldings: the stored ones when the fold is fresh and they were made from the same inputs, otherwise the fold
-// stage again (as `foldvr fold`, whose results it also writes).
-// S_i of the project's inputs, computed by the first fold stage that needs it and reused by the others (it depends on
-// the scene, f, M and the sensitivity resolution only, which every folding of one evaluate shares).
-using SensitivityCache = std::optional<std::vector<double>>;
-
-FoldStageResult foldStage(const Project& project, const Scene& scene, const NavMesh& navmesh, const Atlas& atlas,
-                          const FeatureMap& map, bool featureGuidance, StageConsole& context, FoldMethod method,
-                          SensitivityCache& sensitivity) {
-    FoldStageResult result = runFoldStage(project, scene, navmesh, atlas, map, featureGuidance, context, method,
-                                          sensitivity ? &*sensitivity : nullptr);
-    if (!sensitivity) sensitivity = result.sensitivity;
-    return result;
-}
-
-EvaluationFoldings foldingsFor(const Project& project, const DerivedResults& results, const Scene& scene, const NavMesh& navmesh,
-                               const Atlas& atlas, const FeatureMap& map, const MassSpringSystem& system, StageConsole& context,
-                               SensitivityCache& sensitivity) {
-    const std::string fingerprint = inputFingerprint(project, Stage::Fold);
-    const std::string cachePath = results.pathOf("evaluation_foldings.json");
-    if (results.status(Stage::Fold) == ResultStatus::Fresh) {
-        std::optional<EvaluationFoldings> stored;
-        try {
-            stored = loadEvaluationFoldings(cachePath, navmesh, system);
-        } catch (const InputError& e) {
-            context.warn(std::string(e.what()) + ": folding again");
-        }
-        if (stored && stored->foldFingerprint == fingerprint) return *stored;
-    }
-    bool featureGuidance = true;  // keep the project's choice of run when a folding exists
-    try {
-        featureGuidance = loadFolding(results.folder(), navmesh).featureGuidance;
-    } catch (const InputError&) {
-    }
-    std::printf("folding with and without feature guidance\n");
-    std::fflush(stdout);
-    // The paper's mass-spring, with and without feature guidance: the runs these tables compare.
-    const FoldStageResult fold = foldStage(project, scene, navmesh, atlas, map, featureGuidance, context, FoldMethod::MassSpring, sensitivity);
-    context.done();
-    if (!fold.chosen().report.fitted)
-        throw InputError(project.file, "the navigation mesh does not fit the physical space: " + fold.chosen().report.problem);
-    results.ensureFolder();
-    // The project's own folding (fold.json) is its method's: these runs when it folds with the mass-spring, else the
-    // fold stage of its method when that result is not fresh (a length-keeping project must not be left with a
-    // mass-spring folding that export and walk would then play).
-    const FoldMethod method = projectFoldMethod(project.fold);
-    if (method == FoldMethod::MassSpring) {
-        saveFoldResult(results.folder(), navmesh, fold);
-        results.markFresh(Stage::Fold);
-    } else if (results.status(Stage::Fold) != ResultStatus::Fresh) {
-        std::printf("folding the project's own way (%s)\n", toString(method));
-        std::fflush(stdout);
-        const FoldStageResult own = foldStage(project, scene, navmesh, atlas, map, featureGuidance, context, method, sensitivity);
-        context.done();
-        if (!own.chosen().report.fitted)
-            throw InputError(project.file, "the navigation mesh does not fit the physical space: " + own.chosen().report.problem);
-        saveFoldResult(results.folder(), navmesh, own);
-        results.markFresh(Stage::Fold);
-    }
-    EvaluationFoldings foldings = foldingsOf(fold, fingerprint);
-    saveEvaluationFoldings(cachePath, foldings);
-    return foldings;
-}
-
-// The isometric baseline's two runs (with and without feature weights): stored ones made from the same inputs, or
-// the fold stage again with FoldMethod::Isometric. The project's own folding (fold.json) is left as it is. The
-// baseline is SAM's energy alone: without the walking term that the project's own isometric folding may add.
-EvaluationFoldings isometricFoldingsFor(const Project& ownProject, const DerivedResults& results, const Scene& scene,
-                                        const NavMesh& navmesh, const Atlas& atlas, const FeatureMap& map,
-                                        const MassSpringSystem& system, StageConsole& context, SensitivityCache& sensitivity) {
-    Project project = ownProject;
-    project.fold.walkingWeight = 0.0;
-    const std::string fingerprint = inputFingerprint(project, Stage::Fold);
-    const std::string cachePath = results.pathOf("evaluation_foldings_isometric.json");
-    std::optional<EvaluationFoldings> stored;
-    try {
-        stored = loadEvaluationFoldings(cachePath, navmesh, system);
-    } catch (const InputError& e) {
-        context.warn(std::string(e.what()) + ": folding the isometric baseline again");
-    }
-    if (stored && stored->foldFingerprint == fingerprint) return *stored;
-    std::printf("isometric (SAM-style) baseline: with and without feature weights\n");
-    std::fflush(stdout);
-    const FoldStageResult fold = foldStage(project, scene, navmesh, atlas, map, true, context, FoldMethod::Isometric, sensitivity);
-    context.done();
-    for (const FoldRun* run : {&fold.withGuidance, &fold.withoutGuidance})
-        if (!run->report.fitted) context.warn("the isometric baseline did not converge: " + run->report.problem);
-    results.ensureFolder();
-    EvaluationFoldings foldings = foldingsOf(fold, fingerprint);
-    saveEvaluationFoldings(cachePath, foldings);
-    return foldings;
-}
-
 struct Settings {
-    EvaluationOptions options;
+    EvaluateSettings evaluate;
     bool report = true;
-    bool baselines = true;
 };
 
-struct Baselines {
-    EvaluationFoldings isometric;
-    SteerToCenterResult walk;
-};
-
-EvaluationResult evaluateProject(const std::string& projectPath, const std::string& out, const Settings& settings) {
-    std::filesystem::create_directories(out);
-    const Project project = loadProject(projectPath);
-    const DerivedResults results(project);
-    StageConsole context;
-    bakeIfStale(project, context);
-    GltfLoadOptions load;
-    load.loadImages = true;  // the figures and the visitor's SSIM compare textured frames
-    const Scene scene = loadGltf(project.scenePath(), context, load);
-    const NavMesh navmesh = NavMesh::load(project.navmeshPath());
-    const BakedMap baked = loadBakedMap(project, scene, context);
-    const Atlas& atlas = baked.atlas;
-    const FeatureMapFile& map = baked.file;
-    const MassSpringSystem system = buildMassSpringSystem(navmesh);
-    EvaluationOptions options = settings.options;
-    // What the visitor sees, per folding on the delta_v frames: a session of its own over that folding.
-    const SessionSettings sessionSettings{project.file, project.render, project.walk, project.bake.eyeHeight, project.space.corners()};
-    options.scoreVisitor = [&](const FoldRunData& run, RedirectedScene&& redirected, const std::vector<WalkFrame>& frames) {
-        RedirectionSession session(sessionSettings, scene, navmesh, run.vertices, run.masses, std::move(redirected));
-        VisitorScores scores{scoreVisitorWalk(session, frames, options.view.width, options.view.height), std::nullopt};
+// The GL-bound pieces of the evaluate stage: the bake as `foldvr bake` runs it, the visitor's frames through a
+// redirection session over each folding, the report's figures on a headless context; and the console's lines.
+EvaluateHooks consoleHooks(const Settings& settings, StageConsole& console) {
+    EvaluateHooks hooks;
+    hooks.bakeIfStale = [&console](const Project& project, Context&) { bakeIfStale(project, console); };
+    const ViewDistortionOptions view = settings.evaluate.options.view;
+    hooks.scoreVisitor = [view](const Project& project, const Scene& scene, const NavMesh& navmesh, const FoldRunData& run,
+                                RedirectedScene&& redirected, const std::vector<WalkFrame>& frames) {
+        const services::SessionSettings sessionSettings{project.file, project.render, project.walk, project.bake.eyeHeight, project.space.corners()};
+        services::RedirectionSession session(sessionSettings, scene, navmesh, run.vertices, run.masses, std::move(redirected));
+        VisitorScores scores{services::scoreVisitorWalk(session, frames, view.width, view.height), std::nullopt};
         if (project.render.occlusionAlongMesh || project.render.shownFacesOnly) {
             session.setVisibility(false, false);
-            scores.paperRendering = scoreVisitorWalk(session, frames, options.view.width, options.view.height);
+            scores.paperRendering = services::scoreVisitorWalk(session, frames, view.width, view.height);
         }
         return scores;
     };
-    SensitivityCache sensitivity;
-    const EvaluationFoldings foldings = foldingsFor(project, results, scene, navmesh, atlas, map.map, system, context, sensitivity);
-    EvaluationResult result = evaluateFoldings(project, scene, navmesh, atlas, map.map, foldings, options, context);
-    context.done();
-    std::optional<Baselines> baselines;
-    if (settings.baselines) {
-        baselines = Baselines{isometricFoldingsFor(project, results, scene, navmesh, atlas, map.map, system, context, sensitivity), {}};
-        const EvaluationFoldings& iso = baselines->isometric;
-        const RunMetrics plain = evaluateRun(project, scene, navmesh, atlas, map.map, system, iso.sensitivity, iso.withoutGuidance,
-                                             options, context);
-        const RunMetrics weighted = evaluateRun(project, scene, navmesh, atlas, map.map, system, iso.sensitivity, iso.withGuidance,
-                                                options, context);
-        context.done();
-        double walkSeconds = 0.0;
-        baselines->walk = simulateEvaluationWalk(project, navmesh, walkSeconds);
-        result.methods = {foldingRow(0, result.withGuidance, foldings.withGuidance.solverSeconds),
-                          foldingRow(1, result.withoutGuidance, foldings.withoutGuidance.solverSeconds),
-                          foldingRow(2, plain, iso.withoutGuidance.solverSeconds),
-                          foldingRow(3, weighted, iso.withGuidance.solverSeconds), steerToCenterRow(baselines->walk, walkSeconds)};
-        writeFileAtomically(out + "/timings.json", methodTimingsJson(result));
-    } else {
-        std::filesystem::remove(out + "/timings.json");  // not one of an earlier run's
-    }
-    writeFileAtomically(out + "/metrics.json", metricsJson(result));
-    std::printf("wrote %s/metrics.json%s\n", out.c_str(), settings.baselines ? " and timings.json" : "");
-    std::fflush(stdout);
-    if (settings.report) {
-        auto gl = createHeadlessContext();
-        const EvaluationInputs inputs{project, scene, navmesh, atlas, map.map, system, foldings, result,
-                                      baselines ? &baselines->isometric : nullptr, baselines ? &baselines->walk : nullptr};
-        const std::vector<ReportFigure> figures = writeEvaluationFigures(inputs, out, context);
-        context.done();
-        writeFileAtomically(out + "/report.html", evaluationReportHtml(result, figures));
-        std::printf("wrote %s/report.html and %zu figures\n", out.c_str(), figures.size());
-    }
-    return result;
+    if (settings.report)
+        hooks.figures = [](const EvaluationInputs& inputs, const std::string& folder, Context& context) {
+            auto gl = createHeadlessContext();
+            return writeEvaluationFigures(inputs, folder, context);
+        };
+    hooks.announce = [&console](const std::string& line) {
+        console.done();
+        if (line.empty()) return;
+        std::printf("%s\n", line.c_str());
+        std::fflush(stdout);
+    };
+    return hooks;
+}
+
+EvaluationResult evaluate(const std::string& projectPath, const std::string& folder, const Settings& settings) {
+    StageConsole console;
+    return evaluateProject(projectPath, folder, settings.evaluate, consoleHooks(settings, console), console);
 }
 
 void printSummary(const EvaluationResult& r) {
@@ -279,13 +147,13 @@ int runEvaluate(int argc, char** argv) {
     const std::string out = args.required("out");
     Settings settings;
     settings.report = !args.flag("no-report");
-    settings.baselines = !args.flag("no-baselines");
+    settings.evaluate.baselines = !args.flag("no-baselines");
     const double frames = args.number("frames").value_or(16);
     if (frames < 1 || frames > 100000 || frames != std::floor(frames)) throw UsageError("--frames must be a whole number from 1 to 100000");
-    settings.options.viewFrames = size_t(frames);
+    settings.evaluate.options.viewFrames = size_t(frames);
     const auto [width, height] = args.size("size").value_or(std::make_pair(320, 240));
-    settings.options.view.width = width;
-    settings.options.view.height = height;
+    settings.evaluate.options.view.width = width;
+    settings.evaluate.options.view.height = height;
     InterruptGuard interrupt;
     const auto& projects = args.positional();
     std::vector<EvaluationResult> results;
@@ -300,11 +168,11 @@ int runEvaluate(int argc, char** argv) {
             folder = (std::filesystem::path(out) / name).string();
         }
         if (projects.size() == 1) {
-            results.push_back(evaluateProject(path, folder, settings));
+            results.push_back(evaluate(path, folder, settings));
         } else {
             // One failing project (it does not fit P, its files are broken) must not lose the others' rows.
             try {
-                results.push_back(evaluateProject(path, folder, settings));
+                results.push_back(evaluate(path, folder, settings));
             } catch (const Cancelled&) {
                 throw;
             } catch (const std::exception& e) {

@@ -6,7 +6,6 @@
 #include <cstdio>
 #include <map>
 
-#include "cli/redirection_session.h"
 #include "cli/walkthrough_frames.h"
 #include "foldvr/core/project/context.h"
 #include "foldvr/core/redirection/redirection.h"
@@ -21,6 +20,7 @@
 #include "foldvr/runtime/bezier_map.h"
 #include "foldvr/runtime/errors.h"
 #include "foldvr/runtime/geodesic_quads.h"
+#include "services/redirection_session.h"
 
 namespace foldvr::cli {
 namespace {
@@ -66,7 +66,7 @@ ImageRGBA8 row(const std::vector<ImageRGBA8>& panels) {
     for (const ImageRGBA8& p : panels) padded.push_back(padToHeight(p, height));
     std::vector<const ImageRGBA8*> pointers;
     for (const ImageRGBA8& p : padded) pointers.push_back(&p);
-    return sideBySide(pointers);
+    return services::sideBySide(pointers);
 }
 
 void bounds(const std::vector<glm::dvec2>& points, glm::dvec2& lo, glm::dvec2& hi) {
@@ -270,7 +270,7 @@ ImageRGBA8 redirectedFrame(const EvaluationInputs& in, const FoldingView& v, con
     virtualCamera.eye = glm::dvec3(f.virtualPosition.x, camera.eye.y, f.virtualPosition.y);
     virtualCamera.yawDegrees = f.virtualYawDegrees;
     v.renderer->setConventionalCamera(virtualCamera.transform(aspect));
-    return overFog(v.renderer->render(camera.transform(aspect), quads, parameters, kFrameWidth, kFrameHeight).colour, parameters.fogGrey);
+    return services::overFog(v.renderer->render(camera.transform(aspect), quads, parameters, kFrameWidth, kFrameHeight).colour, parameters.fogGrey);
 }
 
 ImageRGBA8 titled(ImageRGBA8 image, const std::string& title) {

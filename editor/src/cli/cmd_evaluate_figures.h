@@ -7,30 +7,18 @@
 #include <string>
 #include <vector>
 
-#include "foldvr/atlas.h"
-#include "foldvr/evaluation.h"
-#include "foldvr/evaluation_report.h"
-#include "foldvr/feature_bake.h"
-#include "foldvr/mass_spring.h"
-#include "foldvr/navmesh.h"
-#include "foldvr/project.h"
-#include "foldvr/scene.h"
-#include "foldvr/steer_to_center.h"
+#include "foldvr/core/evaluation/evaluate_project.h"
+#include "foldvr/core/evaluation/evaluation.h"
+#include "foldvr/core/evaluation/evaluation_report.h"
+#include "foldvr/core/evaluation/steer_to_center.h"
+#include "foldvr/core/features/feature_bake.h"
+#include "foldvr/core/fold/mass_spring.h"
+#include "foldvr/core/navmesh/navmesh.h"
+#include "foldvr/core/project/project.h"
+#include "foldvr/core/scene/atlas.h"
+#include "foldvr/core/scene/scene.h"
 
 namespace foldvr::cli {
-
-struct EvaluationInputs {
-    const Project& project;
-    const Scene& scene;
-    const NavMesh& navmesh;
-    const Atlas& atlas;
-    const FeatureMap& featureMap;
-    const MassSpringSystem& system;
-    const EvaluationFoldings& foldings;
-    const EvaluationResult& result;
-    const EvaluationFoldings* isometric = nullptr;  // the isometric baseline's runs, when compared (Fig. 9)
-    const SteerToCenterResult* walk = nullptr;      // the S2C walk, when compared (its trajectory)
-};
 
 // Writes the figures into `dir` and returns them in report order.
 std::vector<ReportFigure> writeEvaluationFigures(const EvaluationInputs& in, const std::string& dir, Context& context);

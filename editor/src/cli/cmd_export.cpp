@@ -6,13 +6,13 @@
 #include "cli/arguments.h"
 #include "cli/commands.h"
 #include "cli/progress_bar.h"
-#include "cli/redirection_session.h"
 #include "cli/stage_runs.h"
 #include "foldvr/core/evaluation/evaluation.h"
 #include "foldvr/core/project/derived_results.h"
 #include "foldvr/core/project/project.h"
 #include "foldvr/core/redirection/package_export.h"
 #include "foldvr/core/redirection/walkthrough.h"
+#include "services/redirection_session.h"
 
 namespace foldvr::cli {
 namespace {
@@ -54,12 +54,12 @@ int runExport(int argc, char** argv) {
     if (args.flag("no-check")) return 0;
     // What a visitor of this package sees, from the package itself, on frames of its covering walk: a warning
     // (not a failure) when the goal is missed, so the designer knows before handing it over.
-    const RedirectionSession session(out, project.scenePath(), context);
+    const services::RedirectionSession session(out, project.scenePath(), context);
     const std::vector<WalkFrame> frames =
         sampleFrames(walkPath(session.navmesh(), session.map(), coveringPath(session.navmesh()), session.settings().walk.speed,
                               session.settings().walk.frameRate),
                      kCheckFrames);
-    const VisitorSummary visitor = scoreVisitorWalk(session, frames, 320, 240);
+    const VisitorSummary visitor = services::scoreVisitorWalk(session, frames, 320, 240);
     std::printf("the package's walk, %zu frames at draw radius %.1f m: holes %.1f / %.1f / %.1f %%, ghosts %.1f / %.1f / %.1f %% "
                 "(median / p90 / worst), SSIM median %.3f\n",
                 visitor.frames, session.settings().render.geodesicRadius, 100 * visitor.holes.median, 100 * visitor.holes.p90,

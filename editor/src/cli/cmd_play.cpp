@@ -4,9 +4,9 @@
 
 #include "cli/arguments.h"
 #include "cli/commands.h"
-#include "cli/redirection_session.h"
 #include "cli/walkthrough_frames.h"
 #include "foldvr/runtime/errors.h"
+#include "services/redirection_session.h"
 
 namespace foldvr::cli {
 namespace {
@@ -32,7 +32,7 @@ int runPlay(int argc, char** argv) {
     const double n = args.number("frames").value_or(8);
     if (n < 1 || n > 100000 || n != std::floor(n)) throw UsageError("--frames must be a whole number from 1 to 100000");
     ConsoleContext context;
-    RedirectionSession session(args.positional()[0], scene, context);
+    services::RedirectionSession session(args.positional()[0], scene, context);
     writeWalkthrough(session, out, size_t(n), width, height, parseWalkRoute(args.value("route").value_or("cover")));
     return 0;
 }

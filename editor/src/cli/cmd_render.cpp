@@ -12,7 +12,6 @@
 
 #include "cli/arguments.h"
 #include "cli/commands.h"
-#include "cli/layer_image.h"
 #include "foldvr/core/features/feature_map_io.h"
 #include "foldvr/core/navmesh/navmesh.h"
 #include "foldvr/core/project/context.h"
@@ -26,6 +25,7 @@
 #include "foldvr/render/layer_renderer.h"
 #include "foldvr/render/scene_renderer.h"
 #include "foldvr/runtime/errors.h"
+#include "services/layer_image.h"
 
 namespace foldvr::cli {
 namespace {
@@ -103,7 +103,7 @@ ImageRGBA8 renderLayer(const Project& project, const Scene& scene, const std::st
                        Context& context) {
     std::optional<std::pair<float, float>> range;
     if (rangeText) range = parseRange(*rangeText);
-    LayerImage layer = renderLayerImage(project, scene, layerName, range, view, width, height, context);
+    services::LayerImage layer = services::renderLayerImage(project, scene, layerName, range, view, width, height, context);
     if (layer.stale)
         std::fprintf(stderr, "warning: the feature map is stale (its inputs changed since the bake); run foldvr bake "
                              "again to update it. Rendering it anyway.\n");

@@ -2,8 +2,8 @@
 #include <cstdio>
 
 #include "cli/arguments.h"
-#include "cli/redirection_session.h"
 #include "foldvr/core/redirection/walkthrough.h"
+#include "services/redirection_session.h"
 
 namespace foldvr::cli {
 
@@ -13,7 +13,7 @@ int renderRedirected(const Arguments& args) {
     const auto pose = args.vector3("physical");
     if (!pose) throw UsageError("--redirected needs --physical x,z,yaw (metres, metres, degrees)");
     ConsoleContext context;
-    RedirectionSession session(args.positional()[0], context);
+    services::RedirectionSession session(args.positional()[0], context);
     int startQuad = 0;
     if (auto q = args.number("quad")) {
         if (*q < 0 || *q >= double(session.navmesh().faceCount())) throw UsageError("--quad must be a face index of the navigation mesh");

@@ -5,9 +5,9 @@
 
 #include "cli/arguments.h"
 #include "cli/commands.h"
-#include "cli/redirection_session.h"
 #include "cli/walkthrough_frames.h"
 #include "foldvr/runtime/errors.h"
+#include "services/redirection_session.h"
 
 namespace foldvr::cli {
 namespace {
@@ -35,7 +35,7 @@ int runWalk(int argc, char** argv) {
     if (n < 1 || n > 100000 || n != std::floor(n)) throw UsageError("--frames must be a whole number from 1 to 100000");
 
     ConsoleContext context;
-    RedirectionSession session(args.positional()[0], context);
+    services::RedirectionSession session(args.positional()[0], context);
     writeWalkthrough(session, out, size_t(n), width, height, parseWalkRoute(args.value("route").value_or("cover")));
     return 0;
 }

@@ -11,37 +11,9 @@
 #include "foldvr/core/project/atomic_file.h"
 #include "foldvr/core/redirection/walkthrough.h"
 #include "foldvr/runtime/errors.h"
+#include "services/visitor_images.h"
 
 namespace foldvr::cli {
-
-ImageRGBA8 overFog(const ImageRGBA8& image, double fogGrey) {
-    ImageRGBA8 out = image;
-    const double fog = std::clamp(fogGrey, 0.0, 1.0) * 255.0;
-    for (int y = 0; y < out.height; ++y)
-        for (int x = 0; x < out.width; ++x) {
-            std::uint8_t* p = out.at(x, y);
-            const double a = p[3] / 255.0;
-            for (int c = 0; c < 3; ++c) p[c] = std::uint8_t(std::lround(a * p[c] + (1.0 - a) * fog));
-            p[3] = 255;
-        }
-    return out;
-}
-
-ImageRGBA8 visitorMarksImage(const RedirectionSession::VisitorFrames& views, const std::vector<std::uint32_t>& sourceTriangle,
-                             double fogGrey) {
-    // The redirected frame, dimmed, with holes in red, ghosts in magenta, cut-off (culled by design) in blue and
-    // faded (drawn, but all fog) in amber.
-    ImageRGBA8 out = overFog(views.redirected.colour, fogGrey);
-    const std::vector<std::uint8_t> marks = visitorPixelMarks(views.conventional, views.drawn, views.redirected, sourceTriangle, fogGrey);
-    static const std::uint8_t colours[5][3] = {{0, 0, 0}, {255, 30, 30}, {255, 0, 255}, {60, 110, 255}, {230, 170, 40}};
-    for (int y = 0; y < out.height; ++y)
-        for (int x = 0; x < out.width; ++x) {
-            std::uint8_t* p = out.at(x, y);
-            const std::uint8_t m = marks[size_t(y) * size_t(out.width) + size_t(x)];
-            for (int c = 0; c < 3; ++c) p[c] = m == 0 ? std::uint8_t(p[c] / 2) : colours[m][c];
-        }
-    return out;
-}
 
 void printVisitorSummary(const VisitorSummary& s, const RenderParameters& render) {
     std::printf("what the visitor sees, %zu frames at draw radius %.1f m (median / 90th percentile / worst):\n", s.frames,
@@ -68,7 +40,7 @@ WalkRoute parseWalkRoute(const std::string& name) {
     throw UsageError("--route must be cover or middle, not '" + name + "'");
 }
 
-void writeWalkthrough(const RedirectionSession& session, const std::string& out, size_t frameCount, int width, int height,
+void writeWalkthrough(const services::RedirectionSession& session, const std::string& out, size_t frameCount, int width, int height,
                       WalkRoute route) {
     const std::vector<glm::dvec2> path = route == WalkRoute::Middle ? middleWalk(session.navmesh()) : coveringPath(session.navmesh());
     const auto frames = walkPath(session.navmesh(), session.map(), path, session.settings().walk.speed, session.settings().walk.frameRate);
@@ -92,22 +64,22 @@ void writeWalkthrough(const RedirectionSession& session, const std::string& out,
     for (size_t k = 0; k < count; ++k) {
         const size_t i = count == 1 ? 0 : k * (frames.size() - 1) / (count - 1);
         const WalkFrame& f = frames[i];
-        RedirectionSession::VisitorFrames views;
+        services::RedirectionSession::VisitorFrames views;
         const VisitorFrameScore score = session.scoreVisitor(f, width, height, &views);
         scores.push_back(score);
         headMotion.push_back(session.headMotionSsim(f, views.drawn));
         const RenderedFrame other = session.redirected(f.physicalPosition, f.physicalYawDegrees, f.quad, f.virtualPosition, f.virtualYawDegrees,
                                                        !session.settings().render.refinement, width, height);
-        const ImageRGBA8 marks = visitorMarksImage(views, session.redirectedScene().sourceTriangle, fog);
-        const ImageRGBA8 conventional = overFog(views.conventional.colour, fog), redirected = overFog(views.redirected.colour, fog),
-                         second = overFog(other.colour, fog);
+        const ImageRGBA8 marks = services::visitorMarksImage(views, session.redirectedScene().sourceTriangle, fog);
+        const ImageRGBA8 conventional = services::overFog(views.conventional.colour, fog), redirected = services::overFog(views.redirected.colour, fog),
+                         second = services::overFog(other.colour, fog);
         const ImageRGBA8 tops = session.topViews(f.virtualPosition, f.physicalPosition, height);
         const bool refinedFirst = session.settings().render.refinement;
         const ImageRGBA8& refined = refinedFirst ? redirected : second;
         const ImageRGBA8& global = refinedFirst ? second : redirected;
         char name[64];
         std::snprintf(name, sizeof name, "/frame_%04zu.png", k);
-        writePng(out + name, sideBySide({&conventional, &refined, &global, &marks, &tops}));
+        writePng(out + name, services::sideBySide({&conventional, &refined, &global, &marks, &tops}));
         char line[200];
         std::snprintf(line, sizeof line, "%zu,%zu,%.5f,%.5f,%.5f,%.5f,%.4f,%.4f\n", k, i, score.holes, score.ghosts, score.cutOff, score.faded,
                       score.ssim, headMotion.back());

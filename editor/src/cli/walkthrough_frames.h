@@ -7,15 +7,11 @@
 #include <string>
 #include <vector>
 
-#include "cli/redirection_session.h"
+#include "services/redirection_session.h"
+#include "services/visitor_images.h"
 
 namespace foldvr::cli {
 
-// Empty pixels painted the fog colour, alpha 1: what a headset shows where nothing is drawn.
-ImageRGBA8 overFog(const ImageRGBA8& image, double fogGrey);
-// The redirected frame with its holes (red), ghosts (magenta) and cut-off pixels (blue) marked.
-ImageRGBA8 visitorMarksImage(const RedirectionSession::VisitorFrames& views, const std::vector<std::uint32_t>& sourceTriangle,
-                             double fogGrey);
 // The walk's figures at the draw radius, with which faces a pixel showed (docs/method.md "Which faces a pixel shows").
 void printVisitorSummary(const VisitorSummary& summary, const RenderParameters& render);
 
@@ -25,7 +21,7 @@ void printVisitorSummary(const VisitorSummary& summary, const RenderParameters& 
 enum class WalkRoute { Cover, Middle };
 // Parses "cover" or "middle"; throws UsageError otherwise.
 WalkRoute parseWalkRoute(const std::string& name);
-void writeWalkthrough(const RedirectionSession& session, const std::string& out, size_t frameCount, int width, int height,
+void writeWalkthrough(const services::RedirectionSession& session, const std::string& out, size_t frameCount, int width, int height,
                       WalkRoute route = WalkRoute::Cover);
 
 }  // namespace foldvr::cli

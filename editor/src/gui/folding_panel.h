@@ -11,9 +11,9 @@
 #include <vector>
 
 #include "foldvr/core/fold/fold_animation.h"
-#include "gui/canvas_cache.h"
 #include "foldvr/core/navmesh/navmesh.h"
 #include "foldvr/core/project/project.h"
+#include "gui/canvas_cache.h"
 
 namespace foldvr::gui {
 

@@ -4,10 +4,10 @@
 #include <epoxy/gl.h>
 #include <imgui.h>
 
-#include "cli/layer_image.h"
 #include "foldvr/core/project/context.h"
 #include "foldvr/runtime/errors.h"
 #include "gui/top_view_panel.h"
+#include "services/layer_image.h"
 
 namespace foldvr::gui {
 namespace {
@@ -28,7 +28,7 @@ void LayersPanel::build(const Project& project, const Scene& scene, const TopVie
     if (layer_ == 0) return;
     try {
         RecordingContext quiet;
-        view_ = std::make_unique<cli::LayerView>(project, scene, layer_ == 1 ? "f" : "g", std::nullopt, quiet);
+        view_ = std::make_unique<services::LayerView>(project, scene, layer_ == 1 ? "f" : "g", std::nullopt, quiet);
         if (view_->stale()) log_("the feature map is stale (its inputs changed since the bake): showing it anyway");
         overlay_.set(view_->render(top.transform(), kOverlaySize, kOverlaySize).image);
     } catch (const Error& e) {

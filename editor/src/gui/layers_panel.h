@@ -1,7 +1,7 @@
 #pragma once
 // The Layers window (docs/editor.md "Layers"): a baked layer, f (combined feature density) or g (geometric detail),
 // over the top view's floor plan with an opacity, and on the model in the 3D viewport; the colour map's legend. Drawn
-// with the same code as `foldvr render --top --layer` (cli/layer_image.h). The per-view layers of one viewpoint
+// with the same code as `foldvr render --top --layer` (services/layer_image.h). The per-view layers of one viewpoint
 // are the View layers window's (view_layers_panel.h).
 #include <functional>
 #include <memory>
@@ -12,7 +12,7 @@
 #include "foldvr/core/scene/scene.h"
 #include "gui/image_texture.h"
 
-namespace foldvr::cli {
+namespace foldvr::services {
 class LayerView;
 }
 
@@ -43,7 +43,7 @@ private:
     int layer_ = 0;
     float opacity_ = 0.8f;
     bool onModel_ = false, reload_ = false;
-    std::unique_ptr<cli::LayerView> view_;
+    std::unique_ptr<services::LayerView> view_;
     ImageTexture overlay_, model_;
     ViewTransform modelView_;
 };

@@ -10,9 +10,9 @@
 #include <cmath>
 #include <cstdio>
 
-#include "cli/redirection_session.h"
-#include "cli/walkthrough_frames.h"
 #include "foldvr/runtime/errors.h"
+#include "services/redirection_session.h"
+#include "services/visitor_images.h"
 
 namespace foldvr::gui {
 namespace {
@@ -57,7 +57,7 @@ void PreviewPanel::start(const Project& project) {
     loaded_.reset();
     loadStart_ = std::chrono::steady_clock::now();
     loading_ = std::make_unique<BackgroundJob>("preview", [this, file](Context& context) {
-        loaded_ = std::make_unique<cli::RedirectionSession>(file, context, cli::RedirectionSession::Gl::Later);
+        loaded_ = std::make_unique<services::RedirectionSession>(file, context, services::RedirectionSession::Gl::Later);
     });
 }
 
@@ -136,11 +136,11 @@ void PreviewPanel::render(bool moving) {
         f.physicalPosition = p.physical;
         f.physicalYawDegrees = p.physicalYawDegrees;
         f.quad = p.quad;
-        cli::RedirectionSession::VisitorFrames views;
+        services::RedirectionSession::VisitorFrames views;
         visitorScore_ = session_->scoreVisitor(f, width, height, &views);
         const double fog = session_->settings().render.fogGrey;
-        conventional_.set(cli::overFog(views.conventional.colour, fog));
-        redirected_.set(cli::visitorMarksImage(views, session_->redirectedScene().sourceTriangle, fog));
+        conventional_.set(services::overFog(views.conventional.colour, fog));
+        redirected_.set(services::visitorMarksImage(views, session_->redirectedScene().sourceTriangle, fog));
         plan_.set(session_->topViews(p.virtualPosition, p.physical, 180));
         return;
     }
@@ -154,7 +154,7 @@ void PreviewPanel::render(bool moving) {
     if (!moving) timing_ = {conventionalMs, redirectedMs, width, height};
     conventional_.set(conventional.colour);
     // Over the fog colour, as a headset shows empty pixels (and as walk's frames do).
-    const ImageRGBA8 shown = cli::overFog(redirected.colour, session_->settings().render.fogGrey);
+    const ImageRGBA8 shown = services::overFog(redirected.colour, session_->settings().render.fogGrey);
     redirected_.set(overlay_ == Overlay::Difference ? differenceOverlay(conventional.colour, shown) : shown);
     plan_.set(session_->topViews(p.virtualPosition, p.physical, 180));
 }

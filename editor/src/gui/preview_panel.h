@@ -20,7 +20,7 @@
 #include "foldvr/core/redirection/walkthrough.h"
 #include "gui/image_texture.h"
 
-namespace foldvr::cli {
+namespace foldvr::services {
 class RedirectionSession;
 }
 
@@ -51,10 +51,10 @@ private:
     void render(bool moving);
 
     Context& log_;
-    std::unique_ptr<cli::RedirectionSession> session_;
+    std::unique_ptr<services::RedirectionSession> session_;
     // Loading (scene, M', the redirected scene: seconds) runs on a worker thread; the GL objects are made here after.
     // Declared after loaded_, so a panel that goes mid-load stops and joins the worker before loaded_ goes.
-    std::unique_ptr<cli::RedirectionSession> loaded_;  // written by the worker, taken once it finished
+    std::unique_ptr<services::RedirectionSession> loaded_;  // written by the worker, taken once it finished
     std::unique_ptr<BackgroundJob> loading_;
     std::chrono::steady_clock::time_point loadStart_;
     std::unique_ptr<PreviewWalk> walk_;

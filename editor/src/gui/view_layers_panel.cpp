@@ -5,9 +5,9 @@
 
 #include <algorithm>
 
-#include "cli/view_layers.h"
 #include "foldvr/render/scene_view_source.h"
 #include "foldvr/runtime/errors.h"
+#include "services/view_layers.h"
 
 namespace foldvr::gui {
 
@@ -22,9 +22,9 @@ void ViewLayersPanel::inspect(const Scene& scene, const SceneGpu& gpu, const Bak
                               const SceneRenderer& renderer) {
     try {
         SceneViewSource source(gpu, renderer);
-        const auto faces = cli::viewLayerImages(*baker_, source, scene, parameters, size_t(index_));
+        const auto faces = services::viewLayerImages(*baker_, source, scene, parameters, size_t(index_));
         names_.clear();
-        for (const cli::NamedImage& layer : faces[0]) names_.push_back(layer.name);
+        for (const services::NamedImage& layer : faces[0]) names_.push_back(layer.name);
         for (size_t f = 0; f < 6; ++f) {
             faces_[f].resize(faces[f].size());
             for (size_t l = 0; l < faces[f].size(); ++l) faces_[f][l].set(faces[f][l].image);

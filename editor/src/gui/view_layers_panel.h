@@ -1,7 +1,7 @@
 #pragma once
 // The View layers window (docs/editor.md "Layers"): the per-view layers of a viewpoint the designer picks, as the
 // paper's Fig. 2 (colour, depth, geometric detail, salience, edges, lines and corners, combined f_v) for one cube
-// face, from the same code as `foldvr bake --dump-views` (cli/view_layers.h). The viewpoints, atlas and detail are
+// face, from the same code as `foldvr bake --dump-views` (services/view_layers.h). The viewpoints, atlas and detail are
 // built on a worker thread the first time; the chosen viewpoint is marked on the top view.
 #include <array>
 #include <memory>

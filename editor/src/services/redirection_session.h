@@ -22,7 +22,7 @@
 #include "foldvr/render/scene_renderer.h"
 #include "foldvr/runtime/bezier_map.h"
 
-namespace foldvr::cli {
+namespace foldvr::services {
 
 // What a session draws with: the project's settings, or those a package carries.
 struct SessionSettings {
@@ -132,4 +132,4 @@ VisitorSummary scoreVisitorWalk(const RedirectionSession& session, const std::ve
 // Two or more images of equal height side by side.
 ImageRGBA8 sideBySide(const std::vector<const ImageRGBA8*>& images);
 
-}  // namespace foldvr::cli
+}  // namespace foldvr::services

@@ -1,11 +1,11 @@
 // The per-view layer images (view_layers.h).
-#include "cli/view_layers.h"
+#include "services/view_layers.h"
 
 #include <algorithm>
 
 #include "foldvr/render/layer_renderer.h"
 
-namespace foldvr::cli {
+namespace foldvr::services {
 
 const char* const kCubeFaceNames[6] = {"px", "nx", "py", "ny", "pz", "nz"};
 
@@ -35,4 +35,4 @@ std::array<std::vector<NamedImage>, 6> viewLayerImages(FeatureBaker& baker, View
     return out;
 }
 
-}  // namespace foldvr::cli
+}  // namespace foldvr::services

@@ -16,7 +16,7 @@ struct Project;
 struct Scene;
 }  // namespace foldvr
 
-namespace foldvr::cli {
+namespace foldvr::services {
 
 struct LayerImage {
     ImageRGBA8 image;           // viridis over [lo, hi]; where nothing was drawn, dark grey
@@ -49,4 +49,4 @@ LayerImage renderLayerImage(const Project& project, const Scene& scene, const st
                             std::optional<std::pair<float, float>> range, const ViewTransform& view, int width,
                             int height, Context& context);
 
-}  // namespace foldvr::cli
+}  // namespace foldvr::services

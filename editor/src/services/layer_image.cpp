@@ -1,5 +1,5 @@
 // A baked layer drawn and colourised from a view (layer_image.h).
-#include "cli/layer_image.h"
+#include "services/layer_image.h"
 
 #include "foldvr/core/project/baked_map.h"
 
@@ -16,7 +16,7 @@
 #include "foldvr/render/layer_renderer.h"
 #include "foldvr/runtime/errors.h"
 
-namespace foldvr::cli {
+namespace foldvr::services {
 namespace {
 
 // The 99th percentile of the non-zero values (1 when there are none).
@@ -71,4 +71,4 @@ LayerImage renderLayerImage(const Project& project, const Scene& scene, const st
     return LayerView(project, scene, layerName, range, context).render(view, width, height);
 }
 
-}  // namespace foldvr::cli
+}  // namespace foldvr::services

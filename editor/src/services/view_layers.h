@@ -9,7 +9,7 @@
 #include "foldvr/core/features/feature_bake.h"
 #include "foldvr/core/scene/image.h"
 
-namespace foldvr::cli {
+namespace foldvr::services {
 
 struct NamedImage {
     std::string name;  // "colour", "depth", "detail", "salience", "edges", "lines_corners", "combined"
@@ -24,4 +24,4 @@ std::array<std::vector<NamedImage>, 6> viewLayerImages(FeatureBaker& baker, View
 
 extern const char* const kCubeFaceNames[6];  // "px", "nx", "py", "ny", "pz", "nz"
 
-}  // namespace foldvr::cli
+}  // namespace foldvr::services

@@ -1,4 +1,4 @@
-#include "cli/redirection_session.h"
+#include "services/redirection_session.h"
 
 #include <algorithm>
 #include <chrono>
@@ -12,7 +12,7 @@
 #include "foldvr/runtime/package.h"
 #include "foldvr/runtime/tracker.h"
 
-namespace foldvr::cli {
+namespace foldvr::services {
 
 RedirectionSession::RedirectionSession(const std::string& projectPath, Context& context, Gl gl) {
     const Project project = loadProject(projectPath);
@@ -211,4 +211,4 @@ ImageRGBA8 sideBySide(const std::vector<const ImageRGBA8*>& images) {
     return out;
 }
 
-}  // namespace foldvr::cli
+}  // namespace foldvr::services

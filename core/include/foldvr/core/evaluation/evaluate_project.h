@@ -1,0 +1,63 @@
+#pragma once
+// The evaluate stage over a project (docs/evaluation.md), as `foldvr evaluate` runs it: the bake when it is missing
+// or stale, both foldings (stored ones made from the same inputs, or the fold stage again, whose result it also
+// saves as `foldvr fold` does), every figure of metrics.json, the baselines, and the report. What needs GL (the
+// bake's views, the visitor's frames, the report's figures) comes from the caller through EvaluateHooks: core has no
+// renderer.
+#include <functional>
+#include <string>
+#include <vector>
+
+#include "foldvr/core/evaluation/evaluation.h"
+#include "foldvr/core/evaluation/evaluation_report.h"
+#include "foldvr/core/evaluation/steer_to_center.h"
+
+namespace foldvr {
+
+class Context;
+class NavMesh;
+struct Atlas;
+struct FeatureMap;
+struct MassSpringSystem;
+struct Project;
+struct Scene;
+
+// What the report's figures are drawn from.
+struct EvaluationInputs {
+    const Project& project;
+    const Scene& scene;
+    const NavMesh& navmesh;
+    const Atlas& atlas;
+    const FeatureMap& featureMap;
+    const MassSpringSystem& system;
+    const EvaluationFoldings& foldings;
+    const EvaluationResult& result;
+    const EvaluationFoldings* isometric = nullptr;  // the isometric baseline's runs, when compared (Fig. 9)
+    const SteerToCenterResult* walk = nullptr;      // the S2C walk, when compared (its trajectory)
+};
+
+struct EvaluateHooks {
+    // Bakes the project when its bake is missing or stale (as `foldvr bake`).
+    std::function<void(const Project& project, Context& context)> bakeIfStale;
+    // What the visitor sees on `frames` for one folding (EvaluationOptions::scoreVisitor, with the project's inputs).
+    std::function<VisitorScores(const Project& project, const Scene& scene, const NavMesh& navmesh, const FoldRunData& run,
+                                RedirectedScene&& redirected, const std::vector<WalkFrame>& frames)>
+        scoreVisitor;
+    // Writes the report's figures into the output folder and returns them in report order; unset: no report.
+    std::function<std::vector<ReportFigure>(const EvaluationInputs& inputs, const std::string& folder, Context& context)> figures;
+    // A line for the user between stages ("folding with and without feature guidance", "wrote ..."); an empty line
+    // only marks the end of a stage (a console closes its progress bar).
+    std::function<void(const std::string& line)> announce = [](const std::string&) {};
+};
+
+struct EvaluateSettings {
+    EvaluationOptions options;  // scoreVisitor is set from the hooks
+    bool baselines = true;      // the isometric baseline and Steer-to-Center (metrics.json "methods", timings.json)
+};
+
+// Evaluates the project at `projectPath` into `folder` (metrics.json, timings.json with the baselines, report.html
+// and its figures with hooks.figures). Throws InputError for broken inputs or a mesh that does not fit P.
+EvaluationResult evaluateProject(const std::string& projectPath, const std::string& folder, const EvaluateSettings& settings,
+                                 const EvaluateHooks& hooks, Context& context);
+
+}  // namespace foldvr

@@ -1,0 +1,185 @@
+// The evaluate stage over a project (evaluate_project.h).
+#include "foldvr/core/evaluation/evaluate_project.h"
+
+#include <filesystem>
+#include <optional>
+
+#include "foldvr/core/evaluation/evaluation_methods.h"
+#include "foldvr/core/features/feature_map_io.h"
+#include "foldvr/core/fold/fold_stage.h"
+#include "foldvr/core/fold/mass_spring.h"
+#include "foldvr/core/navmesh/navmesh.h"
+#include "foldvr/core/project/atomic_file.h"
+#include "foldvr/core/project/baked_map.h"
+#include "foldvr/core/project/context.h"
+#include "foldvr/core/project/derived_results.h"
+#include "foldvr/core/project/project.h"
+#include "foldvr/core/redirection/redirection.h"
+#include "foldvr/core/scene/gltf_loader.h"
+#include "foldvr/core/scene/scene.h"
+#include "foldvr/runtime/errors.h"
+
+namespace foldvr {
+namespace {
+
+// S_i of the project's inputs, computed by the first fold stage that needs it and reused by the others (it depends on
+// the scene, f, M and the sensitivity resolution only, which every folding of one evaluate shares).
+using SensitivityCache = std::optional<std::vector<double>>;
+
+struct Inputs {
+    const Project& project;
+    const DerivedResults& results;
+    const Scene& scene;
+    const NavMesh& navmesh;
+    const Atlas& atlas;
+    const FeatureMap& map;
+    const MassSpringSystem& system;
+};
+
+FoldStageResult foldStage(const Project& project, const Inputs& in, bool featureGuidance, FoldMethod method,
+                          SensitivityCache& sensitivity, const EvaluateHooks& hooks, Context& context) {
+    FoldStageResult result = runFoldStage(project, in.scene, in.navmesh, in.atlas, in.map, featureGuidance, context, method,
+                                          sensitivity ? &*sensitivity : nullptr);
+    if (!sensitivity) sensitivity = result.sensitivity;
+    hooks.announce("");
+    return result;
+}
+
+void requireFitted(const Project& project, const FoldStageResult& fold) {
+    if (!fold.chosen().report.fitted)
+        throw InputError(project.file, "the navigation mesh does not fit the physical space: " + fold.chosen().report.problem);
+}
+
+// Both foldings: the stored ones when the fold is fresh and they were made from the same inputs, otherwise the fold
+// stage again (as `foldvr fold`, whose results it also writes).
+EvaluationFoldings foldingsFor(const Inputs& in, SensitivityCache& sensitivity, const EvaluateHooks& hooks, Context& context) {
+    const Project& project = in.project;
+    const DerivedResults& results = in.results;
+    const std::string fingerprint = inputFingerprint(project, Stage::Fold);
+    const std::string cachePath = results.pathOf("evaluation_foldings.json");
+    if (results.status(Stage::Fold) == ResultStatus::Fresh) {
+        std::optional<EvaluationFoldings> stored;
+        try {
+            stored = loadEvaluationFoldings(cachePath, in.navmesh, in.system);
+        } catch (const InputError& e) {
+            context.warn(std::string(e.what()) + ": folding again");
+        }
+        if (stored && stored->foldFingerprint == fingerprint) return *stored;
+    }
+    bool featureGuidance = true;  // keep the project's choice of run when a folding exists
+    try {
+        featureGuidance = loadFolding(results.folder(), in.navmesh).featureGuidance;
+    } catch (const InputError&) {
+    }
+    hooks.announce("folding with and without feature guidance");
+    // The paper's mass-spring, with and without feature guidance: the runs these tables compare.
+    const FoldStageResult fold = foldStage(project, in, featureGuidance, FoldMethod::MassSpring, sensitivity, hooks, context);
+    requireFitted(project, fold);
+    results.ensureFolder();
+    // The project's own folding (fold.json) is its method's: these runs when it folds with the mass-spring, else the
+    // fold stage of its method when that result is not fresh (a length-keeping project must not be left with a
+    // mass-spring folding that export and walk would then play).
+    const FoldMethod method = projectFoldMethod(project.fold);
+    if (method == FoldMethod::MassSpring) {
+        saveFoldResult(results.folder(), in.navmesh, fold);
+        results.markFresh(Stage::Fold);
+    } else if (results.status(Stage::Fold) != ResultStatus::Fresh) {
+        hooks.announce(std::string("folding the project's own way (") + toString(method) + ")");
+        const FoldStageResult own = foldStage(project, in, featureGuidance, method, sensitivity, hooks, context);
+        requireFitted(project, own);
+        saveFoldResult(results.folder(), in.navmesh, own);
+        results.markFresh(Stage::Fold);
+    }
+    EvaluationFoldings foldings = foldingsOf(fold, fingerprint);
+    saveEvaluationFoldings(cachePath, foldings);
+    return foldings;
+}
+
+// The isometric baseline's two runs (with and without feature weights): stored ones made from the same inputs, or
+// the fold stage again with FoldMethod::Isometric. The project's own folding (fold.json) is left as it is. The
+// baseline is SAM's energy alone: without the walking term that the project's own isometric folding may add.
+EvaluationFoldings isometricFoldingsFor(const Inputs& in, SensitivityCache& sensitivity, const EvaluateHooks& hooks,
+                                        Context& context) {
+    Project project = in.project;
+    project.fold.walkingWeight = 0.0;
+    const std::string fingerprint = inputFingerprint(project, Stage::Fold);
+    const std::string cachePath = in.results.pathOf("evaluation_foldings_isometric.json");
+    std::optional<EvaluationFoldings> stored;
+    try {
+        stored = loadEvaluationFoldings(cachePath, in.navmesh, in.system);
+    } catch (const InputError& e) {
+        context.warn(std::string(e.what()) + ": folding the isometric baseline again");
+    }
+    if (stored && stored->foldFingerprint == fingerprint) return *stored;
+    hooks.announce("isometric (SAM-style) baseline: with and without feature weights");
+    const FoldStageResult fold = foldStage(project, in, true, FoldMethod::Isometric, sensitivity, hooks, context);
+    for (const FoldRun* run : {&fold.withGuidance, &fold.withoutGuidance})
+        if (!run->report.fitted) context.warn("the isometric baseline did not converge: " + run->report.problem);
+    in.results.ensureFolder();
+    EvaluationFoldings foldings = foldingsOf(fold, fingerprint);
+    saveEvaluationFoldings(cachePath, foldings);
+    return foldings;
+}
+
+struct Baselines {
+    EvaluationFoldings isometric;
+    SteerToCenterResult walk;
+};
+
+}  // namespace
+
+EvaluationResult evaluateProject(const std::string& projectPath, const std::string& folder, const EvaluateSettings& settings,
+                                 const EvaluateHooks& hooks, Context& context) {
+    std::filesystem::create_directories(folder);
+    const Project project = loadProject(projectPath);
+    const DerivedResults results(project);
+    if (hooks.bakeIfStale) hooks.bakeIfStale(project, context);
+    GltfLoadOptions load;
+    load.loadImages = true;  // the figures and the visitor's SSIM compare textured frames
+    const Scene scene = loadGltf(project.scenePath(), context, load);
+    const NavMesh navmesh = NavMesh::load(project.navmeshPath());
+    const BakedMap baked = loadBakedMap(project, scene, context);
+    const MassSpringSystem system = buildMassSpringSystem(navmesh);
+    const Inputs in{project, results, scene, navmesh, baked.atlas, baked.file.map, system};
+    EvaluationOptions options = settings.options;
+    if (hooks.scoreVisitor)
+        options.scoreVisitor = [&](const FoldRunData& run, RedirectedScene&& redirected, const std::vector<WalkFrame>& frames) {
+            return hooks.scoreVisitor(project, scene, navmesh, run, std::move(redirected), frames);
+        };
+    SensitivityCache sensitivity;
+    const EvaluationFoldings foldings = foldingsFor(in, sensitivity, hooks, context);
+    EvaluationResult result = evaluateFoldings(project, scene, navmesh, in.atlas, in.map, foldings, options, context);
+    hooks.announce("");
+    std::optional<Baselines> baselines;
+    if (settings.baselines) {
+        baselines = Baselines{isometricFoldingsFor(in, sensitivity, hooks, context), {}};
+        const EvaluationFoldings& iso = baselines->isometric;
+        const RunMetrics plain = evaluateRun(project, scene, navmesh, in.atlas, in.map, system, iso.sensitivity, iso.withoutGuidance,
+                                             options, context);
+        const RunMetrics weighted = evaluateRun(project, scene, navmesh, in.atlas, in.map, system, iso.sensitivity, iso.withGuidance,
+                                                options, context);
+        hooks.announce("");
+        double walkSeconds = 0.0;
+        baselines->walk = simulateEvaluationWalk(project, navmesh, walkSeconds);
+        result.methods = {foldingRow(0, result.withGuidance, foldings.withGuidance.solverSeconds),
+                          foldingRow(1, result.withoutGuidance, foldings.withoutGuidance.solverSeconds),
+                          foldingRow(2, plain, iso.withoutGuidance.solverSeconds),
+                          foldingRow(3, weighted, iso.withGuidance.solverSeconds), steerToCenterRow(baselines->walk, walkSeconds)};
+        writeFileAtomically(folder + "/timings.json", methodTimingsJson(result));
+    } else {
+        std::filesystem::remove(folder + "/timings.json");  // not one of an earlier run's
+    }
+    writeFileAtomically(folder + "/metrics.json", metricsJson(result));
+    hooks.announce("wrote " + folder + "/metrics.json" + (settings.baselines ? " and timings.json" : ""));
+    if (hooks.figures) {
+        const EvaluationInputs inputs{project, scene, navmesh, in.atlas, in.map, system, foldings, result,
+                                      baselines ? &baselines->isometric : nullptr, baselines ? &baselines->walk : nullptr};
+        const std::vector<ReportFigure> figures = hooks.figures(inputs, folder, context);
+        hooks.announce("");
+        writeFileAtomically(folder + "/report.html", evaluationReportHtml(result, figures));
+        hooks.announce("wrote " + folder + "/report.html and " + std::to_string(figures.size()) + " figures");
+    }
+    return result;
+}
+
+}  // namespace foldvr
