@@ -218,6 +218,18 @@ TEST(CliEvaluate, ALengthKeepingProjectKeepsItsOwnFolding) {
     EXPECT_NE(r.output.find("folding the project's own way (isometric)"), std::string::npos) << r.output;
     const nlohmann::json fold = nlohmann::json::parse(foldvr::test::readFile(dir / "p" / "corridor.foldvr.d" / "fold.json"));
     EXPECT_EQ(fold["method"], "isometric");
+    // The folding the visitor gets is compared too, as a row of its own before S2C, and it is fold.json's folding:
+    // the same translation gain as the fold stage measured for the chosen run.
+    const nlohmann::json metrics = nlohmann::json::parse(foldvr::test::readFile(dir / "out" / "metrics.json"));
+    const nlohmann::json& methods = metrics["methods"];
+    ASSERT_EQ(methods.size(), 6u) << methods.dump(1);
+    EXPECT_EQ(methods[4]["key"], "isometric_walking_fg");
+    EXPECT_EQ(methods[5]["key"], "s2c");
+    const nlohmann::json& chosen = fold["with_feature_guidance"];
+    ASSERT_TRUE(chosen.contains("translation_gain_mean"));
+    EXPECT_NEAR(methods[4]["translation_gain_mean"].get<double>(), chosen["translation_gain_mean"].get<double>(), 1e-9);
+    // The isometric baseline (SAM's energy alone) is another folding than the project's.
+    EXPECT_NE(methods[3]["translation_gain_mean"].get<double>(), methods[4]["translation_gain_mean"].get<double>());
     // The folding is fresh: export takes it without folding again.
     r = runFoldvr("export " + project + " --out " + (dir / "p.fvrpkg").string() + " --no-check");
     EXPECT_EQ(r.exitCode, 0) << r.output;

@@ -26,6 +26,9 @@ namespace {
 // the scene, f, M and the sensitivity resolution only, which every folding of one evaluate shares).
 using SensitivityCache = std::optional<std::vector<double>>;
 
+// Both runs of the project's own folding method when it is none of the compared ones (docs/formats.md).
+constexpr const char* kOwnFoldingsFile = "evaluation_foldings_project.json";
+
 struct Inputs {
     const Project& project;
     const DerivedResults& results;
@@ -89,6 +92,7 @@ EvaluationFoldings foldingsFor(const Inputs& in, SensitivityCache& sensitivity, 
         requireFitted(project, own);
         saveFoldResult(results.folder(), in.navmesh, own);
         results.markFresh(Stage::Fold);
+        saveEvaluationFoldings(results.pathOf(kOwnFoldingsFile), foldingsOf(own, fingerprint));
     }
     EvaluationFoldings foldings = foldingsOf(fold, fingerprint);
     saveEvaluationFoldings(cachePath, foldings);
@@ -115,6 +119,33 @@ EvaluationFoldings isometricFoldingsFor(const Inputs& in, SensitivityCache& sens
     const FoldStageResult fold = foldStage(project, in, true, FoldMethod::Isometric, sensitivity, hooks, context);
     for (const FoldRun* run : {&fold.withGuidance, &fold.withoutGuidance})
         if (!run->report.fitted) context.warn("the isometric baseline did not converge: " + run->report.problem);
+    in.results.ensureFolder();
+    EvaluationFoldings foldings = foldingsOf(fold, fingerprint);
+    saveEvaluationFoldings(cachePath, foldings);
+    return foldings;
+}
+
+// The project's own folding where it is none of the compared ones (the isometric folding with the walking term):
+// stored runs made from the same inputs, or its fold stage again (fold.json is left as it is). Nothing when the
+// project folds as one of the rows already does.
+std::optional<EvaluationFoldings> ownFoldingsFor(const Inputs& in, SensitivityCache& sensitivity, const EvaluateHooks& hooks,
+                                                 Context& context) {
+    const Project& project = in.project;
+    const FoldMethod method = projectFoldMethod(project.fold);
+    if (method == FoldMethod::MassSpring || !(project.fold.walkingWeight > 0.0)) return std::nullopt;
+    const std::string fingerprint = inputFingerprint(project, Stage::Fold);
+    const std::string cachePath = in.results.pathOf(kOwnFoldingsFile);
+    std::optional<EvaluationFoldings> stored;
+    try {
+        stored = loadEvaluationFoldings(cachePath, in.navmesh, in.system);
+    } catch (const InputError& e) {
+        context.warn(std::string(e.what()) + ": folding the project's own way again");
+    }
+    if (stored && stored->foldFingerprint == fingerprint) return stored;
+    hooks.announce(std::string("the project's own folding (") + toString(method) + " with the walking term)");
+    const FoldStageResult fold = foldStage(project, in, true, method, sensitivity, hooks, context);
+    for (const FoldRun* run : {&fold.withGuidance, &fold.withoutGuidance})
+        if (!run->report.fitted) context.warn("the project's own folding did not converge: " + run->report.problem);
     in.results.ensureFolder();
     EvaluationFoldings foldings = foldingsOf(fold, fingerprint);
     saveEvaluationFoldings(cachePath, foldings);
@@ -164,7 +195,20 @@ EvaluationResult evaluateProject(const std::string& projectPath, const std::stri
         result.methods = {foldingRow(0, result.withGuidance, foldings.withGuidance.solverSeconds),
                           foldingRow(1, result.withoutGuidance, foldings.withoutGuidance.solverSeconds),
                           foldingRow(2, plain, iso.withoutGuidance.solverSeconds),
-                          foldingRow(3, weighted, iso.withGuidance.solverSeconds), steerToCenterRow(baselines->walk, walkSeconds)};
+                          foldingRow(3, weighted, iso.withGuidance.solverSeconds)};
+        // The project's own folding, as export and walk play it: the folding the visitor gets.
+        if (const std::optional<EvaluationFoldings> own = ownFoldingsFor(in, sensitivity, hooks, context)) {
+            bool guided = true;
+            try {
+                guided = loadFolding(results.folder(), navmesh).featureGuidance;
+            } catch (const InputError&) {
+            }
+            const FoldRunData& run = guided ? own->withGuidance : own->withoutGuidance;
+            const RunMetrics metrics = evaluateRun(project, scene, navmesh, in.atlas, in.map, system, own->sensitivity, run, options, context);
+            hooks.announce("");
+            result.methods.push_back(projectFoldingRow(metrics, run.solverSeconds, guided));
+        }
+        result.methods.push_back(steerToCenterRow(baselines->walk, walkSeconds));
         writeFileAtomically(folder + "/timings.json", methodTimingsJson(result));
     } else {
         std::filesystem::remove(folder + "/timings.json");  // not one of an earlier run's

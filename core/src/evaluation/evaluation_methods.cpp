@@ -46,6 +46,13 @@ MethodRow steerToCenterRow(const SteerToCenterResult& walk, double seconds) {
     return row;
 }
 
+MethodRow projectFoldingRow(const RunMetrics& metrics, double seconds, bool featureGuidance) {
+    MethodRow row = foldingRow(3, metrics, seconds);
+    row.key = featureGuidance ? "isometric_walking_fg" : "isometric_walking";
+    row.label = featureGuidance ? "isometric + walking, FG" : "isometric + walking";
+    return row;
+}
+
 size_t crumpledPairs(const RunMetrics& m) { return size_t(std::lround(m.path.crumpledFraction * double(m.path.all.pairs))); }
 
 std::string methodTimingsJson(const EvaluationResult& result) {

@@ -27,6 +27,9 @@ SteerToCenterResult simulateEvaluationWalk(const Project& project, const NavMesh
 MethodRow foldingRow(size_t index, const RunMetrics& metrics, double seconds);
 // The S2C row: no M', translation gain 1 (S2C steers with rotation and curvature only), its resets.
 MethodRow steerToCenterRow(const SteerToCenterResult& walk, double seconds);
+// The row of a project's own folding where it is none of the rows above (the isometric folding with the walking
+// term, docs/method.md "Which folding keeps walking length"): its chosen run, labelled by whether that run is guided.
+MethodRow projectFoldingRow(const RunMetrics& metrics, double seconds, bool featureGuidance);
 
 // Crumpled spring pairs of a folding's row (the fraction of Table 1's pairs turned past the crumple angle).
 size_t crumpledPairs(const RunMetrics& metrics);
