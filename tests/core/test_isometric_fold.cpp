@@ -7,6 +7,7 @@
 #include <glm/geometric.hpp>
 
 #include "foldvr/core/fold/isometric_fold.h"
+#include "foldvr/core/fold/mass_spring.h"
 #include "foldvr/core/metrics/distortion_metrics.h"
 #include "foldvr/core/navmesh/navmesh.h"
 #include "foldvr/core/project/context.h"
@@ -149,6 +150,42 @@ TEST(IsometricFold, TheWalkingTermKeepsTheMiddleLinesSegmentsNearerTheirLength) 
         << deviation(plain.vertices, false) << " -> " << deviation(kept.vertices, false);
     EXPECT_LT(deviation(kept.vertices, true), deviation(plain.vertices, true))
         << deviation(plain.vertices, true) << " -> " << deviation(kept.vertices, true);
+}
+
+// The same corridor with the walking term: whatever the worst spring pair's angle change of the unlimited folding, a
+// limit below it holds for every pair (the barrier is infinite at the limit), and the folding stays unflipped.
+TEST(IsometricFold, ThePairLimitKeepsEverySpringPairsAngleChangeUnderIt) {
+    const NavMesh mesh = test::grid(24, 2, 0.5);
+    const PhysicalSpace space = spaceAround(mesh, 3, 3);
+    const MassSpringSystem system = buildMassSpringSystem(mesh);
+    RecordingContext context;
+    IsometricFoldOptions options;
+    options.walkingWeight = 2.0;
+    options.walkingDirection.assign(2 * mesh.faceCount(), glm::dvec2(1.0, 0.0));
+    for (const MassSpringSystem::SpringPair& pair : system.pairs) {
+        const auto edge = [&](int m) { return std::array<int, 2>{system.edges[size_t(m)].v0, system.edges[size_t(m)].v1}; };
+        options.anglePairs.push_back({edge(pair.centre), edge(pair.a), edge(pair.b), pair.restAngle});
+    }
+    const auto worstChange = [&](const std::vector<glm::dvec2>& x) {
+        double worst = 0.0;
+        for (const auto& pair : options.anglePairs) {
+            const auto mid = [&](const std::array<int, 2>& e) { return 0.5 * (x[size_t(e[0])] + x[size_t(e[1])]); };
+            const glm::dvec2 c = mid(pair.centre), u = mid(pair.a) - c, v = mid(pair.b) - c;
+            const double angle = std::atan2(u.x * v.y - u.y * v.x, glm::dot(u, v));
+            worst = std::max(worst, std::abs(std::remainder(angle - pair.restAngle, 2.0 * M_PI)));
+        }
+        return worst;
+    };
+    const IsometricFoldResult free = foldIsometric(mesh, space, {}, options, context);
+    ASSERT_TRUE(free.converged) << free.problem;
+    const double unlimited = worstChange(free.vertices);
+    ASSERT_GT(unlimited, 0.2) << "the corridor must bend for the limit to mean something";
+    options.maxAngleChange = 0.75 * unlimited;
+    const IsometricFoldResult limited = foldIsometric(mesh, space, {}, options, context);
+    ASSERT_TRUE(limited.converged) << limited.problem;
+    EXPECT_LT(worstChange(limited.vertices), options.maxAngleChange);
+    EXPECT_GT(smallestAreaRatio(mesh, limited.vertices), 0.0);
+    for (const glm::dvec2& p : limited.vertices) EXPECT_TRUE(space.contains(p, 0.0));
 }
 
 TEST(IsometricFold, FeatureWeightsFollowTheHighestLevelOnEachQuad) {

@@ -101,11 +101,13 @@ EvaluationFoldings foldingsFor(const Inputs& in, SensitivityCache& sensitivity, 
 
 // The isometric baseline's two runs (with and without feature weights): stored ones made from the same inputs, or
 // the fold stage again with FoldMethod::Isometric. The project's own folding (fold.json) is left as it is. The
-// baseline is SAM's energy alone: without the walking term that the project's own isometric folding may add.
+// baseline is SAM's energy alone: without the walking term and the pair limit that the project's own isometric
+// folding may add.
 EvaluationFoldings isometricFoldingsFor(const Inputs& in, SensitivityCache& sensitivity, const EvaluateHooks& hooks,
                                         Context& context) {
     Project project = in.project;
     project.fold.walkingWeight = 0.0;
+    project.fold.maxPairAngleChangeDegrees = 0.0;
     const std::string fingerprint = inputFingerprint(project, Stage::Fold);
     const std::string cachePath = in.results.pathOf("evaluation_foldings_isometric.json");
     std::optional<EvaluationFoldings> stored;
@@ -125,14 +127,16 @@ EvaluationFoldings isometricFoldingsFor(const Inputs& in, SensitivityCache& sens
     return foldings;
 }
 
-// The project's own folding where it is none of the compared ones (the isometric folding with the walking term):
+// The project's own folding where it is none of the compared ones (the isometric folding with the walking term and the
+// pair limit):
 // stored runs made from the same inputs, or its fold stage again (fold.json is left as it is). Nothing when the
 // project folds as one of the rows already does.
 std::optional<EvaluationFoldings> ownFoldingsFor(const Inputs& in, SensitivityCache& sensitivity, const EvaluateHooks& hooks,
                                                  Context& context) {
     const Project& project = in.project;
     const FoldMethod method = projectFoldMethod(project.fold);
-    if (method == FoldMethod::MassSpring || !(project.fold.walkingWeight > 0.0)) return std::nullopt;
+    if (method == FoldMethod::MassSpring || !(project.fold.walkingWeight > 0.0 || project.fold.maxPairAngleChangeDegrees > 0.0))
+        return std::nullopt;
     const std::string fingerprint = inputFingerprint(project, Stage::Fold);
     const std::string cachePath = in.results.pathOf(kOwnFoldingsFile);
     std::optional<EvaluationFoldings> stored;

@@ -11,6 +11,7 @@
 #include <Eigen/Sparse>
 #include <Eigen/SparseCholesky>
 #include <glm/common.hpp>
+#include <glm/geometric.hpp>
 
 #include "foldvr/core/navmesh/navmesh.h"
 #include "foldvr/core/project/context.h"
@@ -44,6 +45,10 @@ struct Wall {
 
 struct Problem {
     std::vector<Triangle> triangles;
+    std::vector<IsometricFoldOptions::AnglePair> pairs;
+    double angleLimit = 0.0;    // radians: a pair's angle change stays under it (0: no pair term)
+    double angleBand = 0.0;     // the barrier acts within this much of the limit
+    double angleWeight = 0.0;
     std::array<Wall, 4> walls;
     double clearance = 0.0;  // barrier activation distance, metres
     double barrierWeight = 0.0;
@@ -96,6 +101,13 @@ Problem buildProblem(const NavMesh& mesh, const PhysicalSpace& space, const std:
     p.walls = {wall(-ax, space.width / 2), wall(ax, space.width / 2), wall(-az, space.depth / 2), wall(az, space.depth / 2)};
     p.clearance = clearance;
     p.walkingWeight = options.walkingWeight;
+    if (options.maxAngleChange > 0.0) {
+        p.pairs = options.anglePairs;
+        p.angleLimit = options.maxAngleChange;
+        p.angleBand = options.maxAngleChange / 3.0;
+        // As the walls': a pair halfway into the band costs about a tenth of a mean triangle's distortion energy.
+        p.angleWeight = p.weightedAreaSum / double(p.triangles.size()) / (p.angleBand * p.angleBand);
+    }
     // A vertex at half the clearance then costs about one mean triangle's distortion energy: the barrier matters
     // only at the walls, whatever the mesh's size.
     p.barrierWeight = p.weightedAreaSum / double(p.triangles.size()) / (clearance * clearance);
@@ -109,6 +121,38 @@ std::array<double, 3> barrier(double d, double D) {
     if (d >= D) return {0.0, 0.0, 0.0};
     const double u = d - D, ln = std::log(d / D);
     return {-u * u * ln, -2 * u * ln - u * u / d, -2 * ln - 4 * u / d + u * u / (d * d)};
+}
+
+glm::dvec2 midpoint(const std::vector<glm::dvec2>& x, const std::array<int, 2>& e) {
+    return 0.5 * (x[size_t(e[0])] + x[size_t(e[1])]);
+}
+
+// The change of a pair's signed angle from its rest angle, wrapped to (-pi, pi], and its gradient with respect to
+// the three midpoints (centre, a, b).
+struct AngleChange {
+    double change = 0.0;
+    glm::dvec2 dCentre{0.0}, dA{0.0}, dB{0.0};
+};
+AngleChange angleChange(const IsometricFoldOptions::AnglePair& pair, const std::vector<glm::dvec2>& x) {
+    const glm::dvec2 c = midpoint(x, pair.centre), u = midpoint(x, pair.a) - c, v = midpoint(x, pair.b) - c;
+    AngleChange r;
+    r.change = std::remainder(std::atan2(u.x * v.y - u.y * v.x, u.x * v.x + u.y * v.y) - pair.restAngle, 2.0 * M_PI);
+    // theta = phi(v) - phi(u), d phi(w) / dw = (-w.y, w.x) / |w|^2.
+    r.dA = glm::dvec2(u.y, -u.x) / glm::dot(u, u);
+    r.dB = glm::dvec2(-v.y, v.x) / glm::dot(v, v);
+    r.dCentre = -(r.dA + r.dB);
+    return r;
+}
+
+// The pair barrier in d = limit - |change|: infinite at the limit, zero beyond the band.
+double pairEnergy(const Problem& p, const std::vector<glm::dvec2>& x) {
+    double e = 0.0;
+    for (const auto& pair : p.pairs) {
+        const double d = p.angleLimit - std::abs(angleChange(pair, x).change);
+        if (!(d > 0.0)) return kInfinity;
+        e += p.angleWeight * barrier(d, p.angleBand)[0];
+    }
+    return e;
 }
 
 // Symmetric Dirichlet of J (column-major f) and its f-gradient and (projected) f-Hessian: Psi = I2 (1 + 1/I3^2),
@@ -141,9 +185,11 @@ double distortionEnergy(const Problem& p, const std::vector<glm::dvec2>& x, bool
     return e;
 }
 
-// Distortion plus the wall barrier: infinity outside P.
+// Distortion plus the wall and pair barriers: infinity outside P or past the angle limit.
 double energy(const Problem& p, const std::vector<glm::dvec2>& x) {
     double e = distortionEnergy(p, x);
+    if (!std::isfinite(e)) return e;
+    e += pairEnergy(p, x);
     for (const glm::dvec2& v : x)
         for (const Wall& w : p.walls) {
             const double d = wallDistance(w, v);
@@ -210,6 +256,31 @@ void derivatives(const Problem& p, const std::vector<glm::dvec2>& x, Eigen::Vect
             hessian.emplace_back(r + 1, r, h * w.inward.x * w.inward.y);
             hessian.emplace_back(r + 1, r + 1, h * w.inward.y * w.inward.y);
         }
+    // The pair barrier, Gauss-Newton: b''(d) (grad theta)(grad theta)^T is positive semi-definite (b'' >= 0 in the
+    // band); the term with theta's own second derivative is left out, as the projection would drop most of it.
+    for (const auto& pair : p.pairs) {
+        const AngleChange a = angleChange(pair, x);
+        const double d = p.angleLimit - std::abs(a.change);
+        // Outside the band the pair still adds its (zero) entries: the factorisation's pattern is analysed once.
+        const auto b = barrier(d, p.angleBand);
+        const double sign = a.change >= 0.0 ? 1.0 : -1.0;  // d d / d theta = -sign
+        const double g = -sign * p.angleWeight * b[1], h = p.angleWeight * b[2];
+        // Each midpoint is half of its edge's two vertices.
+        std::array<int, 6> vertex{pair.centre[0], pair.centre[1], pair.a[0], pair.a[1], pair.b[0], pair.b[1]};
+        std::array<glm::dvec2, 6> dTheta{0.5 * a.dCentre, 0.5 * a.dCentre, 0.5 * a.dA, 0.5 * a.dA, 0.5 * a.dB, 0.5 * a.dB};
+        for (size_t i = 0; i < 6; ++i) {
+            const int r = 2 * vertex[i];
+            gradient[r] += g * dTheta[i].x;
+            gradient[r + 1] += g * dTheta[i].y;
+            for (size_t j = 0; j < 6; ++j) {
+                const int c = 2 * vertex[j];
+                hessian.emplace_back(r, c, h * dTheta[i].x * dTheta[j].x);
+                hessian.emplace_back(r, c + 1, h * dTheta[i].x * dTheta[j].y);
+                hessian.emplace_back(r + 1, c, h * dTheta[i].y * dTheta[j].x);
+                hessian.emplace_back(r + 1, c + 1, h * dTheta[i].y * dTheta[j].y);
+            }
+        }
+    }
 }
 
 // Smallest positive root of a t^2 + b t + c (c > 0), or infinity.

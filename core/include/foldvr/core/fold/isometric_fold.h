@@ -10,6 +10,7 @@
 // search that never lets a triangle flip or a vertex cross a wall, from M scaled uniformly into P (injective), so
 // the result is locally injective. SAM's patch decomposition and assembly is not implemented: the shared
 // navigation meshes have under 4,000 triangles, which one global Newton solve handles in seconds.
+#include <array>
 #include <string>
 #include <vector>
 
@@ -36,6 +37,16 @@ struct IsometricFoldOptions {
     // Dirichlet of J restricted to d: 2 at an isometry). 0 turns it off.
     std::vector<glm::dvec2> walkingDirection;
     double walkingWeight = 0.0;
+    // No crumpled spring pair: the spring pairs of the mass-spring system (masses at the midpoints of M's interior
+    // edges), each as the vertex pairs of its centre's, a's and b's edge, with the signed rest angle from (a - centre)
+    // to (b - centre); and the largest change of that angle allowed (radians, 0: no limit). A barrier over the last
+    // third below the limit keeps every pair's change under it (docs/method.md "Which folding keeps walking length").
+    struct AnglePair {
+        std::array<int, 2> centre, a, b;
+        double restAngle = 0.0;
+    };
+    std::vector<AnglePair> anglePairs;
+    double maxAngleChange = 0.0;
     // Where to start (M' of an earlier solve, indexed like M's vertices), instead of M shrunk into P: the tune loop
     // starts from its current result (docs/method.md "Tune and see"). Used when it is feasible (every triangle
     // unflipped and clear of the walls); otherwise the usual start.

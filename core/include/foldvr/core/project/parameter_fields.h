@@ -53,6 +53,8 @@ template <class Visitor> void visitFields(FoldParameters& p, Visitor&& v) {
       p.keepWalkingLength);
     v(FieldInfo{"walking_weight", 0, 100, "", "isometric folding: weight of lengths along the middle walk; 0 off", true},
       p.walkingWeight);
+    v(FieldInfo{"max_pair_angle_change", 0, 179, "deg", "walking-length folding: no spring pair turns by more than this; 0 no limit", true},
+      p.maxPairAngleChangeDegrees);
 }
 
 template <class Visitor> void visitFields(RenderParameters& p, Visitor&& v) {

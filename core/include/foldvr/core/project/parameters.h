@@ -46,6 +46,11 @@ struct FoldParameters {
     // The isometric folding's weight on lengths along the middle walk (docs/method.md "Which folding keeps walking
     // length"): 2 makes the length along a visitor's direction count as much as the whole isometry. [0, 100]
     double walkingWeight = 2.0;
+    // The folding that keeps walking length (keepWalkingLength) keeps every spring pair's angle change under this
+    // (degrees; 0: no limit): the crumple
+    // angle of the walking figures (EvaluationParameters::crumpleAngleDegrees), so no pair crumples (docs/method.md
+    // "Which folding keeps walking length"). [0, 179]
+    double maxPairAngleChangeDegrees = 90.0;
 };
 
 
