@@ -8,7 +8,7 @@
 #include <vector>
 
 #include "foldvr/core/authoring/autosave.h"
-#include "foldvr/core/authoring/project_history.h"
+#include "foldvr/core/authoring/project_document.h"
 #include "foldvr/core/authoring/tune_loop.h"
 #include "foldvr/core/navmesh/navmesh_edit.h"
 #include "foldvr/core/project/context.h"
@@ -29,8 +29,16 @@ public:
     std::vector<std::string> lines;
 };
 
+// A change of the project a panel asks for: the command, and whether it continues the panel's last one (the same
+// widget or drag still held: then it is absorbed into that step).
+struct ProjectEditRequest {
+    std::unique_ptr<ProjectCommand> command;
+    bool continuesLast = false;
+};
+
 struct Document {
-    Project project;
+    ProjectDocument projectDoc;  // the project with its undo history; panels change it through commands only
+    const Project& project() const { return projectDoc.project(); }
     Scene scene;
     NavMeshDocument navmesh;  // the mesh being edited, with its undo history and live validation
     std::unique_ptr<SceneGpu> gpu;
@@ -41,11 +49,7 @@ struct Document {
     TopViewCamera topCamera;
     std::string savedProjectJson;  // the project as last loaded or saved: dirty when it differs
     bool projectDirty = false;
-    // Undo of project edits: `committed` is the project after the last recorded edit; a finished widget edit that
-    // differs from it becomes one step. The journal orders mesh and project steps.
-    ProjectHistory projectHistory;
-    Project committed;
-    std::string committedJson;  // projectToJson(committed), kept so each frame serialises the project once only
+    // The journal orders mesh and project steps for Ctrl+Z.
     EditJournal journal;
     size_t meshSteps = 0;  // the mesh history's length the journal knows of
     // The status of each derived result for the project as edited (unsaved parameter changes included), worked out
@@ -81,6 +85,9 @@ bool saveDocument(Document& doc, LogContext& log, const std::string& asPath = ""
 // Writes the autosave side file when the document has had unsaved edits for `intervalSeconds` (kAutosaveSeconds
 // unless a scripted session asks for less).
 void autosaveIfDue(Document& doc, LogContext& log, double intervalSeconds);
+
+// Executes a panel's change of the project (a new step in the journal unless it continues the last one).
+void editProject(Document& doc, ProjectEditRequest request);
 
 // Applies recovered edits as one undoable step each (mesh, project): the document is then dirty.
 void applyRecoveredEdits(Document& doc, const RecoveredEdits& edits);

@@ -1,6 +1,6 @@
 #pragma once
 // One undo order over the editor's two histories, the navigation mesh's (navmesh_edit.h) and the project's
-// (project_history.h), so Ctrl+Z undoes the latest edit whichever it was.
+// (project_document.h), so Ctrl+Z undoes the latest edit whichever it was.
 #include <optional>
 #include <vector>
 

@@ -17,7 +17,7 @@
 #include <glm/geometric.hpp>
 #include <glm/trigonometric.hpp>
 
-#include "foldvr/core/authoring/project_history.h"
+#include "foldvr/core/authoring/project_document.h"
 #include "foldvr/core/fold/fold_overlaps.h"
 #include "foldvr/core/fold/fold_stage.h"
 #include "foldvr/core/navmesh/navmesh.h"
@@ -74,27 +74,17 @@ void undoLast(Document& doc, TopViewPanel& topView, bool redo) {
         redo ? doc.navmesh.redo() : doc.navmesh.undo();
         topView.clearSelection();
     } else {
-        redo ? doc.projectHistory.redo(doc.project) : doc.projectHistory.undo(doc.project);
-        doc.committed = doc.project;
-        doc.committedJson = projectToJson(doc.project);
-        doc.projectDirty = doc.committedJson != doc.savedProjectJson;
+        redo ? doc.projectDoc.redo() : doc.projectDoc.undo();
+        doc.projectDirty = projectToJson(doc.project()) != doc.savedProjectJson;
     }
     doc.meshSteps = doc.navmesh.history().undoCount();
 }
 
-// Edits made this frame enter the journal: a new mesh step, or a finished parameter edit.
+// Mesh edits made this frame enter the journal (project edits enter it as they are executed: editProject).
 void recordEdits(Document& doc) {
     const size_t steps = doc.navmesh.history().undoCount();
     if (steps > doc.meshSteps) doc.journal.edited(EditJournal::Kind::Mesh);
     doc.meshSteps = steps;
-    if (ImGui::IsAnyItemActive()) return;
-    std::string json = projectToJson(doc.project);
-    if (json != doc.committedJson) {
-        doc.projectHistory.record(doc.committed, "Edit parameters");
-        doc.committed = doc.project;
-        doc.committedJson = std::move(json);
-        doc.journal.edited(EditJournal::Kind::Project);
-    }
 }
 
 // Undo and redo: window-wide shortcuts (the Files ones are FileActions').
@@ -188,15 +178,15 @@ void frameSelection(OrbitCamera& orbit, const Document& doc, const TopViewPanel&
 // drag), the folding only when the stored one, the radius or the mesh's saved state changed.
 void findNearOverlaps(Document& doc, const DerivedResults& results) {
     const bool shown = results.status(Stage::Fold) == ResultStatus::Fresh && !doc.navmesh.dirty();
-    const std::string of = shown ? results.storedFingerprint(Stage::Fold) + " " + std::to_string(doc.project.render.geodesicRadius) : "";
+    const std::string of = shown ? results.storedFingerprint(Stage::Fold) + " " + std::to_string(doc.project().render.geodesicRadius) : "";
     if (of == doc.overlapsOf) return;
     doc.overlapsOf = of;
     doc.nearOverlapFaces.clear();
     doc.overlapSummary.clear();
     if (!shown) return;
     try {
-        const NavMesh saved = NavMesh::load(doc.project.navmeshPath());
-        const FoldOverlaps o = measureFoldOverlaps(saved, loadFolding(results.folder(), saved).vertices, doc.project.render.geodesicRadius);
+        const NavMesh saved = NavMesh::load(doc.project().navmeshPath());
+        const FoldOverlaps o = measureFoldOverlaps(saved, loadFolding(results.folder(), saved).vertices, doc.project().render.geodesicRadius);
         for (const auto& [a, b] : o.near) doc.nearOverlapFaces.push_back(a), doc.nearOverlapFaces.push_back(b);
         std::sort(doc.nearOverlapFaces.begin(), doc.nearOverlapFaces.end());
         doc.nearOverlapFaces.erase(std::unique(doc.nearOverlapFaces.begin(), doc.nearOverlapFaces.end()), doc.nearOverlapFaces.end());
@@ -206,7 +196,7 @@ void findNearOverlaps(Document& doc, const DerivedResults& results) {
             std::snprintf(line, sizeof line,
                           "Folding: R* %.2f m; %zu pairs of quads closer than %.1f m along M overlap in P (%zu quads, magenta "
                           "in the top view)",
-                          o.safeRadius, o.nearOverlaps, doc.project.render.geodesicRadius, doc.nearOverlapFaces.size());
+                          o.safeRadius, o.nearOverlaps, doc.project().render.geodesicRadius, doc.nearOverlapFaces.size());
         doc.overlapSummary = line;
     } catch (const Error& e) {
         doc.overlapSummary = std::string("Folding: the near overlaps could not be read (") + e.what() + ")";
@@ -225,17 +215,17 @@ void drawSidePanel(Document* doc, LogContext& log, TopViewPanel& topView, Genera
         ImGui::SameLine();
         if (ImGui::SmallButton("Save")) saveDocument(*doc, log);
         ImGui::Separator();
-        ImGui::Text("Scene: %s", doc->project.scene.c_str());
+        ImGui::Text("Scene: %s", doc->project().scene.c_str());
         ImGui::Text("  %zu triangles, %zu materials", s.triangles, s.materials);
         ImGui::Text("  textured %.0f %%, area %.0f m^2", s.texturedFraction * 100.0, s.surfaceArea);
         const RawPolygonMesh& mesh = doc->navmesh.mesh();
-        ImGui::Text("Navigation mesh: %s", doc->project.navmesh.c_str());
+        ImGui::Text("Navigation mesh: %s", doc->project().navmesh.c_str());
         ImGui::Text("  %zu quads, %zu vertices", mesh.faces.size(), mesh.vertices.size());
         ImGui::TextWrapped("  %s", doc->navmesh.report().summary().c_str());
         const auto stepName = [&](std::optional<EditJournal::Kind> kind, bool redo) {
             if (!kind) return std::string();
             if (*kind == EditJournal::Kind::Mesh) return redo ? doc->navmesh.history().redoName() : doc->navmesh.history().undoName();
-            return redo ? doc->projectHistory.redoName() : doc->projectHistory.undoName();
+            return redo ? doc->projectDoc.redoName() : doc->projectDoc.undoName();
         };
         const auto nextUndo = doc->journal.nextUndo(), nextRedo = doc->journal.nextRedo();
         ImGui::BeginDisabled(!nextUndo);
@@ -249,15 +239,15 @@ void drawSidePanel(Document* doc, LogContext& log, TopViewPanel& topView, Genera
         ImGui::EndDisabled();
         if (nextRedo && ImGui::IsItemHovered(ImGuiHoveredFlags_AllowWhenDisabled))
             ImGui::SetTooltip("%s (Ctrl+Y, Ctrl+Shift+Z)", stepName(nextRedo, true).c_str());
-        generate.draw(doc->scene, doc->project.scene, doc->navmesh);
-        ImGui::Text("Physical space: %.1f x %.1f m", doc->project.space.width, doc->project.space.depth);
-        if (const std::string json = projectToJson(doc->project); json != doc->statusOfJson || doc->roomFitRevision != doc->navmesh.revision()) {
+        generate.draw(doc->scene, doc->project().scene, doc->navmesh);
+        ImGui::Text("Physical space: %.1f x %.1f m", doc->project().space.width, doc->project().space.depth);
+        if (const std::string json = projectToJson(doc->project()); json != doc->statusOfJson || doc->roomFitRevision != doc->navmesh.revision()) {
             doc->statusOfJson = json;
             doc->roomFitRevision = doc->navmesh.revision();
-            const RoomFit fit = estimateRoomFit(mesh, doc->project.space, doc->project.evaluation);
-            doc->roomFit = describeRoomFit(fit, doc->project.evaluation) + "; folding: " + toString(projectFoldMethod(doc->project.fold));
+            const RoomFit fit = estimateRoomFit(mesh, doc->project().space, doc->project().evaluation);
+            doc->roomFit = describeRoomFit(fit, doc->project().evaluation) + "; folding: " + toString(projectFoldMethod(doc->project().fold));
             doc->resultStatus.clear();
-            const DerivedResults results(doc->project);
+            const DerivedResults results(doc->project());
             for (const Stage stage : {Stage::Bake, Stage::Fold}) {
                 const ResultStatus status = results.status(stage);
                 doc->resultStatus += std::string(doc->resultStatus.empty() ? "" : ", ") + stageName(stage) + " " +
@@ -274,7 +264,7 @@ void drawSidePanel(Document* doc, LogContext& log, TopViewPanel& topView, Genera
             ImGui::TextWrapped("%s", doc->overlapSummary.c_str());
         }
         ImGui::SameLine();
-        jobs.drawControls(doc->project, doc->dirty());
+        jobs.drawControls(doc->project(), doc->dirty());
         drawLiveRetune(*doc, log, jobs.running());
     }
     ImGui::Separator();
@@ -477,8 +467,7 @@ int runEditorApp(const EditorOptions& options) {
                 handleUndoShortcuts(*doc, w.topView);
                 placeNextWindow(tiles.parameters);
                 bool saveRequested = false;
-                if (parameters.draw(doc->project, saveRequested))
-                    doc->projectDirty = projectToJson(doc->project) != doc->savedProjectJson;
+                if (std::optional<ProjectEditRequest> edit = parameters.draw(doc->project(), saveRequested)) editProject(*doc, std::move(*edit));
                 if (saveRequested) saveDocument(*doc, log);
                 if (tiles.rightColumnShown) {
                     // The Layers window needs the scene's top view; without it the Top view takes the whole column.
@@ -491,19 +480,21 @@ int runEditorApp(const EditorOptions& options) {
                     w.topView.setMarkers(std::move(markers));
                     w.topView.setOverlapFaces(doc->showOverlaps ? doc->nearOverlapFaces : std::vector<int>{});
                     w.topView.setFloorCheck(floorCheckOver(doc->scene));
-                    w.topView.draw(doc->navmesh, doc->project.space);
+                    w.topView.draw(doc->navmesh, doc->project().space);
+                    if (std::optional<TopViewPanel::RoomEdit> room = w.topView.takeRoomEdit())
+                        editProject(*doc, {setRoom(doc->project(), room->space), room->continuesLast});
                     if (doc->topView) {
                         placeNextWindow(tiles.layers);
-                        w.layers.draw(doc->project, doc->scene, doc->topCamera, w.topView);
+                        w.layers.draw(doc->project(), doc->scene, doc->topCamera, w.topView);
                     }
                 }
                 if (drawDockTabs(tiles.dockTabs, w.dockShown, splits)) saveSplits();
                 placeNextWindow(tiles.dock);
                 switch (w.dockShown) {
-                    case DockPanel::Folding: w.folding.draw(doc->navmesh.mesh(), doc->navmesh.report().ok(), doc->project); break;
-                    case DockPanel::Preview: w.preview.draw(doc->project, doc->dirty()); break;
+                    case DockPanel::Folding: w.folding.draw(doc->navmesh.mesh(), doc->navmesh.report().ok(), doc->project()); break;
+                    case DockPanel::Preview: w.preview.draw(doc->project(), doc->dirty()); break;
                     case DockPanel::ViewLayers:
-                        w.viewLayers.draw(doc->project, doc->scene, *doc->gpu, doc->navmesh.mesh(), doc->navmesh.report().ok(), renderer);
+                        w.viewLayers.draw(doc->project(), doc->scene, *doc->gpu, doc->navmesh.mesh(), doc->navmesh.report().ok(), renderer);
                         break;
                 }
                 recordEdits(*doc);

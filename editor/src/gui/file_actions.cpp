@@ -19,7 +19,7 @@ namespace fs = std::filesystem;
 bool ctrlPressed(int glfwKey, bool shift) { return ctrlShortcut(glfwKey) && ImGui::GetIO().KeyShift == shift; }
 
 std::string folderOf(const Document* doc) {
-    return doc ? fs::path(doc->project.file).parent_path().string() : fs::current_path().string();
+    return doc ? fs::path(doc->project().file).parent_path().string() : fs::current_path().string();
 }
 
 }  // namespace
@@ -64,11 +64,11 @@ void FileActions::request(Action action, const Document* doc, const std::string&
 
 void FileActions::replace(std::unique_ptr<Document>& doc, std::unique_ptr<Document> next) {
     // Still dirty here means the designer chose Discard: the side file must not offer those edits again.
-    if (doc && doc->dirty()) discardAutosave(doc->project.file);
+    if (doc && doc->dirty()) discardAutosave(doc->project().file);
     // The views first: their jobs may read the old document, which must outlive them.
     opened_(*next);
     doc = std::move(next);
-    recent_.add(doc->project.file);
+    recent_.add(doc->project().file);
 }
 
 void FileActions::openNow(const std::string& path, std::unique_ptr<Document>& doc) {
@@ -80,7 +80,7 @@ void FileActions::openNow(const std::string& path, std::unique_ptr<Document>& do
         return;
     }
     try {
-        recovery_ = readAutosave(doc->project.file);
+        recovery_ = readAutosave(doc->project().file);
         promptRecovery_ = recovery_.has_value();
     } catch (const Error& e) {
         log_.log(LogLevel::Warning, std::string(e.what()) + " (left in place; delete it to silence this)");
@@ -94,7 +94,7 @@ void FileActions::proceed(std::unique_ptr<Document>& doc) {
     case Action::New:
         newRequested_ = true;
         std::strncpy(newProject_, (fs::path(folderOf(doc.get())) / "untitled.foldvr").string().c_str(), sizeof newProject_ - 1);
-        if (doc) std::strncpy(newScene_, doc->project.scenePath().c_str(), sizeof newScene_ - 1);
+        if (doc) std::strncpy(newScene_, doc->project().scenePath().c_str(), sizeof newScene_ - 1);
         newProblem_.clear();
         break;
     case Action::Open:
@@ -104,7 +104,7 @@ void FileActions::proceed(std::unique_ptr<Document>& doc) {
         openNow(pendingPath_, doc);
         break;
     case Action::Quit:
-        if (doc && doc->dirty()) discardAutosave(doc->project.file);
+        if (doc && doc->dirty()) discardAutosave(doc->project().file);
         quit_ = true;
         break;
     case Action::None:
@@ -161,7 +161,7 @@ void FileActions::drawRecoveryPrompt(std::unique_ptr<Document>& doc) {
     }
     ImGui::SameLine();
     if (ImGui::Button("Discard them", ImVec2(110, 0))) {
-        discardAutosave(doc->project.file);
+        discardAutosave(doc->project().file);
         log_.log(LogLevel::Info, "discarded the autosaved edits");
         recovery_.reset();
         ImGui::CloseCurrentPopup();
@@ -213,11 +213,11 @@ void FileActions::drawPopups(std::unique_ptr<Document>& doc) {
     if (pending_ != Action::None && !promptUnsaved_ && !ImGui::IsPopupOpen("Unsaved changes")) proceed(doc);
     drawUnsavedPrompt(doc);
     if (saveAsRequested_ && doc) {
-        saveAsDialog_.open("Save project as", doc->project.file, ".foldvr", false);
+        saveAsDialog_.open("Save project as", doc->project().file, ".foldvr", false);
         saveAsRequested_ = false;
     }
     if (const auto path = saveAsDialog_.draw(); path && doc) {
-        if (saveDocument(*doc, log_, *path)) recent_.add(doc->project.file);  // the title follows doc->name()
+        if (saveDocument(*doc, log_, *path)) recent_.add(doc->project().file);  // the title follows doc->name()
     }
     if (const auto path = openDialog_.draw()) openNow(*path, doc);
     drawNewProject(doc);

@@ -10,11 +10,11 @@ namespace foldvr::gui {
 void drawLiveRetune(Document& doc, LogContext& log, bool stageJobRunning) {
     bool on = doc.liveRetune != nullptr;
     // The loop reads the mesh as saved, and writes the results a Bake or Fold job writes too.
-    const bool blocked = doc.navmesh.dirty() || doc.project.file.empty() || stageJobRunning;
+    const bool blocked = doc.navmesh.dirty() || doc.project().file.empty() || stageJobRunning;
     ImGui::BeginDisabled(blocked && !on);
     if (ImGui::Checkbox("Live retune", &on)) {
         if (on) {
-            doc.liveRetune = std::make_unique<TuneLoop>(doc.project);
+            doc.liveRetune = std::make_unique<TuneLoop>(doc.project());
             log.log(LogLevel::Info, "live retune: started; a change of the weights, the sensitivity exponent or the room refolds from the current result");
         } else {
             doc.liveRetune.reset();
@@ -36,7 +36,7 @@ void drawLiveRetune(Document& doc, LogContext& log, bool stageJobRunning) {
 bool updateLiveRetune(Document& doc, LogContext& log, double nowSeconds, bool stageJobRunning) {
     if (!doc.liveRetune) return false;
     if (doc.navmesh.dirty() || stageJobRunning) return false;  // paused: see drawLiveRetune
-    doc.liveRetune->request(doc.project, nowSeconds);
+    doc.liveRetune->request(doc.project(), nowSeconds);
     const TuneLoop::State before = doc.liveRetune->state();
     const bool wrote = doc.liveRetune->poll(nowSeconds);
     if (doc.liveRetune->state() == TuneLoop::State::Failed && before != TuneLoop::State::Failed)

@@ -8,6 +8,7 @@
 #include <type_traits>
 #include <vector>
 
+#include "foldvr/core/authoring/project_document.h"
 #include "foldvr/core/project/parameter_fields.h"
 
 namespace foldvr::gui {
@@ -25,18 +26,26 @@ std::string describe(bool value) { return value ? "on" : "off"; }
 // visited in the same order, so they cannot drift from parameters.h.
 template <class Group> class GroupEditor {
 public:
-    explicit GroupEditor(Group& group) : group_(group) {
+    GroupEditor(Group& group, ParametersPanel::Gesture& gesture) : group_(group), gesture_(gesture) {
         Group defaults;
         visitFields(defaults, [&](const FieldInfo&, auto& value) { defaults_.push_back(describe(value)); });
     }
 
-    bool draw() {
+    // Whether a value changed, and whether that change continues the held widget's earlier one.
+    bool draw(bool& continuesLast) {
         bool changed = false;
         int reset = -1;
         size_t index = 0;
         visitFields(group_, [&](const FieldInfo& info, auto& value) {
             ImGui::PushID(info.key);
-            changed |= edit(info, value);
+            const bool edited = edit(info, value);
+            if (ImGui::IsItemActivated()) gesture_ = {info.key, false};
+            if (edited) {
+                continuesLast = gesture_.key == info.key && gesture_.edited;
+                if (gesture_.key == info.key) gesture_.edited = true;
+                changed = true;
+            }
+            if (ImGui::IsItemDeactivated() && gesture_.key == info.key) gesture_ = {};
             tooltip(info, index);
             ImGui::SameLine();
             if (ImGui::SmallButton("R")) reset = int(index);
@@ -54,6 +63,7 @@ public:
                 if (i++ == reset) value = *static_cast<std::decay_t<decltype(value)>*>(fresh[size_t(reset)]);
             });
             changed = true;
+            continuesLast = false;
         }
         return changed;
     }
@@ -82,29 +92,35 @@ private:
     static bool edit(const FieldInfo& info, bool& value) { return ImGui::Checkbox(info.key, &value); }
 
     Group& group_;
+    ParametersPanel::Gesture& gesture_;
     std::vector<std::string> defaults_;
 };
 
-template <class Group> bool section(const char* title, Group& group) {
-    if (!ImGui::CollapsingHeader(title, ImGuiTreeNodeFlags_DefaultOpen)) return false;
-    GroupEditor<Group> editor(group);
-    return editor.draw();
+// One group's section: its widgets over a copy of the group, and the command that sets the edited copy.
+template <class Group>
+void section(const char* title, const Project& project, const Group& group, ParametersPanel::Gesture& gesture,
+             std::optional<ProjectEditRequest>& request) {
+    if (!ImGui::CollapsingHeader(title, ImGuiTreeNodeFlags_DefaultOpen)) return;
+    Group edited = group;
+    GroupEditor<Group> editor(edited, gesture);
+    bool continuesLast = false;
+    if (editor.draw(continuesLast) && !request) request = ProjectEditRequest{setParameters(project, edited), continuesLast};
 }
 
 }  // namespace
 
-bool ParametersPanel::draw(Project& project, bool& saveRequested) {
+std::optional<ProjectEditRequest> ParametersPanel::draw(const Project& project, bool& saveRequested) {
     ImGui::Begin("Parameters");
     if (ImGui::Button("Save project")) saveRequested = true;
     if (ImGui::IsItemHovered()) ImGui::SetTooltip("write the project file atomically (Ctrl+S)");
-    bool changed = false;
-    changed |= section("Feature map (bake)", project.bake);
-    changed |= section("Folding", project.fold);
-    changed |= section("Redirected rendering", project.render);
-    changed |= section("Walkthrough", project.walk);
-    changed |= section("Evaluation", project.evaluation);
+    std::optional<ProjectEditRequest> request;  // one widget changes per frame; the first one found is kept
+    section("Feature map (bake)", project, project.bake, gesture_, request);
+    section("Folding", project, project.fold, gesture_, request);
+    section("Redirected rendering", project, project.render, gesture_, request);
+    section("Walkthrough", project, project.walk, gesture_, request);
+    section("Evaluation", project, project.evaluation, gesture_, request);
     ImGui::End();
-    return changed;
+    return request;
 }
 
 }  // namespace foldvr::gui

@@ -632,22 +632,24 @@ void TopViewPanel::drawScene(const NavMeshDocument& doc, const PhysicalSpace& sp
     }
 }
 
-void TopViewPanel::handleSpaceTool(const NavMeshDocument& doc, PhysicalSpace& space) {
+void TopViewPanel::handleSpaceTool(const NavMeshDocument& doc, const PhysicalSpace& current) {
     if (tool_ != Tool::Space) return;
     const ImGuiIO& io = ImGui::GetIO();
     const glm::dvec2 mouse = toWorld(io.MousePos);
     constexpr float kCornerRadius = 8.0f;  // pixels
     if (ImGui::IsItemHovered() && ImGui::IsMouseClicked(ImGuiMouseButton_Left)) {
-        const auto corners = space.corners();
+        const auto corners = current.corners();
         for (int c = 0; c < 4 && !spaceDrag_; ++c) {
             const ImVec2 s = toScreen(corners[size_t(c)]);
             if (std::hypot(s.x - io.MousePos.x, s.y - io.MousePos.y) <= kCornerRadius) spaceDrag_ = c;
         }
-        if (!spaceDrag_ && space.contains(mouse)) spaceDrag_ = -1;
-        spaceStart_ = space;
+        if (!spaceDrag_ && current.contains(mouse)) spaceDrag_ = -1;
+        spaceStart_ = current;
         spacePress_ = mouse;
+        spaceDragMoved_ = false;
     }
     if (!spaceDrag_) return;
+    PhysicalSpace space = current;
     const glm::dvec2 target = snapped(doc, mouse);
     if (*spaceDrag_ < 0) {
         space.centre = spaceStart_.centre + (snapped(doc, spaceStart_.centre + (mouse - spacePress_)) - spaceStart_.centre);
@@ -661,10 +663,14 @@ void TopViewPanel::handleSpaceTool(const NavMeshDocument& doc, PhysicalSpace& sp
         const glm::dvec2 sign(dragged.x >= opposite.x ? 1.0 : -1.0, dragged.y >= opposite.y ? 1.0 : -1.0);
         space.centre = spaceStart_.fromLocal(opposite + 0.5 * sign * glm::dvec2(space.width, space.depth));
     }
+    if (space.centre != current.centre || space.width != current.width || space.depth != current.depth) {
+        roomEdit_ = RoomEdit{space, spaceDragMoved_};
+        spaceDragMoved_ = true;
+    }
     if (ImGui::IsMouseReleased(ImGuiMouseButton_Left)) spaceDrag_.reset();
 }
 
-void TopViewPanel::draw(NavMeshDocument& doc, PhysicalSpace& space) {
+void TopViewPanel::draw(NavMeshDocument& doc, const PhysicalSpace& space) {
     ImGui::Begin("Top view");
     sanitiseSelection(doc);
     drawToolbar(doc);
@@ -684,7 +690,7 @@ void TopViewPanel::draw(NavMeshDocument& doc, PhysicalSpace& space) {
     handleTransformKeys(doc);
     handleTool(doc);
     handleSpaceTool(doc, space);
-    drawScene(doc, space);
+    drawScene(doc, roomEdit_ ? roomEdit_->space : space);  // the drag as it is now, before the caller applies it
     ImGui::End();
 }
 

@@ -5,6 +5,7 @@
 #include <functional>
 #include <optional>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include <glm/vec2.hpp>
@@ -51,9 +52,15 @@ public:
     const std::vector<int>& selectedVertices() const { return selectedVertices_; }
     const std::vector<int>& selectedFaces() const { return selectedFaces_; }
 
-    // Draws the window and applies the user's edits to `doc`; the Space tool moves and resizes `space` (the
-    // caller records the change as an undoable project edit).
-    void draw(NavMeshDocument& doc, PhysicalSpace& space);
+    // Draws the window and applies the user's edits to `doc`. The Space tool's drag of `space` comes out as a room
+    // edit for the caller to execute (takeRoomEdit): the panel never writes the project.
+    void draw(NavMeshDocument& doc, const PhysicalSpace& space);
+    struct RoomEdit {
+        PhysicalSpace space;
+        bool continuesLast = false;  // the same drag as the last edit
+    };
+    // The room as the Space tool moved it this frame, once; none when it did not move.
+    std::optional<RoomEdit> takeRoomEdit() { return std::exchange(roomEdit_, std::nullopt); }
 
 private:
     struct EdgePick {
@@ -73,7 +80,7 @@ private:
     void drawToolbar(NavMeshDocument& doc);
     void handleView();
     void handleTool(NavMeshDocument& doc);
-    void handleSpaceTool(const NavMeshDocument& doc, PhysicalSpace& space);
+    void handleSpaceTool(const NavMeshDocument& doc, const PhysicalSpace& space);
     void drawScene(const NavMeshDocument& doc, const PhysicalSpace& space);
     void drawGrid(ImDrawList* list) const;
     void run(NavMeshDocument& doc, std::unique_ptr<EditCommand> command);
@@ -89,6 +96,8 @@ private:
     std::optional<int> spaceDrag_;
     PhysicalSpace spaceStart_;
     glm::dvec2 spacePress_{0.0};
+    bool spaceDragMoved_ = false;  // this drag has produced a room edit already (the next ones continue it)
+    std::optional<RoomEdit> roomEdit_;
     Tool tool_ = Tool::Select;
     SnapSettings snap_;
 
