@@ -1,8 +1,10 @@
 #pragma once
 // The top-view 2D viewport: the floor plan (+X right, +Z down, as the top view of camera.h), a grid, the navigation
-// mesh with live validation, the physical space, and the mesh authoring tools. Every edit goes through the
-// undoable commands of navmesh_edit.h.
+// mesh with live validation, the physical space, and the mesh authoring tools (gui/tools/, one file each behind
+// top_view_tool.h). Every edit goes through the undoable commands of navmesh_edit.h; a change of the room comes out
+// as a room edit for the caller to execute.
 #include <functional>
+#include <memory>
 #include <optional>
 #include <string>
 #include <utility>
@@ -14,16 +16,16 @@
 #include "foldvr/core/navmesh/navmesh_edit.h"
 #include "foldvr/core/project/physical_space.h"
 #include "gui/canvas_cache.h"
-#include "gui/path_tool.h"
+#include "gui/top_view_canvas.h"
+#include "gui/tools/path_tool.h"
+#include "gui/tools/tools.h"
 
 namespace foldvr::gui {
 
 class TopViewPanel {
 public:
-    enum class Tool { Select, Quad, Rectangle, Extrude, Split, Weld, Path, Space };
-
     // Errors of refused edits go here (the log panel).
-    explicit TopViewPanel(std::function<void(const std::string&)> log) : log_(std::move(log)) {}
+    explicit TopViewPanel(std::function<void(const std::string&)> log);
 
     // A picture of the scene seen from above (a GL texture) covering the top-view rectangle lo..hi.
     void setBackground(unsigned texture, glm::dvec2 lo, glm::dvec2 hi);
@@ -42,69 +44,38 @@ public:
     // Which of the faces from `firstNewFace` on stand off the scene's walkable floor at `floorHeight`
     // (navmesh_autogen.h facesOffTheFloor); the Path tool asks after each path and marks them until the next edit.
     // Unset: no check.
-    using FloorCheck = std::function<std::vector<int>(const RawPolygonMesh& mesh, size_t firstNewFace, double floorHeight)>;
-    void setFloorCheck(FloorCheck check) { floorCheck_ = std::move(check); }
+    using FloorCheck = TopViewCanvas::FloorCheck;
+    void setFloorCheck(FloorCheck check) { canvas_.setFloorCheck(std::move(check)); }
     // Centres the view on lo..hi.
     void frame(glm::dvec2 lo, glm::dvec2 hi);
     void clearSelection();
     // Picking from the 3D viewport: selects the face under top-view point p (Shift adds to the selection).
     void selectFaceAt(const NavMeshDocument& doc, glm::dvec2 p, bool add);
-    const std::vector<int>& selectedVertices() const { return selectedVertices_; }
-    const std::vector<int>& selectedFaces() const { return selectedFaces_; }
+    const std::vector<int>& selectedVertices() const { return canvas_.selectedVertices; }
+    const std::vector<int>& selectedFaces() const { return canvas_.selectedFaces; }
 
     // Draws the window and applies the user's edits to `doc`. The Space tool's drag of `space` comes out as a room
     // edit for the caller to execute (takeRoomEdit): the panel never writes the project.
     void draw(NavMeshDocument& doc, const PhysicalSpace& space);
-    struct RoomEdit {
-        PhysicalSpace space;
-        bool continuesLast = false;  // the same drag as the last edit
-    };
+    using RoomEdit = SpaceTool::RoomEdit;
     // The room as the Space tool moved it this frame, once; none when it did not move.
-    std::optional<RoomEdit> takeRoomEdit() { return std::exchange(roomEdit_, std::nullopt); }
+    std::optional<RoomEdit> takeRoomEdit() { return space_->takeRoomEdit(); }
 
 private:
-    struct EdgePick {
-        int face = -1, edge = -1;  // the face and its local edge index (from corner `edge` to edge + 1)
-        int v0 = -1, v1 = -1;
-    };
-
-    ImVec2 toScreen(glm::dvec2 p) const;
-    glm::dvec2 toWorld(ImVec2 s) const;
-    glm::dvec2 snapped(const NavMeshDocument& doc, glm::dvec2 p, const std::vector<int>& ignore = {}) const;
-    int pickVertex(const NavMeshDocument& doc, ImVec2 mouse) const;
-    int pickFace(const NavMeshDocument& doc, glm::dvec2 p) const;
-    EdgePick pickEdge(const NavMeshDocument& doc, ImVec2 mouse, bool boundaryOnly) const;
-    glm::dvec2 drawnVertex(const NavMeshDocument& doc, int v) const;  // with the move preview applied
-    glm::dvec2 extrudeOffset(const NavMeshDocument& doc) const;
-
-    void drawToolbar(NavMeshDocument& doc);
+    TopViewTool& tool() const { return *tools_[active_]; }
+    ToolPointer pointerOverCanvas() const;
+    glm::dvec2 drawnVertex(const NavMeshDocument& doc, int v) const;  // with a move in progress applied
+    void drawToolbar(const NavMeshDocument& doc);
     void handleView();
-    void handleTool(NavMeshDocument& doc);
-    void handleSpaceTool(const NavMeshDocument& doc, const PhysicalSpace& space);
-    void drawScene(const NavMeshDocument& doc, const PhysicalSpace& space);
+    void handleKeys(NavMeshDocument& doc, const ToolPointer& pointer);
+    void drawScene(const NavMeshDocument& doc, const PhysicalSpace& space, const ToolPointer& pointer);
     void drawGrid(ImDrawList* list) const;
-    void run(NavMeshDocument& doc, std::unique_ptr<EditCommand> command);
-    // G, R and S (as Blender's grab, rotate and scale) while the pointer is over the view and vertices are selected:
-    // the selection follows the pointer until a click confirms it (one undoable edit) or Esc / right click cancels.
-    void handleTransformKeys(NavMeshDocument& doc);
-    glm::dvec2 transformed(glm::dvec2 p) const;  // p under the transform in progress
-    void sanitiseSelection(const NavMeshDocument& doc);
-    void flagOffFloor(const NavMeshDocument& doc, size_t firstNewFace);
 
-    std::function<void(const std::string&)> log_;
-    // The Space tool's drag: -1 moves P, 0..3 drags that corner (the opposite one stays), from P as it was.
-    std::optional<int> spaceDrag_;
-    PhysicalSpace spaceStart_;
-    glm::dvec2 spacePress_{0.0};
-    bool spaceDragMoved_ = false;  // this drag has produced a room edit already (the next ones continue it)
-    std::optional<RoomEdit> roomEdit_;
-    Tool tool_ = Tool::Select;
-    SnapSettings snap_;
-
-    // View: the top-view point at the canvas centre and the zoom.
-    glm::dvec2 centre_{0.0};
-    double pixelsPerMetre_ = 20.0;
-    ImVec2 canvasMin_{0, 0}, canvasSize_{1, 1};
+    TopViewCanvas canvas_;
+    std::vector<std::unique_ptr<TopViewTool>> tools_;  // in toolbar order
+    size_t active_ = 0;
+    SpaceTool* space_ = nullptr;  // owned by tools_
+    SelectionTransform transform_;
     bool framed_ = false;
 
     unsigned background_ = 0;
@@ -113,26 +84,9 @@ private:
     glm::dvec2 overlayLo_{0.0}, overlayHi_{0.0};
     float overlayOpacity_ = 1.0f;
 
-    std::vector<int> selectedVertices_, selectedFaces_;
     std::vector<int> overlapFaces_;
-    FloorCheck floorCheck_;
-    std::vector<int> offFloorFaces_;  // of the last path drawn, ascending
-    long long offFloorRevision_ = -1;  // the document revision they belong to
-    // Interaction in progress.
-    bool dragging_ = false;        // moving the selection
-    glm::dvec2 dragStart_{0.0};    // snapped top-view point where it started
-    glm::dvec2 dragDelta_{0.0};
-    std::vector<glm::dvec2> quadCorners_;      // Quad tool: corners clicked so far
-    std::optional<glm::dvec2> rectangleStart_; // Rectangle tool
-    std::optional<EdgePick> extruding_;        // Extrude tool
-    int weldFirst_ = -1;                       // Weld tool: the vertex that goes
-    PathTool path_;                            // Path tool: its nodes and width
-    std::optional<ImVec2> boxStart_;           // Select tool: a box selection's first corner (screen)
-    enum class Transform { None, Grab, Rotate, Scale };
-    Transform transform_ = Transform::None;
-    glm::dvec2 transformCentre_{0.0}, transformStart_{0.0};  // the selection's centre, the pointer at the key press
     std::vector<Marker> markers_;
-    CanvasCache canvas_;  // the floor plan, mesh and P (drawScene)
+    CanvasCache canvasCache_;  // the floor plan, mesh and P (drawScene)
 };
 
 }  // namespace foldvr::gui

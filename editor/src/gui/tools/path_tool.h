@@ -10,6 +10,7 @@
 #include <imgui.h>
 
 #include "foldvr/core/navmesh/navmesh_edit.h"
+#include "gui/top_view_tool.h"
 
 namespace foldvr {
 struct Scene;
@@ -21,23 +22,28 @@ namespace foldvr::gui {
 // default generator parameters). `scene` must outlive the returned function.
 std::function<std::vector<int>(const RawPolygonMesh&, size_t, double)> floorCheckOver(const Scene& scene);
 
-class PathTool {
+class PathTool final : public TopViewTool {
 public:
     double width = 1.5;  // metres, [0.3, 10]
+
+    const char* name() const override { return "Path"; }
+    // Click adds a node (snapped), Enter or a double click makes the path, Backspace takes the last node back; the
+    // faces of a new path off the walkable floor are flagged on the canvas (TopViewCanvas::flagOffFloor).
+    void handle(NavMeshDocument& doc, TopViewCanvas& canvas, const ToolPointer& pointer) override;
+    void cancel() override { nodes_.clear(); }
+    // The toolbar's width field.
+    void drawSettings() override;
+    // The polyline drawn so far to the pointer, as wide as the strip will be.
+    void drawPreview(const NavMeshDocument& doc, const TopViewCanvas& canvas, const ToolPointer& pointer,
+                     ImDrawList* list) const override;
 
     void addNode(glm::dvec2 p) { nodes_.push_back(p); }
     void removeLastNode() {
         if (!nodes_.empty()) nodes_.pop_back();
     }
-    void clear() { nodes_.clear(); }
     const std::vector<glm::dvec2>& nodes() const { return nodes_; }
     // The command for the nodes so far (and clears them), or null with fewer than two.
     std::unique_ptr<EditCommand> finish();
-    // The toolbar's width field.
-    void drawSettings();
-    // The polyline drawn so far to `pointer`, as wide as the strip will be, onto `list`.
-    void drawPreview(ImDrawList* list, const std::function<ImVec2(glm::dvec2)>& toScreen, double pixelsPerMetre,
-                     glm::dvec2 pointer) const;
 
 private:
     std::vector<glm::dvec2> nodes_;
