@@ -44,8 +44,8 @@ Scene roomScene() {
     return s;
 }
 
-FoldRunData identityRun(const NavMesh& m, const MassSpringSystem& system) {
-    FoldRunData d;
+Folding identityRun(const NavMesh& m, const MassSpringSystem& system) {
+    Folding d;
     d.fitted = true;
     for (size_t v = 0; v < m.vertexCount(); ++v) d.vertices.push_back(m.vertex(int(v)));
     d.masses = system.rest;

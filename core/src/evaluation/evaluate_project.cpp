@@ -178,7 +178,7 @@ EvaluationResult evaluateProject(const std::string& projectPath, const std::stri
     const Inputs in{project, results, scene, navmesh, baked.atlas, baked.file.map, system};
     EvaluationOptions options = settings.options;
     if (hooks.scoreVisitor)
-        options.scoreVisitor = [&](const FoldRunData& run, RedirectedScene&& redirected, const std::vector<WalkFrame>& frames) {
+        options.scoreVisitor = [&](const Folding& run, RedirectedScene&& redirected, const std::vector<WalkFrame>& frames) {
             return hooks.scoreVisitor(project, scene, navmesh, run, std::move(redirected), frames);
         };
     SensitivityCache sensitivity;
@@ -207,7 +207,7 @@ EvaluationResult evaluateProject(const std::string& projectPath, const std::stri
                 guided = loadFolding(results.folder(), navmesh).featureGuidance;
             } catch (const InputError&) {
             }
-            const FoldRunData& run = guided ? own->withGuidance : own->withoutGuidance;
+            const Folding& run = guided ? own->withGuidance : own->withoutGuidance;
             const RunMetrics metrics = evaluateRun(project, scene, navmesh, in.atlas, in.map, system, own->sensitivity, run, options, context);
             hooks.announce("");
             result.methods.push_back(projectFoldingRow(metrics, run.solverSeconds, guided));

@@ -24,7 +24,7 @@ std::vector<WalkFrame> sampleFrames(const std::vector<WalkFrame>& frames, size_t
 
 RunMetrics evaluateRun(const Project& project, const Scene& scene, const NavMesh& navmesh, const Atlas& atlas,
                        const FeatureMap& featureMap, const MassSpringSystem& system, const std::vector<double>& sensitivity,
-                       const FoldRunData& run, const EvaluationOptions& options, Context& context) {
+                       const Folding& run, const EvaluationOptions& options, Context& context) {
     if (options.viewFrames < 1 || options.viewFrames > 100000) throw InputError("evaluation options", "view frames must be 1 to 100000");
     RunMetrics m;
     m.path = measurePathDistortion(system, run.pairAngleChange, run.springLengthRatio, sensitivity, project.evaluation,

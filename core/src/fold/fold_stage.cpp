@@ -169,18 +169,6 @@ nlohmann::json summaryJson(const FoldRun& run) {
 
 }  // namespace
 
-const char* toString(FoldMethod method) { return method == FoldMethod::MassSpring ? "mass-spring" : "isometric"; }
-
-FoldMethod parseFoldMethod(const std::string& name) {
-    for (const FoldMethod m : {FoldMethod::MassSpring, FoldMethod::Isometric})
-        if (name == toString(m)) return m;
-    throw InputError("", "unknown folding method '" + name + "' (use mass-spring or isometric)");
-}
-
-FoldMethod projectFoldMethod(const FoldParameters& parameters) {
-    return parameters.keepWalkingLength ? FoldMethod::Isometric : FoldMethod::MassSpring;
-}
-
 namespace {
 
 // Solves the runs asked for (from `earlier`'s where given) and re-measures the others with result.sensitivity. The
@@ -335,57 +323,21 @@ void saveFoldResult(const std::string& folder, const NavMesh& navmesh, const Fol
     writeObj((std::filesystem::path(folder) / "folded_navmesh.obj").string(), folded);
 }
 
-namespace {
-
-StoredFolding loadFoldingChecked(const std::string& folder, const NavMesh& navmesh) {
-    namespace fs = std::filesystem;
-    const std::string objPath = (fs::path(folder) / "folded_navmesh.obj").string();
-    const std::string jsonPath = (fs::path(folder) / "fold.json").string();
-    StoredFolding stored;
-    const nlohmann::json doc = nlohmann::json::parse(readWholeFile(jsonPath), nullptr, false);
-    if (doc.is_discarded() || !doc.is_object() || doc.value("format", "") != "foldvr-fold" || !doc.contains("masses") || !doc["masses"].is_array())
-        throw InputError(jsonPath, "not a FoldVR fold result");
-    if (doc.contains("vertices")) {
-        const nlohmann::json& vertices = doc["vertices"];
-        if (!vertices.is_array() || vertices.size() != navmesh.vertexCount())
-            throw InputError(jsonPath, "its folded vertices do not match the project's navigation mesh (fold again)");
-        for (const auto& v : vertices) {
-            if (!v.is_array() || v.size() != 2 || !v[0].is_number() || !v[1].is_number())
-                throw InputError(jsonPath, "a folded vertex is not [x, z]");
-            stored.vertices.emplace_back(v[0].get<double>(), v[1].get<double>());
-        }
-    } else {  // results written before fold.json carried M' (format version 1 without "vertices")
-        const RawPolygonMesh folded = readObj(objPath);
-        if (folded.vertices.size() != navmesh.vertexCount() || folded.faces.size() != navmesh.faceCount())
-            throw InputError(objPath, "does not match the project's navigation mesh (fold again)");
-        for (const glm::dvec3& v : folded.vertices) stored.vertices.emplace_back(v.x, v.z);
-    }
-    const size_t expected = navmesh.interiorEdges().size();
-    if (doc["masses"].size() != expected)
-        throw InputError(jsonPath, "holds " + std::to_string(doc["masses"].size()) + " masses, the navigation mesh has " +
-                                       std::to_string(expected) + " interior edges (fold again)");
-    for (const auto& m : doc["masses"]) {
-        const auto& p = m.value("position", nlohmann::json());
-        if (!p.is_array() || p.size() != 2 || !p[0].is_number() || !p[1].is_number())
-            throw InputError(jsonPath, "a mass has no [x, z] position");
-        stored.masses.emplace_back(p[0].get<double>(), p[1].get<double>());
-        const auto& sensitivity = m.value("sensitivity", nlohmann::json());
-        if (!sensitivity.is_number()) throw InputError(jsonPath, "a mass has no sensitivity");
-        stored.sensitivity.push_back(sensitivity.get<double>());
-    }
-    stored.featureGuidance = doc.value("feature_guidance", true);
-    return stored;
-}
-
-}  // namespace
-
-StoredFolding loadFolding(const std::string& folder, const NavMesh& navmesh) {
-    const std::string jsonPath = (std::filesystem::path(folder) / "fold.json").string();
-    try {
-        return loadFoldingChecked(folder, navmesh);
-    } catch (const nlohmann::json::exception& e) {  // a field of another type than the format says
-        throw InputError(jsonPath, std::string("not a valid fold result (") + e.what() + "): fold again");
-    }
+Folding foldingOf(const FoldStageResult& result, bool guided) {
+    const FoldRun& run = guided ? result.withGuidance : result.withoutGuidance;
+    Folding f;
+    f.method = result.method;
+    f.featureGuidance = guided;
+    f.fitted = run.report.fitted;
+    f.stiffness = run.report.stiffness;
+    f.vertices = run.folded.vertices;
+    f.masses = run.report.positions;
+    f.pairAngleChange = run.report.pairAngleChange;
+    f.springLengthRatio = run.report.springLengthRatio;
+    f.flippedQuads = run.folded.flippedQuads.size();
+    f.degenerateQuads = run.folded.degenerateQuads.size();
+    f.solverSeconds = run.solverSeconds;
+    return f;
 }
 
 std::string formatFoldSummary(const FoldStageResult& r) {

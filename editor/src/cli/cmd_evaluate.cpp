@@ -53,7 +53,7 @@ EvaluateHooks consoleHooks(const Settings& settings, StageConsole& console) {
     EvaluateHooks hooks;
     hooks.bakeIfStale = [&console](const Project& project, Context&) { bakeIfStale(project, console); };
     const ViewDistortionOptions view = settings.evaluate.options.view;
-    hooks.scoreVisitor = [view](const Project& project, const Scene& scene, const NavMesh& navmesh, const FoldRunData& run,
+    hooks.scoreVisitor = [view](const Project& project, const Scene& scene, const NavMesh& navmesh, const Folding& run,
                                 RedirectedScene&& redirected, const std::vector<WalkFrame>& frames) {
         const services::SessionSettings sessionSettings{project.file, project.render, project.walk, project.bake.eyeHeight, project.space.corners()};
         services::RedirectionSession session(sessionSettings, scene, navmesh, run.vertices, run.masses, std::move(redirected));

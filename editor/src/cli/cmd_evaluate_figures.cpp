@@ -246,7 +246,7 @@ struct FoldingView {
     FogBand fog;
 };
 
-std::unique_ptr<FoldingView> viewOf(const EvaluationInputs& in, const FoldRunData& run, const SceneGpu& gpu, Context& context) {
+std::unique_ptr<FoldingView> viewOf(const EvaluationInputs& in, const Folding& run, const SceneGpu& gpu, Context& context) {
     auto v = std::unique_ptr<FoldingView>(new FoldingView{BezierMap(in.navmesh.quadMesh(), run.vertices, run.masses), {}, nullptr, {}, {}});
     v->redirected = buildRedirectedScene(in.scene, in.navmesh, v->map, in.atlas, in.featureMap, in.project.render, context);
     v->renderer = std::make_unique<RedirectedRenderer>(gpu, v->redirected);

@@ -50,8 +50,9 @@ void FoldingPanel::prepare(const RawPolygonMesh& raw, const Project& project) {
         levels_.assign(system.massCount(), 0);
         levelSource_ = "levels 0: no folding stored (run Fold for the sensitivity)";
         try {
-            const StoredFolding stored = loadFolding(DerivedResults(project).folder(), navmesh);
-            levels_ = sensitivityLevels(stored.sensitivity);
+            std::vector<double> sensitivity;
+            loadFolding(DerivedResults(project).folder(), navmesh, &sensitivity);
+            levels_ = sensitivityLevels(sensitivity);
             levelSource_ = "levels from the stored folding's sensitivity";
         } catch (const Error&) {
             // No stored folding, or one of another mesh: fold without levels (said above).

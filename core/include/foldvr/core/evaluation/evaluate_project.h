@@ -40,7 +40,7 @@ struct EvaluateHooks {
     // Bakes the project when its bake is missing or stale (as `foldvr bake`).
     std::function<void(const Project& project, Context& context)> bakeIfStale;
     // What the visitor sees on `frames` for one folding (EvaluationOptions::scoreVisitor, with the project's inputs).
-    std::function<VisitorScores(const Project& project, const Scene& scene, const NavMesh& navmesh, const FoldRunData& run,
+    std::function<VisitorScores(const Project& project, const Scene& scene, const NavMesh& navmesh, const Folding& run,
                                 RedirectedScene&& redirected, const std::vector<WalkFrame>& frames)>
         scoreVisitor;
     // Writes the report's figures into the output folder and returns them in report order; unset: no report.

@@ -11,6 +11,7 @@
 #include <glm/vec2.hpp>
 
 #include "foldvr/core/fold/fold_overlaps.h"
+#include "foldvr/core/fold/folding.h"
 #include "foldvr/core/metrics/distortion_metrics.h"
 #include "foldvr/core/metrics/path_metrics.h"
 #include "foldvr/core/metrics/scene_distortion.h"
@@ -31,22 +32,10 @@ struct Project;
 struct RedirectedScene;
 struct Scene;
 
-// One folding as the evaluation needs it.
-struct FoldRunData {
-    bool fitted = false;
-    double stiffness = 0.0;
-    std::vector<glm::dvec2> vertices;       // M', indexed like M's vertices
-    std::vector<glm::dvec2> masses;         // physical top view, NavMesh::interiorEdges order
-    std::vector<double> pairAngleChange;    // degrees per spring pair
-    std::vector<double> springLengthRatio;  // per spring
-    size_t flippedQuads = 0, degenerateQuads = 0;
-    double solverSeconds = -1.0;            // the fold solve's time when it was folded (-1: unknown); never in metrics.json
-};
-
 struct EvaluationFoldings {
     std::string foldFingerprint;     // inputFingerprint(project, Stage::Fold) when they were folded
     std::vector<double> sensitivity; // S_i per mass
-    FoldRunData withGuidance, withoutGuidance;
+    Folding withGuidance, withoutGuidance;
 };
 
 EvaluationFoldings foldingsOf(const FoldStageResult& result, const std::string& foldFingerprint);
@@ -69,7 +58,7 @@ struct EvaluationOptions {
     ViewDistortionOptions view;    // reference frame size and visibility resolution
     // What the visitor sees (visitor_metrics.h) on the same frames, at the view size: needs GL, so the caller
     // supplies it (the CLI renders; core has no renderer). Unset: RunMetrics::visitor stays empty.
-    std::function<VisitorScores(const FoldRunData& run, RedirectedScene&& redirected, const std::vector<WalkFrame>& frames)> scoreVisitor;
+    std::function<VisitorScores(const Folding& run, RedirectedScene&& redirected, const std::vector<WalkFrame>& frames)> scoreVisitor;
 };
 
 struct RunMetrics {
@@ -105,7 +94,7 @@ struct EvaluationResult {
 // The metrics of one folding. Reports progress ("evaluate") through `context`.
 RunMetrics evaluateRun(const Project& project, const Scene& scene, const NavMesh& navmesh, const Atlas& atlas,
                        const FeatureMap& featureMap, const MassSpringSystem& system, const std::vector<double>& sensitivity,
-                       const FoldRunData& run, const EvaluationOptions& options, Context& context);
+                       const Folding& run, const EvaluationOptions& options, Context& context);
 
 EvaluationResult evaluateFoldings(const Project& project, const Scene& scene, const NavMesh& navmesh, const Atlas& atlas,
                                   const FeatureMap& featureMap, const EvaluationFoldings& foldings,

@@ -6,6 +6,7 @@
 #include <vector>
 
 #include "foldvr/core/features/feature_bake.h"
+#include "foldvr/core/fold/folding.h"
 #include "foldvr/core/fold/fold_overlaps.h"
 #include "foldvr/core/fold/mass_spring.h"
 #include "foldvr/core/metrics/distortion_metrics.h"
@@ -21,15 +22,6 @@ class Context;
 class NavMesh;
 struct Project;
 struct Scene;
-
-// How M is folded into P: the paper's mass-spring system (Alg. 2), or the isometric baseline (isometric_fold.h,
-// a SAM-style re-implementation), whose M' then goes through the same mapping, rendering and metrics.
-enum class FoldMethod { MassSpring, Isometric };
-const char* toString(FoldMethod method);  // "mass-spring", "isometric"
-// Parses the names above; throws InputError("", ...) for anything else.
-FoldMethod parseFoldMethod(const std::string& name);
-// The method a project folds with unless told otherwise (FoldParameters::keepWalkingLength).
-FoldMethod projectFoldMethod(const FoldParameters& parameters);
 
 struct FoldRun {
     FoldReport report;
@@ -96,16 +88,8 @@ FoldStageResult foldProject(const Project& project, bool featureGuidance, FoldMe
 // degenerate quads; the summary of both runs) into `folder`, atomically. docs/formats.md describes both.
 void saveFoldResult(const std::string& folder, const NavMesh& navmesh, const FoldStageResult& result);
 
-// A stored folding read back: M' (top view, indexed like M's vertices) and the masses (physical top view, in
-// NavMesh::interiorEdges order), enough to build the BezierMap. Throws InputError naming the file when missing,
-// corrupt or made for another navigation mesh.
-struct StoredFolding {
-    std::vector<glm::dvec2> vertices;
-    std::vector<glm::dvec2> masses;
-    std::vector<double> sensitivity;  // S_i per mass (the levels follow from it: sensitivityLevels)
-    bool featureGuidance = true;
-};
-StoredFolding loadFolding(const std::string& folder, const NavMesh& navmesh);
+// The run `guided` of the stage (with feature guidance or without) as the Folding later stages read.
+Folding foldingOf(const FoldStageResult& result, bool guided);
 
 // The Table 1 summary as text lines (with / without feature guidance, reduction).
 std::string formatFoldSummary(const FoldStageResult& result);

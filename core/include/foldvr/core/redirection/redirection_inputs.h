@@ -4,7 +4,7 @@
 #include <memory>
 
 #include "foldvr/core/features/feature_map_io.h"
-#include "foldvr/core/fold/fold_stage.h"
+#include "foldvr/core/fold/folding.h"
 #include "foldvr/core/navmesh/navmesh.h"
 #include "foldvr/core/scene/atlas.h"
 #include "foldvr/core/scene/scene.h"
@@ -18,7 +18,7 @@ struct Project;
 struct RedirectionInputs {
     Scene scene;
     std::unique_ptr<NavMesh> navmesh;
-    StoredFolding folding;
+    Folding folding;
     std::unique_ptr<BezierMap> map;
     Atlas atlas;
     FeatureMapFile featureMap;
