@@ -1,11 +1,11 @@
-// The whole-project bake (bake_stage.h) as the editor runs it: on a BackgroundJob's worker thread, with its own
+// The whole-project bake (bake_project.h) as the editor runs it: on a BackgroundJob's worker thread, with its own
 // headless context, and cancellable without touching the stored map.
 #include <gtest/gtest.h>
 
 #include "foldvr/core/authoring/background_job.h"
 #include "foldvr/core/project/derived_results.h"
 #include "foldvr/core/project/project.h"
-#include "foldvr/render/bake_stage.h"
+#include "foldvr/render/headless_view_source.h"
 #include "foldvr/runtime/errors.h"
 #include "test_support.h"
 
@@ -33,7 +33,7 @@ Project smallProject(const std::filesystem::path& dir) {
 
 TEST(BakeStage, ABakeOnAWorkerThreadWritesAFreshMapAndSkipsWhenFresh) {
     const Project project = smallProject(test::scratchDir());
-    BackgroundJob job("bake", [&](Context& context) { bakeProject(project, false, context); });
+    BackgroundJob job("bake", [&](Context& context) { bakeProject(project, headlessBake(false), context); });
     job.wait();
     const BackgroundJob::Status status = job.status();
     ASSERT_EQ(status.state, BackgroundJob::State::Succeeded) << status.error;
@@ -43,10 +43,10 @@ TEST(BakeStage, ABakeOnAWorkerThreadWritesAFreshMapAndSkipsWhenFresh) {
     const DerivedResults results(project);
     EXPECT_EQ(results.status(Stage::Bake), ResultStatus::Fresh);
     RecordingContext quiet;
-    EXPECT_TRUE(bakeProject(project, false, quiet).skipped);
+    EXPECT_TRUE(bakeProject(project, headlessBake(false), quiet).skipped);
     // Forced, on this thread: the same bytes (the bake is deterministic, whichever thread runs it).
     const std::string first = test::readFile(results.pathOf("feature_map.bin"));
-    const BakeStageResult again = bakeProject(project, true, quiet);
+    const BakeStageResult again = bakeProject(project, headlessBake(true), quiet);
     EXPECT_FALSE(again.skipped);
     EXPECT_GT(again.viewpoints, 0u);
     EXPECT_TRUE(test::readFile(results.pathOf("feature_map.bin")) == first);
@@ -55,7 +55,7 @@ TEST(BakeStage, ABakeOnAWorkerThreadWritesAFreshMapAndSkipsWhenFresh) {
 TEST(BakeStage, ACancelledBakeLeavesThePreviousMapAsItWas) {
     const Project project = smallProject(test::scratchDir());
     RecordingContext quiet;
-    bakeProject(project, false, quiet);
+    bakeProject(project, headlessBake(false), quiet);
     const DerivedResults results(project);
     const std::string before = test::readFile(results.pathOf("feature_map.bin"));
     // Cancel at the first viewpoint's progress report: the bake must stop before writing anything.
@@ -63,7 +63,7 @@ TEST(BakeStage, ACancelledBakeLeavesThePreviousMapAsItWas) {
     public:
         void progress(const std::string&, size_t, size_t) override { requestCancel(); }
     } cancelling;
-    EXPECT_THROW(bakeProject(project, true, cancelling), Cancelled);
+    EXPECT_THROW(bakeProject(project, headlessBake(true), cancelling), Cancelled);
     EXPECT_TRUE(test::readFile(results.pathOf("feature_map.bin")) == before);
     EXPECT_EQ(results.status(Stage::Bake), ResultStatus::Fresh);
 }

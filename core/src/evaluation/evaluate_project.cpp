@@ -163,10 +163,10 @@ struct Baselines {
 
 }  // namespace
 
-EvaluationResult evaluateProject(const std::string& projectPath, const std::string& folder, const EvaluateSettings& settings,
-                                 const EvaluateHooks& hooks, Context& context) {
+EvaluationResult evaluateProject(const Project& project, const EvaluateOptions& settings, Context& context) {
+    const std::string& folder = settings.folder;
+    const EvaluateHooks& hooks = settings.hooks;
     std::filesystem::create_directories(folder);
-    const Project project = loadProject(projectPath);
     const DerivedResults results(project);
     if (hooks.bakeIfStale) hooks.bakeIfStale(project, context);
     GltfLoadOptions load;
@@ -176,7 +176,7 @@ EvaluationResult evaluateProject(const std::string& projectPath, const std::stri
     const BakedMap baked = loadBakedMap(project, scene, context);
     const MassSpringSystem system = buildMassSpringSystem(navmesh);
     const Inputs in{project, results, scene, navmesh, baked.atlas, baked.file.map, system};
-    EvaluationOptions options = settings.options;
+    EvaluationOptions options = settings.evaluation;
     if (hooks.scoreVisitor)
         options.scoreVisitor = [&](const Folding& run, RedirectedScene&& redirected, const std::vector<WalkFrame>& frames) {
             return hooks.scoreVisitor(project, scene, navmesh, run, std::move(redirected), frames);

@@ -12,7 +12,7 @@
 
 namespace foldvr {
 
-FoldStageResult foldProject(const Project& project, bool featureGuidance, FoldMethod method, Context& context) {
+FoldStageResult foldProject(const Project& project, const FoldOptions& options, Context& context) {
     requireFreshBake(project);  // before the scene is loaded
     GltfLoadOptions geometryOnly;
     geometryOnly.loadImages = false;  // the sensitivity reads f from the atlas, not the textures
@@ -22,7 +22,8 @@ FoldStageResult foldProject(const Project& project, bool featureGuidance, FoldMe
     const Atlas& atlas = baked.atlas;
     const FeatureMapFile& map = baked.file;
     const DerivedResults results(project);
-    FoldStageResult result = runFoldStage(project, scene, navmesh, atlas, map.map, featureGuidance, context, method);
+    const FoldMethod method = options.method.value_or(projectFoldMethod(project.fold));
+    FoldStageResult result = runFoldStage(project, scene, navmesh, atlas, map.map, options.featureGuidance, context, method);
     if (result.chosen().report.fitted) {
         results.ensureFolder();
         saveFoldResult(results.folder(), navmesh, result);

@@ -80,9 +80,9 @@ std::string packageManifest(const Project& project, const Package& p) {
     return m.dump(2) + "\n";
 }
 
-size_t exportPackage(const Project& project, const std::string& path, Context& context) {
+size_t exportPackage(const Project& project, const ExportOptions& options, Context& context) {
     const std::string bytes = encodePackage(buildPackage(project, context));
-    writeFileAtomically(path, bytes);
+    writeFileAtomically(options.path, bytes);
     return bytes.size();
 }
 

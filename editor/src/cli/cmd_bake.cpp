@@ -13,7 +13,7 @@
 #include "foldvr/core/project/derived_results.h"
 #include "foldvr/core/project/project.h"
 #include "foldvr/core/scene/gltf_loader.h"
-#include "foldvr/render/bake_stage.h"
+#include "foldvr/render/headless_view_source.h"
 #include "foldvr/render/gl_context.h"
 #include "foldvr/render/layer_renderer.h"
 #include "foldvr/render/scene_view_source.h"
@@ -96,7 +96,7 @@ int runBake(int argc, char** argv) {
         return 0;
     }
     StageConsole context(args.flag("verbose"));  // a progress bar per viewpoint; Ctrl-C becomes a cancel the bake polls
-    const BakeStageResult result = bakeProject(project, args.flag("force"), context);
+    const BakeStageResult result = bakeProject(project, headlessBake(args.flag("force")), context);
     context.done();
     const BakeTimings& t = result.timings;
     std::printf("wrote %s: %s in %.1f s (atlas %.2f s, detail %.2f s, render %.2f s, salience %.2f s, "

@@ -43,7 +43,7 @@ const char* kHelp =
     "  SSIM, as foldvr walk does; metrics.json \"visitor\").\n";
 
 struct Settings {
-    EvaluateSettings evaluate;
+    EvaluateOptions evaluate;  // but the folder and the hooks, set per project
     bool report = true;
 };
 
@@ -52,7 +52,7 @@ struct Settings {
 EvaluateHooks consoleHooks(const Settings& settings, StageConsole& console) {
     EvaluateHooks hooks;
     hooks.bakeIfStale = [&console](const Project& project, Context&) { bakeIfStale(project, console); };
-    const ViewDistortionOptions view = settings.evaluate.options.view;
+    const ViewDistortionOptions view = settings.evaluate.evaluation.view;
     hooks.scoreVisitor = [view](const Project& project, const Scene& scene, const NavMesh& navmesh, const Folding& run,
                                 RedirectedScene&& redirected, const std::vector<WalkFrame>& frames) {
         const services::SessionSettings sessionSettings{project.file, project.render, project.walk, project.bake.eyeHeight, project.space.corners()};
@@ -80,7 +80,10 @@ EvaluateHooks consoleHooks(const Settings& settings, StageConsole& console) {
 
 EvaluationResult evaluate(const std::string& projectPath, const std::string& folder, const Settings& settings) {
     StageConsole console;
-    return evaluateProject(projectPath, folder, settings.evaluate, consoleHooks(settings, console), console);
+    EvaluateOptions options = settings.evaluate;
+    options.folder = folder;
+    options.hooks = consoleHooks(settings, console);
+    return evaluateProject(loadProject(projectPath), options, console);
 }
 
 void printSummary(const EvaluationResult& r) {
@@ -150,10 +153,10 @@ int runEvaluate(int argc, char** argv) {
     settings.evaluate.baselines = !args.flag("no-baselines");
     const double frames = args.number("frames").value_or(16);
     if (frames < 1 || frames > 100000 || frames != std::floor(frames)) throw UsageError("--frames must be a whole number from 1 to 100000");
-    settings.evaluate.options.viewFrames = size_t(frames);
+    settings.evaluate.evaluation.viewFrames = size_t(frames);
     const auto [width, height] = args.size("size").value_or(std::make_pair(320, 240));
-    settings.evaluate.options.view.width = width;
-    settings.evaluate.options.view.height = height;
+    settings.evaluate.evaluation.view.width = width;
+    settings.evaluate.evaluation.view.height = height;
     InterruptGuard interrupt;
     const auto& projects = args.positional();
     std::vector<EvaluationResult> results;

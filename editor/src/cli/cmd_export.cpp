@@ -47,7 +47,7 @@ int runExport(int argc, char** argv) {
         bakeIfStale(project, context);
         foldIfStale(project, context);
     }
-    const size_t bytes = exportPackage(project, out, context);
+    const size_t bytes = exportPackage(project, ExportOptions{out}, context);
     context.done();
     std::printf("exported %s (%.1f MB)\n", out.c_str(), double(bytes) / 1e6);
     std::fflush(stdout);

@@ -92,7 +92,7 @@ int runFold(int argc, char** argv) {
     }
     StageConsole context;
     InterruptGuard interrupt;
-    const FoldStageResult result = foldProject(project, !args.flag("no-feature-guidance"), method, context);
+    const FoldStageResult result = foldProject(project, FoldOptions{!args.flag("no-feature-guidance"), method}, context);
     context.done();
     const FoldRun& run = result.chosen();
     std::printf("%zu masses, %zu springs, %zu spring pairs; sensitivity %.2f s; solver %.2f s with FG (k %.3g, %zu iterations), "

@@ -7,7 +7,7 @@
 
 namespace foldvr::cli {
 
-// Bakes when the feature map is missing or stale (from the kept terms where they serve: bake_stage.h).
+// Bakes when the feature map is missing or stale (from the kept terms where they serve: bake_project.h).
 void bakeIfStale(const Project& project, StageConsole& context);
 // Folds with feature guidance, by the project's method, when the folding is missing or stale; InputError naming the
 // project when it does not fit.

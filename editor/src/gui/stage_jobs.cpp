@@ -6,7 +6,7 @@
 #include <imgui.h>
 
 #include "foldvr/core/fold/fold_stage.h"
-#include "foldvr/render/bake_stage.h"
+#include "foldvr/render/headless_view_source.h"
 
 namespace foldvr::gui {
 
@@ -21,7 +21,7 @@ void StageJobs::startBake(const Project& project) {
     const Project copy = project;  // the worker bakes what was saved, whatever the UI edits meanwhile
     start("bake", [copy](Context& context) {
         // On its own EGL context: the window's context stays with the UI thread.
-        const BakeStageResult result = bakeProject(copy, /*force=*/false, context);
+        const BakeStageResult result = bakeProject(copy, headlessBake(false), context);
         char line[512];
         std::snprintf(line, sizeof line, "%s in %.1f s: %s", describeBake(result).c_str(), result.seconds, result.mapPath.c_str());
         context.info(line);
@@ -31,7 +31,7 @@ void StageJobs::startBake(const Project& project) {
 void StageJobs::startFold(const Project& project) {
     const Project copy = project;
     start("fold", [copy](Context& context) {
-        const FoldStageResult result = foldProject(copy, true, projectFoldMethod(copy.fold), context);
+        const FoldStageResult result = foldProject(copy, FoldOptions{}, context);
         const FoldRun& run = result.chosen();
         char line[256];
         std::snprintf(line, sizeof line, "%s: avg angle change %.2f deg with FG, %.2f without; solver %.1f s",

@@ -50,14 +50,15 @@ struct EvaluateHooks {
     std::function<void(const std::string& line)> announce = [](const std::string&) {};
 };
 
-struct EvaluateSettings {
-    EvaluationOptions options;  // scoreVisitor is set from the hooks
-    bool baselines = true;      // the isometric baseline and Steer-to-Center (metrics.json "methods", timings.json)
+struct EvaluateOptions {
+    std::string folder;           // metrics.json, timings.json, report.html and its figures go here
+    EvaluationOptions evaluation; // scoreVisitor is set from the hooks
+    bool baselines = true;        // the isometric baseline and Steer-to-Center (metrics.json "methods", timings.json)
+    EvaluateHooks hooks;
 };
 
-// Evaluates the project at `projectPath` into `folder` (metrics.json, timings.json with the baselines, report.html
-// and its figures with hooks.figures). Throws InputError for broken inputs or a mesh that does not fit P.
-EvaluationResult evaluateProject(const std::string& projectPath, const std::string& folder, const EvaluateSettings& settings,
-                                 const EvaluateHooks& hooks, Context& context);
+// Evaluates `project` into options.folder (metrics.json, timings.json with the baselines, report.html and its
+// figures with hooks.figures). Throws InputError for broken inputs or a mesh that does not fit P.
+EvaluationResult evaluateProject(const Project& project, const EvaluateOptions& options, Context& context);
 
 }  // namespace foldvr

@@ -2,6 +2,7 @@
 // Step 2 as one stage over a project: sensitivity of every mass from the baked feature map (Embree cube maps),
 // levels (Eq. 2), the folding with and without feature guidance, M' for both, and the path-distortion summary.
 // Used by `foldvr fold` and the editor alike.
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -81,7 +82,11 @@ glm::dvec2 moveIntoRoom(glm::dvec2 p, const PhysicalSpace& from, const PhysicalS
 // atlas and the feature map, runs the stage and, when the chosen run fitted, saves its results into the project's
 // derived folder and marks the fold fresh. When it did not fit nothing is written: the caller reports
 // chosen().report.problem.
-FoldStageResult foldProject(const Project& project, bool featureGuidance, FoldMethod method, Context& context);
+struct FoldOptions {
+    bool featureGuidance = true;       // which run is the project's folding (both are always solved)
+    std::optional<FoldMethod> method;  // the project's (projectFoldMethod) unless set
+};
+FoldStageResult foldProject(const Project& project, const FoldOptions& options, Context& context);
 
 // Writes `folded_navmesh.obj` (M' of the chosen run at the floor height, faces as in M) and `fold.json` (masses with
 // rest and folded positions, S_i and level; springs with length ratios; spring pairs with angle changes; flipped and

@@ -18,6 +18,9 @@ Package buildPackage(const Project& project, Context& context);
 std::string packageManifest(const Project& project, const Package& package);
 // buildPackage, then writes the file atomically (a previous package at `path` stays whole until the new one is
 // complete). Returns the number of bytes written.
-size_t exportPackage(const Project& project, const std::string& path, Context& context);
+struct ExportOptions {
+    std::string path;  // the package file, written atomically
+};
+size_t exportPackage(const Project& project, const ExportOptions& options, Context& context);
 
 }  // namespace foldvr

@@ -1,5 +1,5 @@
-// The whole-project bake (bake_stage.h).
-#include "foldvr/render/bake_stage.h"
+// The whole-project bake (bake_project.h).
+#include "foldvr/core/features/bake_project.h"
 
 #include <chrono>
 #include <filesystem>
@@ -10,8 +10,6 @@
 #include "foldvr/core/navmesh/navmesh.h"
 #include "foldvr/core/project/derived_results.h"
 #include "foldvr/core/scene/gltf_loader.h"
-#include "foldvr/render/gl_context.h"
-#include "foldvr/render/scene_view_source.h"
 #include "foldvr/runtime/errors.h"
 
 namespace foldvr {
@@ -22,7 +20,8 @@ std::string describeBake(const BakeStageResult& r) {
     return "baked " + std::to_string(r.viewpointsBaked) + " of " + std::to_string(r.viewpoints) + " viewpoints (the others from the kept terms)";
 }
 
-BakeStageResult bakeProject(const Project& project, bool force, Context& context) {
+BakeStageResult bakeProject(const Project& project, const BakeOptions& options, Context& context) {
+    const bool force = options.force;
     const auto start = std::chrono::steady_clock::now();
     const DerivedResults results(project);
     BakeStageResult result;
@@ -51,17 +50,15 @@ BakeStageResult bakeProject(const Project& project, bool force, Context& context
     result.viewpointsBaked = baker.viewpointsToBake();
     result.resumed = baker.resumed();
     if (!baker.finished()) {
-        const auto gl = createHeadlessContext();
-        const SceneGpu gpu(scene);
-        const SceneRenderer renderer;
-        SceneViewSource source(gpu, renderer);
+        FOLDVR_CHECK(bool(options.viewSources), "a bake that renders needs a view source factory");
+        const std::unique_ptr<ViewSource> source = options.viewSources(scene);
         while (!baker.finished()) {
             context.throwIfCancelled();  // between viewpoints: nothing written yet
-            baker.step(source);
+            baker.step(*source);
             context.progress("bake", baker.viewpointsDone(), baker.viewpointsToBake());
         }
         baker.waitForPending();
-    }  // GL objects go while their context is current
+    }  // the source (and the renderer's GL objects in it) goes here
     context.throwIfCancelled();
     const FeatureMap map = baker.finish();
     FeatureTerms terms = baker.terms();
