@@ -1,5 +1,6 @@
 // The evaluate stage over a project (evaluate_project.h).
 #include "foldvr/core/evaluation/evaluate_project.h"
+#include "foldvr/core/project/project_geometry.h"
 
 #include <filesystem>
 #include <optional>
@@ -15,7 +16,6 @@
 #include "foldvr/core/project/derived_results.h"
 #include "foldvr/core/project/project.h"
 #include "foldvr/core/redirection/redirection.h"
-#include "foldvr/core/scene/gltf_loader.h"
 #include "foldvr/core/scene/scene.h"
 #include "foldvr/runtime/errors.h"
 
@@ -169,10 +169,10 @@ EvaluationResult evaluateProject(const Project& project, const EvaluateOptions& 
     std::filesystem::create_directories(folder);
     const DerivedResults results(project);
     if (hooks.bakeIfStale) hooks.bakeIfStale(project, context);
-    GltfLoadOptions load;
-    load.loadImages = true;  // the figures and the visitor's SSIM compare textured frames
-    const Scene scene = loadGltf(project.scenePath(), context, load);
-    const NavMesh navmesh = NavMesh::load(project.navmeshPath());
+    // The figures and the visitor's SSIM compare textured frames.
+    const ProjectGeometry geometry = loadProjectGeometry(project, context, SceneTextures::Load);
+    const Scene& scene = geometry.scene;
+    const NavMesh& navmesh = geometry.navmesh;
     const BakedMap baked = loadBakedMap(project, scene, context);
     const MassSpringSystem system = buildMassSpringSystem(navmesh);
     const Inputs in{project, results, scene, navmesh, baked.atlas, baked.file.map, system};

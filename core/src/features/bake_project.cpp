@@ -1,5 +1,6 @@
 // The whole-project bake (bake_project.h).
 #include "foldvr/core/features/bake_project.h"
+#include "foldvr/core/project/project_geometry.h"
 
 #include <chrono>
 #include <filesystem>
@@ -9,7 +10,6 @@
 #include "foldvr/core/features/feature_terms.h"
 #include "foldvr/core/navmesh/navmesh.h"
 #include "foldvr/core/project/derived_results.h"
-#include "foldvr/core/scene/gltf_loader.h"
 #include "foldvr/runtime/errors.h"
 
 namespace foldvr {
@@ -30,8 +30,9 @@ BakeStageResult bakeProject(const Project& project, const BakeOptions& options, 
         result.skipped = true;
         return result;
     }
-    const Scene scene = loadGltf(project.scenePath(), context);
-    const NavMesh navmesh = NavMesh::load(project.navmeshPath());
+    const ProjectGeometry geometry = loadProjectGeometry(project, context);  // the views render textured
+    const Scene& scene = geometry.scene;
+    const NavMesh& navmesh = geometry.navmesh;
     context.throwIfCancelled();
     // The terms of the last bake, when they were made from this scene with these layer settings (feature_terms.h).
     const std::string termsPath = results.pathOf("feature_terms.bin"), layers = layerFingerprint(project);

@@ -6,18 +6,18 @@
 #include "foldvr/core/project/context.h"
 #include "foldvr/core/project/derived_results.h"
 #include "foldvr/core/project/project.h"
+#include "foldvr/core/project/project_geometry.h"
 #include "foldvr/core/scene/atlas.h"
-#include "foldvr/core/scene/gltf_loader.h"
 #include "foldvr/runtime/errors.h"
 
 namespace foldvr {
 
 FoldStageResult foldProject(const Project& project, const FoldOptions& options, Context& context) {
     requireFreshBake(project);  // before the scene is loaded
-    GltfLoadOptions geometryOnly;
-    geometryOnly.loadImages = false;  // the sensitivity reads f from the atlas, not the textures
-    const Scene scene = loadGltf(project.scenePath(), context, geometryOnly);
-    const NavMesh navmesh = NavMesh::load(project.navmeshPath());
+    // The sensitivity reads f from the atlas, not the textures.
+    const ProjectGeometry geometry = loadProjectGeometry(project, context, SceneTextures::Skip);
+    const Scene& scene = geometry.scene;
+    const NavMesh& navmesh = geometry.navmesh;
     const BakedMap baked = loadBakedMap(project, scene, context);
     const Atlas& atlas = baked.atlas;
     const FeatureMapFile& map = baked.file;

@@ -12,9 +12,9 @@
 #include "foldvr/core/project/context.h"
 #include "foldvr/core/project/derived_results.h"
 #include "foldvr/core/project/project.h"
-#include "foldvr/core/scene/gltf_loader.h"
-#include "foldvr/render/headless_view_source.h"
+#include "foldvr/core/project/project_geometry.h"
 #include "foldvr/render/gl_context.h"
+#include "foldvr/render/headless_view_source.h"
 #include "foldvr/render/layer_renderer.h"
 #include "foldvr/render/scene_view_source.h"
 #include "foldvr/runtime/errors.h"
@@ -83,8 +83,9 @@ int runBake(int argc, char** argv) {
 
     if (dumping) {
         ConsoleContext context(args.flag("verbose"));
-        const Scene scene = loadGltf(project.scenePath(), context);
-        const NavMesh navmesh = NavMesh::load(project.navmeshPath());
+        const ProjectGeometry geometry = loadProjectGeometry(project, context);
+        const Scene& scene = geometry.scene;
+        const NavMesh& navmesh = geometry.navmesh;
         auto gl = createHeadlessContext();
         const SceneGpu gpu(scene);
         const SceneRenderer renderer;

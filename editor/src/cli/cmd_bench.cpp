@@ -19,8 +19,8 @@
 #include "foldvr/core/project/context.h"
 #include "foldvr/core/project/derived_results.h"
 #include "foldvr/core/project/project.h"
+#include "foldvr/core/project/project_geometry.h"
 #include "foldvr/core/redirection/walkthrough.h"
-#include "foldvr/core/scene/gltf_loader.h"
 #include "foldvr/render/gl_context.h"
 #include "foldvr/render/scene_view_source.h"
 #include "foldvr/runtime/errors.h"
@@ -71,10 +71,9 @@ int runBenchFold(const std::string& projectPath) {
     const Project project = loadProject(projectPath);
     requireFreshBake(project);
     ConsoleContext context;
-    GltfLoadOptions geometryOnly;
-    geometryOnly.loadImages = false;
-    const Scene scene = loadGltf(project.scenePath(), context, geometryOnly);
-    const NavMesh navmesh = NavMesh::load(project.navmeshPath());
+    const ProjectGeometry geometry = loadProjectGeometry(project, context, SceneTextures::Skip);
+    const Scene& scene = geometry.scene;
+    const NavMesh& navmesh = geometry.navmesh;
     const BakedMap baked = loadBakedMap(project, scene, context);
     const Atlas& atlas = baked.atlas;
     const FeatureMapFile& map = baked.file;
@@ -243,8 +242,9 @@ int runBench(int argc, char** argv) {
     const auto start = std::chrono::steady_clock::now();
     const Project project = loadProject(args.positional()[1]);
     ConsoleContext context;
-    const Scene scene = loadGltf(project.scenePath(), context);
-    const NavMesh navmesh = NavMesh::load(project.navmeshPath());
+    const ProjectGeometry geometry = loadProjectGeometry(project, context);
+    const Scene& scene = geometry.scene;
+    const NavMesh& navmesh = geometry.navmesh;
     const double loadSeconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
     auto gl = createHeadlessContext();
     const SceneGpu gpu(scene);

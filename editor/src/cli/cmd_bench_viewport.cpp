@@ -11,8 +11,8 @@
 #include "foldvr/core/navmesh/navmesh.h"
 #include "foldvr/core/project/context.h"
 #include "foldvr/core/project/project.h"
+#include "foldvr/core/project/project_geometry.h"
 #include "foldvr/core/scene/camera.h"
-#include "foldvr/core/scene/gltf_loader.h"
 #include "foldvr/render/gl_context.h"
 #include "foldvr/render/scene_renderer.h"
 
@@ -53,8 +53,9 @@ Timing timeViews(const SceneRenderer& renderer, const SceneGpu& gpu, const std::
 int runBenchViewport(const std::string& projectPath, size_t views, int width, int height) {
     const Project project = loadProject(projectPath);
     ConsoleContext context;
-    const Scene scene = loadGltf(project.scenePath(), context);
-    const NavMesh navmesh = NavMesh::load(project.navmeshPath());
+    const ProjectGeometry geometry = loadProjectGeometry(project, context);
+    const Scene& scene = geometry.scene;
+    const NavMesh& navmesh = geometry.navmesh;
     auto gl = createHeadlessContext();
     const SceneGpu gpu(scene);
     const SceneRenderer renderer;

@@ -17,8 +17,8 @@
 #include "foldvr/core/project/context.h"
 #include "foldvr/core/project/derived_results.h"
 #include "foldvr/core/project/project.h"
+#include "foldvr/core/project/project_geometry.h"
 #include "foldvr/core/scene/atlas.h"
-#include "foldvr/core/scene/gltf_loader.h"
 #include "foldvr/core/scene/plan_canvas.h"
 #include "foldvr/core/scene/view_defaults.h"
 #include "foldvr/render/gl_context.h"
@@ -176,8 +176,9 @@ int runRender(int argc, char** argv) {
 
     const Project project = loadProject(args.positional()[0]);
     ConsoleContext context(args.flag("verbose"));
-    const Scene scene = loadGltf(project.scenePath(), context);
-    const NavMesh navmesh = NavMesh::load(project.navmeshPath());
+    const ProjectGeometry geometry = loadProjectGeometry(project, context);
+    const Scene& scene = geometry.scene;
+    const NavMesh& navmesh = geometry.navmesh;
 
     ViewTransform view;
     const TopViewCamera top = defaultTopView(navmesh, scene.statistics().bounds, double(width) / height);

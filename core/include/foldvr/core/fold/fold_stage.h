@@ -7,8 +7,8 @@
 #include <vector>
 
 #include "foldvr/core/features/feature_bake.h"
-#include "foldvr/core/fold/folding.h"
 #include "foldvr/core/fold/fold_overlaps.h"
+#include "foldvr/core/fold/folding.h"
 #include "foldvr/core/fold/mass_spring.h"
 #include "foldvr/core/metrics/distortion_metrics.h"
 #include "foldvr/core/metrics/path_metrics.h"
