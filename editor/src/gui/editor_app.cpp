@@ -289,6 +289,51 @@ void printFrameTimes(const char* what, std::vector<double> ms) {
                 ms.size(), at(0.5), 1000.0 / std::max(1e-9, at(0.5)), at(0.95), ms.back());
 }
 
+// --frame-stats: each frame's time, by what the editor did meanwhile.
+class FrameTimes {
+public:
+    void record(int frame, bool cameraMoved, bool jobRunning) {
+        const double now = glfwGetTime();
+        if (frame > 0) (cameraMoved ? moving_ : jobRunning ? job_ : idle_).push_back(1000.0 * (now - last_));
+        last_ = now;
+    }
+    void print() const {
+        printFrameTimes("while idle", idle_);
+        printFrameTimes("while a job ran", job_);
+        printFrameTimes("while the 3D camera moved", moving_);
+    }
+
+private:
+    std::vector<double> idle_, job_, moving_;
+    double last_ = glfwGetTime();
+};
+
+// 60 frames a second within a second of the user's last input, 30 otherwise: between frames the thread sleeps in
+// glfwWaitEventsTimeout, which input ends at once, so the cores go to the jobs. Unpaced (a --frames N screenshot),
+// frames are drawn back to back.
+class FramePacer {
+public:
+    explicit FramePacer(bool paced) : paced_(paced) {}
+    // Waits for the next frame's time (or an event) and returns how long the previous frame took, in seconds.
+    double wait() {
+        const double now = glfwGetTime(), period = now - lastInput_ < 1.0 ? 1.0 / 60.0 : 1.0 / 30.0;
+        const double left = frameStart_ + period - now;
+        if (paced_ && left > 0.0) {
+            glfwWaitEventsTimeout(std::max(0.0, left));
+            if (glfwGetTime() < frameStart_ + period - 1e-3) lastInput_ = glfwGetTime();  // woken by an event
+        } else {
+            glfwPollEvents();
+        }
+        const double previous = glfwGetTime() - frameStart_;
+        frameStart_ = glfwGetTime();
+        return previous;
+    }
+
+private:
+    bool paced_;
+    double lastInput_ = glfwGetTime(), frameStart_ = glfwGetTime();
+};
+
 void saveWindow(const std::string& path, int width, int height) {
     ImageRGBA8 image(width, height);
     std::vector<std::uint8_t> rows(size_t(width) * height * 4);
@@ -339,7 +384,76 @@ void frameDocument(Workspace& w, Document& doc) {
     if (doc.topView) w.topView.setBackground(doc.topView->colourTexture(), doc.topLo, doc.topHi);
 }
 
-int runEditorApp(const EditorOptions& options) {
+// The windows of the open project on their tiles: Parameters, Top view and Layers, the dock's panel; then the frame's
+// edits enter the journal and the autosave runs when due. Returns whether the dock's tabs changed the splits.
+bool drawDocumentWindows(Document& doc, Workspace& w, const WorkspaceTiles& tiles, WorkspaceSplits& splits,
+                         ParametersPanel& parameters, const SceneRenderer& renderer, LogContext& log, double autosaveSeconds) {
+    handleUndoShortcuts(doc, w.topView);
+    placeNextWindow(tiles.parameters);
+    bool saveRequested = false;
+    if (std::optional<ProjectEditRequest> edit = parameters.draw(doc.project(), saveRequested)) editProject(doc, std::move(*edit));
+    if (saveRequested) saveDocument(doc, log);
+    if (tiles.rightColumnShown) {
+        // The Layers window needs the scene's top view; without it the Top view takes the whole column.
+        WorkspaceRect topTile = tiles.topView;
+        if (!doc.topView) topTile.height = tiles.layers.bottom() - topTile.y;
+        placeNextWindow(topTile);
+        std::vector<TopViewPanel::Marker> markers;
+        if (const PreviewPose* pose = w.preview.pose()) markers.push_back({pose->virtualPosition, IM_COL32(255, 80, 60, 255), "user"});
+        if (const glm::dvec3* v = w.viewLayers.viewpoint()) markers.push_back({{v->x, v->z}, IM_COL32(255, 210, 60, 255), "viewpoint"});
+        w.topView.setMarkers(std::move(markers));
+        w.topView.setOverlapFaces(doc.showOverlaps ? doc.nearOverlapFaces : std::vector<int>{});
+        w.topView.setFloorCheck(floorCheckOver(doc.scene));
+        w.topView.draw(doc.navmesh, doc.project().space);
+        if (std::optional<TopViewPanel::RoomEdit> room = w.topView.takeRoomEdit())
+            editProject(doc, {setRoom(doc.project(), room->space), room->continuesLast});
+        if (doc.topView) {
+            placeNextWindow(tiles.layers);
+            w.layers.draw(doc.project(), doc.scene, doc.topCamera, w.topView);
+        }
+    }
+    const bool splitsChanged = drawDockTabs(tiles.dockTabs, w.dockShown, splits);
+    placeNextWindow(tiles.dock);
+    switch (w.dockShown) {
+        case DockPanel::Folding: w.folding.draw(doc.navmesh.mesh(), doc.navmesh.report().ok(), doc.project()); break;
+        case DockPanel::Preview: w.preview.draw(doc.project(), doc.dirty()); break;
+        case DockPanel::ViewLayers:
+            w.viewLayers.draw(doc.project(), doc.scene, *doc.gpu, doc.navmesh.mesh(), doc.navmesh.report().ok(), renderer);
+            break;
+    }
+    recordEdits(doc);
+    autosaveIfDue(doc, log, autosaveSeconds);
+    return splitsChanged;
+}
+
+// The 3D viewport on its tile, behind every window: the scene (drawn again only when the view changed,
+// SceneViewport) or the baked layer on the model. `width` x `height`: the framebuffer.
+void drawSceneBehindWindows(const Document& doc, Workspace& drawn, const WorkspaceTiles& tiles, const SceneRenderer& renderer,
+                            int width, int height, bool cameraMoving, double previousFrameSeconds) {
+    const ImVec2 display = ImGui::GetIO().DisplaySize;
+    const WorkspaceRect& view3d = tiles.viewport;
+    const float scale = display.x > 0 ? float(width) / display.x : 1.0f;
+    const int x0 = int(view3d.x * scale), x1 = int(view3d.right() * scale);
+    const int y0 = int((display.y - view3d.bottom()) * scale), y1 = int((display.y - view3d.y) * scale);
+    const ViewTransform view = drawn.orbit.camera().transform(double(std::max(1, x1 - x0)) / std::max(1, y1 - y0));
+    const ImVec2 lo(view3d.x, view3d.y), hi(view3d.right(), view3d.bottom());
+    if (tiles.viewportShown && x1 - x0 > 16 && y1 - y0 > 16 && !drawn.layers.drawsModel()) {
+        // The scene, behind every window: drawn again only when the view changed (SceneViewport).
+        drawn.viewport.render(renderer, *doc.gpu, view, x1 - x0, y1 - y0, cameraMoving, previousFrameSeconds);
+        glViewport(0, 0, width, height);
+        ImGui::GetBackgroundDrawList()->AddImage(ImTextureID(std::uintptr_t(drawn.viewport.texture())), lo, hi, ImVec2(0, 1),
+                                                 ImVec2(1, 0));
+    }
+    if (tiles.viewportShown && x1 - x0 > 16 && y1 - y0 > 16 && drawn.layers.drawsModel()) {
+        // The baked layer on the model, behind every window: rendered again only when the view changed.
+        const int divisor = cameraMoving ? SceneViewport::kMovingDivisor : 1;
+        const ImageTexture& model = drawn.layers.model(view, (x1 - x0) / divisor, (y1 - y0) / divisor);
+        ImGui::GetBackgroundDrawList()->AddImage(model.id(), lo, hi);
+    }
+}
+
+// The main window with its OpenGL 4.5 core context current; throws Error when there is no display or no such GL.
+GLFWwindow* openEditorWindow(const EditorOptions& options) {
     if (!glfwInit()) throw Error("cannot open a window: GLFW failed to initialise (is DISPLAY set? run under Xvfb for headless use)");
     glfwWindowHint(GLFW_CONTEXT_VERSION_MAJOR, 4);
     glfwWindowHint(GLFW_CONTEXT_VERSION_MINOR, 5);
@@ -352,16 +466,26 @@ int runEditorApp(const EditorOptions& options) {
     }
     glfwMakeContextCurrent(window);
     glfwSwapInterval(1);
+    return window;
+}
+
+// Dear ImGui on the window, with F12 latched for scripted screenshots.
+void startImGui(GLFWwindow* window) {
+    GlContext::requireGl45();
+    IMGUI_CHECKVERSION();
+    ImGui::CreateContext();
+    ImGui::GetIO().IniFilename = nullptr;  // no imgui.ini litter in the user's folder
+    f12Pressed = false;
+    glfwSetKeyCallback(window, latchF12);  // before ImGui installs its callbacks, which call this one first
+    ImGui_ImplGlfw_InitForOpenGL(window, true);
+    ImGui_ImplOpenGL3_Init("#version 450");
+}
+
+int runEditorApp(const EditorOptions& options) {
+    GLFWwindow* window = openEditorWindow(options);
     int exitCode = 0;
     {
-        GlContext::requireGl45();
-        IMGUI_CHECKVERSION();
-        ImGui::CreateContext();
-        ImGui::GetIO().IniFilename = nullptr;  // no imgui.ini litter in the user's folder
-        f12Pressed = false;
-        glfwSetKeyCallback(window, latchF12);  // before ImGui installs its callbacks, which call this one first
-        ImGui_ImplGlfw_InitForOpenGL(window, true);
-        ImGui_ImplOpenGL3_Init("#version 450");
+        startImGui(window);
 
         LogContext log;
         log.log(LogLevel::Info, "OpenGL: " + GlContext::describeCurrent());
@@ -386,33 +510,13 @@ int runEditorApp(const EditorOptions& options) {
             if (const std::string problem = saveWorkspaceSplits(splitsPath, splits); !problem.empty()) log.log(LogLevel::Warning, problem);
         };
         std::string title;
-        std::vector<double> frameMs, jobFrameMs, movingFrameMs;  // --frame-stats
+        FrameTimes frameTimes;  // --frame-stats
         bool lastFrameMoved = false;
-        double lastFrame = glfwGetTime();
 
-        double lastInput = glfwGetTime(), frameStart = glfwGetTime(), previousFrameSeconds = 0.0;
+        FramePacer pacer(options.screenshotPath.empty() || options.frames == 0);
         for (int frame = 0;; ++frame) {
-            {
-                // 60 frames a second within a second of the user's last input, 30 otherwise: between frames the
-                // thread sleeps in glfwWaitEventsTimeout, which input ends at once, so the cores go to the jobs.
-                const double now = glfwGetTime(), period = now - lastInput < 1.0 ? 1.0 / 60.0 : 1.0 / 30.0;
-                const double wait = frameStart + period - now;
-                // A --frames N screenshot draws its frames back to back; every interactive session is paced.
-                const bool paced = options.screenshotPath.empty() || options.frames == 0;
-                if (paced && wait > 0.0) {
-                    glfwWaitEventsTimeout(std::max(0.0, wait));
-                    if (glfwGetTime() < frameStart + period - 1e-3) lastInput = glfwGetTime();  // woken by an event
-                } else {
-                    glfwPollEvents();
-                }
-                previousFrameSeconds = glfwGetTime() - frameStart;
-                frameStart = glfwGetTime();
-            }
-            if (options.frameStatistics) {
-                const double now = glfwGetTime();
-                if (frame > 0) (lastFrameMoved ? movingFrameMs : jobs.running() ? jobFrameMs : frameMs).push_back(1000.0 * (now - lastFrame));
-                lastFrame = now;
-            }
+            const double previousFrameSeconds = pacer.wait();
+            if (options.frameStatistics) frameTimes.record(frame, lastFrameMoved, jobs.running());
             if (glfwWindowShouldClose(window)) {
                 glfwSetWindowShouldClose(window, GLFW_FALSE);  // the prompt decides
                 files.requestQuit(doc.get());
@@ -463,69 +567,15 @@ int runEditorApp(const EditorOptions& options) {
                 doc->statusOfJson.clear();  // the live retune wrote new results
                 w.layers.reload();
             }
-            if (doc) {
-                handleUndoShortcuts(*doc, w.topView);
-                placeNextWindow(tiles.parameters);
-                bool saveRequested = false;
-                if (std::optional<ProjectEditRequest> edit = parameters.draw(doc->project(), saveRequested)) editProject(*doc, std::move(*edit));
-                if (saveRequested) saveDocument(*doc, log);
-                if (tiles.rightColumnShown) {
-                    // The Layers window needs the scene's top view; without it the Top view takes the whole column.
-                    WorkspaceRect topTile = tiles.topView;
-                    if (!doc->topView) topTile.height = tiles.layers.bottom() - topTile.y;
-                    placeNextWindow(topTile);
-                    std::vector<TopViewPanel::Marker> markers;
-                    if (const PreviewPose* pose = w.preview.pose()) markers.push_back({pose->virtualPosition, IM_COL32(255, 80, 60, 255), "user"});
-                    if (const glm::dvec3* v = w.viewLayers.viewpoint()) markers.push_back({{v->x, v->z}, IM_COL32(255, 210, 60, 255), "viewpoint"});
-                    w.topView.setMarkers(std::move(markers));
-                    w.topView.setOverlapFaces(doc->showOverlaps ? doc->nearOverlapFaces : std::vector<int>{});
-                    w.topView.setFloorCheck(floorCheckOver(doc->scene));
-                    w.topView.draw(doc->navmesh, doc->project().space);
-                    if (std::optional<TopViewPanel::RoomEdit> room = w.topView.takeRoomEdit())
-                        editProject(*doc, {setRoom(doc->project(), room->space), room->continuesLast});
-                    if (doc->topView) {
-                        placeNextWindow(tiles.layers);
-                        w.layers.draw(doc->project(), doc->scene, doc->topCamera, w.topView);
-                    }
-                }
-                if (drawDockTabs(tiles.dockTabs, w.dockShown, splits)) saveSplits();
-                placeNextWindow(tiles.dock);
-                switch (w.dockShown) {
-                    case DockPanel::Folding: w.folding.draw(doc->navmesh.mesh(), doc->navmesh.report().ok(), doc->project()); break;
-                    case DockPanel::Preview: w.preview.draw(doc->project(), doc->dirty()); break;
-                    case DockPanel::ViewLayers:
-                        w.viewLayers.draw(doc->project(), doc->scene, *doc->gpu, doc->navmesh.mesh(), doc->navmesh.report().ok(), renderer);
-                        break;
-                }
-                recordEdits(*doc);
-                autosaveIfDue(*doc, log, options.autosaveSeconds);
-            }
+            if (doc && drawDocumentWindows(*doc, w, tiles, splits, parameters, renderer, log, options.autosaveSeconds)) saveSplits();
             if (drawSplitters(tiles, splits, display.x, areaHeight)) saveSplits();
             files.drawPopups(doc);
             statusBar.draw({doc ? doc->name() : "", doc && doc->dirty(), jobs.label(), jobs.progress(),
                             log.lines.empty() ? "" : log.lines.back()});
-            // The 3D viewport fills its tile, behind every window.
+            // The 3D viewport fills its tile, behind every window (a file action above may have made a new workspace).
             int width = 0, height = 0;
             glfwGetFramebufferSize(window, &width, &height);
-            const float scale = display.x > 0 ? float(width) / display.x : 1.0f;
-            const int x0 = int(view3d.x * scale), x1 = int(view3d.right() * scale);
-            const int y0 = int((display.y - view3d.bottom()) * scale), y1 = int((display.y - view3d.y) * scale);
-            Workspace& drawn = *workspace;  // a file action above may have made a new one
-            const ViewTransform view = drawn.orbit.camera().transform(double(std::max(1, x1 - x0)) / std::max(1, y1 - y0));
-            const ImVec2 lo(view3d.x, view3d.y), hi(view3d.right(), view3d.bottom());
-            if (doc && tiles.viewportShown && x1 - x0 > 16 && y1 - y0 > 16 && !drawn.layers.drawsModel()) {
-                // The scene, behind every window: drawn again only when the view changed (SceneViewport).
-                drawn.viewport.render(renderer, *doc->gpu, view, x1 - x0, y1 - y0, cameraMoving, previousFrameSeconds);
-                glViewport(0, 0, width, height);
-                ImGui::GetBackgroundDrawList()->AddImage(ImTextureID(std::uintptr_t(drawn.viewport.texture())), lo, hi, ImVec2(0, 1),
-                                                         ImVec2(1, 0));
-            }
-            if (doc && tiles.viewportShown && x1 - x0 > 16 && y1 - y0 > 16 && drawn.layers.drawsModel()) {
-                // The baked layer on the model, behind every window: rendered again only when the view changed.
-                const int divisor = cameraMoving ? SceneViewport::kMovingDivisor : 1;
-                const ImageTexture& model = drawn.layers.model(view, (x1 - x0) / divisor, (y1 - y0) / divisor);
-                ImGui::GetBackgroundDrawList()->AddImage(model.id(), lo, hi);
-            }
+            if (doc) drawSceneBehindWindows(*doc, *workspace, tiles, renderer, width, height, cameraMoving, previousFrameSeconds);
             ImGui::Render();
             if (windowTitle(doc.get()) != title) {
                 title = windowTitle(doc.get());
@@ -543,11 +593,7 @@ int runEditorApp(const EditorOptions& options) {
             }
             glfwSwapBuffers(window);
         }
-        if (options.frameStatistics) {
-            printFrameTimes("while idle", frameMs);
-            printFrameTimes("while a job ran", jobFrameMs);
-            printFrameTimes("while the 3D camera moved", movingFrameMs);
-        }
+        if (options.frameStatistics) frameTimes.print();
         jobs.cancel();
         workspace.reset();
         doc.reset();  // GL objects go while the context is still current
