@@ -269,7 +269,7 @@ TEST(NavMeshEdit, DirtyFollowsUndoBackToTheSavedStateAndSaveIsReadBack) {
     EXPECT_FALSE(reread.dirty());
 }
 
-// The bar: a long sequence of random edits undone in full gives the original file back byte for byte.
+// The undo history's promise (docs/editor.md): a long sequence of random edits undone in full gives the original file back byte for byte.
 TEST(NavMeshEdit, HundredRandomEditsUndoneGiveTheOriginalFileBack) {
     const auto folder = test::scratchDir();  // each call empties it, so once
     const std::string original = (folder / "original.obj").string();

@@ -20,7 +20,7 @@ public:
                 bool moving, double lastFrameSeconds);
     unsigned texture() const { return shown_; }  // GL texture of the last render, row 0 at the bottom
     static constexpr int kMovingDivisor = 2;
-    static constexpr double kTargetFrameSeconds = 1.0 / 30.0;  // the 30 fps
+    static constexpr double kTargetFrameSeconds = 1.0 / 30.0;  // 30 fps while the camera moves (docs/editor.md)
 
 private:
     std::unique_ptr<RenderTarget> reduced_, full_;
