@@ -99,61 +99,53 @@ EvaluationFoldings foldingsFor(const Inputs& in, SensitivityCache& sensitivity, 
     return foldings;
 }
 
-// The isometric baseline's two runs (with and without feature weights): stored ones made from the same inputs, or
-// the fold stage again with FoldMethod::Isometric. The project's own folding (fold.json) is left as it is. The
-// baseline is SAM's energy alone: without the walking term and the pair limit that the project's own isometric
-// folding may add.
-EvaluationFoldings isometricFoldingsFor(const Inputs& in, SensitivityCache& sensitivity, const EvaluateHooks& hooks,
-                                        Context& context) {
-    Project project = in.project;
-    project.fold.walkingWeight = 0.0;
-    project.fold.maxPairAngleChangeDegrees = 0.0;
+// Both runs of `project`'s folding with `method` for a comparison row: the ones stored in `cacheFile` when they were
+// made from the same inputs, else the fold stage again (fold.json is left as it is). `what` names them in the
+// messages.
+EvaluationFoldings comparedFoldings(const Inputs& in, const Project& project, FoldMethod method, const char* cacheFile,
+                                    const std::string& what, SensitivityCache& sensitivity, const EvaluateHooks& hooks,
+                                    Context& context) {
     const std::string fingerprint = inputFingerprint(project, Stage::Fold);
-    const std::string cachePath = in.results.pathOf("evaluation_foldings_isometric.json");
+    const std::string cachePath = in.results.pathOf(cacheFile);
     std::optional<EvaluationFoldings> stored;
     try {
         stored = loadEvaluationFoldings(cachePath, in.navmesh, in.system);
     } catch (const InputError& e) {
-        context.warn(std::string(e.what()) + ": folding the isometric baseline again");
+        context.warn(std::string(e.what()) + ": folding " + what + " again");
     }
     if (stored && stored->foldFingerprint == fingerprint) return *stored;
-    hooks.announce("isometric (SAM-style) baseline: with and without feature weights");
-    const FoldStageResult fold = foldStage(project, in, true, FoldMethod::Isometric, sensitivity, hooks, context);
+    hooks.announce(what);
+    const FoldStageResult fold = foldStage(project, in, true, method, sensitivity, hooks, context);
     for (const FoldRun* run : {&fold.withGuidance, &fold.withoutGuidance})
-        if (!run->report.fitted) context.warn("the isometric baseline did not converge: " + run->report.problem);
+        if (!run->report.fitted) context.warn(what + " did not converge: " + run->report.problem);
     in.results.ensureFolder();
     EvaluationFoldings foldings = foldingsOf(fold, fingerprint);
     saveEvaluationFoldings(cachePath, foldings);
     return foldings;
 }
 
-// The project's own folding where it is none of the compared ones (the isometric folding with the walking term and the
-// pair limit):
-// stored runs made from the same inputs, or its fold stage again (fold.json is left as it is). Nothing when the
-// project folds as one of the rows already does.
+// The isometric baseline's two runs (with and without feature weights). The baseline is SAM's energy alone: without
+// the walking term and the pair limit that the project's own isometric folding may add.
+EvaluationFoldings isometricFoldingsFor(const Inputs& in, SensitivityCache& sensitivity, const EvaluateHooks& hooks,
+                                        Context& context) {
+    Project project = in.project;
+    project.fold.walkingWeight = 0.0;
+    project.fold.maxPairAngleChangeDegrees = 0.0;
+    return comparedFoldings(in, project, FoldMethod::Isometric, "evaluation_foldings_isometric.json",
+                            "the isometric (SAM-style) baseline, with and without feature weights", sensitivity, hooks, context);
+}
+
+// The project's own folding where it is none of the compared ones (the isometric folding with the walking term and
+// the pair limit); nothing when the project folds as one of the rows already does.
 std::optional<EvaluationFoldings> ownFoldingsFor(const Inputs& in, SensitivityCache& sensitivity, const EvaluateHooks& hooks,
                                                  Context& context) {
     const Project& project = in.project;
     const FoldMethod method = projectFoldMethod(project.fold);
     if (method == FoldMethod::MassSpring || !(project.fold.walkingWeight > 0.0 || project.fold.maxPairAngleChangeDegrees > 0.0))
         return std::nullopt;
-    const std::string fingerprint = inputFingerprint(project, Stage::Fold);
-    const std::string cachePath = in.results.pathOf(kOwnFoldingsFile);
-    std::optional<EvaluationFoldings> stored;
-    try {
-        stored = loadEvaluationFoldings(cachePath, in.navmesh, in.system);
-    } catch (const InputError& e) {
-        context.warn(std::string(e.what()) + ": folding the project's own way again");
-    }
-    if (stored && stored->foldFingerprint == fingerprint) return stored;
-    hooks.announce(std::string("the project's own folding (") + toString(method) + " with the walking term)");
-    const FoldStageResult fold = foldStage(project, in, true, method, sensitivity, hooks, context);
-    for (const FoldRun* run : {&fold.withGuidance, &fold.withoutGuidance})
-        if (!run->report.fitted) context.warn("the project's own folding did not converge: " + run->report.problem);
-    in.results.ensureFolder();
-    EvaluationFoldings foldings = foldingsOf(fold, fingerprint);
-    saveEvaluationFoldings(cachePath, foldings);
-    return foldings;
+    return comparedFoldings(in, project, method, kOwnFoldingsFile,
+                            std::string("the project's own folding (") + toString(method) + ", walking term and pair limit)",
+                            sensitivity, hooks, context);
 }
 
 struct Baselines {

@@ -105,11 +105,12 @@ Problem buildProblem(const NavMesh& mesh, const PhysicalSpace& space, const std:
         p.pairs = options.anglePairs;
         p.angleLimit = options.maxAngleChange;
         p.angleBand = options.maxAngleChange / 3.0;
-        // As the walls': a pair halfway into the band costs about a tenth of a mean triangle's distortion energy.
+        // Scaled as the walls' barrier: a pair halfway into the band costs 0.17 of a mean triangle's w A (a triangle
+        // costs 4 w A at rest), whatever the mesh's size.
         p.angleWeight = p.weightedAreaSum / double(p.triangles.size()) / (p.angleBand * p.angleBand);
     }
-    // A vertex at half the clearance then costs about one mean triangle's distortion energy: the barrier matters
-    // only at the walls, whatever the mesh's size.
+    // A vertex at half the clearance then costs 0.17 of a mean triangle's w A (a triangle costs 4 w A at rest): the
+    // barrier matters only at the walls, whatever the mesh's size.
     p.barrierWeight = p.weightedAreaSum / double(p.triangles.size()) / (clearance * clearance);
     return p;
 }
