@@ -79,7 +79,7 @@ PackageInfo decodeInfo(ByteReader r) {
     for (std::string* s : {&info.sceneFingerprint, &info.navmeshFingerprint, &info.bakeFingerprint, &info.foldFingerprint})
         *s = getString(r, "a fingerprint");
     r.expectEnd();
-    // The same limits as the project file's (parameter_fields.cpp), which export checked: anything else is corrupt.
+    // The same limits as the project file's (core parameter_fields.h), which export checked: anything else is corrupt.
     auto in = [](double v, double lo, double hi) { return std::isfinite(v) && v >= lo && v <= hi; };
     if (!(in(p.rMin, 0, 10) && in(p.rMax, 0, 10) && p.rMax > p.rMin && in(p.sMax, 1, 10) && in(p.epsilon, 0.001, 1) &&
           in(p.localMaxWindow, 0.05, 10) && in(p.featureBufferTexelsPerMetre, 1, 200) && in(p.geodesicRadius, 0.5, 1000) &&

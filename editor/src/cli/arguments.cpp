@@ -91,15 +91,21 @@ std::optional<std::pair<int, int>> Arguments::size(const std::string& name) cons
 }
 
 std::optional<Arguments> parseSubcommand(int argc, char** argv, const std::string& command, const std::string& what,
-                                         std::vector<OptionSpec> options, const char* help) {
+                                         std::vector<OptionSpec> options, const char* help, PositionalCount count) {
     options.insert(options.begin(), {"help", false});
     Arguments args(argc, argv, 1, options);
     if (args.flag("help")) {
         std::fputs(help, stdout);
         return std::nullopt;
     }
-    if (args.positional().size() != 1) throw UsageError(command + " needs exactly one " + what);
-    return args;
+    const size_t n = args.positional().size();
+    if (n >= count.min && n <= count.max) return args;
+    if (count.min == count.max) {
+        const std::string number = count.min == 1 ? "one" : count.min == 2 ? "two" : std::to_string(count.min);
+        throw UsageError(command + " needs exactly " + number + " " + what);
+    }
+    if (n < count.min) throw UsageError(command + " needs at least " + (count.min == 1 ? std::string("one") : std::to_string(count.min)) + " " + what);
+    throw UsageError(command + " takes at most " + (count.max == 1 ? std::string("one") : std::to_string(count.max)) + " " + what);
 }
 
 }  // namespace foldvr::cli

@@ -42,10 +42,15 @@ private:
     std::map<std::string, std::string> values_;
 };
 
-// The preamble of a subcommand that takes one positional argument: its options (--help is added), `help` printed
-// when --help is given (then nullopt: the command returns 0), and "COMMAND needs exactly one WHAT" as a UsageError
-// for any other number of positional arguments.
+// How many positional arguments a subcommand takes (`max` SIZE_MAX: any number from `min`).
+struct PositionalCount {
+    size_t min = 1, max = 1;
+};
+
+// The preamble of every subcommand: its options (--help is added), `help` printed when --help is given (then nullopt:
+// the command returns 0), and "COMMAND needs exactly one WHAT" (or "at least one", "at most one") as a UsageError
+// for a number of positional arguments outside `count`.
 std::optional<Arguments> parseSubcommand(int argc, char** argv, const std::string& command, const std::string& what,
-                                         std::vector<OptionSpec> options, const char* help);
+                                         std::vector<OptionSpec> options, const char* help, PositionalCount count = {});
 
 }  // namespace foldvr::cli

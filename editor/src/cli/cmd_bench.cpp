@@ -218,11 +218,10 @@ int runBenchRender(const std::string& projectPath, size_t frameCount, int width,
 }
 
 int runBench(int argc, char** argv) {
-    Arguments args(argc, argv, 1, {{"help", false}, {"viewpoints", true}, {"frames", true}, {"size", true}});
-    if (args.flag("help")) {
-        std::fputs(kHelp, stdout);
-        return 0;
-    }
+    const std::optional<Arguments> parsed = parseSubcommand(argc, argv, "bench", "arguments, KIND (bake|fold|preview|render|tune|viewport) and PROJECT",
+                                                            {{"viewpoints", true}, {"frames", true}, {"size", true}}, kHelp, PositionalCount{2, 2});
+    if (!parsed) return 0;
+    const Arguments& args = *parsed;
     if (args.positional().size() == 2 && args.positional()[0] == "fold") return runBenchFold(args.positional()[1]);
     if (args.positional().size() == 2 && args.positional()[0] == "preview") return runBenchPreview(args.positional()[1]);
     if (args.positional().size() == 2 && args.positional()[0] == "tune") return runBenchTune(args.positional()[1]);

@@ -1,5 +1,6 @@
 // foldvr [PROJECT] / foldvr editor [PROJECT] [--screenshot F.png] [--frames N] [--size WxH]
 #include <cmath>
+#include <cstdint>
 #include <cstdio>
 
 #include "cli/arguments.h"
@@ -9,18 +10,18 @@
 namespace foldvr::cli {
 
 int runEditor(int argc, char** argv) {
-    Arguments args(argc, argv, 1, {{"help", false}, {"screenshot", true}, {"frames", true}, {"size", true}, {"autosave", true}, {"frame-stats", false}});
-    if (args.flag("help")) {
-        std::fputs("usage: foldvr [editor] [PROJECT] [--size WxH] [--screenshot F.png [--frames N]] [--autosave SECONDS]\n"
-                   "  Opens the editor window. --screenshot draws N frames (default 3), saves the window and quits;\n"
-                   "  with --frames 0 it waits for F12 instead (for scripted sessions under Xvfb, e.g. with xdotool).\n"
-                   "  --autosave: seconds between autosaves of unsaved edits (default 30, at least 0.5).\n"
-                   "  --frame-stats: print frame times on exit (median, 95th percentile, worst), also for the frames\n"
-                   "  drawn while a bake or fold ran in the background.\n",
-                   stdout);
-        return 0;
-    }
-    if (args.positional().size() > 1) throw UsageError("the editor opens at most one PROJECT");
+    static const char* const kHelp =
+        "usage: foldvr [editor] [PROJECT] [--size WxH] [--screenshot F.png [--frames N]] [--autosave SECONDS]\n"
+        "  Opens the editor window. --screenshot draws N frames (default 3), saves the window and quits;\n"
+        "  with --frames 0 it waits for F12 instead (for scripted sessions under Xvfb, e.g. with xdotool).\n"
+        "  --autosave: seconds between autosaves of unsaved edits (default 30, at least 0.5).\n"
+        "  --frame-stats: print frame times on exit (median, 95th percentile, worst), also for the frames\n"
+        "  drawn while a bake or fold ran in the background.\n";
+    const std::optional<Arguments> parsed = parseSubcommand(argc, argv, "editor", "PROJECT",
+                                                            {{"screenshot", true}, {"frames", true}, {"size", true}, {"autosave", true}, {"frame-stats", false}},
+                                                            kHelp, PositionalCount{0, 1});
+    if (!parsed) return 0;
+    const Arguments& args = *parsed;
     gui::EditorOptions options;
     if (!args.positional().empty()) options.projectPath = args.positional()[0];
     options.screenshotPath = args.value("screenshot").value_or("");

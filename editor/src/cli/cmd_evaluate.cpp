@@ -1,6 +1,7 @@
 // foldvr evaluate PROJECT... --out DIR: the paper's distortion tables with and without feature guidance
 // (docs/evaluation.md), running the stale stages first, and a report with figures.
 #include <cmath>
+#include <cstdint>
 #include <cstdio>
 #include <filesystem>
 #include <map>
@@ -141,12 +142,11 @@ void printSummary(const EvaluationResult& r) {
 }  // namespace
 
 int runEvaluate(int argc, char** argv) {
-    Arguments args(argc, argv, 1, {{"help", false}, {"out", true}, {"frames", true}, {"size", true}, {"no-report", false}, {"no-baselines", false}});
-    if (args.flag("help")) {
-        std::fputs(kHelp, stdout);
-        return 0;
-    }
-    if (args.positional().empty()) throw UsageError("evaluate needs at least one PROJECT");
+    const std::optional<Arguments> parsed = parseSubcommand(argc, argv, "evaluate", "PROJECT",
+                                                            {{"out", true}, {"frames", true}, {"size", true}, {"no-report", false}, {"no-baselines", false}},
+                                                            kHelp, PositionalCount{1, SIZE_MAX});
+    if (!parsed) return 0;
+    const Arguments& args = *parsed;
     const std::string out = args.required("out");
     Settings settings;
     settings.report = !args.flag("no-report");
