@@ -162,10 +162,10 @@ EvaluationResult evaluateProject(const Project& project, const EvaluateOptions& 
     const DerivedResults results(project);
     if (hooks.bakeIfStale) hooks.bakeIfStale(project, context);
     // The figures and the visitor's SSIM compare textured frames.
-    const ProjectGeometry geometry = loadProjectGeometry(project, context, SceneTextures::Load);
-    const Scene& scene = geometry.scene;
-    const NavMesh& navmesh = geometry.navmesh;
-    const BakedMap baked = loadBakedMap(project, scene, context);
+    const BakedProject loaded = loadBakedProject(project, context, SceneTextures::Load);
+    const Scene& scene = loaded.geometry.scene;
+    const NavMesh& navmesh = loaded.geometry.navmesh;
+    const BakedMap& baked = loaded.baked;
     const MassSpringSystem system = buildMassSpringSystem(navmesh);
     const Inputs in{project, results, scene, navmesh, baked.atlas, baked.file.map, system};
     EvaluationOptions options = settings.evaluation;

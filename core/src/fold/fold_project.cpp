@@ -13,14 +13,12 @@
 namespace foldvr {
 
 FoldStageResult foldProject(const Project& project, const FoldOptions& options, Context& context) {
-    requireFreshBake(project);  // before the scene is loaded
     // The sensitivity reads f from the atlas, not the textures.
-    const ProjectGeometry geometry = loadProjectGeometry(project, context, SceneTextures::Skip);
-    const Scene& scene = geometry.scene;
-    const NavMesh& navmesh = geometry.navmesh;
-    const BakedMap baked = loadBakedMap(project, scene, context);
-    const Atlas& atlas = baked.atlas;
-    const FeatureMapFile& map = baked.file;
+    const BakedProject in = loadBakedProject(project, context, SceneTextures::Skip);
+    const Scene& scene = in.geometry.scene;
+    const NavMesh& navmesh = in.geometry.navmesh;
+    const Atlas& atlas = in.baked.atlas;
+    const FeatureMapFile& map = in.baked.file;
     const DerivedResults results(project);
     const FoldMethod method = options.method.value_or(projectFoldMethod(project.fold));
     FoldStageResult result = runFoldStage(project, scene, navmesh, atlas, map.map, options.featureGuidance, context, method);

@@ -44,4 +44,11 @@ BakedMap loadBakedMap(const Project& project, const Scene& scene, Context& conte
     return out;
 }
 
+BakedProject loadBakedProject(const Project& project, Context& context, SceneTextures textures) {
+    requireFreshBake(project);  // before the scene is loaded
+    ProjectGeometry geometry = loadProjectGeometry(project, context, textures);
+    BakedMap baked = loadBakedMap(project, geometry.scene, context);
+    return BakedProject{std::move(geometry), std::move(baked)};
+}
+
 }  // namespace foldvr

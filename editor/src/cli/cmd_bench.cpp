@@ -69,14 +69,12 @@ double peakResidentMegabytes() {
 
 int runBenchFold(const std::string& projectPath) {
     const Project project = loadProject(projectPath);
-    requireFreshBake(project);
     ConsoleContext context;
-    const ProjectGeometry geometry = loadProjectGeometry(project, context, SceneTextures::Skip);
-    const Scene& scene = geometry.scene;
-    const NavMesh& navmesh = geometry.navmesh;
-    const BakedMap baked = loadBakedMap(project, scene, context);
-    const Atlas& atlas = baked.atlas;
-    const FeatureMapFile& map = baked.file;
+    const BakedProject in = loadBakedProject(project, context, SceneTextures::Skip);
+    const Scene& scene = in.geometry.scene;
+    const NavMesh& navmesh = in.geometry.navmesh;
+    const Atlas& atlas = in.baked.atlas;
+    const FeatureMapFile& map = in.baked.file;
     MassSpringSystem system = buildMassSpringSystem(navmesh);
     const std::vector<glm::dvec3> eyes = sensitivityEyes(system, navmesh, project);
     SensitivityOptions options;
