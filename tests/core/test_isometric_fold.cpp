@@ -188,6 +188,46 @@ TEST(IsometricFold, ThePairLimitKeepsEverySpringPairsAngleChangeUnderIt) {
     for (const glm::dvec2& p : limited.vertices) EXPECT_TRUE(space.contains(p, 0.0));
 }
 
+// Bending resistance weighted per pair (the paper's Eq. 5 in this folding): where the factor is high, the corridor
+// bends less than the same folding without the term; the pairs' angle change over that half falls.
+TEST(IsometricFold, BendingResistanceBendsLessWhereItsFactorIsHigh) {
+    const NavMesh mesh = test::grid(24, 2, 0.5);
+    const PhysicalSpace space = spaceAround(mesh, 3, 3);
+    const MassSpringSystem system = buildMassSpringSystem(mesh);
+    RecordingContext context;
+    IsometricFoldOptions options;
+    options.walkingWeight = 2.0;
+    options.walkingDirection.assign(2 * mesh.faceCount(), glm::dvec2(1.0, 0.0));
+    std::vector<bool> sensitive;  // the pairs centred on the corridor's first half
+    for (const MassSpringSystem::SpringPair& pair : system.pairs) {
+        const auto edge = [&](int m) { return std::array<int, 2>{system.edges[size_t(m)].v0, system.edges[size_t(m)].v1}; };
+        options.anglePairs.push_back({edge(pair.centre), edge(pair.a), edge(pair.b), pair.restAngle});
+        sensitive.push_back(system.rest[size_t(pair.centre)].x < 6.0);
+        options.pairBendingFactor.push_back(sensitive.back() ? 8.0 : 1.0);
+    }
+    const auto meanChange = [&](const std::vector<glm::dvec2>& x) {
+        double sum = 0.0;
+        size_t n = 0;
+        for (size_t i = 0; i < options.anglePairs.size(); ++i) {
+            if (!sensitive[i]) continue;
+            const auto& pair = options.anglePairs[i];
+            const auto mid = [&](const std::array<int, 2>& e) { return 0.5 * (x[size_t(e[0])] + x[size_t(e[1])]); };
+            const glm::dvec2 c = mid(pair.centre), u = mid(pair.a) - c, v = mid(pair.b) - c;
+            sum += std::abs(std::remainder(std::atan2(u.x * v.y - u.y * v.x, glm::dot(u, v)) - pair.restAngle, 2.0 * M_PI));
+            ++n;
+        }
+        return sum / double(n);
+    };
+    const IsometricFoldResult free = foldIsometric(mesh, space, {}, options, context);
+    options.bendingWeight = 0.3;
+    const IsometricFoldResult resisting = foldIsometric(mesh, space, {}, options, context);
+    ASSERT_TRUE(free.converged && resisting.converged) << free.problem << resisting.problem;
+    ASSERT_GT(meanChange(free.vertices), 0.02) << "the corridor must bend over its first half";
+    EXPECT_LT(meanChange(resisting.vertices), meanChange(free.vertices))
+        << meanChange(free.vertices) << " -> " << meanChange(resisting.vertices);
+    EXPECT_GT(smallestAreaRatio(mesh, resisting.vertices), 0.0);
+}
+
 TEST(IsometricFold, FeatureWeightsFollowTheHighestLevelOnEachQuad) {
     const NavMesh mesh = test::grid(3, 1);  // quads 0, 1, 2 in a row; two interior edges
     const std::vector<InteriorEdge> edges = mesh.interiorEdges();

@@ -165,6 +165,11 @@ TEST(Project, EveryMissingFieldIsNamed) {
                 EXPECT_EQ(p.fold.walkingWeight, FoldParameters{}.walkingWeight);  // added later: the default
                 continue;
             }
+            if (group == "fold" && key == "bending_weight") {
+                const Project p = parseProject(broken.dump(), "old.foldvr");
+                EXPECT_EQ(p.fold.bendingWeight, FoldParameters{}.bendingWeight);  // added later
+                continue;
+            }
             if (group == "fold" && key == "max_pair_angle_change") {
                 const Project p = parseProject(broken.dump(), "old.foldvr");
                 EXPECT_EQ(p.fold.maxPairAngleChangeDegrees, FoldParameters{}.maxPairAngleChangeDegrees);  // added later

@@ -131,6 +131,7 @@ EvaluationFoldings isometricFoldingsFor(const Inputs& in, SensitivityCache& sens
     Project project = in.project;
     project.fold.walkingWeight = 0.0;
     project.fold.maxPairAngleChangeDegrees = 0.0;
+    project.fold.bendingWeight = 0.0;
     return comparedFoldings(in, project, FoldMethod::Isometric, "evaluation_foldings_isometric.json",
                             "the isometric (SAM-style) baseline, with and without feature weights", sensitivity, hooks, context);
 }

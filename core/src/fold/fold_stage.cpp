@@ -96,14 +96,18 @@ FoldRun foldWithLevels(MassSpringSystem system, const std::vector<int>& levels, 
             options.walkingWeight = project.fold.walkingWeight;
             options.walkingDirection = routes.walkingDirection;
         }
-        // The pair limit is part of the folding that keeps walking length (path networks). On a whole floor folded
-        // isometrically its 40,000-odd pairs cost ten times a step's work and hold the shrink from converging.
-        if (project.fold.keepWalkingLength && project.fold.maxPairAngleChangeDegrees > 0.0) {
+        // The pair limit and the pairs' bending are part of the folding that keeps walking length (path networks). On a
+        // whole floor folded isometrically its 40,000-odd pairs cost ten times a step's work and hold the shrink from
+        // converging.
+        const double bending = project.fold.bendingWeight;
+        if (project.fold.keepWalkingLength && (project.fold.maxPairAngleChangeDegrees > 0.0 || bending > 0.0)) {
             options.maxAngleChange = project.fold.maxPairAngleChangeDegrees * M_PI / 180.0;
             for (const MassSpringSystem::SpringPair& pair : system.pairs) {
                 const auto edge = [&](int m) { return std::array<int, 2>{system.edges[size_t(m)].v0, system.edges[size_t(m)].v1}; };
                 options.anglePairs.push_back({edge(pair.centre), edge(pair.a), edge(pair.b), pair.restAngle});
+                options.pairBendingFactor.push_back(std::pow(2.0, double(levels[size_t(pair.centre)]) * project.fold.sensitivityExponent));
             }
+            options.bendingWeight = bending;
         }
         if (warm) options.start = warm->folded.vertices;
         const IsometricFoldResult iso = foldIsometric(navmesh, project.space, weights, options, context);

@@ -49,6 +49,7 @@ struct Problem {
     double angleLimit = 0.0;    // radians: a pair's angle change stays under it (0: no pair term)
     double angleBand = 0.0;     // the barrier acts within this much of the limit
     double angleWeight = 0.0;
+    std::vector<double> bending;  // per pair: w of its bending term w (angle change)^2, or empty
     std::array<Wall, 4> walls;
     double clearance = 0.0;  // barrier activation distance, metres
     double barrierWeight = 0.0;
@@ -101,6 +102,14 @@ Problem buildProblem(const NavMesh& mesh, const PhysicalSpace& space, const std:
     p.walls = {wall(-ax, space.width / 2), wall(ax, space.width / 2), wall(-az, space.depth / 2), wall(az, space.depth / 2)};
     p.clearance = clearance;
     p.walkingWeight = options.walkingWeight;
+    const double meanWeightedArea = p.weightedAreaSum / double(p.triangles.size());
+    if (options.bendingWeight > 0.0 && !options.pairBendingFactor.empty()) {
+        FOLDVR_CHECK(options.pairBendingFactor.size() == options.anglePairs.size(), "one bending factor per pair");
+        p.pairs = options.anglePairs;
+        const double quarterTurn = M_PI / 4.0;
+        for (const double factor : options.pairBendingFactor)
+            p.bending.push_back(options.bendingWeight * meanWeightedArea * factor / (quarterTurn * quarterTurn));
+    }
     if (options.maxAngleChange > 0.0) {
         p.pairs = options.anglePairs;
         p.angleLimit = options.maxAngleChange;
@@ -146,10 +155,14 @@ AngleChange angleChange(const IsometricFoldOptions::AnglePair& pair, const std::
 }
 
 // The pair barrier in d = limit - |change|: infinite at the limit, zero beyond the band.
+// And the bending term where there is one.
 double pairEnergy(const Problem& p, const std::vector<glm::dvec2>& x) {
     double e = 0.0;
-    for (const auto& pair : p.pairs) {
-        const double d = p.angleLimit - std::abs(angleChange(pair, x).change);
+    for (size_t i = 0; i < p.pairs.size(); ++i) {
+        const double change = angleChange(p.pairs[i], x).change;
+        if (!p.bending.empty()) e += p.bending[i] * change * change;
+        if (p.angleLimit <= 0.0) continue;
+        const double d = p.angleLimit - std::abs(change);
         if (!(d > 0.0)) return kInfinity;
         e += p.angleWeight * barrier(d, p.angleBand)[0];
     }
@@ -259,13 +272,21 @@ void derivatives(const Problem& p, const std::vector<glm::dvec2>& x, Eigen::Vect
         }
     // The pair barrier, Gauss-Newton: b''(d) (grad theta)(grad theta)^T is positive semi-definite (b'' >= 0 in the
     // band); the term with theta's own second derivative is left out, as the projection would drop most of it.
-    for (const auto& pair : p.pairs) {
+    for (size_t k = 0; k < p.pairs.size(); ++k) {
+        const auto& pair = p.pairs[k];
         const AngleChange a = angleChange(pair, x);
-        const double d = p.angleLimit - std::abs(a.change);
-        // Outside the band the pair still adds its (zero) entries: the factorisation's pattern is analysed once.
-        const auto b = barrier(d, p.angleBand);
-        const double sign = a.change >= 0.0 ? 1.0 : -1.0;  // d d / d theta = -sign
-        const double g = -sign * p.angleWeight * b[1], h = p.angleWeight * b[2];
+        double g = 0.0, h = 0.0;  // d E / d theta and its Gauss-Newton second derivative
+        if (p.angleLimit > 0.0) {
+            // Outside the band the pair still adds its (zero) entries: the factorisation's pattern is analysed once.
+            const auto b = barrier(p.angleLimit - std::abs(a.change), p.angleBand);
+            const double sign = a.change >= 0.0 ? 1.0 : -1.0;  // d d / d theta = -sign
+            g += -sign * p.angleWeight * b[1];
+            h += p.angleWeight * b[2];
+        }
+        if (!p.bending.empty()) {
+            g += 2.0 * p.bending[k] * a.change;
+            h += 2.0 * p.bending[k];
+        }
         // Each midpoint is half of its edge's two vertices.
         std::array<int, 6> vertex{pair.centre[0], pair.centre[1], pair.a[0], pair.a[1], pair.b[0], pair.b[1]};
         std::array<glm::dvec2, 6> dTheta{0.5 * a.dCentre, 0.5 * a.dCentre, 0.5 * a.dA, 0.5 * a.dA, 0.5 * a.dB, 0.5 * a.dB};

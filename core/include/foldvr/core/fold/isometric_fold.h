@@ -47,6 +47,11 @@ struct IsometricFoldOptions {
     };
     std::vector<AnglePair> anglePairs;
     double maxAngleChange = 0.0;
+    // Bending resistance on the same pairs, the paper's Eq. 5 in this folding: per pair the factor 2^(a L) of its
+    // centre's level (empty: none), and the weight: a pair turned by 45 degrees with factor 1 costs bendingWeight
+    // times a mean triangle's w A (0: no bending term).
+    std::vector<double> pairBendingFactor;
+    double bendingWeight = 0.0;
     // Where to start (M' of an earlier solve, indexed like M's vertices), instead of M shrunk into P: the tune loop
     // starts from its current result (docs/method.md "Tune and see"). Used when it is feasible (every triangle
     // unflipped and clear of the walls); otherwise the usual start.

@@ -55,6 +55,8 @@ template <class Visitor> void visitFields(FoldParameters& p, Visitor&& v) {
       p.walkingWeight);
     v(FieldInfo{"max_pair_angle_change", 0, 179, "deg", "walking-length folding: no spring pair turns by more than this; 0 no limit", true},
       p.maxPairAngleChangeDegrees);
+    v(FieldInfo{"bending_weight", 0, 100, "", "walking-length folding: bending resistance of spring pairs, x 2^(a L); 0 off", true},
+      p.bendingWeight);
 }
 
 template <class Visitor> void visitFields(RenderParameters& p, Visitor&& v) {

@@ -51,6 +51,10 @@ struct FoldParameters {
     // angle of the walking figures (EvaluationParameters::crumpleAngleDegrees), so no pair crumples (docs/method.md
     // "Which folding keeps walking length"). [0, 179]
     double maxPairAngleChangeDegrees = 90.0;
+    // The same folding's bending resistance on those pairs, weighted by 2^(a L) of the pair's centre as the paper's
+    // Eq. 5 weights its bending force: a pair turned by 45 degrees at level 0 costs this times a mean triangle's w A
+    // (docs/method.md "Which folding keeps walking length"). [0, 100]; 0: no bending term.
+    double bendingWeight = 0.1;
 };
 
 
