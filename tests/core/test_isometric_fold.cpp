@@ -152,80 +152,77 @@ TEST(IsometricFold, TheWalkingTermKeepsTheMiddleLinesSegmentsNearerTheirLength) 
         << deviation(plain.vertices, true) << " -> " << deviation(kept.vertices, true);
 }
 
-// The same corridor with the walking term: whatever the worst spring pair's angle change of the unlimited folding, a
-// limit below it holds for every pair (the barrier is infinite at the limit), and the folding stays unflipped.
-TEST(IsometricFold, ThePairLimitKeepsEverySpringPairsAngleChangeUnderIt) {
-    const NavMesh mesh = test::grid(24, 2, 0.5);
-    const PhysicalSpace space = spaceAround(mesh, 3, 3);
-    const MassSpringSystem system = buildMassSpringSystem(mesh);
-    RecordingContext context;
+// The corridor of the test above folded with the walking term along its length, with the spring pairs of its
+// mass-spring system (for the pair limit and the bending term).
+struct WalkingCorridor {
+    NavMesh mesh = test::grid(24, 2, 0.5);
+    PhysicalSpace space = spaceAround(mesh, 3, 3);
+    MassSpringSystem system = buildMassSpringSystem(mesh);
     IsometricFoldOptions options;
-    options.walkingWeight = 2.0;
-    options.walkingDirection.assign(2 * mesh.faceCount(), glm::dvec2(1.0, 0.0));
-    for (const MassSpringSystem::SpringPair& pair : system.pairs) {
-        const auto edge = [&](int m) { return std::array<int, 2>{system.edges[size_t(m)].v0, system.edges[size_t(m)].v1}; };
-        options.anglePairs.push_back({edge(pair.centre), edge(pair.a), edge(pair.b), pair.restAngle});
+    WalkingCorridor() {
+        options.walkingWeight = 2.0;
+        options.walkingDirection.assign(2 * mesh.faceCount(), glm::dvec2(1.0, 0.0));
+        options.anglePairs = anglePairsOf(system);
     }
+    // Every spring pair's angle change (radians, absolute) at M' = x, as the fold's metrics measure it.
+    std::vector<double> pairChanges(const std::vector<glm::dvec2>& x) const {
+        std::vector<glm::dvec2> masses;
+        for (const InteriorEdge& e : system.edges) masses.push_back(0.5 * (x[size_t(e.v0)] + x[size_t(e.v1)]));
+        std::vector<double> changes = pairAngleChanges(system, masses);
+        for (double& c : changes) c *= M_PI / 180.0;
+        return changes;
+    }
+};
+
+// Whatever the worst spring pair's angle change of the unlimited folding, a limit below it holds for every pair (the
+// barrier is infinite at the limit), and the folding stays unflipped.
+TEST(IsometricFold, ThePairLimitKeepsEverySpringPairsAngleChangeUnderIt) {
+    WalkingCorridor corridor;
+    IsometricFoldOptions& options = corridor.options;
+    RecordingContext context;
     const auto worstChange = [&](const std::vector<glm::dvec2>& x) {
-        double worst = 0.0;
-        for (const auto& pair : options.anglePairs) {
-            const auto mid = [&](const std::array<int, 2>& e) { return 0.5 * (x[size_t(e[0])] + x[size_t(e[1])]); };
-            const glm::dvec2 c = mid(pair.centre), u = mid(pair.a) - c, v = mid(pair.b) - c;
-            const double angle = std::atan2(u.x * v.y - u.y * v.x, glm::dot(u, v));
-            worst = std::max(worst, std::abs(std::remainder(angle - pair.restAngle, 2.0 * M_PI)));
-        }
-        return worst;
+        const std::vector<double> changes = corridor.pairChanges(x);
+        return *std::max_element(changes.begin(), changes.end());
     };
-    const IsometricFoldResult free = foldIsometric(mesh, space, {}, options, context);
+    const IsometricFoldResult free = foldIsometric(corridor.mesh, corridor.space, {}, options, context);
     ASSERT_TRUE(free.converged) << free.problem;
     const double unlimited = worstChange(free.vertices);
     ASSERT_GT(unlimited, 0.2) << "the corridor must bend for the limit to mean something";
     options.maxAngleChange = 0.75 * unlimited;
-    const IsometricFoldResult limited = foldIsometric(mesh, space, {}, options, context);
+    const IsometricFoldResult limited = foldIsometric(corridor.mesh, corridor.space, {}, options, context);
     ASSERT_TRUE(limited.converged) << limited.problem;
     EXPECT_LT(worstChange(limited.vertices), options.maxAngleChange);
-    EXPECT_GT(smallestAreaRatio(mesh, limited.vertices), 0.0);
-    for (const glm::dvec2& p : limited.vertices) EXPECT_TRUE(space.contains(p, 0.0));
+    EXPECT_GT(smallestAreaRatio(corridor.mesh, limited.vertices), 0.0);
+    for (const glm::dvec2& p : limited.vertices) EXPECT_TRUE(corridor.space.contains(p, 0.0));
 }
 
 // Bending resistance weighted per pair (the paper's Eq. 5 in this folding): where the factor is high, the corridor
 // bends less than the same folding without the term; the pairs' angle change over that half falls.
 TEST(IsometricFold, BendingResistanceBendsLessWhereItsFactorIsHigh) {
-    const NavMesh mesh = test::grid(24, 2, 0.5);
-    const PhysicalSpace space = spaceAround(mesh, 3, 3);
-    const MassSpringSystem system = buildMassSpringSystem(mesh);
+    WalkingCorridor corridor;
+    IsometricFoldOptions& options = corridor.options;
     RecordingContext context;
-    IsometricFoldOptions options;
-    options.walkingWeight = 2.0;
-    options.walkingDirection.assign(2 * mesh.faceCount(), glm::dvec2(1.0, 0.0));
     std::vector<bool> sensitive;  // the pairs centred on the corridor's first half
-    for (const MassSpringSystem::SpringPair& pair : system.pairs) {
-        const auto edge = [&](int m) { return std::array<int, 2>{system.edges[size_t(m)].v0, system.edges[size_t(m)].v1}; };
-        options.anglePairs.push_back({edge(pair.centre), edge(pair.a), edge(pair.b), pair.restAngle});
-        sensitive.push_back(system.rest[size_t(pair.centre)].x < 6.0);
+    for (const MassSpringSystem::SpringPair& pair : corridor.system.pairs) {
+        sensitive.push_back(corridor.system.rest[size_t(pair.centre)].x < 6.0);
         options.pairBendingFactor.push_back(sensitive.back() ? 8.0 : 1.0);
     }
     const auto meanChange = [&](const std::vector<glm::dvec2>& x) {
+        const std::vector<double> changes = corridor.pairChanges(x);
         double sum = 0.0;
         size_t n = 0;
-        for (size_t i = 0; i < options.anglePairs.size(); ++i) {
-            if (!sensitive[i]) continue;
-            const auto& pair = options.anglePairs[i];
-            const auto mid = [&](const std::array<int, 2>& e) { return 0.5 * (x[size_t(e[0])] + x[size_t(e[1])]); };
-            const glm::dvec2 c = mid(pair.centre), u = mid(pair.a) - c, v = mid(pair.b) - c;
-            sum += std::abs(std::remainder(std::atan2(u.x * v.y - u.y * v.x, glm::dot(u, v)) - pair.restAngle, 2.0 * M_PI));
-            ++n;
-        }
+        for (size_t i = 0; i < changes.size(); ++i)
+            if (sensitive[i]) sum += changes[i], ++n;
         return sum / double(n);
     };
-    const IsometricFoldResult free = foldIsometric(mesh, space, {}, options, context);
+    const IsometricFoldResult free = foldIsometric(corridor.mesh, corridor.space, {}, options, context);
     options.bendingWeight = 0.3;
-    const IsometricFoldResult resisting = foldIsometric(mesh, space, {}, options, context);
+    const IsometricFoldResult resisting = foldIsometric(corridor.mesh, corridor.space, {}, options, context);
     ASSERT_TRUE(free.converged && resisting.converged) << free.problem << resisting.problem;
     ASSERT_GT(meanChange(free.vertices), 0.02) << "the corridor must bend over its first half";
     EXPECT_LT(meanChange(resisting.vertices), meanChange(free.vertices))
         << meanChange(free.vertices) << " -> " << meanChange(resisting.vertices);
-    EXPECT_GT(smallestAreaRatio(mesh, resisting.vertices), 0.0);
+    EXPECT_GT(smallestAreaRatio(corridor.mesh, resisting.vertices), 0.0);
 }
 
 TEST(IsometricFold, FeatureWeightsFollowTheHighestLevelOnEachQuad) {

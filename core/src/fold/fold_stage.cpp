@@ -102,11 +102,9 @@ FoldRun foldWithLevels(MassSpringSystem system, const std::vector<int>& levels, 
         const double bending = project.fold.bendingWeight;
         if (project.fold.keepWalkingLength && (project.fold.maxPairAngleChangeDegrees > 0.0 || bending > 0.0)) {
             options.maxAngleChange = project.fold.maxPairAngleChangeDegrees * M_PI / 180.0;
-            for (const MassSpringSystem::SpringPair& pair : system.pairs) {
-                const auto edge = [&](int m) { return std::array<int, 2>{system.edges[size_t(m)].v0, system.edges[size_t(m)].v1}; };
-                options.anglePairs.push_back({edge(pair.centre), edge(pair.a), edge(pair.b), pair.restAngle});
+            options.anglePairs = anglePairsOf(system);
+            for (const MassSpringSystem::SpringPair& pair : system.pairs)
                 options.pairBendingFactor.push_back(std::pow(2.0, double(levels[size_t(pair.centre)]) * project.fold.sensitivityExponent));
-            }
             options.bendingWeight = bending;
         }
         if (warm) options.start = warm->folded.vertices;
@@ -171,9 +169,6 @@ nlohmann::json summaryJson(const FoldRun& run) {
             {"cover_walk_gain_median", run.coverWalk.median}};
 }
 
-}  // namespace
-
-namespace {
 
 // Solves the runs asked for (from `earlier`'s where given) and re-measures the others with result.sensitivity. The
 // two solves are independent: the unguided one runs on a second thread (deterministic either way).

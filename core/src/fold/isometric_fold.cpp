@@ -13,6 +13,7 @@
 #include <glm/common.hpp>
 #include <glm/geometric.hpp>
 
+#include "foldvr/core/fold/mass_spring.h"
 #include "foldvr/core/navmesh/navmesh.h"
 #include "foldvr/core/project/context.h"
 #include "foldvr/core/project/physical_space.h"
@@ -103,24 +104,24 @@ Problem buildProblem(const NavMesh& mesh, const PhysicalSpace& space, const std:
     p.clearance = clearance;
     p.walkingWeight = options.walkingWeight;
     const double meanWeightedArea = p.weightedAreaSum / double(p.triangles.size());
-    if (options.bendingWeight > 0.0 && !options.pairBendingFactor.empty()) {
+    const bool bending = options.bendingWeight > 0.0 && !options.pairBendingFactor.empty();
+    if (bending || options.maxAngleChange > 0.0) p.pairs = options.anglePairs;
+    if (bending) {
         FOLDVR_CHECK(options.pairBendingFactor.size() == options.anglePairs.size(), "one bending factor per pair");
-        p.pairs = options.anglePairs;
         const double quarterTurn = M_PI / 4.0;
         for (const double factor : options.pairBendingFactor)
             p.bending.push_back(options.bendingWeight * meanWeightedArea * factor / (quarterTurn * quarterTurn));
     }
     if (options.maxAngleChange > 0.0) {
-        p.pairs = options.anglePairs;
         p.angleLimit = options.maxAngleChange;
         p.angleBand = options.maxAngleChange / 3.0;
         // Scaled as the walls' barrier: a pair halfway into the band costs 0.17 of a mean triangle's w A (a triangle
         // costs 4 w A at rest), whatever the mesh's size.
-        p.angleWeight = p.weightedAreaSum / double(p.triangles.size()) / (p.angleBand * p.angleBand);
+        p.angleWeight = meanWeightedArea / (p.angleBand * p.angleBand);
     }
     // A vertex at half the clearance then costs 0.17 of a mean triangle's w A (a triangle costs 4 w A at rest): the
     // barrier matters only at the walls, whatever the mesh's size.
-    p.barrierWeight = p.weightedAreaSum / double(p.triangles.size()) / (clearance * clearance);
+    p.barrierWeight = meanWeightedArea / (clearance * clearance);
     return p;
 }
 
@@ -361,6 +362,15 @@ std::vector<glm::dvec2> startingLayout(const NavMesh& mesh, const PhysicalSpace&
 }
 
 }  // namespace
+
+std::vector<IsometricFoldOptions::AnglePair> anglePairsOf(const MassSpringSystem& system) {
+    std::vector<IsometricFoldOptions::AnglePair> pairs;
+    pairs.reserve(system.pairs.size());
+    const auto edge = [&](int m) { return std::array<int, 2>{system.edges[size_t(m)].v0, system.edges[size_t(m)].v1}; };
+    for (const MassSpringSystem::SpringPair& pair : system.pairs)
+        pairs.push_back({edge(pair.centre), edge(pair.a), edge(pair.b), pair.restAngle});
+    return pairs;
+}
 
 std::vector<double> featureTriangleWeights(const NavMesh& mesh, const std::vector<int>& massLevels, double a) {
     const std::vector<InteriorEdge> edges = mesh.interiorEdges();

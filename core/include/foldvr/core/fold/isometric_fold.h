@@ -20,6 +20,7 @@ namespace foldvr {
 
 class Context;
 class NavMesh;
+struct MassSpringSystem;
 struct PhysicalSpace;
 
 struct IsometricFoldOptions {
@@ -78,5 +79,8 @@ IsometricFoldResult foldIsometric(const NavMesh& mesh, const PhysicalSpace& spac
 // masses on f's edges (Eq. 5's factor), so the quads a visitor looks at resist distortion as the mass-spring's
 // bending does. `massLevels` in NavMesh::interiorEdges order.
 std::vector<double> featureTriangleWeights(const NavMesh& mesh, const std::vector<int>& massLevels, double a);
+
+// The spring pairs of M's mass-spring system (system.pairs order) as IsometricFoldOptions::anglePairs take them.
+std::vector<IsometricFoldOptions::AnglePair> anglePairsOf(const MassSpringSystem& system);
 
 }  // namespace foldvr
