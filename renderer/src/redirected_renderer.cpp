@@ -108,6 +108,13 @@ RedirectedRenderer::RedirectedRenderer(const SceneGpu& sceneGpu, const Redirecte
     glCreateBuffers(1, &name);
     shownTriangle_ = gl::Buffer(name);
     glNamedBufferStorage(name, GLsizeiptr(std::max<size_t>(1, sceneTriangles_) * sizeof(std::uint32_t)), nullptr, GL_DYNAMIC_STORAGE_BIT);
+    // Homes chosen per frame (docs/method.md "Homes chosen per frame"): every copy is drawn until placeUser chooses.
+    homeChoices_ = redirected.homeChoices;
+    std::vector<std::uint32_t> everyCopy;
+    chooseHomes(HomeChoices{}, {}, std::max<size_t>(1, vertexCount_ / 3), everyCopy);
+    glCreateBuffers(1, &name);
+    drawnCopy_ = gl::Buffer(name);
+    glNamedBufferStorage(name, GLsizeiptr(everyCopy.size() * sizeof(std::uint32_t)), everyCopy.data(), GL_DYNAMIC_STORAGE_BIT);
 
     glCreateVertexArrays(1, &name);
     vao_ = gl::VertexArray(name);
@@ -153,6 +160,11 @@ std::vector<int> RedirectedRenderer::placeUser(const QuadMesh& mesh, int quad, g
     const double radius = parameters.geodesicRadius;
     setFog(band.end > band.start ? fogCornerDistancesAround(mesh, start, virtualPosition, radius, band) : std::vector<glm::vec4>{},
            band, float(parameters.fogGrey));
+    if (homeChoices_.groups() > 0) {
+        std::vector<std::uint32_t> drawn;
+        chooseHomes(homeChoices_, homeDistancesAround(mesh, start, virtualPosition, radius), vertexCount_ / 3, drawn);
+        glNamedBufferSubData(drawnCopy_.get(), 0, GLsizeiptr(drawn.size() * sizeof(std::uint32_t)), drawn.data());
+    }
     return quadsWithinGeodesicRadius(mesh, start, virtualPosition, radius);
 }
 
@@ -187,6 +199,7 @@ void RedirectedRenderer::drawBatches(const std::vector<int>& visibleQuads) const
     glBindVertexArray(vao_.get());
     glBindBufferBase(GL_SHADER_STORAGE_BUFFER, 2, sourceTriangle_.get());
     glBindBufferBase(GL_SHADER_STORAGE_BUFFER, 3, shownTriangle_.get());
+    glBindBufferBase(GL_SHADER_STORAGE_BUFFER, 4, drawnCopy_.get());
     int boundRange = -1;
     drawnTriangles_ = 0;
     for (const RedirectedBatch& batch : batches_) {
@@ -202,6 +215,7 @@ void RedirectedRenderer::drawBatches(const std::vector<int>& visibleQuads) const
     }
     glBindBufferBase(GL_SHADER_STORAGE_BUFFER, 2, 0);
     glBindBufferBase(GL_SHADER_STORAGE_BUFFER, 3, 0);
+    glBindBufferBase(GL_SHADER_STORAGE_BUFFER, 4, 0);
     glBindTextureUnit(0, 0);
 }
 

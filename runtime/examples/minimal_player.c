@@ -38,6 +38,7 @@ int main(int argc, char** argv) {
     }
     size_t capacity = foldvr_package_triangle_count(package);
     uint32_t* triangles = malloc((capacity > 0 ? capacity : 1) * sizeof *triangles);
+    int32_t* homes = malloc((capacity > 0 ? capacity : 1) * sizeof *homes);
     const size_t quads = foldvr_package_quad_count(package);
     float* fog = malloc(4 * (quads > 0 ? quads : 1) * sizeof *fog); /* 4 corner distances per quad */
     /* Heading toward the room's middle; yaw 0 looks along -Z, counter-clockwise seen from above. */
@@ -54,22 +55,30 @@ int main(int argc, char** argv) {
         /* 1. Tracking: the physical pose -> the quad and the virtual pose. */
         foldvr_tracked_pose pose;
         foldvr_tracker_update(tracker, physical, yaw, &pose);
-        /* 2. What to draw: the triangles homed within the geodesic radius. */
-        const size_t count = foldvr_triangles_near(package, pose.quad, pose.virtual_xz, triangles, capacity);
+        /* 2. What to draw: the triangles homed within the geodesic radius, each from this frame's home (a triangle
+         *    near several parts of M has a vertex copy per home, foldvr_triangle_homes). */
+        const size_t count = foldvr_triangles_near_with_homes(package, pose.quad, pose.virtual_xz, triangles, homes, capacity);
+        size_t fromAnotherHome = 0;
+        for (size_t i = 0; i < count && i < capacity; ++i) {
+            int32_t nearest = -1;
+            foldvr_triangle_homes(package, triangles[i], &nearest, 1);
+            if (homes[i] != nearest) ++fromAnotherHome;
+        }
         /* 3. The feature buffer around the user, to upload for the vertex program. */
         foldvr_feature_window_info info;
         foldvr_feature_window_update(window, pose.virtual_xz, 2.0f);
         foldvr_feature_window_get(window, &info);
         /* 4. The fog: distances along M to every quad's corners, read per vertex by foldvrDistanceAlongMesh. */
         foldvr_fog_corner_distances(package, pose.quad, pose.virtual_xz, fog, quads);
-        printf("frame %d: physical (%.3f, %.3f) -> quad %d virtual (%.3f, %.3f) yaw %.1f, %zu triangles, TB %d x %d, "
-               "quad 0 corner at %.2f m\n",
+        printf("frame %d: physical (%.3f, %.3f) -> quad %d virtual (%.3f, %.3f) yaw %.1f, %zu triangles (%zu from a home "
+               "other than their nearest), TB %d x %d, quad 0 corner at %.2f m\n",
                frame, physical[0], physical[1], pose.quad, pose.virtual_xz[0], pose.virtual_xz[1], pose.virtual_yaw_degrees,
-               count, info.width, info.height, fog[0]);
+               count, fromAnotherHome, info.width, info.height, fog[0]);
         physical[0] += 0.1f * dx; /* 10 cm forward */
         physical[1] += 0.1f * dz;
     }
     free(fog);
+    free(homes);
     free(triangles);
     foldvr_feature_window_destroy(window);
     foldvr_tracker_destroy(tracker);

@@ -112,6 +112,15 @@ size_t foldvr_fog_corner_distances(const foldvr_package* package, int quad, cons
 /* The scene's triangles (index / 3 into the baked scene's index buffer) to draw around the user, ascending. Writes
  * at most `capacity` and returns how many there are (call with capacity 0 to size the buffer). */
 size_t foldvr_triangles_near(const foldvr_package* package, int quad, const float virtual_xz[2], uint32_t* triangles, size_t capacity);
+/* The same triangles, each with the home quad it is drawn from this frame (homes may be null). A triangle near
+ * several parts of M (render parameter homes_per_frame, docs/method.md "Homes chosen per frame") has a vertex copy
+ * per home (foldvr_triangle_homes, each prepared with foldvr_prepare_vertices from that home), and each frame draws
+ * the copy of the home nearest the user along M plus off M; every other triangle has one home. */
+size_t foldvr_triangles_near_with_homes(const foldvr_package* package, int quad, const float virtual_xz[2], uint32_t* triangles,
+                                        int32_t* homes, size_t capacity);
+/* The homes a triangle of the baked scene is drawn from, its home quad (the quad nearest its centroid) first; more
+ * than one only with homes_per_frame. Writes at most `capacity` and returns how many there are (at most 7). */
+size_t foldvr_triangle_homes(const foldvr_package* package, uint32_t triangle, int32_t* homes, size_t capacity);
 
 /* The feature buffer TB around the user, to upload each frame as one RGBA32F layer of a 2D array texture (texel
  * (x, y) at row y): (density, p_max.x, p_max.z, 0). Set uFoldvrOrigin, uFoldvrOffset, uFoldvrTexelSize and

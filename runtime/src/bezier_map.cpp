@@ -206,6 +206,51 @@ int BezierMap::containingQuad(glm::dvec2 p) const {
     return -1;
 }
 
+int BezierMap::descendToward(int from, glm::dvec2 p) const {
+    FOLDVR_CHECK(from >= 0 && size_t(from) < quads_.size(), "quad out of range");
+    int at = from;
+    double d = distance(at, p);
+    for (;;) {
+        int next = at;
+        double best = d;
+        for (const int n : quads_[size_t(at)].neighbours) {
+            const double dn = distance(n, p);
+            if (dn < best || (dn == best && n < next)) next = n, best = dn;
+        }
+        if (next == at) return at;
+        at = next, d = best;
+    }
+}
+
+std::vector<BezierMap::NearbyHome> BezierMap::nearbyHomes(glm::dvec2 p, double radius, size_t limit) const {
+    std::vector<int> near = quadsNear(p, radius);  // ascending
+    std::vector<double> distanceOf(near.size());
+    for (size_t i = 0; i < near.size(); ++i) distanceOf[i] = distance(near[i], p);
+    const auto distanceTo = [&](int quad) {
+        const auto it = std::lower_bound(near.begin(), near.end(), quad);
+        return it != near.end() && *it == quad ? distanceOf[size_t(it - near.begin())] : distance(quad, p);
+    };
+    std::vector<NearbyHome> out;
+    for (size_t i = 0; i < near.size(); ++i) {
+        const double d = distanceOf[i];
+        if (d > radius) continue;
+        bool minimum = true;
+        for (const int n : quads_[size_t(near[i])].neighbours) {
+            const double dn = distanceTo(n);
+            if (dn < d || (dn == d && n < near[i])) {
+                minimum = false;
+                break;
+            }
+        }
+        if (minimum) out.push_back({near[i], d});
+    }
+    std::sort(out.begin(), out.end(), [](const NearbyHome& a, const NearbyHome& b) {
+        return a.distance < b.distance || (a.distance == b.distance && a.quad < b.quad);
+    });
+    if (out.size() > limit) out.resize(limit);
+    return out;
+}
+
 int BezierMap::nearestQuad(glm::dvec2 p) const {
     // Grow a search box until it holds a quad no farther than the box's half width (then no quad outside it is
     // nearer); start at the distance to the mesh's bounding box so far points need few rounds.

@@ -201,6 +201,32 @@ size_t foldvr_triangles_near(const foldvr_package* p, int quad, const float v[2]
     return near.size();
 }
 
+size_t foldvr_triangles_near_with_homes(const foldvr_package* p, int quad, const float v[2], uint32_t* triangles,
+                                        int32_t* homes, size_t capacity) {
+    if (!p || !v || !validQuad(p, quad)) {
+        fail(FOLDVR_ERROR_ARGUMENT, "foldvr_triangles_near_with_homes: null argument or no such quad");
+        return 0;
+    }
+    std::vector<foldvr::LoadedPackage::DrawnTriangle> near;
+    if (guarded([&] { near = p->loaded.trianglesNearWithHomes(quad, xz(v)); }) != FOLDVR_OK) return 0;
+    for (size_t i = 0; i < near.size() && i < capacity; ++i) {
+        if (triangles) triangles[i] = near[i].triangle;
+        if (homes) homes[i] = near[i].home;
+    }
+    return near.size();
+}
+
+size_t foldvr_triangle_homes(const foldvr_package* p, uint32_t triangle, int32_t* homes, size_t capacity) {
+    if (!p || triangle >= p->loaded.package().triangleHome.size()) {
+        fail(FOLDVR_ERROR_ARGUMENT, "foldvr_triangle_homes: null package or no such triangle");
+        return 0;
+    }
+    const std::vector<int> all = p->loaded.homesOf(triangle);
+    if (homes)
+        for (size_t i = 0; i < all.size() && i < capacity; ++i) homes[i] = all[i];
+    return all.size();
+}
+
 foldvr_status foldvr_feature_window_create(const foldvr_package* p, foldvr_feature_window** out) {
     if (!p || !out) return fail(FOLDVR_ERROR_ARGUMENT, "foldvr_feature_window_create: null argument");
     *out = nullptr;

@@ -118,4 +118,15 @@ std::vector<glm::vec4> fogCornerDistancesAround(const QuadMesh& mesh, int startQ
     return fogCornerDistances(mesh, geodesicVertexDistances(mesh, startQuad, start, 2.0 * geodesicRadius), band.end);
 }
 
+std::vector<float> homeDistancesAround(const QuadMesh& mesh, int startQuad, glm::dvec2 start, double radius) {
+    const std::vector<double> vertex = geodesicVertexDistances(mesh, startQuad, start, radius);
+    std::vector<float> out(mesh.quadCount());
+    for (size_t f = 0; f < mesh.quadCount(); ++f) {
+        double d = std::numeric_limits<double>::infinity();
+        for (const int v : mesh.quad(int(f))) d = std::min(d, vertex[size_t(v)]);
+        out[f] = float(d);
+    }
+    return out;
+}
+
 }  // namespace foldvr

@@ -49,7 +49,7 @@ std::string encodeInfo(const PackageInfo& info) {
     w.put(std::uint32_t(r.refinement ? 1 : 0));
     w.put(r.fogDistance);
     w.put(r.fogGrey);
-    w.put(std::uint32_t((r.occlusionAlongMesh ? 1u : 0u) | (r.shownFacesOnly ? 2u : 0u)));
+    w.put(std::uint32_t((r.occlusionAlongMesh ? 1u : 0u) | (r.shownFacesOnly ? 2u : 0u) | (r.homesPerFrame ? 4u : 0u)));
     for (const glm::dvec2& c : info.space) w.put(c);
     w.put(info.eyeHeight);
     w.put(info.walkSpeed);
@@ -69,9 +69,10 @@ PackageInfo decodeInfo(ByteReader r) {
     p.fogDistance = r.get<double>();
     p.fogGrey = r.get<double>();
     const auto visibility = r.get<std::uint32_t>();
-    if (visibility > 3u) throw InputError(r.source(), "corrupt: unknown visibility flags " + std::to_string(visibility));
+    if (visibility > 7u) throw InputError(r.source(), "corrupt: unknown visibility flags " + std::to_string(visibility));
     p.occlusionAlongMesh = (visibility & 1u) != 0;
     p.shownFacesOnly = (visibility & 2u) != 0;
+    p.homesPerFrame = (visibility & 4u) != 0;
     for (glm::dvec2& c : info.space) c = r.get<glm::dvec2>();
     info.eyeHeight = r.get<double>();
     info.walkSpeed = r.get<double>();
@@ -225,7 +226,32 @@ std::string encodeHomes(const Package& p) {
     ByteWriter w;
     w.put(std::uint32_t(p.triangleHome.size()));
     w.putArray(p.triangleHome);
+    const HomeChoices& c = p.homeChoices;
+    w.put(std::uint32_t(c.groups()));
+    w.putArray(c.start);
+    w.putArray(c.copy);
+    w.putArray(c.home);
+    w.putArray(c.offMesh);
     return w.take();
+}
+
+// The choices' shape: groups of two homes or more, of ascending distinct triangles, the first home the
+// triangle's nearest, every home a quad, every distance finite and not negative.
+void checkHomeChoices(const HomeChoices& c, const Package& p, const std::string& source) {
+    if (c.start.empty() || c.start.front() != 0 || c.start.back() != c.copy.size() || c.home.size() != c.copy.size() ||
+        c.offMesh.size() != c.copy.size())
+        throw InputError(source, "corrupt: the home choices do not add up");
+    for (size_t g = 0; g < c.groups(); ++g) {
+        const std::uint32_t begin = c.start[g], end = c.start[g + 1];
+        if (end < begin + 2 || end > c.copy.size()) throw InputError(source, "corrupt: a home choice has fewer than two homes");
+        const std::uint32_t t = c.copy[begin];
+        if (t >= p.triangleHome.size() || (g > 0 && c.copy[c.start[g - 1]] >= t) || c.home[begin] != p.triangleHome[t])
+            throw InputError(source, "corrupt: a home choice names the wrong triangle or home");
+        for (std::uint32_t i = begin; i < end; ++i)
+            if (c.copy[i] != t || c.home[i] < 0 || size_t(c.home[i]) >= p.mesh.quadCount() || !std::isfinite(c.offMesh[i]) ||
+                c.offMesh[i] < 0.0f)
+                throw InputError(source, "corrupt: a home choice is out of range");
+    }
 }
 
 void decodeTriangles(ByteReader uvs, ByteReader homes, Package& p) {
@@ -235,9 +261,17 @@ void decodeTriangles(ByteReader uvs, ByteReader homes, Package& p) {
     const auto m = homes.get<std::uint32_t>();
     if (m != n) throw InputError(homes.source(), "corrupt: " + std::to_string(m) + " home quads for " + std::to_string(n) + " triangles");
     p.triangleHome = homes.getArray<std::int32_t>(m, "the home quads");
-    homes.expectEnd();
     for (const std::int32_t h : p.triangleHome)
         if (h < 0 || size_t(h) >= p.mesh.quadCount()) throw InputError(homes.source(), "corrupt: a home quad is out of range");
+    HomeChoices& c = p.homeChoices;
+    const auto groups = homes.get<std::uint32_t>();
+    c.start = homes.getArray<std::uint32_t>(std::uint64_t(groups) + 1, "the home choices");
+    const std::uint64_t entries = c.start.back();
+    c.copy = homes.getArray<std::uint32_t>(entries, "the home choices");
+    c.home = homes.getArray<std::int32_t>(entries, "the home choices");
+    c.offMesh = homes.getArray<float>(entries, "the home choices");
+    homes.expectEnd();
+    checkHomeChoices(c, p, homes.source());
 }
 
 }  // namespace

@@ -151,6 +151,19 @@ TEST(Cli, NewWithoutANavigationMeshGeneratesOneFromTheFloor) {
     EXPECT_EQ(r.exitCode, 1) << r.output;
     EXPECT_NE(r.output.find("gen.navmesh.obj"), std::string::npos) << r.output;
     EXPECT_TRUE(foldvr::test::readFile(p.navmeshPath()) == meshBytes);
+    // A whole floor folds by the paper's mass-spring and draws each face from its nearest quad.
+    EXPECT_FALSE(p.fold.keepWalkingLength);
+    EXPECT_FALSE(p.render.homesPerFrame);
+}
+
+TEST(Cli, NewWithPathsFoldsThemKeepingLengthAndChoosesHomesPerFrame) {
+    const fs::path dir = foldvr::test::scratchDir();
+    const std::string project = (dir / "paths.foldvr").string();
+    const Result r = runFoldvr("new " + project + " --scene " + sample("scene.gltf") + " --paths");
+    ASSERT_EQ(r.exitCode, 0) << r.output;
+    const foldvr::Project p = foldvr::loadProject(project);
+    EXPECT_TRUE(p.fold.keepWalkingLength);
+    EXPECT_TRUE(p.render.homesPerFrame);  // docs/method.md "Homes chosen per frame"
 }
 
 TEST(Cli, EditorOpensTheSampleProjectInAWindow) {

@@ -362,3 +362,31 @@ TEST(BezierMap, MapCostPerPoint) {
 
 }  // namespace
 }  // namespace foldvr
+
+namespace foldvr {
+namespace {
+
+TEST(BezierMap, NearbyHomesAreOnePerPartOfMPassingNear) {
+    const NavMesh m = corridors();  // two arms of a U, 0.3 m apart, joined at z > 10
+    const BezierMap map = makeMap(m, [](glm::dvec2 p) { return p; });
+    // On the left arm's floor: its own quad (distance 0), then the right arm's nearest quad.
+    const glm::dvec2 p(0.6, 5.4);
+    const auto homes = map.nearbyHomes(p, 8.0, 6);
+    ASSERT_EQ(homes.size(), 2u);
+    EXPECT_EQ(homes[0].quad, map.nearestQuad(p));
+    EXPECT_EQ(homes[0].distance, 0.0);
+    EXPECT_GT(m.faceCentroid(homes[1].quad).x, 1.3);
+    EXPECT_NEAR(homes[1].distance, 0.7, 1e-9);
+    // Within 0.5 m only the own arm; the limit keeps the nearest.
+    EXPECT_EQ(map.nearbyHomes(p, 0.5, 6).size(), 1u);
+    EXPECT_EQ(map.nearbyHomes(p, 8.0, 1).size(), 1u);
+    // On a grid (one part of M) a point beside it has one home however large the radius.
+    const NavMesh g = grid(6);
+    const BezierMap gridMap = makeMap(g, [](glm::dvec2 q) { return q; });
+    const auto one = gridMap.nearbyHomes({-1.0, 2.3}, 50.0, 6);
+    ASSERT_EQ(one.size(), 1u);
+    EXPECT_EQ(one[0].quad, gridMap.nearestQuad({-1.0, 2.3}));
+}
+
+}  // namespace
+}  // namespace foldvr

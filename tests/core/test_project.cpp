@@ -149,10 +149,13 @@ TEST(Project, EveryMissingFieldIsNamed) {
                           key == "fog_distance" ? RenderParameters{}.fogDistance : RenderParameters{}.fogGrey);
                 continue;
             }
-            if (group == "render" && (key == "occlusion_along_mesh" || key == "shown_faces_only")) {
+            if (group == "render" && (key == "occlusion_along_mesh" || key == "shown_faces_only" || key == "homes_per_frame")) {
                 // Added later too: older projects get the default rendering (docs/method.md "Which faces a pixel shows").
                 const Project p = parseProject(broken.dump(), "old.foldvr");
-                EXPECT_EQ(key == "occlusion_along_mesh" ? p.render.occlusionAlongMesh : p.render.shownFacesOnly, true);
+                if (key == "homes_per_frame")
+                    EXPECT_FALSE(p.render.homesPerFrame);  // the paper's homes, as older projects were drawn
+                else
+                    EXPECT_TRUE(key == "occlusion_along_mesh" ? p.render.occlusionAlongMesh : p.render.shownFacesOnly);
                 continue;
             }
             if (group == "fold" && key == "keep_walking_length") {

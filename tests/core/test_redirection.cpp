@@ -317,6 +317,13 @@ TEST(FeatureBuffer, LocalMaximumFindsTheHighPatch) {
     EXPECT_FLOAT_EQ(tb.density[tb.texelAt({1.5, 0.5})], 1.0f);
 }
 
+// The homes of the paper's map: each face from its nearest quad (and once per side of a thin wall).
+RenderParameters fixedHomes() {
+    RenderParameters p;
+    p.homesPerFrame = false;  // the default; said here, since the tests below depend on it
+    return p;
+}
+
 // A floor triangle in the left corridor of corridors() and one on top of the thin wall between the corridors.
 Scene floorAndThinWall() {
     SceneBuilder b;
@@ -330,7 +337,7 @@ TEST(Redirect, ThinWallFaceIsDrawnOncePerCorridor) {
     const BezierMap map = warpedMap(m, [](glm::dvec2 p) { return p; });
     const Scene scene = floorAndThinWall();
     const Atlas atlas = atlasOf(scene);
-    const RedirectedScene rs = build(scene, m, map, featuresOf(scene, atlas, varyingFeatures), atlas);
+    const RedirectedScene rs = build(scene, m, map, featuresOf(scene, atlas, varyingFeatures), atlas, fixedHomes());
     EXPECT_EQ(rs.copiedFaces, 1u);
     ASSERT_EQ(rs.vertices.size(), 9u);
     // Batches: ordered by home quad, contiguous, covering every vertex; the two wall copies have different homes
@@ -357,7 +364,7 @@ TEST(Redirect, EachCopyTakesTheLocalMaximumInItsOwnHomeRegion) {
     const BezierMap map = warpedMap(m, [](glm::dvec2 p) { return p.x > 1.15 ? p + glm::dvec2(0.5, 0) : p; });
     const Scene scene = floorAndThinWall();
     const Atlas atlas = atlasOf(scene);
-    const RedirectedScene rs = build(scene, m, map, featuresOf(scene, atlas, varyingFeatures), atlas);
+    const RedirectedScene rs = build(scene, m, map, featuresOf(scene, atlas, varyingFeatures), atlas, fixedHomes());
     ASSERT_EQ(rs.copiedFaces, 1u);
     ASSERT_EQ(rs.vertices.size(), 9u);
     const FeatureBuffer& tb = rs.featureBuffer;
@@ -391,6 +398,89 @@ TEST(Redirect, EachCopyTakesTheLocalMaximumInItsOwnHomeRegion) {
     EXPECT_GT(spread, 0.1);
 }
 
+// The drawn copy (index of its first vertex) of every face piece with several homes, for a user at `user`.
+std::vector<std::uint32_t> drawnCopies(const RedirectedScene& rs, const NavMesh& m, glm::dvec2 user, double radius) {
+    std::vector<std::uint32_t> bits, drawn;
+    chooseHomes(rs.homeChoices, homeDistancesAround(m.quadMesh(), m.locate(user), user, radius), rs.vertices.size() / 3, bits);
+    for (const std::uint32_t t : rs.homeChoices.copy)
+        if (bits[t / 32] & (1u << (t % 32))) drawn.push_back(3 * t);
+    return drawn;
+}
+
+TEST(Redirect, AFaceBetweenTwoArmsIsDrawnFromTheArmTheUserStandsOn) {
+    // The two corridors are the arms of a U (joined at z > 10). The right arm is folded 0.5 m away: its frame maps
+    // the left corridor's floor 0.5 m beside where the left arm's frame puts it.
+    const NavMesh m = corridors();
+    const BezierMap map = warpedMap(m, [](glm::dvec2 p) { return p.x > 1.15 ? p + glm::dvec2(0.5, 0) : p; });
+    const Scene scene = floorAndThinWall();
+    const Atlas atlas = atlasOf(scene);
+    RenderParameters parameters;  // homes per frame, within the draw radius
+    parameters.homesPerFrame = true;
+    const RedirectedScene rs = build(scene, m, map, featuresOf(scene, atlas, varyingFeatures), atlas, parameters);
+    // Both faces lie within the radius of both arms: a copy per arm, one group each; the wall (straight below the
+    // joining row's middle quad, 4.9 m off) also gets a copy from there, the floor (below the row's left quad,
+    // whose neighbour down the arm is nearer) does not.
+    ASSERT_EQ(rs.homeChoices.groups(), 2u);
+    ASSERT_EQ(rs.vertices.size(), 15u);
+    const auto floorCopy = [&](const std::vector<std::uint32_t>& drawn) {
+        for (const std::uint32_t first : drawn)
+            if (rs.vertices[first].position.y < 1.0f) return rs.vertices[first];
+        ADD_FAILURE() << "no floor copy drawn";
+        return RedirectedVertex{};
+    };
+    // In the left arm: drawn from it, where the left arm's map puts it (the identity).
+    const std::vector<std::uint32_t> fromLeft = drawnCopies(rs, m, {0.5, 5.5}, parameters.geodesicRadius);
+    ASSERT_EQ(fromLeft.size(), 2u);  // one copy of each face
+    const RedirectedVertex left = floorCopy(fromLeft);
+    EXPECT_NEAR(left.mapped.x, left.position.x, 1e-5);
+    // In the right arm, 11 m away along M (beyond the radius): drawn from the right arm, 0.5 m over.
+    const std::vector<std::uint32_t> fromRight = drawnCopies(rs, m, {1.8, 5.5}, parameters.geodesicRadius);
+    ASSERT_EQ(fromRight.size(), 2u);
+    const RedirectedVertex right = floorCopy(fromRight);
+    EXPECT_NEAR(right.mapped.x, right.position.x + 0.5, 1e-5);
+    EXPECT_NEAR(right.mapped.y, right.position.z, 1e-5);
+    // With fixed homes the floor is drawn from the left arm whichever arm the user is in.
+    const RedirectedScene fixed = build(scene, m, map, featuresOf(scene, atlas, varyingFeatures), atlas, fixedHomes());
+    for (const RedirectedVertex& v : fixed.vertices)
+        if (v.position.y < 1.0f) EXPECT_NEAR(v.mapped.x, v.position.x, 1e-5);
+}
+
+TEST(Redirect, HomesAreSoughtOnlyWithinTheDrawRadius) {
+    // Homes are sought within the draw radius (no fog here) plus half a cell of the home search (a quarter of a
+    // 1 m quad's edge limit, 0.35 m). The right arm is 0.7 m from the floor triangle's centroid, 0.55 m from its
+    // cell's centre: in reach at 1.5 m, not at 0.1 m, where the floor has one home. The right arm is folded 0.5 m
+    // away, so that its frame places the floor elsewhere.
+    const NavMesh m = corridors();
+    const BezierMap map = warpedMap(m, [](glm::dvec2 p) { return p.x > 1.15 ? p + glm::dvec2(0.5, 0) : p; });
+    const Scene scene = floorAndThinWall();
+    const Atlas atlas = atlasOf(scene);
+    RenderParameters near;
+    near.homesPerFrame = true;
+    near.fogDistance = 0.0;
+    near.geodesicRadius = 1.5;
+    RenderParameters tight = near;
+    tight.geodesicRadius = 0.1;
+    const RedirectedScene wide = build(scene, m, map, featuresOf(scene, atlas, varyingFeatures), atlas, near);
+    const RedirectedScene narrow = build(scene, m, map, featuresOf(scene, atlas, varyingFeatures), atlas, tight);
+    EXPECT_EQ(wide.vertices.size(), 12u);
+    EXPECT_EQ(narrow.vertices.size(), 9u);  // the floor once, the wall once per side as with fixed homes
+}
+
+TEST(Redirect, TheIdentityFoldingGivesNoFaceASecondHome) {
+    // Every quad's frame is the identity: each home places a face where the nearest does, so no copies are made
+    // and the scene is drawn exactly as with fixed homes.
+    const NavMesh m = corridors();
+    const BezierMap map = warpedMap(m, [](glm::dvec2 p) { return p; });
+    const Scene scene = floorAndThinWall();
+    const Atlas atlas = atlasOf(scene);
+    RenderParameters parameters;
+    parameters.homesPerFrame = true;
+    const RedirectedScene perFrame = build(scene, m, map, featuresOf(scene, atlas, varyingFeatures), atlas, parameters);
+    const RedirectedScene fixed = build(scene, m, map, featuresOf(scene, atlas, varyingFeatures), atlas, fixedHomes());
+    EXPECT_EQ(perFrame.homeChoices.groups(), 1u);  // the thin wall's two sides, which fixed homes copy too
+    ASSERT_EQ(perFrame.vertices.size(), fixed.vertices.size());
+    for (size_t i = 0; i < fixed.vertices.size(); ++i) EXPECT_EQ(perFrame.vertices[i].mapped, fixed.vertices[i].mapped);
+}
 
 // --- Tessellation of scene triangles (tessellateForRedirection) ---------------------------------------------------
 

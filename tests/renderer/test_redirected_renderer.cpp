@@ -425,6 +425,57 @@ TEST_F(RedirectedRendererTest, VisibleQuadsFilterTheBatches) {
     EXPECT_EQ(centre({2}).w, 0);
 }
 
+TEST_F(RedirectedRendererTest, EachFrameDrawsTheCopyOfTheHomeNearestTheUserAlongM) {
+    // M: a row of four 1 m quads. The red back wall has two copies: one homed in quad 0 where it stands, one homed
+    // in quad 3 and moved 10 m aside (out of view). Each frame draws one of them (docs/method.md "Homes chosen per
+    // frame").
+    test::MeshBuilder row;
+    for (int i = 0; i < 4; ++i) row.box(i, 0, i + 1, 1);
+    const NavMesh m = row.build("row");
+    const Scene scene = makeRoom();
+    const SceneGpu gpu(scene);
+    const TopViewMap identity = [](glm::dvec2 p) { return p; };
+    RedirectedScene redirected = redirectScene(scene, identity);
+    const RedirectedBatch wall = redirected.batches[1];
+    RedirectedBatch aside = wall;
+    aside.firstVertex = std::uint32_t(redirected.vertices.size());
+    aside.homeQuad = 3;
+    for (std::uint32_t i = 0; i < wall.vertexCount; ++i) {
+        RedirectedVertex v = redirected.vertices[wall.firstVertex + i];
+        v.mapped.x += 10.0f;
+        redirected.vertices.push_back(v);
+    }
+    redirected.batches.push_back(aside);
+    HomeChoices& choices = redirected.homeChoices;
+    for (std::uint32_t t = 0; t < wall.vertexCount / 3; ++t) {
+        choices.copy.insert(choices.copy.end(), {wall.firstVertex / 3 + t, aside.firstVertex / 3 + t});
+        choices.home.insert(choices.home.end(), {0, 3});
+        choices.offMesh.insert(choices.offMesh.end(), {0.0f, 0.0f});
+        choices.start.push_back(std::uint32_t(choices.copy.size()));
+    }
+    redirected.featureBuffer = makeFeatureBuffer({-2, -2}, 0.5, 8, 8, 0.5f, identity, {1, 0, 0, 1});
+    attachLocalMaxima(redirected);
+    RedirectedRenderer renderer(gpu, redirected);
+    PerspectiveCamera camera;  // looking along -Z at the back wall's centre
+    camera.eye = {0, 1.5, 1.0};
+    const RenderParameters parameters;
+    const auto centreFrom = [&](glm::dvec2 user) {
+        const std::vector<int> quads = renderer.placeUser(m.quadMesh(), m.locate(user), user, parameters, FogBand{});
+        const RenderedFrame frame = renderer.render(camera.transform(1.0), quads, parameters, 32, 32);
+        const std::uint8_t* p = frame.colour.at(16, 16);
+        return glm::ivec4(p[0], p[1], p[2], p[3]);
+    };
+    EXPECT_GT(centreFrom({0.5, 0.5}).x, 100);  // in quad 0: the copy where the wall stands
+    EXPECT_EQ(centreFrom({3.5, 0.5}).w, 0);    // in quad 3: the copy 10 m aside, and nothing behind the wall
+    EXPECT_GT(centreFrom({0.5, 0.5}).x, 100);  // and back
+    // Without a choice every copy is drawn (the one where the wall stands among them).
+    RedirectedScene unchosen = redirected;
+    unchosen.homeChoices = HomeChoices{};
+    RedirectedRenderer both(gpu, unchosen);
+    both.placeUser(m.quadMesh(), 3, {3.5, 0.5}, parameters, FogBand{});
+    EXPECT_GT(both.render(camera.transform(1.0), {}, parameters, 32, 32).colour.at(16, 16)[0], 100);
+}
+
 TEST_F(RedirectedRendererTest, RestoresTheGlState) {
     const Scene scene = makeRoom();
     const SceneGpu gpu(scene);

@@ -1,5 +1,6 @@
 // The C API on packages with known answers: a rigid folding maps, tracks and refines as that motion; errors come
 // back as statuses with messages; a package is read from many threads at once.
+#include <algorithm>
 #include <cmath>
 #include <cstring>
 #include <thread>
@@ -145,6 +146,44 @@ TEST(RuntimeCApi, TrianglesNearAreThoseHomedInQuadsWithinTheRadius) {
     ASSERT_EQ(foldvr_triangles_near(open.package, 0, user, triangles.data(), n), n);
     // Quads 0, 1, 2 have centroids within 2 m along the row: triangles 0-2 and 12-14.
     EXPECT_EQ(triangles, (std::vector<uint32_t>{0, 1, 2, 12, 13, 14}));
+}
+
+TEST(RuntimeCApi, ATriangleWithAChoiceOfHomesIsDrawnFromTheOneNearestTheUserAlongM) {
+    Package p = test::rigidPackage(12, 1, {}, 24);
+    p.info.render.geodesicRadius = 2.0;
+    // Triangle 5 (home quad 5, 5 m from the user in quad 0: not drawn) may also be drawn from quad 1, 2 m off it.
+    p.homeChoices.copy = {5, 5};
+    p.homeChoices.home = {5, 1};
+    p.homeChoices.offMesh = {0.0f, 2.0f};
+    p.homeChoices.start = {0, 2};
+    const OpenPackage open(p, "row.fvrpkg");
+    int32_t homes[8] = {};
+    ASSERT_EQ(foldvr_triangle_homes(open.package, 5, homes, 8), 2u);
+    EXPECT_EQ(homes[0], 5);
+    EXPECT_EQ(homes[1], 1);
+    ASSERT_EQ(foldvr_triangle_homes(open.package, 4, homes, 8), 1u);
+    EXPECT_EQ(homes[0], 4);
+    const auto drawn = [&](float x) {
+        const float user[2] = {x, 0.5f};
+        const int quad = int(x);
+        std::vector<uint32_t> triangles(24);
+        std::vector<int32_t> from(24);
+        const size_t n = foldvr_triangles_near_with_homes(open.package, quad, user, triangles.data(), from.data(), 24);
+        std::vector<std::pair<uint32_t, int32_t>> out;
+        for (size_t i = 0; i < n; ++i) out.push_back({triangles[i], from[i]});
+        return out;
+    };
+    // In quad 0: quad 1 is 0.5 m along M + 2 m off, quad 5 is 4.5 m: drawn from quad 1, beside triangles 0-2, 12-14.
+    EXPECT_EQ(drawn(0.5f), (std::vector<std::pair<uint32_t, int32_t>>{{0, 0}, {1, 1}, {2, 2}, {5, 1}, {12, 0}, {13, 1}, {14, 2}}));
+    // In quad 5: its own home (0 m) beats quad 1 (out of reach).
+    const auto at5 = drawn(5.5f);
+    EXPECT_NE(std::find(at5.begin(), at5.end(), std::pair<uint32_t, int32_t>{5, 5}), at5.end());
+    EXPECT_EQ(std::find(at5.begin(), at5.end(), std::pair<uint32_t, int32_t>{5, 1}), at5.end());
+    // foldvr_triangles_near lists the same triangles.
+    const float user[2] = {0.5f, 0.5f};
+    std::vector<uint32_t> triangles(24);
+    triangles.resize(foldvr_triangles_near(open.package, 0, user, triangles.data(), 24));
+    EXPECT_EQ(triangles, (std::vector<uint32_t>{0, 1, 2, 5, 12, 13, 14}));
 }
 
 TEST(RuntimeCApi, ErrorsAreStatusesWithMessages) {

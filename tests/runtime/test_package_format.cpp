@@ -27,7 +27,12 @@ std::string messageOf(std::string_view bytes) {
 }
 
 TEST(PackageFormat, RoundTripKeepsEveryValue) {
-    const Package in = rigidPackage(4, 3, {0.3, {1.0, -2.0}});
+    Package in = rigidPackage(4, 3, {0.3, {1.0, -2.0}});
+    // Triangle 1 (home quad 1) may also be drawn from quads 7 and 9.
+    in.homeChoices.copy = {1, 1, 1};
+    in.homeChoices.home = {1, 7, 9};
+    in.homeChoices.offMesh = {0.0f, 1.5f, 2.25f};
+    in.homeChoices.start = {0, 3};
     const Package out = decodePackage(encodePackage(in), "pkg");
     EXPECT_EQ(out.manifest, in.manifest);
     EXPECT_EQ(out.info.sceneFingerprint, in.info.sceneFingerprint);
@@ -45,6 +50,10 @@ TEST(PackageFormat, RoundTripKeepsEveryValue) {
     EXPECT_EQ(out.atlasF, in.atlasF);
     EXPECT_EQ(out.cornerAtlasUv, in.cornerAtlasUv);
     EXPECT_EQ(out.triangleHome, in.triangleHome);
+    EXPECT_EQ(out.homeChoices.start, in.homeChoices.start);
+    EXPECT_EQ(out.homeChoices.copy, in.homeChoices.copy);
+    EXPECT_EQ(out.homeChoices.home, in.homeChoices.home);
+    EXPECT_EQ(out.homeChoices.offMesh, in.homeChoices.offMesh);
     // The reader completes TB: density from f = x / 4 clamped to [rMin, rMax] = [0.1, 0.6].
     const FeatureBuffer& tb = out.featureBuffer;
     ASSERT_EQ(tb.density.size(), tb.topView.size());
@@ -54,6 +63,24 @@ TEST(PackageFormat, RoundTripKeepsEveryValue) {
     // p_max lies to the right (f grows with x) within half the 1 m window.
     const glm::vec2 pMax = tb.localMax[tb.texelAt({1.45, 1.0})];
     EXPECT_NEAR(pMax.x, 1.95, 1e-5);
+}
+
+TEST(PackageFormat, HomeChoicesThatContradictTheTrianglesAreRefused) {
+    const auto refused = [](const HomeChoices& choices, const std::string& message) {
+        Package p = rigidPackage(4, 3, {});
+        p.homeChoices = choices;
+        try {
+            decodePackage(encodePackage(p), "pkg");
+            ADD_FAILURE() << "accepted: " << message;
+        } catch (const InputError& e) {
+            EXPECT_NE(std::string(e.what()).find(message), std::string::npos) << e.what();
+        }
+    };
+    refused({{0, 2}, {1, 1}, {3, 7}, {0.0f, 1.0f}}, "names the wrong triangle or home");  // triangle 1's home is quad 1
+    refused({{0, 1}, {1}, {1}, {0.0f}}, "fewer than two homes");
+    refused({{0, 2}, {1, 1}, {1, 70}, {0.0f, 1.0f}}, "out of range");                  // 12 quads
+    refused({{0, 2}, {1, 1}, {1, 7}, {0.0f, -1.0f}}, "out of range");
+    refused({{0, 2, 4}, {2, 2, 1, 1}, {2, 7, 1, 7}, {0.0f, 1.0f, 0.0f, 1.0f}}, "names the wrong triangle or home");  // not ascending
 }
 
 TEST(PackageFormat, EveryTruncationIsRefused) {
@@ -147,7 +174,7 @@ TEST(PackageFormat, InconsistentSectionsAreRefused) {
     // rMax below rMin (INFO starts with rMin, rMax as doubles).
     expectRefused("INFO", [](std::string& b) { const double v = 0.05; std::memcpy(b.data() + 8, &v, 8); }, "out of its range");
     // Visibility flags no reader knows (INFO: 8 doubles, refinement, 2 doubles, then the flags).
-    expectRefused("INFO", setU32(8 * 8 + 4 + 2 * 8, 4), "unknown visibility flags 4");
+    expectRefused("INFO", setU32(8 * 8 + 4 + 2 * 8, 8), "unknown visibility flags 8");
     // A section missing altogether.
     std::vector<PackageSection> sections = unpackSections(encodePackage(p), "pkg");
     sections.erase(sections.begin() + 3);

@@ -55,6 +55,7 @@ Project createProjectWithGeneratedNavMesh(const std::string& projectPath, const 
                      describePathQuads(network));
         Project project = createProject(projectPath, scenePath, navmeshPath, space, true, context);
         project.fold.keepWalkingLength = true;
+        project.render.homesPerFrame = true;  // geometry metres off the paths (docs/method.md "Homes chosen per frame")
         saveProject(project, projectPath);
         return project;
     }

@@ -6,6 +6,7 @@
 #include "foldvr/core/project/context.h"
 #include "foldvr/core/project/derived_results.h"
 #include "foldvr/core/project/project.h"
+#include "foldvr/core/redirection/home_candidates.h"
 #include "foldvr/core/redirection/redirection.h"
 #include "foldvr/core/redirection/redirection_inputs.h"
 #include "foldvr/runtime/errors.h"
@@ -35,15 +36,30 @@ Package buildPackage(const Project& project, Context& context) {
     p.atlasTexelsPerMetre = in.atlas.texelsPerMetre;
     p.atlasF = in.featureMap.map.f;
     p.cornerAtlasUv = in.atlas.cornerUv;
-    // A triangle's home: the quad nearest to its centroid, as the redirected scene's first copy of it.
+    // A triangle's home: the quad nearest to its centroid, as the redirected scene's first copy of it; with homes
+    // per frame, also its nearby homes that place it elsewhere, as the redirected scene's pieces get them.
+    const double homeRadius = homeSearchRadius(in.navmesh->quadMesh(), project.render);
     p.triangleHome.resize(scene.triangleCount());
     for (size_t t = 0; t < scene.triangleCount(); ++t) {
+        if ((t & 0xFFFF) == 0) context.throwIfCancelled();
         glm::dvec2 c(0.0);
         for (int k = 0; k < 3; ++k) {
             const glm::vec3& v = scene.vertices[scene.indices[3 * t + size_t(k)]].position;
             c += glm::dvec2(v.x, v.z) / 3.0;
         }
         p.triangleHome[t] = in.map->nearestQuad(c);
+        if (homeRadius <= 0.0) continue;
+        std::vector<int> homes{p.triangleHome[t]}, nearby;
+        for (const BezierMap::NearbyHome& h : in.map->nearbyHomes(c, homeRadius, kMaxNearbyHomes)) nearby.push_back(h.quad);
+        addHomesThatPlaceElsewhere(*in.map, c, nearby, homes);
+        if (homes.size() < 2) continue;
+        HomeChoices& choices = p.homeChoices;
+        for (const int h : homes) {
+            choices.copy.push_back(std::uint32_t(t));
+            choices.home.push_back(h);
+            choices.offMesh.push_back(float(in.map->distanceTo(h, c)));
+        }
+        choices.start.push_back(std::uint32_t(choices.copy.size()));
     }
     p.manifest = packageManifest(project, p);
     return p;

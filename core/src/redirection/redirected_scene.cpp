@@ -16,6 +16,7 @@
 #include "foldvr/core/features/feature_bake.h"
 #include "foldvr/core/navmesh/navmesh.h"
 #include "foldvr/core/project/context.h"
+#include "foldvr/core/redirection/home_candidates.h"
 #include "foldvr/core/redirection/redirection.h"
 #include "foldvr/core/scene/atlas.h"
 #include "foldvr/core/scene/scene.h"
@@ -59,6 +60,7 @@ struct Copy {
     int home;
     int range;
     std::uint32_t triangle;
+    float offMesh;  // metres from the triangle's centroid to the home quad
 };
 
 // The homes of one triangle. Rule: the quad nearest to its centroid c (the home map() would use for c); then, for
@@ -67,25 +69,72 @@ struct Copy {
 // wall between two corridors, whose vertices have nearest quads on both sides in regions not joined near it, is
 // drawn once per side; a triangle whose vertices all fall into one region (the usual case) is drawn once.
 // `nearest[k]`: map.nearestQuad(corners[k]), shared by the triangles around a vertex, so found once per vertex.
-std::vector<int> triangleHomes(const BezierMap& map, const glm::dvec2 corners[3], const int nearest[3]) {
+// Then the homes of the centroid's cell that place it elsewhere (homesNearCells, addHomesThatPlaceElsewhere: the
+// other arm of a U, the other leg of a corner, a path beside a hall), docs/method.md "Homes chosen per frame".
+std::vector<int> triangleHomes(const BezierMap& map, const glm::dvec2 corners[3], const int nearest[3],
+                               const std::vector<int>& nearbyHomes) {
     const glm::dvec2 c = (corners[0] + corners[1] + corners[2]) / 3.0;
     std::vector<int> homes{map.nearestQuad(c)};
     std::vector<glm::dvec2> regionPoints{c};  // whose region each home stands for: homes[i] is nearest to it
-    for (int k = 0; k < 3; ++k) {
-        const int n = nearest[k];
-        bool known = false;
-        for (size_t r = 0; r < homes.size() && !known; ++r) known = map.regionHas(homes[r], regionPoints[r], n);
-        if (known) continue;
-        homes.push_back(n);
-        regionPoints.push_back(corners[k]);
-    }
+    const auto addUnlessKnown = [&](int quad, glm::dvec2 point) {
+        if (std::find(homes.begin(), homes.end(), quad) != homes.end()) return;
+        for (size_t r = 0; r < homes.size(); ++r)
+            if (map.regionHas(homes[r], regionPoints[r], quad)) return;
+        homes.push_back(quad);
+        regionPoints.push_back(point);
+    };
+    for (int k = 0; k < 3; ++k) addUnlessKnown(nearest[k], corners[k]);
+    addHomesThatPlaceElsewhere(map, c, nearbyHomes, homes);
     return homes;
 }
 
 // Fills out.vertices and out.batches; anchors[i] = BezierMap::mapFromQuad(home, p) of vertex i, the quad whose
 // piece of the map vertex i follows (attachLocalMaxima maps p_max with it).
-void buildCopies(const TessellatedTriangles& mesh, const QuadMesh& navmesh, const BezierMap& map, RedirectedScene& out,
-                 std::vector<int>& anchors, Context& context) {
+// Top-view cells of `size` metres, and per cell the nearby homes of its centre within `radius` plus half the cell's
+// diagonal (BezierMap::nearbyHomes). Pieces in one cell share them: found once per cell instead of once per piece,
+// and each is then moved to the piece's own nearby home on the same part of M (descendToward). Not thinned by triangleHomes' region rule: for geometry metres off M a region
+// spans every part of M within twice that distance, the other arm of a U included, and thinning dropped the copies
+// that close the tears where a folding bends the arms apart (docs/method.md "Homes chosen per frame").
+struct HomesNearCells {
+    double size = 1.0;
+    std::vector<std::int64_t> keys;      // ascending
+    std::vector<std::vector<int>> homes;  // per key
+    static std::int64_t keyOf(glm::dvec2 p, double size) {
+        const auto i = std::int64_t(std::floor(p.x / size)), j = std::int64_t(std::floor(p.y / size));
+        return (i << 32) ^ (j & 0xffffffff);
+    }
+    const std::vector<int>& at(glm::dvec2 p) const {
+        static const std::vector<int> none;
+        const auto it = std::lower_bound(keys.begin(), keys.end(), keyOf(p, size));
+        return it != keys.end() && *it == keyOf(p, size) ? homes[size_t(it - keys.begin())] : none;
+    }
+};
+
+glm::dvec2 centroidOf(const TessellatedTriangles& mesh, std::uint32_t t) {
+    return (topView(mesh.vertices[mesh.indices[3 * t]].position) + topView(mesh.vertices[mesh.indices[3 * t + 1]].position) +
+            topView(mesh.vertices[mesh.indices[3 * t + 2]].position)) / 3.0;
+}
+
+HomesNearCells homesNearCells(const TessellatedTriangles& mesh, const BezierMap& map, double radius, double cellSize,
+                              Context& context) {
+    HomesNearCells cells;
+    cells.size = cellSize;
+    for (std::uint32_t t = 0; t < mesh.rangeOfTriangle.size(); ++t) cells.keys.push_back(HomesNearCells::keyOf(centroidOf(mesh, t), cellSize));
+    std::sort(cells.keys.begin(), cells.keys.end());
+    cells.keys.erase(std::unique(cells.keys.begin(), cells.keys.end()), cells.keys.end());
+    cells.homes.resize(cells.keys.size());
+    parallelFor(cells.keys.size(), context, "redirect: homes near", [&](size_t k) {
+        const std::int64_t key = cells.keys[k];
+        const glm::dvec2 centre = cellSize * (glm::dvec2(double(key >> 32), double(std::int32_t(key & 0xffffffff))) + 0.5);
+        for (const BezierMap::NearbyHome& h : map.nearbyHomes(centre, radius + cellSize * std::sqrt(0.5), kMaxNearbyHomes))
+            cells.homes[k].push_back(h.quad);
+    });
+    return cells;
+}
+
+// homeRadius: how far from a piece its nearby homes are sought (homeSearchRadius); 0 keeps the fixed homes.
+void buildCopies(const TessellatedTriangles& mesh, const QuadMesh& navmesh, const BezierMap& map, double homeRadius,
+                 RedirectedScene& out, std::vector<int>& anchors, Context& context) {
     // Triangles in range order (tessellateForRedirection keeps it), with their range.
     std::vector<std::pair<std::uint32_t, int>> triangles(mesh.rangeOfTriangle.size());
     for (size_t t = 0; t < triangles.size(); ++t) triangles[t] = {std::uint32_t(t), mesh.rangeOfTriangle[t]};
@@ -93,6 +142,8 @@ void buildCopies(const TessellatedTriangles& mesh, const QuadMesh& navmesh, cons
     parallelFor(mesh.vertices.size(), context, "redirect: homes", [&](size_t v) {
         nearestOfVertex[v] = map.nearestQuad(topView(mesh.vertices[v].position));
     });
+    // Half the tessellation's edge limit (about half a quad): the homes of a cell's centre are those of its pieces.
+    const HomesNearCells near = homeRadius > 0.0 ? homesNearCells(mesh, map, homeRadius, 0.5 * out.maxEdgeLength, context) : HomesNearCells{};
     std::vector<std::vector<int>> homes(triangles.size());
     parallelFor(triangles.size(), context, "redirect: homes", [&](size_t i) {
         const std::uint32_t t = triangles[i].first;
@@ -103,16 +154,32 @@ void buildCopies(const TessellatedTriangles& mesh, const QuadMesh& navmesh, cons
             corners[k] = topView(mesh.vertices[v].position);
             nearest[k] = nearestOfVertex[v];
         }
-        homes[i] = triangleHomes(map, corners, nearest);
+        homes[i] = triangleHomes(map, corners, nearest, near.at(centroidOf(mesh, t)));
     });
     std::vector<Copy> copies;
     for (size_t i = 0; i < triangles.size(); ++i) {
         if (homes[i].size() > 1) ++out.copiedFaces;
-        for (const int h : homes[i]) copies.push_back({h, triangles[i].second, triangles[i].first});
+        const std::uint32_t t = triangles[i].first;
+        const glm::dvec2 c = centroidOf(mesh, t);
+        for (const int h : homes[i])
+            copies.push_back({h, triangles[i].second, t, homes[i].size() > 1 ? float(map.distanceTo(h, c)) : 0.0f});
     }
     std::sort(copies.begin(), copies.end(), [](const Copy& a, const Copy& b) {
         return std::tie(a.home, a.range, a.triangle) < std::tie(b.home, b.range, b.triangle);
     });
+    // The groups of one piece's copies, in piece order (copies are sorted by home for the batches).
+    std::vector<std::vector<std::uint32_t>> copiesOfPiece(mesh.rangeOfTriangle.size());
+    for (size_t i = 0; i < copies.size(); ++i) copiesOfPiece[copies[i].triangle].push_back(std::uint32_t(i));
+    HomeChoices& choices = out.homeChoices;
+    for (const std::vector<std::uint32_t>& group : copiesOfPiece) {
+        if (group.size() < 2) continue;
+        for (const std::uint32_t i : group) {
+            choices.copy.push_back(i);
+            choices.home.push_back(copies[i].home);
+            choices.offMesh.push_back(copies[i].offMesh);
+        }
+        choices.start.push_back(std::uint32_t(choices.copy.size()));
+    }
     out.vertices.resize(copies.size() * 3);
     out.sourceTriangle.resize(copies.size());
     for (size_t i = 0; i < copies.size(); ++i) out.sourceTriangle[i] = mesh.sceneTriangleOfTriangle[copies[i].triangle];
@@ -286,7 +353,7 @@ RedirectedScene buildRedirectedScene(const Scene& scene, const QuadMesh& navmesh
         if (mesh.capped > 0)
             context.warn("redirection: " + std::to_string(mesh.capped) + " triangles need more than " +
                             std::to_string(kMaxTessellationPieces) + " pieces and keep longer edges");
-        buildCopies(mesh, navmesh, map, out, anchors, context);
+        buildCopies(mesh, navmesh, map, homeSearchRadius(navmesh, parameters), out, anchors, context);
     }
     out.featureBuffer = std::move(featureBuffer);
     attachLocalMaxima(map, anchors, out, context);

@@ -50,7 +50,8 @@ public:
     // corners this frame (fogCornerDistances; empty: no fog), the band and the fog's grey level.
     void setFog(std::vector<glm::vec4> cornerDistances, FogBand band, float grey);
     // The user's place on M for the next draws: the fog around `virtualPosition` in `quad` (with `band`, from
-    // fogBand, and parameters.fogGrey); returns the quads whose faces are drawn, those within the geodesic radius.
+    // fogBand, and parameters.fogGrey) and the home each face with several is drawn from (chooseHomes); returns
+    // the quads whose faces are drawn, those within the geodesic radius.
     std::vector<int> placeUser(const QuadMesh& mesh, int quad, glm::dvec2 virtualPosition, const RenderParameters& parameters,
                                const FogBand& band);
     // The slack of the occlusion along M (foldvrOcclusionDepth in shaders/redirect_map.glsl): medianQuadDiagonal
@@ -94,6 +95,8 @@ private:
     ShaderProgram markShown_;    // shaders/shown_faces.comp
     gl::Buffer sourceTriangle_;  // per redirected triangle: its scene triangle (RedirectedScene::sourceTriangle)
     gl::Buffer shownTriangle_;   // per scene triangle: 1 where the conventional frame shows it
+    HomeChoices homeChoices_;    // RedirectedScene::homeChoices
+    gl::Buffer drawnCopy_;       // one bit per redirected triangle: drawn from this frame's home (chooseHomes)
     size_t sceneTriangles_ = 0;
     mutable std::unique_ptr<RenderTarget> shownTarget_;  // the conventional pass's face ids, resized with the viewport
 };

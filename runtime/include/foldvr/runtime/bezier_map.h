@@ -88,6 +88,21 @@ public:
     bool regionHas(int nearestQuad, glm::dvec2 p, int quad) const;
     // The nearest quad to p (distance 0 inside; lowest index on ties), the home quad map() uses.
     int nearestQuad(glm::dvec2 p) const;
+    // The homes p may be drawn from (docs/method.md "Homes chosen per frame"): the quads within `radius` of p whose
+    // distance to p is a local minimum over their edge neighbours (ties to the lower index), nearest first, at most
+    // `limit` of them. One per approach of M to p: both sides of a thin wall, both arms of a U, both legs of a corner,
+    // each path beside an open hall (and each side of a pillar). The nearest quad is always the first (a global
+    // minimum is a local one).
+    struct NearbyHome {
+        int quad;
+        double distance;  // metres from p to the quad, 0 inside
+    };
+    std::vector<NearbyHome> nearbyHomes(glm::dvec2 p, double radius, size_t limit) const;
+    // From quad `from`, steps to the edge neighbour nearest to p while one is nearer (ties to the lower index):
+    // the nearby home (local minimum) of p on the part of M that `from` lies on.
+    int descendToward(int from, glm::dvec2 p) const;
+    // Metres from p to quad f in the top view (0 inside).
+    double distanceTo(int f, glm::dvec2 p) const { return distance(f, p); }
 
     // Per-quad data for the GLSL port.
     size_t quadCount() const { return quads_.size(); }

@@ -42,5 +42,8 @@ std::vector<glm::vec4> fogCornerDistances(const QuadMesh& mesh, const std::vecto
 // (measured to twice the radius), capped at the band's end. What the editor, `walk` and the C API upload.
 std::vector<glm::vec4> fogCornerDistancesAround(const QuadMesh& mesh, int startQuad, glm::dvec2 start, double geodesicRadius,
                                                 const FogBand& band);
+// Per quad, the distance along M from `start` to its nearest corner (geodesicVertexDistances within `radius`,
+// +infinity beyond): the first term of the key chooseHomes compares (docs/method.md "Homes chosen per frame").
+std::vector<float> homeDistancesAround(const QuadMesh& mesh, int startQuad, glm::dvec2 start, double radius);
 
 }  // namespace foldvr

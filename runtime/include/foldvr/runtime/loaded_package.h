@@ -37,8 +37,18 @@ public:
     RedirectedVertex prepareVertex(glm::vec3 position, glm::vec2 uv, int homeQuad) const;
     // The quads within the geodesic radius of the user (at virtualPosition, in quad `quad`), ascending.
     std::vector<int> quadsNear(int quad, glm::dvec2 virtualPosition) const;
-    // The baked scene's triangles (index / 3 into its index buffer) whose home quad is among quadsNear, ascending.
+    // The baked scene's triangles to draw around the user, each with the home it is drawn from this frame: its
+    // home quad, or for a triangle with a choice of homes (Package::homeChoices) the one chooseHomes picks; those
+    // whose home is among quadsNear, ascending by triangle.
+    struct DrawnTriangle {
+        std::uint32_t triangle;  // index / 3 into the baked scene's index buffer
+        int home;
+    };
+    std::vector<DrawnTriangle> trianglesNearWithHomes(int quad, glm::dvec2 virtualPosition) const;
+    // Their triangles alone.
     std::vector<std::uint32_t> trianglesNear(int quad, glm::dvec2 virtualPosition) const;
+    // The homes a baked triangle may be drawn from, its home quad first (one unless it has a choice).
+    std::vector<int> homesOf(std::uint32_t triangle) const;
     // The per-frame feature buffer around the user (featureBufferAround over the package's TB): the geodesic radius
     // plus `margin` metres. `out` keeps its storage between frames.
     void featureWindow(glm::dvec2 virtualPosition, double margin, FeatureBuffer& out) const;
@@ -46,7 +56,8 @@ public:
 private:
     Package package_;
     std::unique_ptr<BezierMap> map_;
-    std::vector<std::vector<std::uint32_t>> trianglesOfQuad_;
+    std::vector<std::vector<std::uint32_t>> trianglesOfQuad_;  // of the triangles with one home
+    std::vector<std::uint32_t> choiceOfTriangle_;             // per triangle: its group in homeChoices, or none
     FogBand fogBand_;
 };
 

@@ -23,6 +23,7 @@
 #include <glm/vec2.hpp>
 #include <glm/vec3.hpp>
 
+#include "foldvr/runtime/home_choice.h"
 #include "foldvr/runtime/quad_mesh.h"
 #include "foldvr/runtime/redirect_vertex.h"
 #include "foldvr/runtime/render_parameters.h"
@@ -32,7 +33,9 @@ namespace foldvr {
 // Bumped whenever the layout or the meaning of a field changes; readers accept exactly this version.
 // 2: INFO carries the fog (render.fog_distance, render.fog_grey), so engines fade what the draw radius cuts.
 // 3: INFO carries which faces a pixel shows (render.occlusion_along_mesh, render.shown_faces_only).
-inline constexpr std::uint32_t kPackageFormatVersion = 3;
+// 4: INFO says whether faces choose their home per frame (render.homes_per_frame); HOME adds the triangles drawn
+//    from a choice of homes, with those homes.
+inline constexpr std::uint32_t kPackageFormatVersion = 4;
 // Refuse larger files before reading them: a package of the largest shared scene is about 60 MB.
 inline constexpr std::uint64_t kMaxPackageBytes = std::uint64_t(4) << 30;
 
@@ -59,7 +62,11 @@ struct Package {
     double atlasTexelsPerMetre = 0.0;
     std::vector<float> atlasF;                // pageCount * pageSize^2 texels
     std::vector<glm::vec3> cornerAtlasUv;     // 3 per scene triangle
-    std::vector<std::int32_t> triangleHome;   // 1 per scene triangle
+    std::vector<std::int32_t> triangleHome;   // 1 per scene triangle: the quad nearest its centroid
+    // The triangles drawn from a choice of homes (render.homesPerFrame; docs/method.md "Homes chosen per frame"),
+    // ascending, and their homes: choices.copy[i] is the triangle, choices.home[i] a home (the group's first is
+    // its triangleHome), choices.offMesh[i] the metres from its centroid to that home.
+    HomeChoices homeChoices;
 };
 
 // The bytes of a package (throws InputError when the contents are inconsistent, e.g. mismatched counts).

@@ -27,6 +27,10 @@ struct RenderParameters {
     // the paper's frame (depth in P, every face within the radius drawn).
     bool occlusionAlongMesh = true;   // depth = the farther of eye distance and distance along M (+ off M)
     bool shownFacesOnly = true;       // draw only the scene triangles the conventional (virtual-eye) frame shows
+    // A face near several parts of M is drawn, each frame, from the one nearest the user along M plus off M (docs/
+    // method.md "Homes chosen per frame"). Off: from its nearest quad in the plan, as the paper. Path-network
+    // projects turn it on (project_create.cpp); on whole floors it changed no frame and tripled the faces drawn.
+    bool homesPerFrame = false;
 };
 
 }  // namespace foldvr

@@ -76,6 +76,8 @@ template <class Visitor> void visitFields(RenderParameters& p, Visitor&& v) {
       p.occlusionAlongMesh);
     v(FieldInfo{"shown_faces_only", 0, 1, "", "draw only the faces the conventional frame shows (one extra face-id pass)", true},
       p.shownFacesOnly);
+    v(FieldInfo{"homes_per_frame", 0, 1, "", "draw a face near several paths from the one nearest the user along M (else its nearest in the plan)", true},
+      p.homesPerFrame);
 }
 
 template <class Visitor> void visitFields(WalkParameters& p, Visitor&& v) {

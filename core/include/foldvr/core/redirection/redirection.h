@@ -30,6 +30,7 @@
 #include "foldvr/core/project/parameters.h"
 #include "foldvr/core/scene/scene.h"
 #include "foldvr/runtime/geodesic_quads.h"
+#include "foldvr/runtime/home_choice.h"
 #include "foldvr/runtime/redirect_vertex.h"
 
 namespace foldvr {
@@ -56,6 +57,8 @@ struct RedirectedScene {
     // pieces of one face and its copies on both sides of a thin wall count as that face in the visitor metrics
     // (visitor_metrics.h): a bend shows other parts of a wall seen in the conventional frame, not other faces.
     std::vector<std::uint32_t> sourceTriangle;
+    // Pieces near several parts of M, drawn from one home per frame (docs/method.md "Homes chosen per frame").
+    HomeChoices homeChoices;
     FeatureBuffer featureBuffer;
     size_t copiedFaces = 0;  // faces drawn more than once (near far-apart regions)
     // Triangle counts: the scene's, and after tessellateForRedirection (before copies).
