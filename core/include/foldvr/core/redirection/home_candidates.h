@@ -14,8 +14,9 @@ class BezierMap;
 class QuadMesh;
 
 // At most this many nearby homes per face: a face in an open hall crossed by many paths is otherwise copied once
-// per path within reach; the nearest few are the ones a visitor walking past can be closest to along M.
-inline constexpr size_t kMaxNearbyHomes = 6;
+// per path within reach. Three: the arms of a junction, the commonest place where parts of M meet near a face
+// (on a path gallery six made 27 % more copies and changed two of 72 frames by a few thousand pixels).
+inline constexpr size_t kMaxNearbyHomes = 3;
 // Metres: two homes whose quads' rigid frames put a face this close draw it alike, and one copy does. A centimetre
 // is a few pixels at arm's length in a 90 degree view of 1280 pixels.
 inline constexpr double kSameHomeTolerance = 0.01;
