@@ -36,4 +36,17 @@ void chooseHomes(const HomeChoices& choices, const std::vector<float>& homeDista
             if (i != chosen[g]) clear(choices.copy[i]);
 }
 
+void fixedHomes(const HomeChoices& choices, size_t triangles, std::vector<std::uint32_t>& drawnBits) {
+    drawnBits.assign((triangles + 31) / 32, ~std::uint32_t(0));
+    FOLDVR_CHECK(choices.fixed.empty() || choices.fixed.size() == choices.groups(), "home choice: fixed counts do not match");
+    for (size_t g = 0; g < choices.groups(); ++g) {
+        const std::uint32_t keep = choices.fixed.empty() ? 1u : choices.fixed[g];
+        for (std::uint32_t i = choices.start[g] + keep; i < choices.start[g + 1]; ++i) {
+            const std::uint32_t t = choices.copy[i];
+            FOLDVR_CHECK(t < triangles, "home choice out of range");
+            drawnBits[t / 32] &= ~(std::uint32_t(1) << (t % 32));
+        }
+    }
+}
+
 }  // namespace foldvr

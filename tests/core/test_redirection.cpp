@@ -422,6 +422,10 @@ TEST(Redirect, AFaceBetweenTwoArmsIsDrawnFromTheArmTheUserStandsOn) {
     // whose neighbour down the arm is nearer) does not.
     ASSERT_EQ(rs.homeChoices.groups(), 2u);
     ASSERT_EQ(rs.vertices.size(), 15u);
+    // The paper's homes lead each group: the floor's nearest quad, the wall's two sides.
+    std::vector<std::uint32_t> fixedCounts = rs.homeChoices.fixed;
+    std::sort(fixedCounts.begin(), fixedCounts.end());
+    EXPECT_EQ(fixedCounts, (std::vector<std::uint32_t>{1, 2}));
     const auto floorCopy = [&](const std::vector<std::uint32_t>& drawn) {
         for (const std::uint32_t first : drawn)
             if (rs.vertices[first].position.y < 1.0f) return rs.vertices[first];

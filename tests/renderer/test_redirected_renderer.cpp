@@ -458,7 +458,8 @@ TEST_F(RedirectedRendererTest, EachFrameDrawsTheCopyOfTheHomeNearestTheUserAlong
     RedirectedRenderer renderer(gpu, redirected);
     PerspectiveCamera camera;  // looking along -Z at the back wall's centre
     camera.eye = {0, 1.5, 1.0};
-    const RenderParameters parameters;
+    RenderParameters parameters;
+    parameters.homesPerFrame = true;
     const auto centreFrom = [&](glm::dvec2 user) {
         const std::vector<int> quads = renderer.placeUser(m.quadMesh(), m.locate(user), user, parameters, FogBand{});
         const RenderedFrame frame = renderer.render(camera.transform(1.0), quads, parameters, 32, 32);
@@ -468,6 +469,10 @@ TEST_F(RedirectedRendererTest, EachFrameDrawsTheCopyOfTheHomeNearestTheUserAlong
     EXPECT_GT(centreFrom({0.5, 0.5}).x, 100);  // in quad 0: the copy where the wall stands
     EXPECT_EQ(centreFrom({3.5, 0.5}).w, 0);    // in quad 3: the copy 10 m aside, and nothing behind the wall
     EXPECT_GT(centreFrom({0.5, 0.5}).x, 100);  // and back
+    // The paper's homes: the group's first copy, wherever the user is.
+    parameters.homesPerFrame = false;
+    EXPECT_GT(centreFrom({3.5, 0.5}).x, 100);
+    parameters.homesPerFrame = true;
     // Without a choice every copy is drawn (the one where the wall stands among them).
     RedirectedScene unchosen = redirected;
     unchosen.homeChoices = HomeChoices{};

@@ -40,6 +40,24 @@ TEST(HomeChoice, TheCopyNearestAlongMPlusOffMIsDrawnAndTheOthersAreNot) {
     EXPECT_TRUE(drawn(bits, 5) && !drawn(bits, 7));
 }
 
+TEST(HomeChoice, ThePapersHomesDrawEachGroupsFixedEntriesWhereverTheUserIs) {
+    HomeChoices choices;
+    // Piece A: triangles 2 and 9 are its fixed homes (both sides of a thin wall), 4 a nearby one; piece B: 6 fixed,
+    // 8 nearby.
+    choices.copy = {2, 9, 4, 6, 8};
+    choices.home = {0, 1, 2, 3, 4};
+    choices.offMesh = {0.0f, 0.0f, 0.0f, 0.0f, 0.0f};
+    choices.start = {0, 3, 5};
+    choices.fixed = {2, 1};
+    std::vector<std::uint32_t> bits;
+    fixedHomes(choices, 10, bits);
+    for (std::uint32_t t = 0; t < 10; ++t) EXPECT_EQ(drawn(bits, t), t != 4 && t != 8) << t;
+    // Without fixed counts, the first entry of each group.
+    choices.fixed.clear();
+    fixedHomes(choices, 10, bits);
+    for (std::uint32_t t = 0; t < 10; ++t) EXPECT_EQ(drawn(bits, t), t != 9 && t != 4 && t != 8) << t;
+}
+
 TEST(HomeChoice, WithoutGroupsEveryTriangleIsDrawn) {
     std::vector<std::uint32_t> bits;
     chooseHomes(HomeChoices{}, {}, 70, bits);

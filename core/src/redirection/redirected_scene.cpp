@@ -71,8 +71,11 @@ struct Copy {
 // `nearest[k]`: map.nearestQuad(corners[k]), shared by the triangles around a vertex, so found once per vertex.
 // Then the homes of the centroid's cell that place it elsewhere (homesNearCells, addHomesThatPlaceElsewhere: the
 // other arm of a U, the other leg of a corner, a path beside a hall), docs/method.md "Homes chosen per frame".
-std::vector<int> triangleHomes(const BezierMap& map, const glm::dvec2 corners[3], const int nearest[3],
-                               const std::vector<int>& nearbyHomes) {
+struct Homes {
+    std::vector<int> quads;
+    size_t fixed = 0;  // the first `fixed` are the paper's (nearest, thin-wall sides); the rest nearby homes
+};
+Homes triangleHomes(const BezierMap& map, const glm::dvec2 corners[3], const int nearest[3], const std::vector<int>& nearbyHomes) {
     const glm::dvec2 c = (corners[0] + corners[1] + corners[2]) / 3.0;
     std::vector<int> homes{map.nearestQuad(c)};
     std::vector<glm::dvec2> regionPoints{c};  // whose region each home stands for: homes[i] is nearest to it
@@ -84,12 +87,11 @@ std::vector<int> triangleHomes(const BezierMap& map, const glm::dvec2 corners[3]
         regionPoints.push_back(point);
     };
     for (int k = 0; k < 3; ++k) addUnlessKnown(nearest[k], corners[k]);
+    const size_t fixed = homes.size();
     addHomesThatPlaceElsewhere(map, c, nearbyHomes, homes);
-    return homes;
+    return {std::move(homes), fixed};
 }
 
-// Fills out.vertices and out.batches; anchors[i] = BezierMap::mapFromQuad(home, p) of vertex i, the quad whose
-// piece of the map vertex i follows (attachLocalMaxima maps p_max with it).
 // Top-view cells of `size` metres, and per cell the nearby homes of its centre within `radius` plus half the cell's
 // diagonal (BezierMap::nearbyHomes). Pieces in one cell share them: found once per cell instead of once per piece,
 // and each is then moved to the piece's own nearby home on the same part of M (descendToward). Not thinned by triangleHomes' region rule: for geometry metres off M a region
@@ -132,7 +134,9 @@ HomesNearCells homesNearCells(const TessellatedTriangles& mesh, const BezierMap&
     return cells;
 }
 
-// homeRadius: how far from a piece its nearby homes are sought (homeSearchRadius); 0 keeps the fixed homes.
+// Fills out.vertices, out.batches and out.homeChoices; anchors[i] = BezierMap::mapFromQuad(home, p) of vertex i, the
+// quad whose piece of the map vertex i follows (attachLocalMaxima maps p_max with it). homeRadius: how far from a
+// piece its nearby homes are sought (homeSearchRadius); 0 keeps the fixed homes.
 void buildCopies(const TessellatedTriangles& mesh, const QuadMesh& navmesh, const BezierMap& map, double homeRadius,
                  RedirectedScene& out, std::vector<int>& anchors, Context& context) {
     // Triangles in range order (tessellateForRedirection keeps it), with their range.
@@ -144,7 +148,7 @@ void buildCopies(const TessellatedTriangles& mesh, const QuadMesh& navmesh, cons
     });
     // Half the tessellation's edge limit (about half a quad): the homes of a cell's centre are those of its pieces.
     const HomesNearCells near = homeRadius > 0.0 ? homesNearCells(mesh, map, homeRadius, 0.5 * out.maxEdgeLength, context) : HomesNearCells{};
-    std::vector<std::vector<int>> homes(triangles.size());
+    std::vector<Homes> homes(triangles.size());
     parallelFor(triangles.size(), context, "redirect: homes", [&](size_t i) {
         const std::uint32_t t = triangles[i].first;
         glm::dvec2 corners[3];
@@ -158,27 +162,31 @@ void buildCopies(const TessellatedTriangles& mesh, const QuadMesh& navmesh, cons
     });
     std::vector<Copy> copies;
     for (size_t i = 0; i < triangles.size(); ++i) {
-        if (homes[i].size() > 1) ++out.copiedFaces;
+        const std::vector<int>& quads = homes[i].quads;
+        if (quads.size() > 1) ++out.copiedFaces;
         const std::uint32_t t = triangles[i].first;
         const glm::dvec2 c = centroidOf(mesh, t);
-        for (const int h : homes[i])
-            copies.push_back({h, triangles[i].second, t, homes[i].size() > 1 ? float(map.distanceTo(h, c)) : 0.0f});
+        for (const int h : quads) copies.push_back({h, triangles[i].second, t, quads.size() > 1 ? float(map.distanceTo(h, c)) : 0.0f});
     }
     std::sort(copies.begin(), copies.end(), [](const Copy& a, const Copy& b) {
         return std::tie(a.home, a.range, a.triangle) < std::tie(b.home, b.range, b.triangle);
     });
-    // The groups of one piece's copies, in piece order (copies are sorted by home for the batches).
+    // The groups of one piece's copies, in piece order, each in its homes' order (the fixed ones first); the copies
+    // themselves are sorted by home for the batches.
     std::vector<std::vector<std::uint32_t>> copiesOfPiece(mesh.rangeOfTriangle.size());
     for (size_t i = 0; i < copies.size(); ++i) copiesOfPiece[copies[i].triangle].push_back(std::uint32_t(i));
     HomeChoices& choices = out.homeChoices;
-    for (const std::vector<std::uint32_t>& group : copiesOfPiece) {
+    for (size_t t = 0; t < copiesOfPiece.size(); ++t) {
+        const std::vector<std::uint32_t>& group = copiesOfPiece[t];
         if (group.size() < 2) continue;
-        for (const std::uint32_t i : group) {
+        for (const int h : homes[t].quads) {
+            const auto i = *std::find_if(group.begin(), group.end(), [&](std::uint32_t c) { return copies[c].home == h; });
             choices.copy.push_back(i);
-            choices.home.push_back(copies[i].home);
+            choices.home.push_back(h);
             choices.offMesh.push_back(copies[i].offMesh);
         }
         choices.start.push_back(std::uint32_t(choices.copy.size()));
+        choices.fixed.push_back(std::uint32_t(homes[t].fixed));
     }
     out.vertices.resize(copies.size() * 3);
     out.sourceTriangle.resize(copies.size());

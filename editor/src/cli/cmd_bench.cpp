@@ -183,12 +183,12 @@ int runBenchRender(const std::string& projectPath, size_t frameCount, int width,
         // The paper's rendering (every face within the radius, depth in P): what the project's choice of which faces
         // a pixel shows costs (docs/method.md "Which faces a pixel shows").
         const RenderParameters& render = session.settings().render;
-        const bool occlusion = render.occlusionAlongMesh, shown = render.shownFacesOnly;
-        session.setVisibility(false, false);
+        const bool occlusion = render.occlusionAlongMesh, shown = render.shownFacesOnly, homes = render.homesPerFrame;
+        session.setVisibility(false, false, false);
         timed(paper, [&] {
             session.redirected(f.physicalPosition, f.physicalYawDegrees, f.quad, f.virtualPosition, f.virtualYawDegrees, true, width, height);
         });
-        session.setVisibility(occlusion, shown);
+        session.setVisibility(occlusion, shown, homes);
     }
     const double n = double(count);
     const RedirectedScene& rs = session.redirectedScene();
@@ -207,9 +207,10 @@ int runBenchRender(const std::string& projectPath, size_t frameCount, int width,
     row("redirected, refinement (with TB)", refined);
     row("redirected, global only", global);
     row("redirected, refinement, paper's", paper);
-    std::printf("  which faces a pixel shows (occlusion along M %s, shown faces only %s): %.2fx the paper's rendering\n",
-                session.settings().render.occlusionAlongMesh ? "on" : "off", session.settings().render.shownFacesOnly ? "on" : "off",
-                refined.seconds / paper.seconds);
+    const RenderParameters& render = session.settings().render;
+    std::printf("  which faces a pixel shows (occlusion along M %s, shown faces only %s, homes per frame %s): %.2fx the paper's "
+                "rendering\n", render.occlusionAlongMesh ? "on" : "off", render.shownFacesOnly ? "on" : "off",
+                render.homesPerFrame ? "on" : "off", refined.seconds / paper.seconds);
     std::printf("  per-frame top-view feature pass (TB around the user, CPU + upload, inside the refined time): %.2f ms/frame, "
                 "%.0f texels\n", 1000.0 * refined.featurePass / n, refined.texels / n);
     return 0;

@@ -59,8 +59,8 @@ EvaluateHooks consoleHooks(const Settings& settings, StageConsole& console) {
         const services::SessionSettings sessionSettings{project.file, project.render, project.walk, project.bake.eyeHeight, project.space.corners()};
         services::RedirectionSession session(sessionSettings, scene, navmesh, run.vertices, run.masses, std::move(redirected));
         VisitorScores scores{services::scoreVisitorWalk(session, frames, view.width, view.height), std::nullopt};
-        if (project.render.occlusionAlongMesh || project.render.shownFacesOnly) {
-            session.setVisibility(false, false);
+        if (project.render.occlusionAlongMesh || project.render.shownFacesOnly || project.render.homesPerFrame) {
+            session.setVisibility(false, false, false);
             scores.paperRendering = services::scoreVisitorWalk(session, frames, view.width, view.height);
         }
         return scores;

@@ -58,11 +58,12 @@ public:
     void attachToCurrentContext();
 
     const SessionSettings& settings() const { return settings_; }
-    // Which faces a pixel shows in the next frames (RenderParameters::occlusionAlongMesh, shownFacesOnly): evaluate
-    // scores the paper's rendering (both off) on the same session.
-    void setVisibility(bool occlusionAlongMesh, bool shownFacesOnly) {
+    // Which faces a pixel shows in the next frames (RenderParameters::occlusionAlongMesh, shownFacesOnly,
+    // homesPerFrame): evaluate scores the paper's rendering (all off) on the same session.
+    void setVisibility(bool occlusionAlongMesh, bool shownFacesOnly, bool homesPerFrame) {
         settings_.render.occlusionAlongMesh = occlusionAlongMesh;
         settings_.render.shownFacesOnly = shownFacesOnly;
+        settings_.render.homesPerFrame = homesPerFrame;
     }
     const NavMesh& navmesh() const { return *navmesh_; }
     const BezierMap& map() const { return *map_; }

@@ -50,8 +50,9 @@ public:
     // corners this frame (fogCornerDistances; empty: no fog), the band and the fog's grey level.
     void setFog(std::vector<glm::vec4> cornerDistances, FogBand band, float grey);
     // The user's place on M for the next draws: the fog around `virtualPosition` in `quad` (with `band`, from
-    // fogBand, and parameters.fogGrey) and the home each face with several is drawn from (chooseHomes); returns
-    // the quads whose faces are drawn, those within the geodesic radius.
+    // fogBand, and parameters.fogGrey) and the home each face with several is drawn from (chooseHomes; with
+    // parameters.homesPerFrame off, its fixed homes); returns the quads whose faces are drawn, those within the
+    // geodesic radius.
     std::vector<int> placeUser(const QuadMesh& mesh, int quad, glm::dvec2 virtualPosition, const RenderParameters& parameters,
                                const FogBand& band);
     // The slack of the occlusion along M (foldvrOcclusionDepth in shaders/redirect_map.glsl): medianQuadDiagonal

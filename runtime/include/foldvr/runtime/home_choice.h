@@ -16,6 +16,9 @@ struct HomeChoices {
     std::vector<std::uint32_t> copy;  // the drawn triangle (index of its first vertex / 3)
     std::vector<int> home;            // its home quad
     std::vector<float> offMesh;       // metres from the piece's centroid to that quad (0 on it)
+    // Per group, how many of its first entries are the piece's fixed homes (its nearest quad, and one per side of
+    // a thin wall): what the paper's homes draw (fixedHomes). Empty: one each.
+    std::vector<std::uint32_t> fixed;
     size_t groups() const { return start.size() - 1; }
 };
 
@@ -28,5 +31,7 @@ std::vector<std::uint32_t> chosenEntries(const HomeChoices& choices, const std::
 // group, for its chosen entry's copy (chosenEntries). `triangles`: how many are drawn in all.
 void chooseHomes(const HomeChoices& choices, const std::vector<float>& homeDistance, size_t triangles,
                  std::vector<std::uint32_t>& drawnBits);
+// The same bits for the paper's homes: in each group its fixed entries (HomeChoices::fixed), whoever the user is.
+void fixedHomes(const HomeChoices& choices, size_t triangles, std::vector<std::uint32_t>& drawnBits);
 
 }  // namespace foldvr
