@@ -69,7 +69,7 @@ struct Copy {
 // wall between two corridors, whose vertices have nearest quads on both sides in regions not joined near it, is
 // drawn once per side; a triangle whose vertices all fall into one region (the usual case) is drawn once.
 // `nearest[k]`: map.nearestQuad(corners[k]), shared by the triangles around a vertex, so found once per vertex.
-// Then the homes of the centroid's cell that place it elsewhere (homesNearCells, addHomesThatPlaceElsewhere: the
+// Then the homes of the centroid's cell that place it elsewhere (NearbyHomeCells, addHomesThatPlaceElsewhere: the
 // other arm of a U, the other leg of a corner, a path beside a hall), docs/method.md "Homes chosen per frame".
 struct Homes {
     std::vector<int> quads;
@@ -92,46 +92,9 @@ Homes triangleHomes(const BezierMap& map, const glm::dvec2 corners[3], const int
     return {std::move(homes), fixed};
 }
 
-// Top-view cells of `size` metres, and per cell the nearby homes of its centre within `radius` plus half the cell's
-// diagonal (BezierMap::nearbyHomes). Pieces in one cell share them: found once per cell instead of once per piece,
-// and each is then moved to the piece's own nearby home on the same part of M (descendToward). Not thinned by triangleHomes' region rule: for geometry metres off M a region
-// spans every part of M within twice that distance, the other arm of a U included, and thinning dropped the copies
-// that close the tears where a folding bends the arms apart (docs/method.md "Homes chosen per frame").
-struct HomesNearCells {
-    double size = 1.0;
-    std::vector<std::int64_t> keys;      // ascending
-    std::vector<std::vector<int>> homes;  // per key
-    static std::int64_t keyOf(glm::dvec2 p, double size) {
-        const auto i = std::int64_t(std::floor(p.x / size)), j = std::int64_t(std::floor(p.y / size));
-        return (i << 32) ^ (j & 0xffffffff);
-    }
-    const std::vector<int>& at(glm::dvec2 p) const {
-        static const std::vector<int> none;
-        const auto it = std::lower_bound(keys.begin(), keys.end(), keyOf(p, size));
-        return it != keys.end() && *it == keyOf(p, size) ? homes[size_t(it - keys.begin())] : none;
-    }
-};
-
 glm::dvec2 centroidOf(const TessellatedTriangles& mesh, std::uint32_t t) {
     return (topView(mesh.vertices[mesh.indices[3 * t]].position) + topView(mesh.vertices[mesh.indices[3 * t + 1]].position) +
             topView(mesh.vertices[mesh.indices[3 * t + 2]].position)) / 3.0;
-}
-
-HomesNearCells homesNearCells(const TessellatedTriangles& mesh, const BezierMap& map, double radius, double cellSize,
-                              Context& context) {
-    HomesNearCells cells;
-    cells.size = cellSize;
-    for (std::uint32_t t = 0; t < mesh.rangeOfTriangle.size(); ++t) cells.keys.push_back(HomesNearCells::keyOf(centroidOf(mesh, t), cellSize));
-    std::sort(cells.keys.begin(), cells.keys.end());
-    cells.keys.erase(std::unique(cells.keys.begin(), cells.keys.end()), cells.keys.end());
-    cells.homes.resize(cells.keys.size());
-    parallelFor(cells.keys.size(), context, "redirect: homes near", [&](size_t k) {
-        const std::int64_t key = cells.keys[k];
-        const glm::dvec2 centre = cellSize * (glm::dvec2(double(key >> 32), double(std::int32_t(key & 0xffffffff))) + 0.5);
-        for (const BezierMap::NearbyHome& h : map.nearbyHomes(centre, radius + cellSize * std::sqrt(0.5), kMaxNearbyHomes))
-            cells.homes[k].push_back(h.quad);
-    });
-    return cells;
 }
 
 // Fills out.vertices, out.batches and out.homeChoices; anchors[i] = BezierMap::mapFromQuad(home, p) of vertex i, the
@@ -146,8 +109,15 @@ void buildCopies(const TessellatedTriangles& mesh, const QuadMesh& navmesh, cons
     parallelFor(mesh.vertices.size(), context, "redirect: homes", [&](size_t v) {
         nearestOfVertex[v] = map.nearestQuad(topView(mesh.vertices[v].position));
     });
-    // Half the tessellation's edge limit (about half a quad): the homes of a cell's centre are those of its pieces.
-    const HomesNearCells near = homeRadius > 0.0 ? homesNearCells(mesh, map, homeRadius, 0.5 * out.maxEdgeLength, context) : HomesNearCells{};
+    // Cells of half the tessellation's edge limit (about half a quad): a cell centre's homes are its pieces'.
+    NearbyHomeCells near;
+    if (homeRadius > 0.0) {
+        std::vector<glm::dvec2> centroids(mesh.rangeOfTriangle.size());
+        for (std::uint32_t t = 0; t < centroids.size(); ++t) centroids[t] = centroidOf(mesh, t);
+        near = NearbyHomeCells(map, centroids, homeRadius, 0.5 * out.maxEdgeLength, [&](size_t n, const std::function<void(size_t)>& fn) {
+            parallelFor(n, context, "redirect: homes near", fn);
+        });
+    }
     std::vector<Homes> homes(triangles.size());
     parallelFor(triangles.size(), context, "redirect: homes", [&](size_t i) {
         const std::uint32_t t = triangles[i].first;

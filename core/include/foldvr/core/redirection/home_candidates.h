@@ -2,6 +2,8 @@
 // Homes chosen per frame, the offline half (docs/method.md "Homes chosen per frame"): which homes a face gets. The
 // per-frame half, which of them draws it, is the runtime's chooseHomes (foldvr/runtime/home_choice.h).
 #include <cstddef>
+#include <cstdint>
+#include <functional>
 #include <vector>
 
 #include <glm/vec2.hpp>
@@ -31,5 +33,28 @@ double homeSearchRadius(const QuadMesh& navmesh, const RenderParameters& paramet
 // kSameHomeTolerance of where an earlier home's does (M folded without a bend between them: the identity folding
 // adds none).
 void addHomesThatPlaceElsewhere(const BezierMap& map, glm::dvec2 c, const std::vector<int>& candidates, std::vector<int>& homes);
+
+// The nearby homes of many points, found once per top-view cell of `cellSize` metres instead of once per point:
+// BezierMap::nearbyHomes of the cell's centre within `radius` plus half the cell's diagonal, at most
+// kMaxNearbyHomes. A point's own are those moved to it by addHomesThatPlaceElsewhere (its descent). Not thinned by
+// the redirected scene's region rule (thin walls): for geometry metres off M a region spans every part of M within
+// twice that distance, the other arm of a U included, and thinning dropped the copies that close the tears where a
+// folding bends the arms apart (docs/method.md "Homes chosen per frame").
+class NearbyHomeCells {
+public:
+    // `parallel(n, fn)` runs fn(k) for every k in [0, n), on as many threads as it likes (fn writes slot k only).
+    using ParallelFor = std::function<void(size_t, const std::function<void(size_t)>&)>;
+    NearbyHomeCells() = default;
+    NearbyHomeCells(const BezierMap& map, const std::vector<glm::dvec2>& points, double radius, double cellSize,
+                    const ParallelFor& parallel);
+    // The homes of p's cell (empty for a cell that held none of the points).
+    const std::vector<int>& at(glm::dvec2 p) const;
+
+private:
+    std::int64_t keyOf(glm::dvec2 p) const;
+    double cellSize_ = 1.0;
+    std::vector<std::int64_t> keys_;      // ascending
+    std::vector<std::vector<int>> homes_;  // per key
+};
 
 }  // namespace foldvr
