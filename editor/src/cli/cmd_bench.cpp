@@ -1,6 +1,7 @@
 // foldvr bench bake PROJECT: Step 1's cost, stage by stage, without writing anything.
 #include <sys/resource.h>
 
+#include <algorithm>
 #include <chrono>
 #include <cstdio>
 #include <string>
@@ -24,6 +25,8 @@
 #include "foldvr/render/gl_context.h"
 #include "foldvr/render/scene_view_source.h"
 #include "foldvr/runtime/errors.h"
+#include "foldvr/runtime/geodesic_quads.h"
+#include "foldvr/runtime/home_choice.h"
 #include "services/redirection_session.h"
 
 namespace foldvr::cli {
@@ -213,6 +216,21 @@ int runBenchRender(const std::string& projectPath, size_t frameCount, int width,
                 render.homesPerFrame ? "on" : "off", refined.seconds / paper.seconds);
     std::printf("  per-frame top-view feature pass (TB around the user, CPU + upload, inside the refined time): %.2f ms/frame, "
                 "%.0f texels\n", 1000.0 * refined.featurePass / n, refined.texels / n);
+    if (rs.homeChoices.groups() > 0) {
+        // The CPU half of the homes chosen per frame (docs/method.md "Homes chosen per frame"), as placeUser runs it.
+        const QuadMesh& mesh = session.navmesh().quadMesh();
+        double seconds = 0.0;
+        std::vector<std::uint32_t> bits;
+        for (size_t k = 0; k < count; ++k) {
+            const WalkFrame& f = frames[count == 1 ? 0 : k * (frames.size() - 1) / (count - 1)];
+            const auto t = std::chrono::steady_clock::now();
+            chooseHomes(rs.homeChoices, homeDistancesAround(mesh, std::max(f.quad, 0), f.virtualPosition, render.geodesicRadius),
+                        rs.vertices.size() / 3, bits);
+            seconds += std::chrono::duration<double>(std::chrono::steady_clock::now() - t).count();
+        }
+        std::printf("  homes chosen per frame (CPU, inside the redirected times): %.2f ms/frame for %zu faces with a choice\n",
+                    1000.0 * seconds / n, rs.homeChoices.groups());
+    }
     return 0;
 }
 
