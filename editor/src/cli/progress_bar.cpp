@@ -11,6 +11,8 @@ namespace foldvr::cli {
 namespace {
 
 std::atomic<bool> gInterrupted{false};
+// A log file gets a line of an open-ended count every this many steps (a fold takes tens to hundreds).
+constexpr size_t kOpenEndedLogEvery = 25;
 void onInterrupt(int) { gInterrupted.store(true); }
 
 std::string clock(double seconds) {
@@ -30,6 +32,14 @@ void ProgressBar::update(size_t done, size_t total) {
     const auto now = std::chrono::steady_clock::now();
     // A terminal gets a bar redrawn in place ten times a second; a log file a line every ten per cent.
     const bool terminal = ::isatty(STDERR_FILENO);
+    if (total == 0) {  // open-ended work (an iterative solver's steps): a count, no bar, no estimate
+        if (terminal ? now - lastDraw_ < std::chrono::milliseconds(100) : done % kOpenEndedLogEvery != 0) return;
+        lastDraw_ = now;
+        std::fprintf(stderr, "%s%s: %zu steps  %s elapsed%s", terminal ? "\r" : "", unit_.c_str(), done, clock(elapsedSeconds()).c_str(),
+                     terminal ? "   " : "\n");
+        std::fflush(stderr);
+        return;
+    }
     if (!terminal) {
         const size_t step = std::max<size_t>(1, total / 10);
         if (done % step != 0 && done != total) return;

@@ -11,7 +11,8 @@ namespace foldvr::cli {
 class ProgressBar {
 public:
     explicit ProgressBar(std::string unit) : unit_(std::move(unit)), start_(std::chrono::steady_clock::now()) {}
-    void update(size_t done, size_t total);  // redraws on stderr at most ten times a second, and at the end
+    // Redraws on stderr at most ten times a second, and at the end; total 0: open-ended, a count of steps.
+    void update(size_t done, size_t total);
     void finish();                           // ends the line
     double elapsedSeconds() const;
 
