@@ -46,7 +46,34 @@ TEST(VisitorMetrics, IdenticalFramesScoreNothingAndSsimOne) {
     EXPECT_EQ(s.ghosts, 0.0);
     EXPECT_EQ(s.cutOff, 0.0);
     EXPECT_EQ(s.faded, 0.0);
+    EXPECT_EQ(s.displaced, 0.0);
     EXPECT_NEAR(s.ssim, 1.0, 1e-9);
+}
+
+TEST(VisitorMetrics, AShownFaceFarFromWhereTheConventionalFrameShowsItIsDisplaced) {
+    // The conventional and drawn frames show triangle 9 (id 3) in columns 0-9 and triangle 7 (id 1) in the rest.
+    RenderedView conventional = uniformFrame(1, 3.0f), drawn = uniformFrame(1, 3.0f);
+    for (RenderedView* v : {&conventional, &drawn})
+        for (int y = 0; y < kH; ++y)
+            for (int x = 0; x < 10; ++x) v->faceIds[size_t(y) * kW + size_t(x)] = 3;
+    const int margin = int(std::lround(kDisplacedFraction * kH));  // 10 pixels of a 30-pixel-high frame
+    ASSERT_LT(10 + margin, kW);
+    // The redirected frame shows triangle 9 in columns 0-9 and again in columns 10 + margin .. 39: the first
+    // `margin` columns beside where it belongs are a shift the visitor takes for the bend, the rest are thrown.
+    RenderedView redirected = drawn;
+    for (int y = 0; y < kH; ++y)
+        for (int x = 10; x < kW; ++x) redirected.faceIds[size_t(y) * kW + size_t(x)] = 3;
+    const VisitorFrameScore s = scoreVisitorFrame(conventional, drawn, redirected, kSources, kFog);
+    EXPECT_DOUBLE_EQ(s.displaced, double(kW - 10 - margin) / kW);
+    EXPECT_EQ(s.ghosts, 0.0);
+    EXPECT_EQ(s.holes, 0.0);
+    // A face the conventional frame does not show stays a ghost, never displaced.
+    for (RenderedView* v : {&conventional, &drawn})
+        for (int y = 0; y < kH; ++y)
+            for (int x = 0; x < 10; ++x) v->faceIds[size_t(y) * kW + size_t(x)] = 1;
+    const VisitorFrameScore g = scoreVisitorFrame(conventional, drawn, redirected, kSources, kFog);
+    EXPECT_EQ(g.displaced, 0.0);
+    EXPECT_GT(g.ghosts, 0.5);
 }
 
 TEST(VisitorMetrics, AMissingRegionOfTheRedirectedFrameIsAHole) {

@@ -83,6 +83,7 @@ ordered_json visitorJson(const std::optional<VisitorSummary>& v) {
             {"ghosts", stat(v->ghosts)},
             {"cut_off", stat(v->cutOff)},
             {"faded", stat(v->faded)},
+            {"displaced", stat(v->displaced)},
             {"ssim", stat(v->ssim)},
             {"ssim_head_motion_median", number(v->ssimHeadMotionMedian)},
             {"goal_met", visitorGoalMisses(*v).empty()}};

@@ -60,7 +60,9 @@ std::string methodsTable(const std::vector<MethodRow>& rows) {
         "sensitivity, shared, not included) or the S2C simulation, measured when it ran (not in metrics.json). Visitor: "
         "on the delta_v frames, the share of pixels where the conventional frame shows a drawn face and the redirected "
         "frame nothing (holes), where the redirected frame shows a face visible nowhere in the conventional one (ghosts), "
-        "where both show a drawn face faded all the way by the fog (faded: within the radius, but fog), "
+        "where both show a drawn face faded all the way by the fog (faded: within the radius, but fog), where the "
+        "redirected frame shows a face of the conventional one more than a sixth of the frame's height outside where "
+        "that one shows it (displaced: a wall thrown across the view), "
         "and the SSIM against the conventional frame with the same fog, beside that of a 5 cm head motion; red where "
         "the goal (holes median 0, p90 under 1 %, worst under 5 %, ghosts under 1 %) is missed.</p>\n";
     // Figures as rows and methods as columns: a method adds a column of short numbers, where a row per method with a
@@ -98,10 +100,12 @@ std::string methodsTable(const std::vector<MethodRow>& rows) {
                     fixedText(100 * v.holes.p90, 1) + " / " + fixedText(100 * v.holes.worst, 1) + "</td>");
             put("ghosts median / worst, %", k, "<td>" + fixedText(100 * v.ghosts.median, 1) + " / " + fixedText(100 * v.ghosts.worst, 1) + "</td>");
             put("faded median / p90, %", k, "<td>" + fixedText(100 * v.faded.median, 1) + " / " + fixedText(100 * v.faded.p90, 1) + "</td>");
+            put("displaced median / p90, %", k,
+                "<td>" + fixedText(100 * v.displaced.median, 1) + " / " + fixedText(100 * v.displaced.p90, 1) + "</td>");
             put("SSIM median (head motion)", k, "<td>" + fixedText(v.ssim.median, 3) + " (" + fixedText(v.ssimHeadMotionMedian, 3) + ")</td>");
         } else {
             for (const char* figure : {"visitor holes median / p90 / worst, %", "ghosts median / worst, %", "faded median / p90, %",
-                                       "SSIM median (head motion)"})
+                                       "displaced median / p90, %", "SSIM median (head motion)"})
                 put(figure, k, "<td>n/a</td>");
         }
     }

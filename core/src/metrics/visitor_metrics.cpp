@@ -4,7 +4,8 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
-#include <unordered_set>
+#include <limits>
+#include <unordered_map>
 
 #include <opencv2/core.hpp>
 #include <opencv2/quality.hpp>
@@ -18,7 +19,14 @@ namespace {
 // their own planes) agree to float rounding; a few millimetres plus 0.2 % absorbs that and nothing else.
 bool sameSurface(float a, float b) { return std::abs(a - b) <= 0.005f + 0.002f * std::max(a, b); }
 
-enum Mark : std::uint8_t { kNone = 0, kHole = 1, kGhost = 2, kCutOff = 3, kFaded = 4 };
+enum Mark : std::uint8_t { kNone = 0, kHole = 1, kGhost = 2, kCutOff = 3, kFaded = 4, kDisplaced = 5 };
+
+// Per scene face, the box of the drawn frame's pixels that show it (empty: not shown).
+struct FaceBox {
+    int x0 = std::numeric_limits<int>::max(), y0 = std::numeric_limits<int>::max(), x1 = -1, y1 = -1;
+    void add(int x, int y) { x0 = std::min(x0, x), y0 = std::min(y0, y), x1 = std::max(x1, x), y1 = std::max(y1, y); }
+    bool near(int x, int y, int margin) const { return x >= x0 - margin && x <= x1 + margin && y >= y0 - margin && y <= y1 + margin; }
+};
 
 // A pixel the visitor sees as fog: nothing drawn (the clear colour is the fog's), or a face faded all the way to
 // the fog colour, to within 3 of 255 levels per channel (under 1.2 % of the range, below what a viewer tells
@@ -53,17 +61,19 @@ std::vector<std::uint8_t> marks(const RenderedView& conventional, const Rendered
     };
     std::vector<std::uint8_t> out(n, kNone);
     std::vector<char> shownAndDrawn(n, 0);
-    std::unordered_set<std::uint32_t> visible;
+    std::unordered_map<std::uint32_t, FaceBox> visible;  // the faces the conventional frame shows, where
+    const int width = std::max(1, conventional.depth.width);
     for (size_t i = 0; i < n; ++i) {
         const float c = conventional.depth.pixels[i];
         if (!(c > 0.0f)) continue;
         if (drawn.faceIds[i] != 0 && sameSurface(c, drawn.depth.pixels[i])) {
             shownAndDrawn[i] = 1;
-            visible.insert(source(drawn.faceIds[i]));
+            visible[source(drawn.faceIds[i])].add(int(i % size_t(width)), int(i / size_t(width)));
         } else {
             out[i] = kCutOff;
         }
     }
+    const int margin = int(std::lround(kDisplacedFraction * conventional.depth.height));
     for (size_t i = 0; i < n; ++i) {
         const std::uint32_t r = redirected.faceIds[i];
         const bool redirectedFog = r == 0 || (colours && looksLikeFog(redirected.colour, i, fog));
@@ -71,8 +81,10 @@ std::vector<std::uint8_t> marks(const RenderedView& conventional, const Rendered
         if (redirectedFog) {
             // Nothing, or all fog, where the drawn frame shows a face that has not faded: a hole.
             if (shownAndDrawn[i]) out[i] = drawnFog ? kFaded : kHole;
-        } else if (!visible.count(source(r))) {
+        } else if (const auto face = visible.find(source(r)); face == visible.end()) {
             out[i] = kGhost;
+        } else if (!face->second.near(int(i % size_t(width)), int(i / size_t(width)), margin)) {
+            out[i] = kDisplaced;
         }
     }
     return out;
@@ -122,11 +134,13 @@ VisitorFrameScore scoreVisitorFrame(const RenderedView& conventional, const Rend
         score.ghosts += k == kGhost;
         score.cutOff += k == kCutOff;
         score.faded += k == kFaded;
+        score.displaced += k == kDisplaced;
     }
     score.holes /= n;
     score.ghosts /= n;
     score.cutOff /= n;
     score.faded /= n;
+    score.displaced /= n;
     score.ssim = frameSsim(redirected.colour, drawn.colour, fogGrey);
     return score;
 }
@@ -147,6 +161,7 @@ VisitorSummary summariseVisitorFrames(const std::vector<VisitorFrameScore>& fram
     s.ghosts = statistic(&VisitorFrameScore::ghosts, false);
     s.cutOff = statistic(&VisitorFrameScore::cutOff, false);
     s.faded = statistic(&VisitorFrameScore::faded, false);
+    s.displaced = statistic(&VisitorFrameScore::displaced, false);
     s.ssim = statistic(&VisitorFrameScore::ssim, true);
     s.ssimHeadMotionMedian = headMotionSsim.empty() ? 1.0 : quantile(headMotionSsim, 0.5);
     return s;

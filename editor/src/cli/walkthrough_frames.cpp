@@ -29,6 +29,8 @@ void printVisitorSummary(const VisitorSummary& s, const RenderParameters& render
                 100 * s.cutOff.median, 100 * s.cutOff.p90, 100 * s.cutOff.worst);
     std::printf("  faded    %6.2f %% %6.2f %% %6.2f %%   (within the radius, but the fog has faded it all the way)\n",
                 100 * s.faded.median, 100 * s.faded.p90, 100 * s.faded.worst);
+    std::printf("  displaced %5.2f %% %6.2f %% %6.2f %%   (a face the conventional frame shows, thrown across the view)\n",
+                100 * s.displaced.median, 100 * s.displaced.p90, 100 * s.displaced.worst);
     std::printf("  SSIM     %6.3f   %6.3f   %6.3f     (10th percentile and worst; two conventional frames 5 cm apart: %.3f)\n",
                 s.ssim.median, s.ssim.p90, s.ssim.worst, s.ssimHeadMotionMedian);
     for (const std::string& miss : visitorGoalMisses(s)) std::printf("  goal missed: %s\n", miss.c_str());
@@ -59,7 +61,7 @@ void writeWalkthrough(const services::RedirectionSession& session, const std::st
     ProgressBar progress("frames");
     std::vector<VisitorFrameScore> scores;
     std::vector<double> headMotion;
-    std::string visitorCsv = "frame,walk_frame,holes,ghosts,cut_off,faded,ssim,ssim_head_motion\n";
+    std::string visitorCsv = "frame,walk_frame,holes,ghosts,cut_off,faded,displaced,ssim,ssim_head_motion\n";
     const double fog = session.settings().render.fogGrey;
     for (size_t k = 0; k < count; ++k) {
         const size_t i = count == 1 ? 0 : k * (frames.size() - 1) / (count - 1);
@@ -81,8 +83,8 @@ void writeWalkthrough(const services::RedirectionSession& session, const std::st
         std::snprintf(name, sizeof name, "/frame_%04zu.png", k);
         writePng(out + name, services::sideBySide({&conventional, &refined, &global, &marks, &tops}));
         char line[200];
-        std::snprintf(line, sizeof line, "%zu,%zu,%.5f,%.5f,%.5f,%.5f,%.4f,%.4f\n", k, i, score.holes, score.ghosts, score.cutOff, score.faded,
-                      score.ssim, headMotion.back());
+        std::snprintf(line, sizeof line, "%zu,%zu,%.5f,%.5f,%.5f,%.5f,%.5f,%.4f,%.4f\n", k, i, score.holes, score.ghosts, score.cutOff,
+                      score.faded, score.displaced, score.ssim, headMotion.back());
         visitorCsv += line;
         progress.update(k + 1, count);
     }

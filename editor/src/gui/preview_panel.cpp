@@ -200,7 +200,8 @@ void PreviewPanel::draw(const Project& project, bool unsaved) {
     if (ImGui::Combo("overlay", &overlay, "none\0colour difference\0holes and ghosts\0")) overlay_ = Overlay(overlay), stale_ = true;
     if (ImGui::IsItemHovered())
         ImGui::SetTooltip("colour difference: where the redirected view differs from the conventional one\n"
-                          "holes and ghosts: holes red, ghosts magenta, cut off by the draw radius blue, faded by the fog amber (as walk and evaluate count them)");
+                          "holes and ghosts: holes red, ghosts magenta, cut off by the draw radius blue, faded by the fog amber, thrown across the view cyan\n"
+                          "(as walk and evaluate count them)");
     const float available = ImGui::GetContentRegionAvail().x;
     const float width = std::max(64.0f, std::floor((available - ImGui::GetStyle().ItemSpacing.x) * 0.5f));
     if (std::abs(width - viewWidth_) >= 1.0f) viewWidth_ = width, stale_ = true;
@@ -234,7 +235,7 @@ void PreviewPanel::draw(const Project& project, bool unsaved) {
     ImGui::SetCursorPos(ImVec2(labelAt.x + shown + ImGui::GetStyle().ItemSpacing.x + 4, labelAt.y + 2));
     ImGui::TextColored(ImVec4(1, 1, 1, 0.9f), "%s",
                        overlay_ == Overlay::Difference ? "redirected, difference"
-                       : overlay_ == Overlay::Visitor  ? "redirected: holes red, ghosts magenta, cut-off blue, faded amber"
+                       : overlay_ == Overlay::Visitor  ? "redirected: holes red, ghosts magenta, cut-off blue, faded amber, displaced cyan"
                                                        : "redirected");
     ImGui::SetCursorPos(ImVec2(labelAt.x, labelAt.y + shown * 0.75f + ImGui::GetStyle().ItemSpacing.y));
     const PreviewPose& p = walk_->pose();
@@ -245,9 +246,9 @@ void PreviewPanel::draw(const Project& project, bool unsaved) {
         // designer looks, with what usually causes it (docs/evaluation.md "Where the holes come from").
         const bool missed = visitorScore_.holes >= 0.05 || visitorScore_.ghosts >= 0.01;
         const ImVec4 colour = missed ? ImVec4(1.0f, 0.45f, 0.4f, 1.0f) : ImGui::GetStyleColorVec4(ImGuiCol_Text);
-        ImGui::TextColored(colour, "holes %.1f %%, ghosts %.1f %%, cut-off %.1f %%, faded %.1f %%, SSIM %.3f (goal: holes 0, ghosts under 1 %%)",
+        ImGui::TextColored(colour, "holes %.1f %%, ghosts %.1f %%, cut-off %.1f %%, faded %.1f %%, displaced %.1f %%, SSIM %.3f (goal: holes 0, ghosts under 1 %%)",
                            100 * visitorScore_.holes, 100 * visitorScore_.ghosts, 100 * visitorScore_.cutOff, 100 * visitorScore_.faded,
-                           visitorScore_.ssim);
+                           100 * visitorScore_.displaced, visitorScore_.ssim);
         if (missed)
             ImGui::TextColored(colour, "this view misses the goal: where M' turns tighter than the walls' distance from M (open halls, "
                                        "walls beside wide paths), the map carries them away; narrower paths nearer the walls or a "

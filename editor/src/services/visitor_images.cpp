@@ -23,11 +23,11 @@ ImageRGBA8 overFog(const ImageRGBA8& image, double fogGrey) {
 
 ImageRGBA8 visitorMarksImage(const RedirectionSession::VisitorFrames& views, const std::vector<std::uint32_t>& sourceTriangle,
                              double fogGrey) {
-    // The redirected frame, dimmed, with holes in red, ghosts in magenta, cut-off (culled by design) in blue and
-    // faded (drawn, but all fog) in amber.
+    // The redirected frame, dimmed, with holes in red, ghosts in magenta, cut-off (culled by design) in blue, faded
+    // (drawn, but all fog) in amber and displaced (a shown face thrown across the view) in cyan.
     ImageRGBA8 out = overFog(views.redirected.colour, fogGrey);
     const std::vector<std::uint8_t> marks = visitorPixelMarks(views.conventional, views.drawn, views.redirected, sourceTriangle, fogGrey);
-    static const std::uint8_t colours[5][3] = {{0, 0, 0}, {255, 30, 30}, {255, 0, 255}, {60, 110, 255}, {230, 170, 40}};
+    static const std::uint8_t colours[6][3] = {{0, 0, 0}, {255, 30, 30}, {255, 0, 255}, {60, 110, 255}, {230, 170, 40}, {0, 220, 220}};
     for (int y = 0; y < out.height; ++y)
         for (int x = 0; x < out.width; ++x) {
             std::uint8_t* p = out.at(x, y);

@@ -13,6 +13,9 @@
 //   cut-off  the conventional frame shows a face the draw radius culls (by design: the fog hides it);
 //   faded    the conventional frame shows a drawn face that the fog has faded all the way in both the drawn and
 //            the redirected frame (within R, but the visitor sees fog there: what the fog costs);
+//   displaced the redirected frame shows a face the conventional frame shows, but farther than kDisplacedFraction
+//            of the frame's height outside the box it covers in the drawn frame: a wall thrown across the view
+//            (what shown-faces-only leaves of the ghosts);
 // and the grey-level SSIM of the redirected frame against `drawn` (both composited over the fog colour).
 #include <cstdint>
 #include <string>
@@ -22,8 +25,14 @@
 
 namespace foldvr {
 
+// A third of the frame's height: 30 degrees of the default 90-degree vertical view. A bend of M' legitimately moves
+// what lies ahead sideways; at a sixth, the strips of a curved corridor wall that a bend moved by 15-20 degrees
+// counted as thrown while the frame looked like the conventional one (spirit3 corridors' path network, one frame:
+// 60 % of it, 24 % at a third), and walls thrown into the visitor's face still count at a third.
+inline constexpr double kDisplacedFraction = 1.0 / 3.0;
+
 struct VisitorFrameScore {
-    double holes = 0.0, ghosts = 0.0, cutOff = 0.0, faded = 0.0;  // fractions of the frame's pixels
+    double holes = 0.0, ghosts = 0.0, cutOff = 0.0, faded = 0.0, displaced = 0.0;  // fractions of the frame's pixels
     double ssim = 1.0;
 };
 
@@ -32,7 +41,8 @@ struct VisitorFrameScore {
 VisitorFrameScore scoreVisitorFrame(const RenderedView& conventional, const RenderedView& drawn, const RenderedView& redirected,
                                     const std::vector<std::uint32_t>& sourceTriangle, double fogGrey);
 
-// Per-pixel marks of one frame for figures: 0 nothing, 1 hole, 2 ghost, 3 cut-off, 4 faded (row 0 at the top).
+// Per-pixel marks of one frame for figures: 0 nothing, 1 hole, 2 ghost, 3 cut-off, 4 faded, 5 displaced (row 0 at
+// the top).
 std::vector<std::uint8_t> visitorPixelMarks(const RenderedView& conventional, const RenderedView& drawn, const RenderedView& redirected,
                                             const std::vector<std::uint32_t>& sourceTriangle, double fogGrey);
 
@@ -45,7 +55,7 @@ struct VisitorStatistic {
 };
 struct VisitorSummary {
     size_t frames = 0;
-    VisitorStatistic holes, ghosts, cutOff, faded, ssim;
+    VisitorStatistic holes, ghosts, cutOff, faded, displaced, ssim;
     // SSIM of two conventional frames 5 cm apart (what a tiny head motion alone costs), median over the walk.
     double ssimHeadMotionMedian = 1.0;
 };
