@@ -163,8 +163,10 @@ std::vector<int> RedirectedRenderer::placeUser(const QuadMesh& mesh, int quad, g
     if (homeChoices_.groups() > 0) {
         // Off (evaluate's row of the paper's rendering on a scene built with the choices): the fixed homes.
         std::vector<std::uint32_t> drawn;
-        if (parameters.homesPerFrame) chooseHomes(homeChoices_, homeDistancesAround(mesh, start, virtualPosition, radius), vertexCount_ / 3, drawn);
-        else fixedHomes(homeChoices_, vertexCount_ / 3, drawn);
+        if (parameters.homesPerFrame)
+            chooseHomes(homeChoices_, homeDistancesAround(mesh, start, virtualPosition, radius), vertexCount_ / 3, drawn);
+        else
+            fixedHomes(homeChoices_, vertexCount_ / 3, drawn);
         glNamedBufferSubData(drawnCopy_.get(), 0, GLsizeiptr(drawn.size() * sizeof(std::uint32_t)), drawn.data());
     }
     return quadsWithinGeodesicRadius(mesh, start, virtualPosition, radius);

@@ -106,8 +106,8 @@ void printSummary(const EvaluationResult& r) {
     line("  inside one region (global map only)", w.deltaV.globalStretchMedianOneRegion, o.deltaV.globalStretchMedianOneRegion);
     for (const auto& [label, run] : {std::pair{"with FG", &w}, std::pair{"without FG", &o}})
         if (run->visitor)
-            std::printf("  visitor, %-10s holes %5.1f / %5.1f / %5.1f %%, ghosts %5.1f / %5.1f / %5.1f %%, faded %5.1f %%, displaced %5.1f / %5.1f %%, "
-                        "SSIM %.3f (head motion %.3f)%s\n",
+            std::printf("  visitor, %-10s holes %5.1f / %5.1f / %5.1f %%, ghosts %5.1f / %5.1f / %5.1f %%, faded %5.1f %%, "
+                        "displaced %5.1f / %5.1f %%, SSIM %.3f (head motion %.3f)%s\n",
                         label, 100 * run->visitor->holes.median, 100 * run->visitor->holes.p90, 100 * run->visitor->holes.worst,
                         100 * run->visitor->ghosts.median, 100 * run->visitor->ghosts.p90, 100 * run->visitor->ghosts.worst,
                         100 * run->visitor->faded.median, 100 * run->visitor->displaced.median, 100 * run->visitor->displaced.p90,

@@ -200,7 +200,8 @@ void PreviewPanel::draw(const Project& project, bool unsaved) {
     if (ImGui::Combo("overlay", &overlay, "none\0colour difference\0holes and ghosts\0")) overlay_ = Overlay(overlay), stale_ = true;
     if (ImGui::IsItemHovered())
         ImGui::SetTooltip("colour difference: where the redirected view differs from the conventional one\n"
-                          "holes and ghosts: holes red, ghosts magenta, cut off by the draw radius blue, faded by the fog amber, thrown across the view cyan\n"
+                          "holes and ghosts: holes red, ghosts magenta, cut off by the draw radius blue, faded by the fog amber,\n"
+                          "thrown across the view cyan "
                           "(as walk and evaluate count them)");
     const float available = ImGui::GetContentRegionAvail().x;
     const float width = std::max(64.0f, std::floor((available - ImGui::GetStyle().ItemSpacing.x) * 0.5f));
@@ -246,7 +247,9 @@ void PreviewPanel::draw(const Project& project, bool unsaved) {
         // designer looks, with what usually causes it (docs/evaluation.md "Where the holes come from").
         const bool missed = visitorScore_.holes >= 0.05 || visitorScore_.ghosts >= 0.01;
         const ImVec4 colour = missed ? ImVec4(1.0f, 0.45f, 0.4f, 1.0f) : ImGui::GetStyleColorVec4(ImGuiCol_Text);
-        ImGui::TextColored(colour, "holes %.1f %%, ghosts %.1f %%, cut-off %.1f %%, faded %.1f %%, displaced %.1f %%, SSIM %.3f (goal: holes 0, ghosts under 1 %%)",
+        ImGui::TextColored(colour,
+                           "holes %.1f %%, ghosts %.1f %%, cut-off %.1f %%, faded %.1f %%, displaced %.1f %%, SSIM %.3f "
+                           "(goal: holes 0, ghosts under 1 %%)",
                            100 * visitorScore_.holes, 100 * visitorScore_.ghosts, 100 * visitorScore_.cutOff, 100 * visitorScore_.faded,
                            100 * visitorScore_.displaced, visitorScore_.ssim);
         if (missed)
