@@ -119,7 +119,7 @@ size_t foldvr_triangles_near(const foldvr_package* package, int quad, const floa
 size_t foldvr_triangles_near_with_homes(const foldvr_package* package, int quad, const float virtual_xz[2], uint32_t* triangles,
                                         int32_t* homes, size_t capacity);
 /* The homes a triangle of the baked scene is drawn from, its home quad (the quad nearest its centroid) first; more
- * than one only with homes_per_frame. Writes at most `capacity` and returns how many there are (at most 7). */
+ * than one only with homes_per_frame. Writes at most `capacity` and returns how many there are (at most 4). */
 size_t foldvr_triangle_homes(const foldvr_package* package, uint32_t triangle, int32_t* homes, size_t capacity);
 
 /* The feature buffer TB around the user, to upload each frame as one RGBA32F layer of a 2D array texture (texel
