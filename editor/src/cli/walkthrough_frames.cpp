@@ -18,9 +18,10 @@ namespace foldvr::cli {
 void printVisitorSummary(const VisitorSummary& s, const RenderParameters& render) {
     std::printf("what the visitor sees, %zu frames at draw radius %.1f m (median / 90th percentile / worst):\n", s.frames,
                 render.geodesicRadius);
-    std::printf("  rendering: %s%s\n",
+    std::printf("  rendering: %s%s%s\n",
                 render.occlusionAlongMesh ? "occlusion along M" : "depth in P",
-                render.shownFacesOnly ? ", shown faces only (no ghost can occur: holes carry the cost)" : ", every face within the radius");
+                render.shownFacesOnly ? ", shown faces only (no ghost can occur: holes carry the cost)" : ", every face within the radius",
+                render.homesPerFrame ? ", homes chosen per frame" : "");
     std::printf("  holes    %6.2f %% %6.2f %% %6.2f %%   (goal: 0 / under 1 %% / under 5 %%)\n", 100 * s.holes.median,
                 100 * s.holes.p90, 100 * s.holes.worst);
     std::printf("  ghosts   %6.2f %% %6.2f %% %6.2f %%   (goal: under 1 %% in every frame)\n", 100 * s.ghosts.median,
