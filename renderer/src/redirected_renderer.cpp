@@ -168,6 +168,8 @@ std::vector<int> RedirectedRenderer::placeUser(const QuadMesh& mesh, int quad, g
         else
             fixedHomes(homeChoices_, vertexCount_ / 3, drawn);
         glNamedBufferSubData(drawnCopy_.get(), 0, GLsizeiptr(drawn.size() * sizeof(std::uint32_t)), drawn.data());
+        drawnBits_ = std::move(drawn);
+        indicesStale_ = true;
     }
     return quadsWithinGeodesicRadius(mesh, start, virtualPosition, radius);
 }
@@ -199,23 +201,60 @@ void RedirectedRenderer::setUniforms(const ViewTransform& camera, const RenderPa
 // The range's material, exactly as SceneRenderer::draw binds it (same fragment shader, same uniforms).
 void RedirectedRenderer::bindRange(int rangeIndex) const { bindSceneMaterial(program_, sceneGpu_, rangeIndex); }
 
+void RedirectedRenderer::updateIndices(const std::vector<int>& visibleQuads) const {
+    if (!indicesStale_ && visibleQuads == indexedQuads_) return;
+    indices_.clear();
+    batchIndices_.assign(batches_.size(), {0, 0});
+    for (size_t b = 0; b < batches_.size(); ++b) {
+        const RedirectedBatch& batch = batches_[b];
+        if (batch.vertexCount == 0 || !batchVisible(batch, visibleQuads)) continue;
+        batchIndices_[b].first = indices_.size();
+        for (std::uint32_t v = batch.firstVertex; v < batch.firstVertex + batch.vertexCount; v += 3) {
+            const std::uint32_t t = v / 3;
+            if (((drawnBits_[t / 32] >> (t % 32)) & 1u) == 0) continue;
+            indices_.insert(indices_.end(), {v, v + 1, v + 2});
+        }
+        batchIndices_[b].second = indices_.size() - batchIndices_[b].first;
+    }
+    if (indices_.size() > indexCapacity_ || !indexBuffer_.get()) {
+        indexCapacity_ = std::max<size_t>(indices_.size(), 3);
+        unsigned name = 0;
+        glCreateBuffers(1, &name);
+        indexBuffer_ = gl::Buffer(name);
+        glNamedBufferStorage(name, GLsizeiptr(indexCapacity_ * sizeof(std::uint32_t)), nullptr, GL_DYNAMIC_STORAGE_BIT);
+        glVertexArrayElementBuffer(vao_.get(), name);
+    }
+    if (!indices_.empty())
+        glNamedBufferSubData(indexBuffer_.get(), 0, GLsizeiptr(indices_.size() * sizeof(std::uint32_t)), indices_.data());
+    indexedQuads_ = visibleQuads;
+    indicesStale_ = false;
+}
+
 void RedirectedRenderer::drawBatches(const std::vector<int>& visibleQuads) const {
+    const bool indexed = !drawnBits_.empty();
+    if (indexed) updateIndices(visibleQuads);
     glBindVertexArray(vao_.get());
     glBindBufferBase(GL_SHADER_STORAGE_BUFFER, 2, sourceTriangle_.get());
     glBindBufferBase(GL_SHADER_STORAGE_BUFFER, 3, shownTriangle_.get());
     glBindBufferBase(GL_SHADER_STORAGE_BUFFER, 4, drawnCopy_.get());
     int boundRange = -1;
     drawnTriangles_ = 0;
-    for (const RedirectedBatch& batch : batches_) {
+    for (size_t b = 0; b < batches_.size(); ++b) {
+        const RedirectedBatch& batch = batches_[b];
         if (batch.vertexCount == 0 || !batchVisible(batch, visibleQuads)) continue;
-        drawnTriangles_ += batch.vertexCount / 3;
+        if (indexed && batchIndices_[b].second == 0) continue;
+        drawnTriangles_ += indexed ? batchIndices_[b].second / 3 : batch.vertexCount / 3;
         if (batch.range != boundRange) {
             bindRange(batch.range);
             boundRange = batch.range;
         }
         if (!fogCorners_.empty() && size_t(batch.homeQuad) < fogCorners_.size())
             program_.set("uFoldvrCornerDistances", fogCorners_[size_t(batch.homeQuad)]);
-        glDrawArrays(GL_TRIANGLES, GLint(batch.firstVertex), GLsizei(batch.vertexCount));
+        if (indexed)
+            glDrawElements(GL_TRIANGLES, GLsizei(batchIndices_[b].second), GL_UNSIGNED_INT,
+                           reinterpret_cast<const void*>(batchIndices_[b].first * sizeof(std::uint32_t)));
+        else
+            glDrawArrays(GL_TRIANGLES, GLint(batch.firstVertex), GLsizei(batch.vertexCount));
     }
     glBindBufferBase(GL_SHADER_STORAGE_BUFFER, 2, 0);
     glBindBufferBase(GL_SHADER_STORAGE_BUFFER, 3, 0);

@@ -98,6 +98,16 @@ private:
     gl::Buffer shownTriangle_;   // per scene triangle: 1 where the conventional frame shows it
     HomeChoices homeChoices_;    // RedirectedScene::homeChoices
     gl::Buffer drawnCopy_;       // one bit per redirected triangle: drawn from this frame's home (chooseHomes)
+    // With home choices, the draws submit only the chosen copies: an index list per frame of the visible batches'
+    // drawn triangles (on llvmpipe the vertex program of the unchosen copies cost a third of the frame).
+    std::vector<std::uint32_t> drawnBits_;               // the CPU side of drawnCopy_
+    mutable bool indicesStale_ = true;
+    mutable std::vector<int> indexedQuads_;               // the visibleQuads the index list was built for
+    mutable std::vector<std::uint32_t> indices_;
+    mutable std::vector<std::pair<size_t, size_t>> batchIndices_;  // per batch: first index, count
+    mutable gl::Buffer indexBuffer_;
+    mutable size_t indexCapacity_ = 0;                    // indices the buffer holds room for
+    void updateIndices(const std::vector<int>& visibleQuads) const;
     size_t sceneTriangles_ = 0;
     mutable std::unique_ptr<RenderTarget> shownTarget_;  // the conventional pass's face ids, resized with the viewport
 };
