@@ -467,6 +467,8 @@ TEST_F(RedirectedRendererTest, EachFrameDrawsTheCopyOfTheHomeNearestTheUserAlong
         return glm::ivec4(p[0], p[1], p[2], p[3]);
     };
     EXPECT_GT(centreFrom({0.5, 0.5}).x, 100);  // in quad 0: the copy where the wall stands
+    // Only the chosen copies are submitted: every triangle of the room once, none of the wall's second copies.
+    EXPECT_EQ(renderer.lastDrawnTriangles(), redirected.vertices.size() / 3 - wall.vertexCount / 3);
     EXPECT_EQ(centreFrom({3.5, 0.5}).w, 0);    // in quad 3: the copy 10 m aside, and nothing behind the wall
     EXPECT_GT(centreFrom({0.5, 0.5}).x, 100);  // and back
     // The paper's homes: the group's first copy, wherever the user is.
