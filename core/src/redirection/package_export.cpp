@@ -1,5 +1,8 @@
 #include "foldvr/core/redirection/package_export.h"
 
+#include <functional>
+#include <vector>
+
 #include <nlohmann/json.hpp>
 
 #include "foldvr/core/project/atomic_file.h"
@@ -37,21 +40,29 @@ Package buildPackage(const Project& project, Context& context) {
     p.atlasF = in.featureMap.map.f;
     p.cornerAtlasUv = in.atlas.cornerUv;
     // A triangle's home: the quad nearest to its centroid, as the redirected scene's first copy of it; with homes
-    // per frame, also its nearby homes that place it elsewhere, as the redirected scene's pieces get them.
-    const double homeRadius = homeSearchRadius(in.navmesh->quadMesh(), project.render);
+    // per frame, also its nearby homes that place it elsewhere, found per cell as the redirected scene's pieces get
+    // theirs.
+    std::vector<glm::dvec2> centroids(scene.triangleCount(), glm::dvec2(0.0));
+    for (size_t t = 0; t < scene.triangleCount(); ++t)
+        for (int k = 0; k < 3; ++k) {
+            const glm::vec3& v = scene.vertices[scene.indices[3 * t + size_t(k)]].position;
+            centroids[t] += glm::dvec2(v.x, v.z) / 3.0;
+        }
+    const QuadMesh& quads = in.navmesh->quadMesh();
+    const double homeRadius = homeSearchRadius(quads, project.render);
+    const NearbyHomeCells near = homeRadius <= 0.0 ? NearbyHomeCells{}
+                                                   : NearbyHomeCells(*in.map, centroids, homeRadius, 0.5 * maxTessellationEdge(quads),
+                                                                     [](size_t n, const std::function<void(size_t)>& fn) {
+                                                                         for (size_t k = 0; k < n; ++k) fn(k);
+                                                                     });
     p.triangleHome.resize(scene.triangleCount());
     for (size_t t = 0; t < scene.triangleCount(); ++t) {
         if ((t & 0xFFFF) == 0) context.throwIfCancelled();
-        glm::dvec2 c(0.0);
-        for (int k = 0; k < 3; ++k) {
-            const glm::vec3& v = scene.vertices[scene.indices[3 * t + size_t(k)]].position;
-            c += glm::dvec2(v.x, v.z) / 3.0;
-        }
+        const glm::dvec2 c = centroids[t];
         p.triangleHome[t] = in.map->nearestQuad(c);
         if (homeRadius <= 0.0) continue;
-        std::vector<int> homes{p.triangleHome[t]}, nearby;
-        for (const BezierMap::NearbyHome& h : in.map->nearbyHomes(c, homeRadius, kMaxNearbyHomes)) nearby.push_back(h.quad);
-        addHomesThatPlaceElsewhere(*in.map, c, nearby, homes);
+        std::vector<int> homes{p.triangleHome[t]};
+        addHomesThatPlaceElsewhere(*in.map, c, near.at(c), homes);
         if (homes.size() < 2) continue;
         HomeChoices& choices = p.homeChoices;
         for (const int h : homes) {
