@@ -29,9 +29,6 @@ uniform float uFoldvrFogEnd;    // ... and where a face is all fog
 uniform bool uFoldvrShownOnly;
 layout(std430, binding = 2) readonly buffer FoldvrSourceTriangle { uint foldvrSourceTriangle[]; };
 layout(std430, binding = 3) readonly buffer FoldvrShownTriangle { uint foldvrShownTriangle[]; };
-// One bit per triangle: drawn from this frame's home. A face near several parts of M has a copy per home and the
-// one nearest the user along M is drawn (docs/method.md "Homes chosen per frame"); every bit set without a choice.
-layout(std430, binding = 4) readonly buffer FoldvrDrawnCopy { uint foldvrDrawnCopy[]; };
 
 uniform mat4 uView;
 uniform mat4 uProjection;
@@ -63,7 +60,5 @@ void main() {
     vFaceId = uint(gl_VertexID / 3) + 1u;
     gl_Position = uProjection * viewPosition;
     // Outside the clip volume at every vertex of the triangle: clipped whole, no fragment.
-    const int triangle = gl_VertexID / 3;
-    if (uFoldvrShownOnly && foldvrShownTriangle[foldvrSourceTriangle[triangle]] == 0u) gl_Position = vec4(0.0, 0.0, 2.0, 1.0);
-    if ((foldvrDrawnCopy[triangle / 32] & (1u << uint(triangle % 32))) == 0u) gl_Position = vec4(0.0, 0.0, 2.0, 1.0);
+    if (uFoldvrShownOnly && foldvrShownTriangle[foldvrSourceTriangle[gl_VertexID / 3]] == 0u) gl_Position = vec4(0.0, 0.0, 2.0, 1.0);
 }

@@ -110,11 +110,6 @@ RedirectedRenderer::RedirectedRenderer(const SceneGpu& sceneGpu, const Redirecte
     glNamedBufferStorage(name, GLsizeiptr(std::max<size_t>(1, sceneTriangles_) * sizeof(std::uint32_t)), nullptr, GL_DYNAMIC_STORAGE_BIT);
     // Homes chosen per frame (docs/method.md "Homes chosen per frame"): every copy is drawn until placeUser chooses.
     homeChoices_ = redirected.homeChoices;
-    std::vector<std::uint32_t> everyCopy;
-    chooseHomes(HomeChoices{}, {}, std::max<size_t>(1, vertexCount_ / 3), everyCopy);
-    glCreateBuffers(1, &name);
-    drawnCopy_ = gl::Buffer(name);
-    glNamedBufferStorage(name, GLsizeiptr(everyCopy.size() * sizeof(std::uint32_t)), everyCopy.data(), GL_DYNAMIC_STORAGE_BIT);
 
     glCreateVertexArrays(1, &name);
     vao_ = gl::VertexArray(name);
@@ -158,17 +153,17 @@ std::vector<int> RedirectedRenderer::placeUser(const QuadMesh& mesh, int quad, g
                                               const RenderParameters& parameters, const FogBand& band) {
     const int start = std::max(quad, 0);
     const double radius = parameters.geodesicRadius;
-    setFog(band.end > band.start ? fogCornerDistancesAround(mesh, start, virtualPosition, radius, band) : std::vector<glm::vec4>{},
-           band, float(parameters.fogGrey));
+    const bool fog = band.end > band.start, choose = homeChoices_.groups() > 0 && parameters.homesPerFrame;
+    // One Dijkstra for both: to twice the radius, as the fog needs (fogCornerDistancesAround).
+    const std::vector<double> vertexDistances =
+        fog || choose ? geodesicVertexDistances(mesh, start, virtualPosition, 2.0 * radius) : std::vector<double>{};
+    setFog(fog ? fogCornerDistances(mesh, vertexDistances, band.end) : std::vector<glm::vec4>{}, band, float(parameters.fogGrey));
     if (homeChoices_.groups() > 0) {
         // Off (evaluate's row of the paper's rendering on a scene built with the choices): the fixed homes.
-        std::vector<std::uint32_t> drawn;
-        if (parameters.homesPerFrame)
-            chooseHomes(homeChoices_, homeDistancesAround(mesh, start, virtualPosition, radius), vertexCount_ / 3, drawn);
+        if (choose)
+            chooseHomes(homeChoices_, homeDistances(mesh, vertexDistances, radius), vertexCount_ / 3, drawnBits_);
         else
-            fixedHomes(homeChoices_, vertexCount_ / 3, drawn);
-        glNamedBufferSubData(drawnCopy_.get(), 0, GLsizeiptr(drawn.size() * sizeof(std::uint32_t)), drawn.data());
-        drawnBits_ = std::move(drawn);
+            fixedHomes(homeChoices_, vertexCount_ / 3, drawnBits_);
         indicesStale_ = true;
     }
     return quadsWithinGeodesicRadius(mesh, start, virtualPosition, radius);
@@ -236,7 +231,6 @@ void RedirectedRenderer::drawBatches(const std::vector<int>& visibleQuads) const
     glBindVertexArray(vao_.get());
     glBindBufferBase(GL_SHADER_STORAGE_BUFFER, 2, sourceTriangle_.get());
     glBindBufferBase(GL_SHADER_STORAGE_BUFFER, 3, shownTriangle_.get());
-    glBindBufferBase(GL_SHADER_STORAGE_BUFFER, 4, drawnCopy_.get());
     int boundRange = -1;
     drawnTriangles_ = 0;
     for (size_t b = 0; b < batches_.size(); ++b) {
@@ -258,7 +252,6 @@ void RedirectedRenderer::drawBatches(const std::vector<int>& visibleQuads) const
     }
     glBindBufferBase(GL_SHADER_STORAGE_BUFFER, 2, 0);
     glBindBufferBase(GL_SHADER_STORAGE_BUFFER, 3, 0);
-    glBindBufferBase(GL_SHADER_STORAGE_BUFFER, 4, 0);
     glBindTextureUnit(0, 0);
 }
 

@@ -118,15 +118,19 @@ std::vector<glm::vec4> fogCornerDistancesAround(const QuadMesh& mesh, int startQ
     return fogCornerDistances(mesh, geodesicVertexDistances(mesh, startQuad, start, 2.0 * geodesicRadius), band.end);
 }
 
-std::vector<float> homeDistancesAround(const QuadMesh& mesh, int startQuad, glm::dvec2 start, double radius) {
-    const std::vector<double> vertex = geodesicVertexDistances(mesh, startQuad, start, radius);
+std::vector<float> homeDistances(const QuadMesh& mesh, const std::vector<double>& vertexDistances, double radius) {
+    const double inf = std::numeric_limits<double>::infinity();
     std::vector<float> out(mesh.quadCount());
     for (size_t f = 0; f < mesh.quadCount(); ++f) {
-        double d = std::numeric_limits<double>::infinity();
-        for (const int v : mesh.quad(int(f))) d = std::min(d, vertex[size_t(v)]);
-        out[f] = float(d);
+        double d = inf;
+        for (const int v : mesh.quad(int(f))) d = std::min(d, vertexDistances[size_t(v)]);
+        out[f] = float(d > radius ? inf : d);
     }
     return out;
+}
+
+std::vector<float> homeDistancesAround(const QuadMesh& mesh, int startQuad, glm::dvec2 start, double radius) {
+    return homeDistances(mesh, geodesicVertexDistances(mesh, startQuad, start, radius), radius);
 }
 
 }  // namespace foldvr

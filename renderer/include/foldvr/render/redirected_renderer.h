@@ -97,10 +97,9 @@ private:
     gl::Buffer sourceTriangle_;  // per redirected triangle: its scene triangle (RedirectedScene::sourceTriangle)
     gl::Buffer shownTriangle_;   // per scene triangle: 1 where the conventional frame shows it
     HomeChoices homeChoices_;    // RedirectedScene::homeChoices
-    gl::Buffer drawnCopy_;       // one bit per redirected triangle: drawn from this frame's home (chooseHomes)
     // With home choices, the draws submit only the chosen copies: an index list per frame of the visible batches'
-    // drawn triangles (on llvmpipe the vertex program of the unchosen copies cost a third of the frame).
-    std::vector<std::uint32_t> drawnBits_;               // the CPU side of drawnCopy_
+    // drawn triangles (on llvmpipe the vertex program of the unchosen copies, clipped, cost a third of the frame).
+    std::vector<std::uint32_t> drawnBits_;               // one bit per redirected triangle (chooseHomes); empty: all
     mutable bool indicesStale_ = true;
     mutable std::vector<int> indexedQuads_;               // the visibleQuads the index list was built for
     mutable std::vector<std::uint32_t> indices_;

@@ -45,5 +45,7 @@ std::vector<glm::vec4> fogCornerDistancesAround(const QuadMesh& mesh, int startQ
 // Per quad, the distance along M from `start` to its nearest corner (geodesicVertexDistances within `radius`,
 // +infinity beyond): the first term of the key chooseHomes compares (docs/method.md "Homes chosen per frame").
 std::vector<float> homeDistancesAround(const QuadMesh& mesh, int startQuad, glm::dvec2 start, double radius);
+// The same from vertex distances already measured to `radius` or farther (one Dijkstra for the fog and the homes).
+std::vector<float> homeDistances(const QuadMesh& mesh, const std::vector<double>& vertexDistances, double radius);
 
 }  // namespace foldvr
