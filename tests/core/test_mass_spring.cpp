@@ -180,6 +180,45 @@ TEST(FoldSolver, TheMinimiserEndsWithEveryMassInsideP) {
     for (const glm::dvec2& p : solver.positions()) EXPECT_LT(space.distanceOutside(p), 1e-12);
 }
 
+// A warm start (the tune loop's) from the equilibrium of a fold into a narrower room, moved into the wider one: its
+// contained steps never carry a mass more than kInsideMargin out of P, and it ends at the minimum a fold from M into
+// the wider room reaches, every mass inside P.
+TEST(FoldSolver, AWarmStartInAWiderRoomReachesTheFoldFromM) {
+    const MassSpringSystem s = buildMassSpringSystem(grid(8, 8));
+    PhysicalSpace narrow;
+    narrow.rotationDegrees = 20.0;
+    PhysicalSpace wide = narrow;
+    wide.width = 4.4;
+    const auto solve = [&](FoldSolver& solver, bool watchContainment) {
+        while (!solver.finished()) {
+            solver.step();
+            if (watchContainment)
+                for (const glm::dvec2& p : solver.positions()) ASSERT_LE(wide.distanceOutside(p), FoldSolver::kInsideMargin + 1e-12);
+        }
+        ASSERT_TRUE(solver.converged()) << solver.problem();
+    };
+    FoldSolver first(s, narrow, FoldParameters{}, 1.0);
+    solve(first, false);
+    std::vector<glm::dvec2> start = first.equilibriumPositions();
+    for (glm::dvec2& p : start) p = glm::dvec2(wide.fromLocal(narrow.toLocal(p) * glm::dvec2(wide.width / narrow.width, 1.0)));
+    FoldSolver warm(s, wide, FoldParameters{}, 1.0, std::nullopt, start, first.boundaryGain());
+    solve(warm, true);
+    FoldSolver cold(s, wide, FoldParameters{}, 1.0);
+    solve(cold, false);
+    double largestDifference = 0.0;
+    for (size_t i = 0; i < s.massCount(); ++i) {
+        EXPECT_LT(wide.distanceOutside(warm.positions()[i]), 1e-12);
+        largestDifference = std::max(largestDifference, length(warm.positions()[i] - cold.positions()[i]));
+    }
+    // The two may end at different boundary gains, whose equilibria differ by the penalty's overshoot (< 1 cm).
+    EXPECT_LT(largestDifference, FoldSolver::kInsideMargin);
+    EXPECT_LT(warm.iterations(), cold.iterations());
+    // From its own equilibrium, a warm start has nothing left to do.
+    FoldSolver again(s, wide, FoldParameters{}, 1.0, std::nullopt, warm.equilibriumPositions(), warm.boundaryGain());
+    EXPECT_TRUE(again.converged());
+    EXPECT_EQ(again.iterations(), 0u);
+}
+
 TEST(FoldSolver, WideRoomFitsAndStaysInsideP) {
     const MassSpringSystem s = buildMassSpringSystem(grid(6, 6));
     PhysicalSpace space;

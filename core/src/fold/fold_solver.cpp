@@ -38,6 +38,16 @@ constexpr size_t kExactRetry = 8;         // steps between tries of the exact He
 constexpr double kMinShift = 1e-6;
 constexpr double kMaxShift = 1e9;
 constexpr double kShiftGrowth = 16.0;
+// Contained steps: the exact Hessian's own shift grows by kShiftGrowth when it is not positive definite and eases by
+// this factor after a full step, so that it settles near the least shift that works instead of failing every other
+// step (dimensionless).
+constexpr double kExactShiftEase = 4.0;
+// Metres: a mass this close to a wall of the contained steps' box is on it (their projection puts masses there
+// exactly; this covers the round-off of P's local frame on coordinates of tens of metres).
+constexpr double kOnWall = 1e-9;
+// The pin of a held axis, as a multiple of the matrix's largest diagonal entry: its step is then ~1e-8 of the others',
+// and is zeroed after the solve (dimensionless).
+constexpr double kPinFactor = 1e8;
 
 double length(glm::dvec2 v) { return std::sqrt(v.x * v.x + v.y * v.y); }
 double dot(glm::dvec2 a, glm::dvec2 b) { return a.x * b.x + a.y * b.y; }
@@ -55,19 +65,86 @@ void pairTerms(const MassSpringSystem& system, double a, double k, std::vector<d
     }
 }
 
+// Per mass, the walls of `space` it is on and that its force pushes it against (bit 0: P's width axis, bit 1: its depth
+// axis): the constraints active in a contained step.
+std::vector<unsigned char> heldAxes(const PhysicalSpace& space, const std::vector<glm::dvec2>& x, const std::vector<glm::dvec2>& forces) {
+    const glm::dvec2 ax = space.fromLocal({1.0, 0.0}) - space.centre, az = space.fromLocal({0.0, 1.0}) - space.centre;
+    std::vector<unsigned char> held(x.size(), 0);
+    for (size_t i = 0; i < x.size(); ++i) {
+        const glm::dvec2 l = space.toLocal(x[i]);
+        const double fx = dot(forces[i], ax), fz = dot(forces[i], az);
+        if ((l.x >= space.width / 2 - kOnWall && fx > 0) || (l.x <= -space.width / 2 + kOnWall && fx < 0)) held[i] |= 1;
+        if ((l.y >= space.depth / 2 - kOnWall && fz > 0) || (l.y <= -space.depth / 2 + kOnWall && fz < 0)) held[i] |= 2;
+    }
+    return held;
+}
+
+PhysicalSpace grown(PhysicalSpace space, double margin) {
+    space.width += 2 * margin;
+    space.depth += 2 * margin;
+    return space;
+}
+
+// v without its components along the held axes.
+glm::dvec2 withoutHeld(glm::dvec2 v, unsigned char held, glm::dvec2 ax, glm::dvec2 az) {
+    if (held & 1) v -= dot(v, ax) * ax;
+    if (held & 2) v -= dot(v, az) * az;
+    return v;
+}
+
 }  // namespace
 
 struct FoldSolver::Linear {
     explicit Linear(const MassSpringSystem& system) : hessian(fold_detail::buildHessianPattern(system)) {}
     fold_detail::HessianPattern hessian;
     fold_detail::SteppingLinearSolver solver;
+
+    // (H + (inertia + exactShift for the exact one) I) dx = rhs at x, H exact when `tryExact` and positive definite,
+    // else every term projected; `held` pins the step along those axes. Returns whether a positive definite matrix
+    // was solved and sets `exactUsed`.
+    bool solve(const fold_detail::EnergyModel& model, const std::vector<glm::dvec2>& x, bool tryExact, double inertia,
+               double exactShift, const std::vector<unsigned char>* held, const Eigen::VectorXd& rhs, Eigen::VectorXd& dx,
+               bool& exactUsed) {
+        const glm::dvec2 ax = model.space.fromLocal({1.0, 0.0}) - model.space.centre;
+        const glm::dvec2 az = model.space.fromLocal({0.0, 1.0}) - model.space.centre;
+        exactUsed = false;
+        for (const bool exact : {true, false}) {
+            if (exact && !tryExact) continue;
+            model.evaluate(x, nullptr, &hessian, exact);
+            double* values = hessian.matrix.valuePtr();
+            const double add = inertia + (exact ? exactShift : 0.0);
+            double largest = 0.0;
+            for (const fold_detail::BlockSlot& d : hessian.diagonal) {
+                values[d.column0] += add;
+                values[d.column1 + 1] += add;
+                largest = std::max({largest, values[d.column0], values[d.column1 + 1]});
+            }
+            if (held) {
+                const double pin = kPinFactor * largest;
+                for (size_t i = 0; i < held->size(); ++i)
+                    for (const auto& [bit, a] : {std::pair{1, ax}, std::pair{2, az}})
+                        if ((*held)[i] & bit) {
+                            const fold_detail::BlockSlot d = hessian.diagonal[i];
+                            values[d.column0] += pin * a.x * a.x;
+                            values[d.column0 + 1] += pin * a.x * a.y;
+                            values[d.column1] += pin * a.x * a.y;
+                            values[d.column1 + 1] += pin * a.y * a.y;
+                        }
+            }
+            if (solver.solve(hessian.matrix, rhs, dx)) {
+                exactUsed = exact;
+                return true;
+            }
+        }
+        return false;
+    }
 };
 
 FoldSolver::FoldSolver(const MassSpringSystem& system, const PhysicalSpace& space, const FoldParameters& params,
                        double stiffness, std::optional<FoldDynamics> dynamics, const std::vector<glm::dvec2>& start,
                        double startGain)
-    : system_(system), space_(space), params_(params), dynamics_(dynamics), k_(stiffness), gain_(params.boundaryGain),
-      timeStep_(kInitialTimeStep), shift_(kMinShift * stiffness) {
+    : system_(system), space_(space), box_(grown(space, kInsideMargin)), params_(params), dynamics_(dynamics), k_(stiffness), gain_(params.boundaryGain),
+      timeStep_(kInitialTimeStep), shift_(kMinShift * stiffness), exactShift_(kMinShift * stiffness) {
     FOLDVR_CHECK(!dynamics || (dynamics->damping >= 0 && std::isfinite(dynamics->damping)), "damping must be non-negative");
     FOLDVR_CHECK(stiffness > 0 && std::isfinite(stiffness), "stiffness must be positive");
     FOLDVR_CHECK(params.boundaryGain > 0, "boundary gain must be positive");
@@ -81,6 +158,8 @@ FoldSolver::FoldSolver(const MassSpringSystem& system, const PhysicalSpace& spac
         FOLDVR_CHECK(start.size() == x_.size(), "one start position per mass");
         x_ = start;
         if (startGain > 0.0) gain_ = std::min(startGain, kMaxGainFactor * params.boundaryGain);
+        // From an earlier equilibrium (every mass within kInsideMargin of P): contained steps (stepContained).
+        contained_ = !dynamics_ && std::all_of(x_.begin(), x_.end(), [&](glm::dvec2 p) { return space.distanceOutside(p) <= kInsideMargin; });
     }
     v_.assign(x_.size(), glm::dvec2(0.0));
     updateForces();
@@ -99,6 +178,13 @@ void FoldSolver::updateForces() {
     const fold_detail::EnergyModel model{system_, space_, k_, gain_, pairWeight_, pairScale2_};
     energy_ = model.evaluate(x_, &forces_, nullptr);
     maxForce_ = 0.0;
+    if (contained_) {
+        // The walls' reaction balances what pushes a mass against them: only the rest has to vanish.
+        const glm::dvec2 ax = space_.fromLocal({1.0, 0.0}) - space_.centre, az = space_.fromLocal({0.0, 1.0}) - space_.centre;
+        const std::vector<unsigned char> held = heldAxes(box_, x_, forces_);
+        for (size_t i = 0; i < x_.size(); ++i) maxForce_ = std::max(maxForce_, length(withoutHeld(forces_[i], held[i], ax, az)));
+        return;
+    }
     for (const glm::dvec2& f : forces_) maxForce_ = std::max(maxForce_, length(f));
 }
 
@@ -122,13 +208,84 @@ size_t FoldSolver::massesOutside() const {
     return n;
 }
 
+void FoldSolver::step() {
+    if (finished()) return;
+    if (contained_) stepContained();
+    else stepPenalty();
+    maxSpeed_ = 0.0;
+    for (const glm::dvec2& v : v_) maxSpeed_ = std::max(maxSpeed_, length(v));
+    updateForces();
+    checkStop();
+    if (!dynamics_ && converged()) {
+        equilibrium_ = x_;
+        projectIntoSpace();
+    }
+}
+
+// A warm start's step: projected Newton (Bertsekas 1982) on the same energy, penalty included (so the same minimiser
+// as a solve from M), with the masses held inside box_. Masses on a wall of box_ and pushed against it are held
+// along its normal; the others take the Newton step, and every mass is put back into box_ along the line search's
+// arc, the Armijo test measured on the projected move. The exact Hessian is tried at every step, shifted just
+// enough to be positive definite, since a warm start begins near a minimum where it models the energy best; the
+// box keeps its full steps from carrying masses far past P's boundary, where the penalty's curvature begins
+// (docs/method.md "Warm starts").
+void FoldSolver::stepContained() {
+    const size_t n = x_.size();
+    const fold_detail::EnergyModel model{system_, space_, k_, gain_, pairWeight_, pairScale2_};
+    ++iterations_;
+    if (!linear_) linear_ = std::make_unique<Linear>(system_);
+    const glm::dvec2 ax = space_.fromLocal({1.0, 0.0}) - space_.centre, az = space_.fromLocal({0.0, 1.0}) - space_.centre;
+    const std::vector<unsigned char> held = heldAxes(box_, x_, forces_);
+    Eigen::VectorXd rhs(int(2 * n));
+    for (size_t i = 0; i < n; ++i) {
+        const glm::dvec2 f = withoutHeld(forces_[i], held[i], ax, az);
+        rhs[int(2 * i)] = f.x;
+        rhs[int(2 * i + 1)] = f.y;
+    }
+    std::vector<glm::dvec2> y(n);
+    for (;;) {
+        Eigen::VectorXd dx;
+        bool exactUsed = false;
+        const bool solved = linear_->solve(model, x_, true, shift_, exactShift_, &held, rhs, dx, exactUsed);
+        if (!exactUsed) exactShift_ = std::min(kMaxShift * k_, exactShift_ * kShiftGrowth);
+        exactWorked_ = exactUsed;
+        bool accepted = false;
+        double alpha = 1.0;
+        if (solved && rhs.dot(dx) > 0.0) {
+            for (int halving = 0; halving <= kMaxHalvings && !accepted; ++halving, alpha *= 0.5) {
+                double slope = 0.0;  // the energy's first-order change along the projected move
+                for (size_t i = 0; i < n; ++i) {
+                    const glm::dvec2 d = withoutHeld({dx[int(2 * i)], dx[int(2 * i + 1)]}, held[i], ax, az);
+                    y[i] = box_.closestPoint(x_[i] + alpha * d);
+                    slope -= dot(forces_[i], y[i] - x_[i]);
+                }
+                accepted = slope < 0.0 && model.evaluate(y, nullptr, nullptr) - energy_ <= kArmijo * slope;
+            }
+            alpha *= 2.0;  // undo the last halving of the loop
+        }
+        if (accepted) {
+            x_ = y;
+            if (alpha == 1.0) {
+                shift_ = std::max(kMinShift * k_, shift_ / kShiftGrowth);
+                if (exactUsed) exactShift_ = std::max(kMinShift * k_, exactShift_ / kExactShiftEase);
+            }
+            return;
+        }
+        if (shift_ >= kMaxShift * k_) {
+            problem_ = "stalled after " + std::to_string(iterations_) + " iterations with a residual force of " +
+                       std::to_string(maxForce_) + " N (k = " + std::to_string(k_) + ")";
+            return;
+        }
+        shift_ *= kShiftGrowth;
+    }
+}
+
 // Minimiser: (H + s I) dx = F, s the Levenberg-Marquardt shift, with a line search on E. Dynamics: backward Euler
 // for m dv/dt = F(x) - c m v, linearised at x: (m (1/h^2 + c/h) I + H) dx = F + (m/h) v, the line search on the
 // step's incremental potential G(y) = m (1/h^2 + c/h)/2 |y - x|^2 - (m/h) v.(y - x) + E(y), whose minimiser is the
 // exact backward-Euler step, so every accepted step lowers G (unconditionally stable). Both are the same code with
 // the inertia and momentum terms zero for the minimiser.
-void FoldSolver::step() {
-    if (finished()) return;
+void FoldSolver::stepPenalty() {
     const size_t n = x_.size();
     const fold_detail::EnergyModel model{system_, space_, k_, gain_, pairWeight_, pairScale2_};
     ++iterations_;
@@ -144,26 +301,12 @@ void FoldSolver::step() {
             rhs[int(2 * i)] = r.x;
             rhs[int(2 * i + 1)] = r.y;
         }
-        // The exact Hessian when it is positive definite (quadratic convergence), else the projected one.
+        // The exact Hessian when it is positive definite (quadratic convergence), else the projected one. Trying the
+        // exact one may cost a factorisation, so it is tried after it last worked, or every kExactRetry steps.
         if (!linear_) linear_ = std::make_unique<Linear>(system_);
-        fold_detail::HessianPattern& hessian = linear_->hessian;
-        // Trying the exact one may cost a factorisation, so it is tried after it last worked, or every kExactRetry
-        // steps.
         const bool tryExact = exactWorked_ || iterations_ % kExactRetry == 0;
         Eigen::VectorXd dx;
-        bool solved = false;
-        for (const bool exact : {true, false}) {
-            if (exact && !tryExact) continue;
-            model.evaluate(x_, nullptr, &hessian, exact);
-            double* values = hessian.matrix.valuePtr();
-            for (const fold_detail::BlockSlot& d : hessian.diagonal) {
-                values[d.column0] += inertia;
-                values[d.column1 + 1] += inertia;
-            }
-            solved = linear_->solver.solve(hessian.matrix, rhs, dx);
-            exactWorked_ = exact && solved;
-            if (solved) break;
-        }
+        const bool solved = linear_->solve(model, x_, tryExact, inertia, 0.0, nullptr, rhs, dx, exactWorked_);
         const double slope = solved ? -rhs.dot(dx) : 0.0;
         bool accepted = false;
         double alpha = 1.0;
@@ -214,14 +357,6 @@ void FoldSolver::step() {
             break;
         }
         timeStep_ = std::max(kMinTimeStep, timeStep_ / 4.0);
-    }
-    maxSpeed_ = 0.0;
-    for (const glm::dvec2& v : v_) maxSpeed_ = std::max(maxSpeed_, length(v));
-    updateForces();
-    checkStop();
-    if (!dynamics_ && converged()) {
-        equilibrium_ = x_;
-        projectIntoSpace();
     }
 }
 

@@ -90,8 +90,10 @@ struct FoldDynamics {
 // path through the early motion, and so which equilibrium is reached.
 // If an (intermediate) equilibrium leaves masses outside P, the boundary gain grows (to at most 1024x the parameter,
 // kMaxGainFactor in fold_solver.cpp) and the solver goes on; the minimiser's final equilibrium, at most 1 cm outside,
-// is projected into P. It stops, not fitted, with problem() saying why and how many masses are outside by how much,
-// when the gain may grow no more, when no step lowers the energy any more, or at maxIterations.
+// is projected into P. A minimiser started within kInsideMargin of P (a warm start) instead keeps its masses within
+// that margin by projection, with the exact Hessian at every step (docs/method.md "Warm starts"). It stops, not
+// fitted, with problem() saying why and how many masses are outside by how much, when the gain may grow no more,
+// when no step lowers the energy any more, or at maxIterations.
 class FoldSolver {
 public:
     // `start`: the masses' positions to start from (an earlier solve's, in the tune loop: docs/method.md "Tune and
@@ -127,6 +129,8 @@ public:
 
 private:
     void updateForces();  // forces_, maxForce_, energy_ at x_
+    void stepPenalty();    // a Newton (or backward-Euler) step with containment as the boundary penalty
+    void stepContained();  // a projected Newton step that keeps every mass inside box_
     void checkStop();
     void projectIntoSpace();
     double forceTolerance() const;
@@ -134,6 +138,7 @@ private:
 
     const MassSpringSystem& system_;
     PhysicalSpace space_;
+    PhysicalSpace box_;  // P grown by kInsideMargin: what contained steps hold the masses in
     FoldParameters params_;
     std::optional<FoldDynamics> dynamics_;
     double k_;
@@ -142,6 +147,10 @@ private:
     double timeStep_;  // the dynamics' h
     double shift_;     // the minimiser's Levenberg-Marquardt shift, N/m
     bool exactWorked_ = false;  // the last step's exact Hessian was positive definite
+    // Started within kInsideMargin of P (a warm start): the same energy minimised with the masses held in box_ by
+    // projection, the exact Hessian tried at every step with its own shift (docs/method.md "Warm starts").
+    bool contained_ = false;
+    double exactShift_;  // N/m, added to the exact Hessian's diagonal in contained steps
     struct Linear;              // the Hessian's pattern and the linear solver, kept between steps (fold_solver.cpp)
     std::unique_ptr<Linear> linear_;
     std::vector<double> pairWeight_;  // k 2^(L a) per pair
