@@ -181,7 +181,7 @@ TEST(FoldSolver, TheMinimiserEndsWithEveryMassInsideP) {
 }
 
 // A warm start (the tune loop's) from the equilibrium of a fold into a narrower room, moved into the wider one: its
-// contained steps never carry a mass more than kInsideMargin out of P, and it ends at the minimum a fold from M into
+// contained steps never carry a mass more than kInsideMargin out of P along its axes, and it ends at the minimum a fold from M into
 // the wider room reaches, every mass inside P.
 TEST(FoldSolver, AWarmStartInAWiderRoomReachesTheFoldFromM) {
     const MassSpringSystem s = buildMassSpringSystem(grid(8, 8));
@@ -193,7 +193,11 @@ TEST(FoldSolver, AWarmStartInAWiderRoomReachesTheFoldFromM) {
         while (!solver.finished()) {
             solver.step();
             if (watchContainment)
-                for (const glm::dvec2& p : solver.positions()) ASSERT_LE(wide.distanceOutside(p), FoldSolver::kInsideMargin + 1e-12);
+                for (const glm::dvec2& p : solver.positions()) {
+                    const glm::dvec2 l = wide.toLocal(p);
+                    ASSERT_LE(std::abs(l.x), wide.width / 2 + FoldSolver::kInsideMargin + 1e-12);
+                    ASSERT_LE(std::abs(l.y), wide.depth / 2 + FoldSolver::kInsideMargin + 1e-12);
+                }
         }
         ASSERT_TRUE(solver.converged()) << solver.problem();
     };

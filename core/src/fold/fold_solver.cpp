@@ -204,7 +204,8 @@ double FoldSolver::maxOutside() const {
 
 size_t FoldSolver::massesOutside() const {
     size_t n = 0;
-    for (const glm::dvec2& p : x_) n += space_.distanceOutside(p) > kInsideMargin ? 1 : 0;
+    // Contained steps hold the masses within the margin along each of P's axes (box_), on its corners too.
+    for (const glm::dvec2& p : x_) n += (contained_ ? box_.distanceOutside(p) > kOnWall : space_.distanceOutside(p) > kInsideMargin) ? 1 : 0;
     return n;
 }
 

@@ -91,7 +91,7 @@ struct FoldDynamics {
 // If an (intermediate) equilibrium leaves masses outside P, the boundary gain grows (to at most 1024x the parameter,
 // kMaxGainFactor in fold_solver.cpp) and the solver goes on; the minimiser's final equilibrium, at most 1 cm outside,
 // is projected into P. A minimiser started within kInsideMargin of P (a warm start) instead keeps its masses within
-// that margin by projection, with the exact Hessian at every step (docs/method.md "Warm starts"). It stops, not
+// that margin along P's axes by projection, with the exact Hessian at every step (docs/method.md "Warm starts"). It stops, not
 // fitted, with problem() saying why and how many masses are outside by how much, when the gain may grow no more,
 // when no step lowers the energy any more, or at maxIterations.
 class FoldSolver {
@@ -119,7 +119,7 @@ public:
     const std::string& problem() const { return problem_; }  // why it stopped without converging, or empty
     size_t iterations() const { return iterations_; }
     double maxOutside() const;   // metres the worst mass is outside P (0 when all inside)
-    size_t massesOutside() const;  // masses outside P by more than kInsideMargin
+    size_t massesOutside() const;  // masses outside P by more than kInsideMargin (contained: along either axis)
     double maxForce() const { return maxForce_; }  // newtons, largest net force on a mass
     double maxSpeed() const { return maxSpeed_; }  // metres per second
     double boundaryGain() const { return gain_; }  // current gain relative to k (after any growth)
