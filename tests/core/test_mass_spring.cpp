@@ -181,8 +181,8 @@ TEST(FoldSolver, TheMinimiserEndsWithEveryMassInsideP) {
 }
 
 // A warm start (the tune loop's) from the equilibrium of a fold into a narrower room, moved into the wider one: its
-// contained steps never carry a mass more than kInsideMargin out of P along its axes, and it ends at the minimum a fold from M into
-// the wider room reaches, every mass inside P.
+// contained steps never carry a mass more than kInsideMargin out of P along its axes, and it ends at the minimum a
+// fold from M into the wider room reaches, every mass inside P.
 TEST(FoldSolver, AWarmStartInAWiderRoomReachesTheFoldFromM) {
     const MassSpringSystem s = buildMassSpringSystem(grid(8, 8));
     PhysicalSpace narrow;
@@ -204,7 +204,7 @@ TEST(FoldSolver, AWarmStartInAWiderRoomReachesTheFoldFromM) {
     FoldSolver first(s, narrow, FoldParameters{}, 1.0);
     solve(first, false);
     std::vector<glm::dvec2> start = first.equilibriumPositions();
-    for (glm::dvec2& p : start) p = glm::dvec2(wide.fromLocal(narrow.toLocal(p) * glm::dvec2(wide.width / narrow.width, 1.0)));
+    for (glm::dvec2& p : start) p = wide.fromLocal(narrow.toLocal(p) * glm::dvec2(wide.width / narrow.width, 1.0));
     FoldSolver warm(s, wide, FoldParameters{}, 1.0, std::nullopt, start, first.boundaryGain());
     solve(warm, true);
     FoldSolver cold(s, wide, FoldParameters{}, 1.0);

@@ -65,14 +65,23 @@ void pairTerms(const MassSpringSystem& system, double a, double k, std::vector<d
     }
 }
 
-// Per mass, the walls of `space` it is on and that its force pushes it against (bit 0: P's width axis, bit 1: its depth
-// axis): the constraints active in a contained step.
-std::vector<unsigned char> heldAxes(const PhysicalSpace& space, const std::vector<glm::dvec2>& x, const std::vector<glm::dvec2>& forces) {
-    const glm::dvec2 ax = space.fromLocal({1.0, 0.0}) - space.centre, az = space.fromLocal({0.0, 1.0}) - space.centre;
+// P's local axes in the top view: unit vectors along its width and its depth.
+struct Axes {
+    glm::dvec2 x, z;
+};
+Axes axesOf(const PhysicalSpace& space) {
+    return {space.fromLocal({1.0, 0.0}) - space.centre, space.fromLocal({0.0, 1.0}) - space.centre};
+}
+
+// Per mass, the walls of `space` it is on and that its force pushes it against (bit 0: P's width axis, bit 1: its
+// depth axis): the constraints active in a contained step.
+std::vector<unsigned char> heldAxes(const PhysicalSpace& space, const std::vector<glm::dvec2>& x,
+                                    const std::vector<glm::dvec2>& forces) {
+    const Axes axes = axesOf(space);
     std::vector<unsigned char> held(x.size(), 0);
     for (size_t i = 0; i < x.size(); ++i) {
         const glm::dvec2 l = space.toLocal(x[i]);
-        const double fx = dot(forces[i], ax), fz = dot(forces[i], az);
+        const double fx = dot(forces[i], axes.x), fz = dot(forces[i], axes.z);
         if ((l.x >= space.width / 2 - kOnWall && fx > 0) || (l.x <= -space.width / 2 + kOnWall && fx < 0)) held[i] |= 1;
         if ((l.y >= space.depth / 2 - kOnWall && fz > 0) || (l.y <= -space.depth / 2 + kOnWall && fz < 0)) held[i] |= 2;
     }
@@ -86,9 +95,9 @@ PhysicalSpace grown(PhysicalSpace space, double margin) {
 }
 
 // v without its components along the held axes.
-glm::dvec2 withoutHeld(glm::dvec2 v, unsigned char held, glm::dvec2 ax, glm::dvec2 az) {
-    if (held & 1) v -= dot(v, ax) * ax;
-    if (held & 2) v -= dot(v, az) * az;
+glm::dvec2 withoutHeld(glm::dvec2 v, unsigned char held, const Axes& axes) {
+    if (held & 1) v -= dot(v, axes.x) * axes.x;
+    if (held & 2) v -= dot(v, axes.z) * axes.z;
     return v;
 }
 
@@ -103,10 +112,9 @@ struct FoldSolver::Linear {
     // else every term projected; `held` pins the step along those axes. Returns whether a positive definite matrix
     // was solved and sets `exactUsed`.
     bool solve(const fold_detail::EnergyModel& model, const std::vector<glm::dvec2>& x, bool tryExact, double inertia,
-               double exactShift, const std::vector<unsigned char>* held, const Eigen::VectorXd& rhs, Eigen::VectorXd& dx,
-               bool& exactUsed) {
-        const glm::dvec2 ax = model.space.fromLocal({1.0, 0.0}) - model.space.centre;
-        const glm::dvec2 az = model.space.fromLocal({0.0, 1.0}) - model.space.centre;
+               double exactShift, const std::vector<unsigned char>* held, const Eigen::VectorXd& rhs,
+               Eigen::VectorXd& dx, bool& exactUsed) {
+        const Axes axes = axesOf(model.space);
         exactUsed = false;
         for (const bool exact : {true, false}) {
             if (exact && !tryExact) continue;
@@ -122,7 +130,7 @@ struct FoldSolver::Linear {
             if (held) {
                 const double pin = kPinFactor * largest;
                 for (size_t i = 0; i < held->size(); ++i)
-                    for (const auto& [bit, a] : {std::pair{1, ax}, std::pair{2, az}})
+                    for (const auto& [bit, a] : {std::pair{1, axes.x}, std::pair{2, axes.z}})
                         if ((*held)[i] & bit) {
                             const fold_detail::BlockSlot d = hessian.diagonal[i];
                             values[d.column0] += pin * a.x * a.x;
@@ -143,8 +151,9 @@ struct FoldSolver::Linear {
 FoldSolver::FoldSolver(const MassSpringSystem& system, const PhysicalSpace& space, const FoldParameters& params,
                        double stiffness, std::optional<FoldDynamics> dynamics, const std::vector<glm::dvec2>& start,
                        double startGain)
-    : system_(system), space_(space), box_(grown(space, kInsideMargin)), params_(params), dynamics_(dynamics), k_(stiffness), gain_(params.boundaryGain),
-      timeStep_(kInitialTimeStep), shift_(kMinShift * stiffness), exactShift_(kMinShift * stiffness) {
+    : system_(system), space_(space), box_(grown(space, kInsideMargin)), params_(params), dynamics_(dynamics),
+      k_(stiffness), gain_(params.boundaryGain), timeStep_(kInitialTimeStep), shift_(kMinShift * stiffness),
+      exactShift_(kMinShift * stiffness) {
     FOLDVR_CHECK(!dynamics || (dynamics->damping >= 0 && std::isfinite(dynamics->damping)), "damping must be non-negative");
     FOLDVR_CHECK(stiffness > 0 && std::isfinite(stiffness), "stiffness must be positive");
     FOLDVR_CHECK(params.boundaryGain > 0, "boundary gain must be positive");
@@ -159,7 +168,8 @@ FoldSolver::FoldSolver(const MassSpringSystem& system, const PhysicalSpace& spac
         x_ = start;
         if (startGain > 0.0) gain_ = std::min(startGain, kMaxGainFactor * params.boundaryGain);
         // From an earlier equilibrium (every mass within kInsideMargin of P): contained steps (stepContained).
-        contained_ = !dynamics_ && std::all_of(x_.begin(), x_.end(), [&](glm::dvec2 p) { return space.distanceOutside(p) <= kInsideMargin; });
+        contained_ = !dynamics_ && std::all_of(x_.begin(), x_.end(),
+                                               [&](glm::dvec2 p) { return space.distanceOutside(p) <= kInsideMargin; });
     }
     v_.assign(x_.size(), glm::dvec2(0.0));
     updateForces();
@@ -180,9 +190,10 @@ void FoldSolver::updateForces() {
     maxForce_ = 0.0;
     if (contained_) {
         // The walls' reaction balances what pushes a mass against them: only the rest has to vanish.
-        const glm::dvec2 ax = space_.fromLocal({1.0, 0.0}) - space_.centre, az = space_.fromLocal({0.0, 1.0}) - space_.centre;
+        const Axes axes = axesOf(space_);
         const std::vector<unsigned char> held = heldAxes(box_, x_, forces_);
-        for (size_t i = 0; i < x_.size(); ++i) maxForce_ = std::max(maxForce_, length(withoutHeld(forces_[i], held[i], ax, az)));
+        for (size_t i = 0; i < x_.size(); ++i)
+            maxForce_ = std::max(maxForce_, length(withoutHeld(forces_[i], held[i], axes)));
         return;
     }
     for (const glm::dvec2& f : forces_) maxForce_ = std::max(maxForce_, length(f));
@@ -205,7 +216,8 @@ double FoldSolver::maxOutside() const {
 size_t FoldSolver::massesOutside() const {
     size_t n = 0;
     // Contained steps hold the masses within the margin along each of P's axes (box_), on its corners too.
-    for (const glm::dvec2& p : x_) n += (contained_ ? box_.distanceOutside(p) > kOnWall : space_.distanceOutside(p) > kInsideMargin) ? 1 : 0;
+    for (const glm::dvec2& p : x_)
+        n += (contained_ ? box_.distanceOutside(p) > kOnWall : space_.distanceOutside(p) > kInsideMargin) ? 1 : 0;
     return n;
 }
 
@@ -235,11 +247,11 @@ void FoldSolver::stepContained() {
     const fold_detail::EnergyModel model{system_, space_, k_, gain_, pairWeight_, pairScale2_};
     ++iterations_;
     if (!linear_) linear_ = std::make_unique<Linear>(system_);
-    const glm::dvec2 ax = space_.fromLocal({1.0, 0.0}) - space_.centre, az = space_.fromLocal({0.0, 1.0}) - space_.centre;
+    const Axes axes = axesOf(space_);
     const std::vector<unsigned char> held = heldAxes(box_, x_, forces_);
     Eigen::VectorXd rhs(int(2 * n));
     for (size_t i = 0; i < n; ++i) {
-        const glm::dvec2 f = withoutHeld(forces_[i], held[i], ax, az);
+        const glm::dvec2 f = withoutHeld(forces_[i], held[i], axes);
         rhs[int(2 * i)] = f.x;
         rhs[int(2 * i + 1)] = f.y;
     }
@@ -256,7 +268,7 @@ void FoldSolver::stepContained() {
             for (int halving = 0; halving <= kMaxHalvings && !accepted; ++halving, alpha *= 0.5) {
                 double slope = 0.0;  // the energy's first-order change along the projected move
                 for (size_t i = 0; i < n; ++i) {
-                    const glm::dvec2 d = withoutHeld({dx[int(2 * i)], dx[int(2 * i + 1)]}, held[i], ax, az);
+                    const glm::dvec2 d = withoutHeld({dx[int(2 * i)], dx[int(2 * i + 1)]}, held[i], axes);
                     y[i] = box_.closestPoint(x_[i] + alpha * d);
                     slope -= dot(forces_[i], y[i] - x_[i]);
                 }

@@ -91,9 +91,9 @@ struct FoldDynamics {
 // If an (intermediate) equilibrium leaves masses outside P, the boundary gain grows (to at most 1024x the parameter,
 // kMaxGainFactor in fold_solver.cpp) and the solver goes on; the minimiser's final equilibrium, at most 1 cm outside,
 // is projected into P. A minimiser started within kInsideMargin of P (a warm start) instead keeps its masses within
-// that margin along P's axes by projection, with the exact Hessian at every step (docs/method.md "Warm starts"). It stops, not
-// fitted, with problem() saying why and how many masses are outside by how much, when the gain may grow no more,
-// when no step lowers the energy any more, or at maxIterations.
+// that margin along P's axes by projection, with the exact Hessian at every step (docs/method.md "Warm starts"). It
+// stops, not fitted, with problem() saying why and how many masses are outside by how much, when the gain may grow
+// no more, when no step lowers the energy any more, or at maxIterations.
 class FoldSolver {
 public:
     // `start`: the masses' positions to start from (an earlier solve's, in the tune loop: docs/method.md "Tune and
