@@ -66,6 +66,7 @@ int runBenchTune(const std::string& projectPath) {
                     u.totalSeconds, edit.goalSeconds, u.totalSeconds <= edit.goalSeconds ? "met" : "MISSED", recomputed(u).c_str(),
                     u.combineSeconds, u.sensitivitySeconds, u.foldSeconds);
         printRun("guided, from the last", session.result().withGuidance);
+        if (u.unguided) printRun("unguided, from the last", session.result().withoutGuidance);
         // The same project folded from M, as foldvr fold would (quality of the warm start; not part of the loop).
         start = Clock::now();
         TuneSession cold(edited, context);
