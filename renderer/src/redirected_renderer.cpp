@@ -160,11 +160,16 @@ std::vector<int> RedirectedRenderer::placeUser(const QuadMesh& mesh, int quad, g
     setFog(fog ? fogCornerDistances(mesh, vertexDistances, band.end) : std::vector<glm::vec4>{}, band, float(parameters.fogGrey));
     if (homeChoices_.groups() > 0) {
         // Off (evaluate's row of the paper's rendering on a scene built with the choices): the fixed homes.
+        std::vector<std::uint32_t> bits;
         if (choose)
-            chooseHomes(homeChoices_, homeDistances(mesh, vertexDistances, radius), vertexCount_ / 3, drawnBits_);
+            chooseHomes(homeChoices_, homeDistances(mesh, vertexDistances, radius), vertexCount_ / 3, bits);
         else
-            fixedHomes(homeChoices_, vertexCount_ / 3, drawnBits_);
-        indicesStale_ = true;
+            fixedHomes(homeChoices_, vertexCount_ / 3, bits);
+        // The index list is rebuilt only when a choice changed (or the visible quads: updateIndices).
+        if (bits != drawnBits_) {
+            drawnBits_ = std::move(bits);
+            indicesStale_ = true;
+        }
     }
     return quadsWithinGeodesicRadius(mesh, start, virtualPosition, radius);
 }
