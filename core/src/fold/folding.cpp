@@ -33,16 +33,32 @@ json points(const std::vector<glm::dvec2>& p) {
     return a;
 }
 
-std::vector<glm::dvec2> readPoints(const json& a, size_t expected, const std::string& path, const char* what) {
-    if (!a.is_array() || a.size() != expected)
-        throw InputError(path, std::string(what) + ": expected " + std::to_string(expected) + " points (evaluate again)");
+// `expected` [x, z] points, or InputError(path, countProblem / pointProblem).
+std::vector<glm::dvec2> readPoints(const json& a, size_t expected, const std::string& path, const std::string& countProblem,
+                                   const std::string& pointProblem) {
+    if (!a.is_array() || a.size() != expected) throw InputError(path, countProblem);
     std::vector<glm::dvec2> out;
     for (const json& p : a) {
-        if (!p.is_array() || p.size() != 2 || !p[0].is_number() || !p[1].is_number())
-            throw InputError(path, std::string(what) + ": a point is not [x, z]");
+        if (!p.is_array() || p.size() != 2 || !p[0].is_number() || !p[1].is_number()) throw InputError(path, pointProblem);
         out.emplace_back(p[0].get<double>(), p[1].get<double>());
     }
     return out;
+}
+
+// A cached run's points (evaluation.h's caches).
+std::vector<glm::dvec2> readPoints(const json& a, size_t expected, const std::string& path, const char* what) {
+    return readPoints(a, expected, path, std::string(what) + ": expected " + std::to_string(expected) + " points (evaluate again)",
+                      std::string(what) + ": a point is not [x, z]");
+}
+
+// A "method" field: a name parseFoldMethod knows, errors naming `path`.
+FoldMethod methodFromJson(const json& value, const std::string& path) {
+    if (!value.is_string()) throw InputError(path, "method: not a string");
+    try {
+        return parseFoldMethod(value.get<std::string>());
+    } catch (const InputError& e) {
+        throw InputError(path, e.problem());
+    }
 }
 
 }  // namespace
@@ -75,14 +91,7 @@ json foldingJson(const Folding& d) {
 Folding foldingFromJson(const json& j, const NavMesh& navmesh, const MassSpringSystem& system, const std::string& path) {
     if (!j.is_object()) throw InputError(path, "a run is missing");
     Folding d;
-    if (j.contains("method")) {
-        if (!j["method"].is_string()) throw InputError(path, "method: not a string");
-        try {
-            d.method = parseFoldMethod(j["method"].get<std::string>());
-        } catch (const InputError& e) {
-            throw InputError(path, e.problem());
-        }
-    }
+    if (j.contains("method")) d.method = methodFromJson(j["method"], path);
     d.featureGuidance = j.value("feature_guidance", true);
     d.fitted = j.value("fitted", false);
     d.stiffness = j.value("stiffness", 0.0);
@@ -108,14 +117,9 @@ Folding loadFoldingChecked(const std::string& folder, const NavMesh& navmesh, st
     if (doc.is_discarded() || !doc.is_object() || doc.value("format", "") != "foldvr-fold" || !doc.contains("masses") || !doc["masses"].is_array())
         throw InputError(jsonPath, "not a FoldVR fold result");
     if (doc.contains("vertices")) {
-        const nlohmann::json& vertices = doc["vertices"];
-        if (!vertices.is_array() || vertices.size() != navmesh.vertexCount())
-            throw InputError(jsonPath, "its folded vertices do not match the project's navigation mesh (fold again)");
-        for (const auto& v : vertices) {
-            if (!v.is_array() || v.size() != 2 || !v[0].is_number() || !v[1].is_number())
-                throw InputError(jsonPath, "a folded vertex is not [x, z]");
-            stored.vertices.emplace_back(v[0].get<double>(), v[1].get<double>());
-        }
+        stored.vertices = readPoints(doc["vertices"], navmesh.vertexCount(), jsonPath,
+                                     "its folded vertices do not match the project's navigation mesh (fold again)",
+                                     "a folded vertex is not [x, z]");
     } else {  // results written before fold.json carried M' (format version 1 without "vertices")
         const RawPolygonMesh folded = readObj(objPath);
         if (folded.vertices.size() != navmesh.vertexCount() || folded.faces.size() != navmesh.faceCount())
@@ -136,13 +140,7 @@ Folding loadFoldingChecked(const std::string& folder, const NavMesh& navmesh, st
         if (sensitivity) sensitivity->push_back(s.get<double>());
     }
     stored.featureGuidance = doc.value("feature_guidance", true);
-    const nlohmann::json method = doc.value("method", nlohmann::json("mass-spring"));
-    if (!method.is_string()) throw InputError(jsonPath, "method: not a string");
-    try {
-        stored.method = parseFoldMethod(method.get<std::string>());
-    } catch (const InputError& e) {
-        throw InputError(jsonPath, e.problem());
-    }
+    stored.method = methodFromJson(doc.value("method", nlohmann::json("mass-spring")), jsonPath);
     return stored;
 }
 
