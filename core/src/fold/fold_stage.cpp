@@ -169,9 +169,6 @@ nlohmann::json summaryJson(const FoldRun& run) {
             {"cover_walk_gain_median", run.coverWalk.median}};
 }
 
-
-// Solves the runs asked for (from `earlier`'s where given) and re-measures the others with result.sensitivity. The
-// two solves are independent: the unguided one runs on a second thread (deterministic either way).
 // A run kept as it is: its figures again, all of them when what they read besides S_i changed (`all`: the draw
 // radius, the gain thresholds), else only those that read S_i.
 void keptRunFigures(FoldRun& run, const MassSpringSystem& system, const NavMesh& navmesh, const std::vector<double>& sensitivity,
@@ -180,6 +177,8 @@ void keptRunFigures(FoldRun& run, const MassSpringSystem& system, const NavMesh&
     else measureSensitiveFigures(run, system, sensitivity, project);
 }
 
+// Solves the runs asked for (from `earlier`'s where given) and re-measures the others with result.sensitivity. The
+// two solves are independent: the unguided one runs on a second thread (deterministic either way).
 void foldBothRuns(FoldStageResult& result, const NavMesh& navmesh, const Project& project, const FoldStageResult* earlier,
                   bool guided, bool unguided, bool remeasureAll, Context& context) {
     const std::vector<int>& levels = result.system.levels;
