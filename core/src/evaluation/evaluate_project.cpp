@@ -1,6 +1,5 @@
 // The evaluate stage over a project (evaluate_project.h).
 #include "foldvr/core/evaluation/evaluate_project.h"
-#include "foldvr/core/project/project_geometry.h"
 
 #include <filesystem>
 #include <optional>
@@ -15,6 +14,7 @@
 #include "foldvr/core/project/context.h"
 #include "foldvr/core/project/derived_results.h"
 #include "foldvr/core/project/project.h"
+#include "foldvr/core/project/project_geometry.h"
 #include "foldvr/core/redirection/redirection.h"
 #include "foldvr/core/scene/scene.h"
 #include "foldvr/runtime/errors.h"

@@ -437,15 +437,14 @@ void drawSceneBehindWindows(const Document& doc, Workspace& drawn, const Workspa
     const int y0 = int((display.y - view3d.bottom()) * scale), y1 = int((display.y - view3d.y) * scale);
     const ViewTransform view = drawn.orbit.camera().transform(double(std::max(1, x1 - x0)) / std::max(1, y1 - y0));
     const ImVec2 lo(view3d.x, view3d.y), hi(view3d.right(), view3d.bottom());
-    if (tiles.viewportShown && x1 - x0 > 16 && y1 - y0 > 16 && !drawn.layers.drawsModel()) {
-        // The scene, behind every window: drawn again only when the view changed (SceneViewport).
+    if (!tiles.viewportShown || x1 - x0 <= 16 || y1 - y0 <= 16) return;
+    if (!drawn.layers.drawsModel()) {
         drawn.viewport.render(renderer, *doc.gpu, view, x1 - x0, y1 - y0, cameraMoving, previousFrameSeconds);
         glViewport(0, 0, width, height);
         ImGui::GetBackgroundDrawList()->AddImage(ImTextureID(std::uintptr_t(drawn.viewport.texture())), lo, hi, ImVec2(0, 1),
                                                  ImVec2(1, 0));
-    }
-    if (tiles.viewportShown && x1 - x0 > 16 && y1 - y0 > 16 && drawn.layers.drawsModel()) {
-        // The baked layer on the model, behind every window: rendered again only when the view changed.
+    } else {
+        // The baked layer on the model, rendered again only when the view changed.
         const int divisor = cameraMoving ? SceneViewport::kMovingDivisor : 1;
         const ImageTexture& model = drawn.layers.model(view, (x1 - x0) / divisor, (y1 - y0) / divisor);
         ImGui::GetBackgroundDrawList()->AddImage(model.id(), lo, hi);
