@@ -49,7 +49,7 @@ std::string encodeInfo(const PackageInfo& info) {
     w.put(std::uint32_t(r.refinement ? 1 : 0));
     w.put(r.fogDistance);
     w.put(r.fogGrey);
-    w.put(std::uint32_t((r.occlusionAlongMesh ? 1u : 0u) | (r.shownFacesOnly ? 2u : 0u) | (r.homesPerFrame ? 4u : 0u)));
+    w.put(std::uint32_t((r.occlusionAlongMesh ? 1u : 0u) | (r.shownFacesOnly ? 2u : 0u) | (r.homesPerFrame ? 4u : 0u) | (r.rigidView ? 8u : 0u)));
     for (const glm::dvec2& c : info.space) w.put(c);
     w.put(info.eyeHeight);
     w.put(info.walkSpeed);
@@ -69,10 +69,11 @@ PackageInfo decodeInfo(ByteReader r) {
     p.fogDistance = r.get<double>();
     p.fogGrey = r.get<double>();
     const auto visibility = r.get<std::uint32_t>();
-    if (visibility > 7u) throw InputError(r.source(), "corrupt: unknown visibility flags " + std::to_string(visibility));
+    if (visibility > 15u) throw InputError(r.source(), "corrupt: unknown visibility flags " + std::to_string(visibility));
     p.occlusionAlongMesh = (visibility & 1u) != 0;
     p.shownFacesOnly = (visibility & 2u) != 0;
     p.homesPerFrame = (visibility & 4u) != 0;
+    p.rigidView = (visibility & 8u) != 0;
     for (glm::dvec2& c : info.space) c = r.get<glm::dvec2>();
     info.eyeHeight = r.get<double>();
     info.walkSpeed = r.get<double>();

@@ -7,6 +7,7 @@
 
 #include "cli/arguments.h"
 #include "cli/progress_bar.h"
+#include "foldvr/core/metrics/view_motion.h"
 #include "foldvr/core/metrics/walking_gain.h"
 #include "foldvr/core/project/atomic_file.h"
 #include "foldvr/core/redirection/walkthrough.h"
@@ -18,10 +19,12 @@ namespace foldvr::cli {
 void printVisitorSummary(const VisitorSummary& s, const RenderParameters& render) {
     std::printf("what the visitor sees, %zu frames at draw radius %.1f m (median / 90th percentile / worst):\n", s.frames,
                 render.geodesicRadius);
-    std::printf("  rendering: %s%s%s\n",
-                render.occlusionAlongMesh ? "occlusion along M" : "depth in P",
-                render.shownFacesOnly ? ", shown faces only (no ghost can occur: holes carry the cost)" : ", every face within the radius",
-                render.homesPerFrame ? ", homes chosen per frame" : "");
+    if (render.rigidView)
+        std::printf("  rendering: rigid view (the scene as it is, from the tracked virtual pose; the folding turns the view)\n");
+    else
+        std::printf("  rendering: mapped into P, %s%s%s\n", render.occlusionAlongMesh ? "occlusion along M" : "depth in P",
+                    render.shownFacesOnly ? ", shown faces only (no ghost can occur: holes carry the cost)" : ", every face within the radius",
+                    render.homesPerFrame ? ", homes chosen per frame" : "");
     std::printf("  holes    %6.2f %% %6.2f %% %6.2f %%   (goal: 0 / under 1 %% / under 5 %%)\n", 100 * s.holes.median,
                 100 * s.holes.p90, 100 * s.holes.worst);
     std::printf("  ghosts   %6.2f %% %6.2f %% %6.2f %%   (goal: under 1 %% in every frame)\n", 100 * s.ghosts.median,
@@ -37,6 +40,14 @@ void printVisitorSummary(const VisitorSummary& s, const RenderParameters& render
     for (const std::string& miss : visitorGoalMisses(s)) std::printf("  goal missed: %s\n", miss.c_str());
 }
 
+void printViewMotion(const ViewMotionSummary& m) {
+    std::printf("  crab      %5.1f deg %5.1f deg %5.1f deg  (view against the virtual walking direction: seen moving sideways)\n", m.crabMedian,
+                m.crabP90, m.crabWorst);
+    std::printf("  view turn %5.1f     %5.1f deg/m           (median / 90th percentile; %.0f %% of the metres within %.1f deg/m, "
+                "Steinicke et al. 2010)\n",
+                m.turnMedian, m.turnP90, 100 * m.turnUndetectedFraction, kUndetectedViewTurnDegreesPerMetre);
+}
+
 WalkRoute parseWalkRoute(const std::string& name) {
     if (name == "cover") return WalkRoute::Cover;
     if (name == "middle") return WalkRoute::Middle;
@@ -49,12 +60,14 @@ void writeWalkthrough(const services::RedirectionSession& session, const std::st
     const auto frames = walkPath(session.navmesh(), session.map(), path, session.settings().walk.speed, session.settings().walk.frameRate);
     if (frames.empty()) throw InputError(session.settings().source, "the walkthrough path is empty");
     std::filesystem::create_directories(out);
-    std::string csv = "frame,time_s,virtual_x,virtual_z,virtual_yaw_deg,physical_x,physical_z,physical_yaw_deg,quad\n";
+    std::vector<double> viewYaws;
+    std::string csv = "frame,time_s,virtual_x,virtual_z,virtual_yaw_deg,physical_x,physical_z,physical_yaw_deg,quad,view_yaw_deg\n";
     for (size_t i = 0; i < frames.size(); ++i) {
         const WalkFrame& f = frames[i];
         char line[256];
-        std::snprintf(line, sizeof line, "%zu,%.4f,%.5f,%.5f,%.3f,%.5f,%.5f,%.3f,%d\n", i, f.time, f.virtualPosition.x, f.virtualPosition.y,
-                      f.virtualYawDegrees, f.physicalPosition.x, f.physicalPosition.y, f.physicalYawDegrees, f.quad);
+        viewYaws.push_back(session.viewYawDegrees(f.quad, f.virtualPosition, f.physicalYawDegrees));
+        std::snprintf(line, sizeof line, "%zu,%.4f,%.5f,%.5f,%.3f,%.5f,%.5f,%.3f,%d,%.3f\n", i, f.time, f.virtualPosition.x, f.virtualPosition.y,
+                      f.virtualYawDegrees, f.physicalPosition.x, f.physicalPosition.y, f.physicalYawDegrees, f.quad, viewYaws.back());
         csv += line;
     }
     writeFileAtomically(out + "/walk.csv", csv);
@@ -92,6 +105,7 @@ void writeWalkthrough(const services::RedirectionSession& session, const std::st
     progress.finish();
     writeFileAtomically(out + "/visitor.csv", visitorCsv);
     printVisitorSummary(summariseVisitorFrames(scores, headMotion), session.settings().render);
+    if (session.settings().render.rigidView) printViewMotion(summariseViewMotion(frames, viewYaws));
     std::printf("walked %zu frames (%.1f s, %.1f m); wrote %zu of them and walk.csv to %s/\n", frames.size(), frames.back().time,
                 frames.back().time * session.settings().walk.speed, count, out.c_str());
 }

@@ -7,6 +7,7 @@
 #include <string>
 #include <vector>
 
+#include "foldvr/core/metrics/view_motion.h"
 #include "services/redirection_session.h"
 #include "services/visitor_images.h"
 
@@ -14,6 +15,8 @@ namespace foldvr::cli {
 
 // The walk's figures at the draw radius, with which faces a pixel showed (docs/method.md "Which faces a pixel shows").
 void printVisitorSummary(const VisitorSummary& summary, const RenderParameters& render);
+// The rigid view's crab and view turn (view_motion.h), two lines under the visitor summary.
+void printViewMotion(const ViewMotionSummary& motion);
 
 // Also writes out/visitor.csv: per written frame its holes, ghosts, cut-off, SSIM and the SSIM of a 5 cm head
 // motion, and prints their summary (visitor_metrics.h).

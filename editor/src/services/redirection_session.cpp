@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <chrono>
+#include <limits>
 
 #include "foldvr/core/features/feature_map_io.h"
 #include "foldvr/core/project/derived_results.h"
@@ -89,6 +90,26 @@ void RedirectionSession::startRendering(Gl gl) {
     redirectedRenderer_ = std::make_unique<RedirectedRenderer>(*gpu_, redirected_);
     redirectedRenderer_->setOcclusionSlack(float(medianQuadDiagonal(navmesh_->quadMesh())));
     fogBand_ = fogBand(navmesh_->quadMesh(), settings_.render.geodesicRadius, settings_.render.fogDistance);
+    rigidView_ = std::make_unique<RigidView>(navmesh_->quadMesh(), *map_);
+}
+
+double RedirectionSession::viewYawDegrees(int quad, glm::dvec2 virtualPosition, double physicalYaw) const {
+    if (!settings_.render.rigidView) return virtualYawDegrees(*map_, virtualPosition, physicalYaw);
+    return rigidView_->viewYawDegrees(quad >= 0 ? quad : map_->nearestQuad(virtualPosition), virtualPosition, physicalYaw);
+}
+
+RenderParameters RedirectionSession::drawnParameters() const {
+    RenderParameters p = settings_.render;
+    if (!p.rigidView) return p;
+    p.geodesicRadius = std::numeric_limits<double>::infinity();
+    p.fogDistance = 0.0;
+    p.occlusionAlongMesh = p.shownFacesOnly = p.homesPerFrame = false;
+    return p;
+}
+
+const FogBand& RedirectionSession::drawnFogBand() const {
+    static const FogBand kNoFog{};
+    return settings_.render.rigidView ? kNoFog : fogBand_;
 }
 
 RenderedFrame RedirectionSession::conventional(glm::dvec2 v, double yaw, int width, int height) const {
@@ -102,11 +123,18 @@ RenderedFrame RedirectionSession::conventional(glm::dvec2 v, double yaw, int wid
 }
 
 std::vector<int> RedirectionSession::prepareDrawnFaces(int quad, glm::dvec2 virtualPosition) const {
-    return redirectedRenderer_->placeUser(navmesh_->quadMesh(), quad, virtualPosition, settings_.render, fogBand_);
+    std::vector<int> quads = redirectedRenderer_->placeUser(navmesh_->quadMesh(), quad, virtualPosition, drawnParameters(), drawnFogBand());
+    if (settings_.render.rigidView) {  // every quad, also those of parts of M no path joins to the user's
+        quads.resize(navmesh_->faceCount());
+        for (size_t f = 0; f < quads.size(); ++f) quads[f] = int(f);
+    }
+    return quads;
 }
 
 RenderedFrame RedirectionSession::redirected(glm::dvec2 physical, double yaw, int quad, glm::dvec2 virtualPosition,
                                              double virtualYaw, bool refinement, int width, int height) const {
+    if (settings_.render.rigidView)
+        return drawnConventional(virtualPosition, viewYawDegrees(quad, virtualPosition, yaw), quad, virtualPosition, width, height);
     PerspectiveCamera camera;
     camera.eye = glm::dvec3(physical.x, eyeY(), physical.y);
     camera.yawDegrees = yaw;
@@ -142,7 +170,7 @@ RenderedFrame RedirectionSession::drawnConventional(glm::dvec2 virtualPosition, 
     camera.fovYDegrees = settings_.render.fieldOfViewDegrees;
     const std::vector<int> visible = prepareDrawnFaces(quad, virtualPosition);
     redirectedRenderer_->setUnmapped(true);
-    RenderedFrame frame = redirectedRenderer_->render(camera.transform(double(width) / height), visible, settings_.render, width, height);
+    RenderedFrame frame = redirectedRenderer_->render(camera.transform(double(width) / height), visible, drawnParameters(), width, height);
     redirectedRenderer_->setUnmapped(false);
     return frame;
 }

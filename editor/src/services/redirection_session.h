@@ -21,6 +21,7 @@
 #include "foldvr/render/redirected_renderer.h"
 #include "foldvr/render/scene_renderer.h"
 #include "foldvr/runtime/bezier_map.h"
+#include "foldvr/runtime/rigid_view.h"
 
 namespace foldvr::services {
 
@@ -65,13 +66,19 @@ public:
         settings_.render.shownFacesOnly = shownFacesOnly;
         settings_.render.homesPerFrame = homesPerFrame;
     }
+    // The rigid view in the next frames (RenderParameters::rigidView): evaluate scores both renderings.
+    void setRigidView(bool on) { settings_.render.rigidView = on; }
+    // Where the visitor looks in the virtual scene for a physical head yaw at this virtual position: with the rigid
+    // view, RigidView::viewYawDegrees; else the physical yaw pulled back through the map (virtualYawDegrees).
+    double viewYawDegrees(int quad, glm::dvec2 virtualPosition, double physicalYawDegrees) const;
     const NavMesh& navmesh() const { return *navmesh_; }
     const BezierMap& map() const { return *map_; }
     double eyeY() const { return navmesh_->floorHeight() + settings_.eyeHeight; }
 
     // The original scene from a virtual camera.
     RenderedFrame conventional(glm::dvec2 virtualPosition, double yawDegrees, int width, int height) const;
-    // The mapped scene from the physical head pose; the faces drawn are those within the geodesic radius of the
+    // What the visitor sees at the physical head pose. With the rigid view: the whole scene unmapped from the
+    // virtual position, looking along viewYawDegrees. Else the mapped scene from the physical head pose; the faces drawn are those within the geodesic radius of the
     // user's virtual position along M (and, with RenderParameters::shownFacesOnly, those the conventional frame
     // from the virtual pose shows). refinement on or off. With refinement, the frame starts with its top-view
     // feature pass: TB around the virtual position (featureBufferAround, within the geodesic radius plus
@@ -109,7 +116,11 @@ private:
     void startRendering(Gl gl);
     void takeInputs(RedirectionInputs&& inputs);  // the scene, M, M' and the map (the bake's parts are not kept)
     // The quads drawn around the user this frame (within the geodesic radius), with the renderer's fog set for it.
-    std::vector<int> prepareDrawnFaces(int quad, glm::dvec2 virtualPosition) const;  // the GL context and renderers, once scene_ and redirected_ are in place
+    std::vector<int> prepareDrawnFaces(int quad, glm::dvec2 virtualPosition) const;
+    // The parameters and fog the drawn faces follow: the settings', or with the rigid view every face, no fog, the
+    // depth test in the scene (nothing is mapped, so nothing can show through).
+    RenderParameters drawnParameters() const;
+    const FogBand& drawnFogBand() const;  // the GL context and renderers, once scene_ and redirected_ are in place
 
     SessionSettings settings_;
     Scene scene_;
@@ -124,6 +135,7 @@ private:
     mutable FeatureBuffer frameFeatureBuffer_;  // the per-frame TB, storage reused
     mutable FrameStatistics lastFrame_;
     FogBand fogBand_;  // of the session's mesh and parameters (a median over the quads: once, not per frame)
+    std::unique_ptr<RigidView> rigidView_;
 };
 
 // The visitor figures of a walk (median / 90th percentile / worst, and the head-motion SSIM), `frames` scored

@@ -35,7 +35,8 @@ namespace foldvr {
 // 3: INFO carries which faces a pixel shows (render.occlusion_along_mesh, render.shown_faces_only).
 // 4: INFO says whether faces choose their home per frame (render.homes_per_frame); HOME adds the triangles drawn
 //    from a choice of homes, with those homes.
-inline constexpr std::uint32_t kPackageFormatVersion = 4;
+// 5: INFO says whether the package is played in the rigid view (render.rigid_view, rigid_view.h).
+inline constexpr std::uint32_t kPackageFormatVersion = 5;
 // Refuse larger files before reading them: a package of the largest shared scene is about 60 MB.
 inline constexpr std::uint64_t kMaxPackageBytes = std::uint64_t(4) << 30;
 

@@ -31,6 +31,10 @@ struct RenderParameters {
     // method.md "Homes chosen per frame"). Off: from its nearest quad in the plan, as the paper. Path-network
     // projects turn it on (project_create.cpp); on whole floors it changed no frame and tripled the faces drawn.
     bool homesPerFrame = false;
+    // The rigid view (docs/method.md "The rigid view", rigid_view.h): the scene drawn as it is from the tracked
+    // virtual pose, turned by the folding's rotation around the user, instead of mapped into P. The radius, fog and
+    // the three settings above then do not apply: nothing is mapped, so no other fold can show.
+    bool rigidView = false;
 };
 
 }  // namespace foldvr

@@ -78,6 +78,8 @@ template <class Visitor> void visitFields(RenderParameters& p, Visitor&& v) {
       p.shownFacesOnly);
     v(FieldInfo{"homes_per_frame", 0, 1, "", "draw a face near several paths from the one nearest the user along M (else its nearest in the plan)", true},
       p.homesPerFrame);
+    v(FieldInfo{"rigid_view", 0, 1, "", "draw the scene unmapped from the tracked virtual pose, turned by the folding around the user (else mapped into P)", true},
+      p.rigidView);
 }
 
 template <class Visitor> void visitFields(WalkParameters& p, Visitor&& v) {

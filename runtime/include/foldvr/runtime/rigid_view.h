@@ -1,0 +1,44 @@
+#pragma once
+// The rigid view (docs/method.md "The rigid view"): the visitor is tracked through the folding as always (tracker.h),
+// but instead of drawing the scene mapped into P, the engine draws the scene as it is, from a virtual camera: at
+// the tracked virtual position, turned from the physical head yaw by the rotation the folding has around the user.
+// What the visitor sees is then the conventional frame (no holes, tears or other folds); the folding's bends reach
+// them as a turn of the view while they walk (a curvature gain), which walkingViewTurn measures.
+// Runtime library (glm and std only); immutable after construction, so it may be read from many threads.
+#include <vector>
+
+#include <glm/vec2.hpp>
+
+namespace foldvr {
+
+class BezierMap;
+class QuadMesh;
+
+class RigidView {
+public:
+    // Both must outlive the view.
+    RigidView(const QuadMesh& mesh, const BezierMap& map);
+
+    // The rotation (radians, counter-clockwise in (x, z) coordinates, the RigidFrame convention) that best takes the
+    // virtual surroundings of `virtualPosition` (in `quad`) onto their folded image: 2D Procrustes over the M
+    // vertices within two edge-or-diagonal hops of the quad's corners, each weighted by (1 - (d / radius)^2)^2
+    // with d its distance from the user. The weights fall to 0 before the hops run out, so the rotation varies
+    // continuously with the user's position, also where the folding creases along a quad edge.
+    double rotationRadians(int quad, glm::dvec2 virtualPosition) const;
+    // The virtual camera's yaw for a physical head yaw (camera.h convention, degrees): the physical heading turned
+    // back by rotationRadians.
+    double viewYawDegrees(int quad, glm::dvec2 virtualPosition, double physicalYawDegrees) const;
+
+    // Metres: the weights' radius, the median quad diagonal of M. A quad is the scale at which the folding is
+    // resolved; wider would reach past the two hops, narrower would follow each quad's own frame and its kinks.
+    double radius() const { return radius_; }
+
+private:
+    // The M vertices the fits read around u, and their weights (see rotationRadians).
+    void neighbourhood(int quad, glm::dvec2 u, std::vector<int>& near, std::vector<double>& weight) const;
+    const QuadMesh& mesh_;
+    std::vector<glm::dvec2> folded_;  // M' (the folded position of each of M's vertices)
+    double radius_ = 1.0;
+};
+
+}  // namespace foldvr

@@ -1,0 +1,83 @@
+// The rigid view's rotation: the folding's rotation around the user, exact for rigid foldings and continuous where
+// the folding kinks at quad edges (docs/method.md "The rigid view").
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+#include "foldvr/runtime/bezier_map.h"
+#include "foldvr/runtime/rigid_view.h"
+#include "foldvr/runtime/tracker.h"
+#include "package_builders.h"
+
+namespace foldvr {
+namespace {
+
+constexpr double kPi = 3.14159265358979323846;
+
+struct FoldedGrid {
+    QuadMesh mesh;
+    std::vector<glm::dvec2> folded, midpoints;
+    template <class Map> FoldedGrid(QuadMesh m, Map map) : mesh(std::move(m)) {
+        for (const glm::dvec2& v : mesh.vertices()) folded.push_back(map(v));
+        for (const InteriorEdge& e : mesh.interiorEdges()) midpoints.push_back(map(0.5 * (mesh.vertex(e.v0) + mesh.vertex(e.v1))));
+    }
+};
+
+double wrapDegrees(double a) { return std::remainder(a, 360.0); }
+
+TEST(RigidView, TheIdentityFoldingLooksWhereTheHeadLooks) {
+    const FoldedGrid g(test::gridQuadMesh(5, 4), [](glm::dvec2 p) { return p; });
+    const BezierMap map(g.mesh, g.folded, g.midpoints);
+    const RigidView view(g.mesh, map);
+    for (const glm::dvec2 p : {glm::dvec2(0.2, 0.3), glm::dvec2(2.5, 2.5), glm::dvec2(4.9, 3.99)})
+        for (double yaw : {-170.0, -30.0, 0.0, 45.0, 120.0}) {
+            EXPECT_EQ(view.rotationRadians(map.nearestQuad(p), p), 0.0);
+            EXPECT_NEAR(wrapDegrees(view.viewYawDegrees(map.nearestQuad(p), p, yaw) - yaw), 0.0, 1e-9);
+        }
+}
+
+TEST(RigidView, ARigidFoldingTurnsTheViewByItsRotationEverywhere) {
+    const test::RigidMotion motion{0.7, glm::dvec2(3.0, -1.0)};
+    const FoldedGrid g(test::gridQuadMesh(5, 4), motion);
+    const BezierMap map(g.mesh, g.folded, g.midpoints);
+    const RigidView view(g.mesh, map);
+    for (const glm::dvec2 p : {glm::dvec2(0.1, 0.1), glm::dvec2(2.5, 1.7), glm::dvec2(4.5, 3.5)}) {
+        const int quad = map.nearestQuad(p);
+        EXPECT_NEAR(view.rotationRadians(quad, p), 0.7, 1e-9);
+        // A head turned by the motion's angle (counter-clockwise in (x, z) is clockwise seen from above: yaw falls)
+        // looks along the virtual heading it had before.
+        const double virtualYaw = 30.0, physicalYaw = yawOf(motion(headingOf(virtualYaw)) - motion(glm::dvec2(0.0)));
+        EXPECT_NEAR(wrapDegrees(view.viewYawDegrees(quad, p, physicalYaw) - virtualYaw), 0.0, 1e-9);
+    }
+}
+
+TEST(RigidView, ACorridorBentAtEveryQuadEdgeTurnsTheViewContinuously) {
+    // A 1 m wide corridor of 1 m quads wound around a circle of 2 m: each quad is rigidly a trapezoid, and the
+    // folding kinks by 1 / 2 rad (28.6 degrees) at every quad edge, where the map's Jacobian jumps.
+    const double radius = 2.0;
+    const FoldedGrid g(test::gridQuadMesh(10, 1), [&](glm::dvec2 p) {
+        const double a = p.x / radius, r = radius - (p.y - 0.5);  // z = 0 outside: no mirror image
+        return glm::dvec2(r * std::cos(a), r * std::sin(a));
+    });
+    const BezierMap map(g.mesh, g.folded, g.midpoints);
+    const RigidView view(g.mesh, map);
+    double previous = view.rotationRadians(map.nearestQuad({2.0, 0.5}), {2.0, 0.5}), largestStep = 0.0, largestJacobianStep = 0.0;
+    double previousJacobian = virtualYawDegrees(map, {2.0, 0.5}, 0.0);
+    for (double x = 2.02; x <= 8.0; x += 0.02) {
+        const glm::dvec2 p(x, 0.5);
+        const double angle = view.rotationRadians(map.nearestQuad(p), p);
+        largestStep = std::max(largestStep, std::abs(std::remainder(angle - previous, 2 * kPi)));
+        // Along the circle the folding turns by x / radius (the tangent's angle, plus a quarter turn), within 5
+        // degrees: the weights sample the kinked arc at its vertices, a sixth of a kink.
+        EXPECT_NEAR(std::remainder(angle - (x / radius + kPi / 2), 2 * kPi), 0.0, 0.09) << "at x = " << x;
+        const double jacobian = virtualYawDegrees(map, p, 0.0);
+        largestJacobianStep = std::max(largestJacobianStep, std::abs(wrapDegrees(jacobian - previousJacobian)));
+        previous = angle, previousJacobian = jacobian;
+    }
+    // 2 cm of a turn of 1 / 2 rad per metre is 0.01 rad; the Jacobian's own yaw jumps at the edges.
+    EXPECT_LT(largestStep, 0.02);
+    EXPECT_GT(largestJacobianStep, 5.0);
+}
+
+}  // namespace
+}  // namespace foldvr
