@@ -102,6 +102,16 @@ void foldvr_tracker_destroy(foldvr_tracker* tracker);
 foldvr_status foldvr_tracker_update(foldvr_tracker* tracker, const float physical_xz[2], float physical_yaw_degrees,
                                     foldvr_tracked_pose* out);
 
+/* The rigid view (docs/integration.md "The rigid view"): 1 when the package is played by drawing the scene as it
+ * is, unmapped and with no radius or fog, from a virtual camera at the tracked virtual position (x, z), the eye's
+ * height, and the yaw foldvr_rigid_view_yaw gives for the head's physical yaw (pitch and roll as the head's);
+ * 0 when it is played mapped into P with the vertex program (foldvr_redirection_glsl). */
+int foldvr_package_rigid_view(const foldvr_package* package);
+/* The virtual camera's yaw for a physical head yaw at a tracked pose (its quad and virtual position): the head's
+ * yaw turned by the folding's rotation around the user, continuous as the user walks. */
+foldvr_status foldvr_rigid_view_yaw(const foldvr_package* package, int quad, const float virtual_xz[2], float physical_yaw_degrees,
+                                    float* view_yaw_degrees);
+
 /* The fog's input for this frame: for quads 0..capacity-1 of M, the distances along M from the user (at
  * virtual_xz in quad `quad`) to its 4 corners, 4 floats per quad, capped at fog_end (out of reach reads as all fog).
  * A vertex's distance is foldvrDistanceAlongMesh(its home quad's 4 values, home_st) + off_mesh; a fragment that is

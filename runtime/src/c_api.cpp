@@ -174,6 +174,15 @@ foldvr_status foldvr_tracker_update(foldvr_tracker* t, const float physical[2], 
     });
 }
 
+int foldvr_package_rigid_view(const foldvr_package* p) { return p && p->loaded.render().rigidView ? 1 : 0; }
+
+foldvr_status foldvr_rigid_view_yaw(const foldvr_package* p, int quad, const float v[2], float physicalYaw, float* out) {
+    if (!p || !v || !out || !validQuad(p, quad)) return fail(FOLDVR_ERROR_ARGUMENT, "foldvr_rigid_view_yaw: null argument or no such quad");
+    if (!std::isfinite(v[0]) || !std::isfinite(v[1]) || !std::isfinite(physicalYaw))
+        return fail(FOLDVR_ERROR_ARGUMENT, "foldvr_rigid_view_yaw: the pose is not finite");
+    return guarded([&] { *out = float(p->loaded.rigidView().viewYawDegrees(quad, xz(v), physicalYaw)); });
+}
+
 size_t foldvr_fog_corner_distances(const foldvr_package* p, int quad, const float v[2], float* distances, size_t capacity) {
     if (!p || !v || !validQuad(p, quad) || (capacity > 0 && !distances)) {
         fail(FOLDVR_ERROR_ARGUMENT, "foldvr_fog_corner_distances: null argument or no such quad");

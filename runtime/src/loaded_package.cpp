@@ -21,6 +21,7 @@ LoadedPackage::LoadedPackage(Package package) : package_(std::move(package)) {
     for (size_t t = 0; t < package_.triangleHome.size(); ++t)
         if (choiceOfTriangle_[t] == kNoChoice) trianglesOfQuad_[size_t(package_.triangleHome[t])].push_back(std::uint32_t(t));
     fogBand_ = foldvr::fogBand(package_.mesh, render().geodesicRadius, render().fogDistance);
+    rigidView_ = std::make_unique<RigidView>(package_.mesh, *map_);
 }
 
 RedirectedVertex LoadedPackage::prepareVertex(glm::vec3 position, glm::vec2 uv, int homeQuad) const {

@@ -136,6 +136,22 @@ TEST(RuntimeCApi, TrackingInvertsTheFoldingAndTurnsTheHeadingBack) {
     foldvr_tracker_destroy(tracker);
 }
 
+TEST(RuntimeCApi, TheRigidViewOfARigidFoldingLooksAlongTheVirtualHeading) {
+    Package rigid = test::rigidPackage(4, 3, kMotion);
+    EXPECT_EQ(foldvr_package_rigid_view(OpenPackage(rigid, "mapped.fvrpkg").package), 0);
+    rigid.info.render.rigidView = true;
+    const OpenPackage open(rigid);
+    EXPECT_EQ(foldvr_package_rigid_view(open.package), 1);
+    const float at[2] = {2.3f, 1.4f};
+    float yaw = 0.0f;
+    ASSERT_EQ(foldvr_rigid_view_yaw(open.package, 6, at, 30.0f, &yaw), FOLDVR_OK) << foldvr_last_error();
+    EXPECT_NEAR(yaw, 30.0 + kMotion.angle * 180.0 / M_PI, 1e-3);  // the heading turned back, as the tracker's
+    EXPECT_EQ(foldvr_rigid_view_yaw(open.package, 12, at, 30.0f, &yaw), FOLDVR_ERROR_ARGUMENT);
+    EXPECT_NE(std::string(foldvr_last_error()).find("no such quad"), std::string::npos);
+    EXPECT_EQ(foldvr_rigid_view_yaw(open.package, 6, at, NAN, &yaw), FOLDVR_ERROR_ARGUMENT);
+    EXPECT_EQ(foldvr_rigid_view_yaw(open.package, 6, at, 30.0f, nullptr), FOLDVR_ERROR_ARGUMENT);
+}
+
 TEST(RuntimeCApi, TrianglesNearAreThoseHomedInQuadsWithinTheRadius) {
     Package p = test::rigidPackage(12, 1, {}, 24);  // 12 quads in a row, triangle t homed in quad t % 12
     p.info.render.geodesicRadius = 2.0;

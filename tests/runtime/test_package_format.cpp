@@ -111,8 +111,9 @@ TEST(PackageFormat, OtherVersionsAreRefusedByName) {
 }
 
 TEST(PackageFormat, OlderPackagesAreRefusedWithTheFix) {
-    // Version 1 had no fog in INFO (an engine would draw the cut-off edge unfaded), version 2 no visibility flags.
-    for (const std::uint32_t old : {1u, 2u}) {
+    // Version 1 had no fog in INFO (an engine would draw the cut-off edge unfaded), version 2 no visibility flags,
+    // version 4 no rigid view (an engine would draw a rigid-view package mapped).
+    for (const std::uint32_t old : {1u, 2u, 4u}) {
         std::string bytes = encodePackage(rigidPackage(3, 2, {}));
         std::memcpy(bytes.data() + 8, &old, 4);
         const std::string message = messageOf(bytes);
@@ -141,6 +142,17 @@ TEST(PackageFormat, WhichFacesAPixelShowsTravelsWithThePackage) {
             EXPECT_EQ(out.info.render.occlusionAlongMesh, occlusion);
             EXPECT_EQ(out.info.render.shownFacesOnly, shown);
         }
+}
+
+TEST(PackageFormat, TheRigidViewTravelsWithThePackage) {
+    for (const bool rigid : {false, true}) {
+        Package in = rigidPackage(3, 2, {});
+        in.info.render.rigidView = rigid;
+        in.info.render.homesPerFrame = true;  // its own bit, beside the rigid view's
+        const Package out = decodePackage(encodePackage(in), "pkg");
+        EXPECT_EQ(out.info.render.rigidView, rigid);
+        EXPECT_TRUE(out.info.render.homesPerFrame);
+    }
 }
 
 // Sections rewritten with valid checksums: the contents themselves are checked.
@@ -174,7 +186,7 @@ TEST(PackageFormat, InconsistentSectionsAreRefused) {
     // rMax below rMin (INFO starts with rMin, rMax as doubles).
     expectRefused("INFO", [](std::string& b) { const double v = 0.05; std::memcpy(b.data() + 8, &v, 8); }, "out of its range");
     // Visibility flags no reader knows (INFO: 8 doubles, refinement, 2 doubles, then the flags).
-    expectRefused("INFO", setU32(8 * 8 + 4 + 2 * 8, 8), "unknown visibility flags 8");
+    expectRefused("INFO", setU32(8 * 8 + 4 + 2 * 8, 16), "unknown visibility flags 16");
     // A section missing altogether.
     std::vector<PackageSection> sections = unpackSections(encodePackage(p), "pkg");
     sections.erase(sections.begin() + 3);

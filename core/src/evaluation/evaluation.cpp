@@ -12,6 +12,7 @@
 #include "foldvr/core/scene/scene.h"
 #include "foldvr/runtime/bezier_map.h"
 #include "foldvr/runtime/errors.h"
+#include "foldvr/runtime/rigid_view.h"
 
 namespace foldvr {
 
@@ -20,6 +21,14 @@ std::vector<WalkFrame> sampleFrames(const std::vector<WalkFrame>& frames, size_t
     std::vector<WalkFrame> out;
     for (size_t k = 0; k < count; ++k) out.push_back(frames[count == 1 ? 0 : k * (frames.size() - 1) / (count - 1)]);
     return out;
+}
+
+ViewMotionSummary rigidViewMotion(const NavMesh& navmesh, const BezierMap& map, const std::vector<WalkFrame>& frames) {
+    const RigidView view(navmesh.quadMesh(), map);
+    std::vector<double> yaws;
+    for (const WalkFrame& f : frames)
+        yaws.push_back(view.viewYawDegrees(f.quad >= 0 ? f.quad : map.nearestQuad(f.virtualPosition), f.virtualPosition, f.physicalYawDegrees));
+    return summariseViewMotion(frames, yaws);
 }
 
 RunMetrics evaluateRun(const Project& project, const Scene& scene, const NavMesh& navmesh, const Atlas& atlas,
@@ -33,7 +42,9 @@ RunMetrics evaluateRun(const Project& project, const Scene& scene, const NavMesh
     m.overlaps = measureFoldOverlaps(navmesh, run.vertices, project.render.geodesicRadius);
     context.progress("evaluate", 1, 4);
     const BezierMap map(navmesh.quadMesh(), run.vertices, run.masses);
-    m.middleWalk = measureWalkGain(map, middleWalk(navmesh), project.evaluation);
+    const std::vector<glm::dvec2> middle = middleWalk(navmesh);
+    m.middleWalk = measureWalkGain(map, middle, project.evaluation);
+    m.rigidViewMotion = rigidViewMotion(navmesh, map, walkPath(navmesh, map, middle, project.walk.speed, project.walk.frameRate));
     m.coverWalk = measureWalkGain(map, coveringPath(navmesh), project.evaluation);
     m.deltaG = measureSceneDistortion(scene, bezierTriangleMap(map), atlas, featureMap.f, maxTessellationEdge(navmesh.quadMesh()));
     context.throwIfCancelled();
@@ -50,6 +61,7 @@ RunMetrics evaluateRun(const Project& project, const Scene& scene, const NavMesh
         VisitorScores scores = options.scoreVisitor(run, std::move(redirected), m.frames);  // the meter is done with it
         m.visitor = std::move(scores.rendering);
         m.visitorPaperRendering = std::move(scores.paperRendering);
+        m.visitorMappedRendering = std::move(scores.mappedRendering);
     }
     context.progress("evaluate", 4, 4);
     return m;

@@ -89,10 +89,22 @@ ordered_json visitorJson(const std::optional<VisitorSummary>& v) {
             {"goal_met", visitorGoalMisses(*v).empty()}};
 }
 
+// The rigid view's cost on the middle walk (view_motion.h): degrees, and degrees per physical metre.
+ordered_json viewMotionJson(const ViewMotionSummary& v) {
+    return {{"crab_median_deg", number(v.crabMedian)},
+            {"crab_p90_deg", number(v.crabP90)},
+            {"crab_worst_deg", number(v.crabWorst)},
+            {"view_turn_median_deg_per_m", number(v.turnMedian)},
+            {"view_turn_p90_deg_per_m", number(v.turnP90)},
+            {"view_turn_undetected_fraction", number(v.turnUndetectedFraction)}};
+}
+
 ordered_json runJson(const RunMetrics& m) {
     return {{"table1", table1(m)}, {"table2", table2(m)}, {"table4", table4(m)},
             {"table5", table5(m)}, {"walking", walking(m)}, {"visitor", visitorJson(m.visitor)},
-            {"visitor_paper_rendering", visitorJson(m.visitorPaperRendering)}, {"counts", counts(m)}};
+            {"visitor_paper_rendering", visitorJson(m.visitorPaperRendering)},
+            {"visitor_mapped_rendering", visitorJson(m.visitorMappedRendering)},
+            {"rigid_view_motion", viewMotionJson(m.rigidViewMotion)}, {"counts", counts(m)}};
 }
 
 // reductionPercent(without, with) for every number of the tables (walking distortion too).

@@ -59,7 +59,11 @@ EvaluateHooks consoleHooks(const Settings& settings, StageConsole& console) {
         const services::SessionSettings sessionSettings{project.file, project.render, project.walk, project.bake.eyeHeight, project.space.corners()};
         services::RedirectionSession session(sessionSettings, scene, navmesh, run.vertices, run.masses, std::move(redirected));
         VisitorScores scores{services::scoreVisitorWalk(session, frames, view.width, view.height), std::nullopt};
-        if (project.render.occlusionAlongMesh || project.render.shownFacesOnly || project.render.homesPerFrame) {
+        if (project.render.rigidView) {
+            session.setRigidView(false);
+            scores.mappedRendering = services::scoreVisitorWalk(session, frames, view.width, view.height);
+        }
+        if (project.render.rigidView || project.render.occlusionAlongMesh || project.render.shownFacesOnly || project.render.homesPerFrame) {
             session.setVisibility(false, false, false);
             scores.paperRendering = services::scoreVisitorWalk(session, frames, view.width, view.height);
         }
@@ -113,6 +117,17 @@ void printSummary(const EvaluationResult& r) {
                         100 * run->visitor->faded.median, 100 * run->visitor->displaced.median, 100 * run->visitor->displaced.p90,
                         run->visitor->ssim.median, run->visitor->ssimHeadMotionMedian,
                         visitorGoalMisses(*run->visitor).empty() ? "" : "  (goal missed)");
+    for (const auto& [label, run] : {std::pair{"with FG", &w}, std::pair{"without FG", &o}})
+        if (run->visitorMappedRendering)
+            std::printf("  mapped into P, %-10s holes %5.1f / %5.1f / %5.1f %%, ghosts %5.1f / %5.1f / %5.1f %%, SSIM %.3f\n", label,
+                        100 * run->visitorMappedRendering->holes.median, 100 * run->visitorMappedRendering->holes.p90,
+                        100 * run->visitorMappedRendering->holes.worst, 100 * run->visitorMappedRendering->ghosts.median,
+                        100 * run->visitorMappedRendering->ghosts.p90, 100 * run->visitorMappedRendering->ghosts.worst,
+                        run->visitorMappedRendering->ssim.median);
+    for (const auto& [label, run] : {std::pair{"with FG", &w}, std::pair{"without FG", &o}})
+        std::printf("  rigid view, %-10s crab %5.1f / %5.1f deg, view turn %5.1f / %5.1f deg/m (%.0f %% within %.1f), middle walk\n", label,
+                    run->rigidViewMotion.crabMedian, run->rigidViewMotion.crabP90, run->rigidViewMotion.turnMedian,
+                    run->rigidViewMotion.turnP90, 100 * run->rigidViewMotion.turnUndetectedFraction, kUndetectedViewTurnDegreesPerMetre);
     for (const auto& [label, run] : {std::pair{"with FG", &w}, std::pair{"without FG", &o}})
         if (run->visitorPaperRendering)
             std::printf("  the paper's rendering, %-10s holes %5.1f / %5.1f / %5.1f %%, ghosts %5.1f / %5.1f / %5.1f %%, SSIM %.3f\n", label,

@@ -14,6 +14,7 @@
 #include "foldvr/runtime/geodesic_quads.h"
 #include "foldvr/runtime/package.h"
 #include "foldvr/runtime/redirect_vertex.h"
+#include "foldvr/runtime/rigid_view.h"
 
 namespace foldvr {
 
@@ -28,6 +29,8 @@ public:
     const RenderParameters& render() const { return package_.info.render; }
     // The fog band of the package's mesh and parameters (a median over the quads: computed once, at load).
     const FogBand& fogBand() const { return fogBand_; }
+    // The rigid view's camera yaw (render().rigidView; rigid_view.h): where the visitor looks in the virtual scene.
+    const RigidView& rigidView() const { return *rigidView_; }
 
     // The global step of a virtual top-view point: p -> p' (BezierMap::map).
     glm::dvec2 mapPoint(glm::dvec2 virtualPoint) const { return map_->map(virtualPoint); }
@@ -59,6 +62,7 @@ private:
     std::vector<std::vector<std::uint32_t>> trianglesOfQuad_;  // of the triangles with one home
     std::vector<std::uint32_t> choiceOfTriangle_;             // per triangle: its group in homeChoices, or none
     FogBand fogBand_;
+    std::unique_ptr<RigidView> rigidView_;
 };
 
 // The GLSL of the vertex program's refinement (shaders/redirect_map.glsl): uniforms, the TB lookup and

@@ -9,14 +9,15 @@
 
 #include <glm/vec2.hpp>
 
+#include "foldvr/runtime/quad_mesh.h"
+
 namespace foldvr {
 
 class BezierMap;
-class QuadMesh;
 
 class RigidView {
 public:
-    // Both must outlive the view.
+    // Keeps its own copy of the mesh and of M' (a LoadedPackage that holds one may be moved).
     RigidView(const QuadMesh& mesh, const BezierMap& map);
 
     // The rotation (radians, counter-clockwise in (x, z) coordinates, the RigidFrame convention) that best takes the
@@ -36,7 +37,7 @@ public:
 private:
     // The M vertices the fits read around u, and their weights (see rotationRadians).
     void neighbourhood(int quad, glm::dvec2 u, std::vector<int>& near, std::vector<double>& weight) const;
-    const QuadMesh& mesh_;
+    QuadMesh mesh_;
     std::vector<glm::dvec2> folded_;  // M' (the folded position of each of M's vertices)
     double radius_ = 1.0;
 };

@@ -16,6 +16,7 @@
 #include "foldvr/core/metrics/path_metrics.h"
 #include "foldvr/core/metrics/scene_distortion.h"
 #include "foldvr/core/metrics/view_distortion.h"
+#include "foldvr/core/metrics/view_motion.h"
 #include "foldvr/core/metrics/visitor_metrics.h"
 #include "foldvr/core/metrics/walking_gain.h"
 #include "foldvr/core/redirection/walkthrough.h"
@@ -46,11 +47,13 @@ void saveEvaluationFoldings(const std::string& path, const EvaluationFoldings& f
 std::optional<EvaluationFoldings> loadEvaluationFoldings(const std::string& path, const NavMesh& navmesh,
                                                          const MassSpringSystem& system);
 
-// What the visitor sees with the project's rendering, and with the paper's (every face within R drawn, depth in
-// P: docs/method.md "Which faces a pixel shows") when the project's is another.
+// What the visitor sees with the project's rendering, with the paper's (every face within R drawn, depth in P:
+// docs/method.md "Which faces a pixel shows") when the project's is another, and with FoldVR's mapped rendering
+// (the project's visibility settings without the rigid view) when the project's is the rigid view.
 struct VisitorScores {
     VisitorSummary rendering;
     std::optional<VisitorSummary> paperRendering;
+    std::optional<VisitorSummary> mappedRendering;
 };
 
 struct EvaluationOptions {
@@ -69,6 +72,8 @@ struct RunMetrics {
     std::vector<WalkFrame> frames;      // the frames delta_v was measured on
     std::optional<VisitorSummary> visitor;  // holes, ghosts, cut-off and SSIM on those frames, when scored
     std::optional<VisitorSummary> visitorPaperRendering;  // the same with the paper's rendering, when it differs
+    std::optional<VisitorSummary> visitorMappedRendering; // with the mapped rendering, when the project's is rigid
+    ViewMotionSummary rigidViewMotion;  // the rigid view's crab and view turn on the middle walk (view_motion.h)
     FoldOverlaps overlaps;              // of M' in P: R* and the near overlaps at the draw radius
     WalkGain middleWalk, coverWalk;     // gain per walked metre (walking_gain.h)
 };
@@ -101,6 +106,8 @@ EvaluationResult evaluateFoldings(const Project& project, const Scene& scene, co
                                   const EvaluationOptions& options, Context& context);
 
 // `count` frames of `frames` evenly spaced from the first to the last (all of them when there are fewer).
+// The rigid view's crab and view turn over a walk's frames (RigidView::viewYawDegrees at each physical pose).
+ViewMotionSummary rigidViewMotion(const NavMesh& navmesh, const BezierMap& map, const std::vector<WalkFrame>& frames);
 std::vector<WalkFrame> sampleFrames(const std::vector<WalkFrame>& frames, size_t count);
 
 // metrics.json (docs/formats.md "metrics.json"): the same result gives the same bytes (no times, no paths).
