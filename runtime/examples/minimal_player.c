@@ -51,10 +51,23 @@ int main(int argc, char** argv) {
     const float length = sqrtf(dx * dx + dz * dz);
     if (length > 0.0f) dx /= length, dz /= length;
     const float yaw = atan2f(-dx, -dz) * 57.29578f;
+    const int rigid = foldvr_package_rigid_view(package);
+    printf("rendering: %s\n", rigid ? "rigid view (draw the scene as it is from the virtual camera)" : "mapped into the room");
     for (int frame = 0; frame < 10; ++frame) {
         /* 1. Tracking: the physical pose -> the quad and the virtual pose. */
         foldvr_tracked_pose pose;
         foldvr_tracker_update(tracker, physical, yaw, &pose);
+        if (rigid) {
+            /* The rigid view: the engine's own camera, at the virtual position, looking along the view yaw; the
+             * scene is drawn unmapped, whole, without the steps below. */
+            float view_yaw = 0.0f;
+            foldvr_rigid_view_yaw(package, pose.quad, pose.virtual_xz, yaw, &view_yaw);
+            printf("frame %d: physical (%.3f, %.3f) -> quad %d virtual (%.3f, %.3f), camera yaw %.1f\n", frame, physical[0],
+                   physical[1], pose.quad, pose.virtual_xz[0], pose.virtual_xz[1], view_yaw);
+            physical[0] += 0.1f * dx;
+            physical[1] += 0.1f * dz;
+            continue;
+        }
         /* 2. What to draw: the triangles homed within the geodesic radius, each from this frame's home (a triangle
          *    near several parts of M has a vertex copy per home, foldvr_triangle_homes). */
         const size_t count = foldvr_triangles_near_with_homes(package, pose.quad, pose.virtual_xz, triangles, homes, capacity);

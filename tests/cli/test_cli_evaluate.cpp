@@ -85,12 +85,21 @@ TEST(CliEvaluate, RunsTheStaleStagesAndWritesEveryDocumentedKeyAndAReport) {
         for (const std::string& key : keys) EXPECT_TRUE(j["reduction_percent"][table].contains(key)) << table << "." << key;
     }
     EXPECT_EQ(j["with_feature_guidance"]["counts"]["delta_v_frames"].get<int>() > 0, true);
-    // The default rendering is not the paper's: the paper's is scored beside it, on the same frames.
+    // The default rendering is the rigid view: the mapped renderings, FoldVR's and the paper's, are scored beside
+    // it on the same frames, and the rigid view's cost on the middle walk.
     for (const char* run : {"with_feature_guidance", "without_feature_guidance"}) {
-        const nlohmann::json& paper = j[run]["visitor_paper_rendering"];
-        ASSERT_TRUE(paper.is_object()) << run;
-        EXPECT_EQ(paper["frames"], j[run]["visitor"]["frames"]);
-        EXPECT_LT(j[run]["visitor"]["ghosts"]["worst"].get<double>(), 0.005) << "shown faces only draws no face the conventional frame hides";
+        for (const char* row : {"visitor_paper_rendering", "visitor_mapped_rendering"}) {
+            ASSERT_TRUE(j[run][row].is_object()) << run << "." << row;
+            EXPECT_EQ(j[run][row]["frames"], j[run]["visitor"]["frames"]);
+        }
+        EXPECT_LT(j[run]["visitor_mapped_rendering"]["ghosts"]["worst"].get<double>(), 0.005)
+            << "shown faces only draws no face the conventional frame hides";
+        // Nothing is cut or faded in the rigid view: the whole scene is drawn unmapped.
+        EXPECT_EQ(j[run]["visitor"]["cut_off"]["worst"].get<double>(), 0.0);
+        EXPECT_EQ(j[run]["visitor"]["faded"]["worst"].get<double>(), 0.0);
+        for (const char* key : {"crab_median_deg", "crab_p90_deg", "crab_worst_deg", "view_turn_median_deg_per_m", "view_turn_p90_deg_per_m",
+                                "view_turn_undetected_fraction"})
+            EXPECT_TRUE(j[run]["rigid_view_motion"][key].is_number()) << run << "." << key;
     }
 
     // The method comparison: five rows on the same walk; the mass-spring rows repeat the tables above; S2C has no M'.

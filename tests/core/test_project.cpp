@@ -158,6 +158,11 @@ TEST(Project, EveryMissingFieldIsNamed) {
                     EXPECT_TRUE(key == "occlusion_along_mesh" ? p.render.occlusionAlongMesh : p.render.shownFacesOnly);
                 continue;
             }
+            if (group == "render" && key == "rigid_view") {
+                // Added later: older projects get the default, the rigid view (docs/method.md "The rigid view").
+                EXPECT_TRUE(parseProject(broken.dump(), "old.foldvr").render.rigidView);
+                continue;
+            }
             if (group == "fold" && key == "keep_walking_length") {
                 const Project p = parseProject(broken.dump(), "old.foldvr");
                 EXPECT_FALSE(p.fold.keepWalkingLength);  // older projects fold as they did: mass-spring

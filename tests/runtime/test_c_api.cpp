@@ -138,6 +138,7 @@ TEST(RuntimeCApi, TrackingInvertsTheFoldingAndTurnsTheHeadingBack) {
 
 TEST(RuntimeCApi, TheRigidViewOfARigidFoldingLooksAlongTheVirtualHeading) {
     Package rigid = test::rigidPackage(4, 3, kMotion);
+    rigid.info.render.rigidView = false;
     EXPECT_EQ(foldvr_package_rigid_view(OpenPackage(rigid, "mapped.fvrpkg").package), 0);
     rigid.info.render.rigidView = true;
     const OpenPackage open(rigid);

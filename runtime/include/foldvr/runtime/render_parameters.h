@@ -34,7 +34,7 @@ struct RenderParameters {
     // The rigid view (docs/method.md "The rigid view", rigid_view.h): the scene drawn as it is from the tracked
     // virtual pose, turned by the folding's rotation around the user, instead of mapped into P. The radius, fog and
     // the three settings above then do not apply: nothing is mapped, so no other fold can show.
-    bool rigidView = false;
+    bool rigidView = true;
 };
 
 }  // namespace foldvr
