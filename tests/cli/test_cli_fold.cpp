@@ -2,6 +2,8 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <cmath>
+#include <sstream>
 #include <filesystem>
 
 #include <nlohmann/json.hpp>
@@ -61,6 +63,56 @@ TEST(CliFold, ASpaceTooSmallIsReportedNotHung) {
     EXPECT_EQ(r.exitCode, 1) << r.output;
     EXPECT_NE(r.output.find("does not fit"), std::string::npos) << r.output;
     EXPECT_NE(r.output.find("outside"), std::string::npos) << r.output;
+}
+
+// Rows of a CSV file with a header line, as strings.
+std::vector<std::vector<std::string>> csvRows(const std::string& text) {
+    std::vector<std::vector<std::string>> rows;
+    std::istringstream lines(text);
+    std::string line;
+    std::getline(lines, line);  // the header
+    while (std::getline(lines, line)) {
+        std::vector<std::string> cells;
+        std::istringstream cellsIn(line);
+        for (std::string cell; std::getline(cellsIn, cell, ',');) cells.push_back(cell);
+        rows.push_back(cells);
+    }
+    return rows;
+}
+
+TEST(CliWalk, TheRigidViewShowsTheConventionalFrameWhereItLooksAlongTheWalk) {
+    const fs::path dir = foldvr::test::scratchDir();
+    const std::string project = corridorProject(dir, "4x4");
+    ASSERT_EQ(runFoldvr("bake " + project).exitCode, 0);
+    ASSERT_EQ(runFoldvr("fold " + project).exitCode, 0);
+    auto r = runFoldvr("walk " + project + " --out " + (dir / "rigid").string() + " --frames 24 --size 80x60");
+    ASSERT_EQ(r.exitCode, 0) << r.output;
+    EXPECT_NE(r.output.find("rendering: rigid view"), std::string::npos) << r.output;
+    EXPECT_NE(r.output.find("view turn"), std::string::npos) << r.output;
+    // walk.csv: frame, ..., virtual_yaw_deg (4), ..., view_yaw_deg (9); visitor.csv: frame, walk_frame, holes,
+    // ghosts, cut_off, faded, ...
+    const auto walk = csvRows(foldvr::test::readFile(dir / "rigid" / "walk.csv"));
+    const auto visitor = csvRows(foldvr::test::readFile(dir / "rigid" / "visitor.csv"));
+    ASSERT_EQ(visitor.size(), 24u);
+    int aligned = 0;
+    for (const auto& v : visitor) {
+        EXPECT_EQ(std::stod(v[4]), 0.0) << "nothing is cut off: the whole scene is drawn";
+        EXPECT_EQ(std::stod(v[5]), 0.0) << "nor faded";
+        const auto& w = walk.at(std::stoul(v[1]));
+        const double crab = std::abs(std::remainder(std::stod(w[9]) - std::stod(w[4]), 360.0));
+        if (crab > 0.25) continue;  // a turned frame shows the scene beside the conventional one's edges
+        ++aligned;
+        EXPECT_LT(std::stod(v[2]) + std::stod(v[3]), 0.01) << "frame " << v[0] << ": looking along the walk, the frame is the conventional one";
+    }
+    EXPECT_GT(aligned, 0);
+    // Off: the mapped rendering, as before the rigid view.
+    nlohmann::json file = nlohmann::json::parse(foldvr::test::readFile(project));
+    file["render"]["rigid_view"] = false;
+    foldvr::test::writeFile(project, file.dump(1));
+    r = runFoldvr("walk " + project + " --out " + (dir / "mapped").string() + " --frames 2 --size 64x48");
+    ASSERT_EQ(r.exitCode, 0) << r.output;
+    EXPECT_NE(r.output.find("rendering: mapped into P"), std::string::npos) << r.output;
+    EXPECT_EQ(r.output.find("view turn"), std::string::npos) << r.output;
 }
 
 TEST(CliWalk, WalksTheFoldedCorridorAndRendersRedirectedFrames) {
