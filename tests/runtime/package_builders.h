@@ -43,6 +43,18 @@ inline QuadMesh gridQuadMesh(int columns, int rows, double floor = 0.0) {
     return QuadMesh(std::move(vertices), std::move(quads), std::move(edges), floor, "test grid");
 }
 
+// M folded by `fold` (a top-view map): the folded vertices and interior-edge midpoints (the masses), in the order a
+// BezierMap and a Package take them.
+struct Folded {
+    std::vector<glm::dvec2> vertices, midpoints;
+};
+template <class Fold> Folded foldedBy(const QuadMesh& mesh, Fold fold) {
+    Folded out;
+    for (const glm::dvec2& v : mesh.vertices()) out.vertices.push_back(fold(v));
+    for (const InteriorEdge& e : mesh.interiorEdges()) out.midpoints.push_back(fold(0.5 * (mesh.vertex(e.v0) + mesh.vertex(e.v1))));
+    return out;
+}
+
 // A package of the grid folded by `motion`; TB covers the grid plus 1 m with density rising along x (f = x / 4),
 // an atlas of one 4 x 4 page, and `triangles` scene triangles homed in quad t % quadCount.
 inline Package rigidPackage(int columns, int rows, const RigidMotion& motion, size_t triangles = 6) {
@@ -51,8 +63,9 @@ inline Package rigidPackage(int columns, int rows, const RigidMotion& motion, si
     p.info.sceneFingerprint = "0123456789abcdef";
     p.info.navmeshFingerprint = p.info.bakeFingerprint = p.info.foldFingerprint = "fedcba9876543210";
     p.mesh = gridQuadMesh(columns, rows);
-    for (const glm::dvec2& v : p.mesh.vertices()) p.foldedVertices.push_back(motion(v));
-    for (const InteriorEdge& e : p.mesh.interiorEdges()) p.foldedMidpoints.push_back(motion(0.5 * (p.mesh.vertex(e.v0) + p.mesh.vertex(e.v1))));
+    Folded folded = foldedBy(p.mesh, motion);
+    p.foldedVertices = std::move(folded.vertices);
+    p.foldedMidpoints = std::move(folded.midpoints);
     FeatureBuffer& tb = p.featureBuffer;
     tb.texelSize = 0.1;
     tb.origin = glm::dvec2(-1.0);

@@ -14,21 +14,13 @@ namespace {
 
 constexpr double kPi = 3.14159265358979323846;
 
-struct FoldedGrid {
-    QuadMesh mesh;
-    std::vector<glm::dvec2> folded, midpoints;
-    template <class Map> FoldedGrid(QuadMesh m, Map map) : mesh(std::move(m)) {
-        for (const glm::dvec2& v : mesh.vertices()) folded.push_back(map(v));
-        for (const InteriorEdge& e : mesh.interiorEdges()) midpoints.push_back(map(0.5 * (mesh.vertex(e.v0) + mesh.vertex(e.v1))));
-    }
-};
-
 double wrapDegrees(double a) { return std::remainder(a, 360.0); }
 
 TEST(RigidView, TheIdentityFoldingLooksWhereTheHeadLooks) {
-    const FoldedGrid g(test::gridQuadMesh(5, 4), [](glm::dvec2 p) { return p; });
-    const BezierMap map(g.mesh, g.folded, g.midpoints);
-    const RigidView view(g.mesh, map);
+    const QuadMesh mesh = test::gridQuadMesh(5, 4);
+    const test::Folded folded = test::foldedBy(mesh, [](glm::dvec2 p) { return p; });
+    const BezierMap map(mesh, folded.vertices, folded.midpoints);
+    const RigidView view(mesh, map);
     for (const glm::dvec2 p : {glm::dvec2(0.2, 0.3), glm::dvec2(2.5, 2.5), glm::dvec2(4.9, 3.99)})
         for (double yaw : {-170.0, -30.0, 0.0, 45.0, 120.0}) {
             EXPECT_EQ(view.rotationRadians(map.nearestQuad(p), p), 0.0);
@@ -38,9 +30,10 @@ TEST(RigidView, TheIdentityFoldingLooksWhereTheHeadLooks) {
 
 TEST(RigidView, ARigidFoldingTurnsTheViewByItsRotationEverywhere) {
     const test::RigidMotion motion{0.7, glm::dvec2(3.0, -1.0)};
-    const FoldedGrid g(test::gridQuadMesh(5, 4), motion);
-    const BezierMap map(g.mesh, g.folded, g.midpoints);
-    const RigidView view(g.mesh, map);
+    const QuadMesh mesh = test::gridQuadMesh(5, 4);
+    const test::Folded folded = test::foldedBy(mesh, motion);
+    const BezierMap map(mesh, folded.vertices, folded.midpoints);
+    const RigidView view(mesh, map);
     for (const glm::dvec2 p : {glm::dvec2(0.1, 0.1), glm::dvec2(2.5, 1.7), glm::dvec2(4.5, 3.5)}) {
         const int quad = map.nearestQuad(p);
         EXPECT_NEAR(view.rotationRadians(quad, p), 0.7, 1e-9);
@@ -55,12 +48,13 @@ TEST(RigidView, ACorridorBentAtEveryQuadEdgeTurnsTheViewContinuously) {
     // A 1 m wide corridor of 1 m quads wound around a circle of 2 m: each quad is rigidly a trapezoid, and the
     // folding kinks by 1 / 2 rad (28.6 degrees) at every quad edge, where the map's Jacobian jumps.
     const double radius = 2.0;
-    const FoldedGrid g(test::gridQuadMesh(10, 1), [&](glm::dvec2 p) {
+    const QuadMesh mesh = test::gridQuadMesh(10, 1);
+    const test::Folded folded = test::foldedBy(mesh, [&](glm::dvec2 p) {
         const double a = p.x / radius, r = radius - (p.y - 0.5);  // z = 0 outside: no mirror image
         return glm::dvec2(r * std::cos(a), r * std::sin(a));
     });
-    const BezierMap map(g.mesh, g.folded, g.midpoints);
-    const RigidView view(g.mesh, map);
+    const BezierMap map(mesh, folded.vertices, folded.midpoints);
+    const RigidView view(mesh, map);
     double previous = view.rotationRadians(map.nearestQuad({2.0, 0.5}), {2.0, 0.5}), largestStep = 0.0, largestJacobianStep = 0.0;
     double previousJacobian = virtualYawDegrees(map, {2.0, 0.5}, 0.0);
     for (double x = 2.02; x <= 8.0; x += 0.02) {

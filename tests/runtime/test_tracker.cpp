@@ -27,8 +27,8 @@ struct WoundCorridor {
         return {r * std::cos(a), r * std::sin(a)};
     }
     WoundCorridor(int length, double r) : mesh(test::gridQuadMesh(length, 1)), radius(r) {
-        for (const glm::dvec2& v : mesh.vertices()) folded.push_back(wind(v));
-        for (const InteriorEdge& e : mesh.interiorEdges()) midpoints.push_back(wind(0.5 * (mesh.vertex(e.v0) + mesh.vertex(e.v1))));
+        test::Folded f = test::foldedBy(mesh, [this](glm::dvec2 p) { return wind(p); });
+        folded = std::move(f.vertices), midpoints = std::move(f.midpoints);
     }
 };
 

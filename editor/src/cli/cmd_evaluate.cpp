@@ -117,24 +117,21 @@ void printSummary(const EvaluationResult& r) {
                         100 * run->visitor->faded.median, 100 * run->visitor->displaced.median, 100 * run->visitor->displaced.p90,
                         run->visitor->ssim.median, run->visitor->ssimHeadMotionMedian,
                         visitorGoalMisses(*run->visitor).empty() ? "" : "  (goal missed)");
+    // Another rendering's holes, ghosts and SSIM on the same frames, one line per run.
+    const auto otherRendering = [](const char* rendering, const char* label, const std::optional<VisitorSummary>& v) {
+        if (!v) return;
+        std::printf("  %s, %-10s holes %5.1f / %5.1f / %5.1f %%, ghosts %5.1f / %5.1f / %5.1f %%, SSIM %.3f\n", rendering, label,
+                    100 * v->holes.median, 100 * v->holes.p90, 100 * v->holes.worst, 100 * v->ghosts.median, 100 * v->ghosts.p90,
+                    100 * v->ghosts.worst, v->ssim.median);
+    };
     for (const auto& [label, run] : {std::pair{"with FG", &w}, std::pair{"without FG", &o}})
-        if (run->visitorMappedRendering)
-            std::printf("  mapped into P, %-10s holes %5.1f / %5.1f / %5.1f %%, ghosts %5.1f / %5.1f / %5.1f %%, SSIM %.3f\n", label,
-                        100 * run->visitorMappedRendering->holes.median, 100 * run->visitorMappedRendering->holes.p90,
-                        100 * run->visitorMappedRendering->holes.worst, 100 * run->visitorMappedRendering->ghosts.median,
-                        100 * run->visitorMappedRendering->ghosts.p90, 100 * run->visitorMappedRendering->ghosts.worst,
-                        run->visitorMappedRendering->ssim.median);
+        otherRendering("mapped into P", label, run->visitorMappedRendering);
     for (const auto& [label, run] : {std::pair{"with FG", &w}, std::pair{"without FG", &o}})
         std::printf("  rigid view, %-10s crab %5.1f / %5.1f deg, view turn %5.1f / %5.1f deg/m (%.0f %% within %.1f), middle walk\n", label,
                     run->rigidViewMotion.crabMedian, run->rigidViewMotion.crabP90, run->rigidViewMotion.turnMedian,
                     run->rigidViewMotion.turnP90, 100 * run->rigidViewMotion.turnUndetectedFraction, kUndetectedViewTurnDegreesPerMetre);
     for (const auto& [label, run] : {std::pair{"with FG", &w}, std::pair{"without FG", &o}})
-        if (run->visitorPaperRendering)
-            std::printf("  the paper's rendering, %-10s holes %5.1f / %5.1f / %5.1f %%, ghosts %5.1f / %5.1f / %5.1f %%, SSIM %.3f\n", label,
-                        100 * run->visitorPaperRendering->holes.median, 100 * run->visitorPaperRendering->holes.p90,
-                        100 * run->visitorPaperRendering->holes.worst, 100 * run->visitorPaperRendering->ghosts.median,
-                        100 * run->visitorPaperRendering->ghosts.p90, 100 * run->visitorPaperRendering->ghosts.worst,
-                        run->visitorPaperRendering->ssim.median);
+        otherRendering("the paper's rendering", label, run->visitorPaperRendering);
     if (!r.methods.empty())
         std::printf("  %-24s %9s %9s %9s %9s %9s %8s %9s %8s %9s %9s %7s\n", "method", "delta_g", "hd dg", "delta_n", "delta_v", "angle", "gain",
                     "resets", "time s", "holes p90", "ghost max", "R* m");
