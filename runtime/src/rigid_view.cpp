@@ -44,9 +44,18 @@ void RigidView::neighbourhood(int quad, glm::dvec2 u, std::vector<int>& near, st
         std::sort(near.begin(), near.end());
         frontier = std::move(next);
     }
+    std::vector<double> distance(near.size());
+    for (size_t i = 0; i < near.size(); ++i) distance[i] = glm::length(mesh_.vertex(near[i]) - u);
+    // Where quads are larger than the median (a junction's fan), widen the radius so that the nearest four vertices
+    // (a quad's worth, a 2D neighbourhood) weigh: at 1.25 times the fourth's distance it weighs 0.13. The fourth
+    // distance moves continuously with u, so the radius does too.
+    std::vector<double> sorted = distance;
+    const size_t fourth = std::min<size_t>(3, sorted.size() - 1);
+    std::nth_element(sorted.begin(), sorted.begin() + std::ptrdiff_t(fourth), sorted.end());
+    const double radius = std::max(radius_, 1.25 * sorted[fourth]);
     weight.assign(near.size(), 0.0);
     for (size_t i = 0; i < near.size(); ++i) {
-        const double d = glm::length(mesh_.vertex(near[i]) - u) / radius_;
+        const double d = distance[i] / radius;
         if (d < 1.0) weight[i] = (1.0 - d * d) * (1.0 - d * d);
     }
 }
@@ -59,7 +68,7 @@ double RigidView::rotationRadians(int quad, glm::dvec2 u) const {
     double total = 0.0;
     glm::dvec2 cv(0.0), cf(0.0);
     for (size_t i = 0; i < near.size(); ++i) total += weight[i], cv += weight[i] * mesh_.vertex(near[i]), cf += weight[i] * folded_[size_t(near[i])];
-    if (total <= 0.0) return 0.0;  // no vertex within the radius: M's quads are all far larger than the median
+    if (total <= 0.0) return 0.0;  // unreachable: the nearest four vertices always weigh
     cv /= total, cf /= total;
     double sumCross = 0.0, sumDot = 0.0;
     for (size_t i = 0; i < near.size(); ++i) {

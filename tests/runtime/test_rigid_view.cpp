@@ -2,6 +2,7 @@
 // the folding kinks at quad edges (docs/method.md "The rigid view").
 #include <gtest/gtest.h>
 
+#include <array>
 #include <cmath>
 
 #include "foldvr/runtime/bezier_map.h"
@@ -42,6 +43,22 @@ TEST(RigidView, ARigidFoldingTurnsTheViewByItsRotationEverywhere) {
         const double virtualYaw = 30.0, physicalYaw = yawOf(motion(headingOf(virtualYaw)) - motion(glm::dvec2(0.0)));
         EXPECT_NEAR(wrapDegrees(view.viewYawDegrees(quad, p, physicalYaw) - virtualYaw), 0.0, 1e-9);
     }
+}
+
+TEST(RigidView, AQuadFarLargerThanTheMedianStillTurnsTheView) {
+    // A row of 1 m quads with one 6 m long among them: inside it no vertex lies within the median diagonal.
+    std::vector<glm::dvec2> vertices;
+    for (double x : {0.0, 1.0, 2.0, 3.0, 9.0, 10.0, 11.0, 12.0}) vertices.emplace_back(x, 0.0), vertices.emplace_back(x, 1.0);
+    std::vector<std::array<int, 4>> quads;
+    std::vector<InteriorEdge> edges;
+    for (int i = 0; i < 7; ++i) quads.push_back({2 * i, 2 * i + 1, 2 * i + 3, 2 * i + 2});
+    for (int i = 1; i < 7; ++i) edges.push_back({2 * i + 1, 2 * i, i - 1, i});
+    const QuadMesh mesh(vertices, quads, edges, 0.0, "test row");
+    const test::RigidMotion motion{0.7, glm::dvec2(1.0, 2.0)};
+    const test::Folded folded = test::foldedBy(mesh, motion);
+    const BezierMap map(mesh, folded.vertices, folded.midpoints);
+    const RigidView view(mesh, map);
+    for (double x = 0.5; x < 12.0; x += 0.25) EXPECT_NEAR(view.rotationRadians(map.nearestQuad({x, 0.5}), {x, 0.5}), 0.7, 1e-9) << "at x = " << x;
 }
 
 TEST(RigidView, ACorridorBentAtEveryQuadEdgeTurnsTheViewContinuously) {

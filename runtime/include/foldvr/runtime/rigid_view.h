@@ -22,9 +22,10 @@ public:
 
     // The rotation (radians, counter-clockwise in (x, z) coordinates, the RigidFrame convention) that best takes the
     // virtual surroundings of `virtualPosition` (in `quad`) onto their folded image: 2D Procrustes over the M
-    // vertices within two edge-or-diagonal hops of the quad's corners, each weighted by (1 - (d / radius)^2)^2
-    // with d its distance from the user. The weights fall to 0 before the hops run out, so the rotation varies
-    // continuously with the user's position, also where the folding creases along a quad edge.
+    // vertices within two edge-or-diagonal hops of the quad's corners, each weighted by (1 - (d / r)^2)^2 with d
+    // its distance from the user and r = radius(), widened where needed so that the nearest four vertices weigh.
+    // The weights fall to 0 before the hops run out, so the rotation varies continuously with the user's position,
+    // also where the folding creases along a quad edge.
     double rotationRadians(int quad, glm::dvec2 virtualPosition) const;
     // The virtual camera's yaw for a physical head yaw (camera.h convention, degrees): the physical heading turned
     // back by rotationRadians.
