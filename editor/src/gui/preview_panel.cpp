@@ -193,7 +193,15 @@ void PreviewPanel::draw(const Project& project, bool unsaved) {
     if (ImGui::Button(playing_ ? "Pause" : "Play")) playing_ = !playing_;
     if (ImGui::IsItemHovered()) ImGui::SetTooltip("walk the covering path at the project's walking speed");
     ImGui::SameLine();
+    bool rigid = session_->settings().render.rigidView;
+    if (ImGui::Checkbox("rigid view", &rigid)) session_->setRigidView(rigid), stale_ = true;
+    if (ImGui::IsItemHovered())
+        ImGui::SetTooltip("on: the scene as it is from the tracked pose, turned by the folding (docs/method.md \"The rigid view\");\n"
+                          "off: mapped into the room. For this preview only: the project's render.rigid_view decides the package");
+    ImGui::SameLine();
+    ImGui::BeginDisabled(rigid);  // nothing is mapped in the rigid view
     stale_ |= ImGui::Checkbox("refinement", &refinement_);
+    ImGui::EndDisabled();
     ImGui::SameLine();
     ImGui::SetNextItemWidth(150);
     int overlay = int(overlay_);
