@@ -27,13 +27,25 @@ RigidView::RigidView(const QuadMesh& mesh, const BezierMap& map) : mesh_(mesh), 
     for (size_t f = 0; f < mesh.quadCount(); ++f)
         for (int k = 0; k < 4; ++k) folded_[size_t(mesh.quad(int(f))[size_t(k)])] = map.netFolded(int(f)).p[size_t(kCornerOfNet[k])];
     if (mesh.quadCount() > 0) radius_ = medianQuadDiagonal(mesh);
+    // The edges' midpoints and their folded images (the nets' points 1, 5, 7, 3 on edges 0-1, 1-2, 2-3, 3-0).
+    constexpr int kMidOfNet[4] = {1, 5, 7, 3};
+    edgesOf_.assign(mesh.vertexCount(), {});
+    for (size_t f = 0; f < mesh.quadCount(); ++f)
+        for (int k = 0; k < 4; ++k) {
+            const int a = mesh.quad(int(f))[size_t(k)], b = mesh.quad(int(f))[size_t((k + 1) % 4)];
+            bool seen = false;
+            for (const EdgePoint& e : edgesOf_[size_t(a)]) seen |= e.other == b;
+            if (seen) continue;
+            const EdgePoint e{b, 0.5 * (mesh.vertex(a) + mesh.vertex(b)), map.netFolded(int(f)).p[size_t(kMidOfNet[k])]};
+            edgesOf_[size_t(a)].push_back(e);
+            edgesOf_[size_t(b)].push_back({a, e.virtualPoint, e.foldedPoint});
+        }
 }
 
-void RigidView::neighbourhood(int quad, glm::dvec2 u, std::vector<int>& near, std::vector<double>& weight) const {
+void RigidView::neighbourhood(int quad, glm::dvec2 u, std::vector<FitPoint>& points) const {
     FOLDVR_CHECK(quad >= 0 && size_t(quad) < mesh_.quadCount(), "the rigid view's quad is one of M's");
     // The hop neighbourhood, breadth first (a handful of vertices: a sorted vector is the set).
-    near.assign(mesh_.quad(quad).begin(), mesh_.quad(quad).end());
-    std::vector<int> frontier = near;
+    std::vector<int> near(mesh_.quad(quad).begin(), mesh_.quad(quad).end()), frontier = near;
     std::sort(near.begin(), near.end());
     for (int hop = 0; hop < kHops; ++hop) {
         std::vector<int> next;
@@ -44,37 +56,41 @@ void RigidView::neighbourhood(int quad, glm::dvec2 u, std::vector<int>& near, st
         std::sort(near.begin(), near.end());
         frontier = std::move(next);
     }
-    std::vector<double> distance(near.size());
-    for (size_t i = 0; i < near.size(); ++i) distance[i] = glm::length(mesh_.vertex(near[i]) - u);
+    // Its vertices, and the midpoints of the edges between them: the folded nets bend there too (the masses).
+    points.clear();
+    for (int v : near) {
+        points.push_back({mesh_.vertex(v), folded_[size_t(v)], 0.0});
+        for (const EdgePoint& e : edgesOf_[size_t(v)])
+            if (e.other > v && std::binary_search(near.begin(), near.end(), e.other)) points.push_back({e.virtualPoint, e.foldedPoint, 0.0});
+    }
     // Where quads are larger than the median (a junction's fan), widen the radius so that the nearest four vertices
     // (a quad's worth, a 2D neighbourhood) weigh: at 1.25 times the fourth's distance it weighs 0.13. The fourth
     // distance moves continuously with u, so the radius does too.
-    std::vector<double> sorted = distance;
-    const size_t fourth = std::min<size_t>(3, sorted.size() - 1);
-    std::nth_element(sorted.begin(), sorted.begin() + std::ptrdiff_t(fourth), sorted.end());
-    const double radius = std::max(radius_, 1.25 * sorted[fourth]);
-    weight.assign(near.size(), 0.0);
-    for (size_t i = 0; i < near.size(); ++i) {
-        const double d = distance[i] / radius;
-        if (d < 1.0) weight[i] = (1.0 - d * d) * (1.0 - d * d);
+    std::vector<double> vertexDistance;
+    for (int v : near) vertexDistance.push_back(glm::length(mesh_.vertex(v) - u));
+    const size_t fourth = std::min<size_t>(3, vertexDistance.size() - 1);
+    std::nth_element(vertexDistance.begin(), vertexDistance.begin() + std::ptrdiff_t(fourth), vertexDistance.end());
+    const double radius = std::max(radius_, 1.25 * vertexDistance[fourth]);
+    for (FitPoint& p : points) {
+        const double d = glm::length(p.virtualPoint - u) / radius;
+        if (d < 1.0) p.weight = (1.0 - d * d) * (1.0 - d * d);
     }
 }
 
 double RigidView::rotationRadians(int quad, glm::dvec2 u) const {
-    std::vector<int> near;
-    std::vector<double> weight;
-    neighbourhood(quad, u, near, weight);
+    std::vector<FitPoint> points;
+    neighbourhood(quad, u, points);
     // Weighted 2D Procrustes, without reflection (bezier_map.cpp fits each quad's corners alike, unweighted).
     double total = 0.0;
     glm::dvec2 cv(0.0), cf(0.0);
-    for (size_t i = 0; i < near.size(); ++i) total += weight[i], cv += weight[i] * mesh_.vertex(near[i]), cf += weight[i] * folded_[size_t(near[i])];
+    for (const FitPoint& p : points) total += p.weight, cv += p.weight * p.virtualPoint, cf += p.weight * p.foldedPoint;
     if (total <= 0.0) return 0.0;  // unreachable: the nearest four vertices always weigh
     cv /= total, cf /= total;
     double sumCross = 0.0, sumDot = 0.0;
-    for (size_t i = 0; i < near.size(); ++i) {
-        const glm::dvec2 a = mesh_.vertex(near[i]) - cv, b = folded_[size_t(near[i])] - cf;
-        sumCross += weight[i] * cross(a, b);
-        sumDot += weight[i] * glm::dot(a, b);
+    for (const FitPoint& p : points) {
+        const glm::dvec2 a = p.virtualPoint - cv, b = p.foldedPoint - cf;
+        sumCross += p.weight * cross(a, b);
+        sumDot += p.weight * glm::dot(a, b);
     }
     return sumCross == 0.0 && sumDot == 0.0 ? 0.0 : std::atan2(sumCross, sumDot);
 }

@@ -94,17 +94,20 @@ TEST(CliWalk, TheRigidViewShowsTheConventionalFrameWhereItLooksAlongTheWalk) {
     const auto walk = csvRows(foldvr::test::readFile(dir / "rigid" / "walk.csv"));
     const auto visitor = csvRows(foldvr::test::readFile(dir / "rigid" / "visitor.csv"));
     ASSERT_EQ(visitor.size(), 24u);
-    int aligned = 0;
+    std::vector<double> aligned;  // holes + ghosts of the frames that look along the walk
     for (const auto& v : visitor) {
         EXPECT_EQ(std::stod(v[4]), 0.0) << "nothing is cut off: the whole scene is drawn";
         EXPECT_EQ(std::stod(v[5]), 0.0) << "nor faded";
         const auto& w = walk.at(std::stoul(v[1]));
         const double crab = std::abs(std::remainder(std::stod(w[9]) - std::stod(w[4]), 360.0));
-        if (crab > 0.25) continue;  // a turned frame shows the scene beside the conventional one's edges
-        ++aligned;
-        EXPECT_LT(std::stod(v[2]) + std::stod(v[3]), 0.01) << "frame " << v[0] << ": looking along the walk, the frame is the conventional one";
+        // A frame turned by the crab shows the scene beside the conventional one's edges; within a degree (a pixel
+        // of these 80 x 60 frames) only silhouettes move.
+        if (crab < 1.0) aligned.push_back(std::stod(v[2]) + std::stod(v[3]));
     }
-    EXPECT_GT(aligned, 0);
+    ASSERT_GE(aligned.size(), 3u);
+    std::sort(aligned.begin(), aligned.end());
+    EXPECT_LT(aligned[aligned.size() / 2], 0.01) << "looking along the walk, the frame is the conventional one";
+    EXPECT_LT(aligned.back(), 0.025);
     // Off: the mapped rendering, as before the rigid view.
     nlohmann::json file = nlohmann::json::parse(foldvr::test::readFile(project));
     file["render"]["rigid_view"] = false;

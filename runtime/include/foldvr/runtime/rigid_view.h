@@ -22,8 +22,9 @@ public:
 
     // The rotation (radians, counter-clockwise in (x, z) coordinates, the RigidFrame convention) that best takes the
     // virtual surroundings of `virtualPosition` (in `quad`) onto their folded image: 2D Procrustes over the M
-    // vertices within two edge-or-diagonal hops of the quad's corners, each weighted by (1 - (d / r)^2)^2 with d
-    // its distance from the user and r = radius(), widened where needed so that the nearest four vertices weigh.
+    // vertices within two edge-or-diagonal hops of the quad's corners and the midpoints of the edges between them
+    // (the masses), each weighted by (1 - (d / r)^2)^2 with d its distance from the user and r = radius(), widened
+    // where needed so that the nearest four vertices weigh.
     // The weights fall to 0 before the hops run out, so the rotation varies continuously with the user's position,
     // also where the folding creases along a quad edge.
     double rotationRadians(int quad, glm::dvec2 virtualPosition) const;
@@ -36,11 +37,21 @@ public:
     double radius() const { return radius_; }
 
 private:
-    // The M vertices the fits read around u, and their weights (see rotationRadians).
-    void neighbourhood(int quad, glm::dvec2 u, std::vector<int>& near, std::vector<double>& weight) const;
+    struct FitPoint {
+        glm::dvec2 virtualPoint, foldedPoint;
+        double weight;
+    };
+    // The points the fit reads around u, with their weights (see rotationRadians).
+    void neighbourhood(int quad, glm::dvec2 u, std::vector<FitPoint>& points) const;
     QuadMesh mesh_;
     std::vector<glm::dvec2> folded_;  // M' (the folded position of each of M's vertices)
     double radius_ = 1.0;
+    struct EdgePoint {
+        int other;  // the edge's other vertex
+        glm::dvec2 virtualPoint, foldedPoint;  // its midpoint on M and the folded net's point there
+    };
+    std::vector<std::vector<EdgePoint>> edgesOf_;  // per vertex, its edges
+
 };
 
 }  // namespace foldvr
