@@ -23,10 +23,10 @@ public:
     // The rotation (radians, counter-clockwise in (x, z) coordinates, the RigidFrame convention) that best takes the
     // virtual surroundings of `virtualPosition` (in `quad`) onto their folded image: 2D Procrustes over the M
     // vertices within two edge-or-diagonal hops of the quad's corners and the midpoints of the edges between them
-    // (the masses), each weighted by (1 - (d / r)^2)^2 with d its distance from the user and r = radius(), widened
-    // where needed so that the nearest four vertices weigh.
-    // The weights fall to 0 before the hops run out, so the rotation varies continuously with the user's position,
-    // also where the folding creases along a quad edge.
+    // (the folded nets bend there too), each weighted by (1 - (d / r)^2)^2 with d its distance from the user and
+    // r = radius(), widened where needed so that the nearest four vertices weigh. The weights fall to 0 before the
+    // hops run out, so the rotation varies continuously with the user's position, also where the folding kinks
+    // along a quad edge.
     double rotationRadians(int quad, glm::dvec2 virtualPosition) const;
     // The virtual camera's yaw for a physical head yaw (camera.h convention, degrees): the physical heading turned
     // back by rotationRadians.
@@ -41,17 +41,17 @@ private:
         glm::dvec2 virtualPoint, foldedPoint;
         double weight;
     };
-    // The points the fit reads around u, with their weights (see rotationRadians).
-    void neighbourhood(int quad, glm::dvec2 u, std::vector<FitPoint>& points) const;
-    QuadMesh mesh_;
-    std::vector<glm::dvec2> folded_;  // M' (the folded position of each of M's vertices)
-    double radius_ = 1.0;
     struct EdgePoint {
-        int other;  // the edge's other vertex
+        int other;                             // the edge's other vertex
         glm::dvec2 virtualPoint, foldedPoint;  // its midpoint on M and the folded net's point there
     };
-    std::vector<std::vector<EdgePoint>> edgesOf_;  // per vertex, its edges
+    // The points the fit reads around u, with their weights (see rotationRadians).
+    void neighbourhood(int quad, glm::dvec2 u, std::vector<FitPoint>& points) const;
 
+    QuadMesh mesh_;
+    std::vector<glm::dvec2> folded_;               // M' (the folded position of each of M's vertices)
+    std::vector<std::vector<EdgePoint>> edgesOf_;  // per vertex, its edges
+    double radius_ = 1.0;
 };
 
 }  // namespace foldvr
