@@ -12,7 +12,6 @@
 #include "foldvr/core/scene/scene.h"
 #include "foldvr/runtime/bezier_map.h"
 #include "foldvr/runtime/errors.h"
-#include "foldvr/runtime/rigid_view.h"
 
 namespace foldvr {
 
@@ -21,14 +20,6 @@ std::vector<WalkFrame> sampleFrames(const std::vector<WalkFrame>& frames, size_t
     std::vector<WalkFrame> out;
     for (size_t k = 0; k < count; ++k) out.push_back(frames[count == 1 ? 0 : k * (frames.size() - 1) / (count - 1)]);
     return out;
-}
-
-ViewMotionSummary rigidViewMotion(const NavMesh& navmesh, const BezierMap& map, const std::vector<WalkFrame>& frames) {
-    const RigidView view(navmesh.quadMesh(), map);
-    std::vector<double> yaws;
-    for (const WalkFrame& f : frames)
-        yaws.push_back(view.viewYawDegrees(f.quad >= 0 ? f.quad : map.nearestQuad(f.virtualPosition), f.virtualPosition, f.physicalYawDegrees));
-    return summariseViewMotion(frames, yaws);
 }
 
 RunMetrics evaluateRun(const Project& project, const Scene& scene, const NavMesh& navmesh, const Atlas& atlas,

@@ -133,6 +133,8 @@ void measureRun(FoldRun& run, const MassSpringSystem& system, const NavMesh& nav
         const BezierMap map(navmesh.quadMesh(), run.folded.vertices, run.report.positions);
         run.middleWalk = measureWalkGain(map, routes.middle, project.evaluation);
         run.coverWalk = measureWalkGain(map, routes.cover, project.evaluation);
+        // A frame every 10 cm: the turn is summed over metres, so the walk's own frame rate adds nothing.
+        run.rigidView = rigidViewMotion(navmesh, map, walkPath(navmesh, map, routes.middle, 1.0, 10.0));
     }
     measureSensitiveFigures(run, system, sensitivity, project);
 }
@@ -166,7 +168,10 @@ nlohmann::json summaryJson(const FoldRun& run) {
             {"middle_walk_gain_inside", run.middleWalk.insideFraction},
             {"middle_walk_gain_median", run.middleWalk.median},
             {"cover_walk_gain_inside", run.coverWalk.insideFraction},
-            {"cover_walk_gain_median", run.coverWalk.median}};
+            {"cover_walk_gain_median", run.coverWalk.median},
+            {"rigid_view_crab_median_deg", run.rigidView.crabMedian},
+            {"rigid_view_turn_median_deg_per_m", run.rigidView.turnMedian},
+            {"rigid_view_turn_undetected_fraction", run.rigidView.turnUndetectedFraction}};
 }
 
 // A run kept as it is: its figures again, all of them when what they read besides S_i changed (`all`: the draw
@@ -389,6 +394,13 @@ std::string formatFoldSummary(const FoldStageResult& r) {
                   100 * r.withoutGuidance.middleWalk.insideFraction, r.withoutGuidance.middleWalk.median,
                   r.withGuidance.coverWalk.virtualLength, 100 * r.withGuidance.coverWalk.insideFraction,
                   r.withGuidance.coverWalk.median, 100 * r.withoutGuidance.coverWalk.insideFraction, r.withoutGuidance.coverWalk.median);
+    text += buffer;
+    std::snprintf(buffer, sizeof buffer,
+                  "the rigid view on the middle walk: crab median / view turn median (deg/m), share within %.1f deg/m\n"
+                  "                                           %5.1f / %5.1f, %3.0f%%      %5.1f / %5.1f, %3.0f%%\n",
+                  kUndetectedViewTurnDegreesPerMetre, r.withGuidance.rigidView.crabMedian, r.withGuidance.rigidView.turnMedian,
+                  100 * r.withGuidance.rigidView.turnUndetectedFraction, r.withoutGuidance.rigidView.crabMedian,
+                  r.withoutGuidance.rigidView.turnMedian, 100 * r.withoutGuidance.rigidView.turnUndetectedFraction);
     return text + buffer;
 }
 

@@ -5,7 +5,10 @@
 
 #include <glm/geometric.hpp>
 
+#include "foldvr/core/navmesh/navmesh.h"
+#include "foldvr/runtime/bezier_map.h"
 #include "foldvr/runtime/errors.h"
+#include "foldvr/runtime/rigid_view.h"
 
 namespace foldvr {
 namespace {
@@ -47,6 +50,14 @@ ViewMotionSummary summariseViewMotion(const std::vector<WalkFrame>& frames, cons
     s.turnUndetectedFraction =
         double(std::count_if(rates.begin(), rates.end(), [](double r) { return r <= kUndetectedViewTurnDegreesPerMetre; })) / double(rates.size());
     return s;
+}
+
+ViewMotionSummary rigidViewMotion(const NavMesh& navmesh, const BezierMap& map, const std::vector<WalkFrame>& frames) {
+    const RigidView view(navmesh.quadMesh(), map);
+    std::vector<double> yaws;
+    for (const WalkFrame& f : frames)
+        yaws.push_back(view.viewYawDegrees(f.quad >= 0 ? f.quad : map.nearestQuad(f.virtualPosition), f.virtualPosition, f.physicalYawDegrees));
+    return summariseViewMotion(frames, yaws);
 }
 
 }  // namespace foldvr

@@ -101,7 +101,8 @@ int runFold(int argc, char** argv) {
                 result.withGuidance.solverSeconds, result.withGuidance.report.stiffness, result.withGuidance.report.iterations,
                 result.withoutGuidance.solverSeconds, result.withoutGuidance.report.stiffness, result.withoutGuidance.report.iterations);
     std::printf("%s", formatFoldSummary(result).c_str());
-    if (const FoldOverlaps& o = result.chosen().overlaps; o.nearOverlaps > 0) {
+    // Overlaps of M' show only where the scene is drawn mapped into P; the rigid view draws it as it is.
+    if (const FoldOverlaps& o = result.chosen().overlaps; o.nearOverlaps > 0 && !project.render.rigidView) {
         std::fflush(stdout);
         char line[256];
         std::snprintf(line, sizeof line,

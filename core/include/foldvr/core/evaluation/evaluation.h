@@ -106,8 +106,6 @@ EvaluationResult evaluateFoldings(const Project& project, const Scene& scene, co
                                   const EvaluationOptions& options, Context& context);
 
 // `count` frames of `frames` evenly spaced from the first to the last (all of them when there are fewer).
-// The rigid view's crab and view turn over a walk's frames (RigidView::viewYawDegrees at each physical pose).
-ViewMotionSummary rigidViewMotion(const NavMesh& navmesh, const BezierMap& map, const std::vector<WalkFrame>& frames);
 std::vector<WalkFrame> sampleFrames(const std::vector<WalkFrame>& frames, size_t count);
 
 // metrics.json (docs/formats.md "metrics.json"): the same result gives the same bytes (no times, no paths).

@@ -12,6 +12,7 @@
 #include "foldvr/core/fold/mass_spring.h"
 #include "foldvr/core/metrics/distortion_metrics.h"
 #include "foldvr/core/metrics/path_metrics.h"
+#include "foldvr/core/metrics/view_motion.h"
 #include "foldvr/core/metrics/walking_gain.h"
 #include "foldvr/core/project/parameters.h"
 #include "foldvr/core/project/physical_space.h"
@@ -31,6 +32,7 @@ struct FoldRun {
     DistortionStatistics navmeshDistortion;  // delta_n: Sorkine distortion of M -> M' (quads split in two)
     FoldOverlaps overlaps;       // of M' in P, near ones at the project's draw radius (fold_overlaps.h)
     WalkGain middleWalk, coverWalk;  // the gain per walked metre (walking_gain.h)
+    ViewMotionSummary rigidView;     // the rigid view's crab and view turn on the middle walk (view_motion.h)
     double solverSeconds = 0.0;  // the solve, the sensitivity not included
 };
 

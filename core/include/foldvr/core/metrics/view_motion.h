@@ -11,6 +11,9 @@
 
 namespace foldvr {
 
+class BezierMap;
+class NavMesh;
+
 // Steinicke et al. 2010: walking a circle of 22 m radius is not noticed, i.e. up to 180 / (pi 22) deg per metre.
 inline constexpr double kUndetectedViewTurnDegreesPerMetre = 2.6;
 
@@ -23,5 +26,7 @@ struct ViewMotionSummary {
 // `viewYawDegrees[i]`: where frame i's view looks (RigidView::viewYawDegrees at its pose). Frames closer than a
 // metre of physical walking to the walk's end give no turn figure; a walk shorter than a metre gives 0 turns.
 ViewMotionSummary summariseViewMotion(const std::vector<WalkFrame>& frames, const std::vector<double>& viewYawDegrees);
+// The same for the rigid view of `map` (RigidView::viewYawDegrees at each frame's physical pose).
+ViewMotionSummary rigidViewMotion(const NavMesh& navmesh, const BezierMap& map, const std::vector<WalkFrame>& frames);
 
 }  // namespace foldvr
