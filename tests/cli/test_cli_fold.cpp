@@ -89,6 +89,7 @@ TEST(CliWalk, TheRigidViewShowsTheConventionalFrameWhereItLooksAlongTheWalk) {
     ASSERT_EQ(r.exitCode, 0) << r.output;
     EXPECT_NE(r.output.find("rendering: rigid view"), std::string::npos) << r.output;
     EXPECT_NE(r.output.find("view turn"), std::string::npos) << r.output;
+    EXPECT_NE(runFoldvr("info " + project).output.find("rendering: rigid view"), std::string::npos);
     // walk.csv: frame, ..., virtual_yaw_deg (4), ..., view_yaw_deg (9); visitor.csv: frame, walk_frame, holes,
     // ghosts, cut_off, faded, ...
     const auto walk = csvRows(foldvr::test::readFile(dir / "rigid" / "walk.csv"));
@@ -116,6 +117,7 @@ TEST(CliWalk, TheRigidViewShowsTheConventionalFrameWhereItLooksAlongTheWalk) {
     ASSERT_EQ(r.exitCode, 0) << r.output;
     EXPECT_NE(r.output.find("rendering: mapped into P"), std::string::npos) << r.output;
     EXPECT_EQ(r.output.find("view turn"), std::string::npos) << r.output;
+    EXPECT_NE(runFoldvr("info " + project).output.find("rendering: mapped into P"), std::string::npos);
 }
 
 TEST(CliWalk, WalksTheFoldedCorridorAndRendersRedirectedFrames) {

@@ -65,6 +65,8 @@ int infoProject(const std::string& path) {
     std::printf("room fit: %s\n", describeRoomFit(estimateRoomFit(navmesh, project.space, project.evaluation),
                                                   project.evaluation).c_str());
     std::printf("folding method: %s\n", toString(projectFoldMethod(project.fold)));
+    std::printf("rendering: %s\n", project.render.rigidView ? "rigid view (the scene as it is from the tracked pose, turned by the folding)"
+                                                               : "mapped into P (the paper's Step 3 with the draw radius and fog)");
     const DerivedResults results(project);
     std::printf("derived results: %s\n", results.folder().c_str());
     for (Stage s : {Stage::Bake, Stage::Fold, Stage::Walk, Stage::Evaluate})
