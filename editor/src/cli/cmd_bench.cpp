@@ -162,12 +162,13 @@ int runBenchRender(const std::string& projectPath, size_t frameCount, int width,
                                  session.settings().walk.frameRate);
     if (frames.empty()) throw InputError(projectPath, "the walkthrough path is empty");
     const size_t count = std::min(frames.size(), frameCount);
+    const bool rigidView = session.settings().render.rigidView;
     struct Column {
         double seconds = 0.0, triangles = 0.0, featurePass = 0.0, texels = 0.0;
         void add(double s, const services::RedirectionSession::FrameStatistics& f) {
             seconds += s, triangles += double(f.triangles), featurePass += f.featurePassSeconds, texels += f.featureTexels;
         }
-    } conventional, refined, global, paper;
+    } conventional, rigid, refined, global, paper;
     const auto timed = [&](Column& column, const auto& draw) {
         const auto t = std::chrono::steady_clock::now();
         draw();  // renders and reads the frame back: the whole frame's cost, TB pass included where there is one
@@ -175,8 +176,14 @@ int runBenchRender(const std::string& projectPath, size_t frameCount, int width,
     };
     for (size_t k = 0; k < count; ++k) {
         const WalkFrame& f = frames[count == 1 ? 0 : k * (frames.size() - 1) / (count - 1)];
-        // Interleaved, so that load changes on this shared machine hit all four alike.
+        // Interleaved, so that load changes on this shared machine hit all five alike.
         timed(conventional, [&] { session.conventional(f.virtualPosition, f.virtualYawDegrees, width, height); });
+        // The rigid view (docs/method.md "The rigid view"), then the mapped renderings.
+        session.setRigidView(true);
+        timed(rigid, [&] {
+            session.redirected(f.physicalPosition, f.physicalYawDegrees, f.quad, f.virtualPosition, f.virtualYawDegrees, false, width, height);
+        });
+        session.setRigidView(false);
         timed(refined, [&] {
             session.redirected(f.physicalPosition, f.physicalYawDegrees, f.quad, f.virtualPosition, f.virtualYawDegrees, true, width, height);
         });
@@ -193,6 +200,7 @@ int runBenchRender(const std::string& projectPath, size_t frameCount, int width,
         });
         session.setVisibility(occlusion, shown, homes);
     }
+    session.setRigidView(rigidView);
     const double n = double(count);
     const RedirectedScene& rs = session.redirectedScene();
     std::printf("bench render: %s\n  OpenGL: %s\n", session.settings().source.c_str(), GlContext::describeCurrent().c_str());
@@ -207,11 +215,12 @@ int runBenchRender(const std::string& projectPath, size_t frameCount, int width,
                     c.seconds / conventional.seconds, c.triangles / n);
     };
     row("conventional", conventional);
-    row("redirected, refinement (with TB)", refined);
-    row("redirected, global only", global);
-    row("redirected, refinement, paper's", paper);
+    row(rigidView ? "rigid view (the project's)" : "rigid view", rigid);  // the conventional frame, turned
+    row("mapped, refinement (with TB)", refined);
+    row("mapped, global only", global);
+    row("mapped, refinement, paper's", paper);
     const RenderParameters& render = session.settings().render;
-    std::printf("  which faces a pixel shows (occlusion along M %s, shown faces only %s, homes per frame %s): %.2fx the paper's "
+    std::printf("  mapped: which faces a pixel shows (occlusion along M %s, shown faces only %s, homes per frame %s): %.2fx the paper's "
                 "rendering\n", render.occlusionAlongMesh ? "on" : "off", render.shownFacesOnly ? "on" : "off",
                 render.homesPerFrame ? "on" : "off", refined.seconds / paper.seconds);
     std::printf("  per-frame top-view feature pass (TB around the user, CPU + upload, inside the refined time): %.2f ms/frame, "

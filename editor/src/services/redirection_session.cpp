@@ -133,8 +133,9 @@ std::vector<int> RedirectionSession::prepareDrawnFaces(int quad, glm::dvec2 virt
 
 RenderedFrame RedirectionSession::redirected(glm::dvec2 physical, double yaw, int quad, glm::dvec2 virtualPosition,
                                              double virtualYaw, bool refinement, int width, int height) const {
-    if (settings_.render.rigidView)
-        return drawnConventional(virtualPosition, viewYawDegrees(quad, virtualPosition, yaw), quad, virtualPosition, width, height);
+    // The rigid view is the scene as it is: drawn as an engine draws it, frustum-culled (scoreVisitor draws the same
+    // view through the redirected scene's triangles, whose face ids the metrics read).
+    if (settings_.render.rigidView) return conventional(virtualPosition, viewYawDegrees(quad, virtualPosition, yaw), width, height);
     PerspectiveCamera camera;
     camera.eye = glm::dvec3(physical.x, eyeY(), physical.y);
     camera.yawDegrees = yaw;
@@ -179,8 +180,11 @@ VisitorFrameScore RedirectionSession::scoreVisitor(const WalkFrame& f, int width
     VisitorFrames frames;
     frames.conventional = conventional(f.virtualPosition, f.virtualYawDegrees, width, height);
     frames.drawn = drawnConventional(f.virtualPosition, f.virtualYawDegrees, f.quad, f.virtualPosition, width, height);
-    frames.redirected = redirected(f.physicalPosition, f.physicalYawDegrees, f.quad, f.virtualPosition, f.virtualYawDegrees,
-                                   settings_.render.refinement, width, height);
+    frames.redirected = settings_.render.rigidView
+                            ? drawnConventional(f.virtualPosition, viewYawDegrees(f.quad, f.virtualPosition, f.physicalYawDegrees), f.quad,
+                                                f.virtualPosition, width, height)
+                            : redirected(f.physicalPosition, f.physicalYawDegrees, f.quad, f.virtualPosition, f.virtualYawDegrees,
+                                         settings_.render.refinement, width, height);
     const VisitorFrameScore score =
         scoreVisitorFrame(frames.conventional, frames.drawn, frames.redirected, redirected_.sourceTriangle, settings_.render.fogGrey);
     if (keep) *keep = std::move(frames);
