@@ -2,6 +2,7 @@
 #include <algorithm>
 #include <cmath>
 #include <iterator>
+#include <optional>
 #include <utility>
 #include <vector>
 #include <cstdio>
@@ -108,6 +109,14 @@ std::string methodsTable(const std::vector<MethodRow>& rows) {
                                        "displaced median / p90, %", "SSIM median (head motion)"})
                 put(figure, k, "<td>n/a</td>");
         }
+        // The rigid view's cost and the mapped rendering beside it (docs/method.md "The rigid view").
+        const std::optional<VisitorSummary> mapped = row.metrics ? row.metrics->visitorMappedRendering : std::nullopt;
+        put("mapped into P: holes median / p90, %", k,
+            mapped ? "<td>" + fixedText(100 * mapped->holes.median, 1) + " / " + fixedText(100 * mapped->holes.p90, 1) + "</td>" : "<td>n/a</td>");
+        put("rigid view: crab median, deg / view turn median, deg/m", k,
+            row.metrics ? "<td>" + fixedText(row.metrics->rigidViewMotion.crabMedian, 1) + " / " +
+                              fixedText(row.metrics->rigidViewMotion.turnMedian, 1) + "</td>"
+                        : "<td>n/a</td>");
     }
     html += "<table>\n<tr><th>figure</th>";
     for (const MethodRow& row : rows) html += "<th>" + escape(row.label) + "</th>";
