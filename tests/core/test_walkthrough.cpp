@@ -101,6 +101,24 @@ TEST(Walkthrough, TrackingInvertsARigidFoldingAlongTheWalk) {
     }
 }
 
+TEST(Walkthrough, AtACornerThePhysicalHeadingIsTheNewVirtualOne) {
+    // Up the L's column, round its corner, along the row and back: a 90-degree corner and a dead end. With the
+    // identity folding every frame's physical heading is its virtual one, also the first frame past a corner,
+    // where the motion since the last frame is a chord across the turn (at the dead end it points back).
+    const NavMesh m = lShape();
+    std::vector<glm::dvec2> v;
+    for (size_t i = 0; i < m.vertexCount(); ++i) v.push_back(m.vertex(int(i)));
+    const BezierMap map(m.quadMesh(), v, midpoints(m, v));
+    const auto frames = walkPath(m, map, {{0.5, 0.5}, {0.5, 3.5}, {3.5, 3.5}, {1.3, 3.5}}, 1.2, 30.0);
+    ASSERT_GT(frames.size(), 150u);
+    for (const WalkFrame& f : frames) {
+        double turn = f.physicalYawDegrees - f.virtualYawDegrees;
+        while (turn > 180) turn -= 360;
+        while (turn < -180) turn += 360;
+        EXPECT_NEAR(turn, 0.0, 1e-6) << "at t = " << f.time;
+    }
+}
+
 TEST(Walkthrough, TrackingFollowsThePreviousQuadWhereFoldsOverlap) {
     // Fold the L's row back onto its column: quads 4..6 map onto the column's quads (M' overlaps itself).
     const NavMesh m = lShape();

@@ -73,9 +73,11 @@ std::vector<WalkFrame> walkPath(const NavMesh& navmesh, const BezierMap& map, co
     glm::dvec2 lastPhysicalHeading{0.0};
     glm::dvec2 previousPhysical = map.map(path[0]);
     for (size_t frame = 0;; ++frame) {
+        bool turned = false;  // a corner of the path was passed since the last frame
         while (segment + 1 < path.size() && along > glm::length(path[segment + 1] - path[segment])) {
             along -= glm::length(path[segment + 1] - path[segment]);
             ++segment;
+            turned = true;
         }
         if (segment + 1 >= path.size()) break;
         const glm::dvec2 a = path[segment], b = path[segment + 1];
@@ -88,8 +90,10 @@ std::vector<WalkFrame> walkPath(const NavMesh& navmesh, const BezierMap& map, co
         f.virtualYawDegrees = yawOf(lastHeading);
         f.physicalPosition = map.map(p);
         const glm::dvec2 motion = f.physicalPosition - previousPhysical;
-        if (glm::length(motion) > 1e-9) lastPhysicalHeading = motion;
-        // Before the first step the physical heading is the map's image of the virtual one.
+        // Across a corner the motion is a chord of the turn (at a dead end it points back along the old way): there,
+        // as before the first step, the physical heading is the map's image of the new virtual one.
+        if (turned) lastPhysicalHeading = map.jacobian(p) * lastHeading;
+        else if (glm::length(motion) > 1e-9) lastPhysicalHeading = motion;
         f.physicalYawDegrees = glm::length(lastPhysicalHeading) > 0 ? yawOf(lastPhysicalHeading) : yawOf(map.jacobian(p) * lastHeading);
         f.quad = navmesh.locate(p);
         previousPhysical = f.physicalPosition;
