@@ -3,7 +3,7 @@
 // but instead of drawing the scene mapped into P, the engine draws the scene as it is, from a virtual camera: at
 // the tracked virtual position, turned from the physical head yaw by the rotation the folding has around the user.
 // What the visitor sees is then the conventional frame (no holes, tears or other folds); the folding's bends reach
-// them as a turn of the view while they walk (a curvature gain), which walkingViewTurn measures.
+// them as a turn of the view while they walk (a curvature gain), which core's view_motion.h measures.
 // Runtime library (glm and std only); immutable after construction, so it may be read from many threads.
 #include <vector>
 
