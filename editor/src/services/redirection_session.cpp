@@ -91,6 +91,8 @@ void RedirectionSession::startRendering(Gl gl) {
     redirectedRenderer_->setOcclusionSlack(float(medianQuadDiagonal(navmesh_->quadMesh())));
     fogBand_ = fogBand(navmesh_->quadMesh(), settings_.render.geodesicRadius, settings_.render.fogDistance);
     rigidView_ = std::make_unique<RigidView>(navmesh_->quadMesh(), *map_);
+    allQuads_.resize(navmesh_->faceCount());
+    for (size_t f = 0; f < allQuads_.size(); ++f) allQuads_[f] = int(f);
 }
 
 double RedirectionSession::viewYawDegrees(int quad, glm::dvec2 virtualPosition, double physicalYaw) const {
@@ -123,12 +125,14 @@ RenderedFrame RedirectionSession::conventional(glm::dvec2 v, double yaw, int wid
 }
 
 std::vector<int> RedirectionSession::prepareDrawnFaces(int quad, glm::dvec2 virtualPosition) const {
-    std::vector<int> quads = redirectedRenderer_->placeUser(navmesh_->quadMesh(), quad, virtualPosition, drawnParameters(), drawnFogBand());
-    if (settings_.render.rigidView) {  // every quad, also those of parts of M no path joins to the user's
-        quads.resize(navmesh_->faceCount());
-        for (size_t f = 0; f < quads.size(); ++f) quads[f] = int(f);
-    }
-    return quads;
+    if (!settings_.render.rigidView)
+        return redirectedRenderer_->placeUser(navmesh_->quadMesh(), quad, virtualPosition, settings_.render, fogBand_);
+    // Every quad, also those of parts of M no path joins to the user's: placeUser only sets the fog (none) and the
+    // fixed homes, so its search along M is skipped (radius 0).
+    RenderParameters none = drawnParameters();
+    none.geodesicRadius = 0.0;
+    redirectedRenderer_->placeUser(navmesh_->quadMesh(), quad, virtualPosition, none, drawnFogBand());
+    return allQuads_;
 }
 
 RenderedFrame RedirectionSession::redirected(glm::dvec2 physical, double yaw, int quad, glm::dvec2 virtualPosition,

@@ -136,6 +136,7 @@ private:
     mutable FrameStatistics lastFrame_;
     FogBand fogBand_;  // of the session's mesh and parameters (a median over the quads: once, not per frame)
     std::unique_ptr<RigidView> rigidView_;
+    std::vector<int> allQuads_;  // 0 .. quads - 1: the rigid view draws every quad's faces
 };
 
 // The visitor figures of a walk (median / 90th percentile / worst, and the head-motion SSIM), `frames` scored
