@@ -84,6 +84,14 @@ DistortionStatistics navMeshDistortion(const NavMesh& navmesh, const std::vector
     return distortionStatistics(perTriangle);
 }
 
+double quantile(std::vector<double> v, double q) {
+    if (v.empty()) return 0.0;
+    std::sort(v.begin(), v.end());
+    const double at = q * double(v.size() - 1);
+    const size_t lo = size_t(std::floor(at)), hi = std::min(v.size() - 1, lo + 1);
+    return v[lo] + (at - double(lo)) * (v[hi] - v[lo]);
+}
+
 double median(std::vector<double> v) {
     if (v.empty()) return 0.0;
     const size_t mid = v.size() / 2;

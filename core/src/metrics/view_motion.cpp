@@ -5,6 +5,7 @@
 
 #include <glm/geometric.hpp>
 
+#include "foldvr/core/metrics/distortion_metrics.h"
 #include "foldvr/core/navmesh/navmesh.h"
 #include "foldvr/runtime/bezier_map.h"
 #include "foldvr/runtime/errors.h"
@@ -14,12 +15,6 @@ namespace foldvr {
 namespace {
 
 double wrapDegrees(double a) { return std::remainder(a, 360.0); }
-
-double quantile(std::vector<double> v, double q) {
-    if (v.empty()) return 0.0;
-    std::sort(v.begin(), v.end());
-    return v[std::min(v.size() - 1, size_t(q * double(v.size())))];
-}
 
 }  // namespace
 

@@ -10,6 +10,7 @@
 #include <opencv2/core.hpp>
 #include <opencv2/quality.hpp>
 
+#include "foldvr/core/metrics/distortion_metrics.h"
 #include "foldvr/runtime/errors.h"
 
 namespace foldvr {
@@ -101,14 +102,6 @@ cv::Mat greyOverFog(const ImageRGBA8& image, double fogGrey) {
             grey.at<std::uint8_t>(y, x) = std::uint8_t(std::lround(a * luma + (1.0 - a) * fog));
         }
     return grey;
-}
-
-double quantile(std::vector<double> v, double q) {
-    if (v.empty()) return 0.0;
-    std::sort(v.begin(), v.end());
-    const double at = q * double(v.size() - 1);
-    const size_t lo = size_t(std::floor(at)), hi = std::min(v.size() - 1, lo + 1);
-    return v[lo] + (at - double(lo)) * (v[hi] - v[lo]);
 }
 
 }  // namespace

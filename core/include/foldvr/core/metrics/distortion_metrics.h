@@ -39,6 +39,8 @@ struct DistortionStatistics {
 DistortionStatistics distortionStatistics(const std::vector<double>& values);
 // The median (the mean of the two middle values for an even count); 0 for no values.
 double median(std::vector<double> values);
+// The q-quantile (q in [0, 1]), interpolated linearly between the sorted values' ranks; 0 for no values.
+double quantile(std::vector<double> values, double q);
 
 // delta_n (Table 4): every quad of M split along its diagonal 0-2 into two triangles, mapped to M' (`folded`: top
 // view positions indexed like M's vertices).
