@@ -40,13 +40,14 @@ Scene hall(float w, float d) {
     return s;
 }
 
-GeneratedPathNetwork paths(const Scene& scene, double width, double cell, bool followPaths = true) {
+GeneratedPathNetwork paths(const Scene& scene, double width, double cell, bool followPaths = true, double room = 0.0) {
     RecordingContext context;
     NavMeshGenerationParameters p;
     p.cellSize = cell;
     PathNetworkParameters network;
     network.width = width;
     network.followPaths = followPaths;
+    network.roomShorterSide = room;
     return generatePathNetwork(scene, p, network, "hall.gltf", context);
 }
 
@@ -190,6 +191,42 @@ TEST(NavMeshPaths, QuadsWiderThanHalfThePathAreRefusedNamingTheScene) {
         EXPECT_NE(std::string(e.what()).find("two quads across"), std::string::npos) << e.what();
     }
     EXPECT_THROW(paths(scene, 0.1, 0.05), InputError);  // narrower than a person
+}
+
+TEST(NavMeshPaths, SplittingInFourKeepsTheCornersSharesEachEdgesMidpointAndTheArea) {
+    // Two unit quads side by side: 6 corners, 7 edges, 2 faces.
+    RawPolygonMesh strip;
+    strip.vertices = {{0, 0, 0}, {1, 0, 0}, {2, 0, 0}, {2, 0, -1}, {1, 0, -1}, {0, 0, -1}};
+    strip.faces = {{0, 1, 4, 5}, {1, 2, 3, 4}};
+    const RawPolygonMesh split = quadsSplitInFour(strip);
+    ASSERT_EQ(split.faces.size(), 8u);
+    EXPECT_EQ(split.vertices.size(), 6u + 7u + 2u) << "the shared edge's midpoint is one vertex";
+    for (size_t v = 0; v < strip.vertices.size(); ++v) EXPECT_EQ(split.vertices[v], strip.vertices[v]);
+    const NavMesh before = NavMesh::fromRaw(strip, "strip"), after = NavMesh::fromRaw(split, "split");
+    EXPECT_NEAR(after.walkableArea(), before.walkableArea(), 1e-12);
+    test::expectNoTJunction(after);
+    for (size_t f = 0; f < after.faceCount(); ++f) EXPECT_NEAR(after.faceArea(int(f)), 0.25, 1e-12);
+}
+
+TEST(NavMeshPaths, QuadsAreSplitUntilTheRoomsTightestTurnSpansFourPerQuarterTurn) {
+    // 1.5 m paths in a 4 m room turn at a centre-line radius of 1.25 m: a quarter turn is 1.96 m, four quads of 0.49 m.
+    EXPECT_NEAR(pathQuadLengthLimit(1.5, 4.0), 0.5 * M_PI * 1.25 / 4.0, 1e-12);
+    EXPECT_TRUE(std::isinf(pathQuadLengthLimit(1.5, 0.0)));   // no room given: no split
+    EXPECT_NEAR(pathQuadLengthLimit(3.0, 4.0), 0.5 * M_PI * 1.5 / 4.0, 1e-12);  // never under half the width
+    Scene scene;
+    addCorridor(scene, {10, 2}, {1, 0}, 20, 3);
+    const GeneratedPathNetwork asked = paths(scene, 1.5, 0.75), room = paths(scene, 1.5, 0.75, true, 4.0),
+                               large = paths(scene, 1.5, 0.75, true, 12.0);
+    ASSERT_TRUE(asked.followsPaths && room.followsPaths) << room.gridReason;
+    EXPECT_EQ(asked.splits, 0);
+    EXPECT_EQ(large.splits, 0) << "a 12 m room turns 1.5 m paths at 5.25 m: 0.75 m quads are short enough";
+    EXPECT_EQ(room.splits, 1);
+    EXPECT_DOUBLE_EQ(room.quadLength, 0.375);
+    EXPECT_EQ(room.navmesh.mesh.faces.size(), 4 * asked.navmesh.mesh.faces.size());
+    const NavMesh a = NavMesh::fromRaw(asked.navmesh.mesh, "asked"), r = NavMesh::fromRaw(room.navmesh.mesh, "room");
+    EXPECT_NEAR(r.walkableArea(), a.walkableArea(), 1e-9);
+    EXPECT_NE(describePathQuads(room).find("4 across"), std::string::npos) << describePathQuads(room);
+    EXPECT_NE(describePathQuads(room).find("split in four"), std::string::npos) << describePathQuads(room);
 }
 
 }  // namespace

@@ -1,6 +1,7 @@
 // Path networks from the walkable floor (navmesh_autogen.h, docs/method.md "Path networks").
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <sstream>
 #include <vector>
 
@@ -21,6 +22,10 @@ namespace {
 
 using navmesh_grid::WalkableGrid;
 
+// Quads per quarter turn in the tightest turn the room leaves a path: each spring pair then turns by at most 22.5
+// degrees there, a quarter of the crumple angle, so the folding bends a path over several quads instead of
+// kinking it at one (docs/method.md "Path networks", quad size).
+constexpr double kQuadsPerQuarterTurn = 4.0;
 // Fine samples per quad side: odd, so that a quad's centre is a fine cell's centre.
 constexpr int kFinePerCell = 3;
 
@@ -66,11 +71,9 @@ bool quadsAlongThePaths(SkeletonGraph graph, const WalkableGrid& fine, double wi
     return false;
 }
 
-}  // namespace
-
-GeneratedPathNetwork generatePathNetwork(const Scene& scene, const NavMeshGenerationParameters& parameters,
-                                         const PathNetworkParameters& paths, const std::string& sourceName,
-                                         Context& context) {
+// The network with quads of parameters.cellSize, before any split for the room.
+GeneratedPathNetwork quadsOfPaths(const Scene& scene, const NavMeshGenerationParameters& parameters,
+                                  const PathNetworkParameters& paths, const std::string& sourceName, Context& context) {
     if (!(paths.width >= 0.3 && paths.width <= 10.0)) {
         std::ostringstream m;
         m << "path width " << paths.width << " is outside [0.3, 10]";
@@ -174,10 +177,50 @@ GeneratedPathNetwork generatePathNetwork(const Scene& scene, const NavMeshGenera
     return out;
 }
 
+}  // namespace
+
+double pathQuadLengthLimit(double width, double roomShorterSide) {
+    if (!(roomShorterSide > 0.0)) return std::numeric_limits<double>::infinity();
+    // The centre line's radius in the tightest turn the room leaves a path, but no less than half the width (a
+    // tighter turn folds the strip's inner edge): a quarter turn at it spans four quads.
+    const double radius = std::max(0.5 * (roomShorterSide - width), 0.5 * width);
+    return 0.5 * M_PI * radius / kQuadsPerQuarterTurn;
+}
+
+GeneratedPathNetwork generatePathNetwork(const Scene& scene, const NavMeshGenerationParameters& parameters,
+                                         const PathNetworkParameters& paths, const std::string& sourceName,
+                                         Context& context) {
+    if (!(paths.roomShorterSide >= 0.0 && std::isfinite(paths.roomShorterSide)))
+        throw InputError(sourceName, "the room's shorter side must be a non-negative number of metres");
+    GeneratedPathNetwork out = quadsOfPaths(scene, parameters, paths, sourceName, context);
+    out.quadLength = parameters.cellSize;
+    const double limit = pathQuadLengthLimit(paths.width, paths.roomShorterSide);
+    while (out.quadLength > limit + 1e-9) {
+        out.navmesh.mesh = quadsSplitInFour(out.navmesh.mesh);
+        out.quadLength *= 0.5;
+        ++out.splits;
+    }
+    out.navmesh.walkableCells = out.navmesh.keptCells = out.navmesh.mesh.faces.size();
+    out.roomShorterSide = paths.roomShorterSide;
+    return out;
+}
+
 std::string describePathQuads(const GeneratedPathNetwork& network) {
-    if (network.followsPaths) return "the quads follow the paths (two across, a fan of quads at each junction)";
-    std::string text = "grid quads (a staircase where a path runs diagonally)";
-    if (!network.gridReason.empty()) text += ": quads following the paths could not be built (" + network.gridReason + ")";
+    std::string text;
+    if (network.followsPaths) {
+        text = "the quads follow the paths (" + std::to_string(2 << network.splits) + " across, a fan of quads at each junction)";
+    } else {
+        text = "grid quads (a staircase where a path runs diagonally)";
+        if (!network.gridReason.empty()) text += ": quads following the paths could not be built (" + network.gridReason + ")";
+    }
+    if (network.splits > 0) {
+        std::ostringstream m;
+        m.precision(3);
+        m << "; every quad split in four" << (network.splits > 1 ? " " + std::to_string(network.splits) + " times" : "")
+          << ", to quads about " << network.quadLength << " m long, so that the tightest turn a " << network.roomShorterSide
+          << " m room leaves the paths spans four quads per quarter turn";
+        text += m.str();
+    }
     return text;
 }
 

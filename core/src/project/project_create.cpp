@@ -1,3 +1,4 @@
+#include <algorithm>
 #include <cmath>
 #include <filesystem>
 
@@ -48,6 +49,7 @@ Project createProjectWithGeneratedNavMesh(const std::string& projectPath, const 
         quads.cellSize = 0.5 * pathWidth;  // two quads across a path, the most generatePathNetwork allows
         PathNetworkParameters paths;
         paths.width = pathWidth;
+        paths.roomShorterSide = std::min(space.width, space.depth);
         const GeneratedPathNetwork network = generatePathNetwork(scene, quads, paths, scenePath, context);
         writeObj(navmeshPath, network.navmesh.mesh);
         context.info("generated a path network of " + std::to_string(network.navmesh.keptCells) + " quads (" +

@@ -1,4 +1,5 @@
 // foldvr navmesh SCENE --out F.obj: a navigation mesh generated from the scene's walkable floor.
+#include <algorithm>
 #include <cstdio>
 
 #include "cli/arguments.h"
@@ -7,6 +8,7 @@
 #include "foldvr/core/navmesh/navmesh.h"
 #include "foldvr/core/navmesh/navmesh_autogen.h"
 #include "foldvr/core/project/context.h"
+#include "foldvr/core/project/physical_space.h"
 #include "foldvr/core/scene/gltf_loader.h"
 #include "foldvr/runtime/errors.h"
 
@@ -15,7 +17,7 @@ namespace {
 
 const char* kHelp =
     "usage: foldvr navmesh SCENE --out F.obj [--cell M] [--eye-height M] [--clearance M] [--max-slope DEG]\n"
-    "                      [--step M] [--floor Y] [--paths [--width M] [--grid]]\n"
+    "                      [--step M] [--floor Y] [--paths [--width M] [--grid] [--room M]]\n"
     "  Generates a quad navigation mesh over the scene's walkable floor: a grid of --cell metre quads (default 1)\n"
     "  kept where an upward-facing surface no steeper than --max-slope (default 30) lies within --step (default\n"
     "  0.25 m) of the floor height with --clearance (default 2 m, at least --eye-height, default 1.6) of head room,\n"
@@ -26,7 +28,10 @@ const char* kHelp =
     "  paths, --cell metres long (default and most: half the width), with a fan of quads at each junction; where\n"
     "  such strips cannot be built, or with --grid, grid quads of --cell metres within half the width of the\n"
     "  skeleton (a staircase where a path runs diagonally); the output says which. Whole floors cannot be folded\n"
-    "  into a small room without shrinking every step; paths can (docs/method.md \"Path networks\").\n";
+    "  into a small room without shrinking every step; paths can (docs/method.md \"Path networks\"). Quads are\n"
+    "  then split in four until a quarter turn at the tightest radius a room of shorter side --room metres\n"
+    "  (default 4, the default physical space; 0: no split) leaves the paths spans four of them, so that the\n"
+    "  folding bends a path over several quads instead of kinking it at one.\n";
 
 class NavMeshConsole : public ConsoleContext {
 public:
@@ -46,7 +51,7 @@ int runNavMesh(int argc, char** argv) {
     const std::optional<Arguments> parsed =
         parseSubcommand(argc, argv, "navmesh", "SCENE", {{"out", true}, {"cell", true}, {"eye-height", true},
                         {"clearance", true}, {"max-slope", true}, {"step", true}, {"floor", true},
-                        {"paths", false}, {"width", true}, {"grid", false}}, kHelp);
+                        {"paths", false}, {"width", true}, {"grid", false}, {"room", true}}, kHelp);
     if (!parsed) return 0;
     const Arguments& args = *parsed;
     const std::string scenePath = args.positional()[0], out = args.required("out");
@@ -63,6 +68,8 @@ int runNavMesh(int argc, char** argv) {
     if (!paths && args.value("width")) throw UsageError("--width is for --paths");
     if (!paths && args.flag("grid")) throw UsageError("--grid is for --paths");
     pathParameters.followPaths = !args.flag("grid");
+    if (!paths && args.value("room")) throw UsageError("--room is for --paths");
+    pathParameters.roomShorterSide = args.number("room").value_or(std::min(PhysicalSpace{}.width, PhysicalSpace{}.depth));
     if (paths) p.cellSize = args.number("cell").value_or(0.5 * pathParameters.width);
     NavMeshConsole context;
     GltfLoadOptions geometryOnly;

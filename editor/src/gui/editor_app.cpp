@@ -239,7 +239,7 @@ void drawSidePanel(Document* doc, LogContext& log, TopViewPanel& topView, Genera
         ImGui::EndDisabled();
         if (nextRedo && ImGui::IsItemHovered(ImGuiHoveredFlags_AllowWhenDisabled))
             ImGui::SetTooltip("%s (Ctrl+Y, Ctrl+Shift+Z)", stepName(nextRedo, true).c_str());
-        generate.draw(doc->scene, doc->project().scene, doc->navmesh);
+        generate.draw(doc->scene, doc->project().scene, std::min(doc->project().space.width, doc->project().space.depth), doc->navmesh);
         ImGui::Text("Physical space: %.1f x %.1f m", doc->project().space.width, doc->project().space.depth);
         if (const std::string json = projectToJson(doc->project()); json != doc->statusOfJson || doc->roomFitRevision != doc->navmesh.revision()) {
             doc->statusOfJson = json;

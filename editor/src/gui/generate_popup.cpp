@@ -10,7 +10,7 @@
 
 namespace foldvr::gui {
 
-void GeneratePopup::draw(const Scene& scene, const std::string& sceneName, NavMeshDocument& doc) {
+void GeneratePopup::draw(const Scene& scene, const std::string& sceneName, double roomShorterSide, NavMeshDocument& doc) {
     if (ImGui::Button("Generate from floor...")) ImGui::OpenPopup("generate");
     if (ImGui::IsItemHovered()) ImGui::SetTooltip("replace the navigation mesh by quads over the scene's walkable floor (undoable)");
     if (!ImGui::BeginPopup("generate")) return;
@@ -37,6 +37,7 @@ void GeneratePopup::draw(const Scene& scene, const std::string& sceneName, NavMe
         try {
             RecordingContext quiet;
             if (paths_) {
+                paths.roomShorterSide = roomShorterSide;
                 const GeneratedPathNetwork g = generatePathNetwork(scene, p, paths, sceneName, quiet);
                 doc.execute(replaceMesh(g.navmesh.mesh, "Generate paths"));
                 char line[256];

@@ -14,8 +14,9 @@ namespace foldvr::gui {
 class GeneratePopup {
 public:
     explicit GeneratePopup(std::function<void(const std::string&)> log) : log_(std::move(log)) {}
-    // A button that opens the popup; Generate runs generateNavMesh and executes replaceMesh on `doc`.
-    void draw(const Scene& scene, const std::string& sceneName, NavMeshDocument& doc);
+    // A button that opens the popup; Generate runs generateNavMesh and executes replaceMesh on `doc`. Path networks
+    // are split for the project's room, of shorter side `roomShorterSide` metres (PathNetworkParameters).
+    void draw(const Scene& scene, const std::string& sceneName, double roomShorterSide, NavMeshDocument& doc);
 
 private:
     std::function<void(const std::string&)> log_;

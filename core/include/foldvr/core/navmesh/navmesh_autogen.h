@@ -48,6 +48,10 @@ struct PathNetworkParameters {
     // Quads that follow the paths (two across, cellSize long, fans at junctions); false, or where they cannot be
     // built or would leave the walkable floor: grid quads, a staircase where a path runs diagonally.
     bool followPaths = true;
+    // The shorter side of the room the network is folded into, metres; 0: unknown, quads as cellSize makes them.
+    // Quads longer than pathQuadLengthLimit for it are split in four (as often as needed): the folding bends
+    // paths at about the radius the room leaves them, and quads that long would kink the path at their edges.
+    double roomShorterSide = 0.0;
 };
 
 struct GeneratedPathNetwork {
@@ -57,6 +61,9 @@ struct GeneratedPathNetwork {
     size_t spursPruned = 0;       // spurs shorter than the width removed
     bool followsPaths = false;    // the quads follow the paths (else grid quads)
     std::string gridReason;       // why grid quads were used although followPaths was asked for
+    int splits = 0;               // times every quad was split in four for the room
+    double quadLength = 0.0;      // metres, a quad's nominal length along its path after the splits
+    double roomShorterSide = 0.0; // the room it was split for (0: none)
 };
 
 // For each top-view point, whether a visitor can stand there at `floorHeight` (within parameters.stepTolerance, with
@@ -68,6 +75,13 @@ std::vector<char> standsOnFloor(const Scene& scene, const std::vector<glm::dvec2
 // it, is not stood on (standsOnFloor), the rule the path-network generator holds its quads to. Ascending.
 std::vector<int> facesOffTheFloor(const Scene& scene, const RawPolygonMesh& mesh, size_t firstFace, double floorHeight,
                                   const NavMeshGenerationParameters& parameters);
+
+// The longest quad along a path of `width` that the tightest turn a room of that shorter side leaves the path
+// (centre-line radius (side - width) / 2, at least width / 2) spans four of per quarter turn; infinite for side 0.
+double pathQuadLengthLimit(double width, double roomShorterSide);
+// Every quad split into four through its edges' midpoints and its centre (shared edges split once: still
+// conforming); corners stay where they are.
+RawPolygonMesh quadsSplitInFour(const RawPolygonMesh& mesh);
 
 // What kind of quads a path network has, for the designer: following the paths, or grid quads and why.
 std::string describePathQuads(const GeneratedPathNetwork& network);
