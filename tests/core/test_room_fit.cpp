@@ -3,6 +3,7 @@
 
 #include <cmath>
 
+#include "foldvr/core/navmesh/navmesh_autogen.h"
 #include "foldvr/core/project/room_fit.h"
 
 namespace foldvr {
@@ -58,6 +59,35 @@ TEST(RoomFit, AnEditedMeshIsMeasuredFromItsFaces) {
     const RoomFit fit = estimateRoomFit(strip, PhysicalSpace{}, EvaluationParameters{});
     EXPECT_DOUBLE_EQ(fit.navmeshArea, 3.0);
     EXPECT_DOUBLE_EQ(fit.meanWidth, 0.75);
+}
+
+TEST(RoomFit, PathsOfQuadsTooLongForTheRoomsTurnsGetAHint) {
+    // A 1.5 m wide strip, 20 m long, of quads `edge` long: two across for 0.75 m, four across for 0.375 m.
+    const auto strip = [](double edge) {
+        RawPolygonMesh m;
+        const int across = int(std::lround(1.5 / edge)), along = int(std::lround(20.0 / edge));
+        for (int i = 0; i <= along; ++i)
+            for (int j = 0; j <= across; ++j) m.vertices.push_back({i * edge, 0.0, j * edge});
+        for (int i = 0; i < along; ++i)
+            for (int j = 0; j < across; ++j) {
+                const int a = i * (across + 1) + j;
+                m.faces.push_back({a, a + 1, a + across + 2, a + across + 1});
+            }
+        return m;
+    };
+    const EvaluationParameters t;
+    const RoomFit coarse = estimateRoomFit(strip(0.75), PhysicalSpace{}, t), fine = estimateRoomFit(strip(0.375), PhysicalSpace{}, t);
+    EXPECT_DOUBLE_EQ(coarse.medianQuadEdge, 0.75);
+    EXPECT_DOUBLE_EQ(fine.medianQuadEdge, 0.375);
+    // The strip's mean width (1.40 m: 2 area / outline) in 4 m: its tightest turn has its middle at 1.30 m, a quarter
+    // turn of 2.05 m spans four 0.51 m quads.
+    EXPECT_DOUBLE_EQ(coarse.longestQuadForTurns, pathQuadLengthLimit(coarse.meanWidth, 4.0));
+    EXPECT_NEAR(coarse.longestQuadForTurns, 0.51, 0.01);
+    EXPECT_NE(describeRoomFit(coarse, t).find("long for this room's turns"), std::string::npos) << describeRoomFit(coarse, t);
+    EXPECT_EQ(describeRoomFit(fine, t).find("long for this room's turns"), std::string::npos) << describeRoomFit(fine, t);
+    PhysicalSpace large;
+    large.width = large.depth = 12.0;  // turns at 5.25 m: 0.75 m quads are short enough, and the strip fits anyway
+    EXPECT_EQ(describeRoomFit(estimateRoomFit(strip(0.75), large, t), t).find("long for this room's turns"), std::string::npos);
 }
 
 }  // namespace

@@ -4,6 +4,12 @@
 #include <cmath>
 #include <cstdio>
 #include <map>
+#include <set>
+#include <vector>
+
+#include <glm/geometric.hpp>
+
+#include "foldvr/core/navmesh/navmesh_autogen.h"
 
 namespace foldvr {
 
@@ -20,8 +26,19 @@ RoomFit estimateRoomFit(double navmeshArea, double navmeshBoundaryLength, const 
     // 1/low - 1; with r = (s - w) / 2 that is w <= c s / (1 + c).
     const double c = std::max(0.0, std::min(1.0 - 1.0 / thresholds.gainHigh, 1.0 / thresholds.gainLow - 1.0));
     fit.widestPathForTurns = c * side / (1.0 + c);
+    fit.longestQuadForTurns = pathQuadLengthLimit(fit.meanWidth, side);
     return fit;
 }
+
+namespace {
+
+double median(std::vector<double> values) {
+    if (values.empty()) return 0.0;
+    std::nth_element(values.begin(), values.begin() + std::ptrdiff_t(values.size() / 2), values.end());
+    return values[values.size() / 2];
+}
+
+}  // namespace
 
 RoomFit estimateRoomFit(const RawPolygonMesh& mesh, const PhysicalSpace& space, const EvaluationParameters& thresholds) {
     double area = 0.0, boundary = 0.0;
@@ -37,16 +54,31 @@ RoomFit estimateRoomFit(const RawPolygonMesh& mesh, const PhysicalSpace& space, 
         }
         area += 0.5 * std::abs(twiceArea);
     }
-    for (const auto& [edge, count] : uses)
-        if (count == 1) {
-            const glm::dvec3 d = mesh.vertices[size_t(edge.second)] - mesh.vertices[size_t(edge.first)];
-            boundary += std::hypot(d.x, d.z);
-        }
-    return estimateRoomFit(area, boundary, space, thresholds);
+    std::vector<double> edges;
+    edges.reserve(uses.size());
+    for (const auto& [edge, count] : uses) {
+        const glm::dvec3 d = mesh.vertices[size_t(edge.second)] - mesh.vertices[size_t(edge.first)];
+        edges.push_back(std::hypot(d.x, d.z));
+        if (count == 1) boundary += edges.back();
+    }
+    RoomFit fit = estimateRoomFit(area, boundary, space, thresholds);
+    fit.medianQuadEdge = median(std::move(edges));
+    return fit;
 }
 
 RoomFit estimateRoomFit(const NavMesh& mesh, const PhysicalSpace& space, const EvaluationParameters& thresholds) {
-    return estimateRoomFit(mesh.walkableArea(), mesh.boundaryLength(), space, thresholds);
+    RoomFit fit = estimateRoomFit(mesh.walkableArea(), mesh.boundaryLength(), space, thresholds);
+    std::set<std::pair<int, int>> seen;
+    std::vector<double> edges;
+    for (size_t f = 0; f < mesh.faceCount(); ++f) {
+        const auto q = mesh.faceVertices(int(f));
+        for (size_t k = 0; k < 4; ++k) {
+            const int a = q[k], b = q[(k + 1) % 4];
+            if (seen.insert({std::min(a, b), std::max(a, b)}).second) edges.push_back(glm::length(mesh.vertex(b) - mesh.vertex(a)));
+        }
+    }
+    fit.medianQuadEdge = median(std::move(edges));
+    return fit;
 }
 
 std::string describeRoomFit(const RoomFit& fit, const EvaluationParameters& thresholds) {
@@ -61,9 +93,19 @@ std::string describeRoomFit(const RoomFit& fit, const EvaluationParameters& thre
     if (fit.shrinks)
         text += ". This is a floor, not paths: it can only be shrunk into P. Draw paths (foldvr navmesh --paths) or "
                 "use a larger room to walk it at gain ~1";
-    else if (fit.uniformShrinkGain > thresholds.gainHigh)
+    else if (fit.uniformShrinkGain > thresholds.gainHigh) {
         text += ". These are paths: folded with overlaps in P (fold.keep_walking_length) they keep more of their "
                 "length than a shrink";
+        if (fit.medianQuadEdge > fit.longestQuadForTurns) {
+            char hint[320];
+            std::snprintf(hint, sizeof hint,
+                          ". Their quads (median edge %.2f m) are long for this room's turns: at most %.2f m lets a "
+                          "quarter turn span four of them; longer ones kink the paths and lose walking length "
+                          "(foldvr navmesh --paths splits them for the room)",
+                          fit.medianQuadEdge, fit.longestQuadForTurns);
+            text += hint;
+        }
+    }
     else
         text += ". M fits P without shrinking";
     return text;

@@ -24,6 +24,11 @@ struct RoomFit {
     // (mean width at least half P's shorter side: a U-turn's inner edge then has radius (side - 2 w) / 2 <= 0).
     // Such a mesh is a floor, not paths, and can only be shrunk.
     bool shrinks = false;
+    // The median edge of M's quads (0 where only the area and outline were given), and the longest quad along a
+    // path of the mean width whose tightest turn in P spans four per quarter turn (pathQuadLengthLimit,
+    // docs/method.md "Path networks"): paths of longer quads kink at their edges and lose walking length.
+    double medianQuadEdge = 0.0;        // metres
+    double longestQuadForTurns = 0.0;   // metres
 };
 
 RoomFit estimateRoomFit(double navmeshArea, double navmeshBoundaryLength, const PhysicalSpace& space,
