@@ -227,16 +227,20 @@ TEST(CliEvaluate, ALengthKeepingProjectKeepsItsOwnFolding) {
     EXPECT_NE(r.output.find("folding the project's own way (isometric)"), std::string::npos) << r.output;
     const nlohmann::json fold = nlohmann::json::parse(foldvr::test::readFile(dir / "p" / "corridor.foldvr.d" / "fold.json"));
     EXPECT_EQ(fold["method"], "isometric");
-    // The folding the visitor gets is compared too, as a row of its own before S2C, and it is fold.json's folding:
-    // the same translation gain as the fold stage measured for the chosen run.
+    // The folding the visitor gets is compared too, as a row of its own, and it is fold.json's folding: the same
+    // translation gain as the fold stage measured for the chosen run. Its other run (without FG) follows, then S2C.
     const nlohmann::json metrics = nlohmann::json::parse(foldvr::test::readFile(dir / "out" / "metrics.json"));
     const nlohmann::json& methods = metrics["methods"];
-    ASSERT_EQ(methods.size(), 6u) << methods.dump(1);
+    ASSERT_EQ(methods.size(), 7u) << methods.dump(1);
     EXPECT_EQ(methods[4]["key"], "isometric_walking_fg");
-    EXPECT_EQ(methods[5]["key"], "s2c");
+    EXPECT_EQ(methods[5]["key"], "isometric_walking");
+    EXPECT_EQ(methods[6]["key"], "s2c");
     const nlohmann::json& chosen = fold["with_feature_guidance"];
     ASSERT_TRUE(chosen.contains("translation_gain_mean"));
     EXPECT_NEAR(methods[4]["translation_gain_mean"].get<double>(), chosen["translation_gain_mean"].get<double>(), 1e-9);
+    const nlohmann::json& other = fold["without_feature_guidance"];
+    ASSERT_TRUE(other.contains("translation_gain_mean"));
+    EXPECT_NEAR(methods[5]["translation_gain_mean"].get<double>(), other["translation_gain_mean"].get<double>(), 1e-9);
     // The isometric baseline (SAM's energy alone) is another folding than the project's.
     EXPECT_NE(methods[3]["translation_gain_mean"].get<double>(), methods[4]["translation_gain_mean"].get<double>());
     // The folding is fresh: export takes it without folding again.

@@ -193,17 +193,20 @@ EvaluationResult evaluateProject(const Project& project, const EvaluateOptions& 
                           foldingRow(1, result.withoutGuidance, foldings.withoutGuidance.solverSeconds),
                           foldingRow(2, plain, iso.withoutGuidance.solverSeconds),
                           foldingRow(3, weighted, iso.withGuidance.solverSeconds)};
-        // The project's own folding, as export and walk play it: the folding the visitor gets.
+        // The project's own folding, as export and walk play it (the folding the visitor gets) first, then its other
+        // run, so that what feature guidance does to it is measured as for the paper's folding.
         if (const std::optional<EvaluationFoldings> own = ownFoldingsFor(in, sensitivity, hooks, context)) {
             bool guided = true;
             try {
                 guided = loadFolding(results.folder(), navmesh).featureGuidance;
             } catch (const InputError&) {
             }
-            const Folding& run = guided ? own->withGuidance : own->withoutGuidance;
-            const RunMetrics metrics = evaluateRun(project, scene, navmesh, in.atlas, in.map, system, own->sensitivity, run, options, context);
-            hooks.announce("");
-            result.methods.push_back(projectFoldingRow(metrics, run.solverSeconds, guided));
+            for (const bool withGuidance : {guided, !guided}) {
+                const Folding& run = withGuidance ? own->withGuidance : own->withoutGuidance;
+                const RunMetrics metrics = evaluateRun(project, scene, navmesh, in.atlas, in.map, system, own->sensitivity, run, options, context);
+                hooks.announce("");
+                result.methods.push_back(projectFoldingRow(metrics, run.solverSeconds, withGuidance));
+            }
         }
         result.methods.push_back(steerToCenterRow(baselines->walk, walkSeconds));
         writeFileAtomically(folder + "/timings.json", methodTimingsJson(result));
