@@ -79,6 +79,8 @@ TEST(RoomFit, PathsOfQuadsTooLongForTheRoomsTurnsGetAHint) {
     const RoomFit coarse = estimateRoomFit(strip(0.75), PhysicalSpace{}, t), fine = estimateRoomFit(strip(0.375), PhysicalSpace{}, t);
     EXPECT_DOUBLE_EQ(coarse.medianQuadEdge, 0.75);
     EXPECT_DOUBLE_EQ(fine.medianQuadEdge, 0.375);
+    // A validated mesh gives the same figures as the mesh being edited.
+    EXPECT_DOUBLE_EQ(estimateRoomFit(NavMesh::fromRaw(strip(0.75), "strip"), PhysicalSpace{}, t).medianQuadEdge, 0.75);
     // The strip's mean width (1.40 m: 2 area / outline) in 4 m: its tightest turn has its middle at 1.30 m, a quarter
     // turn of 2.05 m spans four 0.51 m quads.
     EXPECT_DOUBLE_EQ(coarse.longestQuadForTurns, pathQuadLengthLimit(coarse.meanWidth, 4.0));

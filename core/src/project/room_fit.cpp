@@ -90,10 +90,10 @@ std::string describeRoomFit(const RoomFit& fit, const EvaluationParameters& thre
                   fit.navmeshArea, fit.meanWidth, fit.spaceArea, fit.uniformShrinkGain, fit.widestPathForTurns,
                   thresholds.gainLow, thresholds.gainHigh);
     std::string text = line;
-    if (fit.shrinks)
+    if (fit.shrinks) {
         text += ". This is a floor, not paths: it can only be shrunk into P. Draw paths (foldvr navmesh --paths) or "
                 "use a larger room to walk it at gain ~1";
-    else if (fit.uniformShrinkGain > thresholds.gainHigh) {
+    } else if (fit.uniformShrinkGain > thresholds.gainHigh) {
         text += ". These are paths: folded with overlaps in P (fold.keep_walking_length) they keep more of their "
                 "length than a shrink";
         if (fit.medianQuadEdge > fit.longestQuadForTurns) {
@@ -105,9 +105,9 @@ std::string describeRoomFit(const RoomFit& fit, const EvaluationParameters& thre
                           fit.medianQuadEdge, fit.longestQuadForTurns);
             text += hint;
         }
-    }
-    else
+    } else {
         text += ". M fits P without shrinking";
+    }
     return text;
 }
 
