@@ -199,8 +199,9 @@ GeneratedPathNetwork generatePathNetwork(const Scene& scene, const NavMeshGenera
         out.navmesh.mesh = quadsSplitInFour(out.navmesh.mesh);
         out.quadLength *= 0.5;
         ++out.splits;
+        out.navmesh.walkableCells *= 4;  // counted in quads, as keptCells
+        out.navmesh.keptCells = out.navmesh.mesh.faces.size();
     }
-    out.navmesh.walkableCells = out.navmesh.keptCells = out.navmesh.mesh.faces.size();
     out.roomShorterSide = paths.roomShorterSide;
     return out;
 }

@@ -4,11 +4,9 @@
 #include <cmath>
 #include <cstdio>
 #include <map>
-#include <set>
 #include <vector>
 
-#include <glm/geometric.hpp>
-
+#include "foldvr/core/metrics/distortion_metrics.h"
 #include "foldvr/core/navmesh/navmesh_autogen.h"
 
 namespace foldvr {
@@ -29,16 +27,6 @@ RoomFit estimateRoomFit(double navmeshArea, double navmeshBoundaryLength, const 
     fit.longestQuadForTurns = pathQuadLengthLimit(fit.meanWidth, side);
     return fit;
 }
-
-namespace {
-
-double median(std::vector<double> values) {
-    if (values.empty()) return 0.0;
-    std::nth_element(values.begin(), values.begin() + std::ptrdiff_t(values.size() / 2), values.end());
-    return values[values.size() / 2];
-}
-
-}  // namespace
 
 RoomFit estimateRoomFit(const RawPolygonMesh& mesh, const PhysicalSpace& space, const EvaluationParameters& thresholds) {
     double area = 0.0, boundary = 0.0;
@@ -67,18 +55,7 @@ RoomFit estimateRoomFit(const RawPolygonMesh& mesh, const PhysicalSpace& space, 
 }
 
 RoomFit estimateRoomFit(const NavMesh& mesh, const PhysicalSpace& space, const EvaluationParameters& thresholds) {
-    RoomFit fit = estimateRoomFit(mesh.walkableArea(), mesh.boundaryLength(), space, thresholds);
-    std::set<std::pair<int, int>> seen;
-    std::vector<double> edges;
-    for (size_t f = 0; f < mesh.faceCount(); ++f) {
-        const auto q = mesh.faceVertices(int(f));
-        for (size_t k = 0; k < 4; ++k) {
-            const int a = q[k], b = q[(k + 1) % 4];
-            if (seen.insert({std::min(a, b), std::max(a, b)}).second) edges.push_back(glm::length(mesh.vertex(b) - mesh.vertex(a)));
-        }
-    }
-    fit.medianQuadEdge = median(std::move(edges));
-    return fit;
+    return estimateRoomFit(mesh.toRaw(), space, thresholds);
 }
 
 std::string describeRoomFit(const RoomFit& fit, const EvaluationParameters& thresholds) {
