@@ -42,14 +42,6 @@ AngleGradient angleGradient(glm::dvec2 u, glm::dvec2 v) {
     return g;
 }
 
-// Adds the symmetric-or-not 2x2 block [[h00, h01], [h10, h11]] at `slot`.
-void addBlock(double* values, fold_detail::BlockSlot slot, double h00, double h01, double h10, double h11) {
-    values[slot.column0] += h00;
-    values[slot.column0 + 1] += h10;
-    values[slot.column1] += h01;
-    values[slot.column1 + 1] += h11;
-}
-
 }  // namespace
 
 PairForces deformationResistance(glm::dvec2 centre, glm::dvec2 a, glm::dvec2 b, double restAngle, double weight,
@@ -71,29 +63,14 @@ namespace fold_detail {
 
 HessianPattern buildHessianPattern(const MassSpringSystem& system) {
     const int n = int(system.massCount());
-    std::vector<Eigen::Triplet<double>> entries;
-    const auto block = [&](int p, int q) {
-        for (int r = 0; r < 2; ++r)
-            for (int c = 0; c < 2; ++c) entries.emplace_back(2 * p + r, 2 * q + c, 0.0);
-    };
-    for (int i = 0; i < n; ++i) block(i, i);
-    for (const auto& s : system.springs) block(s[0], s[1]), block(s[1], s[0]);
+    std::vector<std::array<int, 2>> blocks;
+    for (const auto& s : system.springs) blocks.push_back({s[0], s[1]});
     for (const auto& sp : system.pairs)
         for (int p : {sp.centre, sp.a, sp.b})
-            for (int q : {sp.centre, sp.a, sp.b}) block(p, q);
+            for (int q : {sp.centre, sp.a, sp.b}) blocks.push_back({p, q});
     HessianPattern pattern;
-    pattern.matrix.resize(2 * n, 2 * n);
-    pattern.matrix.setFromTriplets(entries.begin(), entries.end());  // keeps the explicit zeros: the pattern
-    pattern.matrix.makeCompressed();
-    const Eigen::SparseMatrix<double>& m = pattern.matrix;
-    const auto find = [&](int row, int column) {
-        const int* begin = m.innerIndexPtr() + m.outerIndexPtr()[column];
-        const int* end = m.innerIndexPtr() + m.outerIndexPtr()[column + 1];
-        const int* it = std::lower_bound(begin, end, row);
-        FOLDVR_CHECK(it != end && *it == row && it + 1 != end && it[1] == row + 1, "Hessian block missing");
-        return int(it - m.innerIndexPtr());
-    };
-    const auto slot = [&](int p, int q) { return BlockSlot{find(2 * p, 2 * q), find(2 * p, 2 * q + 1)}; };
+    pattern.matrix = blockPatternMatrix(n, blocks);
+    const auto slot = [&](int p, int q) { return blockSlot(pattern.matrix, p, q); };
     pattern.diagonal.reserve(size_t(n));
     for (int i = 0; i < n; ++i) pattern.diagonal.push_back(slot(i, i));
     pattern.springs.reserve(system.springs.size());

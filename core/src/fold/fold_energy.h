@@ -7,19 +7,14 @@
 #include <Eigen/SparseCore>
 #include <glm/vec2.hpp>
 
+#include "block_pattern.h"
 #include "foldvr/core/fold/mass_spring.h"
 #include "foldvr/core/project/physical_space.h"
 
 namespace foldvr::fold_detail {
 
-// Where the four values of the 2x2 block between masses p and q live in the matrix's value array: column 2q holds
-// rows 2p, 2p + 1 at column0, column0 + 1; column 2q + 1 holds them at column1, column1 + 1.
-struct BlockSlot {
-    int column0 = 0, column1 = 0;
-};
-
 // Every term touches the same blocks at every step, so the pattern is built once and assembly writes straight
-// into the value array: no triplets, no sorting (setFromTriplets took a quarter of each step on 3,200 masses).
+// into the value array (block_pattern.h).
 struct HessianPattern {
     Eigen::SparseMatrix<double> matrix;              // full symmetric 2n x 2n; values rewritten by every assembly
     std::vector<BlockSlot> diagonal;                 // (i, i) per mass

@@ -17,6 +17,7 @@
 #include "foldvr/core/navmesh/navmesh.h"
 #include "foldvr/core/project/context.h"
 #include "foldvr/core/project/physical_space.h"
+#include "block_pattern.h"
 #include "foldvr/runtime/errors.h"
 
 namespace foldvr {
@@ -69,6 +70,47 @@ double walkingTerm(const Problem& p, const Triangle& t, const Eigen::Vector4d& f
     if (t.walking == glm::dvec2(0.0)) return 0.0;
     const double s = (walkingRows(t.walking) * f).squaredNorm();
     return p.walkingWeight * (s + 1.0 / s);
+}
+
+// The Newton matrix on its fixed pattern (block_pattern.h), with each term's slots.
+struct NewtonMatrix {
+    Eigen::SparseMatrix<double> matrix;
+    std::vector<fold_detail::BlockSlot> diagonal;                 // (v, v) per vertex
+    std::vector<std::array<fold_detail::BlockSlot, 9>> triangles;  // (a, b) over the triangle's corners, row-major
+    std::vector<std::array<fold_detail::BlockSlot, 36>> pairs;     // (i, j) over pairVertices(pair), row-major
+};
+
+// A pair's angle reads the midpoints of its three edges: six vertices (each midpoint is half of two).
+std::array<int, 6> pairVertices(const IsometricFoldOptions::AnglePair& pair) {
+    return {pair.centre[0], pair.centre[1], pair.a[0], pair.a[1], pair.b[0], pair.b[1]};
+}
+
+NewtonMatrix buildNewtonMatrix(const Problem& p, size_t vertexCount) {
+    std::vector<std::array<int, 2>> blocks;
+    for (const Triangle& t : p.triangles)
+        for (int a : t.v)
+            for (int b : t.v) blocks.push_back({a, b});
+    for (const auto& pair : p.pairs)
+        for (int a : pairVertices(pair))
+            for (int b : pairVertices(pair)) blocks.push_back({a, b});
+    NewtonMatrix m;
+    m.matrix = fold_detail::blockPatternMatrix(int(vertexCount), blocks);
+    const auto slot = [&](int a, int b) { return fold_detail::blockSlot(m.matrix, a, b); };
+    for (size_t v = 0; v < vertexCount; ++v) m.diagonal.push_back(slot(int(v), int(v)));
+    for (const Triangle& t : p.triangles) {
+        std::array<fold_detail::BlockSlot, 9> slots;
+        for (size_t a = 0; a < 3; ++a)
+            for (size_t b = 0; b < 3; ++b) slots[3 * a + b] = slot(t.v[a], t.v[b]);
+        m.triangles.push_back(slots);
+    }
+    for (const auto& pair : p.pairs) {
+        const std::array<int, 6> v = pairVertices(pair);
+        std::array<fold_detail::BlockSlot, 36> slots;
+        for (size_t i = 0; i < 6; ++i)
+            for (size_t j = 0; j < 6; ++j) slots[6 * i + j] = slot(v[i], v[j]);
+        m.pairs.push_back(slots);
+    }
+    return m;
 }
 
 Problem buildProblem(const NavMesh& mesh, const PhysicalSpace& space, const std::vector<double>& weight,
@@ -191,7 +233,8 @@ Eigen::Vector4d jacobianOf(const Triangle& t, const std::vector<glm::dvec2>& x) 
 // degenerate or flipped.
 double distortionEnergy(const Problem& p, const std::vector<glm::dvec2>& x, bool isometryOnly = false) {
     double e = 0.0;
-    for (const Triangle& t : p.triangles) {
+    for (size_t ti = 0; ti < p.triangles.size(); ++ti) {
+        const Triangle& t = p.triangles[ti];
         const Eigen::Vector4d f = jacobianOf(t, x);
         const double det = f[0] * f[3] - f[2] * f[1];
         if (!(det > 0.0)) return kInfinity;
@@ -214,15 +257,16 @@ double energy(const Problem& p, const std::vector<glm::dvec2>& x) {
     return e;
 }
 
-// Gradient and positive semi-definite Hessian (triplets) of the whole energy at a feasible x.
-void derivatives(const Problem& p, const std::vector<glm::dvec2>& x, Eigen::VectorXd& gradient,
-                 std::vector<Eigen::Triplet<double>>& hessian) {
+// Gradient and positive semi-definite Hessian (into the Newton matrix's values) of the whole energy at a feasible x.
+void derivatives(const Problem& p, const std::vector<glm::dvec2>& x, Eigen::VectorXd& gradient, NewtonMatrix& hessian) {
     gradient.setZero(int(2 * x.size()));
-    hessian.clear();
+    double* values = hessian.matrix.valuePtr();
+    std::fill(values, values + hessian.matrix.nonZeros(), 0.0);
     Eigen::Matrix4d h3 = Eigen::Matrix4d::Zero();  // d2 I3 / df2
     h3(0, 3) = h3(3, 0) = 1.0;
     h3(1, 2) = h3(2, 1) = -1.0;
-    for (const Triangle& t : p.triangles) {
+    for (size_t ti = 0; ti < p.triangles.size(); ++ti) {
+        const Triangle& t = p.triangles[ti];
         const Eigen::Vector4d f = jacobianOf(t, x);
         const double i3 = f[0] * f[3] - f[2] * f[1], i2 = f.squaredNorm();
         const Eigen::Vector4d g(f[3], -f[2], -f[1], f[0]);
@@ -250,13 +294,12 @@ void derivatives(const Problem& p, const std::vector<glm::dvec2>& x, Eigen::Vect
                 for (int i = 0; i < 2; ++i) B(i + 2 * j, 2 * v + i) = t.c[size_t(v)][size_t(j)];
         const Eigen::Matrix<double, 6, 1> gx = t.weightedArea * B.transpose() * dPsiAll;
         const Eigen::Matrix<double, 6, 6> hx = t.weightedArea * B.transpose() * hPsi * B;
-        for (int a = 0; a < 3; ++a)
-            for (int i = 0; i < 2; ++i) {
-                gradient[2 * t.v[size_t(a)] + i] += gx[2 * a + i];
-                for (int b = 0; b < 3; ++b)
-                    for (int k = 0; k < 2; ++k)
-                        hessian.emplace_back(2 * t.v[size_t(a)] + i, 2 * t.v[size_t(b)] + k, hx(2 * a + i, 2 * b + k));
-            }
+        for (int a = 0; a < 3; ++a) {
+            for (int i = 0; i < 2; ++i) gradient[2 * t.v[size_t(a)] + i] += gx[2 * a + i];
+            for (int b = 0; b < 3; ++b)
+                fold_detail::addBlock(values, hessian.triangles[ti][size_t(3 * a + b)], hx(2 * a, 2 * b), hx(2 * a, 2 * b + 1),
+                                      hx(2 * a + 1, 2 * b), hx(2 * a + 1, 2 * b + 1));
+        }
     }
     for (size_t v = 0; v < x.size(); ++v)
         for (const Wall& w : p.walls) {
@@ -266,10 +309,8 @@ void derivatives(const Problem& p, const std::vector<glm::dvec2>& x, Eigen::Vect
             const int r = int(2 * v);
             gradient[r] += g * w.inward.x;
             gradient[r + 1] += g * w.inward.y;
-            hessian.emplace_back(r, r, h * w.inward.x * w.inward.x);
-            hessian.emplace_back(r, r + 1, h * w.inward.x * w.inward.y);
-            hessian.emplace_back(r + 1, r, h * w.inward.x * w.inward.y);
-            hessian.emplace_back(r + 1, r + 1, h * w.inward.y * w.inward.y);
+            const double xy = h * w.inward.x * w.inward.y;
+            fold_detail::addBlock(values, hessian.diagonal[v], h * w.inward.x * w.inward.x, xy, xy, h * w.inward.y * w.inward.y);
         }
     // The pair barrier, Gauss-Newton: b''(d) (grad theta)(grad theta)^T is positive semi-definite (b'' >= 0 in the
     // band); the term with theta's own second derivative is left out, as the projection would drop most of it.
@@ -289,19 +330,15 @@ void derivatives(const Problem& p, const std::vector<glm::dvec2>& x, Eigen::Vect
             h += 2.0 * p.bending[k];
         }
         // Each midpoint is half of its edge's two vertices.
-        std::array<int, 6> vertex{pair.centre[0], pair.centre[1], pair.a[0], pair.a[1], pair.b[0], pair.b[1]};
+        const std::array<int, 6> vertex = pairVertices(pair);
         std::array<glm::dvec2, 6> dTheta{0.5 * a.dCentre, 0.5 * a.dCentre, 0.5 * a.dA, 0.5 * a.dA, 0.5 * a.dB, 0.5 * a.dB};
         for (size_t i = 0; i < 6; ++i) {
             const int r = 2 * vertex[i];
             gradient[r] += g * dTheta[i].x;
             gradient[r + 1] += g * dTheta[i].y;
-            for (size_t j = 0; j < 6; ++j) {
-                const int c = 2 * vertex[j];
-                hessian.emplace_back(r, c, h * dTheta[i].x * dTheta[j].x);
-                hessian.emplace_back(r, c + 1, h * dTheta[i].x * dTheta[j].y);
-                hessian.emplace_back(r + 1, c, h * dTheta[i].y * dTheta[j].x);
-                hessian.emplace_back(r + 1, c + 1, h * dTheta[i].y * dTheta[j].y);
-            }
+            for (size_t j = 0; j < 6; ++j)
+                fold_detail::addBlock(values, hessian.pairs[k][6 * i + j], h * dTheta[i].x * dTheta[j].x, h * dTheta[i].x * dTheta[j].y,
+                                      h * dTheta[i].y * dTheta[j].x, h * dTheta[i].y * dTheta[j].y);
         }
     }
 }
@@ -405,24 +442,26 @@ IsometricFoldResult foldIsometric(const NavMesh& mesh, const PhysicalSpace& spac
     result.energyHistory.push_back(e);
     const int n = int(2 * x.size());
     Eigen::VectorXd gradient;
-    std::vector<Eigen::Triplet<double>> triplets;
+    NewtonMatrix H = buildNewtonMatrix(problem, x.size());
     Eigen::SimplicialLDLT<Eigen::SparseMatrix<double>> ldlt;
-    bool analysed = false;
+    ldlt.analyzePattern(H.matrix);
     std::vector<glm::dvec2> y(x.size());
     while (result.iterations < size_t(std::max(options.maxIterations, 0))) {
         context.throwIfCancelled();
-        derivatives(problem, x, gradient, triplets);
-        Eigen::SparseMatrix<double> H(n, n);
-        H.setFromTriplets(triplets.begin(), triplets.end());
+        derivatives(problem, x, gradient, H);
+        double* values = H.matrix.valuePtr();
         double meanDiagonal = 0.0;
-        for (int i = 0; i < n; ++i) meanDiagonal += H.coeff(i, i);
+        for (const fold_detail::BlockSlot& d : H.diagonal) meanDiagonal += values[d.column0] + values[d.column1 + 1];
         meanDiagonal = std::max(meanDiagonal / n, 1e-300);
         Eigen::VectorXd dx;
+        double shift = 0.0;  // mean diagonal times mu, added so far
         for (double mu = kRegularisation; mu < 1.0; mu *= 100.0) {
-            Eigen::SparseMatrix<double> A = H;
-            for (int i = 0; i < n; ++i) A.coeffRef(i, i) += mu * meanDiagonal;
-            if (!analysed) ldlt.analyzePattern(A), analysed = true;
-            ldlt.factorize(A);
+            for (const fold_detail::BlockSlot& d : H.diagonal) {
+                values[d.column0] += mu * meanDiagonal - shift;
+                values[d.column1 + 1] += mu * meanDiagonal - shift;
+            }
+            shift = mu * meanDiagonal;
+            ldlt.factorize(H.matrix);
             if (ldlt.info() == Eigen::Success && ldlt.vectorD().minCoeff() > 0.0) {
                 dx = ldlt.solve(-gradient);
                 break;
