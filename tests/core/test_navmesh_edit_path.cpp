@@ -7,6 +7,7 @@
 #include <glm/geometric.hpp>
 
 #include "foldvr/core/navmesh/navmesh.h"
+#include "foldvr/core/navmesh/navmesh_autogen.h"
 #include "foldvr/core/navmesh/navmesh_edit.h"
 #include "mesh_checks.h"
 
@@ -51,6 +52,46 @@ TEST(NavMeshEditPath, APathDrawnFromTheEndOfAnotherSharesItsEndVertices) {
     EXPECT_EQ(shared, 3u);
 }
 
+TEST(NavMeshEditPath, APathSplitForTheRoomIsFourAcrossAndJoinsASplitPathEdgeToEdge) {
+    // 1.5 m paths in a 4 m room: quads of 0.75 m are split once (as a generated network is), to 0.375 m.
+    const int splits = pathSplitsForRoom(0.75, 1.5, 4.0);
+    ASSERT_EQ(splits, 1);
+    EXPECT_EQ(pathSplitsForRoom(0.75, 1.5, 0.0), 0);
+    EXPECT_EQ(pathSplitsForRoom(0.75, 1.5, 12.0), 0);
+    NavMeshDocument twoAcross, doc;
+    twoAcross.execute(addPath({{0, 0}, {5, 0}}, 1.5, 0.75));
+    doc.execute(addPath({{0, 0}, {5, 0}}, 1.5, 0.75, splits));
+    ASSERT_EQ(doc.mesh().faces.size(), 4 * twoAcross.mesh().faces.size());
+    const NavMesh first = NavMesh::fromRaw(doc.mesh(), "split");
+    EXPECT_NEAR(first.walkableArea(), NavMesh::fromRaw(twoAcross.mesh(), "two across").walkableArea(), 1e-9);
+    // Five vertices across the end at x = 5, a quarter of the width apart.
+    size_t atEnd = 0;
+    for (size_t v = 0; v < first.vertexCount(); ++v) atEnd += std::abs(first.vertex(int(v)).x - 5.0) < 1e-9;
+    EXPECT_EQ(atEnd, 5u);
+    const size_t firstFaces = doc.mesh().faces.size();
+    doc.execute(addPath({{5.2, 0.1}, {8, -3}}, 1.5, 0.75, splits));
+    const NavMesh mesh = NavMesh::fromRaw(doc.mesh(), "joined");
+    EXPECT_EQ(test::facesReachableFromFirst(mesh), mesh.faceCount()) << "not one piece";
+    test::expectNoTJunction(mesh);
+    std::set<int> firstVertices, second;
+    for (size_t f = 0; f < doc.mesh().faces.size(); ++f)
+        for (const int v : doc.mesh().faces[f]) (f < firstFaces ? firstVertices : second).insert(v);
+    size_t shared = 0;
+    for (const int v : second) shared += firstVertices.count(v);
+    EXPECT_EQ(shared, 5u) << "the new strip's end is not the old one's five end vertices";
+}
+
+TEST(NavMeshEditPath, AnEndIsNotJoinedToABoundaryRunFarNarrowerThanThePath) {
+    // A split strip 1.5 m wide, then a 3 m wide path drawn from its end: four of its 0.375 m boundary edges span
+    // 1.5 m, half the new path's width, so the end is not joined (its quads would be squeezed to half their width);
+    // the new strip then lies over the old one and is refused.
+    NavMeshDocument doc;
+    doc.execute(addPath({{0, 0}, {5, 0}}, 1.5, 0.75, 1));
+    const size_t faces = doc.mesh().faces.size();
+    EXPECT_THROW(doc.execute(addPath({{5.0, 0.0}, {9, 0}}, 3.0, 1.5, 0)), EditError);
+    EXPECT_EQ(doc.mesh().faces.size(), faces);
+}
+
 TEST(NavMeshEditPath, APathOverTheMeshIsRefusedAndTheMeshKept) {
     NavMeshDocument doc;
     doc.execute(addPath({{0, 0}, {6, 0}}, 1.5, 0.75));
@@ -62,6 +103,8 @@ TEST(NavMeshEditPath, APathOverTheMeshIsRefusedAndTheMeshKept) {
     EXPECT_THROW(doc.execute(addPath({{0, 0}}, 1.5, 0.75)), EditError);
     EXPECT_THROW(doc.execute(addPath({{0, 5}, {4, 5}}, 0.1, 0.05)), EditError);   // narrower than a person
     EXPECT_THROW(doc.execute(addPath({{0, 5}, {4, 5}}, 1.5, 1.0)), EditError);    // quads wider than half the path
+    EXPECT_THROW(doc.execute(addPath({{0, 5}, {4, 5}}, 1.5, 0.75, 5)), EditError);  // 64 across
+    EXPECT_THROW(doc.execute(addPath({{0, 5}, {4, 5}}, 1.5, 0.75, -1)), EditError);
     // A U-turn whose nodes are 0.5 m apart cannot be rounded wide enough for 1.5 m.
     try {
         doc.execute(addPath({{0, 5}, {4, 5}, {4, 5.5}, {0, 5.5}}, 1.5, 0.75));

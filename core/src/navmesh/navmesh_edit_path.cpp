@@ -2,6 +2,7 @@
 // its ends.
 #include <algorithm>
 #include <cmath>
+#include <map>
 #include <optional>
 #include <set>
 #include <utility>
@@ -9,6 +10,7 @@
 
 #include <glm/geometric.hpp>
 
+#include "foldvr/core/navmesh/navmesh_autogen.h"
 #include "foldvr/core/navmesh/navmesh_edit.h"
 #include "navmesh_aligned_paths.h"
 #include "navmesh_edit_internal.h"
@@ -22,15 +24,22 @@ constexpr double kStraightEndDegrees = 150.0;
 // Points of the polyline as the strip builder reads it: dense enough that its quarter-metre tangents follow the
 // drawn segments.
 constexpr double kPolylineStep = 0.05;
+// Four splits make 32 quads across: far finer than any room's turns need (pathSplitsForRoom).
+constexpr int kMaxSplits = 4;
 
 using edit_detail::findOrAddVertex;
 using edit_detail::top;
 
-// Where a path end joins the mesh: the boundary vertices (before, middle, after) along the boundary, and the
-// direction out of the mesh across them.
+// A joint a strip's end may be narrower or wider than the strip by this factor: more would squeeze or stretch its
+// first quads by half or more.
+constexpr double kJointWidthFactor = 1.5;
+
+// Where a path end joins the mesh: a straight run of boundary vertices in boundary order, the middle one nearest the
+// end, and the direction out of the mesh across them.
 struct Joint {
-    int before = -1, middle = -1, after = -1;
+    std::vector<int> chain;
     glm::dvec2 outward{0.0};
+    int middle() const { return chain[chain.size() / 2]; }
 };
 
 // The boundary edges: directed edges (a, b) of a face (the third value) whose reverse no face has.
@@ -49,31 +58,51 @@ std::vector<std::array<int, 3>> boundaryEdges(const RawPolygonMesh& mesh) {
     return boundary;
 }
 
+// The boundary vertices `half` edges before and after `middle` along the boundary, in order; empty where one of
+// them is a pinch or a corner of several boundaries (not exactly one boundary edge in and one out).
+std::vector<int> boundaryChain(const std::vector<std::array<int, 3>>& boundary, int middle, int half) {
+    std::map<int, int> next, previous, outCount, inCount;
+    for (const auto& e : boundary) next[e[0]] = e[1], previous[e[1]] = e[0], ++outCount[e[0]], ++inCount[e[1]];
+    const auto simple = [&](int v) { return outCount[v] == 1 && inCount[v] == 1; };
+    if (!simple(middle)) return {};
+    std::vector<int> chain{middle};
+    for (int k = 0; k < half; ++k) {
+        const int before = previous[chain.front()], after = next[chain.back()];
+        if (!simple(before) || !simple(after) || before == after) return {};
+        chain.insert(chain.begin(), before);
+        chain.push_back(after);
+    }
+    return chain;
+}
+
+// The joint of `lanes` boundary edges nearest to `end` (within `width`), nearly straight at every vertex and about
+// `width` across (kJointWidthFactor), if any.
 std::optional<Joint> jointNear(const RawPolygonMesh& mesh, const std::vector<std::array<int, 3>>& boundary, glm::dvec2 end,
-                               double width) {
+                               double width, int lanes) {
     std::optional<Joint> best;
     double bestDistance = width;
     for (const auto& in : boundary) {
         const int v = in[1];
         const double distance = glm::length(top(mesh.vertices[size_t(v)]) - end);
         if (distance > bestDistance) continue;
-        std::vector<std::array<int, 3>> out;
-        for (const auto& e : boundary)
-            if (e[0] == v) out.push_back(e);
-        size_t incoming = 0;
-        for (const auto& e : boundary) incoming += e[1] == v;
-        if (out.size() != 1 || incoming != 1) continue;  // a pinch or a corner of several boundaries
-        const glm::dvec2 p = top(mesh.vertices[size_t(in[0])]), m = top(mesh.vertices[size_t(v)]),
-                         n = top(mesh.vertices[size_t(out[0][1])]);
-        const double cosine = glm::dot(glm::normalize(p - m), glm::normalize(n - m));
-        if (cosine > std::cos(kStraightEndDegrees * M_PI / 180.0)) continue;
-        // Out of the mesh: across p-n, away from the face the incoming edge belongs to.
+        const std::vector<int> chain = boundaryChain(boundary, v, lanes / 2);
+        if (chain.empty()) continue;
+        bool straight = true;
+        for (size_t i = 1; i + 1 < chain.size(); ++i) {
+            const glm::dvec2 p = top(mesh.vertices[size_t(chain[i - 1])]), m = top(mesh.vertices[size_t(chain[i])]),
+                             n = top(mesh.vertices[size_t(chain[i + 1])]);
+            straight &= glm::dot(glm::normalize(p - m), glm::normalize(n - m)) <= std::cos(kStraightEndDegrees * M_PI / 180.0);
+        }
+        const glm::dvec2 p = top(mesh.vertices[size_t(chain.front())]), n = top(mesh.vertices[size_t(chain.back())]);
+        const double across = glm::length(n - p);
+        if (!straight || across > kJointWidthFactor * width || across * kJointWidthFactor < width) continue;
+        // Out of the mesh: across the chain, away from the face the edge into the middle belongs to.
         glm::dvec2 centroid(0.0);
         for (const int c : mesh.faces[size_t(in[2])]) centroid += top(mesh.vertices[size_t(c)]);
         centroid /= double(mesh.faces[size_t(in[2])].size());
         glm::dvec2 normal = glm::normalize(glm::dvec2(-(n - p).y, (n - p).x));
-        if (glm::dot(normal, centroid - m) > 0.0) normal = -normal;
-        best = Joint{in[0], v, out[0][1], normal};
+        if (glm::dot(normal, centroid - top(mesh.vertices[size_t(v)])) > 0.0) normal = -normal;
+        best = Joint{chain, normal};
         bestDistance = distance;
     }
     return best;
@@ -148,27 +177,29 @@ int nearestVertex(const RawPolygonMesh& mesh, glm::dvec2 p) {
 
 class AddPath : public EditCommand {
 public:
-    AddPath(std::vector<glm::dvec2> polyline, double width, double quadLength)
-        : polyline_(std::move(polyline)), width_(width), quadLength_(quadLength) {}
+    AddPath(std::vector<glm::dvec2> polyline, double width, double quadLength, int splits)
+        : polyline_(std::move(polyline)), width_(width), quadLength_(quadLength), splits_(splits) {}
     std::string name() const override { return "Add path"; }
 
     void apply(RawPolygonMesh& mesh, double floorHeight) const override {
         if (!(width_ >= 0.3 && width_ <= 10.0)) throw EditError("a path must be 0.3 to 10 m wide");
         if (!(quadLength_ > 0.0 && quadLength_ <= 0.5 * width_ + 1e-9))
             throw EditError("a path's quads must be at most half its width long");
+        if (!(splits_ >= 0 && splits_ <= kMaxSplits)) throw EditError("a path's quads may be split in four at most 4 times");
+        const int lanes = 2 << splits_;
         std::vector<glm::dvec2> line;
         for (const glm::dvec2& p : polyline_)
             if (line.empty() || glm::length(p - line.back()) > 1e-6) line.push_back(p);
         if (line.size() < 2) throw EditError("a path needs two distinct points");
         // Ends that join the mesh start on its boundary, straight out of it for a quad.
         const std::vector<std::array<int, 3>> boundary = boundaryEdges(mesh);
-        std::array<std::optional<Joint>, 2> joints{jointNear(mesh, boundary, line.front(), width_),
-                                                   jointNear(mesh, boundary, line.back(), width_)};
-        if (joints[0] && joints[1] && joints[0]->middle == joints[1]->middle) joints[1].reset();
+        std::array<std::optional<Joint>, 2> joints{jointNear(mesh, boundary, line.front(), width_, lanes),
+                                                   jointNear(mesh, boundary, line.back(), width_, lanes)};
+        if (joints[0] && joints[1] && joints[0]->middle() == joints[1]->middle()) joints[1].reset();
         for (const int end : {0, 1}) {
             if (!joints[size_t(end)]) continue;
             const Joint& j = *joints[size_t(end)];
-            const glm::dvec2 m = top(mesh.vertices[size_t(j.middle)]), out = m + quadLength_ * j.outward;
+            const glm::dvec2 m = top(mesh.vertices[size_t(j.middle())]), out = m + quadLength_ * j.outward;
             // Straight out for a quad, unless the next node already lies that way.
             const glm::dvec2 next = end == 0 ? line[1] : line[line.size() - 2];
             const bool straight = glm::dot(glm::normalize(next - m), j.outward) > std::cos(10.0 * M_PI / 180.0);
@@ -197,19 +228,23 @@ public:
         AlignedPathOptions drawn;
         drawn.skeletonEnds = false;
         if (!alignedPathQuads(graph, width_, quadLength_, floorHeight, strip, problem, drawn)) throw EditError(problem);
-        // A joined end: the strip's end cross-section onto the boundary's three vertices (the nearer side to each).
+        // Split for the room as a generated network is (pathSplitsForRoom); the splits keep the strip's ends straight.
+        for (int k = 0; k < splits_; ++k) strip = quadsSplitInFour(strip);
+        // A joined end: the strip's end cross-section (its boundary chain around the end's middle) onto the joint's
+        // vertices, in the order that keeps each near its own.
+        const std::vector<std::array<int, 3>> stripBoundary = boundaryEdges(strip);
         for (const int end : {0, 1}) {
             if (!joints[size_t(end)]) continue;
             const Joint& j = *joints[size_t(end)];
-            const glm::dvec2 m = top(mesh.vertices[size_t(j.middle)]);
-            const int centre = nearestVertex(strip, m);
-            strip.vertices[size_t(centre)] = mesh.vertices[size_t(j.middle)];
-            for (const int side : {j.before, j.after}) {
-                const glm::dvec2 target = top(mesh.vertices[size_t(side)]);
-                // The strip's end vertex on that side: the one nearest to it, half the width from the end.
-                const int v = nearestVertex(strip, target);
-                strip.vertices[size_t(v)] = mesh.vertices[size_t(side)];
-            }
+            std::vector<int> section = boundaryChain(stripBoundary, nearestVertex(strip, top(mesh.vertices[size_t(j.middle())])), lanes / 2);
+            if (section.size() != j.chain.size()) throw EditError("the path's end could not be joined to the mesh's boundary");
+            const auto at = [&](const RawPolygonMesh& m, int v) { return top(m.vertices[size_t(v)]); };
+            const double kept = glm::length(at(strip, section.front()) - at(mesh, j.chain.front())) +
+                                glm::length(at(strip, section.back()) - at(mesh, j.chain.back()));
+            const double reversed = glm::length(at(strip, section.front()) - at(mesh, j.chain.back())) +
+                                    glm::length(at(strip, section.back()) - at(mesh, j.chain.front()));
+            if (reversed < kept) std::reverse(section.begin(), section.end());
+            for (size_t i = 0; i < section.size(); ++i) strip.vertices[size_t(section[i])] = mesh.vertices[size_t(j.chain[i])];
         }
         // The strip's vertices at a mesh vertex (the joined ends) are that vertex.
         RawPolygonMesh edited = mesh;
@@ -230,12 +265,13 @@ public:
 private:
     std::vector<glm::dvec2> polyline_;
     double width_, quadLength_;
+    int splits_;
 };
 
 }  // namespace
 
-std::unique_ptr<EditCommand> addPath(std::vector<glm::dvec2> polyline, double width, double quadLength) {
-    return std::make_unique<AddPath>(std::move(polyline), width, quadLength);
+std::unique_ptr<EditCommand> addPath(std::vector<glm::dvec2> polyline, double width, double quadLength, int splits) {
+    return std::make_unique<AddPath>(std::move(polyline), width, quadLength, splits);
 }
 
 }  // namespace foldvr

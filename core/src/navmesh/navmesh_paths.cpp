@@ -187,6 +187,13 @@ double pathQuadLengthLimit(double width, double roomShorterSide) {
     return 0.5 * M_PI * radius / kQuadsPerQuarterTurn;
 }
 
+int pathSplitsForRoom(double quadLength, double width, double roomShorterSide) {
+    const double limit = pathQuadLengthLimit(width, roomShorterSide);
+    int splits = 0;
+    for (double length = quadLength; length > limit + 1e-9; length *= 0.5) ++splits;
+    return splits;
+}
+
 GeneratedPathNetwork generatePathNetwork(const Scene& scene, const NavMeshGenerationParameters& parameters,
                                          const PathNetworkParameters& paths, const std::string& sourceName,
                                          Context& context) {
@@ -194,11 +201,10 @@ GeneratedPathNetwork generatePathNetwork(const Scene& scene, const NavMeshGenera
         throw InputError(sourceName, "the room's shorter side must be a non-negative number of metres");
     GeneratedPathNetwork out = quadsOfPaths(scene, parameters, paths, sourceName, context);
     out.quadLength = parameters.cellSize;
-    const double limit = pathQuadLengthLimit(paths.width, paths.roomShorterSide);
-    while (out.quadLength > limit + 1e-9) {
+    out.splits = pathSplitsForRoom(parameters.cellSize, paths.width, paths.roomShorterSide);
+    for (int k = 0; k < out.splits; ++k) {
         out.navmesh.mesh = quadsSplitInFour(out.navmesh.mesh);
         out.quadLength *= 0.5;
-        ++out.splits;
         out.navmesh.walkableCells *= 4;  // counted in quads, as keptCells
         out.navmesh.keptCells = out.navmesh.mesh.faces.size();
     }

@@ -31,7 +31,9 @@ TopViewPanel::TopViewPanel(std::function<void(const std::string&)> log) : canvas
     tools_.push_back(makeExtrudeTool());
     tools_.push_back(makeSplitTool());
     tools_.push_back(makeWeldTool());
-    tools_.push_back(std::make_unique<PathTool>());
+    auto path = std::make_unique<PathTool>();
+    path_ = path.get();
+    tools_.push_back(std::move(path));
     auto space = std::make_unique<SpaceTool>();
     space_ = space.get();
     tools_.push_back(std::move(space));
@@ -283,6 +285,7 @@ void TopViewPanel::draw(NavMeshDocument& doc, const PhysicalSpace& space) {
     transform_.handle(doc, canvas_, pointer, tool().moving());
     handleKeys(doc, pointer);
     space_->setRoom(space);
+    path_->roomShorterSide = std::min(space.width, space.depth);
     if (!transforming && !transform_.active()) tool().handle(doc, canvas_, pointer);
     // The room as the drag leaves it this frame, before the caller executes the edit.
     drawScene(doc, space_->pendingRoomEdit() ? space_->pendingRoomEdit()->space : space, pointer);

@@ -75,6 +75,7 @@ private:
     std::vector<std::unique_ptr<TopViewTool>> tools_;  // in toolbar order
     size_t active_ = 0;
     SpaceTool* space_ = nullptr;  // owned by tools_
+    PathTool* path_ = nullptr;    // owned by tools_
     SelectionTransform transform_;
     bool framed_ = false;
 

@@ -16,17 +16,23 @@ std::function<std::vector<int>(const RawPolygonMesh&, size_t, double)> floorChec
 
 std::unique_ptr<EditCommand> PathTool::finish() {
     if (nodes_.size() < 2) return nullptr;
-    // Two quads across, the most a path may have for its quads to be at most half its width long.
-    std::unique_ptr<EditCommand> command = addPath(nodes_, width, 0.5 * width);
+    // Two quads across, the most a path may have for its quads to be at most half its width long, then split.
+    const double quadLength = 0.5 * width;
+    std::unique_ptr<EditCommand> command = addPath(nodes_, width, quadLength, pathSplitsForRoom(quadLength, width, roomShorterSide));
     nodes_.clear();
     return command;
 }
+
+int PathTool::lanes() const { return 2 << pathSplitsForRoom(0.5 * width, width, roomShorterSide); }
 
 void PathTool::drawSettings() {
     ImGui::SetNextItemWidth(70);
     if (ImGui::InputDouble("path width m", &width, 0, 0, "%.2f")) width = std::clamp(width, 0.3, 10.0);
     if (ImGui::IsItemHovered())
-        ImGui::SetTooltip("click the path's nodes, Enter or double click to make it, Backspace takes a node back");
+        ImGui::SetTooltip("click the path's nodes, Enter or double click to make it, Backspace takes a node back;\n"
+                          "%d quads across, fine enough for the turns of a %.1f m room", lanes(), roomShorterSide);
+    ImGui::SameLine();
+    ImGui::TextDisabled("%d across", lanes());
 }
 
 void PathTool::handle(NavMeshDocument& doc, TopViewCanvas& canvas, const ToolPointer& pointer) {

@@ -1,7 +1,9 @@
 #pragma once
 // The top view's Path tool (docs/editor.md "Navigation-mesh tools"): click the nodes of a polyline, Enter or a double
-// click makes it a strip of quads two across (navmesh_edit.h addPath, one undoable edit), Backspace takes the last
-// node back, Esc drops them all. The strip's width is the tool's own setting; its quads are half as long.
+// click makes it a strip of quads (navmesh_edit.h addPath, one undoable edit), Backspace takes the last node back,
+// Esc drops them all. The strip's width is the tool's own setting; it is two quads across, split in four as often
+// as a generated path network is for the project's room (pathSplitsForRoom), so that drawn and generated paths
+// fold alike and join edge to edge.
 #include <functional>
 #include <memory>
 #include <vector>
@@ -25,12 +27,15 @@ std::function<std::vector<int>(const RawPolygonMesh&, size_t, double)> floorChec
 class PathTool final : public TopViewTool {
 public:
     double width = 1.5;  // metres, [0.3, 10]
+    double roomShorterSide = 0.0;  // metres, the project's room (set by the top view each frame); 0: no split
 
     const char* name() const override { return "Path"; }
     // Click adds a node (snapped), Enter or a double click makes the path, Backspace takes the last node back; the
     // faces of a new path off the walkable floor are flagged on the canvas (TopViewCanvas::flagOffFloor).
     void handle(NavMeshDocument& doc, TopViewCanvas& canvas, const ToolPointer& pointer) override;
     void cancel() override { nodes_.clear(); }
+    // Quads across the strip finish() makes (2 << splits).
+    int lanes() const;
     // The toolbar's width field.
     void drawSettings() override;
     // The polyline drawn so far to the pointer, as wide as the strip will be.

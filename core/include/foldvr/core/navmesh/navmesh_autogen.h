@@ -79,6 +79,9 @@ std::vector<int> facesOffTheFloor(const Scene& scene, const RawPolygonMesh& mesh
 // The longest quad along a path of `width` that the tightest turn a room of that shorter side leaves the path
 // (centre-line radius (side - width) / 2, at least width / 2) spans four of per quarter turn; infinite for side 0.
 double pathQuadLengthLimit(double width, double roomShorterSide);
+// How often quads `quadLength` long along a path of `width` are split in four (halving their length) until they are
+// within pathQuadLengthLimit: what generatePathNetwork and the Path tool do for the room. 0 for side 0.
+int pathSplitsForRoom(double quadLength, double width, double roomShorterSide);
 // Every quad split into four through its edges' midpoints and its centre (shared edges split once: still
 // conforming); corners stay where they are.
 RawPolygonMesh quadsSplitInFour(const RawPolygonMesh& mesh);

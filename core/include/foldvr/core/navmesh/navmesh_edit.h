@@ -59,13 +59,14 @@ std::unique_ptr<EditCommand> splitQuad(int face, int edge);
 std::unique_ptr<EditCommand> weldVertices(int keep, int remove);
 // A path drawn as a polyline (the Path tool, docs/editor.md "Navigation-mesh tools"): a strip two quads across,
 // `width` wide, its quads about `quadLength` long, following the polyline as a generated path network does
-// (docs/method.md "Path networks"). An end within `width` of a boundary vertex of the mesh that lies between two
-// boundary edges nearly in line (the end of a strip, a straight stretch of boundary) starts on those two edges, their
-// three vertices the strip's end, leaving the mesh straight out for its first quad: the path joins the mesh without
-// a T-junction. Other ends stop at the polyline's end. Refused (EditError, mesh unchanged) for fewer than two
-// distinct points, a width outside [0.3, 10], quads longer than half the width, turns the strip cannot follow, or a
-// strip that lies over the mesh's quads.
-std::unique_ptr<EditCommand> addPath(std::vector<glm::dvec2> polyline, double width, double quadLength);
+// (docs/method.md "Path networks"), then every quad split in four `splits` times (2 << splits across; the Path tool
+// splits for the project's room, pathSplitsForRoom). An end within `width` of a straight run of as many boundary
+// edges of the mesh, about as wide as the path (the end of a strip, a straight stretch of boundary), starts on
+// that run, its vertices the strip's end, leaving the mesh straight out for its first quad: the path joins the mesh
+// without a T-junction. Other ends stop at the polyline's end. Refused (EditError, mesh unchanged) for fewer than
+// two distinct points, a width outside [0.3, 10], quads longer than half the width, splits outside [0, 4], turns
+// the strip cannot follow, or a strip that lies over the mesh's quads.
+std::unique_ptr<EditCommand> addPath(std::vector<glm::dvec2> polyline, double width, double quadLength, int splits = 0);
 // Replaces the whole mesh by `mesh` (the auto-generated one); `name` for the history.
 std::unique_ptr<EditCommand> replaceMesh(RawPolygonMesh mesh, std::string name);
 
