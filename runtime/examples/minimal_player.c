@@ -61,7 +61,7 @@ int main(int argc, char** argv) {
             /* The rigid view: the engine's own camera, at the virtual position, looking along the view yaw; the
              * scene is drawn unmapped, whole, without the steps below. */
             float view_yaw = 0.0f;
-            foldvr_rigid_view_yaw(package, pose.quad, pose.virtual_xz, yaw, &view_yaw);
+            foldvr_tracker_view_yaw(tracker, yaw, &view_yaw); /* turned along the way the visitor walks */
             printf("frame %d: physical (%.3f, %.3f) -> quad %d virtual (%.3f, %.3f), camera yaw %.1f\n", frame, physical[0],
                    physical[1], pose.quad, pose.virtual_xz[0], pose.virtual_xz[1], view_yaw);
             physical[0] += 0.1f * dx;

@@ -104,11 +104,17 @@ foldvr_status foldvr_tracker_update(foldvr_tracker* tracker, const float physica
 
 /* The rigid view (docs/integration.md "The rigid view"): 1 when the package is played by drawing the scene as it
  * is, unmapped and with no radius or fog, from a virtual camera at the tracked virtual position (x, z), the eye's
- * height, and the yaw foldvr_rigid_view_yaw gives for the head's physical yaw (pitch and roll as the head's);
+ * height, and the yaw foldvr_tracker_view_yaw gives for the head's physical yaw (pitch and roll as the head's);
  * 0 when it is played mapped into P with the vertex program (foldvr_redirection_glsl). */
 int foldvr_package_rigid_view(const foldvr_package* package);
-/* The virtual camera's yaw for a physical head yaw at a tracked pose (its quad and virtual position): the head's
- * yaw turned by the folding's rotation around the user, continuous as the user walks. */
+/* The virtual camera's yaw for a physical head yaw at the tracker's last pose: the head's yaw turned by the
+ * folding's rotation around the user along the way they walk (the tracker keeps their physical steps), so that
+ * walking straight ahead moves the scene toward the middle of the view; continuous as the user walks. What to call
+ * each frame after foldvr_tracker_update. */
+foldvr_status foldvr_tracker_view_yaw(const foldvr_tracker* tracker, float physical_yaw_degrees, float* view_yaw_degrees);
+/* The same without a walking direction, at any tracked pose (its quad and virtual position): the folding's
+ * rotation fitted around the user alike in every direction. Where the folding shears, a visitor walking with it
+ * sees the scene slide sideways by up to the shear (docs/method.md "The rigid view"). */
 foldvr_status foldvr_rigid_view_yaw(const foldvr_package* package, int quad, const float virtual_xz[2], float physical_yaw_degrees,
                                     float* view_yaw_degrees);
 

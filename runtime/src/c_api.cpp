@@ -183,6 +183,16 @@ foldvr_status foldvr_rigid_view_yaw(const foldvr_package* p, int quad, const flo
     return guarded([&] { *out = float(p->loaded.rigidView().viewYawDegrees(quad, xz(v), physicalYaw)); });
 }
 
+foldvr_status foldvr_tracker_view_yaw(const foldvr_tracker* t, float physicalYaw, float* out) {
+    if (!t || !out) return fail(FOLDVR_ERROR_ARGUMENT, "foldvr_tracker_view_yaw: null argument");
+    if (!std::isfinite(physicalYaw)) return fail(FOLDVR_ERROR_ARGUMENT, "foldvr_tracker_view_yaw: the yaw is not finite");
+    return guarded([&] {
+        const foldvr::Tracker& tracker = t->tracker;
+        *out = float(t->package->loaded.rigidView().viewYawDegrees(tracker.currentQuad(), tracker.currentVirtualPosition(),
+                                                                   physicalYaw, tracker.walking()));
+    });
+}
+
 size_t foldvr_fog_corner_distances(const foldvr_package* p, int quad, const float v[2], float* distances, size_t capacity) {
     if (!p || !v || !validQuad(p, quad) || (capacity > 0 && !distances)) {
         fail(FOLDVR_ERROR_ARGUMENT, "foldvr_fog_corner_distances: null argument or no such quad");

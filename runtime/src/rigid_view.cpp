@@ -14,6 +14,7 @@
 namespace foldvr {
 namespace {
 
+constexpr double kPi = 3.14159265358979323846;
 constexpr int kHops = 2;  // edge-or-diagonal hops from the user's quad corners (see rotationRadians)
 
 double cross(glm::dvec2 a, glm::dvec2 b) { return a.x * b.y - a.y * b.x; }
@@ -77,30 +78,66 @@ void RigidView::neighbourhood(int quad, glm::dvec2 u, std::vector<FitPoint>& poi
     }
 }
 
-double RigidView::rotationRadians(int quad, glm::dvec2 u) const {
+RigidView::Moments RigidView::moments(int quad, glm::dvec2 u) const {
     std::vector<FitPoint> points;
     neighbourhood(quad, u, points);
-    // Weighted 2D Procrustes, without reflection (bezier_map.cpp fits each quad's corners alike, unweighted).
+    Moments m;
     double total = 0.0;
     glm::dvec2 cv(0.0), cf(0.0);
     for (const FitPoint& p : points) total += p.weight, cv += p.weight * p.virtualPoint, cf += p.weight * p.foldedPoint;
-    if (total <= 0.0) return 0.0;  // unreachable: the nearest four vertices always weigh
+    if (total <= 0.0) return m;  // unreachable: the nearest four vertices always weigh
     cv /= total, cf /= total;
-    double sumCross = 0.0, sumDot = 0.0;
     for (const FitPoint& p : points) {
         const glm::dvec2 a = p.virtualPoint - cv, b = p.foldedPoint - cf;
-        sumCross += p.weight * cross(a, b);
-        sumDot += p.weight * glm::dot(a, b);
+        for (int i = 0; i < 2; ++i)
+            for (int j = 0; j < 2; ++j) m.cross[i][j] += p.weight * b[i] * a[j], m.spread[i][j] += p.weight * a[i] * a[j];
+        m.sumCross += p.weight * cross(a, b);
+        m.sumDot += p.weight * glm::dot(a, b);
     }
-    return sumCross == 0.0 && sumDot == 0.0 ? 0.0 : std::atan2(sumCross, sumDot);
+    return m;
 }
 
-double RigidView::viewYawDegrees(int quad, glm::dvec2 virtualPosition, double physicalYawDegrees) const {
+double RigidView::rotationRadians(int quad, glm::dvec2 u) const {
+    // Weighted 2D Procrustes, without reflection (bezier_map.cpp fits each quad's corners alike, unweighted): the
+    // angle of sum w (a . b, a x b).
+    const Moments m = moments(quad, u);
+    return m.sumCross == 0.0 && m.sumDot == 0.0 ? 0.0 : std::atan2(m.sumCross, m.sumDot);
+}
+
+double RigidView::walkingRotationRadians(int quad, glm::dvec2 u, glm::dvec2 d) const {
+    const Moments m = moments(quad, u);
+    // A = cross spread^-1, so the virtual direction of d is A^-1 d = spread cross^-1 d (2x2 by hand).
+    const double (&c)[2][2] = m.cross;
+    const double det = c[0][0] * c[1][1] - c[0][1] * c[1][0];
+    if (!(std::abs(det) > 1e-12 * (c[0][0] * c[0][0] + c[1][1] * c[1][1] + c[0][1] * c[0][1] + c[1][0] * c[1][0])) || glm::length(d) == 0.0)
+        return rotationRadians(quad, u);
+    const glm::dvec2 pulled((c[1][1] * d.x - c[0][1] * d.y) / det, (-c[1][0] * d.x + c[0][0] * d.y) / det);
+    const glm::dvec2 v(m.spread[0][0] * pulled.x + m.spread[0][1] * pulled.y, m.spread[1][0] * pulled.x + m.spread[1][1] * pulled.y);
+    return std::atan2(cross(v, d), glm::dot(v, d));
+}
+
+namespace {
+
+// The inverse rotation of a heading: the virtual heading whose folded image is the physical one.
+double turnedBack(double physicalYawDegrees, double angle) {
     const glm::dvec2 h = headingOf(physicalYawDegrees);
-    const double angle = rotationRadians(quad, virtualPosition);
-    // The inverse rotation (the virtual heading whose folded image is the physical one).
     const double c = std::cos(angle), s = std::sin(angle);
     return yawOf({c * h.x + s * h.y, -s * h.x + c * h.y});
+}
+
+}  // namespace
+
+double RigidView::viewYawDegrees(int quad, glm::dvec2 virtualPosition, double physicalYawDegrees) const {
+    return turnedBack(physicalYawDegrees, rotationRadians(quad, virtualPosition));
+}
+
+double RigidView::viewYawDegrees(int quad, glm::dvec2 virtualPosition, double physicalYawDegrees,
+                                 const WalkingDirection& walking) const {
+    const double procrustes = rotationRadians(quad, virtualPosition), confidence = walking.confidence();
+    if (confidence <= 0.0) return turnedBack(physicalYawDegrees, procrustes);
+    const double along = walkingRotationRadians(quad, virtualPosition, walking.weighted());
+    // Blended on the circle, the shorter way: continuous as the confidence grows from 0.
+    return turnedBack(physicalYawDegrees, procrustes + confidence * std::remainder(along - procrustes, 2.0 * kPi));
 }
 
 }  // namespace foldvr

@@ -128,6 +128,7 @@ Tracker::Result Tracker::update(glm::dvec2 physical) {
     // Walk the step in sub-steps; the user stays on the layer they walk on.
     const glm::dvec2 from = lastPhysical_;
     lastPhysical_ = physical;
+    walking_.moved(physical - from);
     const double length = glm::length(physical - from);
     const int count = std::max(1, int(std::ceil(length / subStep_)));
     Result result;

@@ -101,9 +101,9 @@ TEST(CliWalk, TheRigidViewShowsTheConventionalFrameWhereItLooksAlongTheWalk) {
         EXPECT_EQ(std::stod(v[5]), 0.0) << "nor faded";
         const auto& w = walk.at(std::stoul(v[1]));
         const double crab = std::abs(std::remainder(std::stod(w[9]) - std::stod(w[4]), 360.0));
-        // A frame turned by the crab shows the scene beside the conventional one's edges; within a degree (a pixel
-        // of these 80 x 60 frames) only silhouettes move.
-        if (crab < 1.0) aligned.push_back(std::stod(v[2]) + std::stod(v[3]));
+        // A frame turned by the crab shows the scene beside the conventional one's edges; within half a degree (under
+        // a pixel of these 80 x 60 frames) only silhouettes move.
+        if (crab < 0.5) aligned.push_back(std::stod(v[2]) + std::stod(v[3]));
     }
     ASSERT_GE(aligned.size(), 3u);
     std::sort(aligned.begin(), aligned.end());

@@ -1,6 +1,7 @@
 // Gain per walked metre on known maps, and the middle walk of known meshes.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 
 #include "foldvr/core/metrics/walking_gain.h"
@@ -68,6 +69,36 @@ TEST(WalkingGain, TheMiddleWalkOfAnLVisitsBothArms) {
     bool farX = false, farZ = false;
     for (const glm::dvec2& p : route) farX |= p.x < 1.0, farZ |= p.y > 5.0;
     EXPECT_TRUE(farX && farZ);
+}
+
+TEST(WalkingGain, TheMiddleWalkOfADiagonalStripIsStraightNotTheSkeletonsStaircase) {
+    // A strip 1 m wide and 10 m long at 25 degrees to the raster: its thinned skeleton is a staircase of 45-degree
+    // steps; a visitor keeping to the middle walks it straight.
+    const double angle = 25.0 * M_PI / 180.0;
+    const glm::dvec2 along(std::cos(angle), std::sin(angle)), across(-along.y, along.x);
+    test::MeshBuilder b;
+    const auto vertex = [&](glm::dvec2 p) { return b.vertex(p.x, p.y); };
+    for (int i = 0; i < 20; ++i) {
+        const glm::dvec2 s0 = 0.5 * i * along, s1 = 0.5 * (i + 1) * along;
+        b.raw.faces.push_back({vertex(s0 - 0.5 * across), vertex(s0 + 0.5 * across), vertex(s1 + 0.5 * across), vertex(s1 - 0.5 * across)});
+    }
+    const NavMesh m = b.build("diagonal strip");
+    const std::vector<glm::dvec2> route = middleWalk(m);
+    ASSERT_GT(route.size(), 10u);
+    double length = 0.0, largestTurn = 0.0;
+    glm::dvec2 previous(0.0);
+    for (size_t i = 1; i < route.size(); ++i) {
+        const glm::dvec2 step = route[i] - route[i - 1];
+        length += glm::length(step);
+        const double atStart = glm::dot(route[i], along);
+        if (glm::length(step) < 1e-9 || atStart < 1.5 || atStart > 8.5) continue;  // the ends' spurs aside
+        if (previous != glm::dvec2(0.0))
+            largestTurn = std::max(largestTurn, std::acos(std::clamp(glm::dot(glm::normalize(step), glm::normalize(previous)), -1.0, 1.0)));
+        previous = step;
+    }
+    EXPECT_LT(largestTurn * 180.0 / M_PI, 10.0) << "the route turns as the pixels' staircase does";
+    EXPECT_LT(length, 1.03 * glm::length(route.back() - route.front())) << "the staircase is 8 % longer than the strip";
+    for (const glm::dvec2& p : route) EXPECT_NEAR(glm::dot(p, across), 0.0, 0.2) << "in the strip's middle";
 }
 
 }  // namespace

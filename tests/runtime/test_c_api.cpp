@@ -151,6 +151,22 @@ TEST(RuntimeCApi, TheRigidViewOfARigidFoldingLooksAlongTheVirtualHeading) {
     EXPECT_NE(std::string(foldvr_last_error()).find("no such quad"), std::string::npos);
     EXPECT_EQ(foldvr_rigid_view_yaw(open.package, 6, at, NAN, &yaw), FOLDVR_ERROR_ARGUMENT);
     EXPECT_EQ(foldvr_rigid_view_yaw(open.package, 6, at, 30.0f, nullptr), FOLDVR_ERROR_ARGUMENT);
+
+    // The tracker's view yaw, before and after walking: on a rigid folding every direction turns alike.
+    foldvr_tracker* tracker = nullptr;
+    ASSERT_EQ(foldvr_tracker_create(open.package, 0, &tracker), FOLDVR_OK) << foldvr_last_error();
+    for (double x = 0.5; x < 3.5; x += 0.25) {
+        const glm::dvec2 physical = kMotion(glm::dvec2(x, 1.5));
+        const float p[2] = {float(physical.x), float(physical.y)};
+        foldvr_tracked_pose pose;
+        ASSERT_EQ(foldvr_tracker_update(tracker, p, 30.0f, &pose), FOLDVR_OK);
+        ASSERT_EQ(foldvr_tracker_view_yaw(tracker, 30.0f, &yaw), FOLDVR_OK) << foldvr_last_error();
+        EXPECT_NEAR(yaw, 30.0 + kMotion.angle * 180.0 / M_PI, 1e-3) << "at x = " << x;
+    }
+    EXPECT_EQ(foldvr_tracker_view_yaw(tracker, NAN, &yaw), FOLDVR_ERROR_ARGUMENT);
+    EXPECT_EQ(foldvr_tracker_view_yaw(tracker, 30.0f, nullptr), FOLDVR_ERROR_ARGUMENT);
+    EXPECT_EQ(foldvr_tracker_view_yaw(nullptr, 30.0f, &yaw), FOLDVR_ERROR_ARGUMENT);
+    foldvr_tracker_destroy(tracker);
 }
 
 TEST(RuntimeCApi, TrianglesNearAreThoseHomedInQuadsWithinTheRadius) {

@@ -5,9 +5,12 @@
 #include <array>
 #include <cmath>
 
+#include <glm/geometric.hpp>
+
 #include "foldvr/runtime/bezier_map.h"
 #include "foldvr/runtime/rigid_view.h"
 #include "foldvr/runtime/tracker.h"
+#include "foldvr/runtime/walking_direction.h"
 #include "package_builders.h"
 
 namespace foldvr {
@@ -88,6 +91,73 @@ TEST(RigidView, ACorridorBentAtEveryQuadEdgeTurnsTheViewContinuously) {
     // 2 cm of a turn of 1 / 2 rad per metre is 0.01 rad; the Jacobian's own yaw jumps at the edges.
     EXPECT_LT(largestStep, 0.02);
     EXPECT_GT(largestJacobianStep, 5.0);
+}
+
+// A strip along x sheared across its walk: (x, y) -> (x, y + 0.6 x). A visitor walking along the strip moves along
+// (1, 0.6) in the room; Procrustes' rotation (about 16.7 degrees) leaves the view turned off that by the shear,
+// while the rotation along the walking direction (atan 0.6, 31.0 degrees) looks where the visitor walks.
+TEST(RigidView, AVisitorWalkingASheardStripLooksWhereTheyWalk) {
+    const QuadMesh mesh = test::gridQuadMesh(12, 2);
+    const test::Folded folded = test::foldedBy(mesh, [](glm::dvec2 p) { return glm::dvec2(p.x, p.y + 0.6 * p.x); });
+    const BezierMap map(mesh, folded.vertices, folded.midpoints);
+    const RigidView view(mesh, map);
+    const glm::dvec2 physicalWalk = glm::normalize(glm::dvec2(1.0, 0.6));
+    WalkingDirection walking;
+    for (int k = 0; k < 100; ++k) walking.moved(0.02 * physicalWalk);
+    ASSERT_DOUBLE_EQ(walking.confidence(), 1.0);
+    for (double x = 3.0; x <= 9.0; x += 0.5) {
+        const glm::dvec2 p(x, 1.0);
+        const int quad = map.nearestQuad(p);
+        const double physicalYaw = yawOf(physicalWalk);
+        // The view along the virtual walking direction (+x, yaw -90 in camera.h's convention).
+        EXPECT_NEAR(wrapDegrees(view.viewYawDegrees(quad, p, physicalYaw, walking) - yawOf({1.0, 0.0})), 0.0, 0.5) << "at x = " << x;
+        EXPECT_GT(std::abs(wrapDegrees(view.viewYawDegrees(quad, p, physicalYaw) - yawOf({1.0, 0.0}))), 10.0) << "at x = " << x;
+        // The head's turns still reach the view one for one.
+        EXPECT_NEAR(wrapDegrees(view.viewYawDegrees(quad, p, physicalYaw + 40.0, walking) - view.viewYawDegrees(quad, p, physicalYaw, walking)),
+                    40.0, 1e-9);
+    }
+}
+
+TEST(RigidView, TheWalkingDirectionChangesNothingOnARigidFoldingAndBlendsInFromTheFirstStep) {
+    const test::RigidMotion motion{0.7, glm::dvec2(3.0, -1.0)};
+    const QuadMesh mesh = test::gridQuadMesh(5, 4);
+    const test::Folded folded = test::foldedBy(mesh, motion);
+    const BezierMap map(mesh, folded.vertices, folded.midpoints);
+    const RigidView view(mesh, map);
+    const glm::dvec2 p(2.5, 1.7);
+    const int quad = map.nearestQuad(p);
+    WalkingDirection walking;
+    EXPECT_EQ(walking.confidence(), 0.0);
+    for (const glm::dvec2 step : {glm::dvec2(0.01, 0.0), glm::dvec2(0.0, 0.05), glm::dvec2(-0.3, 0.2), glm::dvec2(0.5, 0.5)}) {
+        walking.moved(step);
+        EXPECT_NEAR(wrapDegrees(view.viewYawDegrees(quad, p, 20.0, walking) - view.viewYawDegrees(quad, p, 20.0)), 0.0, 1e-9);
+    }
+    // The sheared strip: the first centimetre turns the view by a small part of the shear only (continuous start).
+    const QuadMesh strip = test::gridQuadMesh(12, 2);
+    const test::Folded sheared = test::foldedBy(strip, [](glm::dvec2 q) { return glm::dvec2(q.x, q.y + 0.6 * q.x); });
+    const BezierMap shearedMap(strip, sheared.vertices, sheared.midpoints);
+    const RigidView shearedView(strip, shearedMap);
+    WalkingDirection started;
+    started.moved(glm::dvec2(0.01, 0.006));
+    const glm::dvec2 at(6.0, 1.0);
+    const double still = shearedView.viewYawDegrees(shearedMap.nearestQuad(at), at, 0.0);
+    EXPECT_LT(std::abs(wrapDegrees(shearedView.viewYawDegrees(shearedMap.nearestQuad(at), at, 0.0, started) - still)), 2.0);
+}
+
+TEST(WalkingDirection, FollowsTheLastStepsAndKeepsItsDirectionStandingStill) {
+    WalkingDirection walking;
+    for (int k = 0; k < 50; ++k) walking.moved({0.02, 0.0});  // a metre east
+    EXPECT_NEAR(walking.weighted().y, 0.0, 1e-12);
+    EXPECT_NEAR(glm::length(walking.weighted()), WalkingDirection::kMemoryMetres, 0.1 * WalkingDirection::kMemoryMetres);
+    for (int k = 0; k < 15; ++k) walking.moved({0.0, 0.02});  // a turn, then one memory north
+    const glm::dvec2 after = walking.weighted();
+    EXPECT_GT(after.y, after.x) << "a memory's length after the turn, the new direction dominates";
+    EXPECT_GT(after.x, 0.0) << "but the old one is not forgotten at once";
+    walking.moved({0.0, 0.0});
+    walking.moved({std::nan(""), 0.0});
+    EXPECT_EQ(walking.weighted(), after) << "standing still (or a broken pose) keeps the direction";
+    walking.reset();
+    EXPECT_EQ(walking.confidence(), 0.0);
 }
 
 }  // namespace

@@ -51,7 +51,7 @@ ViewMotionSummary rigidViewMotion(const NavMesh& navmesh, const BezierMap& map, 
     const RigidView view(navmesh.quadMesh(), map);
     std::vector<double> yaws;
     for (const WalkFrame& f : frames)
-        yaws.push_back(view.viewYawDegrees(f.quad >= 0 ? f.quad : map.nearestQuad(f.virtualPosition), f.virtualPosition, f.physicalYawDegrees));
+        yaws.push_back(view.viewYawDegrees(f.quad >= 0 ? f.quad : map.nearestQuad(f.virtualPosition), f.virtualPosition, f.physicalYawDegrees, f.walking));
     return summariseViewMotion(frames, yaws);
 }
 

@@ -33,6 +33,36 @@ double weightedQuantile(std::vector<Piece> pieces, double q) {
     return pieces.back().gain;
 }
 
+// The skeleton's pixel route as a visitor keeping to the middle walks it: not the thinning's staircase of 45-degree
+// steps, but straight where it runs straight and round where it turns. Simplified to within half a pixel
+// (cv::approxPolyDP: the staircase's steps go, the skeleton's course stays), resampled every kResampleMetres and
+// averaged over a window one step long (kStepMetres), so a corner is walked as a curve about a step long, as people
+// walk corners. A point the averaging would take off M keeps its place on the simplified route.
+std::vector<glm::dvec2> walkedAsAVisitorWould(const NavMesh& mesh, const std::vector<glm::dvec2>& pixels, double pixel) {
+    constexpr double kResampleMetres = 0.05;
+    constexpr double kStepMetres = 0.75;  // a walking step at about 1.2 m/s
+    if (pixels.size() < 3) return pixels;
+    std::vector<cv::Point2f> in, simplified;  // approxPolyDP takes float or int points; float keeps 10 um at 100 m
+    for (const glm::dvec2& p : pixels) in.emplace_back(float(p.x), float(p.y));
+    cv::approxPolyDP(in, simplified, 0.5 * pixel, false);
+    std::vector<glm::dvec2> even{{simplified[0].x, simplified[0].y}};
+    for (size_t i = 1; i < simplified.size(); ++i) {
+        const glm::dvec2 a(simplified[i - 1].x, simplified[i - 1].y), b(simplified[i].x, simplified[i].y);
+        const int pieces = std::max(1, int(std::ceil(glm::length(b - a) / kResampleMetres)));
+        for (int k = 1; k <= pieces; ++k) even.push_back(glm::mix(a, b, double(k) / pieces));
+    }
+    const int half = std::max(1, int(std::lround(0.5 * kStepMetres / kResampleMetres)));
+    std::vector<glm::dvec2> smooth(even.size());
+    for (size_t i = 0; i < even.size(); ++i) {
+        const size_t from = i >= size_t(half) ? i - size_t(half) : 0, to = std::min(even.size() - 1, i + size_t(half));
+        glm::dvec2 sum(0.0);
+        for (size_t j = from; j <= to; ++j) sum += even[j];
+        smooth[i] = sum / double(to - from + 1);
+        if (mesh.locate(smooth[i]) < 0) smooth[i] = even[i];
+    }
+    return smooth;
+}
+
 }  // namespace
 
 WalkGain measureWalkGain(const BezierMap& map, const std::vector<glm::dvec2>& route, const EvaluationParameters& thresholds) {
@@ -107,7 +137,7 @@ std::vector<glm::dvec2> middleWalk(const NavMesh& mesh) {
         if (!stack.empty()) route.push_back(centre(stack.back().first));  // walking back to the branch point
     }
     route.resize(lastNew + 1);  // no walk back to the start once everything is seen
-    return route;
+    return walkedAsAVisitorWould(mesh, route, sk.pixel);
 }
 
 }  // namespace foldvr

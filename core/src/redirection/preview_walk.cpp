@@ -43,6 +43,7 @@ bool PreviewWalk::place(glm::dvec2 physical, double physicalYawDegrees) {
     pose_.virtualPosition = r.virtualPosition;
     pose_.virtualYawDegrees = virtualYawDegrees(map_, r.virtualPosition, pose_.physicalYawDegrees);
     pose_.quad = r.quad;
+    pose_.walking = tracker_.walking();
     return true;
 }
 

@@ -72,6 +72,7 @@ std::vector<WalkFrame> walkPath(const NavMesh& navmesh, const BezierMap& map, co
     glm::dvec2 lastHeading = path[1] - path[0];
     glm::dvec2 lastPhysicalHeading{0.0};
     glm::dvec2 previousPhysical = map.map(path[0]);
+    WalkingDirection walking;
     for (size_t frame = 0;; ++frame) {
         bool turned = false;  // a corner of the path was passed since the last frame
         while (segment + 1 < path.size() && along > glm::length(path[segment + 1] - path[segment])) {
@@ -96,6 +97,8 @@ std::vector<WalkFrame> walkPath(const NavMesh& navmesh, const BezierMap& map, co
         else if (glm::length(motion) > 1e-9) lastPhysicalHeading = motion;
         f.physicalYawDegrees = glm::length(lastPhysicalHeading) > 0 ? yawOf(lastPhysicalHeading) : yawOf(map.jacobian(p) * lastHeading);
         f.quad = navmesh.locate(p);
+        walking.moved(motion);
+        f.walking = walking;
         previousPhysical = f.physicalPosition;
         frames.push_back(f);
         along += step;

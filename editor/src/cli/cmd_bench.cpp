@@ -181,14 +181,14 @@ int runBenchRender(const std::string& projectPath, size_t frameCount, int width,
         // The rigid view (docs/method.md "The rigid view"), then the mapped renderings.
         session.setRigidView(true);
         timed(rigid, [&] {
-            session.redirected(f.physicalPosition, f.physicalYawDegrees, f.quad, f.virtualPosition, f.virtualYawDegrees, false, width, height);
+            session.redirected(f.physicalPosition, f.physicalYawDegrees, f.quad, f.virtualPosition, f.virtualYawDegrees, f.walking, false, width, height);
         });
         session.setRigidView(false);
         timed(refined, [&] {
-            session.redirected(f.physicalPosition, f.physicalYawDegrees, f.quad, f.virtualPosition, f.virtualYawDegrees, true, width, height);
+            session.redirected(f.physicalPosition, f.physicalYawDegrees, f.quad, f.virtualPosition, f.virtualYawDegrees, f.walking, true, width, height);
         });
         timed(global, [&] {
-            session.redirected(f.physicalPosition, f.physicalYawDegrees, f.quad, f.virtualPosition, f.virtualYawDegrees, false, width, height);
+            session.redirected(f.physicalPosition, f.physicalYawDegrees, f.quad, f.virtualPosition, f.virtualYawDegrees, f.walking, false, width, height);
         });
         // The paper's rendering (every face within the radius, depth in P): what the project's choice of which faces
         // a pixel shows costs (docs/method.md "Which faces a pixel shows").
@@ -196,7 +196,7 @@ int runBenchRender(const std::string& projectPath, size_t frameCount, int width,
         const bool occlusion = render.occlusionAlongMesh, shown = render.shownFacesOnly, homes = render.homesPerFrame;
         session.setVisibility(false, false, false);
         timed(paper, [&] {
-            session.redirected(f.physicalPosition, f.physicalYawDegrees, f.quad, f.virtualPosition, f.virtualYawDegrees, true, width, height);
+            session.redirected(f.physicalPosition, f.physicalYawDegrees, f.quad, f.virtualPosition, f.virtualYawDegrees, f.walking, true, width, height);
         });
         session.setVisibility(occlusion, shown, homes);
     }

@@ -71,7 +71,7 @@ int runBenchPreview(const std::string& projectPath) {
                                  project.walk.frameRate);
     if (frames.empty()) throw InputError(projectPath, "the walkthrough path is empty");
     const WalkFrame& f = frames.front();
-    session.redirected(f.physicalPosition, f.physicalYawDegrees, f.quad, f.virtualPosition, f.virtualYawDegrees,
+    session.redirected(f.physicalPosition, f.physicalYawDegrees, f.quad, f.virtualPosition, f.virtualYawDegrees, f.walking,
                        project.render.refinement, 1280, 720);
     const double total = secondsSince(start);
     std::printf("bench preview: %s (cold: the project file to its first redirected frame, 1280x720)\n", project.file.c_str());

@@ -26,7 +26,7 @@ int renderRedirected(const Arguments& args) {
     if (!at.onMesh) std::fprintf(stderr, "warning: the physical position is off the folded navigation mesh; clamped to quad %d\n", at.quad);
     const RenderedFrame frame = session.redirected(physical, pose->z, at.quad, at.virtualPosition,
                                                    virtualYawDegrees(session.map(), at.virtualPosition, pose->z),
-                                                   !args.flag("no-refinement"), width, height);
+                                                   tracker.walking(), !args.flag("no-refinement"), width, height);
     writePng(out, frame.colour);
     if (auto depth = args.value("depth")) writeDepthPng(*depth, frame.depth);
     std::printf("wrote %s (%dx%d): physical (%.3f, %.3f) yaw %.1f -> virtual (%.3f, %.3f) in quad %d\n", out.c_str(), width, height,

@@ -65,7 +65,7 @@ void writeWalkthrough(const services::RedirectionSession& session, const std::st
     for (size_t i = 0; i < frames.size(); ++i) {
         const WalkFrame& f = frames[i];
         char line[256];
-        viewYaws.push_back(session.viewYawDegrees(f.quad, f.virtualPosition, f.physicalYawDegrees));
+        viewYaws.push_back(session.viewYawDegrees(f.quad, f.virtualPosition, f.physicalYawDegrees, f.walking));
         std::snprintf(line, sizeof line, "%zu,%.4f,%.5f,%.5f,%.3f,%.5f,%.5f,%.3f,%d,%.3f\n", i, f.time, f.virtualPosition.x, f.virtualPosition.y,
                       f.virtualYawDegrees, f.physicalPosition.x, f.physicalPosition.y, f.physicalYawDegrees, f.quad, viewYaws.back());
         csv += line;
@@ -84,7 +84,7 @@ void writeWalkthrough(const services::RedirectionSession& session, const std::st
         const VisitorFrameScore score = session.scoreVisitor(f, width, height, &views);
         scores.push_back(score);
         headMotion.push_back(session.headMotionSsim(f, views.drawn));
-        const RenderedFrame other = session.redirected(f.physicalPosition, f.physicalYawDegrees, f.quad, f.virtualPosition, f.virtualYawDegrees,
+        const RenderedFrame other = session.redirected(f.physicalPosition, f.physicalYawDegrees, f.quad, f.virtualPosition, f.virtualYawDegrees, f.walking,
                                                        !session.settings().render.refinement, width, height);
         const ImageRGBA8 marks = services::visitorMarksImage(views, session.redirectedScene().sourceTriangle, fog);
         const ImageRGBA8 conventional = services::overFog(views.conventional.colour, fog), redirected = services::overFog(views.redirected.colour, fog),

@@ -136,6 +136,7 @@ void PreviewPanel::render(bool moving) {
         f.physicalPosition = p.physical;
         f.physicalYawDegrees = p.physicalYawDegrees;
         f.quad = p.quad;
+        f.walking = p.walking;
         services::RedirectionSession::VisitorFrames views;
         visitorScore_ = session_->scoreVisitor(f, width, height, &views);
         const double fog = session_->settings().render.fogGrey;
@@ -149,7 +150,7 @@ void PreviewPanel::render(bool moving) {
     const double conventionalMs = millisecondsSince(t);
     t = std::chrono::steady_clock::now();
     const RenderedFrame redirected =
-        session_->redirected(p.physical, p.physicalYawDegrees, p.quad, p.virtualPosition, p.virtualYawDegrees, refinement_, width, height);
+        session_->redirected(p.physical, p.physicalYawDegrees, p.quad, p.virtualPosition, p.virtualYawDegrees, p.walking, refinement_, width, height);
     const double redirectedMs = millisecondsSince(t);
     if (!moving) timing_ = {conventionalMs, redirectedMs, width, height};
     conventional_.set(conventional.colour);

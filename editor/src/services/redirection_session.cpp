@@ -95,9 +95,9 @@ void RedirectionSession::startRendering(Gl gl) {
     for (size_t f = 0; f < allQuads_.size(); ++f) allQuads_[f] = int(f);
 }
 
-double RedirectionSession::viewYawDegrees(int quad, glm::dvec2 virtualPosition, double physicalYaw) const {
+double RedirectionSession::viewYawDegrees(int quad, glm::dvec2 virtualPosition, double physicalYaw, const WalkingDirection& walking) const {
     if (!settings_.render.rigidView) return virtualYawDegrees(*map_, virtualPosition, physicalYaw);
-    return rigidView_->viewYawDegrees(quad >= 0 ? quad : map_->nearestQuad(virtualPosition), virtualPosition, physicalYaw);
+    return rigidView_->viewYawDegrees(quad >= 0 ? quad : map_->nearestQuad(virtualPosition), virtualPosition, physicalYaw, walking);
 }
 
 RenderParameters RedirectionSession::drawnParameters() const {
@@ -136,10 +136,11 @@ std::vector<int> RedirectionSession::prepareDrawnFaces(int quad, glm::dvec2 virt
 }
 
 RenderedFrame RedirectionSession::redirected(glm::dvec2 physical, double yaw, int quad, glm::dvec2 virtualPosition,
-                                             double virtualYaw, bool refinement, int width, int height) const {
+                                             double virtualYaw, const WalkingDirection& walking, bool refinement, int width,
+                                             int height) const {
     // The rigid view is the scene as it is: drawn as an engine draws it, frustum-culled (scoreVisitor draws the same
     // view through the redirected scene's triangles, whose face ids the metrics read).
-    if (settings_.render.rigidView) return conventional(virtualPosition, viewYawDegrees(quad, virtualPosition, yaw), width, height);
+    if (settings_.render.rigidView) return conventional(virtualPosition, viewYawDegrees(quad, virtualPosition, yaw, walking), width, height);
     PerspectiveCamera camera;
     camera.eye = glm::dvec3(physical.x, eyeY(), physical.y);
     camera.yawDegrees = yaw;
@@ -185,10 +186,10 @@ VisitorFrameScore RedirectionSession::scoreVisitor(const WalkFrame& f, int width
     frames.conventional = conventional(f.virtualPosition, f.virtualYawDegrees, width, height);
     frames.drawn = drawnConventional(f.virtualPosition, f.virtualYawDegrees, f.quad, f.virtualPosition, width, height);
     frames.redirected = settings_.render.rigidView
-                            ? drawnConventional(f.virtualPosition, viewYawDegrees(f.quad, f.virtualPosition, f.physicalYawDegrees), f.quad,
+                            ? drawnConventional(f.virtualPosition, viewYawDegrees(f.quad, f.virtualPosition, f.physicalYawDegrees, f.walking), f.quad,
                                                 f.virtualPosition, width, height)
                             : redirected(f.physicalPosition, f.physicalYawDegrees, f.quad, f.virtualPosition, f.virtualYawDegrees,
-                                         settings_.render.refinement, width, height);
+                                         f.walking, settings_.render.refinement, width, height);
     const VisitorFrameScore score =
         scoreVisitorFrame(frames.conventional, frames.drawn, frames.redirected, redirected_.sourceTriangle, settings_.render.fogGrey);
     if (keep) *keep = std::move(frames);

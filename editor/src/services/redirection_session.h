@@ -68,9 +68,10 @@ public:
     }
     // The rigid view in the next frames (RenderParameters::rigidView): evaluate scores both renderings.
     void setRigidView(bool on) { settings_.render.rigidView = on; }
-    // Where the visitor looks in the virtual scene for a physical head yaw at this virtual position: with the rigid
-    // view, RigidView::viewYawDegrees; else the physical yaw pulled back through the map (virtualYawDegrees).
-    double viewYawDegrees(int quad, glm::dvec2 virtualPosition, double physicalYawDegrees) const;
+    // Where the visitor looks in the virtual scene for a physical head yaw at this virtual position, having walked
+    // `walking`: with the rigid view, RigidView::viewYawDegrees; else the physical yaw pulled back through the map
+    // (virtualYawDegrees).
+    double viewYawDegrees(int quad, glm::dvec2 virtualPosition, double physicalYawDegrees, const WalkingDirection& walking) const;
     const NavMesh& navmesh() const { return *navmesh_; }
     const BezierMap& map() const { return *map_; }
     double eyeY() const { return navmesh_->floorHeight() + settings_.eyeHeight; }
@@ -84,7 +85,7 @@ public:
     // feature pass: TB around the virtual position (featureBufferAround, within the geodesic radius plus
     // kFeatureWindowMargin), uploaded for the vertex program.
     RenderedFrame redirected(glm::dvec2 physicalPosition, double yawDegrees, int quad, glm::dvec2 virtualPosition,
-                             double virtualYawDegrees, bool refinement, int width, int height) const;
+                             double virtualYawDegrees, const WalkingDirection& walking, bool refinement, int width, int height) const;
 
     // The conventional frame as the draw radius and fog leave it: the faces the redirected frame at this pose
     // draws, unmapped, from a virtual eye at `eye` (the user's virtual position, or beside it), with the fog.

@@ -10,6 +10,7 @@
 #include <glm/vec2.hpp>
 
 #include "foldvr/runtime/quad_mesh.h"
+#include "foldvr/runtime/walking_direction.h"
 
 namespace foldvr {
 
@@ -28,8 +29,19 @@ public:
     // hops run out, so the rotation varies continuously with the user's position, also where the folding kinks
     // along a quad edge.
     double rotationRadians(int quad, glm::dvec2 virtualPosition) const;
+    // The rotation that takes the virtual direction a physical walking direction comes from onto it: the same
+    // points and weights, their weighted linear fit (folded = A virtual) pulled back along `physicalDirection`, so
+    // that a visitor walking that way sees the scene move toward the middle of the view. Where the folding shears
+    // or compresses across the walk, Procrustes' rotation leaves the view turned off the walking direction by up to
+    // the shear (docs/method.md "The rigid view", walking direction). rotationRadians where the fit is singular.
+    double walkingRotationRadians(int quad, glm::dvec2 virtualPosition, glm::dvec2 physicalDirection) const;
     // The virtual camera's yaw for a physical head yaw (camera.h convention, degrees): the physical heading turned
-    // back by rotationRadians.
+    // back by the rotation of `walking` (walking_direction.h): walkingRotationRadians along its direction, blended
+    // from rotationRadians by its confidence (a visitor who has not walked yet gets rotationRadians). The head's
+    // turns reach the view one for one; a turn of the walking direction turns it by the difference the folding's
+    // shear makes between the two directions.
+    double viewYawDegrees(int quad, glm::dvec2 virtualPosition, double physicalYawDegrees, const WalkingDirection& walking) const;
+    // The same without a walking direction: rotationRadians.
     double viewYawDegrees(int quad, glm::dvec2 virtualPosition, double physicalYawDegrees) const;
 
     // Metres: the weights' radius, the median quad diagonal of M. A quad is the scale at which the folding is
@@ -47,6 +59,14 @@ private:
     };
     // The points the fit reads around u, with their weights (see rotationRadians).
     void neighbourhood(int quad, glm::dvec2 u, std::vector<FitPoint>& points) const;
+    // Their weighted moments about the weighted centroids: cross[i][j] = sum w b_i a_j (b folded, a virtual),
+    // spread[i][j] = sum w a_i a_j (row-major 2x2), and Procrustes' sums of w (a x b) and w (a . b), summed point by
+    // point so that an unturned folding gives exactly 0.
+    struct Moments {
+        double cross[2][2] = {{0, 0}, {0, 0}}, spread[2][2] = {{0, 0}, {0, 0}};
+        double sumCross = 0.0, sumDot = 0.0;
+    };
+    Moments moments(int quad, glm::dvec2 u) const;
 
     QuadMesh mesh_;
     std::vector<glm::dvec2> folded_;               // M' (the folded position of each of M's vertices)

@@ -12,6 +12,8 @@
 
 #include <glm/vec2.hpp>
 
+#include "foldvr/runtime/walking_direction.h"
+
 namespace foldvr {
 
 class BezierMap;
@@ -31,11 +33,16 @@ public:
     // neighbours, and then every quad; later calls walk from the previous physical position (see above).
     Result update(glm::dvec2 physical);
     int currentQuad() const { return quad_; }
+    // The virtual position the last update returned.
+    glm::dvec2 currentVirtualPosition() const { return reported_; }
+    // Which way the user walks in the room: their physical steps since the first update (walking_direction.h).
+    const WalkingDirection& walking() const { return walking_; }
     // Starts again at `quad` with no previous position (the next update may search all of M).
     void reset(int quad) {
         quad_ = quad;
         placed_ = false;
         haveST_ = false;
+        walking_.reset();
     }
 
     // Inverse of the map within one quad: the (s, t) of `physical` on quad f's folded patch (Newton from `guess`,
@@ -63,6 +70,7 @@ private:
     glm::dvec2 reported_{0.0};     // the virtual position the last update returned
     double maxGain_ = 1.0;         // virtual / folded length, the largest over every quad's sides and diagonals
     double subStep_ = 0.25;        // metres: a quarter of the median physical quad size
+    WalkingDirection walking_;
 };
 
 // Headings (camera.h convention: yaw 0 looks along -Z, counter-clockwise seen from above, degrees).

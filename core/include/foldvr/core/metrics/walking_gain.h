@@ -26,7 +26,9 @@ WalkGain measureWalkGain(const BezierMap& map, const std::vector<glm::dvec2>& ro
 // The middle walk: M rasterised at a quarter of its median quad edge, thinned (OpenCV Zhang-Suen) to its
 // skeleton, spurs shorter than M's mean width (2 area / boundary length) pruned as the thinning's corner artefacts,
 // then walked depth-first from one end, so every skeleton pixel is visited and each branch walked at most twice
-// (dead ends there and back; no walk back to the start at the end).
+// (dead ends there and back; no walk back to the start at the end); then walked as a visitor walks it, not along
+// the pixels' staircase: simplified to within half a pixel and averaged over a step (0.75 m), so corners become
+// curves about a step long (points that would leave M stay on the simplified route). Points 5 cm apart.
 std::vector<glm::dvec2> middleWalk(const NavMesh& mesh);
 
 }  // namespace foldvr

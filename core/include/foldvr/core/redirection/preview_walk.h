@@ -18,6 +18,7 @@ struct PreviewPose {
     glm::dvec2 virtualPosition{0.0};
     double virtualYawDegrees = 0.0;
     int quad = -1;  // of M, under the virtual position
+    WalkingDirection walking;  // the physical steps so far (the tracker's)
 };
 
 class PreviewWalk {

@@ -21,6 +21,7 @@ struct WalkFrame {
     glm::dvec2 physicalPosition{0};
     double physicalYawDegrees = 0;
     int quad = -1;                // the quad of M under the virtual position
+    WalkingDirection walking;     // the physical steps so far (the rigid view turns the view along them)
 };
 
 // A path that visits every quad of M: the Euler tour of a depth-first spanning tree of face adjacency from quad 0

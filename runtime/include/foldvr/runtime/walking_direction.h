@@ -1,0 +1,33 @@
+#pragma once
+// Which way the visitor walks in the room (docs/method.md "The rigid view", walking direction): their physical
+// motion, averaged with weights that fall off exponentially with the distance walked since. The rigid view turns
+// the view so that this direction keeps its folded heading (RigidView::viewYawDegrees). By distance, not time, so
+// that standing still keeps the last direction and the same walk gives the same views at any frame rate.
+// Runtime library (glm and std only).
+#include <glm/vec2.hpp>
+
+namespace foldvr {
+
+class WalkingDirection {
+public:
+    // Metres: half a step. The folding turns a path by 35-50 degrees per metre walked (the path networks' middle
+    // walks), so a longer memory lags the direction the visitor walks now: with one step (0.75 m) the crab's median
+    // fell by a third instead of a half (docs/method.md "The rigid view"). The head's sway from side to side (2-3 cm
+    // per step) turns a direction this short by about 5 degrees; the view moves by the folding's shear's share of
+    // that (the two rotations differ by the shear), about a degree.
+    static constexpr double kMemoryMetres = 0.3;
+
+    // The visitor moved by `physicalStep` (top view, metres).
+    void moved(glm::dvec2 physicalStep);
+    void reset() { sum_ = glm::dvec2(0.0); }
+    // sum of the steps, each weighted by exp(-(metres walked since) / kMemoryMetres): along the walking direction,
+    // kMemoryMetres long after a long straight walk, shorter over the first metres (0 before any).
+    glm::dvec2 weighted() const { return sum_; }
+    // How much the direction is to be trusted, 0 (never walked) to 1 (walked half the memory or more in one direction).
+    double confidence() const;
+
+private:
+    glm::dvec2 sum_{0.0};
+};
+
+}  // namespace foldvr
