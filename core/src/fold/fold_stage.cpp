@@ -44,8 +44,8 @@ FoldReport isometricReport(const MassSpringSystem& system, const PhysicalSpace& 
     return r;
 }
 
-// Per triangle of the isometric folding (two per quad), the direction of the middle walk's nearest segment: where a
-// visitor walks there. A plain scan (a few thousand triangles against a route of a few hundred segments runs in well
+// Per triangle of the isometric folding (two per quad), the direction of the skeleton walk's nearest step (walking_gain.h
+// skeletonWalk): where a visitor walks there. A plain scan (a few thousand triangles against a route of a few hundred segments runs in well
 // under a second); CGAL's AABB tree would bring its heavy headers into this file for no measurable gain.
 std::vector<glm::dvec2> walkingDirections(const NavMesh& navmesh, const std::vector<glm::dvec2>& route) {
     std::vector<glm::dvec2> out;
@@ -233,7 +233,7 @@ FoldStageResult refoldStage(const Project& project, const NavMesh& navmesh, cons
     result.space = project.space;
     // The walking directions follow the walking weight: found when it is switched on, dropped when off.
     if (result.method == FoldMethod::Isometric && project.fold.walkingWeight > 0.0) {
-        if (result.routes.walkingDirection.empty()) result.routes.walkingDirection = walkingDirections(navmesh, result.routes.middle);
+        if (result.routes.walkingDirection.empty()) result.routes.walkingDirection = walkingDirections(navmesh, skeletonWalk(navmesh));
     } else {
         result.routes.walkingDirection.clear();
     }
@@ -283,7 +283,7 @@ FoldStageResult runFoldStage(const Project& project, const Scene& scene, const N
     result.system.levels = sensitivityLevels(result.sensitivity);
     result.routes = WalkRoutes{middleWalk(navmesh), coveringPath(navmesh), {}};
     if (method == FoldMethod::Isometric && project.fold.walkingWeight > 0.0)
-        result.routes.walkingDirection = walkingDirections(navmesh, result.routes.middle);
+        result.routes.walkingDirection = walkingDirections(navmesh, skeletonWalk(navmesh));
     foldBothRuns(result, navmesh, project, nullptr, true, true, true, context);
     return result;
 }

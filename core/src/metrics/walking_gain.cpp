@@ -33,6 +33,50 @@ double weightedQuantile(std::vector<Piece> pieces, double q) {
     return pieces.back().gain;
 }
 
+// The skeleton's pixels walked depth-first from an end point (or, on a skeleton of loops only, its first pixel),
+// the route entering and leaving every pixel.
+std::vector<glm::dvec2> depthFirstRoute(const skeleton::MeshSkeleton& sk) {
+    const cv::Mat& thin = sk.thin;
+    const cv::Point start = [&] {
+        cv::Point first(-1, -1);
+        for (int y = 1; y + 1 < thin.rows; ++y)
+            for (int x = 1; x + 1 < thin.cols; ++x) {
+                if (!thin.at<uchar>(y, x)) continue;
+                if (skeleton::branchesAt(thin, {x, y}) == 1) return cv::Point(x, y);
+                if (first.x < 0) first = {x, y};
+            }
+        return first;
+    }();
+    std::vector<glm::dvec2> route;
+    if (start.x < 0) return route;
+    const auto centre = [&](cv::Point p) { return sk.centre(p); };
+    cv::Mat seen = cv::Mat::zeros(thin.size(), CV_8U);
+    std::vector<std::pair<cv::Point, int>> stack{{start, 0}};
+    seen.at<uchar>(start) = 1;
+    route.push_back(centre(start));
+    size_t lastNew = 0;  // the route's index where the last unvisited pixel was reached
+    while (!stack.empty()) {
+        auto& [at, next] = stack.back();
+        bool moved = false;
+        while (next < 8) {
+            const cv::Point q = at + skeleton::kNeighbours[next++];
+            if (thin.at<uchar>(q) && !seen.at<uchar>(q)) {
+                seen.at<uchar>(q) = 1;
+                route.push_back(centre(q));
+                lastNew = route.size() - 1;
+                stack.push_back({q, 0});
+                moved = true;
+                break;
+            }
+        }
+        if (moved) continue;
+        stack.pop_back();
+        if (!stack.empty()) route.push_back(centre(stack.back().first));  // walking back to the branch point
+    }
+    route.resize(lastNew + 1);  // no walk back to the start once everything is seen
+    return route;
+}
+
 // The skeleton's pixel route as a visitor keeping to the middle walks it: not the thinning's staircase of 45-degree
 // steps, but straight where it runs straight and round where it turns. Simplified to within half a pixel
 // (cv::approxPolyDP: the staircase's steps go, the skeleton's course stays), resampled every kResampleMetres and
@@ -97,47 +141,11 @@ WalkGain measureWalkGain(const BezierMap& map, const std::vector<glm::dvec2>& ro
 std::vector<glm::dvec2> middleWalk(const NavMesh& mesh) {
     if (mesh.faceCount() == 0) return {};
     const skeleton::MeshSkeleton sk = skeleton::meshSkeleton(mesh);
-    const cv::Mat& thin = sk.thin;
-    // Depth-first from an end point (or, on a skeleton of loops only, its first pixel), the route entering and
-    // leaving every pixel.
-    const cv::Point start = [&] {
-        cv::Point first(-1, -1);
-        for (int y = 1; y + 1 < thin.rows; ++y)
-            for (int x = 1; x + 1 < thin.cols; ++x) {
-                if (!thin.at<uchar>(y, x)) continue;
-                if (skeleton::branchesAt(thin, {x, y}) == 1) return cv::Point(x, y);
-                if (first.x < 0) first = {x, y};
-            }
-        return first;
-    }();
-    std::vector<glm::dvec2> route;
-    if (start.x < 0) return route;
-    const auto centre = [&](cv::Point p) { return sk.centre(p); };
-    cv::Mat seen = cv::Mat::zeros(thin.size(), CV_8U);
-    std::vector<std::pair<cv::Point, int>> stack{{start, 0}};
-    seen.at<uchar>(start) = 1;
-    route.push_back(centre(start));
-    size_t lastNew = 0;  // the route's index where the last unvisited pixel was reached
-    while (!stack.empty()) {
-        auto& [at, next] = stack.back();
-        bool moved = false;
-        while (next < 8) {
-            const cv::Point q = at + skeleton::kNeighbours[next++];
-            if (thin.at<uchar>(q) && !seen.at<uchar>(q)) {
-                seen.at<uchar>(q) = 1;
-                route.push_back(centre(q));
-                lastNew = route.size() - 1;
-                stack.push_back({q, 0});
-                moved = true;
-                break;
-            }
-        }
-        if (moved) continue;
-        stack.pop_back();
-        if (!stack.empty()) route.push_back(centre(stack.back().first));  // walking back to the branch point
-    }
-    route.resize(lastNew + 1);  // no walk back to the start once everything is seen
-    return walkedAsAVisitorWould(mesh, route, sk.pixel);
+    return walkedAsAVisitorWould(mesh, depthFirstRoute(sk), sk.pixel);
+}
+
+std::vector<glm::dvec2> skeletonWalk(const NavMesh& mesh) {
+    return mesh.faceCount() == 0 ? std::vector<glm::dvec2>{} : depthFirstRoute(skeleton::meshSkeleton(mesh));
 }
 
 }  // namespace foldvr

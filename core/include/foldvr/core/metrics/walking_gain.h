@@ -30,5 +30,10 @@ WalkGain measureWalkGain(const BezierMap& map, const std::vector<glm::dvec2>& ro
 // the pixels' staircase: simplified to within half a pixel and averaged over a step (0.75 m), so corners become
 // curves about a step long (points that would leave M stay on the simplified route). Points 5 cm apart.
 std::vector<glm::dvec2> middleWalk(const NavMesh& mesh);
+// The same depth-first walk of the skeleton's pixels, before it is walked as a visitor walks it: a staircase of
+// 45-degree steps where the skeleton runs diagonally. The isometric folding's walking term takes each triangle's
+// direction from its nearest step (docs/method.md "Which folding keeps walking length": directions from the
+// middle walk itself were measured and not kept).
+std::vector<glm::dvec2> skeletonWalk(const NavMesh& mesh);
 
 }  // namespace foldvr
