@@ -14,6 +14,16 @@
 namespace foldvr {
 namespace {
 
+// How many vertices the faces from `firstFace` on share with the faces before it.
+size_t verticesSharedFrom(const RawPolygonMesh& mesh, size_t firstFace) {
+    std::set<int> before, after;
+    for (size_t f = 0; f < mesh.faces.size(); ++f)
+        for (const int v : mesh.faces[f]) (f < firstFace ? before : after).insert(v);
+    size_t shared = 0;
+    for (const int v : after) shared += before.count(v);
+    return shared;
+}
+
 TEST(NavMeshEditPath, APolylineBecomesAStripTwoQuadsAcrossThatFollowsIt) {
     NavMeshDocument doc;
     // An L: 6 m east, then 4 m south.
@@ -44,12 +54,7 @@ TEST(NavMeshEditPath, APathDrawnFromTheEndOfAnotherSharesItsEndVertices) {
     EXPECT_EQ(test::facesReachableFromFirst(mesh), mesh.faceCount()) << "not one piece";
     test::expectNoTJunction(mesh);
     // The second strip uses the first one's three end vertices, and no other of its vertices.
-    std::set<int> first, second;
-    for (size_t f = 0; f < doc.mesh().faces.size(); ++f)
-        for (const int v : doc.mesh().faces[f]) (f < firstFaces ? first : second).insert(v);
-    size_t shared = 0;
-    for (const int v : second) shared += first.count(v);
-    EXPECT_EQ(shared, 3u);
+    EXPECT_EQ(verticesSharedFrom(doc.mesh(), firstFaces), 3u);
 }
 
 TEST(NavMeshEditPath, APathSplitForTheRoomIsFourAcrossAndJoinsASplitPathEdgeToEdge) {
@@ -73,12 +78,7 @@ TEST(NavMeshEditPath, APathSplitForTheRoomIsFourAcrossAndJoinsASplitPathEdgeToEd
     const NavMesh mesh = NavMesh::fromRaw(doc.mesh(), "joined");
     EXPECT_EQ(test::facesReachableFromFirst(mesh), mesh.faceCount()) << "not one piece";
     test::expectNoTJunction(mesh);
-    std::set<int> firstVertices, second;
-    for (size_t f = 0; f < doc.mesh().faces.size(); ++f)
-        for (const int v : doc.mesh().faces[f]) (f < firstFaces ? firstVertices : second).insert(v);
-    size_t shared = 0;
-    for (const int v : second) shared += firstVertices.count(v);
-    EXPECT_EQ(shared, 5u) << "the new strip's end is not the old one's five end vertices";
+    EXPECT_EQ(verticesSharedFrom(doc.mesh(), firstFaces), 5u) << "the new strip's end is not the old one's five end vertices";
 }
 
 TEST(NavMeshEditPath, AnEndIsNotJoinedToABoundaryRunFarNarrowerThanThePath) {

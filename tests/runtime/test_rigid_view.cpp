@@ -32,12 +32,20 @@ TEST(RigidView, TheIdentityFoldingLooksWhereTheHeadLooks) {
         }
 }
 
+// A 5 x 4 grid of unit quads folded by one rigid motion.
+struct RigidlyFolded {
+    test::RigidMotion motion{0.7, glm::dvec2(3.0, -1.0)};
+    QuadMesh mesh = test::gridQuadMesh(5, 4);
+    test::Folded folded = test::foldedBy(mesh, motion);
+    BezierMap map{mesh, folded.vertices, folded.midpoints};
+    RigidView view{mesh, map};
+};
+
 TEST(RigidView, ARigidFoldingTurnsTheViewByItsRotationEverywhere) {
-    const test::RigidMotion motion{0.7, glm::dvec2(3.0, -1.0)};
-    const QuadMesh mesh = test::gridQuadMesh(5, 4);
-    const test::Folded folded = test::foldedBy(mesh, motion);
-    const BezierMap map(mesh, folded.vertices, folded.midpoints);
-    const RigidView view(mesh, map);
+    const RigidlyFolded rigid;
+    const test::RigidMotion& motion = rigid.motion;
+    const BezierMap& map = rigid.map;
+    const RigidView& view = rigid.view;
     for (const glm::dvec2 p : {glm::dvec2(0.1, 0.1), glm::dvec2(2.5, 1.7), glm::dvec2(4.5, 3.5)}) {
         const int quad = map.nearestQuad(p);
         EXPECT_NEAR(view.rotationRadians(quad, p), 0.7, 1e-9);
@@ -119,11 +127,9 @@ TEST(RigidView, AVisitorWalkingASheardStripLooksWhereTheyWalk) {
 }
 
 TEST(RigidView, TheWalkingDirectionChangesNothingOnARigidFoldingAndBlendsInFromTheFirstStep) {
-    const test::RigidMotion motion{0.7, glm::dvec2(3.0, -1.0)};
-    const QuadMesh mesh = test::gridQuadMesh(5, 4);
-    const test::Folded folded = test::foldedBy(mesh, motion);
-    const BezierMap map(mesh, folded.vertices, folded.midpoints);
-    const RigidView view(mesh, map);
+    const RigidlyFolded rigid;
+    const BezierMap& map = rigid.map;
+    const RigidView& view = rigid.view;
     const glm::dvec2 p(2.5, 1.7);
     const int quad = map.nearestQuad(p);
     WalkingDirection walking;
