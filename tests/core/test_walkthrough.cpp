@@ -259,6 +259,15 @@ TEST(PreviewWalk, IdentityFoldingWalksTheSamePathInBothSpaces) {
     EXPECT_NEAR(glm::length(walk.pose().physical - glm::dvec2(0.5, 3.0)), 0.0, 1e-12);
     ASSERT_TRUE(walk.step(0.5, 0.0, 0.0));
     EXPECT_NEAR(glm::length(walk.pose().physical - glm::dvec2(1.0, 3.0)), 0.0, 1e-9);
+    // The walking direction: the last step (+X) outweighs the column's (+Z), and the refused step counts for nothing.
+    EXPECT_GT(walk.pose().walking.weighted().x, 2.0 * walk.pose().walking.weighted().y);
+    EXPECT_GT(walk.pose().walking.weighted().y, 0.0);
+    // A jump back to the column's foot is found afresh, and starts the walking direction again.
+    walk.forgetSteps();
+    EXPECT_EQ(walk.pose().walking.confidence(), 0.0);
+    ASSERT_TRUE(walk.place({0.5, 0.5}, 180.0));
+    EXPECT_EQ(walk.pose().quad, 0);
+    EXPECT_EQ(walk.pose().walking.confidence(), 0.0) << "the jump is not a step";
 }
 
 TEST(PreviewWalk, UnderARigidFoldingTheVirtualStepIsThePhysicalOneTurnedBack) {

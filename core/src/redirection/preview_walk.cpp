@@ -38,13 +38,21 @@ bool PreviewWalk::place(glm::dvec2 physical, double physicalYawDegrees) {
         tracker_.reset(before);
         return false;
     }
+    // The walk's own steps (the tracker starts again after a refused step, which is no step of the user's).
+    if (placed_) pose_.walking.moved(physical - pose_.physical);
+    placed_ = true;
     pose_.physical = physical;
     pose_.physicalYawDegrees = std::remainder(physicalYawDegrees, 360.0);
     pose_.virtualPosition = r.virtualPosition;
     pose_.virtualYawDegrees = virtualYawDegrees(map_, r.virtualPosition, pose_.physicalYawDegrees);
     pose_.quad = r.quad;
-    pose_.walking = tracker_.walking();
     return true;
+}
+
+void PreviewWalk::forgetSteps() {
+    tracker_.reset(tracker_.currentQuad());
+    pose_.walking.reset();
+    placed_ = false;
 }
 
 bool PreviewWalk::step(double forward, double right, double turnDegrees) {

@@ -191,7 +191,11 @@ void PreviewPanel::draw(const Project& project, bool unsaved) {
         return;
     }
     ImGui::SameLine();
-    if (ImGui::Button(playing_ ? "Pause" : "Play")) playing_ = !playing_;
+    if (ImGui::Button(playing_ ? "Pause" : "Play")) {
+        playing_ = !playing_;
+        // The path goes on from where it stopped, not from where the keys took the user since: a jump, not a step.
+        if (playing_) walk_->forgetSteps();
+    }
     if (ImGui::IsItemHovered()) ImGui::SetTooltip("walk the covering path at the project's walking speed");
     ImGui::SameLine();
     bool rigid = session_->settings().render.rigidView;

@@ -18,7 +18,7 @@ struct PreviewPose {
     glm::dvec2 virtualPosition{0.0};
     double virtualYawDegrees = 0.0;
     int quad = -1;  // of M, under the virtual position
-    WalkingDirection walking;  // the physical steps so far (the tracker's)
+    WalkingDirection walking;  // the physical steps so far
 };
 
 class PreviewWalk {
@@ -32,11 +32,15 @@ public:
     bool step(double forward, double right, double turnDegrees);
     // Puts the user at a physical pose; false (pose unchanged) when it is off M'.
     bool place(glm::dvec2 physical, double physicalYawDegrees);
+    // The next place() is a jump, not a step: the tracker finds the pose afresh (from the current quad's rings, then
+    // all of M) instead of walking to it through M', and the walking direction starts again.
+    void forgetSteps();
 
 private:
     const BezierMap& map_;
     Tracker tracker_;
     PreviewPose pose_;
+    bool placed_ = false;  // false until the first place() (and after forgetSteps): no step to count
 };
 
 }  // namespace foldvr
