@@ -28,7 +28,7 @@ Scene threeTriangles() {
 }
 
 std::vector<double> under(const Scene& s, glm::dmat2 linear, glm::dvec2 shift = glm::dvec2(0.0), double maxEdge = 0.0) {
-    return triangleDistortions(s, [&](glm::dvec2, glm::dvec2 p) { return linear * p + shift; }, maxEdge);
+    return triangleDistortions(s, pointMap([&](glm::dvec2 p) { return linear * p + shift; }), maxEdge);
 }
 
 TEST(SceneDistortion, IdentityAndRigidMotionGiveOne) {
@@ -51,7 +51,7 @@ TEST(SceneDistortion, PiecesFollowANonAffineMap) {
     // from 1 to 2 in x (and 1 in z). Whole: the corners' affine map stretches x by 1.5. Pieces: their mean, also 1.5
     // to first order, but the maximum over the triangle is found only by the pieces.
     Scene s = threeTriangles();
-    auto bend = [](glm::dvec2, glm::dvec2 p) { return glm::dvec2(p.x + 0.5 * p.x * p.x, p.y); };
+    const TriangleMapFunction bend = pointMap([](glm::dvec2 p) { return glm::dvec2(p.x + 0.5 * p.x * p.x, p.y); });
     const double whole = triangleDistortions(s, bend)[0];
     EXPECT_NEAR(whole, 1.5, 1e-9);
     const double pieces = triangleDistortions(s, bend, 0.05)[0];

@@ -1,11 +1,14 @@
 #include "foldvr/core/metrics/scene_distortion.h"
 
 #include <algorithm>
+#include <array>
 #include <cmath>
+#include <cstdint>
 #include <limits>
+#include <thread>
+#include <unordered_map>
 
 #include <glm/geometric.hpp>
-#include <thread>
 
 #include "foldvr/core/scene/atlas.h"
 #include "foldvr/core/scene/scene.h"
@@ -44,6 +47,7 @@ std::vector<double> triangleDistortions(const Scene& scene, const TriangleMapFun
     const size_t n = scene.triangleCount();
     std::vector<double> out(n);
     forBlocks(n, [&](size_t begin, size_t end) {
+        std::unordered_map<std::uint64_t, glm::dvec2> mapped;  // this triangle's grid points by (point, home)
         for (size_t t = begin; t < end; ++t) {
             const glm::dvec3 p[3] = {corner(scene, t, 0), corner(scene, t, 1), corner(scene, t, 2)};
             auto top = [](const glm::dvec3& v) { return glm::dvec2(v.x, v.z); };
@@ -52,23 +56,33 @@ std::vector<double> triangleDistortions(const Scene& scene, const TriangleMapFun
             const int cuts = maxEdge > 0.0 ? std::clamp(int(std::ceil(longest / maxEdge)), 1, kMaxPieces) : 1;
             // Barycentric grid point (i, j) of the n x n subdivision.
             auto at = [&](int i, int j) { return p[0] + (p[1] - p[0]) * (double(i) / cuts) + (p[2] - p[0]) * (double(j) / cuts); };
+            // A grid point is a corner of up to six pieces, mostly of one home: mapped once per (point, home). On a
+            // split path network this took the sample's delta_g from 9 s to 3 s per folding (docs/evaluation.md).
+            mapped.clear();
+            const auto image = [&](int i, int j, int home, const glm::dvec3& v) {
+                const std::uint64_t key = (std::uint64_t(std::uint32_t(i * (cuts + 1) + j)) << 32) | std::uint32_t(home);
+                const auto [it, added] = mapped.try_emplace(key);
+                if (added) it->second = map.map(home, top(v));
+                return it->second;
+            };
             double sum = 0.0;
             size_t counted = 0;
-            auto piece = [&](const glm::dvec3& a, const glm::dvec3& b, const glm::dvec3& c) {
-                const glm::dvec2 centroid = (top(a) + top(b) + top(c)) / 3.0;
-                glm::dvec3 q[3];
-                const glm::dvec3* v[3] = {&a, &b, &c};
+            auto piece = [&](std::array<int, 2> ia, std::array<int, 2> ib, std::array<int, 2> ic) {
+                const std::array<std::array<int, 2>, 3> grid{ia, ib, ic};
+                glm::dvec3 v[3], q[3];
+                for (int k = 0; k < 3; ++k) v[k] = at(grid[size_t(k)][0], grid[size_t(k)][1]);
+                const int home = map.home((top(v[0]) + top(v[1]) + top(v[2])) / 3.0);
                 for (int k = 0; k < 3; ++k) {
-                    const glm::dvec2 m = map(centroid, top(*v[k]));
-                    q[k] = {m.x, v[k]->y, m.y};
+                    const glm::dvec2 m = image(grid[size_t(k)][0], grid[size_t(k)][1], home, v[k]);
+                    q[k] = {m.x, v[k].y, m.y};
                 }
-                const double d = sorkineDistortion(a, b, c, q[0], q[1], q[2]);
+                const double d = sorkineDistortion(v[0], v[1], v[2], q[0], q[1], q[2]);
                 if (std::isfinite(d)) sum += d, ++counted;
             };
             for (int i = 0; i < cuts; ++i)
                 for (int j = 0; i + j < cuts; ++j) {
-                    piece(at(i, j), at(i + 1, j), at(i, j + 1));
-                    if (i + j + 1 < cuts) piece(at(i + 1, j), at(i + 1, j + 1), at(i, j + 1));
+                    piece({i, j}, {i + 1, j}, {i, j + 1});
+                    if (i + j + 1 < cuts) piece({i + 1, j}, {i + 1, j + 1}, {i, j + 1});
                 }
             out[t] = counted ? sum / double(counted) : std::numeric_limits<double>::infinity();
         }
@@ -77,7 +91,12 @@ std::vector<double> triangleDistortions(const Scene& scene, const TriangleMapFun
 }
 
 TriangleMapFunction bezierTriangleMap(const BezierMap& map) {
-    return [&map](glm::dvec2 centroid, glm::dvec2 p) { return map.mapFrom(map.nearestQuad(centroid), p); };
+    return {[&map](glm::dvec2 centroid) { return map.nearestQuad(centroid); },
+            [&map](int home, glm::dvec2 p) { return map.mapFrom(home, p); }};
+}
+
+TriangleMapFunction pointMap(std::function<glm::dvec2(glm::dvec2)> map) {
+    return {[](glm::dvec2) { return 0; }, [map = std::move(map)](int, glm::dvec2 p) { return map(p); }};
 }
 
 std::vector<double> triangleFeatureDensity(const Atlas& atlas, const std::vector<float>& f, size_t triangleCount) {

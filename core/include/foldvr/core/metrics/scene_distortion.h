@@ -23,8 +23,15 @@ struct SceneDistortion {
     DistortionStatistics highDetail;  // density >= the median density
 };
 
-// Maps top-view point p of a triangle piece whose top-view centroid is `centroid` to its physical top-view position.
-using TriangleMapFunction = std::function<glm::dvec2(glm::dvec2 centroid, glm::dvec2 p)>;
+// How the top view of a triangle piece maps to its physical top view: the piece's home, chosen by its top-view
+// centroid (the Bezier map: the quad of M nearest to it), and each corner mapped from that home. Corners the pieces
+// of one triangle share are mapped once per home (a function of the home and the point only).
+struct TriangleMapFunction {
+    std::function<int(glm::dvec2 centroid)> home;
+    std::function<glm::dvec2(int home, glm::dvec2 p)> map;
+};
+// A map that reads no home (an affine map in tests, a closed-form bend).
+TriangleMapFunction pointMap(std::function<glm::dvec2(glm::dvec2)> map);
 
 // delta_g of every triangle of `scene` under `map` (heights kept). A triangle whose longest top-view edge exceeds
 // `maxEdge` metres (> 0; 0 = never) is cut into n x n equal pieces (n = ceil(longest / maxEdge), at most 64), as
