@@ -57,7 +57,7 @@ std::vector<double> triangleDistortions(const Scene& scene, const TriangleMapFun
             // Barycentric grid point (i, j) of the n x n subdivision.
             auto at = [&](int i, int j) { return p[0] + (p[1] - p[0]) * (double(i) / cuts) + (p[2] - p[0]) * (double(j) / cuts); };
             // A grid point is a corner of up to six pieces, mostly of one home: mapped once per (point, home). On a
-            // split path network this took the sample's delta_g from 9 s to 3 s per folding (docs/evaluation.md).
+            // split path network this took delta_g from 9.4 s to 3.3 s per folding (docs/evaluation.md).
             mapped.clear();
             const auto image = [&](int i, int j, int home, const glm::dvec3& v) {
                 const std::uint64_t key = (std::uint64_t(std::uint32_t(i * (cuts + 1) + j)) << 32) | std::uint32_t(home);
