@@ -97,26 +97,25 @@ RigidView::Moments RigidView::moments(int quad, glm::dvec2 u) const {
     return m;
 }
 
-double RigidView::rotationRadians(int quad, glm::dvec2 u) const {
-    // Weighted 2D Procrustes, without reflection (bezier_map.cpp fits each quad's corners alike, unweighted): the
-    // angle of sum w (a . b, a x b).
-    const Moments m = moments(quad, u);
+namespace {
+
+// Weighted 2D Procrustes, without reflection (bezier_map.cpp fits each quad's corners alike, unweighted): the angle
+// of sum w (a . b, a x b).
+double procrustesAngle(const RigidView::Moments& m) {
     return m.sumCross == 0.0 && m.sumDot == 0.0 ? 0.0 : std::atan2(m.sumCross, m.sumDot);
 }
 
-double RigidView::walkingRotationRadians(int quad, glm::dvec2 u, glm::dvec2 d) const {
-    const Moments m = moments(quad, u);
-    // A = cross spread^-1, so the virtual direction of d is A^-1 d = spread cross^-1 d (2x2 by hand).
+// The angle from A^-1 d to d, A = cross spread^-1 the linear fit, so A^-1 d = spread cross^-1 d (2x2 by hand);
+// Procrustes' where the fit is singular or d is zero.
+double walkingAngle(const RigidView::Moments& m, glm::dvec2 d) {
     const double (&c)[2][2] = m.cross;
     const double det = c[0][0] * c[1][1] - c[0][1] * c[1][0];
     if (!(std::abs(det) > 1e-12 * (c[0][0] * c[0][0] + c[1][1] * c[1][1] + c[0][1] * c[0][1] + c[1][0] * c[1][0])) || glm::length(d) == 0.0)
-        return rotationRadians(quad, u);
+        return procrustesAngle(m);
     const glm::dvec2 pulled((c[1][1] * d.x - c[0][1] * d.y) / det, (-c[1][0] * d.x + c[0][0] * d.y) / det);
     const glm::dvec2 v(m.spread[0][0] * pulled.x + m.spread[0][1] * pulled.y, m.spread[1][0] * pulled.x + m.spread[1][1] * pulled.y);
     return std::atan2(cross(v, d), glm::dot(v, d));
 }
-
-namespace {
 
 // The inverse rotation of a heading: the virtual heading whose folded image is the physical one.
 double turnedBack(double physicalYawDegrees, double angle) {
@@ -127,15 +126,20 @@ double turnedBack(double physicalYawDegrees, double angle) {
 
 }  // namespace
 
+double RigidView::rotationRadians(int quad, glm::dvec2 u) const { return procrustesAngle(moments(quad, u)); }
+
+double RigidView::walkingRotationRadians(int quad, glm::dvec2 u, glm::dvec2 d) const { return walkingAngle(moments(quad, u), d); }
+
 double RigidView::viewYawDegrees(int quad, glm::dvec2 virtualPosition, double physicalYawDegrees) const {
     return turnedBack(physicalYawDegrees, rotationRadians(quad, virtualPosition));
 }
 
 double RigidView::viewYawDegrees(int quad, glm::dvec2 virtualPosition, double physicalYawDegrees,
                                  const WalkingDirection& walking) const {
-    const double procrustes = rotationRadians(quad, virtualPosition), confidence = walking.confidence();
+    const Moments m = moments(quad, virtualPosition);
+    const double procrustes = procrustesAngle(m), confidence = walking.confidence();
     if (confidence <= 0.0) return turnedBack(physicalYawDegrees, procrustes);
-    const double along = walkingRotationRadians(quad, virtualPosition, walking.weighted());
+    const double along = walkingAngle(m, walking.weighted());
     // Blended on the circle, the shorter way: continuous as the confidence grows from 0.
     return turnedBack(physicalYawDegrees, procrustes + confidence * std::remainder(along - procrustes, 2.0 * kPi));
 }

@@ -48,6 +48,14 @@ public:
     // resolved; wider would reach past the two hops, narrower would follow each quad's own frame and its kinks.
     double radius() const { return radius_; }
 
+    // The fit points' weighted moments about their weighted centroids: cross[i][j] = sum w b_i a_j (b folded, a
+    // virtual), spread[i][j] = sum w a_i a_j (row-major 2x2), and Procrustes' sums of w (a x b) and w (a . b), summed
+    // point by point so that an unturned folding gives exactly 0. Both rotations read them.
+    struct Moments {
+        double cross[2][2] = {{0, 0}, {0, 0}}, spread[2][2] = {{0, 0}, {0, 0}};
+        double sumCross = 0.0, sumDot = 0.0;
+    };
+
 private:
     struct FitPoint {
         glm::dvec2 virtualPoint, foldedPoint;
@@ -59,13 +67,6 @@ private:
     };
     // The points the fit reads around u, with their weights (see rotationRadians).
     void neighbourhood(int quad, glm::dvec2 u, std::vector<FitPoint>& points) const;
-    // Their weighted moments about the weighted centroids: cross[i][j] = sum w b_i a_j (b folded, a virtual),
-    // spread[i][j] = sum w a_i a_j (row-major 2x2), and Procrustes' sums of w (a x b) and w (a . b), summed point by
-    // point so that an unturned folding gives exactly 0.
-    struct Moments {
-        double cross[2][2] = {{0, 0}, {0, 0}}, spread[2][2] = {{0, 0}, {0, 0}};
-        double sumCross = 0.0, sumDot = 0.0;
-    };
     Moments moments(int quad, glm::dvec2 u) const;
 
     QuadMesh mesh_;
