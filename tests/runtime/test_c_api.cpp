@@ -169,6 +169,33 @@ TEST(RuntimeCApi, TheRigidViewOfARigidFoldingLooksAlongTheVirtualHeading) {
     foldvr_tracker_destroy(tracker);
 }
 
+// A strip sheared across its walk, (x, z) -> (x, z + 0.6 x): walking along its image, the tracker's view yaw looks
+// along the strip (the virtual walking direction); the yaw without the walk is turned off it by the shear.
+TEST(RuntimeCApi, TheTrackersViewYawLooksWhereTheVisitorWalks) {
+    Package sheared = test::rigidPackage(12, 2, {});
+    const test::Folded folded = test::foldedBy(sheared.mesh, [](glm::dvec2 p) { return glm::dvec2(p.x, p.y + 0.6 * p.x); });
+    sheared.foldedVertices = folded.vertices;
+    sheared.foldedMidpoints = folded.midpoints;
+    sheared.info.render.rigidView = true;
+    const OpenPackage open(sheared, "sheared.fvrpkg");
+    foldvr_tracker* tracker = nullptr;
+    ASSERT_EQ(foldvr_tracker_create(open.package, 3, &tracker), FOLDVR_OK) << foldvr_last_error();
+    const double physicalYaw = std::atan2(-1.0, -0.6) * 180.0 / M_PI;  // heading (1, 0.6): yaw 0 looks along -z
+    const double alongStrip = std::atan2(-1.0, -0.0) * 180.0 / M_PI;   // heading (1, 0)
+    for (double x = 3.0; x <= 8.0; x += 0.05) {
+        const float p[2] = {float(x), float(1.0 + 0.6 * x)};
+        foldvr_tracked_pose pose;
+        ASSERT_EQ(foldvr_tracker_update(tracker, p, float(physicalYaw), &pose), FOLDVR_OK);
+        if (x < 4.0) continue;  // a metre walked: the direction is the walk's
+        float walking = 0.0f, still = 0.0f;
+        ASSERT_EQ(foldvr_tracker_view_yaw(tracker, float(physicalYaw), &walking), FOLDVR_OK) << foldvr_last_error();
+        ASSERT_EQ(foldvr_rigid_view_yaw(open.package, pose.quad, pose.virtual_xz, float(physicalYaw), &still), FOLDVR_OK);
+        EXPECT_NEAR(std::remainder(walking - alongStrip, 360.0), 0.0, 0.5) << "at x = " << x;
+        EXPECT_GT(std::abs(std::remainder(still - alongStrip, 360.0)), 10.0) << "at x = " << x;
+    }
+    foldvr_tracker_destroy(tracker);
+}
+
 TEST(RuntimeCApi, TrianglesNearAreThoseHomedInQuadsWithinTheRadius) {
     Package p = test::rigidPackage(12, 1, {}, 24);  // 12 quads in a row, triangle t homed in quad t % 12
     p.info.render.geodesicRadius = 2.0;
