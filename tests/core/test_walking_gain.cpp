@@ -101,5 +101,23 @@ TEST(WalkingGain, TheMiddleWalkOfADiagonalStripIsStraightNotTheSkeletonsStaircas
     for (const glm::dvec2& p : route) EXPECT_NEAR(glm::dot(p, across), 0.0, 0.2) << "in the strip's middle";
 }
 
+TEST(WalkingGain, TheMiddleWalkGoesToTheEndOfADeadEndBeforeTurningBack) {
+    // A strip along x with two arms 4 m up z: at least one is walked to its end and back before the walk goes on.
+    test::MeshBuilder b;
+    for (int i = 0; i < 20; ++i) b.box(0.5 * i, 0, 0.5 * (i + 1), 0.5), b.box(0.5 * i, 0.5, 0.5 * (i + 1), 1.0);
+    for (const double x : {2.5, 6.5})
+        for (int j = 2; j < 10; ++j) b.box(x, 0.5 * j, x + 0.5, 0.5 * (j + 1)), b.box(x + 0.5, 0.5 * j, x + 1.0, 0.5 * (j + 1));
+    const NavMesh m = b.build("two arms");
+    for (const double x : {3.0, 7.0}) {
+        double skeletonEnd = 0.0, walkedTo = 0.0;
+        for (const glm::dvec2& p : skeletonWalk(m))
+            if (std::abs(p.x - x) < 0.5) skeletonEnd = std::max(skeletonEnd, p.y);
+        for (const glm::dvec2& p : middleWalk(m))
+            if (std::abs(p.x - x) < 0.5) walkedTo = std::max(walkedTo, p.y);
+        ASSERT_GT(skeletonEnd, 3.5) << "arm at x = " << x;
+        EXPECT_NEAR(walkedTo, skeletonEnd, 0.05) << "the walk turns back before the end of the arm at x = " << x;
+    }
+}
+
 }  // namespace
 }  // namespace foldvr

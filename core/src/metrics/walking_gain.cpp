@@ -81,7 +81,8 @@ std::vector<glm::dvec2> depthFirstRoute(const skeleton::MeshSkeleton& sk) {
 // steps, but straight where it runs straight and round where it turns. Simplified to within half a pixel
 // (cv::approxPolyDP: the staircase's steps go, the skeleton's course stays), resampled every kResampleMetres and
 // averaged over a window one step long (kStepMetres), so a corner is walked as a curve about a step long, as people
-// walk corners. A point the averaging would take off M keeps its place on the simplified route.
+// walk corners; but not across a turn back (a dead end, the end of a branch), which is walked to its end. A point
+// the averaging would take off M keeps its place on the simplified route.
 std::vector<glm::dvec2> walkedAsAVisitorWould(const NavMesh& mesh, const std::vector<glm::dvec2>& pixels, double pixel) {
     constexpr double kResampleMetres = 0.05;
     constexpr double kStepMetres = 0.75;  // a walking step at about 1.2 m/s
@@ -89,16 +90,31 @@ std::vector<glm::dvec2> walkedAsAVisitorWould(const NavMesh& mesh, const std::ve
     std::vector<cv::Point2f> in, simplified;  // approxPolyDP takes float or int points; float keeps 10 um at 100 m
     for (const glm::dvec2& p : pixels) in.emplace_back(float(p.x), float(p.y));
     cv::approxPolyDP(in, simplified, 0.5 * pixel, false);
+    // Resampled, each point with the leg it is on: the route turns back at dead ends and after each branch, and a
+    // visitor walks to the end before turning, so the averaging does not reach across a turn back.
+    constexpr double kTurnBackCosine = -0.866;  // a turn of more than 150 degrees
     std::vector<glm::dvec2> even{{simplified[0].x, simplified[0].y}};
+    std::vector<size_t> legStart{0};  // index in `even` where each leg starts (its turn-back point)
     for (size_t i = 1; i < simplified.size(); ++i) {
         const glm::dvec2 a(simplified[i - 1].x, simplified[i - 1].y), b(simplified[i].x, simplified[i].y);
+        if (i >= 2) {
+            const glm::dvec2 before = a - glm::dvec2(simplified[i - 2].x, simplified[i - 2].y), after = b - a;
+            if (glm::length(before) > 0.0 && glm::length(after) > 0.0 &&
+                glm::dot(glm::normalize(before), glm::normalize(after)) < kTurnBackCosine)
+                legStart.push_back(even.size() - 1);
+        }
         const int pieces = std::max(1, int(std::ceil(glm::length(b - a) / kResampleMetres)));
         for (int k = 1; k <= pieces; ++k) even.push_back(glm::mix(a, b, double(k) / pieces));
     }
+    legStart.push_back(even.size() - 1);
     const int half = std::max(1, int(std::lround(0.5 * kStepMetres / kResampleMetres)));
     std::vector<glm::dvec2> smooth(even.size());
+    size_t leg = 0;
     for (size_t i = 0; i < even.size(); ++i) {
-        const size_t from = i >= size_t(half) ? i - size_t(half) : 0, to = std::min(even.size() - 1, i + size_t(half));
+        while (leg + 2 < legStart.size() && i > legStart[leg + 1]) ++leg;
+        // Symmetric, so a turn-back point stays where it is and the leg's ends are reached.
+        const size_t reach = std::min({size_t(half), i - legStart[leg], legStart[leg + 1] - i});
+        const size_t from = i - reach, to = i + reach;
         glm::dvec2 sum(0.0);
         for (size_t j = from; j <= to; ++j) sum += even[j];
         smooth[i] = sum / double(to - from + 1);
