@@ -1,7 +1,8 @@
 #pragma once
 // The rigid view (docs/method.md "The rigid view"): the visitor is tracked through the folding as always (tracker.h),
 // but instead of drawing the scene mapped into P, the engine draws the scene as it is, from a virtual camera: at
-// the tracked virtual position, turned from the physical head yaw by the rotation the folding has around the user.
+// the tracked virtual position, turned from the physical head yaw by the rotation the folding has around the user
+// along the way they walk (walking_direction.h).
 // What the visitor sees is then the conventional frame (no holes, tears or other folds); the folding's bends reach
 // them as a turn of the view while they walk (a curvature gain), which core's view_motion.h measures.
 // Runtime library (glm and std only); immutable after construction, so it may be read from many threads.
