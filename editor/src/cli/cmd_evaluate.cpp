@@ -54,10 +54,13 @@ EvaluateHooks consoleHooks(const Settings& settings, StageConsole& console) {
     EvaluateHooks hooks;
     hooks.bakeIfStale = [&console](const Project& project, Context&) { bakeIfStale(project, console); };
     const ViewDistortionOptions view = settings.evaluate.evaluation.view;
-    hooks.scoreVisitor = [view](const Project& project, const Scene& scene, const NavMesh& navmesh, const Folding& run,
-                                RedirectedScene&& redirected, const std::vector<WalkFrame>& frames) {
+    // Every folding's session renders the same conventional and drawn frames: rendered once (RedirectionSession).
+    auto shared = std::make_shared<services::RedirectionSession::SharedFrames>();
+    hooks.scoreVisitor = [view, shared](const Project& project, const Scene& scene, const NavMesh& navmesh, const Folding& run,
+                                        RedirectedScene&& redirected, const std::vector<WalkFrame>& frames) {
         const services::SessionSettings sessionSettings{project.file, project.render, project.walk, project.bake.eyeHeight, project.space.corners()};
         services::RedirectionSession session(sessionSettings, scene, navmesh, run.vertices, run.masses, std::move(redirected));
+        session.shareFrames(shared);
         VisitorScores scores{services::scoreVisitorWalk(session, frames, view.width, view.height), std::nullopt};
         if (project.render.rigidView) {
             session.setRigidView(false);

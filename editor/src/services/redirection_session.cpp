@@ -114,7 +114,31 @@ const FogBand& RedirectionSession::drawnFogBand() const {
     return settings_.render.rigidView ? kNoFog : fogBand_;
 }
 
+namespace {
+
+// Exact (hexadecimal) text of the numbers a shared frame depends on: equal keys only for equal inputs.
+std::string frameKey(std::initializer_list<double> values) {
+    std::string key;
+    char number[32];
+    for (const double v : values) std::snprintf(number, sizeof number, "%a ", v), key += number;
+    return key;
+}
+
+}  // namespace
+
+template <class Render> RenderedFrame RedirectionSession::sharedFrame(const std::string& key, Render render) const {
+    if (!shared_) return render();
+    const auto found = shared_->frames.find(key);
+    if (found != shared_->frames.end()) return found->second;
+    return shared_->frames.emplace(key, render()).first->second;
+}
+
 RenderedFrame RedirectionSession::conventional(glm::dvec2 v, double yaw, int width, int height) const {
+    const std::string key = "conventional " + frameKey({v.x, v.y, yaw, double(width), double(height)});
+    return sharedFrame(key, [&] { return renderConventional(v, yaw, width, height); });
+}
+
+RenderedFrame RedirectionSession::renderConventional(glm::dvec2 v, double yaw, int width, int height) const {
     PerspectiveCamera camera;
     camera.eye = glm::dvec3(v.x, eyeY(), v.y);
     camera.yawDegrees = yaw;
@@ -170,6 +194,15 @@ RenderedFrame RedirectionSession::redirected(glm::dvec2 physical, double yaw, in
 
 RenderedFrame RedirectionSession::drawnConventional(glm::dvec2 virtualPosition, double yaw, int quad, glm::dvec2 eye, int width,
                                                     int height) const {
+    const RenderParameters& r = settings_.render;
+    const std::string key = "drawn " + frameKey({virtualPosition.x, virtualPosition.y, yaw, double(quad), eye.x, eye.y, double(width),
+                                                 double(height), double(r.rigidView), double(r.occlusionAlongMesh), double(r.shownFacesOnly),
+                                                 double(r.homesPerFrame), r.geodesicRadius, r.fogDistance, r.fogGrey});
+    return sharedFrame(key, [&] { return renderDrawnConventional(virtualPosition, yaw, quad, eye, width, height); });
+}
+
+RenderedFrame RedirectionSession::renderDrawnConventional(glm::dvec2 virtualPosition, double yaw, int quad, glm::dvec2 eye, int width,
+                                                          int height) const {
     PerspectiveCamera camera;
     camera.eye = glm::dvec3(eye.x, eyeY(), eye.y);
     camera.yawDegrees = yaw;
@@ -186,8 +219,9 @@ VisitorFrameScore RedirectionSession::scoreVisitor(const WalkFrame& f, int width
     frames.conventional = conventional(f.virtualPosition, f.virtualYawDegrees, width, height);
     frames.drawn = drawnConventional(f.virtualPosition, f.virtualYawDegrees, f.quad, f.virtualPosition, width, height);
     frames.redirected = settings_.render.rigidView
-                            ? drawnConventional(f.virtualPosition, viewYawDegrees(f.quad, f.virtualPosition, f.physicalYawDegrees, f.walking), f.quad,
-                                                f.virtualPosition, width, height)
+                            // turned by this folding's view yaw: its own, not shared
+                            ? renderDrawnConventional(f.virtualPosition, viewYawDegrees(f.quad, f.virtualPosition, f.physicalYawDegrees, f.walking),
+                                                      f.quad, f.virtualPosition, width, height)
                             : redirected(f.physicalPosition, f.physicalYawDegrees, f.quad, f.virtualPosition, f.virtualYawDegrees,
                                          f.walking, settings_.render.refinement, width, height);
     const VisitorFrameScore score =

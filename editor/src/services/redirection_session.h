@@ -3,6 +3,7 @@
 // the Bezier map, the redirected scene with its feature buffer, and the GL objects to draw the conventional and the
 // redirected frames; from a project's derived results or from a package (the player), by the same code.
 #include <array>
+#include <map>
 #include <memory>
 #include <string>
 
@@ -106,6 +107,14 @@ public:
         int featureTexels = 0;             // TB texels of that frame
     };
     const FrameStatistics& lastFrame() const { return lastFrame_; }
+
+    // Renders that depend on the pose and the render settings but not on the folding: the conventional frame and
+    // the drawn one (the faces the redirected frame draws, unmapped, with the fog). evaluate scores every folding on
+    // the same frames, and its sessions (one per folding, of the same scene, M and settings) share them.
+    struct SharedFrames {
+        std::map<std::string, RenderedFrame> frames;
+    };
+    void shareFrames(std::shared_ptr<SharedFrames> shared) { shared_ = std::move(shared); }
     const RedirectedScene& redirectedScene() const { return redirected_; }
     // Metres beyond the geodesic radius that the per-frame TB covers: the walls and props standing beside the
     // quads drawn (their vertices outside TB keep the global step).
@@ -135,6 +144,12 @@ private:
     std::unique_ptr<RedirectedRenderer> redirectedRenderer_;
     mutable FeatureBuffer frameFeatureBuffer_;  // the per-frame TB, storage reused
     mutable FrameStatistics lastFrame_;
+    std::shared_ptr<SharedFrames> shared_;  // null: nothing shared
+    RenderedFrame renderConventional(glm::dvec2 virtualPosition, double yawDegrees, int width, int height) const;
+    RenderedFrame renderDrawnConventional(glm::dvec2 virtualPosition, double yawDegrees, int quad, glm::dvec2 eye, int width,
+                                          int height) const;
+    // The shared frame under `key`, rendered by `render` the first time.
+    template <class Render> RenderedFrame sharedFrame(const std::string& key, Render render) const;
     FogBand fogBand_;  // of the session's mesh and parameters (a median over the quads: once, not per frame)
     std::unique_ptr<RigidView> rigidView_;
     std::vector<int> allQuads_;  // 0 .. quads - 1: the rigid view draws every quad's faces
