@@ -8,9 +8,12 @@
 namespace foldvr {
 
 void WalkingDirection::moved(glm::dvec2 physicalStep) {
-    const double length = glm::length(physicalStep);
-    if (!(length > 0.0) || !std::isfinite(length)) return;
-    sum_ = sum_ * std::exp(-length / kMemoryMetres) + physicalStep;
+    if (!std::isfinite(physicalStep.x) || !std::isfinite(physicalStep.y)) return;
+    pending_ += physicalStep;
+    const double length = glm::length(pending_);
+    if (!(length >= kCountedMetres)) return;
+    sum_ = sum_ * std::exp(-length / kMemoryMetres) + pending_;
+    pending_ = glm::dvec2(0.0);
 }
 
 double WalkingDirection::confidence() const { return std::min(1.0, glm::length(sum_) / (0.5 * kMemoryMetres)); }

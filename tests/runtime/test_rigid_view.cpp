@@ -166,5 +166,21 @@ TEST(WalkingDirection, FollowsTheLastStepsAndKeepsItsDirectionStandingStill) {
     EXPECT_EQ(walking.confidence(), 0.0);
 }
 
+TEST(WalkingDirection, AHeadThatStandsStillAndJittersKeepsItsDirection) {
+    WalkingDirection walking;
+    for (int k = 0; k < 50; ++k) walking.moved({0.02, 0.0});  // a metre east, then standing
+    const glm::dvec2 walked = walking.weighted();
+    // A minute at 90 Hz of tracking jitter: steps of half a millimetre in every direction, summing to nothing.
+    for (int k = 0; k < 5400; ++k) {
+        const double a = 2.399963 * k;  // the golden angle: directions spread evenly, no drift
+        walking.moved(0.0005 * glm::dvec2(std::cos(a), std::sin(a)));
+    }
+    EXPECT_NEAR(glm::length(walking.weighted() - walked), 0.0, 0.05 * glm::length(walked));
+    EXPECT_DOUBLE_EQ(walking.confidence(), 1.0);
+    // A step of walking, in pieces smaller than the jitter band, is counted once it adds up.
+    for (int k = 0; k < 40; ++k) walking.moved({0.0, 0.005});
+    EXPECT_GT(walking.weighted().y, 0.1);
+}
+
 }  // namespace
 }  // namespace foldvr

@@ -16,10 +16,15 @@ public:
     // per step) turns a direction this short by about 5 degrees; the view moves by the folding's shear's share of
     // that (the two rotations differ by the shear), about a degree.
     static constexpr double kMemoryMetres = 0.3;
+    // Metres: motion is counted once it adds up to this much. A tracked head that stands still still jitters (a
+    // fraction of a millimetre per frame), and counted step by step, that jitter would walk the memory away within
+    // seconds and turn the view back toward Procrustes' rotation; one frame of walking (1.2 m/s at 30 Hz: 4 cm)
+    // is more than this, so a walk is counted frame by frame as before.
+    static constexpr double kCountedMetres = 0.02;
 
     // The visitor moved by `physicalStep` (top view, metres).
     void moved(glm::dvec2 physicalStep);
-    void reset() { sum_ = glm::dvec2(0.0); }
+    void reset() { sum_ = pending_ = glm::dvec2(0.0); }
     // sum of the steps, each weighted by exp(-(metres walked since) / kMemoryMetres): along the walking direction,
     // kMemoryMetres long after a long straight walk, shorter over the first metres (0 before any).
     glm::dvec2 weighted() const { return sum_; }
@@ -28,6 +33,7 @@ public:
 
 private:
     glm::dvec2 sum_{0.0};
+    glm::dvec2 pending_{0.0};  // motion since the last counted step, under kCountedMetres
 };
 
 }  // namespace foldvr
