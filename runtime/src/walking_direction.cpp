@@ -9,6 +9,10 @@ namespace foldvr {
 
 void WalkingDirection::moved(glm::dvec2 physicalStep) {
     if (!std::isfinite(physicalStep.x) || !std::isfinite(physicalStep.y)) return;
+    if (glm::length(physicalStep) > kJumpMetres) {
+        reset();
+        return;
+    }
     pending_ += physicalStep;
     const double length = glm::length(pending_);
     if (!(length >= kCountedMetres)) return;

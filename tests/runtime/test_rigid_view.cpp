@@ -180,6 +180,9 @@ TEST(WalkingDirection, AHeadThatStandsStillAndJittersKeepsItsDirection) {
     // A step of walking, in pieces smaller than the jitter band, is counted once it adds up.
     for (int k = 0; k < 40; ++k) walking.moved({0.0, 0.005});
     EXPECT_GT(walking.weighted().y, 0.1);
+    // A jump of a metre (tracking lost and found) is no step: the direction starts again.
+    walking.moved({1.0, 0.0});
+    EXPECT_EQ(walking.confidence(), 0.0);
 }
 
 }  // namespace

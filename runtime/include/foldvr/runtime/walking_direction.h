@@ -21,8 +21,11 @@ public:
     // seconds and turn the view back toward Procrustes' rotation; one frame of walking (1.2 m/s at 30 Hz: 4 cm)
     // is more than this, so a walk is counted frame by frame as before.
     static constexpr double kCountedMetres = 0.02;
+    // Metres: a step longer than this between two updates (15 m/s at 30 Hz) is no walk but a jump (tracking lost
+    // and found, a recentred play area): the direction starts again instead of pointing along the jump.
+    static constexpr double kJumpMetres = 0.5;
 
-    // The visitor moved by `physicalStep` (top view, metres).
+    // The visitor moved by `physicalStep` (top view, metres) since the last update.
     void moved(glm::dvec2 physicalStep);
     void reset() { sum_ = pending_ = glm::dvec2(0.0); }
     // sum of the steps, each weighted by exp(-(metres walked since) / kMemoryMetres): along the walking direction,
