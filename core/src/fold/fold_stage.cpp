@@ -44,9 +44,10 @@ FoldReport isometricReport(const MassSpringSystem& system, const PhysicalSpace& 
     return r;
 }
 
-// Per triangle of the isometric folding (two per quad), the direction of the skeleton walk's nearest step (walking_gain.h
-// skeletonWalk): where a visitor walks there. A plain scan (a few thousand triangles against a route of a few hundred segments runs in well
-// under a second); CGAL's AABB tree would bring its heavy headers into this file for no measurable gain.
+// Per triangle of the isometric folding (two per quad), the direction of the skeleton walk's nearest step
+// (walking_gain.h skeletonWalk): where a visitor walks there. A plain scan (a few thousand triangles against a route
+// of a few hundred segments runs in well under a second); CGAL's AABB tree would bring its heavy headers into this
+// file for no measurable gain.
 std::vector<glm::dvec2> walkingDirections(const NavMesh& navmesh, const std::vector<glm::dvec2>& route) {
     std::vector<glm::dvec2> out;
     out.reserve(2 * navmesh.faceCount());

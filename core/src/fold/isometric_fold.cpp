@@ -233,8 +233,7 @@ Eigen::Vector4d jacobianOf(const Triangle& t, const std::vector<glm::dvec2>& x) 
 // degenerate or flipped.
 double distortionEnergy(const Problem& p, const std::vector<glm::dvec2>& x, bool isometryOnly = false) {
     double e = 0.0;
-    for (size_t ti = 0; ti < p.triangles.size(); ++ti) {
-        const Triangle& t = p.triangles[ti];
+    for (const Triangle& t : p.triangles) {
         const Eigen::Vector4d f = jacobianOf(t, x);
         const double det = f[0] * f[3] - f[2] * f[1];
         if (!(det > 0.0)) return kInfinity;

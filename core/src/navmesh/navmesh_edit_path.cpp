@@ -58,34 +58,46 @@ std::vector<std::array<int, 3>> boundaryEdges(const RawPolygonMesh& mesh) {
     return boundary;
 }
 
-// The boundary vertices `half` edges before and after `middle` along the boundary, in order; empty where one of
-// them is a pinch or a corner of several boundaries (not exactly one boundary edge in and one out).
-std::vector<int> boundaryChain(const std::vector<std::array<int, 3>>& boundary, int middle, int half) {
-    std::map<int, int> next, previous, outCount, inCount;
-    for (const auto& e : boundary) next[e[0]] = e[1], previous[e[1]] = e[0], ++outCount[e[0]], ++inCount[e[1]];
-    const auto simple = [&](int v) { return outCount[v] == 1 && inCount[v] == 1; };
-    if (!simple(middle)) return {};
-    std::vector<int> chain{middle};
-    for (int k = 0; k < half; ++k) {
-        const int before = previous[chain.front()], after = next[chain.back()];
-        if (!simple(before) || !simple(after) || before == after) return {};
-        chain.insert(chain.begin(), before);
-        chain.push_back(after);
+// Walks along a mesh's boundary (its directed boundary edges, boundaryEdges), from one vertex to the next; built once
+// per mesh, read for every candidate end.
+class BoundaryWalk {
+public:
+    explicit BoundaryWalk(const std::vector<std::array<int, 3>>& boundary) {
+        for (const auto& e : boundary) next_[e[0]] = e[1], previous_[e[1]] = e[0], ++out_[e[0]], ++in_[e[1]];
     }
-    return chain;
-}
+    // The boundary vertices `half` edges before and after `middle` along the boundary, in order; empty where one of
+    // them is a pinch or a corner of several boundaries (not exactly one boundary edge in and one out).
+    std::vector<int> chain(int middle, int half) const {
+        if (!simple(middle)) return {};
+        std::vector<int> chain{middle};
+        for (int k = 0; k < half; ++k) {
+            const int before = previous_.at(chain.front()), after = next_.at(chain.back());
+            if (!simple(before) || !simple(after) || before == after) return {};
+            chain.insert(chain.begin(), before);
+            chain.push_back(after);
+        }
+        return chain;
+    }
+
+private:
+    bool simple(int v) const {
+        const auto o = out_.find(v), i = in_.find(v);
+        return o != out_.end() && o->second == 1 && i != in_.end() && i->second == 1;
+    }
+    std::map<int, int> next_, previous_, out_, in_;
+};
 
 // The joint of `lanes` boundary edges nearest to `end` (within `width`), nearly straight at every vertex and about
 // `width` across (kJointWidthFactor), if any.
-std::optional<Joint> jointNear(const RawPolygonMesh& mesh, const std::vector<std::array<int, 3>>& boundary, glm::dvec2 end,
-                               double width, int lanes) {
+std::optional<Joint> jointNear(const RawPolygonMesh& mesh, const std::vector<std::array<int, 3>>& boundary,
+                               const BoundaryWalk& walk, glm::dvec2 end, double width, int lanes) {
     std::optional<Joint> best;
     double bestDistance = width;
     for (const auto& in : boundary) {
         const int v = in[1];
         const double distance = glm::length(top(mesh.vertices[size_t(v)]) - end);
         if (distance > bestDistance) continue;
-        const std::vector<int> chain = boundaryChain(boundary, v, lanes / 2);
+        const std::vector<int> chain = walk.chain(v, lanes / 2);
         if (chain.empty()) continue;
         bool straight = true;
         for (size_t i = 1; i + 1 < chain.size(); ++i) {
@@ -193,8 +205,9 @@ public:
         if (line.size() < 2) throw EditError("a path needs two distinct points");
         // Ends that join the mesh start on its boundary, straight out of it for a quad.
         const std::vector<std::array<int, 3>> boundary = boundaryEdges(mesh);
-        std::array<std::optional<Joint>, 2> joints{jointNear(mesh, boundary, line.front(), width_, lanes),
-                                                   jointNear(mesh, boundary, line.back(), width_, lanes)};
+        const BoundaryWalk walk(boundary);
+        std::array<std::optional<Joint>, 2> joints{jointNear(mesh, boundary, walk, line.front(), width_, lanes),
+                                                   jointNear(mesh, boundary, walk, line.back(), width_, lanes)};
         if (joints[0] && joints[1] && joints[0]->middle() == joints[1]->middle()) joints[1].reset();
         for (const int end : {0, 1}) {
             if (!joints[size_t(end)]) continue;
@@ -232,11 +245,11 @@ public:
         for (int k = 0; k < splits_; ++k) strip = quadsSplitInFour(strip);
         // A joined end: the strip's end cross-section (its boundary chain around the end's middle) onto the joint's
         // vertices, in the order that keeps each near its own.
-        const std::vector<std::array<int, 3>> stripBoundary = boundaryEdges(strip);
+        const BoundaryWalk stripWalk(boundaryEdges(strip));
         for (const int end : {0, 1}) {
             if (!joints[size_t(end)]) continue;
             const Joint& j = *joints[size_t(end)];
-            std::vector<int> section = boundaryChain(stripBoundary, nearestVertex(strip, top(mesh.vertices[size_t(j.middle())])), lanes / 2);
+            std::vector<int> section = stripWalk.chain(nearestVertex(strip, top(mesh.vertices[size_t(j.middle())])), lanes / 2);
             if (section.size() != j.chain.size()) throw EditError("the path's end could not be joined to the mesh's boundary");
             const auto at = [&](const RawPolygonMesh& m, int v) { return top(m.vertices[size_t(v)]); };
             const double kept = glm::length(at(strip, section.front()) - at(mesh, j.chain.front())) +
