@@ -148,6 +148,16 @@ TEST(CliWalk, WalksTheFoldedCorridorAndRendersRedirectedFrames) {
     ASSERT_EQ(r.exitCode, 0) << r.output;
     EXPECT_NE(r.output.find("-> virtual"), std::string::npos) << r.output;
     EXPECT_EQ(runFoldvr("render " + project + " --redirected --size 64x48 --out x.png").exitCode, 2);  // no --physical
+
+    // The preview's start, as bench preview times it: the rigid view's first frame from a session without the
+    // redirected scene (a frame that needed it would throw), then that scene built and the first mapped frame.
+    r = runFoldvr("bench preview " + project);
+    ASSERT_EQ(r.exitCode, 0) << r.output;
+    const size_t rigid = r.output.find("first frame, rigid view"), homes = r.output.find("redirect: homes"),
+                 mapped = r.output.find("first frame, mapped");
+    ASSERT_NE(mapped, std::string::npos) << r.output;
+    EXPECT_LT(rigid, homes) << r.output;  // the redirected scene is built after the rigid frame
+    EXPECT_LT(homes, mapped) << r.output;
 }
 
 TEST(CliFold, IsometricMethodWritesAFoldingOfTheSameFormatInsideP) {

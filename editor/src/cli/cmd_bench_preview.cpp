@@ -56,35 +56,48 @@ private:
 }  // namespace
 
 int runBenchPreview(const std::string& projectPath) {
+    // As the editor's preview runs: the session without the redirected scene, its first frame (the rigid view draws
+    // the scene as it is), then the redirected scene built behind it and the first mapped frame.
     const Clock::time_point start = Clock::now();
     const Project project = loadProject(projectPath);
     StageClock clock(start);
     RedirectionInputs in = loadRedirectionInputs(project, clock);
     const double inputs = secondsSince(start);
-    clock.forget();
-    RedirectedScene redirected = buildRedirectedScene(in.scene, *in.navmesh, *in.map, in.atlas, in.featureMap.map, project.render, clock);
-    const double built = secondsSince(start);
     const services::SessionSettings settings{project.file, project.render, project.walk, project.bake.eyeHeight, project.space.corners()};
-    services::RedirectionSession session(settings, std::move(in), std::move(redirected));
+    services::RedirectionSession session(settings, std::move(in), services::RedirectionSession::Gl::OwnHeadless);
     const double gl = secondsSince(start);
     const auto frames = walkPath(session.navmesh(), session.map(), coveringPath(session.navmesh()), project.walk.speed,
                                  project.walk.frameRate);
     if (frames.empty()) throw InputError(projectPath, "the walkthrough path is empty");
     const WalkFrame& f = frames.front();
-    session.redirected(f.physicalPosition, f.physicalYawDegrees, f.quad, f.virtualPosition, f.virtualYawDegrees, f.walking,
-                       project.render.refinement, 1280, 720);
+    auto firstFrame = [&] {
+        session.redirected(f.physicalPosition, f.physicalYawDegrees, f.quad, f.virtualPosition, f.virtualYawDegrees, f.walking,
+                           project.render.refinement, 1280, 720);
+    };
+    session.setRigidView(true);
+    firstFrame();
+    const double rigidFrame = secondsSince(start);
+    clock.forget();
+    session.setRedirectedScene(session.buildRedirectedScene(clock));
+    const double built = secondsSince(start);
+    session.setRigidView(false);
+    firstFrame();
     const double total = secondsSince(start);
     std::printf("bench preview: %s (cold: the project file to its first redirected frame, 1280x720)\n", project.file.c_str());
     std::printf("  %-34s %8.2f s\n", "inputs (scene, mesh, folding, atlas)", inputs);
-    double since = inputs;
-    for (const auto& [stage, seconds] : clock.durations(inputs)) {
+    std::printf("  %-34s %8.2f s\n", "session: GL start, upload", gl - inputs);
+    std::printf("  %-34s %8.2f s\n", "walkthrough, first rigid frame", rigidFrame - gl);
+    std::printf("  %-34s %8.2f s   <- the preview shows the rigid view%s\n", "first frame, rigid view", rigidFrame,
+                project.render.rigidView ? " (the project's view)" : "");
+    std::printf("  then, behind it, the redirected scene for the mapped view:\n");
+    double since = rigidFrame;
+    for (const auto& [stage, seconds] : clock.durations(rigidFrame)) {
         std::printf("  %-34s %8.2f s\n", stage.c_str(), seconds);
         since += seconds;
     }
     std::printf("  %-34s %8.2f s\n", "redirected scene, the rest", built - since);
-    std::printf("  %-34s %8.2f s\n", "session: GL start, upload", gl - built);
-    std::printf("  %-34s %8.2f s\n", "walkthrough and first frame", total - gl);
-    std::printf("  %-34s %8.2f s\n", "total", total);
+    std::printf("  %-34s %8.2f s\n", "upload, first mapped frame", total - built);
+    std::printf("  %-34s %8.2f s   <- the mapped view%s\n", "first frame, mapped", total, project.render.rigidView ? "" : " (the project's view)");
     return 0;
 }
 

@@ -57,7 +57,8 @@ void PreviewPanel::start(const Project& project) {
     loaded_.reset();
     loadStart_ = std::chrono::steady_clock::now();
     loading_ = std::make_unique<BackgroundJob>("preview", [this, file](Context& context) {
-        loaded_ = std::make_unique<services::RedirectionSession>(file, context, services::RedirectionSession::Gl::Later);
+        loaded_ = std::make_unique<services::RedirectionSession>(file, context, services::RedirectionSession::Gl::Later,
+                                                                 services::RedirectionSession::Mapped::Later);
     });
 }
 
@@ -73,6 +74,14 @@ void PreviewPanel::finishLoading() {
     try {
         session_ = std::move(loaded_);
         session_->attachToCurrentContext();
+        // The rigid view until the mapped scene is in (it needs none of it); the project's view after.
+        projectRigidView_ = session_->settings().render.rigidView;
+        session_->setRigidView(true);
+        mapped_.reset();
+        services::RedirectionSession* session = session_.get();
+        mapping_ = std::make_unique<BackgroundJob>("mapped view", [this, session](Context& context) {
+            mapped_ = std::make_unique<RedirectedScene>(session->buildRedirectedScene(context));
+        });
         walk_ = std::make_unique<PreviewWalk>(session_->navmesh().quadMesh(), session_->map(), 0);
         path_ = walkPath(session_->navmesh(), session_->map(), coveringPath(session_->navmesh()), session_->settings().walk.speed,
                          session_->settings().walk.frameRate);
@@ -89,7 +98,29 @@ void PreviewPanel::finishLoading() {
     }
 }
 
+void PreviewPanel::finishMapping() {
+    const BackgroundJob::Status status = mapping_->status();
+    for (const std::string& line : status.newLines) log_.info(line);
+    mapping_.reset();  // joins the worker: mapped_ is complete
+    if (status.state != BackgroundJob::State::Succeeded) {
+        // The rigid view goes on; the mapped view stays unavailable in this preview.
+        if (status.state == BackgroundJob::State::Failed) log_.warn("preview, mapped view: " + status.error);
+        mapped_.reset();
+        return;
+    }
+    session_->setRedirectedScene(std::move(*mapped_));
+    mapped_.reset();
+    session_->setRigidView(projectRigidView_);
+    stale_ = true;
+    char line[96];
+    std::snprintf(line, sizeof line, "preview: the mapped view is ready, %.1f s after the start",
+                  std::chrono::duration<double>(std::chrono::steady_clock::now() - loadStart_).count());
+    log_.info(line);
+}
+
 void PreviewPanel::stop() {
+    mapping_.reset();  // cancels and joins: it reads session_
+    mapped_.reset();
     walk_.reset();
     session_.reset();
     conventional_.clear();
@@ -97,6 +128,8 @@ void PreviewPanel::stop() {
     plan_.clear();
     playing_ = false;
 }
+
+bool PreviewPanel::visitorOverlay() const { return overlay_ == Overlay::Visitor && session_->hasRedirectedScene(); }
 
 bool PreviewPanel::handleInput() {
     const ImGuiIO& io = ImGui::GetIO();
@@ -128,7 +161,7 @@ void PreviewPanel::render(bool moving) {
     // Half resolution while the user walks: llvmpipe draws a quarter of the pixels, so the walk stays fluid.
     const int width = std::max(64, int(viewWidth_) / (moving ? 2 : 1)), height = std::max(48, width * 3 / 4);
     const PreviewPose& p = walk_->pose();
-    if (overlay_ == Overlay::Visitor) {
+    if (visitorOverlay()) {
         // The three renders the metrics compare (conventional, drawn, redirected), as walk and evaluate score them.
         WalkFrame f;
         f.virtualPosition = p.virtualPosition;
@@ -185,6 +218,7 @@ void PreviewPanel::draw(const Project& project, bool unsaved) {
         ImGui::End();
         return;
     }
+    if (mapping_ && mapping_->finished()) finishMapping();
     if (ImGui::Button("Stop")) {
         stop();
         ImGui::End();
@@ -198,11 +232,14 @@ void PreviewPanel::draw(const Project& project, bool unsaved) {
     }
     if (ImGui::IsItemHovered()) ImGui::SetTooltip("walk the covering path at the project's walking speed");
     ImGui::SameLine();
+    const bool mappedReady = session_->hasRedirectedScene();
     bool rigid = session_->settings().render.rigidView;
+    ImGui::BeginDisabled(!mappedReady);  // the mapped view and the visitor overlay wait for the redirected scene
     if (ImGui::Checkbox("rigid view", &rigid)) session_->setRigidView(rigid), stale_ = true;
-    if (ImGui::IsItemHovered())
-        ImGui::SetTooltip("on: the scene as it is from the tracked pose, turned by the folding (docs/method.md \"The rigid view\");\n"
-                          "off: mapped into the room. For this preview only: the project's render.rigid_view decides the package");
+    if (ImGui::IsItemHovered(ImGuiHoveredFlags_AllowWhenDisabled))
+        ImGui::SetTooltip(mappedReady ? "on: the scene as it is from the tracked pose, turned by the folding (docs/method.md \"The rigid view\");\n"
+                                        "off: mapped into the room. For this preview only: the project's render.rigid_view decides the package"
+                                      : "the mapped view is still being built: the rigid view meanwhile");
     ImGui::SameLine();
     ImGui::BeginDisabled(rigid);  // nothing is mapped in the rigid view
     stale_ |= ImGui::Checkbox("refinement", &refinement_);
@@ -216,6 +253,13 @@ void PreviewPanel::draw(const Project& project, bool unsaved) {
                           "holes and ghosts: holes red, ghosts magenta, cut off by the draw radius blue, faded by the fog amber,\n"
                           "thrown across the view cyan "
                           "(as walk and evaluate count them)");
+    ImGui::EndDisabled();
+    if (mapping_) {
+        const BackgroundJob::Status status = mapping_->status();
+        for (const std::string& line : status.newLines) log_.info(line);
+        ImGui::SameLine();
+        ImGui::TextDisabled("building the mapped view: %s %zu/%zu", status.stage.c_str(), status.done, status.total);
+    }
     const float available = ImGui::GetContentRegionAvail().x;
     const float width = std::max(64.0f, std::floor((available - ImGui::GetStyle().ItemSpacing.x) * 0.5f));
     if (std::abs(width - viewWidth_) >= 1.0f) viewWidth_ = width, stale_ = true;
@@ -249,13 +293,13 @@ void PreviewPanel::draw(const Project& project, bool unsaved) {
     ImGui::SetCursorPos(ImVec2(labelAt.x + shown + ImGui::GetStyle().ItemSpacing.x + 4, labelAt.y + 2));
     ImGui::TextColored(ImVec4(1, 1, 1, 0.9f), "%s",
                        overlay_ == Overlay::Difference ? "redirected, difference"
-                       : overlay_ == Overlay::Visitor  ? "redirected: holes red, ghosts magenta, cut-off blue, faded amber, displaced cyan"
+                       : visitorOverlay()              ? "redirected: holes red, ghosts magenta, cut-off blue, faded amber, displaced cyan"
                                                        : "redirected");
     ImGui::SetCursorPos(ImVec2(labelAt.x, labelAt.y + shown * 0.75f + ImGui::GetStyle().ItemSpacing.y));
     const PreviewPose& p = walk_->pose();
     ImGui::Text("physical (%.2f, %.2f) %.0f deg   virtual (%.2f, %.2f) %.0f deg   quad %d", p.physical.x, p.physical.y,
                 p.physicalYawDegrees, p.virtualPosition.x, p.virtualPosition.y, p.virtualYawDegrees, p.quad);
-    if (overlay_ == Overlay::Visitor) {
+    if (visitorOverlay()) {
         // A frame past the walk's worst-frame goal (holes 5 %, ghosts 1 %: visitorGoalMisses) is flagged where the
         // designer looks, with what usually causes it (docs/evaluation.md "Where the holes come from").
         const bool missed = visitorScore_.holes >= 0.05 || visitorScore_.ghosts >= 0.01;

@@ -17,6 +17,7 @@
 #include "foldvr/core/project/context.h"
 #include "foldvr/core/project/project.h"
 #include "foldvr/core/redirection/preview_walk.h"
+#include "foldvr/core/redirection/redirection.h"
 #include "foldvr/core/redirection/walkthrough.h"
 #include "gui/image_texture.h"
 
@@ -46,9 +47,12 @@ public:
 private:
     void start(const Project& project);
     void finishLoading();  // the loading job ended: take its session, or log why it failed
+    void finishMapping();  // the mapped scene's job ended: hand its scene to the session, or log why it failed
     void stop();
     bool handleInput();  // true when the pose changed
     void render(bool moving);
+    // The holes-and-ghosts overlay is chosen and can be drawn (it scores the redirected scene, built after the start).
+    bool visitorOverlay() const;
 
     Context& log_;
     std::unique_ptr<services::RedirectionSession> session_;
@@ -56,6 +60,11 @@ private:
     // Declared after loaded_, so a panel that goes mid-load stops and joins the worker before loaded_ goes.
     std::unique_ptr<services::RedirectionSession> loaded_;  // written by the worker, taken once it finished
     std::unique_ptr<BackgroundJob> loading_;
+    // Then the redirected scene for the mapped view, built behind the rigid view's frames (RedirectionSession::Mapped);
+    // the job reads session_, so it is declared after it and goes first.
+    std::unique_ptr<RedirectedScene> mapped_;  // written by the worker, taken once it finished
+    std::unique_ptr<BackgroundJob> mapping_;
+    bool projectRigidView_ = true;  // the project's render.rigid_view: the preview shows it once the mapped scene is in
     std::chrono::steady_clock::time_point loadStart_;
     std::unique_ptr<PreviewWalk> walk_;
     std::vector<WalkFrame> path_;  // Play: the covering path's frames

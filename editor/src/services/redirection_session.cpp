@@ -15,17 +15,37 @@
 
 namespace foldvr::services {
 
-RedirectionSession::RedirectionSession(const std::string& projectPath, Context& context, Gl gl) {
+RedirectionSession::RedirectionSession(const std::string& projectPath, Context& context, Gl gl, Mapped mapped) {
     const Project project = loadProject(projectPath);
     settings_ = {project.file, project.render, project.walk, project.bake.eyeHeight, project.space.corners()};
     RedirectionInputs in = loadRedirectionInputs(project, context);
-    redirected_ = buildRedirectedScene(in.scene, *in.navmesh, *in.map, in.atlas, in.featureMap.map, project.render, context);
+    if (mapped == Mapped::Now)
+        redirected_ = foldvr::buildRedirectedScene(in.scene, *in.navmesh, *in.map, in.atlas, in.featureMap.map, project.render, context);
+    else
+        pendingMapped_ = std::make_unique<PendingMapped>(PendingMapped{std::move(in.atlas), std::move(in.featureMap.map), project.render});
     takeInputs(std::move(in));
     startRendering(gl);
 }
 
-RedirectionSession::RedirectionSession(SessionSettings settings, RedirectionInputs&& inputs, RedirectedScene redirected, Gl gl)
-    : settings_(std::move(settings)), redirected_(std::move(redirected)) {
+RedirectedScene RedirectionSession::buildRedirectedScene(Context& context) const {
+    if (!pendingMapped_) throw InternalError("the redirected scene of " + settings_.source + " is built already");
+    return foldvr::buildRedirectedScene(scene_, *navmesh_, *map_, pendingMapped_->atlas, pendingMapped_->featureMap, pendingMapped_->render,
+                                        context);
+}
+
+void RedirectionSession::setRedirectedScene(RedirectedScene redirected) {
+    if (!pendingMapped_) throw InternalError("the redirected scene of " + settings_.source + " is set already");
+    redirected_ = std::move(redirected);
+    pendingMapped_.reset();
+    if (gpu_) startMappedRendering();
+}
+
+void RedirectionSession::requireRedirectedScene() const {
+    if (pendingMapped_) throw InternalError("the redirected scene of " + settings_.source + " is still being built");
+}
+
+RedirectionSession::RedirectionSession(SessionSettings settings, RedirectionInputs&& inputs, Gl gl) : settings_(std::move(settings)) {
+    pendingMapped_ = std::make_unique<PendingMapped>(PendingMapped{std::move(inputs.atlas), std::move(inputs.featureMap.map), settings_.render});
     takeInputs(std::move(inputs));
     startRendering(gl);
 }
@@ -53,7 +73,7 @@ RedirectionSession::RedirectionSession(const std::string& packagePath, const std
     navmesh_ = std::make_unique<NavMesh>(NavMesh::fromRaw(raw, packagePath));
     foldedVertices_ = package.foldedVertices;
     map_ = std::make_unique<BezierMap>(package.mesh, package.foldedVertices, package.foldedMidpoints);
-    redirected_ = buildRedirectedScene(scene_, package.mesh, *map_, std::move(package.featureBuffer), package.info.render, context);
+    redirected_ = foldvr::buildRedirectedScene(scene_, package.mesh, *map_, std::move(package.featureBuffer), package.info.render, context);
     startRendering(Gl::OwnHeadless);
 }
 
@@ -87,12 +107,16 @@ void RedirectionSession::startRendering(Gl gl) {
     else GlContext::requireGl45();
     gpu_ = std::make_unique<SceneGpu>(scene_);
     sceneRenderer_ = std::make_unique<SceneRenderer>();
-    redirectedRenderer_ = std::make_unique<RedirectedRenderer>(*gpu_, redirected_);
-    redirectedRenderer_->setOcclusionSlack(float(medianQuadDiagonal(navmesh_->quadMesh())));
     fogBand_ = fogBand(navmesh_->quadMesh(), settings_.render.geodesicRadius, settings_.render.fogDistance);
     rigidView_ = std::make_unique<RigidView>(navmesh_->quadMesh(), *map_);
     allQuads_.resize(navmesh_->faceCount());
     for (size_t f = 0; f < allQuads_.size(); ++f) allQuads_[f] = int(f);
+    if (!pendingMapped_) startMappedRendering();
+}
+
+void RedirectionSession::startMappedRendering() {
+    redirectedRenderer_ = std::make_unique<RedirectedRenderer>(*gpu_, redirected_);
+    redirectedRenderer_->setOcclusionSlack(float(medianQuadDiagonal(navmesh_->quadMesh())));
 }
 
 double RedirectionSession::viewYawDegrees(int quad, glm::dvec2 virtualPosition, double physicalYaw, const WalkingDirection& walking) const {
@@ -149,6 +173,7 @@ RenderedFrame RedirectionSession::renderConventional(glm::dvec2 v, double yaw, i
 }
 
 std::vector<int> RedirectionSession::prepareDrawnFaces(int quad, glm::dvec2 virtualPosition) const {
+    requireRedirectedScene();
     if (!settings_.render.rigidView)
         return redirectedRenderer_->placeUser(navmesh_->quadMesh(), quad, virtualPosition, settings_.render, fogBand_);
     // Every quad, also those of parts of M no path joins to the user's: placeUser only sets the fog (none) and the
@@ -215,6 +240,7 @@ RenderedFrame RedirectionSession::renderDrawnConventional(glm::dvec2 virtualPosi
 }
 
 VisitorFrameScore RedirectionSession::scoreVisitor(const WalkFrame& f, int width, int height, VisitorFrames* keep) const {
+    requireRedirectedScene();
     VisitorFrames frames;
     frames.conventional = conventional(f.virtualPosition, f.virtualYawDegrees, width, height);
     frames.drawn = drawnConventional(f.virtualPosition, f.virtualYawDegrees, f.quad, f.virtualPosition, width, height);

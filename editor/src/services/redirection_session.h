@@ -41,15 +41,19 @@ public:
     // thread (the editor's window), which must stay current whenever the session is used, or on one that
     // attachToCurrentContext() names later (the editor loads a session on a worker thread, without GL).
     enum class Gl { OwnHeadless, Current, Later };
+    // Whether the redirected scene (the mapped scene's tessellation, homes and global step: seconds on a large scene)
+    // is built at once, or later by buildRedirectedScene and setRedirectedScene: the rigid view draws the scene as it
+    // is and needs none of it, so the editor's preview shows its first frame first and builds the rest behind it.
+    enum class Mapped { Now, Later };
     // Throws InputError when the bake or the folding is missing or stale (naming the command to run).
-    RedirectionSession(const std::string& projectPath, Context& context, Gl gl = Gl::OwnHeadless);
+    RedirectionSession(const std::string& projectPath, Context& context, Gl gl = Gl::OwnHeadless, Mapped mapped = Mapped::Now);
     // From a package alone, with the scene it was baked on (geometry and textures): throws InputError naming the
     // scene when its fingerprint differs from the one the package was exported with.
     RedirectionSession(const std::string& packagePath, const std::string& scenePath, Context& context);
 
-    // From a project's Step 3 inputs already loaded and its redirected scene already built (what the first
-    // constructor does in one go; `foldvr bench preview` times the parts): both are moved in, nothing is rebuilt.
-    RedirectionSession(SessionSettings settings, RedirectionInputs&& inputs, RedirectedScene redirected, Gl gl = Gl::OwnHeadless);
+    // From a project's Step 3 inputs already loaded, moved in, with the redirected scene left for later (what the
+    // first constructor does with Mapped::Later; `foldvr bench preview` times the parts).
+    RedirectionSession(SessionSettings settings, RedirectionInputs&& inputs, Gl gl = Gl::OwnHeadless);
 
     // From a folding in memory (evaluate scores each method's): copies of the scene and M, M' and its masses, and
     // the redirected scene already built from them. Draws on its own offscreen context.
@@ -58,6 +62,15 @@ public:
 
     // With Gl::Later: creates the GL objects on the context current on the calling thread (once).
     void attachToCurrentContext();
+
+    // Mapped::Later: whether setRedirectedScene has run. Without it the session draws the conventional and the
+    // rigid frames only; the mapped frame, the drawn frames and the visitor scores throw InternalError.
+    bool hasRedirectedScene() const { return !pendingMapped_; }
+    // Mapped::Later: the redirected scene from the inputs kept for it. Reads only what the rigid and conventional
+    // frames read too, so it may run on a worker thread while the session draws those.
+    RedirectedScene buildRedirectedScene(Context& context) const;
+    // Takes the scene buildRedirectedScene built and makes its GL objects (on the session's GL thread, after attach).
+    void setRedirectedScene(RedirectedScene redirected);
 
     const SessionSettings& settings() const { return settings_; }
     // Which faces a pixel shows in the next frames (RenderParameters::occlusionAlongMesh, shownFacesOnly,
@@ -115,7 +128,10 @@ public:
         std::map<std::string, RenderedFrame> frames;
     };
     void shareFrames(std::shared_ptr<SharedFrames> shared) { shared_ = std::move(shared); }
-    const RedirectedScene& redirectedScene() const { return redirected_; }
+    const RedirectedScene& redirectedScene() const {
+        requireRedirectedScene();
+        return redirected_;
+    }
     // Metres beyond the geodesic radius that the per-frame TB covers: the walls and props standing beside the
     // quads drawn (their vertices outside TB keep the global step).
     static constexpr double kFeatureWindowMargin = 2.0;
@@ -124,6 +140,8 @@ public:
 
 private:
     void startRendering(Gl gl);
+    void startMappedRendering();  // the redirected scene's renderer, once the scene and the GL objects are in place
+    void requireRedirectedScene() const;  // InternalError while Mapped::Later waits for setRedirectedScene
     void takeInputs(RedirectionInputs&& inputs);  // the scene, M, M' and the map (the bake's parts are not kept)
     // The quads drawn around the user this frame (within the geodesic radius), with the renderer's fog set for it.
     std::vector<int> prepareDrawnFaces(int quad, glm::dvec2 virtualPosition) const;
@@ -138,6 +156,13 @@ private:
     std::vector<glm::dvec2> foldedVertices_;  // M'
     std::unique_ptr<BezierMap> map_;
     RedirectedScene redirected_;
+    // Mapped::Later until setRedirectedScene: what buildRedirectedScene needs that the session does not keep.
+    struct PendingMapped {
+        Atlas atlas;
+        FeatureMap featureMap;
+        RenderParameters render;
+    };
+    std::unique_ptr<PendingMapped> pendingMapped_;
     std::unique_ptr<GlContext> gl_;
     std::unique_ptr<SceneGpu> gpu_;
     std::unique_ptr<SceneRenderer> sceneRenderer_;
