@@ -4,6 +4,7 @@
 #include <array>
 #include <cmath>
 #include <cstdint>
+#include <cstring>
 #include <limits>
 #include <thread>
 #include <unordered_map>
@@ -33,6 +34,25 @@ void forBlocks(size_t n, const std::function<void(size_t, size_t)>& fn) {
     for (auto& t : pool) t.join();
 }
 
+// A grid point of triangleDistortions by its exact top-view position and the home it is mapped from.
+struct PointHome {
+    double x, z;
+    int home;
+    bool operator==(const PointHome& o) const { return x == o.x && z == o.z && home == o.home; }
+};
+struct PointHomeHash {
+    size_t operator()(const PointHome& k) const {
+        std::uint64_t x, z;
+        std::memcpy(&x, &k.x, sizeof x);
+        std::memcpy(&z, &k.z, sizeof z);
+        std::uint64_t h = x * 0x9E3779B97F4A7C15ull;
+        h ^= (z + 0x632BE59BD9B4E019ull + (h << 6) + (h >> 2)) * 0xC2B2AE3D27D4EB4Full;
+        return size_t(h ^ (std::uint64_t(std::uint32_t(k.home)) * 0x165667B19E3779F9ull));
+    }
+};
+// Points a block keeps mapped before it starts afresh (about 64 MB): memory stays bounded on huge scenes.
+constexpr size_t kMaxMemoPoints = size_t(1) << 20;
+
 double medianOf(std::vector<double> v) {
     if (v.empty()) return 0.0;
     const size_t mid = (v.size() - 1) / 2;  // the lower median: exactly half or more of the entries are >= it
@@ -47,8 +67,12 @@ std::vector<double> triangleDistortions(const Scene& scene, const TriangleMapFun
     const size_t n = scene.triangleCount();
     std::vector<double> out(n);
     forBlocks(n, [&](size_t begin, size_t end) {
-        std::unordered_map<std::uint64_t, glm::dvec2> mapped;  // this triangle's grid points by (point, home)
+        // Grid points by (exact top-view position, home): a point is a corner of up to six pieces, mostly of one
+        // home, and a triangle's corners are those of its neighbours (the scene's shared vertices), so each is
+        // mapped once per block. Keyed by the position's bits, so a hit returns what mapping it again would.
+        std::unordered_map<PointHome, glm::dvec2, PointHomeHash> mapped;
         for (size_t t = begin; t < end; ++t) {
+            if (mapped.size() > kMaxMemoPoints) mapped.clear();  // bounds a block's memory
             const glm::dvec3 p[3] = {corner(scene, t, 0), corner(scene, t, 1), corner(scene, t, 2)};
             auto top = [](const glm::dvec3& v) { return glm::dvec2(v.x, v.z); };
             double longest = 0.0;
@@ -56,12 +80,8 @@ std::vector<double> triangleDistortions(const Scene& scene, const TriangleMapFun
             const int cuts = maxEdge > 0.0 ? std::clamp(int(std::ceil(longest / maxEdge)), 1, kMaxPieces) : 1;
             // Barycentric grid point (i, j) of the n x n subdivision.
             auto at = [&](int i, int j) { return p[0] + (p[1] - p[0]) * (double(i) / cuts) + (p[2] - p[0]) * (double(j) / cuts); };
-            // A grid point is a corner of up to six pieces, mostly of one home: mapped once per (point, home). On a
-            // split path network this took delta_g from 9.4 s to 3.3 s per folding (docs/evaluation.md).
-            mapped.clear();
-            const auto image = [&](int i, int j, int home, const glm::dvec3& v) {
-                const std::uint64_t key = (std::uint64_t(std::uint32_t(i * (cuts + 1) + j)) << 32) | std::uint32_t(home);
-                const auto [it, added] = mapped.try_emplace(key);
+            const auto image = [&](int home, const glm::dvec3& v) {
+                const auto [it, added] = mapped.try_emplace(PointHome{v.x, v.z, home});
                 if (added) it->second = map.map(home, top(v));
                 return it->second;
             };
@@ -73,7 +93,7 @@ std::vector<double> triangleDistortions(const Scene& scene, const TriangleMapFun
                 for (int k = 0; k < 3; ++k) v[k] = at(grid[size_t(k)][0], grid[size_t(k)][1]);
                 const int home = map.home((top(v[0]) + top(v[1]) + top(v[2])) / 3.0);
                 for (int k = 0; k < 3; ++k) {
-                    const glm::dvec2 m = image(grid[size_t(k)][0], grid[size_t(k)][1], home, v[k]);
+                    const glm::dvec2 m = image(home, v[k]);
                     q[k] = {m.x, v[k].y, m.y};
                 }
                 const double d = sorkineDistortion(v[0], v[1], v[2], q[0], q[1], q[2]);
