@@ -165,16 +165,18 @@ double BezierMap::distance(int f, glm::dvec2 p, glm::dvec2* closest) const {
         return 0.0;
     }
     const Quad& q = quads_[size_t(f)];
+    // Squared lengths compared, one square root: this runs for every quad a map search passes (most of the
+    // redirected scene's and delta_g's time).
     double best = std::numeric_limits<double>::infinity();
     for (int k = 0; k < 4; ++k) {
         const glm::dvec2 c = closestOnSegment(q.corners[size_t(k)], q.corners[size_t((k + 1) % 4)], p);
-        const double d = glm::length(p - c);
-        if (d < best) {
-            best = d;
+        const double d2 = glm::dot(p - c, p - c);
+        if (d2 < best) {
+            best = d2;
             if (closest) *closest = c;
         }
     }
-    return best;
+    return std::sqrt(best);
 }
 
 std::vector<int> BezierMap::quadsNear(glm::dvec2 p, double radius) const {
@@ -281,6 +283,7 @@ std::vector<BezierMap::Member> BezierMap::reach(int from, glm::dvec2 p, double l
         std::vector<Member> best;
         std::vector<std::uint64_t> stamp;
         std::uint64_t now = 0;
+        std::vector<Member> open;
     };
     thread_local Scratch scratch;
     if (scratch.best.size() < quads_.size()) {
@@ -290,7 +293,9 @@ std::vector<BezierMap::Member> BezierMap::reach(int from, glm::dvec2 p, double l
     const std::uint64_t now = ++scratch.now;  // a new map on this thread starts at a fresh stamp too
     const auto later = [](const Member& a, const Member& b) { return a.path > b.path || (a.path == b.path && a.quad > b.quad); };
     const double d0 = distance(from, p);
-    std::vector<Member> open{{from, d0, d0}}, done;
+    std::vector<Member>& open = scratch.open;  // the heap, its storage kept between calls
+    open.assign(1, Member{from, d0, d0});
+    std::vector<Member> done;
     scratch.best[size_t(from)] = open[0];
     scratch.stamp[size_t(from)] = now;
     while (!open.empty()) {
