@@ -56,10 +56,14 @@ EvaluateHooks consoleHooks(const Settings& settings, StageConsole& console) {
     const ViewDistortionOptions view = settings.evaluate.evaluation.view;
     // Every folding's session renders the same conventional and drawn frames: rendered once (RedirectionSession).
     auto shared = std::make_shared<services::RedirectionSession::SharedFrames>();
-    hooks.scoreVisitor = [view, shared](const Project& project, const Scene& scene, const NavMesh& navmesh, const Folding& run,
-                                        RedirectedScene&& redirected, const std::vector<WalkFrame>& frames) {
+    // The redirected scenes, kept after the scores for the figures' frames of the same foldings (seconds each).
+    auto built = settings.report ? std::make_shared<BuiltRedirectedScenes>() : nullptr;
+    hooks.scoreVisitor = [view, shared, built](const Project& project, const Scene& scene, const NavMesh& navmesh, const Folding& run,
+                                               RedirectedScene&& redirected, const std::vector<WalkFrame>& frames) {
         const services::SessionSettings sessionSettings{project.file, project.render, project.walk, project.bake.eyeHeight, project.space.corners()};
-        services::RedirectionSession session(sessionSettings, scene, navmesh, run.vertices, run.masses, std::move(redirected));
+        auto owned = std::make_unique<services::RedirectionSession>(sessionSettings, scene, navmesh, run.vertices, run.masses,
+                                                                    std::move(redirected));
+        services::RedirectionSession& session = *owned;
         session.shareFrames(shared);
         VisitorScores scores{services::scoreVisitorWalk(session, frames, view.width, view.height), std::nullopt};
         if (project.render.rigidView) {
@@ -70,12 +74,13 @@ EvaluateHooks consoleHooks(const Settings& settings, StageConsole& console) {
             session.setVisibility(false, false, false);
             scores.paperRendering = services::scoreVisitorWalk(session, frames, view.width, view.height);
         }
+        if (built) built->keep(run, services::RedirectionSession::releaseRedirectedScene(std::move(owned)));
         return scores;
     };
     if (settings.report)
-        hooks.figures = [](const EvaluationInputs& inputs, const std::string& folder, Context& context) {
+        hooks.figures = [built](const EvaluationInputs& inputs, const std::string& folder, Context& context) {
             auto gl = createHeadlessContext();
-            return writeEvaluationFigures(inputs, folder, context);
+            return writeEvaluationFigures(inputs, folder, context, *built);
         };
     hooks.announce = [&console](const std::string& line) {
         console.done();

@@ -246,9 +246,11 @@ struct FoldingView {
     FogBand fog;
 };
 
-std::unique_ptr<FoldingView> viewOf(const EvaluationInputs& in, const Folding& run, const SceneGpu& gpu, Context& context) {
+std::unique_ptr<FoldingView> viewOf(const EvaluationInputs& in, const Folding& run, const SceneGpu& gpu, BuiltRedirectedScenes& built,
+                                    Context& context) {
     auto v = std::unique_ptr<FoldingView>(new FoldingView{BezierMap(in.navmesh.quadMesh(), run.vertices, run.masses), {}, nullptr, {}, {}});
-    v->redirected = buildRedirectedScene(in.scene, in.navmesh, v->map, in.atlas, in.featureMap, in.project.render, context);
+    if (std::optional<RedirectedScene> kept = built.take(run)) v->redirected = std::move(*kept);
+    else v->redirected = buildRedirectedScene(in.scene, in.navmesh, v->map, in.atlas, in.featureMap, in.project.render, context);
     v->renderer = std::make_unique<RedirectedRenderer>(gpu, v->redirected);
     v->renderer->setOcclusionSlack(float(medianQuadDiagonal(in.navmesh.quadMesh())));
     v->walk = walkPath(in.navmesh, v->map, coveringPath(in.navmesh), in.project.walk.speed, in.project.walk.frameRate);
@@ -305,7 +307,22 @@ ReportFigure trajectoryFigure(const EvaluationInputs& in, const SteerToCenterRes
 
 }  // namespace
 
-std::vector<ReportFigure> writeEvaluationFigures(const EvaluationInputs& in, const std::string& dir, Context& context) {
+std::optional<RedirectedScene> BuiltRedirectedScenes::take(const Folding& folding) {
+    const auto found = scenes_.find(keyOf(folding));
+    if (found == scenes_.end()) return std::nullopt;
+    std::optional<RedirectedScene> out(std::move(found->second));
+    scenes_.erase(found);
+    return out;
+}
+
+std::string BuiltRedirectedScenes::keyOf(const Folding& folding) {
+    std::string key(reinterpret_cast<const char*>(folding.vertices.data()), folding.vertices.size() * sizeof(glm::dvec2));
+    key.append(reinterpret_cast<const char*>(folding.masses.data()), folding.masses.size() * sizeof(glm::dvec2));
+    return key;
+}
+
+std::vector<ReportFigure> writeEvaluationFigures(const EvaluationInputs& in, const std::string& dir, Context& context,
+                                                 BuiltRedirectedScenes& built) {
     std::vector<ReportFigure> figures;
     figures.push_back(featureFigure(in, dir));
     figures.push_back(angleFigure(in, dir));
@@ -315,8 +332,8 @@ std::vector<ReportFigure> writeEvaluationFigures(const EvaluationInputs& in, con
     // least sensitive (S_i: the feature density seen from there).
     const SceneGpu gpu(in.scene);
     const SceneRenderer sceneRenderer;
-    const auto with = viewOf(in, in.foldings.withGuidance, gpu, context);
-    const auto without = viewOf(in, in.foldings.withoutGuidance, gpu, context);
+    const auto with = viewOf(in, in.foldings.withGuidance, gpu, built, context);
+    const auto without = viewOf(in, in.foldings.withoutGuidance, gpu, built, context);
     const size_t frames = std::min(with->walk.size(), without->walk.size());
     if (frames == 0) return figures;
     size_t most = 0, least = 0;
@@ -357,8 +374,8 @@ std::vector<ReportFigure> writeEvaluationFigures(const EvaluationInputs& in, con
                        "The feature-guided folding at the most feature-dense place, with the local detail-preserving "
                        "refinement (Eq. 6) and with the global Bezier map only."});
     if (in.isometric) {
-        const auto isometric = viewOf(in, in.isometric->withoutGuidance, gpu, context);
-        const auto weighted = viewOf(in, in.isometric->withGuidance, gpu, context);
+        const auto isometric = viewOf(in, in.isometric->withoutGuidance, gpu, built, context);
+        const auto weighted = viewOf(in, in.isometric->withGuidance, gpu, built, context);
         std::vector<ImageRGBA8> methods;
         for (const auto& [i, name] : {std::pair{most, "most feature-dense"}, std::pair{least, "least feature-dense"}})
             if (!isometric->walk.empty() && !weighted->walk.empty())

@@ -40,6 +40,13 @@ void RedirectionSession::setRedirectedScene(RedirectedScene redirected) {
     if (gpu_) startMappedRendering();
 }
 
+RedirectedScene RedirectionSession::releaseRedirectedScene(std::unique_ptr<RedirectionSession> session) {
+    session->requireRedirectedScene();
+    session->redirectedRenderer_.reset();  // drawn from the scene: it goes first
+    RedirectedScene out = std::move(session->redirected_);
+    return out;
+}
+
 void RedirectionSession::requireRedirectedScene() const {
     if (pendingMapped_) throw InternalError("the redirected scene of " + settings_.source + " is still being built");
 }

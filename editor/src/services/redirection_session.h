@@ -132,6 +132,9 @@ public:
         requireRedirectedScene();
         return redirected_;
     }
+    // The redirected scene moved out, for a caller that draws it on elsewhere (evaluate's figures) once the
+    // session is done: the session is gone with it.
+    static RedirectedScene releaseRedirectedScene(std::unique_ptr<RedirectionSession> session);
     // Metres beyond the geodesic radius that the per-frame TB covers: the walls and props standing beside the
     // quads drawn (their vertices outside TB keep the global step).
     static constexpr double kFeatureWindowMargin = 2.0;
