@@ -274,7 +274,7 @@ double BezierMap::marginAt(double nearestDistance) const {
     return std::max(margin_, kMarginPerDistance * nearestDistance);
 }
 
-std::vector<BezierMap::Member> BezierMap::reach(int from, glm::dvec2 p, double limit, int target) const {
+std::vector<BezierMap::Member> BezierMap::reach(int from, glm::dvec2 p, double limit, const std::vector<int>& settle) const {
     // Minimax Dijkstra: a quad's path value is the largest distance met on the best path to it. It is continuous in
     // p (a min of maxes of continuous distances), which is what lets weights fade where regions join or part.
     // The best entry so far per quad lives in a per-thread array indexed by quad, valid where its stamp is this
@@ -284,11 +284,13 @@ std::vector<BezierMap::Member> BezierMap::reach(int from, glm::dvec2 p, double l
         std::vector<std::uint64_t> stamp;
         std::uint64_t now = 0;
         std::vector<Member> open;
+        std::vector<std::uint64_t> wanted;  // == now: a quad of `settle` not found yet
     };
     thread_local Scratch scratch;
     if (scratch.best.size() < quads_.size()) {
         scratch.best.resize(quads_.size());
         scratch.stamp.assign(quads_.size(), 0);
+        scratch.wanted.assign(quads_.size(), 0);
     }
     const std::uint64_t now = ++scratch.now;  // a new map on this thread starts at a fresh stamp too
     const auto later = [](const Member& a, const Member& b) { return a.path > b.path || (a.path == b.path && a.quad > b.quad); };
@@ -296,6 +298,9 @@ std::vector<BezierMap::Member> BezierMap::reach(int from, glm::dvec2 p, double l
     std::vector<Member>& open = scratch.open;  // the heap, its storage kept between calls
     open.assign(1, Member{from, d0, d0});
     std::vector<Member> done;
+    size_t wanted = 0;
+    for (const int q : settle)
+        if (scratch.wanted[size_t(q)] != now) scratch.wanted[size_t(q)] = now, ++wanted;
     scratch.best[size_t(from)] = open[0];
     scratch.stamp[size_t(from)] = now;
     while (!open.empty()) {
@@ -304,7 +309,10 @@ std::vector<BezierMap::Member> BezierMap::reach(int from, glm::dvec2 p, double l
         open.pop_back();
         if (m.path > scratch.best[size_t(m.quad)].path) continue;  // stale: a better path was queued later
         done.push_back(m);
-        if (m.quad == target) break;
+        if (wanted > 0 && scratch.wanted[size_t(m.quad)] == now) {
+            scratch.wanted[size_t(m.quad)] = 0;  // found once: a stale entry is skipped before
+            if (--wanted == 0) break;
+        }
         for (int n : quads_[size_t(m.quad)].neighbours) {
             Member& entry = scratch.best[size_t(n)];
             if (scratch.stamp[size_t(n)] != now) {
@@ -324,6 +332,43 @@ std::vector<BezierMap::Member> BezierMap::reach(int from, glm::dvec2 p, double l
 std::vector<BezierMap::Member> BezierMap::region(int nearest, glm::dvec2 p) const {
     const double d = distance(nearest, p);
     return reach(nearest, p, d + 2.0 * marginAt(d));
+}
+
+// The settle radius is a hair wider than the distance weight's band, so that no quad whose weight rounds above 0
+// is left out: the blend is the full region's, bit for bit.
+constexpr double kSettleSlack = 1e-9;
+
+std::vector<int> BezierMap::quadsWithin(glm::dvec2 p, double radius) const {
+    // quadsNear's cells without its sort: a per-thread stamp drops a quad met in several cells.
+    thread_local std::vector<std::uint64_t> seen;
+    thread_local std::uint64_t now = 0;
+    if (seen.size() < quads_.size()) seen.assign(quads_.size(), 0);
+    ++now;
+    std::vector<int> out;
+    const auto consider = [&](int f) {
+        if (seen[size_t(f)] == now) return;
+        seen[size_t(f)] = now;
+        if (distance(f, p) < radius) out.push_back(f);
+    };
+    const auto cell = [&](double x, double origin, int count) {
+        const double c = std::floor((x - origin) / cellSize_);
+        return c < 0 ? 0 : c > double(count - 1) ? count - 1 : int(c);
+    };
+    const int c0 = cell(p.x - radius, gridOrigin_.x, columns_), c1 = cell(p.x + radius, gridOrigin_.x, columns_);
+    const int r0 = cell(p.y - radius, gridOrigin_.y, rows_), r1 = cell(p.y + radius, gridOrigin_.y, rows_);
+    if (double(c1 - c0 + 1) * double(r1 - r0 + 1) > double(quads_.size())) {
+        for (size_t f = 0; f < quads_.size(); ++f) consider(int(f));
+        return out;
+    }
+    for (int r = r0; r <= r1; ++r)
+        for (int c = c0; c <= c1; ++c)
+            for (const int f : cells_[size_t(r) * size_t(columns_) + size_t(c)]) consider(f);
+    return out;
+}
+
+std::vector<BezierMap::Member> BezierMap::blendRegion(int nearest, glm::dvec2 p) const {
+    const double d = distance(nearest, p), band = std::min(d, blendBand_);
+    return reach(nearest, p, d + 2.0 * marginAt(d), quadsWithin(p, d + band * (1.0 + kSettleSlack) + kSettleSlack));
 }
 
 glm::dvec2 BezierMap::bezierIn(int f, glm::dvec2 p) const {
@@ -356,7 +401,7 @@ glm::dvec2 BezierMap::map(glm::dvec2 p) const {
     const int inside = containingQuad(p);
     if (inside >= 0) return bezierIn(inside, p);
     const int nearest = nearestQuad(p);
-    return extend(nearest, region(nearest, p), p);
+    return extend(nearest, blendRegion(nearest, p), p);
 }
 
 int BezierMap::mapFromQuad(int homeQuad, glm::dvec2 p) const {
@@ -368,7 +413,9 @@ int BezierMap::mapFromQuad(int homeQuad, glm::dvec2 p) const {
     // Inside the home quad none is nearer, and the quads as near (p on their shared boundary) all touch p: the
     // search needs to pass only those.
     const double limit = dHome == 0.0 ? std::numeric_limits<double>::min() : dHome + marginAt(dHome);
-    for (const Member& m : reach(homeQuad, p, limit))
+    // Only a quad no farther than the home can be nearer: the search may stop once it has found all of those.
+    const std::vector<int> rivals = quadsWithin(p, dHome * (1.0 + kSettleSlack) + kSettleSlack);
+    for (const Member& m : reach(homeQuad, p, limit, rivals))
         if (m.distance < dNearest || (m.distance == dNearest && m.quad < nearest)) nearest = m.quad, dNearest = m.distance;
     return nearest;
 }
@@ -378,12 +425,12 @@ glm::dvec2 BezierMap::mapFrom(int homeQuad, glm::dvec2 p) const { return mapAtNe
 glm::dvec2 BezierMap::mapAtNearest(int nearest, glm::dvec2 p) const {
     FOLDVR_CHECK(nearest >= 0 && size_t(nearest) < quads_.size(), "quad out of range");
     if (distance(nearest, p) == 0.0) return bezierIn(nearest, p);  // on M within the region
-    return extend(nearest, region(nearest, p), p);
+    return extend(nearest, blendRegion(nearest, p), p);
 }
 
 bool BezierMap::regionHas(int nearestQuad, glm::dvec2 p, int quad) const {
     const double d = distance(nearestQuad, p);
-    const std::vector<Member> found = reach(nearestQuad, p, d + 2.0 * marginAt(d), quad);
+    const std::vector<Member> found = reach(nearestQuad, p, d + 2.0 * marginAt(d), {quad});
     return !found.empty() && found.back().quad == quad;
 }
 

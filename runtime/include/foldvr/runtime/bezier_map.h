@@ -134,9 +134,15 @@ private:
     std::vector<int> quadsNear(glm::dvec2 p, double radius) const;  // a superset of quads within radius
     double marginAt(double nearestDistance) const;
     // Quads reachable from `from` through quads with path value below `limit` (minimax Dijkstra over edges), in
-    // the order found; with a `target`, the search stops once it has been found (it is then the last member).
-    std::vector<Member> reach(int from, glm::dvec2 p, double limit, int target = -1) const;
+    // the order found; with `settle`, the search stops once each of those quads has been found (the
+    // members found until then are the same, in the same order).
+    std::vector<Member> reach(int from, glm::dvec2 p, double limit, const std::vector<int>& settle = {}) const;
     std::vector<Member> region(int nearest, glm::dvec2 p) const;
+    // The part of region(nearest, p) that extend weighs: the search stops once every quad near enough to p for a
+    // distance weight has been found, instead of passing every quad within the path gate's reach (hundreds where
+    // the quads are small and p lies metres off M).
+    std::vector<Member> blendRegion(int nearest, glm::dvec2 p) const;
+    std::vector<int> quadsWithin(glm::dvec2 p, double radius) const;  // distance below radius, in no order
     glm::dvec2 bezierIn(int f, glm::dvec2 p) const;
     glm::dvec2 extend(int nearest, const std::vector<Member>& region, glm::dvec2 p) const;
 
