@@ -170,10 +170,16 @@ EvaluationResult evaluateProject(const Project& project, const EvaluateOptions& 
     const MassSpringSystem system = buildMassSpringSystem(navmesh);
     const Inputs in{project, results, scene, navmesh, baked.atlas, baked.file.map, system};
     EvaluationOptions options = settings.evaluation;
-    if (hooks.scoreVisitor)
+    // The report draws frames of the mass-spring's and the isometric baseline's runs, not of the project's own.
+    EvaluationOptions ownOptions = options;
+    if (hooks.scoreVisitor) {
         options.scoreVisitor = [&](const Folding& run, RedirectedScene&& redirected, const std::vector<WalkFrame>& frames) {
-            return hooks.scoreVisitor(project, scene, navmesh, run, std::move(redirected), frames);
+            return hooks.scoreVisitor(project, scene, navmesh, run, std::move(redirected), frames, true);
         };
+        ownOptions.scoreVisitor = [&](const Folding& run, RedirectedScene&& redirected, const std::vector<WalkFrame>& frames) {
+            return hooks.scoreVisitor(project, scene, navmesh, run, std::move(redirected), frames, false);
+        };
+    }
     SensitivityCache sensitivity;
     const EvaluationFoldings foldings = foldingsFor(in, sensitivity, hooks, context);
     EvaluationResult result = evaluateFoldings(project, scene, navmesh, in.atlas, in.map, foldings, options, context);
@@ -203,7 +209,8 @@ EvaluationResult evaluateProject(const Project& project, const EvaluateOptions& 
             }
             for (const bool withGuidance : {guided, !guided}) {
                 const Folding& run = withGuidance ? own->withGuidance : own->withoutGuidance;
-                const RunMetrics metrics = evaluateRun(project, scene, navmesh, in.atlas, in.map, system, own->sensitivity, run, options, context);
+                const RunMetrics metrics =
+                    evaluateRun(project, scene, navmesh, in.atlas, in.map, system, own->sensitivity, run, ownOptions, context);
                 hooks.announce("");
                 result.methods.push_back(projectFoldingRow(metrics, run.solverSeconds, withGuidance));
             }

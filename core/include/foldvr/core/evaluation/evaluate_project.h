@@ -39,9 +39,10 @@ struct EvaluationInputs {
 struct EvaluateHooks {
     // Bakes the project when its bake is missing or stale (as `foldvr bake`).
     std::function<void(const Project& project, Context& context)> bakeIfStale;
-    // What the visitor sees on `frames` for one folding (EvaluationOptions::scoreVisitor, with the project's inputs).
+    // What the visitor sees on `frames` for one folding (EvaluationOptions::scoreVisitor, with the project's inputs);
+    // `inFigures`: the report's figures draw this folding's frames too (its redirected scene may be kept for them).
     std::function<VisitorScores(const Project& project, const Scene& scene, const NavMesh& navmesh, const Folding& run,
-                                RedirectedScene&& redirected, const std::vector<WalkFrame>& frames)>
+                                RedirectedScene&& redirected, const std::vector<WalkFrame>& frames, bool inFigures)>
         scoreVisitor;
     // Writes the report's figures into the output folder and returns them in report order; unset: no report.
     std::function<std::vector<ReportFigure>(const EvaluationInputs& inputs, const std::string& folder, Context& context)> figures;
