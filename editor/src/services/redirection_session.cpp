@@ -155,6 +155,36 @@ std::string frameKey(std::initializer_list<double> values) {
     return key;
 }
 
+// The drawn frame's face ids are the redirected scene's triangles, and which copies it draws follows the scene's
+// homes, which depend on the folding (docs/method.md "Homes chosen per frame"): foldings share a drawn frame only
+// where their scenes have the same copies, batches and home choices. Two FNV-1a hashes of different seeds over
+// those arrays (the mapped positions do not reach an unmapped frame).
+std::string structureKey(const RedirectedScene& r) {
+    std::uint64_t a = 0xcbf29ce484222325ull, b = 0x84222325cbf29ce4ull;
+    const auto add = [&](const void* data, size_t bytes) {
+        const auto* p = static_cast<const unsigned char*>(data);
+        for (size_t i = 0; i < bytes; ++i) a = (a ^ p[i]) * 0x100000001b3ull, b = (b ^ p[i]) * 0x100000001b3ull + 0x9e3779b9ull;
+    };
+    const auto addVector = [&](const auto& v) {
+        const std::uint64_t n = v.size();
+        add(&n, sizeof n);
+        if (!v.empty()) add(v.data(), v.size() * sizeof v[0]);
+    };
+    addVector(r.sourceTriangle);
+    for (const RedirectedBatch& batch : r.batches) {
+        const std::int64_t fields[4] = {batch.firstVertex, batch.vertexCount, batch.range, batch.homeQuad};
+        add(fields, sizeof fields);
+    }
+    addVector(r.homeChoices.start);
+    addVector(r.homeChoices.copy);
+    addVector(r.homeChoices.home);
+    addVector(r.homeChoices.offMesh);
+    addVector(r.homeChoices.fixed);
+    char key[40];
+    std::snprintf(key, sizeof key, "%016llx%016llx", (unsigned long long)a, (unsigned long long)b);
+    return key;
+}
+
 }  // namespace
 
 template <class Render> RenderedFrame RedirectionSession::sharedFrame(const std::string& key, Render render) const {
@@ -226,8 +256,14 @@ RenderedFrame RedirectionSession::redirected(glm::dvec2 physical, double yaw, in
 
 RenderedFrame RedirectionSession::drawnConventional(glm::dvec2 virtualPosition, double yaw, int quad, glm::dvec2 eye, int width,
                                                     int height) const {
+    requireRedirectedScene();
     const RenderParameters& r = settings_.render;
-    const std::string key = "drawn " + frameKey({virtualPosition.x, virtualPosition.y, yaw, double(quad), eye.x, eye.y, double(width),
+    if (shared_ && structureKey_.empty()) structureKey_ = structureKey(redirected_);
+    if (shared_ && shared_->drawnStructure != structureKey_) {
+        std::erase_if(shared_->frames, [](const auto& entry) { return entry.first.starts_with("drawn "); });
+        shared_->drawnStructure = structureKey_;
+    }
+    const std::string key = "drawn " + structureKey_ + " " + frameKey({virtualPosition.x, virtualPosition.y, yaw, double(quad), eye.x, eye.y, double(width),
                                                  double(height), double(r.rigidView), double(r.occlusionAlongMesh), double(r.shownFacesOnly),
                                                  double(r.homesPerFrame), r.geodesicRadius, r.fogDistance, r.fogGrey});
     return sharedFrame(key, [&] { return renderDrawnConventional(virtualPosition, yaw, quad, eye, width, height); });

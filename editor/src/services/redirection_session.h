@@ -126,6 +126,9 @@ public:
     // the same frames, and its sessions (one per folding, of the same scene, M and settings) share them.
     struct SharedFrames {
         std::map<std::string, RenderedFrame> frames;
+        // The redirected scene structure the drawn frames held are of: a session of another one drops them
+        // (foldings are scored one after another, and those of one structure in a row share them).
+        std::string drawnStructure;
     };
     void shareFrames(std::shared_ptr<SharedFrames> shared) { shared_ = std::move(shared); }
     const RedirectedScene& redirectedScene() const {
@@ -173,6 +176,7 @@ private:
     mutable FeatureBuffer frameFeatureBuffer_;  // the per-frame TB, storage reused
     mutable FrameStatistics lastFrame_;
     std::shared_ptr<SharedFrames> shared_;  // null: nothing shared
+    mutable std::string structureKey_;      // of redirected_, what its shared drawn frames are keyed by (once)
     RenderedFrame renderConventional(glm::dvec2 virtualPosition, double yawDegrees, int width, int height) const;
     RenderedFrame renderDrawnConventional(glm::dvec2 virtualPosition, double yawDegrees, int quad, glm::dvec2 eye, int width,
                                           int height) const;
