@@ -179,6 +179,35 @@ double BezierMap::distance(int f, glm::dvec2 p, glm::dvec2* closest) const {
     return std::sqrt(best);
 }
 
+template <class Visit> size_t BezierMap::forEachQuadNear(glm::dvec2 p, double radius, Visit visit) const {
+    // quadsNear's cells without its sort (which was a fifth of evaluate's time, through nearestQuad): a per-thread
+    // stamp drops a quad met in several cells.
+    thread_local std::vector<std::uint64_t> seen;
+    thread_local std::uint64_t now = 0;
+    if (seen.size() < quads_.size()) seen.assign(quads_.size(), 0);
+    ++now;
+    size_t visited = 0;
+    const auto cell = [&](double x, double origin, int count) {
+        const double c = std::floor((x - origin) / cellSize_);
+        return c < 0 ? 0 : c > double(count - 1) ? count - 1 : int(c);
+    };
+    const int c0 = cell(p.x - radius, gridOrigin_.x, columns_), c1 = cell(p.x + radius, gridOrigin_.x, columns_);
+    const int r0 = cell(p.y - radius, gridOrigin_.y, rows_), r1 = cell(p.y + radius, gridOrigin_.y, rows_);
+    if (double(c1 - c0 + 1) * double(r1 - r0 + 1) > double(quads_.size())) {
+        for (size_t f = 0; f < quads_.size(); ++f) visit(int(f));
+        return quads_.size();
+    }
+    for (int r = r0; r <= r1; ++r)
+        for (int c = c0; c <= c1; ++c)
+            for (const int f : cells_[size_t(r) * size_t(columns_) + size_t(c)]) {
+                if (seen[size_t(f)] == now) continue;
+                seen[size_t(f)] = now;
+                ++visited;
+                visit(f);
+            }
+    return visited;
+}
+
 std::vector<int> BezierMap::quadsNear(glm::dvec2 p, double radius) const {
     const auto cell = [&](double x, double origin, int count) {
         const double c = std::floor((x - origin) / cellSize_);
@@ -203,9 +232,11 @@ std::vector<int> BezierMap::quadsNear(glm::dvec2 p, double radius) const {
 }
 
 int BezierMap::containingQuad(glm::dvec2 p) const {
-    for (int f : quadsNear(p, 0.0))  // ascending: the lowest index on shared edges, like NavMesh::locate
-        if (contains(f, p)) return f;
-    return -1;
+    int lowest = -1;  // the lowest index on shared edges, like NavMesh::locate
+    forEachQuadNear(p, 0.0, [&](int f) {
+        if ((lowest < 0 || f < lowest) && contains(f, p)) lowest = f;
+    });
+    return lowest;
 }
 
 int BezierMap::descendToward(int from, glm::dvec2 p) const {
@@ -259,14 +290,13 @@ int BezierMap::nearestQuad(glm::dvec2 p) const {
     const glm::dvec2 hi = gridOrigin_ + cellSize_ * glm::dvec2(columns_, rows_);
     const double toBox = glm::length(glm::max(glm::dvec2(0.0), glm::max(gridOrigin_ - p, p - hi)));
     for (double radius = toBox + cellSize_;; radius *= 2) {
-        const std::vector<int> candidates = quadsNear(p, radius);
         int best = -1;
         double bestDistance = std::numeric_limits<double>::infinity();
-        for (int f : candidates) {
+        const size_t candidates = forEachQuadNear(p, radius, [&](int f) {
             const double d = distance(f, p);
-            if (d < bestDistance) best = f, bestDistance = d;
-        }
-        if (best >= 0 && (bestDistance <= radius || candidates.size() == quads_.size())) return best;
+            if (d < bestDistance || (d == bestDistance && f < best)) best = f, bestDistance = d;  // lowest index on ties
+        });
+        if (best >= 0 && (bestDistance <= radius || candidates == quads_.size())) return best;
     }
 }
 
@@ -339,30 +369,10 @@ std::vector<BezierMap::Member> BezierMap::region(int nearest, glm::dvec2 p) cons
 constexpr double kSettleSlack = 1e-9;
 
 std::vector<int> BezierMap::quadsWithin(glm::dvec2 p, double radius) const {
-    // quadsNear's cells without its sort: a per-thread stamp drops a quad met in several cells.
-    thread_local std::vector<std::uint64_t> seen;
-    thread_local std::uint64_t now = 0;
-    if (seen.size() < quads_.size()) seen.assign(quads_.size(), 0);
-    ++now;
     std::vector<int> out;
-    const auto consider = [&](int f) {
-        if (seen[size_t(f)] == now) return;
-        seen[size_t(f)] = now;
+    forEachQuadNear(p, radius, [&](int f) {
         if (distance(f, p) < radius) out.push_back(f);
-    };
-    const auto cell = [&](double x, double origin, int count) {
-        const double c = std::floor((x - origin) / cellSize_);
-        return c < 0 ? 0 : c > double(count - 1) ? count - 1 : int(c);
-    };
-    const int c0 = cell(p.x - radius, gridOrigin_.x, columns_), c1 = cell(p.x + radius, gridOrigin_.x, columns_);
-    const int r0 = cell(p.y - radius, gridOrigin_.y, rows_), r1 = cell(p.y + radius, gridOrigin_.y, rows_);
-    if (double(c1 - c0 + 1) * double(r1 - r0 + 1) > double(quads_.size())) {
-        for (size_t f = 0; f < quads_.size(); ++f) consider(int(f));
-        return out;
-    }
-    for (int r = r0; r <= r1; ++r)
-        for (int c = c0; c <= c1; ++c)
-            for (const int f : cells_[size_t(r) * size_t(columns_) + size_t(c)]) consider(f);
+    });
     return out;
 }
 
@@ -376,14 +386,13 @@ glm::dvec2 BezierMap::bezierIn(int f, glm::dvec2 p) const {
     return bezier::evaluate(q.netFolded, bezier::invertBilinear(q.corners, p));
 }
 
-glm::dvec2 BezierMap::extend(int nearest, const std::vector<Member>& region, glm::dvec2 p) const {
+std::vector<BezierMap::Blend::Term> BezierMap::blendTerms(int nearest, const std::vector<Member>& region, glm::dvec2 p) const {
     const double d = distance(nearest, p), margin = marginAt(d), band = std::min(d, blendBand_);
     const auto fall = [](double x) {  // 1 at x <= 0, 0 at x >= 1, C1 (zero slope at both ends)
         x = std::clamp(x, 0.0, 1.0);
         return 1.0 - x * x * (3.0 - 2.0 * x);
     };
-    glm::dvec2 sum(0.0);
-    double weightSum = 0.0;
+    std::vector<Blend::Term> terms;
     for (const Member& m : region) {
         // Distance weight over [d, d + band]: collapses onto the quads touching the closest point at M's boundary.
         // Path gate over [d + margin, d + 2 margin]: quads joined only through far quads fade out continuously.
@@ -391,10 +400,35 @@ glm::dvec2 BezierMap::extend(int nearest, const std::vector<Member>& region, glm
         if (weight <= 0.0) continue;
         glm::dvec2 c;
         distance(m.quad, p, &c);
-        sum += weight * (bezierIn(m.quad, c) + quads_[size_t(m.quad)].frame.rotate(p - c));
-        weightSum += weight;
+        terms.push_back({m.quad, weight, c});
+    }
+    return terms;
+}
+
+glm::dvec2 BezierMap::weightedMean(const std::vector<Blend::Term>& terms, glm::dvec2 p) const {
+    glm::dvec2 sum(0.0);
+    double weightSum = 0.0;
+    for (const Blend::Term& t : terms) {
+        sum += t.weight * (bezierIn(t.quad, t.closest) + quads_[size_t(t.quad)].frame.rotate(p - t.closest));
+        weightSum += t.weight;
     }
     return sum / weightSum;  // the nearest quad has weight 1
+}
+
+glm::dvec2 BezierMap::extend(int nearest, const std::vector<Member>& region, glm::dvec2 p) const {
+    return weightedMean(blendTerms(nearest, region, p), p);
+}
+
+BezierMap::Blend BezierMap::blendFrom(int homeQuad, glm::dvec2 p) const {
+    Blend blend;
+    blend.nearest = mapFromQuad(homeQuad, p);
+    if (distance(blend.nearest, p) != 0.0) blend.terms = blendTerms(blend.nearest, blendRegion(blend.nearest, p), p);
+    return blend;
+}
+
+glm::dvec2 BezierMap::mapBlended(const Blend& blend, glm::dvec2 p) const {
+    FOLDVR_CHECK(blend.nearest >= 0 && size_t(blend.nearest) < quads_.size(), "blend of another mesh");
+    return blend.terms.empty() ? bezierIn(blend.nearest, p) : weightedMean(blend.terms, p);
 }
 
 glm::dvec2 BezierMap::map(glm::dvec2 p) const {

@@ -75,6 +75,20 @@ public:
     // mapFrom's map once its quad is known: mapAtNearest(mapFromQuad(h, p), p) == mapFrom(h, p), without searching
     // for that quad again.
     glm::dvec2 mapAtNearest(int nearestQuad, glm::dvec2 p) const;
+    // What mapFrom(h, p) takes from M alone: the quad it maps with (mapFromQuad) and, off M, the quads it blends
+    // with their weights and closest points. Foldings of one M share it (evaluate finds it once for all it
+    // scores): mapBlended(blendFrom(h, p), p) == mapFrom(h, p), bit for bit, for the map of any folding of that M.
+    struct Blend {
+        struct Term {
+            int quad;
+            double weight;
+            glm::dvec2 closest;  // the quad's point nearest to p
+        };
+        int nearest = -1;
+        std::vector<Term> terms;  // empty: p lies in `nearest`, mapped by its patch
+    };
+    Blend blendFrom(int homeQuad, glm::dvec2 p) const;
+    glm::dvec2 mapBlended(const Blend& blend, glm::dvec2 p) const;
     // d p' / d p (columns: d/dx, d/dz). Inside M analytic (chain rule through the inverse bilinear map); outside by
     // central differences of map() (step in metres, see bezier_map.cpp).
     glm::dmat2 jacobian(glm::dvec2 p) const;
@@ -131,7 +145,9 @@ private:
     double distance(int f, glm::dvec2 p, glm::dvec2* closest = nullptr) const;
     bool contains(int f, glm::dvec2 p) const;
     int containingQuad(glm::dvec2 p) const;
-    std::vector<int> quadsNear(glm::dvec2 p, double radius) const;  // a superset of quads within radius
+    std::vector<int> quadsNear(glm::dvec2 p, double radius) const;  // a superset of quads within radius, ascending
+    // Calls visit(f) once for each quad of that superset, in no order; returns how many it visited.
+    template <class Visit> size_t forEachQuadNear(glm::dvec2 p, double radius, Visit visit) const;
     double marginAt(double nearestDistance) const;
     // Quads reachable from `from` through quads with path value below `limit` (minimax Dijkstra over edges), in
     // the order found; with `settle`, the search stops once each of those quads has been found (the
@@ -145,6 +161,9 @@ private:
     std::vector<int> quadsWithin(glm::dvec2 p, double radius) const;  // distance below radius, in no order
     glm::dvec2 bezierIn(int f, glm::dvec2 p) const;
     glm::dvec2 extend(int nearest, const std::vector<Member>& region, glm::dvec2 p) const;
+    // extend's terms (those of positive weight, in the region's order) and their weighted mean.
+    std::vector<Blend::Term> blendTerms(int nearest, const std::vector<Member>& region, glm::dvec2 p) const;
+    glm::dvec2 weightedMean(const std::vector<Blend::Term>& terms, glm::dvec2 p) const;
 
     std::vector<Quad> quads_;
     double margin_ = 0.0;
