@@ -390,3 +390,43 @@ TEST(BezierMap, NearbyHomesAreOnePerPartOfMPassingNear) {
 
 }  // namespace
 }  // namespace foldvr
+
+namespace foldvr {
+namespace {
+
+// Points around and between the thin-wall corridors, on M and off it (walls, the air beyond the ends).
+std::vector<glm::dvec2> pointsAroundCorridors() {
+    std::vector<glm::dvec2> out;
+    for (double x = -1.2; x <= 3.6; x += 0.37)
+        for (double z = -1.3; z <= 12.4; z += 0.53) out.emplace_back(x, z);
+    return out;
+}
+
+}  // namespace
+
+// The searches beyond M (which quads a point blends, with which weights) are M's alone: found on one folding, they
+// give every other folding of that M exactly its own mapFrom, from any home.
+TEST(BezierMap, ABlendFoundOnOneFoldingMapsAnotherFoldingOfTheSameMExactly) {
+    const NavMesh m = corridors();
+    const BezierMap rigid = makeMap(m, [](glm::dvec2 p) { return glm::dvec2(0.6 * p.x - 0.8 * p.y + 3.0, 0.8 * p.x + 0.6 * p.y); });
+    const BezierMap bent = makeMap(m, [](glm::dvec2 p) {
+        if (p.x < 1.15) return p;
+        const double k = (11.0 - p.y) / 11.0;
+        return glm::dvec2(p.x + 0.4 * k, p.y + 0.1 * k * (p.x - 1.3));
+    }, [](size_t e) { return glm::dvec2(0.03 * double(e % 3), -0.02 * double(e % 2)); });
+    size_t offM = 0;
+    for (const int home : {0, int(m.faceCount() / 2), int(m.faceCount() - 1)})
+        for (const glm::dvec2 p : pointsAroundCorridors()) {
+            const BezierMap::Blend blend = rigid.blendFrom(home, p);
+            EXPECT_EQ(blend.nearest, bent.mapFromQuad(home, p));
+            const glm::dvec2 a = bent.mapBlended(blend, p), b = bent.mapFrom(home, p);
+            EXPECT_EQ(a.x, b.x) << p.x << " " << p.y << " from " << home;
+            EXPECT_EQ(a.y, b.y) << p.x << " " << p.y << " from " << home;
+            const glm::dvec2 c = rigid.mapBlended(blend, p), d = rigid.mapFrom(home, p);
+            EXPECT_TRUE(c.x == d.x && c.y == d.y);
+            if (!blend.terms.empty()) ++offM;
+        }
+    EXPECT_GT(offM, 100u);  // the points off M, where the blend is searched for, are most of them
+}
+
+}  // namespace foldvr

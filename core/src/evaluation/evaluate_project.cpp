@@ -15,6 +15,7 @@
 #include "foldvr/core/project/derived_results.h"
 #include "foldvr/core/project/project.h"
 #include "foldvr/core/project/project_geometry.h"
+#include "foldvr/core/redirection/map_blend_cache.h"
 #include "foldvr/core/redirection/redirection.h"
 #include "foldvr/core/scene/scene.h"
 #include "foldvr/runtime/errors.h"
@@ -170,6 +171,8 @@ EvaluationResult evaluateProject(const Project& project, const EvaluateOptions& 
     const MassSpringSystem system = buildMassSpringSystem(navmesh);
     const Inputs in{project, results, scene, navmesh, baked.atlas, baked.file.map, system};
     EvaluationOptions options = settings.evaluation;
+    // Every run folds this M: the map's searches beyond it are shared (MapBlendCache), freed before the figures.
+    options.blends = std::make_shared<MapBlendCache>();
     // The report draws frames of the mass-spring's and the isometric baseline's runs, not of the project's own.
     EvaluationOptions ownOptions = options;
     if (hooks.scoreVisitor) {
@@ -220,6 +223,7 @@ EvaluationResult evaluateProject(const Project& project, const EvaluateOptions& 
     } else {
         std::filesystem::remove(folder + "/timings.json");  // not one of an earlier run's
     }
+    options.blends.reset(), ownOptions.blends.reset();
     writeFileAtomically(folder + "/metrics.json", metricsJson(result));
     hooks.announce("wrote " + folder + "/metrics.json" + (settings.baselines ? " and timings.json" : ""));
     if (hooks.figures) {

@@ -7,6 +7,7 @@
 #include "foldvr/core/navmesh/navmesh.h"
 #include "foldvr/core/project/context.h"
 #include "foldvr/core/project/project.h"
+#include "foldvr/core/redirection/map_blend_cache.h"
 #include "foldvr/core/redirection/redirection.h"
 #include "foldvr/core/scene/atlas.h"
 #include "foldvr/core/scene/scene.h"
@@ -37,10 +38,11 @@ RunMetrics evaluateRun(const Project& project, const Scene& scene, const NavMesh
     m.middleWalk = measureWalkGain(map, middle, project.evaluation);
     m.rigidViewMotion = rigidViewMotion(navmesh, map, walkPath(navmesh, map, middle, project.walk.speed, project.walk.frameRate));
     m.coverWalk = measureWalkGain(map, coveringPath(navmesh), project.evaluation);
-    m.deltaG = measureSceneDistortion(scene, bezierTriangleMap(map), atlas, featureMap.f, maxTessellationEdge(navmesh.quadMesh()));
+    m.deltaG = measureSceneDistortion(scene, bezierTriangleMap(map, options.blends.get()), atlas, featureMap.f,
+                                      maxTessellationEdge(navmesh.quadMesh()));
     context.throwIfCancelled();
     context.progress("evaluate", 2, 4);
-    RedirectedScene redirected = buildRedirectedScene(scene, navmesh, map, atlas, featureMap, project.render, context);
+    RedirectedScene redirected = buildRedirectedScene(scene, navmesh, map, atlas, featureMap, project.render, context, options.blends.get());
     context.progress("evaluate", 3, 4);
     m.frames = sampleFrames(walkPath(navmesh, map, coveringPath(navmesh), project.walk.speed, project.walk.frameRate),
                             options.viewFrames);
@@ -60,7 +62,9 @@ RunMetrics evaluateRun(const Project& project, const Scene& scene, const NavMesh
 
 EvaluationResult evaluateFoldings(const Project& project, const Scene& scene, const NavMesh& navmesh, const Atlas& atlas,
                                   const FeatureMap& featureMap, const EvaluationFoldings& foldings,
-                                  const EvaluationOptions& options, Context& context) {
+                                  const EvaluationOptions& given, Context& context) {
+    EvaluationOptions options = given;
+    if (!options.blends) options.blends = std::make_shared<MapBlendCache>();  // both runs fold one M
     const MassSpringSystem system = buildMassSpringSystem(navmesh);
     EvaluationResult r;
     r.name = project.file.empty() ? "project" : std::filesystem::path(project.file).stem().string();
@@ -68,7 +72,7 @@ EvaluationResult evaluateFoldings(const Project& project, const Scene& scene, co
     r.quads = navmesh.faceCount();
     r.masses = system.massCount();
     r.springPairs = system.pairs.size();
-    r.options = options;
+    r.options = given;  // the caller's (a cache of its own stays with it)
     r.withGuidance = evaluateRun(project, scene, navmesh, atlas, featureMap, system, foldings.sensitivity, foldings.withGuidance, options, context);
     r.withoutGuidance = evaluateRun(project, scene, navmesh, atlas, featureMap, system, foldings.sensitivity, foldings.withoutGuidance, options, context);
     return r;

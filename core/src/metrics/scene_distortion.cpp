@@ -11,6 +11,7 @@
 
 #include <glm/geometric.hpp>
 
+#include "foldvr/core/redirection/map_blend_cache.h"
 #include "foldvr/core/scene/atlas.h"
 #include "foldvr/core/scene/scene.h"
 #include "foldvr/runtime/bezier_map.h"
@@ -110,7 +111,10 @@ std::vector<double> triangleDistortions(const Scene& scene, const TriangleMapFun
     return out;
 }
 
-TriangleMapFunction bezierTriangleMap(const BezierMap& map) {
+TriangleMapFunction bezierTriangleMap(const BezierMap& map, MapBlendCache* blends) {
+    if (blends)
+        return {[&map](glm::dvec2 centroid) { return map.nearestQuad(centroid); },
+                [&map, blends](int home, glm::dvec2 p) { return blends->mapFrom(map, home, p); }};
     return {[&map](glm::dvec2 centroid) { return map.nearestQuad(centroid); },
             [&map](int home, glm::dvec2 p) { return map.mapFrom(home, p); }};
 }

@@ -17,6 +17,7 @@
 #include "foldvr/core/navmesh/navmesh.h"
 #include "foldvr/core/project/context.h"
 #include "foldvr/core/redirection/home_candidates.h"
+#include "foldvr/core/redirection/map_blend_cache.h"
 #include "foldvr/core/redirection/redirection.h"
 #include "foldvr/core/scene/atlas.h"
 #include "foldvr/core/scene/scene.h"
@@ -101,7 +102,7 @@ glm::dvec2 centroidOf(const TessellatedTriangles& mesh, std::uint32_t t) {
 // quad whose piece of the map vertex i follows (attachLocalMaxima maps p_max with it). homeRadius: how far from a
 // piece its nearby homes are sought (homeSearchRadius); 0 keeps the fixed homes.
 void buildCopies(const TessellatedTriangles& mesh, const QuadMesh& navmesh, const BezierMap& map, double homeRadius,
-                 RedirectedScene& out, std::vector<int>& anchors, Context& context) {
+                 RedirectedScene& out, std::vector<int>& anchors, Context& context, MapBlendCache* blends) {
     // Triangles in range order (tessellateForRedirection keeps it), with their range.
     std::vector<std::pair<std::uint32_t, int>> triangles(mesh.rangeOfTriangle.size());
     for (size_t t = 0; t < triangles.size(); ++t) triangles[t] = {std::uint32_t(t), mesh.rangeOfTriangle[t]};
@@ -174,6 +175,10 @@ void buildCopies(const TessellatedTriangles& mesh, const QuadMesh& navmesh, cons
     std::vector<glm::vec2> mappedOf(unique.size());
     parallelFor(unique.size(), context, "redirect: global map", [&](size_t u) {
         const glm::dvec2 p = topView(mesh.vertices[unique[u].second].position);
+        if (blends) {
+            mappedOf[u] = glm::vec2(blends->mapFrom(map, unique[u].first, p, anchorOf[u]));
+            return;
+        }
         anchorOf[u] = map.mapFromQuad(unique[u].first, p);
         mappedOf[u] = glm::vec2(map.mapAtNearest(anchorOf[u], p));  // == mapFrom(home, p)
     });
@@ -320,7 +325,7 @@ void attachLocalMaxima(const BezierMap& map, const std::vector<int>& anchors, Re
 }  // namespace
 
 RedirectedScene buildRedirectedScene(const Scene& scene, const QuadMesh& navmesh, const BezierMap& map, FeatureBuffer featureBuffer,
-                                     const RenderParameters& parameters, Context& context) {
+                                     const RenderParameters& parameters, Context& context, MapBlendCache* blends) {
     RedirectedScene out;
     std::vector<int> anchors;
     out.sceneTriangles = scene.triangleCount();
@@ -331,7 +336,7 @@ RedirectedScene buildRedirectedScene(const Scene& scene, const QuadMesh& navmesh
         if (mesh.capped > 0)
             context.warn("redirection: " + std::to_string(mesh.capped) + " triangles need more than " +
                             std::to_string(kMaxTessellationPieces) + " pieces and keep longer edges");
-        buildCopies(mesh, navmesh, map, homeSearchRadius(navmesh, parameters), out, anchors, context);
+        buildCopies(mesh, navmesh, map, homeSearchRadius(navmesh, parameters), out, anchors, context, blends);
     }
     out.featureBuffer = std::move(featureBuffer);
     attachLocalMaxima(map, anchors, out, context);
@@ -345,12 +350,13 @@ RedirectedScene buildRedirectedScene(const Scene& scene, const QuadMesh& navmesh
 }
 
 RedirectedScene buildRedirectedScene(const Scene& scene, const NavMesh& navmesh, const BezierMap& map, const Atlas& atlas,
-                                     const FeatureMap& featureMap, const RenderParameters& parameters, Context& context) {
+                                     const FeatureMap& featureMap, const RenderParameters& parameters, Context& context,
+                                     MapBlendCache* blends) {
     if (featureMap.f.size() != atlas.texelTriangle.size())
         throw InputError("", "redirection: the feature map does not match the atlas (" + std::to_string(featureMap.f.size()) +
                                  " vs " + std::to_string(atlas.texelTriangle.size()) + " texels)");
     return buildRedirectedScene(scene, navmesh.quadMesh(), map, buildFeatureBuffer(scene, navmesh, atlas, featureMap, parameters, context),
-                                parameters, context);
+                                parameters, context, blends);
 }
 
 }  // namespace foldvr

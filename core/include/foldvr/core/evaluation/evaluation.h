@@ -4,6 +4,7 @@
 // reduction in percent. The fold stage stores only the chosen run's M'; evaluation needs both, so it keeps both
 // runs in "<project>.d/evaluation_foldings.json", tagged with the fold stage's input fingerprint.
 #include <functional>
+#include <memory>
 #include <optional>
 #include <string>
 #include <vector>
@@ -31,6 +32,7 @@ struct FoldStageResult;
 struct MassSpringSystem;
 struct Project;
 struct RedirectedScene;
+class MapBlendCache;
 struct Scene;
 
 struct EvaluationFoldings {
@@ -62,6 +64,9 @@ struct EvaluationOptions {
     // What the visitor sees (visitor_metrics.h) on the same frames, at the view size: needs GL, so the caller
     // supplies it (the CLI renders; core has no renderer). Unset: RunMetrics::visitor stays empty.
     std::function<VisitorScores(const Folding& run, RedirectedScene&& redirected, const std::vector<WalkFrame>& frames)> scoreVisitor;
+    // The map's searches beyond M, shared by the runs of one M (delta_g and the redirected scene's global step):
+    // evaluateFoldings and evaluateProject set one; null, each run searches on its own (the same values).
+    std::shared_ptr<MapBlendCache> blends;
 };
 
 struct RunMetrics {

@@ -1,0 +1,74 @@
+// The searches beyond M shared by the foldings of one M (map_blend_cache.h): every folding gets exactly its own
+// mapFrom, whether the point's blend was found on it or on another folding, from several threads at once; a
+// folding of another M is refused.
+#include <gtest/gtest.h>
+
+#include <thread>
+#include <vector>
+
+#include "foldvr/core/navmesh/navmesh.h"
+#include "foldvr/core/redirection/map_blend_cache.h"
+#include "foldvr/runtime/bezier_map.h"
+#include "foldvr/runtime/errors.h"
+#include "mesh_builders.h"
+
+namespace foldvr {
+namespace {
+
+BezierMap foldedBy(const NavMesh& m, glm::dvec2 (*warp)(glm::dvec2)) {
+    std::vector<glm::dvec2> vertices(m.vertexCount()), midpoints;
+    for (size_t v = 0; v < vertices.size(); ++v) vertices[v] = warp(m.vertex(int(v)));
+    for (const auto& e : m.interiorEdges()) midpoints.push_back(warp((m.vertex(e.v0) + m.vertex(e.v1)) * 0.5));
+    return BezierMap(m.quadMesh(), vertices, midpoints);
+}
+
+glm::dvec2 turned(glm::dvec2 p) { return {0.6 * p.x - 0.8 * p.y + 3.0, 0.8 * p.x + 0.6 * p.y}; }
+glm::dvec2 sheared(glm::dvec2 p) { return {p.x + 0.05 * p.y * p.y, p.y - 0.1 * p.x}; }
+
+std::vector<glm::dvec2> points() {
+    std::vector<glm::dvec2> out;
+    for (double x = -1.1; x <= 3.5; x += 0.29)
+        for (double z = -1.2; z <= 12.3; z += 0.41) out.emplace_back(x, z);
+    return out;
+}
+
+void expectSameMap(MapBlendCache& cache, const BezierMap& map, int home) {
+    for (const glm::dvec2 p : points()) {
+        int nearest = -1;
+        const glm::dvec2 cached = cache.mapFrom(map, home, p, nearest), direct = map.mapFrom(home, p);
+        ASSERT_TRUE(cached.x == direct.x && cached.y == direct.y) << p.x << " " << p.y;
+        ASSERT_EQ(nearest, map.mapFromQuad(home, p));
+    }
+}
+
+}  // namespace
+
+TEST(MapBlendCache, EveryFoldingOfOneMGetsItsOwnMapExactly) {
+    const NavMesh m = test::thinWallCorridors();
+    const BezierMap first = foldedBy(m, turned), second = foldedBy(m, sheared);
+    MapBlendCache cache;
+    for (const int home : {0, int(m.faceCount()) - 1}) {
+        expectSameMap(cache, first, home);   // blends found
+        expectSameMap(cache, second, home);  // and reused
+        expectSameMap(cache, first, home);
+    }
+    // Several threads at once, on both foldings.
+    std::vector<std::thread> threads;
+    for (int t = 0; t < 4; ++t)
+        threads.emplace_back([&, t] { expectSameMap(cache, t % 2 ? first : second, t); });
+    for (auto& t : threads) t.join();
+}
+
+TEST(MapBlendCache, AFoldingOfAnotherMeshIsRefused) {
+    const NavMesh m = test::thinWallCorridors();
+    MapBlendCache cache;
+    const BezierMap map = foldedBy(m, turned);
+    cache.mapFrom(map, 0, {-0.5, 2.0});
+    test::MeshBuilder b;
+    b.box(0, 0, 1, 1);
+    const NavMesh other = b.build("one quad");
+    const BezierMap elsewhere = foldedBy(other, turned);
+    EXPECT_THROW(cache.mapFrom(elsewhere, 0, {-0.5, 2.0}), InternalError);
+}
+
+}  // namespace foldvr
