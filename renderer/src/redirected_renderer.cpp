@@ -2,11 +2,14 @@
 
 #include <algorithm>
 #include <cstddef>
+#include <limits>
 #include <utility>
 
 #include <epoxy/gl.h>
+#include <glm/common.hpp>
 
 #include "foldvr/runtime/errors.h"
+#include "frustum.h"
 #include "gl_state_guard.h"
 #include "material_binding.h"
 
@@ -82,6 +85,10 @@ RedirectedRenderer::RedirectedRenderer(const SceneGpu& sceneGpu, const Redirecte
     for (const RedirectedBatch& b : batches_) {
         FOLDVR_CHECK(size_t(b.firstVertex) + b.vertexCount <= vertexCount_, "redirected batch past the vertices");
         FOLDVR_CHECK(b.range >= 0 && b.range < rangeCount, "redirected batch names no scene range");
+        glm::vec3 lo(std::numeric_limits<float>::infinity()), hi(-std::numeric_limits<float>::infinity());
+        for (std::uint32_t v = b.firstVertex; v < b.firstVertex + b.vertexCount; ++v)
+            lo = glm::min(lo, redirected.vertices[v].position), hi = glm::max(hi, redirected.vertices[v].position);
+        batchBounds_.emplace_back(lo, hi);
     }
     setFeatureBuffer(redirected.featureBuffer);
 
@@ -230,7 +237,7 @@ void RedirectedRenderer::updateIndices(const std::vector<int>& visibleQuads) con
     indicesStale_ = false;
 }
 
-void RedirectedRenderer::drawBatches(const std::vector<int>& visibleQuads) const {
+void RedirectedRenderer::drawBatches(const std::vector<int>& visibleQuads, const glm::mat4* unmappedViewProjection) const {
     const bool indexed = !drawnBits_.empty();
     if (indexed) updateIndices(visibleQuads);
     glBindVertexArray(vao_.get());
@@ -242,6 +249,9 @@ void RedirectedRenderer::drawBatches(const std::vector<int>& visibleQuads) const
         const RedirectedBatch& batch = batches_[b];
         if (batch.vertexCount == 0 || !batchVisible(batch, visibleQuads)) continue;
         if (indexed && batchIndices_[b].second == 0) continue;
+        // Unmapped, a batch is where its box is: one out of view draws nothing (on llvmpipe its vertex program
+        // was most of an unmapped frame of every face, as the rigid view's scored frames draw).
+        if (unmappedViewProjection && !boxMayBeVisible(*unmappedViewProjection, batchBounds_[b].first, batchBounds_[b].second)) continue;
         drawnTriangles_ += indexed ? batchIndices_[b].second / 3 : batch.vertexCount / 3;
         if (batch.range != boundRange) {
             bindRange(batch.range);
@@ -272,7 +282,8 @@ void RedirectedRenderer::markShownTriangles(const std::vector<int>& visibleQuads
         glViewport(0, 0, width, height);
         shownTarget_->clear();
         setUniforms(*conventionalCamera_, parameters, true, false);
-        drawBatches(visibleQuads);
+        const glm::mat4 viewProjection(conventionalCamera_->projection * conventionalCamera_->view);
+        drawBatches(visibleQuads, &viewProjection);
     }
     const GLuint zero = 0;
     glClearNamedBufferData(shownTriangle_.get(), GL_R32UI, GL_RED_INTEGER, GL_UNSIGNED_INT, &zero);
@@ -305,7 +316,8 @@ void RedirectedRenderer::draw(const ViewTransform& physicalCamera, const std::ve
         glUseProgram(program_.id());
     }
     setUniforms(physicalCamera, parameters, unmapped_, shownOnly);
-    drawBatches(visibleQuads);
+    const glm::mat4 viewProjection(physicalCamera.projection * physicalCamera.view);
+    drawBatches(visibleQuads, unmapped_ ? &viewProjection : nullptr);
 }
 
 RenderedFrame RedirectedRenderer::render(const ViewTransform& physicalCamera, const std::vector<int>& visibleQuads,

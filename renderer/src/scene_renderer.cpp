@@ -1,29 +1,12 @@
 #include "foldvr/render/scene_renderer.h"
 
+#include "frustum.h"
 #include "gl_state_guard.h"
 #include "material_binding.h"
 
 #include <epoxy/gl.h>
 
 namespace foldvr {
-namespace {
-
-
-// Conservative frustum test: false only when all eight corners of the box lie outside one clip plane.
-bool boxMayBeVisible(const glm::mat4& viewProjection, const glm::vec3& lo, const glm::vec3& hi) {
-    glm::vec4 corner[8];
-    for (int i = 0; i < 8; ++i)
-        corner[i] = viewProjection * glm::vec4(i & 1 ? hi.x : lo.x, i & 2 ? hi.y : lo.y, i & 4 ? hi.z : lo.z, 1.0f);
-    for (int axis = 0; axis < 3; ++axis)
-        for (float sign : {-1.0f, 1.0f}) {
-            bool allOutside = true;
-            for (const glm::vec4& c : corner) allOutside = allOutside && sign * c[axis] > c.w;
-            if (allOutside) return false;
-        }
-    return true;
-}
-
-}  // namespace
 
 SceneRenderer::SceneRenderer() : program_("scene.vert", "scene.frag") {}
 

@@ -71,12 +71,15 @@ public:
 private:
     void setUniforms(const ViewTransform& camera, const RenderParameters& parameters, bool unmapped, bool shownOnly) const;
     void bindRange(int range) const;
-    void drawBatches(const std::vector<int>& visibleQuads) const;
+    // `unmappedViewProjection`: the draw puts vertices where they are in the scene, so batches whose box lies
+    // outside this frustum are skipped (they would change no pixel); null: every visible batch is drawn.
+    void drawBatches(const std::vector<int>& visibleQuads, const glm::mat4* unmappedViewProjection = nullptr) const;
     // Fills shownTriangle_ from the conventional camera's face ids, at the current viewport's size.
     void markShownTriangles(const std::vector<int>& visibleQuads, const RenderParameters& parameters) const;
 
     const SceneGpu& sceneGpu_;
     std::vector<RedirectedBatch> batches_;
+    std::vector<std::pair<glm::vec3, glm::vec3>> batchBounds_;  // per batch: its vertices' box in the scene
     size_t vertexCount_ = 0;
     std::vector<glm::vec4> fogCorners_;
     FogBand fogBand_;
