@@ -4,7 +4,6 @@
 #include <array>
 #include <cmath>
 #include <cstdint>
-#include <cstring>
 #include <limits>
 #include <thread>
 #include <unordered_map>
@@ -35,22 +34,6 @@ void forBlocks(size_t n, const std::function<void(size_t, size_t)>& fn) {
     for (auto& t : pool) t.join();
 }
 
-// A grid point of triangleDistortions by its exact top-view position and the home it is mapped from.
-struct PointHome {
-    double x, z;
-    int home;
-    bool operator==(const PointHome& o) const { return x == o.x && z == o.z && home == o.home; }
-};
-struct PointHomeHash {
-    size_t operator()(const PointHome& k) const {
-        std::uint64_t x, z;
-        std::memcpy(&x, &k.x, sizeof x);
-        std::memcpy(&z, &k.z, sizeof z);
-        std::uint64_t h = x * 0x9E3779B97F4A7C15ull;
-        h ^= (z + 0x632BE59BD9B4E019ull + (h << 6) + (h >> 2)) * 0xC2B2AE3D27D4EB4Full;
-        return size_t(h ^ (std::uint64_t(std::uint32_t(k.home)) * 0x165667B19E3779F9ull));
-    }
-};
 // Points a block keeps mapped before it starts afresh (about 64 MB): memory stays bounded on huge scenes.
 constexpr size_t kMaxMemoPoints = size_t(1) << 20;
 

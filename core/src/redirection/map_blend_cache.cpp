@@ -6,7 +6,7 @@
 
 namespace foldvr {
 
-size_t MapBlendCache::KeyHash::operator()(const Key& k) const {
+size_t PointHomeHash::operator()(const PointHome& k) const {
     std::uint64_t x, z;
     std::memcpy(&x, &k.x, sizeof x);
     std::memcpy(&z, &k.z, sizeof z);
@@ -45,8 +45,8 @@ glm::dvec2 MapBlendCache::mapFrom(const BezierMap& map, int home, glm::dvec2 p, 
         nearest = map.mapFromQuad(home, p);
         return map.mapAtNearest(nearest, p);
     }
-    const Key key{p.x, p.y, home};
-    Shard& shard = shards_[KeyHash{}(key) % kShards];
+    const PointHome key{p.x, p.y, home};
+    Shard& shard = shards_[PointHomeHash{}(key) % kShards];
     {
         const std::lock_guard<std::mutex> lock(shard.mutex);
         const auto found = shard.blends.find(key);

@@ -157,8 +157,8 @@ std::string frameKey(std::initializer_list<double> values) {
 
 // The drawn frame's face ids are the redirected scene's triangles, and which copies it draws follows the scene's
 // homes, which depend on the folding (docs/method.md "Homes chosen per frame"): foldings share a drawn frame only
-// where their scenes have the same copies, batches and home choices. Two FNV-1a hashes of different seeds over
-// those arrays (the mapped positions do not reach an unmapped frame).
+// where their scenes have the same copies (their pieces' unmapped positions), batches and home choices. Two FNV-1a
+// hashes of different seeds over those arrays (the mapped positions do not reach an unmapped frame).
 std::string structureKey(const RedirectedScene& r) {
     std::uint64_t a = 0xcbf29ce484222325ull, b = 0x84222325cbf29ce4ull;
     const auto add = [&](const void* data, size_t bytes) {
@@ -171,6 +171,7 @@ std::string structureKey(const RedirectedScene& r) {
         if (!v.empty()) add(v.data(), v.size() * sizeof v[0]);
     };
     addVector(r.sourceTriangle);
+    for (const RedirectedVertex& v : r.vertices) add(&v.position, sizeof v.position);  // which piece each copy is
     for (const RedirectedBatch& batch : r.batches) {
         const std::int64_t fields[4] = {batch.firstVertex, batch.vertexCount, batch.range, batch.homeQuad};
         add(fields, sizeof fields);

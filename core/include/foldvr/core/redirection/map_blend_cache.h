@@ -16,6 +16,17 @@
 
 namespace foldvr {
 
+// A top-view point by its exact coordinates and the home quad it is mapped from: what the map's caches key by
+// (this one, and delta_g's per block of triangles), so a hit returns what mapping it again would.
+struct PointHome {
+    double x, z;
+    int home;
+    bool operator==(const PointHome& o) const { return x == o.x && z == o.z && home == o.home; }
+};
+struct PointHomeHash {
+    size_t operator()(const PointHome& k) const;
+};
+
 class MapBlendCache {
 public:
     // About 0.6 GB at the most (a point and its blend take about 150 bytes).
@@ -27,17 +38,9 @@ public:
     glm::dvec2 mapFrom(const BezierMap& map, int home, glm::dvec2 p, int& nearest);
 
 private:
-    struct Key {
-        double x, z;
-        int home;
-        bool operator==(const Key& o) const { return x == o.x && z == o.z && home == o.home; }
-    };
-    struct KeyHash {
-        size_t operator()(const Key& k) const;
-    };
     struct Shard {
         std::mutex mutex;
-        std::unordered_map<Key, BezierMap::Blend, KeyHash> blends;
+        std::unordered_map<PointHome, BezierMap::Blend, PointHomeHash> blends;
     };
     void checkMesh(const BezierMap& map);
 
