@@ -11,6 +11,7 @@
 #include <cstdio>
 #include <cstdlib>
 #include <filesystem>
+#include <sstream>
 
 #include <nlohmann/json.hpp>
 
@@ -246,6 +247,63 @@ TEST(CliEvaluate, ALengthKeepingProjectKeepsItsOwnFolding) {
     // The folding is fresh: export takes it without folding again.
     r = runFoldvr("export " + project + " --out " + (dir / "p.fvrpkg").string() + " --no-check");
     EXPECT_EQ(r.exitCode, 0) << r.output;
+}
+
+// evaluate scores six foldings of one M in a row and shares between them the frames that do not depend on the
+// folding (docs/evaluation.md "Evaluate and the preview's mapped scene"): the project's own folding, scored fifth,
+// after the others' sessions filled the shared frames, must score as `walk` scores it alone. (Here all six
+// foldings' redirected scenes have one structure, copies included; the galleries', whose differ, are where sharing
+// across structures failed.)
+// A U of two 1 m arms 10 m long, 1.3 m apart, on the corridor project's floor: the faces between the arms are near
+// both, far apart along M, so homes chosen per frame give them a copy for each arm (8,411 copies).
+void writeU(const fs::path& path) {
+    std::string obj;
+    auto v = [&](double x, double z) { obj += "v " + std::to_string(x) + " -7.5 " + std::to_string(z) + "\n"; };
+    for (const double x0 : {30.0, 32.3})
+        for (int i = 0; i <= 10; ++i) v(x0, 4 + i), v(x0 + 1, 4 + i);  // arm vertices 1-22, then 23-44
+    auto f = [&](int a, int b, int c, int d) {
+        obj += "f " + std::to_string(a) + " " + std::to_string(b) + " " + std::to_string(c) + " " + std::to_string(d) + "\n";
+    };
+    for (const int base : {0, 22})
+        for (int i = 0; i < 10; ++i) f(base + 2 * i + 1, base + 2 * i + 3, base + 2 * i + 4, base + 2 * i + 2);
+    // The bridge at z in [13, 14] between arm A's east edge (31, z) and arm B's west edge (32.3, z).
+    f(20, 22, 43, 41);
+    foldvr::test::writeFile(path, obj);
+}
+
+TEST(CliEvaluate, TheProjectsOwnFoldingScoresAsWalkScoresItAlone) {
+    const fs::path dir = foldvr::test::scratchDir();
+    const std::string project = corridorProject(dir / "p");
+    writeU(dir / "p" / "corridor.obj");  // the project's navigation mesh: a U instead of the L
+    nlohmann::json j = nlohmann::json::parse(foldvr::test::readFile(project));
+    j["fold"]["keep_walking_length"] = true;
+    j["render"]["homes_per_frame"] = true;
+    foldvr::test::writeFile(project, j.dump(2));
+    auto r = runFoldvr("evaluate " + project + " --out " + (dir / "out").string() + " --frames 4 --size 160x120 --no-report");
+    ASSERT_EQ(r.exitCode, 0) << r.output;
+    r = runFoldvr("walk " + project + " --out " + (dir / "walk").string() + " --frames 4 --size 160x120");
+    ASSERT_EQ(r.exitCode, 0) << r.output;
+    const nlohmann::json metrics = nlohmann::json::parse(foldvr::test::readFile(dir / "out" / "metrics.json"));
+    const nlohmann::json& own = metrics["methods"][4];
+    ASSERT_EQ(own["key"], "isometric_walking_fg");
+    // walk's visitor.csv: frame, walk_frame, holes, ghosts, cut_off, faded, displaced, ssim, ssim_head_motion.
+    std::istringstream csv(foldvr::test::readFile(dir / "walk" / "visitor.csv"));
+    std::string line;
+    std::getline(csv, line);
+    double holes = 0.0, ghosts = 0.0, ssim = 1.0;
+    int rows = 0;
+    while (std::getline(csv, line)) {
+        std::vector<double> v;
+        std::istringstream fields(line);
+        for (std::string field; std::getline(fields, field, ',');) v.push_back(std::stod(field));
+        ASSERT_EQ(v.size(), 9u) << line;
+        holes = std::max(holes, v[2]), ghosts = std::max(ghosts, v[3]), ssim = std::min(ssim, v[7]);
+        ++rows;
+    }
+    ASSERT_EQ(rows, 4);
+    EXPECT_NEAR(own["visitor"]["holes"]["worst"].get<double>(), holes, 1e-5);
+    EXPECT_NEAR(own["visitor"]["ghosts"]["worst"].get<double>(), ghosts, 1e-5);
+    EXPECT_NEAR(own["visitor"]["ssim"]["worst"].get<double>(), ssim, 1e-4);
 }
 
 TEST(CliEvaluate, UsageErrors) {
