@@ -47,13 +47,16 @@ glm::dvec2 MapBlendCache::mapFrom(const BezierMap& map, int home, glm::dvec2 p, 
     }
     const PointHome key{p.x, p.y, home};
     Shard& shard = shards_[PointHomeHash{}(key) % kShards];
+    const BezierMap::Blend* kept = nullptr;
     {
         const std::lock_guard<std::mutex> lock(shard.mutex);
         const auto found = shard.blends.find(key);
-        if (found != shard.blends.end()) {
-            nearest = found->second.nearest;
-            return map.mapBlended(found->second, p);
-        }
+        if (found != shard.blends.end()) kept = &found->second;
+    }
+    // Outside the lock: entries are never erased, and an insertion (even a rehash) leaves them where they are.
+    if (kept) {
+        nearest = kept->nearest;
+        return map.mapBlended(*kept, p);
     }
     BezierMap::Blend blend = map.blendFrom(home, p);
     nearest = blend.nearest;
