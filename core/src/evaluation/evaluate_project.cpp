@@ -173,15 +173,18 @@ EvaluationResult evaluateProject(const Project& project, const EvaluateOptions& 
     EvaluationOptions options = settings.evaluation;
     // Every run folds this M: the map's searches beyond it are shared (MapBlendCache), freed before the figures.
     options.blends = std::make_shared<MapBlendCache>();
-    // The report draws frames of the mass-spring's and the isometric baseline's runs, not of the project's own.
-    EvaluationOptions ownOptions = options;
+    // The mass-spring's runs (the tables), the isometric baseline's (the methods table and the figures) and the
+    // project's own (the methods table) need different renderings scored (VisitorRequest).
+    EvaluationOptions baselineOptions = options, ownOptions = options;
     if (hooks.scoreVisitor) {
-        options.scoreVisitor = [&](const Folding& run, RedirectedScene&& redirected, const std::vector<WalkFrame>& frames) {
-            return hooks.scoreVisitor(project, scene, navmesh, run, std::move(redirected), frames, true);
+        const auto scoring = [&](VisitorRequest request) {
+            return [&, request](const Folding& run, RedirectedScene&& redirected, const std::vector<WalkFrame>& frames) {
+                return hooks.scoreVisitor(project, scene, navmesh, run, std::move(redirected), frames, request);
+            };
         };
-        ownOptions.scoreVisitor = [&](const Folding& run, RedirectedScene&& redirected, const std::vector<WalkFrame>& frames) {
-            return hooks.scoreVisitor(project, scene, navmesh, run, std::move(redirected), frames, false);
-        };
+        options.scoreVisitor = scoring({true, true});
+        baselineOptions.scoreVisitor = scoring({false, true});
+        ownOptions.scoreVisitor = scoring({false, false});
     }
     SensitivityCache sensitivity;
     const EvaluationFoldings foldings = foldingsFor(in, sensitivity, hooks, context);
@@ -192,9 +195,9 @@ EvaluationResult evaluateProject(const Project& project, const EvaluateOptions& 
         baselines = Baselines{isometricFoldingsFor(in, sensitivity, hooks, context), {}};
         const EvaluationFoldings& iso = baselines->isometric;
         const RunMetrics plain = evaluateRun(project, scene, navmesh, in.atlas, in.map, system, iso.sensitivity, iso.withoutGuidance,
-                                             options, context);
+                                             baselineOptions, context);
         const RunMetrics weighted = evaluateRun(project, scene, navmesh, in.atlas, in.map, system, iso.sensitivity, iso.withGuidance,
-                                                options, context);
+                                                baselineOptions, context);
         hooks.announce("");
         double walkSeconds = 0.0;
         baselines->walk = simulateEvaluationWalk(project, navmesh, walkSeconds);
@@ -223,7 +226,7 @@ EvaluationResult evaluateProject(const Project& project, const EvaluateOptions& 
     } else {
         std::filesystem::remove(folder + "/timings.json");  // not one of an earlier run's
     }
-    options.blends.reset(), ownOptions.blends.reset();
+    options.blends.reset(), baselineOptions.blends.reset(), ownOptions.blends.reset();
     writeFileAtomically(folder + "/metrics.json", metricsJson(result));
     hooks.announce("wrote " + folder + "/metrics.json" + (settings.baselines ? " and timings.json" : ""));
     if (hooks.figures) {

@@ -59,7 +59,7 @@ EvaluateHooks consoleHooks(const Settings& settings, StageConsole& console) {
     // The redirected scenes, kept after the scores for the figures' frames of the same foldings (seconds each).
     auto built = settings.report ? std::make_shared<BuiltRedirectedScenes>() : nullptr;
     hooks.scoreVisitor = [view, shared, built](const Project& project, const Scene& scene, const NavMesh& navmesh, const Folding& run,
-                                               RedirectedScene&& redirected, const std::vector<WalkFrame>& frames, bool inFigures) {
+                                               RedirectedScene&& redirected, const std::vector<WalkFrame>& frames, VisitorRequest request) {
         const services::SessionSettings sessionSettings{project.file, project.render, project.walk, project.bake.eyeHeight, project.space.corners()};
         auto owned = std::make_unique<services::RedirectionSession>(sessionSettings, scene, navmesh, run.vertices, run.masses,
                                                                     std::move(redirected));
@@ -70,11 +70,12 @@ EvaluateHooks consoleHooks(const Settings& settings, StageConsole& console) {
             session.setRigidView(false);
             scores.mappedRendering = services::scoreVisitorWalk(session, frames, view.width, view.height);
         }
-        if (project.render.rigidView || project.render.occlusionAlongMesh || project.render.shownFacesOnly || project.render.homesPerFrame) {
+        if (request.paperRendering &&
+            (project.render.rigidView || project.render.occlusionAlongMesh || project.render.shownFacesOnly || project.render.homesPerFrame)) {
             session.setVisibility(false, false, false);
             scores.paperRendering = services::scoreVisitorWalk(session, frames, view.width, view.height);
         }
-        if (built && inFigures) built->keep(run, services::RedirectionSession::releaseRedirectedScene(std::move(owned)));
+        if (built && request.inFigures) built->keep(run, services::RedirectionSession::releaseRedirectedScene(std::move(owned)));
         return scores;
     };
     if (settings.report)

@@ -36,13 +36,21 @@ struct EvaluationInputs {
     const SteerToCenterResult* walk = nullptr;      // the S2C walk, when compared (its trajectory)
 };
 
+// What evaluate reads of one folding's visitor scores beyond its own rendering's: the paper's rendering is reported
+// for the mass-spring's two runs only (metrics.json's tables), and the report draws frames of the mass-spring's and
+// the isometric baseline's runs (so their redirected scenes may be kept for it).
+struct VisitorRequest {
+    bool paperRendering = true;
+    bool inFigures = true;
+};
+
 struct EvaluateHooks {
     // Bakes the project when its bake is missing or stale (as `foldvr bake`).
     std::function<void(const Project& project, Context& context)> bakeIfStale;
-    // What the visitor sees on `frames` for one folding (EvaluationOptions::scoreVisitor, with the project's inputs);
-    // `inFigures`: the report's figures draw this folding's frames too (its redirected scene may be kept for them).
+    // What the visitor sees on `frames` for one folding (EvaluationOptions::scoreVisitor, with the project's inputs),
+    // in the renderings `request` asks for.
     std::function<VisitorScores(const Project& project, const Scene& scene, const NavMesh& navmesh, const Folding& run,
-                                RedirectedScene&& redirected, const std::vector<WalkFrame>& frames, bool inFigures)>
+                                RedirectedScene&& redirected, const std::vector<WalkFrame>& frames, VisitorRequest request)>
         scoreVisitor;
     // Writes the report's figures into the output folder and returns them in report order; unset: no report.
     std::function<std::vector<ReportFigure>(const EvaluationInputs& inputs, const std::string& folder, Context& context)> figures;
