@@ -259,15 +259,51 @@ RenderedFrame RedirectionSession::drawnConventional(glm::dvec2 virtualPosition, 
                                                     int height) const {
     requireRedirectedScene();
     const RenderParameters& r = settings_.render;
-    if (shared_ && structureKey_.empty()) structureKey_ = structureKey(redirected_);
-    if (shared_ && shared_->drawnStructure != structureKey_) {
+    const std::string pose = frameKey({virtualPosition.x, virtualPosition.y, yaw, double(quad), eye.x, eye.y, double(width), double(height),
+                                       double(r.rigidView), double(r.occlusionAlongMesh), double(r.shownFacesOnly), double(r.homesPerFrame),
+                                       r.geodesicRadius, r.fogDistance, r.fogGrey});
+    const auto render = [&] { return renderDrawnConventional(virtualPosition, yaw, quad, eye, width, height); };
+    if (!shared_) return render();
+    if (!drawnParameters().homesPerFrame) {
+        // Fixed homes (the rigid view's drawn frame, the paper's rendering): every folding of one M draws the same
+        // pieces from them, the fixed homes being M's alone (docs/method.md "Homes chosen per frame"), so the frame is
+        // shared by all, kept with scene triangles for face ids and read back as this scene's copies of them. The
+        // visitor metrics read a face id only as its scene triangle, so they score it as if drawn here.
+        const std::string key = "fixed " + pose;
+        auto found = shared_->frames.find(key);
+        if (found == shared_->frames.end()) found = shared_->frames.emplace(key, withSceneTriangleIds(render())).first;
+        return withOwnCopyIds(found->second);
+    }
+    if (structureKey_.empty()) structureKey_ = structureKey(redirected_);
+    if (shared_->drawnStructure != structureKey_) {
         std::erase_if(shared_->frames, [](const auto& entry) { return entry.first.starts_with("drawn "); });
         shared_->drawnStructure = structureKey_;
     }
-    const std::string key = "drawn " + structureKey_ + " " + frameKey({virtualPosition.x, virtualPosition.y, yaw, double(quad), eye.x, eye.y, double(width),
-                                                 double(height), double(r.rigidView), double(r.occlusionAlongMesh), double(r.shownFacesOnly),
-                                                 double(r.homesPerFrame), r.geodesicRadius, r.fogDistance, r.fogGrey});
-    return sharedFrame(key, [&] { return renderDrawnConventional(virtualPosition, yaw, quad, eye, width, height); });
+    return sharedFrame("drawn " + structureKey_ + " " + pose, render);
+}
+
+RenderedFrame RedirectionSession::withSceneTriangleIds(RenderedFrame frame) const {
+    for (std::uint32_t& id : frame.faceIds)
+        if (id != 0) {
+            FOLDVR_CHECK(id - 1 < redirected_.sourceTriangle.size(), "face id outside the redirected scene");
+            id = 1 + redirected_.sourceTriangle[id - 1];
+        }
+    return frame;
+}
+
+RenderedFrame RedirectionSession::withOwnCopyIds(RenderedFrame frame) const {
+    if (firstCopyOf_.empty()) {
+        std::uint32_t triangles = 0;
+        for (const std::uint32_t t : redirected_.sourceTriangle) triangles = std::max(triangles, t + 1);
+        firstCopyOf_.assign(triangles, 0);
+        for (size_t c = redirected_.sourceTriangle.size(); c-- > 0;) firstCopyOf_[redirected_.sourceTriangle[c]] = std::uint32_t(c + 1);
+    }
+    for (std::uint32_t& id : frame.faceIds)
+        if (id != 0) {
+            FOLDVR_CHECK(id - 1 < firstCopyOf_.size() && firstCopyOf_[id - 1] != 0, "a shared drawn frame shows a face this scene lacks");
+            id = firstCopyOf_[id - 1];
+        }
+    return frame;
 }
 
 RenderedFrame RedirectionSession::renderDrawnConventional(glm::dvec2 virtualPosition, double yaw, int quad, glm::dvec2 eye, int width,

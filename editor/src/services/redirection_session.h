@@ -126,8 +126,9 @@ public:
     // the same frames, and its sessions (one per folding, of the same scene, M and settings) share them.
     struct SharedFrames {
         std::map<std::string, RenderedFrame> frames;
-        // The redirected scene structure the drawn frames held are of: a session of another one drops them
-        // (foldings are scored one after another, and those of one structure in a row share them).
+        // The redirected scene structure the drawn frames of homes chosen per frame are of: a session of another
+        // one drops them (foldings are scored one after another, and those of one structure in a row share them).
+        // The drawn frames of fixed homes are every folding's.
         std::string drawnStructure;
     };
     void shareFrames(std::shared_ptr<SharedFrames> shared) { shared_ = std::move(shared); }
@@ -177,6 +178,11 @@ private:
     mutable FrameStatistics lastFrame_;
     std::shared_ptr<SharedFrames> shared_;  // null: nothing shared
     mutable std::string structureKey_;      // of redirected_, what its shared drawn frames are keyed by (once)
+    // A drawn frame of fixed homes, shared between foldings: face ids as 1 + scene triangle, and back as 1 + this
+    // scene's first copy of that triangle (firstCopyOf_, per scene triangle, 0 for none; made once).
+    RenderedFrame withSceneTriangleIds(RenderedFrame frame) const;
+    RenderedFrame withOwnCopyIds(RenderedFrame frame) const;
+    mutable std::vector<std::uint32_t> firstCopyOf_;
     RenderedFrame renderConventional(glm::dvec2 virtualPosition, double yawDegrees, int width, int height) const;
     RenderedFrame renderDrawnConventional(glm::dvec2 virtualPosition, double yawDegrees, int quad, glm::dvec2 eye, int width,
                                           int height) const;
