@@ -15,7 +15,7 @@
 #include "foldvr/core/project/derived_results.h"
 #include "foldvr/core/project/project.h"
 #include "foldvr/core/project/project_geometry.h"
-#include "foldvr/core/redirection/map_blend_cache.h"
+#include "foldvr/core/redirection/mesh_search_cache.h"
 #include "foldvr/core/redirection/redirection.h"
 #include "foldvr/core/scene/scene.h"
 #include "foldvr/runtime/errors.h"
@@ -171,8 +171,8 @@ EvaluationResult evaluateProject(const Project& project, const EvaluateOptions& 
     const MassSpringSystem system = buildMassSpringSystem(navmesh);
     const Inputs in{project, results, scene, navmesh, baked.atlas, baked.file.map, system};
     EvaluationOptions options = settings.evaluation;
-    // Every run folds this M: the map's searches beyond it are shared (MapBlendCache), freed before the figures.
-    options.blends = std::make_shared<MapBlendCache>();
+    // Every run folds this M: the map's searches beyond it are shared (MeshSearchCache), freed before the figures.
+    options.blends = std::make_shared<MeshSearchCache>();
     // The mass-spring's runs (the tables), the isometric baseline's (the methods table and the figures) and the
     // project's own (the methods table) need different renderings scored (VisitorRequest).
     EvaluationOptions baselineOptions = options, ownOptions = options;

@@ -7,7 +7,7 @@
 #include "foldvr/core/navmesh/navmesh.h"
 #include "foldvr/core/project/context.h"
 #include "foldvr/core/project/project.h"
-#include "foldvr/core/redirection/map_blend_cache.h"
+#include "foldvr/core/redirection/mesh_search_cache.h"
 #include "foldvr/core/redirection/redirection.h"
 #include "foldvr/core/scene/atlas.h"
 #include "foldvr/core/scene/scene.h"
@@ -64,7 +64,7 @@ EvaluationResult evaluateFoldings(const Project& project, const Scene& scene, co
                                   const FeatureMap& featureMap, const EvaluationFoldings& foldings,
                                   const EvaluationOptions& given, Context& context) {
     EvaluationOptions options = given;
-    if (!options.blends) options.blends = std::make_shared<MapBlendCache>();  // both runs fold one M
+    if (!options.blends) options.blends = std::make_shared<MeshSearchCache>();  // both runs fold one M
     const MassSpringSystem system = buildMassSpringSystem(navmesh);
     EvaluationResult r;
     r.name = project.file.empty() ? "project" : std::filesystem::path(project.file).stem().string();

@@ -10,7 +10,7 @@
 
 #include <glm/geometric.hpp>
 
-#include "foldvr/core/redirection/map_blend_cache.h"
+#include "foldvr/core/redirection/mesh_search_cache.h"
 #include "foldvr/core/scene/atlas.h"
 #include "foldvr/core/scene/scene.h"
 #include "foldvr/runtime/bezier_map.h"
@@ -94,7 +94,7 @@ std::vector<double> triangleDistortions(const Scene& scene, const TriangleMapFun
     return out;
 }
 
-TriangleMapFunction bezierTriangleMap(const BezierMap& map, MapBlendCache* blends) {
+TriangleMapFunction bezierTriangleMap(const BezierMap& map, MeshSearchCache* blends) {
     if (blends)
         return {[&map](glm::dvec2 centroid) { return map.nearestQuad(centroid); },
                 [&map, blends](int home, glm::dvec2 p) { return blends->mapFrom(map, home, p); }};

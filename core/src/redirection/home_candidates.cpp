@@ -17,11 +17,21 @@ double homeSearchRadius(const QuadMesh& navmesh, const RenderParameters& paramet
 }
 
 void addHomesThatPlaceElsewhere(const BezierMap& map, glm::dvec2 c, const std::vector<int>& candidates, std::vector<int>& homes) {
-    if (candidates.empty()) return;
+    addHomesPlacedElsewhere(map, c, descendedCandidates(map, c, candidates), homes);
+}
+
+std::vector<int> descendedCandidates(const BezierMap& map, glm::dvec2 c, const std::vector<int>& candidates) {
+    std::vector<int> out;
+    out.reserve(candidates.size());
+    for (const int candidate : candidates) out.push_back(map.descendToward(candidate, c));
+    return out;
+}
+
+void addHomesPlacedElsewhere(const BezierMap& map, glm::dvec2 c, const std::vector<int>& descended, std::vector<int>& homes) {
+    if (descended.empty()) return;
     std::vector<glm::dvec2> placed;
     for (const int h : homes) placed.push_back(map.frame(h).apply(c));
-    for (const int candidate : candidates) {
-        const int h = map.descendToward(candidate, c);
+    for (const int h : descended) {
         if (std::find(homes.begin(), homes.end(), h) != homes.end()) continue;
         const glm::dvec2 at = map.frame(h).apply(c);
         if (std::any_of(placed.begin(), placed.end(), [&](glm::dvec2 e) { return glm::length(e - at) <= kSameHomeTolerance; })) continue;

@@ -6,6 +6,7 @@
 #include <cmath>
 #include <functional>
 #include <limits>
+#include <optional>
 #include <sstream>
 #include <thread>
 #include <tuple>
@@ -17,7 +18,7 @@
 #include "foldvr/core/navmesh/navmesh.h"
 #include "foldvr/core/project/context.h"
 #include "foldvr/core/redirection/home_candidates.h"
-#include "foldvr/core/redirection/map_blend_cache.h"
+#include "foldvr/core/redirection/mesh_search_cache.h"
 #include "foldvr/core/redirection/redirection.h"
 #include "foldvr/core/scene/atlas.h"
 #include "foldvr/core/scene/scene.h"
@@ -64,19 +65,16 @@ struct Copy {
     float offMesh;  // metres from the triangle's centroid to the home quad
 };
 
-// The homes of one triangle. Rule: the quad nearest to its centroid c (the home map() would use for c); then, for
-// each vertex in order, the quad nearest to it, unless that quad already lies in the region of an earlier home
+// The fixed homes of one triangle. Rule: the quad nearest to its centroid c (the home map() would use for c); then,
+// for each vertex in order, the quad nearest to it, unless that quad already lies in the region of an earlier home
 // (the centroid's region for the first, the vertex's own region for the others). So a triangle spanning a thin
 // wall between two corridors, whose vertices have nearest quads on both sides in regions not joined near it, is
 // drawn once per side; a triangle whose vertices all fall into one region (the usual case) is drawn once.
 // `nearest[k]`: map.nearestQuad(corners[k]), shared by the triangles around a vertex, so found once per vertex.
-// Then the homes of the centroid's cell that place it elsewhere (NearbyHomeCells, addHomesThatPlaceElsewhere: the
-// other arm of a U, the other leg of a corner, a path beside a hall), docs/method.md "Homes chosen per frame".
-struct Homes {
-    std::vector<int> quads;
-    size_t fixed = 0;  // the first `fixed` are the paper's (nearest, thin-wall sides); the rest nearby homes
-};
-Homes triangleHomes(const BezierMap& map, const glm::dvec2 corners[3], const int nearest[3], const std::vector<int>& nearbyHomes) {
+// Then (buildCopies) the homes of the centroid's cell that place it elsewhere (NearbyHomeCells,
+// addHomesPlacedElsewhere: the other arm of a U, the other leg of a corner, a path beside a hall), docs/method.md
+// "Homes chosen per frame". All of it but that last choice reads M alone (PiecesOnM).
+std::vector<int> fixedHomes(const BezierMap& map, const glm::dvec2 corners[3], const int nearest[3]) {
     const glm::dvec2 c = (corners[0] + corners[1] + corners[2]) / 3.0;
     std::vector<int> homes{map.nearestQuad(c)};
     std::vector<glm::dvec2> regionPoints{c};  // whose region each home stands for: homes[i] is nearest to it
@@ -88,9 +86,7 @@ Homes triangleHomes(const BezierMap& map, const glm::dvec2 corners[3], const int
         regionPoints.push_back(point);
     };
     for (int k = 0; k < 3; ++k) addUnlessKnown(nearest[k], corners[k]);
-    const size_t fixed = homes.size();
-    addHomesThatPlaceElsewhere(map, c, nearbyHomes, homes);
-    return {std::move(homes), fixed};
+    return homes;
 }
 
 glm::dvec2 centroidOf(const TessellatedTriangles& mesh, std::uint32_t t) {
@@ -98,14 +94,12 @@ glm::dvec2 centroidOf(const TessellatedTriangles& mesh, std::uint32_t t) {
             topView(mesh.vertices[mesh.indices[3 * t + 2]].position)) / 3.0;
 }
 
-// Fills out.vertices, out.batches and out.homeChoices; anchors[i] = BezierMap::mapFromQuad(home, p) of vertex i, the
-// quad whose piece of the map vertex i follows (attachLocalMaxima maps p_max with it). homeRadius: how far from a
-// piece its nearby homes are sought (homeSearchRadius); 0 keeps the fixed homes.
-void buildCopies(const TessellatedTriangles& mesh, const QuadMesh& navmesh, const BezierMap& map, double homeRadius,
-                 RedirectedScene& out, std::vector<int>& anchors, Context& context, MapBlendCache* blends) {
-    // Triangles in range order (tessellateForRedirection keeps it), with their range.
-    std::vector<std::pair<std::uint32_t, int>> triangles(mesh.rangeOfTriangle.size());
-    for (size_t t = 0; t < triangles.size(); ++t) triangles[t] = {std::uint32_t(t), mesh.rangeOfTriangle[t]};
+// The scene cut at maxEdge and each piece's homes as far as M decides them. homeRadius: how far from a piece its
+// nearby homes are sought (homeSearchRadius); 0 keeps the fixed homes.
+PiecesOnM piecesOnM(const Scene& scene, const BezierMap& map, double maxEdge, double homeRadius, Context& context) {
+    PiecesOnM pieces;
+    pieces.mesh = tessellateForRedirection(scene, maxEdge);
+    const TessellatedTriangles& mesh = pieces.mesh;
     std::vector<int> nearestOfVertex(mesh.vertices.size());
     parallelFor(mesh.vertices.size(), context, "redirect: homes", [&](size_t v) {
         nearestOfVertex[v] = map.nearestQuad(topView(mesh.vertices[v].position));
@@ -115,13 +109,14 @@ void buildCopies(const TessellatedTriangles& mesh, const QuadMesh& navmesh, cons
     if (homeRadius > 0.0) {
         std::vector<glm::dvec2> centroids(mesh.rangeOfTriangle.size());
         for (std::uint32_t t = 0; t < centroids.size(); ++t) centroids[t] = centroidOf(mesh, t);
-        near = NearbyHomeCells(map, centroids, homeRadius, 0.5 * out.maxEdgeLength, [&](size_t n, const std::function<void(size_t)>& fn) {
+        near = NearbyHomeCells(map, centroids, homeRadius, 0.5 * maxEdge, [&](size_t n, const std::function<void(size_t)>& fn) {
             parallelFor(n, context, "redirect: homes near", fn);
         });
     }
-    std::vector<Homes> homes(triangles.size());
-    parallelFor(triangles.size(), context, "redirect: homes", [&](size_t i) {
-        const std::uint32_t t = triangles[i].first;
+    const size_t n = mesh.rangeOfTriangle.size();
+    pieces.fixedHomes.resize(n);
+    pieces.nearbyHomes.resize(n);
+    parallelFor(n, context, "redirect: homes", [&](size_t t) {
         glm::dvec2 corners[3];
         int nearest[3];
         for (int k = 0; k < 3; ++k) {
@@ -129,7 +124,30 @@ void buildCopies(const TessellatedTriangles& mesh, const QuadMesh& navmesh, cons
             corners[k] = topView(mesh.vertices[v].position);
             nearest[k] = nearestOfVertex[v];
         }
-        homes[i] = triangleHomes(map, corners, nearest, near.at(centroidOf(mesh, t)));
+        pieces.fixedHomes[t] = fixedHomes(map, corners, nearest);
+        const glm::dvec2 c = centroidOf(mesh, std::uint32_t(t));
+        pieces.nearbyHomes[t] = descendedCandidates(map, c, near.at(c));
+    });
+    return pieces;
+}
+
+// Fills out.vertices, out.batches and out.homeChoices; anchors[i] = BezierMap::mapFromQuad(home, p) of vertex i, the
+// quad whose piece of the map vertex i follows (attachLocalMaxima maps p_max with it).
+void buildCopies(const PiecesOnM& pieces, const QuadMesh& navmesh, const BezierMap& map, RedirectedScene& out, std::vector<int>& anchors,
+                 Context& context, MeshSearchCache* blends) {
+    const TessellatedTriangles& mesh = pieces.mesh;
+    // Triangles in range order (tessellateForRedirection keeps it), with their range.
+    std::vector<std::pair<std::uint32_t, int>> triangles(mesh.rangeOfTriangle.size());
+    for (size_t t = 0; t < triangles.size(); ++t) triangles[t] = {std::uint32_t(t), mesh.rangeOfTriangle[t]};
+    struct Homes {
+        std::vector<int> quads;
+        size_t fixed = 0;  // the first `fixed` are the paper's (nearest, thin-wall sides); the rest nearby homes
+    };
+    std::vector<Homes> homes(triangles.size());
+    parallelFor(triangles.size(), context, "redirect: homes elsewhere", [&](size_t t) {
+        homes[t].quads = pieces.fixedHomes[t];
+        homes[t].fixed = homes[t].quads.size();
+        addHomesPlacedElsewhere(map, centroidOf(mesh, std::uint32_t(t)), pieces.nearbyHomes[t], homes[t].quads);
     });
     std::vector<Copy> copies;
     for (size_t i = 0; i < triangles.size(); ++i) {
@@ -325,18 +343,22 @@ void attachLocalMaxima(const BezierMap& map, const std::vector<int>& anchors, Re
 }  // namespace
 
 RedirectedScene buildRedirectedScene(const Scene& scene, const QuadMesh& navmesh, const BezierMap& map, FeatureBuffer featureBuffer,
-                                     const RenderParameters& parameters, Context& context, MapBlendCache* blends) {
+                                     const RenderParameters& parameters, Context& context, MeshSearchCache* blends) {
     RedirectedScene out;
     std::vector<int> anchors;
     out.sceneTriangles = scene.triangleCount();
     out.maxEdgeLength = maxTessellationEdge(navmesh);
     {
-        const TessellatedTriangles mesh = tessellateForRedirection(scene, out.maxEdgeLength);
+        const double homeRadius = homeSearchRadius(navmesh, parameters);
+        const auto make = [&] { return piecesOnM(scene, map, out.maxEdgeLength, homeRadius, context); };
+        std::optional<PiecesOnM> own;
+        const PiecesOnM& pieces = blends ? blends->pieces(scene, out.maxEdgeLength, homeRadius, make) : own.emplace(make());
+        const TessellatedTriangles& mesh = pieces.mesh;
         out.tessellatedTriangles = mesh.rangeOfTriangle.size();
         if (mesh.capped > 0)
             context.warn("redirection: " + std::to_string(mesh.capped) + " triangles need more than " +
                             std::to_string(kMaxTessellationPieces) + " pieces and keep longer edges");
-        buildCopies(mesh, navmesh, map, homeSearchRadius(navmesh, parameters), out, anchors, context, blends);
+        buildCopies(pieces, navmesh, map, out, anchors, context, blends);
     }
     out.featureBuffer = std::move(featureBuffer);
     attachLocalMaxima(map, anchors, out, context);
@@ -351,7 +373,7 @@ RedirectedScene buildRedirectedScene(const Scene& scene, const QuadMesh& navmesh
 
 RedirectedScene buildRedirectedScene(const Scene& scene, const NavMesh& navmesh, const BezierMap& map, const Atlas& atlas,
                                      const FeatureMap& featureMap, const RenderParameters& parameters, Context& context,
-                                     MapBlendCache* blends) {
+                                     MeshSearchCache* blends) {
     if (featureMap.f.size() != atlas.texelTriangle.size())
         throw InputError("", "redirection: the feature map does not match the atlas (" + std::to_string(featureMap.f.size()) +
                                  " vs " + std::to_string(atlas.texelTriangle.size()) + " texels)");

@@ -32,7 +32,7 @@ struct FoldStageResult;
 struct MassSpringSystem;
 struct Project;
 struct RedirectedScene;
-class MapBlendCache;
+class MeshSearchCache;
 struct Scene;
 
 struct EvaluationFoldings {
@@ -66,7 +66,7 @@ struct EvaluationOptions {
     std::function<VisitorScores(const Folding& run, RedirectedScene&& redirected, const std::vector<WalkFrame>& frames)> scoreVisitor;
     // The map's searches beyond M, shared by the runs of one M (delta_g and the redirected scene's global step):
     // evaluateFoldings and evaluateProject set one; null, each run searches on its own (the same values).
-    std::shared_ptr<MapBlendCache> blends;
+    std::shared_ptr<MeshSearchCache> blends;
 };
 
 struct RunMetrics {

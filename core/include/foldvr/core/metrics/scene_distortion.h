@@ -43,8 +43,8 @@ std::vector<double> triangleDistortions(const Scene& scene, const TriangleMapFun
 // The Step 2 map as Step 3 applies it to a face piece drawn as a whole: every vertex mapped by BezierMap::mapFrom
 // with the home quad nearest to the piece's centroid (so a piece is never torn across two regions).
 // With `blends`, the searches beyond M are shared with the other foldings of that M (evaluate's), same values.
-class MapBlendCache;
-TriangleMapFunction bezierTriangleMap(const BezierMap& map, MapBlendCache* blends = nullptr);
+class MeshSearchCache;
+TriangleMapFunction bezierTriangleMap(const BezierMap& map, MeshSearchCache* blends = nullptr);
 
 // Mean f over each triangle's atlas texels (Atlas::texelTriangle), 0 for a triangle without texels. `f` has one
 // float per atlas texel (FeatureMap::f).

@@ -33,6 +33,10 @@ double homeSearchRadius(const QuadMesh& navmesh, const RenderParameters& paramet
 // kSameHomeTolerance of where an earlier home's does (M folded without a bend between them: the identity folding
 // adds none).
 void addHomesThatPlaceElsewhere(const BezierMap& map, glm::dvec2 c, const std::vector<int>& candidates, std::vector<int>& homes);
+// Its two halves: the candidates moved to c's nearby homes (M's alone, so the foldings of one M share them), and
+// those of them kept (what the folding's frames decide).
+std::vector<int> descendedCandidates(const BezierMap& map, glm::dvec2 c, const std::vector<int>& candidates);
+void addHomesPlacedElsewhere(const BezierMap& map, glm::dvec2 c, const std::vector<int>& descended, std::vector<int>& homes);
 
 // The nearby homes of many points, found once per top-view cell of `cellSize` metres instead of once per point:
 // BezierMap::nearbyHomes of the cell's centre within `radius` plus half the cell's diagonal, at most

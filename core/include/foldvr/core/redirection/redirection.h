@@ -99,12 +99,12 @@ FeatureBuffer buildFeatureBuffer(const Scene& scene, const NavMesh& navmesh, con
 void mapLocalMaxima(FeatureBuffer& tb, const BezierMap& map, Context& context);
 
 // `blends`: the global step's searches beyond M shared with the other foldings of that M (evaluate's), same values.
-class MapBlendCache;
+class MeshSearchCache;
 RedirectedScene buildRedirectedScene(const Scene& scene, const NavMesh& navmesh, const BezierMap& map, const Atlas& atlas,
                                      const FeatureMap& featureMap, const RenderParameters& parameters, Context& context,
-                                     MapBlendCache* blends = nullptr);
+                                     MeshSearchCache* blends = nullptr);
 // The same from a feature buffer already built (a package's: its topView with density and local maxima).
 RedirectedScene buildRedirectedScene(const Scene& scene, const QuadMesh& navmesh, const BezierMap& map, FeatureBuffer featureBuffer,
-                                     const RenderParameters& parameters, Context& context, MapBlendCache* blends = nullptr);
+                                     const RenderParameters& parameters, Context& context, MeshSearchCache* blends = nullptr);
 
 }  // namespace foldvr

@@ -1,7 +1,8 @@
-#include "foldvr/core/redirection/map_blend_cache.h"
+#include "foldvr/core/redirection/mesh_search_cache.h"
 
 #include <cstring>
 
+#include "foldvr/core/scene/scene.h"
 #include "foldvr/runtime/errors.h"
 
 namespace foldvr {
@@ -15,7 +16,7 @@ size_t PointHomeHash::operator()(const PointHome& k) const {
     return size_t(h ^ (std::uint64_t(std::uint32_t(k.home)) * 0x165667B19E3779F9ull));
 }
 
-void MapBlendCache::checkMesh(const BezierMap& map) {
+void MeshSearchCache::checkMesh(const BezierMap& map) {
     // FNV-1a over the M nets' bytes: a folding of another M would get blends of the wrong quads.
     std::uint64_t h = 0xcbf29ce484222325ull ^ map.quadCount();
     for (size_t f = 0; f < map.quadCount(); ++f) {
@@ -28,12 +29,12 @@ void MapBlendCache::checkMesh(const BezierMap& map) {
     FOLDVR_CHECK(meshFingerprint_ == h, "a map blend cache serves the foldings of one navigation mesh");
 }
 
-glm::dvec2 MapBlendCache::mapFrom(const BezierMap& map, int home, glm::dvec2 p) {
+glm::dvec2 MeshSearchCache::mapFrom(const BezierMap& map, int home, glm::dvec2 p) {
     int nearest = -1;
     return mapFrom(map, home, p, nearest);
 }
 
-glm::dvec2 MapBlendCache::mapFrom(const BezierMap& map, int home, glm::dvec2 p, int& nearest) {
+glm::dvec2 MeshSearchCache::mapFrom(const BezierMap& map, int home, glm::dvec2 p, int& nearest) {
     // Each folding's map is checked once (by address: a map of another M at the address of a destroyed one would
     // pass unchecked, which only a misuse across meshes could do).
     if (checked_.load(std::memory_order_acquire) != &map) {
@@ -66,6 +67,16 @@ glm::dvec2 MapBlendCache::mapFrom(const BezierMap& map, int home, glm::dvec2 p, 
         if (shard.blends.try_emplace(key, std::move(blend)).second) entries_.fetch_add(1, std::memory_order_relaxed);
     }
     return mapped;
+}
+
+const PiecesOnM& MeshSearchCache::pieces(const Scene& scene, double maxEdge, double homeRadius, const std::function<PiecesOnM()>& make) {
+    const std::lock_guard<std::mutex> lock(piecesMutex_);
+    const PiecesKey key{&scene, scene.triangleCount(), maxEdge, homeRadius};
+    if (!pieces_ || !(piecesKey_ == key)) {
+        pieces_ = std::make_unique<PiecesOnM>(make());
+        piecesKey_ = key;
+    }
+    return *pieces_;
 }
 
 }  // namespace foldvr

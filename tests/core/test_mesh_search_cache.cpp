@@ -1,4 +1,4 @@
-// The searches beyond M shared by the foldings of one M (map_blend_cache.h): every folding gets exactly its own
+// The searches beyond M shared by the foldings of one M (mesh_search_cache.h): every folding gets exactly its own
 // mapFrom, whether the point's blend was found on it or on another folding, from several threads at once; a
 // folding of another M is refused.
 #include <gtest/gtest.h>
@@ -7,7 +7,7 @@
 #include <vector>
 
 #include "foldvr/core/navmesh/navmesh.h"
-#include "foldvr/core/redirection/map_blend_cache.h"
+#include "foldvr/core/redirection/mesh_search_cache.h"
 #include "foldvr/runtime/bezier_map.h"
 #include "foldvr/runtime/errors.h"
 #include "mesh_builders.h"
@@ -32,7 +32,7 @@ std::vector<glm::dvec2> points() {
     return out;
 }
 
-void expectSameMap(MapBlendCache& cache, const BezierMap& map, int home) {
+void expectSameMap(MeshSearchCache& cache, const BezierMap& map, int home) {
     for (const glm::dvec2 p : points()) {
         int nearest = -1;
         const glm::dvec2 cached = cache.mapFrom(map, home, p, nearest), direct = map.mapFrom(home, p);
@@ -43,10 +43,10 @@ void expectSameMap(MapBlendCache& cache, const BezierMap& map, int home) {
 
 }  // namespace
 
-TEST(MapBlendCache, EveryFoldingOfOneMGetsItsOwnMapExactly) {
+TEST(MeshSearchCache, EveryFoldingOfOneMGetsItsOwnMapExactly) {
     const NavMesh m = test::thinWallCorridors();
     const BezierMap first = foldedBy(m, turned), second = foldedBy(m, sheared);
-    MapBlendCache cache;
+    MeshSearchCache cache;
     for (const int home : {0, int(m.faceCount()) - 1}) {
         expectSameMap(cache, first, home);   // blends found
         expectSameMap(cache, second, home);  // and reused
@@ -59,9 +59,9 @@ TEST(MapBlendCache, EveryFoldingOfOneMGetsItsOwnMapExactly) {
     for (auto& t : threads) t.join();
 }
 
-TEST(MapBlendCache, AFoldingOfAnotherMeshIsRefused) {
+TEST(MeshSearchCache, AFoldingOfAnotherMeshIsRefused) {
     const NavMesh m = test::thinWallCorridors();
-    MapBlendCache cache;
+    MeshSearchCache cache;
     const BezierMap map = foldedBy(m, turned);
     cache.mapFrom(map, 0, {-0.5, 2.0});
     test::MeshBuilder b;
