@@ -72,3 +72,33 @@ TEST(MeshSearchCache, AFoldingOfAnotherMeshIsRefused) {
 }
 
 }  // namespace foldvr
+
+namespace foldvr {
+
+// The pieces are made once for the foldings of one M and one scene's settings, again for other settings, and a
+// folding of another M is refused.
+TEST(MeshSearchCache, ThePiecesAreMadeOncePerSceneAndSettings) {
+    const NavMesh m = test::thinWallCorridors();
+    const BezierMap first = foldedBy(m, turned), second = foldedBy(m, sheared);
+    const Scene scene;
+    MeshSearchCache cache;
+    int made = 0;
+    const auto make = [&] {
+        ++made;
+        PiecesOnM pieces;
+        pieces.fixedHomes.resize(size_t(made));  // tells the makings apart
+        return pieces;
+    };
+    const PiecesOnM& a = cache.pieces(first, scene, 0.5, 8.0, make);
+    const PiecesOnM& b = cache.pieces(second, scene, 0.5, 8.0, make);
+    EXPECT_EQ(&a, &b);
+    EXPECT_EQ(made, 1);
+    EXPECT_EQ(cache.pieces(second, scene, 0.5, 0.0, make).fixedHomes.size(), 2u);  // homes sought nowhere: made anew
+    EXPECT_EQ(made, 2);
+    test::MeshBuilder builder;
+    builder.box(0, 0, 1, 1);
+    const NavMesh other = builder.build("one quad");
+    EXPECT_THROW(cache.pieces(foldedBy(other, turned), scene, 0.5, 0.0, make), InternalError);
+}
+
+}  // namespace foldvr

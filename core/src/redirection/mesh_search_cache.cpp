@@ -69,7 +69,9 @@ glm::dvec2 MeshSearchCache::mapFrom(const BezierMap& map, int home, glm::dvec2 p
     return mapped;
 }
 
-const PiecesOnM& MeshSearchCache::pieces(const Scene& scene, double maxEdge, double homeRadius, const std::function<PiecesOnM()>& make) {
+const PiecesOnM& MeshSearchCache::pieces(const BezierMap& map, const Scene& scene, double maxEdge, double homeRadius,
+                                         const std::function<PiecesOnM()>& make) {
+    checkMesh(map);
     const std::lock_guard<std::mutex> lock(piecesMutex_);
     const PiecesKey key{&scene, scene.triangleCount(), maxEdge, homeRadius};
     if (!pieces_ || !(piecesKey_ == key)) {

@@ -352,7 +352,7 @@ RedirectedScene buildRedirectedScene(const Scene& scene, const QuadMesh& navmesh
         const double homeRadius = homeSearchRadius(navmesh, parameters);
         const auto make = [&] { return piecesOnM(scene, map, out.maxEdgeLength, homeRadius, context); };
         std::optional<PiecesOnM> own;
-        const PiecesOnM& pieces = blends ? blends->pieces(scene, out.maxEdgeLength, homeRadius, make) : own.emplace(make());
+        const PiecesOnM& pieces = blends ? blends->pieces(map, scene, out.maxEdgeLength, homeRadius, make) : own.emplace(make());
         const TessellatedTriangles& mesh = pieces.mesh;
         out.tessellatedTriangles = mesh.rangeOfTriangle.size();
         if (mesh.capped > 0)

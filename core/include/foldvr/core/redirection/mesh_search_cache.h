@@ -50,8 +50,10 @@ public:
     glm::dvec2 mapFrom(const BezierMap& map, int home, glm::dvec2 p, int& nearest);
 
     // The pieces of `scene` cut at `maxEdge` with homes sought within `homeRadius`: made by `make` the first time,
-    // the same object after (a call for another scene or other settings makes them anew).
-    const PiecesOnM& pieces(const Scene& scene, double maxEdge, double homeRadius, const std::function<PiecesOnM()>& make);
+    // the same object after (a call for another scene object or other settings makes them anew); `map` must be a
+    // folding of the cache's M (checked).
+    const PiecesOnM& pieces(const BezierMap& map, const Scene& scene, double maxEdge, double homeRadius,
+                            const std::function<PiecesOnM()>& make);
 
 private:
     std::mutex piecesMutex_;
