@@ -180,8 +180,9 @@ double BezierMap::distance(int f, glm::dvec2 p, glm::dvec2* closest) const {
 }
 
 template <class Visit> size_t BezierMap::forEachQuadNear(glm::dvec2 p, double radius, Visit visit) const {
-    // quadsNear's cells without its sort (which was a fifth of evaluate's time, through nearestQuad): a per-thread
-    // stamp drops a quad met in several cells.
+    // The quads of the grid cells the box around p meets (every quad where it meets more cells than there are
+    // quads), unsorted: sorting them for every nearestQuad was a fifth of evaluate's time. A per-thread stamp drops
+    // a quad met in several cells.
     thread_local std::vector<std::uint64_t> seen;
     thread_local std::uint64_t now = 0;
     if (seen.size() < quads_.size()) seen.assign(quads_.size(), 0);
@@ -209,25 +210,9 @@ template <class Visit> size_t BezierMap::forEachQuadNear(glm::dvec2 p, double ra
 }
 
 std::vector<int> BezierMap::quadsNear(glm::dvec2 p, double radius) const {
-    const auto cell = [&](double x, double origin, int count) {
-        const double c = std::floor((x - origin) / cellSize_);
-        return c < 0 ? 0 : c > double(count - 1) ? count - 1 : int(c);
-    };
-    const int c0 = cell(p.x - radius, gridOrigin_.x, columns_), c1 = cell(p.x + radius, gridOrigin_.x, columns_);
-    const int r0 = cell(p.y - radius, gridOrigin_.y, rows_), r1 = cell(p.y + radius, gridOrigin_.y, rows_);
     std::vector<int> out;
-    if (double(c1 - c0 + 1) * double(r1 - r0 + 1) > double(quads_.size())) {
-        out.resize(quads_.size());
-        for (size_t f = 0; f < quads_.size(); ++f) out[f] = int(f);
-        return out;
-    }
-    for (int r = r0; r <= r1; ++r)
-        for (int c = c0; c <= c1; ++c) {
-            const auto& list = cells_[size_t(r) * size_t(columns_) + size_t(c)];
-            out.insert(out.end(), list.begin(), list.end());
-        }
+    forEachQuadNear(p, radius, [&](int f) { out.push_back(f); });
     std::sort(out.begin(), out.end());
-    out.erase(std::unique(out.begin(), out.end()), out.end());
     return out;
 }
 

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <numbers>
 
 #include <glm/geometric.hpp>
 
@@ -14,7 +15,6 @@
 namespace foldvr {
 namespace {
 
-constexpr double kPi = 3.14159265358979323846;
 constexpr int kHops = 2;  // edge-or-diagonal hops from the user's quad corners (see rotationRadians)
 
 double cross(glm::dvec2 a, glm::dvec2 b) { return a.x * b.y - a.y * b.x; }
@@ -141,7 +141,7 @@ double RigidView::viewYawDegrees(int quad, glm::dvec2 virtualPosition, double ph
     if (confidence <= 0.0) return turnedBack(physicalYawDegrees, procrustes);
     const double along = walkingAngle(m, walking.weighted());
     // Blended on the circle, the shorter way: continuous as the confidence grows from 0.
-    return turnedBack(physicalYawDegrees, procrustes + confidence * std::remainder(along - procrustes, 2.0 * kPi));
+    return turnedBack(physicalYawDegrees, procrustes + confidence * std::remainder(along - procrustes, 2.0 * std::numbers::pi));
 }
 
 }  // namespace foldvr
