@@ -74,6 +74,80 @@ std::vector<glm::dvec2> walkingDirections(const NavMesh& navmesh, const std::vec
 void measureRun(FoldRun& run, const MassSpringSystem& system, const NavMesh& navmesh, const std::vector<double>& sensitivity,
                 const Project& project, const WalkRoutes& routes);
 
+// The folding that keeps walking length is solved from this many starts, M turned by equal steps over P's symmetry
+// (a quarter turn in a square room, half a turn otherwise: turns by a symmetry of P start the same problem turned, so
+// they reach the same folding turned). Each start reaches another local minimum of the same energy, and the energy
+// only stands in for what the visitor gets; the start kept is the one whose middle walk keeps the most length inside
+// the detection thresholds (docs/method.md "Several starts"). Four: the starts run on the machine's cores side by
+// side, and four of them cost a fold about twice the wall time of one on two cores.
+constexpr int kWalkingLengthStarts = 4;
+
+std::vector<double> startTurns(const PhysicalSpace& space) {
+    const double period = space.width == space.depth ? M_PI / 2 : M_PI;
+    std::vector<double> turns;
+    for (int i = 0; i < kWalkingLengthStarts; ++i) turns.push_back(period * i / kWalkingLengthStarts);
+    return turns;
+}
+
+// The order in which starts are preferred: the middle walk's length inside the thresholds, then the covering walk's
+// (two starts that keep the whole middle walk still differ across the paths' lanes).
+bool walksBetter(const FoldRun& a, const FoldRun& b) {
+    if (a.middleWalk.insideFraction != b.middleWalk.insideFraction) return a.middleWalk.insideFraction > b.middleWalk.insideFraction;
+    return a.coverWalk.insideFraction > b.coverWalk.insideFraction;
+}
+
+// One isometric solve and its M' (the walking figures are measureRun's).
+FoldRun isometricRun(const MassSpringSystem& system, const NavMesh& navmesh, const PhysicalSpace& space, const std::vector<double>& weights,
+                     const IsometricFoldOptions& options, Context& context) {
+    FoldRun run;
+    const auto start = Clock::now();
+    const IsometricFoldResult iso = foldIsometric(navmesh, space, weights, options, context);
+    run.solverSeconds = secondsSince(start);
+    run.report = isometricReport(system, space, iso);
+    run.folded.vertices = iso.vertices;
+    classifyFoldedQuads(navmesh, run.folded);
+    return run;
+}
+
+// The isometric folding from each start of startTurns, side by side on threads, measured; the one that walks best is
+// returned with every start's turn and middle-walk figure. A run that cancels or fails stops the others.
+FoldRun bestOfStarts(const MassSpringSystem& system, const NavMesh& navmesh, const std::vector<double>& sensitivity, const Project& project,
+                     const WalkRoutes& routes, const std::vector<double>& weights, IsometricFoldOptions options, Context& context) {
+    const std::vector<double> turns = startTurns(project.space);
+    std::vector<FoldRun> runs(turns.size());
+    std::vector<std::exception_ptr> errors(turns.size());
+    std::vector<std::thread> threads;
+    const auto solveOne = [&](size_t i, Context& c) {
+        try {
+            IsometricFoldOptions own = options;
+            own.startTurn = turns[i];
+            runs[i] = isometricRun(system, navmesh, project.space, weights, own, c);
+            measureRun(runs[i], system, navmesh, sensitivity, project, routes);
+        } catch (...) {
+            errors[i] = std::current_exception();
+            context.requestCancel();
+        }
+    };
+    for (size_t i = 1; i < turns.size(); ++i)
+        threads.emplace_back([&, i] {
+            ChildContext child(context);
+            solveOne(i, child);
+        });
+    solveOne(0, context);
+    for (std::thread& t : threads) t.join();
+    for (const std::exception_ptr& e : errors)
+        if (e) std::rethrow_exception(e);
+    size_t best = 0;
+    for (size_t i = 1; i < runs.size(); ++i)
+        if (runs[i].report.fitted && (!runs[best].report.fitted || walksBetter(runs[i], runs[best]))) best = i;
+    FoldRun chosen = std::move(runs[best]);
+    chosen.startTurn = turns[best];
+    for (size_t i = 0; i < runs.size(); ++i)
+        chosen.starts.push_back({turns[i], i == best ? chosen.middleWalk.insideFraction : runs[i].middleWalk.insideFraction,
+                                 i == best ? chosen.coverWalk.insideFraction : runs[i].coverWalk.insideFraction});
+    return chosen;
+}
+
 // `warm`: an earlier run of this mesh whose positions (moved into project.space) the solve starts from.
 FoldRun foldWithLevels(MassSpringSystem system, const std::vector<int>& levels, const NavMesh& navmesh,
                        const std::vector<double>& sensitivity, const Project& project, FoldMethod method,
@@ -108,12 +182,18 @@ FoldRun foldWithLevels(MassSpringSystem system, const std::vector<int>& levels, 
                 options.pairBendingFactor.push_back(std::pow(2.0, double(levels[size_t(pair.centre)]) * project.fold.sensitivityExponent));
             options.bendingWeight = bending;
         }
-        if (warm) options.start = warm->folded.vertices;
-        const IsometricFoldResult iso = foldIsometric(navmesh, project.space, weights, options, context);
-        run.solverSeconds = secondsSince(start);
-        run.report = isometricReport(system, project.space, iso);
-        run.folded.vertices = iso.vertices;
-        classifyFoldedQuads(navmesh, run.folded);
+        if (warm) {
+            // The tune loop: from the start an earlier solve chose, moved with its result.
+            options.start = warm->folded.vertices;
+            run = isometricRun(system, navmesh, project.space, weights, options, context);
+            run.startTurn = warm->startTurn;
+        } else if (project.fold.keepWalkingLength && !startsAsItIs(navmesh, project.space, options)) {
+            run = bestOfStarts(system, navmesh, sensitivity, project, routes, weights, options, context);
+            run.solverSeconds = secondsSince(start);
+            return run;
+        } else {
+            run = isometricRun(system, navmesh, project.space, weights, options, context);
+        }
     }
     measureRun(run, system, navmesh, sensitivity, project, routes);
     return run;
@@ -141,6 +221,14 @@ void measureRun(FoldRun& run, const MassSpringSystem& system, const NavMesh& nav
 }
 
 nlohmann::json point(glm::dvec2 p) { return nlohmann::json::array({p.x, p.y}); }
+
+nlohmann::json startsJson(const FoldRun& run) {
+    nlohmann::json starts = nlohmann::json::array();
+    for (const FoldRun::Start& s : run.starts)
+        starts.push_back({{"turn_deg", s.turn * 180.0 / M_PI}, {"middle_walk_gain_inside", s.middleWalkInside},
+                          {"cover_walk_gain_inside", s.coverWalkInside}});
+    return starts;
+}
 
 nlohmann::json summaryJson(const FoldRun& run) {
     const PathDistortion& d = run.distortion;
@@ -172,7 +260,9 @@ nlohmann::json summaryJson(const FoldRun& run) {
             {"cover_walk_gain_median", run.coverWalk.median},
             {"rigid_view_crab_median_deg", run.rigidView.crabMedian},
             {"rigid_view_turn_median_deg_per_m", run.rigidView.turnMedian},
-            {"rigid_view_turn_undetected_fraction", run.rigidView.turnUndetectedFraction}};
+            {"rigid_view_turn_undetected_fraction", run.rigidView.turnUndetectedFraction},
+            {"start_turn_deg", run.startTurn * 180.0 / M_PI},
+            {"starts", startsJson(run)}};
 }
 
 // A run kept as it is: its figures again, all of them when what they read besides S_i changed (`all`: the draw
@@ -402,7 +492,18 @@ std::string formatFoldSummary(const FoldStageResult& r) {
                   kUndetectedViewTurnDegreesPerMetre, r.withGuidance.rigidView.crabMedian, r.withGuidance.rigidView.turnMedian,
                   100 * r.withGuidance.rigidView.turnUndetectedFraction, r.withoutGuidance.rigidView.crabMedian,
                   r.withoutGuidance.rigidView.turnMedian, 100 * r.withoutGuidance.rigidView.turnUndetectedFraction);
-    return text + buffer;
+    text += buffer;
+    for (const auto& [label, run] : {std::pair{"with FG", &r.withGuidance}, std::pair{"without FG", &r.withoutGuidance}}) {
+        if (run->starts.empty()) continue;
+        text += std::string("starts (M turned by, middle walk inside the thresholds), ") + label + ":";
+        for (const FoldRun::Start& s : run->starts) {
+            std::snprintf(buffer, sizeof buffer, "  %.1f deg %.1f%%%s", s.turn * 180.0 / M_PI, 100.0 * s.middleWalkInside,
+                          s.turn == run->startTurn ? " (kept)" : "");
+            text += buffer;
+        }
+        text += "\n";
+    }
+    return text;
 }
 
 }  // namespace foldvr

@@ -378,12 +378,29 @@ double maxFeasibleStep(const Problem& p, const std::vector<glm::dvec2>& x, const
     return step;
 }
 
-// M itself when it keeps the barrier's clearance from every wall (nothing to do), else M centred on P (in P's
-// frame) and scaled uniformly to fit with twice the clearance: injective and inside, a feasible start.
-std::vector<glm::dvec2> startingLayout(const NavMesh& mesh, const PhysicalSpace& space, double clearance) {
+bool keepsClearance(const NavMesh& mesh, const PhysicalSpace& space, double clearance) {
+    for (size_t v = 0; v < mesh.vertexCount(); ++v)
+        if (!space.contains(mesh.vertex(int(v)), clearance)) return false;
+    return true;
+}
+
+// M itself when it keeps the barrier's clearance from every wall (nothing to do), else M turned by `turn` radians
+// about its bounding box's centre, centred on P (in P's frame) and scaled uniformly to fit with twice the
+// clearance: injective and inside, a feasible start.
+std::vector<glm::dvec2> startingLayout(const NavMesh& mesh, const PhysicalSpace& space, double clearance, double turn) {
     std::vector<glm::dvec2> x(mesh.vertexCount());
     for (size_t v = 0; v < x.size(); ++v) x[v] = mesh.vertex(int(v));
-    if (std::all_of(x.begin(), x.end(), [&](glm::dvec2 p) { return space.contains(p, clearance); })) return x;
+    if (keepsClearance(mesh, space, clearance)) return x;
+    if (turn != 0.0) {
+        glm::dvec2 lo(kInfinity), hi(-kInfinity);
+        for (const glm::dvec2& p : x) lo = glm::min(lo, p), hi = glm::max(hi, p);
+        const glm::dvec2 centre = 0.5 * (lo + hi);
+        const double c = std::cos(turn), s = std::sin(turn);
+        for (glm::dvec2& p : x) {
+            const glm::dvec2 d = p - centre;
+            p = centre + glm::dvec2(c * d.x - s * d.y, s * d.x + c * d.y);
+        }
+    }
     glm::dvec2 lo(kInfinity), hi(-kInfinity);
     for (const glm::dvec2& p : x) {
         const glm::dvec2 l = space.toLocal(p);
@@ -398,6 +415,10 @@ std::vector<glm::dvec2> startingLayout(const NavMesh& mesh, const PhysicalSpace&
 }
 
 }  // namespace
+
+bool startsAsItIs(const NavMesh& mesh, const PhysicalSpace& space, const IsometricFoldOptions& options) {
+    return keepsClearance(mesh, space, options.wallClearanceRatio * std::min(space.width, space.depth));
+}
 
 std::vector<IsometricFoldOptions::AnglePair> anglePairsOf(const MassSpringSystem& system) {
     std::vector<IsometricFoldOptions::AnglePair> pairs;
@@ -431,7 +452,7 @@ IsometricFoldResult foldIsometric(const NavMesh& mesh, const PhysicalSpace& spac
                  "two walking directions per quad");
     const Problem problem = buildProblem(mesh, space, triangleWeight, clearance, options);
     IsometricFoldResult result;
-    std::vector<glm::dvec2> x = startingLayout(mesh, space, clearance);
+    std::vector<glm::dvec2> x = startingLayout(mesh, space, clearance, options.startTurn);
     double e = energy(problem, x);
     FOLDVR_CHECK(std::isfinite(e), "the starting layout is feasible");
     if (options.start.size() == x.size()) {

@@ -33,7 +33,14 @@ struct FoldRun {
     FoldOverlaps overlaps;       // of M' in P, near ones at the project's draw radius (fold_overlaps.h)
     WalkGain middleWalk, coverWalk;  // the gain per walked metre (walking_gain.h)
     ViewMotionSummary rigidView;     // the rigid view's crab and view turn on the middle walk (view_motion.h)
-    double solverSeconds = 0.0;  // the solve, the sensitivity not included
+    double solverSeconds = 0.0;  // the solve, the sensitivity not included (every start's, side by side)
+    // The folding that keeps walking length, solved from several starts (docs/method.md "Several starts"): the turn of
+    // M its start had (radians), and each start's turn and walking figures in the order tried; empty for one start.
+    struct Start {
+        double turn = 0.0, middleWalkInside = 0.0, coverWalkInside = 0.0;
+    };
+    double startTurn = 0.0;
+    std::vector<Start> starts;
 };
 
 // What both runs of a fold stage walk and fold along, found once from M: the middle walk and the covering walk (the

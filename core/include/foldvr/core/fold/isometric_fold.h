@@ -57,6 +57,10 @@ struct IsometricFoldOptions {
     // starts from its current result (docs/method.md "Tune and see"). Used when it is feasible (every triangle
     // unflipped and clear of the walls); otherwise the usual start.
     std::vector<glm::dvec2> start;
+    // Radians: the usual start turns M by this about its bounding box's centre before shrinking it into P (M that
+    // fits P as it is starts as it is). Different turns reach different local minima (docs/method.md "Several
+    // starts").
+    double startTurn = 0.0;
 };
 
 struct IsometricFoldResult {
@@ -74,6 +78,10 @@ struct IsometricFoldResult {
 IsometricFoldResult foldIsometric(const NavMesh& mesh, const PhysicalSpace& space,
                                   const std::vector<double>& triangleWeight, const IsometricFoldOptions& options,
                                   Context& context);
+
+// Whether the usual start is M itself (it keeps the barrier's clearance from every wall), so that
+// IsometricFoldOptions::startTurn changes nothing.
+bool startsAsItIs(const NavMesh& mesh, const PhysicalSpace& space, const IsometricFoldOptions& options);
 
 // The feature-guided weights: every triangle of quad f gets 2^(a L_f), L_f the highest sensitivity level of the
 // masses on f's edges (Eq. 5's factor), so the quads a visitor looks at resist distortion as the mass-spring's
