@@ -102,6 +102,16 @@ TEST(FoldStarts, AMeshThatFitsStartsAsItIsOnce) {
     for (size_t v = 0; v < mesh.vertexCount(); ++v) EXPECT_EQ(r.vertices[v], mesh.vertex(int(v)));
 }
 
+TEST(FoldStarts, SamsEnergyAloneFoldsOnceAsTheBaselineItIs) {
+    const NavMesh mesh = test::lCorridor();
+    Project project = pathProject(mesh, 3, 3);
+    project.fold.walkingWeight = 0.0;  // evaluate's isometric baseline
+    RecordingContext context;
+    const FoldStageResult result = foldPaths(project, mesh, context);
+    EXPECT_TRUE(result.withGuidance.starts.empty());
+    EXPECT_EQ(result.withGuidance.startTurn, 0.0);
+}
+
 TEST(FoldStarts, TheTuneLoopRefoldsOnceFromTheKeptStart) {
     const NavMesh mesh = test::lCorridor();
     const Project project = pathProject(mesh, 3, 3);

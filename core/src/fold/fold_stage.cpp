@@ -142,9 +142,10 @@ FoldRun bestOfStarts(const MassSpringSystem& system, const NavMesh& navmesh, con
         if (runs[i].report.fitted && (!runs[best].report.fitted || walksBetter(runs[i], runs[best]))) best = i;
     FoldRun chosen = std::move(runs[best]);
     chosen.startTurn = turns[best];
-    for (size_t i = 0; i < runs.size(); ++i)
-        chosen.starts.push_back({turns[i], i == best ? chosen.middleWalk.insideFraction : runs[i].middleWalk.insideFraction,
-                                 i == best ? chosen.coverWalk.insideFraction : runs[i].coverWalk.insideFraction});
+    for (size_t i = 0; i < runs.size(); ++i) {
+        const FoldRun& run = i == best ? chosen : runs[i];
+        chosen.starts.push_back({turns[i], run.middleWalk.insideFraction, run.coverWalk.insideFraction, run.rigidView.crabMedian});
+    }
     return chosen;
 }
 
@@ -187,7 +188,7 @@ FoldRun foldWithLevels(MassSpringSystem system, const std::vector<int>& levels, 
             options.start = warm->folded.vertices;
             run = isometricRun(system, navmesh, project.space, weights, options, context);
             run.startTurn = warm->startTurn;
-        } else if (project.fold.keepWalkingLength && !startsAsItIs(navmesh, project.space, options)) {
+        } else if (foldsFromSeveralStarts(project.fold) && !startsAsItIs(navmesh, project.space, options)) {
             run = bestOfStarts(system, navmesh, sensitivity, project, routes, weights, options, context);
             run.solverSeconds = secondsSince(start);
             return run;
@@ -226,7 +227,7 @@ nlohmann::json startsJson(const FoldRun& run) {
     nlohmann::json starts = nlohmann::json::array();
     for (const FoldRun::Start& s : run.starts)
         starts.push_back({{"turn_deg", s.turn * 180.0 / M_PI}, {"middle_walk_gain_inside", s.middleWalkInside},
-                          {"cover_walk_gain_inside", s.coverWalkInside}});
+                          {"cover_walk_gain_inside", s.coverWalkInside}, {"rigid_view_crab_median_deg", s.crabMedianDegrees}});
     return starts;
 }
 
@@ -495,10 +496,10 @@ std::string formatFoldSummary(const FoldStageResult& r) {
     text += buffer;
     for (const auto& [label, run] : {std::pair{"with FG", &r.withGuidance}, std::pair{"without FG", &r.withoutGuidance}}) {
         if (run->starts.empty()) continue;
-        text += std::string("starts (M turned by, middle walk inside the thresholds), ") + label + ":";
+        text += std::string("starts (M turned by: middle walk inside the thresholds, rigid view's crab median), ") + label + ":";
         for (const FoldRun::Start& s : run->starts) {
-            std::snprintf(buffer, sizeof buffer, "  %.1f deg %.1f%%%s", s.turn * 180.0 / M_PI, 100.0 * s.middleWalkInside,
-                          s.turn == run->startTurn ? " (kept)" : "");
+            std::snprintf(buffer, sizeof buffer, "  %.1f deg %.1f%% (crab %.1f deg)%s", s.turn * 180.0 / M_PI, 100.0 * s.middleWalkInside,
+                          s.crabMedianDegrees, s.turn == run->startTurn ? " kept" : "");
             text += buffer;
         }
         text += "\n";

@@ -57,11 +57,17 @@ template <class Group> json withLegacyKeys(json j) {
     return j;
 }
 
+// What the folding that keeps walking length computes beyond its parameters, named so that a folding made by an
+// earlier FoldVR is stale once it changes (docs/method.md "Several starts"); the other foldings have none.
+constexpr const char* kWalkingLengthFoldRevision = "four starts";
+
 std::string parametersOf(const Project& p, Stage stage) {
     const json all = json::parse(projectToJson(p));
     switch (stage) {
         case Stage::Bake: return withLegacyKeys<BakeParameters>(all["bake"]).dump();
-        case Stage::Fold: return withLegacyKeys<FoldParameters>(all["fold"]).dump() + all["physical_space"].dump();
+        case Stage::Fold:
+            return withLegacyKeys<FoldParameters>(all["fold"]).dump() + all["physical_space"].dump() +
+                   (foldsFromSeveralStarts(p.fold) ? kWalkingLengthFoldRevision : "");
         case Stage::Walk: return all["render"].dump() + all["walk"].dump();
         case Stage::Evaluate: return all["evaluation"].dump();
     }

@@ -38,6 +38,7 @@ struct FoldRun {
     // M its start had (radians), and each start's turn and walking figures in the order tried; empty for one start.
     struct Start {
         double turn = 0.0, middleWalkInside = 0.0, coverWalkInside = 0.0;
+        double crabMedianDegrees = 0.0;  // the rigid view's on the middle walk
     };
     double startTurn = 0.0;
     std::vector<Start> starts;

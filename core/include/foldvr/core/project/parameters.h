@@ -57,6 +57,11 @@ struct FoldParameters {
     double bendingWeight = 0.1;
 };
 
+// The folding that keeps walking length with its walking term on is solved from several starts, the one that walks
+// best kept (docs/method.md "Several starts"); SAM's energy alone (the isometric baseline) and the mass-spring fold
+// once.
+inline bool foldsFromSeveralStarts(const FoldParameters& fold) { return fold.keepWalkingLength && fold.walkingWeight > 0.0; }
+
 
 // Walkthroughs.
 struct WalkParameters {
