@@ -78,8 +78,9 @@ void measureRun(FoldRun& run, const MassSpringSystem& system, const NavMesh& nav
 // (a quarter turn in a square room, half a turn otherwise: turns by a symmetry of P start the same problem turned, so
 // they reach the same folding turned). Each start reaches another local minimum of the same energy, and the energy
 // only stands in for what the visitor gets; the start kept is the one whose middle walk keeps the most length inside
-// the detection thresholds (docs/method.md "Several starts"). Four: the starts run on the machine's cores side by
-// side, and four of them cost a fold about twice the wall time of one on two cores.
+// the detection thresholds (docs/method.md "Several starts"). Four: the starts run side by side on the machine's
+// cores; on two cores four cost a fold three to four times the wall time of one (measured), and the tune loop, which
+// refolds from its result, none.
 constexpr int kWalkingLengthStarts = 4;
 
 std::vector<double> startTurns(const PhysicalSpace& space) {
