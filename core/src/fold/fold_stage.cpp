@@ -73,13 +73,16 @@ std::vector<glm::dvec2> walkingDirections(const NavMesh& navmesh, const std::vec
 
 void measureRun(FoldRun& run, const MassSpringSystem& system, const NavMesh& navmesh, const std::vector<double>& sensitivity,
                 const Project& project, const WalkRoutes& routes);
+void measureWalkingFigures(FoldRun& run, const NavMesh& navmesh, const Project& project, const WalkRoutes& routes);
+void measureOtherFigures(FoldRun& run, const MassSpringSystem& system, const NavMesh& navmesh, const std::vector<double>& sensitivity,
+                         const Project& project);
 
 // The folding that keeps walking length is solved from this many starts, M turned by equal steps over P's symmetry
 // (a quarter turn in a square room, half a turn otherwise: turns by a symmetry of P start the same problem turned, so
 // they reach the same folding turned). Each start reaches another local minimum of the same energy, and the energy
 // only stands in for what the visitor gets; the start kept is the one whose middle walk keeps the most length inside
 // the detection thresholds (docs/method.md "Several starts"). Four: the starts run side by side on the machine's
-// cores; on two cores four cost a fold three to four times the wall time of one (measured), and the tune loop, which
+// cores; on two cores four cost a fold 2.5-3 times the wall time of one (measured), and the tune loop, which
 // refolds from its result, none.
 constexpr int kWalkingLengthStarts = 4;
 
@@ -123,7 +126,7 @@ FoldRun bestOfStarts(const MassSpringSystem& system, const NavMesh& navmesh, con
             IsometricFoldOptions own = options;
             own.startTurn = turns[i];
             runs[i] = isometricRun(system, navmesh, project.space, weights, own, c);
-            measureRun(runs[i], system, navmesh, sensitivity, project, routes);
+            measureWalkingFigures(runs[i], navmesh, project, routes);  // what the choice reads; the rest for the kept one
         } catch (...) {
             errors[i] = std::current_exception();
             context.requestCancel();
@@ -155,6 +158,7 @@ FoldRun bestOfStarts(const MassSpringSystem& system, const NavMesh& navmesh, con
         const FoldRun& run = i == best ? chosen : runs[i];
         chosen.starts.push_back({turns[i], run.middleWalk.insideFraction, run.coverWalk.insideFraction, run.rigidView.crabMedian});
     }
+    measureOtherFigures(chosen, system, navmesh, sensitivity, project);
     return chosen;
 }
 
@@ -216,18 +220,28 @@ void measureSensitiveFigures(FoldRun& run, const MassSpringSystem& system, const
 }
 
 // The figures of a run's M' (everything but the solve).
-void measureRun(FoldRun& run, const MassSpringSystem& system, const NavMesh& navmesh, const std::vector<double>& sensitivity,
-                const Project& project, const WalkRoutes& routes) {
+// The walking figures of a run's M': the gain on both walks and the rigid view on the middle walk.
+void measureWalkingFigures(FoldRun& run, const NavMesh& navmesh, const Project& project, const WalkRoutes& routes) {
+    if (run.report.positions.size() != navmesh.interiorEdges().size()) return;
+    const BezierMap map(navmesh.quadMesh(), run.folded.vertices, run.report.positions);
+    run.middleWalk = measureWalkGain(map, routes.middle, project.evaluation);
+    run.coverWalk = measureWalkGain(map, routes.cover, project.evaluation);
+    // A frame every 10 cm: the turn is summed over metres, so the walk's own frame rate adds nothing.
+    run.rigidView = rigidViewMotion(navmesh, map, walkPath(navmesh, map, routes.middle, 1.0, 10.0));
+}
+
+// The figures of a run's M' besides the walking ones.
+void measureOtherFigures(FoldRun& run, const MassSpringSystem& system, const NavMesh& navmesh, const std::vector<double>& sensitivity,
+                         const Project& project) {
     run.navmeshDistortion = navMeshDistortion(navmesh, run.folded.vertices);
     run.overlaps = measureFoldOverlaps(navmesh, run.folded.vertices, project.render.geodesicRadius);
-    if (run.report.positions.size() == navmesh.interiorEdges().size()) {
-        const BezierMap map(navmesh.quadMesh(), run.folded.vertices, run.report.positions);
-        run.middleWalk = measureWalkGain(map, routes.middle, project.evaluation);
-        run.coverWalk = measureWalkGain(map, routes.cover, project.evaluation);
-        // A frame every 10 cm: the turn is summed over metres, so the walk's own frame rate adds nothing.
-        run.rigidView = rigidViewMotion(navmesh, map, walkPath(navmesh, map, routes.middle, 1.0, 10.0));
-    }
     measureSensitiveFigures(run, system, sensitivity, project);
+}
+
+void measureRun(FoldRun& run, const MassSpringSystem& system, const NavMesh& navmesh, const std::vector<double>& sensitivity,
+                const Project& project, const WalkRoutes& routes) {
+    measureWalkingFigures(run, navmesh, project, routes);
+    measureOtherFigures(run, system, navmesh, sensitivity, project);
 }
 
 nlohmann::json point(glm::dvec2 p) { return nlohmann::json::array({p.x, p.y}); }
