@@ -1,6 +1,7 @@
 #include "foldvr/core/evaluation/evaluation.h"
 
 #include <filesystem>
+#include <future>
 
 #include "foldvr/core/features/feature_bake.h"
 #include "foldvr/core/fold/mass_spring.h"
@@ -38,11 +39,17 @@ RunMetrics evaluateRun(const Project& project, const Scene& scene, const NavMesh
     m.middleWalk = measureWalkGain(map, middle, project.evaluation);
     m.rigidViewMotion = rigidViewMotion(navmesh, map, walkPath(navmesh, map, middle, project.walk.speed, project.walk.frameRate));
     m.coverWalk = measureWalkGain(map, coveringPath(navmesh), project.evaluation);
-    m.deltaG = measureSceneDistortion(scene, bezierTriangleMap(map, options.blends.get()), atlas, featureMap.f,
+    // delta_g and the redirected scene read the same map and nothing of each other, so delta_g is measured on a
+    // second thread while the scene is built: most of both is serial, and the machines this runs on have two cores
+    // or more (docs/evaluation.md "Several starts"). The map's shared searches are thread-safe (MeshSearchCache).
+    std::future<SceneDistortion> deltaG = std::async(std::launch::async, [&] {
+        return measureSceneDistortion(scene, bezierTriangleMap(map, options.blends.get()), atlas, featureMap.f,
                                       maxTessellationEdge(navmesh.quadMesh()));
+    });
     context.throwIfCancelled();
     context.progress("evaluate", 2, 4);
     RedirectedScene redirected = buildRedirectedScene(scene, navmesh, map, atlas, featureMap, project.render, context, options.blends.get());
+    m.deltaG = deltaG.get();
     context.progress("evaluate", 3, 4);
     m.frames = sampleFrames(walkPath(navmesh, map, coveringPath(navmesh), project.walk.speed, project.walk.frameRate),
                             options.viewFrames);
