@@ -194,33 +194,31 @@ EvaluationResult evaluateProject(const Project& project, const EvaluateOptions& 
     if (settings.baselines) {
         baselines = Baselines{isometricFoldingsFor(in, sensitivity, hooks, context), {}};
         const EvaluationFoldings& iso = baselines->isometric;
-        const RunMetrics plain = evaluateRun(project, scene, navmesh, in.atlas, in.map, system, iso.sensitivity, iso.withoutGuidance,
-                                             baselineOptions, context);
-        const RunMetrics weighted = evaluateRun(project, scene, navmesh, in.atlas, in.map, system, iso.sensitivity, iso.withGuidance,
-                                                baselineOptions, context);
+        // The project's own folding, as export and walk play it (the folding the visitor gets) first, then its other
+        // run, so that what feature guidance does to it is measured as for the paper's folding.
+        const std::optional<EvaluationFoldings> own = ownFoldingsFor(in, sensitivity, hooks, context);
+        bool guided = true;
+        if (own) {
+            try {
+                guided = loadFolding(results.folder(), navmesh).featureGuidance;
+            } catch (const InputError&) {
+            }
+        }
+        std::vector<RunRequest> runs = {{&iso.withoutGuidance, &iso.sensitivity, &baselineOptions},
+                                        {&iso.withGuidance, &iso.sensitivity, &baselineOptions}};
+        if (own)
+            for (const bool withGuidance : {guided, !guided})
+                runs.push_back({withGuidance ? &own->withGuidance : &own->withoutGuidance, &own->sensitivity, &ownOptions});
+        std::vector<RunMetrics> metrics = evaluateRuns(project, scene, navmesh, in.atlas, in.map, system, runs, context);
         hooks.announce("");
         double walkSeconds = 0.0;
         baselines->walk = simulateEvaluationWalk(project, navmesh, walkSeconds);
         result.methods = {foldingRow(0, result.withGuidance, foldings.withGuidance.solverSeconds),
                           foldingRow(1, result.withoutGuidance, foldings.withoutGuidance.solverSeconds),
-                          foldingRow(2, plain, iso.withoutGuidance.solverSeconds),
-                          foldingRow(3, weighted, iso.withGuidance.solverSeconds)};
-        // The project's own folding, as export and walk play it (the folding the visitor gets) first, then its other
-        // run, so that what feature guidance does to it is measured as for the paper's folding.
-        if (const std::optional<EvaluationFoldings> own = ownFoldingsFor(in, sensitivity, hooks, context)) {
-            bool guided = true;
-            try {
-                guided = loadFolding(results.folder(), navmesh).featureGuidance;
-            } catch (const InputError&) {
-            }
-            for (const bool withGuidance : {guided, !guided}) {
-                const Folding& run = withGuidance ? own->withGuidance : own->withoutGuidance;
-                const RunMetrics metrics =
-                    evaluateRun(project, scene, navmesh, in.atlas, in.map, system, own->sensitivity, run, ownOptions, context);
-                hooks.announce("");
-                result.methods.push_back(projectFoldingRow(metrics, run.solverSeconds, withGuidance));
-            }
-        }
+                          foldingRow(2, metrics[0], iso.withoutGuidance.solverSeconds),
+                          foldingRow(3, metrics[1], iso.withGuidance.solverSeconds)};
+        for (size_t i = 2; i < runs.size(); ++i)
+            result.methods.push_back(projectFoldingRow(metrics[i], runs[i].run->solverSeconds, i == 2 ? guided : !guided));
         result.methods.push_back(steerToCenterRow(baselines->walk, walkSeconds));
         writeFileAtomically(folder + "/timings.json", methodTimingsJson(result));
     } else {

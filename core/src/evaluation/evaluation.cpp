@@ -2,6 +2,7 @@
 
 #include <filesystem>
 #include <future>
+#include <optional>
 
 #include "foldvr/core/features/feature_bake.h"
 #include "foldvr/core/fold/mass_spring.h"
@@ -24,11 +25,21 @@ std::vector<WalkFrame> sampleFrames(const std::vector<WalkFrame>& frames, size_t
     return out;
 }
 
-RunMetrics evaluateRun(const Project& project, const Scene& scene, const NavMesh& navmesh, const Atlas& atlas,
+namespace {
+
+// A run measured up to the visitor's scores, which need GL on the caller's thread: every other figure, and the
+// redirected scene the scores read.
+struct PreparedRun {
+    RunMetrics metrics;
+    RedirectedScene redirected;
+};
+
+PreparedRun prepareRun(const Project& project, const Scene& scene, const NavMesh& navmesh, const Atlas& atlas,
                        const FeatureMap& featureMap, const MassSpringSystem& system, const std::vector<double>& sensitivity,
                        const Folding& run, const EvaluationOptions& options, Context& context) {
     if (options.viewFrames < 1 || options.viewFrames > 100000) throw InputError("evaluation options", "view frames must be 1 to 100000");
-    RunMetrics m;
+    PreparedRun prepared;
+    RunMetrics& m = prepared.metrics;
     m.path = measurePathDistortion(system, run.pairAngleChange, run.springLengthRatio, sensitivity, project.evaluation,
                                    run.flippedQuads, run.degenerateQuads);
     m.deltaN = navMeshDistortion(navmesh, run.vertices);
@@ -48,23 +59,66 @@ RunMetrics evaluateRun(const Project& project, const Scene& scene, const NavMesh
     });
     context.throwIfCancelled();
     context.progress("evaluate", 2, 4);
-    RedirectedScene redirected = buildRedirectedScene(scene, navmesh, map, atlas, featureMap, project.render, context, options.blends.get());
+    prepared.redirected = buildRedirectedScene(scene, navmesh, map, atlas, featureMap, project.render, context, options.blends.get());
     m.deltaG = deltaG.get();
     context.progress("evaluate", 3, 4);
     m.frames = sampleFrames(walkPath(navmesh, map, coveringPath(navmesh), project.walk.speed, project.walk.frameRate),
                             options.viewFrames);
-    const ViewDistortionMeter meter(scene, atlas, featureMap.f, navmesh, redirected, project.render,
+    const ViewDistortionMeter meter(scene, atlas, featureMap.f, navmesh, prepared.redirected, project.render,
                                     navmesh.floorHeight() + project.bake.eyeHeight, options.view);
     m.deltaV = meter.measure(m.frames);
+    return prepared;
+}
+
+RunMetrics finishRun(PreparedRun&& prepared, const Folding& run, const EvaluationOptions& options, Context& context) {
+    RunMetrics m = std::move(prepared.metrics);
     if (options.scoreVisitor) {
         context.throwIfCancelled();
-        VisitorScores scores = options.scoreVisitor(run, std::move(redirected), m.frames);  // the meter is done with it
+        VisitorScores scores = options.scoreVisitor(run, std::move(prepared.redirected), m.frames);
         m.visitor = std::move(scores.rendering);
         m.visitorPaperRendering = std::move(scores.paperRendering);
         m.visitorMappedRendering = std::move(scores.mappedRendering);
     }
     context.progress("evaluate", 4, 4);
     return m;
+}
+
+}  // namespace
+
+RunMetrics evaluateRun(const Project& project, const Scene& scene, const NavMesh& navmesh, const Atlas& atlas,
+                       const FeatureMap& featureMap, const MassSpringSystem& system, const std::vector<double>& sensitivity,
+                       const Folding& run, const EvaluationOptions& options, Context& context) {
+    return finishRun(prepareRun(project, scene, navmesh, atlas, featureMap, system, sensitivity, run, options, context), run, options,
+                     context);
+}
+
+std::vector<RunMetrics> evaluateRuns(const Project& project, const Scene& scene, const NavMesh& navmesh, const Atlas& atlas,
+                                     const FeatureMap& featureMap, const MassSpringSystem& system, const std::vector<RunRequest>& runs,
+                                     Context& context) {
+    const auto prepare = [&](size_t i, Context& c) {
+        return prepareRun(project, scene, navmesh, atlas, featureMap, system, *runs[i].sensitivity, *runs[i].run, *runs[i].options, c);
+    };
+    std::vector<RunMetrics> out;
+    out.reserve(runs.size());
+    std::optional<PreparedRun> current;
+    if (!runs.empty()) current = prepare(0, context);
+    for (size_t i = 0; i < runs.size(); ++i) {
+        // The next run's figures on a second thread (its messages to the caller's context, its progress not shown)
+        // while this one's visitor scores are drawn here. A failure of either ends both: the next run is cancelled
+        // and joined before this one's error leaves.
+        ChildContext child(context);
+        std::future<PreparedRun> next;
+        if (i + 1 < runs.size()) next = std::async(std::launch::async, [&, i] { return prepare(i + 1, child); });
+        try {
+            out.push_back(finishRun(std::move(*current), *runs[i].run, *runs[i].options, context));
+        } catch (...) {
+            child.requestCancel();
+            if (next.valid()) next.wait();
+            throw;
+        }
+        if (next.valid()) current = next.get();
+    }
+    return out;
 }
 
 EvaluationResult evaluateFoldings(const Project& project, const Scene& scene, const NavMesh& navmesh, const Atlas& atlas,
@@ -80,8 +134,12 @@ EvaluationResult evaluateFoldings(const Project& project, const Scene& scene, co
     r.masses = system.massCount();
     r.springPairs = system.pairs.size();
     r.options = given;  // the caller's (a cache of its own stays with it)
-    r.withGuidance = evaluateRun(project, scene, navmesh, atlas, featureMap, system, foldings.sensitivity, foldings.withGuidance, options, context);
-    r.withoutGuidance = evaluateRun(project, scene, navmesh, atlas, featureMap, system, foldings.sensitivity, foldings.withoutGuidance, options, context);
+    std::vector<RunMetrics> metrics = evaluateRuns(project, scene, navmesh, atlas, featureMap, system,
+                                                   {{&foldings.withGuidance, &foldings.sensitivity, &options},
+                                                    {&foldings.withoutGuidance, &foldings.sensitivity, &options}},
+                                                   context);
+    r.withGuidance = std::move(metrics[0]);
+    r.withoutGuidance = std::move(metrics[1]);
     return r;
 }
 

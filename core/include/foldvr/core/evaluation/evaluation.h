@@ -106,6 +106,18 @@ RunMetrics evaluateRun(const Project& project, const Scene& scene, const NavMesh
                        const FeatureMap& featureMap, const MassSpringSystem& system, const std::vector<double>& sensitivity,
                        const Folding& run, const EvaluationOptions& options, Context& context);
 
+// Several runs of one M in order, each with its S_i and options: while one run's visitor scores are drawn (GL, on
+// the caller's thread), the next run's other figures and redirected scene are computed on a second thread. The
+// same metrics as evaluateRun of each in turn.
+struct RunRequest {
+    const Folding* run = nullptr;
+    const std::vector<double>* sensitivity = nullptr;
+    const EvaluationOptions* options = nullptr;
+};
+std::vector<RunMetrics> evaluateRuns(const Project& project, const Scene& scene, const NavMesh& navmesh, const Atlas& atlas,
+                                     const FeatureMap& featureMap, const MassSpringSystem& system, const std::vector<RunRequest>& runs,
+                                     Context& context);
+
 EvaluationResult evaluateFoldings(const Project& project, const Scene& scene, const NavMesh& navmesh, const Atlas& atlas,
                                   const FeatureMap& featureMap, const EvaluationFoldings& foldings,
                                   const EvaluationOptions& options, Context& context);
