@@ -4,6 +4,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <thread>
 
 #include <nlohmann/json.hpp>
 
@@ -15,6 +16,7 @@
 #include "foldvr/core/navmesh/navmesh.h"
 #include "foldvr/core/project/context.h"
 #include "foldvr/core/project/project.h"
+#include "foldvr/core/redirection/redirection.h"
 #include "foldvr/core/scene/atlas.h"
 #include "foldvr/core/scene/scene.h"
 #include "foldvr/runtime/errors.h"
@@ -133,6 +135,55 @@ TEST(Evaluation, MetricsJsonHasEveryDocumentedKeyAndIsDeterministic) {
     EXPECT_EQ(rows["scenes"].size(), 2u);
     const std::string md = comparisonMarkdown({a, b});
     EXPECT_EQ(std::count(md.begin(), md.end(), '\n'), 4);  // header, rule, two rows
+}
+
+TEST(Evaluation, RunsPipelinedScoreEachRunInOrderOnTheCallersThreadAsEvaluateRunDoes) {
+    Fixture fx;
+    // The visitor's scores stand in for the GL renders: they record which run they were called for and on which
+    // thread.
+    std::vector<std::pair<size_t, std::thread::id>> calls;
+    EvaluationOptions options = fx.options;
+    options.scoreVisitor = [&](const Folding& run, RedirectedScene&&, const std::vector<WalkFrame>& frames) {
+        calls.push_back({run.vertices.size() == fx.foldings.withGuidance.vertices.size() && run.vertices == fx.foldings.withGuidance.vertices ? 0u : 1u,
+                         std::this_thread::get_id()});
+        VisitorScores scores;
+        scores.rendering.frames = frames.size();
+        return scores;
+    };
+    const std::vector<RunRequest> requests = {{&fx.foldings.withoutGuidance, &fx.foldings.sensitivity, &options},
+                                              {&fx.foldings.withGuidance, &fx.foldings.sensitivity, &options},
+                                              {&fx.foldings.withoutGuidance, &fx.foldings.sensitivity, &options}};
+    const std::vector<RunMetrics> runs = evaluateRuns(fx.project, fx.scene, fx.navmesh, fx.atlas, fx.features, fx.system, requests, fx.context);
+    ASSERT_EQ(runs.size(), 3u);
+    ASSERT_EQ(calls.size(), 3u);
+    EXPECT_EQ(calls[0].first, 1u);
+    EXPECT_EQ(calls[1].first, 0u);
+    EXPECT_EQ(calls[2].first, 1u);
+    for (const auto& call : calls) EXPECT_EQ(call.second, std::this_thread::get_id());
+    for (size_t i = 0; i < requests.size(); ++i) {
+        const RunMetrics alone = evaluateRun(fx.project, fx.scene, fx.navmesh, fx.atlas, fx.features, fx.system, fx.foldings.sensitivity,
+                                             *requests[i].run, fx.options, fx.context);
+        EXPECT_EQ(runs[i].deltaG.all.average, alone.deltaG.all.average) << i;
+        EXPECT_EQ(runs[i].deltaN.average, alone.deltaN.average) << i;
+        EXPECT_EQ(runs[i].deltaV.refinedAverage, alone.deltaV.refinedAverage) << i;
+        EXPECT_EQ(runs[i].path.gainMean, alone.path.gainMean) << i;
+        EXPECT_EQ(runs[i].frames.size(), alone.frames.size()) << i;
+        ASSERT_TRUE(runs[i].visitor.has_value()) << i;
+        EXPECT_EQ(runs[i].visitor->frames, runs[i].frames.size());
+    }
+}
+
+TEST(Evaluation, AFailedScoreEndsThePipelineWithItsError) {
+    Fixture fx;
+    EvaluationOptions options = fx.options;
+    size_t scored = 0;
+    options.scoreVisitor = [&](const Folding&, RedirectedScene&&, const std::vector<WalkFrame>&) -> VisitorScores {
+        if (++scored == 2) throw InputError("scores", "the second run's frames failed");
+        return {};
+    };
+    const std::vector<RunRequest> requests(3, RunRequest{&fx.foldings.withGuidance, &fx.foldings.sensitivity, &options});
+    EXPECT_THROW(evaluateRuns(fx.project, fx.scene, fx.navmesh, fx.atlas, fx.features, fx.system, requests, fx.context), InputError);
+    EXPECT_EQ(scored, 2u);
 }
 
 TEST(Evaluation, StoredFoldingsReadBackAndMismatchesAreRejected) {
