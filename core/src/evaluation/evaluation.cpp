@@ -52,7 +52,7 @@ PreparedRun prepareRun(const Project& project, const Scene& scene, const NavMesh
     m.coverWalk = measureWalkGain(map, coveringPath(navmesh), project.evaluation);
     // delta_g and the redirected scene read the same map and nothing of each other, so delta_g is measured on a
     // second thread while the scene is built: most of both is serial, and the machines this runs on have two cores
-    // or more (docs/evaluation.md "Several starts"). The map's shared searches are thread-safe (MeshSearchCache).
+    // or more (docs/evaluation.md "Evaluate on two cores"). The map's shared searches are thread-safe (MeshSearchCache).
     std::future<SceneDistortion> deltaG = std::async(std::launch::async, [&] {
         return measureSceneDistortion(scene, bezierTriangleMap(map, options.blends.get()), atlas, featureMap.f,
                                       maxTessellationEdge(navmesh.quadMesh()));
