@@ -144,20 +144,20 @@ FoldRun bestOfStarts(const MassSpringSystem& system, const NavMesh& navmesh, con
     size_t best = 0;
     for (size_t i = 1; i < runs.size(); ++i)
         if (runs[i].report.fitted && (!runs[best].report.fitted || walksBetter(runs[i], runs[best]))) best = i;
+    std::vector<FoldRun::Start> starts;
     std::string line = "folded from " + std::to_string(runs.size()) + " starts, middle walk inside the thresholds:";
     for (size_t i = 0; i < runs.size(); ++i) {
+        const FoldRun& run = runs[i];
+        starts.push_back({turns[i], run.middleWalk.insideFraction, run.coverWalk.insideFraction, run.rigidView.crabMedian});
         char part[64];
-        std::snprintf(part, sizeof part, " %.1f deg %.1f%%%s", turns[i] * 180.0 / M_PI, 100.0 * runs[i].middleWalk.insideFraction,
+        std::snprintf(part, sizeof part, " %.1f deg %.1f%%%s", turns[i] * 180.0 / M_PI, 100.0 * run.middleWalk.insideFraction,
                       i == best ? " (kept)" : "");
         line += part;
     }
     context.info(line);
     FoldRun chosen = std::move(runs[best]);
     chosen.startTurn = turns[best];
-    for (size_t i = 0; i < runs.size(); ++i) {
-        const FoldRun& run = i == best ? chosen : runs[i];
-        chosen.starts.push_back({turns[i], run.middleWalk.insideFraction, run.coverWalk.insideFraction, run.rigidView.crabMedian});
-    }
+    chosen.starts = std::move(starts);
     measureOtherFigures(chosen, system, navmesh, sensitivity, project);
     return chosen;
 }

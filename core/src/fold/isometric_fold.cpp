@@ -378,6 +378,11 @@ double maxFeasibleStep(const Problem& p, const std::vector<glm::dvec2>& x, const
     return step;
 }
 
+// Metres from a wall within which the barrier acts (IsometricFoldOptions::wallClearanceRatio).
+double wallClearance(const PhysicalSpace& space, const IsometricFoldOptions& options) {
+    return options.wallClearanceRatio * std::min(space.width, space.depth);
+}
+
 bool keepsClearance(const NavMesh& mesh, const PhysicalSpace& space, double clearance) {
     for (size_t v = 0; v < mesh.vertexCount(); ++v)
         if (!space.contains(mesh.vertex(int(v)), clearance)) return false;
@@ -417,7 +422,7 @@ std::vector<glm::dvec2> startingLayout(const NavMesh& mesh, const PhysicalSpace&
 }  // namespace
 
 bool startsAsItIs(const NavMesh& mesh, const PhysicalSpace& space, const IsometricFoldOptions& options) {
-    return keepsClearance(mesh, space, options.wallClearanceRatio * std::min(space.width, space.depth));
+    return keepsClearance(mesh, space, wallClearance(space, options));
 }
 
 std::vector<IsometricFoldOptions::AnglePair> anglePairsOf(const MassSpringSystem& system) {
@@ -447,7 +452,7 @@ IsometricFoldResult foldIsometric(const NavMesh& mesh, const PhysicalSpace& spac
                                   Context& context) {
     FOLDVR_CHECK(triangleWeight.empty() || triangleWeight.size() == 2 * mesh.faceCount(), "two weights per quad");
     FOLDVR_CHECK(options.wallClearanceRatio > 0 && options.wallClearanceRatio < 0.25, "clearance ratio in (0, 0.25)");
-    const double clearance = options.wallClearanceRatio * std::min(space.width, space.depth);
+    const double clearance = wallClearance(space, options);
     FOLDVR_CHECK(options.walkingDirection.empty() || options.walkingDirection.size() == 2 * mesh.faceCount(),
                  "two walking directions per quad");
     const Problem problem = buildProblem(mesh, space, triangleWeight, clearance, options);

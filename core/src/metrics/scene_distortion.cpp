@@ -95,11 +95,8 @@ std::vector<double> triangleDistortions(const Scene& scene, const TriangleMapFun
 }
 
 TriangleMapFunction bezierTriangleMap(const BezierMap& map, MeshSearchCache* blends) {
-    if (blends)
-        return {[&map](glm::dvec2 centroid) { return map.nearestQuad(centroid); },
-                [&map, blends](int home, glm::dvec2 p) { return blends->mapFrom(map, home, p); }};
     return {[&map](glm::dvec2 centroid) { return map.nearestQuad(centroid); },
-            [&map](int home, glm::dvec2 p) { return map.mapFrom(home, p); }};
+            [&map, blends](int home, glm::dvec2 p) { return blends ? blends->mapFrom(map, home, p) : map.mapFrom(home, p); }};
 }
 
 TriangleMapFunction pointMap(std::function<glm::dvec2(glm::dvec2)> map) {
