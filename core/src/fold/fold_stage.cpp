@@ -14,6 +14,7 @@
 
 #include "foldvr/core/fold/isometric_fold.h"
 #include "foldvr/core/fold/sensitivity.h"
+#include "foldvr/core/fold/smooth_folded_map.h"
 #include "foldvr/core/navmesh/navmesh.h"
 #include "foldvr/core/project/atomic_file.h"
 #include "foldvr/core/project/context.h"
@@ -29,14 +30,46 @@ namespace {
 using Clock = std::chrono::steady_clock;
 double secondsSince(Clock::time_point t) { return std::chrono::duration<double>(Clock::now() - t).count(); }
 
-// The isometric M' seen through the mass-spring system: masses at its interior-edge midpoints.
-FoldReport isometricReport(const MassSpringSystem& system, const PhysicalSpace& space, const IsometricFoldResult& iso) {
+// Halfway between the edges' ends: the net of a quad mapped bilinearly.
+std::vector<glm::dvec2> edgeMidpoints(const MassSpringSystem& system, const std::vector<glm::dvec2>& vertices) {
+    std::vector<glm::dvec2> out;
+    for (const InteriorEdge& e : system.edges) out.push_back(0.5 * (vertices[size_t(e.v0)] + vertices[size_t(e.v1)]));
+    return out;
+}
+
+// The smoothing's guard for spring pairs: the quads around a pair whose angle change the smoothed net would take past
+// `limitDegrees` (and past what the folding itself gives it).
+KeepBilinear pairsKeptUncrumpled(const MassSpringSystem& system, const std::vector<glm::dvec2>& folded, double limitDegrees) {
+    const std::vector<double> given = pairAngleChanges(system, edgeMidpoints(system, folded));
+    return [&system, given, limitDegrees](const FoldedNetPoints& net) {
+        const std::vector<double> smoothed = pairAngleChanges(system, net.midpoints);
+        std::vector<size_t> quads;
+        for (size_t i = 0; i < system.pairs.size(); ++i)
+            if (smoothed[i] > std::max(limitDegrees, given[i]))
+                for (int mass : {system.pairs[i].centre, system.pairs[i].a, system.pairs[i].b})
+                    for (int face : {system.edges[size_t(mass)].face0, system.edges[size_t(mass)].face1}) quads.push_back(size_t(face));
+        return quads;
+    };
+}
+
+// Whether every point of every quad's folded net lies in P: a Bezier patch lies in the convex hull of its net, so
+// the whole map does (P is a rectangle).
+bool netInside(const NavMesh& navmesh, const FoldedNetPoints& net, const PhysicalSpace& space) {
+    const BezierMap map(navmesh.quadMesh(), net.vertices, net.midpoints);
+    for (size_t f = 0; f < map.quadCount(); ++f)
+        for (const glm::dvec2& p : map.netFolded(int(f)).p)
+            if (space.distanceOutside(p) > 1e-9) return false;  // a nanometre: rounding at a wall
+    return true;
+}
+
+// The isometric M' seen through the mass-spring system: masses at its net's interior-edge points.
+FoldReport isometricReport(const MassSpringSystem& system, const PhysicalSpace& space, const IsometricFoldResult& iso,
+                           std::vector<glm::dvec2> edgePoints) {
     FoldReport r;
     r.fitted = iso.converged;
     r.iterations = iso.iterations;
     r.problem = iso.problem;
-    for (const InteriorEdge& e : system.edges)
-        r.positions.push_back(0.5 * (iso.vertices[size_t(e.v0)] + iso.vertices[size_t(e.v1)]));
+    r.positions = std::move(edgePoints);
     for (const glm::dvec2& p : r.positions) r.maxOutside = std::max(r.maxOutside, space.distanceOutside(p));
     r.pairAngleChange = pairAngleChanges(system, r.positions);
     for (double d : r.pairAngleChange) r.totalAngleChange += d;
@@ -100,15 +133,28 @@ bool walksBetter(const FoldRun& a, const FoldRun& b) {
     return a.coverWalk.insideFraction > b.coverWalk.insideFraction;
 }
 
+// The largest angle change the smoothed net may give a spring pair: the folding's own limit, and at most the angle
+// past which the figures count a pair as crumpled.
+double pairLimitDegrees(const Project& project, const IsometricFoldOptions& options) {
+    const double crumple = project.evaluation.crumpleAngleDegrees;
+    return options.maxAngleChange > 0.0 ? std::min(crumple, options.maxAngleChange * 180.0 / M_PI) : crumple;
+}
+
 // One isometric solve and its M' (the walking figures are measureRun's).
 FoldRun isometricRun(const MassSpringSystem& system, const NavMesh& navmesh, const PhysicalSpace& space, const std::vector<double>& weights,
-                     const IsometricFoldOptions& options, Context& context) {
+                     const IsometricFoldOptions& options, double pairLimitDegrees, Context& context) {
     FoldRun run;
     const auto start = Clock::now();
     const IsometricFoldResult iso = foldIsometric(navmesh, space, weights, options, context);
     run.solverSeconds = secondsSince(start);
-    run.report = isometricReport(system, space, iso);
-    run.folded.vertices = iso.vertices;
+    // What the map reads is the net without kinks (smooth_folded_map.h), and so is every figure measured of it.
+    FoldedNetPoints net = smoothFoldedNet(navmesh, iso.vertices, pairsKeptUncrumpled(system, iso.vertices, pairLimitDegrees));
+    if (!netInside(navmesh, net, space)) {
+        context.info("the folding's smoothed map would leave the room: its quads are mapped bilinearly instead");
+        net = {iso.vertices, edgeMidpoints(system, iso.vertices)};
+    }
+    run.report = isometricReport(system, space, iso, net.midpoints);
+    run.folded.vertices = net.vertices;
     classifyFoldedQuads(navmesh, run.folded);
     return run;
 }
@@ -125,7 +171,7 @@ FoldRun bestOfStarts(const MassSpringSystem& system, const NavMesh& navmesh, con
         try {
             IsometricFoldOptions own = options;
             own.startTurn = turns[i];
-            runs[i] = isometricRun(system, navmesh, project.space, weights, own, c);
+            runs[i] = isometricRun(system, navmesh, project.space, weights, own, pairLimitDegrees(project, own), c);
             measureWalkingFigures(runs[i], navmesh, project, routes);  // what the choice reads; the rest for the kept one
         } catch (...) {
             errors[i] = std::current_exception();
@@ -199,14 +245,14 @@ FoldRun foldWithLevels(MassSpringSystem system, const std::vector<int>& levels, 
         if (warm) {
             // The tune loop: from the start an earlier solve chose, moved with its result.
             options.start = warm->folded.vertices;
-            run = isometricRun(system, navmesh, project.space, weights, options, context);
+            run = isometricRun(system, navmesh, project.space, weights, options, pairLimitDegrees(project, options), context);
             run.startTurn = warm->startTurn;
         } else if (foldsFromSeveralStarts(project.fold) && !startsAsItIs(navmesh, project.space, options)) {
             run = bestOfStarts(system, navmesh, sensitivity, project, routes, weights, options, context);
             run.solverSeconds = secondsSince(start);
             return run;
         } else {
-            run = isometricRun(system, navmesh, project.space, weights, options, context);
+            run = isometricRun(system, navmesh, project.space, weights, options, pairLimitDegrees(project, options), context);
         }
     }
     measureRun(run, system, navmesh, sensitivity, project, routes);

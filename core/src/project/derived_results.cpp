@@ -58,8 +58,12 @@ template <class Group> json withLegacyKeys(json j) {
 }
 
 // What the folding that keeps walking length computes beyond its parameters, named so that a folding made by an
-// earlier FoldVR is stale once it changes (docs/method.md "Several starts"); the other foldings have none.
+// earlier FoldVR is stale once it changes (docs/method.md "Several starts", "A map without kinks"); the mass-spring
+// folding has none.
 constexpr const char* kWalkingLengthFoldRevision = "four starts";
+constexpr const char* kIsometricNetRevision = ", smooth net";
+// evaluate folds the isometric baseline whatever the project's folding: its rows changed with the net.
+constexpr const char* kEvaluationRevision = "isometric rows with the smooth net";
 
 std::string parametersOf(const Project& p, Stage stage) {
     const json all = json::parse(projectToJson(p));
@@ -67,9 +71,9 @@ std::string parametersOf(const Project& p, Stage stage) {
         case Stage::Bake: return withLegacyKeys<BakeParameters>(all["bake"]).dump();
         case Stage::Fold:
             return withLegacyKeys<FoldParameters>(all["fold"]).dump() + all["physical_space"].dump() +
-                   (foldsFromSeveralStarts(p.fold) ? kWalkingLengthFoldRevision : "");
+                   (foldsFromSeveralStarts(p.fold) ? kWalkingLengthFoldRevision : "") + (p.fold.keepWalkingLength ? kIsometricNetRevision : "");
         case Stage::Walk: return all["render"].dump() + all["walk"].dump();
-        case Stage::Evaluate: return all["evaluation"].dump();
+        case Stage::Evaluate: return all["evaluation"].dump() + kEvaluationRevision;
     }
     return {};
 }
