@@ -9,7 +9,12 @@
 #include <glm/mat2x2.hpp>
 #include <glm/matrix.hpp>
 
+#include "foldvr/core/features/feature_bake.h"
+#include "foldvr/core/fold/fold_stage.h"
 #include "foldvr/core/fold/smooth_folded_map.h"
+#include "foldvr/core/project/context.h"
+#include "foldvr/core/project/project.h"
+#include "foldvr/core/scene/scene.h"
 #include "foldvr/runtime/bezier_map.h"
 #include "mesh_builders.h"
 
@@ -136,6 +141,38 @@ TEST(SmoothFoldedNet, AQuadWhoseSmoothedPatchWouldFoldOverAndAQuadTheCallerNames
     EXPECT_EQ(keptMap.netFolded(int(named)).p, arcPlain.netFolded(int(named)).p);
     const FoldedNetPoints free = smoothFoldedNet(arc, arcFolded);
     EXPECT_NE(BezierMap(arc.quadMesh(), free.vertices, free.midpoints).netFolded(int(named)).p, arcPlain.netFolded(int(named)).p);
+}
+
+TEST(SmoothFoldedNet, TheFoldingThatKeepsWalkingLengthMapsThroughItAndTheIsometricBaselineStaysBilinear) {
+    const NavMesh mesh = test::halfMetreStrip(8.0);  // two rows of 0.5 m quads: the middle line's vertices are interior
+    Project project;
+    project.fold.keepWalkingLength = true;
+    glm::dvec2 lo, hi;
+    mesh.bounds(lo, hi);
+    project.space.width = project.space.depth = 3.0;
+    project.space.centre = 0.5 * (lo + hi);
+    const std::vector<double> sensitivity(mesh.interiorEdges().size(), 0.0);
+    RecordingContext context;
+    const auto fold = [&](const Project& p) {
+        return runFoldStage(p, Scene{}, mesh, Atlas{}, FeatureMap{}, true, context, FoldMethod::Isometric, &sensitivity).withGuidance;
+    };
+    const FoldRun own = fold(project);
+    ASSERT_TRUE(own.report.fitted) << own.report.problem;
+    const std::vector<glm::dvec2> plain = halfway(mesh, own.folded.vertices);
+    size_t smoothed = 0;
+    for (size_t e = 0; e < plain.size(); ++e) smoothed += glm::length(own.report.positions[e] - plain[e]) > 1e-6;
+    EXPECT_GT(smoothed, 0u) << "the net is the bilinear one";
+    // The whole map stays in P: every point of every net (a patch lies in its net's convex hull).
+    const BezierMap map(mesh.quadMesh(), own.folded.vertices, own.report.positions);
+    for (size_t f = 0; f < mesh.faceCount(); ++f)
+        for (const glm::dvec2& p : map.netFolded(int(f)).p) EXPECT_LE(project.space.distanceOutside(p), 1e-9);
+
+    Project baseline = project;  // evaluate's isometric baseline: SAM's energy alone
+    baseline.fold.walkingWeight = 0.0;
+    baseline.fold.maxPairAngleChangeDegrees = 0.0;
+    baseline.fold.bendingWeight = 0.0;
+    const FoldRun sam = fold(baseline);
+    EXPECT_EQ(sam.report.positions, halfway(mesh, sam.folded.vertices));
 }
 
 }  // namespace

@@ -134,24 +134,28 @@ bool walksBetter(const FoldRun& a, const FoldRun& b) {
 }
 
 // The largest angle change the smoothed net may give a spring pair: the folding's own limit, and at most the angle
-// past which the figures count a pair as crumpled.
+// past which the figures count a pair as crumpled; -1 where the folding keeps its quads bilinear.
 double pairLimitDegrees(const Project& project, const IsometricFoldOptions& options) {
+    if (!mapsThroughSmoothNet(project.fold)) return -1.0;
     const double crumple = project.evaluation.crumpleAngleDegrees;
     return options.maxAngleChange > 0.0 ? std::min(crumple, options.maxAngleChange * 180.0 / M_PI) : crumple;
 }
 
 // One isometric solve and its M' (the walking figures are measureRun's).
+// `smoothNetPairLimit`: the smooth net's guard (pairLimitDegrees); negative: the quads stay bilinear.
 FoldRun isometricRun(const MassSpringSystem& system, const NavMesh& navmesh, const PhysicalSpace& space, const std::vector<double>& weights,
-                     const IsometricFoldOptions& options, double pairLimitDegrees, Context& context) {
+                     const IsometricFoldOptions& options, double smoothNetPairLimit, Context& context) {
     FoldRun run;
     const auto start = Clock::now();
     const IsometricFoldResult iso = foldIsometric(navmesh, space, weights, options, context);
     run.solverSeconds = secondsSince(start);
     // What the map reads is the net without kinks (smooth_folded_map.h), and so is every figure measured of it.
-    FoldedNetPoints net = smoothFoldedNet(navmesh, iso.vertices, pairsKeptUncrumpled(system, iso.vertices, pairLimitDegrees));
-    if (!netInside(navmesh, net, space)) {
+    const FoldedNetPoints bilinear{iso.vertices, edgeMidpoints(system, iso.vertices)};
+    FoldedNetPoints net = smoothNetPairLimit < 0.0 ? bilinear
+                                                   : smoothFoldedNet(navmesh, iso.vertices, pairsKeptUncrumpled(system, iso.vertices, smoothNetPairLimit));
+    if (smoothNetPairLimit >= 0.0 && !netInside(navmesh, net, space)) {
         context.info("the folding's smoothed map would leave the room: its quads are mapped bilinearly instead");
-        net = {iso.vertices, edgeMidpoints(system, iso.vertices)};
+        net = bilinear;
     }
     run.report = isometricReport(system, space, iso, net.midpoints);
     run.folded.vertices = net.vertices;

@@ -62,8 +62,8 @@ template <class Group> json withLegacyKeys(json j) {
 // folding has none.
 constexpr const char* kWalkingLengthFoldRevision = "four starts";
 constexpr const char* kIsometricNetRevision = ", smooth net";
-// evaluate folds the isometric baseline whatever the project's folding: its rows changed with the net.
-constexpr const char* kEvaluationRevision = "isometric rows with the smooth net";
+// evaluate's rows of the project's own folding changed with the net.
+constexpr const char* kEvaluationRevision = "own rows with the smooth net";
 
 std::string parametersOf(const Project& p, Stage stage) {
     const json all = json::parse(projectToJson(p));
@@ -71,7 +71,7 @@ std::string parametersOf(const Project& p, Stage stage) {
         case Stage::Bake: return withLegacyKeys<BakeParameters>(all["bake"]).dump();
         case Stage::Fold:
             return withLegacyKeys<FoldParameters>(all["fold"]).dump() + all["physical_space"].dump() +
-                   (foldsFromSeveralStarts(p.fold) ? kWalkingLengthFoldRevision : "") + (p.fold.keepWalkingLength ? kIsometricNetRevision : "");
+                   (foldsFromSeveralStarts(p.fold) ? kWalkingLengthFoldRevision : "") + (mapsThroughSmoothNet(p.fold) ? kIsometricNetRevision : "");
         case Stage::Walk: return all["render"].dump() + all["walk"].dump();
         case Stage::Evaluate: return all["evaluation"].dump() + kEvaluationRevision;
     }

@@ -1,6 +1,6 @@
 #pragma once
-// The folded net of a folding that gives only M''s vertices (the isometric foldings), made so that its map has no
-// kinks at quad edges (docs/method.md "A map without kinks").
+// The folded net of a folding that gives only M''s vertices (the one that keeps walking length), made so that its
+// map has no kinks at quad edges (docs/method.md "A map without kinks").
 // The Bezier map of M' (bezier_map.h) is a quadratic patch per quad from M''s corners and interior-edge points. With
 // the edge points halfway between the corners each quad maps bilinearly, so the map kinks at every quad edge: a
 // visitor walking straight on M is led along a physical path that turns by the folding's bend per quad at each edge,

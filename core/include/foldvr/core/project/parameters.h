@@ -61,6 +61,11 @@ struct FoldParameters {
 // best kept (docs/method.md "Several starts"); SAM's energy alone (the isometric baseline) and the mass-spring fold
 // once.
 inline bool foldsFromSeveralStarts(const FoldParameters& fold) { return fold.keepWalkingLength && fold.walkingWeight > 0.0; }
+// The folding that keeps walking length (its walking term or its pair limit on) maps through a net without kinks
+// (docs/method.md "A map without kinks"); SAM's energy alone, the isometric baseline, keeps its quads bilinear.
+inline bool mapsThroughSmoothNet(const FoldParameters& fold) {
+    return fold.keepWalkingLength && (fold.walkingWeight > 0.0 || fold.maxPairAngleChangeDegrees > 0.0);
+}
 
 
 // Walkthroughs.
