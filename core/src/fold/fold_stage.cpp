@@ -37,29 +37,35 @@ std::vector<glm::dvec2> edgeMidpoints(const MassSpringSystem& system, const std:
     return out;
 }
 
-// The smoothing's guard for spring pairs: the quads around a pair whose angle change the smoothed net would take past
-// `limitDegrees` (and past what the folding itself gives it).
-KeepBilinear pairsKeptUncrumpled(const MassSpringSystem& system, const std::vector<glm::dvec2>& folded, double limitDegrees) {
+// The quads whose folded net has a point outside P (more than a nanometre: rounding at a wall). A Bezier patch lies
+// in the convex hull of its net, so where none has, the whole map stays in P (a rectangle).
+std::vector<size_t> quadsLeavingTheRoom(const NavMesh& navmesh, const FoldedNetPoints& net, const PhysicalSpace& space) {
+    const BezierMap map(navmesh.quadMesh(), net.vertices, net.midpoints);
+    std::vector<size_t> out;
+    for (size_t f = 0; f < map.quadCount(); ++f)
+        for (const glm::dvec2& p : map.netFolded(int(f)).p)
+            if (space.distanceOutside(p) > 1e-9) {
+                out.push_back(f);
+                break;
+            }
+    return out;
+}
+
+// The smoothing's guards of the folding's own constraints: the quads whose net would leave P (a bend pressed against
+// a wall), and the quads around a spring pair whose angle change the smoothed net would take past `limitDegrees`
+// (and past what the folding itself gives it).
+KeepBilinear constraintsKept(const MassSpringSystem& system, const NavMesh& navmesh, const PhysicalSpace& space,
+                             const std::vector<glm::dvec2>& folded, double limitDegrees) {
     const std::vector<double> given = pairAngleChanges(system, edgeMidpoints(system, folded));
-    return [&system, given, limitDegrees](const FoldedNetPoints& net) {
+    return [&system, &navmesh, &space, given, limitDegrees](const FoldedNetPoints& net) {
+        std::vector<size_t> quads = quadsLeavingTheRoom(navmesh, net, space);
         const std::vector<double> smoothed = pairAngleChanges(system, net.midpoints);
-        std::vector<size_t> quads;
         for (size_t i = 0; i < system.pairs.size(); ++i)
             if (smoothed[i] > std::max(limitDegrees, given[i]))
                 for (int mass : {system.pairs[i].centre, system.pairs[i].a, system.pairs[i].b})
                     for (int face : {system.edges[size_t(mass)].face0, system.edges[size_t(mass)].face1}) quads.push_back(size_t(face));
         return quads;
     };
-}
-
-// Whether every point of every quad's folded net lies in P: a Bezier patch lies in the convex hull of its net, so
-// the whole map does (P is a rectangle).
-bool netInside(const NavMesh& navmesh, const FoldedNetPoints& net, const PhysicalSpace& space) {
-    const BezierMap map(navmesh.quadMesh(), net.vertices, net.midpoints);
-    for (size_t f = 0; f < map.quadCount(); ++f)
-        for (const glm::dvec2& p : map.netFolded(int(f)).p)
-            if (space.distanceOutside(p) > 1e-9) return false;  // a nanometre: rounding at a wall
-    return true;
 }
 
 // The isometric M' seen through the mass-spring system: masses at its net's interior-edge points.
@@ -151,12 +157,8 @@ FoldRun isometricRun(const MassSpringSystem& system, const NavMesh& navmesh, con
     run.solverSeconds = secondsSince(start);
     // What the map reads is the net without kinks (smooth_folded_map.h), and so is every figure measured of it.
     const FoldedNetPoints bilinear{iso.vertices, edgeMidpoints(system, iso.vertices)};
-    FoldedNetPoints net = smoothNetPairLimit < 0.0 ? bilinear
-                                                   : smoothFoldedNet(navmesh, iso.vertices, pairsKeptUncrumpled(system, iso.vertices, smoothNetPairLimit));
-    if (smoothNetPairLimit >= 0.0 && !netInside(navmesh, net, space)) {
-        context.info("the folding's smoothed map would leave the room: its quads are mapped bilinearly instead");
-        net = bilinear;
-    }
+    const FoldedNetPoints net =
+        smoothNetPairLimit < 0.0 ? bilinear : smoothFoldedNet(navmesh, iso.vertices, constraintsKept(system, navmesh, space, iso.vertices, smoothNetPairLimit));
     run.report = isometricReport(system, space, iso, net.midpoints);
     run.folded.vertices = net.vertices;
     classifyFoldedQuads(navmesh, run.folded);
