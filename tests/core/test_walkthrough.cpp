@@ -259,9 +259,11 @@ TEST(PreviewWalk, IdentityFoldingWalksTheSamePathInBothSpaces) {
     EXPECT_NEAR(glm::length(walk.pose().physical - glm::dvec2(0.5, 3.0)), 0.0, 1e-12);
     ASSERT_TRUE(walk.step(0.5, 0.0, 0.0));
     EXPECT_NEAR(glm::length(walk.pose().physical - glm::dvec2(1.0, 3.0)), 0.0, 1e-9);
-    // The walking direction: the last step (+X) outweighs the column's (+Z), and the refused step counts for nothing.
-    EXPECT_GT(walk.pose().walking.weighted().x, 2.0 * walk.pose().walking.weighted().y);
-    EXPECT_GT(walk.pose().walking.weighted().y, 0.0);
+    // The walking direction: the last step (+X) outweighs the column's (+Z), and the refused step counts for nothing
+    // (the lag correction may carry it past +X by up to 2 degrees after a sharp turn: walking_direction.h).
+    const glm::dvec2 direction = walk.pose().walking.weighted();
+    EXPECT_GT(direction.x, 0.0);
+    EXPECT_LT(std::abs(std::atan2(direction.y, direction.x)) * 180.0 / M_PI, 10.0);
     // A jump back to the column's foot is found afresh, and starts the walking direction again.
     walk.forgetSteps();
     EXPECT_EQ(walk.pose().walking.confidence(), 0.0);

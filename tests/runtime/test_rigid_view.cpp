@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 
 #include <array>
+#include <algorithm>
 #include <cmath>
 
 #include <glm/geometric.hpp>
@@ -164,6 +165,52 @@ TEST(WalkingDirection, FollowsTheLastStepsAndKeepsItsDirectionStandingStill) {
     EXPECT_EQ(walking.weighted(), after) << "standing still (or a broken pose) keeps the direction";
     walking.reset();
     EXPECT_EQ(walking.confidence(), 0.0);
+}
+
+// The angle of the walking direction from the heading `a` (radians), in degrees.
+double degreesFrom(const WalkingDirection& walking, double a) {
+    const glm::dvec2 d = walking.weighted();
+    return std::remainder(std::atan2(d.y, d.x) - a, 2.0 * M_PI) * 180.0 / M_PI;
+}
+
+TEST(WalkingDirection, OnASteadyTurnItLagsFarLessThanItsMemoryAndTheHeadsSwayTurnsItByAFewDegrees) {
+    // A circle walked at 80 degrees per metre in 2 cm steps: a memory of 0.3 m alone lags by about 0.3 m x 80 deg/m
+    // (24 degrees); the correction by the short memory takes most of it off.
+    const double turn = 80.0 * M_PI / 180.0, step = 0.02;
+    WalkingDirection arc;
+    double heading = 0.0, lag = 0.0;
+    int counted = 0;
+    for (int k = 0; k < 1000; ++k) {
+        arc.moved(step * glm::dvec2(std::cos(heading + 0.5 * turn * step), std::sin(heading + 0.5 * turn * step)));
+        heading += turn * step;
+        if (k >= 500) lag += degreesFrom(arc, heading), ++counted;
+    }
+    EXPECT_LT(std::abs(lag / counted), 10.0);
+    EXPECT_GT(std::abs(lag / counted), 2.0) << "the sharp-turn fade keeps part of the lag";
+    // Straight ahead with the head swaying 2 cm to either side once a stride (1.4 m): the direction stays within
+    // 7 degrees of the walk's (the memory alone: 3).
+    WalkingDirection sway;
+    double worst = 0.0;
+    glm::dvec2 previous(0.0);
+    for (int k = 1; k < 1000; ++k) {
+        const glm::dvec2 p(step * k, 0.02 * std::sin(2.0 * M_PI * step * k / 1.4));
+        sway.moved(p - previous);
+        previous = p;
+        if (k >= 100) worst = std::max(worst, std::abs(degreesFrom(sway, 0.0)));
+    }
+    EXPECT_LT(worst, 7.0);
+    EXPECT_GT(worst, 1.0);
+    // A sharp corner (90 degrees at once), then straight on: the correction fades while the memories differ by more
+    // than kSharpTurnDegrees, and past the new heading it carries the direction by under 2 degrees.
+    WalkingDirection corner;
+    for (int k = 0; k < 100; ++k) corner.moved({step, 0.0});
+    double overshoot = 0.0;
+    for (int k = 0; k < 100; ++k) {
+        corner.moved({0.0, step});
+        overshoot = std::max(overshoot, degreesFrom(corner, M_PI / 2));
+    }
+    EXPECT_LT(overshoot, 2.0);
+    EXPECT_NEAR(degreesFrom(corner, M_PI / 2), 0.0, 0.1);
 }
 
 TEST(WalkingDirection, AHeadThatStandsStillAndJittersKeepsItsDirection) {

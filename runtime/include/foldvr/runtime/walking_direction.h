@@ -13,9 +13,19 @@ public:
     // Metres: half a step. The folding turns a path by 35-50 degrees per metre walked (the path networks' middle
     // walks), so a longer memory lags the direction the visitor walks now: with one step (0.75 m) the crab's median
     // fell by a third instead of a half (docs/method.md "The rigid view"). The head's sway from side to side (2-3 cm
-    // per step) turns a direction this short by about 5 degrees; the view moves by the folding's shear's share of
-    // that (the two rotations differ by the shear), about a degree.
+    // per step) turns a direction this short by about 3 degrees, 6 with the lag correction below (test); the view
+    // moves by the folding's shear's share of that (the two rotations differ by the shear), a degree or two.
     static constexpr double kMemoryMetres = 0.3;
+    // Metres: a second, shorter memory. Where the walk turns steadily (the folded paths turn 40-120 degrees per
+    // physical metre), a memory of length L lags the direction walked now by about the turn per metre times L: 23
+    // degrees for 0.3 m at 80 deg/m. The two memories lag by L and l, so their difference measures the lag, and
+    // weighted() turns the long memory on by L / (L - l) times it (docs/method.md "The rigid view").
+    static constexpr double kShortMemoryMetres = 0.1;
+    // Degrees: the correction fades linearly to nothing as the two memories' difference grows to this. So much
+    // difference means a sharp turn (a corner, a dead end's turn back), which a steady turn does not describe, and
+    // there the direction turns no faster than the long memory's: carried on at full strength, the correction made
+    // the view's largest change between two frames 4 cm apart 24-35 degrees instead of 11-14 (docs/method.md).
+    static constexpr double kSharpTurnDegrees = 45.0;
     // Metres: motion is counted once it adds up to this much. A tracked head that stands still still jitters (a
     // fraction of a millimetre per frame), and counted step by step, that jitter would walk the memory away within
     // seconds and turn the view back toward Procrustes' rotation; one frame of walking (1.2 m/s at 30 Hz: 4 cm)
@@ -27,15 +37,17 @@ public:
 
     // The visitor moved by `physicalStep` (top view, metres) since the last update.
     void moved(glm::dvec2 physicalStep);
-    void reset() { sum_ = pending_ = glm::dvec2(0.0); }
-    // sum of the steps, each weighted by exp(-(metres walked since) / kMemoryMetres): along the walking direction,
-    // kMemoryMetres long after a long straight walk, shorter over the first metres (0 before any).
-    glm::dvec2 weighted() const { return sum_; }
+    void reset() { sum_ = shortSum_ = pending_ = glm::dvec2(0.0); }
+    // The walking direction, as long as the sum of the steps each weighted by exp(-(metres walked since) /
+    // kMemoryMetres) (kMemoryMetres long after a long straight walk, shorter over the first metres, 0 before any),
+    // along that sum turned by the lag correction above.
+    glm::dvec2 weighted() const;
     // How much the direction is to be trusted, 0 (never walked) to 1 (walked half the memory or more in one direction).
     double confidence() const;
 
 private:
     glm::dvec2 sum_{0.0};
+    glm::dvec2 shortSum_{0.0};  // the same with kShortMemoryMetres
     glm::dvec2 pending_{0.0};  // motion since the last counted step, under kCountedMetres
 };
 
