@@ -24,7 +24,7 @@ public:
     // Degrees: the correction fades linearly to nothing as the two memories' difference grows to this. So much
     // difference means a sharp turn (a corner, a dead end's turn back), which a steady turn does not describe, and
     // there the direction turns no faster than the long memory's: carried on at full strength, the correction made
-    // the view's largest change between two frames 4 cm apart 24-35 degrees instead of 11-14 (docs/method.md).
+    // the view's largest change between two frames 4 cm apart 23-35 degrees instead of 11-14 (docs/method.md).
     static constexpr double kSharpTurnDegrees = 45.0;
     // Metres: motion is counted once it adds up to this much. A tracked head that stands still still jitters (a
     // fraction of a millimetre per frame), and counted step by step, that jitter would walk the memory away within
