@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <numbers>
 
 #include <glm/geometric.hpp>
 
@@ -24,8 +25,8 @@ void WalkingDirection::moved(glm::dvec2 physicalStep) {
 glm::dvec2 WalkingDirection::weighted() const {
     if (glm::length(sum_) == 0.0 || glm::length(shortSum_) == 0.0) return sum_;
     const double longAngle = std::atan2(sum_.y, sum_.x);
-    const double difference = std::remainder(std::atan2(shortSum_.y, shortSum_.x) - longAngle, 2.0 * M_PI);
-    const double sharp = kSharpTurnDegrees * M_PI / 180.0;
+    const double difference = std::remainder(std::atan2(shortSum_.y, shortSum_.x) - longAngle, 2.0 * std::numbers::pi);
+    const double sharp = kSharpTurnDegrees * std::numbers::pi / 180.0;
     const double correction = kMemoryMetres / (kMemoryMetres - kShortMemoryMetres) * std::max(0.0, 1.0 - std::abs(difference) / sharp);
     const double angle = longAngle + correction * difference;
     return glm::length(sum_) * glm::dvec2(std::cos(angle), std::sin(angle));
