@@ -2,8 +2,8 @@
 // the folding kinks at quad edges (docs/method.md "The rigid view").
 #include <gtest/gtest.h>
 
-#include <array>
 #include <algorithm>
+#include <array>
 #include <cmath>
 
 #include <glm/geometric.hpp>
