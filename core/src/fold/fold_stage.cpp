@@ -30,20 +30,13 @@ namespace {
 using Clock = std::chrono::steady_clock;
 double secondsSince(Clock::time_point t) { return std::chrono::duration<double>(Clock::now() - t).count(); }
 
-// Halfway between the edges' ends: the net of a quad mapped bilinearly.
-std::vector<glm::dvec2> edgeMidpoints(const MassSpringSystem& system, const std::vector<glm::dvec2>& vertices) {
-    std::vector<glm::dvec2> out;
-    for (const InteriorEdge& e : system.edges) out.push_back(0.5 * (vertices[size_t(e.v0)] + vertices[size_t(e.v1)]));
-    return out;
-}
-
 // The quads whose folded net has a point outside P (more than a nanometre: rounding at a wall). A Bezier patch lies
 // in the convex hull of its net, so where none has, the whole map stays in P (a rectangle).
 std::vector<size_t> quadsLeavingTheRoom(const NavMesh& navmesh, const FoldedNetPoints& net, const PhysicalSpace& space) {
-    const BezierMap map(navmesh.quadMesh(), net.vertices, net.midpoints);
+    const std::vector<BezierNet> nets = quadNets(navmesh, net);
     std::vector<size_t> out;
-    for (size_t f = 0; f < map.quadCount(); ++f)
-        for (const glm::dvec2& p : map.netFolded(int(f)).p)
+    for (size_t f = 0; f < nets.size(); ++f)
+        for (const glm::dvec2& p : nets[f].p)
             if (space.distanceOutside(p) > 1e-9) {
                 out.push_back(f);
                 break;
@@ -56,7 +49,7 @@ std::vector<size_t> quadsLeavingTheRoom(const NavMesh& navmesh, const FoldedNetP
 // (and past what the folding itself gives it).
 KeepBilinear constraintsKept(const MassSpringSystem& system, const NavMesh& navmesh, const PhysicalSpace& space,
                              const std::vector<glm::dvec2>& folded, double limitDegrees) {
-    const std::vector<double> given = pairAngleChanges(system, edgeMidpoints(system, folded));
+    const std::vector<double> given = pairAngleChanges(system, bilinearNet(navmesh, folded).midpoints);
     return [&system, &navmesh, &space, given, limitDegrees](const FoldedNetPoints& net) {
         std::vector<size_t> quads = quadsLeavingTheRoom(navmesh, net, space);
         const std::vector<double> smoothed = pairAngleChanges(system, net.midpoints);
@@ -156,7 +149,7 @@ FoldRun isometricRun(const MassSpringSystem& system, const NavMesh& navmesh, con
     const IsometricFoldResult iso = foldIsometric(navmesh, space, weights, options, context);
     run.solverSeconds = secondsSince(start);
     // What the map reads is the net without kinks (smooth_folded_map.h), and so is every figure measured of it.
-    const FoldedNetPoints bilinear{iso.vertices, edgeMidpoints(system, iso.vertices)};
+    const FoldedNetPoints bilinear = bilinearNet(navmesh, iso.vertices);
     const FoldedNetPoints net =
         smoothNetPairLimit < 0.0 ? bilinear : smoothFoldedNet(navmesh, iso.vertices, constraintsKept(system, navmesh, space, iso.vertices, smoothNetPairLimit));
     run.report = isometricReport(system, space, iso, net.midpoints);
@@ -271,7 +264,6 @@ void measureSensitiveFigures(FoldRun& run, const MassSpringSystem& system, const
                                            project.evaluation, run.folded.flippedQuads.size(), run.folded.degenerateQuads.size());
 }
 
-// The figures of a run's M' (everything but the solve).
 // The walking figures of a run's M': the gain on both walks and the rigid view on the middle walk.
 void measureWalkingFigures(FoldRun& run, const NavMesh& navmesh, const Project& project, const WalkRoutes& routes) {
     if (run.report.positions.size() != navmesh.interiorEdges().size()) return;

@@ -103,12 +103,6 @@ FoldedNetPoints bsplineNet(const NavMesh& navmesh, const std::vector<glm::dvec2>
     return out;
 }
 
-std::vector<glm::dvec2> halfwayPoints(const NavMesh& navmesh, const std::vector<glm::dvec2>& folded) {
-    std::vector<glm::dvec2> out;
-    for (const InteriorEdge& e : navmesh.interiorEdges()) out.push_back(0.5 * (folded[size_t(e.v0)] + folded[size_t(e.v1)]));
-    return out;
-}
-
 // Per quad and side k (corner k -> k + 1), the index of that side among the interior edges; -1 on the boundary.
 std::vector<std::array<int, 4>> interiorEdgeOfQuadSide(const NavMesh& navmesh) {
     std::vector<std::array<int, 4>> out(navmesh.faceCount(), {-1, -1, -1, -1});
@@ -137,22 +131,27 @@ BezierNet quadNet(const NavMesh& navmesh, const FoldedNetPoints& net, const std:
 
 // The quads whose patch somewhere on a 5 x 5 grid of (s, t) has a Jacobian determinant below a quarter of the
 // bilinear patch's there (a fold-over is below 0): the smoothing changes areas by a few per cent where it works.
-std::vector<size_t> overfoldedQuads(const NavMesh& navmesh, const FoldedNetPoints& net, const FoldedNetPoints& bilinear,
-                                    const std::vector<std::array<int, 4>>& edgeOf) {
+std::vector<size_t> overfoldedQuads(const std::vector<BezierNet>& smoothNets, const std::vector<BezierNet>& plainNets) {
     std::vector<size_t> bad;
-    for (size_t f = 0; f < navmesh.faceCount(); ++f) {
-        const BezierNet smooth = quadNet(navmesh, net, edgeOf[f], f), plain = quadNet(navmesh, bilinear, edgeOf[f], f);
+    for (size_t f = 0; f < smoothNets.size(); ++f) {
         bool folds = false;
         for (int i = 0; i <= 4 && !folds; ++i)
             for (int j = 0; j <= 4 && !folds; ++j) {
                 const glm::dvec2 st(i / 4.0, j / 4.0);
-                const double reference = glm::determinant(bezier::derivatives(plain, st));
-                const double area = glm::determinant(bezier::derivatives(smooth, st));
+                const double reference = glm::determinant(bezier::derivatives(plainNets[f], st));
+                const double area = glm::determinant(bezier::derivatives(smoothNets[f], st));
                 folds = reference > 0 ? area < 0.25 * reference : reference < 0 ? area > 0.25 * reference : false;
             }
         if (folds) bad.push_back(f);
     }
     return bad;
+}
+
+std::vector<BezierNet> quadNets(const NavMesh& navmesh, const FoldedNetPoints& net, const std::vector<std::array<int, 4>>& edgeOf) {
+    std::vector<BezierNet> out;
+    out.reserve(navmesh.faceCount());
+    for (size_t f = 0; f < navmesh.faceCount(); ++f) out.push_back(quadNet(navmesh, net, edgeOf[f], f));
+    return out;
 }
 
 }  // namespace
@@ -185,11 +184,12 @@ FoldedNetPoints smoothFoldedNet(const NavMesh& navmesh, const std::vector<glm::d
     // Where a quad's smoothed patch would fold over or nearly (a bend tighter than the quads: the corrected net
     // overshoots), that quad is mapped bilinearly as the folding gives it, and its neighbours are checked again
     // with its net points back. Each round reverts at least one more quad, so it ends.
-    const FoldedNetPoints bilinear{folded, halfwayPoints(navmesh, folded)};
+    const FoldedNetPoints bilinear = bilinearNet(navmesh, folded);
     const std::vector<std::array<int, 4>> edgeOf = interiorEdgeOfQuadSide(navmesh);
+    const std::vector<BezierNet> plainNets = quadNets(navmesh, bilinear, edgeOf);
     std::vector<char> reverted(navmesh.faceCount(), 0);
     for (;;) {
-        std::vector<size_t> bad = overfoldedQuads(navmesh, net, bilinear, edgeOf);
+        std::vector<size_t> bad = overfoldedQuads(quadNets(navmesh, net, edgeOf), plainNets);
         if (keep)
             for (size_t f : keep(net)) bad.push_back(f);
         bool changed = false;
@@ -203,6 +203,16 @@ FoldedNetPoints smoothFoldedNet(const NavMesh& navmesh, const std::vector<glm::d
         if (!changed) break;
     }
     return net;
+}
+
+FoldedNetPoints bilinearNet(const NavMesh& navmesh, const std::vector<glm::dvec2>& folded) {
+    FoldedNetPoints out{folded, {}};
+    for (const InteriorEdge& e : navmesh.interiorEdges()) out.midpoints.push_back(0.5 * (folded[size_t(e.v0)] + folded[size_t(e.v1)]));
+    return out;
+}
+
+std::vector<BezierNet> quadNets(const NavMesh& navmesh, const FoldedNetPoints& net) {
+    return quadNets(navmesh, net, interiorEdgeOfQuadSide(navmesh));
 }
 
 }  // namespace foldvr

@@ -16,6 +16,8 @@
 
 #include <glm/vec2.hpp>
 
+#include "foldvr/runtime/bezier_map.h"
+
 namespace foldvr {
 
 class NavMesh;
@@ -24,6 +26,13 @@ struct FoldedNetPoints {
     std::vector<glm::dvec2> vertices;   // the net's corners, indexed like M's vertices
     std::vector<glm::dvec2> midpoints;  // the net's interior-edge points, in NavMesh::interiorEdges() order
 };
+
+// M' mapped bilinearly: its vertices, every edge point halfway between the edge's ends (what a folding that gives only
+// vertices maps through when it is not smoothed).
+FoldedNetPoints bilinearNet(const NavMesh& navmesh, const std::vector<glm::dvec2>& folded);
+
+// Each quad's Bezier net as BezierMap builds it from `net` (boundary edges halfway), without the map's searches.
+std::vector<BezierNet> quadNets(const NavMesh& navmesh, const FoldedNetPoints& net);
 
 // The quads that must be mapped bilinearly for a reason of the caller's (a spring pair the smoothing would crumple),
 // given the net so far; asked again after every change until it names none.
