@@ -105,16 +105,18 @@ double procrustesAngle(const RigidView::Moments& m) {
     return m.sumCross == 0.0 && m.sumDot == 0.0 ? 0.0 : std::atan2(m.sumCross, m.sumDot);
 }
 
-// The angle from A^-1 d to d, A = cross spread^-1 the linear fit, so A^-1 d = spread cross^-1 d (2x2 by hand);
-// Procrustes' where the fit is singular or d is zero.
-double walkingAngle(const RigidView::Moments& m, glm::dvec2 d) {
-    const double (&c)[2][2] = m.cross;
-    const double det = c[0][0] * c[1][1] - c[0][1] * c[1][0];
-    if (!(std::abs(det) > 1e-12 * (c[0][0] * c[0][0] + c[1][1] * c[1][1] + c[0][1] * c[0][1] + c[1][0] * c[1][0])) || glm::length(d) == 0.0)
+// The angle from v to A v, A = cross spread^-1 the linear fit (2x2 by hand); Procrustes' where the fit is singular
+// or v is zero.
+double walkingAngle(const RigidView::Moments& m, glm::dvec2 v) {
+    const double (&s)[2][2] = m.spread;
+    const double det = s[0][0] * s[1][1] - s[0][1] * s[1][0];
+    if (!(std::abs(det) > 1e-12 * (s[0][0] * s[0][0] + s[1][1] * s[1][1] + s[0][1] * s[0][1] + s[1][0] * s[1][0])) || glm::length(v) == 0.0)
         return procrustesAngle(m);
-    const glm::dvec2 pulled((c[1][1] * d.x - c[0][1] * d.y) / det, (-c[1][0] * d.x + c[0][0] * d.y) / det);
-    const glm::dvec2 v(m.spread[0][0] * pulled.x + m.spread[0][1] * pulled.y, m.spread[1][0] * pulled.x + m.spread[1][1] * pulled.y);
-    return std::atan2(cross(v, d), glm::dot(v, d));
+    const glm::dvec2 spreadInverseV((s[1][1] * v.x - s[0][1] * v.y) / det, (-s[1][0] * v.x + s[0][0] * v.y) / det);
+    const glm::dvec2 folded(m.cross[0][0] * spreadInverseV.x + m.cross[0][1] * spreadInverseV.y,
+                            m.cross[1][0] * spreadInverseV.x + m.cross[1][1] * spreadInverseV.y);
+    if (glm::length(folded) == 0.0) return procrustesAngle(m);
+    return std::atan2(cross(v, folded), glm::dot(v, folded));
 }
 
 // The inverse rotation of a heading: the virtual heading whose folded image is the physical one.

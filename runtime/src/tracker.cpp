@@ -126,9 +126,8 @@ Tracker::Result Tracker::update(glm::dvec2 physical) {
         return near;
     }
     // Walk the step in sub-steps; the user stays on the layer they walk on.
-    const glm::dvec2 from = lastPhysical_;
+    const glm::dvec2 from = lastPhysical_, virtualFrom = reported_;
     lastPhysical_ = physical;
-    walking_.moved(physical - from);
     const double length = glm::length(physical - from);
     const int count = std::max(1, int(std::ceil(length / subStep_)));
     Result result;
@@ -141,6 +140,7 @@ Tracker::Result Tracker::update(glm::dvec2 physical) {
     const double allowed = length * maxGain_;
     result.virtualPosition = glm::length(move) > allowed ? reported_ + move * (allowed / glm::length(move)) : target;
     reported_ = result.virtualPosition;
+    walking_.moved(reported_ - virtualFrom, physical - from);
     return result;
 }
 

@@ -8,18 +8,24 @@
 
 namespace foldvr {
 
-void WalkingDirection::moved(glm::dvec2 physicalStep) {
-    if (!std::isfinite(physicalStep.x) || !std::isfinite(physicalStep.y)) return;
+void WalkingDirection::moved(glm::dvec2 virtualStep, glm::dvec2 physicalStep) {
+    if (!std::isfinite(virtualStep.x) || !std::isfinite(virtualStep.y) || !std::isfinite(physicalStep.x) ||
+        !std::isfinite(physicalStep.y))
+        return;
     if (glm::length(physicalStep) > kJumpMetres) {
         reset();
         return;
     }
-    pending_ += physicalStep;
-    const double length = glm::length(pending_);
+    pending_ += virtualStep;
+    pendingPhysical_ += physicalStep;
+    const double length = glm::length(pendingPhysical_);
     if (!(length >= kCountedMetres)) return;
-    sum_ = sum_ * std::exp(-length / kMemoryMetres) + pending_;
-    shortSum_ = shortSum_ * std::exp(-length / kShortMemoryMetres) + pending_;
-    pending_ = glm::dvec2(0.0);
+    // The virtual step's direction, as long as the physical one: the weights stay metres walked in the room.
+    const double virtualLength = glm::length(pending_);
+    const glm::dvec2 step = virtualLength > 0.0 ? pending_ * (length / virtualLength) : glm::dvec2(0.0);
+    sum_ = sum_ * std::exp(-length / kMemoryMetres) + step;
+    shortSum_ = shortSum_ * std::exp(-length / kShortMemoryMetres) + step;
+    pending_ = pendingPhysical_ = glm::dvec2(0.0);
 }
 
 glm::dvec2 WalkingDirection::weighted() const {

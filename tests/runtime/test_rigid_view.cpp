@@ -112,7 +112,7 @@ TEST(RigidView, AVisitorWalkingASheardStripLooksWhereTheyWalk) {
     const RigidView view(mesh, map);
     const glm::dvec2 physicalWalk = glm::normalize(glm::dvec2(1.0, 0.6));
     WalkingDirection walking;
-    for (int k = 0; k < 100; ++k) walking.moved(0.02 * physicalWalk);
+    for (int k = 0; k < 100; ++k) walking.moved({0.02, 0.0}, 0.02 * glm::dvec2(1.0, 0.6));  // virtual +x
     ASSERT_DOUBLE_EQ(walking.confidence(), 1.0);
     for (double x = 3.0; x <= 9.0; x += 0.5) {
         const glm::dvec2 p(x, 1.0);
@@ -127,6 +127,44 @@ TEST(RigidView, AVisitorWalkingASheardStripLooksWhereTheyWalk) {
     }
 }
 
+// A 1 m wide corridor of 0.25 m quads, squeezed across to half its width and straight for 3 m, then wound at
+// radius 1.5 m (38 degrees per metre): the visitor walks its middle, straight on in the scene, while in the room
+// their walk starts turning at x = 3. Across a squeeze, a direction that lags the room's turn by e is pulled back
+// to one that lags by 2e, so a memory of the room's steps turns the view off the corridor by its whole lag (5.9
+// degrees at worst here, with the lag correction). The walking direction is remembered in the scene, where the walk
+// does not turn, so the view looks along the corridor through the bend (2.6 degrees at worst: the fit's own error
+// where the bend begins).
+TEST(RigidView, AVisitorWalkingStraightThroughABendOfTheFoldingLooksAlongTheirWay) {
+    const double quad = 0.25, bendAt = 3.0, radius = 1.5, squeeze = 0.5;
+    const QuadMesh grid = test::gridQuadMesh(32, 4);
+    std::vector<glm::dvec2> vertices;
+    for (const glm::dvec2& v : grid.vertices()) vertices.push_back(quad * v);
+    const QuadMesh mesh(vertices, grid.quads(), grid.interiorEdges(), 0.0, "bent corridor");
+    const test::Folded folded = test::foldedBy(mesh, [&](glm::dvec2 p) {
+        const double offset = squeeze * (p.y - 0.5);  // to the left of the walk
+        if (p.x <= bendAt) return glm::dvec2(p.x, offset);
+        const double a = (p.x - bendAt) / radius;
+        return glm::dvec2(bendAt + (radius - offset) * std::sin(a), radius - (radius - offset) * std::cos(a));
+    });
+    const BezierMap map(mesh, folded.vertices, folded.midpoints);
+    const RigidView view(mesh, map);
+    WalkingDirection walking;
+    glm::dvec2 previous(0.5, 0.5), previousPhysical = map.map(previous);
+    double worstCrab = 0.0, worstDirection = 0.0;
+    for (double x = 0.52; x <= 7.5; x += 0.02) {
+        const glm::dvec2 p(x, 0.5), physical = map.map(p);
+        walking.moved(p - previous, physical - previousPhysical);
+        const double headYaw = yawOf(physical - previousPhysical);  // the head looks where the body walks
+        if (x >= 1.0) {
+            worstCrab = std::max(worstCrab, std::abs(wrapDegrees(view.viewYawDegrees(map.nearestQuad(p), p, headYaw, walking) - yawOf({1.0, 0.0}))));
+            worstDirection = std::max(worstDirection, std::abs(std::atan2(walking.weighted().y, walking.weighted().x)));
+        }
+        previous = p, previousPhysical = physical;
+    }
+    EXPECT_LT(worstDirection, 1e-9) << "the room's walk turns by 150 degrees, the scene's not at all";
+    EXPECT_LT(worstCrab, 3.0);
+}
+
 TEST(RigidView, TheWalkingDirectionChangesNothingOnARigidFoldingAndBlendsInFromTheFirstStep) {
     const RigidlyFolded rigid;
     const BezierMap& map = rigid.map;
@@ -136,7 +174,7 @@ TEST(RigidView, TheWalkingDirectionChangesNothingOnARigidFoldingAndBlendsInFromT
     WalkingDirection walking;
     EXPECT_EQ(walking.confidence(), 0.0);
     for (const glm::dvec2 step : {glm::dvec2(0.01, 0.0), glm::dvec2(0.0, 0.05), glm::dvec2(-0.3, 0.2), glm::dvec2(0.5, 0.5)}) {
-        walking.moved(step);
+        walking.moved(step, test::RigidMotion{0.7, glm::dvec2(0.0)}(step));
         EXPECT_NEAR(wrapDegrees(view.viewYawDegrees(quad, p, 20.0, walking) - view.viewYawDegrees(quad, p, 20.0)), 0.0, 1e-9);
     }
     // The sheared strip: the first centimetre turns the view by a small part of the shear only (continuous start).
@@ -145,7 +183,7 @@ TEST(RigidView, TheWalkingDirectionChangesNothingOnARigidFoldingAndBlendsInFromT
     const BezierMap shearedMap(strip, sheared.vertices, sheared.midpoints);
     const RigidView shearedView(strip, shearedMap);
     WalkingDirection started;
-    started.moved(glm::dvec2(0.01, 0.006));
+    started.moved({0.01, 0.0}, {0.01, 0.006});
     const glm::dvec2 at(6.0, 1.0);
     const double still = shearedView.viewYawDegrees(shearedMap.nearestQuad(at), at, 0.0);
     EXPECT_LT(std::abs(wrapDegrees(shearedView.viewYawDegrees(shearedMap.nearestQuad(at), at, 0.0, started) - still)), 2.0);
@@ -153,19 +191,23 @@ TEST(RigidView, TheWalkingDirectionChangesNothingOnARigidFoldingAndBlendsInFromT
 
 TEST(WalkingDirection, FollowsTheLastStepsAndKeepsItsDirectionStandingStill) {
     WalkingDirection walking;
-    for (int k = 0; k < 50; ++k) walking.moved({0.02, 0.0});  // a metre east
+    for (int k = 0; k < 50; ++k) walking.moved({0.02, 0.0}, {0.02, 0.0});  // a metre east
     EXPECT_NEAR(walking.weighted().y, 0.0, 1e-12);
     EXPECT_NEAR(glm::length(walking.weighted()), WalkingDirection::kMemoryMetres, 0.1 * WalkingDirection::kMemoryMetres);
-    for (int k = 0; k < 15; ++k) walking.moved({0.0, 0.02});  // a turn, then one memory north
+    for (int k = 0; k < 15; ++k) walking.moved({0.0, 0.02}, {0.0, 0.02});  // a turn, then one memory north
     const glm::dvec2 after = walking.weighted();
     EXPECT_GT(after.y, after.x) << "a memory's length after the turn, the new direction dominates";
     EXPECT_GT(after.x, 0.0) << "but the old one is not forgotten at once";
-    walking.moved({0.0, 0.0});
-    walking.moved({std::nan(""), 0.0});
+    walking.moved({0.0, 0.0}, {0.0, 0.0});
+    walking.moved({std::nan(""), 0.0}, {0.01, 0.0});
+    walking.moved({0.01, 0.0}, {std::nan(""), 0.0});
     EXPECT_EQ(walking.weighted(), after) << "standing still (or a broken pose) keeps the direction";
     walking.reset();
     EXPECT_EQ(walking.confidence(), 0.0);
 }
+
+// A step where the virtual and the physical steps agree (an unfolded map): what WalkingDirection does with distances.
+void walkUnfolded(WalkingDirection& walking, glm::dvec2 step) { walking.moved(step, step); }
 
 // The angle of the walking direction from the heading `a` (radians), in degrees.
 double degreesFrom(const WalkingDirection& walking, double a) {
@@ -181,7 +223,7 @@ TEST(WalkingDirection, OnASteadyTurnItLagsFarLessThanItsMemoryAndTheHeadsSwayTur
     double heading = 0.0, lag = 0.0;
     int counted = 0;
     for (int k = 0; k < 1000; ++k) {
-        arc.moved(step * glm::dvec2(std::cos(heading + 0.5 * turn * step), std::sin(heading + 0.5 * turn * step)));
+        walkUnfolded(arc, step * glm::dvec2(std::cos(heading + 0.5 * turn * step), std::sin(heading + 0.5 * turn * step)));
         heading += turn * step;
         if (k >= 500) lag += degreesFrom(arc, heading), ++counted;
     }
@@ -194,7 +236,7 @@ TEST(WalkingDirection, OnASteadyTurnItLagsFarLessThanItsMemoryAndTheHeadsSwayTur
     glm::dvec2 previous(0.0);
     for (int k = 1; k < 1000; ++k) {
         const glm::dvec2 p(step * k, 0.02 * std::sin(2.0 * M_PI * step * k / 1.4));
-        sway.moved(p - previous);
+        walkUnfolded(sway, p - previous);
         previous = p;
         if (k >= 100) worst = std::max(worst, std::abs(degreesFrom(sway, 0.0)));
     }
@@ -203,10 +245,10 @@ TEST(WalkingDirection, OnASteadyTurnItLagsFarLessThanItsMemoryAndTheHeadsSwayTur
     // A sharp corner (90 degrees at once), then straight on: the correction fades while the memories differ by more
     // than kSharpTurnDegrees, and past the new heading it carries the direction by under 2 degrees.
     WalkingDirection corner;
-    for (int k = 0; k < 100; ++k) corner.moved({step, 0.0});
+    for (int k = 0; k < 100; ++k) walkUnfolded(corner, {step, 0.0});
     double overshoot = 0.0;
     for (int k = 0; k < 100; ++k) {
-        corner.moved({0.0, step});
+        walkUnfolded(corner, {0.0, step});
         overshoot = std::max(overshoot, degreesFrom(corner, M_PI / 2));
     }
     EXPECT_LT(overshoot, 2.0);
@@ -215,20 +257,20 @@ TEST(WalkingDirection, OnASteadyTurnItLagsFarLessThanItsMemoryAndTheHeadsSwayTur
 
 TEST(WalkingDirection, AHeadThatStandsStillAndJittersKeepsItsDirection) {
     WalkingDirection walking;
-    for (int k = 0; k < 50; ++k) walking.moved({0.02, 0.0});  // a metre east, then standing
+    for (int k = 0; k < 50; ++k) walkUnfolded(walking, {0.02, 0.0});  // a metre east, then standing
     const glm::dvec2 walked = walking.weighted();
     // A minute at 90 Hz of tracking jitter: steps of half a millimetre in every direction, summing to nothing.
     for (int k = 0; k < 5400; ++k) {
         const double a = 2.399963 * k;  // the golden angle: directions spread evenly, no drift
-        walking.moved(0.0005 * glm::dvec2(std::cos(a), std::sin(a)));
+        walkUnfolded(walking, 0.0005 * glm::dvec2(std::cos(a), std::sin(a)));
     }
     EXPECT_NEAR(glm::length(walking.weighted() - walked), 0.0, 0.05 * glm::length(walked));
     EXPECT_DOUBLE_EQ(walking.confidence(), 1.0);
     // A step of walking, in pieces smaller than the jitter band, is counted once it adds up.
-    for (int k = 0; k < 40; ++k) walking.moved({0.0, 0.005});
+    for (int k = 0; k < 40; ++k) walkUnfolded(walking, {0.0, 0.005});
     EXPECT_GT(walking.weighted().y, 0.1);
     // A jump of a metre (tracking lost and found) is no step: the direction starts again.
-    walking.moved({1.0, 0.0});
+    walkUnfolded(walking, {1.0, 0.0});
     EXPECT_EQ(walking.confidence(), 0.0);
 }
 

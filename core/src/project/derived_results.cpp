@@ -64,6 +64,9 @@ constexpr const char* kWalkingLengthFoldRevision = "four starts";
 constexpr const char* kIsometricNetRevision = ", smooth net";
 // evaluate's rows of the project's own folding changed with the net.
 constexpr const char* kEvaluationRevision = "own rows with the smooth net";
+// What the rigid view turns by changed (docs/method.md "Remembered in the scene"): walks and evaluate's visitor
+// figures made before are stale.
+constexpr const char* kRigidViewRevision = ", walking direction in the scene";
 
 std::string parametersOf(const Project& p, Stage stage) {
     const json all = json::parse(projectToJson(p));
@@ -72,8 +75,8 @@ std::string parametersOf(const Project& p, Stage stage) {
         case Stage::Fold:
             return withLegacyKeys<FoldParameters>(all["fold"]).dump() + all["physical_space"].dump() +
                    (foldsFromSeveralStarts(p.fold) ? kWalkingLengthFoldRevision : "") + (mapsThroughSmoothNet(p.fold) ? kIsometricNetRevision : "");
-        case Stage::Walk: return all["render"].dump() + all["walk"].dump();
-        case Stage::Evaluate: return all["evaluation"].dump() + kEvaluationRevision;
+        case Stage::Walk: return all["render"].dump() + all["walk"].dump() + kRigidViewRevision;
+        case Stage::Evaluate: return all["evaluation"].dump() + kEvaluationRevision + kRigidViewRevision;
     }
     return {};
 }

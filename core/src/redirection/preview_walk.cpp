@@ -39,7 +39,7 @@ bool PreviewWalk::place(glm::dvec2 physical, double physicalYawDegrees) {
         return false;
     }
     // The walk's own steps (the tracker starts again after a refused step, which is no step of the user's).
-    if (placed_) pose_.walking.moved(physical - pose_.physical);
+    if (placed_) pose_.walking.moved(r.virtualPosition - pose_.virtualPosition, physical - pose_.physical);
     placed_ = true;
     pose_.physical = physical;
     pose_.physicalYawDegrees = std::remainder(physicalYawDegrees, 360.0);

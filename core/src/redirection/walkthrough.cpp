@@ -71,7 +71,7 @@ std::vector<WalkFrame> walkPath(const NavMesh& navmesh, const BezierMap& map, co
     double along = 0.0;  // metres into the current segment
     glm::dvec2 lastHeading = path[1] - path[0];
     glm::dvec2 lastPhysicalHeading{0.0};
-    glm::dvec2 previousPhysical = map.map(path[0]);
+    glm::dvec2 previousPhysical = map.map(path[0]), previousVirtual = path[0];
     WalkingDirection walking;
     for (size_t frame = 0;; ++frame) {
         bool turned = false;  // a corner of the path was passed since the last frame
@@ -97,9 +97,10 @@ std::vector<WalkFrame> walkPath(const NavMesh& navmesh, const BezierMap& map, co
         else if (glm::length(motion) > 1e-9) lastPhysicalHeading = motion;
         f.physicalYawDegrees = glm::length(lastPhysicalHeading) > 0 ? yawOf(lastPhysicalHeading) : yawOf(map.jacobian(p) * lastHeading);
         f.quad = navmesh.locate(p);
-        walking.moved(motion);
+        walking.moved(p - previousVirtual, motion);
         f.walking = walking;
         previousPhysical = f.physicalPosition;
+        previousVirtual = p;
         frames.push_back(f);
         along += step;
     }

@@ -30,12 +30,12 @@ public:
     // hops run out, so the rotation varies continuously with the user's position, also where the folding kinks
     // along a quad edge.
     double rotationRadians(int quad, glm::dvec2 virtualPosition) const;
-    // The rotation that takes the virtual direction a physical walking direction comes from onto it: the same
-    // points and weights, their weighted linear fit (folded = A virtual) pulled back along `physicalDirection`, so
-    // that a visitor walking that way sees the scene move toward the middle of the view. Where the folding shears
-    // or compresses across the walk, Procrustes' rotation leaves the view turned off the walking direction by up to
-    // the shear (docs/method.md "The rigid view", walking direction). rotationRadians where the fit is singular.
-    double walkingRotationRadians(int quad, glm::dvec2 virtualPosition, glm::dvec2 physicalDirection) const;
+    // The rotation that takes a virtual walking direction onto the physical direction it is walked in: the same
+    // points and weights, their weighted linear fit (folded = A virtual), from `virtualDirection` to its image under
+    // A, so that a visitor walking that way sees the scene move toward the middle of the view. Where the folding
+    // shears or compresses across the walk, Procrustes' rotation leaves the view turned off the walking direction by
+    // up to the shear (docs/method.md "The rigid view", walking direction). rotationRadians where the fit is singular.
+    double walkingRotationRadians(int quad, glm::dvec2 virtualPosition, glm::dvec2 virtualDirection) const;
     // The virtual camera's yaw for a physical head yaw (camera.h convention, degrees): the physical heading turned
     // back by the rotation of `walking` (walking_direction.h): walkingRotationRadians along its direction, blended
     // from rotationRadians by its confidence (a visitor who has not walked yet gets rotationRadians). The head's

@@ -35,7 +35,7 @@ public:
     int currentQuad() const { return quad_; }
     // The virtual position the last update returned.
     glm::dvec2 currentVirtualPosition() const { return reported_; }
-    // Which way the user walks in the room: their physical steps since the first update (walking_direction.h).
+    // Which way the user walks: their virtual steps, weighted by the physical metres walked since (walking_direction.h).
     const WalkingDirection& walking() const { return walking_; }
     // Starts again at `quad` with no previous position (the next update may search all of M).
     void reset(int quad) {

@@ -1,8 +1,10 @@
 #pragma once
-// Which way the visitor walks in the room (docs/method.md "The rigid view", walking direction): their physical
-// motion, averaged with weights that fall off exponentially with the distance walked since. The rigid view turns
-// the view so that this direction keeps its folded heading (RigidView::viewYawDegrees). By distance, not time, so
-// that standing still keeps the last direction and the same walk gives the same views at any frame rate.
+// Which way the visitor walks in the scene (docs/method.md "The rigid view", walking direction): their virtual
+// motion, averaged with weights that fall off exponentially with the distance walked in the room since. The rigid
+// view turns the view so that this direction keeps its folded heading (RigidView::viewYawDegrees). Virtual, because
+// the folded paths turn in the room where they run straight in the scene, and a memory lags only where its
+// direction turns ("Remembered in the scene"). By distance, not time, so that standing still keeps the last
+// direction and the same walk gives the same views at any frame rate.
 // Runtime library (glm and std only).
 #include <glm/vec2.hpp>
 
@@ -35,9 +37,10 @@ public:
     // and found, a recentred play area): the direction starts again instead of pointing along the jump.
     static constexpr double kJumpMetres = 0.5;
 
-    // The visitor moved by `physicalStep` (top view, metres) since the last update.
-    void moved(glm::dvec2 physicalStep);
-    void reset() { sum_ = shortSum_ = pending_ = glm::dvec2(0.0); }
+    // The visitor moved by `virtualStep` in the scene and `physicalStep` in the room (top view, metres) since the
+    // last update: the direction is the virtual one, the distances (weights, counting, jumps) the physical ones.
+    void moved(glm::dvec2 virtualStep, glm::dvec2 physicalStep);
+    void reset() { sum_ = shortSum_ = pending_ = pendingPhysical_ = glm::dvec2(0.0); }
     // The walking direction, as long as the sum of the steps each weighted by exp(-(metres walked since) /
     // kMemoryMetres) (kMemoryMetres long after a long straight walk, shorter over the first metres, 0 before any),
     // along that sum turned by the lag correction above.
@@ -48,7 +51,8 @@ public:
 private:
     glm::dvec2 sum_{0.0};
     glm::dvec2 shortSum_{0.0};  // the same with kShortMemoryMetres
-    glm::dvec2 pending_{0.0};  // motion since the last counted step, under kCountedMetres
+    glm::dvec2 pending_{0.0};          // virtual motion since the last counted step
+    glm::dvec2 pendingPhysical_{0.0};  // physical motion since then, under kCountedMetres
 };
 
 }  // namespace foldvr
