@@ -15,77 +15,37 @@
 namespace foldvr {
 namespace {
 
-constexpr int kHops = 2;  // edge-or-diagonal hops from the user's quad corners (see rotationRadians)
-
 double cross(glm::dvec2 a, glm::dvec2 b) { return a.x * b.y - a.y * b.x; }
 
 }  // namespace
 
-RigidView::RigidView(const QuadMesh& mesh, const BezierMap& map) : mesh_(mesh), folded_(mesh.vertexCount(), glm::dvec2(0.0)) {
+RigidView::RigidView(const QuadMesh& mesh, const BezierMap& map) : map_(map) {
     FOLDVR_CHECK(map.quadCount() == mesh.quadCount(), "the rigid view's map is of its mesh");
-    // A folded net's corners (indices 0, 2, 8, 6) are M' at the quad's vertices 0..3.
-    constexpr int kCornerOfNet[4] = {0, 2, 8, 6};
-    for (size_t f = 0; f < mesh.quadCount(); ++f)
-        for (int k = 0; k < 4; ++k) folded_[size_t(mesh.quad(int(f))[size_t(k)])] = map.netFolded(int(f)).p[size_t(kCornerOfNet[k])];
-    if (mesh.quadCount() > 0) radius_ = medianQuadDiagonal(mesh);
-    // The edges' midpoints and their folded images (the nets' points 1, 5, 7, 3 on edges 0-1, 1-2, 2-3, 3-0).
-    constexpr int kMidOfNet[4] = {1, 5, 7, 3};
-    edgesOf_.assign(mesh.vertexCount(), {});
-    for (size_t f = 0; f < mesh.quadCount(); ++f)
-        for (int k = 0; k < 4; ++k) {
-            const int a = mesh.quad(int(f))[size_t(k)], b = mesh.quad(int(f))[size_t((k + 1) % 4)];
-            bool seen = false;
-            for (const EdgePoint& e : edgesOf_[size_t(a)]) seen |= e.other == b;
-            if (seen) continue;
-            const EdgePoint e{b, 0.5 * (mesh.vertex(a) + mesh.vertex(b)), map.netFolded(int(f)).p[size_t(kMidOfNet[k])]};
-            edgesOf_[size_t(a)].push_back(e);
-            edgesOf_[size_t(b)].push_back({a, e.virtualPoint, e.foldedPoint});
-        }
-}
-
-void RigidView::neighbourhood(int quad, glm::dvec2 u, std::vector<FitPoint>& points) const {
-    FOLDVR_CHECK(quad >= 0 && size_t(quad) < mesh_.quadCount(), "the rigid view's quad is one of M's");
-    // The hop neighbourhood, breadth first (a handful of vertices: a sorted vector is the set).
-    std::vector<int> near(mesh_.quad(quad).begin(), mesh_.quad(quad).end()), frontier = near;
-    std::sort(near.begin(), near.end());
-    for (int hop = 0; hop < kHops; ++hop) {
-        std::vector<int> next;
-        for (int v : frontier)
-            for (int n : mesh_.vertexNeighbours(v))
-                if (!std::binary_search(near.begin(), near.end(), n) && std::find(next.begin(), next.end(), n) == next.end()) next.push_back(n);
-        near.insert(near.end(), next.begin(), next.end());
-        std::sort(near.begin(), near.end());
-        frontier = std::move(next);
-    }
-    // Its vertices, and the midpoints of the edges between them: the folded nets bend there too (the masses).
-    points.clear();
-    for (int v : near) {
-        points.push_back({mesh_.vertex(v), folded_[size_t(v)], 0.0});
-        for (const EdgePoint& e : edgesOf_[size_t(v)])
-            if (e.other > v && std::binary_search(near.begin(), near.end(), e.other)) points.push_back({e.virtualPoint, e.foldedPoint, 0.0});
-    }
-    // Where quads are larger than the median (a junction's fan), widen the radius so that the nearest four vertices
-    // (a quad's worth, a 2D neighbourhood) weigh: at 1.25 times the fourth's distance it weighs 0.13. The fourth
-    // distance moves continuously with u, so the radius does too.
-    std::vector<double> vertexDistance;
-    for (int v : near) vertexDistance.push_back(glm::length(mesh_.vertex(v) - u));
-    const size_t fourth = std::min<size_t>(3, vertexDistance.size() - 1);
-    std::nth_element(vertexDistance.begin(), vertexDistance.begin() + std::ptrdiff_t(fourth), vertexDistance.end());
-    const double radius = std::max(radius_, 1.25 * vertexDistance[fourth]);
-    for (FitPoint& p : points) {
-        const double d = glm::length(p.virtualPoint - u) / radius;
-        if (d < 1.0) p.weight = (1.0 - d * d) * (1.0 - d * d);
-    }
+    if (mesh.quadCount() > 0) radius_ = medianQuadDiagonal(mesh) / std::numbers::sqrt2;
 }
 
 RigidView::Moments RigidView::moments(int quad, glm::dvec2 u) const {
+    FOLDVR_CHECK(quad >= 0 && size_t(quad) < map_.quadCount(), "the rigid view's quad is one of M's");
+    // The disc's samples: its centre and kRings rings of 6 k points, at k / (kRings + 1) of the radius (the last
+    // ring inside the disc, where the weights are small but not 0). A fixed pattern around u, so the fit moves
+    // continuously with u wherever the map does.
+    constexpr int kRings = 3;
     std::vector<FitPoint> points;
-    neighbourhood(quad, u, points);
+    points.reserve(1 + 3 * kRings * (kRings + 1));
+    for (int ring = 0; ring <= kRings; ++ring) {
+        const int count = ring == 0 ? 1 : 6 * ring;
+        const double d = double(ring) / (kRings + 1), weight = (1.0 - d * d) * (1.0 - d * d);
+        for (int k = 0; k < count; ++k) {
+            const double angle = 2.0 * std::numbers::pi * (k + 0.5 * (ring % 2)) / count;
+            const glm::dvec2 q = u + radius_ * d * glm::dvec2(std::cos(angle), std::sin(angle));
+            // From the user's quad: a sample beyond a thin wall is mapped as the user's side of it (mapFrom).
+            points.push_back({q, map_.mapFrom(quad, q), weight});
+        }
+    }
     Moments m;
     double total = 0.0;
     glm::dvec2 cv(0.0), cf(0.0);
     for (const FitPoint& p : points) total += p.weight, cv += p.weight * p.virtualPoint, cf += p.weight * p.foldedPoint;
-    if (total <= 0.0) return m;  // unreachable: the nearest four vertices always weigh
     cv /= total, cf /= total;
     for (const FitPoint& p : points) {
         const glm::dvec2 a = p.virtualPoint - cv, b = p.foldedPoint - cf;

@@ -28,7 +28,7 @@ TEST(RigidView, TheIdentityFoldingLooksWhereTheHeadLooks) {
     const RigidView view(mesh, map);
     for (const glm::dvec2 p : {glm::dvec2(0.2, 0.3), glm::dvec2(2.5, 2.5), glm::dvec2(4.9, 3.99)})
         for (double yaw : {-170.0, -30.0, 0.0, 45.0, 120.0}) {
-            EXPECT_EQ(view.rotationRadians(map.nearestQuad(p), p), 0.0);
+            EXPECT_NEAR(view.rotationRadians(map.nearestQuad(p), p), 0.0, 1e-12);
             EXPECT_NEAR(wrapDegrees(view.viewYawDegrees(map.nearestQuad(p), p, yaw) - yaw), 0.0, 1e-9);
         }
 }

@@ -10,25 +10,23 @@
 
 #include <glm/vec2.hpp>
 
+#include "foldvr/runtime/bezier_map.h"
 #include "foldvr/runtime/quad_mesh.h"
 #include "foldvr/runtime/walking_direction.h"
 
 namespace foldvr {
 
-class BezierMap;
-
 class RigidView {
 public:
-    // Keeps its own copy of the mesh and of M' (a LoadedPackage that holds one may be moved).
+    // Keeps its own copy of the map (a LoadedPackage that holds one may be moved).
     RigidView(const QuadMesh& mesh, const BezierMap& map);
 
     // The rotation (radians, counter-clockwise in (x, z) coordinates, the RigidFrame convention) that best takes the
-    // virtual surroundings of `virtualPosition` (in `quad`) onto their folded image: 2D Procrustes over the M
-    // vertices within two edge-or-diagonal hops of the quad's corners and the midpoints of the edges between them
-    // (the folded nets bend there too), each weighted by (1 - (d / r)^2)^2 with d its distance from the user and
-    // r = radius(), widened where needed so that the nearest four vertices weigh. The weights fall to 0 before the
-    // hops run out, so the rotation varies continuously with the user's position, also where the folding kinks
-    // along a quad edge.
+    // virtual surroundings of `virtualPosition` (in `quad`) onto their folded image: 2D Procrustes over points of a
+    // disc of radius() around the user, each mapped by the folding (from the user's quad: BezierMap::mapFrom) and
+    // weighted by (1 - (d / r)^2)^2 with d its distance from the user. The map is continuous and the points move
+    // with the user, so the rotation varies continuously with the user's position, also where the folding kinks
+    // along a quad edge (docs/method.md "The rigid view", "Fitted to the map").
     double rotationRadians(int quad, glm::dvec2 virtualPosition) const;
     // The rotation that takes a virtual walking direction onto the physical direction it is walked in: the same
     // points and weights, their weighted linear fit (folded = A virtual), from `virtualDirection` to its image under
@@ -45,13 +43,14 @@ public:
     // The same without a walking direction: rotationRadians.
     double viewYawDegrees(int quad, glm::dvec2 virtualPosition, double physicalYawDegrees) const;
 
-    // Metres: the weights' radius, the median quad diagonal of M. A quad is the scale at which the folding is
-    // resolved; wider would reach past the two hops, narrower would follow each quad's own frame and its kinks.
+    // Metres: the disc's radius, the median quad edge of M (its median diagonal / sqrt 2). A quad is the scale at
+    // which the folding is resolved: a disc across about two quads spreads a kink at a quad edge over a quad's walk
+    // either side; a smaller one follows each quad's own frame more closely (docs/method.md "Fitted to the map").
     double radius() const { return radius_; }
 
     // The fit points' weighted moments about their weighted centroids: cross[i][j] = sum w b_i a_j (b folded, a
     // virtual), spread[i][j] = sum w a_i a_j (row-major 2x2), and Procrustes' sums of w (a x b) and w (a . b), summed
-    // point by point so that an unturned folding gives exactly 0. Both rotations read them.
+    // point by point (an unturned folding gives 0 to rounding). Both rotations read them.
     struct Moments {
         double cross[2][2] = {{0, 0}, {0, 0}}, spread[2][2] = {{0, 0}, {0, 0}};
         double sumCross = 0.0, sumDot = 0.0;
@@ -62,17 +61,9 @@ private:
         glm::dvec2 virtualPoint, foldedPoint;
         double weight;
     };
-    struct EdgePoint {
-        int other;                             // the edge's other vertex
-        glm::dvec2 virtualPoint, foldedPoint;  // its midpoint on M and the folded net's point there
-    };
-    // The points the fit reads around u, with their weights (see rotationRadians).
-    void neighbourhood(int quad, glm::dvec2 u, std::vector<FitPoint>& points) const;
     Moments moments(int quad, glm::dvec2 u) const;
 
-    QuadMesh mesh_;
-    std::vector<glm::dvec2> folded_;               // M' (the folded position of each of M's vertices)
-    std::vector<std::vector<EdgePoint>> edgesOf_;  // per vertex, its edges
+    BezierMap map_;
     double radius_ = 1.0;
 };
 
