@@ -1,5 +1,5 @@
 // The visitor metrics on frames whose answer is known: identical frames, a known missing region, a known far
-// layer drawn in, a face culled by the draw radius.
+// layer drawn in, a face culled by the draw radius, another triangle of the surface shown.
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -67,10 +67,11 @@ TEST(VisitorMetrics, AShownFaceFarFromWhereTheConventionalFrameShowsItIsDisplace
     EXPECT_DOUBLE_EQ(s.displaced, double(kW - 10 - margin) / kW);
     EXPECT_EQ(s.ghosts, 0.0);
     EXPECT_EQ(s.holes, 0.0);
-    // A face the conventional frame does not show stays a ghost, never displaced.
+    // A face the conventional frame does not show, in front of what it shows, stays a ghost, never displaced.
     for (RenderedView* v : {&conventional, &drawn})
         for (int y = 0; y < kH; ++y)
             for (int x = 0; x < 10; ++x) v->faceIds[size_t(y) * kW + size_t(x)] = 1;
+    for (float& depth : redirected.depth.pixels) depth = 2.0f;
     const VisitorFrameScore g = scoreVisitorFrame(conventional, drawn, redirected, kSources, kFog);
     EXPECT_EQ(g.displaced, 0.0);
     EXPECT_GT(g.ghosts, 0.5);
@@ -92,7 +93,24 @@ TEST(VisitorMetrics, AFarLayerDrawnInIsAGhostButAnotherCopyOfAVisibleFaceIsNot) 
     RenderedView redirected = uniformFrame(2, 3.0f);  // the other copy of triangle 7: the same face
     EXPECT_EQ(scoreVisitorFrame(conventional, drawn, redirected, kSources, kFog).ghosts, 0.0);
     for (int y = 0; y < kH; ++y)
-        for (int x = 30; x < kW; ++x) redirected.faceIds[size_t(y) * kW + size_t(x)] = 3;  // triangle 9, seen nowhere
+        for (int x = 30; x < kW; ++x) {
+            redirected.faceIds[size_t(y) * kW + size_t(x)] = 3;  // triangle 9, seen nowhere, a metre nearer
+            redirected.depth.at(x, y) = 2.0f;
+        }
+    EXPECT_DOUBLE_EQ(scoreVisitorFrame(conventional, drawn, redirected, kSources, kFog).ghosts, 0.25);
+}
+
+TEST(VisitorMetrics, ATriangleSeenNowhereButOnTheSurfaceShownThereIsNoGhost) {
+    // A dense mesh: the redirected frame shows triangle 9 where the conventional frame shows triangle 7 at the same
+    // depth (the sub-pixel triangles of one statue trading places under a slight turn), and a pixel beside it.
+    const RenderedView conventional = uniformFrame(1, 3.0f), drawn = uniformFrame(1, 3.0f);
+    RenderedView redirected = uniformFrame(1, 3.0f);
+    for (int y = 0; y < kH; ++y)
+        for (int x = 30; x < kW; ++x) redirected.faceIds[size_t(y) * kW + size_t(x)] = 3;
+    EXPECT_EQ(scoreVisitorFrame(conventional, drawn, redirected, kSources, kFog).ghosts, 0.0);
+    // Ten centimetres in front of it is another surface: a ghost again.
+    for (int y = 0; y < kH; ++y)
+        for (int x = 30; x < kW; ++x) redirected.depth.at(x, y) = 2.9f;
     EXPECT_DOUBLE_EQ(scoreVisitorFrame(conventional, drawn, redirected, kSources, kFog).ghosts, 0.25);
 }
 
@@ -133,7 +151,7 @@ TEST(VisitorMetrics, FogOnFogIsNeitherAHoleNorAGhost) {
     clearColumns(redirected, 0, 30);
     EXPECT_DOUBLE_EQ(scoreVisitorFrame(conventional, drawn, redirected, kSources, kFog).holes, 0.25);
     // A far layer drawn in but faded to fog is not a ghost; unfaded, it is.
-    RenderedView far = uniformFrame(3, 3.0f);
+    RenderedView far = uniformFrame(3, 5.0f);
     fadeColumns(far, 0, 40, std::uint8_t(fog + 2));  // within 3 levels of the fog
     EXPECT_EQ(scoreVisitorFrame(conventional, uniformFrame(1, 3.0f), far, kSources, kFog).ghosts, 0.0);
     fadeColumns(far, 0, 10, std::uint8_t(fog + 20));

@@ -47,6 +47,27 @@ void checkSizes(const RenderedView& conventional, const RenderedView& drawn, con
                  "visitor metrics need three frames of one size, two of them with face ids");
 }
 
+// Whether the redirected frame at pixel i shows the surface the drawn frame shows there or at a pixel beside it (the
+// same depth): a face seen nowhere in the conventional frame, but on the surface it shows, is no other fold. The
+// triangles of a dense mesh (a statue, a railing) are smaller than a pixel, and which of them covers a pixel
+// changes with a turn of a hundredth of a degree; nor is a wall's next triangle, turned into view at the frame's
+// edge, anything but the wall (docs/method.md "What the visitor sees").
+bool showsTheDrawnSurface(const RenderedView& drawn, const std::vector<char>& shownAndDrawn, const RenderedView& redirected, size_t i) {
+    if (redirected.depth.pixels.size() != drawn.depth.pixels.size()) return false;
+    const float depth = redirected.depth.pixels[i];
+    if (!(depth > 0.0f)) return false;
+    const int width = drawn.depth.width, height = drawn.depth.height;
+    const int x = int(i % size_t(width)), y = int(i / size_t(width));
+    for (int dy = -1; dy <= 1; ++dy)
+        for (int dx = -1; dx <= 1; ++dx) {
+            const int u = x + dx, v = y + dy;
+            if (u < 0 || v < 0 || u >= width || v >= height) continue;
+            const size_t j = size_t(v) * size_t(width) + size_t(u);
+            if (shownAndDrawn[j] && sameSurface(drawn.depth.pixels[j], depth)) return true;
+        }
+    return false;
+}
+
 // Per pixel: whether the conventional frame's face there is one of those drawn (the drawn render shows the same
 // surface), and the set of faces so visible.
 std::vector<std::uint8_t> marks(const RenderedView& conventional, const RenderedView& drawn, const RenderedView& redirected,
@@ -83,7 +104,7 @@ std::vector<std::uint8_t> marks(const RenderedView& conventional, const Rendered
             // Nothing, or all fog, where the drawn frame shows a face that has not faded: a hole.
             if (shownAndDrawn[i]) out[i] = drawnFog ? kFaded : kHole;
         } else if (const auto face = visible.find(source(r)); face == visible.end()) {
-            out[i] = kGhost;
+            if (!showsTheDrawnSurface(drawn, shownAndDrawn, redirected, i)) out[i] = kGhost;
         } else if (!face->second.near(int(i % size_t(width)), int(i / size_t(width)), margin)) {
             out[i] = kDisplaced;
         }

@@ -9,7 +9,8 @@
 //   holes    the conventional frame shows a face that is drawn, and the redirected frame shows nothing or fog
 //            there while the drawn frame has not faded it to fog;
 //   ghosts   the redirected frame shows a face visible nowhere in the conventional frame (another fold, geometry
-//            mapped in from elsewhere), not faded to fog;
+//            mapped in from elsewhere), not faded to fog, and not at the depth of the surface the drawn frame shows
+//            there or a pixel beside it (a dense mesh's sub-pixel triangles trade places under the slightest turn);
 //   cut-off  the conventional frame shows a face the draw radius culls (by design: the fog hides it);
 //   faded    the conventional frame shows a drawn face that the fog has faded all the way in both the drawn and
 //            the redirected frame (within R, but the visitor sees fog there: what the fog costs);
