@@ -108,8 +108,9 @@ foldvr_status foldvr_tracker_update(foldvr_tracker* tracker, const float physica
  * 0 when it is played mapped into P with the vertex program (foldvr_redirection_glsl). */
 int foldvr_package_rigid_view(const foldvr_package* package);
 /* The virtual camera's yaw for a physical head yaw at the tracker's last pose: the head's yaw turned by the
- * folding's rotation around the user along the way they walk (the tracker keeps their steps), so that
- * walking straight ahead moves the scene toward the middle of the view; continuous as the user walks. What to call
+ * folding's rotation around the user along the way they walk (the tracker keeps their steps, and before the first
+ * step the way the head faced at foldvr_tracker_update), so that walking straight ahead moves the scene toward
+ * the middle of the view; continuous as the user walks. What to call
  * each frame after foldvr_tracker_update. */
 foldvr_status foldvr_tracker_view_yaw(const foldvr_tracker* tracker, float physical_yaw_degrees, float* view_yaw_degrees);
 /* The same without a walking direction, at any tracked pose (its quad and virtual position): the folding's

@@ -106,6 +106,10 @@ Tracker::Result Tracker::step(glm::dvec2 physical) {
     return clampToRings(physical, nearby);
 }
 
+void Tracker::faced(double physicalYawDegrees) {
+    if (placed_) walking_.faced(headingOf(virtualYawDegrees(map_, reported_, physicalYawDegrees)));
+}
+
 Tracker::Result Tracker::update(glm::dvec2 physical) {
     if (!placed_) {
         // No previous position: the start quad's rings first, then every quad (the user is put on M once).

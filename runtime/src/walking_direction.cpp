@@ -28,6 +28,13 @@ void WalkingDirection::moved(glm::dvec2 virtualStep, glm::dvec2 physicalStep) {
     pending_ = pendingPhysical_ = glm::dvec2(0.0);
 }
 
+void WalkingDirection::faced(glm::dvec2 virtualHeading) {
+    const double length = glm::length(virtualHeading);
+    if (sum_ != glm::dvec2(0.0) || !(length > 0.0) || !std::isfinite(length)) return;
+    sum_ = virtualHeading * (0.5 * kMemoryMetres / length);
+    shortSum_ = virtualHeading * (0.5 * kShortMemoryMetres / length);
+}
+
 glm::dvec2 WalkingDirection::weighted() const {
     if (glm::length(sum_) == 0.0 || glm::length(shortSum_) == 0.0) return sum_;
     const double longAngle = std::atan2(sum_.y, sum_.x);

@@ -269,7 +269,9 @@ TEST(PreviewWalk, IdentityFoldingWalksTheSamePathInBothSpaces) {
     EXPECT_EQ(walk.pose().walking.confidence(), 0.0);
     ASSERT_TRUE(walk.place({0.5, 0.5}, 180.0));
     EXPECT_EQ(walk.pose().quad, 0);
-    EXPECT_EQ(walk.pose().walking.confidence(), 0.0) << "the jump is not a step";
+    // The jump is not a step: the direction starts along where the visitor faces (+Z at yaw 180), not toward the jump.
+    const glm::dvec2 restarted = walk.pose().walking.weighted();
+    EXPECT_NEAR(std::atan2(restarted.y, restarted.x), M_PI / 2, 1e-9);
 }
 
 TEST(PreviewWalk, UnderARigidFoldingTheVirtualStepIsThePhysicalOneTurnedBack) {

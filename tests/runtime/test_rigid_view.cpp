@@ -165,6 +165,34 @@ TEST(RigidView, AVisitorWalkingStraightThroughABendOfTheFoldingLooksAlongTheirWa
     EXPECT_LT(worstCrab, 3.0);
 }
 
+// Before the first step the visitor is taken to walk where they face: on the sheared strip, a visitor standing at
+// the start and facing along it (physically along (1, 0.6)) sees it ahead as if they had walked, not turned by
+// Procrustes' rotation; turning the head while standing still turns the view one for one.
+TEST(RigidView, AVisitorWhoHasNotWalkedYetLooksAlongWhereTheyFace) {
+    const QuadMesh mesh = test::gridQuadMesh(12, 2);
+    const test::Folded folded = test::foldedBy(mesh, [](glm::dvec2 p) { return glm::dvec2(p.x, p.y + 0.6 * p.x); });
+    const BezierMap map(mesh, folded.vertices, folded.midpoints);
+    const RigidView view(mesh, map);
+    const glm::dvec2 p(3.0, 1.0);
+    const int quad = map.nearestQuad(p);
+    const double physicalYaw = yawOf({1.0, 0.6});
+    WalkingDirection standing;
+    ASSERT_EQ(standing.confidence(), 0.0);
+    standing.faced(headingOf(virtualYawDegrees(map, p, physicalYaw)));
+    EXPECT_DOUBLE_EQ(standing.confidence(), 1.0);
+    EXPECT_NEAR(wrapDegrees(view.viewYawDegrees(quad, p, physicalYaw, standing) - yawOf({1.0, 0.0})), 0.0, 0.5);
+    EXPECT_GT(std::abs(wrapDegrees(view.viewYawDegrees(quad, p, physicalYaw) - yawOf({1.0, 0.0}))), 10.0);
+    // Facing elsewhere later changes nothing: the head's turns reach the view one for one.
+    const double before = view.viewYawDegrees(quad, p, physicalYaw, standing);
+    standing.faced(headingOf(virtualYawDegrees(map, p, physicalYaw + 70.0)));
+    EXPECT_NEAR(wrapDegrees(view.viewYawDegrees(quad, p, physicalYaw + 70.0, standing) - before), 70.0, 1e-9);
+    // A jump starts the memory again, and it starts along where the visitor faces then.
+    standing.moved({1.0, 0.0}, {1.0, 0.0});
+    EXPECT_EQ(standing.confidence(), 0.0);
+    standing.faced({0.0, 2.0});
+    EXPECT_NEAR(std::atan2(standing.weighted().y, standing.weighted().x), kPi / 2, 1e-12);
+}
+
 TEST(RigidView, TheWalkingDirectionChangesNothingOnARigidFoldingAndBlendsInFromTheFirstStep) {
     const RigidlyFolded rigid;
     const BezierMap& map = rigid.map;

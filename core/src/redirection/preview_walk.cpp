@@ -45,6 +45,7 @@ bool PreviewWalk::place(glm::dvec2 physical, double physicalYawDegrees) {
     pose_.physicalYawDegrees = std::remainder(physicalYawDegrees, 360.0);
     pose_.virtualPosition = r.virtualPosition;
     pose_.virtualYawDegrees = virtualYawDegrees(map_, r.virtualPosition, pose_.physicalYawDegrees);
+    pose_.walking.faced(headingOf(pose_.virtualYawDegrees));
     pose_.quad = r.quad;
     return true;
 }

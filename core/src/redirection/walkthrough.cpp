@@ -98,6 +98,7 @@ std::vector<WalkFrame> walkPath(const NavMesh& navmesh, const BezierMap& map, co
         f.physicalYawDegrees = glm::length(lastPhysicalHeading) > 0 ? yawOf(lastPhysicalHeading) : yawOf(map.jacobian(p) * lastHeading);
         f.quad = navmesh.locate(p);
         walking.moved(p - previousVirtual, motion);
+        walking.faced(headingOf(virtualYawDegrees(map, p, f.physicalYawDegrees)));
         f.walking = walking;
         previousPhysical = f.physicalPosition;
         previousVirtual = p;

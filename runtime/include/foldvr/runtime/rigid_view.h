@@ -36,7 +36,7 @@ public:
     double walkingRotationRadians(int quad, glm::dvec2 virtualPosition, glm::dvec2 virtualDirection) const;
     // The virtual camera's yaw for a physical head yaw (camera.h convention, degrees): the physical heading turned
     // back by the rotation of `walking` (walking_direction.h): walkingRotationRadians along its direction, blended
-    // from rotationRadians by its confidence (a visitor who has not walked yet gets rotationRadians). The head's
+    // from rotationRadians by its confidence (a memory nothing has started gets rotationRadians). The head's
     // turns reach the view one for one; a turn of the walking direction turns it by the difference the folding's
     // shear makes between the two directions.
     double viewYawDegrees(int quad, glm::dvec2 virtualPosition, double physicalYawDegrees, const WalkingDirection& walking) const;

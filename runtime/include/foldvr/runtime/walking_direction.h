@@ -40,6 +40,12 @@ public:
     // The visitor moved by `virtualStep` in the scene and `physicalStep` in the room (top view, metres) since the
     // last update: the direction is the virtual one, the distances (weights, counting, jumps) the physical ones.
     void moved(glm::dvec2 virtualStep, glm::dvec2 physicalStep);
+    // The visitor faces `virtualHeading` (their head's heading pulled back into the scene). Only where the memory
+    // is empty (never walked, or started again after a jump): it then starts along that heading, as if they had
+    // walked half the memory that way, so a visitor who walks where they look sees the scene come straight toward
+    // them from the first step (docs/method.md "Remembered in the scene"). Called every frame, it changes nothing
+    // once they have walked, so the head's turns still reach the view one for one while they stand.
+    void faced(glm::dvec2 virtualHeading);
     void reset() { sum_ = shortSum_ = pending_ = pendingPhysical_ = glm::dvec2(0.0); }
     // The walking direction, as long as the sum of the steps each weighted by exp(-(metres walked since) /
     // kMemoryMetres) (kMemoryMetres long after a long straight walk, shorter over the first metres, 0 before any),
