@@ -23,6 +23,7 @@ int renderRedirected(const Arguments& args) {
     Tracker tracker(session.navmesh().quadMesh(), session.map(), startQuad);
     const glm::dvec2 physical(pose->x, pose->y);
     const Tracker::Result at = tracker.update(physical);
+    tracker.faced(pose->z);  // as the runtime's first frame: the view looks along where the visitor faces
     if (!at.onMesh) std::fprintf(stderr, "warning: the physical position is off the folded navigation mesh; clamped to quad %d\n", at.quad);
     const RenderedFrame frame = session.redirected(physical, pose->z, at.quad, at.virtualPosition,
                                                    virtualYawDegrees(session.map(), at.virtualPosition, pose->z),
