@@ -102,14 +102,21 @@ TEST(RigidView, ACorridorBentAtEveryQuadEdgeTurnsTheViewContinuously) {
     EXPECT_GT(largestJacobianStep, 5.0);
 }
 
-// A strip along x sheared across its walk: (x, y) -> (x, y + 0.6 x). A visitor walking along the strip moves along
+// A 12 x 2 strip along x sheared across its walk: (x, y) -> (x, y + 0.6 x).
+struct ShearedStrip {
+    QuadMesh mesh = test::gridQuadMesh(12, 2);
+    test::Folded folded = test::foldedBy(mesh, [](glm::dvec2 p) { return glm::dvec2(p.x, p.y + 0.6 * p.x); });
+    BezierMap map{mesh, folded.vertices, folded.midpoints};
+    RigidView view{mesh, map};
+};
+
+// The sheared strip (above). A visitor walking along the strip moves along
 // (1, 0.6) in the room; Procrustes' rotation (about 16.7 degrees) leaves the view turned off that by the shear,
 // while the rotation along the walking direction (atan 0.6, 31.0 degrees) looks where the visitor walks.
 TEST(RigidView, AVisitorWalkingASheardStripLooksWhereTheyWalk) {
-    const QuadMesh mesh = test::gridQuadMesh(12, 2);
-    const test::Folded folded = test::foldedBy(mesh, [](glm::dvec2 p) { return glm::dvec2(p.x, p.y + 0.6 * p.x); });
-    const BezierMap map(mesh, folded.vertices, folded.midpoints);
-    const RigidView view(mesh, map);
+    const ShearedStrip strip;
+    const BezierMap& map = strip.map;
+    const RigidView& view = strip.view;
     const glm::dvec2 physicalWalk = glm::normalize(glm::dvec2(1.0, 0.6));
     WalkingDirection walking;
     for (int k = 0; k < 100; ++k) walking.moved({0.02, 0.0}, 0.02 * glm::dvec2(1.0, 0.6));  // virtual +x
@@ -169,10 +176,9 @@ TEST(RigidView, AVisitorWalkingStraightThroughABendOfTheFoldingLooksAlongTheirWa
 // the start and facing along it (physically along (1, 0.6)) sees it ahead as if they had walked, not turned by
 // Procrustes' rotation; turning the head while standing still turns the view one for one.
 TEST(RigidView, AVisitorWhoHasNotWalkedYetLooksAlongWhereTheyFace) {
-    const QuadMesh mesh = test::gridQuadMesh(12, 2);
-    const test::Folded folded = test::foldedBy(mesh, [](glm::dvec2 p) { return glm::dvec2(p.x, p.y + 0.6 * p.x); });
-    const BezierMap map(mesh, folded.vertices, folded.midpoints);
-    const RigidView view(mesh, map);
+    const ShearedStrip strip;
+    const BezierMap& map = strip.map;
+    const RigidView& view = strip.view;
     const glm::dvec2 p(3.0, 1.0);
     const int quad = map.nearestQuad(p);
     const double physicalYaw = yawOf({1.0, 0.6});
@@ -206,10 +212,9 @@ TEST(RigidView, TheWalkingDirectionChangesNothingOnARigidFoldingAndBlendsInFromT
         EXPECT_NEAR(wrapDegrees(view.viewYawDegrees(quad, p, 20.0, walking) - view.viewYawDegrees(quad, p, 20.0)), 0.0, 1e-9);
     }
     // The sheared strip: the first centimetre turns the view by a small part of the shear only (continuous start).
-    const QuadMesh strip = test::gridQuadMesh(12, 2);
-    const test::Folded sheared = test::foldedBy(strip, [](glm::dvec2 q) { return glm::dvec2(q.x, q.y + 0.6 * q.x); });
-    const BezierMap shearedMap(strip, sheared.vertices, sheared.midpoints);
-    const RigidView shearedView(strip, shearedMap);
+    const ShearedStrip sheared;
+    const BezierMap& shearedMap = sheared.map;
+    const RigidView& shearedView = sheared.view;
     WalkingDirection started;
     started.moved({0.01, 0.0}, {0.01, 0.006});
     const glm::dvec2 at(6.0, 1.0);
