@@ -90,15 +90,11 @@ BezierMap::BezierMap(const QuadMesh& mesh, std::vector<glm::dvec2> foldedVertice
     quads_.resize(faceCount);
     // Folded midpoints per (quad, local edge k = corner k -> k+1); boundary edges stay NaN until averaged below.
     std::vector<std::array<glm::dvec2, 4>> midpoints(faceCount);
-    for (auto& m : midpoints) m.fill(glm::dvec2(std::numeric_limits<double>::quiet_NaN()));
-    for (size_t e = 0; e < edges.size(); ++e)
-        for (int face : {edges[e].face0, edges[e].face1}) {
-            const std::array<int, 4>& vs = mesh.quad(face);
-            for (int k = 0; k < 4; ++k) {
-                const int a = vs[size_t(k)], b = vs[size_t((k + 1) % 4)];
-                if ((a == edges[e].v0 && b == edges[e].v1) || (a == edges[e].v1 && b == edges[e].v0))
-                    midpoints[size_t(face)][size_t(k)] = foldedMidpoints[e];
-            }
+    const std::vector<std::array<int, 4>> edgeOfSide = interiorEdgeOfQuadSides(mesh);
+    for (size_t f = 0; f < faceCount; ++f)
+        for (int k = 0; k < 4; ++k) {
+            const int e = edgeOfSide[f][size_t(k)];
+            midpoints[f][size_t(k)] = e >= 0 ? foldedMidpoints[size_t(e)] : glm::dvec2(std::numeric_limits<double>::quiet_NaN());
         }
     std::vector<double> sizes(faceCount);
     for (size_t f = 0; f < faceCount; ++f) {

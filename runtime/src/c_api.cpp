@@ -171,7 +171,7 @@ foldvr_status foldvr_tracker_update(foldvr_tracker* t, const float physical[2], 
         out->virtual_xz[1] = float(r.virtualPosition.y);
         out->on_mesh = r.onMesh ? 1 : 0;
         out->virtual_yaw_degrees = float(foldvr::virtualYawDegrees(t->package->loaded.map(), r.virtualPosition, physicalYaw));
-        t->tracker.faced(physicalYaw);
+        t->tracker.faced(out->virtual_yaw_degrees);
     });
 }
 

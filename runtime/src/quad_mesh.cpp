@@ -80,4 +80,18 @@ std::array<glm::dvec2, 4> QuadMesh::corners(int f) const {
     return {vertices_[size_t(q[0])], vertices_[size_t(q[1])], vertices_[size_t(q[2])], vertices_[size_t(q[3])]};
 }
 
+std::vector<std::array<int, 4>> interiorEdgeOfQuadSides(const QuadMesh& mesh) {
+    std::vector<std::array<int, 4>> out(mesh.quadCount(), {-1, -1, -1, -1});
+    const std::vector<InteriorEdge>& edges = mesh.interiorEdges();
+    for (size_t e = 0; e < edges.size(); ++e)
+        for (int face : {edges[e].face0, edges[e].face1}) {
+            const std::array<int, 4>& vs = mesh.quad(face);
+            for (int k = 0; k < 4; ++k) {
+                const int a = vs[size_t(k)], b = vs[size_t((k + 1) % 4)];
+                if ((a == edges[e].v0 && b == edges[e].v1) || (a == edges[e].v1 && b == edges[e].v0)) out[size_t(face)][size_t(k)] = int(e);
+            }
+        }
+    return out;
+}
+
 }  // namespace foldvr

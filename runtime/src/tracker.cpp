@@ -106,8 +106,8 @@ Tracker::Result Tracker::step(glm::dvec2 physical) {
     return clampToRings(physical, nearby);
 }
 
-void Tracker::faced(double physicalYawDegrees) {
-    if (placed_) walking_.faced(headingOf(virtualYawDegrees(map_, reported_, physicalYawDegrees)));
+void Tracker::faced(double virtualYaw) {
+    if (placed_) walking_.faced(headingOf(virtualYaw));
 }
 
 Tracker::Result Tracker::update(glm::dvec2 physical) {

@@ -103,21 +103,6 @@ FoldedNetPoints bsplineNet(const NavMesh& navmesh, const std::vector<glm::dvec2>
     return out;
 }
 
-// Per quad and side k (corner k -> k + 1), the index of that side among the interior edges; -1 on the boundary.
-std::vector<std::array<int, 4>> interiorEdgeOfQuadSide(const NavMesh& navmesh) {
-    std::vector<std::array<int, 4>> out(navmesh.faceCount(), {-1, -1, -1, -1});
-    const std::vector<InteriorEdge> edges = navmesh.interiorEdges();
-    for (size_t e = 0; e < edges.size(); ++e)
-        for (int face : {edges[e].face0, edges[e].face1}) {
-            const std::array<int, 4> vs = navmesh.faceVertices(face);
-            for (int k = 0; k < 4; ++k) {
-                const int a = vs[size_t(k)], b = vs[size_t((k + 1) % 4)];
-                if ((a == edges[e].v0 && b == edges[e].v1) || (a == edges[e].v1 && b == edges[e].v0)) out[size_t(face)][size_t(k)] = int(e);
-            }
-        }
-    return out;
-}
-
 BezierNet quadNet(const NavMesh& navmesh, const FoldedNetPoints& net, const std::array<int, 4>& edgeOfSide, size_t f) {
     const std::array<int, 4> vs = navmesh.faceVertices(int(f));
     std::array<glm::dvec2, 4> corners, midpoints;
@@ -185,7 +170,7 @@ FoldedNetPoints smoothFoldedNet(const NavMesh& navmesh, const std::vector<glm::d
     // overshoots), that quad is mapped bilinearly as the folding gives it, and its neighbours are checked again
     // with its net points back. Each round reverts at least one more quad, so it ends.
     const FoldedNetPoints bilinear = bilinearNet(navmesh, folded);
-    const std::vector<std::array<int, 4>> edgeOf = interiorEdgeOfQuadSide(navmesh);
+    const std::vector<std::array<int, 4>> edgeOf = interiorEdgeOfQuadSides(navmesh.quadMesh());
     const std::vector<BezierNet> plainNets = quadNets(navmesh, bilinear, edgeOf);
     std::vector<char> reverted(navmesh.faceCount(), 0);
     for (;;) {
@@ -212,7 +197,7 @@ FoldedNetPoints bilinearNet(const NavMesh& navmesh, const std::vector<glm::dvec2
 }
 
 std::vector<BezierNet> quadNets(const NavMesh& navmesh, const FoldedNetPoints& net) {
-    return quadNets(navmesh, net, interiorEdgeOfQuadSide(navmesh));
+    return quadNets(navmesh, net, interiorEdgeOfQuadSides(navmesh.quadMesh()));
 }
 
 }  // namespace foldvr

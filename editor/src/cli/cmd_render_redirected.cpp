@@ -23,11 +23,11 @@ int renderRedirected(const Arguments& args) {
     Tracker tracker(session.navmesh().quadMesh(), session.map(), startQuad);
     const glm::dvec2 physical(pose->x, pose->y);
     const Tracker::Result at = tracker.update(physical);
-    tracker.faced(pose->z);  // as the runtime's first frame: the view looks along where the visitor faces
+    const double virtualYaw = virtualYawDegrees(session.map(), at.virtualPosition, pose->z);
+    tracker.faced(virtualYaw);  // as the runtime's first frame: the view looks along where the visitor faces
     if (!at.onMesh) std::fprintf(stderr, "warning: the physical position is off the folded navigation mesh; clamped to quad %d\n", at.quad);
     const RenderedFrame frame = session.redirected(physical, pose->z, at.quad, at.virtualPosition,
-                                                   virtualYawDegrees(session.map(), at.virtualPosition, pose->z),
-                                                   tracker.walking(), !args.flag("no-refinement"), width, height);
+                                                   virtualYaw, tracker.walking(), !args.flag("no-refinement"), width, height);
     writePng(out, frame.colour);
     if (auto depth = args.value("depth")) writeDepthPng(*depth, frame.depth);
     std::printf("wrote %s (%dx%d): physical (%.3f, %.3f) yaw %.1f -> virtual (%.3f, %.3f) in quad %d\n", out.c_str(), width, height,

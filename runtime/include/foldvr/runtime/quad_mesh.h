@@ -57,4 +57,8 @@ private:
     glm::dvec2 lo_{0.0}, hi_{0.0};
 };
 
+// Per quad and side k (corner k -> k + 1), the index of the interior edge on that side in interiorEdges() order;
+// -1 on M's boundary. How a quad's Bezier net reads the masses (bezier_map.h).
+std::vector<std::array<int, 4>> interiorEdgeOfQuadSides(const QuadMesh& mesh);
+
 }  // namespace foldvr

@@ -37,9 +37,10 @@ public:
     glm::dvec2 currentVirtualPosition() const { return reported_; }
     // Which way the user walks: their virtual steps, weighted by the physical metres walked since (walking_direction.h).
     const WalkingDirection& walking() const { return walking_; }
-    // The head's physical yaw at the last update: before the first step (and after a jump) the walking direction
-    // starts along it, pulled back into the scene (WalkingDirection::faced).
-    void faced(double physicalYawDegrees);
+    // The head's yaw at the last update pulled back into the scene (virtualYawDegrees below, as the tracked pose
+    // gives it): before the first step (and after a jump) the walking direction starts along it
+    // (WalkingDirection::faced).
+    void faced(double virtualYaw);
     // Starts again at `quad` with no previous position (the next update may search all of M).
     void reset(int quad) {
         quad_ = quad;
