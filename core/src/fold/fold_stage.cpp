@@ -149,9 +149,9 @@ FoldRun isometricRun(const MassSpringSystem& system, const NavMesh& navmesh, con
     const IsometricFoldResult iso = foldIsometric(navmesh, space, weights, options, context);
     run.solverSeconds = secondsSince(start);
     // What the map reads is the net without kinks (smooth_folded_map.h), and so is every figure measured of it.
-    const FoldedNetPoints bilinear = bilinearNet(navmesh, iso.vertices);
-    const FoldedNetPoints net =
-        smoothNetPairLimit < 0.0 ? bilinear : smoothFoldedNet(navmesh, iso.vertices, constraintsKept(system, navmesh, space, iso.vertices, smoothNetPairLimit));
+    const FoldedNetPoints net = smoothNetPairLimit < 0.0
+                                    ? bilinearNet(navmesh, iso.vertices)
+                                    : smoothFoldedNet(navmesh, iso.vertices, constraintsKept(system, navmesh, space, iso.vertices, smoothNetPairLimit));
     run.report = isometricReport(system, space, iso, net.midpoints);
     run.folded.vertices = net.vertices;
     classifyFoldedQuads(navmesh, run.folded);
