@@ -172,6 +172,32 @@ TEST(RigidView, AVisitorWalkingStraightThroughABendOfTheFoldingLooksAlongTheirWa
     EXPECT_LT(worstCrab, 3.0);
 }
 
+// A dead end on the sheared strip: the visitor walks 2 m along +x, turns back on the spot and walks 2 m back, the
+// head along their physical walk. The sum of their steps passes through 0 some 0.2 m after the turn, where the view
+// fell back to Procrustes' rotation (16.7 against 31 degrees: a crab of 14); the line they walk is the same both
+// ways, and so is the rotation from v to A v, so the view looks along the strip throughout.
+TEST(RigidView, AVisitorTurningBackAtADeadEndLooksAlongTheirWayBack) {
+    const ShearedStrip strip;
+    const BezierMap& map = strip.map;
+    const RigidView& view = strip.view;
+    WalkingDirection walking;
+    const double step = 0.02;
+    glm::dvec2 p(6.0, 1.0);
+    double worstCrab = 0.0;
+    for (int k = 0; k < 200; ++k) {
+        const double way = k < 100 ? 1.0 : -1.0;
+        const glm::dvec2 next = p + glm::dvec2(way * step, 0.0);
+        const glm::dvec2 physicalStep = map.map(next) - map.map(p);
+        walking.moved(next - p, physicalStep);
+        p = next;
+        const double crab = wrapDegrees(view.viewYawDegrees(map.nearestQuad(p), p, yawOf(physicalStep), walking) - yawOf({way, 0.0}));
+        if (k < 20) continue;  // the first 0.4 m: the memory fills
+        worstCrab = std::max(worstCrab, std::abs(crab));
+        EXPECT_DOUBLE_EQ(walking.confidence(), 1.0) << "at step " << k;
+    }
+    EXPECT_LT(worstCrab, 0.5);
+}
+
 // Before the first step the visitor is taken to walk where they face: on the sheared strip, a visitor standing at
 // the start and facing along it (physically along (1, 0.6)) sees it ahead as if they had walked, not turned by
 // Procrustes' rotation; turning the head while standing still turns the view one for one.
@@ -286,6 +312,32 @@ TEST(WalkingDirection, OnASteadyTurnItLagsFarLessThanItsMemoryAndTheHeadsSwayTur
     }
     EXPECT_LT(overshoot, 2.0);
     EXPECT_NEAR(degreesFrom(corner, M_PI / 2), 0.0, 0.1);
+}
+
+TEST(WalkingDirection, TurningBackKeepsTheLineWalkedAndSharpTurnsBackStayBetweenTheTwoLines) {
+    // A metre east, then back west: the sum of the steps passes through 0, the line walked stays east-west.
+    WalkingDirection back;
+    for (int k = 0; k < 50; ++k) walkUnfolded(back, {0.02, 0.0});
+    for (int k = 0; k < 50; ++k) {
+        walkUnfolded(back, {-0.02, 0.0});
+        EXPECT_DOUBLE_EQ(back.confidence(), 1.0) << "at step " << k;
+        EXPECT_NEAR(back.weighted().y, 0.0, 1e-12) << "at step " << k;
+    }
+    EXPECT_LT(back.weighted().x, 0.0) << "it points the way walked now";
+    // A turn back by 150 degrees: the direction stays within the 30 degrees between the two lines walked (as
+    // lines), where the sum of the steps alone swings through the directions across them, 75 degrees from both.
+    const double turned = 150.0 * M_PI / 180.0;
+    WalkingDirection sharp;
+    for (int k = 0; k < 50; ++k) walkUnfolded(sharp, {0.02, 0.0});
+    double worst = 0.0;
+    for (int k = 0; k < 100; ++k) {
+        walkUnfolded(sharp, 0.02 * glm::dvec2(std::cos(turned), std::sin(turned)));
+        const double fromEast = std::abs(std::remainder(degreesFrom(sharp, 0.0), 180.0));
+        const double fromNew = std::abs(std::remainder(degreesFrom(sharp, turned), 180.0));
+        worst = std::max(worst, fromEast + fromNew - 30.0);  // 30 exactly between the two lines, more outside
+    }
+    EXPECT_LT(worst, 1e-6) << "as a line, between the line walked before and the one walked now";
+    EXPECT_NEAR(degreesFrom(sharp, turned), 0.0, 0.1);
 }
 
 TEST(WalkingDirection, AHeadThatStandsStillAndJittersKeepsItsDirection) {

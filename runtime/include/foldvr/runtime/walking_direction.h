@@ -46,16 +46,26 @@ public:
     // them from the first step (docs/method.md "Remembered in the scene"). Called every frame, it changes nothing
     // once they have walked, so the head's turns still reach the view one for one while they stand.
     void faced(glm::dvec2 virtualHeading);
-    void reset() { sum_ = shortSum_ = pending_ = pendingPhysical_ = glm::dvec2(0.0); }
+    void reset() { sum_ = axisSum_ = shortSum_ = pending_ = pendingPhysical_ = glm::dvec2(0.0); }
     // The walking direction, as long as the sum of the steps each weighted by exp(-(metres walked since) /
     // kMemoryMetres) (kMemoryMetres long after a long straight walk, shorter over the first metres, 0 before any),
-    // along that sum turned by the lag correction above.
+    // along that sum turned by the lag correction above. Where the visitor turned back by more than 120 degrees,
+    // the line they walk along instead (axis() below), pointing the way of the sum.
     glm::dvec2 weighted() const;
-    // How much the direction is to be trusted, 0 (never walked) to 1 (walked half the memory or more in one direction).
+    // How much the direction is to be trusted, 0 (never walked) to 1 (walked half the memory or more in one
+    // direction, or back and forth along one line).
     double confidence() const;
 
 private:
+    // The line walked along: the sum of the steps at twice their angle (a step and its reverse add up), weighted as
+    // sum_, and its unit direction at half that angle. The rigid view's rotation from v to A v is the same for -v,
+    // so a visitor who turns back at a dead end walks the same line: the sum of their steps passes through 0 there
+    // (the view fell back to Procrustes' rotation for a few centimetres), the line's sum does not. Past a turn of
+    // 120 degrees the line's sum is the longer of the two and lies between the two lines walked, where the sum of
+    // the steps swings through the directions across them (docs/method.md "Turning back").
+    glm::dvec2 axis() const;
     glm::dvec2 sum_{0.0};
+    glm::dvec2 axisSum_{0.0};
     glm::dvec2 shortSum_{0.0};  // the same with kShortMemoryMetres
     glm::dvec2 pending_{0.0};          // virtual motion since the last counted step
     glm::dvec2 pendingPhysical_{0.0};  // physical motion since then, under kCountedMetres
