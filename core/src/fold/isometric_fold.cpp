@@ -189,7 +189,11 @@ struct AngleChange {
 AngleChange angleChange(const IsometricFoldOptions::AnglePair& pair, const std::vector<glm::dvec2>& x) {
     const glm::dvec2 c = midpoint(x, pair.centre), u = midpoint(x, pair.a) - c, v = midpoint(x, pair.b) - c;
     AngleChange r;
-    r.change = std::remainder(std::atan2(u.x * v.y - u.y * v.x, u.x * v.x + u.y * v.y) - pair.restAngle, 2.0 * M_PI);
+    // atan2 and the rest angle both lie in [-pi, pi], so one turn wraps their difference: the same value as
+    // std::remainder (exact either way), which took a twentieth of the fold's time.
+    r.change = std::atan2(u.x * v.y - u.y * v.x, u.x * v.x + u.y * v.y) - pair.restAngle;
+    if (r.change > M_PI) r.change -= 2.0 * M_PI;
+    else if (r.change < -M_PI) r.change += 2.0 * M_PI;
     // theta = phi(v) - phi(u), d phi(w) / dw = (-w.y, w.x) / |w|^2.
     r.dA = glm::dvec2(u.y, -u.x) / glm::dot(u, u);
     r.dB = glm::dvec2(-v.y, v.x) / glm::dot(v, v);
