@@ -249,6 +249,31 @@ TEST(CliEvaluate, ALengthKeepingProjectKeepsItsOwnFolding) {
     EXPECT_EQ(r.exitCode, 0) << r.output;
 }
 
+// `foldvr fold` solves both runs of the project's method, and evaluate compares both: after a fold, evaluate takes
+// them instead of folding again, for the mass-spring and for the folding that keeps walking length alike.
+TEST(CliEvaluate, EvaluateAfterFoldDoesNotFoldTheProjectsMethodAgain) {
+    for (const bool keepsWalkingLength : {false, true}) {
+        const fs::path dir = foldvr::test::scratchDir() / (keepsWalkingLength ? "paths" : "floor");
+        const std::string project = corridorProject(dir / "p");
+        nlohmann::json j = nlohmann::json::parse(foldvr::test::readFile(project));
+        j["fold"]["keep_walking_length"] = keepsWalkingLength;
+        foldvr::test::writeFile(project, j.dump(2));
+        auto r = runFoldvr("bake " + project);
+        ASSERT_EQ(r.exitCode, 0) << r.output;
+        r = runFoldvr("fold " + project);
+        ASSERT_EQ(r.exitCode, 0) << r.output;
+        r = runFoldvr("evaluate " + project + " --out " + (dir / "out").string() + " --frames 1 --no-report");
+        ASSERT_EQ(r.exitCode, 0) << r.output;
+        const std::string announced = keepsWalkingLength ? "the project's own folding (" : "folding with and without feature guidance";
+        EXPECT_EQ(r.output.find(announced), std::string::npos) << r.output;
+        const nlohmann::json fold = nlohmann::json::parse(foldvr::test::readFile(dir / "p" / "corridor.foldvr.d" / "fold.json"));
+        const nlohmann::json metrics = nlohmann::json::parse(foldvr::test::readFile(dir / "out" / "metrics.json"));
+        const nlohmann::json& row = metrics["methods"][keepsWalkingLength ? 4 : 0];
+        EXPECT_EQ(row["key"], keepsWalkingLength ? "isometric_walking_fg" : "mass_spring_fg");
+        EXPECT_NEAR(row["translation_gain_mean"].get<double>(), fold["with_feature_guidance"]["translation_gain_mean"].get<double>(), 1e-9);
+    }
+}
+
 // evaluate scores six foldings of one M in a row and shares between them the frames that do not depend on the
 // folding (docs/evaluation.md "Evaluate and the preview's mapped scene"): the project's own folding, scored fifth,
 // after the others' sessions filled the shared frames, must score as `walk` scores it alone. (Here all six

@@ -139,12 +139,16 @@ EvaluationFoldings isometricFoldingsFor(const Inputs& in, SensitivityCache& sens
 
 // The project's own folding where it is none of the compared ones (the isometric folding with the walking term and
 // the pair limit); nothing when the project folds as one of the rows already does.
+bool hasOwnFoldingRows(const Project& project) {
+    return projectFoldMethod(project.fold) != FoldMethod::MassSpring &&
+           (project.fold.walkingWeight > 0.0 || project.fold.maxPairAngleChangeDegrees > 0.0);
+}
+
 std::optional<EvaluationFoldings> ownFoldingsFor(const Inputs& in, SensitivityCache& sensitivity, const EvaluateHooks& hooks,
                                                  Context& context) {
     const Project& project = in.project;
     const FoldMethod method = projectFoldMethod(project.fold);
-    if (method == FoldMethod::MassSpring || !(project.fold.walkingWeight > 0.0 || project.fold.maxPairAngleChangeDegrees > 0.0))
-        return std::nullopt;
+    if (!hasOwnFoldingRows(project)) return std::nullopt;
     return comparedFoldings(in, project, method, kOwnFoldingsFile,
                             std::string("the project's own folding (") + toString(method) + ", walking term and pair limit)",
                             sensitivity, hooks, context);
@@ -156,6 +160,16 @@ struct Baselines {
 };
 
 }  // namespace
+
+void keepFoldRunsForEvaluate(const Project& project, const FoldStageResult& result) {
+    const char* file = result.method == FoldMethod::MassSpring ? "evaluation_foldings.json"
+                       : hasOwnFoldingRows(project)            ? kOwnFoldingsFile
+                                                               : nullptr;
+    if (!file || result.method != projectFoldMethod(project.fold)) return;
+    const DerivedResults results(project);
+    results.ensureFolder();
+    saveEvaluationFoldings(results.pathOf(file), foldingsOf(result, inputFingerprint(project, Stage::Fold)));
+}
 
 EvaluationResult evaluateProject(const Project& project, const EvaluateOptions& settings, Context& context) {
     const std::string& folder = settings.folder;

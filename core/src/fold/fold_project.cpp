@@ -1,4 +1,6 @@
-// `foldvr fold` as one call (fold_stage.h: foldProject), shared by the subcommand and the editor's fold job.
+// `foldvr fold` as one call (fold_stage.h: foldProject), shared by the subcommand and the editor's fold job. It also
+// keeps both runs where evaluate reads its rows of the project's method (keepFoldRunsForEvaluate): they are the same.
+#include "foldvr/core/evaluation/evaluate_project.h"
 #include "foldvr/core/features/feature_map_io.h"
 #include "foldvr/core/fold/fold_stage.h"
 #include "foldvr/core/navmesh/navmesh.h"
@@ -26,6 +28,7 @@ FoldStageResult foldProject(const Project& project, const FoldOptions& options, 
         results.ensureFolder();
         saveFoldResult(results.folder(), navmesh, result);
         results.markFresh(Stage::Fold);
+        keepFoldRunsForEvaluate(project, result);
     }
     return result;
 }

@@ -18,6 +18,7 @@ class Context;
 class NavMesh;
 struct Atlas;
 struct FeatureMap;
+struct FoldStageResult;
 struct MassSpringSystem;
 struct Project;
 struct Scene;
@@ -65,6 +66,11 @@ struct EvaluateOptions {
     bool baselines = true;        // the isometric baseline and Steer-to-Center (metrics.json "methods", timings.json)
     EvaluateHooks hooks;
 };
+
+// Both runs of a fold stage of `project`, kept where evaluate looks for the rows of the project's own folding method
+// (the mass-spring's, or the folding that keeps walking length), so that evaluate after `foldvr fold` compares them
+// without folding again. Nothing when `result` was folded with another method than the project's.
+void keepFoldRunsForEvaluate(const Project& project, const FoldStageResult& result);
 
 // Evaluates `project` into options.folder (metrics.json, timings.json with the baselines, report.html and its
 // figures with hooks.figures). Throws InputError for broken inputs or a mesh that does not fit P.
