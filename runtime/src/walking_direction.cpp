@@ -59,7 +59,10 @@ glm::dvec2 WalkingDirection::weighted() const {
     const double longAngle = std::atan2(sum_.y, sum_.x);
     const double difference = std::remainder(std::atan2(shortSum_.y, shortSum_.x) - longAngle, 2.0 * std::numbers::pi);
     const double sharp = kSharpTurnDegrees * std::numbers::pi / 180.0;
-    const double correction = kMemoryMetres / (kMemoryMetres - kShortMemoryMetres) * std::max(0.0, 1.0 - std::abs(difference) / sharp);
+    // From the steady turn's extrapolation (L / (L - l) times the difference) to the short memory itself (1 times
+    // it) as the difference grows to a sharp turn's.
+    const double fade = std::max(0.0, 1.0 - std::abs(difference) / sharp);
+    const double correction = 1.0 + (kMemoryMetres / (kMemoryMetres - kShortMemoryMetres) - 1.0) * fade;
     const double angle = longAngle + correction * difference;
     return glm::length(sum_) * glm::dvec2(std::cos(angle), std::sin(angle));
 }

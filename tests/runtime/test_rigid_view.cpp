@@ -253,10 +253,11 @@ TEST(WalkingDirection, FollowsTheLastStepsAndKeepsItsDirectionStandingStill) {
     for (int k = 0; k < 50; ++k) walking.moved({0.02, 0.0}, {0.02, 0.0});  // a metre east
     EXPECT_NEAR(walking.weighted().y, 0.0, 1e-12);
     EXPECT_NEAR(glm::length(walking.weighted()), WalkingDirection::kMemoryMetres, 0.1 * WalkingDirection::kMemoryMetres);
-    for (int k = 0; k < 15; ++k) walking.moved({0.0, 0.02}, {0.0, 0.02});  // a turn, then one memory north
+    for (int k = 0; k < 2; ++k) walking.moved({0.0, 0.02}, {0.0, 0.02});  // a turn north
+    EXPECT_GT(walking.weighted().x, 0.0) << "the old direction is not forgotten at once";
+    for (int k = 0; k < 13; ++k) walking.moved({0.0, 0.02}, {0.0, 0.02});  // one memory north in all
     const glm::dvec2 after = walking.weighted();
-    EXPECT_GT(after.y, after.x) << "a memory's length after the turn, the new direction dominates";
-    EXPECT_GT(after.x, 0.0) << "but the old one is not forgotten at once";
+    EXPECT_NEAR(std::atan2(after.y, after.x), M_PI / 2, 5.0 * M_PI / 180.0) << "a memory's length after the turn, it walks north";
     walking.moved({0.0, 0.0}, {0.0, 0.0});
     walking.moved({std::nan(""), 0.0}, {0.01, 0.0});
     walking.moved({0.01, 0.0}, {std::nan(""), 0.0});
@@ -301,16 +302,19 @@ TEST(WalkingDirection, OnASteadyTurnItLagsFarLessThanItsMemoryAndTheHeadsSwayTur
     }
     EXPECT_LT(worst, 7.0);
     EXPECT_GT(worst, 1.0);
-    // A sharp corner (90 degrees at once), then straight on: the correction fades while the memories differ by more
-    // than kSharpTurnDegrees, and past the new heading it carries the direction by under 2 degrees.
+    // A sharp corner (90 degrees at once), then straight on: while the memories differ by more than
+    // kSharpTurnDegrees the direction is the short memory's, which lags least: 0.1 m after the corner it is within
+    // 30 degrees of the new heading (the long memory alone: 60), and the correction carries it past the new heading
+    // by under 5 degrees.
     WalkingDirection corner;
     for (int k = 0; k < 100; ++k) walkUnfolded(corner, {step, 0.0});
     double overshoot = 0.0;
     for (int k = 0; k < 100; ++k) {
         walkUnfolded(corner, {0.0, step});
         overshoot = std::max(overshoot, degreesFrom(corner, M_PI / 2));
+        if (k == 4) EXPECT_GT(degreesFrom(corner, M_PI / 2), -30.0) << "0.1 m after the corner";
     }
-    EXPECT_LT(overshoot, 2.0);
+    EXPECT_LT(overshoot, 5.0);
     EXPECT_NEAR(degreesFrom(corner, M_PI / 2), 0.0, 0.1);
 }
 

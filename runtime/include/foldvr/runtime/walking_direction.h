@@ -23,10 +23,11 @@ public:
     // degrees for 0.3 m at 80 deg/m. The two memories lag by L and l, so their difference measures the lag, and
     // weighted() turns the long memory on by L / (L - l) times it (docs/method.md "The rigid view").
     static constexpr double kShortMemoryMetres = 0.1;
-    // Degrees: the correction fades linearly to nothing as the two memories' difference grows to this. So much
-    // difference means a sharp turn (a corner, a dead end's turn back), which a steady turn does not describe, and
-    // there the direction turns no faster than the long memory's: carried on at full strength, the correction made
-    // the view's largest change between two frames 4 cm apart 23-35 degrees instead of 11-14 (docs/method.md).
+    // Degrees: the correction fades linearly, as the two memories' difference grows to this, to the short memory's
+    // own direction. So much difference means a sharp turn (a corner, a dead end's turn back), which a steady turn
+    // does not describe: carried on at full strength there, the correction overshot (the view's largest change
+    // between two frames 4 cm apart 23-35 degrees instead of 11-14); the long memory alone lagged a corner by its
+    // whole length, and the short one, the most recent steps, lags least (docs/method.md "Sharp turns").
     static constexpr double kSharpTurnDegrees = 45.0;
     // Metres: motion is counted once it adds up to this much. A tracked head that stands still still jitters (a
     // fraction of a millimetre per frame), and counted step by step, that jitter would walk the memory away within
