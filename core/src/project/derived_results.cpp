@@ -65,8 +65,8 @@ constexpr const char* kIsometricNetRevision = ", smooth net";
 // evaluate's rows of the project's own folding changed with the net.
 constexpr const char* kEvaluationRevision = "own rows with the smooth net";
 // What the rigid view turns by changed (docs/method.md "Remembered in the scene", "Fitted to the map", "Turning
-// back"): walks and evaluate's visitor figures made before are stale.
-constexpr const char* kRigidViewRevision = ", walking direction in the scene, fit to the map, ghosts off the shown surface, started where faced, the line walked at a turn back";
+// back", "Sharp turns"): walks and evaluate's visitor figures made before are stale.
+constexpr const char* kRigidViewRevision = ", walking direction in the scene, fit to the map, ghosts off the shown surface, started where faced, the line walked at a turn back, the short memory at sharp turns";
 
 std::string parametersOf(const Project& p, Stage stage) {
     const json all = json::parse(projectToJson(p));
