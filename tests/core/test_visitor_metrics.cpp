@@ -5,6 +5,7 @@
 #include <cmath>
 
 #include "foldvr/core/metrics/visitor_metrics.h"
+#include "foldvr/core/scene/scene.h"
 
 namespace foldvr {
 namespace {
@@ -98,6 +99,48 @@ TEST(VisitorMetrics, AFarLayerDrawnInIsAGhostButAnotherCopyOfAVisibleFaceIsNot) 
             redirected.depth.at(x, y) = 2.0f;
         }
     EXPECT_DOUBLE_EQ(scoreVisitorFrame(conventional, drawn, redirected, kSources, kFog).ghosts, 0.25);
+}
+
+// A scene of ten triangles, each with vertices of its own; where `touching`, triangle 9 has a corner at the
+// position of one of triangle 7's (another vertex: a seam repeats vertices, the surface goes on).
+Scene tenTriangles(bool touching) {
+    Scene scene;
+    for (std::uint32_t t = 0; t < 10; ++t)
+        for (int k = 0; k < 3; ++k) {
+            SceneVertex v;
+            v.position = glm::vec3(float(t), float(k), 0.0f);
+            scene.indices.push_back(std::uint32_t(scene.vertices.size()));
+            scene.vertices.push_back(v);
+        }
+    if (touching) scene.vertices[3 * 9 + 1].position = scene.vertices[3 * 7 + 2].position;
+    return scene;
+}
+
+TEST(VisitorMetrics, ATriangleSeenNowhereButTouchingAShownOneIsNoGhostUnlessThrownFarFromIt) {
+    // The redirected frame shows triangle 9, seen nowhere and a metre nearer than what the conventional frame shows
+    // (triangle 7): the sub-pixel triangles of a statue, the sample that catches them moved by a slight turn.
+    const RenderedView conventional = uniformFrame(1, 3.0f), drawn = uniformFrame(1, 3.0f);
+    RenderedView redirected = uniformFrame(1, 3.0f);
+    for (int y = 0; y < kH; ++y)
+        for (int x = 30; x < kW; ++x) {
+            redirected.faceIds[size_t(y) * kW + size_t(x)] = 3;
+            redirected.depth.at(x, y) = 2.0f;
+        }
+    const Scene touching = tenTriangles(true), apart = tenTriangles(false);
+    EXPECT_DOUBLE_EQ(scoreVisitorFrame(conventional, drawn, redirected, kSources, kFog).ghosts, 0.25) << "without the scene";
+    EXPECT_DOUBLE_EQ(scoreVisitorFrame(conventional, drawn, redirected, kSources, kFog, &apart).ghosts, 0.25);
+    const VisitorFrameScore s = scoreVisitorFrame(conventional, drawn, redirected, kSources, kFog, &touching);
+    EXPECT_EQ(s.ghosts, 0.0);
+    EXPECT_EQ(s.displaced, 0.0);
+    // Where the conventional frame shows triangle 7 in columns 0-4 only (and nothing beside it), triangle 9 drawn in
+    // columns 30-39 lies farther than the margin from it: displaced, as a shown face would be.
+    RenderedView narrow = conventional, narrowDrawn = drawn, thrown = redirected;
+    clearColumns(narrow, 5, kW);
+    clearColumns(narrowDrawn, 5, kW);
+    clearColumns(thrown, 5, 30);
+    const VisitorFrameScore t = scoreVisitorFrame(narrow, narrowDrawn, thrown, kSources, kFog, &touching);
+    EXPECT_EQ(t.ghosts, 0.0);
+    EXPECT_DOUBLE_EQ(t.displaced, 0.25);
 }
 
 TEST(VisitorMetrics, ATriangleSeenNowhereButOnTheSurfaceShownThereIsNoGhost) {

@@ -2,8 +2,10 @@
 #include "foldvr/core/metrics/visitor_metrics.h"
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <cstdio>
+#include <cstring>
 #include <limits>
 #include <unordered_map>
 
@@ -11,6 +13,7 @@
 #include <opencv2/quality.hpp>
 
 #include "foldvr/core/metrics/distortion_metrics.h"
+#include "foldvr/core/scene/scene.h"
 #include "foldvr/runtime/errors.h"
 
 namespace foldvr {
@@ -27,7 +30,27 @@ struct FaceBox {
     int x0 = std::numeric_limits<int>::max(), y0 = std::numeric_limits<int>::max(), x1 = -1, y1 = -1;
     void add(int x, int y) { x0 = std::min(x0, x), y0 = std::min(y0, y), x1 = std::max(x1, x), y1 = std::max(y1, y); }
     bool near(int x, int y, int margin) const { return x >= x0 - margin && x <= x1 + margin && y >= y0 - margin && y <= y1 + margin; }
+    bool empty() const { return x1 < 0; }
+    void add(const FaceBox& b) {
+        if (b.empty()) return;
+        add(b.x0, b.y0), add(b.x1, b.y1);
+    }
 };
+
+// A scene triangle's corner by its position: a mesh's seams repeat a vertex at one position, and the triangles on
+// either side of a seam still touch there.
+using Corner = std::array<float, 3>;
+struct CornerHash {
+    size_t operator()(const Corner& c) const {
+        std::uint32_t bits[3];
+        std::memcpy(bits, c.data(), sizeof bits);
+        return size_t(bits[0]) * 73856093u ^ size_t(bits[1]) * 19349663u ^ size_t(bits[2]) * 83492791u;
+    }
+};
+Corner cornerOf(const Scene& scene, std::uint32_t triangle, int k) {
+    const glm::vec3 p = scene.vertices[scene.indices[3 * size_t(triangle) + size_t(k)]].position;
+    return {p.x, p.y, p.z};
+}
 
 // A pixel the visitor sees as fog: nothing drawn (the clear colour is the fog's), or a face faded all the way to
 // the fog colour, to within 3 of 255 levels per channel (under 1.2 % of the range, below what a viewer tells
@@ -71,7 +94,7 @@ bool showsTheDrawnSurface(const RenderedView& drawn, const std::vector<char>& sh
 // Per pixel: whether the conventional frame's face there is one of those drawn (the drawn render shows the same
 // surface), and the set of faces so visible.
 std::vector<std::uint8_t> marks(const RenderedView& conventional, const RenderedView& drawn, const RenderedView& redirected,
-                                const std::vector<std::uint32_t>& sourceTriangle, double fogGrey) {
+                                const std::vector<std::uint32_t>& sourceTriangle, double fogGrey, const Scene* scene) {
     checkSizes(conventional, drawn, redirected);
     const auto fog = std::uint8_t(std::lround(std::clamp(fogGrey, 0.0, 1.0) * 255.0));
     const bool colours = drawn.colour.pixels.size() == 4 * drawn.faceIds.size() &&
@@ -95,18 +118,40 @@ std::vector<std::uint8_t> marks(const RenderedView& conventional, const Rendered
             out[i] = kCutOff;
         }
     }
+    // With the scene: the corners of the faces shown, each with the box of the shown faces that touch it, and per
+    // face seen nowhere, the box of the shown faces it touches (empty: it touches none).
+    std::unordered_map<Corner, FaceBox, CornerHash> shownCorners;
+    std::unordered_map<std::uint32_t, FaceBox> touching;
+    if (scene) {
+        for (const auto& [triangle, box] : visible)
+            if (3 * size_t(triangle) + 2 < scene->indices.size())
+                for (int k = 0; k < 3; ++k) shownCorners[cornerOf(*scene, triangle, k)].add(box);
+    }
+    const auto boxOfShownNeighbours = [&](std::uint32_t triangle) -> const FaceBox& {
+        const auto [it, added] = touching.try_emplace(triangle);
+        if (added && 3 * size_t(triangle) + 2 < scene->indices.size())
+            for (int k = 0; k < 3; ++k)
+                if (const auto c = shownCorners.find(cornerOf(*scene, triangle, k)); c != shownCorners.end()) it->second.add(c->second);
+        return it->second;
+    };
     const int margin = int(std::lround(kDisplacedFraction * conventional.depth.height));
     for (size_t i = 0; i < n; ++i) {
         const std::uint32_t r = redirected.faceIds[i];
         const bool redirectedFog = r == 0 || (colours && looksLikeFog(redirected.colour, i, fog));
         const bool drawnFog = colours && looksLikeFog(drawn.colour, i, fog);
+        const int x = int(i % size_t(width)), y = int(i / size_t(width));
         if (redirectedFog) {
             // Nothing, or all fog, where the drawn frame shows a face that has not faded: a hole.
             if (shownAndDrawn[i]) out[i] = drawnFog ? kFaded : kHole;
-        } else if (const auto face = visible.find(source(r)); face == visible.end()) {
-            if (!showsTheDrawnSurface(drawn, shownAndDrawn, redirected, i)) out[i] = kGhost;
-        } else if (!face->second.near(int(i % size_t(width)), int(i / size_t(width)), margin)) {
-            out[i] = kDisplaced;
+        } else if (const auto face = visible.find(source(r)); face != visible.end()) {
+            if (!face->second.near(x, y, margin)) out[i] = kDisplaced;
+        } else if (const FaceBox* beside = scene ? &boxOfShownNeighbours(source(r)) : nullptr; beside && !beside->empty()) {
+            // Seen nowhere, but touching faces that are: the same surface, whose triangles smaller than a pixel the
+            // conventional frame's samples missed, or the next triangle of a wall turned into view; it is
+            // displaced where it lies far from them.
+            if (!beside->near(x, y, margin)) out[i] = kDisplaced;
+        } else if (!showsTheDrawnSurface(drawn, shownAndDrawn, redirected, i)) {
+            out[i] = kGhost;
         }
     }
     return out;
@@ -128,8 +173,8 @@ cv::Mat greyOverFog(const ImageRGBA8& image, double fogGrey) {
 }  // namespace
 
 std::vector<std::uint8_t> visitorPixelMarks(const RenderedView& conventional, const RenderedView& drawn, const RenderedView& redirected,
-                                            const std::vector<std::uint32_t>& sourceTriangle, double fogGrey) {
-    return marks(conventional, drawn, redirected, sourceTriangle, fogGrey);
+                                            const std::vector<std::uint32_t>& sourceTriangle, double fogGrey, const Scene* scene) {
+    return marks(conventional, drawn, redirected, sourceTriangle, fogGrey, scene);
 }
 
 double frameSsim(const ImageRGBA8& a, const ImageRGBA8& b, double fogGrey) {
@@ -139,8 +184,8 @@ double frameSsim(const ImageRGBA8& a, const ImageRGBA8& b, double fogGrey) {
 }
 
 VisitorFrameScore scoreVisitorFrame(const RenderedView& conventional, const RenderedView& drawn, const RenderedView& redirected,
-                                    const std::vector<std::uint32_t>& sourceTriangle, double fogGrey) {
-    const std::vector<std::uint8_t> m = marks(conventional, drawn, redirected, sourceTriangle, fogGrey);
+                                    const std::vector<std::uint32_t>& sourceTriangle, double fogGrey, const Scene* scene) {
+    const std::vector<std::uint8_t> m = marks(conventional, drawn, redirected, sourceTriangle, fogGrey, scene);
     VisitorFrameScore score;
     const double n = double(std::max<size_t>(1, m.size()));
     for (const std::uint8_t k : m) {

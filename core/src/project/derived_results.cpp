@@ -66,7 +66,7 @@ constexpr const char* kIsometricNetRevision = ", smooth net";
 constexpr const char* kEvaluationRevision = "own rows with the smooth net";
 // What the rigid view turns by changed (docs/method.md "Remembered in the scene", "Fitted to the map", "Turning
 // back", "Sharp turns"): walks and evaluate's visitor figures made before are stale.
-constexpr const char* kRigidViewRevision = ", walking direction in the scene, fit to the map, ghosts off the shown surface, started where faced, the line walked at a turn back, the short memory at sharp turns";
+constexpr const char* kRigidViewRevision = ", walking direction in the scene, fit to the map, ghosts off the shown surface, started where faced, the line walked at a turn back, the short memory at sharp turns, ghosts touching a shown face";
 
 std::string parametersOf(const Project& p, Stage stage) {
     const json all = json::parse(projectToJson(p));

@@ -86,7 +86,7 @@ void writeWalkthrough(const services::RedirectionSession& session, const std::st
         headMotion.push_back(session.headMotionSsim(f, views.drawn));
         const RenderedFrame other = session.redirected(f.physicalPosition, f.physicalYawDegrees, f.quad, f.virtualPosition, f.virtualYawDegrees, f.walking,
                                                        !session.settings().render.refinement, width, height);
-        const ImageRGBA8 marks = services::visitorMarksImage(views, session.redirectedScene().sourceTriangle, fog);
+        const ImageRGBA8 marks = services::visitorMarksImage(session, views);
         const ImageRGBA8 conventional = services::overFog(views.conventional.colour, fog), redirected = services::overFog(views.redirected.colour, fog),
                          second = services::overFog(other.colour, fog);
         const ImageRGBA8 tops = session.topViews(f.virtualPosition, f.physicalPosition, height);

@@ -174,7 +174,7 @@ void PreviewPanel::render(bool moving) {
         visitorScore_ = session_->scoreVisitor(f, width, height, &views);
         const double fog = session_->settings().render.fogGrey;
         conventional_.set(services::overFog(views.conventional.colour, fog));
-        redirected_.set(services::visitorMarksImage(views, session_->redirectedScene().sourceTriangle, fog));
+        redirected_.set(services::visitorMarksImage(*session_, views));
         plan_.set(session_->topViews(p.virtualPosition, p.physical, 180));
         return;
     }

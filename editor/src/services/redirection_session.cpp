@@ -331,7 +331,7 @@ VisitorFrameScore RedirectionSession::scoreVisitor(const WalkFrame& f, int width
                             : redirected(f.physicalPosition, f.physicalYawDegrees, f.quad, f.virtualPosition, f.virtualYawDegrees,
                                          f.walking, settings_.render.refinement, width, height);
     const VisitorFrameScore score =
-        scoreVisitorFrame(frames.conventional, frames.drawn, frames.redirected, redirected_.sourceTriangle, settings_.render.fogGrey);
+        scoreVisitorFrame(frames.conventional, frames.drawn, frames.redirected, redirected_.sourceTriangle, settings_.render.fogGrey, &scene_);
     if (keep) *keep = std::move(frames);
     return score;
 }

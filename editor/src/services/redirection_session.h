@@ -132,6 +132,7 @@ public:
         std::string drawnStructure;
     };
     void shareFrames(std::shared_ptr<SharedFrames> shared) { shared_ = std::move(shared); }
+    const Scene& scene() const { return scene_; }
     const RedirectedScene& redirectedScene() const {
         requireRedirectedScene();
         return redirected_;

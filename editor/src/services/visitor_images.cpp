@@ -21,12 +21,13 @@ ImageRGBA8 overFog(const ImageRGBA8& image, double fogGrey) {
     return out;
 }
 
-ImageRGBA8 visitorMarksImage(const RedirectionSession::VisitorFrames& views, const std::vector<std::uint32_t>& sourceTriangle,
-                             double fogGrey) {
+ImageRGBA8 visitorMarksImage(const RedirectionSession& session, const RedirectionSession::VisitorFrames& views) {
+    const double fogGrey = session.settings().render.fogGrey;
     // The redirected frame, dimmed, with holes in red, ghosts in magenta, cut-off (culled by design) in blue, faded
     // (drawn, but all fog) in amber and displaced (a shown face thrown across the view) in cyan.
     ImageRGBA8 out = overFog(views.redirected.colour, fogGrey);
-    const std::vector<std::uint8_t> marks = visitorPixelMarks(views.conventional, views.drawn, views.redirected, sourceTriangle, fogGrey);
+    const std::vector<std::uint8_t> marks = visitorPixelMarks(views.conventional, views.drawn, views.redirected,
+                                                                session.redirectedScene().sourceTriangle, fogGrey, &session.scene());
     static const std::uint8_t colours[6][3] = {{0, 0, 0}, {255, 30, 30}, {255, 0, 255}, {60, 110, 255}, {230, 170, 40}, {0, 220, 220}};
     for (int y = 0; y < out.height; ++y)
         for (int x = 0; x < out.width; ++x) {

@@ -11,7 +11,7 @@ namespace foldvr::services {
 
 // Empty pixels painted the fog colour, alpha 1: what a headset shows where nothing is drawn.
 ImageRGBA8 overFog(const ImageRGBA8& image, double fogGrey);
-// The redirected frame with its holes (red), ghosts (magenta) and cut-off pixels (blue) marked.
-ImageRGBA8 visitorMarksImage(const RedirectionSession::VisitorFrames& views, const std::vector<std::uint32_t>& sourceTriangle,
-                             double fogGrey);
+// The redirected frame with its holes (red), ghosts (magenta) and cut-off pixels (blue) marked, as `session` scores
+// them (RedirectionSession::scoreVisitor).
+ImageRGBA8 visitorMarksImage(const RedirectionSession& session, const RedirectionSession::VisitorFrames& views);
 }  // namespace foldvr::services

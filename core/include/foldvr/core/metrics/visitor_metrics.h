@@ -9,8 +9,11 @@
 //   holes    the conventional frame shows a face that is drawn, and the redirected frame shows nothing or fog
 //            there while the drawn frame has not faded it to fog;
 //   ghosts   the redirected frame shows a face visible nowhere in the conventional frame (another fold, geometry
-//            mapped in from elsewhere), not faded to fog, and not at the depth of the surface the drawn frame shows
-//            there or a pixel beside it (a dense mesh's sub-pixel triangles trade places under the slightest turn);
+//            mapped in from elsewhere), not faded to fog, not at the depth of the surface the drawn frame shows
+//            there or a pixel beside it (a dense mesh's sub-pixel triangles trade places under the slightest turn),
+//            and, given the scene, touching no face the conventional frame shows (a corner at the same position:
+//            the same surface, whose sub-pixel triangles its samples missed; such a face is displaced, as below,
+//            where it lies far from the faces it touches);
 //   cut-off  the conventional frame shows a face the draw radius culls (by design: the fog hides it);
 //   faded    the conventional frame shows a drawn face that the fog has faded all the way in both the drawn and
 //            the redirected frame (within R, but the visitor sees fog there: what the fog costs);
@@ -26,6 +29,8 @@
 
 namespace foldvr {
 
+struct Scene;
+
 // A third of the frame's height: 30 degrees of the default 90-degree vertical view. A bend of M' legitimately moves
 // what lies ahead sideways; at a sixth, the strips of a curved corridor wall that a bend moved by 15-20 degrees
 // counted as thrown while the frame looked like the conventional one (spirit3 corridors' path network, one frame:
@@ -39,13 +44,15 @@ struct VisitorFrameScore {
 
 // `sourceTriangle`: RedirectedScene::sourceTriangle (face ids are 1 + an index into it), so that the two copies of
 // a face drawn on both sides of a thin wall count as one face. `fogGrey`: the fog colour empty pixels take.
+// `scene`: the scene whose triangles `sourceTriangle` names, for the faces that touch (none: no face is taken for a
+// neighbour of another).
 VisitorFrameScore scoreVisitorFrame(const RenderedView& conventional, const RenderedView& drawn, const RenderedView& redirected,
-                                    const std::vector<std::uint32_t>& sourceTriangle, double fogGrey);
+                                    const std::vector<std::uint32_t>& sourceTriangle, double fogGrey, const Scene* scene = nullptr);
 
 // Per-pixel marks of one frame for figures: 0 nothing, 1 hole, 2 ghost, 3 cut-off, 4 faded, 5 displaced (row 0 at
 // the top).
 std::vector<std::uint8_t> visitorPixelMarks(const RenderedView& conventional, const RenderedView& drawn, const RenderedView& redirected,
-                                            const std::vector<std::uint32_t>& sourceTriangle, double fogGrey);
+                                            const std::vector<std::uint32_t>& sourceTriangle, double fogGrey, const Scene* scene = nullptr);
 
 // Grey-level SSIM (OpenCV quality, Wang et al. 2004) of two frames of equal size, both composited over `fogGrey`.
 double frameSsim(const ImageRGBA8& a, const ImageRGBA8& b, double fogGrey);
