@@ -137,13 +137,15 @@ EvaluationFoldings isometricFoldingsFor(const Inputs& in, SensitivityCache& sens
                             "the isometric (SAM-style) baseline, with and without feature weights", sensitivity, hooks, context);
 }
 
-// The project's own folding where it is none of the compared ones (the isometric folding with the walking term and
-// the pair limit); nothing when the project folds as one of the rows already does.
+// Whether the project folds as none of the compared rows does (the isometric folding with the walking term or the
+// pair limit): then evaluate reports its own folding as rows of their own.
 bool hasOwnFoldingRows(const Project& project) {
     return projectFoldMethod(project.fold) != FoldMethod::MassSpring &&
            (project.fold.walkingWeight > 0.0 || project.fold.maxPairAngleChangeDegrees > 0.0);
 }
 
+// The project's own folding where it is none of the compared ones (the isometric folding with the walking term and
+// the pair limit); nothing when the project folds as one of the rows already does.
 std::optional<EvaluationFoldings> ownFoldingsFor(const Inputs& in, SensitivityCache& sensitivity, const EvaluateHooks& hooks,
                                                  Context& context) {
     const Project& project = in.project;
