@@ -1,5 +1,8 @@
 // `foldvr fold` as one call (fold_stage.h: foldProject), shared by the subcommand and the editor's fold job. It also
 // keeps both runs where evaluate reads its rows of the project's method (keepFoldRunsForEvaluate): they are the same.
+#include <exception>
+#include <string>
+
 #include "foldvr/core/evaluation/evaluate_project.h"
 #include "foldvr/core/features/feature_map_io.h"
 #include "foldvr/core/fold/fold_stage.h"
@@ -28,7 +31,12 @@ FoldStageResult foldProject(const Project& project, const FoldOptions& options, 
         results.ensureFolder();
         saveFoldResult(results.folder(), navmesh, result);
         results.markFresh(Stage::Fold);
-        keepFoldRunsForEvaluate(project, result);
+        try {
+            keepFoldRunsForEvaluate(project, result);
+        } catch (const std::exception& e) {
+            // The folding is saved; evaluate folds again what it cannot read.
+            context.warn(std::string("both runs not kept for evaluate: ") + e.what());
+        }
     }
     return result;
 }
