@@ -98,7 +98,9 @@ std::vector<WalkFrame> walkPath(const NavMesh& navmesh, const BezierMap& map, co
         f.physicalYawDegrees = glm::length(lastPhysicalHeading) > 0 ? yawOf(lastPhysicalHeading) : yawOf(map.jacobian(p) * lastHeading);
         f.quad = navmesh.locate(p);
         walking.moved(p - previousVirtual, motion);
-        walking.faced(headingOf(virtualYawDegrees(map, p, f.physicalYawDegrees)));
+        // Only an empty memory takes the heading (WalkingDirection::faced): the first frame's, not every frame's
+        // pull-back of the head's yaw.
+        if (walking.confidence() == 0.0) walking.faced(headingOf(virtualYawDegrees(map, p, f.physicalYawDegrees)));
         f.walking = walking;
         previousPhysical = f.physicalPosition;
         previousVirtual = p;
