@@ -141,6 +141,14 @@ TEST(CliWalk, WalksTheFoldedCorridorAndRendersRedirectedFrames) {
     EXPECT_GT(std::count(middle.begin(), middle.end(), '\n'), 100);
     EXPECT_LT(std::count(middle.begin(), middle.end(), '\n'), std::count(csv.begin(), csv.end(), '\n'));
     EXPECT_EQ(runFoldvr("walk " + project + " --out " + (dir / "x").string() + " --route sideways").exitCode, 2);
+    // Steered: the visitor walks the room toward the middle walk, tracked back onto M, and reaches its end.
+    r = runFoldvr("walk " + project + " --out " + (dir / "steered").string() + " --frames 2 --size 64x48 --route middle --steer");
+    ASSERT_EQ(r.exitCode, 0) << r.output;
+    EXPECT_NE(r.output.find("steered: "), std::string::npos) << r.output;
+    EXPECT_NE(r.output.find("of the room's metres with a gain in [0.86, 1.26]"), std::string::npos) << r.output;
+    EXPECT_EQ(r.output.find("the route's end was not reached"), std::string::npos) << r.output;
+    const std::string steered = foldvr::test::readFile(dir / "steered" / "walk.csv");
+    EXPECT_GT(std::count(steered.begin(), steered.end(), '\n'), 100);
 
     const nlohmann::json p = nlohmann::json::parse(foldvr::test::readFile(project))["physical_space"];
     const std::string pose = std::to_string(p["centre"][0].get<double>()) + "," + std::to_string(p["centre"][1].get<double>()) + ",0";

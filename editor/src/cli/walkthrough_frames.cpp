@@ -10,6 +10,7 @@
 #include "foldvr/core/metrics/view_motion.h"
 #include "foldvr/core/metrics/walking_gain.h"
 #include "foldvr/core/project/atomic_file.h"
+#include "foldvr/core/redirection/steered_walk.h"
 #include "foldvr/core/redirection/walkthrough.h"
 #include "foldvr/runtime/errors.h"
 #include "services/visitor_images.h"
@@ -55,9 +56,16 @@ WalkRoute parseWalkRoute(const std::string& name) {
 }
 
 void writeWalkthrough(const services::RedirectionSession& session, const std::string& out, size_t frameCount, int width, int height,
-                      WalkRoute route) {
+                      WalkRoute route, WalkVisitor visitor) {
     const std::vector<glm::dvec2> path = route == WalkRoute::Middle ? middleWalk(session.navmesh()) : coveringPath(session.navmesh());
-    const auto frames = walkPath(session.navmesh(), session.map(), path, session.settings().walk.speed, session.settings().walk.frameRate);
+    const WalkParameters& walk = session.settings().walk;
+    ViewYawFunction viewYaw;
+    if (session.settings().render.rigidView)
+        viewYaw = [&session](int quad, glm::dvec2 position, double physicalYaw, const WalkingDirection& walking) {
+            return session.viewYawDegrees(quad, position, physicalYaw, walking);
+        };
+    const auto frames = visitor == WalkVisitor::Steered ? steerAlong(session.navmesh(), session.map(), path, walk.speed, walk.frameRate, viewYaw)
+                                                        : walkPath(session.navmesh(), session.map(), path, walk.speed, walk.frameRate);
     if (frames.empty()) throw InputError(session.settings().source, "the walkthrough path is empty");
     std::filesystem::create_directories(out);
     std::vector<double> viewYaws;
@@ -106,8 +114,19 @@ void writeWalkthrough(const services::RedirectionSession& session, const std::st
     writeFileAtomically(out + "/visitor.csv", visitorCsv);
     printVisitorSummary(summariseVisitorFrames(scores, headMotion), session.settings().render);
     if (session.settings().render.rigidView) printViewMotion(summariseViewMotion(frames, viewYaws));
-    std::printf("walked %zu frames (%.1f s, %.1f m); wrote %zu of them and walk.csv to %s/\n", frames.size(), frames.back().time,
-                frames.back().time * session.settings().walk.speed, count, out.c_str());
+    if (visitor == WalkVisitor::Steered) {
+        const EvaluationParameters thresholds;  // Steinicke et al. 2010's (a package carries no project's)
+        const SteeredWalkSummary steered = summariseSteeredWalk(frames, path, thresholds);
+        std::printf("  steered: %.1f m in the scene for %.1f m in the room; %.1f %% of the room's metres with a gain in [%.2f, %.2f] "
+                    "(median %.2f); off the route %.2f / %.2f / %.2f m (median / p90 / worst)%s\n",
+                    steered.virtualLength, steered.physicalLength, 100.0 * steered.insideFraction, thresholds.gainLow,
+                    thresholds.gainHigh, steered.gainMedian, steered.offRouteMedian, steered.offRouteP90,
+                    steered.offRouteMax, steered.reachedEnd ? "" : "; the route's end was not reached (held at the edge of M')");
+        std::printf("walked %zu frames (%.1f s); wrote %zu of them and walk.csv to %s/\n", frames.size(), frames.back().time, count, out.c_str());
+    } else {
+        std::printf("walked %zu frames (%.1f s, %.1f m); wrote %zu of them and walk.csv to %s/\n", frames.size(), frames.back().time,
+                    frames.back().time * session.settings().walk.speed, count, out.c_str());
+    }
 }
 
 }  // namespace foldvr::cli

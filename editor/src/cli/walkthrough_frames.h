@@ -24,7 +24,10 @@ void printViewMotion(const ViewMotionSummary& motion);
 enum class WalkRoute { Cover, Middle };
 // Parses "cover" or "middle"; throws UsageError otherwise.
 WalkRoute parseWalkRoute(const std::string& name);
+// Steered: the visitor walks the room and steers toward the route by what they see (steered_walk.h), instead of
+// being put on it (walkPath).
+enum class WalkVisitor { OnRoute, Steered };
 void writeWalkthrough(const services::RedirectionSession& session, const std::string& out, size_t frameCount, int width, int height,
-                      WalkRoute route = WalkRoute::Cover);
+                      WalkRoute route = WalkRoute::Cover, WalkVisitor visitor = WalkVisitor::OnRoute);
 
 }  // namespace foldvr::cli

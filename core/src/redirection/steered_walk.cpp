@@ -1,0 +1,176 @@
+// The steered walk (steered_walk.h).
+#include "foldvr/core/redirection/steered_walk.h"
+
+#include <algorithm>
+#include <cmath>
+
+#include <glm/geometric.hpp>
+
+#include "foldvr/core/navmesh/navmesh.h"
+#include "foldvr/core/redirection/preview_walk.h"
+#include "foldvr/runtime/bezier_map.h"
+#include "foldvr/runtime/errors.h"
+
+namespace foldvr {
+namespace {
+
+// Metres of the route behind and ahead of the visitor's progress searched for their closest point: ahead far
+// enough for a frame's walk, not so far that the way back from a dead end (which lies beside the way in) is found
+// before the end is reached.
+constexpr double kSearchBehindMetres = 0.25;
+constexpr double kSearchAheadMetres = 1.0;
+constexpr double kPursuitSearchRadii = 5.0;
+constexpr double kWalkingFraction = 0.5;  // of a full step per frame: less is turning on the spot
+constexpr double kArrivedMetres = 0.05;  // within this of the route's end (along it), the walk is done
+
+// The route by arc length.
+class Polyline {
+public:
+    explicit Polyline(const std::vector<glm::dvec2>& points) : points_(points), along_(points.size(), 0.0) {
+        for (size_t i = 1; i < points.size(); ++i) along_[i] = along_[i - 1] + glm::length(points[i] - points[i - 1]);
+    }
+    double length() const { return along_.back(); }
+    glm::dvec2 at(double s) const {
+        s = std::clamp(s, 0.0, length());
+        const size_t i = size_t(std::upper_bound(along_.begin(), along_.end(), s) - along_.begin());
+        if (i >= points_.size()) return points_.back();
+        const double span = along_[i] - along_[i - 1];
+        return span > 0.0 ? points_[i - 1] + (points_[i] - points_[i - 1]) * ((s - along_[i - 1]) / span) : points_[i];
+    }
+    // Pure pursuit's target, as arc length: the first point of the route past `from` at least `radius` from p (the
+    // route's end when none is), searched in steps of a tenth of the radius for at most kPursuitSearchRadii radii of route.
+    // Never closer than the radius, so the visitor cannot circle a point they stand beside.
+    double pointAhead(glm::dvec2 p, double from, double radius) const {
+        const double step = 0.1 * radius, to = std::min(length(), from + kPursuitSearchRadii * radius);
+        for (double s = from; s < to; s += step)
+            if (glm::length(at(s) - p) >= radius) return s;
+        return to;
+    }
+    // The arc length of the point of the route closest to p among those within [from, to].
+    double closest(glm::dvec2 p, double from, double to) const {
+        double best = from, bestDistance = glm::length(at(from) - p);
+        for (size_t i = 1; i < points_.size(); ++i) {
+            if (along_[i] < from || along_[i - 1] > to) continue;
+            const glm::dvec2 a = points_[i - 1], d = points_[i] - a;
+            const double dd = glm::dot(d, d);
+            const double t = dd > 0.0 ? std::clamp(glm::dot(p - a, d) / dd, 0.0, 1.0) : 0.0;
+            const double s = std::clamp(along_[i - 1] + t * (along_[i] - along_[i - 1]), from, to);
+            const double distance = glm::length(at(s) - p);
+            if (distance < bestDistance) best = s, bestDistance = distance;
+        }
+        return best;
+    }
+
+private:
+    std::vector<glm::dvec2> points_;
+    std::vector<double> along_;
+};
+
+double wrapDegrees(double a) { return std::remainder(a, 360.0); }
+
+}  // namespace
+
+std::vector<WalkFrame> steerAlong(const NavMesh& navmesh, const BezierMap& map, const std::vector<glm::dvec2>& route, double speed,
+                                  double frameRate, const ViewYawFunction& viewYaw, const SteeringParameters& steering) {
+    FOLDVR_CHECK(speed > 0 && frameRate > 0, "walking speed and frame rate must be positive");
+    FOLDVR_CHECK(steering.lookAheadMetres > 0 && steering.maxTurnDegreesPerSecond > 0, "steering needs a look-ahead and a turn rate");
+    std::vector<WalkFrame> frames;
+    if (route.size() < 2) return frames;
+    const Polyline line(route);
+    if (!(line.length() > 0.0)) return frames;
+    const int startQuad = navmesh.locate(route[0]);
+    FOLDVR_CHECK(startQuad >= 0, "the steered walk starts on M");
+    PreviewWalk walker(navmesh.quadMesh(), map, startQuad);
+    // From the route's start, the head along the map's image of the route's first direction.
+    const glm::dvec2 firstDirection = line.at(std::min(line.length(), steering.lookAheadMetres)) - route[0];
+    walker.forgetSteps();
+    FOLDVR_CHECK(walker.place(map.map(route[0]), yawOf(map.jacobian(route[0]) * firstDirection)), "the steered walk starts on M'");
+    const double dt = 1.0 / frameRate, maxTurn = steering.maxTurnDegreesPerSecond * dt;
+    const size_t maxFrames = size_t(std::ceil(4.0 * line.length() / speed * frameRate)) + 1;
+    double progress = 0.0, targetAlong = 0.0, virtualYaw = yawOf(firstDirection);
+    for (size_t frame = 0; frame < maxFrames; ++frame) {
+        const PreviewPose pose = walker.pose();
+        // Up to the target at least: once it lies on a dead end's way back, the visitor has turned back there.
+        progress = std::max(progress, line.closest(pose.virtualPosition, std::max(0.0, progress - kSearchBehindMetres),
+                                                   std::max(progress + kSearchAheadMetres, targetAlong)));
+        WalkFrame f;
+        f.time = double(frame) * dt;
+        f.virtualPosition = pose.virtualPosition;
+        f.virtualYawDegrees = virtualYaw;
+        f.physicalPosition = pose.physical;
+        f.physicalYawDegrees = pose.physicalYawDegrees;
+        f.quad = pose.quad;
+        f.walking = pose.walking;
+        frames.push_back(f);
+        if (progress >= line.length() - kArrivedMetres) break;
+        // The target only moves on along the route: where two points ahead are as far (a dead end's way in and way
+        // back), it does not swap between them as the visitor turns.
+        targetAlong = std::max(targetAlong, line.pointAhead(pose.virtualPosition, progress, steering.lookAheadMetres));
+        const glm::dvec2 target = line.at(targetAlong);
+        // Where that point appears in the visitor's view, relative to the middle of it.
+        double offMiddle = 0.0;
+        if (viewYaw) {
+            const glm::dvec2 toTarget = target - pose.virtualPosition;
+            if (glm::length(toTarget) > 1e-9)
+                offMiddle = wrapDegrees(yawOf(toTarget) - viewYaw(pose.quad, pose.virtualPosition, pose.physicalYawDegrees, pose.walking));
+        } else {
+            const glm::dvec2 toTarget = map.mapFrom(pose.quad, target) - pose.physical;
+            if (glm::length(toTarget) > 1e-9) offMiddle = wrapDegrees(yawOf(toTarget) - pose.physicalYawDegrees);
+        }
+        const double turn = std::clamp(offMiddle, -maxTurn, maxTurn);
+        // Slower the farther the point lies off the middle, on the spot while it is beside or behind them.
+        const double forward = speed * dt * std::max(0.0, std::cos((offMiddle - turn) * M_PI / 180.0));
+        walker.step(forward, 0.0, turn);
+        const PreviewPose& next = walker.pose();
+        const glm::dvec2 moved = next.virtualPosition - pose.virtualPosition;
+        // Walking, the way they move in the scene; turning on the spot (under half a step's motion), where they look:
+        // nothing is seen moving sideways by someone who does not walk.
+        if (glm::length(moved) >= kWalkingFraction * speed * dt) virtualYaw = yawOf(moved);
+        else virtualYaw = viewYaw ? viewYaw(next.quad, next.virtualPosition, next.physicalYawDegrees, next.walking) : next.virtualYawDegrees;
+    }
+    return frames;
+}
+
+SteeredWalkSummary summariseSteeredWalk(const std::vector<WalkFrame>& frames, const std::vector<glm::dvec2>& route,
+                                        const EvaluationParameters& thresholds, const SteeringParameters& steering) {
+    SteeredWalkSummary summary;
+    if (frames.empty() || route.size() < 2) return summary;
+    const Polyline line(route);
+    // The gains of each metre walked in the room (the last, shorter one too), weighted by its length.
+    std::vector<std::pair<double, double>> metres;  // gain, physical length
+    double physical = 0.0, virtualLength = 0.0;
+    const auto close = [&] {
+        if (physical > 0.0) metres.push_back({virtualLength / physical, physical});
+        physical = virtualLength = 0.0;
+    };
+    for (size_t i = 1; i < frames.size(); ++i) {
+        const double p = glm::length(frames[i].physicalPosition - frames[i - 1].physicalPosition);
+        const double v = glm::length(frames[i].virtualPosition - frames[i - 1].virtualPosition);
+        physical += p, virtualLength += v;
+        summary.physicalLength += p, summary.virtualLength += v;
+        if (physical >= 1.0) close();
+    }
+    close();
+    double inside = 0.0;
+    for (const auto& [gain, length] : metres)
+        if (gain >= thresholds.gainLow && gain <= thresholds.gainHigh) inside += length;
+    if (summary.physicalLength > 0.0) summary.insideFraction = inside / summary.physicalLength;
+    std::sort(metres.begin(), metres.end());
+    double below = 0.0;
+    for (const auto& [gain, length] : metres)
+        if ((below += length) >= 0.5 * summary.physicalLength) {
+            summary.gainMedian = gain;
+            break;
+        }
+    std::vector<double> off;
+    off.reserve(frames.size());
+    for (const WalkFrame& f : frames) off.push_back(glm::length(line.at(line.closest(f.virtualPosition, 0.0, line.length())) - f.virtualPosition));
+    std::sort(off.begin(), off.end());
+    summary.offRouteMedian = off[off.size() / 2];
+    summary.offRouteP90 = off[std::min(off.size() - 1, size_t(0.9 * double(off.size())))];
+    summary.offRouteMax = off.back();
+    summary.reachedEnd = glm::length(frames.back().virtualPosition - route.back()) <= steering.lookAheadMetres;
+    return summary;
+}
+
+}  // namespace foldvr
