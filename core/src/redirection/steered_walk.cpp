@@ -7,7 +7,6 @@
 #include <glm/geometric.hpp>
 
 #include "foldvr/core/navmesh/navmesh.h"
-#include "foldvr/core/redirection/preview_walk.h"
 #include "foldvr/runtime/bezier_map.h"
 #include "foldvr/runtime/errors.h"
 
@@ -19,7 +18,6 @@ namespace {
 // before the end is reached.
 constexpr double kSearchBehindMetres = 0.25;
 constexpr double kSearchAheadMetres = 1.0;
-constexpr double kPursuitSearchRadii = 5.0;
 constexpr double kWalkingFraction = 0.5;  // of a full step per frame: less is turning on the spot
 constexpr double kArrivedMetres = 0.05;  // within this of the route's end (along it), the walk is done
 
@@ -38,13 +36,13 @@ public:
         return span > 0.0 ? points_[i - 1] + (points_[i] - points_[i - 1]) * ((s - along_[i - 1]) / span) : points_[i];
     }
     // Pure pursuit's target, as arc length: the first point of the route past `from` at least `radius` from p (the
-    // route's end when none is), searched in steps of a tenth of the radius for at most kPursuitSearchRadii radii of route.
-    // Never closer than the radius, so the visitor cannot circle a point they stand beside.
+    // route's end when none is), searched in steps of a tenth of the radius. Never closer than the radius, so the
+    // visitor cannot circle a point they stand beside (where the route winds within the radius, it is cut).
     double pointAhead(glm::dvec2 p, double from, double radius) const {
-        const double step = 0.1 * radius, to = std::min(length(), from + kPursuitSearchRadii * radius);
-        for (double s = from; s < to; s += step)
+        const double step = 0.1 * radius;
+        for (double s = from; s < length(); s += step)
             if (glm::length(at(s) - p) >= radius) return s;
-        return to;
+        return length();
     }
     // The arc length of the point of the route closest to p among those within [from, to].
     double closest(glm::dvec2 p, double from, double to) const {
@@ -80,53 +78,59 @@ std::vector<WalkFrame> steerAlong(const NavMesh& navmesh, const BezierMap& map, 
     if (!(line.length() > 0.0)) return frames;
     const int startQuad = navmesh.locate(route[0]);
     FOLDVR_CHECK(startQuad >= 0, "the steered walk starts on M");
-    PreviewWalk walker(navmesh.quadMesh(), map, startQuad);
+    // The runtime's tracker, as an engine drives it: the visitor walks the room where they like, and off M' it holds
+    // them on their own layer (tracker.h). PreviewWalk refuses such steps instead, the editor's keys' rule.
+    Tracker tracker(navmesh.quadMesh(), map, startQuad);
     // From the route's start, the head along the map's image of the route's first direction.
     const glm::dvec2 firstDirection = line.at(std::min(line.length(), steering.lookAheadMetres)) - route[0];
-    walker.forgetSteps();
-    FOLDVR_CHECK(walker.place(map.map(route[0]), yawOf(map.jacobian(route[0]) * firstDirection)), "the steered walk starts on M'");
+    glm::dvec2 physical = map.map(route[0]);
+    double physicalYaw = yawOf(map.jacobian(route[0]) * firstDirection);
+    Tracker::Result tracked = tracker.update(physical);
+    tracker.faced(virtualYawDegrees(map, tracked.virtualPosition, physicalYaw));
     const double dt = 1.0 / frameRate, maxTurn = steering.maxTurnDegreesPerSecond * dt;
     const size_t maxFrames = size_t(std::ceil(4.0 * line.length() / speed * frameRate)) + 1;
     double progress = 0.0, targetAlong = 0.0, virtualYaw = yawOf(firstDirection);
+    const auto seenYaw = [&](const Tracker::Result& at, double headYaw) {
+        return viewYaw ? viewYaw(at.quad, at.virtualPosition, headYaw, tracker.walking()) : virtualYawDegrees(map, at.virtualPosition, headYaw);
+    };
     for (size_t frame = 0; frame < maxFrames; ++frame) {
-        const PreviewPose pose = walker.pose();
         // Up to the target at least: once it lies on a dead end's way back, the visitor has turned back there.
-        progress = std::max(progress, line.closest(pose.virtualPosition, std::max(0.0, progress - kSearchBehindMetres),
+        progress = std::max(progress, line.closest(tracked.virtualPosition, std::max(0.0, progress - kSearchBehindMetres),
                                                    std::max(progress + kSearchAheadMetres, targetAlong)));
         WalkFrame f;
         f.time = double(frame) * dt;
-        f.virtualPosition = pose.virtualPosition;
+        f.virtualPosition = tracked.virtualPosition;
         f.virtualYawDegrees = virtualYaw;
-        f.physicalPosition = pose.physical;
-        f.physicalYawDegrees = pose.physicalYawDegrees;
-        f.quad = pose.quad;
-        f.walking = pose.walking;
+        f.physicalPosition = physical;
+        f.physicalYawDegrees = physicalYaw;
+        f.quad = tracked.quad;
+        f.walking = tracker.walking();
         frames.push_back(f);
         if (progress >= line.length() - kArrivedMetres) break;
         // The target only moves on along the route: where two points ahead are as far (a dead end's way in and way
         // back), it does not swap between them as the visitor turns.
-        targetAlong = std::max(targetAlong, line.pointAhead(pose.virtualPosition, progress, steering.lookAheadMetres));
+        targetAlong = std::max(targetAlong, line.pointAhead(tracked.virtualPosition, progress, steering.lookAheadMetres));
         const glm::dvec2 target = line.at(targetAlong);
         // Where that point appears in the visitor's view, relative to the middle of it.
         double offMiddle = 0.0;
         if (viewYaw) {
-            const glm::dvec2 toTarget = target - pose.virtualPosition;
-            if (glm::length(toTarget) > 1e-9)
-                offMiddle = wrapDegrees(yawOf(toTarget) - viewYaw(pose.quad, pose.virtualPosition, pose.physicalYawDegrees, pose.walking));
+            const glm::dvec2 toTarget = target - tracked.virtualPosition;
+            if (glm::length(toTarget) > 1e-9) offMiddle = wrapDegrees(yawOf(toTarget) - seenYaw(tracked, physicalYaw));
         } else {
-            const glm::dvec2 toTarget = map.mapFrom(pose.quad, target) - pose.physical;
-            if (glm::length(toTarget) > 1e-9) offMiddle = wrapDegrees(yawOf(toTarget) - pose.physicalYawDegrees);
+            const glm::dvec2 toTarget = map.mapFrom(tracked.quad, target) - physical;
+            if (glm::length(toTarget) > 1e-9) offMiddle = wrapDegrees(yawOf(toTarget) - physicalYaw);
         }
         const double turn = std::clamp(offMiddle, -maxTurn, maxTurn);
         // Slower the farther the point lies off the middle, on the spot while it is beside or behind them.
         const double forward = speed * dt * std::max(0.0, std::cos((offMiddle - turn) * M_PI / 180.0));
-        walker.step(forward, 0.0, turn);
-        const PreviewPose& next = walker.pose();
-        const glm::dvec2 moved = next.virtualPosition - pose.virtualPosition;
+        physicalYaw = wrapDegrees(physicalYaw + turn);
+        physical += forward * headingOf(physicalYaw);
+        const glm::dvec2 before = tracked.virtualPosition;
+        tracked = tracker.update(physical);
+        const glm::dvec2 moved = tracked.virtualPosition - before;
         // Walking, the way they move in the scene; turning on the spot (under half a step's motion), where they look:
         // nothing is seen moving sideways by someone who does not walk.
-        if (glm::length(moved) >= kWalkingFraction * speed * dt) virtualYaw = yawOf(moved);
-        else virtualYaw = viewYaw ? viewYaw(next.quad, next.virtualPosition, next.physicalYawDegrees, next.walking) : next.virtualYawDegrees;
+        virtualYaw = glm::length(moved) >= kWalkingFraction * speed * dt ? yawOf(moved) : seenYaw(tracked, physicalYaw);
     }
     return frames;
 }

@@ -3,9 +3,9 @@
 // and derives the physical pose from the map, so at a crease of the folding their body turns at once, as no one can.
 // Here the visitor walks the room instead: each frame they turn their head and body toward a point of the route a
 // little ahead, as they see it in the view (the rigid view's camera, or the mapped scene in P), at most as fast as a
-// walker turns, and step forward, slower the farther that point lies off the middle of the view. The tracker maps
-// each physical step back onto M (Tracker, through PreviewWalk), so the virtual pose is what an engine's tracker
-// gives, and the crab is the view's angle off the way the visitor really moves in the scene.
+// walker turns, and step forward, slower the farther that point lies off the middle of the view. The runtime's
+// Tracker maps each physical step back onto M, holding them on their layer off M', so the virtual pose is what an
+// engine's tracker gives, and the crab is the view's angle off the way the visitor really moves in the scene.
 #include <functional>
 #include <vector>
 
@@ -32,7 +32,7 @@ using ViewYawFunction = std::function<double(int quad, glm::dvec2 virtualPositio
 // The steered walk of `route` (virtual top-view points) at `speed` m/s, sampled at `frameRate`, from the route's
 // start facing along it. Per frame: the virtual pose (its yaw the direction of the last virtual step, the way the
 // visitor moves in the scene), the head's physical pose, the quad and the walking memory. It ends when the visitor
-// reaches the route's end, or after four times the route's own walking time (a visitor held at the edge of M').
+// reaches the route's end, or after four times the route's own walking time.
 std::vector<WalkFrame> steerAlong(const NavMesh& navmesh, const BezierMap& map, const std::vector<glm::dvec2>& route, double speed,
                                   double frameRate, const ViewYawFunction& viewYaw, const SteeringParameters& steering = {});
 
@@ -43,7 +43,7 @@ struct SteeredWalkSummary {
     double insideFraction = 0.0;  // of the physical length: its metres with a gain in [gainLow, gainHigh]
     double gainMedian = 0.0;      // of the metres' gains, weighted by length
     double offRouteMedian = 0.0, offRouteP90 = 0.0, offRouteMax = 0.0;  // metres from the virtual position to the route
-    bool reachedEnd = false;      // the last frame is at the route's end (not held at the edge of M' until the time ran out)
+    bool reachedEnd = false;      // the last frame is at the route's end, not where the walk's time ran out
 };
 SteeredWalkSummary summariseSteeredWalk(const std::vector<WalkFrame>& frames, const std::vector<glm::dvec2>& route,
                                         const EvaluationParameters& thresholds, const SteeringParameters& steering = {});
