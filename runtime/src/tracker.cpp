@@ -14,6 +14,26 @@
 #include "foldvr/runtime/quad_mesh.h"
 
 namespace foldvr {
+namespace {
+
+double cross(glm::dvec2 a, glm::dvec2 b) { return a.x * b.y - a.y * b.x; }
+
+// The closest point of a quad of M (its top view: a planar polygon, convex or not) to p; p itself inside it.
+glm::dvec2 closestPointOfQuad(const std::array<glm::dvec2, 4>& corners, glm::dvec2 p) {
+    bool inside = false;  // crossing number
+    glm::dvec2 best = p;
+    double bestDistance = std::numeric_limits<double>::infinity();
+    for (size_t i = 0; i < 4; ++i) {
+        const glm::dvec2 a = corners[i], b = corners[(i + 1) % 4], d = b - a;
+        if ((a.y > p.y) != (b.y > p.y) && cross(d, p - a) * (b.y - a.y) > 0.0) inside = !inside;
+        const double dd = glm::dot(d, d);
+        const glm::dvec2 q = a + d * (dd > 0.0 ? std::clamp(glm::dot(p - a, d) / dd, 0.0, 1.0) : 0.0);
+        if (glm::length(q - p) < bestDistance) bestDistance = glm::length(q - p), best = q;
+    }
+    return inside ? p : best;
+}
+
+}  // namespace
 
 Tracker::Tracker(const QuadMesh& navmesh, const BezierMap& map, int startQuad) : navmesh_(navmesh), map_(map), quad_(startQuad) {
     // The sub-step: a quarter of the median folded quad's shorter diagonal, so one sub-step crosses at most into a
@@ -53,8 +73,8 @@ bool Tracker::invertInQuad(int quad, glm::dvec2 physical, glm::dvec2& st, const 
            glm::length(bezier::evaluate(net, st) - physical) < 1e-6;
 }
 
-std::vector<int> Tracker::rings() const {
-    std::vector<int> out{quad_};
+std::vector<int> Tracker::rings(int centre) const {
+    std::vector<int> out{centre};
     size_t ringStart = 0;
     for (int depth = 0; depth < kSearchRings; ++depth) {
         const size_t ringEnd = out.size();
@@ -88,6 +108,17 @@ Tracker::Result Tracker::clampToRings(glm::dvec2 physical, const std::vector<int
     return result;
 }
 
+void Tracker::holdOnMesh(Result& result) const {
+    double best = std::numeric_limits<double>::infinity();
+    const glm::dvec2 p = result.virtualPosition;
+    for (int f : rings(reportedQuad_)) {
+        const glm::dvec2 onQuad = closestPointOfQuad(navmesh_.corners(f), p);
+        const double d = glm::length(onQuad - p);
+        if (d < best) best = d, result.virtualPosition = onQuad, result.quad = f;
+        if (d == 0.0) break;
+    }
+}
+
 Tracker::Result Tracker::step(glm::dvec2 physical) {
     glm::dvec2 st;
     const std::vector<int> nearby = rings();
@@ -117,6 +148,7 @@ Tracker::Result Tracker::update(glm::dvec2 physical) {
         lastPhysical_ = physical;
         Result near = step(physical);
         reported_ = near.virtualPosition;
+        reportedQuad_ = near.quad;
         if (near.onMesh) return near;
         glm::dvec2 st;
         for (int f = 0; f < int(navmesh_.quadCount()); ++f)
@@ -125,6 +157,7 @@ Tracker::Result Tracker::update(glm::dvec2 physical) {
                 haveST_ = false;
                 const Result placed = step(physical);
                 reported_ = placed.virtualPosition;
+                reportedQuad_ = placed.quad;
                 return placed;
             }
         return near;
@@ -142,8 +175,24 @@ Tracker::Result Tracker::update(glm::dvec2 physical) {
     const glm::dvec2 target = result.virtualPosition;
     const glm::dvec2 move = target - reported_;
     const double allowed = length * maxGain_;
-    result.virtualPosition = glm::length(move) > allowed ? reported_ + move * (allowed / glm::length(move)) : target;
+    if (glm::length(move) > allowed) {
+        // The catch-up runs along the chord to the inverse, which cuts across a corner of M where the closest patch
+        // switched sides: there it is held at the chord point's closest point of the quads around the last reported
+        // one, on M; held that way, it may end up to a limit's length from the last position, so it is limited again
+        // and put back on M once more (which moves it by a fraction of the limit: within the 5 cm the bound allows).
+        const glm::dvec2 along = reported_ + move * (allowed / glm::length(move));
+        result.virtualPosition = along;
+        if (reportedQuad_ >= 0) {
+            holdOnMesh(result);
+            const glm::dvec2 fromLast = result.virtualPosition - reported_;
+            if (glm::length(fromLast) > allowed) {
+                result.virtualPosition = reported_ + fromLast * (allowed / glm::length(fromLast));
+                holdOnMesh(result);
+            }
+        }
+    }
     reported_ = result.virtualPosition;
+    reportedQuad_ = result.quad;
     walking_.moved(reported_ - virtualFrom, physical - from);
     return result;
 }

@@ -101,6 +101,19 @@ TEST(SteeredWalk, AtADeadEndTheVisitorTurnsBackInsteadOfCirclingIt) {
     EXPECT_LT(farthest, 5.7);
 }
 
+TEST(SteeredWalk, AVisitorWhoCutsACornerOffMIsHeldOnTheirLayerAndWalksOn) {
+    // Along the corridor's inner side: the chord to the point ahead crosses the corner outside M.
+    const NavMesh m = test::lCorridor();
+    const BezierMap map = foldedBy(m, turnedAndMoved);
+    const RigidView view(m.quadMesh(), map);
+    const std::vector<glm::dvec2> route = {{0.3, 0.9}, {6.1, 0.9}, {6.1, 5.7}};
+    const auto frames = steerAlong(m, map, route, kSpeed, kFrameRate, rigidViewOf(view));
+    const SteeredWalkSummary s = summariseSteeredWalk(frames, route, EvaluationParameters{});
+    EXPECT_TRUE(s.reachedEnd);
+    EXPECT_LT(double(frames.size()), 1.2 * routeLength(route) / kSpeed * kFrameRate);
+    for (const WalkFrame& f : frames) EXPECT_GE(m.locate(f.virtualPosition), 0) << "the virtual pose stays on M: " << f.virtualPosition.x << " " << f.virtualPosition.y;
+}
+
 TEST(SteeredWalk, WithTheMappedRenderingTheVisitorSteersByTheRoom) {
     const NavMesh m = test::lCorridor();
     const BezierMap map = foldedBy(m, turnedAndMoved);

@@ -81,6 +81,46 @@ TEST(Tracker, OnlyTheFirstUpdateSearchesAllOfTheMesh) {
     EXPECT_NEAR(tracker.update(c.wind({25.8, 0.5})).virtualPosition.x, 25.8, 0.01);
 }
 
+TEST(Tracker, AUserCuttingAnInnerCornerOffMIsHeldOnM) {
+    // An L of 1 m quads, unfolded: a row x in [0, 3], z in [0, 1], and a column above its last quad up to z = 3. The
+    // inner corner is (2, 1); a straight physical walk across it leaves M', where the closest patch switches from
+    // the row's top edge to the column's side, and the catch-up between them must not cut the corner either.
+    const QuadMesh grid = test::gridQuadMesh(3, 3);
+    std::vector<std::array<int, 4>> quads;
+    for (size_t f = 0; f < grid.quadCount(); ++f) {
+        const glm::dvec2 c = quadCentroid(grid.corners(int(f)));
+        if (c.y < 1.0 || c.x > 2.0) quads.push_back(grid.quads()[f]);
+    }
+    std::vector<InteriorEdge> edges;
+    for (size_t f = 0; f < quads.size(); ++f)
+        for (size_t g = f + 1; g < quads.size(); ++g)
+            for (int k = 0; k < 4; ++k)
+                for (int l = 0; l < 4; ++l)
+                    if (quads[f][size_t(k)] == quads[g][size_t((l + 1) % 4)] && quads[f][size_t((k + 1) % 4)] == quads[g][size_t(l)])
+                        edges.push_back({quads[f][size_t(k)], quads[f][size_t((k + 1) % 4)], int(f), int(g)});
+    const QuadMesh mesh(grid.vertices(), quads, edges, 0.0, "L");
+    const test::Folded f = test::foldedBy(mesh, [](glm::dvec2 p) { return p; });
+    const BezierMap map(mesh, f.vertices, f.midpoints);
+    Tracker tracker(mesh, map, 0);
+    const auto onM = [&](glm::dvec2 p) {
+        for (size_t q = 0; q < mesh.quadCount(); ++q) {
+            const std::array<glm::dvec2, 4> c = mesh.corners(int(q));
+            const glm::dvec2 lo = glm::min(glm::min(c[0], c[1]), glm::min(c[2], c[3]));
+            const glm::dvec2 hi = glm::max(glm::max(c[0], c[1]), glm::max(c[2], c[3]));
+            if (p.x >= lo.x - 1e-9 && p.y >= lo.y - 1e-9 && p.x <= hi.x + 1e-9 && p.y <= hi.y + 1e-9) return true;
+        }
+        return false;
+    };
+    int off = 0;
+    for (double t = 0.0; t <= 1.0; t += 0.005) {
+        const glm::dvec2 physical = glm::dvec2(0.5, 0.5) + t * glm::dvec2(2.3, 2.3);  // through the notch at (1.5, 1.5)
+        const Tracker::Result r = tracker.update(physical);
+        off += r.onMesh ? 0 : 1;
+        EXPECT_TRUE(onM(r.virtualPosition)) << "at t = " << t << ": (" << r.virtualPosition.x << ", " << r.virtualPosition.y << ")";
+    }
+    EXPECT_GT(off, 20);  // the walk did leave M'
+}
+
 TEST(Fog, DistancesAlongMeshAndTheBandFadeBeforeTheRadius) {
     const QuadMesh mesh = test::gridQuadMesh(20, 1);
     const std::vector<double> d = geodesicVertexDistances(mesh, 0, {0.5, 0.5}, 10.0);

@@ -4,8 +4,9 @@
 // inverse is ambiguous, so the previous quad decides). A physical step is walked in sub-steps shorter than half a
 // quad, each searched among the current quad's neighbours only, so the virtual position moves continuously and
 // never jumps to another layer of M'; off the edge of M' the user is held on their own layer, at the closest point
-// of the quads around them. Only the first update (after construction or reset) may search all of M. A physical
-// step of d metres moves the returned virtual position by at most d times the map's largest quad gain.
+// of the quads around them, and the returned virtual position stays on M. Only the first update (after
+// construction or reset) may search all of M. A physical step of d metres moves the returned virtual position by at
+// most d times the map's largest quad gain (around an inner corner of M, where it is held on M, by up to twice that).
 // Runtime library (glm and std only). One tracker per user; it is not shared between threads (the map and mesh it
 // reads are).
 #include <vector>
@@ -46,6 +47,7 @@ public:
         quad_ = quad;
         placed_ = false;
         haveST_ = false;
+        reportedQuad_ = -1;
         walking_.reset();
     }
 
@@ -58,11 +60,14 @@ public:
     static constexpr double kInsideTolerance = 1e-6;   // in (s, t): points on shared edges belong to both quads
 
 private:
-    // The quads within kSearchRings of the current one, nearest ring first (the current quad first).
-    std::vector<int> rings() const;
+    // The quads within kSearchRings of `centre` (the current one by default), nearest ring first (`centre` first).
+    std::vector<int> rings() const { return rings(quad_); }
+    std::vector<int> rings(int centre) const;
     // One sub-step to `physical`: the quad of the rings that holds it, else the closest point of the rings' patches.
     Result step(glm::dvec2 physical);
     Result clampToRings(glm::dvec2 physical, const std::vector<int>& nearby);
+    // Moves result's virtual position to its closest point of the quads around the last reported one (M's top view).
+    void holdOnMesh(Result& result) const;
 
     const QuadMesh& navmesh_;
     const BezierMap& map_;
@@ -72,6 +77,7 @@ private:
     glm::dvec2 st_{0.0};           // the user's (s, t) in quad_ after the last sub-step, when haveST_
     bool haveST_ = false;
     glm::dvec2 reported_{0.0};     // the virtual position the last update returned
+    int reportedQuad_ = -1;        // and its quad (the inverse's while it keeps up, else the one it is held on)
     double maxGain_ = 1.0;         // virtual / folded length, the largest over every quad's sides and diagonals
     double subStep_ = 0.25;        // metres: a quarter of the median physical quad size
     WalkingDirection walking_;
