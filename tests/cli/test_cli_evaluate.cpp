@@ -37,7 +37,8 @@ const std::map<std::string, std::vector<std::string>> kRunKeys = {
                 "stretch_v_one_region_median", "stretch_v_one_region_no_refinement_median", "one_region_fraction"}},
     {"walking", {"translation_gain_mean", "translation_gain_min", "translation_gain_max", "translation_gain_inside_thresholds",
                  "crumpled_fraction", "flipped_quads", "degenerate_quads", "overlapping_pairs", "safe_radius_m", "near_overlaps", "middle_walk_length_m", "middle_walk_gain_inside",
-                 "middle_walk_gain_median", "cover_walk_gain_inside", "cover_walk_gain_median"}},
+                 "middle_walk_gain_median", "cover_walk_gain_inside", "cover_walk_gain_median", "steered_walk_gain_inside",
+                 "steered_walk_gain_median", "steered_walk_off_route_p90_m"}},
     {"counts", {"spring_pairs", "high_sensitivity_spring_pairs", "triangles", "degenerate_triangles", "high_detail_triangles",
                 "navmesh_triangles", "delta_v_frames"}},
 };
@@ -46,7 +47,7 @@ const std::map<std::string, std::vector<std::string>> kRunKeys = {
 const std::vector<std::string> kMethodRowKeys = {
     "key", "label", "delta_g_avg", "delta_g_max", "high_detail_delta_g_avg", "high_detail_delta_g_max", "delta_n_avg",
     "delta_n_max", "delta_v_avg", "angle_change_avg_deg", "angle_change_max_deg", "translation_gain_mean",
-    "translation_gain_inside_thresholds", "crumpled_pairs", "flipped_quads", "safe_radius_m", "middle_walk_gain_inside", "resets_per_100m", "visitor"};
+    "translation_gain_inside_thresholds", "crumpled_pairs", "flipped_quads", "safe_radius_m", "middle_walk_gain_inside", "steered_walk_gain_inside", "resets_per_100m", "visitor"};
 const std::vector<std::string> kMethodLabels = {"mass-spring with FG", "mass-spring without FG", "isometric (SAM-style)",
                                                 "isometric with FG", "S2C"};
 
@@ -101,6 +102,12 @@ TEST(CliEvaluate, RunsTheStaleStagesAndWritesEveryDocumentedKeyAndAReport) {
         for (const char* key : {"crab_median_deg", "crab_p90_deg", "crab_worst_deg", "view_turn_median_deg_per_m", "view_turn_p90_deg_per_m",
                                 "view_turn_undetected_fraction"})
             EXPECT_TRUE(j[run]["rigid_view_motion"][key].is_number()) << run << "." << key;
+        // A visitor steering along the corridor's middle reaches its end, near the route.
+        EXPECT_EQ(j[run]["walking"]["steered_walk_reached_end"], true) << run;
+        // Walking near the route, they feel about the gain the route has (the corridor is shrunk into P: gain ~2).
+        const double routeGain = j[run]["walking"]["middle_walk_gain_median"].get<double>();
+        EXPECT_NEAR(j[run]["walking"]["steered_walk_gain_median"].get<double>(), routeGain, 0.2 * routeGain) << run;
+        EXPECT_LT(j[run]["walking"]["steered_walk_off_route_p90_m"].get<double>(), 0.5) << run;
     }
 
     // The method comparison: five rows on the same walk; the mass-spring rows repeat the tables above; S2C has no M'.

@@ -49,6 +49,7 @@ PreparedRun prepareRun(const Project& project, const Scene& scene, const NavMesh
     const std::vector<glm::dvec2> middle = middleWalk(navmesh);
     m.middleWalk = measureWalkGain(map, middle, project.evaluation);
     m.rigidViewMotion = rigidViewMotion(navmesh, map, walkPath(navmesh, map, middle, project.walk.speed, project.walk.frameRate));
+    m.steeredWalk = steeredRigidViewWalk(navmesh, map, middle, project.walk, project.evaluation);
     m.coverWalk = measureWalkGain(map, coveringPath(navmesh), project.evaluation);
     // delta_g and the redirected scene read the same map and nothing of each other, so delta_g is measured on a
     // second thread while the scene is built: most of both is serial, and the machines this runs on have two cores

@@ -59,7 +59,11 @@ ordered_json walking(const RunMetrics& m) {
             {"middle_walk_gain_inside", number(m.middleWalk.insideFraction)},
             {"middle_walk_gain_median", number(m.middleWalk.median)},
             {"cover_walk_gain_inside", number(m.coverWalk.insideFraction)},
-            {"cover_walk_gain_median", number(m.coverWalk.median)}};
+            {"cover_walk_gain_median", number(m.coverWalk.median)},
+            {"steered_walk_gain_inside", number(m.steeredWalk.insideFraction)},
+            {"steered_walk_gain_median", number(m.steeredWalk.gainMedian)},
+            {"steered_walk_off_route_p90_m", number(m.steeredWalk.offRouteP90)},
+            {"steered_walk_reached_end", m.steeredWalk.reachedEnd}};
 }
 ordered_json counts(const RunMetrics& m) {
     return {{"spring_pairs", m.path.all.pairs},
@@ -143,6 +147,7 @@ ordered_json methodJson(const MethodRow& row) {
             {"flipped_quads", m ? ordered_json(m->path.flippedQuads) : ordered_json(nullptr)},
             {"safe_radius_m", m ? number(m->overlaps.safeRadius) : ordered_json(nullptr)},
             {"middle_walk_gain_inside", m ? number(m->middleWalk.insideFraction) : number(1.0)},
+            {"steered_walk_gain_inside", m ? number(m->steeredWalk.insideFraction) : number(1.0)},
             {"resets_per_100m", number(row.resetsPer100m)},
             {"visitor", m ? visitorJson(m->visitor) : ordered_json(nullptr)}};
 }

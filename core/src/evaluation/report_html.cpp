@@ -89,6 +89,8 @@ std::string methodsTable(const std::vector<MethodRow>& rows) {
         }
         put("translation gain mean", k, cell(row.translationGainMean, 3));
         put("gain in [0.86, 1.26], %", k, cell(100.0 * row.translationGainInside, 1));
+        put("steered middle walk: room metres with a gain in [0.86, 1.26], %", k,
+            row.metrics ? cell(100.0 * row.metrics->steeredWalk.insideFraction, 1) : cell(100.0, 1));
         put("crumpled pairs", k, row.metrics ? "<td>" + std::to_string(crumpledPairs(*row.metrics)) + "</td>" : "<td>n/a</td>");
         put("flipped quads", k, row.metrics ? "<td>" + std::to_string(row.metrics->path.flippedQuads) + "</td>" : "<td>n/a</td>");
         put("resets per 100 m", k, cell(row.resetsPer100m, 2));
@@ -180,7 +182,11 @@ std::string evaluationReportHtml(const EvaluationResult& r, const std::vector<Re
                       row("translation gain, maximum", w.path.gainMax, o.path.gainMax, 3, false) +
                       row("springs with gain in [0.86, 1.26], %", 100.0 * w.path.gainInsideThresholds, 100.0 * o.path.gainInsideThresholds, 1, false) +
                       row("crumpled spring pairs, %", 100.0 * w.path.crumpledFraction, 100.0 * o.path.crumpledFraction, 1) +
-                      row("flipped quads of M'", double(w.path.flippedQuads), double(o.path.flippedQuads), 0));
+                      row("flipped quads of M'", double(w.path.flippedQuads), double(o.path.flippedQuads), 0) +
+                      row("a visitor steering along the middle walk: room metres with a gain in [0.86, 1.26], %",
+                          100.0 * w.steeredWalk.insideFraction, 100.0 * o.steeredWalk.insideFraction, 1, false) +
+                      row("the steering visitor's distance off the route, 90th percentile, m", w.steeredWalk.offRouteP90,
+                          o.steeredWalk.offRouteP90, 2));
     html += methodsTable(r.methods);
     if (!figures.empty()) html += "<h2>Figures</h2>\n";
     for (const ReportFigure& f : figures) {

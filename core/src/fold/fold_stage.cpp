@@ -107,7 +107,7 @@ void measureRun(FoldRun& run, const MassSpringSystem& system, const NavMesh& nav
                 const Project& project, const WalkRoutes& routes);
 void measureWalkingFigures(FoldRun& run, const NavMesh& navmesh, const Project& project, const WalkRoutes& routes);
 void measureOtherFigures(FoldRun& run, const MassSpringSystem& system, const NavMesh& navmesh, const std::vector<double>& sensitivity,
-                         const Project& project);
+                         const Project& project, const WalkRoutes& routes);
 
 // The folding that keeps walking length is solved from this many starts, M turned by equal steps over P's symmetry
 // (a quarter turn in a square room, half a turn otherwise: turns by a symmetry of P start the same problem turned, so
@@ -203,7 +203,7 @@ FoldRun bestOfStarts(const MassSpringSystem& system, const NavMesh& navmesh, con
     FoldRun chosen = std::move(runs[best]);
     chosen.startTurn = turns[best];
     chosen.starts = std::move(starts);
-    measureOtherFigures(chosen, system, navmesh, sensitivity, project);
+    measureOtherFigures(chosen, system, navmesh, sensitivity, project, routes);
     return chosen;
 }
 
@@ -274,18 +274,21 @@ void measureWalkingFigures(FoldRun& run, const NavMesh& navmesh, const Project& 
     run.rigidView = rigidViewMotion(navmesh, map, walkPath(navmesh, map, routes.middle, 1.0, 10.0));
 }
 
-// The figures of a run's M' besides the walking ones.
+// The figures of a run's M' besides the walking ones the start choice reads (the steered visitor's among them).
 void measureOtherFigures(FoldRun& run, const MassSpringSystem& system, const NavMesh& navmesh, const std::vector<double>& sensitivity,
-                         const Project& project) {
+                         const Project& project, const WalkRoutes& routes) {
     run.navmeshDistortion = navMeshDistortion(navmesh, run.folded.vertices);
     run.overlaps = measureFoldOverlaps(navmesh, run.folded.vertices, project.render.geodesicRadius);
+    if (run.report.positions.size() == navmesh.interiorEdges().size())
+        run.steeredWalk = steeredRigidViewWalk(navmesh, BezierMap(navmesh.quadMesh(), run.folded.vertices, run.report.positions),
+                                               routes.middle, project.walk, project.evaluation);
     measureSensitiveFigures(run, system, sensitivity, project);
 }
 
 void measureRun(FoldRun& run, const MassSpringSystem& system, const NavMesh& navmesh, const std::vector<double>& sensitivity,
                 const Project& project, const WalkRoutes& routes) {
     measureWalkingFigures(run, navmesh, project, routes);
-    measureOtherFigures(run, system, navmesh, sensitivity, project);
+    measureOtherFigures(run, system, navmesh, sensitivity, project, routes);
 }
 
 nlohmann::json point(glm::dvec2 p) { return nlohmann::json::array({p.x, p.y}); }
@@ -329,6 +332,10 @@ nlohmann::json summaryJson(const FoldRun& run) {
             {"rigid_view_crab_median_deg", run.rigidView.crabMedian},
             {"rigid_view_turn_median_deg_per_m", run.rigidView.turnMedian},
             {"rigid_view_turn_undetected_fraction", run.rigidView.turnUndetectedFraction},
+            {"steered_walk_gain_inside", run.steeredWalk.insideFraction},
+            {"steered_walk_gain_median", run.steeredWalk.gainMedian},
+            {"steered_walk_off_route_p90_m", run.steeredWalk.offRouteP90},
+            {"steered_walk_reached_end", run.steeredWalk.reachedEnd},
             {"start_turn_deg", run.startTurn * 180.0 / M_PI},
             {"starts", startsJson(run)}};
 }
@@ -560,6 +567,14 @@ std::string formatFoldSummary(const FoldStageResult& r) {
                   kUndetectedViewTurnDegreesPerMetre, r.withGuidance.rigidView.crabMedian, r.withGuidance.rigidView.turnMedian,
                   100 * r.withGuidance.rigidView.turnUndetectedFraction, r.withoutGuidance.rigidView.crabMedian,
                   r.withoutGuidance.rigidView.turnMedian, 100 * r.withoutGuidance.rigidView.turnUndetectedFraction);
+    text += buffer;
+    std::snprintf(buffer, sizeof buffer,
+                  "a visitor steering along the middle walk (walk --steer): room metres with a gain inside / median, off the route p90\n"
+                  "                                        %6.1f%% / %5.3f, %4.2f m%s   %6.1f%% / %5.3f, %4.2f m%s\n",
+                  100 * r.withGuidance.steeredWalk.insideFraction, r.withGuidance.steeredWalk.gainMedian, r.withGuidance.steeredWalk.offRouteP90,
+                  r.withGuidance.steeredWalk.reachedEnd ? "" : " (end not reached)", 100 * r.withoutGuidance.steeredWalk.insideFraction,
+                  r.withoutGuidance.steeredWalk.gainMedian, r.withoutGuidance.steeredWalk.offRouteP90,
+                  r.withoutGuidance.steeredWalk.reachedEnd ? "" : " (end not reached)");
     text += buffer;
     for (const auto& [label, run] : {std::pair{"with FG", &r.withGuidance}, std::pair{"without FG", &r.withoutGuidance}}) {
         if (run->starts.empty()) continue;

@@ -9,6 +9,7 @@
 #include "foldvr/core/navmesh/navmesh.h"
 #include "foldvr/runtime/bezier_map.h"
 #include "foldvr/runtime/errors.h"
+#include "foldvr/runtime/rigid_view.h"
 
 namespace foldvr {
 namespace {
@@ -175,6 +176,16 @@ SteeredWalkSummary summariseSteeredWalk(const std::vector<WalkFrame>& frames, co
     summary.offRouteMax = off.back();
     summary.reachedEnd = glm::length(frames.back().virtualPosition - route.back()) <= steering.lookAheadMetres;
     return summary;
+}
+
+SteeredWalkSummary steeredRigidViewWalk(const NavMesh& navmesh, const BezierMap& map, const std::vector<glm::dvec2>& route,
+                                        const WalkParameters& walk, const EvaluationParameters& thresholds) {
+    if (route.size() < 2 || navmesh.locate(route[0]) < 0) return {};
+    const RigidView view(navmesh.quadMesh(), map);
+    const ViewYawFunction yaw = [&view](int quad, glm::dvec2 position, double physicalYaw, const WalkingDirection& walking) {
+        return view.viewYawDegrees(quad, position, physicalYaw, walking);
+    };
+    return summariseSteeredWalk(steerAlong(navmesh, map, route, walk.speed, walk.frameRate, yaw), route, thresholds);
 }
 
 }  // namespace foldvr

@@ -140,6 +140,10 @@ void printSummary(const EvaluationResult& r) {
                     run->rigidViewMotion.crabMedian, run->rigidViewMotion.crabP90, run->rigidViewMotion.turnMedian,
                     run->rigidViewMotion.turnP90, 100 * run->rigidViewMotion.turnUndetectedFraction, kUndetectedViewTurnDegreesPerMetre);
     for (const auto& [label, run] : {std::pair{"with FG", &w}, std::pair{"without FG", &o}})
+        std::printf("  steered,    %-10s %.1f %% of the room's metres with a gain inside (median %.3f), off the route p90 %.2f m%s, middle walk\n",
+                    label, 100 * run->steeredWalk.insideFraction, run->steeredWalk.gainMedian, run->steeredWalk.offRouteP90,
+                    run->steeredWalk.reachedEnd ? "" : " (its end not reached)");
+    for (const auto& [label, run] : {std::pair{"with FG", &w}, std::pair{"without FG", &o}})
         otherRendering("the paper's rendering", label, run->visitorPaperRendering);
     if (!r.methods.empty())
         std::printf("  %-24s %9s %9s %9s %9s %9s %8s %9s %8s %9s %9s %7s\n", "method", "delta_g", "hd dg", "delta_n", "delta_v", "angle", "gain",

@@ -20,6 +20,7 @@
 #include "foldvr/core/metrics/view_motion.h"
 #include "foldvr/core/metrics/visitor_metrics.h"
 #include "foldvr/core/metrics/walking_gain.h"
+#include "foldvr/core/redirection/steered_walk.h"
 #include "foldvr/core/redirection/walkthrough.h"
 
 namespace foldvr {
@@ -81,6 +82,7 @@ struct RunMetrics {
     ViewMotionSummary rigidViewMotion;  // the rigid view's crab and view turn on the middle walk (view_motion.h)
     FoldOverlaps overlaps;              // of M' in P: R* and the near overlaps at the draw radius
     WalkGain middleWalk, coverWalk;     // gain per walked metre (walking_gain.h)
+    SteeredWalkSummary steeredWalk;     // the middle walk steered by a visitor in the loop, rigid view (steered_walk.h)
 };
 
 // One row of the method comparison (evaluation_methods.h): a folding method, or Steer-to-Center.

@@ -16,6 +16,7 @@
 #include "foldvr/core/metrics/walking_gain.h"
 #include "foldvr/core/project/parameters.h"
 #include "foldvr/core/project/physical_space.h"
+#include "foldvr/core/redirection/steered_walk.h"
 #include "foldvr/core/scene/atlas.h"
 
 namespace foldvr {
@@ -33,6 +34,7 @@ struct FoldRun {
     FoldOverlaps overlaps;       // of M' in P, near ones at the project's draw radius (fold_overlaps.h)
     WalkGain middleWalk, coverWalk;  // the gain per walked metre (walking_gain.h)
     ViewMotionSummary rigidView;     // the rigid view's crab and view turn on the middle walk (view_motion.h)
+    SteeredWalkSummary steeredWalk;  // the middle walk steered by a visitor in the loop (steered_walk.h)
     double solverSeconds = 0.0;  // the solve, the sensitivity not included (every start's, side by side)
     // The folding that keeps walking length, solved from several starts (docs/method.md "Several starts"): the turn of
     // M its start had (radians), and each start's turn and walking figures in the order tried; empty for one start.

@@ -48,4 +48,9 @@ struct SteeredWalkSummary {
 SteeredWalkSummary summariseSteeredWalk(const std::vector<WalkFrame>& frames, const std::vector<glm::dvec2>& route,
                                         const EvaluationParameters& thresholds, const SteeringParameters& steering = {});
 
+// The figures `fold` and `evaluate` give each folding: `route` walked steered with the rigid view (the default
+// rendering) at the project's walking speed and frame rate, summarised.
+SteeredWalkSummary steeredRigidViewWalk(const NavMesh& navmesh, const BezierMap& map, const std::vector<glm::dvec2>& route,
+                                        const WalkParameters& walk, const EvaluationParameters& thresholds);
+
 }  // namespace foldvr
