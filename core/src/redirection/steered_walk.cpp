@@ -48,14 +48,15 @@ public:
     // The arc length of the point of the route closest to p among those within [from, to].
     double closest(glm::dvec2 p, double from, double to) const {
         double best = from, bestDistance = glm::length(at(from) - p);
-        for (size_t i = 1; i < points_.size(); ++i) {
-            if (along_[i] < from || along_[i - 1] > to) continue;
+        // The segments reaching into [from, to], from the one that holds `from`.
+        size_t i = std::max<size_t>(1, size_t(std::lower_bound(along_.begin(), along_.end(), from) - along_.begin()));
+        for (; i < points_.size() && along_[i - 1] <= to; ++i) {
             const glm::dvec2 a = points_[i - 1], d = points_[i] - a;
             const double dd = glm::dot(d, d);
             const double t = dd > 0.0 ? std::clamp(glm::dot(p - a, d) / dd, 0.0, 1.0) : 0.0;
-            const double s = std::clamp(along_[i - 1] + t * (along_[i] - along_[i - 1]), from, to);
-            const double distance = glm::length(at(s) - p);
-            if (distance < bestDistance) best = s, bestDistance = distance;
+            const double s = along_[i - 1] + t * (along_[i] - along_[i - 1]), kept = std::clamp(s, from, to);
+            const double distance = glm::length((kept == s ? a + t * d : at(kept)) - p);
+            if (distance < bestDistance) best = kept, bestDistance = distance;
         }
         return best;
     }
