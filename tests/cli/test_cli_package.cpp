@@ -150,6 +150,10 @@ TEST(CliPackage, ExportThenPlayReproducesTheWalkAndItsMappedVertices) {
     EXPECT_NE(r.output.find("exported"), std::string::npos) << r.output;
     // The export plays the package's walk and says what the visitor sees (a missed goal warns, never fails).
     EXPECT_NE(r.output.find("the package's walk, 12 frames at draw radius"), std::string::npos) << r.output;
+    // And how a visitor steering along its middle walk fares per metre of the room: this corridor is shrunk into P
+    // (mass-spring, gain about 2), so the walking goal is missed, with a warning.
+    EXPECT_NE(r.output.find("a visitor steering along the middle walk: "), std::string::npos) << r.output;
+    EXPECT_NE(r.output.find("the visitor's walk misses the goal"), std::string::npos) << r.output;
 
     // The package alone (and the scene's geometry) plays the same walkthrough.
     r = runFoldvr("play " + package + " --scene " + test::sample("scene.gltf") + " --out " + (dir / "play").string() +

@@ -114,6 +114,21 @@ TEST(SteeredWalk, AVisitorWhoCutsACornerOffMIsHeldOnTheirLayerAndWalksOn) {
     for (const WalkFrame& f : frames) EXPECT_GE(m.locate(f.virtualPosition), 0) << "the virtual pose stays on M: " << f.virtualPosition.x << " " << f.virtualPosition.y;
 }
 
+TEST(SteeredWalk, AVisitorHeldOffMWalksBackInsteadOfIntoTheVoid) {
+    // A route that runs on past the corridor's end (x = 7): the point ahead stays ahead while the tracker holds the
+    // visitor at the end of M', so walking on would never bring it closer.
+    const NavMesh m = test::lCorridor();
+    const BezierMap map = foldedBy(m, turnedAndMoved);
+    const RigidView view(m.quadMesh(), map);
+    const std::vector<glm::dvec2> route = {{0.3, 0.5}, {9.0, 0.5}};
+    const auto frames = steerAlong(m, map, route, kSpeed, kFrameRate, rigidViewOf(view));
+    const SteeredWalkSummary s = summariseSteeredWalk(frames, route, EvaluationParameters{});
+    EXPECT_FALSE(s.reachedEnd);
+    double farthest = 0.0;  // from where the scene holds them, in the room
+    for (const WalkFrame& f : frames) farthest = std::max(farthest, glm::length(f.physicalPosition - turnedAndMoved(f.virtualPosition)));
+    EXPECT_LT(farthest, 0.5);
+}
+
 TEST(SteeredWalk, WithTheMappedRenderingTheVisitorSteersByTheRoom) {
     const NavMesh m = test::lCorridor();
     const BezierMap map = foldedBy(m, turnedAndMoved);

@@ -113,9 +113,13 @@ std::vector<WalkFrame> steerAlong(const NavMesh& navmesh, const BezierMap& map, 
         // back), it does not swap between them as the visitor turns.
         targetAlong = std::max(targetAlong, line.pointAhead(tracked.virtualPosition, progress, steering.lookAheadMetres));
         const glm::dvec2 target = line.at(targetAlong);
-        // Where that point appears in the visitor's view, relative to the middle of it.
+        // Where that point appears in the visitor's view, relative to the middle of it. Held off M', the scene stops
+        // moving under their feet: they walk back to where it stopped (its place in the room), not on into the void.
         double offMiddle = 0.0;
-        if (viewYaw) {
+        if (!tracked.onMesh) {
+            const glm::dvec2 toHeld = map.mapFrom(tracked.quad, tracked.virtualPosition) - physical;
+            if (glm::length(toHeld) > 1e-9) offMiddle = wrapDegrees(yawOf(toHeld) - physicalYaw);
+        } else if (viewYaw) {
             const glm::dvec2 toTarget = target - tracked.virtualPosition;
             if (glm::length(toTarget) > 1e-9) offMiddle = wrapDegrees(yawOf(toTarget) - seenYaw(tracked, physicalYaw));
         } else {

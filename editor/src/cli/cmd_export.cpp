@@ -7,10 +7,13 @@
 #include "cli/commands.h"
 #include "cli/progress_bar.h"
 #include "cli/stage_runs.h"
+#include "cli/walkthrough_frames.h"
 #include "foldvr/core/evaluation/evaluation.h"
+#include "foldvr/core/metrics/walking_gain.h"
 #include "foldvr/core/project/derived_results.h"
 #include "foldvr/core/project/project.h"
 #include "foldvr/core/redirection/package_export.h"
+#include "foldvr/core/redirection/steered_walk.h"
 #include "foldvr/core/redirection/walkthrough.h"
 #include "services/redirection_session.h"
 
@@ -29,6 +32,8 @@ const char* kHelp =
 // Runs another subcommand in this process, as `foldvr NAME PROJECT` would.
 // Frames of the covering walk the export check scores: a dozen poses spread over the walk, a few seconds.
 constexpr size_t kCheckFrames = 12;
+// Of the metres a steering visitor walks in the room, the share that should have a gain inside the thresholds.
+constexpr double kWalkingGoalFraction = 0.9;
 
 }  // namespace
 
@@ -67,6 +72,26 @@ int runExport(int argc, char** argv) {
                 visitor.ssim.median);
     std::fflush(stdout);  // before the warnings on stderr
     for (const std::string& miss : visitorGoalMisses(visitor)) context.warn("the visitor's view misses the goal: " + miss);
+    // And the walk a visitor steers along the middle of M, tracked by the package's tracker: how much of what they
+    // walk in the room has a translation gain inside the thresholds (the goal: 90 % of it).
+    const std::vector<glm::dvec2> middle = middleWalk(session.navmesh());
+    const EvaluationParameters thresholds;  // Steinicke et al. 2010's
+    const SteeredWalkSummary steered =
+        summariseSteeredWalk(steerAlong(session.navmesh(), session.map(), middle, session.settings().walk.speed,
+                                        session.settings().walk.frameRate, seenViewYaw(session)),
+                             middle, thresholds);
+    std::printf("a visitor steering along the middle walk: %.1f m in the scene for %.1f m in the room, %.1f %% of the room's metres "
+                "with a gain in [%.2f, %.2f] (median %.2f)\n",
+                steered.virtualLength, steered.physicalLength, 100 * steered.insideFraction, thresholds.gainLow, thresholds.gainHigh,
+                steered.gainMedian);
+    std::fflush(stdout);
+    if (steered.insideFraction < kWalkingGoalFraction) {
+        char miss[200];
+        std::snprintf(miss, sizeof miss, "%.1f %% of the room's metres with a gain inside the thresholds (goal: %.0f %%)",
+                      100 * steered.insideFraction, 100 * kWalkingGoalFraction);
+        context.warn(std::string("the visitor's walk misses the goal: ") + miss +
+                     "; `foldvr info` says whether M is paths or a floor that can only shrink");
+    }
     return 0;
 }
 

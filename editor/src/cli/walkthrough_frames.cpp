@@ -10,7 +10,6 @@
 #include "foldvr/core/metrics/view_motion.h"
 #include "foldvr/core/metrics/walking_gain.h"
 #include "foldvr/core/project/atomic_file.h"
-#include "foldvr/core/redirection/steered_walk.h"
 #include "foldvr/core/redirection/walkthrough.h"
 #include "foldvr/runtime/errors.h"
 #include "services/visitor_images.h"
@@ -55,16 +54,19 @@ WalkRoute parseWalkRoute(const std::string& name) {
     throw UsageError("--route must be cover or middle, not '" + name + "'");
 }
 
+ViewYawFunction seenViewYaw(const services::RedirectionSession& session) {
+    if (!session.settings().render.rigidView) return {};
+    return [&session](int quad, glm::dvec2 position, double physicalYaw, const WalkingDirection& walking) {
+        return session.viewYawDegrees(quad, position, physicalYaw, walking);
+    };
+}
+
 void writeWalkthrough(const services::RedirectionSession& session, const std::string& out, size_t frameCount, int width, int height,
                       WalkRoute route, WalkVisitor visitor) {
     const std::vector<glm::dvec2> path = route == WalkRoute::Middle ? middleWalk(session.navmesh()) : coveringPath(session.navmesh());
     const WalkParameters& walk = session.settings().walk;
-    ViewYawFunction viewYaw;
-    if (session.settings().render.rigidView)
-        viewYaw = [&session](int quad, glm::dvec2 position, double physicalYaw, const WalkingDirection& walking) {
-            return session.viewYawDegrees(quad, position, physicalYaw, walking);
-        };
-    const auto frames = visitor == WalkVisitor::Steered ? steerAlong(session.navmesh(), session.map(), path, walk.speed, walk.frameRate, viewYaw)
+    const auto frames = visitor == WalkVisitor::Steered ? steerAlong(session.navmesh(), session.map(), path, walk.speed, walk.frameRate,
+                                                                     seenViewYaw(session))
                                                         : walkPath(session.navmesh(), session.map(), path, walk.speed, walk.frameRate);
     if (frames.empty()) throw InputError(session.settings().source, "the walkthrough path is empty");
     std::filesystem::create_directories(out);

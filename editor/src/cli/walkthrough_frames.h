@@ -8,6 +8,7 @@
 #include <vector>
 
 #include "foldvr/core/metrics/view_motion.h"
+#include "foldvr/core/redirection/steered_walk.h"
 #include "services/redirection_session.h"
 #include "services/visitor_images.h"
 
@@ -24,6 +25,10 @@ void printViewMotion(const ViewMotionSummary& motion);
 enum class WalkRoute { Cover, Middle };
 // Parses "cover" or "middle"; throws UsageError otherwise.
 WalkRoute parseWalkRoute(const std::string& name);
+// What a steering visitor sees targets by (steered_walk.h): the session's rigid-view camera yaw, or none for the
+// mapped rendering.
+ViewYawFunction seenViewYaw(const services::RedirectionSession& session);
+
 // Steered: the visitor walks the room and steers toward the route by what they see (steered_walk.h), instead of
 // being put on it (walkPath).
 enum class WalkVisitor { OnRoute, Steered };
