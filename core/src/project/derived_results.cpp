@@ -62,8 +62,9 @@ template <class Group> json withLegacyKeys(json j) {
 // folding has none.
 constexpr const char* kWalkingLengthFoldRevision = "four starts";
 constexpr const char* kIsometricNetRevision = ", smooth net";
-// evaluate's rows of the project's own folding changed with the net.
-constexpr const char* kEvaluationRevision = "own rows with the smooth net";
+// evaluate's rows of the project's own folding changed with the net; its figures gained the steered walk's
+// (docs/method.md "The steered walk").
+constexpr const char* kEvaluationRevision = "own rows with the smooth net, the steered walk";
 // What the rigid view turns by changed (docs/method.md "Remembered in the scene", "Fitted to the map", "Turning
 // back", "Sharp turns"): walks and evaluate's visitor figures made before are stale.
 constexpr const char* kRigidViewRevision = ", walking direction in the scene, fit to the map, ghosts off the shown surface, started where faced, the line walked at a turn back, the short memory at sharp turns, ghosts touching a shown face";
