@@ -120,13 +120,17 @@ TEST(SteeredWalk, AVisitorHeldOffMWalksBackInsteadOfIntoTheVoid) {
     const NavMesh m = test::lCorridor();
     const BezierMap map = foldedBy(m, turnedAndMoved);
     const RigidView view(m.quadMesh(), map);
-    const std::vector<glm::dvec2> route = {{0.3, 0.5}, {9.0, 0.5}};
+    const std::vector<glm::dvec2> route = {{0.3, 0.5}, {30.0, 0.5}};
     const auto frames = steerAlong(m, map, route, kSpeed, kFrameRate, rigidViewOf(view));
     const SteeredWalkSummary s = summariseSteeredWalk(frames, route, EvaluationParameters{});
     EXPECT_FALSE(s.reachedEnd);
     double farthest = 0.0;  // from where the scene holds them, in the room
     for (const WalkFrame& f : frames) farthest = std::max(farthest, glm::length(f.physicalPosition - turnedAndMoved(f.virtualPosition)));
     EXPECT_LT(farthest, 0.5);
+    // Lost there, no farther along the route for 20 s, the walk ends: the corridor's 6.7 m, then 20 s (not four
+    // times the route's 25 s).
+    EXPECT_LT(frames.back().time, 6.7 / kSpeed + 20.0 + 2.0);
+    EXPECT_GT(frames.back().time, 20.0);
 }
 
 TEST(SteeredWalk, WithTheMappedRenderingTheVisitorSteersByTheRoom) {

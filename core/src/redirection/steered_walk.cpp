@@ -19,6 +19,10 @@ namespace {
 // before the end is reached.
 constexpr double kSearchBehindMetres = 0.25;
 constexpr double kSearchAheadMetres = 1.0;
+// A visitor whose progress along the route has not grown by a step's length for this long is lost there (held at the
+// edge of M' where the route leads on elsewhere): the walk ends, its end not reached.
+constexpr double kLostSeconds = 20.0;
+constexpr double kProgressStepMetres = 0.5;
 constexpr double kWalkingFraction = 0.5;  // of a full step per frame: less is turning on the spot
 constexpr double kArrivedMetres = 0.05;  // within this of the route's end (along it), the walk is done
 
@@ -95,12 +99,15 @@ std::vector<WalkFrame> steerAlong(const NavMesh& navmesh, const BezierMap& map, 
     const auto seenYaw = [&](const Tracker::Result& at, double headYaw) {
         return viewYaw ? viewYaw(at.quad, at.virtualPosition, headYaw, tracker.walking()) : virtualYawDegrees(map, at.virtualPosition, headYaw);
     };
+    double lastProgress = 0.0, lastProgressTime = 0.0;
     for (size_t frame = 0; frame < maxFrames; ++frame) {
         // Up to the target at least: once it lies on a dead end's way back, the visitor has turned back there.
         progress = std::max(progress, line.closest(tracked.virtualPosition, std::max(0.0, progress - kSearchBehindMetres),
                                                    std::max(progress + kSearchAheadMetres, targetAlong)));
+        const double time = double(frame) * dt;
+        if (progress >= lastProgress + kProgressStepMetres) lastProgress = progress, lastProgressTime = time;
         WalkFrame f;
-        f.time = double(frame) * dt;
+        f.time = time;
         f.virtualPosition = tracked.virtualPosition;
         f.virtualYawDegrees = virtualYaw;
         f.physicalPosition = physical;
@@ -108,7 +115,7 @@ std::vector<WalkFrame> steerAlong(const NavMesh& navmesh, const BezierMap& map, 
         f.quad = tracked.quad;
         f.walking = tracker.walking();
         frames.push_back(f);
-        if (progress >= line.length() - kArrivedMetres) break;
+        if (progress >= line.length() - kArrivedMetres || time - lastProgressTime > kLostSeconds) break;
         // The target only moves on along the route: where two points ahead are as far (a dead end's way in and way
         // back), it does not swap between them as the visitor turns.
         targetAlong = std::max(targetAlong, line.pointAhead(tracked.virtualPosition, progress, steering.lookAheadMetres));

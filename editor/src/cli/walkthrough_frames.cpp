@@ -123,7 +123,7 @@ void writeWalkthrough(const services::RedirectionSession& session, const std::st
                     "(median %.2f); off the route %.2f / %.2f / %.2f m (median / p90 / worst)%s\n",
                     steered.virtualLength, steered.physicalLength, 100.0 * steered.insideFraction, thresholds.gainLow,
                     thresholds.gainHigh, steered.gainMedian, steered.offRouteMedian, steered.offRouteP90,
-                    steered.offRouteMax, steered.reachedEnd ? "" : "; the route's end was not reached within four times its walking time");
+                    steered.offRouteMax, steered.reachedEnd ? "" : "; the route's end was not reached (no farther along it for 20 s, or four times its walking time)");
         std::printf("walked %zu frames (%.1f s); wrote %zu of them and walk.csv to %s/\n", frames.size(), frames.back().time, count, out.c_str());
     } else {
         std::printf("walked %zu frames (%.1f s, %.1f m); wrote %zu of them and walk.csv to %s/\n", frames.size(), frames.back().time,

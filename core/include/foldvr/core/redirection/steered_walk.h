@@ -32,7 +32,8 @@ using ViewYawFunction = std::function<double(int quad, glm::dvec2 virtualPositio
 // The steered walk of `route` (virtual top-view points) at `speed` m/s, sampled at `frameRate`, from the route's
 // start facing along it. Per frame: the virtual pose (its yaw the direction of the last virtual step, the way the
 // visitor moves in the scene), the head's physical pose, the quad and the walking memory. It ends when the visitor
-// reaches the route's end, or after four times the route's own walking time.
+// reaches the route's end, when they have not got a step farther along it for 20 s (lost), or after four times the
+// route's own walking time.
 std::vector<WalkFrame> steerAlong(const NavMesh& navmesh, const BezierMap& map, const std::vector<glm::dvec2>& route, double speed,
                                   double frameRate, const ViewYawFunction& viewYaw, const SteeringParameters& steering = {});
 
