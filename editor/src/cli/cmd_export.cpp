@@ -27,7 +27,9 @@ const char* kHelp =
     "  `foldvr play`. Refuses a project whose bake or folding is missing or stale, unless --update, which runs\n"
     "  `foldvr bake` and `foldvr fold` first where needed. PKG is written atomically.\n"
     "  Then plays 12 frames of its covering walk from the package and prints what the visitor sees (holes, ghosts,\n"
-    "  SSIM; docs/method.md), warning when the goal is missed; --no-check skips this.\n";
+    "  SSIM; docs/method.md), and walks a visitor who steers along the middle walk through the package's tracker,\n"
+    "  printing the share of the metres walked in the room with a gain inside 0.86-1.26 (docs/method.md \"The\n"
+    "  steered walk\"); it warns when either goal is missed; --no-check skips both.\n";
 
 // Runs another subcommand in this process, as `foldvr NAME PROJECT` would.
 // Frames of the covering walk the export check scores: a dozen poses spread over the walk, a few seconds.
