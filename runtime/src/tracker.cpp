@@ -14,26 +14,6 @@
 #include "foldvr/runtime/quad_mesh.h"
 
 namespace foldvr {
-namespace {
-
-double cross(glm::dvec2 a, glm::dvec2 b) { return a.x * b.y - a.y * b.x; }
-
-// The closest point of a quad of M (its top view: a planar polygon, convex or not) to p; p itself inside it.
-glm::dvec2 closestPointOfQuad(const std::array<glm::dvec2, 4>& corners, glm::dvec2 p) {
-    bool inside = false;  // crossing number
-    glm::dvec2 best = p;
-    double bestDistance = std::numeric_limits<double>::infinity();
-    for (size_t i = 0; i < 4; ++i) {
-        const glm::dvec2 a = corners[i], b = corners[(i + 1) % 4], d = b - a;
-        if ((a.y > p.y) != (b.y > p.y) && cross(d, p - a) * (b.y - a.y) > 0.0) inside = !inside;
-        const double dd = glm::dot(d, d);
-        const glm::dvec2 q = a + d * (dd > 0.0 ? std::clamp(glm::dot(p - a, d) / dd, 0.0, 1.0) : 0.0);
-        if (glm::length(q - p) < bestDistance) bestDistance = glm::length(q - p), best = q;
-    }
-    return inside ? p : best;
-}
-
-}  // namespace
 
 Tracker::Tracker(const QuadMesh& navmesh, const BezierMap& map, int startQuad) : navmesh_(navmesh), map_(map), quad_(startQuad) {
     // The sub-step: a quarter of the median folded quad's shorter diagonal, so one sub-step crosses at most into a
@@ -112,7 +92,7 @@ void Tracker::holdOnMesh(Result& result) const {
     double best = std::numeric_limits<double>::infinity();
     const glm::dvec2 p = result.virtualPosition;
     for (int f : rings(reportedQuad_)) {
-        const glm::dvec2 onQuad = closestPointOfQuad(navmesh_.corners(f), p);
+        const glm::dvec2 onQuad = map_.closestPointOf(f, p);
         const double d = glm::length(onQuad - p);
         if (d < best) best = d, result.virtualPosition = onQuad, result.quad = f;
         if (d == 0.0) break;

@@ -117,6 +117,12 @@ public:
     int descendToward(int from, glm::dvec2 p) const;
     // Metres from p to quad f in the top view (0 inside).
     double distanceTo(int f, glm::dvec2 p) const { return distance(f, p); }
+    // The point of quad f of M nearest to p in the top view (p itself inside it).
+    glm::dvec2 closestPointOf(int f, glm::dvec2 p) const {
+        glm::dvec2 closest;
+        distance(f, p, &closest);
+        return closest;
+    }
 
     // Per-quad data for the GLSL port.
     size_t quadCount() const { return quads_.size(); }
