@@ -225,6 +225,33 @@ TEST(IsometricFold, BendingResistanceBendsLessWhereItsFactorIsHigh) {
     EXPECT_GT(smallestAreaRatio(corridor.mesh, resisting.vertices), 0.0);
 }
 
+// The crease term (docs/method.md "Creases"): pairs turned beyond the crease angle cost their excess squared, so
+// the sharpest turns of the same corridor spread out: less excess in all, a smaller worst turn, nothing flipped.
+TEST(IsometricFold, CreaseTermSpreadsTheSharpestTurns) {
+    WalkingCorridor corridor;
+    IsometricFoldOptions& options = corridor.options;
+    RecordingContext context;
+    const IsometricFoldResult free = foldIsometric(corridor.mesh, corridor.space, {}, options, context);
+    ASSERT_TRUE(free.converged) << free.problem;
+    const std::vector<double> freeChanges = corridor.pairChanges(free.vertices);
+    const double worst = *std::max_element(freeChanges.begin(), freeChanges.end());
+    ASSERT_GT(worst, 0.2) << "the corridor must bend for creases to mean something";
+    options.creaseAngle = 0.5 * worst;
+    options.creaseWeight = 4.0;
+    const auto excess = [&](const std::vector<double>& changes) {
+        double sum = 0.0;
+        for (const double c : changes) sum += std::pow(std::max(0.0, c - options.creaseAngle), 2.0);
+        return sum;
+    };
+    const IsometricFoldResult spread = foldIsometric(corridor.mesh, corridor.space, {}, options, context);
+    ASSERT_TRUE(spread.converged) << spread.problem;
+    const std::vector<double> spreadChanges = corridor.pairChanges(spread.vertices);
+    EXPECT_LT(excess(spreadChanges), 0.5 * excess(freeChanges)) << excess(freeChanges) << " -> " << excess(spreadChanges);
+    EXPECT_LT(*std::max_element(spreadChanges.begin(), spreadChanges.end()), worst);
+    EXPECT_GT(smallestAreaRatio(corridor.mesh, spread.vertices), 0.0);
+    for (const glm::dvec2& p : spread.vertices) EXPECT_TRUE(corridor.space.contains(p, 0.0));
+}
+
 TEST(IsometricFold, FeatureWeightsFollowTheHighestLevelOnEachQuad) {
     const NavMesh mesh = test::grid(3, 1);  // quads 0, 1, 2 in a row; two interior edges
     const std::vector<InteriorEdge> edges = mesh.interiorEdges();

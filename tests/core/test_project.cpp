@@ -178,6 +178,16 @@ TEST(Project, EveryMissingFieldIsNamed) {
                 EXPECT_EQ(p.fold.bendingWeight, FoldParameters{}.bendingWeight);  // added later
                 continue;
             }
+            if (group == "fold" && key == "crease_weight") {
+                const Project p = parseProject(broken.dump(), "old.foldvr");
+                EXPECT_EQ(p.fold.creaseWeight, FoldParameters{}.creaseWeight);  // added later
+                continue;
+            }
+            if (group == "fold" && key == "crease_angle") {
+                const Project p = parseProject(broken.dump(), "old.foldvr");
+                EXPECT_EQ(p.fold.creaseAngleDegrees, FoldParameters{}.creaseAngleDegrees);  // added later
+                continue;
+            }
             if (group == "fold" && key == "max_pair_angle_change") {
                 const Project p = parseProject(broken.dump(), "old.foldvr");
                 EXPECT_EQ(p.fold.maxPairAngleChangeDegrees, FoldParameters{}.maxPairAngleChangeDegrees);  // added later

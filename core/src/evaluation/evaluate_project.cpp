@@ -133,6 +133,7 @@ EvaluationFoldings isometricFoldingsFor(const Inputs& in, SensitivityCache& sens
     project.fold.walkingWeight = 0.0;
     project.fold.maxPairAngleChangeDegrees = 0.0;
     project.fold.bendingWeight = 0.0;
+    project.fold.creaseWeight = 0.0;
     return comparedFoldings(in, project, FoldMethod::Isometric, "evaluation_foldings_isometric.json",
                             "the isometric (SAM-style) baseline, with and without feature weights", sensitivity, hooks, context);
 }
@@ -141,7 +142,7 @@ EvaluationFoldings isometricFoldingsFor(const Inputs& in, SensitivityCache& sens
 // pair limit): then evaluate reports its own folding as rows of their own.
 bool hasOwnFoldingRows(const Project& project) {
     return projectFoldMethod(project.fold) != FoldMethod::MassSpring &&
-           (project.fold.walkingWeight > 0.0 || project.fold.maxPairAngleChangeDegrees > 0.0);
+           (project.fold.walkingWeight > 0.0 || project.fold.maxPairAngleChangeDegrees > 0.0 || project.fold.creaseWeight > 0.0);
 }
 
 // The project's own folding where it is none of the compared ones (the isometric folding with the walking term and

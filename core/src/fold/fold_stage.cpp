@@ -233,13 +233,15 @@ FoldRun foldWithLevels(MassSpringSystem system, const std::vector<int>& levels, 
         // The pair limit and the pairs' bending are part of the folding that keeps walking length (path networks). On a
         // whole floor folded isometrically its 40,000-odd pairs cost ten times a step's work and hold the shrink from
         // converging.
-        const double bending = project.fold.bendingWeight;
-        if (project.fold.keepWalkingLength && (project.fold.maxPairAngleChangeDegrees > 0.0 || bending > 0.0)) {
+        const double bending = project.fold.bendingWeight, crease = project.fold.creaseWeight;
+        if (project.fold.keepWalkingLength && (project.fold.maxPairAngleChangeDegrees > 0.0 || bending > 0.0 || crease > 0.0)) {
             options.maxAngleChange = project.fold.maxPairAngleChangeDegrees * M_PI / 180.0;
             options.anglePairs = anglePairsOf(system);
             for (const MassSpringSystem::SpringPair& pair : system.pairs)
                 options.pairBendingFactor.push_back(std::pow(2.0, double(levels[size_t(pair.centre)]) * project.fold.sensitivityExponent));
             options.bendingWeight = bending;
+            options.creaseWeight = crease;
+            options.creaseAngle = project.fold.creaseAngleDegrees * M_PI / 180.0;
         }
         if (warm) {
             // The tune loop: from the start an earlier solve chose, moved with its result.

@@ -52,6 +52,7 @@ struct Problem {
     double angleBand = 0.0;     // the barrier acts within this much of the limit
     double angleWeight = 0.0;
     std::vector<double> bending;  // per pair: w of its bending term w (angle change)^2, or empty
+    double creaseAngle = 0.0, creaseWeight = 0.0;  // the crease term: pairs turned beyond creaseAngle (radians)
     std::array<Wall, 4> walls;
     double clearance = 0.0;  // barrier activation distance, metres
     double barrierWeight = 0.0;
@@ -147,12 +148,17 @@ Problem buildProblem(const NavMesh& mesh, const PhysicalSpace& space, const std:
     p.walkingWeight = options.walkingWeight;
     const double meanWeightedArea = p.weightedAreaSum / double(p.triangles.size());
     const bool bending = options.bendingWeight > 0.0 && !options.pairBendingFactor.empty();
-    if (bending || options.maxAngleChange > 0.0) p.pairs = options.anglePairs;
+    const bool creases = options.creaseWeight > 0.0 && options.creaseAngle > 0.0;
+    if (bending || creases || options.maxAngleChange > 0.0) p.pairs = options.anglePairs;
     if (bending) {
         FOLDVR_CHECK(options.pairBendingFactor.size() == options.anglePairs.size(), "one bending factor per pair");
         const double quarterTurn = M_PI / 4.0;
         for (const double factor : options.pairBendingFactor)
             p.bending.push_back(options.bendingWeight * meanWeightedArea * factor / (quarterTurn * quarterTurn));
+    }
+    if (creases) {
+        p.creaseAngle = options.creaseAngle;
+        p.creaseWeight = options.creaseWeight * meanWeightedArea / (options.creaseAngle * options.creaseAngle);
     }
     if (options.maxAngleChange > 0.0) {
         p.angleLimit = options.maxAngleChange;
@@ -202,12 +208,14 @@ AngleChange angleChange(const IsometricFoldOptions::AnglePair& pair, const std::
 }
 
 // The pair barrier in d = limit - |change|: infinite at the limit, zero beyond the band.
-// And the bending term where there is one.
+// And the bending and crease terms where there are.
 double pairEnergy(const Problem& p, const std::vector<glm::dvec2>& x) {
     double e = 0.0;
     for (size_t i = 0; i < p.pairs.size(); ++i) {
         const double change = angleChange(p.pairs[i], x).change;
         if (!p.bending.empty()) e += p.bending[i] * change * change;
+        if (const double excess = std::abs(change) - p.creaseAngle; p.creaseWeight > 0.0 && excess > 0.0)
+            e += p.creaseWeight * excess * excess;
         if (p.angleLimit <= 0.0) continue;
         const double d = p.angleLimit - std::abs(change);
         if (!(d > 0.0)) return kInfinity;
@@ -331,6 +339,11 @@ void derivatives(const Problem& p, const std::vector<glm::dvec2>& x, Eigen::Vect
         if (!p.bending.empty()) {
             g += 2.0 * p.bending[k] * a.change;
             h += 2.0 * p.bending[k];
+        }
+        // The crease term: a hinge, quadratic beyond the crease angle, so its second derivative is 2 w there.
+        if (const double excess = std::abs(a.change) - p.creaseAngle; p.creaseWeight > 0.0 && excess > 0.0) {
+            g += 2.0 * p.creaseWeight * excess * (a.change >= 0.0 ? 1.0 : -1.0);
+            h += 2.0 * p.creaseWeight;
         }
         // Each midpoint is half of its edge's two vertices.
         const std::array<int, 6> vertex = pairVertices(pair);

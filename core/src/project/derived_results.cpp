@@ -62,6 +62,7 @@ template <class Group> json withLegacyKeys(json j) {
 // folding has none.
 constexpr const char* kWalkingLengthFoldRevision = "four starts";
 constexpr const char* kIsometricNetRevision = ", smooth net";
+constexpr const char* kCreaseTermRevision = ", crease term";  // docs/method.md "Creases": the default changed foldings
 // evaluate's rows of the project's own folding changed with the net; its figures gained the steered walk's
 // (docs/method.md "The steered walk").
 constexpr const char* kEvaluationRevision = "own rows with the smooth net, the steered walk";
@@ -75,7 +76,8 @@ std::string parametersOf(const Project& p, Stage stage) {
         case Stage::Bake: return withLegacyKeys<BakeParameters>(all["bake"]).dump();
         case Stage::Fold:
             return withLegacyKeys<FoldParameters>(all["fold"]).dump() + all["physical_space"].dump() +
-                   (foldsFromSeveralStarts(p.fold) ? kWalkingLengthFoldRevision : "") + (mapsThroughSmoothNet(p.fold) ? kIsometricNetRevision : "");
+                   (foldsFromSeveralStarts(p.fold) ? kWalkingLengthFoldRevision : "") + (mapsThroughSmoothNet(p.fold) ? kIsometricNetRevision : "") +
+                   (p.fold.keepWalkingLength && p.fold.creaseWeight > 0.0 ? kCreaseTermRevision : "");
         case Stage::Walk: return all["render"].dump() + all["walk"].dump() + kRigidViewRevision;
         case Stage::Evaluate: return all["evaluation"].dump() + kEvaluationRevision + kRigidViewRevision;
     }

@@ -53,6 +53,10 @@ struct IsometricFoldOptions {
     // times a mean triangle's w A (0: no bending term).
     std::vector<double> pairBendingFactor;
     double bendingWeight = 0.0;
+    // Creases on the same pairs: a pair whose change exceeds creaseAngle (radians) costs creaseWeight times a mean
+    // triangle's w A per (excess / creaseAngle)^2 (0: no crease term; docs/method.md "Creases").
+    double creaseAngle = 0.0;
+    double creaseWeight = 0.0;
     // Where to start (M' of an earlier solve, indexed like M's vertices), instead of M shrunk into P: the tune loop
     // starts from its current result (docs/method.md "Tune and see"). Used when it is feasible (every triangle
     // unflipped and clear of the walls); otherwise the usual start.

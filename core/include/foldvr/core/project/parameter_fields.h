@@ -57,6 +57,9 @@ template <class Visitor> void visitFields(FoldParameters& p, Visitor&& v) {
       p.maxPairAngleChangeDegrees);
     v(FieldInfo{"bending_weight", 0, 100, "", "walking-length folding: bending resistance of spring pairs, x 2^(a L); 0 off", true},
       p.bendingWeight);
+    v(FieldInfo{"crease_weight", 0, 100, "", "walking-length folding: resistance of spring pairs to turns past the crease angle; 0 off", true},
+      p.creaseWeight);
+    v(FieldInfo{"crease_angle", 1, 179, "deg", "walking-length folding: spring pairs turn freely up to this", true}, p.creaseAngleDegrees);
 }
 
 template <class Visitor> void visitFields(RenderParameters& p, Visitor&& v) {

@@ -55,6 +55,13 @@ struct FoldParameters {
     // Eq. 5 weights its bending force: a pair turned by 45 degrees at level 0 costs this times a mean triangle's w A
     // (docs/method.md "Which folding keeps walking length"). [0, 100]; 0: no bending term.
     double bendingWeight = 0.1;
+    // The same folding's resistance to creases (docs/method.md "Creases"): a spring pair turned by more than
+    // creaseAngleDegrees costs creaseWeight times a mean triangle's w A per (excess / that angle)^2. A pair's springs
+    // span about a quad edge h, so a bend of radius r turns it by h / r: 0.5 rad (28.65 degrees) is a bend of radius
+    // 2 h, half the width of a path four quads across (as `navmesh --paths` splits 1.5 m paths for a 4 m room), whose
+    // inner edge would fold onto itself. Weight [0, 100], 0: none; angle [1, 179].
+    double creaseWeight = 1.0;
+    double creaseAngleDegrees = 28.65;
 };
 
 // The folding that keeps walking length with its walking term on is solved from several starts, the one that walks
