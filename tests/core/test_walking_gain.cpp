@@ -48,6 +48,30 @@ TEST(WalkingGain, HalfTheRouteShrunkIsHalfInside) {
     EXPECT_NEAR(g.p90, 2.0, 1e-6);
 }
 
+// A strip kinked at x = 5 (every point beyond turned about the middle of that edge): the middle walk's image turns
+// there within one quad edge, so a kink past the crease threshold is one crease of the walk and one below it none.
+TEST(WalkingGain, AKinkPastTheCreaseThresholdIsOneCrease) {
+    const NavMesh m = halfMetreStrip(10.0);
+    const std::vector<glm::dvec2> route = middleWalk(m);
+    glm::dvec2 lo, hi;
+    m.bounds(lo, hi);
+    const glm::dvec2 pivot(5.0, 0.5 * (lo.y + hi.y));
+    const auto kinked = [&](double degrees) {
+        const double a = degrees * M_PI / 180.0, c = std::cos(a), s = std::sin(a);
+        return mapOf(m, [=](glm::dvec2 p) {
+            if (p.x <= pivot.x + 1e-9) return p;
+            const glm::dvec2 d = p - pivot;
+            return pivot + glm::dvec2(c * d.x - s * d.y, s * d.x + c * d.y);
+        });
+    };
+    const WalkGain straight = measureWalkGain(mapOf(m, [](glm::dvec2 p) { return p; }), route, EvaluationParameters{});
+    EXPECT_EQ(straight.creasesPer100m, 0.0);
+    const WalkGain sharp = measureWalkGain(kinked(2.0 * kCreaseDegrees), route, EvaluationParameters{});
+    EXPECT_NEAR(sharp.creasesPer100m, 100.0 / sharp.virtualLength, 1e-9);
+    const WalkGain mild = measureWalkGain(kinked(0.5 * kCreaseDegrees), route, EvaluationParameters{});
+    EXPECT_EQ(mild.creasesPer100m, 0.0);
+}
+
 TEST(WalkingGain, TheMiddleWalkOfAStripRunsAlongItsMiddleOnce) {
     const NavMesh m = halfMetreStrip(10.0);
     const std::vector<glm::dvec2> route = middleWalk(m);

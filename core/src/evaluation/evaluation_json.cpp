@@ -58,6 +58,7 @@ ordered_json walking(const RunMetrics& m) {
             {"middle_walk_length_m", number(m.middleWalk.virtualLength)},
             {"middle_walk_gain_inside", number(m.middleWalk.insideFraction)},
             {"middle_walk_gain_median", number(m.middleWalk.median)},
+            {"middle_walk_creases_per_100m", number(m.middleWalk.creasesPer100m)},
             {"cover_walk_gain_inside", number(m.coverWalk.insideFraction)},
             {"cover_walk_gain_median", number(m.coverWalk.median)},
             {"steered_walk_gain_inside", number(m.steeredWalk.insideFraction)},

@@ -193,7 +193,8 @@ FoldRun bestOfStarts(const MassSpringSystem& system, const NavMesh& navmesh, con
     std::string line = "folded from " + std::to_string(runs.size()) + " starts, middle walk inside the thresholds:";
     for (size_t i = 0; i < runs.size(); ++i) {
         const FoldRun& run = runs[i];
-        starts.push_back({turns[i], run.middleWalk.insideFraction, run.coverWalk.insideFraction, run.rigidView.crabMedian});
+        starts.push_back({turns[i], run.middleWalk.insideFraction, run.coverWalk.insideFraction, run.rigidView.crabMedian,
+                          run.middleWalk.creasesPer100m});
         char part[64];
         std::snprintf(part, sizeof part, " %.1f deg %.1f%%%s", turns[i] * 180.0 / M_PI, 100.0 * run.middleWalk.insideFraction,
                       i == best ? " (kept)" : "");
@@ -299,7 +300,8 @@ nlohmann::json startsJson(const FoldRun& run) {
     nlohmann::json starts = nlohmann::json::array();
     for (const FoldRun::Start& s : run.starts)
         starts.push_back({{"turn_deg", s.turn * 180.0 / M_PI}, {"middle_walk_gain_inside", s.middleWalkInside},
-                          {"cover_walk_gain_inside", s.coverWalkInside}, {"rigid_view_crab_median_deg", s.crabMedianDegrees}});
+                          {"cover_walk_gain_inside", s.coverWalkInside}, {"rigid_view_crab_median_deg", s.crabMedianDegrees},
+                          {"middle_walk_creases_per_100m", s.middleWalkCreasesPer100m}});
     return starts;
 }
 
@@ -329,6 +331,7 @@ nlohmann::json summaryJson(const FoldRun& run) {
             {"near_overlaps", run.overlaps.nearOverlaps},
             {"middle_walk_gain_inside", run.middleWalk.insideFraction},
             {"middle_walk_gain_median", run.middleWalk.median},
+            {"middle_walk_creases_per_100m", run.middleWalk.creasesPer100m},
             {"cover_walk_gain_inside", run.coverWalk.insideFraction},
             {"cover_walk_gain_median", run.coverWalk.median},
             {"rigid_view_crab_median_deg", run.rigidView.crabMedian},
@@ -564,6 +567,10 @@ std::string formatFoldSummary(const FoldStageResult& r) {
                   r.withGuidance.coverWalk.median, 100 * r.withoutGuidance.coverWalk.insideFraction, r.withoutGuidance.coverWalk.median);
     text += buffer;
     std::snprintf(buffer, sizeof buffer,
+                  "  creases on the middle walk (per 100 m)    %6.1f                 %6.1f   (turns of over %.0f deg within 10 cm: a visitor slides sideways)\n",
+                  r.withGuidance.middleWalk.creasesPer100m, r.withoutGuidance.middleWalk.creasesPer100m, kCreaseDegrees);
+    text += buffer;
+    std::snprintf(buffer, sizeof buffer,
                   "the rigid view on the middle walk: crab median / view turn median (deg/m), share within %.1f deg/m\n"
                   "                                           %5.1f / %5.1f, %3.0f%%      %5.1f / %5.1f, %3.0f%%\n",
                   kUndetectedViewTurnDegreesPerMetre, r.withGuidance.rigidView.crabMedian, r.withGuidance.rigidView.turnMedian,
@@ -580,10 +587,11 @@ std::string formatFoldSummary(const FoldStageResult& r) {
     text += buffer;
     for (const auto& [label, run] : {std::pair{"with FG", &r.withGuidance}, std::pair{"without FG", &r.withoutGuidance}}) {
         if (run->starts.empty()) continue;
-        text += std::string("starts (M turned by: middle walk inside the thresholds, rigid view's crab median), ") + label + ":";
+        text += std::string("starts (M turned by: middle walk inside the thresholds, its creases per 100 m, rigid view's crab median), ") +
+                label + ":";
         for (const FoldRun::Start& s : run->starts) {
-            std::snprintf(buffer, sizeof buffer, "  %.1f deg %.1f%% (crab %.1f deg)%s", s.turn * 180.0 / M_PI, 100.0 * s.middleWalkInside,
-                          s.crabMedianDegrees, s.turn == run->startTurn ? " kept" : "");
+            std::snprintf(buffer, sizeof buffer, "  %.1f deg %.1f%% (%.1f creases, crab %.1f deg)%s", s.turn * 180.0 / M_PI,
+                          100.0 * s.middleWalkInside, s.middleWalkCreasesPer100m, s.crabMedianDegrees, s.turn == run->startTurn ? " kept" : "");
             text += buffer;
         }
         text += "\n";

@@ -123,6 +123,33 @@ std::vector<glm::dvec2> walkedAsAVisitorWould(const NavMesh& mesh, const std::ve
     return smooth;
 }
 
+// The steps before and after each step of the route (their middles a step apart either side of it, 10 cm on the
+// middle walk): a crease where the image's heading turns between them by more than the route's by kCreaseDegrees,
+// wherever within the middle step the turn lies. Counted once: the count goes on past the step after.
+size_t countCreases(const std::vector<glm::dvec2>& route, const std::vector<glm::dvec2>& image) {
+    const auto heading = [](glm::dvec2 a, glm::dvec2 b) { return std::atan2(b.y - a.y, b.x - a.x); };
+    const auto moves = [](glm::dvec2 a, glm::dvec2 b) { return glm::length(b - a) > 1e-9; };
+    const double limit = kCreaseDegrees * M_PI / 180.0;
+    size_t creases = 0;
+    for (size_t k = 1; k + 2 < route.size();) {
+        // Steps (k - 1, k) and (k + 1, k + 2) around the step (k, k + 1).
+        if (!moves(route[k - 1], route[k]) || !moves(route[k + 1], route[k + 2]) || !moves(image[k - 1], image[k]) ||
+            !moves(image[k + 1], image[k + 2])) {
+            ++k;
+            continue;
+        }
+        const double routeTurn = heading(route[k + 1], route[k + 2]) - heading(route[k - 1], route[k]);
+        const double imageTurn = heading(image[k + 1], image[k + 2]) - heading(image[k - 1], image[k]);
+        if (std::abs(std::remainder(imageTurn - routeTurn, 2.0 * M_PI)) > limit) {
+            ++creases;
+            k += 3;
+        } else {
+            ++k;
+        }
+    }
+    return creases;
+}
+
 }  // namespace
 
 WalkGain measureWalkGain(const BezierMap& map, const std::vector<glm::dvec2>& route, const EvaluationParameters& thresholds) {
@@ -135,9 +162,11 @@ WalkGain measureWalkGain(const BezierMap& map, const std::vector<glm::dvec2>& ro
         pieces.push_back({pieceVirtual, piecePhysical > 1e-9 ? pieceVirtual / piecePhysical : 1e6});
         pieceVirtual = piecePhysical = 0.0;
     };
+    std::vector<glm::dvec2> image(route.size());
+    for (size_t i = 0; i < route.size(); ++i) image[i] = map.map(route[i]);
     for (size_t i = 1; i < route.size(); ++i) {
         const double v = glm::length(route[i] - route[i - 1]);
-        const double p = glm::length(map.map(route[i]) - map.map(route[i - 1]));
+        const double p = glm::length(image[i] - image[i - 1]);
         out.virtualLength += v;
         out.physicalLength += p;
         pieceVirtual += v;
@@ -151,6 +180,7 @@ WalkGain measureWalkGain(const BezierMap& map, const std::vector<glm::dvec2>& ro
     out.median = weightedQuantile(pieces, 0.5);
     out.p10 = weightedQuantile(pieces, 0.1);
     out.p90 = weightedQuantile(pieces, 0.9);
+    if (out.virtualLength > 0.0) out.creasesPer100m = 100.0 * double(countCreases(route, image)) / out.virtualLength;
     return out;
 }
 

@@ -41,6 +41,7 @@ struct FoldRun {
     struct Start {
         double turn = 0.0, middleWalkInside = 0.0, coverWalkInside = 0.0;
         double crabMedianDegrees = 0.0;  // the rigid view's on the middle walk
+        double middleWalkCreasesPer100m = 0.0;
     };
     double startTurn = 0.0;
     std::vector<Start> starts;

@@ -18,7 +18,15 @@ struct WalkGain {
     double virtualLength = 0.0, physicalLength = 0.0;  // metres of the route and of its image
     double insideFraction = 0.0;  // of the virtual length whose metre has a gain in [gainLow, gainHigh]
     double median = 0.0, p10 = 0.0, p90 = 0.0;  // of the per-metre gains, weighted by length
+    // Per 100 m of the route: where its image turns by more than kCreaseDegrees beyond the route's own turn between
+    // two steps 10 cm apart (docs/method.md "Creases"). A visitor walking straight in the room there slides sideways
+    // in the scene until the rigid view has caught up. Meant for routes of short even steps (the middle walk's 5 cm).
+    double creasesPer100m = 0.0;
 };
+
+// 15 degrees within 10 cm: a turn of 150 degrees per metre (radius 0.38 m), twice what the folded paths' bends turn a
+// visitor on average, and one the rigid view's 0.3 m memory of the walking direction lags by nearly all of it.
+inline constexpr double kCreaseDegrees = 15.0;
 
 // `route`: virtual top-view points, consecutive ones joined by straight steps no longer than a metre.
 WalkGain measureWalkGain(const BezierMap& map, const std::vector<glm::dvec2>& route, const EvaluationParameters& thresholds);
