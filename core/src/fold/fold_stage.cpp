@@ -231,9 +231,9 @@ FoldRun foldWithLevels(MassSpringSystem system, const std::vector<int>& levels, 
             options.walkingWeight = project.fold.walkingWeight;
             options.walkingDirection = routes.walkingDirection;
         }
-        // The pair limit and the pairs' bending are part of the folding that keeps walking length (path networks). On a
-        // whole floor folded isometrically its 40,000-odd pairs cost ten times a step's work and hold the shrink from
-        // converging.
+        // The pair limit, the pairs' bending and the crease term are part of the folding that keeps walking length (path
+        // networks). On a whole floor folded isometrically its 40,000-odd pairs cost ten times a step's work and hold the
+        // shrink from converging.
         const double bending = project.fold.bendingWeight, crease = project.fold.creaseWeight;
         if (project.fold.keepWalkingLength && (project.fold.maxPairAngleChangeDegrees > 0.0 || bending > 0.0 || crease > 0.0)) {
             options.maxAngleChange = project.fold.maxPairAngleChangeDegrees * M_PI / 180.0;
