@@ -37,7 +37,7 @@ const std::map<std::string, std::vector<std::string>> kRunKeys = {
                 "stretch_v_one_region_median", "stretch_v_one_region_no_refinement_median", "one_region_fraction"}},
     {"walking", {"translation_gain_mean", "translation_gain_min", "translation_gain_max", "translation_gain_inside_thresholds",
                  "crumpled_fraction", "flipped_quads", "degenerate_quads", "overlapping_pairs", "safe_radius_m", "near_overlaps", "middle_walk_length_m", "middle_walk_gain_inside",
-                 "middle_walk_gain_median", "cover_walk_gain_inside", "cover_walk_gain_median", "steered_walk_gain_inside",
+                 "middle_walk_gain_median", "middle_walk_creases_per_100m", "cover_walk_gain_inside", "cover_walk_gain_median", "steered_walk_gain_inside",
                  "steered_walk_gain_median", "steered_walk_off_route_p90_m"}},
     {"counts", {"spring_pairs", "high_sensitivity_spring_pairs", "triangles", "degenerate_triangles", "high_detail_triangles",
                 "navmesh_triangles", "delta_v_frames"}},

@@ -182,6 +182,9 @@ TEST(CliFold, IsometricMethodWritesAFoldingOfTheSameFormatInsideP) {
     EXPECT_EQ(fold["method"], "isometric");
     EXPECT_TRUE(fold["with_feature_guidance"]["fitted"].get<bool>());
     EXPECT_EQ(fold["with_feature_guidance"]["flipped_quads"].size(), 0u);
+    // The creases a visitor would slide at, counted on the middle walk (docs/method.md "Creases").
+    EXPECT_GE(fold["with_feature_guidance"]["middle_walk_creases_per_100m"].get<double>(), 0.0);
+    EXPECT_NE(r.output.find("creases on the middle walk"), std::string::npos) << r.output;
     const nlohmann::json p = nlohmann::json::parse(foldvr::test::readFile(project))["physical_space"];
     const double cx = p["centre"][0], cz = p["centre"][1];
     for (const auto& m : fold["masses"]) {
