@@ -214,6 +214,11 @@ TEST(VisitorMetrics, SummaryAndGoal) {
     EXPECT_NE(misses[1].find("worst"), std::string::npos);
     frames[9].holes = 0.0;
     EXPECT_TRUE(visitorGoalMisses(summariseVisitorFrames(frames, {})).empty());
+    // Three stray pixels of 320 x 240 in every frame miss the median's goal of 0, and say by how much.
+    for (VisitorFrameScore& f : frames) f.holes = 3.0 / (320.0 * 240.0);
+    const std::vector<std::string> stray = visitorGoalMisses(summariseVisitorFrames(frames, {}));
+    ASSERT_EQ(stray.size(), 1u);
+    EXPECT_NE(stray[0].find("0.0039 %"), std::string::npos) << stray[0];
 }
 
 }  // namespace

@@ -231,7 +231,10 @@ std::vector<std::string> visitorGoalMisses(const VisitorSummary& s) {
     char line[160];
     const auto miss = [&](bool failed, const char* what, double value, const char* goal) {
         if (!failed) return;
-        std::snprintf(line, sizeof line, "%s %.2f %% (goal: %s)", what, 100.0 * value, goal);
+        // A few stray pixels miss "median 0" too: printed to two decimals they would read as the goal itself.
+        const double percent = 100.0 * value;
+        std::snprintf(line, sizeof line, percent > 0.0 && percent < 0.01 ? "%s %.4f %% (goal: %s)" : "%s %.2f %% (goal: %s)", what,
+                      percent, goal);
         misses.emplace_back(line);
     };
     miss(s.holes.median > 0.0, "holes, median frame:", s.holes.median, "0 %");
