@@ -233,8 +233,8 @@ std::vector<std::string> visitorGoalMisses(const VisitorSummary& s) {
         if (!failed) return;
         // A few stray pixels miss "median 0" too: printed to two decimals they would read as the goal itself.
         const double percent = 100.0 * value;
-        std::snprintf(line, sizeof line, percent > 0.0 && percent < 0.01 ? "%s %.4f %% (goal: %s)" : "%s %.2f %% (goal: %s)", what,
-                      percent, goal);
+        const int decimals = percent > 0.0 && percent < 0.01 ? 4 : 2;
+        std::snprintf(line, sizeof line, "%s %.*f %% (goal: %s)", what, decimals, percent, goal);
         misses.emplace_back(line);
     };
     miss(s.holes.median > 0.0, "holes, median frame:", s.holes.median, "0 %");
