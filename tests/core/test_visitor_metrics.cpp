@@ -2,6 +2,7 @@
 // layer drawn in, a face culled by the draw radius, another triangle of the surface shown.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 
 #include "foldvr/core/metrics/visitor_metrics.h"
@@ -12,11 +13,12 @@ namespace {
 
 constexpr int kW = 40, kH = 30;
 
-// A frame whose every pixel shows face `id` (0: nothing) at `depth` metres, in a grey of `grey`.
-RenderedView uniformFrame(std::uint32_t id, float depth, std::uint8_t grey = 128) {
-    RenderedView v{ImageRGBA8(kW, kH), ImageFloat(kW, kH, id ? depth : 0.0f), std::vector<std::uint32_t>(size_t(kW) * kH, id)};
-    for (int y = 0; y < kH; ++y)
-        for (int x = 0; x < kW; ++x) {
+// A frame of width x height whose every pixel shows face `id` (0: nothing) at `depth` metres, in a grey of `grey`.
+RenderedView uniformFrameOfSize(int width, int height, std::uint32_t id, float depth, std::uint8_t grey = 128) {
+    RenderedView v{ImageRGBA8(width, height), ImageFloat(width, height, id ? depth : 0.0f),
+                   std::vector<std::uint32_t>(size_t(width) * size_t(height), id)};
+    for (int y = 0; y < height; ++y)
+        for (int x = 0; x < width; ++x) {
             std::uint8_t* p = v.colour.at(x, y);
             // A gradient, so SSIM has structure to compare.
             p[0] = p[1] = p[2] = std::uint8_t(id ? (grey + 3 * x) % 256 : 0);
@@ -24,6 +26,7 @@ RenderedView uniformFrame(std::uint32_t id, float depth, std::uint8_t grey = 128
         }
     return v;
 }
+RenderedView uniformFrame(std::uint32_t id, float depth, std::uint8_t grey = 128) { return uniformFrameOfSize(kW, kH, id, depth, grey); }
 
 // The fog's grey: 0.05 (13 of 255), a level no pixel of uniformFrame takes.
 constexpr double kFog = 0.05;
@@ -99,6 +102,64 @@ TEST(VisitorMetrics, AFarLayerDrawnInIsAGhostButAnotherCopyOfAVisibleFaceIsNot) 
             redirected.depth.at(x, y) = 2.0f;
         }
     EXPECT_DOUBLE_EQ(scoreVisitorFrame(conventional, drawn, redirected, kSources, kFog).ghosts, 0.25);
+}
+
+TEST(VisitorMetrics, AFaceTheGuardBandShowsJustBeyondTheEdgeIsNoGhost) {
+    // The conventional and drawn renders extend the frame by the guard band: triangle 7 (id 1) at 3 m, and beyond
+    // the frame's right edge triangle 9 (id 3), a metre nearer. The redirected frame, turned, shows triangle 9 in
+    // its last ten columns: the scene beyond the edge, turned into view.
+    const int guard = visitorGuardPixels(kH);
+    ASSERT_EQ(guard, 10);
+    const int width = kW + 2 * guard, height = kH + 2 * guard;
+    RenderedView conventional = uniformFrameOfSize(width, height, 1, 3.0f), drawn = uniformFrameOfSize(width, height, 1, 3.0f);
+    const auto showBeyondTheEdge = [&](int firstColumn) {
+        for (RenderedView* v : {&conventional, &drawn})
+            for (int y = 0; y < height; ++y)
+                for (int x = firstColumn; x < width; ++x) {
+                    v->faceIds[size_t(y) * size_t(width) + size_t(x)] = 3;
+                    v->depth.at(x, y) = 2.0f;
+                }
+    };
+    showBeyondTheEdge(guard + kW);
+    RenderedView redirected = uniformFrame(1, 3.0f);
+    for (int y = 0; y < kH; ++y)
+        for (int x = 30; x < kW; ++x) {
+            redirected.faceIds[size_t(y) * kW + size_t(x)] = 3;
+            redirected.depth.at(x, y) = 2.0f;
+        }
+    const VisitorFrameScore s = scoreVisitorFrame(conventional, drawn, redirected, kSources, kFog, nullptr, guard);
+    EXPECT_EQ(s.ghosts, 0.0);
+    EXPECT_EQ(s.displaced, 0.0);
+    EXPECT_EQ(s.holes, 0.0);
+    EXPECT_EQ(s.cutOff, 0.0);
+    // Without the band the same frame's triangle 9 is seen nowhere: a ghost.
+    const VisitorFrameScore unguarded =
+        scoreVisitorFrame(withoutGuard(conventional, guard), withoutGuard(drawn, guard), redirected, kSources, kFog);
+    EXPECT_DOUBLE_EQ(unguarded.ghosts, 0.25);
+    // The marks agree with the score, pixel for pixel.
+    const std::vector<std::uint8_t> marks = visitorPixelMarks(conventional, drawn, redirected, kSources, kFog, nullptr, guard);
+    EXPECT_EQ(std::count(marks.begin(), marks.end(), std::uint8_t(0)), kW * kH);
+    // Where the band shows triangle 9 only in its outer half, the first five columns of it in the frame lie farther
+    // than the margin from it: thrown across the view.
+    conventional = uniformFrameOfSize(width, height, 1, 3.0f), drawn = uniformFrameOfSize(width, height, 1, 3.0f);
+    showBeyondTheEdge(guard + kW + 5);
+    const VisitorFrameScore far = scoreVisitorFrame(conventional, drawn, redirected, kSources, kFog, nullptr, guard);
+    EXPECT_DOUBLE_EQ(far.displaced, 5.0 / kW);
+    EXPECT_EQ(far.ghosts, 0.0);
+}
+
+TEST(VisitorMetrics, TheFrameInsideTheGuardBandIsTheRenderWithoutIt) {
+    RenderedView guarded = uniformFrameOfSize(kW + 4, kH + 4, 1, 3.0f);
+    guarded.faceIds[size_t(2) * size_t(kW + 4) + 2] = 3;  // the inner frame's first pixel
+    guarded.depth.at(2, 2) = 2.0f;
+    const RenderedView inner = withoutGuard(guarded, 2);
+    ASSERT_EQ(inner.depth.width, kW);
+    ASSERT_EQ(inner.depth.height, kH);
+    EXPECT_EQ(inner.faceIds[0], 3u);
+    EXPECT_EQ(inner.depth.at(0, 0), 2.0f);
+    EXPECT_EQ(inner.faceIds[1], 1u);
+    EXPECT_EQ(inner.colour.at(1, 0)[0], guarded.colour.at(3, 2)[0]);
+    EXPECT_THROW(withoutGuard(guarded, kH), std::exception);
 }
 
 // A scene of ten triangles, each with vertices of its own; where `touching`, triangle 9 has a corner at the

@@ -3,6 +3,7 @@
 // ghosts and cut-off from the renderer's face ids (visitor_metrics.h) at 50 poses of a walk along it.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <cstdlib>
 #include <set>
@@ -157,6 +158,37 @@ TEST_F(VisitorViewTest, TheIdentityFoldingShowsTheConventionalFrame) {
             EXPECT_NEAR(s.ssim, 1.0, occlusion ? 1e-3 : 1e-6);
         }
     }
+}
+
+TEST_F(VisitorViewTest, AGuardedRenderHasTheFrameInsideItsBand) {
+    // The visitor metrics find the faces just beyond the conventional frame's edge in a render with a guard band:
+    // inside the band it must be the frame itself, pixel for pixel (up to rasterisation ties at edges).
+    const Scene scene = corridorScene();
+    const SceneGpu gpu(scene);
+    const SceneRenderer renderer;
+    PerspectiveCamera camera;
+    camera.eye = {3.0, 1.6, 0.75};
+    camera.yawDegrees = -75.0;  // along the corridor, the side room's door in view
+    const int width = 160, height = 120, guard = visitorGuardPixels(height);
+    const RenderedFrame plain = renderer.render(gpu, camera.transform(double(width) / height), width, height);
+    const PerspectiveCamera wide = withGuardBand(camera, height, guard);
+    EXPECT_GT(wide.fovYDegrees, camera.fovYDegrees);
+    const RenderedFrame guarded =
+        renderer.render(gpu, wide.transform(double(width + 2 * guard) / (height + 2 * guard)), width + 2 * guard, height + 2 * guard);
+    const RenderedView inner = withoutGuard(guarded, guard);
+    ASSERT_EQ(inner.depth.width, width);
+    size_t differing = 0;
+    for (size_t i = 0; i < plain.depth.pixels.size(); ++i) {
+        const float a = plain.depth.pixels[i], b = inner.depth.pixels[i];
+        const bool colourDiffers = std::abs(int(plain.colour.pixels[4 * i]) - int(inner.colour.pixels[4 * i])) > 2;
+        differing += std::abs(a - b) > 1e-3f * std::max(a, b) || colourDiffers;
+    }
+    EXPECT_LT(double(differing) / double(plain.depth.pixels.size()), 0.005);
+    // And the band shows more of the scene than the frame: the corridor's walls go on beyond its edges.
+    size_t bandShown = 0;
+    for (int y = 0; y < height + 2 * guard; ++y)
+        for (int x = 0; x < guard; ++x) bandShown += guarded.depth.at(x, y) > 0.0f;
+    EXPECT_GT(bandShown, size_t(guard * height / 2));
 }
 
 TEST_F(VisitorViewTest, ARigidFoldingShowsTheSameFacesFromTheMovedCamera) {

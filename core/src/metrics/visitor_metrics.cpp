@@ -63,11 +63,25 @@ bool looksLikeFog(const ImageRGBA8& colour, size_t i, std::uint8_t fog) {
     return true;
 }
 
-void checkSizes(const RenderedView& conventional, const RenderedView& drawn, const RenderedView& redirected) {
-    const size_t n = size_t(conventional.depth.width) * size_t(conventional.depth.height);
-    FOLDVR_CHECK(conventional.depth.pixels.size() == n && drawn.depth.pixels.size() == n && drawn.faceIds.size() == n &&
-                     redirected.faceIds.size() == n,
-                 "visitor metrics need three frames of one size, two of them with face ids");
+// The frames' sizes: `conventional` and `drawn` extend the redirected frame by `guard` pixels on every side.
+struct Frame {
+    int width = 0, height = 0, guard = 0;
+    int guardedWidth() const { return width + 2 * guard; }
+    size_t pixels() const { return size_t(width) * size_t(height); }
+    // The guarded frames' index of the redirected frame's pixel (x, y), which may lie in the band.
+    size_t guarded(int x, int y) const { return size_t(y + guard) * size_t(guardedWidth()) + size_t(x + guard); }
+};
+
+Frame checkSizes(const RenderedView& conventional, const RenderedView& drawn, const RenderedView& redirected, int guard) {
+    FOLDVR_CHECK(guard >= 0, "a guard band of negative width");
+    const Frame frame{conventional.depth.width - 2 * guard, conventional.depth.height - 2 * guard, guard};
+    FOLDVR_CHECK(frame.width > 0 && frame.height > 0, "visitor metrics need frames wider than their guard band");
+    const size_t guarded = size_t(conventional.depth.width) * size_t(conventional.depth.height);
+    FOLDVR_CHECK(conventional.depth.pixels.size() == guarded && drawn.depth.pixels.size() == guarded && drawn.faceIds.size() == guarded &&
+                     redirected.faceIds.size() == frame.pixels(),
+                 "visitor metrics need three frames of one size (the conventional and drawn ones with their guard band), two of them "
+                 "with face ids");
+    return frame;
 }
 
 // Whether the redirected frame at pixel i shows the surface the drawn frame shows there or at a pixel beside it (the
@@ -75,49 +89,50 @@ void checkSizes(const RenderedView& conventional, const RenderedView& drawn, con
 // triangles of a dense mesh (a statue, a railing) are smaller than a pixel, and which of them covers a pixel
 // changes with a turn of a hundredth of a degree; nor is a wall's next triangle, turned into view at the frame's
 // edge, anything but the wall (docs/method.md "What the visitor sees").
-bool showsTheDrawnSurface(const RenderedView& drawn, const std::vector<char>& shownAndDrawn, const RenderedView& redirected, size_t i) {
-    if (redirected.depth.pixels.size() != drawn.depth.pixels.size()) return false;
-    const float depth = redirected.depth.pixels[i];
+bool showsTheDrawnSurface(const RenderedView& drawn, const std::vector<char>& shownAndDrawn, const RenderedView& redirected,
+                          const Frame& frame, int x, int y) {
+    if (redirected.depth.pixels.size() != frame.pixels()) return false;
+    const float depth = redirected.depth.pixels[size_t(y) * size_t(frame.width) + size_t(x)];
     if (!(depth > 0.0f)) return false;
-    const int width = drawn.depth.width, height = drawn.depth.height;
-    const int x = int(i % size_t(width)), y = int(i / size_t(width));
     for (int dy = -1; dy <= 1; ++dy)
         for (int dx = -1; dx <= 1; ++dx) {
             const int u = x + dx, v = y + dy;
-            if (u < 0 || v < 0 || u >= width || v >= height) continue;
-            const size_t j = size_t(v) * size_t(width) + size_t(u);
+            if (u < -frame.guard || v < -frame.guard || u >= frame.width + frame.guard || v >= frame.height + frame.guard) continue;
+            const size_t j = frame.guarded(u, v);
             if (shownAndDrawn[j] && sameSurface(drawn.depth.pixels[j], depth)) return true;
         }
     return false;
 }
 
 // Per pixel: whether the conventional frame's face there is one of those drawn (the drawn render shows the same
-// surface), and the set of faces so visible.
+// surface), and the set of faces so visible, in the guard band too.
 std::vector<std::uint8_t> marks(const RenderedView& conventional, const RenderedView& drawn, const RenderedView& redirected,
-                                const std::vector<std::uint32_t>& sourceTriangle, double fogGrey, const Scene* scene) {
-    checkSizes(conventional, drawn, redirected);
+                                const std::vector<std::uint32_t>& sourceTriangle, double fogGrey, const Scene* scene, int guard) {
+    const Frame frame = checkSizes(conventional, drawn, redirected, guard);
     const auto fog = std::uint8_t(std::lround(std::clamp(fogGrey, 0.0, 1.0) * 255.0));
     const bool colours = drawn.colour.pixels.size() == 4 * drawn.faceIds.size() &&
                          redirected.colour.pixels.size() == 4 * redirected.faceIds.size();
-    const size_t n = drawn.faceIds.size();
+    const size_t n = frame.pixels();
     const auto source = [&](std::uint32_t id) {
         FOLDVR_CHECK(id >= 1 && id - 1 < sourceTriangle.size(), "face id outside the redirected scene");
         return sourceTriangle[id - 1];
     };
     std::vector<std::uint8_t> out(n, kNone);
-    std::vector<char> shownAndDrawn(n, 0);
-    std::unordered_map<std::uint32_t, FaceBox> visible;  // the faces the conventional frame shows, where
-    const int width = std::max(1, conventional.depth.width);
-    for (size_t i = 0; i < n; ++i) {
-        const float c = conventional.depth.pixels[i];
-        if (!(c > 0.0f)) continue;
-        if (drawn.faceIds[i] != 0 && sameSurface(c, drawn.depth.pixels[i])) {
-            shownAndDrawn[i] = 1;
-            visible[source(drawn.faceIds[i])].add(int(i % size_t(width)), int(i / size_t(width)));
-        } else {
-            out[i] = kCutOff;
+    std::vector<char> shownAndDrawn(drawn.faceIds.size(), 0);  // per guarded pixel
+    std::unordered_map<std::uint32_t, FaceBox> visible;  // the faces the conventional frame shows, where (in the redirected frame's pixels)
+    for (int y = -guard; y < frame.height + guard; ++y)
+        for (int x = -guard; x < frame.width + guard; ++x) {
+            const size_t j = frame.guarded(x, y);
+            const float c = conventional.depth.pixels[j];
+            if (!(c > 0.0f)) continue;
+            const bool inFrame = x >= 0 && y >= 0 && x < frame.width && y < frame.height;
+            if (drawn.faceIds[j] != 0 && sameSurface(c, drawn.depth.pixels[j])) {
+                shownAndDrawn[j] = 1;
+                visible[source(drawn.faceIds[j])].add(x, y);
+            } else if (inFrame) {
+                out[size_t(y) * size_t(frame.width) + size_t(x)] = kCutOff;
+            }
         }
-    }
     // With the scene: the corners of the faces shown, each with the box of the shown faces that touch it, and per
     // face seen nowhere, the box of the shown faces it touches (empty: it touches none).
     std::unordered_map<Corner, FaceBox, CornerHash> shownCorners;
@@ -134,15 +149,16 @@ std::vector<std::uint8_t> marks(const RenderedView& conventional, const Rendered
                 if (const auto c = shownCorners.find(cornerOf(*scene, triangle, k)); c != shownCorners.end()) it->second.add(c->second);
         return it->second;
     };
-    const int margin = int(std::lround(kDisplacedFraction * conventional.depth.height));
+    const int margin = int(std::lround(kDisplacedFraction * frame.height));
     for (size_t i = 0; i < n; ++i) {
+        const int x = int(i % size_t(frame.width)), y = int(i / size_t(frame.width));
+        const size_t j = frame.guarded(x, y);
         const std::uint32_t r = redirected.faceIds[i];
         const bool redirectedFog = r == 0 || (colours && looksLikeFog(redirected.colour, i, fog));
-        const bool drawnFog = colours && looksLikeFog(drawn.colour, i, fog);
-        const int x = int(i % size_t(width)), y = int(i / size_t(width));
+        const bool drawnFog = colours && looksLikeFog(drawn.colour, j, fog);
         if (redirectedFog) {
             // Nothing, or all fog, where the drawn frame shows a face that has not faded: a hole.
-            if (shownAndDrawn[i]) out[i] = drawnFog ? kFaded : kHole;
+            if (shownAndDrawn[j]) out[i] = drawnFog ? kFaded : kHole;
         } else if (const auto face = visible.find(source(r)); face != visible.end()) {
             if (!face->second.near(x, y, margin)) out[i] = kDisplaced;
         } else if (const FaceBox* beside = scene ? &boxOfShownNeighbours(source(r)) : nullptr; beside && !beside->empty()) {
@@ -150,7 +166,7 @@ std::vector<std::uint8_t> marks(const RenderedView& conventional, const Rendered
             // conventional frame's samples missed, or the next triangle of a wall turned into view; it is
             // displaced where it lies far from them.
             if (!beside->near(x, y, margin)) out[i] = kDisplaced;
-        } else if (!showsTheDrawnSurface(drawn, shownAndDrawn, redirected, i)) {
+        } else if (!showsTheDrawnSurface(drawn, shownAndDrawn, redirected, frame, x, y)) {
             out[i] = kGhost;
         }
     }
@@ -172,9 +188,29 @@ cv::Mat greyOverFog(const ImageRGBA8& image, double fogGrey) {
 
 }  // namespace
 
+int visitorGuardPixels(int height) { return int(std::lround(kDisplacedFraction * height)); }
+
+RenderedView withoutGuard(const RenderedView& guarded, int guard) {
+    if (guard == 0) return guarded;
+    const int width = guarded.depth.width - 2 * guard, height = guarded.depth.height - 2 * guard;
+    FOLDVR_CHECK(width > 0 && height > 0, "a frame narrower than its guard band");
+    RenderedView out;
+    out.depth = ImageFloat(width, height);
+    if (!guarded.colour.pixels.empty()) out.colour = ImageRGBA8(width, height);
+    if (!guarded.faceIds.empty()) out.faceIds.assign(size_t(width) * size_t(height), 0);
+    for (int y = 0; y < height; ++y)
+        for (int x = 0; x < width; ++x) {
+            const size_t from = size_t(y + guard) * size_t(guarded.depth.width) + size_t(x + guard), to = size_t(y) * size_t(width) + size_t(x);
+            out.depth.pixels[to] = guarded.depth.pixels[from];
+            if (!out.colour.pixels.empty()) std::memcpy(&out.colour.pixels[4 * to], &guarded.colour.pixels[4 * from], 4);
+            if (!out.faceIds.empty()) out.faceIds[to] = guarded.faceIds[from];
+        }
+    return out;
+}
+
 std::vector<std::uint8_t> visitorPixelMarks(const RenderedView& conventional, const RenderedView& drawn, const RenderedView& redirected,
-                                            const std::vector<std::uint32_t>& sourceTriangle, double fogGrey, const Scene* scene) {
-    return marks(conventional, drawn, redirected, sourceTriangle, fogGrey, scene);
+                                            const std::vector<std::uint32_t>& sourceTriangle, double fogGrey, const Scene* scene, int guard) {
+    return marks(conventional, drawn, redirected, sourceTriangle, fogGrey, scene, guard);
 }
 
 double frameSsim(const ImageRGBA8& a, const ImageRGBA8& b, double fogGrey) {
@@ -184,8 +220,8 @@ double frameSsim(const ImageRGBA8& a, const ImageRGBA8& b, double fogGrey) {
 }
 
 VisitorFrameScore scoreVisitorFrame(const RenderedView& conventional, const RenderedView& drawn, const RenderedView& redirected,
-                                    const std::vector<std::uint32_t>& sourceTriangle, double fogGrey, const Scene* scene) {
-    const std::vector<std::uint8_t> m = marks(conventional, drawn, redirected, sourceTriangle, fogGrey, scene);
+                                    const std::vector<std::uint32_t>& sourceTriangle, double fogGrey, const Scene* scene, int guard) {
+    const std::vector<std::uint8_t> m = marks(conventional, drawn, redirected, sourceTriangle, fogGrey, scene, guard);
     VisitorFrameScore score;
     const double n = double(std::max<size_t>(1, m.size()));
     for (const std::uint8_t k : m) {
@@ -200,7 +236,7 @@ VisitorFrameScore scoreVisitorFrame(const RenderedView& conventional, const Rend
     score.cutOff /= n;
     score.faded /= n;
     score.displaced /= n;
-    score.ssim = frameSsim(redirected.colour, drawn.colour, fogGrey);
+    score.ssim = frameSsim(redirected.colour, guard == 0 ? drawn.colour : withoutGuard(drawn, guard).colour, fogGrey);
     return score;
 }
 

@@ -21,6 +21,13 @@ ViewTransform PerspectiveCamera::transform(double aspect) const {
     return t;
 }
 
+PerspectiveCamera withGuardBand(PerspectiveCamera camera, int height, int guard) {
+    if (guard == 0 || height <= 0) return camera;
+    const double halfTan = std::tan(0.5 * glm::radians(camera.fovYDegrees)) * double(height + 2 * guard) / double(height);
+    camera.fovYDegrees = glm::degrees(2.0 * std::atan(halfTan));
+    return camera;
+}
+
 ViewTransform TopViewCamera::transform() const {
     ViewTransform t;
     const glm::dvec3 eye(centre.x, highY, centre.y);

@@ -195,16 +195,18 @@ template <class Render> RenderedFrame RedirectionSession::sharedFrame(const std:
     return shared_->frames.emplace(key, render()).first->second;
 }
 
-RenderedFrame RedirectionSession::conventional(glm::dvec2 v, double yaw, int width, int height) const {
-    const std::string key = "conventional " + frameKey({v.x, v.y, yaw, double(width), double(height)});
-    return sharedFrame(key, [&] { return renderConventional(v, yaw, width, height); });
+RenderedFrame RedirectionSession::conventional(glm::dvec2 v, double yaw, int width, int height, int guard) const {
+    const std::string key = "conventional " + frameKey({v.x, v.y, yaw, double(width), double(height), double(guard)});
+    return sharedFrame(key, [&] { return renderConventional(v, yaw, width, height, guard); });
 }
 
-RenderedFrame RedirectionSession::renderConventional(glm::dvec2 v, double yaw, int width, int height) const {
+RenderedFrame RedirectionSession::renderConventional(glm::dvec2 v, double yaw, int width, int height, int guard) const {
     PerspectiveCamera camera;
     camera.eye = glm::dvec3(v.x, eyeY(), v.y);
     camera.yawDegrees = yaw;
     camera.fovYDegrees = settings_.render.fieldOfViewDegrees;
+    camera = withGuardBand(camera, height, guard);
+    width += 2 * guard, height += 2 * guard;
     RenderedFrame frame = sceneRenderer_->render(*gpu_, camera.transform(double(width) / height), width, height);
     lastFrame_ = {sceneRenderer_->lastDrawnTriangles(), 0.0, 0};
     return frame;
@@ -256,13 +258,13 @@ RenderedFrame RedirectionSession::redirected(glm::dvec2 physical, double yaw, in
 }
 
 RenderedFrame RedirectionSession::drawnConventional(glm::dvec2 virtualPosition, double yaw, int quad, glm::dvec2 eye, int width,
-                                                    int height) const {
+                                                    int height, int guard) const {
     requireRedirectedScene();
     const RenderParameters& r = settings_.render;
     const std::string pose = frameKey({virtualPosition.x, virtualPosition.y, yaw, double(quad), eye.x, eye.y, double(width), double(height),
-                                       double(r.rigidView), double(r.occlusionAlongMesh), double(r.shownFacesOnly), double(r.homesPerFrame),
-                                       r.geodesicRadius, r.fogDistance, r.fogGrey});
-    const auto render = [&] { return renderDrawnConventional(virtualPosition, yaw, quad, eye, width, height); };
+                                       double(guard), double(r.rigidView), double(r.occlusionAlongMesh), double(r.shownFacesOnly),
+                                       double(r.homesPerFrame), r.geodesicRadius, r.fogDistance, r.fogGrey});
+    const auto render = [&] { return renderDrawnConventional(virtualPosition, yaw, quad, eye, width, height, guard); };
     if (!shared_) return render();
     if (!drawnParameters().homesPerFrame) {
         // Fixed homes (the rigid view's drawn frame, the paper's rendering): every folding of one M draws the same
@@ -307,11 +309,13 @@ RenderedFrame RedirectionSession::withOwnCopyIds(RenderedFrame frame) const {
 }
 
 RenderedFrame RedirectionSession::renderDrawnConventional(glm::dvec2 virtualPosition, double yaw, int quad, glm::dvec2 eye, int width,
-                                                          int height) const {
+                                                          int height, int guard) const {
     PerspectiveCamera camera;
     camera.eye = glm::dvec3(eye.x, eyeY(), eye.y);
     camera.yawDegrees = yaw;
     camera.fovYDegrees = settings_.render.fieldOfViewDegrees;
+    camera = withGuardBand(camera, height, guard);
+    width += 2 * guard, height += 2 * guard;
     const std::vector<int> visible = prepareDrawnFaces(quad, virtualPosition);
     redirectedRenderer_->setUnmapped(true);
     RenderedFrame frame = redirectedRenderer_->render(camera.transform(double(width) / height), visible, drawnParameters(), width, height);
@@ -322,16 +326,19 @@ RenderedFrame RedirectionSession::renderDrawnConventional(glm::dvec2 virtualPosi
 VisitorFrameScore RedirectionSession::scoreVisitor(const WalkFrame& f, int width, int height, VisitorFrames* keep) const {
     requireRedirectedScene();
     VisitorFrames frames;
-    frames.conventional = conventional(f.virtualPosition, f.virtualYawDegrees, width, height);
-    frames.drawn = drawnConventional(f.virtualPosition, f.virtualYawDegrees, f.quad, f.virtualPosition, width, height);
+    frames.guard = visitorGuardPixels(height);
+    frames.guardedConventional = conventional(f.virtualPosition, f.virtualYawDegrees, width, height, frames.guard);
+    frames.guardedDrawn = drawnConventional(f.virtualPosition, f.virtualYawDegrees, f.quad, f.virtualPosition, width, height, frames.guard);
+    frames.conventional = withoutGuard(frames.guardedConventional, frames.guard);
+    frames.drawn = withoutGuard(frames.guardedDrawn, frames.guard);
     frames.redirected = settings_.render.rigidView
                             // turned by this folding's view yaw: its own, not shared
                             ? renderDrawnConventional(f.virtualPosition, viewYawDegrees(f.quad, f.virtualPosition, f.physicalYawDegrees, f.walking),
                                                       f.quad, f.virtualPosition, width, height)
                             : redirected(f.physicalPosition, f.physicalYawDegrees, f.quad, f.virtualPosition, f.virtualYawDegrees,
                                          f.walking, settings_.render.refinement, width, height);
-    const VisitorFrameScore score =
-        scoreVisitorFrame(frames.conventional, frames.drawn, frames.redirected, redirected_.sourceTriangle, settings_.render.fogGrey, &scene_);
+    const VisitorFrameScore score = scoreVisitorFrame(frames.guardedConventional, frames.guardedDrawn, frames.redirected,
+                                                      redirected_.sourceTriangle, settings_.render.fogGrey, &scene_, frames.guard);
     if (keep) *keep = std::move(frames);
     return score;
 }

@@ -90,8 +90,9 @@ public:
     const BezierMap& map() const { return *map_; }
     double eyeY() const { return navmesh_->floorHeight() + settings_.eyeHeight; }
 
-    // The original scene from a virtual camera.
-    RenderedFrame conventional(glm::dvec2 virtualPosition, double yawDegrees, int width, int height) const;
+    // The original scene from a virtual camera; `guard` pixels more on every side at the same focal length
+    // (visitor_metrics.h's guard band).
+    RenderedFrame conventional(glm::dvec2 virtualPosition, double yawDegrees, int width, int height, int guard = 0) const;
     // What the visitor sees at the physical head pose. With the rigid view: the whole scene unmapped from the
     // virtual position, looking along viewYawDegrees. Else the mapped scene from the physical head pose; the faces drawn are those within the geodesic radius of the
     // user's virtual position along M (and, with RenderParameters::shownFacesOnly, those the conventional frame
@@ -103,11 +104,15 @@ public:
 
     // The conventional frame as the draw radius and fog leave it: the faces the redirected frame at this pose
     // draws, unmapped, from a virtual eye at `eye` (the user's virtual position, or beside it), with the fog.
-    RenderedFrame drawnConventional(glm::dvec2 virtualPosition, double yawDegrees, int quad, glm::dvec2 eye, int width, int height) const;
+    RenderedFrame drawnConventional(glm::dvec2 virtualPosition, double yawDegrees, int quad, glm::dvec2 eye, int width, int height,
+                                    int guard = 0) const;
     // What the visitor sees at one frame of a walk (visitor_metrics.h), with the session's refinement setting;
-    // `keep` receives the three renders when given (figures).
+    // `keep` receives the three renders when given (figures), and the conventional and drawn ones with the guard
+    // band they were scored with.
     struct VisitorFrames {
         RenderedFrame conventional, drawn, redirected;
+        RenderedFrame guardedConventional, guardedDrawn;
+        int guard = 0;
     };
     VisitorFrameScore scoreVisitor(const WalkFrame& frame, int width, int height, VisitorFrames* keep = nullptr) const;
     // SSIM of `drawn` (drawnConventional at this frame's pose) against the same drawn 5 cm beside it.
@@ -184,9 +189,9 @@ private:
     RenderedFrame withSceneTriangleIds(RenderedFrame frame) const;
     RenderedFrame withOwnCopyIds(RenderedFrame frame) const;
     mutable std::vector<std::uint32_t> firstCopyOf_;
-    RenderedFrame renderConventional(glm::dvec2 virtualPosition, double yawDegrees, int width, int height) const;
+    RenderedFrame renderConventional(glm::dvec2 virtualPosition, double yawDegrees, int width, int height, int guard) const;
     RenderedFrame renderDrawnConventional(glm::dvec2 virtualPosition, double yawDegrees, int quad, glm::dvec2 eye, int width,
-                                          int height) const;
+                                          int height, int guard = 0) const;
     // The shared frame under `key`, rendered by `render` the first time.
     template <class Render> RenderedFrame sharedFrame(const std::string& key, Render render) const;
     FogBand fogBand_;  // of the session's mesh and parameters (a median over the quads: once, not per frame)

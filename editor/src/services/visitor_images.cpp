@@ -26,8 +26,8 @@ ImageRGBA8 visitorMarksImage(const RedirectionSession& session, const Redirectio
     // The redirected frame, dimmed, with holes in red, ghosts in magenta, cut-off (culled by design) in blue, faded
     // (drawn, but all fog) in amber and displaced (a shown face thrown across the view) in cyan.
     ImageRGBA8 out = overFog(views.redirected.colour, fogGrey);
-    const std::vector<std::uint8_t> marks = visitorPixelMarks(views.conventional, views.drawn, views.redirected,
-                                                                session.redirectedScene().sourceTriangle, fogGrey, &session.scene());
+    const std::vector<std::uint8_t> marks = visitorPixelMarks(views.guardedConventional, views.guardedDrawn, views.redirected,
+                                                                session.redirectedScene().sourceTriangle, fogGrey, &session.scene(), views.guard);
     static const std::uint8_t colours[6][3] = {{0, 0, 0}, {255, 30, 30}, {255, 0, 255}, {60, 110, 255}, {230, 170, 40}, {0, 220, 220}};
     for (int y = 0; y < out.height; ++y)
         for (int x = 0; x < out.width; ++x) {

@@ -21,6 +21,11 @@
 //            of the frame's height outside the box it covers in the drawn frame: a wall thrown across the view
 //            (what shown-faces-only leaves of the ghosts);
 // and the grey-level SSIM of the redirected frame against `drawn` (both composited over the fog colour).
+// The conventional and drawn renders may extend the redirected frame by a guard band (the same camera and focal
+// length, `guard` pixels more on every side): a face they show only there lies just beyond the conventional frame's
+// edge, where it is in the scene, and a turned view that shows it is the scene turned (the crab), not another fold;
+// it is scored as the faces the frame shows, displaced only beyond kDisplacedFraction of the frame's height from where
+// the band shows it (docs/method.md "What the visitor sees").
 #include <cstdint>
 #include <string>
 #include <vector>
@@ -37,6 +42,12 @@ struct Scene;
 // 60 % of it, 24 % at a third), and walls thrown into the visitor's face still count at a third.
 inline constexpr double kDisplacedFraction = 1.0 / 3.0;
 
+// The guard band for a frame `height` pixels high: kDisplacedFraction of it, the distance within which a face is in
+// its place; a face turned in from farther beyond the edge than that is a ghost.
+int visitorGuardPixels(int height);
+// The frame inside a guarded render's band.
+RenderedView withoutGuard(const RenderedView& guarded, int guard);
+
 struct VisitorFrameScore {
     double holes = 0.0, ghosts = 0.0, cutOff = 0.0, faded = 0.0, displaced = 0.0;  // fractions of the frame's pixels
     double ssim = 1.0;
@@ -45,14 +56,16 @@ struct VisitorFrameScore {
 // `sourceTriangle`: RedirectedScene::sourceTriangle (face ids are 1 + an index into it), so that the two copies of
 // a face drawn on both sides of a thin wall count as one face. `fogGrey`: the fog colour empty pixels take.
 // `scene`: the scene whose triangles `sourceTriangle` names, for the faces that touch (none: no face is taken for a
-// neighbour of another).
+// neighbour of another). `guard`: the band by which `conventional` and `drawn` extend `redirected` (0: none).
 VisitorFrameScore scoreVisitorFrame(const RenderedView& conventional, const RenderedView& drawn, const RenderedView& redirected,
-                                    const std::vector<std::uint32_t>& sourceTriangle, double fogGrey, const Scene* scene = nullptr);
+                                    const std::vector<std::uint32_t>& sourceTriangle, double fogGrey, const Scene* scene = nullptr,
+                                    int guard = 0);
 
 // Per-pixel marks of one frame for figures: 0 nothing, 1 hole, 2 ghost, 3 cut-off, 4 faded, 5 displaced (row 0 at
 // the top).
 std::vector<std::uint8_t> visitorPixelMarks(const RenderedView& conventional, const RenderedView& drawn, const RenderedView& redirected,
-                                            const std::vector<std::uint32_t>& sourceTriangle, double fogGrey, const Scene* scene = nullptr);
+                                            const std::vector<std::uint32_t>& sourceTriangle, double fogGrey, const Scene* scene = nullptr,
+                                            int guard = 0);
 
 // Grey-level SSIM (OpenCV quality, Wang et al. 2004) of two frames of equal size, both composited over `fogGrey`.
 double frameSsim(const ImageRGBA8& a, const ImageRGBA8& b, double fogGrey);

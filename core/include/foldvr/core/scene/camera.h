@@ -28,6 +28,11 @@ struct PerspectiveCamera {
     ViewTransform transform(double aspect) const;
 };
 
+// The camera that shows `guard` pixels more on every side of a frame `height` pixels high at the same focal length
+// (a wider field of view), so that its render of (width + 2 guard) x (height + 2 guard) pixels has the frame's own
+// render inside that band.
+PerspectiveCamera withGuardBand(PerspectiveCamera camera, int height, int guard);
+
 // Orthographic view from above over the rectangle centre +- size/2 (top-view x, z), seeing heights in [lowY, highY].
 struct TopViewCamera {
     glm::dvec2 centre{0.0};
