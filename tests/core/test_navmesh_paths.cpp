@@ -9,9 +9,11 @@
 #include "foldvr/core/navmesh/navmesh.h"
 #include "foldvr/core/navmesh/navmesh_autogen.h"
 #include "foldvr/core/project/context.h"
+#include "foldvr/core/scene/gltf_loader.h"
 #include "foldvr/runtime/errors.h"
 #include "mesh_checks.h"
 #include "scene_builders.h"
+#include "test_support.h"
 
 namespace foldvr {
 namespace {
@@ -147,6 +149,26 @@ TEST(NavMeshPaths, TheQuadsFollowADiagonalPathWhereGridQuadsMakeAStaircase) {
     EXPECT_NEAR(along.walkableArea(), 1.5 * followed.skeletonLength, 0.2 * 1.5 * followed.skeletonLength);
 }
 
+TEST(NavMeshPaths, WhereTwoPathsRunCloserThanTheWidthOneGoesAndTheQuadsStillFollowThePaths) {
+    // The spirit3 gallery's end room: the floor's skeleton runs around the room and, beside it, a branch between
+    // two obstacles dips within 0.7 m of the ring, so 1.5 m strips along both overlap (grid quads before).
+    const auto folder = test::sharedScenePath("spirit3_gallery");
+    if (folder.empty()) GTEST_SKIP() << "shared scenes absent";
+    RecordingContext context;
+    GltfLoadOptions load;
+    load.loadImages = false;
+    const Scene scene = loadGltf((folder / "scene.gltf").string(), context, load);
+    const GeneratedPathNetwork followed = paths(scene, 1.5, 0.75, true, 4.0), grid = paths(scene, 1.5, 0.75, false, 4.0);
+    ASSERT_TRUE(followed.followsPaths) << followed.gridReason;
+    const NavMesh mesh = NavMesh::fromRaw(followed.navmesh.mesh, "spirit3 gallery paths");  // valid: no overlap
+    EXPECT_EQ(test::facesReachableFromFirst(mesh), mesh.faceCount()) << "not one piece";
+    test::expectNoTJunction(mesh);
+    // One of the two crowded paths went; the rest is the network the grid quads cover, along its paths.
+    const NavMesh staircase = NavMesh::fromRaw(grid.navmesh.mesh, "grid");
+    EXPECT_GT(mesh.walkableArea(), 0.6 * staircase.walkableArea());
+    EXPECT_LT(mesh.walkableArea(), staircase.walkableArea());
+}
+
 TEST(NavMeshPaths, AJunctionIsAFanOfQuadsSharingTheStripsVerticesWithoutTJunctions) {
     Scene scene;
     addCorridor(scene, {10, 2}, {1, 0}, 20, 3);   // z from 0.5 to 3.5
@@ -231,3 +253,4 @@ TEST(NavMeshPaths, QuadsAreSplitUntilTheRoomsTightestTurnSpansFourPerQuarterTurn
 
 }  // namespace
 }  // namespace foldvr
+

@@ -16,14 +16,20 @@ glm::dvec2 left(glm::dvec2 t) { return {-t.y, t.x}; }
 // Arc length along a polyline, and the point and unit tangent at arc length s.
 struct Polyline {
     std::vector<glm::dvec2> p;
-    std::vector<double> along, halfWidth;
-    Polyline(std::vector<glm::dvec2> points, std::vector<double> widths)
-        : p(std::move(points)), along{0.0}, halfWidth(std::move(widths)) {
+    std::vector<double> along, halfWidth, squeeze;
+    Polyline(std::vector<glm::dvec2> points, std::vector<double> widths, std::vector<double> squeezes = {})
+        : p(std::move(points)), along{0.0}, halfWidth(std::move(widths)), squeeze(std::move(squeezes)) {
         for (size_t i = 1; i < p.size(); ++i) along.push_back(along.back() + glm::length(p[i] - p[i - 1]));
     }
     double halfWidthAt(double s) const {
         const size_t k = segmentAt(s);
         return std::min(halfWidth[k - 1], halfWidth[k]);
+    }
+    // SkeletonGraph::Edge::squeeze at s (1 where there is none).
+    double squeezeAt(double s) const {
+        if (squeeze.empty()) return 1.0;
+        const size_t k = segmentAt(s);
+        return std::min(squeeze[k - 1], squeeze[k]);
     }
     double length() const { return along.back(); }
     size_t segmentAt(double s) const {
@@ -72,7 +78,7 @@ bool strictlyConvex(const std::array<glm::dvec2, 4>& q) {
 // before them: the thinning curls where it ends (the corners of a corridor's end wall pull it aside over about the
 // floor's width), a visitor walks on straight.
 Polyline straightEnds(const SkeletonGraph& graph, const SkeletonGraph::Edge& e, double width) {
-    Polyline l(e.points, e.halfWidth);
+    Polyline l(e.points, e.halfWidth, e.squeeze);
     if (l.length() < 4.0 * width) return l;
     std::vector<glm::dvec2> p = e.points;
     for (const bool atFrom : {true, false}) {
@@ -89,7 +95,7 @@ Polyline straightEnds(const SkeletonGraph& graph, const SkeletonGraph::Edge& e, 
         }
         if (near) p = std::move(straight);
     }
-    return Polyline(std::move(p), e.halfWidth);
+    return Polyline(std::move(p), e.halfWidth, e.squeeze);
 }
 
 // The graph with every edge between two nodes that is shorter than `minLength` contracted into one node (two
@@ -107,6 +113,7 @@ SkeletonGraph contracted(SkeletonGraph g, double minLength) {
             if (keep != gone) {
                 const glm::dvec2 merged = 0.5 * (g.nodes[size_t(keep)].position + g.nodes[size_t(gone)].position);
                 g.nodes[size_t(keep)].position = merged;
+                g.nodes[size_t(keep)].squeeze = std::min(g.nodes[size_t(keep)].squeeze, g.nodes[size_t(gone)].squeeze);
                 g.nodes[size_t(keep)].degree += g.nodes[size_t(gone)].degree - 2;
                 g.nodes[size_t(gone)].degree = 0;
                 for (auto& other : g.edges) {
@@ -132,7 +139,7 @@ SkeletonGraph contracted(SkeletonGraph g, double minLength) {
 }  // namespace
 
 bool alignedPathQuads(const SkeletonGraph& skeleton, double width, double quadLength, double floorHeight,
-                      RawPolygonMesh& mesh, std::string& problem, const AlignedPathOptions& options) {
+                      RawPolygonMesh& mesh, std::string& problem, const AlignedPathOptions& options, glm::dvec2* where) {
     mesh = {};
     // A fan reaches about half the width into each of its edges: an edge needs that at both ends, and a quarter quad.
     const SkeletonGraph graph = contracted(skeleton, width + 0.25 * quadLength);
@@ -144,7 +151,7 @@ bool alignedPathQuads(const SkeletonGraph& skeleton, double width, double quadLe
     };
     std::vector<std::array<int, 4>> quads;  // counter-clockwise in (x, z) while building
     std::vector<Polyline> lines;
-    for (const auto& e : graph.edges) lines.push_back(options.skeletonEnds ? straightEnds(graph, e, width) : Polyline(e.points, e.halfWidth));
+    for (const auto& e : graph.edges) lines.push_back(options.skeletonEnds ? straightEnds(graph, e, width) : Polyline(e.points, e.halfWidth, e.squeeze));
 
     // The arms of every node, by angle.
     std::vector<std::vector<Arm>> arms(graph.nodes.size());
@@ -173,7 +180,7 @@ bool alignedPathQuads(const SkeletonGraph& skeleton, double width, double quadLe
             const Polyline& l = lines[a[0].edge];
             const glm::dvec2 t = a[0].atFrom ? l.tangent(0.0) : -l.tangent(l.length());
             const double floorHalf = l.halfWidthAt(a[0].atFrom ? 0.0 : l.length()) - 0.25 * quadLength;
-            const double h = std::clamp(floorHalf, 0.25 * width, half);
+            const double h = std::clamp(floorHalf, 0.25 * width, half) * l.squeezeAt(a[0].atFrom ? 0.0 : l.length());
             const double beyond = options.skeletonEnds ? std::clamp(floorHalf, 0.0, half) : 0.0;
             const glm::dvec2 end = c - beyond * t;
             a[0].middle = vertex(end);
@@ -184,7 +191,7 @@ bool alignedPathQuads(const SkeletonGraph& skeleton, double width, double quadLe
         // Between neighbouring arms i and i + 1 the vertex both strips' sides end at, on the bisector, half the
         // width from both (capped at twice the width where the arms are nearly parallel); narrower where the floor
         // around the node is.
-        const double hs = std::clamp(graph.nodes[n].halfWidth - 0.25 * quadLength, 0.25 * width, half);
+        const double hs = std::clamp(graph.nodes[n].halfWidth - 0.25 * quadLength, 0.25 * width, half) * graph.nodes[n].squeeze;
         std::vector<glm::dvec2> side(a.size());
         for (size_t i = 0; i < a.size(); ++i) {
             const Arm& next = a[(i + 1) % a.size()];
@@ -228,6 +235,7 @@ bool alignedPathQuads(const SkeletonGraph& skeleton, double width, double quadLe
             std::ostringstream m;
             m << "a path of " << l.length() << " m between two junctions is too short for their quads";
             problem = m.str();
+            if (where) *where = l.at(0.5 * l.length());
             return false;
         }
         const int pieces = std::max(1, int(std::lround((s1 - s0) / quadLength)));
@@ -236,7 +244,7 @@ bool alignedPathQuads(const SkeletonGraph& skeleton, double width, double quadLe
             const double s = s0 + (s1 - s0) * k / pieces;
             const glm::dvec2 p = l.at(s), n = left(l.tangent(s));
             // Narrower where the floor is: the strip stays a quarter quad inside it.
-            const double h = std::clamp(l.halfWidthAt(s) - 0.25 * quadLength, 0.25 * width, half);
+            const double h = std::clamp(l.halfWidthAt(s) - 0.25 * quadLength, 0.25 * width, half) * l.squeezeAt(s);
             sections.push_back({vertex(p - h * n), vertex(p), vertex(p + h * n)});
         }
         // Seen outward from the far node the sides swap.
@@ -269,6 +277,7 @@ bool alignedPathQuads(const SkeletonGraph& skeleton, double width, double quadLe
             m << "a quad near (" << corners[0].x << ", " << corners[0].y << ") is not convex: paths meet there at angles "
               << "the strips cannot follow";
             problem = m.str();
+            if (where) *where = 0.25 * (corners[0] + corners[1] + corners[2] + corners[3]);
             return false;
         }
     }

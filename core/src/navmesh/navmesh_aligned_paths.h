@@ -1,7 +1,9 @@
 #pragma once
 // Quads that follow the paths (docs/method.md "Path networks"): along every edge of the floor's skeleton graph a
 // strip two quads across, the quads about `quadLength` long; around every node where edges meet a fan of one quad
-// per pair of neighbouring edges, sharing the strips' end vertices, so the mesh has no T-junction. Internal to core.
+// per pair of neighbouring edges, sharing the strips' end vertices, so the mesh has no T-junction. A strip is as wide
+// as the path, or narrower where the floor is (down to half the width), times the graph's squeeze there (where the
+// floor is narrower still). Internal to core.
 #include <string>
 
 #include "foldvr/core/navmesh/navmesh.h"
@@ -16,8 +18,10 @@ struct AlignedPathOptions {
 };
 
 // Returns false with `problem` set when the graph cannot be meshed so (edges shorter between two junctions than the
-// junctions need, a fan quad that is not convex, strips that cross); the quads are counter-clockwise seen from +Y.
+// junctions need, a fan quad that is not convex, strips that cross), and `where` (when given) at the quad or the
+// edge concerned; the quads are counter-clockwise seen from +Y.
 bool alignedPathQuads(const SkeletonGraph& graph, double width, double quadLength, double floorHeight,
-                      RawPolygonMesh& mesh, std::string& problem, const AlignedPathOptions& options = {});
+                      RawPolygonMesh& mesh, std::string& problem, const AlignedPathOptions& options = {},
+                      glm::dvec2* where = nullptr);
 
 }  // namespace foldvr

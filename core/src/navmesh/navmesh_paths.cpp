@@ -1,5 +1,6 @@
 // Path networks from the walkable floor (navmesh_autogen.h, docs/method.md "Path networks").
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <limits>
 #include <sstream>
@@ -44,31 +45,152 @@ std::vector<glm::dvec2> quadsOffTheFloor(const RawPolygonMesh& mesh, const Walka
     return off;
 }
 
+// The centres of the quads two of which overlap in the top view, when overlaps are all that is wrong with the mesh
+// (none otherwise).
+std::vector<glm::dvec2> overlappingQuads(const RawPolygonMesh& mesh, const NavMeshReport& report) {
+    std::vector<glm::dvec2> out;
+    const auto centre = [&](int f) {
+        glm::dvec2 c(0.0);
+        for (const int v : mesh.faces[size_t(f)]) c += glm::dvec2(mesh.vertices[size_t(v)].x, mesh.vertices[size_t(v)].z);
+        return c / double(mesh.faces[size_t(f)].size());
+    };
+    for (const NavMeshIssue& issue : report.issues) {
+        if (issue.problem != NavMeshProblem::Overlap || issue.face < 0 || issue.otherFace < 0) return {};
+        out.push_back(centre(issue.face));
+        out.push_back(centre(issue.otherFace));
+    }
+    return out;
+}
+
+// Whether the graph's nodes that edges reach stay connected without edge `removed`.
+bool connectedWithout(const SkeletonGraph& graph, size_t removed) {
+    std::vector<std::vector<int>> next(graph.nodes.size());
+    for (size_t e = 0; e < graph.edges.size(); ++e)
+        if (e != removed) next[size_t(graph.edges[e].from)].push_back(graph.edges[e].to), next[size_t(graph.edges[e].to)].push_back(graph.edges[e].from);
+    std::vector<char> seen(graph.nodes.size(), 0);
+    std::vector<int> stack{graph.edges[removed].from};
+    seen[size_t(stack.back())] = 1;
+    while (!stack.empty()) {
+        const int n = stack.back();
+        stack.pop_back();
+        for (const int m : next[size_t(n)])
+            if (!seen[size_t(m)]) seen[size_t(m)] = 1, stack.push_back(m);
+    }
+    for (size_t e = 0; e < graph.edges.size(); ++e)
+        if (e != removed && (!seen[size_t(graph.edges[e].from)] || !seen[size_t(graph.edges[e].to)])) return false;
+    return seen[size_t(graph.edges[removed].to)];
+}
+
+// A node that two edges meet at and no other (left when a third edge went) is no junction: the two edges become one,
+// so the strip runs on through it instead of a fan.
+void joinThrough(SkeletonGraph& graph, int node) {
+    if (graph.nodes[size_t(node)].degree != 2) return;
+    std::vector<size_t> at;
+    for (size_t e = 0; e < graph.edges.size(); ++e)
+        if (graph.edges[e].from == node || graph.edges[e].to == node) at.push_back(e);
+    if (at.size() != 2) return;  // a loop closed on the node: it stays one
+    SkeletonGraph::Edge a = graph.edges[at[0]], b = graph.edges[at[1]];
+    // a runs into the node, b out of it.
+    const auto reversed = [](SkeletonGraph::Edge& e) {
+        std::reverse(e.points.begin(), e.points.end());
+        std::reverse(e.halfWidth.begin(), e.halfWidth.end());
+        std::reverse(e.squeeze.begin(), e.squeeze.end());
+        std::swap(e.from, e.to);
+    };
+    if (a.from == node) reversed(a);
+    if (b.to == node) reversed(b);
+    a.points.insert(a.points.end(), b.points.begin() + 1, b.points.end());
+    a.halfWidth.insert(a.halfWidth.end(), b.halfWidth.begin() + 1, b.halfWidth.end());
+    if (!a.squeeze.empty() || !b.squeeze.empty()) {
+        a.squeeze.resize(a.points.size() - (b.points.size() - 1), 1.0);
+        b.squeeze.resize(b.points.size(), 1.0);
+        a.squeeze.insert(a.squeeze.end(), b.squeeze.begin() + 1, b.squeeze.end());
+    }
+    a.to = b.to;
+    graph.edges.erase(graph.edges.begin() + long(at[1]));
+    graph.edges[at[0]] = std::move(a);
+    graph.nodes[size_t(node)].degree = 0;
+}
+
+// Where the strips cannot be built, two paths run too close for them: their strips overlap (two paths closer
+// together than the width over open floor, such as a branch of the skeleton dipping beside another around a small
+// obstacle), or a fan quad cannot be convex (two paths leaving a junction almost side by side). To the visitor such
+// paths are one walkable area, so one of them goes: the shortest edge within half a width of the quads concerned that
+// is a spur or lies on a loop (so every other path stays reachable) is removed, and a node left between two edges
+// joins them. False when there is none.
+bool removeCrowdedEdge(SkeletonGraph& graph, const std::vector<glm::dvec2>& overlapping, double width) {
+    size_t best = graph.edges.size();
+    double shortest = std::numeric_limits<double>::infinity();
+    for (size_t e = 0; e < graph.edges.size(); ++e) {
+        const auto& edge = graph.edges[e];
+        const bool near = std::any_of(edge.points.begin(), edge.points.end(), [&](glm::dvec2 p) {
+            return std::any_of(overlapping.begin(), overlapping.end(), [&](glm::dvec2 c) { return glm::length(p - c) < 0.5 * width; });
+        });
+        const double length = edge.step * double(edge.points.size() - 1);
+        const bool spur = graph.nodes[size_t(edge.from)].degree == 1 || graph.nodes[size_t(edge.to)].degree == 1;
+        if (near && edge.from != edge.to && length < shortest && (spur || connectedWithout(graph, e))) best = e, shortest = length;
+    }
+    if (best == graph.edges.size() || graph.edges.size() < 2) return false;
+    const std::array<int, 2> ends{graph.edges[best].from, graph.edges[best].to};
+    graph.edges.erase(graph.edges.begin() + long(best));
+    for (const int node : ends) {
+        --graph.nodes[size_t(node)].degree;
+        joinThrough(graph, node);
+    }
+    return true;
+}
+
+// A path squeezed where the floor is narrower than a quarter of the width each side keeps at least half of that.
+constexpr double kLeastSqueeze = 0.5;
+
 // Quads following the paths of `graph` on the floor of `fine`: where quads would leave the floor, the paths within
-// a width of them are narrowed by a third and the mesh built again, a few times. False with `problem` set when no
-// such mesh is found.
+// a width of them are narrowed by a third and the mesh built again; where two paths' strips overlap, one of them goes
+// (removeCrowdedEdge); a few times. False with `problem` set when no such mesh is found.
 bool quadsAlongThePaths(SkeletonGraph graph, const WalkableGrid& fine, double width, double quadLength,
                         RawPolygonMesh& mesh, std::string& problem) {
     constexpr int kNarrowings = 4;
-    for (int attempt = 0; attempt <= kNarrowings; ++attempt) {
-        if (!alignedPathQuads(graph, width, quadLength, fine.floorHeight, mesh, problem)) return false;
+    // What went wrong first is what the designer is told when no mesh is found: the removals only follow from it.
+    std::string first;
+    const auto failed = [&] {
+        if (!first.empty()) problem = first;
+        return false;
+    };
+    for (int attempt = 0, narrowings = 0; narrowings <= kNarrowings && attempt <= 2 * kNarrowings; ++attempt) {
+        glm::dvec2 where(0.0);
+        if (!alignedPathQuads(graph, width, quadLength, fine.floorHeight, mesh, problem, {}, &where)) {
+            if (first.empty()) first = problem;
+            if (!removeCrowdedEdge(graph, {where}, width)) return failed();
+            continue;
+        }
         const NavMeshReport report = validateNavMesh(mesh);
         if (!report.ok()) {
             problem = report.summary();
-            return false;
+            if (first.empty()) first = problem;
+            if (!removeCrowdedEdge(graph, overlappingQuads(mesh, report), width)) return failed();
+            continue;
         }
         const std::vector<glm::dvec2> off = quadsOffTheFloor(mesh, fine);
         if (off.empty()) return true;
         problem = std::to_string(off.size()) + " quads following the paths would leave the walkable floor";
+        if (first.empty()) first = problem;
+        ++narrowings;
+        // The floor half-width narrows a strip down to a quarter of the width each side (alignedPathQuads); past that
+        // the path is squeezed instead, to at most half of it: where the floor is that narrow, so is the path.
+        const auto narrowed = [&](double& halfWidth, double& squeeze) {
+            if (halfWidth - 0.25 * quadLength > 0.25 * width) halfWidth *= 2.0 / 3.0;
+            else squeeze = std::max(kLeastSqueeze, squeeze * 2.0 / 3.0);
+        };
         for (const glm::dvec2& c : off) {
-            for (auto& e : graph.edges)
+            for (auto& e : graph.edges) {
+                if (e.squeeze.empty()) e.squeeze.assign(e.points.size(), 1.0);
                 for (size_t k = 0; k < e.points.size(); ++k)
-                    if (glm::length(e.points[k] - c) < width) e.halfWidth[k] *= 2.0 / 3.0;
+                    if (glm::length(e.points[k] - c) < width) narrowed(e.halfWidth[k], e.squeeze[k]);
+            }
             for (auto& n : graph.nodes)
-                if (glm::length(n.position - c) < width) n.halfWidth *= 2.0 / 3.0;
+                if (glm::length(n.position - c) < width) narrowed(n.halfWidth, n.squeeze);
         }
     }
-    return false;
+    return failed();
 }
 
 // The network with quads of parameters.cellSize, before any split for the room.

@@ -16,11 +16,13 @@ struct SkeletonGraph {
         glm::dvec2 position{0.0};
         double halfWidth = 0.0;  // metres from the skeleton to M's boundary
         int degree = 0;          // edges ending here (a loop's edge counts twice)
+        double squeeze = 1.0;    // the share of its strip's width a path keeps here (navmesh_aligned_paths.h)
     };
     struct Edge {
         int from = 0, to = 0;                // node indices (equal for a loop closed on one node)
         std::vector<glm::dvec2> points;      // from's position first, to's last, evenly spaced
         std::vector<double> halfWidth;       // per point
+        std::vector<double> squeeze;         // per point, as Node::squeeze, or empty (all 1)
         double step = 0.0;                   // metres between consecutive points
     };
     std::vector<Node> nodes;
