@@ -8,6 +8,7 @@
 #include "foldvr/core/redirection/steered_walk.h"
 #include "foldvr/runtime/bezier_map.h"
 #include "foldvr/runtime/rigid_view.h"
+#include "foldvr/runtime/tracker.h"
 #include "mesh_builders.h"
 
 using namespace foldvr;
@@ -161,4 +162,38 @@ TEST(SteeredWalk, TheSummaryGivesEachRoomMetreItsGain) {
     EXPECT_NEAR(s.gainMedian, 2.0, 1e-9);
     EXPECT_TRUE(s.reachedEnd);
     EXPECT_NEAR(s.offRouteMax, 0.0, 1e-12);
+}
+
+TEST(SteeredWalk, AFramesVirtualYawIsWhereTheVisitorMovesAtItsPoseWhateverTheFrameRate) {
+    // A corridor 12 m long and 1.5 m wide (quads of 0.125 m) wound onto a circle of radius 2 m in the room: walking its
+    // middle, the visitor turns in the room by 28.6 degrees per metre, about a degree per frame at 30 Hz.
+    const NavMesh m = test::grid(96, 12, 0.125);
+    const auto wound = [](glm::dvec2 p) {
+        const double radius = 2.0, a = p.x / radius, r = radius - (p.y - 0.75);
+        return glm::dvec2(r * std::sin(a), radius - r * std::cos(a));
+    };
+    const BezierMap map = foldedBy(m, wound);
+    const RigidView view(m.quadMesh(), map);
+    const std::vector<glm::dvec2> route = {{0.5, 0.75}, {11.5, 0.75}};
+    std::vector<double> crabMedian, chordMedian;
+    for (const double rate : {30.0, 90.0}) {
+        const auto frames = steerAlong(m, map, route, kSpeed, rate, rigidViewOf(view));
+        ASSERT_GT(frames.size(), 100u);
+        std::vector<double> crab, chord;
+        for (size_t i = frames.size() / 10; i < frames.size(); ++i) {  // once the walking direction is remembered
+            const WalkFrame& f = frames[i];
+            // The heading the visitor walks on along, pulled back through the map at the frame's pose.
+            EXPECT_NEAR(std::remainder(f.virtualYawDegrees - virtualYawDegrees(map, f.virtualPosition, f.physicalYawDegrees), 360.0), 0.0, 1e-9);
+            const double seen = view.viewYawDegrees(f.quad, f.virtualPosition, f.physicalYawDegrees, f.walking);
+            crab.push_back(std::abs(std::remainder(seen - f.virtualYawDegrees, 360.0)));
+            chord.push_back(std::abs(std::remainder(seen - yawOf(f.virtualPosition - frames[i - 1].virtualPosition), 360.0)));
+        }
+        std::nth_element(crab.begin(), crab.begin() + long(crab.size() / 2), crab.end());
+        std::nth_element(chord.begin(), chord.begin() + long(chord.size() / 2), chord.end());
+        crabMedian.push_back(crab[crab.size() / 2]);
+        chordMedian.push_back(chord[chord.size() / 2]);
+    }
+    // The crab is the view's, not the frame rate's: the same at 30 and 90 Hz, and under the last step's chord at 30 Hz.
+    EXPECT_NEAR(crabMedian[0], crabMedian[1], 0.15);
+    EXPECT_LT(crabMedian[0], chordMedian[0]);
 }

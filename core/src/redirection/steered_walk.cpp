@@ -141,9 +141,15 @@ std::vector<WalkFrame> steerAlong(const NavMesh& navmesh, const BezierMap& map, 
         const glm::dvec2 before = tracked.virtualPosition;
         tracked = tracker.update(physical);
         const glm::dvec2 moved = tracked.virtualPosition - before;
-        // Walking, the way they move in the scene; turning on the spot (under half a step's motion), where they look:
-        // nothing is seen moving sideways by someone who does not walk.
-        virtualYaw = glm::length(moved) >= kWalkingFraction * speed * dt ? yawOf(moved) : seenYaw(tracked, physicalYaw);
+        // Walking, the way they move in the scene at this pose: the heading they walk on along, pulled back through
+        // the map where they are. The step just walked is no measure of it: its chord runs along the map halfway back,
+        // and where the map turns the visitor (a bend of M') that is turned by half the change over a step. Scored
+        // against the view at the present pose, it was crab of half the head's turn per frame (1.1-1.3 degrees at 30
+        // Hz on the path networks), the simulation's frame rate rather than the view. Held off M', the step itself.
+        // Turning on the spot (under half a step's motion), where they look: nothing is seen moving sideways by
+        // someone who does not walk.
+        if (glm::length(moved) < kWalkingFraction * speed * dt) virtualYaw = seenYaw(tracked, physicalYaw);
+        else virtualYaw = tracked.onMesh ? virtualYawDegrees(map, tracked.virtualPosition, physicalYaw) : yawOf(moved);
     }
     return frames;
 }
