@@ -149,7 +149,7 @@ std::vector<std::uint8_t> marks(const RenderedView& conventional, const Rendered
                 if (const auto c = shownCorners.find(cornerOf(*scene, triangle, k)); c != shownCorners.end()) it->second.add(c->second);
         return it->second;
     };
-    const int margin = int(std::lround(kDisplacedFraction * frame.height));
+    const int margin = visitorGuardPixels(frame.height);  // the displaced margin, which the guard band equals
     for (size_t i = 0; i < n; ++i) {
         const int x = int(i % size_t(frame.width)), y = int(i / size_t(frame.width));
         const size_t j = frame.guarded(x, y);

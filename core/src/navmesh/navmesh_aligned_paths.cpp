@@ -138,6 +138,14 @@ SkeletonGraph contracted(SkeletonGraph g, double minLength) {
 
 }  // namespace
 
+double stripHalfWidth(double floorHalfWidth, double width, double quadLength) {
+    return std::clamp(floorHalfWidth - 0.25 * quadLength, 0.25 * width, 0.5 * width);
+}
+
+bool floorNarrowsTheStrip(double floorHalfWidth, double width, double quadLength) {
+    return floorHalfWidth - 0.25 * quadLength > 0.25 * width;
+}
+
 bool alignedPathQuads(const SkeletonGraph& skeleton, double width, double quadLength, double floorHeight,
                       RawPolygonMesh& mesh, std::string& problem, const AlignedPathOptions& options, glm::dvec2* where) {
     mesh = {};
@@ -180,7 +188,8 @@ bool alignedPathQuads(const SkeletonGraph& skeleton, double width, double quadLe
             const Polyline& l = lines[a[0].edge];
             const glm::dvec2 t = a[0].atFrom ? l.tangent(0.0) : -l.tangent(l.length());
             const double floorHalf = l.halfWidthAt(a[0].atFrom ? 0.0 : l.length()) - 0.25 * quadLength;
-            const double h = std::clamp(floorHalf, 0.25 * width, half) * l.squeezeAt(a[0].atFrom ? 0.0 : l.length());
+            const double h = stripHalfWidth(l.halfWidthAt(a[0].atFrom ? 0.0 : l.length()), width, quadLength) *
+                             l.squeezeAt(a[0].atFrom ? 0.0 : l.length());
             const double beyond = options.skeletonEnds ? std::clamp(floorHalf, 0.0, half) : 0.0;
             const glm::dvec2 end = c - beyond * t;
             a[0].middle = vertex(end);
@@ -191,7 +200,7 @@ bool alignedPathQuads(const SkeletonGraph& skeleton, double width, double quadLe
         // Between neighbouring arms i and i + 1 the vertex both strips' sides end at, on the bisector, half the
         // width from both (capped at twice the width where the arms are nearly parallel); narrower where the floor
         // around the node is.
-        const double hs = std::clamp(graph.nodes[n].halfWidth - 0.25 * quadLength, 0.25 * width, half) * graph.nodes[n].squeeze;
+        const double hs = stripHalfWidth(graph.nodes[n].halfWidth, width, quadLength) * graph.nodes[n].squeeze;
         std::vector<glm::dvec2> side(a.size());
         for (size_t i = 0; i < a.size(); ++i) {
             const Arm& next = a[(i + 1) % a.size()];
@@ -244,7 +253,7 @@ bool alignedPathQuads(const SkeletonGraph& skeleton, double width, double quadLe
             const double s = s0 + (s1 - s0) * k / pieces;
             const glm::dvec2 p = l.at(s), n = left(l.tangent(s));
             // Narrower where the floor is: the strip stays a quarter quad inside it.
-            const double h = std::clamp(l.halfWidthAt(s) - 0.25 * quadLength, 0.25 * width, half) * l.squeezeAt(s);
+            const double h = stripHalfWidth(l.halfWidthAt(s), width, quadLength) * l.squeezeAt(s);
             sections.push_back({vertex(p - h * n), vertex(p), vertex(p + h * n)});
         }
         // Seen outward from the far node the sides swap.

@@ -17,6 +17,12 @@ struct AlignedPathOptions {
     bool skeletonEnds = true;
 };
 
+// A strip's half-width where the floor leaves `floorHalfWidth` metres either side of the path: a quarter quad inside
+// the floor, at most half the path's width and at least a quarter of it (before the graph's squeeze).
+double stripHalfWidth(double floorHalfWidth, double width, double quadLength);
+// Whether a floor narrower than `floorHalfWidth` would still narrow the strip (it is above its least half-width).
+bool floorNarrowsTheStrip(double floorHalfWidth, double width, double quadLength);
+
 // Returns false with `problem` set when the graph cannot be meshed so (edges shorter between two junctions than the
 // junctions need, a fan quad that is not convex, strips that cross), and `where` (when given) at the quad or the
 // edge concerned; the quads are counter-clockwise seen from +Y.

@@ -99,13 +99,13 @@ void joinThrough(SkeletonGraph& graph, int node) {
     };
     if (a.from == node) reversed(a);
     if (b.to == node) reversed(b);
-    a.points.insert(a.points.end(), b.points.begin() + 1, b.points.end());
-    a.halfWidth.insert(a.halfWidth.end(), b.halfWidth.begin() + 1, b.halfWidth.end());
-    if (!a.squeeze.empty() || !b.squeeze.empty()) {
-        a.squeeze.resize(a.points.size() - (b.points.size() - 1), 1.0);
+    if (!a.squeeze.empty() || !b.squeeze.empty()) {  // an empty squeeze is all 1
+        a.squeeze.resize(a.points.size(), 1.0);
         b.squeeze.resize(b.points.size(), 1.0);
         a.squeeze.insert(a.squeeze.end(), b.squeeze.begin() + 1, b.squeeze.end());
     }
+    a.points.insert(a.points.end(), b.points.begin() + 1, b.points.end());
+    a.halfWidth.insert(a.halfWidth.end(), b.halfWidth.begin() + 1, b.halfWidth.end());
     a.to = b.to;
     graph.edges.erase(graph.edges.begin() + long(at[1]));
     graph.edges[at[0]] = std::move(a);
@@ -174,10 +174,10 @@ bool quadsAlongThePaths(SkeletonGraph graph, const WalkableGrid& fine, double wi
         problem = std::to_string(off.size()) + " quads following the paths would leave the walkable floor";
         if (first.empty()) first = problem;
         ++narrowings;
-        // The floor half-width narrows a strip down to a quarter of the width each side (alignedPathQuads); past that
-        // the path is squeezed instead, to at most half of it: where the floor is that narrow, so is the path.
+        // The floor half-width narrows a strip down to its least half-width (stripHalfWidth); past that the path is
+        // squeezed instead, to at most half of it: where the floor is that narrow, so is the path.
         const auto narrowed = [&](double& halfWidth, double& squeeze) {
-            if (halfWidth - 0.25 * quadLength > 0.25 * width) halfWidth *= 2.0 / 3.0;
+            if (floorNarrowsTheStrip(halfWidth, width, quadLength)) halfWidth *= 2.0 / 3.0;
             else squeeze = std::max(kLeastSqueeze, squeeze * 2.0 / 3.0);
         };
         for (const glm::dvec2& c : off) {

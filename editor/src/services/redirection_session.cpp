@@ -329,8 +329,6 @@ VisitorFrameScore RedirectionSession::scoreVisitor(const WalkFrame& f, int width
     frames.guard = visitorGuardPixels(height);
     frames.guardedConventional = conventional(f.virtualPosition, f.virtualYawDegrees, width, height, frames.guard);
     frames.guardedDrawn = drawnConventional(f.virtualPosition, f.virtualYawDegrees, f.quad, f.virtualPosition, width, height, frames.guard);
-    frames.conventional = withoutGuard(frames.guardedConventional, frames.guard);
-    frames.drawn = withoutGuard(frames.guardedDrawn, frames.guard);
     frames.redirected = settings_.render.rigidView
                             // turned by this folding's view yaw: its own, not shared
                             ? renderDrawnConventional(f.virtualPosition, viewYawDegrees(f.quad, f.virtualPosition, f.physicalYawDegrees, f.walking),
@@ -339,7 +337,12 @@ VisitorFrameScore RedirectionSession::scoreVisitor(const WalkFrame& f, int width
                                          f.walking, settings_.render.refinement, width, height);
     const VisitorFrameScore score = scoreVisitorFrame(frames.guardedConventional, frames.guardedDrawn, frames.redirected,
                                                       redirected_.sourceTriangle, settings_.render.fogGrey, &scene_, frames.guard);
-    if (keep) *keep = std::move(frames);
+    if (keep) {
+        // The frames as the visitor's figures show them, inside the band.
+        frames.conventional = withoutGuard(frames.guardedConventional, frames.guard);
+        frames.drawn = withoutGuard(frames.guardedDrawn, frames.guard);
+        *keep = std::move(frames);
+    }
     return score;
 }
 
